@@ -1,0 +1,26 @@
+//! Ermes: every communication between tabulae, and between them and the Nucleus and Specus, is an Ermes
+//! message (seed E1, E2, S2).
+//!
+//! - [`address`]: who a message is for (a tabula instance, a subsystem, a broadcast group).
+//! - [`scene`]: the scene-graph interface of Specus (CreateSgNode, SetSgNode, InitializeSgNode,
+//!   AttachSgNodeToSgNode, ...) and the node descriptions they carry.
+//! - [`message`]: the message enum and its envelope.
+//! - [`bus`]: in-process delivery, FIFO per destination with a deterministic global order.
+//! - [`wire`]: the one versioned binary encoding, used for logs and transports.
+//!
+//! Invariant: this crate depends on no other crate of the workspace.
+
+pub mod address;
+pub mod bus;
+pub mod message;
+pub mod scene;
+pub mod wire;
+
+pub use address::{Address, InstanceId, Subsystem};
+pub use bus::{Bus, BusError};
+pub use message::{Envelope, Message, Tick};
+pub use scene::{
+    ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc,
+    SgNodeKind, TextureDesc, Transform,
+};
+pub use wire::{LogReader, LogWriter, WireError};

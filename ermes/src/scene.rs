@@ -1,0 +1,230 @@
+//! The scene-graph interface of Specus (seed S1, S2).
+//!
+//! A scene element is three nodes: a **mesh** node, with a **material** node and a **primitives** node
+//! attached to it. A node is created empty (`CreateSgNode`), given its description (`SetSgNode`), built
+//! (`InitializeSgNode`: Specus builds its internal state and GPU resources from the description) and
+//! attached into the tree (`AttachSgNodeToSgNode`). Node ids are chosen by the sender; [`NodeId::ROOT`]
+//! exists from the start.
+
+use serde::{Deserialize, Serialize};
+
+/// A scene-graph node id, chosen by the sender and unique while the node lives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct NodeId(pub u32);
+
+impl NodeId {
+    /// The scene root, a group node that always exists.
+    pub const ROOT: NodeId = NodeId(0);
+}
+
+impl std::fmt::Display for NodeId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "node#{}", self.0)
+    }
+}
+
+/// What a node is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum SgNodeKind {
+    /// A transform node grouping children.
+    Group,
+    /// A drawable element; its material and primitives nodes are attached to it.
+    Mesh,
+    Material,
+    Primitives,
+    /// An image, attached to a material.
+    Texture,
+    Light,
+    Camera,
+}
+
+/// A rigid transform with scale. Translation is in f64 metres so that large worlds keep their precision
+/// until Specus makes positions relative to the camera.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Transform {
+    pub translation: [f64; 3],
+    /// Unit quaternion `[x, y, z, w]`.
+    pub rotation: [f32; 4],
+    pub scale: [f32; 3],
+}
+
+impl Transform {
+    pub const IDENTITY: Transform =
+        Transform { translation: [0.0; 3], rotation: [0.0, 0.0, 0.0, 1.0], scale: [1.0; 3] };
+
+    pub fn from_translation(t: [f64; 3]) -> Self {
+        Transform { translation: t, ..Self::IDENTITY }
+    }
+}
+
+impl Default for Transform {
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+/// How a texture combines with the lit (or vertex) colour `Ill` (seed G5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum ApplyMode {
+    /// `C = Tex`
+    Replace,
+    /// `C = Tex * Ill`
+    #[default]
+    Modulate,
+    /// `C = saturate(Tex + Ill)`
+    HardAdd,
+    /// `C = (1 - Ill) * Tex + Ill`
+    SoftAdd,
+    /// `C = (1 - Tex.a) * Ill + Tex.a * Tex`
+    Decal,
+}
+
+impl ApplyMode {
+    /// The seed's numbering (0 Replace, 1 Modulate, 2 Hard Add, 3 Soft Add, 4 Decal).
+    pub fn from_index(i: i64) -> Option<ApplyMode> {
+        Some(match i {
+            0 => ApplyMode::Replace,
+            1 => ApplyMode::Modulate,
+            2 => ApplyMode::HardAdd,
+            3 => ApplyMode::SoftAdd,
+            4 => ApplyMode::Decal,
+            _ => return None,
+        })
+    }
+
+    pub fn index(self) -> u32 {
+        match self {
+            ApplyMode::Replace => 0,
+            ApplyMode::Modulate => 1,
+            ApplyMode::HardAdd => 2,
+            ApplyMode::SoftAdd => 3,
+            ApplyMode::Decal => 4,
+        }
+    }
+}
+
+/// A Phong material (seed G9). Colours are linear RGB in [0, 1].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MaterialDesc {
+    pub ambient: [f32; 3],
+    /// Diffuse colour and opacity.
+    pub diffuse: [f32; 4],
+    pub specular: [f32; 3],
+    pub emissive: [f32; 3],
+    pub shininess: f32,
+    /// How an attached texture combines with the lit colour.
+    pub apply_mode: ApplyMode,
+}
+
+impl Default for MaterialDesc {
+    fn default() -> Self {
+        MaterialDesc {
+            ambient: [0.2; 3],
+            diffuse: [0.8, 0.8, 0.8, 1.0],
+            specular: [0.0; 3],
+            emissive: [0.0; 3],
+            shininess: 16.0,
+            apply_mode: ApplyMode::Modulate,
+        }
+    }
+}
+
+/// Indexed triangles. `normals` and `uvs` are empty or as long as `positions`; `colors`, when present,
+/// disables lighting on the geometry (seed G8).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct PrimitivesDesc {
+    pub positions: Vec<[f32; 3]>,
+    pub normals: Vec<[f32; 3]>,
+    pub uvs: Vec<[f32; 2]>,
+    pub colors: Vec<[f32; 4]>,
+    pub indices: Vec<u32>,
+}
+
+/// An sRGB image with straight alpha, row-major, `width * height * 4` bytes.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct TextureDesc {
+    pub width: u32,
+    pub height: u32,
+    pub rgba8: Vec<u8>,
+}
+
+/// A light (seed G9). Directions point from the light towards the scene.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum LightDesc {
+    Ambient { color: [f32; 3] },
+    Directional { direction: [f32; 3], color: [f32; 3] },
+}
+
+/// A perspective camera looking from `eye` at `target`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CameraDesc {
+    pub eye: [f64; 3],
+    pub target: [f64; 3],
+    pub up: [f32; 3],
+    pub fov_y_deg: f32,
+    pub near: f32,
+    pub far: f32,
+}
+
+impl Default for CameraDesc {
+    fn default() -> Self {
+        CameraDesc {
+            eye: [0.0, -10.0, 5.0],
+            target: [0.0; 3],
+            up: [0.0, 0.0, 1.0],
+            fov_y_deg: 60.0,
+            near: 0.1,
+            far: 1000.0,
+        }
+    }
+}
+
+/// The description a `SetSgNode` gives; its variant must match the node's kind.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum SgNodeDesc {
+    Group { transform: Transform },
+    Mesh { transform: Transform },
+    Material(MaterialDesc),
+    Primitives(PrimitivesDesc),
+    Texture(TextureDesc),
+    Light(LightDesc),
+    Camera(CameraDesc),
+}
+
+impl SgNodeDesc {
+    pub fn kind(&self) -> SgNodeKind {
+        match self {
+            SgNodeDesc::Group { .. } => SgNodeKind::Group,
+            SgNodeDesc::Mesh { .. } => SgNodeKind::Mesh,
+            SgNodeDesc::Material(_) => SgNodeKind::Material,
+            SgNodeDesc::Primitives(_) => SgNodeKind::Primitives,
+            SgNodeDesc::Texture(_) => SgNodeKind::Texture,
+            SgNodeDesc::Light(_) => SgNodeKind::Light,
+            SgNodeDesc::Camera(_) => SgNodeKind::Camera,
+        }
+    }
+}
+
+/// The scene-graph messages (seed S2: `UM_EMESS_TYPE_CREATESGNODE` and friends).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum SgMessage {
+    CreateSgNode { id: NodeId, kind: SgNodeKind },
+    SetSgNode { id: NodeId, desc: SgNodeDesc },
+    InitializeSgNode { id: NodeId },
+    AttachSgNodeToSgNode { child: NodeId, parent: NodeId },
+    DetachSgNode { id: NodeId },
+    DeleteSgNode { id: NodeId },
+}
+
+impl SgMessage {
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            SgMessage::CreateSgNode { .. } => "CreateSgNode",
+            SgMessage::SetSgNode { .. } => "SetSgNode",
+            SgMessage::InitializeSgNode { .. } => "InitializeSgNode",
+            SgMessage::AttachSgNodeToSgNode { .. } => "AttachSgNodeToSgNode",
+            SgMessage::DetachSgNode { .. } => "DetachSgNode",
+            SgMessage::DeleteSgNode { .. } => "DeleteSgNode",
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! Nucleus: tabula instances driven by Ermes messages, run in Psaltria

@@ -1,0 +1,1 @@
+//! Psaltria: the Carmina C compiler and its metered, sandboxed register virtual machine

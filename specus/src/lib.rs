@@ -1,0 +1,1 @@
+//! Specus: the scene graph, fed by Ermes messages, and its wgpu renderer

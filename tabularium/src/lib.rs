@@ -1,0 +1,1 @@
+//! Tabularium: tabula records and legions of tabulae
