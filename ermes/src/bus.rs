@@ -1,7 +1,7 @@
 //! In-process delivery.
 //!
 //! Semantics:
-//! - Every posted message gets the next global sequence number; [`Bus::next`] hands messages out in that
+//! - Every posted message gets the next global sequence number; [`Bus::pop_next`] hands messages out in that
 //!   order, so one Nucleus step is deterministic whatever the number of destinations.
 //! - Per destination, delivery is FIFO ([`Bus::recv`] returns the oldest message for that address).
 //! - Destinations must be registered. A message for an address that is not (or no longer) registered is
@@ -75,7 +75,7 @@ impl Bus {
     }
 
     /// The oldest message on the whole bus (lowest sequence number).
-    pub fn next(&mut self) -> Option<Envelope> {
+    pub fn pop_next(&mut self) -> Option<Envelope> {
         let (_, q) = self
             .queues
             .iter_mut()
@@ -114,7 +114,7 @@ mod tests {
         bus.post(n, a, tick(0)).expect("room");
         bus.post(n, b, tick(1)).expect("room");
         bus.post(n, a, tick(2)).expect("room");
-        let order: Vec<u64> = std::iter::from_fn(|| bus.next()).map(|e| e.seq).collect();
+        let order: Vec<u64> = std::iter::from_fn(|| bus.pop_next()).map(|e| e.seq).collect();
         assert_eq!(order, vec![0, 1, 2]);
         bus.post(n, a, tick(3)).expect("room");
         bus.post(n, a, tick(4)).expect("room");

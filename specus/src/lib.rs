@@ -1,1 +1,15 @@
-//! Specus: the scene graph, fed by Ermes messages, and its wgpu renderer
+//! Specus: the scene graph of the Ultraport 3D runtime, fed only by typed Ermes scene-graph
+//! messages, and its headless off-screen wgpu renderer.
+//!
+//! - [`scene`]: the scene graph (pure data): [`SceneGraph::apply`] runs the message lifecycle
+//!   Create → Set → Initialize → Attach with validation; extraction of drawables, camera and lights.
+//! - [`gpu`]: [`Gpu::headless`], a device without a surface.
+//! - [`render`]: [`Renderer`], which renders a [`SceneGraph`] into an RGBA8 [`Frame`].
+
+pub mod gpu;
+pub mod render;
+pub mod scene;
+
+pub use gpu::{AdapterSummary, Gpu, GpuError};
+pub use render::{Frame, RenderError, RenderSettings, Renderer};
+pub use scene::{SceneError, SceneGraph};

@@ -1,0 +1,32 @@
+//! Render settings: output size, background colour, anti-aliasing.
+
+/// Output size, background and anti-aliasing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RenderSettings {
+    pub width: u32,
+    pub height: u32,
+    /// Background, sRGB-encoded RGBA8 (what the cleared pixels read back as).
+    pub clear_color: [u8; 4],
+    /// Requested samples per pixel (1 or 4); falls back to 1 if the adapter cannot do it.
+    pub msaa: u32,
+}
+
+impl RenderSettings {
+    /// The default background: a dark blue-grey.
+    pub const DEFAULT_CLEAR: [u8; 4] = [0x1e, 0x23, 0x2b, 0xff];
+
+    pub fn new(width: u32, height: u32) -> RenderSettings {
+        RenderSettings {
+            width,
+            height,
+            clear_color: Self::DEFAULT_CLEAR,
+            msaa: 4,
+        }
+    }
+}
+
+impl Default for RenderSettings {
+    fn default() -> Self {
+        Self::new(640, 480)
+    }
+}

@@ -1,0 +1,268 @@
+//! The scene graph and the message lifecycle: Create → Set → Initialize → Attach, Detach, Delete.
+//!
+//! Every message is validated in full before anything is mutated, so a rejected message leaves the
+//! scene exactly as it was.
+
+use std::collections::BTreeMap;
+
+use ermes::{NodeId, SgMessage, SgNodeDesc, SgNodeKind, Transform};
+
+use super::error::SceneError;
+use super::node::{Node, Slot, slot_for};
+use super::validate::{DescFault, validate_desc};
+
+/// The scene graph of one Ultraport instance, built only from [`SgMessage`]s.
+#[derive(Debug, Clone)]
+pub struct SceneGraph {
+    /// Ordered by id so that iteration (hashing, sweeps) is deterministic.
+    pub(crate) nodes: BTreeMap<NodeId, Node>,
+    /// Scene-wide change counter; each change stamps the changed node with the next value.
+    generation: u64,
+}
+
+impl Default for SceneGraph {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl SceneGraph {
+    /// A scene holding only [`NodeId::ROOT`], an initialized identity Group.
+    pub fn new() -> SceneGraph {
+        let mut root = Node::new(SgNodeKind::Group, 0);
+        root.desc = Some(SgNodeDesc::Group {
+            transform: Transform::IDENTITY,
+        });
+        root.initialized = true;
+        let mut nodes = BTreeMap::new();
+        nodes.insert(NodeId::ROOT, root);
+        SceneGraph {
+            nodes,
+            generation: 0,
+        }
+    }
+
+    /// The node with this id, if it exists (attached or not).
+    pub fn node(&self, id: NodeId) -> Option<&Node> {
+        self.nodes.get(&id)
+    }
+
+    pub fn contains(&self, id: NodeId) -> bool {
+        self.nodes.contains_key(&id)
+    }
+
+    /// The number of live nodes, the root included.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Always false: the root always exists.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// All live node ids, ascending.
+    pub fn node_ids(&self) -> impl Iterator<Item = NodeId> + '_ {
+        self.nodes.keys().copied()
+    }
+
+    /// The scene-wide change counter: it grows on every accepted message that changes the scene.
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// Applies one message, or rejects it and leaves the scene unchanged.
+    pub fn apply(&mut self, msg: &SgMessage) -> Result<(), SceneError> {
+        let m = msg.kind_name();
+        match msg {
+            SgMessage::CreateSgNode { id, kind } => self.create(m, *id, *kind),
+            SgMessage::SetSgNode { id, desc } => self.set(m, *id, desc),
+            SgMessage::InitializeSgNode { id } => self.initialize(m, *id),
+            SgMessage::AttachSgNodeToSgNode { child, parent } => self.attach(m, *child, *parent),
+            SgMessage::DetachSgNode { id } => self.detach(m, *id),
+            SgMessage::DeleteSgNode { id } => self.delete(m, *id),
+        }
+    }
+
+    /// Applies messages in order, stopping at the first rejected one (earlier ones stay applied).
+    pub fn apply_all<'a>(
+        &mut self,
+        msgs: impl IntoIterator<Item = &'a SgMessage>,
+    ) -> Result<(), SceneError> {
+        msgs.into_iter().try_for_each(|m| self.apply(m))
+    }
+
+    fn bump(&mut self) -> u64 {
+        self.generation += 1;
+        self.generation
+    }
+
+    fn get(&self, msg: &'static str, id: NodeId) -> Result<&Node, SceneError> {
+        self.nodes
+            .get(&id)
+            .ok_or(SceneError::UnknownNode { msg, id })
+    }
+
+    fn create(
+        &mut self,
+        msg: &'static str,
+        id: NodeId,
+        kind: SgNodeKind,
+    ) -> Result<(), SceneError> {
+        if self.nodes.contains_key(&id) {
+            return Err(SceneError::DuplicateId { msg, id });
+        }
+        let g = self.bump();
+        self.nodes.insert(id, Node::new(kind, g));
+        Ok(())
+    }
+
+    fn set(&mut self, msg: &'static str, id: NodeId, desc: &SgNodeDesc) -> Result<(), SceneError> {
+        let node = self.get(msg, id)?;
+        if node.kind != desc.kind() {
+            return Err(SceneError::KindMismatch {
+                msg,
+                id,
+                node_kind: node.kind,
+                desc_kind: desc.kind(),
+            });
+        }
+        validate_desc(desc).map_err(|fault| match fault {
+            DescFault::Primitives(fault) => SceneError::InvalidPrimitives { msg, id, fault },
+            DescFault::Texture(fault) => SceneError::InvalidTexture { msg, id, fault },
+            DescFault::Other(reason) => SceneError::InvalidDesc { msg, id, reason },
+        })?;
+        let g = self.bump();
+        if let Some(node) = self.nodes.get_mut(&id) {
+            node.desc = Some(desc.clone());
+            node.generation = g;
+        }
+        Ok(())
+    }
+
+    fn initialize(&mut self, msg: &'static str, id: NodeId) -> Result<(), SceneError> {
+        let node = self.get(msg, id)?;
+        if node.desc.is_none() {
+            return Err(SceneError::NotSet { msg, id });
+        }
+        if node.initialized {
+            return Ok(()); // idempotent
+        }
+        let g = self.bump();
+        if let Some(node) = self.nodes.get_mut(&id) {
+            node.initialized = true;
+            node.generation = g;
+        }
+        Ok(())
+    }
+
+    /// True when `ancestor` is `id` or one of its ancestors.
+    fn is_ancestor_or_self(&self, ancestor: NodeId, mut id: NodeId) -> bool {
+        loop {
+            if id == ancestor {
+                return true;
+            }
+            match self.nodes.get(&id).and_then(|n| n.parent) {
+                Some(p) => id = p,
+                None => return false,
+            }
+        }
+    }
+
+    fn attach(
+        &mut self,
+        msg: &'static str,
+        child: NodeId,
+        parent: NodeId,
+    ) -> Result<(), SceneError> {
+        if child == NodeId::ROOT {
+            return Err(SceneError::RootImmutable { msg, id: child });
+        }
+        let c = self.get(msg, child)?;
+        let p = self.get(msg, parent)?;
+        if !c.initialized {
+            return Err(SceneError::NotInitialized { msg, id: child });
+        }
+        if !p.initialized {
+            return Err(SceneError::NotInitialized { msg, id: parent });
+        }
+        if let Some(current) = c.parent {
+            return Err(SceneError::AlreadyAttached {
+                msg,
+                child,
+                parent: current,
+            });
+        }
+        let slot = slot_for(p.kind, c.kind).ok_or(SceneError::InvalidParent {
+            msg,
+            child,
+            child_kind: c.kind,
+            parent,
+            parent_kind: p.kind,
+        })?;
+        if self.is_ancestor_or_self(child, parent) {
+            return Err(SceneError::Cycle { msg, child, parent });
+        }
+        if slot == Slot::One {
+            let existing = p
+                .children
+                .iter()
+                .copied()
+                .find(|id| self.nodes.get(id).is_some_and(|n| n.kind == c.kind));
+            if let Some(existing) = existing {
+                return Err(SceneError::SlotTaken {
+                    msg,
+                    parent,
+                    child,
+                    existing,
+                    kind: c.kind,
+                });
+            }
+        }
+        self.bump();
+        // Structure changes bump only the scene-wide counter: a node's own generation tracks its
+        // content, so re-attaching a texture does not re-upload it.
+        if let Some(c) = self.nodes.get_mut(&child) {
+            c.parent = Some(parent);
+        }
+        if let Some(p) = self.nodes.get_mut(&parent) {
+            p.children.push(child);
+        }
+        Ok(())
+    }
+
+    fn unlink(&mut self, child: NodeId) {
+        let parent = self.nodes.get_mut(&child).and_then(|c| c.parent.take());
+        if let Some(p) = parent.and_then(|p| self.nodes.get_mut(&p)) {
+            p.children.retain(|&c| c != child);
+        }
+    }
+
+    fn detach(&mut self, msg: &'static str, id: NodeId) -> Result<(), SceneError> {
+        if id == NodeId::ROOT {
+            return Err(SceneError::RootImmutable { msg, id });
+        }
+        if self.get(msg, id)?.parent.is_none() {
+            return Err(SceneError::NotAttached { msg, id });
+        }
+        self.bump();
+        self.unlink(id);
+        Ok(())
+    }
+
+    fn delete(&mut self, msg: &'static str, id: NodeId) -> Result<(), SceneError> {
+        if id == NodeId::ROOT {
+            return Err(SceneError::RootImmutable { msg, id });
+        }
+        self.get(msg, id)?;
+        self.bump();
+        self.unlink(id);
+        let mut stack = vec![id];
+        while let Some(n) = stack.pop() {
+            if let Some(node) = self.nodes.remove(&n) {
+                stack.extend(node.children);
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,135 @@
+//! A deterministic content hash of the scene (FNV-1a 64), for replay tests.
+//!
+//! The hash covers every live node in id order: kind, lifecycle state, parent, children in attach
+//! order and the full description (floats by bit pattern). Generation counters are left out, so the
+//! hash is a function of the scene's content: equal message sequences give equal hashes, and any
+//! accepted change to a description changes it.
+
+use ermes::{LightDesc, NodeId, SgNodeDesc, Transform};
+
+use super::graph::SceneGraph;
+
+/// FNV-1a, 64-bit.
+#[derive(Debug, Clone, Copy)]
+pub struct Fnv1a(u64);
+
+impl Default for Fnv1a {
+    fn default() -> Self {
+        Fnv1a(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Fnv1a {
+    pub fn bytes(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 ^= u64::from(b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    pub fn u32(&mut self, v: u32) {
+        self.bytes(&v.to_le_bytes());
+    }
+    pub fn u64(&mut self, v: u64) {
+        self.bytes(&v.to_le_bytes());
+    }
+    pub fn f32s(&mut self, v: &[f32]) {
+        v.iter().for_each(|x| self.u32(x.to_bits()));
+    }
+    pub fn f64s(&mut self, v: &[f64]) {
+        v.iter().for_each(|x| self.u64(x.to_bits()));
+    }
+    pub fn finish(self) -> u64 {
+        self.0
+    }
+}
+
+fn hash_transform(h: &mut Fnv1a, t: &Transform) {
+    h.f64s(&t.translation);
+    h.f32s(&t.rotation);
+    h.f32s(&t.scale);
+}
+
+fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
+    match desc {
+        SgNodeDesc::Group { transform } => {
+            h.u32(1);
+            hash_transform(h, transform);
+        }
+        SgNodeDesc::Mesh { transform } => {
+            h.u32(2);
+            hash_transform(h, transform);
+        }
+        SgNodeDesc::Material(m) => {
+            h.u32(3);
+            h.f32s(&m.ambient);
+            h.f32s(&m.diffuse);
+            h.f32s(&m.specular);
+            h.f32s(&m.emissive);
+            h.f32s(&[m.shininess]);
+            h.u32(m.apply_mode.index());
+        }
+        SgNodeDesc::Primitives(p) => {
+            h.u32(4);
+            h.u64(p.positions.len() as u64);
+            p.positions.iter().for_each(|v| h.f32s(v));
+            h.u64(p.normals.len() as u64);
+            p.normals.iter().for_each(|v| h.f32s(v));
+            h.u64(p.uvs.len() as u64);
+            p.uvs.iter().for_each(|v| h.f32s(v));
+            h.u64(p.colors.len() as u64);
+            p.colors.iter().for_each(|v| h.f32s(v));
+            h.u64(p.indices.len() as u64);
+            p.indices.iter().for_each(|&i| h.u32(i));
+        }
+        SgNodeDesc::Texture(t) => {
+            h.u32(5);
+            h.u32(t.width);
+            h.u32(t.height);
+            h.u64(t.rgba8.len() as u64);
+            h.bytes(&t.rgba8);
+        }
+        SgNodeDesc::Light(LightDesc::Ambient { color }) => {
+            h.u32(6);
+            h.f32s(color);
+        }
+        SgNodeDesc::Light(LightDesc::Directional { direction, color }) => {
+            h.u32(7);
+            h.f32s(direction);
+            h.f32s(color);
+        }
+        SgNodeDesc::Camera(c) => {
+            h.u32(8);
+            h.f64s(&c.eye);
+            h.f64s(&c.target);
+            h.f32s(&c.up);
+            h.f32s(&[c.fov_y_deg, c.near, c.far]);
+        }
+    }
+}
+
+impl SceneGraph {
+    /// A deterministic 64-bit hash of the scene's content (see the module docs).
+    pub fn scene_hash(&self) -> u64 {
+        let mut h = Fnv1a::default();
+        h.u64(self.nodes.len() as u64);
+        for (id, node) in &self.nodes {
+            h.u32(id.0);
+            h.u32(node.kind as u32);
+            h.u32(u32::from(node.initialized));
+            match node.parent {
+                Some(NodeId(p)) => {
+                    h.u32(1);
+                    h.u32(p);
+                }
+                None => h.u32(0),
+            }
+            h.u64(node.children.len() as u64);
+            node.children.iter().for_each(|c| h.u32(c.0));
+            match &node.desc {
+                Some(d) => hash_desc(&mut h, d),
+                None => h.u32(0),
+            }
+        }
+        h.finish()
+    }
+}

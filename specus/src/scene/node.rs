@@ -1,0 +1,82 @@
+//! One scene-graph node and the containment rules between node kinds.
+
+use ermes::{NodeId, SgNodeDesc, SgNodeKind};
+
+/// A node of the scene graph, as built by the messages so far.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Node {
+    pub(crate) kind: SgNodeKind,
+    pub(crate) desc: Option<SgNodeDesc>,
+    pub(crate) initialized: bool,
+    pub(crate) parent: Option<NodeId>,
+    /// Children in attach order (the deterministic traversal order).
+    pub(crate) children: Vec<NodeId>,
+    /// Scene-wide monotonic stamp of the last change to this node's description or lifecycle (not its
+    /// attachment: moving a node does not make the renderer re-upload it). A node
+    /// re-created under a reused id always gets a larger generation than the node it replaces.
+    pub(crate) generation: u64,
+}
+
+impl Node {
+    pub(crate) fn new(kind: SgNodeKind, generation: u64) -> Node {
+        Node {
+            kind,
+            desc: None,
+            initialized: false,
+            parent: None,
+            children: Vec::new(),
+            generation,
+        }
+    }
+
+    pub fn kind(&self) -> SgNodeKind {
+        self.kind
+    }
+
+    /// The last description set, if any.
+    pub fn desc(&self) -> Option<&SgNodeDesc> {
+        self.desc.as_ref()
+    }
+
+    pub fn is_initialized(&self) -> bool {
+        self.initialized
+    }
+
+    pub fn parent(&self) -> Option<NodeId> {
+        self.parent
+    }
+
+    pub fn children(&self) -> &[NodeId] {
+        &self.children
+    }
+
+    /// Change stamp: the renderer re-uploads a node's GPU data when this differs from what it holds.
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+}
+
+/// How many children of one kind a parent may hold.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Slot {
+    /// Any number (in attach order).
+    Many,
+    /// At most one (a mesh's material and primitives, a material's texture).
+    One,
+}
+
+/// The containment rules: which kind may be attached under which.
+///
+/// - Group: Group, Mesh, Light, Camera (any number)
+/// - Mesh: one Material, one Primitives
+/// - Material: one Texture
+/// - Primitives, Texture, Light, Camera: nothing (leaves)
+pub(crate) fn slot_for(parent: SgNodeKind, child: SgNodeKind) -> Option<Slot> {
+    use SgNodeKind as K;
+    match (parent, child) {
+        (K::Group, K::Group | K::Mesh | K::Light | K::Camera) => Some(Slot::Many),
+        (K::Mesh, K::Material | K::Primitives) => Some(Slot::One),
+        (K::Material, K::Texture) => Some(Slot::One),
+        _ => None,
+    }
+}

@@ -1,0 +1,676 @@
+//! Unit tests of the scene graph: lifecycle validation, transforms, extraction, hashing.
+
+use ermes::{
+    CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc, SgNodeKind,
+    TextureDesc, Transform,
+};
+use glam::DVec3;
+
+use super::*;
+
+const ROOT: NodeId = NodeId::ROOT;
+
+fn id(n: u32) -> NodeId {
+    NodeId(n)
+}
+
+fn create(n: u32, kind: SgNodeKind) -> SgMessage {
+    SgMessage::CreateSgNode { id: id(n), kind }
+}
+fn set(n: u32, desc: SgNodeDesc) -> SgMessage {
+    SgMessage::SetSgNode { id: id(n), desc }
+}
+fn init(n: u32) -> SgMessage {
+    SgMessage::InitializeSgNode { id: id(n) }
+}
+fn attach(child: u32, parent: u32) -> SgMessage {
+    SgMessage::AttachSgNodeToSgNode {
+        child: id(child),
+        parent: id(parent),
+    }
+}
+
+fn tri() -> PrimitivesDesc {
+    PrimitivesDesc {
+        positions: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        indices: vec![0, 1, 2],
+        ..Default::default()
+    }
+}
+
+/// Create + Set + Initialize.
+fn node(sg: &mut SceneGraph, n: u32, desc: SgNodeDesc) {
+    let msgs = [create(n, desc.kind()), set(n, desc), init(n)];
+    sg.apply_all(&msgs).expect("valid node");
+}
+
+fn group(sg: &mut SceneGraph, n: u32, t: Transform, parent: u32) {
+    node(sg, n, SgNodeDesc::Group { transform: t });
+    sg.apply(&attach(n, parent)).expect("attach group");
+}
+
+/// Mesh `n` with material `n+1`, primitives `n+2`, attached under `parent`.
+fn element(sg: &mut SceneGraph, n: u32, t: Transform, parent: u32) {
+    node(sg, n, SgNodeDesc::Mesh { transform: t });
+    node(sg, n + 1, SgNodeDesc::Material(MaterialDesc::default()));
+    node(sg, n + 2, SgNodeDesc::Primitives(tri()));
+    sg.apply_all(&[attach(n + 1, n), attach(n + 2, n), attach(n, parent)])
+        .expect("attach element");
+}
+
+/// Applies `msg`, expects rejection, and checks the scene did not change.
+fn rejected(sg: &mut SceneGraph, msg: SgMessage) -> SceneError {
+    let before = sg.clone();
+    let (hash, generation) = (sg.scene_hash(), sg.generation());
+    let err = sg.apply(&msg).expect_err("message should be rejected");
+    assert_eq!(err.message_kind(), msg.kind_name(), "{err}");
+    assert_eq!(sg.scene_hash(), hash);
+    assert_eq!(sg.generation(), generation);
+    assert_eq!(sg.nodes, before.nodes);
+    err
+}
+
+#[test]
+fn root_exists_from_the_start() {
+    let sg = SceneGraph::new();
+    let root = sg.node(ROOT).expect("root");
+    assert_eq!(root.kind(), SgNodeKind::Group);
+    assert!(root.is_initialized());
+    assert_eq!(sg.len(), 1);
+}
+
+#[test]
+fn unknown_node_is_rejected_for_every_message() {
+    let mut sg = SceneGraph::new();
+    for msg in [
+        set(
+            7,
+            SgNodeDesc::Group {
+                transform: Transform::IDENTITY,
+            },
+        ),
+        init(7),
+        attach(7, 0),
+        SgMessage::DetachSgNode { id: id(7) },
+        SgMessage::DeleteSgNode { id: id(7) },
+    ] {
+        let e = rejected(&mut sg, msg.clone());
+        assert!(
+            matches!(e, SceneError::UnknownNode { id: NodeId(7), .. }),
+            "{msg:?}: {e}"
+        );
+    }
+    // attach with a known child but unknown parent names the parent
+    node(
+        &mut sg,
+        1,
+        SgNodeDesc::Group {
+            transform: Transform::IDENTITY,
+        },
+    );
+    let e = rejected(&mut sg, attach(1, 9));
+    assert!(
+        matches!(e, SceneError::UnknownNode { id: NodeId(9), .. }),
+        "{e}"
+    );
+}
+
+#[test]
+fn duplicate_id_is_rejected() {
+    let mut sg = SceneGraph::new();
+    sg.apply(&create(1, SgNodeKind::Mesh)).expect("create");
+    let e = rejected(&mut sg, create(1, SgNodeKind::Group));
+    assert_eq!(
+        e,
+        SceneError::DuplicateId {
+            msg: "CreateSgNode",
+            id: id(1)
+        }
+    );
+    let e = rejected(&mut sg, create(0, SgNodeKind::Group));
+    assert_eq!(e.node(), ROOT);
+    assert!(
+        e.to_string().contains("CreateSgNode") && e.to_string().contains("node#0"),
+        "{e}"
+    );
+}
+
+#[test]
+fn desc_kind_must_match_node_kind() {
+    let mut sg = SceneGraph::new();
+    sg.apply(&create(1, SgNodeKind::Texture)).expect("create");
+    let e = rejected(&mut sg, set(1, SgNodeDesc::Primitives(tri())));
+    assert_eq!(
+        e,
+        SceneError::KindMismatch {
+            msg: "SetSgNode",
+            id: id(1),
+            node_kind: SgNodeKind::Texture,
+            desc_kind: SgNodeKind::Primitives
+        }
+    );
+}
+
+#[test]
+fn initialize_before_set_is_rejected() {
+    let mut sg = SceneGraph::new();
+    sg.apply(&create(1, SgNodeKind::Light)).expect("create");
+    let e = rejected(&mut sg, init(1));
+    assert_eq!(
+        e,
+        SceneError::NotSet {
+            msg: "InitializeSgNode",
+            id: id(1)
+        }
+    );
+}
+
+#[test]
+fn attach_before_initialize_is_rejected() {
+    let mut sg = SceneGraph::new();
+    sg.apply_all(&[
+        create(1, SgNodeKind::Group),
+        set(
+            1,
+            SgNodeDesc::Group {
+                transform: Transform::IDENTITY,
+            },
+        ),
+    ])
+    .expect("create+set");
+    let e = rejected(&mut sg, attach(1, 0));
+    assert_eq!(
+        e,
+        SceneError::NotInitialized {
+            msg: "AttachSgNodeToSgNode",
+            id: id(1)
+        }
+    );
+}
+
+#[test]
+fn attach_to_non_container_is_rejected() {
+    let mut sg = SceneGraph::new();
+    node(
+        &mut sg,
+        1,
+        SgNodeDesc::Texture(TextureDesc {
+            width: 1,
+            height: 1,
+            rgba8: vec![0; 4],
+        }),
+    );
+    node(&mut sg, 2, SgNodeDesc::Primitives(tri()));
+    node(&mut sg, 3, SgNodeDesc::Material(MaterialDesc::default()));
+    let e = rejected(&mut sg, attach(2, 1));
+    assert!(matches!(
+        e,
+        SceneError::InvalidParent {
+            child_kind: SgNodeKind::Primitives,
+            parent_kind: SgNodeKind::Texture,
+            ..
+        }
+    ));
+    // a material directly under a group, a primitives under a material
+    rejected(&mut sg, attach(3, 0));
+    rejected(&mut sg, attach(2, 3));
+}
+
+#[test]
+fn mesh_slots_hold_one_material_and_one_primitives() {
+    let mut sg = SceneGraph::new();
+    element(&mut sg, 10, Transform::IDENTITY, 0);
+    node(&mut sg, 20, SgNodeDesc::Primitives(tri()));
+    let e = rejected(&mut sg, attach(20, 10));
+    assert!(
+        matches!(
+            e,
+            SceneError::SlotTaken {
+                existing: NodeId(12),
+                ..
+            }
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn double_attach_and_root_misuse_are_rejected() {
+    let mut sg = SceneGraph::new();
+    group(&mut sg, 1, Transform::IDENTITY, 0);
+    group(&mut sg, 2, Transform::IDENTITY, 0);
+    let e = rejected(&mut sg, attach(1, 2));
+    assert!(
+        matches!(
+            e,
+            SceneError::AlreadyAttached {
+                parent: NodeId(0),
+                ..
+            }
+        ),
+        "{e}"
+    );
+    rejected(&mut sg, attach(0, 1));
+    rejected(&mut sg, SgMessage::DetachSgNode { id: ROOT });
+    let e = rejected(&mut sg, SgMessage::DeleteSgNode { id: ROOT });
+    assert!(matches!(e, SceneError::RootImmutable { .. }));
+    node(
+        &mut sg,
+        3,
+        SgNodeDesc::Group {
+            transform: Transform::IDENTITY,
+        },
+    );
+    let e = rejected(&mut sg, SgMessage::DetachSgNode { id: id(3) });
+    assert!(matches!(e, SceneError::NotAttached { .. }));
+}
+
+#[test]
+fn cycles_are_rejected() {
+    let mut sg = SceneGraph::new();
+    // 1 -> 2 -> 3 (detached chain), then try 3 <- 1
+    node(
+        &mut sg,
+        1,
+        SgNodeDesc::Group {
+            transform: Transform::IDENTITY,
+        },
+    );
+    group(&mut sg, 2, Transform::IDENTITY, 1);
+    group(&mut sg, 3, Transform::IDENTITY, 2);
+    let e = rejected(&mut sg, attach(1, 3));
+    assert_eq!(
+        e,
+        SceneError::Cycle {
+            msg: "AttachSgNodeToSgNode",
+            child: id(1),
+            parent: id(3)
+        }
+    );
+    let e = rejected(&mut sg, attach(1, 1));
+    assert!(matches!(e, SceneError::Cycle { .. }));
+}
+
+#[test]
+fn invalid_primitives_are_rejected() {
+    let mut sg = SceneGraph::new();
+    sg.apply(&create(1, SgNodeKind::Primitives))
+        .expect("create");
+    type Check = fn(&PrimitivesFault) -> bool;
+    let cases: Vec<(PrimitivesDesc, Check)> = vec![
+        (
+            PrimitivesDesc {
+                indices: vec![0, 1, 3],
+                ..tri()
+            },
+            |f| {
+                matches!(
+                    f,
+                    PrimitivesFault::IndexOutOfRange {
+                        at: 2,
+                        index: 3,
+                        vertex_count: 3
+                    }
+                )
+            },
+        ),
+        (
+            PrimitivesDesc {
+                normals: vec![[0.0, 0.0, 1.0]],
+                ..tri()
+            },
+            |f| {
+                matches!(
+                    f,
+                    PrimitivesFault::LengthMismatch {
+                        attribute: "normals",
+                        ..
+                    }
+                )
+            },
+        ),
+        (
+            PrimitivesDesc {
+                uvs: vec![[0.0; 2]; 4],
+                ..tri()
+            },
+            |f| {
+                matches!(
+                    f,
+                    PrimitivesFault::LengthMismatch {
+                        attribute: "uvs",
+                        ..
+                    }
+                )
+            },
+        ),
+        (
+            PrimitivesDesc {
+                colors: vec![[1.0; 4]; 2],
+                ..tri()
+            },
+            |f| {
+                matches!(
+                    f,
+                    PrimitivesFault::LengthMismatch {
+                        attribute: "colors",
+                        ..
+                    }
+                )
+            },
+        ),
+        (
+            PrimitivesDesc {
+                positions: vec![[0.0; 3], [f32::NAN, 0.0, 0.0], [0.0; 3]],
+                ..tri()
+            },
+            |f| {
+                matches!(
+                    f,
+                    PrimitivesFault::NonFinite {
+                        attribute: "positions",
+                        vertex: 1
+                    }
+                )
+            },
+        ),
+        (
+            PrimitivesDesc {
+                positions: vec![[0.0; 3], [0.0; 3], [0.0, f32::INFINITY, 0.0]],
+                ..tri()
+            },
+            |f| {
+                matches!(
+                    f,
+                    PrimitivesFault::NonFinite {
+                        attribute: "positions",
+                        vertex: 2
+                    }
+                )
+            },
+        ),
+        (
+            PrimitivesDesc {
+                indices: vec![0, 1, 2, 0],
+                ..tri()
+            },
+            |f| matches!(f, PrimitivesFault::IndexCountNotTriangles { count: 4 }),
+        ),
+    ];
+    for (desc, check) in cases {
+        let e = rejected(&mut sg, set(1, SgNodeDesc::Primitives(desc)));
+        match &e {
+            SceneError::InvalidPrimitives {
+                id: NodeId(1),
+                fault,
+                ..
+            } => assert!(check(fault), "{e}"),
+            other => panic!("unexpected {other}"),
+        }
+    }
+    sg.apply(&set(1, SgNodeDesc::Primitives(tri())))
+        .expect("valid primitives");
+}
+
+#[test]
+fn invalid_textures_are_rejected() {
+    let mut sg = SceneGraph::new();
+    sg.apply(&create(1, SgNodeKind::Texture)).expect("create");
+    let e = rejected(
+        &mut sg,
+        set(
+            1,
+            SgNodeDesc::Texture(TextureDesc {
+                width: 2,
+                height: 2,
+                rgba8: vec![0; 15],
+            }),
+        ),
+    );
+    assert!(matches!(
+        e,
+        SceneError::InvalidTexture {
+            fault: TextureFault::ByteLength {
+                len: 15,
+                expected: 16,
+                ..
+            },
+            ..
+        }
+    ));
+    let e = rejected(
+        &mut sg,
+        set(
+            1,
+            SgNodeDesc::Texture(TextureDesc {
+                width: 0,
+                height: 4,
+                rgba8: vec![],
+            }),
+        ),
+    );
+    assert!(matches!(
+        e,
+        SceneError::InvalidTexture {
+            fault: TextureFault::ZeroSize { .. },
+            ..
+        }
+    ));
+}
+
+#[test]
+fn invalid_camera_and_transform_are_rejected() {
+    let mut sg = SceneGraph::new();
+    sg.apply_all(&[create(1, SgNodeKind::Camera), create(2, SgNodeKind::Group)])
+        .expect("create");
+    let bad = CameraDesc {
+        up: [0.0, 1.0, 0.0],
+        eye: [0.0, -5.0, 0.0],
+        ..Default::default()
+    };
+    rejected(&mut sg, set(1, SgNodeDesc::Camera(bad)));
+    rejected(
+        &mut sg,
+        set(
+            1,
+            SgNodeDesc::Camera(CameraDesc {
+                near: 0.0,
+                ..Default::default()
+            }),
+        ),
+    );
+    let t = Transform {
+        translation: [f64::NAN, 0.0, 0.0],
+        ..Transform::IDENTITY
+    };
+    let e = rejected(&mut sg, set(2, SgNodeDesc::Group { transform: t }));
+    assert!(matches!(e, SceneError::InvalidDesc { id: NodeId(2), .. }));
+}
+
+#[test]
+fn generations_track_content_changes() {
+    let mut sg = SceneGraph::new();
+    element(&mut sg, 10, Transform::IDENTITY, 0);
+    let g_prims = sg.node(id(12)).expect("prims").generation();
+    let g_mat = sg.node(id(11)).expect("mat").generation();
+    sg.apply(&set(
+        11,
+        SgNodeDesc::Material(MaterialDesc {
+            shininess: 3.0,
+            ..Default::default()
+        }),
+    ))
+    .expect("set");
+    assert!(sg.node(id(11)).expect("mat").generation() > g_mat);
+    assert_eq!(sg.node(id(12)).expect("prims").generation(), g_prims);
+    // structure changes do not touch content generations
+    sg.apply_all(&[SgMessage::DetachSgNode { id: id(12) }, attach(12, 10)])
+        .expect("re-attach");
+    assert_eq!(sg.node(id(12)).expect("prims").generation(), g_prims);
+    // a re-created id gets a newer generation
+    sg.apply(&SgMessage::DeleteSgNode { id: id(12) })
+        .expect("delete");
+    node(&mut sg, 12, SgNodeDesc::Primitives(tri()));
+    assert!(sg.node(id(12)).expect("prims").generation() > g_prims);
+}
+
+#[test]
+fn world_transforms_compose_parent_to_child_in_f64() {
+    let mut sg = SceneGraph::new();
+    let rot = glam::Quat::from_rotation_z(std::f32::consts::FRAC_PI_2).to_array();
+    group(
+        &mut sg,
+        1,
+        Transform {
+            translation: [1.5e11, 0.0, 0.0],
+            rotation: rot,
+            scale: [2.0; 3],
+        },
+        0,
+    );
+    element(&mut sg, 10, Transform::from_translation([1.0, 0.0, 0.0]), 1);
+    let w = sg.world_transform(id(10)).expect("world");
+    let p = w.transform_point3(DVec3::ZERO);
+    // child at +1 x, rotated 90° about z and scaled 2 → (0, 2, 0) relative to the group
+    assert!((p - DVec3::new(1.5e11, 2.0, 0.0)).length() < 1e-3, "{p}");
+    assert_eq!(p.x, 1.5e11);
+    let d = sg.extract_drawables();
+    assert_eq!(d.len(), 1);
+    assert_eq!(d[0].world, w);
+    assert_eq!(
+        (d[0].mesh, d[0].material, d[0].primitives, d[0].texture),
+        (id(10), Some(id(11)), id(12), None)
+    );
+}
+
+#[test]
+fn extraction_is_dfs_ordered_with_first_camera_and_all_lights() {
+    let mut sg = SceneGraph::new();
+    group(&mut sg, 1, Transform::IDENTITY, 0);
+    element(&mut sg, 10, Transform::IDENTITY, 1);
+    element(&mut sg, 20, Transform::IDENTITY, 0);
+    let cam = |eye: f64| {
+        SgNodeDesc::Camera(CameraDesc {
+            eye: [0.0, -eye, 1.0],
+            ..Default::default()
+        })
+    };
+    node(&mut sg, 30, cam(5.0));
+    node(&mut sg, 31, cam(9.0));
+    sg.apply_all(&[attach(30, 1), attach(31, 0)]).expect("cams");
+    node(
+        &mut sg,
+        40,
+        SgNodeDesc::Light(LightDesc::Ambient { color: [0.1; 3] }),
+    );
+    node(
+        &mut sg,
+        41,
+        SgNodeDesc::Light(LightDesc::Directional {
+            direction: [0.0, 0.0, -2.0],
+            color: [1.0; 3],
+        }),
+    );
+    sg.apply_all(&[attach(40, 0), attach(41, 1)])
+        .expect("lights");
+    // a detached element is not drawn
+    node(
+        &mut sg,
+        50,
+        SgNodeDesc::Mesh {
+            transform: Transform::IDENTITY,
+        },
+    );
+    let ex = sg.extract_frame();
+    let meshes: Vec<_> = ex.drawables.iter().map(|d| d.mesh).collect();
+    assert_eq!(meshes, vec![id(10), id(20)]);
+    let cam = ex.camera.expect("camera");
+    assert_eq!(
+        cam.node,
+        id(30),
+        "first camera in DFS (group 1 attached before camera 31)"
+    );
+    let lights: Vec<_> = ex.lights.iter().map(|l| l.node).collect();
+    assert_eq!(lights, vec![id(41), id(40)]);
+    assert!(matches!(
+        ex.lights[0].light,
+        LightDesc::Directional {
+            direction: [0.0, 0.0, -1.0],
+            ..
+        }
+    ));
+}
+
+#[test]
+fn texture_is_extracted_through_the_material() {
+    let mut sg = SceneGraph::new();
+    element(&mut sg, 10, Transform::IDENTITY, 0);
+    node(
+        &mut sg,
+        13,
+        SgNodeDesc::Texture(TextureDesc {
+            width: 1,
+            height: 1,
+            rgba8: vec![9; 4],
+        }),
+    );
+    sg.apply(&attach(13, 11)).expect("attach texture");
+    assert_eq!(sg.extract_drawables()[0].texture, Some(id(13)));
+}
+
+#[test]
+fn delete_removes_the_subtree() {
+    let mut sg = SceneGraph::new();
+    group(&mut sg, 1, Transform::IDENTITY, 0);
+    element(&mut sg, 10, Transform::IDENTITY, 1);
+    element(&mut sg, 20, Transform::IDENTITY, 0);
+    assert_eq!(sg.len(), 8);
+    sg.apply(&SgMessage::DeleteSgNode { id: id(1) })
+        .expect("delete");
+    for n in [1, 10, 11, 12] {
+        assert!(!sg.contains(id(n)), "{n} should be gone");
+    }
+    assert_eq!(sg.len(), 4);
+    assert_eq!(sg.node(ROOT).expect("root").children(), &[id(20)]);
+    assert_eq!(sg.extract_drawables().len(), 1);
+    // the id can be reused
+    group(&mut sg, 1, Transform::IDENTITY, 0);
+}
+
+#[test]
+fn detach_keeps_the_node_but_stops_drawing_it() {
+    let mut sg = SceneGraph::new();
+    element(&mut sg, 10, Transform::IDENTITY, 0);
+    sg.apply(&SgMessage::DetachSgNode { id: id(10) })
+        .expect("detach");
+    assert!(sg.contains(id(12)));
+    assert!(sg.extract_drawables().is_empty());
+    sg.apply(&attach(10, 0)).expect("re-attach");
+    assert_eq!(sg.extract_drawables().len(), 1);
+}
+
+#[test]
+fn scene_hash_is_deterministic_and_content_sensitive() {
+    let build = |shininess: f32| {
+        let mut sg = SceneGraph::new();
+        element(&mut sg, 10, Transform::IDENTITY, 0);
+        sg.apply(&set(
+            11,
+            SgNodeDesc::Material(MaterialDesc {
+                shininess,
+                ..Default::default()
+            }),
+        ))
+        .expect("set");
+        sg
+    };
+    let (a, b, c) = (build(8.0), build(8.0), build(9.0));
+    assert_eq!(a.scene_hash(), b.scene_hash());
+    assert_ne!(a.scene_hash(), c.scene_hash());
+    assert_ne!(a.scene_hash(), SceneGraph::new().scene_hash());
+    // attachment is part of the content
+    let mut d = build(8.0);
+    d.apply(&SgMessage::DetachSgNode { id: id(10) })
+        .expect("detach");
+    assert_ne!(a.scene_hash(), d.scene_hash());
+}

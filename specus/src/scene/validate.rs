@@ -1,0 +1,184 @@
+//! Validation of node descriptions, run before a `SetSgNode` touches the scene.
+
+use ermes::{
+    CameraDesc, LightDesc, MaterialDesc, PrimitivesDesc, SgNodeDesc, TextureDesc, Transform,
+};
+
+use super::error::{PrimitivesFault, TextureFault};
+
+/// A description fault, before it is tagged with the message kind and node id.
+#[derive(Debug)]
+pub(crate) enum DescFault {
+    Primitives(PrimitivesFault),
+    Texture(TextureFault),
+    Other(&'static str),
+}
+
+/// Checks a description in full; `Ok` means the renderer can consume it without further checks.
+pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
+    match desc {
+        SgNodeDesc::Group { transform } | SgNodeDesc::Mesh { transform } => {
+            validate_transform(transform).map_err(DescFault::Other)
+        }
+        SgNodeDesc::Material(m) => validate_material(m).map_err(DescFault::Other),
+        SgNodeDesc::Primitives(p) => validate_primitives(p).map_err(DescFault::Primitives),
+        SgNodeDesc::Texture(t) => validate_texture(t).map_err(DescFault::Texture),
+        SgNodeDesc::Light(l) => validate_light(l).map_err(DescFault::Other),
+        SgNodeDesc::Camera(c) => validate_camera(c).map_err(DescFault::Other),
+    }
+}
+
+fn finite<const N: usize>(v: &[f32; N]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+fn validate_transform(t: &Transform) -> Result<(), &'static str> {
+    if !t.translation.iter().all(|x| x.is_finite()) {
+        return Err("transform translation is not finite");
+    }
+    if !finite(&t.rotation) {
+        return Err("transform rotation is not finite");
+    }
+    let len2: f32 = t.rotation.iter().map(|x| x * x).sum();
+    if len2 < 1e-12 {
+        return Err("transform rotation is a zero quaternion");
+    }
+    if !finite(&t.scale) {
+        return Err("transform scale is not finite");
+    }
+    Ok(())
+}
+
+fn validate_material(m: &MaterialDesc) -> Result<(), &'static str> {
+    let ok = finite(&m.ambient)
+        && finite(&m.diffuse)
+        && finite(&m.specular)
+        && finite(&m.emissive)
+        && m.shininess.is_finite();
+    if !ok {
+        return Err("material has a non-finite colour or shininess");
+    }
+    if m.shininess < 0.0 {
+        return Err("material shininess is negative");
+    }
+    Ok(())
+}
+
+/// Checks attribute lengths, finiteness and the index list of a triangle list.
+pub(crate) fn validate_primitives(p: &PrimitivesDesc) -> Result<(), PrimitivesFault> {
+    let n = p.positions.len();
+    let lens = [
+        ("normals", p.normals.len()),
+        ("uvs", p.uvs.len()),
+        ("colors", p.colors.len()),
+    ];
+    for (attribute, len) in lens {
+        if len != 0 && len != n {
+            return Err(PrimitivesFault::LengthMismatch {
+                attribute,
+                len,
+                expected: n,
+            });
+        }
+    }
+    let non_finite = |attribute: &'static str, vertex: usize| {
+        Err(PrimitivesFault::NonFinite { attribute, vertex })
+    };
+    if let Some(v) = p.positions.iter().position(|v| !finite(v)) {
+        return non_finite("positions", v);
+    }
+    if let Some(v) = p.normals.iter().position(|v| !finite(v)) {
+        return non_finite("normals", v);
+    }
+    if let Some(v) = p.uvs.iter().position(|v| !finite(v)) {
+        return non_finite("uvs", v);
+    }
+    if let Some(v) = p.colors.iter().position(|v| !finite(v)) {
+        return non_finite("colors", v);
+    }
+    if !p.indices.len().is_multiple_of(3) {
+        return Err(PrimitivesFault::IndexCountNotTriangles {
+            count: p.indices.len(),
+        });
+    }
+    if let Some(at) = p.indices.iter().position(|&i| i as usize >= n) {
+        return Err(PrimitivesFault::IndexOutOfRange {
+            at,
+            index: p.indices[at],
+            vertex_count: n,
+        });
+    }
+    Ok(())
+}
+
+/// Checks the size and the byte length of an RGBA8 image.
+pub(crate) fn validate_texture(t: &TextureDesc) -> Result<(), TextureFault> {
+    if t.width == 0 || t.height == 0 {
+        return Err(TextureFault::ZeroSize {
+            width: t.width,
+            height: t.height,
+        });
+    }
+    let expected = u64::from(t.width) * u64::from(t.height) * 4;
+    if t.rgba8.len() as u64 != expected {
+        return Err(TextureFault::ByteLength {
+            len: t.rgba8.len(),
+            width: t.width,
+            height: t.height,
+            expected,
+        });
+    }
+    Ok(())
+}
+
+fn validate_light(l: &LightDesc) -> Result<(), &'static str> {
+    match l {
+        LightDesc::Ambient { color } => {
+            if !finite(color) {
+                return Err("light colour is not finite");
+            }
+        }
+        LightDesc::Directional { direction, color } => {
+            if !finite(color) || !finite(direction) {
+                return Err("light colour or direction is not finite");
+            }
+            if direction.iter().map(|x| x * x).sum::<f32>() < 1e-12 {
+                return Err("directional light has a zero direction");
+            }
+        }
+    }
+    Ok(())
+}
+
+fn validate_camera(c: &CameraDesc) -> Result<(), &'static str> {
+    if !c.eye.iter().chain(c.target.iter()).all(|x| x.is_finite()) || !finite(&c.up) {
+        return Err("camera eye, target or up is not finite");
+    }
+    if c.eye == c.target {
+        return Err("camera eye and target coincide");
+    }
+    if !(c.fov_y_deg > 0.0 && c.fov_y_deg < 180.0) {
+        return Err("camera fov_y_deg must be in (0, 180)");
+    }
+    if !(c.near > 0.0 && c.far > c.near && c.far.is_finite()) {
+        return Err("camera needs 0 < near < far < inf");
+    }
+    let d = [
+        c.target[0] - c.eye[0],
+        c.target[1] - c.eye[1],
+        c.target[2] - c.eye[2],
+    ];
+    let up = c.up.map(f64::from);
+    let cross = [
+        d[1] * up[2] - d[2] * up[1],
+        d[2] * up[0] - d[0] * up[2],
+        d[0] * up[1] - d[1] * up[0],
+    ];
+    let dl = (d.iter().map(|x| x * x).sum::<f64>()).sqrt();
+    let ul = (up.iter().map(|x| x * x).sum::<f64>()).sqrt();
+    let cl = (cross.iter().map(|x| x * x).sum::<f64>()).sqrt();
+    if ul == 0.0 || cl <= 1e-9 * dl * ul {
+        return Err("camera up is zero or parallel to the view direction");
+    }
+    Ok(())
+}
