@@ -1,1 +1,47 @@
-fn main() {}
+//! `ultraport`: the command line of the Ultraport runtime.
+//!
+//! `ultraport play CHANNEL --frames N --out DIR` plays a numbered channel headless and writes one PNG per
+//! frame. Errors are printed as a chain of causes, with a non-zero exit status, never as a panic.
+
+mod play;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Debug, Parser)]
+#[command(name = "ultraport", version, about = "Ultraport: a runtime for explorable 3D worlds made of tabulae")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Plays a channel headless, rendering each frame off-screen to DIR/frame-NNNN.png.
+    Play(play::PlayArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Play(args) => play::play(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err}");
+            for cause in err.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// A path argument that must exist.
+fn existing_dir(s: &str) -> Result<PathBuf, String> {
+    let p = PathBuf::from(s);
+    if p.is_dir() { Ok(p) } else { Err(format!("no such channel folder: {s}")) }
+}

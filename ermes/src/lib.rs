@@ -18,7 +18,7 @@ pub mod wire;
 
 pub use address::{Address, InstanceId, Subsystem};
 pub use bus::{Bus, BusError};
-pub use message::{Envelope, Message, Tick};
+pub use message::{Envelope, FrameStats, Message, SessionMark, Tick, TunnelInput};
 pub use scene::{
     ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc,
     SgNodeKind, TextureDesc, Transform,

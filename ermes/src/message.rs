@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::address::Address;
-use crate::scene::SgMessage;
+use crate::address::{Address, InstanceId};
+use crate::scene::{NodeId, SgMessage};
 
 /// One tick of the time base (seed R1–R3): the frame index and the simulation time it stands for.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -11,6 +11,37 @@ pub struct Tick {
     pub frame: u64,
     /// Simulation time in seconds since the channel started.
     pub time_s: f64,
+}
+
+/// Input arriving through a tunnel tabula (seed N-1: data into the Nucleus).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum TunnelInput {
+    Key { code: u32, pressed: bool },
+    /// Pointer position in pixels from the top-left corner, and the pressed buttons as bits.
+    Pointer { x: f32, y: f32, buttons: u32 },
+    Network { channel: u32, bytes: Vec<u8> },
+    File { path: String, bytes: Vec<u8> },
+}
+
+/// Timings and counts Specus and the time base report to the Nucleus (seed R2).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct FrameStats {
+    pub frame: u64,
+    /// Time spent creating the new state (Nucleus), in seconds.
+    pub create_s: f64,
+    /// Time spent rendering the previous state (Specus), in seconds.
+    pub render_s: f64,
+    pub draw_calls: u32,
+    pub triangles: u64,
+}
+
+/// Bookends of a recorded session (`ultraport play --record`), so a log says what it is a log of.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum SessionMark {
+    /// The channel folder as given on the command line, its root tabula, and the playback settings.
+    Start { channel: String, root: String, width: u32, height: u32, fps: f64 },
+    /// The number of frames played and the hash of the final scene graph.
+    End { frames: u64, scene_hash: u64 },
 }
 
 /// Everything that crosses a subsystem boundary.
@@ -22,6 +53,15 @@ pub enum Message {
     Tick(Tick),
     /// A message between tabulae: an author-defined type and payload.
     User { kind: u32, payload: Vec<u8> },
+    /// Input from a tunnel.
+    Input(TunnelInput),
+    /// Which node (and tabula) is under a pixel; answered with `PickReply` to `reply_to`.
+    PickRequest { x: u32, y: u32, reply_to: Address },
+    PickReply { x: u32, y: u32, node: Option<NodeId>, tabula: Option<InstanceId> },
+    /// Statistics from Specus and the time base.
+    Stats(FrameStats),
+    /// Session bookends in recordings.
+    Session(SessionMark),
 }
 
 impl Message {
@@ -31,6 +71,12 @@ impl Message {
             Message::Sg(sg) => sg.kind_name(),
             Message::Tick(_) => "Tick",
             Message::User { .. } => "User",
+            Message::Input(_) => "Input",
+            Message::PickRequest { .. } => "PickRequest",
+            Message::PickReply { .. } => "PickReply",
+            Message::Stats(_) => "Stats",
+            Message::Session(SessionMark::Start { .. }) => "SessionStart",
+            Message::Session(SessionMark::End { .. }) => "SessionEnd",
         }
     }
 }

@@ -1,1 +1,17 @@
-//! Nucleus: tabula instances driven by Ermes messages, run in Psaltria
+//! Nucleus: where the world evolves (seed N-1, E2, R3).
+//!
+//! The Nucleus holds the live tabula instances, each a Psaltria instance whose globals are the tabula's
+//! state, and drives them by messages: a tabula runs only when something happens to it (its constructor
+//! `_new_` when it is instanced, `_tick_` on each time-base tick if it defines one). Tabulae reach the
+//! world through the ALI host interface ([`ali`]); the scene-graph calls become Ermes messages for Specus
+//! ([`scene_out`]). A channel ([`channel`]) names the legions and the root tabula to start.
+
+pub mod ali;
+pub mod channel;
+pub mod error;
+pub mod nucleus;
+pub mod scene_out;
+
+pub use channel::Channel;
+pub use error::NucleusError;
+pub use nucleus::{Nucleus, NucleusLimits};

@@ -1,0 +1,75 @@
+/*
+ * Box: a box standing on its cellula's origin, X by Y by Z metres (parameters UM_VB_MESS_*_DIMENSION),
+ * textured with the image tabula UM_VB_MESS_TEXTURE (none when 0) under apply mode UM_VB_MESS_TEST_0.
+ * The geometry is computed here: 6 faces of 4 vertices, each face with its own normal and UVs.
+ */
+#include "ali.h"
+
+/* Per face: the outward normal and the two in-face axes u, v (u x v = normal, so corners run CCW). */
+f32 fNormal[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+f32 fAxisU[6][3]  = { { 0, 1, 0 }, { 0, -1, 0 }, { -1, 0, 0 }, { 1, 0, 0 }, { 1, 0, 0 }, { 1, 0, 0 } };
+f32 fAxisV[6][3]  = { { 0, 0, 1 }, { 0, 0, 1 }, { 0, 0, 1 }, { 0, 0, 1 }, { 0, 1, 0 }, { 0, -1, 0 } };
+
+/* Corners of a face in (u, v), and their texture coordinates (v = 0 is the image's top row). */
+f32 fCornerU[4] = { -1, 1, 1, -1 };
+f32 fCornerV[4] = { -1, -1, 1, 1 };
+f32 fTexU[4] = { 0, 1, 1, 0 };
+f32 fTexV[4] = { 1, 1, 0, 0 };
+
+void _new_()
+{
+    f64 half[3];
+    f32 p[3];
+    u32 mesh, material, prims, texture, serial, base, index;
+    int face, corner, k;
+
+    half[0] = ALI_GetTabulaParamFloat(UM_VB_MESS_X_DIMENSION) / 2;
+    half[1] = ALI_GetTabulaParamFloat(UM_VB_MESS_Y_DIMENSION) / 2;
+    half[2] = ALI_GetTabulaParamFloat(UM_VB_MESS_Z_DIMENSION) / 2;
+
+    prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    for (face = 0; face < 6; face++)
+    {
+        base = 0;
+        for (corner = 0; corner < 4; corner++)
+        {
+            for (k = 0; k < 3; k++)
+            {
+                p[k] = (fNormal[face][k] + fCornerU[corner] * fAxisU[face][k]
+                        + fCornerV[corner] * fAxisV[face][k]) * half[k];
+            }
+            index = ALI_SgAddVertex(prims, p[0], p[1], p[2] + half[2],
+                                    fNormal[face][0], fNormal[face][1], fNormal[face][2],
+                                    fTexU[corner], fTexV[corner]);
+            if (corner == 0)
+                base = index;
+        }
+        ALI_SgAddTriangle(prims, base, base + 1, base + 2);
+        ALI_SgAddTriangle(prims, base, base + 2, base + 3);
+    }
+    ALI_SgInitialize(prims);
+
+    material = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgMaterialColor(material, UM_SG_AMBIENT, 0.8, 0.8, 0.8, 1.0);
+    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, 0.85, 0.85, 0.85, 1.0);
+    ALI_SgMaterialColor(material, UM_SG_SPECULAR, 0.25, 0.25, 0.25, 1.0);
+    ALI_SgMaterialShininess(material, 24.0);
+    ALI_SgMaterialApplyMode(material, ALI_GetTabulaParamInt(UM_VB_MESS_TEST_0));
+
+    ALI_SgInitialize(material);
+
+    serial = ALI_GetTabulaParamInt(UM_VB_MESS_TEXTURE);
+    if (serial != 0)
+    {
+        texture = ALI_SgCreateNode(UM_SG_TEXTURE);
+        ALI_SgTextureFromTabula(texture, serial);
+        ALI_SgInitialize(texture);
+        ALI_SgAttach(texture, material);
+    }
+
+    mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(material, mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+}

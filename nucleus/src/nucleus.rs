@@ -1,0 +1,266 @@
+//! The Nucleus proper: tabula instances, their cellulae, and the event–action loop.
+//!
+//! Starting a channel instances the root tabula in the root cellula and runs its constructor. Every
+//! `ALI_InstanceTranslatedCellula` queues a child; children are constructed in FIFO order after the
+//! call that instanced them returns, so the order (and every node id) is the same on every run. A tick
+//! runs `_tick_(f64 time_s)` in each instance that defines it, in creation order; tabulae without it
+//! never run on ticks. Scene-graph messages go out on the Ermes bus to Specus.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use ermes::{
+    Address, Bus, Envelope, InstanceId, Message, NodeId, SgMessage, SgNodeDesc, SgNodeKind, Subsystem, Tick,
+    Transform,
+};
+use psaltria::{CompileOptions, IncludeResolver, Program, Value};
+use tabularium::{Serial, Tabularium};
+
+use crate::ali::{self, AliCall, AliFn, HostState, Params};
+use crate::error::NucleusError;
+use crate::scene_out::Owner;
+
+/// Budgets of the Nucleus.
+#[derive(Debug, Clone)]
+pub struct NucleusLimits {
+    pub vm: psaltria::Limits,
+    pub max_instances: usize,
+    /// Capacity of each Ermes destination queue.
+    pub bus_capacity: usize,
+}
+
+impl Default for NucleusLimits {
+    fn default() -> Self {
+        NucleusLimits { vm: psaltria::Limits::default(), max_instances: 100_000, bus_capacity: 1 << 20 }
+    }
+}
+
+/// A live tabula.
+#[derive(Debug)]
+struct TabulaInstance {
+    id: InstanceId,
+    serial: Serial,
+    name: String,
+    vm: psaltria::Instance,
+    bindings: Arc<Vec<AliFn>>,
+    params: Params,
+    cellula_group: NodeId,
+    cellula_origin: [f64; 3],
+    has_tick: bool,
+}
+
+#[derive(Debug)]
+struct Compiled {
+    program: Arc<Program>,
+    bindings: Arc<Vec<AliFn>>,
+}
+
+/// Resolves `#include "ali.h"` and the legion headers `<legion>.h`.
+struct Resolver<'a> {
+    tabularium: &'a Tabularium,
+    ali: &'a str,
+}
+
+impl IncludeResolver for Resolver<'_> {
+    fn resolve(&self, name: &str, _system: bool, _from: &str) -> Option<(String, String)> {
+        if name == "ali.h" {
+            return Some(("<nucleus>/ali.h".into(), self.ali.to_string()));
+        }
+        self.tabularium.header(name).map(|h| (format!("<tabularium>/{name}"), h))
+    }
+}
+
+/// The Nucleus of one Ultraport.
+#[derive(Debug)]
+pub struct Nucleus {
+    tabularium: Tabularium,
+    limits: NucleusLimits,
+    ali_header: String,
+    programs: BTreeMap<Serial, Compiled>,
+    instances: Vec<TabulaInstance>,
+    state: HostState,
+    bus: Bus,
+}
+
+const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
+const SPECUS: Address = Address::Subsystem(Subsystem::Specus);
+
+impl Nucleus {
+    pub fn new(tabularium: Tabularium, limits: NucleusLimits) -> Self {
+        let mut bus = Bus::new(limits.bus_capacity);
+        bus.register(SPECUS);
+        Nucleus {
+            tabularium,
+            limits,
+            ali_header: ali::ali_header(),
+            programs: BTreeMap::new(),
+            instances: Vec::new(),
+            state: HostState::new(),
+            bus,
+        }
+    }
+
+    pub fn tabularium(&self) -> &Tabularium {
+        &self.tabularium
+    }
+
+    /// Compiles (once) the Procedural portion of tabula `serial` and binds its ALI imports.
+    fn compiled(&mut self, serial: Serial) -> Result<&Compiled, NucleusError> {
+        if !self.programs.contains_key(&serial) {
+            let tabula = self.tabularium.get(serial).ok_or(NucleusError::UnknownSerial(serial))?;
+            let name = tabula.qualified_name();
+            let (path, source) = tabula
+                .procedural
+                .as_ref()
+                .ok_or_else(|| NucleusError::NotProcedural { serial, name: name.clone() })?;
+            let resolver = Resolver { tabularium: &self.tabularium, ali: &self.ali_header };
+            let options = CompileOptions { limits: self.limits.vm.clone(), resolver: &resolver, defines: Vec::new() };
+            let program = psaltria::compile(path, source, &options)
+                .map_err(|errors| NucleusError::Compile { serial, name: name.clone(), errors })?;
+            let bindings = ali::bind_imports(program.imports()).map_err(|(function, bad_sig)| {
+                if bad_sig {
+                    NucleusError::HostSignature { serial, name: name.clone(), function }
+                } else {
+                    NucleusError::UnknownHostFunction { serial, name: name.clone(), function }
+                }
+            })?;
+            self.programs.insert(serial, Compiled { program: Arc::new(program), bindings: Arc::new(bindings) });
+        }
+        self.programs.get(&serial).ok_or(NucleusError::UnknownSerial(serial))
+    }
+
+    /// Instances the root tabula in the root cellula and runs every constructor this causes.
+    pub fn start(&mut self, root: Serial) -> Result<(), NucleusError> {
+        let instance = self.state.next_instance;
+        self.state.next_instance += 1;
+        self.spawn(ali::Spawn {
+            serial: root,
+            parent: usize::MAX,
+            params: Params::new(),
+            translation: [0.0; 3],
+            fixed: true,
+            instance,
+        })?;
+        self.settle()
+    }
+
+    fn spawn(&mut self, spawn: ali::Spawn) -> Result<(), NucleusError> {
+        if self.instances.len() >= self.limits.max_instances {
+            return Err(NucleusError::TooManyInstances { limit: self.limits.max_instances });
+        }
+        let compiled = self.compiled(spawn.serial)?;
+        let (program, bindings) = (compiled.program.clone(), compiled.bindings.clone());
+        let name = self.tabularium.get(spawn.serial).map(|t| t.qualified_name()).unwrap_or_default();
+        let vm = psaltria::Instance::new(program.clone(), self.limits.vm.clone())
+            .map_err(|trap| NucleusError::Trap { serial: spawn.serial, name: name.clone(), trap })?;
+        let (parent_group, parent_origin) = match self.instances.get(spawn.parent) {
+            Some(p) => (p.cellula_group, p.cellula_origin),
+            None => (NodeId::ROOT, [0.0; 3]),
+        };
+        // The cellula is a group node, translated relative to its parent cellula.
+        let group = self.state.scene.create(Owner::Nucleus, SgNodeKind::Group);
+        let transform = Transform::from_translation(spawn.translation);
+        if let Ok(desc) = self.state.scene.desc_mut(Owner::Nucleus, group) {
+            *desc = SgNodeDesc::Group { transform };
+        }
+        let _ = self.state.scene.initialize(Owner::Nucleus, group);
+        self.state.scene.attach_any(group, parent_group);
+        let t = spawn.translation;
+        self.instances.push(TabulaInstance {
+            id: InstanceId(spawn.instance),
+            serial: spawn.serial,
+            name,
+            vm,
+            bindings,
+            params: spawn.params,
+            cellula_group: group,
+            cellula_origin: [parent_origin[0] + t[0], parent_origin[1] + t[1], parent_origin[2] + t[2]],
+            has_tick: program.has_function("_tick_"),
+        });
+        let index = self.instances.len() - 1;
+        if program.has_function("_new_") {
+            self.run(index, "_new_", &[])?;
+        }
+        Ok(())
+    }
+
+    /// Constructs queued children, generation by generation, until none are left.
+    fn settle(&mut self) -> Result<(), NucleusError> {
+        loop {
+            let batch: Vec<ali::Spawn> = std::mem::take(&mut self.state.spawns);
+            if batch.is_empty() {
+                break;
+            }
+            for s in batch {
+                self.spawn(s)?;
+            }
+        }
+        self.flush()
+    }
+
+    fn run(&mut self, index: usize, function: &str, args: &[Value]) -> Result<Value, NucleusError> {
+        let Some(inst) = self.instances.get_mut(index) else {
+            return Ok(Value::Void);
+        };
+        let mut call = AliCall {
+            caller: index,
+            cellula_group: inst.cellula_group,
+            cellula_origin: inst.cellula_origin,
+            own_params: &inst.params,
+            bindings: &inst.bindings,
+            state: &mut self.state,
+            tabularium: &self.tabularium,
+        };
+        // Parameters set but not consumed by an instancing call do not leak into the next tabula.
+        let result = inst.vm.call(&mut call, function, args);
+        self.state.pending_params.clear();
+        result.map_err(|trap| NucleusError::Trap { serial: inst.serial, name: inst.name.clone(), trap })
+    }
+
+    /// Posts the scene-graph messages produced so far to Specus.
+    fn flush(&mut self) -> Result<(), NucleusError> {
+        for msg in self.state.scene.drain() {
+            self.bus.post(NUCLEUS, SPECUS, Message::Sg(msg))?;
+        }
+        Ok(())
+    }
+
+    /// One tick of the time base: `_tick_(time_s)` in every instance that defines it.
+    pub fn tick(&mut self, tick: Tick) -> Result<(), NucleusError> {
+        for index in 0..self.instances.len() {
+            if self.instances[index].has_tick {
+                let id = self.instances[index].id;
+                self.bus.register(Address::Tabula(id));
+                self.bus.post(NUCLEUS, Address::Tabula(id), Message::Tick(tick))?;
+                while let Some(env) = self.bus.recv(Address::Tabula(id)) {
+                    if let Message::Tick(t) = env.body {
+                        self.run(index, "_tick_", &[Value::F64(t.time_s)])?;
+                    }
+                }
+            }
+        }
+        self.settle()
+    }
+
+    /// Takes the messages waiting for Specus, in order.
+    pub fn drain_specus(&mut self) -> Vec<Envelope> {
+        std::iter::from_fn(|| self.bus.recv(SPECUS)).collect()
+    }
+
+    /// Total Carmina instructions executed by every instance so far.
+    pub fn instructions_executed(&self) -> u64 {
+        self.instances.iter().map(|i| i.vm.instructions_executed()).sum()
+    }
+
+    pub fn instance_count(&self) -> usize {
+        self.instances.len()
+    }
+}
+
+/// The scene-graph messages of a drained batch.
+pub fn sg_messages(envelopes: &[Envelope]) -> impl Iterator<Item = &SgMessage> {
+    envelopes.iter().filter_map(|e| match &e.body {
+        Message::Sg(m) => Some(m),
+        _ => None,
+    })
+}

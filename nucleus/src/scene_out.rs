@@ -1,0 +1,128 @@
+//! The scene as the Nucleus builds it: node handles owned by tabula instances, descriptions assembled
+//! by ALI calls, and the Ermes scene-graph messages they turn into (seed S2).
+//!
+//! `ALI_SgCreateNode` sends `CreateSgNode` at once; the description calls (`ALI_SgAddVertex`,
+//! `ALI_SgMaterialColor`, ...) edit a pending description; `ALI_SgInitialize` sends `SetSgNode` with it
+//! and then `InitializeSgNode`; `ALI_SgAttach` sends `AttachSgNodeToSgNode`.
+
+use std::collections::BTreeMap;
+
+use ermes::{
+    ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc, SgNodeKind,
+    TextureDesc, Transform,
+};
+
+/// Who owns a node: the tabula instance (by index) that created it, or the Nucleus itself.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Owner {
+    Nucleus,
+    Instance(usize),
+}
+
+#[derive(Debug)]
+struct PendingNode {
+    owner: Owner,
+    desc: SgNodeDesc,
+}
+
+/// Scene-graph state on the Nucleus side and the outgoing messages.
+#[derive(Debug, Default)]
+pub struct SceneOut {
+    next_id: u32,
+    nodes: BTreeMap<NodeId, PendingNode>,
+    out: Vec<SgMessage>,
+}
+
+fn empty_desc(kind: SgNodeKind) -> SgNodeDesc {
+    match kind {
+        SgNodeKind::Group => SgNodeDesc::Group { transform: Transform::IDENTITY },
+        SgNodeKind::Mesh => SgNodeDesc::Mesh { transform: Transform::IDENTITY },
+        SgNodeKind::Material => SgNodeDesc::Material(MaterialDesc::default()),
+        SgNodeKind::Primitives => SgNodeDesc::Primitives(PrimitivesDesc::default()),
+        SgNodeKind::Texture => SgNodeDesc::Texture(TextureDesc::default()),
+        SgNodeKind::Light => SgNodeDesc::Light(LightDesc::Ambient { color: [0.0; 3] }),
+        SgNodeKind::Camera => SgNodeDesc::Camera(CameraDesc::default()),
+    }
+}
+
+impl SceneOut {
+    pub fn new() -> Self {
+        SceneOut { next_id: 1, ..Default::default() }
+    }
+
+    /// Creates a node and sends `CreateSgNode`.
+    pub fn create(&mut self, owner: Owner, kind: SgNodeKind) -> NodeId {
+        let id = NodeId(self.next_id);
+        self.next_id += 1;
+        self.nodes.insert(id, PendingNode { owner, desc: empty_desc(kind) });
+        self.out.push(SgMessage::CreateSgNode { id, kind });
+        id
+    }
+
+    /// The pending description of a node owned by `owner`.
+    pub fn desc_mut(&mut self, owner: Owner, id: NodeId) -> Result<&mut SgNodeDesc, String> {
+        match self.nodes.get_mut(&id) {
+            Some(n) if n.owner == owner => Ok(&mut n.desc),
+            Some(_) => Err(format!("{id} belongs to another tabula")),
+            None => Err(format!("{id} does not exist")),
+        }
+    }
+
+    pub fn owner(&self, id: NodeId) -> Option<Owner> {
+        self.nodes.get(&id).map(|n| n.owner)
+    }
+
+    /// Sends `SetSgNode` with the pending description, then `InitializeSgNode`.
+    pub fn initialize(&mut self, owner: Owner, id: NodeId) -> Result<(), String> {
+        let desc = self.desc_mut(owner, id)?.clone();
+        self.out.push(SgMessage::SetSgNode { id, desc });
+        self.out.push(SgMessage::InitializeSgNode { id });
+        Ok(())
+    }
+
+    /// Sends `AttachSgNodeToSgNode`. The child must be the caller's; the parent the caller's, or ROOT.
+    pub fn attach(&mut self, owner: Owner, child: NodeId, parent: NodeId) -> Result<(), String> {
+        self.desc_mut(owner, child)?;
+        if parent != NodeId::ROOT && self.owner(parent) != Some(owner) {
+            return Err(format!("cannot attach {child} to {parent}: the parent is not the tabula's own node"));
+        }
+        self.out.push(SgMessage::AttachSgNodeToSgNode { child, parent });
+        Ok(())
+    }
+
+    /// Attaches on behalf of the Nucleus, to any parent (used for cellula groups).
+    pub fn attach_any(&mut self, child: NodeId, parent: NodeId) {
+        self.out.push(SgMessage::AttachSgNodeToSgNode { child, parent });
+    }
+
+    /// Takes the messages produced since the last call.
+    pub fn drain(&mut self) -> Vec<SgMessage> {
+        std::mem::take(&mut self.out)
+    }
+}
+
+/// Helpers for the description edits ALI calls make; each returns an error text for a wrong node kind.
+pub fn primitives(desc: &mut SgNodeDesc) -> Result<&mut PrimitivesDesc, String> {
+    match desc {
+        SgNodeDesc::Primitives(p) => Ok(p),
+        other => Err(format!("expected a primitives node, found a {:?} node", other.kind())),
+    }
+}
+
+pub fn material(desc: &mut SgNodeDesc) -> Result<&mut MaterialDesc, String> {
+    match desc {
+        SgNodeDesc::Material(m) => Ok(m),
+        other => Err(format!("expected a material node, found a {:?} node", other.kind())),
+    }
+}
+
+pub fn transform(desc: &mut SgNodeDesc) -> Result<&mut Transform, String> {
+    match desc {
+        SgNodeDesc::Group { transform } | SgNodeDesc::Mesh { transform } => Ok(transform),
+        other => Err(format!("a {:?} node has no transform", other.kind())),
+    }
+}
+
+pub fn apply_mode(index: u32) -> Result<ApplyMode, String> {
+    ApplyMode::from_index(i64::from(index)).ok_or_else(|| format!("apply mode {index} is not 0..=4"))
+}

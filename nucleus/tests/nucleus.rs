@@ -1,0 +1,193 @@
+//! Integration tests of the Nucleus: legions in scratch folders, run through Psaltria, checked by the
+//! Ermes scene-graph messages they produce.
+
+use std::path::PathBuf;
+
+use ermes::{Message, NodeId, SgMessage, SgNodeDesc, SgNodeKind, Tick};
+use nucleus::{Channel, Nucleus, NucleusError, NucleusLimits};
+
+/// Writes a channel with one legion `lib` holding `files`, and loads it.
+fn channel(name: &str, files: &[(&str, &str)]) -> Channel {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("nucleus-{name}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("lib")).expect("mkdir");
+    std::fs::write(dir.join("channel.toml"), "number = 9\ntitle = \"test\"\nroot = \"lib/Root\"\n").expect("write");
+    for (file, text) in files {
+        std::fs::write(dir.join("lib").join(file), text).expect("write");
+    }
+    Channel::load(&dir).expect("load channel")
+}
+
+fn start(ch: Channel) -> Result<Nucleus, NucleusError> {
+    let root = ch.tabularium.by_name(&ch.config.root).expect("root").serial;
+    let mut n = Nucleus::new(ch.tabularium, NucleusLimits::default());
+    n.start(root)?;
+    Ok(n)
+}
+
+fn sg(n: &mut Nucleus) -> Vec<SgMessage> {
+    n.drain_specus()
+        .into_iter()
+        .filter_map(|e| match e.body {
+            Message::Sg(m) => Some(m),
+            _ => None,
+        })
+        .collect()
+}
+
+const CHILD: &str = r#"
+#include "ali.h"
+void _new_() {
+    u32 m = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgSetTranslation(m, ALI_GetTabulaParamFloat(UM_VB_MESS_X_DIMENSION), 0, 0);
+    ALI_SgInitialize(m);
+    ALI_SgAttach(m, UM_SG_CELLULA);
+}
+"#;
+
+#[test]
+fn instancing_builds_cellula_groups_and_passes_parameters() {
+    let root = r#"
+#include "ali.h"
+#include "lib.h"
+void _new_() {
+    int i;
+    for (i = 0; i < 3; i++) {
+        ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, 10 * i);
+        ALI_InstanceTranslatedCellula(UM_TAB_lib_Child, false, i, 0, 0);
+    }
+}
+"#;
+    let mut n = start(channel("inst", &[("Root.c", root), ("Child.c", CHILD)])).expect("start");
+    assert_eq!(n.instance_count(), 4);
+    let msgs = sg(&mut n);
+    // Each instance gets a cellula group attached to its parent's group; the root's hangs from ROOT.
+    let groups: Vec<NodeId> = msgs
+        .iter()
+        .filter_map(|m| match m {
+            SgMessage::CreateSgNode { id, kind: SgNodeKind::Group } => Some(*id),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(groups.len(), 4);
+    assert!(msgs.contains(&SgMessage::AttachSgNodeToSgNode { child: groups[0], parent: NodeId::ROOT }));
+    for g in &groups[1..] {
+        assert!(msgs.contains(&SgMessage::AttachSgNodeToSgNode { child: *g, parent: groups[0] }));
+    }
+    // Children got their own parameter (x = 10 * i) and their cellula translation (i, 0, 0).
+    let mesh_x: Vec<f64> = msgs
+        .iter()
+        .filter_map(|m| match m {
+            SgMessage::SetSgNode { desc: SgNodeDesc::Mesh { transform }, .. } => Some(transform.translation[0]),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(mesh_x, vec![0.0, 10.0, 20.0]);
+    let group_x: Vec<f64> = msgs
+        .iter()
+        .filter_map(|m| match m {
+            SgMessage::SetSgNode { desc: SgNodeDesc::Group { transform }, .. } => Some(transform.translation[0]),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(group_x, vec![0.0, 0.0, 1.0, 2.0]);
+    // Every node is created before it is set, set before initialised.
+    for (i, m) in msgs.iter().enumerate() {
+        if let SgMessage::InitializeSgNode { id } = m {
+            assert!(msgs[..i].iter().any(|p| matches!(p, SgMessage::SetSgNode { id: s, .. } if s == id)));
+        }
+    }
+}
+
+#[test]
+fn tabulae_without_tick_handlers_execute_nothing_on_ticks() {
+    let mut n = start(channel("idle", &[("Root.c", CHILD)])).expect("start");
+    let before = n.instructions_executed();
+    assert!(before > 0);
+    for frame in 0..10 {
+        n.tick(Tick { frame, time_s: frame as f64 }).expect("tick");
+    }
+    assert_eq!(n.instructions_executed(), before);
+    sg(&mut n);
+    n.tick(Tick { frame: 10, time_s: 10.0 }).expect("tick");
+    assert!(sg(&mut n).is_empty(), "an idle tick produced scene messages");
+}
+
+#[test]
+fn tick_handlers_run_with_the_simulation_time_and_keep_state() {
+    let root = r#"
+#include "ali.h"
+u32 cam; int ticks;
+void _new_() { cam = ALI_SgCreateNode(UM_SG_CAMERA); ALI_SgCamera(cam, 0, -5, 2, 0, 0, 0, 40); ALI_SgInitialize(cam); ALI_SgAttach(cam, UM_SG_ROOT); }
+void _tick_(f64 t) { ticks++; ALI_SgCamera(cam, t, -5, 2, 0, 0, 0, 40 + ticks); ALI_SgInitialize(cam); }
+"#;
+    let mut n = start(channel("tick", &[("Root.c", root)])).expect("start");
+    sg(&mut n);
+    n.tick(Tick { frame: 0, time_s: 1.5 }).expect("tick");
+    n.tick(Tick { frame: 1, time_s: 2.5 }).expect("tick");
+    let cams: Vec<(f64, f32)> = sg(&mut n)
+        .into_iter()
+        .filter_map(|m| match m {
+            SgMessage::SetSgNode { desc: SgNodeDesc::Camera(c), .. } => Some((c.eye[0], c.fov_y_deg)),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(cams, vec![(1.5, 41.0), (2.5, 42.0)]);
+}
+
+#[test]
+fn misuse_of_ali_stops_the_tabula_with_a_clear_error() {
+    let cases = [
+        ("ALI_SgCreateNode(99);", "node kind 99"),
+        ("ALI_SgAddTriangle(ALI_SgCreateNode(UM_SG_PRIMITIVES), 0, 1, 2);", "vertex index 0 out of range"),
+        ("ALI_SgMaterialColor(ALI_SgCreateNode(UM_SG_MESH), 1, 1, 1, 1, 1);", "expected a material node"),
+        ("ALI_SgAttach(12345, UM_SG_ROOT);", "node#12345 does not exist"),
+        ("ALI_InstanceTranslatedCellula(77, false, 0, 0, 0);", "no tabula with serial #77"),
+        ("ALI_SgCamera(ALI_SgCreateNode(UM_SG_CAMERA), 0, 0, 0, 0, 0, 0, 50);", "eye and target coincide"),
+        ("ALI_SgSetTranslation(ALI_SgCreateNode(UM_SG_MESH), 0.0 / 0.0, 0, 0);", "must be finite"),
+    ];
+    for (i, (body, expect)) in cases.iter().enumerate() {
+        let src = format!("#include \"ali.h\"\nvoid _new_() {{\n    {body}\n}}\n");
+        let err = start(channel(&format!("misuse{i}"), &[("Root.c", &src)])).expect_err(body);
+        let msg = err.to_string();
+        assert!(msg.contains(expect), "{body}: {msg}");
+        assert!(msg.contains("lib/Root"), "the tabula is not named: {msg}");
+        assert!(msg.contains(":3:"), "no source line in: {msg}");
+    }
+}
+
+#[test]
+fn undeclared_host_functions_and_wrong_signatures_are_refused() {
+    let src = "void ALI_Teleport(int x);\nvoid _new_() { ALI_Teleport(1); }\n";
+    let err = start(channel("unknown-host", &[("Root.c", src)])).expect_err("unknown");
+    assert!(err.to_string().contains("`ALI_Teleport`, which is not an ALI host function"), "{err}");
+    let src = "void ALI_SgAttach(int a);\nvoid _new_() { ALI_SgAttach(1); }\n";
+    let err = start(channel("bad-sig", &[("Root.c", src)])).expect_err("signature");
+    assert!(err.to_string().contains("wrong signature"), "{err}");
+}
+
+#[test]
+fn a_tabula_cannot_touch_another_tabulas_nodes() {
+    let root = r#"
+#include "ali.h"
+#include "lib.h"
+u32 mine;
+void _new_() {
+    mine = ALI_SgCreateNode(UM_SG_GROUP);
+    ALI_SetTabulaParamInt(UM_VB_MESS_TEXTURE, mine);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Thief, false, 0, 0, 0);
+}
+"#;
+    let thief = "#include \"ali.h\"\nvoid _new_() {\n  ALI_SgSetTranslation(ALI_GetTabulaParamInt(UM_VB_MESS_TEXTURE), 1, 2, 3);\n}\n";
+    let err = start(channel("thief", &[("Root.c", root), ("Thief.c", thief)])).expect_err("must refuse");
+    assert!(err.to_string().contains("belongs to another tabula"), "{err}");
+    assert!(err.to_string().contains("lib/Thief"), "{err}");
+}
+
+#[test]
+fn the_generated_ali_header_declares_every_function() {
+    let h = nucleus::ali::ali_header();
+    for f in nucleus::ali::ALI_FUNCTIONS {
+        assert!(h.contains(&format!(" {}(", f.name)), "{} missing", f.name);
+    }
+}
