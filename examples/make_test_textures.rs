@@ -6,7 +6,10 @@
 
 use std::path::PathBuf;
 
-use tiny_skia::{Color, FillRule, GradientStop, Paint, PathBuilder, Pixmap, Point, RadialGradient, Rect, SpreadMode, Transform};
+use tiny_skia::{
+    Color, FillRule, GradientStop, Paint, PathBuilder, Pixmap, Point, RadialGradient, Rect,
+    SpreadMode, Transform,
+};
 
 const SIZE: u32 = 128;
 
@@ -33,9 +36,22 @@ fn alpha_cutout() -> Pixmap {
     pb.cubic_to(s * 0.1, s * 0.75, s * 0.05, s * 0.3, s * 0.5, s * 0.06);
     pb.close();
     if let Some(path) = pb.finish() {
-        pm.fill_path(&path, &paint(40, 150, 60, 255), FillRule::Winding, Transform::identity(), None);
+        pm.fill_path(
+            &path,
+            &paint(40, 150, 60, 255),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
     }
-    rect(&mut pm, s * 0.48, s * 0.2, s * 0.04, s * 0.7, &paint(20, 90, 30, 255));
+    rect(
+        &mut pm,
+        s * 0.48,
+        s * 0.2,
+        s * 0.04,
+        s * 0.7,
+        &paint(20, 90, 30, 255),
+    );
     pm
 }
 
@@ -76,7 +92,14 @@ fn colour_grid() -> Pixmap {
                 _ => (1.0, 0.0, x),
             };
             let c = |v: f32| (v * value * 255.0).round() as u8;
-            rect(&mut pm, col as f32 * cell + 1.0, row as f32 * cell + 1.0, cell - 2.0, cell - 2.0, &paint(c(r), c(g), c(b), 255));
+            rect(
+                &mut pm,
+                col as f32 * cell + 1.0,
+                row as f32 * cell + 1.0,
+                cell - 2.0,
+                cell - 2.0,
+                &paint(c(r), c(g), c(b), 255),
+            );
         }
     }
     pm
@@ -91,16 +114,29 @@ fn yellow_spot() -> Pixmap {
         GradientStop::new(0.35, Color::from_rgba8(255, 220, 40, 255)),
         GradientStop::new(1.0, Color::from_rgba8(60, 40, 0, 128)),
     ];
-    let shader = RadialGradient::new(Point::from_xy(c, c), 0.0, Point::from_xy(c, c), c, stops, SpreadMode::Pad, Transform::identity())
-        .expect("gradient");
-    let mut p = Paint::default();
-    p.shader = shader;
+    let shader = RadialGradient::new(
+        Point::from_xy(c, c),
+        0.0,
+        Point::from_xy(c, c),
+        c,
+        stops,
+        SpreadMode::Pad,
+        Transform::identity(),
+    )
+    .expect("gradient");
+    let p = Paint {
+        shader,
+        ..Paint::default()
+    };
     rect(&mut pm, 0.0, 0.0, SIZE as f32, SIZE as f32, &p);
     pm
 }
 
 fn main() -> anyhow::Result<()> {
-    let out = std::env::args().nth(1).map(PathBuf::from).unwrap_or_else(|| PathBuf::from("channels/001-boxes/zsmpl_library"));
+    let out = std::env::args()
+        .nth(1)
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("channels/001-boxes/zsmpl_library"));
     std::fs::create_dir_all(&out)?;
     for (name, pm) in [
         ("TextureAlpha", alpha_cutout()),

@@ -125,6 +125,8 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if material.flags.y != 0u {
         c = apply_texture(material.flags.x, t, ill);
     }
-    // The target is Rgba8UnormSrgb: the hardware encodes linear -> sRGB on store.
-    return c;
+    // The target is Rgba8UnormSrgb: the hardware encodes linear -> sRGB on store. Every surface is
+    // drawn opaque (no blending yet), so the frame's alpha is 1: texture and material alpha only act
+    // through the apply modes (Decal), as with blending disabled in the fixed-function pipeline.
+    return vec4<f32>(c.rgb, 1.0);
 }

@@ -4,6 +4,8 @@
 //! frame. Errors are printed as a chain of causes, with a non-zero exit status, never as a panic.
 
 mod play;
+mod replay;
+mod session;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -11,7 +13,11 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 #[derive(Debug, Parser)]
-#[command(name = "ultraport", version, about = "Ultraport: a runtime for explorable 3D worlds made of tabulae")]
+#[command(
+    name = "ultraport",
+    version,
+    about = "Ultraport: a runtime for explorable 3D worlds made of tabulae"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -21,12 +27,15 @@ struct Cli {
 enum Command {
     /// Plays a channel headless, rendering each frame off-screen to DIR/frame-NNNN.png.
     Play(play::PlayArgs),
+    /// Re-runs a recorded session: checks it, lists it, or renders it.
+    Replay(replay::ReplayArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Play(args) => play::play(&args),
+        Command::Replay(args) => replay::replay(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -43,5 +52,9 @@ fn main() -> ExitCode {
 /// A path argument that must exist.
 fn existing_dir(s: &str) -> Result<PathBuf, String> {
     let p = PathBuf::from(s);
-    if p.is_dir() { Ok(p) } else { Err(format!("no such channel folder: {s}")) }
+    if p.is_dir() {
+        Ok(p)
+    } else {
+        Err(format!("no such channel folder: {s}"))
+    }
 }

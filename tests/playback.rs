@@ -8,24 +8,42 @@ use support::{root, scratch, text, ultraport};
 
 /// lavapipe renders the same bytes run to run; the thresholds leave room for other drivers and
 /// versions, and are far below what a moved box or a wrong texture mode costs (FLIP mean > 0.05).
-const FRAME_THRESHOLDS: Thresholds = Thresholds { mean: 0.01, p99: 0.25 };
+const FRAME_THRESHOLDS: Thresholds = Thresholds {
+    mean: 0.01,
+    p99: 0.25,
+};
 
 #[test]
 fn channel_001_boxes_renders_its_reference_frames() {
     let out = scratch("play-001");
     let out_s = out.to_string_lossy().into_owned();
-    let run = ultraport(&["play", "channels/001-boxes", "--frames", "3", "--out", &out_s], &[]);
+    let run = ultraport(
+        &[
+            "play",
+            "channels/001-boxes",
+            "--frames",
+            "3",
+            "--out",
+            &out_s,
+        ],
+        &[],
+    );
     assert!(run.status.success(), "play failed:\n{}", text(&run.stderr));
 
     let mut frames = Vec::new();
     let mut failures = Vec::new();
     for i in 0..3 {
         let path = out.join(format!("frame-{i:04}.png"));
-        let img = image::open(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgba8();
+        let img = image::open(&path)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+            .to_rgba8();
         assert_eq!(img.dimensions(), (640, 480));
         let reference = root().join(format!("tests/reference/001-boxes/frame-{i:04}.png"));
         match check_image(&img, &reference, FRAME_THRESHOLDS) {
-            Ok(stats) => eprintln!("frame {i}: FLIP mean {:.5}, p99 {:.5}", stats.mean, stats.p99),
+            Ok(stats) => eprintln!(
+                "frame {i}: FLIP mean {:.5}, p99 {:.5}",
+                stats.mean, stats.p99
+            ),
             Err(e) => failures.push(e),
         }
         frames.push(img);
@@ -35,7 +53,10 @@ fn channel_001_boxes_renders_its_reference_frames() {
     // The camera moves along its path: consecutive frames differ clearly.
     for pair in frames.windows(2) {
         let (stats, _) = flip_stats(&pair[0], &pair[1]);
-        assert!(stats.mean > 0.05, "consecutive frames are nearly identical: {stats:?}");
+        assert!(
+            stats.mean > 0.05,
+            "consecutive frames are nearly identical: {stats:?}"
+        );
     }
 }
 
@@ -45,7 +66,21 @@ fn playback_is_deterministic() {
     let b = scratch("play-det-b");
     for dir in [&a, &b] {
         let d = dir.to_string_lossy().into_owned();
-        let run = ultraport(&["play", "channels/001-boxes", "--frames", "2", "--out", &d, "--width", "160", "--height", "120"], &[]);
+        let run = ultraport(
+            &[
+                "play",
+                "channels/001-boxes",
+                "--frames",
+                "2",
+                "--out",
+                &d,
+                "--width",
+                "160",
+                "--height",
+                "120",
+            ],
+            &[],
+        );
         assert!(run.status.success(), "{}", text(&run.stderr));
     }
     for i in 0..2 {
@@ -61,7 +96,10 @@ fn a_missing_channel_is_a_clear_error() {
     let run = ultraport(&["play", "channels/999-nowhere", "--out", "/tmp/x"], &[]);
     assert!(!run.status.success());
     let err = text(&run.stderr);
-    assert!(err.contains("no such channel folder: channels/999-nowhere"), "{err}");
+    assert!(
+        err.contains("no such channel folder: channels/999-nowhere"),
+        "{err}"
+    );
     assert!(!err.contains("panicked"), "{err}");
 }
 
@@ -71,25 +109,53 @@ fn a_carmina_syntax_error_names_file_line_and_column() {
     support::copy_tree(&root().join("channels/001-boxes"), &dir);
     let boxes = dir.join("zsmpl_library/Box.c");
     let src = std::fs::read_to_string(&boxes).expect("read");
-    // Line 1 becomes a declaration with a missing semicolon, the next line starts a new one.
+    // Line 1 becomes a declaration with a missing semicolon; like gcc and clang, the error points just
+    // past the last good token (line 1, column 15).
     std::fs::write(&boxes, format!("int broken = 1\nint next;\n{src}")).expect("write");
     let out = scratch("broken-out");
-    let run = ultraport(&["play", &dir.to_string_lossy(), "--frames", "1", "--out", &out.to_string_lossy()], &[]);
+    let run = ultraport(
+        &[
+            "play",
+            &dir.to_string_lossy(),
+            "--frames",
+            "1",
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[],
+    );
     assert!(!run.status.success());
     assert_eq!(run.status.code(), Some(1));
     let err = text(&run.stderr);
-    assert!(err.contains("Box.c:2:1"), "no file:line:col in:\n{err}");
+    assert!(
+        err.contains("zsmpl_library/Box.c:1:15: error: expected `;`"),
+        "no file:line:col in:\n{err}"
+    );
     assert!(err.contains('^'), "no caret excerpt in:\n{err}");
     assert!(!err.contains("panicked"), "{err}");
-    assert!(!out.join("frame-0000.png").exists(), "a frame was written despite the error");
+    assert!(
+        !out.join("frame-0000.png").exists(),
+        "a frame was written despite the error"
+    );
 }
 
 #[test]
 fn no_gpu_adapter_is_a_clear_error() {
     let out = scratch("no-adapter");
     let run = ultraport(
-        &["play", "channels/001-boxes", "--frames", "1", "--out", &out.to_string_lossy()],
-        &[("WGPU_BACKEND", "vulkan"), ("VK_DRIVER_FILES", "/nonexistent/icd.json"), ("VK_ICD_FILENAMES", "/nonexistent/icd.json")],
+        &[
+            "play",
+            "channels/001-boxes",
+            "--frames",
+            "1",
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[
+            ("WGPU_BACKEND", "vulkan"),
+            ("VK_DRIVER_FILES", "/nonexistent/icd.json"),
+            ("VK_ICD_FILENAMES", "/nonexistent/icd.json"),
+        ],
     );
     assert!(!run.status.success());
     let err = text(&run.stderr);

@@ -17,7 +17,11 @@ use crate::message::{Envelope, Message};
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
 pub enum BusError {
     #[error("queue for {to} is full ({capacity} messages); message from {from} refused")]
-    QueueFull { from: Address, to: Address, capacity: usize },
+    QueueFull {
+        from: Address,
+        to: Address,
+        capacity: usize,
+    },
 }
 
 /// A message whose destination did not exist when it was posted.
@@ -37,7 +41,12 @@ pub struct Bus {
 impl Bus {
     /// A bus whose destination queues hold at most `capacity` messages each.
     pub fn new(capacity: usize) -> Self {
-        Bus { capacity: capacity.max(1), next_seq: 0, queues: BTreeMap::new(), dead_letters: Vec::new() }
+        Bus {
+            capacity: capacity.max(1),
+            next_seq: 0,
+            queues: BTreeMap::new(),
+            dead_letters: Vec::new(),
+        }
     }
 
     pub fn register(&mut self, address: Address) {
@@ -47,7 +56,8 @@ impl Bus {
     /// Removes a destination; messages still queued for it become dead letters.
     pub fn unregister(&mut self, address: Address) {
         if let Some(q) = self.queues.remove(&address) {
-            self.dead_letters.extend(q.into_iter().map(|envelope| DeadLetter { envelope }));
+            self.dead_letters
+                .extend(q.into_iter().map(|envelope| DeadLetter { envelope }));
         }
     }
 
@@ -60,10 +70,26 @@ impl Bus {
         let seq = self.next_seq;
         match self.queues.get_mut(&to) {
             Some(q) if q.len() >= self.capacity => {
-                return Err(BusError::QueueFull { from, to, capacity: self.capacity });
+                return Err(BusError::QueueFull {
+                    from,
+                    to,
+                    capacity: self.capacity,
+                });
             }
-            Some(q) => q.push_back(Envelope { seq, from, to, body }),
-            None => self.dead_letters.push(DeadLetter { envelope: Envelope { seq, from, to, body } }),
+            Some(q) => q.push_back(Envelope {
+                seq,
+                from,
+                to,
+                body,
+            }),
+            None => self.dead_letters.push(DeadLetter {
+                envelope: Envelope {
+                    seq,
+                    from,
+                    to,
+                    body,
+                },
+            }),
         }
         self.next_seq += 1;
         Ok(seq)
@@ -100,7 +126,10 @@ mod tests {
     use crate::message::Tick;
 
     fn tick(frame: u64) -> Message {
-        Message::Tick(Tick { frame, time_s: frame as f64 })
+        Message::Tick(Tick {
+            frame,
+            time_s: frame as f64,
+        })
     }
 
     #[test]
@@ -114,7 +143,9 @@ mod tests {
         bus.post(n, a, tick(0)).expect("room");
         bus.post(n, b, tick(1)).expect("room");
         bus.post(n, a, tick(2)).expect("room");
-        let order: Vec<u64> = std::iter::from_fn(|| bus.pop_next()).map(|e| e.seq).collect();
+        let order: Vec<u64> = std::iter::from_fn(|| bus.pop_next())
+            .map(|e| e.seq)
+            .collect();
         assert_eq!(order, vec![0, 1, 2]);
         bus.post(n, a, tick(3)).expect("room");
         bus.post(n, a, tick(4)).expect("room");
@@ -134,7 +165,14 @@ mod tests {
         bus.post(n, a, tick(1)).expect("room");
         bus.post(n, a, tick(2)).expect("room");
         let err = bus.post(n, a, tick(3)).expect_err("full");
-        assert_eq!(err, BusError::QueueFull { from: n, to: a, capacity: 2 });
+        assert_eq!(
+            err,
+            BusError::QueueFull {
+                from: n,
+                to: a,
+                capacity: 2
+            }
+        );
         assert_eq!(bus.pending(), 2);
         bus.unregister(a);
         assert_eq!(bus.dead_letters().len(), 3);

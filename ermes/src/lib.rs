@@ -6,12 +6,14 @@
 //!   AttachSgNodeToSgNode, ...) and the node descriptions they carry.
 //! - [`message`]: the message enum and its envelope.
 //! - [`bus`]: in-process delivery, FIFO per destination with a deterministic global order.
+//! - [`listing`]: readable one-line descriptions, for log listings.
 //! - [`wire`]: the one versioned binary encoding, used for logs and transports.
 //!
 //! Invariant: this crate depends on no other crate of the workspace.
 
 pub mod address;
 pub mod bus;
+pub mod listing;
 pub mod message;
 pub mod scene;
 pub mod wire;

@@ -16,11 +16,24 @@ pub struct Tick {
 /// Input arriving through a tunnel tabula (seed N-1: data into the Nucleus).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum TunnelInput {
-    Key { code: u32, pressed: bool },
+    Key {
+        code: u32,
+        pressed: bool,
+    },
     /// Pointer position in pixels from the top-left corner, and the pressed buttons as bits.
-    Pointer { x: f32, y: f32, buttons: u32 },
-    Network { channel: u32, bytes: Vec<u8> },
-    File { path: String, bytes: Vec<u8> },
+    Pointer {
+        x: f32,
+        y: f32,
+        buttons: u32,
+    },
+    Network {
+        channel: u32,
+        bytes: Vec<u8>,
+    },
+    File {
+        path: String,
+        bytes: Vec<u8>,
+    },
 }
 
 /// Timings and counts Specus and the time base report to the Nucleus (seed R2).
@@ -39,7 +52,13 @@ pub struct FrameStats {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum SessionMark {
     /// The channel folder as given on the command line, its root tabula, and the playback settings.
-    Start { channel: String, root: String, width: u32, height: u32, fps: f64 },
+    Start {
+        channel: String,
+        root: String,
+        width: u32,
+        height: u32,
+        fps: f64,
+    },
     /// The number of frames played and the hash of the final scene graph.
     End { frames: u64, scene_hash: u64 },
 }
@@ -57,7 +76,12 @@ pub enum Message {
     Input(TunnelInput),
     /// Which node (and tabula) is under a pixel; answered with `PickReply` to `reply_to`.
     PickRequest { x: u32, y: u32, reply_to: Address },
-    PickReply { x: u32, y: u32, node: Option<NodeId>, tabula: Option<InstanceId> },
+    PickReply {
+        x: u32,
+        y: u32,
+        node: Option<NodeId>,
+        tabula: Option<InstanceId>,
+    },
     /// Statistics from Specus and the time base.
     Stats(FrameStats),
     /// Session bookends in recordings.

@@ -49,11 +49,17 @@ pub struct Transform {
 }
 
 impl Transform {
-    pub const IDENTITY: Transform =
-        Transform { translation: [0.0; 3], rotation: [0.0, 0.0, 0.0, 1.0], scale: [1.0; 3] };
+    pub const IDENTITY: Transform = Transform {
+        translation: [0.0; 3],
+        rotation: [0.0, 0.0, 0.0, 1.0],
+        scale: [1.0; 3],
+    };
 
     pub fn from_translation(t: [f64; 3]) -> Self {
-        Transform { translation: t, ..Self::IDENTITY }
+        Transform {
+            translation: t,
+            ..Self::IDENTITY
+        }
     }
 }
 
@@ -151,8 +157,13 @@ pub struct TextureDesc {
 /// A light (seed G9). Directions point from the light towards the scene.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum LightDesc {
-    Ambient { color: [f32; 3] },
-    Directional { direction: [f32; 3], color: [f32; 3] },
+    Ambient {
+        color: [f32; 3],
+    },
+    Directional {
+        direction: [f32; 3],
+        color: [f32; 3],
+    },
 }
 
 /// A perspective camera looking from `eye` at `target`.

@@ -28,13 +28,30 @@ pub enum WireError {
     #[error("Ermes stream version {found} is not supported (this build reads version {VERSION})")]
     Version { found: u16 },
     #[error("truncated stream at byte {offset} (record {record}): {what}")]
-    Truncated { offset: u64, record: u64, what: &'static str },
-    #[error("record {record} at byte {offset} is {len} bytes, more than the limit of {MAX_RECORD_LEN}")]
+    Truncated {
+        offset: u64,
+        record: u64,
+        what: &'static str,
+    },
+    #[error(
+        "record {record} at byte {offset} is {len} bytes, more than the limit of {MAX_RECORD_LEN}"
+    )]
     TooLarge { offset: u64, record: u64, len: u32 },
-    #[error("checksum mismatch in record {record} at byte {offset}: stored {stored:08x}, computed {computed:08x}")]
-    Checksum { offset: u64, record: u64, stored: u32, computed: u32 },
+    #[error(
+        "checksum mismatch in record {record} at byte {offset}: stored {stored:08x}, computed {computed:08x}"
+    )]
+    Checksum {
+        offset: u64,
+        record: u64,
+        stored: u32,
+        computed: u32,
+    },
     #[error("record {record} at byte {offset} does not decode: {source}")]
-    Decode { offset: u64, record: u64, source: postcard::Error },
+    Decode {
+        offset: u64,
+        record: u64,
+        source: postcard::Error,
+    },
     #[error("message does not encode: {0}")]
     Encode(postcard::Error),
 }
@@ -62,11 +79,11 @@ impl<W: Write> LogWriter<W> {
 
     pub fn write(&mut self, envelope: &Envelope) -> Result<(), WireError> {
         let payload = encode(envelope)?;
-        let len = u32::try_from(payload.len()).map_err(|_| {
-            WireError::Encode(postcard::Error::SerializeBufferFull)
-        })?;
+        let len = u32::try_from(payload.len())
+            .map_err(|_| WireError::Encode(postcard::Error::SerializeBufferFull))?;
         self.out.write_all(&len.to_le_bytes())?;
-        self.out.write_all(&crc32fast::hash(&payload).to_le_bytes())?;
+        self.out
+            .write_all(&crc32fast::hash(&payload).to_le_bytes())?;
         self.out.write_all(&payload)?;
         self.records += 1;
         Ok(())
@@ -98,13 +115,21 @@ impl<R: Read> LogReader<R> {
             return Err(WireError::BadMagic);
         }
         if got < HEADER_LEN {
-            return Err(WireError::Truncated { offset: got as u64, record: 0, what: "header" });
+            return Err(WireError::Truncated {
+                offset: got as u64,
+                record: 0,
+                what: "header",
+            });
         }
         let version = u16::from_le_bytes([header[4], header[5]]);
         if version != VERSION {
             return Err(WireError::Version { found: version });
         }
-        Ok(LogReader { input, offset: HEADER_LEN as u64, record: 0 })
+        Ok(LogReader {
+            input,
+            offset: HEADER_LEN as u64,
+            record: 0,
+        })
     }
 
     /// The next envelope, `Ok(None)` at a clean end of stream.
@@ -117,24 +142,44 @@ impl<R: Read> LogReader<R> {
             return Ok(None);
         }
         if got < head.len() {
-            return Err(WireError::Truncated { offset: start + got as u64, record, what: "record header" });
+            return Err(WireError::Truncated {
+                offset: start + got as u64,
+                record,
+                what: "record header",
+            });
         }
         let len = u32::from_le_bytes([head[0], head[1], head[2], head[3]]);
         let stored = u32::from_le_bytes([head[4], head[5], head[6], head[7]]);
         if len > MAX_RECORD_LEN {
-            return Err(WireError::TooLarge { offset: start, record, len });
+            return Err(WireError::TooLarge {
+                offset: start,
+                record,
+                len,
+            });
         }
         let mut payload = vec![0u8; len as usize];
         let got = read_full(&mut self.input, &mut payload)?;
         if got < payload.len() {
-            return Err(WireError::Truncated { offset: start + 8 + got as u64, record, what: "record payload" });
+            return Err(WireError::Truncated {
+                offset: start + 8 + got as u64,
+                record,
+                what: "record payload",
+            });
         }
         let computed = crc32fast::hash(&payload);
         if computed != stored {
-            return Err(WireError::Checksum { offset: start, record, stored, computed });
+            return Err(WireError::Checksum {
+                offset: start,
+                record,
+                stored,
+                computed,
+            });
         }
-        let envelope = postcard::from_bytes(&payload)
-            .map_err(|source| WireError::Decode { offset: start, record, source })?;
+        let envelope = postcard::from_bytes(&payload).map_err(|source| WireError::Decode {
+            offset: start,
+            record,
+            source,
+        })?;
         self.offset = start + 8 + u64::from(len);
         self.record += 1;
         Ok(Some(envelope))
@@ -173,12 +218,23 @@ mod tests {
         let n = Address::Subsystem(Subsystem::Nucleus);
         let s = Address::Subsystem(Subsystem::Specus);
         vec![
-            Envelope { seq: 0, from: n, to: s, body: Message::Tick(Tick { frame: 0, time_s: 0.0 }) },
+            Envelope {
+                seq: 0,
+                from: n,
+                to: s,
+                body: Message::Tick(Tick {
+                    frame: 0,
+                    time_s: 0.0,
+                }),
+            },
             Envelope {
                 seq: 1,
                 from: n,
                 to: s,
-                body: Message::Sg(SgMessage::CreateSgNode { id: NodeId(4), kind: SgNodeKind::Mesh }),
+                body: Message::Sg(SgMessage::CreateSgNode {
+                    id: NodeId(4),
+                    kind: SgNodeKind::Mesh,
+                }),
             },
         ]
     }
@@ -194,8 +250,10 @@ mod tests {
     #[test]
     fn round_trip() {
         let bytes = write_all(&sample());
-        let back: Vec<Envelope> =
-            LogReader::new(&bytes[..]).expect("header").collect::<Result<_, _>>().expect("records");
+        let back: Vec<Envelope> = LogReader::new(&bytes[..])
+            .expect("header")
+            .collect::<Result<_, _>>()
+            .expect("records");
         assert_eq!(back, sample());
     }
 
@@ -222,16 +280,29 @@ mod tests {
         let mut bytes = write_all(&sample());
         let last = bytes.len() - 1;
         bytes[last] ^= 0x40;
-        let err = LogReader::new(&bytes[..]).expect("header").nth(1).expect("record").expect_err("crc");
-        assert!(matches!(err, WireError::Checksum { record: 1, .. }), "{err}");
+        let err = LogReader::new(&bytes[..])
+            .expect("header")
+            .nth(1)
+            .expect("record")
+            .expect_err("crc");
+        assert!(
+            matches!(err, WireError::Checksum { record: 1, .. }),
+            "{err}"
+        );
     }
 
     #[test]
     fn wrong_version_and_magic() {
         let mut bytes = write_all(&sample());
         bytes[4] = 9;
-        assert!(matches!(LogReader::new(&bytes[..]), Err(WireError::Version { found: 9 })));
+        assert!(matches!(
+            LogReader::new(&bytes[..]),
+            Err(WireError::Version { found: 9 })
+        ));
         bytes[0] = b'X';
-        assert!(matches!(LogReader::new(&bytes[..]), Err(WireError::BadMagic)));
+        assert!(matches!(
+            LogReader::new(&bytes[..]),
+            Err(WireError::BadMagic)
+        ));
     }
 }

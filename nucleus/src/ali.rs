@@ -59,24 +59,172 @@ pub struct AliSignature {
 use ValType::{F32, F64, I64, U32, Void};
 
 pub const ALI_FUNCTIONS: &[AliSignature] = &[
-    AliSignature { function: AliFn::SetTabulaParamFloat, name: "ALI_SetTabulaParamFloat", params: &[(U32, "key"), (F64, "value")], ret: Void, doc: "Sets a parameter for the next instanced cellula." },
-    AliSignature { function: AliFn::SetTabulaParamInt, name: "ALI_SetTabulaParamInt", params: &[(U32, "key"), (I64, "value")], ret: Void, doc: "Sets an integer parameter for the next instanced cellula." },
-    AliSignature { function: AliFn::GetTabulaParamFloat, name: "ALI_GetTabulaParamFloat", params: &[(U32, "key")], ret: F64, doc: "This tabula's parameter (0 when unset)." },
-    AliSignature { function: AliFn::GetTabulaParamInt, name: "ALI_GetTabulaParamInt", params: &[(U32, "key")], ret: I64, doc: "This tabula's integer parameter (0 when unset)." },
-    AliSignature { function: AliFn::InstanceTranslatedCellula, name: "ALI_InstanceTranslatedCellula", params: &[(U32, "serial"), (U32, "fixed"), (F64, "x"), (F64, "y"), (F64, "z")], ret: U32, doc: "Instances tabula `serial` in a child cellula translated by (x, y, z) metres, with the parameters set so far; returns the instance id. Its `_new_` runs after the caller returns." },
-    AliSignature { function: AliFn::SgCreateNode, name: "ALI_SgCreateNode", params: &[(U32, "kind")], ret: U32, doc: "Creates a scene-graph node of kind UM_SG_*; returns its handle." },
-    AliSignature { function: AliFn::SgSetTranslation, name: "ALI_SgSetTranslation", params: &[(U32, "node"), (F64, "x"), (F64, "y"), (F64, "z")], ret: Void, doc: "Sets a group or mesh node's translation relative to its parent." },
-    AliSignature { function: AliFn::SgMaterialColor, name: "ALI_SgMaterialColor", params: &[(U32, "node"), (U32, "which"), (F32, "r"), (F32, "g"), (F32, "b"), (F32, "a")], ret: Void, doc: "Sets a material colour: UM_SG_AMBIENT, _DIFFUSE (a = opacity), _SPECULAR or _EMISSIVE." },
-    AliSignature { function: AliFn::SgMaterialShininess, name: "ALI_SgMaterialShininess", params: &[(U32, "node"), (F32, "shininess")], ret: Void, doc: "Sets a material's specular exponent." },
-    AliSignature { function: AliFn::SgMaterialApplyMode, name: "ALI_SgMaterialApplyMode", params: &[(U32, "node"), (U32, "mode")], ret: Void, doc: "Sets how the material's texture combines with light: UM_TEXT_F_AM_*." },
-    AliSignature { function: AliFn::SgTextureFromTabula, name: "ALI_SgTextureFromTabula", params: &[(U32, "node"), (U32, "serial")], ret: Void, doc: "Fills a texture node with the PNG image in tabula `serial`'s Data portion." },
-    AliSignature { function: AliFn::SgAddVertex, name: "ALI_SgAddVertex", params: &[(U32, "node"), (F32, "x"), (F32, "y"), (F32, "z"), (F32, "nx"), (F32, "ny"), (F32, "nz"), (F32, "u"), (F32, "v")], ret: U32, doc: "Appends a vertex to a primitives node; returns its index." },
-    AliSignature { function: AliFn::SgAddTriangle, name: "ALI_SgAddTriangle", params: &[(U32, "node"), (U32, "a"), (U32, "b"), (U32, "c")], ret: Void, doc: "Appends a counter-clockwise triangle of vertex indices." },
-    AliSignature { function: AliFn::SgLightAmbient, name: "ALI_SgLightAmbient", params: &[(U32, "node"), (F32, "r"), (F32, "g"), (F32, "b")], ret: Void, doc: "Makes a light node an ambient light." },
-    AliSignature { function: AliFn::SgLightDirectional, name: "ALI_SgLightDirectional", params: &[(U32, "node"), (F32, "dx"), (F32, "dy"), (F32, "dz"), (F32, "r"), (F32, "g"), (F32, "b")], ret: Void, doc: "Makes a light node a directional light shining along (dx, dy, dz)." },
-    AliSignature { function: AliFn::SgCamera, name: "ALI_SgCamera", params: &[(U32, "node"), (F64, "ex"), (F64, "ey"), (F64, "ez"), (F64, "tx"), (F64, "ty"), (F64, "tz"), (F32, "fov_y_deg")], ret: Void, doc: "Places a camera node at eye (ex, ey, ez) looking at (tx, ty, tz), Z up, in the tabula's cellula frame." },
-    AliSignature { function: AliFn::SgInitialize, name: "ALI_SgInitialize", params: &[(U32, "node")], ret: Void, doc: "Sends the node's description (SetSgNode) and builds it (InitializeSgNode); may be repeated after edits." },
-    AliSignature { function: AliFn::SgAttach, name: "ALI_SgAttach", params: &[(U32, "child"), (U32, "parent")], ret: Void, doc: "Attaches a node to one of the tabula's nodes, or to UM_SG_CELLULA (the tabula's cellula) or UM_SG_ROOT." },
+    AliSignature {
+        function: AliFn::SetTabulaParamFloat,
+        name: "ALI_SetTabulaParamFloat",
+        params: &[(U32, "key"), (F64, "value")],
+        ret: Void,
+        doc: "Sets a parameter for the next instanced cellula.",
+    },
+    AliSignature {
+        function: AliFn::SetTabulaParamInt,
+        name: "ALI_SetTabulaParamInt",
+        params: &[(U32, "key"), (I64, "value")],
+        ret: Void,
+        doc: "Sets an integer parameter for the next instanced cellula.",
+    },
+    AliSignature {
+        function: AliFn::GetTabulaParamFloat,
+        name: "ALI_GetTabulaParamFloat",
+        params: &[(U32, "key")],
+        ret: F64,
+        doc: "This tabula's parameter (0 when unset).",
+    },
+    AliSignature {
+        function: AliFn::GetTabulaParamInt,
+        name: "ALI_GetTabulaParamInt",
+        params: &[(U32, "key")],
+        ret: I64,
+        doc: "This tabula's integer parameter (0 when unset).",
+    },
+    AliSignature {
+        function: AliFn::InstanceTranslatedCellula,
+        name: "ALI_InstanceTranslatedCellula",
+        params: &[
+            (U32, "serial"),
+            (U32, "fixed"),
+            (F64, "x"),
+            (F64, "y"),
+            (F64, "z"),
+        ],
+        ret: U32,
+        doc: "Instances tabula `serial` in a child cellula translated by (x, y, z) metres, with the parameters set so far; returns the instance id. Its `_new_` runs after the caller returns.",
+    },
+    AliSignature {
+        function: AliFn::SgCreateNode,
+        name: "ALI_SgCreateNode",
+        params: &[(U32, "kind")],
+        ret: U32,
+        doc: "Creates a scene-graph node of kind UM_SG_*; returns its handle.",
+    },
+    AliSignature {
+        function: AliFn::SgSetTranslation,
+        name: "ALI_SgSetTranslation",
+        params: &[(U32, "node"), (F64, "x"), (F64, "y"), (F64, "z")],
+        ret: Void,
+        doc: "Sets a group or mesh node's translation relative to its parent.",
+    },
+    AliSignature {
+        function: AliFn::SgMaterialColor,
+        name: "ALI_SgMaterialColor",
+        params: &[
+            (U32, "node"),
+            (U32, "which"),
+            (F32, "r"),
+            (F32, "g"),
+            (F32, "b"),
+            (F32, "a"),
+        ],
+        ret: Void,
+        doc: "Sets a material colour: UM_SG_AMBIENT, _DIFFUSE (a = opacity), _SPECULAR or _EMISSIVE.",
+    },
+    AliSignature {
+        function: AliFn::SgMaterialShininess,
+        name: "ALI_SgMaterialShininess",
+        params: &[(U32, "node"), (F32, "shininess")],
+        ret: Void,
+        doc: "Sets a material's specular exponent.",
+    },
+    AliSignature {
+        function: AliFn::SgMaterialApplyMode,
+        name: "ALI_SgMaterialApplyMode",
+        params: &[(U32, "node"), (U32, "mode")],
+        ret: Void,
+        doc: "Sets how the material's texture combines with light: UM_TEXT_F_AM_*.",
+    },
+    AliSignature {
+        function: AliFn::SgTextureFromTabula,
+        name: "ALI_SgTextureFromTabula",
+        params: &[(U32, "node"), (U32, "serial")],
+        ret: Void,
+        doc: "Fills a texture node with the PNG image in tabula `serial`'s Data portion.",
+    },
+    AliSignature {
+        function: AliFn::SgAddVertex,
+        name: "ALI_SgAddVertex",
+        params: &[
+            (U32, "node"),
+            (F32, "x"),
+            (F32, "y"),
+            (F32, "z"),
+            (F32, "nx"),
+            (F32, "ny"),
+            (F32, "nz"),
+            (F32, "u"),
+            (F32, "v"),
+        ],
+        ret: U32,
+        doc: "Appends a vertex to a primitives node; returns its index.",
+    },
+    AliSignature {
+        function: AliFn::SgAddTriangle,
+        name: "ALI_SgAddTriangle",
+        params: &[(U32, "node"), (U32, "a"), (U32, "b"), (U32, "c")],
+        ret: Void,
+        doc: "Appends a counter-clockwise triangle of vertex indices.",
+    },
+    AliSignature {
+        function: AliFn::SgLightAmbient,
+        name: "ALI_SgLightAmbient",
+        params: &[(U32, "node"), (F32, "r"), (F32, "g"), (F32, "b")],
+        ret: Void,
+        doc: "Makes a light node an ambient light.",
+    },
+    AliSignature {
+        function: AliFn::SgLightDirectional,
+        name: "ALI_SgLightDirectional",
+        params: &[
+            (U32, "node"),
+            (F32, "dx"),
+            (F32, "dy"),
+            (F32, "dz"),
+            (F32, "r"),
+            (F32, "g"),
+            (F32, "b"),
+        ],
+        ret: Void,
+        doc: "Makes a light node a directional light shining along (dx, dy, dz).",
+    },
+    AliSignature {
+        function: AliFn::SgCamera,
+        name: "ALI_SgCamera",
+        params: &[
+            (U32, "node"),
+            (F64, "ex"),
+            (F64, "ey"),
+            (F64, "ez"),
+            (F64, "tx"),
+            (F64, "ty"),
+            (F64, "tz"),
+            (F32, "fov_y_deg"),
+        ],
+        ret: Void,
+        doc: "Places a camera node at eye (ex, ey, ez) looking at (tx, ty, tz), Z up, in the tabula's cellula frame.",
+    },
+    AliSignature {
+        function: AliFn::SgInitialize,
+        name: "ALI_SgInitialize",
+        params: &[(U32, "node")],
+        ret: Void,
+        doc: "Sends the node's description (SetSgNode) and builds it (InitializeSgNode); may be repeated after edits.",
+    },
+    AliSignature {
+        function: AliFn::SgAttach,
+        name: "ALI_SgAttach",
+        params: &[(U32, "child"), (U32, "parent")],
+        ret: Void,
+        doc: "Attaches a node to one of the tabula's nodes, or to UM_SG_CELLULA (the tabula's cellula) or UM_SG_ROOT.",
+    },
 ];
 
 /// Constants defined in `ali.h`: (name, value, comment).
@@ -84,13 +232,48 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
     ("UM_VB_MESS_X_DIMENSION", "1", "parameter: box width (m)"),
     ("UM_VB_MESS_Y_DIMENSION", "2", "parameter: box length (m)"),
     ("UM_VB_MESS_Z_DIMENSION", "3", "parameter: box height (m)"),
-    ("UM_VB_MESS_TEXTURE", "4", "parameter: texture tabula serial"),
-    ("UM_VB_MESS_TEST_0", "5", "parameter: test selector (texture apply mode in the test Spatium)"),
+    (
+        "UM_VB_MESS_TEXTURE",
+        "4",
+        "parameter: texture tabula serial",
+    ),
+    (
+        "UM_VB_MESS_TEST_0",
+        "5",
+        "parameter: test selector (texture apply mode in the test Spatium)",
+    ),
+    (
+        "UM_VB_MESS_COLOR_R",
+        "6",
+        "parameter: diffuse colour, red (0..1)",
+    ),
+    (
+        "UM_VB_MESS_COLOR_G",
+        "7",
+        "parameter: diffuse colour, green (0..1)",
+    ),
+    (
+        "UM_VB_MESS_COLOR_B",
+        "8",
+        "parameter: diffuse colour, blue (0..1)",
+    ),
     ("UM_TEXT_F_AM_REPLACE", "0", "apply mode: C = Tex"),
     ("UM_TEXT_F_AM_MODULATE", "1", "apply mode: C = Tex * Ill"),
-    ("UM_TEXT_F_AM_ADD", "2", "apply mode (hard add): C = saturate(Tex + Ill)"),
-    ("UM_TEXT_F_AM_BLEND", "3", "apply mode (soft add): C = (1 - Ill) * Tex + Ill"),
-    ("UM_TEXT_F_AM_DECAL", "4", "apply mode: C = (1 - Tex.a) * Ill + Tex.a * Tex"),
+    (
+        "UM_TEXT_F_AM_ADD",
+        "2",
+        "apply mode (hard add): C = saturate(Tex + Ill)",
+    ),
+    (
+        "UM_TEXT_F_AM_BLEND",
+        "3",
+        "apply mode (soft add): C = (1 - Ill) * Tex + Ill",
+    ),
+    (
+        "UM_TEXT_F_AM_DECAL",
+        "4",
+        "apply mode: C = (1 - Tex.a) * Ill + Tex.a * Tex",
+    ),
     ("UM_SG_GROUP", "0", "node kind"),
     ("UM_SG_MESH", "1", "node kind"),
     ("UM_SG_MATERIAL", "2", "node kind"),
@@ -99,7 +282,11 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
     ("UM_SG_LIGHT", "5", "node kind"),
     ("UM_SG_CAMERA", "6", "node kind"),
     ("UM_SG_ROOT", "0u", "node handle: the scene root"),
-    ("UM_SG_CELLULA", "0xFFFFFFFFu", "node handle: the calling tabula's cellula"),
+    (
+        "UM_SG_CELLULA",
+        "0xFFFFFFFFu",
+        "node handle: the calling tabula's cellula",
+    ),
     ("UM_SG_AMBIENT", "0", "material colour"),
     ("UM_SG_DIFFUSE", "1", "material colour"),
     ("UM_SG_SPECULAR", "2", "material colour"),
@@ -131,8 +318,18 @@ pub fn ali_header() -> String {
     }
     h.push('\n');
     for f in ALI_FUNCTIONS {
-        let params: Vec<String> = f.params.iter().map(|(t, n)| format!("{} {n}", c_type(*t))).collect();
-        h.push_str(&format!("/* {} */\n{} {}({});\n", f.doc, c_type(f.ret), f.name, params.join(", ")));
+        let params: Vec<String> = f
+            .params
+            .iter()
+            .map(|(t, n)| format!("{} {n}", c_type(*t)))
+            .collect();
+        h.push_str(&format!(
+            "/* {} */\n{} {}({});\n",
+            f.doc,
+            c_type(f.ret),
+            f.name,
+            params.join(", ")
+        ));
     }
     h.push_str("\n#endif\n");
     h
@@ -143,11 +340,18 @@ pub fn bind_imports(imports: &[psaltria::Import]) -> Result<Vec<AliFn>, (String,
     imports
         .iter()
         .map(|imp| {
-            let sig = ALI_FUNCTIONS.iter().find(|f| f.name == imp.name).ok_or((imp.name.clone(), false))?;
+            let sig = ALI_FUNCTIONS
+                .iter()
+                .find(|f| f.name == imp.name)
+                .ok_or((imp.name.clone(), false))?;
             let same = sig.ret == imp.ret
                 && sig.params.len() == imp.params.len()
                 && sig.params.iter().zip(&imp.params).all(|((a, _), b)| a == b);
-            if same { Ok(sig.function) } else { Err((imp.name.clone(), true)) }
+            if same {
+                Ok(sig.function)
+            } else {
+                Err((imp.name.clone(), true))
+            }
         })
         .collect()
 }
@@ -211,7 +415,11 @@ fn u(args: &[Value], i: usize) -> u32 {
     args.get(i).map(|v| v.as_i64() as u32).unwrap_or(0)
 }
 fn finite(values: &[f64], what: &str) -> Result<(), String> {
-    if values.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(format!("{what} must be finite, got {values:?}")) }
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(format!("{what} must be finite, got {values:?}"))
+    }
 }
 
 impl AliCall<'_> {
@@ -220,7 +428,11 @@ impl AliCall<'_> {
     }
 
     fn node(&self, handle: u32) -> NodeId {
-        if handle == CELLULA_HANDLE { self.cellula_group } else { NodeId(handle) }
+        if handle == CELLULA_HANDLE {
+            self.cellula_group
+        } else {
+            NodeId(handle)
+        }
     }
 
     fn desc(&mut self, handle: u32) -> Result<&mut SgNodeDesc, String> {
@@ -233,16 +445,28 @@ impl AliCall<'_> {
         if let Some(t) = self.state.textures.get(&serial) {
             return Ok(t.clone());
         }
-        let tabula = self.tabularium.get(serial).ok_or_else(|| format!("no tabula with serial {serial}"))?;
+        let tabula = self
+            .tabularium
+            .get(serial)
+            .ok_or_else(|| format!("no tabula with serial {serial}"))?;
         let item = tabula
             .data
             .values()
             .find(|d| d.name.to_ascii_lowercase().ends_with(".png"))
-            .ok_or_else(|| format!("tabula {} has no PNG image in its Data portion", tabula.qualified_name()))?;
+            .ok_or_else(|| {
+                format!(
+                    "tabula {} has no PNG image in its Data portion",
+                    tabula.qualified_name()
+                )
+            })?;
         let img = image::load_from_memory_with_format(&item.bytes, image::ImageFormat::Png)
             .map_err(|e| format!("tabula {}: {}: {e}", tabula.qualified_name(), item.name))?
             .to_rgba8();
-        let desc = Arc::new(TextureDesc { width: img.width(), height: img.height(), rgba8: img.into_raw() });
+        let desc = Arc::new(TextureDesc {
+            width: img.width(),
+            height: img.height(),
+            rgba8: img.into_raw(),
+        });
         self.state.textures.insert(serial, desc.clone());
         Ok(desc)
     }
@@ -251,10 +475,15 @@ impl AliCall<'_> {
     pub fn dispatch(&mut self, function: AliFn, a: &[Value]) -> Result<Value, String> {
         match function {
             AliFn::SetTabulaParamFloat => {
-                self.state.pending_params.insert(u(a, 0), ParamValue::Float(f(a, 1)));
+                self.state
+                    .pending_params
+                    .insert(u(a, 0), ParamValue::Float(f(a, 1)));
             }
             AliFn::SetTabulaParamInt => {
-                self.state.pending_params.insert(u(a, 0), ParamValue::Int(a.get(1).map(Value::as_i64).unwrap_or(0)));
+                self.state.pending_params.insert(
+                    u(a, 0),
+                    ParamValue::Int(a.get(1).map(Value::as_i64).unwrap_or(0)),
+                );
             }
             AliFn::GetTabulaParamFloat => {
                 let v = match self.own_params.get(&u(a, 0)) {
@@ -301,7 +530,11 @@ impl AliCall<'_> {
                     4 => SgNodeKind::Texture,
                     5 => SgNodeKind::Light,
                     6 => SgNodeKind::Camera,
-                    k => return Err(format!("node kind {k} is not one of UM_SG_GROUP..UM_SG_CAMERA")),
+                    k => {
+                        return Err(format!(
+                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_CAMERA"
+                        ));
+                    }
                 };
                 let owner = self.owner();
                 return Ok(Value::U32(self.state.scene.create(owner, kind).0));
@@ -312,7 +545,12 @@ impl AliCall<'_> {
                 scene_out::transform(self.desc(u(a, 0))?)?.translation = t;
             }
             AliFn::SgMaterialColor => {
-                let c = [f(a, 2) as f32, f(a, 3) as f32, f(a, 4) as f32, f(a, 5) as f32];
+                let c = [
+                    f(a, 2) as f32,
+                    f(a, 3) as f32,
+                    f(a, 4) as f32,
+                    f(a, 5) as f32,
+                ];
                 finite(&c.map(f64::from), "a colour")?;
                 let m = scene_out::material(self.desc(u(a, 0))?)?;
                 match u(a, 1) {
@@ -320,7 +558,11 @@ impl AliCall<'_> {
                     1 => m.diffuse = c,
                     2 => m.specular = [c[0], c[1], c[2]],
                     3 => m.emissive = [c[0], c[1], c[2]],
-                    w => return Err(format!("material colour {w} is not one of UM_SG_AMBIENT..UM_SG_EMISSIVE")),
+                    w => {
+                        return Err(format!(
+                            "material colour {w} is not one of UM_SG_AMBIENT..UM_SG_EMISSIVE"
+                        ));
+                    }
                 }
             }
             AliFn::SgMaterialShininess => {
@@ -336,14 +578,20 @@ impl AliCall<'_> {
                 let tex = self.texture(Serial(u64::from(u(a, 1))))?;
                 match self.desc(u(a, 0))? {
                     SgNodeDesc::Texture(t) => *t = (*tex).clone(),
-                    other => return Err(format!("expected a texture node, found a {:?} node", other.kind())),
+                    other => {
+                        return Err(format!(
+                            "expected a texture node, found a {:?} node",
+                            other.kind()
+                        ));
+                    }
                 }
             }
             AliFn::SgAddVertex => {
                 let v: Vec<f64> = (1..9).map(|i| f(a, i)).collect();
                 finite(&v, "vertex attributes")?;
                 let p = scene_out::primitives(self.desc(u(a, 0))?)?;
-                let index = u32::try_from(p.positions.len()).map_err(|_| "too many vertices".to_string())?;
+                let index = u32::try_from(p.positions.len())
+                    .map_err(|_| "too many vertices".to_string())?;
                 p.positions.push([v[0] as f32, v[1] as f32, v[2] as f32]);
                 p.normals.push([v[3] as f32, v[4] as f32, v[5] as f32]);
                 p.uvs.push([v[6] as f32, v[7] as f32]);
@@ -354,7 +602,9 @@ impl AliCall<'_> {
                 let p = scene_out::primitives(self.desc(u(a, 0))?)?;
                 let n = p.positions.len();
                 if let Some(bad) = tri.iter().find(|&&i| i as usize >= n) {
-                    return Err(format!("vertex index {bad} out of range (the node has {n} vertices)"));
+                    return Err(format!(
+                        "vertex index {bad} out of range (the node has {n} vertices)"
+                    ));
                 }
                 p.indices.extend_from_slice(&tri);
             }
@@ -363,20 +613,36 @@ impl AliCall<'_> {
                 finite(&color.map(f64::from), "a colour")?;
                 match self.desc(u(a, 0))? {
                     SgNodeDesc::Light(l) => *l = LightDesc::Ambient { color },
-                    other => return Err(format!("expected a light node, found a {:?} node", other.kind())),
+                    other => {
+                        return Err(format!(
+                            "expected a light node, found a {:?} node",
+                            other.kind()
+                        ));
+                    }
                 }
             }
             AliFn::SgLightDirectional => {
                 let v: Vec<f32> = (1..7).map(|i| f(a, i) as f32).collect();
-                finite(&v.iter().map(|&x| f64::from(x)).collect::<Vec<_>>(), "the light")?;
+                finite(
+                    &v.iter().map(|&x| f64::from(x)).collect::<Vec<_>>(),
+                    "the light",
+                )?;
                 if v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 {
                     return Err("a directional light needs a non-zero direction".into());
                 }
                 match self.desc(u(a, 0))? {
                     SgNodeDesc::Light(l) => {
-                        *l = LightDesc::Directional { direction: [v[0], v[1], v[2]], color: [v[3], v[4], v[5]] }
+                        *l = LightDesc::Directional {
+                            direction: [v[0], v[1], v[2]],
+                            color: [v[3], v[4], v[5]],
+                        }
                     }
-                    other => return Err(format!("expected a light node, found a {:?} node", other.kind())),
+                    other => {
+                        return Err(format!(
+                            "expected a light node, found a {:?} node",
+                            other.kind()
+                        ));
+                    }
                 }
             }
             AliFn::SgCamera => {
@@ -384,7 +650,9 @@ impl AliCall<'_> {
                 finite(&v, "the camera")?;
                 let fov = v[6] as f32;
                 if !(1.0..=179.0).contains(&fov) {
-                    return Err(format!("camera field of view {fov} is not within 1..179 degrees"));
+                    return Err(format!(
+                        "camera field of view {fov} is not within 1..179 degrees"
+                    ));
                 }
                 let o = self.cellula_origin;
                 let eye = [o[0] + v[0], o[1] + v[1], o[2] + v[2]];
@@ -393,8 +661,20 @@ impl AliCall<'_> {
                     return Err("the camera eye and target coincide".into());
                 }
                 match self.desc(u(a, 0))? {
-                    SgNodeDesc::Camera(c) => *c = CameraDesc { eye, target, fov_y_deg: fov, ..CameraDesc::default() },
-                    other => return Err(format!("expected a camera node, found a {:?} node", other.kind())),
+                    SgNodeDesc::Camera(c) => {
+                        *c = CameraDesc {
+                            eye,
+                            target,
+                            fov_y_deg: fov,
+                            ..CameraDesc::default()
+                        }
+                    }
+                    other => {
+                        return Err(format!(
+                            "expected a camera node, found a {:?} node",
+                            other.kind()
+                        ));
+                    }
                 }
             }
             AliFn::SgInitialize => {
@@ -423,7 +703,12 @@ impl psaltria::Host for AliCall<'_> {
             .bindings
             .get(import)
             .ok_or_else(|| psaltria::HostError(format!("import {import} is not bound")))?;
-        let name = ALI_FUNCTIONS.iter().find(|s| s.function == function).map(|s| s.name).unwrap_or("ALI");
-        self.dispatch(function, args).map_err(|e| psaltria::HostError(format!("{name}: {e}")))
+        let name = ALI_FUNCTIONS
+            .iter()
+            .find(|s| s.function == function)
+            .map(|s| s.name)
+            .unwrap_or("ALI");
+        self.dispatch(function, args)
+            .map_err(|e| psaltria::HostError(format!("{name}: {e}")))
     }
 }

@@ -51,7 +51,10 @@ pub struct Channel {
 
 impl Channel {
     pub fn load(dir: &Path) -> Result<Channel, NucleusError> {
-        let err = |message: String| NucleusError::Channel { path: dir.display().to_string(), message };
+        let err = |message: String| NucleusError::Channel {
+            path: dir.display().to_string(),
+            message,
+        };
         if !dir.is_dir() {
             return Err(err("no such channel folder".into()));
         }
@@ -61,10 +64,17 @@ impl Channel {
         let config: ChannelConfig =
             toml::from_str(&text).map_err(|e| err(format!("channel.toml: {e}")))?;
         if !(config.fps.is_finite() && config.fps > 0.0) {
-            return Err(err(format!("channel.toml: fps must be a positive number, not {}", config.fps)));
+            return Err(err(format!(
+                "channel.toml: fps must be a positive number, not {}",
+                config.fps
+            )));
         }
-        if config.width == 0 || config.height == 0 || config.width > 16384 || config.height > 16384 {
-            return Err(err(format!("channel.toml: image size {}x{} is out of range", config.width, config.height)));
+        if config.width == 0 || config.height == 0 || config.width > 16384 || config.height > 16384
+        {
+            return Err(err(format!(
+                "channel.toml: image size {}x{} is out of range",
+                config.width, config.height
+            )));
         }
         let mut dirs: Vec<PathBuf> = std::fs::read_dir(dir)
             .map_err(|e| err(format!("cannot list: {e}")))?
@@ -77,6 +87,10 @@ impl Channel {
             tabularium.add_legion(Legion::load_dir(&d)?)?;
         }
         tabularium.by_name(&config.root)?;
-        Ok(Channel { dir: dir.to_path_buf(), config, tabularium })
+        Ok(Channel {
+            dir: dir.to_path_buf(),
+            config,
+            tabularium,
+        })
     }
 }

@@ -9,15 +9,33 @@ pub enum NucleusError {
     #[error(transparent)]
     Legion(#[from] tabularium::LegionError),
     #[error("tabula {name} ({serial}) does not compile:\n{errors}")]
-    Compile { serial: Serial, name: String, errors: psaltria::CompileErrors },
+    Compile {
+        serial: Serial,
+        name: String,
+        errors: psaltria::CompileErrors,
+    },
     #[error("tabula {name} ({serial}) has no Carmina code to run")]
     NotProcedural { serial: Serial, name: String },
     #[error("tabula {name} ({serial}) declares `{function}`, which is not an ALI host function")]
-    UnknownHostFunction { serial: Serial, name: String, function: String },
-    #[error("tabula {name} ({serial}): ALI function `{function}` is declared with the wrong signature; include \"ali.h\" instead of declaring it")]
-    HostSignature { serial: Serial, name: String, function: String },
+    UnknownHostFunction {
+        serial: Serial,
+        name: String,
+        function: String,
+    },
+    #[error(
+        "tabula {name} ({serial}): ALI function `{function}` is declared with the wrong signature; include \"ali.h\" instead of declaring it"
+    )]
+    HostSignature {
+        serial: Serial,
+        name: String,
+        function: String,
+    },
     #[error("tabula {name} ({serial}) stopped: {trap}")]
-    Trap { serial: Serial, name: String, trap: psaltria::Trap },
+    Trap {
+        serial: Serial,
+        name: String,
+        trap: psaltria::Trap,
+    },
     #[error("no tabula with serial {0} in the Tabularium")]
     UnknownSerial(Serial),
     #[error("too many tabula instances (limit {limit})")]

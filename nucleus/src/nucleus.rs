@@ -10,8 +10,8 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use ermes::{
-    Address, Bus, Envelope, InstanceId, Message, NodeId, SgMessage, SgNodeDesc, SgNodeKind, Subsystem, Tick,
-    Transform,
+    Address, Bus, Envelope, InstanceId, Message, NodeId, SgMessage, SgNodeDesc, SgNodeKind,
+    Subsystem, Tick, Transform,
 };
 use psaltria::{CompileOptions, IncludeResolver, Program, Value};
 use tabularium::{Serial, Tabularium};
@@ -31,7 +31,11 @@ pub struct NucleusLimits {
 
 impl Default for NucleusLimits {
     fn default() -> Self {
-        NucleusLimits { vm: psaltria::Limits::default(), max_instances: 100_000, bus_capacity: 1 << 20 }
+        NucleusLimits {
+            vm: psaltria::Limits::default(),
+            max_instances: 100_000,
+            bus_capacity: 1 << 20,
+        }
     }
 }
 
@@ -66,7 +70,9 @@ impl IncludeResolver for Resolver<'_> {
         if name == "ali.h" {
             return Some(("<nucleus>/ali.h".into(), self.ali.to_string()));
         }
-        self.tabularium.header(name).map(|h| (format!("<tabularium>/{name}"), h))
+        self.tabularium
+            .header(name)
+            .map(|h| (format!("<tabularium>/{name}"), h))
     }
 }
 
@@ -107,26 +113,62 @@ impl Nucleus {
     /// Compiles (once) the Procedural portion of tabula `serial` and binds its ALI imports.
     fn compiled(&mut self, serial: Serial) -> Result<&Compiled, NucleusError> {
         if !self.programs.contains_key(&serial) {
-            let tabula = self.tabularium.get(serial).ok_or(NucleusError::UnknownSerial(serial))?;
+            let tabula = self
+                .tabularium
+                .get(serial)
+                .ok_or(NucleusError::UnknownSerial(serial))?;
             let name = tabula.qualified_name();
-            let (path, source) = tabula
-                .procedural
-                .as_ref()
-                .ok_or_else(|| NucleusError::NotProcedural { serial, name: name.clone() })?;
-            let resolver = Resolver { tabularium: &self.tabularium, ali: &self.ali_header };
-            let options = CompileOptions { limits: self.limits.vm.clone(), resolver: &resolver, defines: Vec::new() };
-            let program = psaltria::compile(path, source, &options)
-                .map_err(|errors| NucleusError::Compile { serial, name: name.clone(), errors })?;
-            let bindings = ali::bind_imports(program.imports()).map_err(|(function, bad_sig)| {
-                if bad_sig {
-                    NucleusError::HostSignature { serial, name: name.clone(), function }
-                } else {
-                    NucleusError::UnknownHostFunction { serial, name: name.clone(), function }
+            let (path, source) =
+                tabula
+                    .procedural
+                    .as_ref()
+                    .ok_or_else(|| NucleusError::NotProcedural {
+                        serial,
+                        name: name.clone(),
+                    })?;
+            let resolver = Resolver {
+                tabularium: &self.tabularium,
+                ali: &self.ali_header,
+            };
+            let options = CompileOptions {
+                limits: self.limits.vm.clone(),
+                resolver: &resolver,
+                defines: Vec::new(),
+            };
+            let program = psaltria::compile(path, source, &options).map_err(|errors| {
+                NucleusError::Compile {
+                    serial,
+                    name: name.clone(),
+                    errors,
                 }
             })?;
-            self.programs.insert(serial, Compiled { program: Arc::new(program), bindings: Arc::new(bindings) });
+            let bindings =
+                ali::bind_imports(program.imports()).map_err(|(function, bad_sig)| {
+                    if bad_sig {
+                        NucleusError::HostSignature {
+                            serial,
+                            name: name.clone(),
+                            function,
+                        }
+                    } else {
+                        NucleusError::UnknownHostFunction {
+                            serial,
+                            name: name.clone(),
+                            function,
+                        }
+                    }
+                })?;
+            self.programs.insert(
+                serial,
+                Compiled {
+                    program: Arc::new(program),
+                    bindings: Arc::new(bindings),
+                },
+            );
         }
-        self.programs.get(&serial).ok_or(NucleusError::UnknownSerial(serial))
+        self.programs
+            .get(&serial)
+            .ok_or(NucleusError::UnknownSerial(serial))
     }
 
     /// Instances the root tabula in the root cellula and runs every constructor this causes.
@@ -146,13 +188,25 @@ impl Nucleus {
 
     fn spawn(&mut self, spawn: ali::Spawn) -> Result<(), NucleusError> {
         if self.instances.len() >= self.limits.max_instances {
-            return Err(NucleusError::TooManyInstances { limit: self.limits.max_instances });
+            return Err(NucleusError::TooManyInstances {
+                limit: self.limits.max_instances,
+            });
         }
         let compiled = self.compiled(spawn.serial)?;
         let (program, bindings) = (compiled.program.clone(), compiled.bindings.clone());
-        let name = self.tabularium.get(spawn.serial).map(|t| t.qualified_name()).unwrap_or_default();
-        let vm = psaltria::Instance::new(program.clone(), self.limits.vm.clone())
-            .map_err(|trap| NucleusError::Trap { serial: spawn.serial, name: name.clone(), trap })?;
+        let name = self
+            .tabularium
+            .get(spawn.serial)
+            .map(|t| t.qualified_name())
+            .unwrap_or_default();
+        let vm =
+            psaltria::Instance::new(program.clone(), self.limits.vm.clone()).map_err(|trap| {
+                NucleusError::Trap {
+                    serial: spawn.serial,
+                    name: name.clone(),
+                    trap,
+                }
+            })?;
         let (parent_group, parent_origin) = match self.instances.get(spawn.parent) {
             Some(p) => (p.cellula_group, p.cellula_origin),
             None => (NodeId::ROOT, [0.0; 3]),
@@ -174,7 +228,11 @@ impl Nucleus {
             bindings,
             params: spawn.params,
             cellula_group: group,
-            cellula_origin: [parent_origin[0] + t[0], parent_origin[1] + t[1], parent_origin[2] + t[2]],
+            cellula_origin: [
+                parent_origin[0] + t[0],
+                parent_origin[1] + t[1],
+                parent_origin[2] + t[2],
+            ],
             has_tick: program.has_function("_tick_"),
         });
         let index = self.instances.len() - 1;
@@ -214,7 +272,11 @@ impl Nucleus {
         // Parameters set but not consumed by an instancing call do not leak into the next tabula.
         let result = inst.vm.call(&mut call, function, args);
         self.state.pending_params.clear();
-        result.map_err(|trap| NucleusError::Trap { serial: inst.serial, name: inst.name.clone(), trap })
+        result.map_err(|trap| NucleusError::Trap {
+            serial: inst.serial,
+            name: inst.name.clone(),
+            trap,
+        })
     }
 
     /// Posts the scene-graph messages produced so far to Specus.
@@ -231,7 +293,8 @@ impl Nucleus {
             if self.instances[index].has_tick {
                 let id = self.instances[index].id;
                 self.bus.register(Address::Tabula(id));
-                self.bus.post(NUCLEUS, Address::Tabula(id), Message::Tick(tick))?;
+                self.bus
+                    .post(NUCLEUS, Address::Tabula(id), Message::Tick(tick))?;
                 while let Some(env) = self.bus.recv(Address::Tabula(id)) {
                     if let Message::Tick(t) = env.body {
                         self.run(index, "_tick_", &[Value::F64(t.time_s)])?;
@@ -249,7 +312,10 @@ impl Nucleus {
 
     /// Total Carmina instructions executed by every instance so far.
     pub fn instructions_executed(&self) -> u64 {
-        self.instances.iter().map(|i| i.vm.instructions_executed()).sum()
+        self.instances
+            .iter()
+            .map(|i| i.vm.instructions_executed())
+            .sum()
     }
 
     pub fn instance_count(&self) -> usize {

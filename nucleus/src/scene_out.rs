@@ -8,8 +8,8 @@
 use std::collections::BTreeMap;
 
 use ermes::{
-    ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc, SgNodeKind,
-    TextureDesc, Transform,
+    ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc,
+    SgNodeKind, TextureDesc, Transform,
 };
 
 /// Who owns a node: the tabula instance (by index) that created it, or the Nucleus itself.
@@ -35,8 +35,12 @@ pub struct SceneOut {
 
 fn empty_desc(kind: SgNodeKind) -> SgNodeDesc {
     match kind {
-        SgNodeKind::Group => SgNodeDesc::Group { transform: Transform::IDENTITY },
-        SgNodeKind::Mesh => SgNodeDesc::Mesh { transform: Transform::IDENTITY },
+        SgNodeKind::Group => SgNodeDesc::Group {
+            transform: Transform::IDENTITY,
+        },
+        SgNodeKind::Mesh => SgNodeDesc::Mesh {
+            transform: Transform::IDENTITY,
+        },
         SgNodeKind::Material => SgNodeDesc::Material(MaterialDesc::default()),
         SgNodeKind::Primitives => SgNodeDesc::Primitives(PrimitivesDesc::default()),
         SgNodeKind::Texture => SgNodeDesc::Texture(TextureDesc::default()),
@@ -47,14 +51,23 @@ fn empty_desc(kind: SgNodeKind) -> SgNodeDesc {
 
 impl SceneOut {
     pub fn new() -> Self {
-        SceneOut { next_id: 1, ..Default::default() }
+        SceneOut {
+            next_id: 1,
+            ..Default::default()
+        }
     }
 
     /// Creates a node and sends `CreateSgNode`.
     pub fn create(&mut self, owner: Owner, kind: SgNodeKind) -> NodeId {
         let id = NodeId(self.next_id);
         self.next_id += 1;
-        self.nodes.insert(id, PendingNode { owner, desc: empty_desc(kind) });
+        self.nodes.insert(
+            id,
+            PendingNode {
+                owner,
+                desc: empty_desc(kind),
+            },
+        );
         self.out.push(SgMessage::CreateSgNode { id, kind });
         id
     }
@@ -84,15 +97,19 @@ impl SceneOut {
     pub fn attach(&mut self, owner: Owner, child: NodeId, parent: NodeId) -> Result<(), String> {
         self.desc_mut(owner, child)?;
         if parent != NodeId::ROOT && self.owner(parent) != Some(owner) {
-            return Err(format!("cannot attach {child} to {parent}: the parent is not the tabula's own node"));
+            return Err(format!(
+                "cannot attach {child} to {parent}: the parent is not the tabula's own node"
+            ));
         }
-        self.out.push(SgMessage::AttachSgNodeToSgNode { child, parent });
+        self.out
+            .push(SgMessage::AttachSgNodeToSgNode { child, parent });
         Ok(())
     }
 
     /// Attaches on behalf of the Nucleus, to any parent (used for cellula groups).
     pub fn attach_any(&mut self, child: NodeId, parent: NodeId) {
-        self.out.push(SgMessage::AttachSgNodeToSgNode { child, parent });
+        self.out
+            .push(SgMessage::AttachSgNodeToSgNode { child, parent });
     }
 
     /// Takes the messages produced since the last call.
@@ -105,14 +122,20 @@ impl SceneOut {
 pub fn primitives(desc: &mut SgNodeDesc) -> Result<&mut PrimitivesDesc, String> {
     match desc {
         SgNodeDesc::Primitives(p) => Ok(p),
-        other => Err(format!("expected a primitives node, found a {:?} node", other.kind())),
+        other => Err(format!(
+            "expected a primitives node, found a {:?} node",
+            other.kind()
+        )),
     }
 }
 
 pub fn material(desc: &mut SgNodeDesc) -> Result<&mut MaterialDesc, String> {
     match desc {
         SgNodeDesc::Material(m) => Ok(m),
-        other => Err(format!("expected a material node, found a {:?} node", other.kind())),
+        other => Err(format!(
+            "expected a material node, found a {:?} node",
+            other.kind()
+        )),
     }
 }
 
@@ -124,5 +147,6 @@ pub fn transform(desc: &mut SgNodeDesc) -> Result<&mut Transform, String> {
 }
 
 pub fn apply_mode(index: u32) -> Result<ApplyMode, String> {
-    ApplyMode::from_index(i64::from(index)).ok_or_else(|| format!("apply mode {index} is not 0..=4"))
+    ApplyMode::from_index(i64::from(index))
+        .ok_or_else(|| format!("apply mode {index} is not 0..=4"))
 }

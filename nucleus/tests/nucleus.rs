@@ -11,7 +11,11 @@ fn channel(name: &str, files: &[(&str, &str)]) -> Channel {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("nucleus-{name}"));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("lib")).expect("mkdir");
-    std::fs::write(dir.join("channel.toml"), "number = 9\ntitle = \"test\"\nroot = \"lib/Root\"\n").expect("write");
+    std::fs::write(
+        dir.join("channel.toml"),
+        "number = 9\ntitle = \"test\"\nroot = \"lib/Root\"\n",
+    )
+    .expect("write");
     for (file, text) in files {
         std::fs::write(dir.join("lib").join(file), text).expect("write");
     }
@@ -65,20 +69,32 @@ void _new_() {
     let groups: Vec<NodeId> = msgs
         .iter()
         .filter_map(|m| match m {
-            SgMessage::CreateSgNode { id, kind: SgNodeKind::Group } => Some(*id),
+            SgMessage::CreateSgNode {
+                id,
+                kind: SgNodeKind::Group,
+            } => Some(*id),
             _ => None,
         })
         .collect();
     assert_eq!(groups.len(), 4);
-    assert!(msgs.contains(&SgMessage::AttachSgNodeToSgNode { child: groups[0], parent: NodeId::ROOT }));
+    assert!(msgs.contains(&SgMessage::AttachSgNodeToSgNode {
+        child: groups[0],
+        parent: NodeId::ROOT
+    }));
     for g in &groups[1..] {
-        assert!(msgs.contains(&SgMessage::AttachSgNodeToSgNode { child: *g, parent: groups[0] }));
+        assert!(msgs.contains(&SgMessage::AttachSgNodeToSgNode {
+            child: *g,
+            parent: groups[0]
+        }));
     }
     // Children got their own parameter (x = 10 * i) and their cellula translation (i, 0, 0).
     let mesh_x: Vec<f64> = msgs
         .iter()
         .filter_map(|m| match m {
-            SgMessage::SetSgNode { desc: SgNodeDesc::Mesh { transform }, .. } => Some(transform.translation[0]),
+            SgMessage::SetSgNode {
+                desc: SgNodeDesc::Mesh { transform },
+                ..
+            } => Some(transform.translation[0]),
             _ => None,
         })
         .collect();
@@ -86,7 +102,10 @@ void _new_() {
     let group_x: Vec<f64> = msgs
         .iter()
         .filter_map(|m| match m {
-            SgMessage::SetSgNode { desc: SgNodeDesc::Group { transform }, .. } => Some(transform.translation[0]),
+            SgMessage::SetSgNode {
+                desc: SgNodeDesc::Group { transform },
+                ..
+            } => Some(transform.translation[0]),
             _ => None,
         })
         .collect();
@@ -94,7 +113,11 @@ void _new_() {
     // Every node is created before it is set, set before initialised.
     for (i, m) in msgs.iter().enumerate() {
         if let SgMessage::InitializeSgNode { id } = m {
-            assert!(msgs[..i].iter().any(|p| matches!(p, SgMessage::SetSgNode { id: s, .. } if s == id)));
+            assert!(
+                msgs[..i]
+                    .iter()
+                    .any(|p| matches!(p, SgMessage::SetSgNode { id: s, .. } if s == id))
+            );
         }
     }
 }
@@ -105,12 +128,23 @@ fn tabulae_without_tick_handlers_execute_nothing_on_ticks() {
     let before = n.instructions_executed();
     assert!(before > 0);
     for frame in 0..10 {
-        n.tick(Tick { frame, time_s: frame as f64 }).expect("tick");
+        n.tick(Tick {
+            frame,
+            time_s: frame as f64,
+        })
+        .expect("tick");
     }
     assert_eq!(n.instructions_executed(), before);
     sg(&mut n);
-    n.tick(Tick { frame: 10, time_s: 10.0 }).expect("tick");
-    assert!(sg(&mut n).is_empty(), "an idle tick produced scene messages");
+    n.tick(Tick {
+        frame: 10,
+        time_s: 10.0,
+    })
+    .expect("tick");
+    assert!(
+        sg(&mut n).is_empty(),
+        "an idle tick produced scene messages"
+    );
 }
 
 #[test]
@@ -123,12 +157,23 @@ void _tick_(f64 t) { ticks++; ALI_SgCamera(cam, t, -5, 2, 0, 0, 0, 40 + ticks); 
 "#;
     let mut n = start(channel("tick", &[("Root.c", root)])).expect("start");
     sg(&mut n);
-    n.tick(Tick { frame: 0, time_s: 1.5 }).expect("tick");
-    n.tick(Tick { frame: 1, time_s: 2.5 }).expect("tick");
+    n.tick(Tick {
+        frame: 0,
+        time_s: 1.5,
+    })
+    .expect("tick");
+    n.tick(Tick {
+        frame: 1,
+        time_s: 2.5,
+    })
+    .expect("tick");
     let cams: Vec<(f64, f32)> = sg(&mut n)
         .into_iter()
         .filter_map(|m| match m {
-            SgMessage::SetSgNode { desc: SgNodeDesc::Camera(c), .. } => Some((c.eye[0], c.fov_y_deg)),
+            SgMessage::SetSgNode {
+                desc: SgNodeDesc::Camera(c),
+                ..
+            } => Some((c.eye[0], c.fov_y_deg)),
             _ => None,
         })
         .collect();
@@ -139,12 +184,30 @@ void _tick_(f64 t) { ticks++; ALI_SgCamera(cam, t, -5, 2, 0, 0, 0, 40 + ticks); 
 fn misuse_of_ali_stops_the_tabula_with_a_clear_error() {
     let cases = [
         ("ALI_SgCreateNode(99);", "node kind 99"),
-        ("ALI_SgAddTriangle(ALI_SgCreateNode(UM_SG_PRIMITIVES), 0, 1, 2);", "vertex index 0 out of range"),
-        ("ALI_SgMaterialColor(ALI_SgCreateNode(UM_SG_MESH), 1, 1, 1, 1, 1);", "expected a material node"),
-        ("ALI_SgAttach(12345, UM_SG_ROOT);", "node#12345 does not exist"),
-        ("ALI_InstanceTranslatedCellula(77, false, 0, 0, 0);", "no tabula with serial #77"),
-        ("ALI_SgCamera(ALI_SgCreateNode(UM_SG_CAMERA), 0, 0, 0, 0, 0, 0, 50);", "eye and target coincide"),
-        ("ALI_SgSetTranslation(ALI_SgCreateNode(UM_SG_MESH), 0.0 / 0.0, 0, 0);", "must be finite"),
+        (
+            "ALI_SgAddTriangle(ALI_SgCreateNode(UM_SG_PRIMITIVES), 0, 1, 2);",
+            "vertex index 0 out of range",
+        ),
+        (
+            "ALI_SgMaterialColor(ALI_SgCreateNode(UM_SG_MESH), 1, 1, 1, 1, 1);",
+            "expected a material node",
+        ),
+        (
+            "ALI_SgAttach(12345, UM_SG_ROOT);",
+            "node#12345 does not exist",
+        ),
+        (
+            "ALI_InstanceTranslatedCellula(77, false, 0, 0, 0);",
+            "no tabula with serial #77",
+        ),
+        (
+            "ALI_SgCamera(ALI_SgCreateNode(UM_SG_CAMERA), 0, 0, 0, 0, 0, 0, 50);",
+            "eye and target coincide",
+        ),
+        (
+            "ALI_SgSetTranslation(ALI_SgCreateNode(UM_SG_MESH), 0.0 / 0.0, 0, 0);",
+            "must be finite",
+        ),
     ];
     for (i, (body, expect)) in cases.iter().enumerate() {
         let src = format!("#include \"ali.h\"\nvoid _new_() {{\n    {body}\n}}\n");
@@ -160,7 +223,11 @@ fn misuse_of_ali_stops_the_tabula_with_a_clear_error() {
 fn undeclared_host_functions_and_wrong_signatures_are_refused() {
     let src = "void ALI_Teleport(int x);\nvoid _new_() { ALI_Teleport(1); }\n";
     let err = start(channel("unknown-host", &[("Root.c", src)])).expect_err("unknown");
-    assert!(err.to_string().contains("`ALI_Teleport`, which is not an ALI host function"), "{err}");
+    assert!(
+        err.to_string()
+            .contains("`ALI_Teleport`, which is not an ALI host function"),
+        "{err}"
+    );
     let src = "void ALI_SgAttach(int a);\nvoid _new_() { ALI_SgAttach(1); }\n";
     let err = start(channel("bad-sig", &[("Root.c", src)])).expect_err("signature");
     assert!(err.to_string().contains("wrong signature"), "{err}");
@@ -179,8 +246,12 @@ void _new_() {
 }
 "#;
     let thief = "#include \"ali.h\"\nvoid _new_() {\n  ALI_SgSetTranslation(ALI_GetTabulaParamInt(UM_VB_MESS_TEXTURE), 1, 2, 3);\n}\n";
-    let err = start(channel("thief", &[("Root.c", root), ("Thief.c", thief)])).expect_err("must refuse");
-    assert!(err.to_string().contains("belongs to another tabula"), "{err}");
+    let err =
+        start(channel("thief", &[("Root.c", root), ("Thief.c", thief)])).expect_err("must refuse");
+    assert!(
+        err.to_string().contains("belongs to another tabula"),
+        "{err}"
+    );
     assert!(err.to_string().contains("lib/Thief"), "{err}");
 }
 

@@ -1,1 +1,136 @@
-//! Psaltria: the Carmina C compiler and its metered, sandboxed register virtual machine
+//! Psaltria: the Carmina C compiler and its metered, sandboxed register virtual machine.
+//!
+//! Carmina C is a language close to ANSI C 1989 in which Ultraport tabulae are
+//! written. [`compile`] turns source into a [`Program`]; an [`Instance`] runs it
+//! with its own bounds-checked linear memory, calling back into the embedder
+//! through [`Host`] for every function that was declared but never defined
+//! (see [`Program::imports`]). Every resource is bounded by [`Limits`].
+//!
+//! Pipeline: `front::lexer` → `front::preprocess` → `front::parser` (AST) →
+//! `front::check` (types, conversions) → `compiler` (register IR) → `vm::exec`.
+
+pub mod compiler;
+mod error;
+pub mod front;
+mod instance;
+mod limits;
+mod program;
+mod value;
+pub mod vm;
+
+pub use error::{CompileErrors, Diagnostic, HostError, Trap, TrapKind};
+pub use instance::{Instance, NoHost};
+pub use limits::Limits;
+pub use program::{Import, Program};
+pub use value::{ValType, Value};
+
+/// Supplies the text of `#include`d files.
+pub trait IncludeResolver {
+    /// `system` = angle-bracket include. Returns (display path, source text).
+    fn resolve(&self, name: &str, system: bool, including_file: &str) -> Option<(String, String)>;
+}
+
+/// A resolver that knows no files (only psaltria's built-in headers are available).
+#[derive(Debug, Default, Clone, Copy)]
+pub struct NoIncludes;
+
+impl IncludeResolver for NoIncludes {
+    fn resolve(&self, _: &str, _: bool, _: &str) -> Option<(String, String)> {
+        None
+    }
+}
+
+/// Options of one compilation.
+pub struct CompileOptions<'a> {
+    /// Budgets.
+    pub limits: Limits,
+    /// Where `#include` files come from (built-in headers are the fallback).
+    pub resolver: &'a dyn IncludeResolver,
+    /// Predefined object-like macros (name, replacement text).
+    pub defines: Vec<(String, String)>,
+}
+
+impl std::fmt::Debug for CompileOptions<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CompileOptions")
+            .field("limits", &self.limits)
+            .field("defines", &self.defines)
+            .finish()
+    }
+}
+
+impl Default for CompileOptions<'static> {
+    fn default() -> Self {
+        CompileOptions {
+            limits: Limits::default(),
+            resolver: &NoIncludes,
+            defines: Vec::new(),
+        }
+    }
+}
+
+/// A function the embedder provides, called by import index.
+pub trait Host {
+    /// Calls import `import` (index into [`Program::imports`]) with converted arguments.
+    fn call(&mut self, import: usize, args: &[Value]) -> Result<Value, HostError>;
+}
+
+/// Compiles one translation unit. Returns every error found.
+pub fn compile(
+    file_name: &str,
+    source: &str,
+    options: &CompileOptions<'_>,
+) -> Result<Program, CompileErrors> {
+    let limits = &options.limits;
+    let mut diags = front::source::Diags::default();
+    diags.max = limits.max_errors;
+    let toks = front::preprocess::Preprocessor::new(
+        &mut diags,
+        options.resolver,
+        limits,
+        &options.defines,
+    )
+    .run(file_name, source);
+    if diags.full() {
+        return Err(diags.into_errors());
+    }
+    let unit = front::parser::Parser::new(toks, &mut diags, limits.max_nesting).unit();
+    let tunit = front::check::Checker::new(&mut diags, unit.types.clone(), limits.memory_bytes)
+        .check(&unit.items);
+    if diags.has_errors() {
+        return Err(diags.into_errors());
+    }
+    match compiler::compile_unit(
+        tunit,
+        &unit.types,
+        &mut diags,
+        limits.max_function_registers,
+    ) {
+        Some(p) => Ok(p),
+        None => Err(diags.into_errors()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(src: &str) -> Value {
+        let p = compile("t.c", src, &CompileOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+        let mut i = Instance::new(std::sync::Arc::new(p), Limits::default())
+            .unwrap_or_else(|e| panic!("{e}"));
+        i.call(&mut NoHost, "main", &[])
+            .unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    #[test]
+    fn smoke() {
+        assert_eq!(run("int main() { return 40 + 2; }"), Value::I32(42));
+    }
+
+    #[test]
+    fn program_is_send_sync() {
+        fn f<T: Send + Sync + Clone>() {}
+        f::<Program>();
+    }
+}

@@ -16,15 +16,26 @@ use crate::tabula::{DataItem, Tabula};
 #[derive(Debug, thiserror::Error)]
 pub enum LegionError {
     #[error("{path}: cannot read: {source}")]
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     #[error("{path}: the legion name `{name}` is not a C identifier")]
     BadLegionName { path: PathBuf, name: String },
     #[error("{path}: the tabula name `{name}` is not a C identifier")]
     BadTabulaName { path: PathBuf, name: String },
     #[error("{path}: a tabula has at most one Carmina source; `{name}` already has {first}")]
-    TwoSources { path: PathBuf, name: String, first: String },
+    TwoSources {
+        path: PathBuf,
+        name: String,
+        first: String,
+    },
     #[error("serial collision: {a} and {b} both hash to {serial}; rename one of them")]
-    SerialCollision { a: String, b: String, serial: Serial },
+    SerialCollision {
+        a: String,
+        b: String,
+        serial: Serial,
+    },
     #[error("legion `{0}` is loaded twice")]
     DuplicateLegion(String),
     #[error("no tabula `{0}` in the Tabularium")]
@@ -61,15 +72,24 @@ pub fn serial_for(legion: &str, name: &str) -> Serial {
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> LegionError + '_ {
-    move |source| LegionError::Io { path: path.to_path_buf(), source }
+    move |source| LegionError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
 }
 
 impl Legion {
     /// Loads the legion in folder `dir`; the legion is named after the folder.
     pub fn load_dir(dir: &Path) -> Result<Legion, LegionError> {
-        let name = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = dir
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         if !is_identifier(&name) {
-            return Err(LegionError::BadLegionName { path: dir.to_path_buf(), name });
+            return Err(LegionError::BadLegionName {
+                path: dir.to_path_buf(),
+                name,
+            });
         }
         let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
             .map_err(io(dir))?
@@ -78,12 +98,20 @@ impl Legion {
         entries.sort();
         let mut by_name: BTreeMap<String, Tabula> = BTreeMap::new();
         for path in entries.into_iter().filter(|p| p.is_file()) {
-            let file_name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            let file_name = path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
             if file_name.starts_with('.') {
                 continue;
             }
-            let stem = path.file_stem().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-            let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+            let stem = path
+                .file_stem()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            let ext = path
+                .extension()
+                .map(|e| e.to_string_lossy().to_ascii_lowercase());
             if !is_identifier(&stem) {
                 return Err(LegionError::BadTabulaName { path, name: stem });
             }
@@ -97,7 +125,11 @@ impl Legion {
             let bytes = std::fs::read(&path).map_err(io(&path))?;
             if ext.as_deref() == Some("c") {
                 if let Some((first, _)) = &tabula.procedural {
-                    return Err(LegionError::TwoSources { path: path.clone(), name: stem, first: first.clone() });
+                    return Err(LegionError::TwoSources {
+                        path: path.clone(),
+                        name: stem,
+                        first: first.clone(),
+                    });
                 }
                 let source = String::from_utf8(bytes).map_err(|e| LegionError::Io {
                     path: path.clone(),
@@ -105,10 +137,19 @@ impl Legion {
                 })?;
                 tabula.procedural = Some((path.display().to_string(), source));
             } else {
-                tabula.data.insert(file_name.clone(), DataItem { name: file_name, bytes });
+                tabula.data.insert(
+                    file_name.clone(),
+                    DataItem {
+                        name: file_name,
+                        bytes,
+                    },
+                );
             }
         }
-        Ok(Legion { name, tabulae: by_name.into_values().collect() })
+        Ok(Legion {
+            name,
+            tabulae: by_name.into_values().collect(),
+        })
     }
 
     /// The generated header of serial constants, `<legion>.h`.
@@ -152,7 +193,11 @@ impl Tabularium {
                 (None, None) => None,
             };
             if let Some(b) = clash {
-                return Err(LegionError::SerialCollision { a: t.qualified_name(), b, serial: t.serial });
+                return Err(LegionError::SerialCollision {
+                    a: t.qualified_name(),
+                    b,
+                    serial: t.serial,
+                });
             }
             added.insert(t.serial, (li, ti));
         }
@@ -184,7 +229,10 @@ impl Tabularium {
     /// The header of a legion by its file name (`<legion>.h`), for `#include`.
     pub fn header(&self, file_name: &str) -> Option<String> {
         let stem = file_name.strip_suffix(".h")?;
-        self.legions.iter().find(|l| l.name == stem).map(Legion::header)
+        self.legions
+            .iter()
+            .find(|l| l.name == stem)
+            .map(Legion::header)
     }
 }
 
@@ -194,7 +242,9 @@ mod tests {
 
     #[test]
     fn loads_a_legion_folder_and_writes_its_header() {
-        let dir = std::env::temp_dir().join(format!("legion-test-{}", std::process::id())).join("demo_lib");
+        let dir = std::env::temp_dir()
+            .join(format!("legion-test-{}", std::process::id()))
+            .join("demo_lib");
         std::fs::create_dir_all(&dir).expect("mkdir");
         std::fs::write(dir.join("Box.c"), "void _new_() {}").expect("write");
         std::fs::write(dir.join("Box.png"), [1u8, 2, 3]).expect("write");
@@ -206,12 +256,21 @@ mod tests {
         assert!(boxt.procedural.is_some());
         assert_eq!(boxt.data.len(), 1);
         let header = legion.header();
-        assert!(header.contains(&format!("#define UM_TAB_demo_lib_Box {}u", boxt.serial.0)), "{header}");
+        assert!(
+            header.contains(&format!("#define UM_TAB_demo_lib_Box {}u", boxt.serial.0)),
+            "{header}"
+        );
         let mut tab = Tabularium::new();
         tab.add_legion(legion.clone()).expect("add");
         assert_eq!(tab.get(boxt.serial).map(|t| t.name.as_str()), Some("Box"));
-        assert_eq!(tab.by_name("demo_lib/Grid").map(|t| t.name.as_str()).ok(), Some("Grid"));
-        assert!(matches!(tab.add_legion(legion), Err(LegionError::DuplicateLegion(_))));
+        assert_eq!(
+            tab.by_name("demo_lib/Grid").map(|t| t.name.as_str()).ok(),
+            Some("Grid")
+        );
+        assert!(matches!(
+            tab.add_legion(legion),
+            Err(LegionError::DuplicateLegion(_))
+        ));
         std::fs::write(dir.join("bad-name.png"), [0u8]).expect("write");
         let err = Legion::load_dir(&dir).expect_err("bad name");
         assert!(err.to_string().contains("bad-name"), "{err}");

@@ -49,7 +49,14 @@ mod tests {
 
     #[test]
     fn varint_round_trip_and_growth() {
-        for (v, len) in [(0u64, 1usize), (127, 1), (128, 2), (16_383, 2), (16_384, 3), (u64::MAX, 10)] {
+        for (v, len) in [
+            (0u64, 1usize),
+            (127, 1),
+            (128, 2),
+            (16_383, 2),
+            (16_384, 3),
+            (u64::MAX, 10),
+        ] {
             let mut buf = Vec::new();
             Serial(v).encode(&mut buf);
             assert_eq!(buf.len(), len, "{v}");

@@ -30,16 +30,35 @@ fn rgb(rgba: &image::RgbaImage) -> nv_flip::FlipImageRgb8 {
 }
 
 /// FLIP statistics of `test` against `reference` (same size), and the error map.
-pub fn flip_stats(reference: &image::RgbaImage, test: &image::RgbaImage) -> (FlipStats, nv_flip::FlipImageFloat) {
-    assert_eq!(reference.dimensions(), test.dimensions(), "image sizes differ");
-    let map = nv_flip::flip(rgb(reference), rgb(test), nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+pub fn flip_stats(
+    reference: &image::RgbaImage,
+    test: &image::RgbaImage,
+) -> (FlipStats, nv_flip::FlipImageFloat) {
+    assert_eq!(
+        reference.dimensions(),
+        test.dimensions(),
+        "image sizes differ"
+    );
+    let map = nv_flip::flip(
+        rgb(reference),
+        rgb(test),
+        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+    );
     let mut pool = nv_flip::FlipPool::from_image(&map);
-    let stats = FlipStats { mean: pool.mean(), p99: pool.get_percentile(0.99, false), max: pool.max_value() };
+    let stats = FlipStats {
+        mean: pool.mean(),
+        p99: pool.get_percentile(0.99, false),
+        max: pool.max_value(),
+    };
     (stats, map)
 }
 
 /// Compares `actual` with the reference at `reference_path` (see the module doc).
-pub fn check_image(actual: &image::RgbaImage, reference_path: &Path, thresholds: Thresholds) -> Result<FlipStats, String> {
+pub fn check_image(
+    actual: &image::RgbaImage,
+    reference_path: &Path,
+    thresholds: Thresholds,
+) -> Result<FlipStats, String> {
     let stem = reference_path.with_extension("");
     let actual_path = stem.with_file_name(format!("{}-actual.png", file_stem(reference_path)));
     let diff_path = stem.with_file_name(format!("{}-diff.png", file_stem(reference_path)));
@@ -48,7 +67,11 @@ pub fn check_image(actual: &image::RgbaImage, reference_path: &Path, thresholds:
             std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
         }
         actual.save(reference_path).map_err(|e| e.to_string())?;
-        return Ok(FlipStats { mean: 0.0, p99: 0.0, max: 0.0 });
+        return Ok(FlipStats {
+            mean: 0.0,
+            p99: 0.0,
+            max: 0.0,
+        });
     }
     let reference = match image::open(reference_path) {
         Ok(img) => img.to_rgba8(),
@@ -78,7 +101,13 @@ pub fn check_image(actual: &image::RgbaImage, reference_path: &Path, thresholds:
     }
     let _ = actual.save(&actual_path);
     let colours = map.apply_color_lut(&nv_flip::magma_lut());
-    let _ = image::save_buffer(&diff_path, &colours.to_vec(), colours.width(), colours.height(), image::ExtendedColorType::Rgb8);
+    let _ = image::save_buffer(
+        &diff_path,
+        &colours.to_vec(),
+        colours.width(),
+        colours.height(),
+        image::ExtendedColorType::Rgb8,
+    );
     Err(format!(
         "{} differs from its reference: FLIP mean {:.4} (limit {:.4}), p99 {:.4} (limit {:.4}), max {:.4}; see {} and {}",
         reference_path.display(),
@@ -93,7 +122,9 @@ pub fn check_image(actual: &image::RgbaImage, reference_path: &Path, thresholds:
 }
 
 fn file_stem(p: &Path) -> String {
-    p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+    p.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
 
 #[cfg(test)]
@@ -101,7 +132,9 @@ mod tests {
     use super::*;
 
     fn gradient(shift: u8) -> image::RgbaImage {
-        image::RgbaImage::from_fn(64, 48, |x, y| image::Rgba([(x * 4) as u8, (y * 5) as u8, shift, 255]))
+        image::RgbaImage::from_fn(64, 48, |x, y| {
+            image::Rgba([(x * 4) as u8, (y * 5) as u8, shift, 255])
+        })
     }
 
     #[test]
@@ -125,7 +158,10 @@ mod tests {
         std::fs::create_dir_all(&dir).expect("mkdir");
         let reference = dir.join("case.png");
         gradient(0).save(&reference).expect("save");
-        let t = Thresholds { mean: 0.01, p99: 0.1 };
+        let t = Thresholds {
+            mean: 0.01,
+            p99: 0.1,
+        };
         assert!(check_image(&gradient(0), &reference, t).is_ok());
         let err = check_image(&gradient(200), &reference, t).expect_err("must fail");
         assert!(err.contains("FLIP mean"), "{err}");

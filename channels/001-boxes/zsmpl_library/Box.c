@@ -1,6 +1,7 @@
 /*
  * Box: a box standing on its cellula's origin, X by Y by Z metres (parameters UM_VB_MESS_*_DIMENSION),
  * textured with the image tabula UM_VB_MESS_TEXTURE (none when 0) under apply mode UM_VB_MESS_TEST_0.
+ * Its diffuse colour is UM_VB_MESS_COLOR_R/G/B when any is set, else a light grey.
  * The geometry is computed here: 6 faces of 4 vertices, each face with its own normal and UVs.
  */
 #include "ali.h"
@@ -19,6 +20,7 @@ f32 fTexV[4] = { 1, 1, 0, 0 };
 void _new_()
 {
     f64 half[3];
+    f32 r, g, b;
     f32 p[3];
     u32 mesh, material, prims, texture, serial, base, index;
     int face, corner, k;
@@ -50,8 +52,13 @@ void _new_()
     ALI_SgInitialize(prims);
 
     material = ALI_SgCreateNode(UM_SG_MATERIAL);
-    ALI_SgMaterialColor(material, UM_SG_AMBIENT, 0.8, 0.8, 0.8, 1.0);
-    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, 0.85, 0.85, 0.85, 1.0);
+    r = ALI_GetTabulaParamFloat(UM_VB_MESS_COLOR_R);
+    g = ALI_GetTabulaParamFloat(UM_VB_MESS_COLOR_G);
+    b = ALI_GetTabulaParamFloat(UM_VB_MESS_COLOR_B);
+    if (r + g + b <= 0.0)
+        r = g = b = 0.85f;
+    ALI_SgMaterialColor(material, UM_SG_AMBIENT, r, g, b, 1.0);
+    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, r, g, b, 1.0);
     ALI_SgMaterialColor(material, UM_SG_SPECULAR, 0.25, 0.25, 0.25, 1.0);
     ALI_SgMaterialShininess(material, 24.0);
     ALI_SgMaterialApplyMode(material, ALI_GetTabulaParamInt(UM_VB_MESS_TEST_0));

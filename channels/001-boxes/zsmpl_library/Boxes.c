@@ -47,12 +47,12 @@ void _new_()
     u32 sky, sun;
 
     sky = ALI_SgCreateNode(UM_SG_LIGHT);
-    ALI_SgLightAmbient(sky, 0.30, 0.30, 0.34);
+    ALI_SgLightAmbient(sky, 0.22, 0.22, 0.26);
     ALI_SgInitialize(sky);
     ALI_SgAttach(sky, UM_SG_ROOT);
 
     sun = ALI_SgCreateNode(UM_SG_LIGHT);
-    ALI_SgLightDirectional(sun, -0.35, 0.55, -0.76, 0.95, 0.90, 0.80);
+    ALI_SgLightDirectional(sun, -0.35, 0.55, -0.76, 0.80, 0.76, 0.68);
     ALI_SgInitialize(sun);
     ALI_SgAttach(sun, UM_SG_ROOT);
 
@@ -65,6 +65,9 @@ void _new_()
     ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, UM_UNIT_M(18));
     ALI_SetTabulaParamFloat(UM_VB_MESS_Y_DIMENSION, UM_UNIT_M(20));
     ALI_SetTabulaParamFloat(UM_VB_MESS_Z_DIMENSION, UM_UNIT_CM(20));
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_R, 0.07);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_G, 0.11);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_B, 0.05);
     ALI_InstanceTranslatedCellula(UM_TAB_zsmpl_library_Box, true, 0, 0, -0.1);
 
     // Loop on 4 textures (rows along x)

@@ -1,0 +1,112 @@
+//! Readable one-line descriptions of messages, for log listings (`ultraport replay --dump`) and errors.
+//! Bulk data (vertices, texels, payloads) is summarised by size and a checksum, never printed whole.
+
+use crate::message::{Message, SessionMark, TunnelInput};
+use crate::scene::{LightDesc, SgMessage, SgNodeDesc};
+
+fn v3<T: std::fmt::Display>(v: &[T; 3]) -> String {
+    format!("({}, {}, {})", v[0], v[1], v[2])
+}
+
+fn desc(d: &SgNodeDesc) -> String {
+    match d {
+        SgNodeDesc::Group { transform } => format!("Group at {}", v3(&transform.translation)),
+        SgNodeDesc::Mesh { transform } => format!("Mesh at {}", v3(&transform.translation)),
+        SgNodeDesc::Material(m) => format!(
+            "Material diffuse ({}, {}, {}, {}) shininess {} mode {:?}",
+            m.diffuse[0], m.diffuse[1], m.diffuse[2], m.diffuse[3], m.shininess, m.apply_mode
+        ),
+        SgNodeDesc::Primitives(p) => {
+            let mut crc = crc32fast::Hasher::new();
+            for q in &p.positions {
+                q.iter().for_each(|x| crc.update(&x.to_le_bytes()));
+            }
+            p.indices.iter().for_each(|i| crc.update(&i.to_le_bytes()));
+            format!(
+                "Primitives {} vertices, {} triangles, crc {:08x}",
+                p.positions.len(),
+                p.indices.len() / 3,
+                crc.finalize()
+            )
+        }
+        SgNodeDesc::Texture(t) => {
+            format!(
+                "Texture {}x{}, crc {:08x}",
+                t.width,
+                t.height,
+                crc32fast::hash(&t.rgba8)
+            )
+        }
+        SgNodeDesc::Light(LightDesc::Ambient { color }) => format!("Light ambient {}", v3(color)),
+        SgNodeDesc::Light(LightDesc::Directional { direction, color }) => {
+            format!("Light directional {} colour {}", v3(direction), v3(color))
+        }
+        SgNodeDesc::Camera(c) => format!(
+            "Camera eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {}",
+            c.eye[0], c.eye[1], c.eye[2], c.target[0], c.target[1], c.target[2], c.fov_y_deg
+        ),
+    }
+}
+
+/// One line describing a scene-graph message.
+pub fn describe_sg(m: &SgMessage) -> String {
+    match m {
+        SgMessage::CreateSgNode { id, kind } => format!("CreateSgNode {id} {kind:?}"),
+        SgMessage::SetSgNode { id, desc: d } => format!("SetSgNode {id} {}", desc(d)),
+        SgMessage::InitializeSgNode { id } => format!("InitializeSgNode {id}"),
+        SgMessage::AttachSgNodeToSgNode { child, parent } => {
+            format!("AttachSgNodeToSgNode {child} -> {parent}")
+        }
+        SgMessage::DetachSgNode { id } => format!("DetachSgNode {id}"),
+        SgMessage::DeleteSgNode { id } => format!("DeleteSgNode {id}"),
+    }
+}
+
+/// One line describing any message.
+pub fn describe(m: &Message) -> String {
+    match m {
+        Message::Sg(sg) => describe_sg(sg),
+        Message::Tick(t) => format!("Tick frame {} time {} s", t.frame, t.time_s),
+        Message::User { kind, payload } => {
+            format!(
+                "User kind {kind}, {} bytes, crc {:08x}",
+                payload.len(),
+                crc32fast::hash(payload)
+            )
+        }
+        Message::Input(TunnelInput::Key { code, pressed }) => {
+            format!("Input key {code} pressed {pressed}")
+        }
+        Message::Input(TunnelInput::Pointer { x, y, buttons }) => {
+            format!("Input pointer ({x}, {y}) buttons {buttons:#x}")
+        }
+        Message::Input(TunnelInput::Network { channel, bytes }) => {
+            format!("Input network channel {channel}, {} bytes", bytes.len())
+        }
+        Message::Input(TunnelInput::File { path, bytes }) => {
+            format!("Input file {path:?}, {} bytes", bytes.len())
+        }
+        Message::PickRequest { x, y, reply_to } => {
+            format!("PickRequest ({x}, {y}) reply to {reply_to}")
+        }
+        Message::PickReply { x, y, node, tabula } => {
+            format!("PickReply ({x}, {y}) node {node:?} tabula {tabula:?}")
+        }
+        Message::Stats(s) => format!(
+            "Stats frame {} create {:.6} s render {:.6} s, {} draws, {} triangles",
+            s.frame, s.create_s, s.render_s, s.draw_calls, s.triangles
+        ),
+        Message::Session(SessionMark::Start {
+            channel,
+            root,
+            width,
+            height,
+            fps,
+        }) => {
+            format!("SessionStart channel {channel:?} root {root} {width}x{height} at {fps} fps")
+        }
+        Message::Session(SessionMark::End { frames, scene_hash }) => {
+            format!("SessionEnd after {frames} frames, scene hash {scene_hash:016x}")
+        }
+    }
+}

@@ -1,0 +1,36 @@
+/* math.h -- psaltria built-in header: these functions are VM intrinsics. */
+#ifndef _PSALTRIA_MATH_H
+#define _PSALTRIA_MATH_H
+#define M_PI 3.14159265358979323846
+#define M_E 2.7182818284590452354
+#define HUGE_VAL (1.0/0.0)
+double sin(double x);
+double cos(double x);
+double tan(double x);
+double asin(double x);
+double acos(double x);
+double atan(double x);
+double atan2(double y, double x);
+double sinh(double x);
+double cosh(double x);
+double tanh(double x);
+double sqrt(double x);
+double pow(double x, double y);
+double exp(double x);
+double log(double x);
+double log10(double x);
+double floor(double x);
+double ceil(double x);
+double fabs(double x);
+double fmod(double x, double y);
+float sinf(float x);
+float cosf(float x);
+float tanf(float x);
+float sqrtf(float x);
+float fabsf(float x);
+float floorf(float x);
+float ceilf(float x);
+float powf(float x, float y);
+float atan2f(float y, float x);
+float fmodf(float x, float y);
+#endif

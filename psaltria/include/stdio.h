@@ -1,0 +1,12 @@
+/* stdio.h -- psaltria built-in header: output goes to the instance's text buffer. */
+#ifndef _PSALTRIA_STDIO_H
+#define _PSALTRIA_STDIO_H
+#define EOF (-1)
+#ifndef NULL
+#define NULL ((void*)0)
+#endif
+int printf(const char *format, ...);
+int sprintf(char *buf, const char *format, ...);
+int puts(const char *s);
+int putchar(int c);
+#endif

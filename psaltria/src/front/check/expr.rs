@@ -1,0 +1,853 @@
+//! Expression checking: typing, conversions, constant folding, lvalues.
+
+use super::fold;
+use super::{CResult, Checker, GSym, LSym};
+use crate::front::ast::{BinOp, Expr, ExprKind, UnOp};
+use crate::front::intrinsic_sigs;
+use crate::front::source::Pos;
+use crate::front::typed::{TBin, TExpr, TK, TUn};
+use crate::front::types::Type;
+use std::rc::Rc;
+
+fn mk(kind: TK, ty: Type, pos: Pos) -> TExpr {
+    TExpr { kind, ty, pos }
+}
+fn konst(v: u64, ty: Type, pos: Pos) -> TExpr {
+    TExpr {
+        kind: TK::Const(v),
+        ty,
+        pos,
+    }
+}
+fn b(e: TExpr) -> Box<TExpr> {
+    Box::new(e)
+}
+
+impl Checker<'_> {
+    /// Array → pointer and function → pointer decay.
+    pub(super) fn rvalue(&mut self, e: TExpr) -> TExpr {
+        match &e.ty {
+            Type::Array(el, _) => {
+                let t = Type::Ptr(el.clone());
+                let pos = e.pos;
+                self.addr_of_lvalue(e, t, pos)
+            }
+            Type::Func(_) => {
+                let t = Type::ptr(e.ty.clone());
+                TExpr { ty: t, ..e }
+            }
+            _ => e,
+        }
+    }
+
+    fn addr_of_lvalue(&mut self, e: TExpr, ptr_ty: Type, pos: Pos) -> TExpr {
+        match e.kind {
+            TK::Deref(p) => {
+                let p = *p;
+                if p.ty == ptr_ty {
+                    p
+                } else {
+                    self.retype_ptr(p, ptr_ty)
+                }
+            }
+            TK::Local(id) => {
+                if let Some(l) = self.f.as_mut().and_then(|f| f.locals.get_mut(id as usize)) {
+                    l.in_mem = true;
+                }
+                mk(
+                    TK::AddrOf(b(TExpr {
+                        kind: TK::Local(id),
+                        ..e
+                    })),
+                    ptr_ty,
+                    pos,
+                )
+            }
+            kind => mk(TK::AddrOf(b(TExpr { kind, ..e })), ptr_ty, pos),
+        }
+    }
+
+    fn retype_ptr(&self, p: TExpr, t: Type) -> TExpr {
+        match p.kind {
+            TK::Const(v) => konst(v, t, p.pos),
+            _ => {
+                let pos = p.pos;
+                mk(TK::Cast(b(p)), t, pos)
+            }
+        }
+    }
+
+    /// Converts `e` to `to` (no validity check), folding constants.
+    pub(super) fn convert(&mut self, e: TExpr, to: &Type) -> TExpr {
+        let e = self.rvalue(e);
+        if e.ty == *to {
+            return e;
+        }
+        if let TK::Const(v) = e.kind
+            && e.ty.is_scalar()
+            && to.is_scalar()
+        {
+            let from = if e.ty.is_ptr() {
+                Type::U64
+            } else {
+                e.ty.clone()
+            };
+            let t2 = if to.is_ptr() { Type::U64 } else { to.clone() };
+            return konst(fold::cast(&from, &t2, v), to.clone(), e.pos);
+        }
+        let pos = e.pos;
+        mk(TK::Cast(b(e)), to.clone(), pos)
+    }
+
+    /// Assignment conversion with C's constraints.
+    pub(super) fn assign_conv(&mut self, e: TExpr, to: &Type, what: &str) -> CResult<TExpr> {
+        let e = self.rvalue(e);
+        let from = e.ty.clone();
+        let ok = match (to, &from) {
+            (t, f) if t.is_arith() && f.is_arith() => true,
+            (Type::Bool, f) if f.is_ptr() => true,
+            (Type::Ptr(_), Type::Ptr(_)) => true,
+            (Type::Ptr(_), f) if f.is_integer() => matches!(e.kind, TK::Const(0)),
+            (Type::Struct(a), Type::Struct(c)) => a == c,
+            _ => false,
+        };
+        if !ok {
+            let msg = if to.is_ptr() && from.is_integer() {
+                format!("{what} makes pointer from integer without a cast")
+            } else if to.is_integer() && from.is_ptr() {
+                format!("{what} makes integer from pointer without a cast")
+            } else {
+                format!(
+                    "incompatible types in {what}: expected `{}`, found `{}`",
+                    self.tname(to),
+                    self.tname(&from)
+                )
+            };
+            return self.err(e.pos, msg);
+        }
+        Ok(self.convert(e, to))
+    }
+
+    fn check_lvalue(&mut self, e: &TExpr, what: &str) -> CResult<()> {
+        match (&e.kind, &e.ty) {
+            (_, Type::Array(..)) => self.err(e.pos, format!("cannot {what} an array")),
+            (_, Type::Func(_)) => self.err(e.pos, format!("cannot {what} a function")),
+            (TK::Local(_) | TK::Deref(_), _) => Ok(()),
+            _ => self.err(
+                e.pos,
+                format!("expression is not assignable (cannot {what} an rvalue)"),
+            ),
+        }
+    }
+
+    fn scalar_rvalue(&mut self, e: &Expr) -> CResult<TExpr> {
+        let t = self.expr(e)?;
+        let t = self.rvalue(t);
+        if !t.ty.is_scalar() {
+            return self.err(
+                e.pos,
+                format!(
+                    "operand of type `{}` where a scalar is required",
+                    self.tname(&t.ty)
+                ),
+            );
+        }
+        Ok(t)
+    }
+
+    fn string_lit(&mut self, bytes: &[u8], pos: Pos) -> CResult<TExpr> {
+        let n = bytes.len() as u32 + 1;
+        let addr = self.alloc_data(n, 1, pos)?;
+        if let Some(dst) = self
+            .data
+            .get_mut(addr as usize..addr as usize + bytes.len())
+        {
+            dst.copy_from_slice(bytes);
+        }
+        let ty = Type::Array(Rc::new(Type::I8), Some(n));
+        Ok(self.global_lvalue(addr, ty, pos))
+    }
+
+    /// Checks an expression (no decay: arrays stay arrays, lvalues stay lvalues).
+    pub(super) fn expr(&mut self, e: &Expr) -> CResult<TExpr> {
+        let pos = e.pos;
+        Ok(match &e.kind {
+            ExprKind::Int(v, t) => konst(fold::norm(t, *v), t.clone(), pos),
+            ExprKind::Float(v, t) => {
+                let v = if *t == Type::F32 {
+                    f64::from(*v as f32)
+                } else {
+                    *v
+                };
+                konst(v.to_bits(), t.clone(), pos)
+            }
+            ExprKind::Str(bytes) => self.string_lit(bytes, pos)?,
+            ExprKind::Ident(name) => match self.lookup_local(name) {
+                Some(LSym::Local(id)) => {
+                    let ty = self
+                        .f
+                        .as_ref()
+                        .and_then(|f| f.locals.get(id as usize))
+                        .map(|l| l.ty.clone())
+                        .ok_or(super::Fail)?;
+                    mk(TK::Local(id), ty, pos)
+                }
+                Some(LSym::Global(a, t)) => self.global_lvalue(a, t, pos),
+                None => match self.globals.get(name).cloned() {
+                    Some(GSym::Var(a, t)) => self.global_lvalue(a, t, pos),
+                    Some(GSym::Func(id)) => {
+                        self.funcs[id as usize].used = true;
+                        let sig = self.funcs[id as usize].sig.clone();
+                        mk(TK::FuncRef(id), Type::Func(sig), pos)
+                    }
+                    None => return self.err(pos, format!("use of undeclared identifier `{name}`")),
+                },
+            },
+            ExprKind::Call(callee, args) => self.call(callee, args, pos)?,
+            ExprKind::Unary(op, a) => self.unary(*op, a, pos)?,
+            ExprKind::IncDec { pre, inc, e: inner } => {
+                let lv = self.expr(inner)?;
+                self.check_lvalue(&lv, if *inc { "increment" } else { "decrement" })?;
+                let sign = if *inc { 1 } else { -1 };
+                let delta = match &lv.ty {
+                    Type::Ptr(t) => match t.size(&self.tt) {
+                        Some(s) => sign * i64::from(s),
+                        None => {
+                            return self.err(pos, "arithmetic on a pointer to an incomplete type");
+                        }
+                    },
+                    t if t.is_arith() => sign,
+                    t => {
+                        return self.err(
+                            pos,
+                            format!("cannot increment a value of type `{}`", self.tname(t)),
+                        );
+                    }
+                };
+                let ty = lv.ty.clone();
+                mk(
+                    TK::IncDec {
+                        lv: b(lv),
+                        pre: *pre,
+                        delta,
+                    },
+                    ty,
+                    pos,
+                )
+            }
+            ExprKind::Binary(op, l, r) => self.binary(*op, l, r, pos)?,
+            ExprKind::Assign(op, l, r) => {
+                let lv = self.expr(l)?;
+                self.check_lvalue(&lv, "assign to")?;
+                let rv = self.expr(r)?;
+                match op {
+                    None => {
+                        if let Type::Struct(_) = lv.ty {
+                            let rv = self.rvalue(rv);
+                            if rv.ty != lv.ty {
+                                return self.err(pos, format!("incompatible types in assignment: expected `{}`, found `{}`", self.tname(&lv.ty), self.tname(&rv.ty)));
+                            }
+                            if !matches!(rv.kind, TK::Local(_) | TK::Deref(_)) {
+                                return self.err(pos, "struct value must be an lvalue here");
+                            }
+                            let ty = lv.ty.clone();
+                            let pt = Type::ptr(ty.clone());
+                            let d = self.addr_of_lvalue(lv, pt.clone(), pos);
+                            let s = self.addr_of_lvalue(rv, pt, pos);
+                            return Ok(mk(TK::Copy(b(d), b(s)), ty, pos));
+                        }
+                        let ty = lv.ty.clone();
+                        let rv = self.assign_conv(rv, &ty, "assignment")?;
+                        mk(TK::Assign(b(lv), b(rv)), ty, pos)
+                    }
+                    Some(op) => self.compound(*op, lv, rv, pos)?,
+                }
+            }
+            ExprKind::Cond(c, a, x) => {
+                let c = self.scalar_rvalue(c)?;
+                let a = self.expr(a)?;
+                let a = self.rvalue(a);
+                let x = self.expr(x)?;
+                let x = self.rvalue(x);
+                let ty = if a.ty.is_arith() && x.ty.is_arith() {
+                    Type::usual(&a.ty, &x.ty)
+                } else if a.ty == x.ty
+                    || (a.ty.is_ptr() && (x.ty.is_ptr() || matches!(x.kind, TK::Const(0))))
+                {
+                    a.ty.clone()
+                } else if x.ty.is_ptr() && matches!(a.kind, TK::Const(0)) {
+                    x.ty.clone()
+                } else {
+                    return self.err(
+                        pos,
+                        format!(
+                            "type mismatch in conditional expression (`{}` and `{}`)",
+                            self.tname(&a.ty),
+                            self.tname(&x.ty)
+                        ),
+                    );
+                };
+                let a = self.convert(a, &ty);
+                let x = self.convert(x, &ty);
+                if let TK::Const(v) = c.kind {
+                    return Ok(if fold::is_zero(&c.ty, v) { x } else { a });
+                }
+                mk(TK::Cond(b(c), b(a), b(x)), ty, pos)
+            }
+            ExprKind::Comma(a, x) => {
+                let a = self.expr(a)?;
+                let x = self.expr(x)?;
+                let x = self.rvalue(x);
+                let ty = x.ty.clone();
+                mk(TK::Comma(b(a), b(x)), ty, pos)
+            }
+            ExprKind::Index(a, i) => {
+                let a = self.expr(a)?;
+                let i = self.expr(i)?;
+                let (base, idx) = if a.ty.is_integer() { (i, a) } else { (a, i) };
+                let idx = self.rvalue(idx);
+                if !idx.ty.is_integer() {
+                    return self.err(pos, "array subscript is not an integer");
+                }
+                let len = match &base.ty {
+                    Type::Array(_, Some(n)) => Some(*n),
+                    _ => None,
+                };
+                let base = self.rvalue(base);
+                let Type::Ptr(elem) = base.ty.clone() else {
+                    return self.err(
+                        pos,
+                        format!(
+                            "subscripted value of type `{}` is neither array nor pointer",
+                            self.tname(&base.ty)
+                        ),
+                    );
+                };
+                let Some(es) = elem.size(&self.tt) else {
+                    return self.err(pos, "subscript of pointer to incomplete type");
+                };
+                let mut idx = self.convert(idx, &Type::I64);
+                if let Some(n) = len {
+                    let in_range = matches!(idx.kind, TK::Const(v) if v < u64::from(n));
+                    if !in_range {
+                        idx = mk(TK::Checked(b(idx), n), Type::I64, pos);
+                    }
+                }
+                let p = self.ptr_add(base, idx, es, pos);
+                mk(TK::Deref(b(p)), (*elem).clone(), pos)
+            }
+            ExprKind::Member(base, name, arrow) => {
+                let base = self.expr(base)?;
+                let (addr, sid) = if *arrow {
+                    let p = self.rvalue(base);
+                    match p.ty.pointee() {
+                        Some(Type::Struct(id)) => {
+                            let id = *id;
+                            (p, id)
+                        }
+                        _ => {
+                            return self.err(
+                                pos,
+                                format!(
+                                    "`->` applied to non-struct-pointer type `{}`",
+                                    self.tname(&p.ty)
+                                ),
+                            );
+                        }
+                    }
+                } else {
+                    let Type::Struct(id) = base.ty else {
+                        return self.err(
+                            pos,
+                            format!(
+                                "`.{name}` applied to non-struct type `{}`",
+                                self.tname(&base.ty)
+                            ),
+                        );
+                    };
+                    if !matches!(base.kind, TK::Local(_) | TK::Deref(_)) {
+                        return self
+                            .err(pos, "member access on a non-lvalue struct is not supported");
+                    }
+                    let pt = Type::ptr(base.ty.clone());
+                    (self.addr_of_lvalue(base, pt, pos), id)
+                };
+                let Some(sd) = self.tt.structs.get(sid as usize) else {
+                    return Err(super::Fail);
+                };
+                if !sd.complete {
+                    return self.err(
+                        pos,
+                        format!("member access into incomplete type `{}`", sd.name),
+                    );
+                }
+                let Some(f) = sd.fields.iter().find(|f| *f.name == **name).cloned() else {
+                    let sn = sd.name.clone();
+                    return self.err(pos, format!("no member named `{name}` in `{sn}`"));
+                };
+                let p = self.retype_ptr(addr, Type::ptr(Type::U8));
+                let off = konst(u64::from(f.offset), Type::I64, pos);
+                let p = self.ptr_add(p, off, 1, pos);
+                let p = self.retype_ptr(p, Type::ptr(f.ty.clone()));
+                mk(TK::Deref(b(p)), f.ty, pos)
+            }
+            ExprKind::Cast(t, a) => {
+                let a = self.expr(a)?;
+                let a = self.rvalue(a);
+                if *t == Type::Void {
+                    return Ok(mk(TK::Cast(b(a)), Type::Void, pos));
+                }
+                if !t.is_scalar() || !a.ty.is_scalar() {
+                    return self.err(
+                        pos,
+                        format!(
+                            "invalid cast from `{}` to `{}`",
+                            self.tname(&a.ty),
+                            self.tname(t)
+                        ),
+                    );
+                }
+                if (t.is_ptr() && a.ty.is_float()) || (t.is_float() && a.ty.is_ptr()) {
+                    return self.err(pos, "cannot cast between pointer and floating type");
+                }
+                self.convert(a, t)
+            }
+            ExprKind::SizeofExpr(a) => {
+                let a = self.expr(a)?;
+                match a.ty.size(&self.tt) {
+                    Some(s) => konst(u64::from(s), Type::U64, pos),
+                    None => {
+                        return self.err(
+                            pos,
+                            format!("invalid application of sizeof to `{}`", self.tname(&a.ty)),
+                        );
+                    }
+                }
+            }
+            ExprKind::SizeofType(t) => match t.size(&self.tt) {
+                Some(s) => konst(u64::from(s), Type::U64, pos),
+                None => {
+                    return self.err(
+                        pos,
+                        format!("invalid application of sizeof to `{}`", self.tname(t)),
+                    );
+                }
+            },
+        })
+    }
+
+    fn ptr_add(&mut self, p: TExpr, idx: TExpr, scale: u32, pos: Pos) -> TExpr {
+        if let (TK::Const(a), TK::Const(i)) = (&p.kind, &idx.kind) {
+            return konst(
+                a.wrapping_add(i.wrapping_mul(u64::from(scale))),
+                p.ty.clone(),
+                pos,
+            );
+        }
+        if let TK::Const(0) = idx.kind {
+            return p;
+        }
+        let ty = p.ty.clone();
+        mk(TK::PtrAdd(b(p), b(idx), scale), ty, pos)
+    }
+
+    fn call(&mut self, callee: &Expr, args: &[Expr], pos: Pos) -> CResult<TExpr> {
+        // Implicitly available intrinsics.
+        if let ExprKind::Ident(name) = &callee.kind
+            && self.lookup_local(name).is_none()
+            && !self.globals.contains_key(name)
+        {
+            if let Some((_, sig)) = intrinsic_sigs::lookup(name) {
+                self.declare_func(name, &Rc::new(sig), callee.pos, false)?;
+            } else {
+                return self.err(callee.pos, format!("call to undeclared function `{name}`"));
+            }
+        }
+        let f = self.expr(callee)?;
+        let (target, sig, fname) = match f.kind {
+            TK::FuncRef(id) => {
+                let sig = self.funcs[id as usize].sig.clone();
+                (None, sig, self.funcs[id as usize].name.to_string())
+            }
+            _ => {
+                let f = self.rvalue(f);
+                match f.ty.pointee() {
+                    Some(Type::Func(sig)) => {
+                        let sig = sig.clone();
+                        (Some(f), sig, "function pointer".to_string())
+                    }
+                    _ => {
+                        return self.err(
+                            pos,
+                            format!(
+                                "called object of type `{}` is not a function",
+                                self.tname(&f.ty)
+                            ),
+                        );
+                    }
+                }
+            }
+        };
+        let fid = match &callee.kind {
+            ExprKind::Ident(n) if target.is_none() => match self.globals.get(n) {
+                Some(GSym::Func(id)) => Some(*id),
+                _ => None,
+            },
+            _ => None,
+        };
+        let np = sig.params.len();
+        if !sig.unspecified && (args.len() < np || (args.len() > np && !sig.variadic)) {
+            return self.err(
+                pos,
+                format!(
+                    "too {} arguments to {} `{fname}` (expected {np}, have {})",
+                    if args.len() < np { "few" } else { "many" },
+                    if target.is_some() {
+                        "call through"
+                    } else {
+                        "function"
+                    },
+                    args.len()
+                ),
+            );
+        }
+        let mut targs = Vec::with_capacity(args.len());
+        let mut failed = false;
+        for (k, a) in args.iter().enumerate() {
+            let Ok(ta) = self.expr(a) else {
+                failed = true;
+                continue;
+            };
+            let r = if let Some(pt) = sig.params.get(k).filter(|_| !sig.unspecified) {
+                self.assign_conv(ta, pt, &format!("argument {} of `{fname}`", k + 1))
+            } else {
+                let ta = self.rvalue(ta);
+                if !ta.ty.is_scalar() {
+                    self.err(a.pos, "struct arguments are not supported")
+                } else {
+                    let t = if ta.ty == Type::F32 {
+                        Type::F64
+                    } else {
+                        ta.ty.promote()
+                    };
+                    Ok(self.convert(ta, &t))
+                }
+            };
+            match r {
+                Ok(t) => targs.push(t),
+                Err(_) => failed = true,
+            }
+        }
+        if failed {
+            return Err(super::Fail);
+        }
+        let ret = sig.ret.clone();
+        Ok(match (target, fid) {
+            (None, Some(id)) => mk(TK::Call(id, targs), ret, pos),
+            (Some(t), _) => mk(TK::CallPtr(b(t), targs, sig), ret, pos),
+            (None, None) => return self.err(pos, "bad call"),
+        })
+    }
+
+    fn unary(&mut self, op: UnOp, a: &Expr, pos: Pos) -> CResult<TExpr> {
+        match op {
+            UnOp::Neg | UnOp::Plus | UnOp::BitNot => {
+                let x = self.expr(a)?;
+                let x = self.rvalue(x);
+                let okt = if op == UnOp::BitNot {
+                    x.ty.is_integer()
+                } else {
+                    x.ty.is_arith()
+                };
+                if !okt {
+                    return self.err(
+                        pos,
+                        format!(
+                            "invalid operand of type `{}` to unary operator",
+                            self.tname(&x.ty)
+                        ),
+                    );
+                }
+                let t = x.ty.promote();
+                let x = self.convert(x, &t);
+                if op == UnOp::Plus {
+                    return Ok(x);
+                }
+                if let TK::Const(v) = x.kind {
+                    let r = match (op, t.is_float()) {
+                        (UnOp::Neg, true) => (-f64::from_bits(v)).to_bits(),
+                        (UnOp::Neg, false) => fold::norm(&t, v.wrapping_neg()),
+                        _ => fold::norm(&t, !v),
+                    };
+                    return Ok(konst(r, t, pos));
+                }
+                let top = if op == UnOp::Neg {
+                    TUn::Neg
+                } else {
+                    TUn::BitNot
+                };
+                Ok(mk(TK::Unary(top, b(x)), t, pos))
+            }
+            UnOp::Not => {
+                let x = self.scalar_rvalue(a)?;
+                if let TK::Const(v) = x.kind {
+                    return Ok(konst(u64::from(fold::is_zero(&x.ty, v)), Type::I32, pos));
+                }
+                Ok(mk(TK::Unary(TUn::LNot, b(x)), Type::I32, pos))
+            }
+            UnOp::Deref => {
+                let x = self.expr(a)?;
+                let x = self.rvalue(x);
+                match x.ty.pointee().cloned() {
+                    Some(Type::Void) => self.err(pos, "dereferencing a `void*` pointer"),
+                    Some(Type::Func(_)) => Ok(x),
+                    Some(t) => Ok(mk(TK::Deref(b(x)), t, pos)),
+                    None => self.err(
+                        pos,
+                        format!(
+                            "indirection requires a pointer operand (`{}` invalid)",
+                            self.tname(&x.ty)
+                        ),
+                    ),
+                }
+            }
+            UnOp::AddrOf => {
+                let x = self.expr(a)?;
+                match &x.kind {
+                    TK::FuncRef(_) => {
+                        let t = Type::ptr(x.ty.clone());
+                        Ok(TExpr { ty: t, ..x })
+                    }
+                    TK::Local(_) | TK::Deref(_) => {
+                        let t = Type::ptr(x.ty.clone());
+                        Ok(self.addr_of_lvalue(x, t, pos))
+                    }
+                    _ => self.err(pos, "cannot take the address of an rvalue"),
+                }
+            }
+        }
+    }
+
+    fn tbin(op: BinOp) -> TBin {
+        match op {
+            BinOp::Add => TBin::Add,
+            BinOp::Sub => TBin::Sub,
+            BinOp::Mul => TBin::Mul,
+            BinOp::Div => TBin::Div,
+            BinOp::Rem => TBin::Rem,
+            BinOp::Shl => TBin::Shl,
+            BinOp::Shr => TBin::Shr,
+            BinOp::Lt => TBin::Lt,
+            BinOp::Gt => TBin::Gt,
+            BinOp::Le => TBin::Le,
+            BinOp::Ge => TBin::Ge,
+            BinOp::Eq => TBin::Eq,
+            BinOp::Ne => TBin::Ne,
+            BinOp::BitAnd => TBin::And,
+            BinOp::BitXor => TBin::Xor,
+            BinOp::BitOr | BinOp::LogAnd | BinOp::LogOr => TBin::Or,
+        }
+    }
+
+    /// Builds `a op b` in operand type `t` (both already converted), folding constants.
+    fn bin_node(&mut self, op: TBin, a: TExpr, c: TExpr, t: &Type, pos: Pos) -> TExpr {
+        let rt = if op.is_cmp() { Type::I32 } else { t.clone() };
+        if let (TK::Const(x), TK::Const(y)) = (&a.kind, &c.kind) {
+            let ft = if t.is_ptr() { Type::U64 } else { t.clone() };
+            if let Some(v) = fold::binary(op, &ft, *x, *y) {
+                return konst(v, rt, pos);
+            }
+        }
+        mk(TK::Bin(op, b(a), b(c)), rt, pos)
+    }
+
+    fn binary(&mut self, op: BinOp, l: &Expr, r: &Expr, pos: Pos) -> CResult<TExpr> {
+        if matches!(op, BinOp::LogAnd | BinOp::LogOr) {
+            let a = self.scalar_rvalue(l)?;
+            let c = self.scalar_rvalue(r)?;
+            if let TK::Const(v) = a.kind {
+                let truth = !fold::is_zero(&a.ty, v);
+                if truth == (op == BinOp::LogOr) {
+                    return Ok(konst(u64::from(truth), Type::I32, pos));
+                }
+                let ct = if c.ty.is_ptr() {
+                    Type::U64
+                } else {
+                    c.ty.clone()
+                };
+                let c = self.convert(c, &ct);
+                let z = konst(0, ct.clone(), pos);
+                return Ok(self.bin_node(TBin::Ne, c, z, &ct, pos));
+            }
+            let k = if op == BinOp::LogAnd {
+                TK::LogAnd(b(a), b(c))
+            } else {
+                TK::LogOr(b(a), b(c))
+            };
+            return Ok(mk(k, Type::I32, pos));
+        }
+        let a = self.expr(l)?;
+        let a = self.rvalue(a);
+        let c = self.expr(r)?;
+        let c = self.rvalue(c);
+        let top = Self::tbin(op);
+        let (at, ct) = (a.ty.clone(), c.ty.clone());
+        // Pointer arithmetic.
+        if matches!(op, BinOp::Add | BinOp::Sub) && (at.is_ptr() || ct.is_ptr()) {
+            if at.is_ptr() && ct.is_ptr() && op == BinOp::Sub {
+                let es = at
+                    .pointee()
+                    .and_then(|t| t.size(&self.tt))
+                    .unwrap_or(1)
+                    .max(1);
+                return Ok(mk(TK::PtrDiff(b(a), b(c), es), Type::I64, pos));
+            }
+            let (p, i) = if at.is_ptr() { (a, c) } else { (c, a) };
+            if !i.ty.is_integer() || (op == BinOp::Sub && !at.is_ptr()) {
+                return self.err(
+                    pos,
+                    format!(
+                        "invalid operands to binary `{}` (`{}` and `{}`)",
+                        bin_name(op),
+                        self.tname(&at),
+                        self.tname(&ct)
+                    ),
+                );
+            }
+            let Some(es) = p.ty.pointee().and_then(|t| t.size(&self.tt)) else {
+                return self.err(pos, "arithmetic on a pointer to an incomplete type");
+            };
+            let mut i = self.convert(i, &Type::I64);
+            if op == BinOp::Sub {
+                let z = konst(0, Type::I64, pos);
+                i = self.bin_node(TBin::Sub, z, i, &Type::I64, pos);
+            }
+            return Ok(self.ptr_add(p, i, es, pos));
+        }
+        if top.is_cmp() && (at.is_ptr() || ct.is_ptr()) {
+            let null_ok = |e: &TExpr| e.ty.is_ptr() || matches!(e.kind, TK::Const(0));
+            if !(null_ok(&a) && null_ok(&c)) {
+                return self.err(pos, "comparison between pointer and integer");
+            }
+            let a = self.convert(a, &Type::U64);
+            let c = self.convert(c, &Type::U64);
+            return Ok(self.bin_node(top, a, c, &Type::U64, pos));
+        }
+        let int_only = matches!(
+            op,
+            BinOp::Rem | BinOp::Shl | BinOp::Shr | BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor
+        );
+        let valid = if int_only {
+            at.is_integer() && ct.is_integer()
+        } else {
+            at.is_arith() && ct.is_arith()
+        };
+        if !valid {
+            return self.err(
+                pos,
+                format!(
+                    "invalid operands to binary `{}` (`{}` and `{}`)",
+                    bin_name(op),
+                    self.tname(&at),
+                    self.tname(&ct)
+                ),
+            );
+        }
+        if matches!(op, BinOp::Shl | BinOp::Shr) {
+            let t = at.promote();
+            let a = self.convert(a, &t);
+            let c = self.convert(c, &t);
+            return Ok(self.bin_node(top, a, c, &t, pos));
+        }
+        let t = Type::usual(&at, &ct);
+        let a = self.convert(a, &t);
+        let c = self.convert(c, &t);
+        Ok(self.bin_node(top, a, c, &t, pos))
+    }
+
+    fn compound(&mut self, op: BinOp, lv: TExpr, rv: TExpr, pos: Pos) -> CResult<TExpr> {
+        let rv = self.rvalue(rv);
+        let lt = lv.ty.clone();
+        let top = Self::tbin(op);
+        if lt.is_ptr() && matches!(op, BinOp::Add | BinOp::Sub) {
+            if !rv.ty.is_integer() {
+                return self.err(pos, "invalid operands to pointer compound assignment");
+            }
+            let Some(es) = lt.pointee().and_then(|t| t.size(&self.tt)) else {
+                return self.err(pos, "arithmetic on a pointer to an incomplete type");
+            };
+            let i = self.convert(rv, &Type::I64);
+            let s = konst(u64::from(es), Type::I64, pos);
+            let scaled = self.bin_node(TBin::Mul, i, s, &Type::I64, pos);
+            return Ok(mk(
+                TK::CompoundAssign {
+                    op: top,
+                    lv: b(lv),
+                    rhs: b(scaled),
+                    opty: Type::I64,
+                },
+                lt,
+                pos,
+            ));
+        }
+        let int_only = matches!(
+            op,
+            BinOp::Rem | BinOp::Shl | BinOp::Shr | BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor
+        );
+        let valid = if int_only {
+            lt.is_integer() && rv.ty.is_integer()
+        } else {
+            lt.is_arith() && rv.ty.is_arith()
+        };
+        if !valid {
+            return self.err(
+                pos,
+                format!(
+                    "invalid operands to `{}=` (`{}` and `{}`)",
+                    bin_name(op),
+                    self.tname(&lt),
+                    self.tname(&rv.ty)
+                ),
+            );
+        }
+        let opty = if matches!(op, BinOp::Shl | BinOp::Shr) {
+            lt.promote()
+        } else {
+            Type::usual(&lt, &rv.ty)
+        };
+        let rhs = self.convert(rv, &opty);
+        Ok(mk(
+            TK::CompoundAssign {
+                op: top,
+                lv: b(lv),
+                rhs: b(rhs),
+                opty,
+            },
+            lt,
+            pos,
+        ))
+    }
+}
+
+fn bin_name(op: BinOp) -> &'static str {
+    match op {
+        BinOp::Add => "+",
+        BinOp::Sub => "-",
+        BinOp::Mul => "*",
+        BinOp::Div => "/",
+        BinOp::Rem => "%",
+        BinOp::Shl => "<<",
+        BinOp::Shr => ">>",
+        BinOp::Lt => "<",
+        BinOp::Gt => ">",
+        BinOp::Le => "<=",
+        BinOp::Ge => ">=",
+        BinOp::Eq => "==",
+        BinOp::Ne => "!=",
+        BinOp::BitAnd => "&",
+        BinOp::BitXor => "^",
+        BinOp::BitOr => "|",
+        BinOp::LogAnd => "&&",
+        BinOp::LogOr => "||",
+    }
+}

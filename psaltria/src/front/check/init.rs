@@ -1,0 +1,221 @@
+//! Initialisers: completing `T a[] = {...}` types and flattening brace lists
+//! (with brace elision and string literals for char arrays) into
+//! `(offset, converted scalar)` stores.
+
+use super::{CResult, Checker};
+use crate::front::ast::{Expr, ExprKind, Init};
+use crate::front::source::Pos;
+use crate::front::typed::{TExpr, TK};
+use crate::front::types::Type;
+use std::rc::Rc;
+
+fn is_char(t: &Type) -> bool {
+    matches!(t, Type::I8 | Type::U8)
+}
+
+fn string_of(e: &Expr) -> Option<&[u8]> {
+    match &e.kind {
+        ExprKind::Str(b) => Some(b),
+        _ => None,
+    }
+}
+
+impl Checker<'_> {
+    /// Completes an array type of unknown size from its initialiser.
+    pub(super) fn complete_type(
+        &mut self,
+        ty: &Type,
+        init: Option<&Init>,
+        pos: Pos,
+    ) -> CResult<Type> {
+        let Type::Array(elem, None) = ty else {
+            return Ok(ty.clone());
+        };
+        let n = match init {
+            None => return self.err(pos, "array size missing and no initializer"),
+            Some(Init::Expr(e)) => match string_of(e) {
+                Some(b) if is_char(elem) => b.len() as u32 + 1,
+                _ => return self.err(pos, "array initializer must be a brace-enclosed list"),
+            },
+            Some(Init::List(items, _)) => {
+                if elem.size(&self.tt).is_none() {
+                    return self.err(pos, "array has incomplete element type");
+                }
+                let mut idx = 0;
+                let mut n = 0u32;
+                let mut scratch = Vec::new();
+                while idx < items.len() {
+                    self.init_member(elem, 0, items, &mut idx, &mut scratch)?;
+                    n += 1;
+                }
+                n
+            }
+        };
+        let t = Type::Array(Rc::clone(elem), Some(n));
+        if t.size(&self.tt).is_none_or(|s| s > self.memory_bytes) {
+            return self.err(pos, "array too large");
+        }
+        Ok(t)
+    }
+
+    /// Flattens an initialiser for an object of type `ty`.
+    pub(super) fn flatten_init(&mut self, ty: &Type, init: &Init) -> CResult<Vec<(u32, TExpr)>> {
+        let mut out = Vec::new();
+        match init {
+            Init::Expr(e) => {
+                if let (Type::Array(el, _), Some(b)) = (ty, string_of(e))
+                    && is_char(el)
+                {
+                    self.string_init(ty, 0, b, e.pos, &mut out)?;
+                } else if ty.is_scalar() {
+                    let te = self.expr(e)?;
+                    let te = self.assign_conv(te, ty, "initialization")?;
+                    out.push((0, te));
+                } else if let Type::Struct(_) = ty {
+                    let te = self.expr(e)?;
+                    if te.ty != *ty {
+                        return self.err(
+                            e.pos,
+                            format!(
+                                "cannot initialize `{}` from `{}`",
+                                self.tname(ty),
+                                self.tname(&te.ty)
+                            ),
+                        );
+                    }
+                    out.push((0, te));
+                } else {
+                    return self.err(e.pos, "array initializer must be a brace-enclosed list");
+                }
+            }
+            Init::List(items, pos) => {
+                let mut idx = 0;
+                self.init_agg(ty, 0, items, &mut idx, &mut out)?;
+                if idx < items.len() {
+                    return self.err(*pos, "excess elements in initializer");
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    fn string_init(
+        &mut self,
+        ty: &Type,
+        off: u32,
+        b: &[u8],
+        pos: Pos,
+        out: &mut Vec<(u32, TExpr)>,
+    ) -> CResult<()> {
+        let Type::Array(el, Some(n)) = ty else {
+            return self.err(pos, "bad string initializer");
+        };
+        if b.len() > *n as usize {
+            return self.err(pos, "initializer-string for char array is too long");
+        }
+        for (i, c) in b.iter().enumerate() {
+            let v = crate::front::check::fold::norm(el, u64::from(*c));
+            out.push((
+                off + i as u32,
+                TExpr {
+                    kind: TK::Const(v),
+                    ty: (**el).clone(),
+                    pos,
+                },
+            ));
+        }
+        Ok(())
+    }
+
+    fn init_agg(
+        &mut self,
+        ty: &Type,
+        off: u32,
+        items: &[Init],
+        idx: &mut usize,
+        out: &mut Vec<(u32, TExpr)>,
+    ) -> CResult<()> {
+        match ty {
+            Type::Array(elem, n) => {
+                let n = n.unwrap_or(u32::MAX);
+                let es = elem.size(&self.tt).unwrap_or(0);
+                let mut i = 0;
+                while i < n && *idx < items.len() {
+                    self.init_member(elem, off.wrapping_add(i.wrapping_mul(es)), items, idx, out)?;
+                    i += 1;
+                }
+                Ok(())
+            }
+            Type::Struct(id) => {
+                let Some(s) = self.tt.structs.get(*id as usize).cloned() else {
+                    return Err(super::Fail);
+                };
+                let fields = if s.is_union {
+                    &s.fields[..s.fields.len().min(1)]
+                } else {
+                    &s.fields[..]
+                };
+                for f in fields {
+                    if *idx >= items.len() {
+                        break;
+                    }
+                    self.init_member(&f.ty, off + f.offset, items, idx, out)?;
+                }
+                Ok(())
+            }
+            _ => self.init_member(ty, off, items, idx, out),
+        }
+    }
+
+    fn init_member(
+        &mut self,
+        ty: &Type,
+        off: u32,
+        items: &[Init],
+        idx: &mut usize,
+        out: &mut Vec<(u32, TExpr)>,
+    ) -> CResult<()> {
+        let Some(item) = items.get(*idx) else {
+            return Ok(());
+        };
+        let aggregate = !ty.is_scalar();
+        match item {
+            Init::List(sub, pos) => {
+                *idx += 1;
+                let mut j = 0;
+                if aggregate {
+                    if sub.len() == 1
+                        && let (Type::Array(el, _), Init::Expr(e)) = (ty, &sub[0])
+                        && let Some(b) = string_of(e)
+                        && is_char(el)
+                    {
+                        return self.string_init(ty, off, b, e.pos, out);
+                    }
+                    self.init_agg(ty, off, sub, &mut j, out)?;
+                } else {
+                    self.init_member(ty, off, sub, &mut j, out)?;
+                }
+                if j < sub.len() {
+                    return self.err(*pos, "excess elements in initializer");
+                }
+                Ok(())
+            }
+            Init::Expr(e) => {
+                if let (Type::Array(el, _), Some(b)) = (ty, string_of(e))
+                    && is_char(el)
+                {
+                    *idx += 1;
+                    return self.string_init(ty, off, b, e.pos, out);
+                }
+                if aggregate {
+                    return self.init_agg(ty, off, items, idx, out);
+                }
+                *idx += 1;
+                let te = self.expr(e)?;
+                let te = self.assign_conv(te, ty, "initialization")?;
+                out.push((off, te));
+                Ok(())
+            }
+        }
+    }
+}

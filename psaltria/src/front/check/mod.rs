@@ -1,0 +1,664 @@
+//! Checker: untyped AST → typed AST. Resolves names, computes types, inserts the
+//! implicit conversions (integer promotions, usual arithmetic conversions,
+//! assignment conversions), lays out globals in the data segment and flattens
+//! initialisers. Reports every error it finds and keeps going.
+
+mod expr;
+pub mod fold;
+mod init;
+
+use super::ast::*;
+use super::intrinsic_sigs;
+use super::source::{Diags, Pos};
+use super::typed::*;
+use super::types::{FuncSig, Type, TypeTable};
+use std::collections::HashMap;
+use std::rc::Rc;
+
+/// Null guard: addresses below this trap as null-pointer dereferences.
+pub const NULL_GUARD: u32 = 1024;
+
+/// Marker: an error was recorded.
+#[derive(Debug)]
+pub struct Fail;
+type CResult<T> = Result<T, Fail>;
+
+#[derive(Debug, Clone)]
+enum GSym {
+    Var(u32, Type),
+    Func(u32),
+}
+
+#[derive(Debug, Clone)]
+enum LSym {
+    Local(u32),
+    Global(u32, Type),
+}
+
+/// An open switch: (promoted condition type, cases, default case id).
+type SwitchCtx = (Type, Vec<(u64, u32)>, Option<u32>);
+
+struct FnCtx {
+    ret: Type,
+    locals: Vec<LocalInfo>,
+    scopes: Vec<HashMap<Rc<str>, LSym>>,
+    labels: HashMap<Rc<str>, (u32, bool, Pos)>,
+    /// Stack of open switches: (cond type, cases, default)
+    switches: Vec<SwitchCtx>,
+    ncases: u32,
+    loops: u32,
+}
+
+/// Checker state for one translation unit.
+pub struct Checker<'a> {
+    diags: &'a mut Diags,
+    tt: TypeTable,
+    globals: HashMap<Rc<str>, GSym>,
+    funcs: Vec<FuncEntry>,
+    data: Vec<u8>,
+    global_init: Vec<TExpr>,
+    memory_bytes: u32,
+    f: Option<FnCtx>,
+    static_counter: u32,
+}
+
+impl std::fmt::Debug for Checker<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Checker")
+            .field("funcs", &self.funcs.len())
+            .finish()
+    }
+}
+
+impl<'a> Checker<'a> {
+    /// Creates a checker.
+    pub fn new(diags: &'a mut Diags, tt: TypeTable, memory_bytes: u32) -> Self {
+        Checker {
+            diags,
+            tt,
+            globals: HashMap::new(),
+            funcs: Vec::new(),
+            data: vec![0; NULL_GUARD as usize],
+            global_init: Vec::new(),
+            memory_bytes,
+            f: None,
+            static_counter: 0,
+        }
+    }
+
+    fn err<T>(&mut self, pos: Pos, msg: impl Into<String>) -> CResult<T> {
+        self.diags.error(pos, msg);
+        Err(Fail)
+    }
+
+    fn tname(&self, t: &Type) -> String {
+        t.name(&self.tt)
+    }
+
+    /// Checks all items.
+    pub fn check(mut self, items: &[Item]) -> TUnit {
+        // Pre-pass: every function definition is visible from every body.
+        for it in items {
+            if let Item::Func(fd) = it {
+                let _ = self.declare_func(&fd.name, &fd.sig, fd.pos, true);
+            }
+        }
+        for it in items {
+            match it {
+                Item::Func(fd) => {
+                    let _ = self.func_def(fd);
+                }
+                Item::Decl(ds) => {
+                    for d in ds {
+                        let _ = self.global_decl(d);
+                    }
+                }
+            }
+        }
+        TUnit {
+            funcs: self.funcs,
+            data: self.data,
+            global_init: self.global_init,
+        }
+    }
+
+    fn declare_func(
+        &mut self,
+        name: &Rc<str>,
+        sig: &Rc<FuncSig>,
+        pos: Pos,
+        definition: bool,
+    ) -> CResult<u32> {
+        if let Some(g) = self.globals.get(name).cloned() {
+            return match g {
+                GSym::Func(id) => {
+                    let e = &self.funcs[id as usize];
+                    let compatible = e.sig.unspecified
+                        || sig.unspecified
+                        || (e.sig.params == sig.params
+                            && e.sig.ret == sig.ret
+                            && e.sig.variadic == sig.variadic);
+                    if !compatible {
+                        let old = self.tname(&Type::Func(e.sig.clone()));
+                        return self.err(
+                            pos,
+                            format!("conflicting types for `{name}` (previously `{old}`)"),
+                        );
+                    }
+                    let e = &mut self.funcs[id as usize];
+                    if e.sig.unspecified && !sig.unspecified {
+                        e.sig = sig.clone();
+                    }
+                    if definition {
+                        e.defined = true;
+                        e.intrinsic = None;
+                    }
+                    Ok(id)
+                }
+                GSym::Var(..) => self.err(
+                    pos,
+                    format!("`{name}` redeclared as a different kind of symbol"),
+                ),
+            };
+        }
+        let id = self.funcs.len() as u32;
+        let intrinsic = if definition {
+            None
+        } else {
+            intrinsic_sigs::lookup(name)
+        };
+        let sig = match &intrinsic {
+            Some((_, s)) => Rc::new(s.clone()),
+            None => sig.clone(),
+        };
+        self.funcs.push(FuncEntry {
+            name: name.clone(),
+            sig,
+            body: None,
+            defined: definition,
+            intrinsic: intrinsic.map(|(i, _)| i),
+            used: false,
+            pos,
+        });
+        self.globals.insert(name.clone(), GSym::Func(id));
+        Ok(id)
+    }
+
+    /// Allocates `size` bytes aligned to `align` in the data segment.
+    fn alloc_data(&mut self, size: u32, align: u32, pos: Pos) -> CResult<u32> {
+        let start = (self.data.len() as u32).checked_next_multiple_of(align.max(1));
+        let end = start.and_then(|s| s.checked_add(size));
+        match (start, end) {
+            (Some(s), Some(e)) if e <= self.memory_bytes => {
+                self.data.resize(e as usize, 0);
+                Ok(s)
+            }
+            _ => self.err(
+                pos,
+                format!(
+                    "global data exceeds the instance memory limit of {} bytes",
+                    self.memory_bytes
+                ),
+            ),
+        }
+    }
+
+    fn global_decl(&mut self, d: &Decl) -> CResult<()> {
+        if d.storage == Storage::Typedef {
+            return Ok(());
+        }
+        if let Type::Func(sig) = &d.ty {
+            if d.init.is_some() {
+                return self.err(
+                    d.pos,
+                    format!("function `{}` is initialised like a variable", d.name),
+                );
+            }
+            self.declare_func(&d.name, sig, d.pos, false)?;
+            return Ok(());
+        }
+        let (addr, ty) = self.define_static(d, None)?;
+        self.globals.insert(d.name.clone(), GSym::Var(addr, ty));
+        Ok(())
+    }
+
+    /// Defines a variable with static storage (global or `static` local); returns its address and type.
+    fn define_static(&mut self, d: &Decl, existing: Option<(u32, Type)>) -> CResult<(u32, Type)> {
+        let prev = existing.or_else(|| match self.globals.get(&d.name) {
+            Some(GSym::Var(a, t)) => Some((*a, t.clone())),
+            _ => None,
+        });
+        if let Some(GSym::Func(_)) = self.globals.get(&d.name)
+            && self.f.is_none()
+        {
+            return self.err(
+                d.pos,
+                format!("`{}` redeclared as a different kind of symbol", d.name),
+            );
+        }
+        let ty = self.complete_type(&d.ty, d.init.as_ref(), d.pos)?;
+        let addr = match prev {
+            Some((a, t)) if self.f.is_none() => {
+                if t != ty
+                    && !matches!((&t, &ty), (Type::Array(e1, _), Type::Array(e2, _)) if e1 == e2)
+                {
+                    return self.err(d.pos, format!("conflicting types for `{}`", d.name));
+                }
+                a
+            }
+            _ => {
+                let Some(size) = ty.size(&self.tt) else {
+                    return self.err(
+                        d.pos,
+                        format!(
+                            "variable `{}` has incomplete type `{}`",
+                            d.name,
+                            self.tname(&ty)
+                        ),
+                    );
+                };
+                let al = ty.align(&self.tt);
+                self.alloc_data(size, al, d.pos)?
+            }
+        };
+        if let Some(init) = &d.init {
+            let items = self.flatten_init(&ty, init)?;
+            for (off, e) in items {
+                let a = addr + off;
+                if let TK::Const(v) = e.kind {
+                    let size = e.ty.size(&self.tt).unwrap_or(0) as usize;
+                    let bytes = if e.ty == Type::F32 {
+                        u64::from((f64::from_bits(v) as f32).to_bits())
+                    } else {
+                        v
+                    };
+                    let le = bytes.to_le_bytes();
+                    if let Some(dst) = self.data.get_mut(a as usize..a as usize + size) {
+                        dst.copy_from_slice(&le[..size]);
+                    }
+                } else if self.f.is_some() {
+                    return self.err(e.pos, "initializer of a static variable is not a constant");
+                } else {
+                    let pos = e.pos;
+                    let lv = self.global_lvalue(a, e.ty.clone(), pos);
+                    self.global_init.push(TExpr {
+                        kind: TK::Assign(Box::new(lv), Box::new(e.clone())),
+                        ty: e.ty,
+                        pos,
+                    });
+                }
+            }
+        }
+        Ok((addr, ty))
+    }
+
+    fn global_lvalue(&self, addr: u32, ty: Type, pos: Pos) -> TExpr {
+        let p = TExpr {
+            kind: TK::Const(u64::from(addr)),
+            ty: Type::ptr(ty.clone()),
+            pos,
+        };
+        TExpr {
+            kind: TK::Deref(Box::new(p)),
+            ty,
+            pos,
+        }
+    }
+
+    fn func_def(&mut self, fd: &FuncDef) -> CResult<()> {
+        let Some(GSym::Func(id)) = self.globals.get(&fd.name).cloned() else {
+            return Err(Fail);
+        };
+        if self.funcs[id as usize].body.is_some() {
+            return self.err(fd.pos, format!("redefinition of function `{}`", fd.name));
+        }
+        let sig = fd.sig.clone();
+        if matches!(sig.ret, Type::Struct(_)) {
+            return self.err(fd.pos, "functions returning structs are not supported");
+        }
+        let mut ctx = FnCtx {
+            ret: sig.ret.clone(),
+            locals: Vec::new(),
+            scopes: vec![HashMap::new()],
+            labels: HashMap::new(),
+            switches: Vec::new(),
+            ncases: 0,
+            loops: 0,
+        };
+        for (i, (name, ppos)) in fd.params.iter().enumerate() {
+            let ty = sig.params.get(i).cloned().unwrap_or(Type::I32);
+            if matches!(ty, Type::Struct(_)) {
+                self.diags.error(
+                    *ppos,
+                    "struct parameters by value are not supported (pass a pointer)",
+                );
+            }
+            let name: Rc<str> = name.clone().unwrap_or_else(|| format!("<param{i}>").into());
+            ctx.locals.push(LocalInfo {
+                name: name.clone(),
+                ty,
+                in_mem: false,
+            });
+            if let Some(s) = ctx.scopes.last_mut() {
+                s.insert(name, LSym::Local(i as u32));
+            }
+        }
+        self.f = Some(ctx);
+        let body = self.stmt(&fd.body).unwrap_or(TStmt::Empty);
+        let Some(ctx) = self.f.take() else {
+            return Err(Fail);
+        };
+        let mut undefined: Vec<_> = ctx
+            .labels
+            .iter()
+            .filter(|(_, (_, def, _))| !def)
+            .map(|(n, (_, _, p))| (n.clone(), *p))
+            .collect();
+        undefined.sort_by_key(|(_, p)| (p.line, p.col));
+        for (n, p) in undefined {
+            self.diags
+                .error(p, format!("label `{n}` used but not defined"));
+        }
+        let tf = TFunc {
+            nparams: fd.params.len() as u32,
+            locals: ctx.locals,
+            body,
+            nlabels: ctx.labels.len() as u32,
+            ncases: ctx.ncases,
+            pos: fd.pos,
+        };
+        self.funcs[id as usize].body = Some(tf);
+        Ok(())
+    }
+
+    fn ctx(&mut self) -> CResult<&mut FnCtx> {
+        self.f.as_mut().ok_or(Fail)
+    }
+
+    fn lookup_local(&self, name: &str) -> Option<LSym> {
+        self.f
+            .as_ref()?
+            .scopes
+            .iter()
+            .rev()
+            .find_map(|s| s.get(name).cloned())
+    }
+
+    // ----- statements -----
+    fn stmt(&mut self, s: &Stmt) -> CResult<TStmt> {
+        Ok(match &s.kind {
+            StmtKind::Expr(e) => TStmt::Expr(self.expr(e)?),
+            StmtKind::Decl(ds) => {
+                let mut out = Vec::new();
+                for d in ds {
+                    if let Ok(Some(st)) = self.local_decl(d) {
+                        out.push(st);
+                    }
+                }
+                if out.len() == 1 {
+                    out.remove(0)
+                } else {
+                    TStmt::Block(out)
+                }
+            }
+            StmtKind::Block(b) => {
+                self.ctx()?.scopes.push(HashMap::new());
+                let mut out = Vec::new();
+                for st in b {
+                    if let Ok(t) = self.stmt(st) {
+                        out.push(t);
+                    }
+                }
+                self.ctx()?.scopes.pop();
+                TStmt::Block(out)
+            }
+            StmtKind::If(c, t, e) => {
+                let c = self.cond(c);
+                let t = self.scoped(t);
+                let e = match e {
+                    Some(e) => Some(Box::new(self.scoped(e)?)),
+                    None => None,
+                };
+                TStmt::If(c?, Box::new(t?), e)
+            }
+            StmtKind::While(c, b) => {
+                let c = self.cond(c);
+                let b = self.loop_body(b);
+                TStmt::While(c?, Box::new(b?))
+            }
+            StmtKind::DoWhile(b, c) => {
+                let b = self.loop_body(b);
+                let c = self.cond(c);
+                TStmt::DoWhile(Box::new(b?), c?)
+            }
+            StmtKind::For(init, c, step, b) => {
+                self.ctx()?.scopes.push(HashMap::new());
+                let r = (|| {
+                    let init = match init {
+                        Some(i) => Some(Box::new(self.stmt(i)?)),
+                        None => None,
+                    };
+                    let c = match c {
+                        Some(c) => Some(self.cond(c)?),
+                        None => None,
+                    };
+                    let step = match step {
+                        Some(e) => Some(self.expr(e)?),
+                        None => None,
+                    };
+                    let b = self.loop_body(b)?;
+                    Ok(TStmt::For(init, c, step, Box::new(b)))
+                })();
+                self.ctx()?.scopes.pop();
+                r?
+            }
+            StmtKind::Switch(c, body) => {
+                let ce = self.expr(c)?;
+                let ce = self.rvalue(ce);
+                if !ce.ty.is_integer() {
+                    return self.err(
+                        c.pos,
+                        format!(
+                            "switch quantity is not an integer (`{}`)",
+                            self.tname(&ce.ty)
+                        ),
+                    );
+                }
+                let pt = ce.ty.promote();
+                let ce = self.convert(ce, &pt);
+                self.ctx()?.switches.push((pt, Vec::new(), None));
+                let b = self.scoped(body);
+                let (_, cases, default) = self.ctx()?.switches.pop().ok_or(Fail)?;
+                TStmt::Switch {
+                    cond: ce,
+                    body: Box::new(b?),
+                    cases,
+                    default,
+                }
+            }
+            StmtKind::Case(v, body) => {
+                let Some((t, cases, _)) = self.f.as_ref().and_then(|f| f.switches.last()) else {
+                    return self.err(s.pos, "`case` label not within a switch statement");
+                };
+                let bits = fold::norm(t, *v as u64);
+                if cases.iter().any(|(c, _)| *c == bits) {
+                    return self.err(s.pos, format!("duplicate case value `{v}`"));
+                }
+                let ctx = self.ctx()?;
+                let id = ctx.ncases;
+                ctx.ncases += 1;
+                if let Some(sw) = ctx.switches.last_mut() {
+                    sw.1.push((bits, id));
+                }
+                let b = self.stmt(body)?;
+                TStmt::Block(vec![TStmt::Case(id), b])
+            }
+            StmtKind::Default(body) => {
+                let Some((_, _, d)) = self.f.as_ref().and_then(|f| f.switches.last()) else {
+                    return self.err(s.pos, "`default` label not within a switch statement");
+                };
+                if d.is_some() {
+                    return self.err(s.pos, "multiple default labels in one switch");
+                }
+                let ctx = self.ctx()?;
+                let id = ctx.ncases;
+                ctx.ncases += 1;
+                if let Some(sw) = ctx.switches.last_mut() {
+                    sw.2 = Some(id);
+                }
+                let b = self.stmt(body)?;
+                TStmt::Block(vec![TStmt::Case(id), b])
+            }
+            StmtKind::Break => {
+                let ctx = self.ctx()?;
+                if ctx.loops == 0 && ctx.switches.is_empty() {
+                    return self.err(s.pos, "`break` statement not within a loop or switch");
+                }
+                TStmt::Break
+            }
+            StmtKind::Continue => {
+                if self.ctx()?.loops == 0 {
+                    return self.err(s.pos, "`continue` statement not within a loop");
+                }
+                TStmt::Continue
+            }
+            StmtKind::Return(e) => {
+                let ret = self.ctx()?.ret.clone();
+                match (e, &ret) {
+                    (None, Type::Void) => TStmt::Return(None, s.pos),
+                    (None, _) => return self.err(s.pos, "non-void function must return a value"),
+                    (Some(e), Type::Void) => {
+                        let te = self.expr(e)?;
+                        if te.ty != Type::Void {
+                            return self.err(e.pos, "void function cannot return a value");
+                        }
+                        TStmt::Block(vec![TStmt::Expr(te), TStmt::Return(None, s.pos)])
+                    }
+                    (Some(e), r) => {
+                        let te = self.expr(e)?;
+                        let te = self.assign_conv(te, r, "return")?;
+                        TStmt::Return(Some(te), s.pos)
+                    }
+                }
+            }
+            StmtKind::Goto(l) => {
+                let id = self.label(l, s.pos, false)?;
+                TStmt::Goto(id, s.pos)
+            }
+            StmtKind::Label(l, body) => {
+                let id = self.label(l, s.pos, true)?;
+                let b = self.stmt(body)?;
+                TStmt::Block(vec![TStmt::Label(id), b])
+            }
+            StmtKind::Empty => TStmt::Empty,
+        })
+    }
+
+    fn label(&mut self, l: &Rc<str>, pos: Pos, define: bool) -> CResult<u32> {
+        let ctx = self.ctx()?;
+        let n = ctx.labels.len() as u32;
+        let e = ctx.labels.entry(l.clone()).or_insert((n, false, pos));
+        if define {
+            if e.1 {
+                return self.err(pos, format!("duplicate label `{l}`"));
+            }
+            e.1 = true;
+        }
+        Ok(e.0)
+    }
+
+    fn scoped(&mut self, s: &Stmt) -> CResult<TStmt> {
+        self.ctx()?.scopes.push(HashMap::new());
+        let r = self.stmt(s);
+        self.ctx()?.scopes.pop();
+        r
+    }
+
+    fn loop_body(&mut self, s: &Stmt) -> CResult<TStmt> {
+        self.ctx()?.loops += 1;
+        // Cases inside a loop inside a switch still belong to the switch; `break`
+        // binds to the loop (codegen keeps its own break-target stack).
+        let r = self.scoped(s);
+        self.ctx()?.loops -= 1;
+        r
+    }
+
+    fn cond(&mut self, e: &Expr) -> CResult<TExpr> {
+        let t = self.expr(e)?;
+        let t = self.rvalue(t);
+        if !t.ty.is_scalar() {
+            return self.err(
+                e.pos,
+                format!("used `{}` where a scalar is required", self.tname(&t.ty)),
+            );
+        }
+        Ok(t)
+    }
+
+    fn local_decl(&mut self, d: &Decl) -> CResult<Option<TStmt>> {
+        match d.storage {
+            Storage::Typedef => return Ok(None),
+            Storage::Extern => {
+                if let Type::Func(sig) = &d.ty {
+                    self.declare_func(&d.name, sig, d.pos, false)?;
+                    return Ok(None);
+                }
+                let Some(GSym::Var(a, t)) = self.globals.get(&d.name).cloned() else {
+                    return self.err(
+                        d.pos,
+                        format!("extern variable `{}` is not defined", d.name),
+                    );
+                };
+                if let Some(s) = self.ctx()?.scopes.last_mut() {
+                    s.insert(d.name.clone(), LSym::Global(a, t));
+                }
+                return Ok(None);
+            }
+            Storage::Static => {
+                self.static_counter += 1;
+                let (a, t) = self.define_static(d, None)?;
+                if let Some(s) = self.ctx()?.scopes.last_mut() {
+                    s.insert(d.name.clone(), LSym::Global(a, t));
+                }
+                return Ok(None);
+            }
+            Storage::None => {}
+        }
+        if let Type::Func(sig) = &d.ty {
+            self.declare_func(&d.name, sig, d.pos, false)?;
+            return Ok(None);
+        }
+        let ty = self.complete_type(&d.ty, d.init.as_ref(), d.pos)?;
+        if ty.size(&self.tt).is_none() {
+            return self.err(
+                d.pos,
+                format!(
+                    "variable `{}` has incomplete type `{}`",
+                    d.name,
+                    self.tname(&ty)
+                ),
+            );
+        }
+        let in_mem = !ty.is_scalar();
+        // The initializer is checked before the name is in scope (C: after; rarely matters).
+        let items = match &d.init {
+            Some(i) => Some(self.flatten_init(&ty, i)?),
+            None => None,
+        };
+        let ctx = self.ctx()?;
+        let id = ctx.locals.len() as u32;
+        ctx.locals.push(LocalInfo {
+            name: d.name.clone(),
+            ty,
+            in_mem,
+        });
+        if let Some(s) = ctx.scopes.last_mut() {
+            s.insert(d.name.clone(), LSym::Local(id));
+        }
+        Ok(items.map(|items| TStmt::InitLocal {
+            local: id,
+            zero: in_mem,
+            items,
+        }))
+    }
+}

@@ -1,0 +1,187 @@
+//! [`Instance`]: one running tabula with its own linear memory and persistent globals.
+
+use crate::error::{Trap, TrapKind};
+use crate::program::Program;
+use crate::vm::exec::{Fault, Machine};
+use crate::vm::intrinsics::Heap;
+use crate::{Host, Limits, Value};
+use std::sync::Arc;
+
+/// A host that provides no functions (for programs without imports).
+#[derive(Debug, Default, Clone, Copy)]
+pub struct NoHost;
+
+impl crate::Host for NoHost {
+    fn call(&mut self, import: usize, _args: &[Value]) -> Result<Value, crate::HostError> {
+        Err(crate::HostError(format!(
+            "no host function bound for import {import}"
+        )))
+    }
+}
+
+/// A running program: linear memory (globals, memory stack, heap) and counters.
+#[derive(Debug)]
+pub struct Instance {
+    program: Arc<Program>,
+    limits: Limits,
+    m: Machine,
+    total: u64,
+    last: u64,
+}
+
+/// Maximum text kept by `printf`/`puts`/`putchar` between `take_output` calls.
+const MAX_OUTPUT: usize = 1 << 20;
+
+impl Instance {
+    /// Creates an instance: allocates memory, copies the data image and runs
+    /// global initialisers that did not fold to constants.
+    pub fn new(program: Arc<Program>, limits: Limits) -> Result<Instance, Trap> {
+        let size = limits.memory_bytes as usize;
+        if program.data.len() + 1024 > size {
+            return Err(Trap::outside(TrapKind::MemoryExhausted, "<init>"));
+        }
+        let mut mem = vec![0u8; size];
+        mem[..program.data.len()].copy_from_slice(&program.data);
+        let stack_base = (program.data.len() as u32).next_multiple_of(16);
+        let m = Machine {
+            mem,
+            regs: Vec::new(),
+            frames: Vec::new(),
+            stack_base,
+            heap: Heap {
+                low: limits.memory_bytes,
+                free: Vec::new(),
+            },
+            output: String::new(),
+            max_output: MAX_OUTPUT,
+            rand: 1,
+        };
+        let mut inst = Instance {
+            program,
+            limits,
+            m,
+            total: 0,
+            last: 0,
+        };
+        if let Some(init) = inst.program.init_func {
+            let mut host = crate::instance::NoHost;
+            inst.run(&mut host, init, "<init>")?;
+        }
+        Ok(inst)
+    }
+
+    /// The program this instance runs.
+    pub fn program(&self) -> &Arc<Program> {
+        &self.program
+    }
+
+    /// Calls script function `function` with `args` (converted to the parameter types).
+    pub fn call(
+        &mut self,
+        host: &mut dyn Host,
+        function: &str,
+        args: &[Value],
+    ) -> Result<Value, Trap> {
+        let Some(&fid) = self.program.by_name.get(function) else {
+            return Err(Trap::outside(
+                TrapKind::UnknownFunction(function.to_string()),
+                function,
+            ));
+        };
+        let Some(fi) = self.program.funcs.get(fid as usize) else {
+            return Err(Trap::outside(
+                TrapKind::UnknownFunction(function.to_string()),
+                function,
+            ));
+        };
+        if fi.params.len() != args.len() {
+            return Err(Trap::outside(
+                TrapKind::BadArguments(format!(
+                    "`{function}` takes {} argument(s), {} given",
+                    fi.params.len(),
+                    args.len()
+                )),
+                function,
+            ));
+        }
+        if let Some(v) = args.iter().find(|v| matches!(v, Value::Void)) {
+            return Err(Trap::outside(
+                TrapKind::BadArguments(format!("argument {v} is void")),
+                function,
+            ));
+        }
+        let need = fi.nregs as usize + 1;
+        if self.m.regs.len() < need {
+            self.m.regs.resize(need, 0);
+        }
+        for (k, (p, v)) in fi.params.iter().zip(args).enumerate() {
+            self.m.regs[k] = p.encode(v);
+        }
+        let ret = fi.ret;
+        let bits = self.run(host, fid, function)?;
+        Ok(ret.decode(bits))
+    }
+
+    fn run(&mut self, host: &mut dyn Host, fid: u32, name: &str) -> Result<u64, Trap> {
+        let limit = self.limits.instructions_per_call;
+        let mut fuel = limit;
+        let prog = Arc::clone(&self.program);
+        let r = self
+            .m
+            .run(&prog, host, fid, &mut fuel, self.limits.max_call_depth);
+        let used = limit - fuel;
+        self.last = used;
+        self.total = self.total.saturating_add(used);
+        self.m.frames.clear();
+        r.map_err(|f| self.trap(f, name, limit))
+    }
+
+    fn trap(&self, f: Fault, name: &str, limit: u64) -> Trap {
+        let p = &self.program;
+        let kind = match f.kind {
+            TrapKind::InstructionBudget { .. } => TrapKind::InstructionBudget { limit },
+            TrapKind::UnknownFunction(_) => TrapKind::UnknownFunction(name.to_string()),
+            k => k,
+        };
+        let pos = p.pos.get(f.pc as usize).copied().unwrap_or_default();
+        let function = p
+            .funcs
+            .get(f.func as usize)
+            .map(|fi| fi.name.clone())
+            .unwrap_or_else(|| name.to_string());
+        Trap {
+            kind,
+            function,
+            file: p.files.get(pos.file as usize).cloned().unwrap_or_default(),
+            line: pos.line,
+            col: pos.col,
+        }
+    }
+
+    /// Total IR instructions executed since creation (deterministic).
+    pub fn instructions_executed(&self) -> u64 {
+        self.total
+    }
+
+    /// IR instructions executed by the last `call`.
+    pub fn last_call_instructions(&self) -> u64 {
+        self.last
+    }
+
+    /// Takes the text written by `printf`/`puts`/`putchar` so far.
+    pub fn take_output(&mut self) -> String {
+        std::mem::take(&mut self.m.output)
+    }
+
+    /// Read-only view of the instance's linear memory.
+    pub fn memory(&self) -> &[u8] {
+        &self.m.mem
+    }
+
+    /// Reads a NUL-terminated string from instance memory (e.g. a `const char*` import argument).
+    pub fn read_c_string(&self, addr: u64) -> Option<String> {
+        crate::vm::intrinsics::cstr(&self.m.mem, addr)
+            .ok()
+            .map(|b| String::from_utf8_lossy(b).into_owned())
+    }
+}

@@ -1,0 +1,574 @@
+//! The executor: a tight `match` loop over the program's instruction vector.
+//!
+//! Registers of all active calls live in one flat `Vec<u64>`; each call sees a
+//! window starting at its `base`. Fuel is charged per basic block by `Fuel`
+//! instructions (inserted by the compiler at block leaders), so the executed
+//! instruction count is exact and deterministic while the check costs one
+//! compare per block.
+
+use super::intrinsics::{self, IntrCtx};
+use super::ir::{Cmp, FPREG, Instr, NOREG, R};
+use crate::error::TrapKind;
+use crate::front::check::NULL_GUARD;
+use crate::program::Program;
+use crate::{Host, Value};
+
+/// One suspended caller.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Frame {
+    ret_pc: u32,
+    base: u32,
+    fp: u32,
+    func: u32,
+}
+
+/// Mutable machine state owned by an instance.
+#[derive(Debug)]
+pub(crate) struct Machine {
+    pub mem: Vec<u8>,
+    pub regs: Vec<u64>,
+    pub frames: Vec<Frame>,
+    pub stack_base: u32,
+    pub heap: intrinsics::Heap,
+    pub output: String,
+    pub max_output: usize,
+    pub rand: u32,
+}
+
+/// Where execution stopped with a trap.
+#[derive(Debug)]
+pub(crate) struct Fault {
+    pub kind: TrapKind,
+    pub pc: u32,
+    pub func: u32,
+}
+
+#[inline(always)]
+fn cmp_i32(c: Cmp, a: u64, b: u64) -> bool {
+    let (x, y) = (a as u32, b as u32);
+    match c {
+        Cmp::Eq => x == y,
+        Cmp::Ne => x != y,
+        Cmp::LtS => (x as i32) < (y as i32),
+        Cmp::LeS => (x as i32) <= (y as i32),
+        Cmp::GtS => (x as i32) > (y as i32),
+        Cmp::GeS => (x as i32) >= (y as i32),
+        Cmp::LtU => x < y,
+        Cmp::LeU => x <= y,
+        Cmp::GtU => x > y,
+        Cmp::GeU => x >= y,
+    }
+}
+
+#[inline(always)]
+fn cmp_i64(c: Cmp, x: u64, y: u64) -> bool {
+    match c {
+        Cmp::Eq => x == y,
+        Cmp::Ne => x != y,
+        Cmp::LtS => (x as i64) < (y as i64),
+        Cmp::LeS => (x as i64) <= (y as i64),
+        Cmp::GtS => (x as i64) > (y as i64),
+        Cmp::GeS => (x as i64) >= (y as i64),
+        Cmp::LtU => x < y,
+        Cmp::LeU => x <= y,
+        Cmp::GtU => x > y,
+        Cmp::GeU => x >= y,
+    }
+}
+
+#[inline(always)]
+fn cmp_f(c: Cmp, x: f64, y: f64) -> bool {
+    match c {
+        Cmp::Eq => x == y,
+        Cmp::Ne => x != y,
+        Cmp::LtS | Cmp::LtU => x < y,
+        Cmp::LeS | Cmp::LeU => x <= y,
+        Cmp::GtS | Cmp::GtU => x > y,
+        Cmp::GeS | Cmp::GeU => x >= y,
+    }
+}
+
+#[inline(always)]
+fn f32b(v: u64) -> f32 {
+    f32::from_bits(v as u32)
+}
+#[inline(always)]
+fn bf32(v: f32) -> u64 {
+    u64::from(v.to_bits())
+}
+#[inline(always)]
+fn w32(v: u32) -> u64 {
+    u64::from(v)
+}
+
+/// Checks an access of `size` bytes at `ea`; returns the index.
+#[inline(always)]
+pub(crate) fn check(mem_len: usize, ea: u64, size: u32) -> Result<usize, TrapKind> {
+    if ea < u64::from(NULL_GUARD) {
+        return Err(TrapKind::NullPointer);
+    }
+    match ea.checked_add(u64::from(size)) {
+        Some(end) if end <= mem_len as u64 => Ok(ea as usize),
+        _ => Err(TrapKind::OutOfBounds {
+            address: ea as i64,
+            size,
+        }),
+    }
+}
+
+impl Machine {
+    /// Runs function `func` (arguments already in registers `0..`) until it returns.
+    /// `fuel` is decremented; returns the raw result bits.
+    pub(crate) fn run(
+        &mut self,
+        prog: &Program,
+        host: &mut dyn Host,
+        func: u32,
+        fuel: &mut u64,
+        max_depth: u32,
+    ) -> Result<u64, Fault> {
+        let code = &prog.code[..];
+        let Some(fi) = prog.funcs.get(func as usize) else {
+            return Err(Fault {
+                kind: TrapKind::UnknownFunction(String::new()),
+                pc: 0,
+                func,
+            });
+        };
+        let mut cur = func;
+        let mut pc = fi.entry as usize;
+        let mut base: usize = 0;
+        let mut fp: u32 = self.stack_base;
+        let mut sp: u32 = match self.stack_base.checked_add(fi.frame_size) {
+            Some(s) if s <= self.heap.low => s,
+            _ => {
+                return Err(Fault {
+                    kind: TrapKind::MemoryExhausted,
+                    pc: pc as u32,
+                    func,
+                });
+            }
+        };
+        if self.regs.len() < fi.nregs as usize + 1 {
+            self.regs.resize(fi.nregs as usize + 1, 0);
+        }
+        self.frames.clear();
+        let regs = &mut self.regs;
+        let mem = &mut self.mem;
+        macro_rules! r {
+            ($x:expr) => {
+                regs[base + $x as usize]
+            };
+        }
+        macro_rules! fault {
+            ($k:expr) => {
+                return Err(Fault {
+                    kind: $k,
+                    pc: (pc - 1) as u32,
+                    func: cur,
+                })
+            };
+        }
+        macro_rules! ea {
+            ($a:expr, $off:expr) => {{
+                let a: R = $a;
+                let b = if a == NOREG {
+                    0u64
+                } else if a == FPREG {
+                    u64::from(fp)
+                } else {
+                    r!(a)
+                };
+                b.wrapping_add($off as i64 as u64)
+            }};
+        }
+        macro_rules! load {
+            ($d:expr, $a:expr, $off:expr, $n:literal, $conv:expr) => {{
+                let e = ea!($a, $off);
+                let i = match check(mem.len(), e, $n) {
+                    Ok(i) => i,
+                    Err(k) => fault!(k),
+                };
+                let mut buf = [0u8; $n];
+                buf.copy_from_slice(&mem[i..i + $n]);
+                r!($d) = $conv(buf);
+            }};
+        }
+        macro_rules! store {
+            ($v:expr, $a:expr, $off:expr, $n:literal) => {{
+                let e = ea!($a, $off);
+                let i = match check(mem.len(), e, $n) {
+                    Ok(i) => i,
+                    Err(k) => fault!(k),
+                };
+                let v = r!($v).to_le_bytes();
+                mem[i..i + $n].copy_from_slice(&v[..$n]);
+            }};
+        }
+        macro_rules! bin32 {
+            ($d:expr, $a:expr, $b:expr, $f:expr) => {{
+                let x = r!($a) as u32;
+                let y = r!($b) as u32;
+                r!($d) = w32($f(x, y));
+            }};
+        }
+        macro_rules! bin64 {
+            ($d:expr, $a:expr, $b:expr, $f:expr) => {{
+                let x = r!($a);
+                let y = r!($b);
+                r!($d) = $f(x, y);
+            }};
+        }
+        macro_rules! binf32 {
+            ($d:expr, $a:expr, $b:expr, $op:tt) => {{
+                r!($d) = bf32(f32b(r!($a)) $op f32b(r!($b)));
+            }};
+        }
+        macro_rules! binf64 {
+            ($d:expr, $a:expr, $b:expr, $op:tt) => {{
+                r!($d) = (f64::from_bits(r!($a)) $op f64::from_bits(r!($b))).to_bits();
+            }};
+        }
+        macro_rules! un {
+            ($d:expr, $a:expr, $f:expr) => {{
+                let x = r!($a);
+                r!($d) = $f(x);
+            }};
+        }
+        loop {
+            let Some(&ins) = code.get(pc) else {
+                return Err(Fault {
+                    kind: TrapKind::Other("control left the code".into()),
+                    pc: pc as u32,
+                    func: cur,
+                });
+            };
+            pc += 1;
+            match ins {
+                Instr::Fuel(n) => {
+                    let n = u64::from(n);
+                    if *fuel < n {
+                        *fuel = 0;
+                        fault!(TrapKind::InstructionBudget { limit: 0 });
+                    }
+                    *fuel -= n;
+                }
+                Instr::Mov(d, a) => r!(d) = r!(a),
+                Instr::ConstI32(d, k) => r!(d) = w32(k as u32),
+                Instr::ConstI64(d, k) => r!(d) = prog.consts.get(k as usize).copied().unwrap_or(0),
+
+                Instr::AddI32(d, a, b) => bin32!(d, a, b, u32::wrapping_add),
+                Instr::SubI32(d, a, b) => bin32!(d, a, b, u32::wrapping_sub),
+                Instr::MulI32(d, a, b) => bin32!(d, a, b, u32::wrapping_mul),
+                Instr::DivSI32(d, a, b) | Instr::RemSI32(d, a, b) => {
+                    let x = r!(a) as u32 as i32;
+                    let y = r!(b) as u32 as i32;
+                    if y == 0 {
+                        fault!(TrapKind::DivisionByZero);
+                    }
+                    if x == i32::MIN && y == -1 {
+                        fault!(TrapKind::IntegerOverflow);
+                    }
+                    let v = if matches!(ins, Instr::DivSI32(..)) {
+                        x / y
+                    } else {
+                        x % y
+                    };
+                    r!(d) = w32(v as u32);
+                }
+                Instr::DivUI32(d, a, b) | Instr::RemUI32(d, a, b) => {
+                    let x = r!(a) as u32;
+                    let y = r!(b) as u32;
+                    if y == 0 {
+                        fault!(TrapKind::DivisionByZero);
+                    }
+                    r!(d) = w32(if matches!(ins, Instr::DivUI32(..)) {
+                        x / y
+                    } else {
+                        x % y
+                    });
+                }
+                Instr::AndI32(d, a, b) => bin32!(d, a, b, |x, y| x & y),
+                Instr::OrI32(d, a, b) => bin32!(d, a, b, |x, y| x | y),
+                Instr::XorI32(d, a, b) => bin32!(d, a, b, |x, y| x ^ y),
+                Instr::ShlI32(d, a, b) => bin32!(d, a, b, u32::wrapping_shl),
+                Instr::ShrSI32(d, a, b) => {
+                    bin32!(d, a, b, |x: u32, y: u32| (x as i32).wrapping_shr(y) as u32)
+                }
+                Instr::ShrUI32(d, a, b) => bin32!(d, a, b, u32::wrapping_shr),
+                Instr::AddI32Imm(d, a, k) => r!(d) = w32((r!(a) as u32).wrapping_add(k as u32)),
+                Instr::MulI32Imm(d, a, k) => r!(d) = w32((r!(a) as u32).wrapping_mul(k as u32)),
+                Instr::AndI32Imm(d, a, k) => r!(d) = w32(r!(a) as u32 & k as u32),
+                Instr::OrI32Imm(d, a, k) => r!(d) = w32(r!(a) as u32 | k as u32),
+                Instr::XorI32Imm(d, a, k) => r!(d) = w32(r!(a) as u32 ^ k as u32),
+                Instr::ShlI32Imm(d, a, k) => r!(d) = w32((r!(a) as u32).wrapping_shl(k as u32)),
+                Instr::ShrSI32Imm(d, a, k) => {
+                    r!(d) = w32((r!(a) as u32 as i32).wrapping_shr(k as u32) as u32)
+                }
+                Instr::ShrUI32Imm(d, a, k) => r!(d) = w32((r!(a) as u32).wrapping_shr(k as u32)),
+                Instr::CmpI32(c, d, a, b) => r!(d) = u64::from(cmp_i32(c, r!(a), r!(b))),
+                Instr::CmpI32Imm(c, d, a, k) => r!(d) = u64::from(cmp_i32(c, r!(a), w32(k as u32))),
+                Instr::NegI32(d, a) => r!(d) = w32((r!(a) as u32).wrapping_neg()),
+                Instr::NotI32(d, a) => r!(d) = w32(!(r!(a) as u32)),
+
+                Instr::AddI64(d, a, b) => bin64!(d, a, b, u64::wrapping_add),
+                Instr::SubI64(d, a, b) => bin64!(d, a, b, u64::wrapping_sub),
+                Instr::MulI64(d, a, b) => bin64!(d, a, b, u64::wrapping_mul),
+                Instr::DivSI64(d, a, b) | Instr::RemSI64(d, a, b) => {
+                    let x = r!(a) as i64;
+                    let y = r!(b) as i64;
+                    if y == 0 {
+                        fault!(TrapKind::DivisionByZero);
+                    }
+                    if x == i64::MIN && y == -1 {
+                        fault!(TrapKind::IntegerOverflow);
+                    }
+                    r!(d) = (if matches!(ins, Instr::DivSI64(..)) {
+                        x / y
+                    } else {
+                        x % y
+                    }) as u64;
+                }
+                Instr::DivUI64(d, a, b) | Instr::RemUI64(d, a, b) => {
+                    let x = r!(a);
+                    let y = r!(b);
+                    if y == 0 {
+                        fault!(TrapKind::DivisionByZero);
+                    }
+                    r!(d) = if matches!(ins, Instr::DivUI64(..)) {
+                        x / y
+                    } else {
+                        x % y
+                    };
+                }
+                Instr::AndI64(d, a, b) => bin64!(d, a, b, |x, y| x & y),
+                Instr::OrI64(d, a, b) => bin64!(d, a, b, |x, y| x | y),
+                Instr::XorI64(d, a, b) => bin64!(d, a, b, |x, y| x ^ y),
+                Instr::ShlI64(d, a, b) => {
+                    bin64!(d, a, b, |x: u64, y: u64| x.wrapping_shl(y as u32))
+                }
+                Instr::ShrSI64(d, a, b) => bin64!(d, a, b, |x: u64, y: u64| (x as i64)
+                    .wrapping_shr(y as u32)
+                    as u64),
+                Instr::ShrUI64(d, a, b) => {
+                    bin64!(d, a, b, |x: u64, y: u64| x.wrapping_shr(y as u32))
+                }
+                Instr::AddI64Imm(d, a, k) => r!(d) = r!(a).wrapping_add(k as i64 as u64),
+                Instr::MulI64Imm(d, a, k) => r!(d) = r!(a).wrapping_mul(k as i64 as u64),
+                Instr::CmpI64(c, d, a, b) => r!(d) = u64::from(cmp_i64(c, r!(a), r!(b))),
+                Instr::NegI64(d, a) => r!(d) = r!(a).wrapping_neg(),
+                Instr::NotI64(d, a) => r!(d) = !r!(a),
+
+                Instr::AddF32(d, a, b) => binf32!(d, a, b, +),
+                Instr::SubF32(d, a, b) => binf32!(d, a, b, -),
+                Instr::MulF32(d, a, b) => binf32!(d, a, b, *),
+                Instr::DivF32(d, a, b) => binf32!(d, a, b, /),
+                Instr::NegF32(d, a) => r!(d) = bf32(-f32b(r!(a))),
+                Instr::CmpF32(c, d, a, b) => {
+                    r!(d) = u64::from(cmp_f(c, f64::from(f32b(r!(a))), f64::from(f32b(r!(b)))))
+                }
+                Instr::AddF64(d, a, b) => binf64!(d, a, b, +),
+                Instr::SubF64(d, a, b) => binf64!(d, a, b, -),
+                Instr::MulF64(d, a, b) => binf64!(d, a, b, *),
+                Instr::DivF64(d, a, b) => binf64!(d, a, b, /),
+                Instr::NegF64(d, a) => r!(d) = (-f64::from_bits(r!(a))).to_bits(),
+                Instr::CmpF64(c, d, a, b) => {
+                    r!(d) = u64::from(cmp_f(c, f64::from_bits(r!(a)), f64::from_bits(r!(b))))
+                }
+
+                Instr::Sext8(d, a) => un!(d, a, |x: u64| w32(x as u8 as i8 as i32 as u32)),
+                Instr::Sext16(d, a) => un!(d, a, |x: u64| w32(x as u16 as i16 as i32 as u32)),
+                Instr::Zext8(d, a) => un!(d, a, |x: u64| x & 0xff),
+                Instr::Zext16(d, a) => un!(d, a, |x: u64| x & 0xffff),
+                Instr::Wrap32(d, a) => un!(d, a, |x: u64| x & 0xffff_ffff),
+                Instr::I32ToI64(d, a) => un!(d, a, |x: u64| x as u32 as i32 as i64 as u64),
+                Instr::Bool64(d, a) => un!(d, a, |x: u64| u64::from(x != 0)),
+                Instr::BoolF32(d, a) => un!(d, a, |x: u64| u64::from(f32b(x) != 0.0)),
+                Instr::BoolF64(d, a) => un!(d, a, |x: u64| u64::from(f64::from_bits(x) != 0.0)),
+                Instr::I32ToF32(d, a) => un!(d, a, |x: u64| bf32(x as u32 as i32 as f32)),
+                Instr::U32ToF32(d, a) => un!(d, a, |x: u64| bf32(x as u32 as f32)),
+                Instr::I64ToF32(d, a) => un!(d, a, |x: u64| bf32(x as i64 as f32)),
+                Instr::U64ToF32(d, a) => un!(d, a, |x: u64| bf32(x as f32)),
+                Instr::I32ToF64(d, a) => un!(d, a, |x: u64| f64::from(x as u32 as i32).to_bits()),
+                Instr::U32ToF64(d, a) => un!(d, a, |x: u64| f64::from(x as u32).to_bits()),
+                Instr::I64ToF64(d, a) => un!(d, a, |x: u64| (x as i64 as f64).to_bits()),
+                Instr::U64ToF64(d, a) => un!(d, a, |x: u64| (x as f64).to_bits()),
+                Instr::F32ToI32(d, a) => un!(d, a, |x: u64| w32(f32b(x) as i32 as u32)),
+                Instr::F32ToU32(d, a) => un!(d, a, |x: u64| w32(f32b(x) as u32)),
+                Instr::F32ToI64(d, a) => un!(d, a, |x: u64| f32b(x) as i64 as u64),
+                Instr::F32ToU64(d, a) => un!(d, a, |x: u64| f32b(x) as u64),
+                Instr::F64ToI32(d, a) => un!(d, a, |x: u64| w32(f64::from_bits(x) as i32 as u32)),
+                Instr::F64ToU32(d, a) => un!(d, a, |x: u64| w32(f64::from_bits(x) as u32)),
+                Instr::F64ToI64(d, a) => un!(d, a, |x: u64| f64::from_bits(x) as i64 as u64),
+                Instr::F64ToU64(d, a) => un!(d, a, |x: u64| f64::from_bits(x) as u64),
+                Instr::F32ToF64(d, a) => un!(d, a, |x: u64| f64::from(f32b(x)).to_bits()),
+                Instr::F64ToF32(d, a) => un!(d, a, |x: u64| bf32(f64::from_bits(x) as f32)),
+
+                Instr::Load8S(d, a, o) => {
+                    load!(d, a, o, 1, |b: [u8; 1]| w32(b[0] as i8 as i32 as u32))
+                }
+                Instr::Load8U(d, a, o) => load!(d, a, o, 1, |b: [u8; 1]| u64::from(b[0])),
+                Instr::Load16S(d, a, o) => load!(d, a, o, 2, |b: [u8; 2]| w32(
+                    i16::from_le_bytes(b) as i32 as u32
+                )),
+                Instr::Load16U(d, a, o) => {
+                    load!(d, a, o, 2, |b: [u8; 2]| u64::from(u16::from_le_bytes(b)))
+                }
+                Instr::Load32(d, a, o) => {
+                    load!(d, a, o, 4, |b: [u8; 4]| u64::from(u32::from_le_bytes(b)))
+                }
+                Instr::Load64(d, a, o) => load!(d, a, o, 8, u64::from_le_bytes),
+                Instr::Store8(v, a, o) => store!(v, a, o, 1),
+                Instr::Store16(v, a, o) => store!(v, a, o, 2),
+                Instr::Store32(v, a, o) => store!(v, a, o, 4),
+                Instr::Store64(v, a, o) => store!(v, a, o, 8),
+                Instr::LocalAddr(d, o) => r!(d) = u64::from(fp) + u64::from(o),
+                Instr::MemZero(a, n) => {
+                    let e = r!(a);
+                    let i = match check(mem.len(), e, n) {
+                        Ok(i) => i,
+                        Err(k) => fault!(k),
+                    };
+                    mem[i..i + n as usize].fill(0);
+                }
+                Instr::MemCopy(dst, src, n) => {
+                    let (de, se) = (r!(dst), r!(src));
+                    let di = match check(mem.len(), de, n) {
+                        Ok(i) => i,
+                        Err(k) => fault!(k),
+                    };
+                    let si = match check(mem.len(), se, n) {
+                        Ok(i) => i,
+                        Err(k) => fault!(k),
+                    };
+                    mem.copy_within(si..si + n as usize, di);
+                }
+                Instr::BoundsCheck(a, len) => {
+                    let i = r!(a) as i64;
+                    if i < 0 || i >= i64::from(len) {
+                        fault!(TrapKind::IndexOutOfBounds { index: i, len });
+                    }
+                }
+
+                Instr::Jmp(t) => pc = t as usize,
+                Instr::BrIf(c, t) => {
+                    if r!(c) as u32 != 0 {
+                        pc = t as usize;
+                    }
+                }
+                Instr::BrIfNot(c, t) => {
+                    if r!(c) as u32 == 0 {
+                        pc = t as usize;
+                    }
+                }
+                Instr::BrCmpI32(c, a, b, t) => {
+                    if cmp_i32(c, r!(a), r!(b)) {
+                        pc = t as usize;
+                    }
+                }
+                Instr::BrCmpI32Imm(c, a, k, t) => {
+                    if cmp_i32(c, r!(a), w32(k as u32)) {
+                        pc = t as usize;
+                    }
+                }
+                Instr::Call(_, b) | Instr::CallInd(_, b) => {
+                    let target = if let Instr::CallInd(f, _) = ins {
+                        let v = r!(f);
+                        match v.checked_sub(1) {
+                            Some(i)
+                                if (i as usize) < prog.funcs.len()
+                                    && Some(i as u32) != prog.init_func =>
+                            {
+                                i as u32
+                            }
+                            _ => fault!(TrapKind::BadFunctionPointer),
+                        }
+                    } else if let Instr::Call(f, _) = ins {
+                        f
+                    } else {
+                        0
+                    };
+                    let Some(fi) = prog.funcs.get(target as usize) else {
+                        fault!(TrapKind::BadFunctionPointer)
+                    };
+                    if self.frames.len() + 1 >= max_depth as usize {
+                        fault!(TrapKind::CallDepth { limit: max_depth });
+                    }
+                    let nb = base + b as usize;
+                    let need = nb + fi.nregs as usize + 1;
+                    if regs.len() < need {
+                        regs.resize(need, 0);
+                    }
+                    let nsp = match sp.checked_add(fi.frame_size) {
+                        Some(s) if s <= self.heap.low => s,
+                        _ => fault!(TrapKind::MemoryExhausted),
+                    };
+                    self.frames.push(Frame {
+                        ret_pc: pc as u32,
+                        base: base as u32,
+                        fp,
+                        func: cur,
+                    });
+                    base = nb;
+                    fp = sp;
+                    sp = nsp;
+                    cur = target;
+                    pc = fi.entry as usize;
+                }
+                Instr::CallImport(i, b) => {
+                    let Some((ps, ret)) = prog.import_sigs.get(i as usize) else {
+                        fault!(TrapKind::Other("bad import".into()))
+                    };
+                    let args: Vec<Value> = ps
+                        .iter()
+                        .enumerate()
+                        .map(|(k, p)| p.decode(r!(b as usize + k)))
+                        .collect();
+                    match host.call(i as usize, &args) {
+                        Ok(v) => r!(b) = ret.encode(&v),
+                        Err(e) => fault!(TrapKind::Host(e.0)),
+                    }
+                }
+                Instr::CallIntr(id, b, n) => {
+                    let lo = base + b as usize;
+                    let mut ctx = IntrCtx {
+                        mem,
+                        heap: &mut self.heap,
+                        out: &mut self.output,
+                        max_output: self.max_output,
+                        sp,
+                        rand: &mut self.rand,
+                    };
+                    match intrinsics::call(id, &regs[lo..lo + n as usize], &mut ctx) {
+                        Ok(v) => regs[lo] = v,
+                        Err(k) => fault!(k),
+                    }
+                }
+                Instr::Ret(a) => {
+                    let v = r!(a);
+                    match self.frames.pop() {
+                        None => return Ok(v),
+                        Some(fr) => {
+                            regs[base] = v;
+                            sp = fp;
+                            fp = fr.fp;
+                            base = fr.base as usize;
+                            pc = fr.ret_pc as usize;
+                            cur = fr.func;
+                        }
+                    }
+                }
+                Instr::RetVoid => match self.frames.pop() {
+                    None => return Ok(0),
+                    Some(fr) => {
+                        sp = fp;
+                        fp = fr.fp;
+                        base = fr.base as usize;
+                        pc = fr.ret_pc as usize;
+                        cur = fr.func;
+                    }
+                },
+            }
+        }
+    }
+}

@@ -1,0 +1,274 @@
+//! Implementations of the C library intrinsics (math, stdlib, stdio, string),
+//! all operating on the instance's bounds-checked linear memory.
+
+use super::exec::check;
+use super::printf;
+use crate::error::TrapKind;
+
+/// Heap allocator state: the heap grows down from the top of memory; freed
+/// blocks go to a first-fit free list. Block header: 8 bytes holding the size.
+#[derive(Debug, Clone)]
+pub(crate) struct Heap {
+    /// Lowest heap address in use (the memory stack must stay below it).
+    pub low: u32,
+    /// Free blocks (address of header, total size).
+    pub free: Vec<(u32, u32)>,
+}
+
+/// What an intrinsic may touch.
+pub(crate) struct IntrCtx<'a> {
+    pub mem: &'a mut Vec<u8>,
+    pub heap: &'a mut Heap,
+    pub out: &'a mut String,
+    pub max_output: usize,
+    pub sp: u32,
+    pub rand: &'a mut u32,
+}
+
+fn d(v: u64) -> f64 {
+    f64::from_bits(v)
+}
+fn f(v: u64) -> f32 {
+    f32::from_bits(v as u32)
+}
+fn rd(v: f64) -> u64 {
+    v.to_bits()
+}
+fn rf(v: f32) -> u64 {
+    u64::from(v.to_bits())
+}
+
+/// Reads a NUL-terminated string starting at `addr` (bounded by memory).
+pub(crate) fn cstr(mem: &[u8], addr: u64) -> Result<&[u8], TrapKind> {
+    let start = check(mem.len(), addr, 1)?;
+    let rest = &mem[start..];
+    match rest.iter().position(|&b| b == 0) {
+        Some(n) => Ok(&rest[..n]),
+        None => Err(TrapKind::OutOfBounds {
+            address: addr as i64,
+            size: rest.len() as u32 + 1,
+        }),
+    }
+}
+
+fn range(mem: &[u8], addr: u64, n: u64) -> Result<usize, TrapKind> {
+    let n32 = u32::try_from(n).map_err(|_| TrapKind::OutOfBounds {
+        address: addr as i64,
+        size: u32::MAX,
+    })?;
+    if n32 == 0 {
+        return Ok(0);
+    }
+    check(mem.len(), addr, n32)
+}
+
+/// Appends text to the output buffer, respecting the output limit.
+pub(crate) fn emit(ctx: &mut IntrCtx<'_>, s: &str) {
+    let room = ctx.max_output.saturating_sub(ctx.out.len());
+    if s.len() <= room {
+        ctx.out.push_str(s);
+    } else {
+        let mut cut = room;
+        while cut > 0 && !s.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        ctx.out.push_str(&s[..cut]);
+    }
+}
+
+fn malloc(ctx: &mut IntrCtx<'_>, size: u64) -> u64 {
+    let Some(total) = size
+        .checked_add(15)
+        .map(|s| (s & !7) + 8)
+        .and_then(|t| u32::try_from(t).ok())
+    else {
+        return 0;
+    };
+    if let Some(k) = ctx.heap.free.iter().position(|&(_, s)| s >= total) {
+        let (a, s) = ctx.heap.free.remove(k);
+        if let Some(h) = ctx.mem.get_mut(a as usize..a as usize + 4) {
+            h.copy_from_slice(&s.to_le_bytes());
+        }
+        return u64::from(a) + 8;
+    }
+    let Some(a) = ctx.heap.low.checked_sub(total) else {
+        return 0;
+    };
+    if a < ctx.sp.saturating_add(256) {
+        return 0;
+    }
+    ctx.heap.low = a;
+    if let Some(h) = ctx.mem.get_mut(a as usize..a as usize + 4) {
+        h.copy_from_slice(&total.to_le_bytes());
+    }
+    u64::from(a) + 8
+}
+
+fn free(ctx: &mut IntrCtx<'_>, p: u64) -> Result<(), TrapKind> {
+    if p == 0 {
+        return Ok(());
+    }
+    let h = p.wrapping_sub(8);
+    if h < u64::from(ctx.heap.low) || h >= ctx.mem.len() as u64 {
+        return Err(TrapKind::Other(format!("free() of invalid pointer {p:#x}")));
+    }
+    let i = check(ctx.mem.len(), h, 4)?;
+    let mut b = [0u8; 4];
+    b.copy_from_slice(&ctx.mem[i..i + 4]);
+    let size = u32::from_le_bytes(b);
+    if ctx.heap.free.iter().any(|&(a, _)| u64::from(a) == h) {
+        return Err(TrapKind::Other(format!("double free of {p:#x}")));
+    }
+    ctx.heap.free.push((h as u32, size));
+    Ok(())
+}
+
+/// Calls intrinsic `id` with raw argument registers; returns the raw result.
+pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, TrapKind> {
+    let arg = |k: usize| a.get(k).copied().unwrap_or(0);
+    Ok(match id {
+        0 => rd(d(arg(0)).sin()),
+        1 => rd(d(arg(0)).cos()),
+        2 => rd(d(arg(0)).tan()),
+        3 => rd(d(arg(0)).asin()),
+        4 => rd(d(arg(0)).acos()),
+        5 => rd(d(arg(0)).atan()),
+        6 => rd(d(arg(0)).atan2(d(arg(1)))),
+        7 => rd(d(arg(0)).sinh()),
+        8 => rd(d(arg(0)).cosh()),
+        9 => rd(d(arg(0)).tanh()),
+        10 => rd(d(arg(0)).sqrt()),
+        11 => rd(d(arg(0)).powf(d(arg(1)))),
+        12 => rd(d(arg(0)).exp()),
+        13 => rd(d(arg(0)).ln()),
+        14 => rd(d(arg(0)).log10()),
+        15 => rd(d(arg(0)).floor()),
+        16 => rd(d(arg(0)).ceil()),
+        17 => rd(d(arg(0)).abs()),
+        18 => rd(d(arg(0)) % d(arg(1))),
+        19 => rf(f(arg(0)).sin()),
+        20 => rf(f(arg(0)).cos()),
+        21 => rf(f(arg(0)).tan()),
+        22 => rf(f(arg(0)).sqrt()),
+        23 => rf(f(arg(0)).abs()),
+        24 => rf(f(arg(0)).floor()),
+        25 => rf(f(arg(0)).ceil()),
+        26 => rf(f(arg(0)).powf(f(arg(1)))),
+        27 => rf(f(arg(0)).atan2(f(arg(1)))),
+        28 => rf(f(arg(0)) % f(arg(1))),
+        29 => u64::from((arg(0) as u32 as i32).wrapping_abs() as u32),
+        30 => (arg(0) as i64).wrapping_abs() as u64,
+        31 => {
+            let s = printf::format(ctx.mem, arg(0), &a[1.min(a.len())..])?;
+            let n = s.len();
+            emit(ctx, &String::from_utf8_lossy(&s));
+            n as u64 & 0xffff_ffff
+        }
+        32 => {
+            let s = printf::format(ctx.mem, arg(1), &a[2.min(a.len())..])?;
+            let i = range(ctx.mem, arg(0), s.len() as u64 + 1)?;
+            ctx.mem[i..i + s.len()].copy_from_slice(&s);
+            ctx.mem[i + s.len()] = 0;
+            s.len() as u64 & 0xffff_ffff
+        }
+        33 => {
+            let s = String::from_utf8_lossy(cstr(ctx.mem, arg(0))?).into_owned();
+            emit(ctx, &s);
+            emit(ctx, "\n");
+            0
+        }
+        34 => {
+            let c = arg(0) as u8;
+            let s = String::from_utf8_lossy(&[c]).into_owned();
+            emit(ctx, &s);
+            u64::from(c)
+        }
+        35 => cstr(ctx.mem, arg(0))?.len() as u64,
+        36 | 37 => {
+            let x = cstr(ctx.mem, arg(0))?;
+            let y = cstr(ctx.mem, arg(1))?;
+            let (x, y) = if id == 37 {
+                let n = arg(2) as usize;
+                (&x[..x.len().min(n)], &y[..y.len().min(n)])
+            } else {
+                (x, y)
+            };
+            match x.cmp(y) {
+                std::cmp::Ordering::Less => u64::from(u32::MAX),
+                std::cmp::Ordering::Equal => 0,
+                std::cmp::Ordering::Greater => 1,
+            }
+        }
+        38 => {
+            let s = cstr(ctx.mem, arg(1))?.to_vec();
+            let i = range(ctx.mem, arg(0), s.len() as u64 + 1)?;
+            ctx.mem[i..i + s.len()].copy_from_slice(&s);
+            ctx.mem[i + s.len()] = 0;
+            arg(0)
+        }
+        39 => {
+            let n = arg(2);
+            let s = cstr(ctx.mem, arg(1))?.to_vec();
+            let i = range(ctx.mem, arg(0), n)?;
+            for k in 0..n as usize {
+                ctx.mem[i + k] = s.get(k).copied().unwrap_or(0);
+            }
+            arg(0)
+        }
+        40 => {
+            let dl = cstr(ctx.mem, arg(0))?.len() as u64;
+            let s = cstr(ctx.mem, arg(1))?.to_vec();
+            let i = range(ctx.mem, arg(0).wrapping_add(dl), s.len() as u64 + 1)?;
+            ctx.mem[i..i + s.len()].copy_from_slice(&s);
+            ctx.mem[i + s.len()] = 0;
+            arg(0)
+        }
+        41 => {
+            let i = range(ctx.mem, arg(0), arg(2))?;
+            ctx.mem[i..i + arg(2) as usize].fill(arg(1) as u8);
+            arg(0)
+        }
+        42 | 43 => {
+            let n = arg(2);
+            let di = range(ctx.mem, arg(0), n)?;
+            let si = range(ctx.mem, arg(1), n)?;
+            ctx.mem.copy_within(si..si + n as usize, di);
+            arg(0)
+        }
+        44 => {
+            let n = arg(2);
+            let x = range(ctx.mem, arg(0), n)?;
+            let y = range(ctx.mem, arg(1), n)?;
+            match ctx.mem[x..x + n as usize].cmp(&ctx.mem[y..y + n as usize]) {
+                std::cmp::Ordering::Less => u64::from(u32::MAX),
+                std::cmp::Ordering::Equal => 0,
+                std::cmp::Ordering::Greater => 1,
+            }
+        }
+        45 => malloc(ctx, arg(0)),
+        46 => {
+            let Some(n) = arg(0).checked_mul(arg(1)) else {
+                return Ok(0);
+            };
+            let p = malloc(ctx, n);
+            if p != 0 {
+                let i = range(ctx.mem, p, n)?;
+                ctx.mem[i..i + n as usize].fill(0);
+            }
+            p
+        }
+        47 => {
+            free(ctx, arg(0))?;
+            0
+        }
+        48 => {
+            *ctx.rand = ctx.rand.wrapping_mul(1_103_515_245).wrapping_add(12345);
+            u64::from((*ctx.rand >> 16) & 0x7fff)
+        }
+        49 => {
+            *ctx.rand = arg(0) as u32;
+            0
+        }
+        _ => return Err(TrapKind::Other(format!("unknown intrinsic {id}"))),
+    })
+}

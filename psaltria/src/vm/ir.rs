@@ -1,0 +1,210 @@
+//! The register IR executed by the VM: compact typed instructions over a
+//! per-call register window (`u64` slots) and the instance's linear memory.
+//!
+//! Register-class invariant: a 32-bit integer register always holds its value
+//! zero-extended to 64 bits (sub-int types are kept sign/zero-extended within
+//! the low 32 bits); f32 registers hold the f32 bits, f64 registers the f64 bits.
+
+/// Register index within a frame window.
+pub type R = u16;
+/// Address-operand sentinel: absolute address (base 0).
+pub const NOREG: R = u16::MAX;
+/// Address-operand sentinel: frame-pointer relative.
+pub const FPREG: R = u16::MAX - 1;
+
+/// Comparison condition.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Cmp {
+    Eq,
+    Ne,
+    LtS,
+    LeS,
+    GtS,
+    GeS,
+    LtU,
+    LeU,
+    GtU,
+    GeU,
+}
+
+impl Cmp {
+    /// The condition that is true exactly when `self` is false (integers only).
+    pub fn negate(self) -> Cmp {
+        match self {
+            Cmp::Eq => Cmp::Ne,
+            Cmp::Ne => Cmp::Eq,
+            Cmp::LtS => Cmp::GeS,
+            Cmp::LeS => Cmp::GtS,
+            Cmp::GtS => Cmp::LeS,
+            Cmp::GeS => Cmp::LtS,
+            Cmp::LtU => Cmp::GeU,
+            Cmp::LeU => Cmp::GtU,
+            Cmp::GtU => Cmp::LeU,
+            Cmp::GeU => Cmp::LtU,
+        }
+    }
+}
+
+/// One IR instruction. Operand order: destination first.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(missing_docs)]
+pub enum Instr {
+    /// Charge the fuel of the basic block that starts here.
+    Fuel(u32),
+    Mov(R, R),
+    ConstI32(R, i32),
+    /// Load 64-bit constant from the program's constant pool.
+    ConstI64(R, u32),
+
+    AddI32(R, R, R),
+    SubI32(R, R, R),
+    MulI32(R, R, R),
+    DivSI32(R, R, R),
+    DivUI32(R, R, R),
+    RemSI32(R, R, R),
+    RemUI32(R, R, R),
+    AndI32(R, R, R),
+    OrI32(R, R, R),
+    XorI32(R, R, R),
+    ShlI32(R, R, R),
+    ShrSI32(R, R, R),
+    ShrUI32(R, R, R),
+    AddI32Imm(R, R, i32),
+    MulI32Imm(R, R, i32),
+    AndI32Imm(R, R, i32),
+    OrI32Imm(R, R, i32),
+    XorI32Imm(R, R, i32),
+    ShlI32Imm(R, R, i32),
+    ShrSI32Imm(R, R, i32),
+    ShrUI32Imm(R, R, i32),
+    CmpI32(Cmp, R, R, R),
+    CmpI32Imm(Cmp, R, R, i32),
+    NegI32(R, R),
+    NotI32(R, R),
+
+    AddI64(R, R, R),
+    SubI64(R, R, R),
+    MulI64(R, R, R),
+    DivSI64(R, R, R),
+    DivUI64(R, R, R),
+    RemSI64(R, R, R),
+    RemUI64(R, R, R),
+    AndI64(R, R, R),
+    OrI64(R, R, R),
+    XorI64(R, R, R),
+    ShlI64(R, R, R),
+    ShrSI64(R, R, R),
+    ShrUI64(R, R, R),
+    AddI64Imm(R, R, i32),
+    MulI64Imm(R, R, i32),
+    CmpI64(Cmp, R, R, R),
+    NegI64(R, R),
+    NotI64(R, R),
+
+    AddF32(R, R, R),
+    SubF32(R, R, R),
+    MulF32(R, R, R),
+    DivF32(R, R, R),
+    NegF32(R, R),
+    CmpF32(Cmp, R, R, R),
+    AddF64(R, R, R),
+    SubF64(R, R, R),
+    MulF64(R, R, R),
+    DivF64(R, R, R),
+    NegF64(R, R),
+    CmpF64(Cmp, R, R, R),
+
+    Sext8(R, R),
+    Sext16(R, R),
+    Zext8(R, R),
+    Zext16(R, R),
+    /// Truncate to the low 32 bits (i64 → i32 class).
+    Wrap32(R, R),
+    /// Sign-extend low 32 bits to 64.
+    I32ToI64(R, R),
+    Bool64(R, R),
+    BoolF32(R, R),
+    BoolF64(R, R),
+    I32ToF32(R, R),
+    U32ToF32(R, R),
+    I64ToF32(R, R),
+    U64ToF32(R, R),
+    I32ToF64(R, R),
+    U32ToF64(R, R),
+    I64ToF64(R, R),
+    U64ToF64(R, R),
+    F32ToI32(R, R),
+    F32ToU32(R, R),
+    F32ToI64(R, R),
+    F32ToU64(R, R),
+    F64ToI32(R, R),
+    F64ToU32(R, R),
+    F64ToI64(R, R),
+    F64ToU64(R, R),
+    F32ToF64(R, R),
+    F64ToF32(R, R),
+
+    /// dst, address register (or NOREG/FPREG), offset
+    Load8S(R, R, i32),
+    Load8U(R, R, i32),
+    Load16S(R, R, i32),
+    Load16U(R, R, i32),
+    Load32(R, R, i32),
+    Load64(R, R, i32),
+    /// value, address register (or NOREG/FPREG), offset
+    Store8(R, R, i32),
+    Store16(R, R, i32),
+    Store32(R, R, i32),
+    Store64(R, R, i32),
+    /// dst = frame pointer + offset
+    LocalAddr(R, u32),
+    MemZero(R, u32),
+    MemCopy(R, R, u32),
+    /// Trap unless 0 <= idx < len.
+    BoundsCheck(R, u32),
+
+    Jmp(u32),
+    BrIf(R, u32),
+    BrIfNot(R, u32),
+    BrCmpI32(Cmp, R, R, u32),
+    BrCmpI32Imm(Cmp, R, i32, u32),
+    /// Call function, arguments in `base..`; result lands in `base`.
+    Call(u32, R),
+    CallImport(u32, R),
+    /// intrinsic id, base, argument count
+    CallIntr(u16, R, u16),
+    /// function-pointer register, base
+    CallInd(R, R),
+    Ret(R),
+    RetVoid,
+}
+
+impl Instr {
+    /// Jump target, if this is a branch.
+    pub fn target(&self) -> Option<u32> {
+        match *self {
+            Instr::Jmp(t)
+            | Instr::BrIf(_, t)
+            | Instr::BrIfNot(_, t)
+            | Instr::BrCmpI32(_, _, _, t)
+            | Instr::BrCmpI32Imm(_, _, _, t) => Some(t),
+            _ => None,
+        }
+    }
+    /// Rewrites the jump target.
+    pub fn set_target(&mut self, nt: u32) {
+        match self {
+            Instr::Jmp(t)
+            | Instr::BrIf(_, t)
+            | Instr::BrIfNot(_, t)
+            | Instr::BrCmpI32(_, _, _, t)
+            | Instr::BrCmpI32Imm(_, _, _, t) => *t = nt,
+            _ => {}
+        }
+    }
+    /// Ends a basic block (control may not fall through to the next instruction unconditionally).
+    pub fn ends_block(&self) -> bool {
+        self.target().is_some() || matches!(self, Instr::Ret(_) | Instr::RetVoid)
+    }
+}

@@ -1,0 +1,6 @@
+//! The virtual machine: IR definition, executor, intrinsics.
+
+pub mod exec;
+pub(crate) mod intrinsics;
+pub mod ir;
+mod printf;

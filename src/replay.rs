@@ -1,0 +1,207 @@
+//! `ultraport replay FILE.ermes`: re-runs a recorded session from its inputs.
+//!
+//! `--check` re-runs the Nucleus from the recorded ticks and compares every scene-graph message it
+//! produces, in order, with the recorded ones, then the hash of the final scene graph; the first
+//! divergence is reported with its frame, message index, and the expected and produced messages.
+//! `--dump` prints a listing of the log. `--out DIR` renders the replayed frames to PNG.
+
+use std::collections::VecDeque;
+use std::fs::File;
+use std::io::BufReader;
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use ermes::listing::describe;
+use ermes::{Envelope, LogReader, Message, SessionMark, SgMessage};
+
+use crate::session::{self, Output, Session};
+
+#[derive(Debug, clap::Args)]
+pub struct ReplayArgs {
+    /// The Ermes log written by `ultraport play --record`.
+    pub log: PathBuf,
+    /// Re-run the Nucleus and verify the message stream and the final scene hash.
+    #[arg(long)]
+    pub check: bool,
+    /// Print a readable listing of the log.
+    #[arg(long)]
+    pub dump: bool,
+    /// Render the replayed frames to DIR/frame-NNNN.png.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// Reads every record of a log; a bad log is an error naming the byte offset and record index.
+pub fn read_log(path: &std::path::Path) -> Result<Vec<Envelope>> {
+    let file = File::open(path).with_context(|| format!("opening {}", path.display()))?;
+    let reader = LogReader::new(BufReader::new(file))
+        .with_context(|| format!("reading {}", path.display()))?;
+    reader
+        .collect::<Result<Vec<_>, _>>()
+        .with_context(|| format!("reading {}", path.display()))
+}
+
+/// The listing `--dump` prints: one line per record.
+pub fn dump(records: &[Envelope]) -> String {
+    let mut out = String::new();
+    let mut frame: Option<u64> = None;
+    for e in records {
+        if let Message::Tick(t) = &e.body {
+            frame = Some(t.frame);
+        }
+        let f = frame.map(|f| f.to_string()).unwrap_or_else(|| "-".into());
+        out.push_str(&format!(
+            "{:>6} {:>5} {:>7} -> {:<7} {}\n",
+            e.seq,
+            f,
+            e.from.to_string(),
+            e.to.to_string(),
+            describe(&e.body)
+        ));
+    }
+    out
+}
+
+/// Where a replay first differs from its recording.
+#[derive(Debug, PartialEq)]
+pub struct Divergence {
+    /// `None` during start-up.
+    pub frame: Option<u64>,
+    /// Index of the scene-graph message within its frame (or start-up).
+    pub index: usize,
+    pub expected: Option<String>,
+    pub got: Option<String>,
+}
+
+impl std::fmt::Display for Divergence {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let when = self
+            .frame
+            .map(|n| format!("frame {n}"))
+            .unwrap_or_else(|| "start-up".into());
+        let none = "(nothing)".to_string();
+        write!(
+            f,
+            "replay diverges at {when}, scene-graph message {}:\n  expected: {}\n  got:      {}",
+            self.index,
+            self.expected.as_ref().unwrap_or(&none),
+            self.got.as_ref().unwrap_or(&none)
+        )
+    }
+}
+
+/// The outcome of a checked replay.
+#[derive(Debug)]
+pub struct ReplayReport {
+    pub frames: u64,
+    pub messages: usize,
+    pub scene_hash: u64,
+}
+
+/// Replays `records`; with `out`, renders each frame. Errors on the first divergence.
+pub fn run(
+    records: &[Envelope],
+    mut out: Option<(&mut Output, &std::path::Path)>,
+) -> Result<ReplayReport> {
+    let Some(Message::Session(SessionMark::Start { channel, .. })) =
+        records.first().map(|e| &e.body)
+    else {
+        bail!("record 0 is not a SessionStart: this log is not a recorded session");
+    };
+    let (mut session, _, startup) = Session::start(std::path::Path::new(channel))?;
+    let mut pending: VecDeque<SgMessage> = session::sg_of(&startup).cloned().collect();
+    session.apply(None, &startup)?;
+    let mut frame: Option<u64> = None;
+    let mut index = 0usize;
+    let mut messages = 0usize;
+    let diverge =
+        |frame, index, expected: Option<&SgMessage>, got: Option<&SgMessage>| Divergence {
+            frame,
+            index,
+            expected: expected.map(ermes::listing::describe_sg),
+            got: got.map(ermes::listing::describe_sg),
+        };
+    for record in &records[1..] {
+        match &record.body {
+            Message::Sg(expected) => {
+                let got = pending.pop_front();
+                if got.as_ref() != Some(expected) {
+                    bail!("{}", diverge(frame, index, Some(expected), got.as_ref()));
+                }
+                index += 1;
+                messages += 1;
+            }
+            Message::Tick(tick) => {
+                if let Some(extra) = pending.front() {
+                    bail!("{}", diverge(frame, index, None, Some(extra)));
+                }
+                frame = Some(tick.frame);
+                index = 0;
+                let produced = session.tick(*tick)?;
+                pending.extend(session::sg_of(&produced).cloned());
+                session.apply(Some(tick.frame), &produced)?;
+                if let Some((output, dir)) = out.as_mut() {
+                    let image = output.render(&session.scene)?;
+                    println!(
+                        "{}",
+                        session::write_frame(dir, tick.frame, &image)?.display()
+                    );
+                }
+            }
+            Message::Session(SessionMark::End { frames, scene_hash }) => {
+                if let Some(extra) = pending.front() {
+                    bail!("{}", diverge(frame, index, None, Some(extra)));
+                }
+                let got = session.scene.scene_hash();
+                if got != *scene_hash {
+                    bail!(
+                        "replay diverges at the end: scene hash {got:016x}, recorded {scene_hash:016x}"
+                    );
+                }
+                return Ok(ReplayReport {
+                    frames: *frames,
+                    messages,
+                    scene_hash: got,
+                });
+            }
+            other => bail!(
+                "record {}: {} is not expected in a recorded session",
+                record.seq,
+                other.kind_name()
+            ),
+        }
+    }
+    bail!("the log ends without a SessionEnd record: the recording was cut short")
+}
+
+pub fn replay(args: &ReplayArgs) -> Result<()> {
+    let records = read_log(&args.log)?;
+    if !(args.check || args.dump || args.out.is_some()) {
+        bail!("nothing to do: give --check, --dump or --out DIR");
+    }
+    if args.dump {
+        print!("{}", dump(&records));
+    }
+    if args.check || args.out.is_some() {
+        let mut output = match (&args.out, records.first().map(|e| &e.body)) {
+            (Some(dir), Some(Message::Session(SessionMark::Start { width, height, .. }))) => {
+                std::fs::create_dir_all(dir)
+                    .with_context(|| format!("creating {}", dir.display()))?;
+                Some(Output::new(*width, *height)?)
+            }
+            _ => None,
+        };
+        let out = match (output.as_mut(), &args.out) {
+            (Some(o), Some(d)) => Some((o, d.as_path())),
+            _ => None,
+        };
+        let report = run(&records, out)?;
+        if args.check {
+            println!(
+                "replay matches: {} frames, {} scene-graph messages, scene hash {:016x}",
+                report.frames, report.messages, report.scene_hash
+            );
+        }
+    }
+    Ok(())
+}

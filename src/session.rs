@@ -1,0 +1,183 @@
+//! A playback session: the Nucleus driven by ticks, its scene-graph messages applied to a Specus scene
+//! graph, optionally rendered and optionally recorded to an Ermes log.
+//!
+//! A recording holds, in order: `SessionStart` (channel, root, settings), the scene-graph messages of
+//! the start-up, then for each frame its `Tick` (the input) followed by the scene-graph messages it
+//! produced, and finally `SessionEnd` with the frame count and the hash of the final scene graph. In a
+//! log, an envelope's `seq` is its record index.
+
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use ermes::{Address, Envelope, LogWriter, Message, SessionMark, SgMessage, Subsystem, Tick};
+use nucleus::{Channel, Nucleus, NucleusLimits};
+use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
+
+pub const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
+pub const SPECUS: Address = Address::Subsystem(Subsystem::Specus);
+
+/// Writes the records of a session.
+pub struct Recorder {
+    path: PathBuf,
+    log: LogWriter<BufWriter<File>>,
+    next: u64,
+}
+
+impl std::fmt::Debug for Recorder {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Recorder({})", self.path.display())
+    }
+}
+
+impl Recorder {
+    pub fn create(path: &Path) -> Result<Recorder> {
+        let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
+        Ok(Recorder {
+            path: path.to_path_buf(),
+            log: LogWriter::new(BufWriter::new(file))?,
+            next: 0,
+        })
+    }
+
+    pub fn write(&mut self, from: Address, to: Address, body: Message) -> Result<()> {
+        let envelope = Envelope {
+            seq: self.next,
+            from,
+            to,
+            body,
+        };
+        self.next += 1;
+        self.log
+            .write(&envelope)
+            .with_context(|| format!("writing {}", self.path.display()))
+    }
+
+    pub fn finish(self) -> Result<()> {
+        self.log
+            .finish()
+            .with_context(|| format!("writing {}", self.path.display()))?;
+        Ok(())
+    }
+}
+
+/// A rendering back end for a session.
+#[derive(Debug)]
+pub struct Output {
+    gpu: Gpu,
+    renderer: Renderer,
+}
+
+impl Output {
+    pub fn new(width: u32, height: u32) -> Result<Output> {
+        let gpu = Gpu::headless()?;
+        let renderer = Renderer::with_settings(&gpu, RenderSettings::new(width, height))?;
+        Ok(Output { gpu, renderer })
+    }
+
+    pub fn render(&mut self, scene: &SceneGraph) -> Result<Frame> {
+        Ok(self.renderer.render(&self.gpu, scene)?)
+    }
+}
+
+/// Writes a frame as `DIR/frame-NNNN.png`; returns the path.
+pub fn write_frame(dir: &Path, frame: u64, image: &Frame) -> Result<PathBuf> {
+    let path = dir.join(format!("frame-{frame:04}.png"));
+    image::save_buffer(
+        &path,
+        &image.rgba8,
+        image.width,
+        image.height,
+        image::ExtendedColorType::Rgba8,
+    )
+    .with_context(|| format!("writing {}", path.display()))?;
+    Ok(path)
+}
+
+/// The Nucleus of a channel, started, with the scene graph its messages build.
+#[derive(Debug)]
+pub struct Session {
+    pub nucleus: Nucleus,
+    pub scene: SceneGraph,
+    pub fps: f64,
+}
+
+impl Session {
+    /// Loads the channel and starts its root tabula; returns the session and the start-up messages.
+    pub fn start(channel_dir: &Path) -> Result<(Session, Channel, Vec<Envelope>)> {
+        let channel = Channel::load(channel_dir)?;
+        let root = channel.tabularium.by_name(&channel.config.root)?.serial;
+        let mut nucleus = Nucleus::new(channel.tabularium.clone(), NucleusLimits::default());
+        nucleus.start(root).with_context(|| {
+            format!(
+                "starting channel {} ({})",
+                channel.config.number, channel.config.title
+            )
+        })?;
+        let produced = nucleus.drain_specus();
+        let fps = channel.config.fps;
+        Ok((
+            Session {
+                nucleus,
+                scene: SceneGraph::new(),
+                fps,
+            },
+            channel,
+            produced,
+        ))
+    }
+
+    pub fn tick_for(&self, frame: u64) -> Tick {
+        Tick {
+            frame,
+            time_s: frame as f64 / self.fps,
+        }
+    }
+
+    /// Runs one tick; returns the messages it produced (not yet applied).
+    pub fn tick(&mut self, tick: Tick) -> Result<Vec<Envelope>> {
+        self.nucleus
+            .tick(tick)
+            .with_context(|| format!("frame {}", tick.frame))?;
+        Ok(self.nucleus.drain_specus())
+    }
+
+    /// Applies scene-graph messages to the scene graph.
+    pub fn apply(&mut self, frame: Option<u64>, envelopes: &[Envelope]) -> Result<()> {
+        for envelope in envelopes {
+            if let Message::Sg(msg) = &envelope.body {
+                self.scene.apply(msg).with_context(|| {
+                    let when = frame
+                        .map(|f| format!("frame {f}"))
+                        .unwrap_or_else(|| "start-up".into());
+                    format!(
+                        "{when}: Ermes message #{} ({})",
+                        envelope.seq,
+                        msg.kind_name()
+                    )
+                })?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The scene-graph messages among envelopes.
+pub fn sg_of(envelopes: &[Envelope]) -> impl Iterator<Item = &SgMessage> {
+    envelopes.iter().filter_map(|e| match &e.body {
+        Message::Sg(m) => Some(m),
+        _ => None,
+    })
+}
+
+/// Records the bookend that opens a session.
+pub fn start_mark(channel_arg: &Path, channel: &Channel, width: u32, height: u32) -> Message {
+    Message::Session(SessionMark::Start {
+        channel: channel_arg.display().to_string(),
+        root: channel.config.root.clone(),
+        width,
+        height,
+        fps: channel.config.fps,
+    })
+}
