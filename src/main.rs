@@ -3,6 +3,7 @@
 //! `ultraport play CHANNEL --frames N --out DIR` plays a numbered channel headless and writes one PNG per
 //! frame. Errors are printed as a chain of causes, with a non-zero exit status, never as a panic.
 
+mod bench;
 mod play;
 mod replay;
 mod session;
@@ -29,6 +30,8 @@ enum Command {
     Play(play::PlayArgs),
     /// Re-runs a recorded session: checks it, lists it, or renders it.
     Replay(replay::ReplayArgs),
+    /// Runs a benchmark and writes its JSON report.
+    Bench(bench::BenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -36,6 +39,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Play(args) => play::play(&args),
         Command::Replay(args) => replay::replay(&args),
+        Command::Bench(args) => bench::bench(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,9 +5,9 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use ermes::{Message, SessionMark};
+use nucleus::Channel;
 
-use crate::session::{self, NUCLEUS, Output, Recorder, SPECUS, Session};
+use crate::session::{self, Output, Recorder};
 
 #[derive(Debug, clap::Args)]
 pub struct PlayArgs {
@@ -37,9 +37,12 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             "nothing to do: give --out DIR to write frames, --record FILE to record, or both"
         );
     }
-    let (mut session, channel, startup) = Session::start(&args.channel)?;
-    let width = args.width.unwrap_or(channel.config.width);
-    let height = args.height.unwrap_or(channel.config.height);
+    // Load once up front so a bad channel fails before any GPU or file work.
+    let config = Channel::load(&args.channel)?.config;
+    let (width, height) = (
+        args.width.unwrap_or(config.width),
+        args.height.unwrap_or(config.height),
+    );
     let mut output = match &args.out {
         Some(dir) => {
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -48,42 +51,28 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         None => None,
     };
     let mut recorder = args.record.as_deref().map(Recorder::create).transpose()?;
-    if let Some(rec) = recorder.as_mut() {
-        rec.write(
-            NUCLEUS,
-            NUCLEUS,
-            session::start_mark(&args.channel, &channel, width, height),
-        )?;
-        for m in session::sg_of(&startup) {
-            rec.write(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
-        }
-    }
-    session.apply(None, &startup)?;
-
-    for frame in 0..args.frames {
-        let tick = session.tick_for(frame);
-        let produced = session.tick(tick)?;
-        if let Some(rec) = recorder.as_mut() {
-            rec.write(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
-            for m in session::sg_of(&produced) {
-                rec.write(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
-            }
-        }
-        session.apply(Some(frame), &produced)?;
+    let mut record = |e| match recorder.as_mut() {
+        Some(r) => r.write(&e),
+        None => Ok(()),
+    };
+    let mut on_frame = |frame, scene: &specus::SceneGraph| -> Result<()> {
         if let (Some(out), Some(dir)) = (output.as_mut(), &args.out) {
             let image = out
-                .render(&session.scene)
+                .render(scene)
                 .with_context(|| format!("rendering frame {frame}"))?;
             println!("{}", session::write_frame(dir, frame, &image)?.display());
         }
-    }
-    if let Some(mut rec) = recorder {
-        let end = SessionMark::End {
-            frames: args.frames,
-            scene_hash: session.scene.scene_hash(),
-        };
-        rec.write(NUCLEUS, NUCLEUS, Message::Session(end))?;
-        rec.finish()?;
+        Ok(())
+    };
+    session::play_session(
+        &args.channel,
+        args.frames,
+        (args.width, args.height),
+        &mut record,
+        &mut on_frame,
+    )?;
+    if let Some(r) = recorder {
+        r.finish()?;
     }
     Ok(())
 }

@@ -18,11 +18,10 @@ use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
 pub const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
 pub const SPECUS: Address = Address::Subsystem(Subsystem::Specus);
 
-/// Writes the records of a session.
+/// Writes the records of a session to a file.
 pub struct Recorder {
     path: PathBuf,
     log: LogWriter<BufWriter<File>>,
-    next: u64,
 }
 
 impl std::fmt::Debug for Recorder {
@@ -37,20 +36,12 @@ impl Recorder {
         Ok(Recorder {
             path: path.to_path_buf(),
             log: LogWriter::new(BufWriter::new(file))?,
-            next: 0,
         })
     }
 
-    pub fn write(&mut self, from: Address, to: Address, body: Message) -> Result<()> {
-        let envelope = Envelope {
-            seq: self.next,
-            from,
-            to,
-            body,
-        };
-        self.next += 1;
+    pub fn write(&mut self, envelope: &Envelope) -> Result<()> {
         self.log
-            .write(&envelope)
+            .write(envelope)
             .with_context(|| format!("writing {}", self.path.display()))
     }
 
@@ -171,13 +162,58 @@ pub fn sg_of(envelopes: &[Envelope]) -> impl Iterator<Item = &SgMessage> {
     })
 }
 
-/// Records the bookend that opens a session.
-pub fn start_mark(channel_arg: &Path, channel: &Channel, width: u32, height: u32) -> Message {
-    Message::Session(SessionMark::Start {
-        channel: channel_arg.display().to_string(),
-        root: channel.config.root.clone(),
-        width,
-        height,
-        fps: channel.config.fps,
-    })
+/// Plays `frames` frames of the channel in `channel_dir`: every record of the session goes to `record`
+/// (in log order, numbered), and after each frame's messages are applied `on_frame` sees the scene.
+/// `size` overrides the channel's image size. Returns the final scene-graph hash.
+pub fn play_session(
+    channel_dir: &Path,
+    frames: u64,
+    size: (Option<u32>, Option<u32>),
+    record: &mut dyn FnMut(Envelope) -> Result<()>,
+    on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
+) -> Result<u64> {
+    let (mut session, channel, startup) = Session::start(channel_dir)?;
+    let mut seq = 0u64;
+    let mut emit = |from, to, body| {
+        let e = Envelope {
+            seq,
+            from,
+            to,
+            body,
+        };
+        seq += 1;
+        record(e)
+    };
+    emit(
+        NUCLEUS,
+        NUCLEUS,
+        Message::Session(SessionMark::Start {
+            channel: channel_dir.display().to_string(),
+            root: channel.config.root.clone(),
+            width: size.0.unwrap_or(channel.config.width),
+            height: size.1.unwrap_or(channel.config.height),
+            fps: channel.config.fps,
+        }),
+    )?;
+    for m in sg_of(&startup) {
+        emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
+    }
+    session.apply(None, &startup)?;
+    for frame in 0..frames {
+        let tick = session.tick_for(frame);
+        let produced = session.tick(tick)?;
+        emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
+        for m in sg_of(&produced) {
+            emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
+        }
+        session.apply(Some(frame), &produced)?;
+        on_frame(frame, &session.scene)?;
+    }
+    let scene_hash = session.scene.scene_hash();
+    emit(
+        NUCLEUS,
+        NUCLEUS,
+        Message::Session(SessionMark::End { frames, scene_hash }),
+    )?;
+    Ok(scene_hash)
 }

@@ -1,0 +1,113 @@
+//! `ultraport bench <name> [--quick] --json FILE`: benchmarks, each measured against its reference in
+//! the same run (see `../shared/spec/TARGETS.md`). A report is a JSON object whose `metrics` maps metric
+//! names to numbers; `table` holds the rows behind them for speed-against-error trade-offs.
+//!
+//! Timings are medians of several repetitions; `--quick` runs fewer, smaller repetitions (for CI smoke
+//! runs), never different code.
+
+pub mod ermes_bench;
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result};
+use serde::Serialize;
+
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// Which benchmark: ermes.
+    pub name: String,
+    /// Fewer and smaller repetitions.
+    #[arg(long)]
+    pub quick: bool,
+    /// Where to write the JSON report.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+/// A benchmark report.
+#[derive(Debug, Default, Serialize)]
+pub struct Report {
+    pub bench: String,
+    pub quick: bool,
+    /// What machine and build produced the numbers.
+    pub machine: BTreeMap<String, String>,
+    pub metrics: BTreeMap<String, f64>,
+    /// Free-form rows (e.g. one per variant), for tables and plots.
+    pub table: Vec<BTreeMap<String, serde_json::Value>>,
+    pub notes: Vec<String>,
+}
+
+impl Report {
+    pub fn new(bench: &str, quick: bool) -> Report {
+        let mut machine = BTreeMap::new();
+        machine.insert(
+            "cpus".into(),
+            std::thread::available_parallelism()
+                .map(|n| n.get())
+                .unwrap_or(1)
+                .to_string(),
+        );
+        machine.insert("os".into(), std::env::consts::OS.into());
+        machine.insert("arch".into(), std::env::consts::ARCH.into());
+        machine.insert(
+            "profile".into(),
+            if cfg!(debug_assertions) {
+                "debug"
+            } else {
+                "release"
+            }
+            .into(),
+        );
+        if let Ok(cpu) = std::fs::read_to_string("/proc/cpuinfo") {
+            if let Some(model) = cpu.lines().find_map(|l| l.strip_prefix("model name")) {
+                machine.insert(
+                    "cpu".into(),
+                    model.trim_start_matches([' ', '\t', ':']).to_string(),
+                );
+            }
+        }
+        Report {
+            bench: bench.into(),
+            quick,
+            machine,
+            ..Default::default()
+        }
+    }
+
+    pub fn metric(&mut self, name: &str, value: f64) {
+        println!("{name:<40} {value:>16.6}");
+        self.metrics.insert(name.into(), value);
+    }
+}
+
+/// The median of `reps` timings of `f` (after one warm-up run).
+pub fn median_time(reps: usize, mut f: impl FnMut()) -> Duration {
+    f();
+    let mut times: Vec<Duration> = (0..reps.max(1))
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed()
+        })
+        .collect();
+    times.sort();
+    times[times.len() / 2]
+}
+
+pub fn bench(args: &BenchArgs) -> Result<()> {
+    let report = match args.name.as_str() {
+        "ermes" => ermes_bench::run(args.quick)?,
+        other => anyhow::bail!("unknown benchmark `{other}`; known: ermes"),
+    };
+    if cfg!(debug_assertions) {
+        eprintln!("warning: this is a debug build; benchmark numbers need `cargo run --release`");
+    }
+    if let Some(path) = &args.json {
+        let text = serde_json::to_string_pretty(&report)?;
+        std::fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))?;
+        println!("report written to {}", path.display());
+    }
+    Ok(())
+}
