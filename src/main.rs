@@ -4,6 +4,7 @@
 //! frame. Errors are printed as a chain of causes, with a non-zero exit status, never as a panic.
 
 mod bench;
+mod carmina;
 mod play;
 mod replay;
 mod session;
@@ -32,17 +33,21 @@ enum Command {
     Replay(replay::ReplayArgs),
     /// Runs a benchmark and writes its JSON report.
     Bench(bench::BenchArgs),
+    /// Compiles and runs (or only checks) a stand-alone Carmina C program.
+    Carmina(carmina::CarminaArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Play(args) => play::play(&args),
-        Command::Replay(args) => replay::replay(&args),
-        Command::Bench(args) => bench::bench(&args),
+        Command::Play(args) => play::play(&args).map(|()| ExitCode::SUCCESS),
+        Command::Replay(args) => replay::replay(&args).map(|()| ExitCode::SUCCESS),
+        Command::Bench(args) => bench::bench(&args).map(|()| ExitCode::SUCCESS),
+        // `carmina run` exits with the program's own status.
+        Command::Carmina(args) => carmina::carmina(&args),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(err) => {
             eprintln!("error: {err}");
             for cause in err.chain().skip(1) {

@@ -62,6 +62,19 @@ pub fn describe_sg(m: &SgMessage) -> String {
     }
 }
 
+fn describe_input(input: &TunnelInput) -> String {
+    match input {
+        TunnelInput::Key { code, pressed } => format!("Input key {code} pressed {pressed}"),
+        TunnelInput::Pointer { x, y, buttons } => {
+            format!("Input pointer ({x}, {y}) buttons {buttons:#x}")
+        }
+        TunnelInput::Network { channel, bytes } => {
+            format!("Input network channel {channel}, {} bytes", bytes.len())
+        }
+        TunnelInput::File { path, bytes } => format!("Input file {path:?}, {} bytes", bytes.len()),
+    }
+}
+
 /// One line describing any message.
 pub fn describe(m: &Message) -> String {
     match m {
@@ -74,18 +87,7 @@ pub fn describe(m: &Message) -> String {
                 crc32fast::hash(payload)
             )
         }
-        Message::Input(TunnelInput::Key { code, pressed }) => {
-            format!("Input key {code} pressed {pressed}")
-        }
-        Message::Input(TunnelInput::Pointer { x, y, buttons }) => {
-            format!("Input pointer ({x}, {y}) buttons {buttons:#x}")
-        }
-        Message::Input(TunnelInput::Network { channel, bytes }) => {
-            format!("Input network channel {channel}, {} bytes", bytes.len())
-        }
-        Message::Input(TunnelInput::File { path, bytes }) => {
-            format!("Input file {path:?}, {} bytes", bytes.len())
-        }
+        Message::Input(input) => describe_input(input),
         Message::PickRequest { x, y, reply_to } => {
             format!("PickRequest ({x}, {y}) reply to {reply_to}")
         }

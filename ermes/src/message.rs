@@ -73,7 +73,7 @@ pub enum Message {
     /// A message between tabulae: an author-defined type and payload.
     User { kind: u32, payload: Vec<u8> },
     /// Input from a tunnel.
-    Input(TunnelInput),
+    Input(Box<TunnelInput>),
     /// Which node (and tabula) is under a pixel; answered with `PickReply` to `reply_to`.
     PickRequest { x: u32, y: u32, reply_to: Address },
     PickReply {

@@ -219,15 +219,46 @@ impl SgNodeDesc {
 /// The scene-graph messages (seed S2: `UM_EMESS_TYPE_CREATESGNODE` and friends).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum SgMessage {
-    CreateSgNode { id: NodeId, kind: SgNodeKind },
-    SetSgNode { id: NodeId, desc: SgNodeDesc },
-    InitializeSgNode { id: NodeId },
-    AttachSgNodeToSgNode { child: NodeId, parent: NodeId },
-    DetachSgNode { id: NodeId },
-    DeleteSgNode { id: NodeId },
+    CreateSgNode {
+        id: NodeId,
+        kind: SgNodeKind,
+    },
+    /// The description is boxed so that every message stays small on the bus.
+    SetSgNode {
+        id: NodeId,
+        desc: Box<SgNodeDesc>,
+    },
+    InitializeSgNode {
+        id: NodeId,
+    },
+    AttachSgNodeToSgNode {
+        child: NodeId,
+        parent: NodeId,
+    },
+    DetachSgNode {
+        id: NodeId,
+    },
+    DeleteSgNode {
+        id: NodeId,
+    },
 }
 
 impl SgMessage {
+    /// The description a `SetSgNode` carries.
+    pub fn set_desc(&self) -> Option<&SgNodeDesc> {
+        match self {
+            SgMessage::SetSgNode { desc, .. } => Some(desc),
+            _ => None,
+        }
+    }
+
+    pub fn set_desc_mut(&mut self) -> Option<&mut SgNodeDesc> {
+        match self {
+            SgMessage::SetSgNode { desc, .. } => Some(desc),
+            _ => None,
+        }
+    }
+
     pub fn kind_name(&self) -> &'static str {
         match self {
             SgMessage::CreateSgNode { .. } => "CreateSgNode",

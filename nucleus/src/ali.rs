@@ -660,6 +660,12 @@ impl AliCall<'_> {
                 if eye == target {
                     return Err("the camera eye and target coincide".into());
                 }
+                let d = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
+                if d[0].hypot(d[1]) <= 1e-9 * d[2].abs() {
+                    return Err(
+                        "the camera looks straight up or down, along its up axis (Z)".into(),
+                    );
+                }
                 match self.desc(u(a, 0))? {
                     SgNodeDesc::Camera(c) => {
                         *c = CameraDesc {

@@ -88,7 +88,10 @@ impl SceneOut {
     /// Sends `SetSgNode` with the pending description, then `InitializeSgNode`.
     pub fn initialize(&mut self, owner: Owner, id: NodeId) -> Result<(), String> {
         let desc = self.desc_mut(owner, id)?.clone();
-        self.out.push(SgMessage::SetSgNode { id, desc });
+        self.out.push(SgMessage::SetSgNode {
+            id,
+            desc: Box::new(desc),
+        });
         self.out.push(SgMessage::InitializeSgNode { id });
         Ok(())
     }

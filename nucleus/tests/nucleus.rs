@@ -90,22 +90,16 @@ void _new_() {
     // Children got their own parameter (x = 10 * i) and their cellula translation (i, 0, 0).
     let mesh_x: Vec<f64> = msgs
         .iter()
-        .filter_map(|m| match m {
-            SgMessage::SetSgNode {
-                desc: SgNodeDesc::Mesh { transform },
-                ..
-            } => Some(transform.translation[0]),
+        .filter_map(|m| match m.set_desc() {
+            Some(SgNodeDesc::Mesh { transform }) => Some(transform.translation[0]),
             _ => None,
         })
         .collect();
     assert_eq!(mesh_x, vec![0.0, 10.0, 20.0]);
     let group_x: Vec<f64> = msgs
         .iter()
-        .filter_map(|m| match m {
-            SgMessage::SetSgNode {
-                desc: SgNodeDesc::Group { transform },
-                ..
-            } => Some(transform.translation[0]),
+        .filter_map(|m| match m.set_desc() {
+            Some(SgNodeDesc::Group { transform }) => Some(transform.translation[0]),
             _ => None,
         })
         .collect();
@@ -169,11 +163,8 @@ void _tick_(f64 t) { ticks++; ALI_SgCamera(cam, t, -5, 2, 0, 0, 0, 40 + ticks); 
     .expect("tick");
     let cams: Vec<(f64, f32)> = sg(&mut n)
         .into_iter()
-        .filter_map(|m| match m {
-            SgMessage::SetSgNode {
-                desc: SgNodeDesc::Camera(c),
-                ..
-            } => Some((c.eye[0], c.fov_y_deg)),
+        .filter_map(|m| match m.set_desc() {
+            Some(SgNodeDesc::Camera(c)) => Some((c.eye[0], c.fov_y_deg)),
             _ => None,
         })
         .collect();
@@ -207,6 +198,10 @@ fn misuse_of_ali_stops_the_tabula_with_a_clear_error() {
         (
             "ALI_SgSetTranslation(ALI_SgCreateNode(UM_SG_MESH), 0.0 / 0.0, 0, 0);",
             "must be finite",
+        ),
+        (
+            "ALI_SgCamera(ALI_SgCreateNode(UM_SG_CAMERA), 1, 2, 10, 1, 2, 0, 50);",
+            "along its up axis",
         ),
     ];
     for (i, (body, expect)) in cases.iter().enumerate() {

@@ -10,6 +10,7 @@ int abs(int x);
 long labs(long x);
 void *malloc(unsigned long size);
 void *calloc(unsigned long n, unsigned long size);
+void *realloc(void *p, unsigned long size);
 void free(void *p);
 int rand(void);
 void srand(unsigned int seed);

@@ -15,4 +15,5 @@ void *memset(void *d, int c, unsigned long n);
 void *memcpy(void *d, const void *s, unsigned long n);
 void *memmove(void *d, const void *s, unsigned long n);
 int memcmp(const void *a, const void *b, unsigned long n);
+char *strchr(const char *s, int c);
 #endif

@@ -98,6 +98,18 @@ pub enum TrapKind {
     /// Memory stack or heap exhausted.
     #[error("instance memory exhausted")]
     MemoryExhausted,
+    /// `free`/`realloc` of a block that is already free.
+    #[error("double free of {address:#x}")]
+    DoubleFree {
+        /// The pointer passed.
+        address: u64,
+    },
+    /// `free`/`realloc` of a pointer that `malloc` did not return.
+    #[error("free() of invalid pointer {address:#x}")]
+    InvalidFree {
+        /// The pointer passed.
+        address: u64,
+    },
     /// `Instance::call` named a function the program does not define.
     #[error("unknown function `{0}`")]
     UnknownFunction(String),

@@ -130,6 +130,8 @@ pub struct Program {
     pub(crate) imports: Vec<Import>,
     pub(crate) import_sigs: Vec<(Vec<Scalar>, Scalar)>,
     pub(crate) consts: Vec<u64>,
+    /// Per instruction: the fuel charged when control enters it as a block leader.
+    pub(crate) fuel: Vec<u32>,
     pub(crate) data: Vec<u8>,
     pub(crate) init_func: Option<u32>,
 }

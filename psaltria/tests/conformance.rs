@@ -59,8 +59,8 @@ fn conformance_programs() {
     let mut failures = Vec::new();
     let all = files("tests/conformance");
     assert!(
-        all.len() >= 60,
-        "expected at least 60 conformance programs, found {}",
+        all.len() >= 160,
+        "expected at least 160 conformance programs, found {}",
         all.len()
     );
     for path in &all {
@@ -158,6 +158,22 @@ fn error_programs() {
                     .filter(|d| d.file == name)
                     .map(|d| (d.line, d.col, d.message.clone()))
                     .collect();
+                // Every diagnostic shows its source line and a caret under the column.
+                for d in errs.diagnostics.iter().filter(|d| d.file == name) {
+                    let text = src.lines().nth(d.line as usize - 1).unwrap_or("");
+                    let want = format!("{} | {}", d.line, text);
+                    let mut lines = d.excerpt.lines();
+                    let first = lines.next().unwrap_or("");
+                    let caret = lines.next().unwrap_or("");
+                    let bar = first.find('|').unwrap_or(0);
+                    let caret_col = caret.find('^').map(|c| c - bar - 1);
+                    if first.trim().trim_end() != want.trim() || caret_col != Some(d.col as usize) {
+                        failures.push(format!(
+                            "{name}: bad excerpt for {}:{}:\n{}",
+                            d.line, d.col, d.excerpt
+                        ));
+                    }
+                }
                 for (l, c, m) in &expected {
                     if !got
                         .iter()
@@ -179,6 +195,7 @@ fn error_programs() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+    assert!(all.len() >= 15, "expected at least 15 error cases");
 }
 
 #[test]

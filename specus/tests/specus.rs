@@ -35,7 +35,10 @@ fn node(sg: &mut SceneGraph, id: u32, desc: SgNodeDesc, parent: u32) {
                 id,
                 kind: desc.kind(),
             },
-            SgMessage::SetSgNode { id, desc },
+            SgMessage::SetSgNode {
+                id,
+                desc: Box::new(desc),
+            },
             SgMessage::InitializeSgNode { id },
             SgMessage::AttachSgNodeToSgNode {
                 child: id,
@@ -373,7 +376,7 @@ fn changed_material_is_re_uploaded_and_shown() {
         &mut sg,
         &[SgMessage::SetSgNode {
             id: NodeId(11),
-            desc: SgNodeDesc::Material(blue),
+            desc: Box::new(SgNodeDesc::Material(blue)),
         }],
     );
     assert_eq!(

@@ -3,7 +3,8 @@
 //! Metrics: `bus_1to1_msgs_per_s` (one producer, one consumer, small messages, one core),
 //! `bus_1toN_msgs_per_s` (one producer round-robin over 64 destinations), `encode_mb_per_s`,
 //! `encode_msgs_per_s`, `decode_mb_per_s`, `decode_msgs_per_s` (a realistic mix recorded from channel 1),
-//! `latency_p50_ns`, `latency_p99_ns` (post to receipt, consumer draining every 64 messages), and
+//! `latency_p50_ns`, `latency_p99_ns` (post to receipt, the consumer polling after every post; the
+//! `latency_batch64_*` pair drains every 64 posts, so it includes queueing behind the batch), and
 //! `replay_speedup` (simulated seconds of a one-minute recording of channel 1 replayed per wall second,
 //! without rendering; target >= 50).
 
@@ -55,7 +56,8 @@ fn bus_throughput(destinations: u32, n: u64, reps: usize) -> f64 {
     n as f64 / t.as_secs_f64()
 }
 
-fn latency(n: usize) -> (f64, f64) {
+/// Post-to-receipt latency percentiles (p50, p99) in ns, the consumer draining every `batch` posts.
+fn latency(n: usize, batch: usize) -> (f64, f64) {
     let to = Address::Tabula(InstanceId(1));
     let mut bus = Bus::new(1 << 16);
     bus.register(to);
@@ -63,20 +65,11 @@ fn latency(n: usize) -> (f64, f64) {
     let mut lat = Vec::with_capacity(n);
     for i in 0..n {
         let sent = origin.elapsed().as_nanos() as u64;
-        let _ = bus.post(
-            NUCLEUS,
-            to,
-            Message::User {
-                kind: 1,
-                payload: sent.to_le_bytes().to_vec(),
-            },
-        );
-        if i % 64 == 63 {
+        let _ = bus.post(NUCLEUS, to, tick(sent));
+        if i % batch == batch - 1 {
             while let Some(e) = bus.recv(to) {
-                if let Message::User { payload, .. } = e.body {
-                    let mut b = [0u8; 8];
-                    b.copy_from_slice(&payload[..8]);
-                    lat.push(origin.elapsed().as_nanos() as u64 - u64::from_le_bytes(b));
+                if let Message::Tick(t) = e.body {
+                    lat.push(origin.elapsed().as_nanos() as u64 - t.frame);
                 }
             }
         }
@@ -115,9 +108,13 @@ pub fn run(quick: bool) -> Result<Report> {
     };
     report.metric("bus_1to1_msgs_per_s", bus_throughput(1, n, reps));
     report.metric("bus_1toN_msgs_per_s", bus_throughput(64, n, reps));
-    let (p50, p99) = latency(if quick { 1 << 16 } else { 1 << 20 });
+    let samples = if quick { 1 << 16 } else { 1 << 20 };
+    let (p50, p99) = latency(samples, 1);
     report.metric("latency_p50_ns", p50);
     report.metric("latency_p99_ns", p99);
+    let (p50, p99) = latency(samples, 64);
+    report.metric("latency_batch64_p50_ns", p50);
+    report.metric("latency_batch64_p99_ns", p99);
 
     // The wire format, on a realistic mix: a recorded session of channel 1.
     let fps = 2.0;

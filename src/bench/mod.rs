@@ -6,6 +6,7 @@
 //! runs), never different code.
 
 pub mod ermes_bench;
+pub mod vm;
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -16,7 +17,7 @@ use serde::Serialize;
 
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
-    /// Which benchmark: ermes.
+    /// Which benchmark: ermes, vm.
     pub name: String,
     /// Fewer and smaller repetitions.
     #[arg(long)]
@@ -99,7 +100,8 @@ pub fn median_time(reps: usize, mut f: impl FnMut()) -> Duration {
 pub fn bench(args: &BenchArgs) -> Result<()> {
     let report = match args.name.as_str() {
         "ermes" => ermes_bench::run(args.quick)?,
-        other => anyhow::bail!("unknown benchmark `{other}`; known: ermes"),
+        "vm" => vm::run(args.quick)?,
+        other => anyhow::bail!("unknown benchmark `{other}`; known: ermes, vm"),
     };
     if cfg!(debug_assertions) {
         eprintln!("warning: this is a debug build; benchmark numbers need `cargo run --release`");

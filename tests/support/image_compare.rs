@@ -59,10 +59,21 @@ pub fn check_image(
     reference_path: &Path,
     thresholds: Thresholds,
 ) -> Result<FlipStats, String> {
+    let update = std::env::var_os("ULTRAPORT_UPDATE_REFERENCES").is_some();
+    compare_or_update(actual, reference_path, thresholds, update)
+}
+
+/// [`check_image`] with the update mode given explicitly.
+pub fn compare_or_update(
+    actual: &image::RgbaImage,
+    reference_path: &Path,
+    thresholds: Thresholds,
+    update: bool,
+) -> Result<FlipStats, String> {
     let stem = reference_path.with_extension("");
     let actual_path = stem.with_file_name(format!("{}-actual.png", file_stem(reference_path)));
     let diff_path = stem.with_file_name(format!("{}-diff.png", file_stem(reference_path)));
-    if std::env::var_os("ULTRAPORT_UPDATE_REFERENCES").is_some() {
+    if update {
         if let Some(dir) = reference_path.parent() {
             std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
         }
@@ -162,8 +173,8 @@ mod tests {
             mean: 0.01,
             p99: 0.1,
         };
-        assert!(check_image(&gradient(0), &reference, t).is_ok());
-        let err = check_image(&gradient(200), &reference, t).expect_err("must fail");
+        assert!(compare_or_update(&gradient(0), &reference, t, false).is_ok());
+        let err = compare_or_update(&gradient(200), &reference, t, false).expect_err("must fail");
         assert!(err.contains("FLIP mean"), "{err}");
         assert!(dir.join("case-actual.png").is_file() && dir.join("case-diff.png").is_file());
     }

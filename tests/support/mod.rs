@@ -1,6 +1,7 @@
 //! Shared helpers of the whole-system tests.
 
 pub mod image_compare;
+pub mod snapshot;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -32,12 +32,12 @@ u32 unApplyMode[] =
 
 u32 camera; /* state kept between messages: the camera node */
 
-/* The tour: an arc around the rows that rises and comes closer as time passes. */
+/* The tour: circles the rows for ever, swinging in and out and up and down as it goes. */
 void place_camera(f64 t)
 {
     f64 a = 0.9 + TOUR_SPEED * t;
-    f64 r = 22.0 - 2.0 * t;
-    f64 h = 9.0 + 1.5 * t;
+    f64 r = 20.0 - 4.0 * sin(0.5 * t);
+    f64 h = 9.0 + 3.0 * sin(0.3 * t);
     ALI_SgCamera(camera, r * cos(a), -r * sin(a), h, 0.0, 0.0, 0.5, 50.0);
 }
 

@@ -101,6 +101,19 @@ impl FnGen<'_> {
                         return (r, 0);
                     }
                 }
+                // Constant base (a global array): the scaled index is the address register.
+                if let TK::Const(a) = base.kind
+                    && a <= i32::MAX as u64
+                    && *scale <= i32::MAX as u32
+                {
+                    let ri = self.expr(idx, None);
+                    if *scale == 1 {
+                        return (ri, a as i32);
+                    }
+                    let t = self.tmp();
+                    self.emit(Instr::MulI64Imm(t, ri, *scale as i32));
+                    return (t, a as i32);
+                }
                 (self.expr(p, None), 0)
             }
             _ => (self.expr(p, None), 0),
@@ -155,8 +168,21 @@ impl FnGen<'_> {
         }
         let fc = from.class();
         let tc = to.class();
-        let d = dst.unwrap_or_else(|| self.tmp());
         let i32_signed = matches!(from, I8 | I16 | I32);
+        // Conversions that leave the register bits unchanged need no instruction.
+        let noop = *to != Bool
+            && match (fc, tc) {
+                (Class::I32, Class::I32) => !matches!(to, I8 | U8 | I16 | U16),
+                (Class::I32, Class::I64) => !i32_signed,
+                (Class::I64, Class::I64) | (Class::F32, Class::F32) | (Class::F64, Class::F64) => {
+                    true
+                }
+                _ => false,
+            };
+        if noop {
+            return mov_into(self, r, dst);
+        }
+        let d = dst.unwrap_or_else(|| self.tmp());
         let ins = match (fc, tc) {
             (_, _) if *to == Bool => match fc {
                 Class::I32 => Instr::CmpI32Imm(Cmp::Ne, d, r, 0),
@@ -408,7 +434,12 @@ impl FnGen<'_> {
                     ty: opty.clone(),
                     pos: e.pos,
                 };
-                let r = self.binop_regs(*op, &fake_a, wide, rhs, None);
+                // Same operand and variable type in a register: compute straight into it.
+                let into = match l {
+                    Lv::Reg(reg) if *opty == lv.ty && lv.ty.is_scalar() => Some(reg),
+                    _ => None,
+                };
+                let r = self.binop_regs(*op, &fake_a, wide, rhs, into);
                 let out = match l {
                     Lv::Reg(reg) => self.conv(r, opty, &lv.ty, Some(reg)),
                     Lv::Mem(..) => {
@@ -421,6 +452,27 @@ impl FnGen<'_> {
             }
             TK::IncDec { lv, pre, delta } => {
                 let l = self.lvalue(lv);
+                // In-place update of a register local of a full-width integer or pointer type.
+                if let Lv::Reg(reg) = l
+                    && matches!(
+                        lv.ty,
+                        Type::I32 | Type::U32 | Type::I64 | Type::U64 | Type::Ptr(_)
+                    )
+                {
+                    let old = if *pre {
+                        reg
+                    } else {
+                        let t = self.tmp();
+                        self.emit(Instr::Mov(t, reg));
+                        t
+                    };
+                    self.emit(if lv.ty.class() == Class::I32 {
+                        Instr::AddI32Imm(reg, reg, *delta as i32)
+                    } else {
+                        Instr::AddI64Imm(reg, reg, *delta as i32)
+                    });
+                    return mov_into(self, old, dst);
+                }
                 let cur = self.read_lv(l, &lv.ty, None);
                 let old = if *pre {
                     cur
@@ -478,6 +530,17 @@ impl FnGen<'_> {
                 self.conv(r, &a.ty, &e.ty, dst)
             }
             TK::Checked(i, len) => {
+                // A sign-extended 32-bit index: extend and check in one instruction.
+                if let TK::Cast(a) = &i.kind
+                    && matches!(a.ty, Type::I8 | Type::I16 | Type::I32)
+                    && i.ty == Type::I64
+                {
+                    let ra = self.expr(a, None);
+                    let d = dst.unwrap_or_else(|| self.tmp());
+                    self.set_pos(e.pos);
+                    self.emit(Instr::BoundsCheckI32(d, ra, *len));
+                    return d;
+                }
                 let r = self.expr(i, dst);
                 self.set_pos(e.pos);
                 self.emit(Instr::BoundsCheck(r, *len));
@@ -542,6 +605,16 @@ impl FnGen<'_> {
     }
 
     fn binop(&mut self, op: TBin, a: &TExpr, b: &TExpr, dst: Option<R>) -> R {
+        // `k op x` with a commutative integer op: use the immediate form `x op k`.
+        if matches!(a.kind, TK::Const(_))
+            && !matches!(b.kind, TK::Const(_))
+            && matches!(op, TBin::Add | TBin::Mul | TBin::And | TBin::Or | TBin::Xor)
+            && matches!(a.ty.class(), Class::I32 | Class::I64)
+            && a.ty == b.ty
+        {
+            let rb = self.expr(b, None);
+            return self.binop_regs(op, b, rb, a, dst);
+        }
         let ra = self.expr(a, None);
         self.binop_regs(op, a, ra, b, dst)
     }

@@ -87,6 +87,7 @@ pub fn compile_unit(
         imports,
         import_sigs,
         consts: Vec::new(),
+        fuel: Vec::new(),
         data: unit.data,
         init_func: None,
     };
@@ -126,7 +127,7 @@ pub fn compile_unit(
             ret.clone(),
         );
         g.gen_function(body);
-        let (code, pos) = g.finish();
+        let (code, pos, fuel) = g.finish();
         let nregs = g.max_reg;
         let frame_size = g.frame_size;
         if nregs > max_regs {
@@ -143,6 +144,7 @@ pub fn compile_unit(
             prog.code.push(ins);
         }
         prog.pos.extend(pos);
+        prog.fuel.extend(fuel);
         let params = params
             .iter()
             .map(|p| Scalar::of(p).unwrap_or(Scalar::U64))
@@ -341,8 +343,15 @@ impl<'a> FnGen<'a> {
         }
     }
 
-    /// Resolves labels and inserts `Fuel` at each basic-block leader.
-    fn finish(&mut self) -> (Vec<Instr>, Vec<IPos>) {
+    /// Resolves labels and computes the fuel of every basic block.
+    ///
+    /// Returns the code, its positions and, per instruction, the fuel charged when control
+    /// *enters* it as a block leader (0 for non-leaders). The executor charges a block when a
+    /// branch or call transfers control to its leader (taken: the target's fuel; not taken: the
+    /// next instruction's), so no dispatch is spent on metering. Only where a block falls
+    /// through into a leader without a branch is an explicit `Fuel` instruction inserted (it is
+    /// not counted as an instruction itself).
+    fn finish(&mut self) -> (Vec<Instr>, Vec<IPos>, Vec<u32>) {
         let n = self.code.len();
         let mut leader = vec![false; n + 1];
         if n > 0 {
@@ -366,38 +375,45 @@ impl<'a> FnGen<'a> {
                 leader[i + 1] = true;
             }
         }
-        // Map old index → new index (a leader's new index is its Fuel instruction).
-        let mut map = vec![0u32; n + 1];
-        let mut out = Vec::with_capacity(n + n / 4);
-        let mut opos = Vec::with_capacity(n + n / 4);
+        // Block cost of each leader: its instruction count up to the next leader.
+        let mut cost = vec![0u32; n + 1];
         let mut i = 0;
         while i < n {
-            if leader[i] {
-                let mut j = i + 1;
-                while j < n && !leader[j] {
-                    j += 1;
-                }
-                map[i] = out.len() as u32;
-                out.push(Instr::Fuel((j - i) as u32));
-                opos.push(self.ipos[i]);
-            } else {
-                map[i] = out.len() as u32;
+            let mut j = i + 1;
+            while j < n && !leader[j] {
+                j += 1;
             }
-            // For leaders `map[i]` points at Fuel; the instruction follows it.
+            cost[i] = (j - i) as u32;
+            i = j;
+        }
+        // Map old index → new index.
+        let mut map = vec![0u32; n + 1];
+        let mut out = Vec::with_capacity(n + n / 8 + 1);
+        let mut opos = Vec::with_capacity(n + n / 8 + 1);
+        let mut fuel = Vec::with_capacity(n + n / 8 + 1);
+        for i in 0..n {
+            if leader[i] && i > 0 && !self.code[i - 1].ends_block() {
+                // Fall-through into a leader: charge it explicitly on this path.
+                out.push(Instr::Fuel(cost[i]));
+                opos.push(self.ipos[i]);
+                fuel.push(0);
+            }
+            map[i] = out.len() as u32;
             out.push(self.code[i]);
             opos.push(self.ipos[i]);
-            i += 1;
+            fuel.push(if leader[i] { cost[i] } else { 0 });
         }
         map[n] = out.len() as u32;
         // A label at the very end (after last instr) would jump past the code: add a guard.
         out.push(Instr::RetVoid);
         opos.push(self.cur);
+        fuel.push(0);
         for ins in out.iter_mut() {
             if let Some(t) = ins.target() {
                 let old = resolve(t) as usize;
                 ins.set_target(map[old.min(n)]);
             }
         }
-        (out, opos)
+        (out, opos, fuel)
     }
 }

@@ -11,7 +11,26 @@ impl FnGen<'_> {
     }
 
     fn full_expr(&mut self, e: &TExpr) {
-        self.expr(e, None);
+        // A discarded post-increment is a pre-increment (no copy of the old value).
+        if let TK::IncDec {
+            lv,
+            pre: false,
+            delta,
+        } = &e.kind
+        {
+            let pre = TExpr {
+                kind: TK::IncDec {
+                    lv: lv.clone(),
+                    pre: true,
+                    delta: *delta,
+                },
+                ty: e.ty.clone(),
+                pos: e.pos,
+            };
+            self.expr(&pre, None);
+        } else {
+            self.expr(e, None);
+        }
         self.reset_temps();
     }
 
@@ -44,8 +63,10 @@ impl FnGen<'_> {
                 }
             }
             TStmt::While(c, body) => {
+                // Inverted loop: the test is duplicated in front so that body and test form one
+                // basic block (one fuel charge per iteration, on the backward branch).
                 let (top, cont, end) = (self.new_label(), self.new_label(), self.new_label());
-                self.emit(Instr::Jmp(cont));
+                self.cond_branch(c, false, end);
                 self.place(top);
                 self.loop_body(body, cont, end);
                 self.place(cont);
@@ -70,7 +91,9 @@ impl FnGen<'_> {
                     self.new_label(),
                     self.new_label(),
                 );
-                self.emit(Instr::Jmp(test));
+                if let Some(c) = c {
+                    self.cond_branch(c, false, end);
+                }
                 self.place(top);
                 self.loop_body(body, cont, end);
                 self.place(cont);

@@ -57,6 +57,8 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     ("free", 'v', "p", false),
     ("rand", 'i', "", false),
     ("srand", 'v', "u", false),
+    ("realloc", 'p', "pL", false),
+    ("strchr", 'p', "pi", false),
 ];
 
 fn ty(c: char) -> Type {

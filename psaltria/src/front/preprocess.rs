@@ -174,8 +174,7 @@ impl<'a> Preprocessor<'a> {
                     match args.first().and_then(|t| t.ident()) {
                         Some(id) => self.macros.contains_key(id) == (name == "ifdef"),
                         None => {
-                            self.diags
-                                .error(first.pos, format!("#{name} needs a macro name"));
+                            self.bad_macro_name(first.pos, &name, args);
                             false
                         }
                     }
@@ -225,7 +224,7 @@ impl<'a> Preprocessor<'a> {
                 Some(id) => {
                     self.macros.remove(id);
                 }
-                None => self.diags.error(first.pos, "#undef needs a macro name"),
+                None => self.bad_macro_name(first.pos, "undef", args),
             },
             "include" => self.include(
                 args.first().map_or(first.pos, |t| t.pos),
@@ -255,9 +254,20 @@ impl<'a> Preprocessor<'a> {
         }
     }
 
+    /// Reports a missing macro name (at the directive) or one that is not an
+    /// identifier (at that token).
+    fn bad_macro_name(&mut self, pos: Pos, directive: &str, args: &[Token]) {
+        match args.first() {
+            Some(t) => self.diags.error(t.pos, "macro name must be an identifier"),
+            None => self
+                .diags
+                .error(pos, format!("#{directive} needs a macro name")),
+        }
+    }
+
     fn define(&mut self, pos: Pos, args: &[Token]) {
         let Some(name) = args.first().and_then(|t| t.ident()).cloned() else {
-            self.diags.error(pos, "#define needs a macro name");
+            self.bad_macro_name(pos, "define", args);
             return;
         };
         let mut i = 1;

@@ -116,9 +116,14 @@ pub(crate) fn check(mem_len: usize, ea: u64, size: u32) -> Result<usize, TrapKin
     }
 }
 
+/// Registers one call can name: a register operand is a `u16`, so indexing a window of this
+/// many slots can never go out of bounds (the optimiser drops the check; no `unsafe`).
+const WIN: usize = 1 << 16;
+
 impl Machine {
     /// Runs function `func` (arguments already in registers `0..`) until it returns.
-    /// `fuel` is decremented; returns the raw result bits.
+    /// `fuel` is decremented; returns the raw result bits. A budget of `u64::MAX` runs the
+    /// unmetered instantiation of the dispatch loop (no fuel is charged or counted).
     pub(crate) fn run(
         &mut self,
         prog: &Program,
@@ -127,7 +132,39 @@ impl Machine {
         fuel: &mut u64,
         max_depth: u32,
     ) -> Result<u64, Fault> {
+        if *fuel == u64::MAX {
+            self.exec::<false>(prog, host, func, fuel, max_depth)
+        } else {
+            self.exec::<true>(prog, host, func, fuel, max_depth)
+        }
+    }
+
+    fn exec<const METER: bool>(
+        &mut self,
+        prog: &Program,
+        host: &mut dyn Host,
+        func: u32,
+        fuel: &mut u64,
+        max_depth: u32,
+    ) -> Result<u64, Fault> {
+        // The budget lives in a local while the loop runs so that it stays in a register.
+        let mut left = *fuel;
+        let r = self.exec_inner::<METER>(prog, host, func, &mut left, max_depth);
+        *fuel = left;
+        r
+    }
+
+    #[inline(always)]
+    fn exec_inner<const METER: bool>(
+        &mut self,
+        prog: &Program,
+        host: &mut dyn Host,
+        func: u32,
+        fuel: &mut u64,
+        max_depth: u32,
+    ) -> Result<u64, Fault> {
         let code = &prog.code[..];
+        let fuel_at = &prog.fuel[..];
         let Some(fi) = prog.funcs.get(func as usize) else {
             return Err(Fault {
                 kind: TrapKind::UnknownFunction(String::new()),
@@ -149,15 +186,25 @@ impl Machine {
                 });
             }
         };
-        if self.regs.len() < fi.nregs as usize + 1 {
-            self.regs.resize(fi.nregs as usize + 1, 0);
+        if self.regs.len() < WIN {
+            self.regs.resize(WIN, 0);
         }
         self.frames.clear();
         let regs = &mut self.regs;
         let mem = &mut self.mem;
+        let mut w: &mut [u64; WIN] = match (&mut regs[..WIN]).try_into() {
+            Ok(w) => w,
+            Err(_) => {
+                return Err(Fault {
+                    kind: TrapKind::Other("register file".into()),
+                    pc: pc as u32,
+                    func,
+                });
+            }
+        };
         macro_rules! r {
             ($x:expr) => {
-                regs[base + $x as usize]
+                w[$x as usize]
             };
         }
         macro_rules! fault {
@@ -167,6 +214,35 @@ impl Machine {
                     pc: (pc - 1) as u32,
                     func: cur,
                 })
+            };
+        }
+        // Charges the block whose leader is at `pc` (control has just been transferred there).
+        macro_rules! charge {
+            () => {
+                if METER {
+                    let n = u64::from(fuel_at.get(pc).copied().unwrap_or(0));
+                    if *fuel < n {
+                        *fuel = 0;
+                        return Err(Fault {
+                            kind: TrapKind::InstructionBudget { limit: 0 },
+                            pc: pc as u32,
+                            func: cur,
+                        });
+                    }
+                    *fuel -= n;
+                }
+            };
+        }
+        // Re-derives the register window after `base` changed.
+        macro_rules! window {
+            () => {
+                w = match regs
+                    .get_mut(base..base + WIN)
+                    .map(<&mut [u64; WIN]>::try_from)
+                {
+                    Some(Ok(w)) => w,
+                    _ => fault!(TrapKind::Other("register file".into())),
+                }
             };
         }
         macro_rules! ea {
@@ -235,6 +311,7 @@ impl Machine {
                 r!($d) = $f(x);
             }};
         }
+        charge!();
         loop {
             let Some(&ins) = code.get(pc) else {
                 return Err(Fault {
@@ -246,12 +323,18 @@ impl Machine {
             pc += 1;
             match ins {
                 Instr::Fuel(n) => {
-                    let n = u64::from(n);
-                    if *fuel < n {
-                        *fuel = 0;
-                        fault!(TrapKind::InstructionBudget { limit: 0 });
+                    if METER {
+                        let n = u64::from(n);
+                        if *fuel < n {
+                            *fuel = 0;
+                            return Err(Fault {
+                                kind: TrapKind::InstructionBudget { limit: 0 },
+                                pc: pc as u32,
+                                func: cur,
+                            });
+                        }
+                        *fuel -= n;
                     }
-                    *fuel -= n;
                 }
                 Instr::Mov(d, a) => r!(d) = r!(a),
                 Instr::ConstI32(d, k) => r!(d) = w32(k as u32),
@@ -443,6 +526,13 @@ impl Machine {
                     };
                     mem.copy_within(si..si + n as usize, di);
                 }
+                Instr::BoundsCheckI32(d, a, len) => {
+                    let i = i64::from(r!(a) as u32 as i32);
+                    if i < 0 || i >= i64::from(len) {
+                        fault!(TrapKind::IndexOutOfBounds { index: i, len });
+                    }
+                    r!(d) = i as u64;
+                }
                 Instr::BoundsCheck(a, len) => {
                     let i = r!(a) as i64;
                     if i < 0 || i >= i64::from(len) {
@@ -450,26 +540,33 @@ impl Machine {
                     }
                 }
 
-                Instr::Jmp(t) => pc = t as usize,
+                Instr::Jmp(t) => {
+                    pc = t as usize;
+                    charge!();
+                }
                 Instr::BrIf(c, t) => {
                     if r!(c) as u32 != 0 {
                         pc = t as usize;
                     }
+                    charge!();
                 }
                 Instr::BrIfNot(c, t) => {
                     if r!(c) as u32 == 0 {
                         pc = t as usize;
                     }
+                    charge!();
                 }
                 Instr::BrCmpI32(c, a, b, t) => {
                     if cmp_i32(c, r!(a), r!(b)) {
                         pc = t as usize;
                     }
+                    charge!();
                 }
                 Instr::BrCmpI32Imm(c, a, k, t) => {
                     if cmp_i32(c, r!(a), w32(k as u32)) {
                         pc = t as usize;
                     }
+                    charge!();
                 }
                 Instr::Call(_, b) | Instr::CallInd(_, b) => {
                     let target = if let Instr::CallInd(f, _) = ins {
@@ -495,7 +592,7 @@ impl Machine {
                         fault!(TrapKind::CallDepth { limit: max_depth });
                     }
                     let nb = base + b as usize;
-                    let need = nb + fi.nregs as usize + 1;
+                    let need = nb + WIN;
                     if regs.len() < need {
                         regs.resize(need, 0);
                     }
@@ -514,6 +611,8 @@ impl Machine {
                     sp = nsp;
                     cur = target;
                     pc = fi.entry as usize;
+                    window!();
+                    charge!();
                 }
                 Instr::CallImport(i, b) => {
                     let Some((ps, ret)) = prog.import_sigs.get(i as usize) else {
@@ -530,7 +629,7 @@ impl Machine {
                     }
                 }
                 Instr::CallIntr(id, b, n) => {
-                    let lo = base + b as usize;
+                    let lo = b as usize;
                     let mut ctx = IntrCtx {
                         mem,
                         heap: &mut self.heap,
@@ -539,8 +638,12 @@ impl Machine {
                         sp,
                         rand: &mut self.rand,
                     };
-                    match intrinsics::call(id, &regs[lo..lo + n as usize], &mut ctx) {
-                        Ok(v) => regs[lo] = v,
+                    let args = match w.get(lo..lo + n as usize) {
+                        Some(a) => a,
+                        None => fault!(TrapKind::Other("bad intrinsic call".into())),
+                    };
+                    match intrinsics::call(id, args, &mut ctx) {
+                        Ok(v) => w[lo] = v,
                         Err(k) => fault!(k),
                     }
                 }
@@ -549,12 +652,13 @@ impl Machine {
                     match self.frames.pop() {
                         None => return Ok(v),
                         Some(fr) => {
-                            regs[base] = v;
+                            w[0] = v;
                             sp = fp;
                             fp = fr.fp;
                             base = fr.base as usize;
                             pc = fr.ret_pc as usize;
                             cur = fr.func;
+                            window!();
                         }
                     }
                 }
@@ -566,6 +670,7 @@ impl Machine {
                         base = fr.base as usize;
                         pc = fr.ret_pc as usize;
                         cur = fr.func;
+                        window!();
                     }
                 },
             }

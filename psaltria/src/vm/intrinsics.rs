@@ -104,23 +104,56 @@ fn malloc(ctx: &mut IntrCtx<'_>, size: u64) -> u64 {
     u64::from(a) + 8
 }
 
-fn free(ctx: &mut IntrCtx<'_>, p: u64) -> Result<(), TrapKind> {
-    if p == 0 {
-        return Ok(());
-    }
+/// Validates a pointer returned by `malloc`: the address of its block header
+/// and the block's total size.
+fn heap_block(ctx: &IntrCtx<'_>, p: u64) -> Result<(u32, u32), TrapKind> {
     let h = p.wrapping_sub(8);
-    if h < u64::from(ctx.heap.low) || h >= ctx.mem.len() as u64 {
-        return Err(TrapKind::Other(format!("free() of invalid pointer {p:#x}")));
+    if p % 8 != 0 || h < u64::from(ctx.heap.low) || h >= ctx.mem.len() as u64 {
+        return Err(TrapKind::InvalidFree { address: p });
+    }
+    if ctx.heap.free.iter().any(|&(a, _)| u64::from(a) == h) {
+        return Err(TrapKind::DoubleFree { address: p });
     }
     let i = check(ctx.mem.len(), h, 4)?;
     let mut b = [0u8; 4];
     b.copy_from_slice(&ctx.mem[i..i + 4]);
-    let size = u32::from_le_bytes(b);
-    if ctx.heap.free.iter().any(|&(a, _)| u64::from(a) == h) {
-        return Err(TrapKind::Other(format!("double free of {p:#x}")));
+    Ok((h as u32, u32::from_le_bytes(b)))
+}
+
+fn free(ctx: &mut IntrCtx<'_>, p: u64) -> Result<(), TrapKind> {
+    if p == 0 {
+        return Ok(());
     }
-    ctx.heap.free.push((h as u32, size));
+    let (h, size) = heap_block(ctx, p)?;
+    ctx.heap.free.push((h, size));
     Ok(())
+}
+
+/// `realloc`: keeps the block when it is big enough, else moves the contents
+/// to a new block. `realloc(0, n)` is `malloc(n)`; `realloc(p, 0)` frees `p`
+/// and returns null. On failure the old block is left untouched.
+fn realloc(ctx: &mut IntrCtx<'_>, p: u64, n: u64) -> Result<u64, TrapKind> {
+    if p == 0 {
+        return Ok(malloc(ctx, n));
+    }
+    if n == 0 {
+        free(ctx, p)?;
+        return Ok(0);
+    }
+    let (_, total) = heap_block(ctx, p)?;
+    let usable = u64::from(total.saturating_sub(8));
+    if n <= usable {
+        return Ok(p);
+    }
+    let q = malloc(ctx, n);
+    if q == 0 {
+        return Ok(0);
+    }
+    let si = range(ctx.mem, p, usable)?;
+    let di = range(ctx.mem, q, usable)?;
+    ctx.mem.copy_within(si..si + usable as usize, di);
+    free(ctx, p)?;
+    Ok(q)
 }
 
 /// Calls intrinsic `id` with raw argument registers; returns the raw result.
@@ -268,6 +301,16 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
         49 => {
             *ctx.rand = arg(0) as u32;
             0
+        }
+        50 => realloc(ctx, arg(0), arg(1))?,
+        51 => {
+            let s = cstr(ctx.mem, arg(0))?;
+            let c = arg(1) as u8;
+            match s.iter().position(|&b| b == c) {
+                Some(k) => arg(0) + k as u64,
+                None if c == 0 => arg(0) + s.len() as u64,
+                None => 0,
+            }
         }
         _ => return Err(TrapKind::Other(format!("unknown intrinsic {id}"))),
     })

@@ -163,6 +163,8 @@ pub enum Instr {
     MemCopy(R, R, u32),
     /// Trap unless 0 <= idx < len.
     BoundsCheck(R, u32),
+    /// dst = sign-extended 32-bit index src; trap unless 0 <= index < len.
+    BoundsCheckI32(R, R, u32),
 
     Jmp(u32),
     BrIf(R, u32),

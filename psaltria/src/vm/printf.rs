@@ -107,6 +107,11 @@ fn float_str(v: f64, conv: u8, sp: &Spec) -> String {
             r
         }
     };
+    if sp.alt && !s.contains('.') {
+        // `#`: always a decimal point (`%#.0f` of 3 is `3.`).
+        let at = s.find(['e', 'E']).unwrap_or(s.len());
+        s.insert(at, '.');
+    }
     if v >= 0.0 && !s.starts_with('-') {
         if sp.plus {
             s.insert(0, '+');

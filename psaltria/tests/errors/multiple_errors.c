@@ -2,7 +2,7 @@
 // expect-error: 7:18: use of undeclared identifier `y`
 // expect-error: 8:11: call to undeclared function `nothere`
 // expect-error: 9:18: too many arguments to function `two`
-// expect-error: 10:11: expression is not assignable
+// expect-error: 10:13: expression is not assignable
 int two(int a, int b) { return a + b; }
 int f() { return y; }
 int g() { nothere(); return 0; }

@@ -18,7 +18,10 @@ fn create(n: u32, kind: SgNodeKind) -> SgMessage {
     SgMessage::CreateSgNode { id: id(n), kind }
 }
 fn set(n: u32, desc: SgNodeDesc) -> SgMessage {
-    SgMessage::SetSgNode { id: id(n), desc }
+    SgMessage::SetSgNode {
+        id: id(n),
+        desc: Box::new(desc),
+    }
 }
 fn init(n: u32) -> SgMessage {
     SgMessage::InitializeSgNode { id: id(n) }

@@ -128,13 +128,15 @@ impl Checker<'_> {
         Ok(self.convert(e, to))
     }
 
-    fn check_lvalue(&mut self, e: &TExpr, what: &str) -> CResult<()> {
+    /// Checks that `e` is a modifiable lvalue; errors point at the operator
+    /// (`op_pos`), as gcc and clang do.
+    fn check_lvalue(&mut self, e: &TExpr, what: &str, op_pos: Pos) -> CResult<()> {
         match (&e.kind, &e.ty) {
-            (_, Type::Array(..)) => self.err(e.pos, format!("cannot {what} an array")),
-            (_, Type::Func(_)) => self.err(e.pos, format!("cannot {what} a function")),
+            (_, Type::Array(..)) => self.err(op_pos, format!("cannot {what} an array")),
+            (_, Type::Func(_)) => self.err(op_pos, format!("cannot {what} a function")),
             (TK::Local(_) | TK::Deref(_), _) => Ok(()),
             _ => self.err(
-                e.pos,
+                op_pos,
                 format!("expression is not assignable (cannot {what} an rvalue)"),
             ),
         }
@@ -207,7 +209,7 @@ impl Checker<'_> {
             ExprKind::Unary(op, a) => self.unary(*op, a, pos)?,
             ExprKind::IncDec { pre, inc, e: inner } => {
                 let lv = self.expr(inner)?;
-                self.check_lvalue(&lv, if *inc { "increment" } else { "decrement" })?;
+                self.check_lvalue(&lv, if *inc { "increment" } else { "decrement" }, pos)?;
                 let sign = if *inc { 1 } else { -1 };
                 let delta = match &lv.ty {
                     Type::Ptr(t) => match t.size(&self.tt) {
@@ -238,7 +240,7 @@ impl Checker<'_> {
             ExprKind::Binary(op, l, r) => self.binary(*op, l, r, pos)?,
             ExprKind::Assign(op, l, r) => {
                 let lv = self.expr(l)?;
-                self.check_lvalue(&lv, "assign to")?;
+                self.check_lvalue(&lv, "assign to", pos)?;
                 let rv = self.expr(r)?;
                 match op {
                     None => {
@@ -376,13 +378,11 @@ impl Checker<'_> {
                     return Err(super::Fail);
                 };
                 if !sd.complete {
-                    return self.err(
-                        pos,
-                        format!("member access into incomplete type `{}`", sd.name),
-                    );
+                    let sn = self.tname(&Type::Struct(sid));
+                    return self.err(pos, format!("member access into incomplete type `{sn}`"));
                 }
                 let Some(f) = sd.fields.iter().find(|f| *f.name == **name).cloned() else {
-                    let sn = sd.name.clone();
+                    let sn = self.tname(&Type::Struct(sid));
                     return self.err(pos, format!("no member named `{name}` in `{sn}`"));
                 };
                 let p = self.retype_ptr(addr, Type::ptr(Type::U8));

@@ -478,11 +478,17 @@ impl<'a> Checker<'a> {
             }
             StmtKind::Case(v, body) => {
                 let Some((t, cases, _)) = self.f.as_ref().and_then(|f| f.switches.last()) else {
-                    return self.err(s.pos, "`case` label not within a switch statement");
+                    self.diags
+                        .error(s.pos, "`case` label not within a switch statement");
+                    let _ = self.stmt(body);
+                    return Err(Fail);
                 };
                 let bits = fold::norm(t, *v as u64);
                 if cases.iter().any(|(c, _)| *c == bits) {
-                    return self.err(s.pos, format!("duplicate case value `{v}`"));
+                    self.diags
+                        .error(s.pos, format!("duplicate case value `{v}`"));
+                    let _ = self.stmt(body);
+                    return Err(Fail);
                 }
                 let ctx = self.ctx()?;
                 let id = ctx.ncases;
@@ -495,10 +501,16 @@ impl<'a> Checker<'a> {
             }
             StmtKind::Default(body) => {
                 let Some((_, _, d)) = self.f.as_ref().and_then(|f| f.switches.last()) else {
-                    return self.err(s.pos, "`default` label not within a switch statement");
+                    self.diags
+                        .error(s.pos, "`default` label not within a switch statement");
+                    let _ = self.stmt(body);
+                    return Err(Fail);
                 };
                 if d.is_some() {
-                    return self.err(s.pos, "multiple default labels in one switch");
+                    self.diags
+                        .error(s.pos, "multiple default labels in one switch");
+                    let _ = self.stmt(body);
+                    return Err(Fail);
                 }
                 let ctx = self.ctx()?;
                 let id = ctx.ncases;
@@ -546,8 +558,10 @@ impl<'a> Checker<'a> {
                 TStmt::Goto(id, s.pos)
             }
             StmtKind::Label(l, body) => {
-                let id = self.label(l, s.pos, true)?;
-                let b = self.stmt(body)?;
+                let id = self.label(l, s.pos, true);
+                // The labelled statement is checked even when the label is bad.
+                let b = self.stmt(body);
+                let (id, b) = (id?, b?);
                 TStmt::Block(vec![TStmt::Label(id), b])
             }
             StmtKind::Empty => TStmt::Empty,
@@ -640,21 +654,21 @@ impl<'a> Checker<'a> {
             );
         }
         let in_mem = !ty.is_scalar();
-        // The initializer is checked before the name is in scope (C: after; rarely matters).
-        let items = match &d.init {
-            Some(i) => Some(self.flatten_init(&ty, i)?),
-            None => None,
-        };
         let ctx = self.ctx()?;
         let id = ctx.locals.len() as u32;
         ctx.locals.push(LocalInfo {
             name: d.name.clone(),
-            ty,
+            ty: ty.clone(),
             in_mem,
         });
         if let Some(s) = ctx.scopes.last_mut() {
             s.insert(d.name.clone(), LSym::Local(id));
         }
+        // As in C, the name is in scope in its own initializer (`T *p = malloc(sizeof *p)`).
+        let items = match &d.init {
+            Some(i) => Some(self.flatten_init(&ty, i)?),
+            None => None,
+        };
         Ok(items.map(|items| TStmt::InitLocal {
             local: id,
             zero: in_mem,

@@ -1,0 +1,33 @@
+/* strings: a byte-string kernel: fill a buffer, hash it, count mirrored bytes,
+ * copy it, compare it. L = buffer length, N = rounds. */
+#ifndef N
+#define N 300
+#endif
+#define L 4096
+
+char buf[L];
+char cpy[L];
+
+int main(void)
+{
+    unsigned int h = 5381;
+    int k, i, same = 0, eq = 0;
+    for (k = 0; k < N; k++) {
+        for (i = 0; i < L; i++)
+            buf[i] = (char)('a' + (i * k + k) % 26);
+        for (i = 0; i < L; i++)
+            h = h * 33 + (unsigned char)buf[i];
+        for (i = 0; i < L / 2; i++)
+            if (buf[i] == buf[L - 1 - i])
+                same++;
+        for (i = 0; i < L; i++)
+            cpy[i] = buf[L - 1 - i];
+        i = 0;
+        while (i < L && cpy[i] == buf[L - 1 - i])
+            i++;
+        if (i == L)
+            eq++;
+    }
+    printf("%u %d %d\n", h, same, eq);
+    return 0;
+}

@@ -1,0 +1,499 @@
+//! Declarations: declaration specifiers, `struct`/`union`/`enum` specifiers,
+//! declarators (pointers, arrays, functions, nested), parameter lists, type
+//! names, initialisers and external definitions (functions, globals, typedefs).
+
+use super::{PResult, Parser, Sym, is_keyword};
+use crate::front::ast::*;
+use crate::front::source::Pos;
+use crate::front::types::{FuncSig, StructDef, Type};
+use std::collections::HashMap;
+use std::rc::Rc;
+
+impl Parser<'_> {
+    pub(super) fn external(&mut self) -> PResult<Option<Item>> {
+        let spos = self.pos();
+        let (base, storage) = self.decl_specs(true)?;
+        if self.eat(";") {
+            return Ok(None);
+        }
+        let mut decls = Vec::new();
+        loop {
+            let (name, ty, pos, params) = self.declarator(base.clone())?;
+            let Some(name) = name else {
+                return self.error(pos, "expected a declarator name");
+            };
+            if let Type::Func(sig) = &ty
+                && self.is("{")
+                && decls.is_empty()
+            {
+                if storage == Storage::Typedef {
+                    return self.error(pos, "typedef cannot have a body");
+                }
+                self.declare(name.clone(), Sym::Var);
+                let sig = sig.clone();
+                let body = self.function_body(&params)?;
+                return Ok(Some(Item::Func(FuncDef {
+                    name,
+                    sig,
+                    params,
+                    body,
+                    pos,
+                })));
+            }
+            let init = if self.eat("=") {
+                Some(self.initializer()?)
+            } else {
+                None
+            };
+            if storage == Storage::Typedef {
+                self.declare(name.clone(), Sym::Typedef(ty.clone()));
+            } else {
+                self.declare(name.clone(), Sym::Var);
+            }
+            decls.push(Decl {
+                name,
+                ty,
+                init,
+                storage,
+                pos,
+            });
+            if !self.eat(",") {
+                break;
+            }
+        }
+        self.expect(";")?;
+        let _ = spos;
+        Ok(Some(Item::Decl(decls)))
+    }
+
+    pub(super) fn function_body(&mut self, params: &[(Option<Rc<str>>, Pos)]) -> PResult<Stmt> {
+        self.scopes.push(HashMap::new());
+        for (n, _) in params.iter() {
+            if let Some(n) = n {
+                self.declare(n.clone(), Sym::Var);
+            }
+        }
+        let r = self.block();
+        self.scopes.pop();
+        r
+    }
+
+    // ----- declarations -----
+    pub(super) fn is_type_start(&self) -> bool {
+        let t = self.peek();
+        match t.ident() {
+            Some(s) => {
+                matches!(
+                    &**s,
+                    "void"
+                        | "char"
+                        | "short"
+                        | "int"
+                        | "long"
+                        | "float"
+                        | "double"
+                        | "signed"
+                        | "unsigned"
+                        | "bool"
+                        | "_Bool"
+                        | "struct"
+                        | "union"
+                        | "enum"
+                        | "const"
+                        | "volatile"
+                        | "typedef"
+                        | "extern"
+                        | "static"
+                        | "auto"
+                        | "register"
+                        | "inline"
+                        | "restrict"
+                ) || matches!(self.lookup(s), Some(Sym::Typedef(_)))
+            }
+            None => false,
+        }
+    }
+
+    pub(super) fn decl_specs(&mut self, allow_storage: bool) -> PResult<(Type, Storage)> {
+        let start = self.pos();
+        let mut storage = Storage::None;
+        let (mut n_long, mut n_short, mut n_int, mut n_char) = (0, 0, 0, 0);
+        let (mut signed, mut unsigned) = (false, false);
+        let mut base: Option<Type> = None;
+        let mut any = false;
+        loop {
+            let t = self.peek().clone();
+            let Some(s) = t.ident().cloned() else { break };
+            match &*s {
+                "const" | "volatile" | "auto" | "register" | "inline" | "restrict" => {}
+                "typedef" | "extern" | "static" => {
+                    if !allow_storage {
+                        return self.error(t.pos, format!("storage class `{s}` not allowed here"));
+                    }
+                    storage = match &*s {
+                        "typedef" => Storage::Typedef,
+                        "extern" => Storage::Extern,
+                        _ => Storage::Static,
+                    };
+                }
+                "long" => n_long += 1,
+                "short" => n_short += 1,
+                "int" => n_int += 1,
+                "char" => n_char += 1,
+                "signed" => signed = true,
+                "unsigned" => unsigned = true,
+                "void" | "float" | "double" | "bool" | "_Bool" => {
+                    if base.is_some() {
+                        return self
+                            .error(t.pos, "two or more data types in declaration specifiers");
+                    }
+                    base = Some(match &*s {
+                        "void" => Type::Void,
+                        "float" => Type::F32,
+                        "double" => Type::F64,
+                        _ => Type::Bool,
+                    });
+                }
+                "struct" | "union" => {
+                    self.i += 1;
+                    let ty = self.struct_spec(&*s == "union", t.pos)?;
+                    base = Some(ty);
+                    any = true;
+                    continue;
+                }
+                "enum" => {
+                    self.i += 1;
+                    self.enum_spec()?;
+                    base = Some(Type::I32);
+                    any = true;
+                    continue;
+                }
+                _ => {
+                    let is_plain = base.is_none()
+                        && n_long + n_short + n_int + n_char == 0
+                        && !signed
+                        && !unsigned;
+                    match self.lookup(&s) {
+                        Some(Sym::Typedef(td)) if is_plain => {
+                            base = Some(td.clone());
+                        }
+                        _ => break,
+                    }
+                }
+            }
+            any = true;
+            self.i += 1;
+        }
+        if !any {
+            let t = self.peek().clone();
+            return self.error(start, format!("expected a type, found `{}`", t.spell()));
+        }
+        let int_like = n_long + n_short + n_int + n_char > 0 || signed || unsigned;
+        let ty = match base {
+            Some(Type::F64) if n_long > 0 => Type::F64,
+            Some(b) if int_like => {
+                return self.error(
+                    start,
+                    format!("invalid type specifiers with `{}`", b.name(&self.types)),
+                );
+            }
+            Some(b) => b,
+            None => {
+                if n_char > 0 {
+                    if unsigned { Type::U8 } else { Type::I8 }
+                } else if n_short > 0 {
+                    if unsigned { Type::U16 } else { Type::I16 }
+                } else if n_long > 0 {
+                    if unsigned { Type::U64 } else { Type::I64 }
+                } else if unsigned {
+                    Type::U32
+                } else {
+                    Type::I32
+                }
+            }
+        };
+        Ok((ty, storage))
+    }
+
+    pub(super) fn struct_spec(&mut self, is_union: bool, pos: Pos) -> PResult<Type> {
+        let tag = if let Some(s) = self.peek().ident().cloned() {
+            if is_keyword(&s) {
+                return self.error(self.pos(), "expected struct tag or `{`");
+            }
+            self.i += 1;
+            Some(s)
+        } else {
+            None
+        };
+        let has_body = self.is("{");
+        // A reference (no body) names the visible tag; a definition completes a
+        // tag declared in the innermost scope or declares a new one there.
+        let visible = tag.as_deref().and_then(|t| self.lookup_tag(t));
+        let id = match (&tag, visible) {
+            (Some(t), Some((id, u, inner))) if !has_body || inner => {
+                if u != is_union {
+                    return self.error(pos, format!("`{t}` defined as wrong kind of tag"));
+                }
+                if has_body && self.types.structs[id as usize].complete {
+                    return self.error(pos, format!("redefinition of `{t}`"));
+                }
+                id
+            }
+            _ => self.new_struct(tag.clone(), is_union),
+        };
+        if !has_body {
+            return Ok(Type::Struct(id));
+        }
+        self.i += 1;
+        let mut fields: Vec<(Rc<str>, Type)> = Vec::new();
+        while !self.is("}") {
+            if self.at_eof() {
+                return self.error(pos, "unterminated struct definition");
+            }
+            let (base, _) = self.decl_specs(false)?;
+            loop {
+                let (name, ty, fpos, _) = self.declarator(base.clone())?;
+                if self.is(":") {
+                    return self.error(self.pos(), "bit-fields are not supported");
+                }
+                match name {
+                    Some(n) => {
+                        if fields.iter().any(|(f, _)| *f == n) {
+                            return self.error(fpos, format!("duplicate member `{n}`"));
+                        }
+                        fields.push((n, ty))
+                    }
+                    None => return self.error(fpos, "expected member name"),
+                }
+                if !self.eat(",") {
+                    break;
+                }
+            }
+            self.expect(";")?;
+        }
+        self.i += 1;
+        if let Err(m) = self.types.complete(id, fields) {
+            return self.error(pos, m);
+        }
+        Ok(Type::Struct(id))
+    }
+
+    pub(super) fn new_struct(&mut self, tag: Option<Rc<str>>, is_union: bool) -> u32 {
+        let id = self.types.structs.len() as u32;
+        self.types.structs.push(StructDef {
+            name: tag.clone().unwrap_or_else(|| "<anonymous>".into()),
+            is_union,
+            fields: Vec::new(),
+            size: 0,
+            align: 1,
+            complete: false,
+        });
+        if let Some(t) = tag {
+            self.declare(Self::tag_key(&t), Sym::Tag(id, is_union));
+        }
+        id
+    }
+
+    pub(super) fn enum_spec(&mut self) -> PResult<()> {
+        if self.peek().ident().is_some() && !self.is("{") {
+            self.i += 1;
+        }
+        if !self.eat("{") {
+            return Ok(());
+        }
+        let mut next: i64 = 0;
+        while !self.is("}") {
+            let (name, _) = self.ident()?;
+            if self.eat("=") {
+                let e = self.cond_expr()?;
+                next = self.const_int(&e)?;
+            }
+            self.declare(name, Sym::Enum(next));
+            next = next.wrapping_add(1);
+            if !self.eat(",") {
+                break;
+            }
+        }
+        self.expect("}")
+    }
+
+    /// Parses a declarator; returns name, type, position and (for functions) parameter names.
+    pub(super) fn declarator(&mut self, base: Type) -> PResult<Declarator> {
+        self.enter()?;
+        let r = self.declarator_inner(base);
+        self.leave();
+        r
+    }
+
+    pub(super) fn declarator_inner(&mut self, base: Type) -> PResult<Declarator> {
+        let mut ty = base;
+        while self.eat("*") {
+            ty = Type::ptr(ty);
+            while self.eat_kw("const") || self.eat_kw("volatile") || self.eat_kw("restrict") {}
+        }
+        let pos = self.pos();
+        // Nested declarator: parse it against a placeholder, then substitute.
+        let mut nested: Option<Declarator> = None;
+        let mut name = None;
+        if self.is("(") && (self.peek_at(1).is("*") || self.peek_at(1).is("(")) {
+            self.i += 1;
+            nested = Some(self.declarator(Type::Void)?);
+            self.expect(")")?;
+        } else if let Some(s) = self.peek().ident().cloned()
+            && !is_keyword(&s)
+        {
+            self.i += 1;
+            name = Some(s);
+        }
+        let mut suffixes: Vec<Suffix> = Vec::new();
+        let mut param_names = Vec::new();
+        loop {
+            if self.eat("[") {
+                if self.eat("]") {
+                    suffixes.push(Suffix::Array(None));
+                } else {
+                    let e = self.cond_expr()?;
+                    let epos = e.pos;
+                    let n = self.const_int(&e)?;
+                    self.expect("]")?;
+                    if !(0..=i64::from(u32::MAX)).contains(&n) {
+                        return self.error(epos, "array size out of range");
+                    }
+                    suffixes.push(Suffix::Array(Some(n as u32)));
+                }
+            } else if self.is("(") {
+                self.i += 1;
+                let (sig, names) = self.params()?;
+                if param_names.is_empty() {
+                    param_names = names;
+                }
+                suffixes.push(Suffix::Func(sig));
+            } else {
+                break;
+            }
+        }
+        for s in suffixes.into_iter().rev() {
+            ty = match s {
+                Suffix::Array(n) => {
+                    if matches!(ty, Type::Func(_)) {
+                        return self.error(pos, "array of functions is not allowed");
+                    }
+                    Type::Array(Rc::new(ty), n)
+                }
+                Suffix::Func(mut sig) => {
+                    if matches!(ty, Type::Array(..) | Type::Func(_)) {
+                        return self.error(pos, "function cannot return an array or a function");
+                    }
+                    sig.ret = ty;
+                    Type::Func(Rc::new(sig))
+                }
+            };
+        }
+        if let Some((n, inner, ipos, iparams)) = nested {
+            let t = substitute(&inner, &ty);
+            let ps = if iparams.is_empty() {
+                param_names
+            } else {
+                iparams
+            };
+            return Ok((n, t, ipos, ps));
+        }
+        Ok((name, ty, pos, param_names))
+    }
+
+    pub(super) fn params(&mut self) -> PResult<(FuncSig, ParamNames)> {
+        let mut sig = FuncSig {
+            ret: Type::Void,
+            params: Vec::new(),
+            variadic: false,
+            unspecified: false,
+        };
+        let mut names = Vec::new();
+        if self.eat(")") {
+            sig.unspecified = true;
+            return Ok((sig, names));
+        }
+        if self.is_kw("void") && self.peek_at(1).is(")") {
+            self.i += 2;
+            return Ok((sig, names));
+        }
+        loop {
+            if self.eat("...") {
+                sig.variadic = true;
+                break;
+            }
+            let (base, _) = self.decl_specs(false)?;
+            let (name, ty, pos, _) = self.declarator(base)?;
+            let ty = match ty {
+                Type::Array(e, _) => Type::Ptr(e),
+                Type::Func(f) => Type::ptr(Type::Func(f)),
+                Type::Void => return self.error(pos, "parameter has type void"),
+                t => t,
+            };
+            sig.params.push(ty);
+            names.push((name, pos));
+            if !self.eat(",") {
+                break;
+            }
+        }
+        self.expect(")")?;
+        Ok((sig, names))
+    }
+
+    pub(super) fn type_name(&mut self) -> PResult<Type> {
+        let (base, _) = self.decl_specs(false)?;
+        let (name, ty, pos, _) = self.declarator(base)?;
+        if name.is_some() {
+            return self.error(pos, "unexpected name in type name");
+        }
+        Ok(ty)
+    }
+
+    pub(super) fn initializer(&mut self) -> PResult<Init> {
+        if self.is("{") {
+            let pos = self.pos();
+            self.i += 1;
+            self.enter()?;
+            let mut items = Vec::new();
+            while !self.is("}") {
+                if self.is(".") || self.is("[") {
+                    return self.error(self.pos(), "designated initializers are not supported");
+                }
+                items.push(self.initializer()?);
+                if !self.eat(",") {
+                    break;
+                }
+            }
+            self.leave();
+            self.expect("}")?;
+            Ok(Init::List(items, pos))
+        } else {
+            Ok(Init::Expr(self.assign_expr()?))
+        }
+    }
+}
+
+/// Parameter names and positions of a function declarator.
+pub(super) type ParamNames = Vec<(Option<Rc<str>>, Pos)>;
+/// A parsed declarator: name, type, position, parameter names.
+pub(super) type Declarator = (Option<Rc<str>>, Type, Pos, ParamNames);
+
+pub(super) enum Suffix {
+    Array(Option<u32>),
+    Func(FuncSig),
+}
+
+/// Replaces the innermost `Void` placeholder of a nested declarator with `t`.
+pub(super) fn substitute(inner: &Type, t: &Type) -> Type {
+    match inner {
+        Type::Void => t.clone(),
+        Type::Ptr(p) => Type::ptr(substitute(p, t)),
+        Type::Array(e, n) => Type::Array(Rc::new(substitute(e, t)), *n),
+        Type::Func(s) => {
+            let mut s2 = (**s).clone();
+            s2.ret = substitute(&s.ret, t);
+            Type::Func(Rc::new(s2))
+        }
+        other => other.clone(),
+    }
+}

@@ -1,0 +1,136 @@
+//! `ultraport carmina run FILE.c [--budget N]` and `ultraport carmina check FILE.c`: compile and run a
+//! stand-alone Carmina C program with Psaltria.
+//!
+//! Exit status of `run`: `main`'s return value (`& 0xff`; 0 for `void main`); 2 for compile errors
+//! (every diagnostic, `file:line:col` with the source line and a caret, on stderr); 3 for a runtime
+//! fault or an exhausted instruction budget (the trap, with its position, on stderr). Standard output
+//! receives the program's `printf`/`puts`/`putchar` text, also when it traps. `check` only compiles
+//! (0 or 2). `#include "x"` is resolved relative to the including file's folder, `<x>` from
+//! Psaltria's shipped headers.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+
+use anyhow::{Context, Result};
+use clap::Subcommand;
+use psaltria::{CompileOptions, IncludeResolver, Instance, Limits, NoHost, Program, Value};
+
+#[derive(Debug, clap::Args)]
+pub struct CarminaArgs {
+    #[command(subcommand)]
+    pub command: CarminaCommand,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum CarminaCommand {
+    /// Compiles FILE and runs its `main`; the exit status is main's return value.
+    Run {
+        /// The Carmina C source file.
+        file: PathBuf,
+        /// Instruction budget of the call of `main`.
+        #[arg(long, default_value_t = Limits::default().instructions_per_call)]
+        budget: u64,
+    },
+    /// Compiles FILE only: exit status 0, or 2 with the diagnostics on stderr.
+    Check {
+        /// The Carmina C source file.
+        file: PathBuf,
+    },
+}
+
+/// Exit status for compile errors.
+const COMPILE_ERROR: u8 = 2;
+/// Exit status for a runtime fault or an exhausted budget.
+const TRAPPED: u8 = 3;
+
+/// Resolves `#include "x"` relative to the including file's folder; `<x>` falls back to the
+/// built-in headers (by returning `None`).
+#[derive(Debug)]
+struct FileResolver;
+
+impl IncludeResolver for FileResolver {
+    fn resolve(&self, name: &str, system: bool, including_file: &str) -> Option<(String, String)> {
+        if system {
+            return None;
+        }
+        let dir = Path::new(including_file)
+            .parent()
+            .unwrap_or_else(|| Path::new(""));
+        let path = dir.join(name);
+        let text = std::fs::read_to_string(&path).ok()?;
+        Some((path.to_string_lossy().into_owned(), text))
+    }
+}
+
+fn compile(file: &Path, limits: &Limits) -> Result<std::result::Result<Program, String>> {
+    let src =
+        std::fs::read_to_string(file).with_context(|| format!("reading {}", file.display()))?;
+    let opts = CompileOptions {
+        limits: limits.clone(),
+        resolver: &FileResolver,
+        defines: Vec::new(),
+    };
+    Ok(psaltria::compile(&file.to_string_lossy(), &src, &opts).map_err(|e| e.to_string()))
+}
+
+pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
+    match &args.command {
+        CarminaCommand::Check { file } => match compile(file, &Limits::default())? {
+            Ok(_) => Ok(ExitCode::SUCCESS),
+            Err(diags) => {
+                eprint!("{diags}");
+                Ok(ExitCode::from(COMPILE_ERROR))
+            }
+        },
+        CarminaCommand::Run { file, budget } => {
+            let limits = Limits {
+                instructions_per_call: *budget,
+                ..Limits::default()
+            };
+            let program = match compile(file, &limits)? {
+                Ok(p) => p,
+                Err(diags) => {
+                    eprint!("{diags}");
+                    return Ok(ExitCode::from(COMPILE_ERROR));
+                }
+            };
+            if !program.has_function("main") {
+                eprintln!("{}: error: no function `main`", file.display());
+                return Ok(ExitCode::from(COMPILE_ERROR));
+            }
+            let mut inst = match Instance::new(Arc::new(program), limits) {
+                Ok(i) => i,
+                Err(trap) => {
+                    eprintln!("{trap}");
+                    return Ok(ExitCode::from(TRAPPED));
+                }
+            };
+            let result = inst.call(&mut NoHost, "main", &[]);
+            let mut stdout = std::io::stdout().lock();
+            stdout.write_all(inst.take_output().as_bytes())?;
+            stdout.flush()?;
+            match result {
+                Ok(v) => Ok(ExitCode::from(status_of(&v))),
+                Err(trap) => {
+                    eprintln!("{trap}");
+                    Ok(ExitCode::from(TRAPPED))
+                }
+            }
+        }
+    }
+}
+
+/// The exit status for `main`'s return value: its low 8 bits.
+fn status_of(v: &Value) -> u8 {
+    match *v {
+        Value::Void => 0,
+        Value::I32(x) => (x & 0xff) as u8,
+        Value::U32(x) => (x & 0xff) as u8,
+        Value::I64(x) => (x & 0xff) as u8,
+        Value::U64(x) => (x & 0xff) as u8,
+        Value::F32(x) => (x as i64 & 0xff) as u8,
+        Value::F64(x) => (x as i64 & 0xff) as u8,
+    }
+}

@@ -1,0 +1,257 @@
+//! Whole-system tests of recording and deterministic replay (`play --record`, `replay --check/--dump/--out`).
+
+mod support;
+
+use std::path::Path;
+
+use ermes::{Envelope, LogReader, LogWriter, Message, SgMessage, SgNodeDesc};
+use support::{root, scratch, snapshot, text, ultraport};
+
+fn record(dir: &Path, name: &str, frames: &str) -> std::path::PathBuf {
+    let log = dir.join(name);
+    let run = ultraport(
+        &[
+            "play",
+            "channels/001-boxes",
+            "--frames",
+            frames,
+            "--record",
+            &log.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    log
+}
+
+fn read(log: &Path) -> Vec<Envelope> {
+    let bytes = std::fs::read(log).expect("read log");
+    LogReader::new(&bytes[..])
+        .expect("header")
+        .collect::<Result<_, _>>()
+        .expect("records")
+}
+
+fn write(log: &Path, records: &[Envelope]) {
+    let mut w = LogWriter::new(Vec::new()).expect("header");
+    for r in records {
+        w.write(r).expect("encode");
+    }
+    std::fs::write(log, w.finish().expect("flush")).expect("write");
+}
+
+#[test]
+fn recording_twice_gives_byte_identical_logs_and_replay_matches() {
+    let dir = scratch("replay-det");
+    let a = record(&dir, "a.ermes", "4");
+    let b = record(&dir, "b.ermes", "4");
+    assert_eq!(
+        std::fs::read(&a).expect("a"),
+        std::fs::read(&b).expect("b"),
+        "two recordings differ"
+    );
+    let run = ultraport(&["replay", &a.to_string_lossy(), "--check"], &[]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    assert!(
+        text(&run.stdout).starts_with("replay matches: 4 frames,"),
+        "{}",
+        text(&run.stdout)
+    );
+}
+
+#[test]
+fn dump_listing_matches_its_snapshot() {
+    let dir = scratch("replay-dump");
+    let log = record(&dir, "s.ermes", "3");
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--dump"], &[]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    snapshot::check(
+        &text(&run.stdout),
+        "tests/snapshots/001-boxes-3-frames.dump",
+    );
+}
+
+#[test]
+fn a_changed_message_is_reported_as_the_first_divergence() {
+    let dir = scratch("replay-diverge");
+    let log = record(&dir, "d.ermes", "3");
+    let mut records = read(&log);
+    // Move the camera of frame 1 by a millimetre in the recording.
+    let mut frame = None;
+    let mut index_in_frame = 0;
+    let mut target = None;
+    for (i, r) in records.iter().enumerate() {
+        match &r.body {
+            Message::Tick(t) => {
+                frame = Some(t.frame);
+                index_in_frame = 0;
+            }
+            Message::Sg(m)
+                if frame == Some(1) && matches!(m.set_desc(), Some(SgNodeDesc::Camera(_))) =>
+            {
+                target = Some((i, index_in_frame));
+                break;
+            }
+            Message::Sg(_) => index_in_frame += 1,
+            _ => {}
+        }
+    }
+    let (i, index) = target.expect("a camera update in frame 1");
+    if let Message::Sg(m) = &mut records[i].body
+        && let Some(SgNodeDesc::Camera(c)) = m.set_desc_mut()
+    {
+        c.eye[0] += 0.001;
+    }
+    write(&log, &records);
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(
+        err.contains(&format!(
+            "replay diverges at frame 1, scene-graph message {index}"
+        )),
+        "{err}"
+    );
+    assert!(err.contains("expected: SetSgNode node#4 Camera"), "{err}");
+    assert!(err.contains("got:      SetSgNode node#4 Camera"), "{err}");
+}
+
+#[test]
+fn a_channel_changed_since_the_recording_diverges() {
+    let dir = scratch("replay-changed-channel");
+    let channel = dir.join("ch");
+    support::copy_tree(&root().join("channels/001-boxes"), &channel);
+    let log = dir.join("c.ermes");
+    let run = ultraport(
+        &[
+            "play",
+            &channel.to_string_lossy(),
+            "--frames",
+            "2",
+            "--record",
+            &log.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let boxes = channel.join("zsmpl_library/Boxes.c");
+    let src = std::fs::read_to_string(&boxes).expect("read");
+    std::fs::write(
+        &boxes,
+        src.replace("#define TOUR_SPEED 0.35", "#define TOUR_SPEED 0.36"),
+    )
+    .expect("write");
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(!run.status.success());
+    assert!(
+        text(&run.stderr).contains("replay diverges at frame 1"),
+        "{}",
+        text(&run.stderr)
+    );
+}
+
+#[test]
+fn replayed_frames_are_the_played_frames() {
+    let dir = scratch("replay-out");
+    let played = dir.join("played");
+    let log = dir.join("r.ermes");
+    let run = ultraport(
+        &[
+            "play",
+            "channels/001-boxes",
+            "--frames",
+            "2",
+            "--width",
+            "160",
+            "--height",
+            "120",
+            "--out",
+            &played.to_string_lossy(),
+            "--record",
+            &log.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let replayed = dir.join("replayed");
+    let run = ultraport(
+        &[
+            "replay",
+            &log.to_string_lossy(),
+            "--out",
+            &replayed.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    for i in 0..2 {
+        let name = format!("frame-{i:04}.png");
+        let a = image::open(played.join(&name)).expect("played").to_rgba8();
+        let b = image::open(replayed.join(&name))
+            .expect("replayed")
+            .to_rgba8();
+        assert_eq!(a.dimensions(), (160, 120));
+        assert!(
+            a == b,
+            "{name}: the replayed frame differs from the played one"
+        );
+    }
+}
+
+#[test]
+fn bad_logs_are_clear_errors_with_offsets() {
+    let dir = scratch("replay-bad");
+    let log = record(&dir, "ok.ermes", "1");
+    let bytes = std::fs::read(&log).expect("read");
+    let check = |name: &str, data: &[u8], expect: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, data).expect("write");
+        let run = ultraport(&["replay", &p.to_string_lossy(), "--check"], &[]);
+        assert!(!run.status.success(), "{name} was accepted");
+        let err = text(&run.stderr);
+        assert!(err.contains(expect), "{name}: {err}");
+        assert!(!err.contains("panicked"), "{name}: {err}");
+    };
+    check(
+        "truncated.ermes",
+        &bytes[..bytes.len() - 5],
+        "truncated stream at byte",
+    );
+    let mut corrupt = bytes.clone();
+    let mid = bytes.len() / 2;
+    corrupt[mid] ^= 0x55;
+    check("corrupt.ermes", &corrupt, "checksum mismatch in record");
+    let mut version = bytes.clone();
+    version[4] = 99;
+    check(
+        "version.ermes",
+        &version,
+        "Ermes stream version 99 is not supported",
+    );
+    check(
+        "magic.ermes",
+        b"NOPE\x01\x00\x00\x00",
+        "not an Ermes stream",
+    );
+    // A record whose message kind is unknown to this build: a valid frame around an out-of-range variant.
+    let mut unknown = bytes[..8].to_vec();
+    let payload = [0u8, 0, 0, 0, 0, 0, 0x7f, 1, 2, 3];
+    unknown.extend_from_slice(&(payload.len() as u32).to_le_bytes());
+    unknown.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+    unknown.extend_from_slice(&payload);
+    check(
+        "unknown.ermes",
+        &unknown,
+        "record 0 at byte 8 does not decode",
+    );
+    // The last record cut away: a clean stream, but not a complete session.
+    let records = read(&log);
+    let cut = dir.join("cut.ermes");
+    write(&cut, &records[..records.len() - 1]);
+    let run = ultraport(&["replay", &cut.to_string_lossy(), "--check"], &[]);
+    assert!(
+        text(&run.stderr).contains("without a SessionEnd record"),
+        "{}",
+        text(&run.stderr)
+    );
+}
