@@ -103,8 +103,8 @@ pub fn run(
     records: &[Envelope],
     mut out: Option<(&mut Output, &std::path::Path)>,
 ) -> Result<ReplayReport> {
-    let Some(Message::Session(SessionMark::Start { channel, .. })) =
-        records.first().map(|e| &e.body)
+    let Some(SessionMark::Start { channel, .. }) =
+        records.first().and_then(|e| e.body.session_mark())
     else {
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
@@ -148,18 +148,24 @@ pub fn run(
                     );
                 }
             }
-            Message::Session(SessionMark::End { frames, scene_hash }) => {
+            Message::Session(mark) => {
+                let SessionMark::End { frames, scene_hash } = **mark else {
+                    bail!(
+                        "record {}: a second SessionStart inside a session",
+                        record.seq
+                    );
+                };
                 if let Some(extra) = pending.front() {
                     bail!("{}", diverge(frame, index, None, Some(extra)));
                 }
                 let got = session.scene.scene_hash();
-                if got != *scene_hash {
+                if got != scene_hash {
                     bail!(
                         "replay diverges at the end: scene hash {got:016x}, recorded {scene_hash:016x}"
                     );
                 }
                 return Ok(ReplayReport {
-                    frames: *frames,
+                    frames,
                     messages,
                     scene_hash: got,
                 });
@@ -183,8 +189,11 @@ pub fn replay(args: &ReplayArgs) -> Result<()> {
         print!("{}", dump(&records));
     }
     if args.check || args.out.is_some() {
-        let mut output = match (&args.out, records.first().map(|e| &e.body)) {
-            (Some(dir), Some(Message::Session(SessionMark::Start { width, height, .. }))) => {
+        let mut output = match (
+            &args.out,
+            records.first().and_then(|e| e.body.session_mark()),
+        ) {
+            (Some(dir), Some(SessionMark::Start { width, height, .. })) => {
                 std::fs::create_dir_all(dir)
                     .with_context(|| format!("creating {}", dir.display()))?;
                 Some(Output::new(*width, *height)?)

@@ -187,13 +187,13 @@ pub fn play_session(
     emit(
         NUCLEUS,
         NUCLEUS,
-        Message::Session(SessionMark::Start {
+        Message::Session(Box::new(SessionMark::Start {
             channel: channel_dir.display().to_string(),
             root: channel.config.root.clone(),
             width: size.0.unwrap_or(channel.config.width),
             height: size.1.unwrap_or(channel.config.height),
             fps: channel.config.fps,
-        }),
+        })),
     )?;
     for m in sg_of(&startup) {
         emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
@@ -213,7 +213,7 @@ pub fn play_session(
     emit(
         NUCLEUS,
         NUCLEUS,
-        Message::Session(SessionMark::End { frames, scene_hash }),
+        Message::Session(Box::new(SessionMark::End { frames, scene_hash })),
     )?;
     Ok(scene_hash)
 }

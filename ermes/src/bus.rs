@@ -1,18 +1,27 @@
 //! In-process delivery.
 //!
 //! Semantics:
-//! - Every posted message gets the next global sequence number; [`Bus::pop_next`] hands messages out in that
+//! - Every post gets the next global sequence number; [`Bus::pop_next`] hands messages out in that
 //!   order, so one Nucleus step is deterministic whatever the number of destinations.
 //! - Per destination, delivery is FIFO ([`Bus::recv`] returns the oldest message for that address).
 //! - Destinations must be registered. A message for an address that is not (or no longer) registered is
 //!   not queued: it becomes a [`DeadLetter`] record, kept for inspection, and posting still succeeds.
+//!   Messages still queued for an address that is unregistered become dead letters too. The dead-letter
+//!   record keeps the most recent [`DEAD_LETTER_LIMIT`] letters and counts all of them.
+//! - A broadcast group (`Address::Group`) is delivered, at posting time, to every member registered in
+//!   it (in address order), each copy with the post's sequence number; a group with no members makes a
+//!   dead letter.
 //! - Each destination queue is bounded (`capacity`). Posting to a full queue is refused with
-//!   [`BusError::QueueFull`]: back-pressure goes to the sender, nothing already queued is dropped.
+//!   [`BusError::QueueFull`]: back-pressure goes to the sender, nothing already queued is dropped. A
+//!   group post is refused whole if any member's queue is full.
 
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::{BTreeMap, BTreeSet, VecDeque};
 
 use crate::address::Address;
 use crate::message::{Envelope, Message};
+
+/// How many dead letters are kept (the count is exact beyond it).
+pub const DEAD_LETTER_LIMIT: usize = 1024;
 
 #[derive(Debug, thiserror::Error, PartialEq, Eq)]
 pub enum BusError {
@@ -31,11 +40,23 @@ pub struct DeadLetter {
 }
 
 #[derive(Debug)]
+struct Queue {
+    items: VecDeque<Envelope>,
+}
+
+#[derive(Debug)]
 pub struct Bus {
     capacity: usize,
     next_seq: u64,
-    queues: BTreeMap<Address, VecDeque<Envelope>>,
-    dead_letters: Vec<DeadLetter>,
+    /// Address → index into `queues`; indices of removed queues are reused.
+    index: BTreeMap<Address, usize>,
+    queues: Vec<Queue>,
+    free: Vec<usize>,
+    groups: BTreeMap<u32, BTreeSet<Address>>,
+    /// The last destination looked up: streams to one destination skip the map.
+    last: Option<(Address, usize)>,
+    dead_letters: VecDeque<DeadLetter>,
+    dead_letter_count: u64,
 }
 
 impl Bus {
@@ -44,52 +65,169 @@ impl Bus {
         Bus {
             capacity: capacity.max(1),
             next_seq: 0,
-            queues: BTreeMap::new(),
-            dead_letters: Vec::new(),
+            index: BTreeMap::new(),
+            queues: Vec::new(),
+            free: Vec::new(),
+            groups: BTreeMap::new(),
+            last: None,
+            dead_letters: VecDeque::new(),
+            dead_letter_count: 0,
         }
     }
 
+    /// Registers a destination (a tabula or subsystem; groups are joined with [`Bus::join`]).
     pub fn register(&mut self, address: Address) {
-        self.queues.entry(address).or_default();
+        if self.index.contains_key(&address) {
+            return;
+        }
+        let queue = Queue {
+            items: VecDeque::new(),
+        };
+        let slot = match self.free.pop() {
+            Some(i) => {
+                self.queues[i] = queue;
+                i
+            }
+            None => {
+                self.queues.push(queue);
+                self.queues.len() - 1
+            }
+        };
+        self.index.insert(address, slot);
     }
 
-    /// Removes a destination; messages still queued for it become dead letters.
+    /// Removes a destination and its group memberships; its queued messages become dead letters.
     pub fn unregister(&mut self, address: Address) {
-        if let Some(q) = self.queues.remove(&address) {
-            self.dead_letters
-                .extend(q.into_iter().map(|envelope| DeadLetter { envelope }));
+        if let Some(slot) = self.index.remove(&address) {
+            let items = std::mem::take(&mut self.queues[slot].items);
+            for envelope in items {
+                self.bury(envelope);
+            }
+            self.free.push(slot);
+            self.last = None;
+        }
+        for members in self.groups.values_mut() {
+            members.remove(&address);
+        }
+    }
+
+    /// Adds a registered (or later registered) destination to broadcast group `group`.
+    pub fn join(&mut self, group: u32, member: Address) {
+        self.groups.entry(group).or_default().insert(member);
+    }
+
+    pub fn leave(&mut self, group: u32, member: Address) {
+        if let Some(m) = self.groups.get_mut(&group) {
+            m.remove(&member);
         }
     }
 
     pub fn is_registered(&self, address: Address) -> bool {
-        self.queues.contains_key(&address)
+        self.index.contains_key(&address)
+    }
+
+    fn slot(&mut self, address: Address) -> Option<usize> {
+        if let Some((a, s)) = self.last
+            && a == address
+        {
+            return Some(s);
+        }
+        let s = *self.index.get(&address)?;
+        self.last = Some((address, s));
+        Some(s)
+    }
+
+    fn bury(&mut self, envelope: Envelope) {
+        if self.dead_letters.len() == DEAD_LETTER_LIMIT {
+            self.dead_letters.pop_front();
+        }
+        self.dead_letters.push_back(DeadLetter { envelope });
+        self.dead_letter_count += 1;
     }
 
     /// Posts a message; returns its global sequence number.
     pub fn post(&mut self, from: Address, to: Address, body: Message) -> Result<u64, BusError> {
         let seq = self.next_seq;
-        match self.queues.get_mut(&to) {
-            Some(q) if q.len() >= self.capacity => {
-                return Err(BusError::QueueFull {
+        if let Address::Group(g) = to {
+            return self.post_group(seq, from, g, body);
+        }
+        match self.slot(to) {
+            Some(slot) => {
+                let q = &mut self.queues[slot].items;
+                if q.len() >= self.capacity {
+                    return Err(BusError::QueueFull {
+                        from,
+                        to,
+                        capacity: self.capacity,
+                    });
+                }
+                q.push_back(Envelope {
+                    seq,
                     from,
                     to,
-                    capacity: self.capacity,
+                    body,
                 });
             }
-            Some(q) => q.push_back(Envelope {
+            None => self.bury(Envelope {
                 seq,
                 from,
                 to,
                 body,
             }),
-            None => self.dead_letters.push(DeadLetter {
-                envelope: Envelope {
+        }
+        self.next_seq += 1;
+        Ok(seq)
+    }
+
+    fn post_group(
+        &mut self,
+        seq: u64,
+        from: Address,
+        group: u32,
+        body: Message,
+    ) -> Result<u64, BusError> {
+        let to = Address::Group(group);
+        let members: Vec<usize> = self
+            .groups
+            .get(&group)
+            .map(|m| {
+                m.iter()
+                    .filter_map(|a| self.index.get(a).copied())
+                    .collect()
+            })
+            .unwrap_or_default();
+        if members.is_empty() {
+            self.bury(Envelope {
+                seq,
+                from,
+                to,
+                body,
+            });
+        } else {
+            if let Some(&full) = members
+                .iter()
+                .find(|&&s| self.queues[s].items.len() >= self.capacity)
+            {
+                let member = self
+                    .index
+                    .iter()
+                    .find(|(_, s)| **s == full)
+                    .map(|(a, _)| *a)
+                    .unwrap_or(to);
+                return Err(BusError::QueueFull {
+                    from,
+                    to: member,
+                    capacity: self.capacity,
+                });
+            }
+            for slot in members {
+                self.queues[slot].items.push_back(Envelope {
                     seq,
                     from,
                     to,
-                    body,
-                },
-            }),
+                    body: body.clone(),
+                });
+            }
         }
         self.next_seq += 1;
         Ok(seq)
@@ -97,84 +235,39 @@ impl Bus {
 
     /// The oldest message for `to`.
     pub fn recv(&mut self, to: Address) -> Option<Envelope> {
-        self.queues.get_mut(&to)?.pop_front()
+        let slot = self.slot(to)?;
+        self.queues[slot].items.pop_front()
     }
 
-    /// The oldest message on the whole bus (lowest sequence number).
+    /// The oldest message on the whole bus (lowest sequence number; for a group post, the member copies
+    /// come out in address order).
     pub fn pop_next(&mut self) -> Option<Envelope> {
-        let (_, q) = self
-            .queues
-            .iter_mut()
-            .filter(|(_, q)| !q.is_empty())
-            .min_by_key(|(_, q)| q.front().map(|e| e.seq))?;
-        q.pop_front()
+        let slot = self
+            .index
+            .values()
+            .filter_map(|&s| self.queues[s].items.front().map(|e| (e.seq, s)))
+            .min_by_key(|&(seq, _)| seq)?
+            .1;
+        self.queues[slot].items.pop_front()
     }
 
     pub fn pending(&self) -> usize {
-        self.queues.values().map(VecDeque::len).sum()
+        self.index
+            .values()
+            .map(|&s| self.queues[s].items.len())
+            .sum()
     }
 
-    pub fn dead_letters(&self) -> &[DeadLetter] {
-        &self.dead_letters
+    /// The most recent dead letters (at most [`DEAD_LETTER_LIMIT`]).
+    pub fn dead_letters(&self) -> impl ExactSizeIterator<Item = &DeadLetter> {
+        self.dead_letters.iter()
+    }
+
+    /// How many messages have become dead letters in all.
+    pub fn dead_letter_count(&self) -> u64 {
+        self.dead_letter_count
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::address::{InstanceId, Subsystem};
-    use crate::message::Tick;
-
-    fn tick(frame: u64) -> Message {
-        Message::Tick(Tick {
-            frame,
-            time_s: frame as f64,
-        })
-    }
-
-    #[test]
-    fn fifo_per_destination_and_global_order() {
-        let mut bus = Bus::new(16);
-        let a = Address::Tabula(InstanceId(1));
-        let b = Address::Subsystem(Subsystem::Specus);
-        bus.register(a);
-        bus.register(b);
-        let n = Address::Subsystem(Subsystem::Nucleus);
-        bus.post(n, a, tick(0)).expect("room");
-        bus.post(n, b, tick(1)).expect("room");
-        bus.post(n, a, tick(2)).expect("room");
-        let order: Vec<u64> = std::iter::from_fn(|| bus.pop_next())
-            .map(|e| e.seq)
-            .collect();
-        assert_eq!(order, vec![0, 1, 2]);
-        bus.post(n, a, tick(3)).expect("room");
-        bus.post(n, a, tick(4)).expect("room");
-        assert_eq!(bus.recv(a).map(|e| e.body), Some(tick(3)));
-        assert_eq!(bus.recv(a).map(|e| e.body), Some(tick(4)));
-        assert_eq!(bus.recv(a), None);
-    }
-
-    #[test]
-    fn dead_letters_and_back_pressure() {
-        let mut bus = Bus::new(2);
-        let a = Address::Tabula(InstanceId(7));
-        let n = Address::Subsystem(Subsystem::Nucleus);
-        bus.post(n, a, tick(0)).expect("dead letter, not an error");
-        assert_eq!(bus.dead_letters().len(), 1);
-        bus.register(a);
-        bus.post(n, a, tick(1)).expect("room");
-        bus.post(n, a, tick(2)).expect("room");
-        let err = bus.post(n, a, tick(3)).expect_err("full");
-        assert_eq!(
-            err,
-            BusError::QueueFull {
-                from: n,
-                to: a,
-                capacity: 2
-            }
-        );
-        assert_eq!(bus.pending(), 2);
-        bus.unregister(a);
-        assert_eq!(bus.dead_letters().len(), 3);
-    }
-}
+mod tests;

@@ -58,6 +58,7 @@ pub fn describe_sg(m: &SgMessage) -> String {
             format!("AttachSgNodeToSgNode {child} -> {parent}")
         }
         SgMessage::DetachSgNode { id } => format!("DetachSgNode {id}"),
+        SgMessage::SetSgNodeVisible { id, visible } => format!("SetSgNodeVisible {id} {visible}"),
         SgMessage::DeleteSgNode { id } => format!("DeleteSgNode {id}"),
     }
 }
@@ -98,17 +99,21 @@ pub fn describe(m: &Message) -> String {
             "Stats frame {} create {:.6} s render {:.6} s, {} draws, {} triangles",
             s.frame, s.create_s, s.render_s, s.draw_calls, s.triangles
         ),
-        Message::Session(SessionMark::Start {
-            channel,
-            root,
-            width,
-            height,
-            fps,
-        }) => {
-            format!("SessionStart channel {channel:?} root {root} {width}x{height} at {fps} fps")
-        }
-        Message::Session(SessionMark::End { frames, scene_hash }) => {
-            format!("SessionEnd after {frames} frames, scene hash {scene_hash:016x}")
-        }
+        Message::Session(mark) => match &**mark {
+            SessionMark::Start {
+                channel,
+                root,
+                width,
+                height,
+                fps,
+            } => {
+                format!(
+                    "SessionStart channel {channel:?} root {root} {width}x{height} at {fps} fps"
+                )
+            }
+            SessionMark::End { frames, scene_hash } => {
+                format!("SessionEnd after {frames} frames, scene hash {scene_hash:016x}")
+            }
+        },
     }
 }

@@ -83,12 +83,20 @@ pub enum Message {
         tabula: Option<InstanceId>,
     },
     /// Statistics from Specus and the time base.
-    Stats(FrameStats),
+    Stats(Box<FrameStats>),
     /// Session bookends in recordings.
-    Session(SessionMark),
+    Session(Box<SessionMark>),
 }
 
 impl Message {
+    /// The session bookend this message is, if it is one.
+    pub fn session_mark(&self) -> Option<&SessionMark> {
+        match self {
+            Message::Session(mark) => Some(mark),
+            _ => None,
+        }
+    }
+
     /// A short name of the message kind, for listings and errors.
     pub fn kind_name(&self) -> &'static str {
         match self {
@@ -99,8 +107,10 @@ impl Message {
             Message::PickRequest { .. } => "PickRequest",
             Message::PickReply { .. } => "PickReply",
             Message::Stats(_) => "Stats",
-            Message::Session(SessionMark::Start { .. }) => "SessionStart",
-            Message::Session(SessionMark::End { .. }) => "SessionEnd",
+            Message::Session(mark) => match **mark {
+                SessionMark::Start { .. } => "SessionStart",
+                SessionMark::End { .. } => "SessionEnd",
+            },
         }
     }
 }

@@ -238,6 +238,11 @@ pub enum SgMessage {
     DetachSgNode {
         id: NodeId,
     },
+    /// Shows or hides a node and its subtree without detaching it (a hidden node keeps its resources).
+    SetSgNodeVisible {
+        id: NodeId,
+        visible: bool,
+    },
     DeleteSgNode {
         id: NodeId,
     },
@@ -266,6 +271,7 @@ impl SgMessage {
             SgMessage::InitializeSgNode { .. } => "InitializeSgNode",
             SgMessage::AttachSgNodeToSgNode { .. } => "AttachSgNodeToSgNode",
             SgMessage::DetachSgNode { .. } => "DetachSgNode",
+            SgMessage::SetSgNodeVisible { .. } => "SetSgNodeVisible",
             SgMessage::DeleteSgNode { .. } => "DeleteSgNode",
         }
     }

@@ -44,6 +44,7 @@ pub enum AliFn {
     SgCamera,
     SgInitialize,
     SgAttach,
+    SgSetVisible,
 }
 
 /// One entry of the ALI table.
@@ -224,6 +225,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(U32, "child"), (U32, "parent")],
         ret: Void,
         doc: "Attaches a node to one of the tabula's nodes, or to UM_SG_CELLULA (the tabula's cellula) or UM_SG_ROOT.",
+    },
+    AliSignature {
+        function: AliFn::SgSetVisible,
+        name: "ALI_SgSetVisible",
+        params: &[(U32, "node"), (U32, "visible")],
+        ret: Void,
+        doc: "Shows (visible != 0) or hides one of the tabula's nodes and its subtree.",
     },
 ];
 
@@ -687,6 +695,16 @@ impl AliCall<'_> {
                 let owner = self.owner();
                 let id = self.node(u(a, 0));
                 self.state.scene.initialize(owner, id)?;
+            }
+            AliFn::SgSetVisible => {
+                let id = self.node(u(a, 0));
+                // A tabula may hide its own cellula (owned by the Nucleus) as well as its nodes.
+                let owner = if id == self.cellula_group {
+                    Owner::Nucleus
+                } else {
+                    self.owner()
+                };
+                self.state.scene.set_visible(owner, id, u(a, 1) != 0)?;
             }
             AliFn::SgAttach => {
                 let owner = self.owner();

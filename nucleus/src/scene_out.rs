@@ -109,6 +109,13 @@ impl SceneOut {
         Ok(())
     }
 
+    /// Sends `SetSgNodeVisible` for one of the caller's nodes.
+    pub fn set_visible(&mut self, owner: Owner, id: NodeId, visible: bool) -> Result<(), String> {
+        self.desc_mut(owner, id)?;
+        self.out.push(SgMessage::SetSgNodeVisible { id, visible });
+        Ok(())
+    }
+
     /// Attaches on behalf of the Nucleus, to any parent (used for cellula groups).
     pub fn attach_any(&mut self, child: NodeId, parent: NodeId) {
         self.out

@@ -257,3 +257,17 @@ fn the_generated_ali_header_declares_every_function() {
         assert!(h.contains(&format!(" {}(", f.name)), "{} missing", f.name);
     }
 }
+
+#[test]
+fn a_tabula_can_hide_its_nodes_and_its_cellula() {
+    let root = "#include \"ali.h\"\nvoid _new_() {\n  u32 g = ALI_SgCreateNode(UM_SG_GROUP);\n  ALI_SgSetVisible(g, 0);\n  ALI_SgSetVisible(UM_SG_CELLULA, false);\n}\n";
+    let mut n = start(channel("visible", &[("Root.c", root)])).expect("start");
+    let hidden: Vec<(NodeId, bool)> = sg(&mut n)
+        .into_iter()
+        .filter_map(|m| match m {
+            SgMessage::SetSgNodeVisible { id, visible } => Some((id, visible)),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(hidden, vec![(NodeId(2), false), (NodeId(1), false)]);
+}

@@ -6,7 +6,9 @@
 /// All budgets, compile-time and run-time, in one place.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Limits {
-    /// IR instructions one `Instance::call` may execute (fuel).
+    /// IR instructions one `Instance::call` may execute (fuel). `u64::MAX` runs the unmetered
+    /// dispatch loop instead (no fuel charged, `last_call_instructions` is 0), e.g. to measure
+    /// the cost of metering.
     pub instructions_per_call: u64,
     /// Maximum nesting of script function calls.
     pub max_call_depth: u32,

@@ -632,3 +632,185 @@ fn fib_30_benchmark() {
         i.last_call_instructions()
     );
 }
+
+#[test]
+fn trap_double_and_invalid_free() {
+    let t = trap_of(
+        "#include <stdlib.h>\nint ok() { return 1; }\nint f() {\n  char *p = malloc(8);\n  free(p);\n  free(p);\n  return 0;\n}",
+        "f",
+        Limits::default(),
+    );
+    assert!(matches!(t.kind, TrapKind::DoubleFree { .. }), "{t}");
+    assert_eq!((t.function.as_str(), t.line, t.col), ("f", 6, 3));
+    // realloc of a freed block is a double free too.
+    let t = trap_of(
+        "#include <stdlib.h>\nint ok() { return 1; }\nint f() {\n  char *p = malloc(8);\n  free(p);\n  p = realloc(p, 64);\n  return 0;\n}",
+        "f",
+        Limits::default(),
+    );
+    assert!(matches!(t.kind, TrapKind::DoubleFree { .. }), "{t}");
+    assert_eq!(t.line, 6);
+    // Pointers malloc did not return: a global, a local array, an interior pointer.
+    for what in ["&g", "buf", "(char *)malloc(16) + 4"] {
+        let src = format!(
+            "#include <stdlib.h>\nint ok() {{ return 1; }}\nint g;\nint f() {{\n  char buf[16];\n  buf[0] = 0;\n  free({what});\n  return 0;\n}}"
+        );
+        let t = trap_of(&src, "f", Limits::default());
+        assert!(
+            matches!(t.kind, TrapKind::InvalidFree { .. }),
+            "{what}: {t}"
+        );
+        assert_eq!((t.line, t.col), (7, 3), "{what}: {t}");
+    }
+}
+
+#[test]
+fn freed_blocks_are_reused() {
+    // Use after free is not detected (the block stays inside instance memory);
+    // the allocator hands the same block out again.
+    let mut i = instance(
+        "#include <stdlib.h>\nint main() { int *a = malloc(40); free(a); int *b = malloc(40); return a == b; }",
+    );
+    assert_eq!(i.call(&mut NoHost, "main", &[]).ok(), Some(Value::I32(1)));
+}
+
+#[test]
+fn trap_stack_overflow_by_deep_recursion() {
+    // Mutual recursion without a base case hits the call-depth limit...
+    let t = trap_of(
+        "int ok() { return 1; }\nint b(int n);\nint a(int n) { return b(n + 1); }\nint b(int n) {\n  return a(n + 1) + 1;\n}\nint f() { return a(0); }",
+        "f",
+        Limits {
+            max_call_depth: 1000,
+            ..Limits::default()
+        },
+    );
+    assert_eq!(t.kind, TrapKind::CallDepth { limit: 1000 });
+    assert_eq!((t.function.as_str(), t.line, t.col), ("a", 3, 23));
+    // ...and with a generous depth limit, large frames exhaust the memory stack.
+    let t = trap_of(
+        "int ok() { return 1; }\nint r(int n) { char frame[4096]; frame[n % 4096] = 1; return r(n + 1) + frame[0]; }\nint f() { return r(0); }",
+        "f",
+        Limits {
+            max_call_depth: 100_000,
+            ..Limits::default()
+        },
+    );
+    assert_eq!(t.kind, TrapKind::MemoryExhausted);
+}
+
+#[test]
+fn trap_out_of_bounds_pointer_dereference() {
+    let mem = Limits::default().memory_bytes;
+    // Straddling the end of memory.
+    let t = trap_of(
+        &format!(
+            "int ok() {{ return 1; }}\nint f() {{\n  int *p = (int *){};\n  return *p;\n}}",
+            mem - 2
+        ),
+        "f",
+        Limits::default(),
+    );
+    assert_eq!(
+        t.kind,
+        TrapKind::OutOfBounds {
+            address: i64::from(mem - 2),
+            size: 4
+        }
+    );
+    assert_eq!(t.line, 4);
+    // Walking a pointer off the end of an array until it leaves memory.
+    let t = trap_of(
+        "int ok() { return 1; }\nint a[4];\nint f() {\n  int *p = a;\n  while (1) { *p = 7; p += 1000; }\n}",
+        "f",
+        Limits::default(),
+    );
+    assert!(
+        matches!(t.kind, TrapKind::OutOfBounds { size: 4, .. }),
+        "{t}"
+    );
+    assert_eq!(t.line, 5);
+    // Below the null guard after pointer arithmetic from null.
+    let t = trap_of(
+        "int ok() { return 1; }\nint f() {\n  long *p = 0;\n  p += 100;\n  return (int)*p;\n}",
+        "f",
+        Limits::default(),
+    );
+    assert_eq!(t.kind, TrapKind::NullPointer);
+    // Library functions check every byte they touch.
+    for (call, line) in [
+        ("memset(p, 0, 64)", 5),
+        ("memcpy(p, \"abc\", 64)", 5),
+        ("strcpy(p, \"too long\")", 5),
+    ] {
+        let src = format!(
+            "#include <string.h>\nint ok() {{ return 1; }}\nint f() {{\n  char *p = (char *){};\n  {call};\n  return 0;\n}}",
+            mem - 4
+        );
+        let t = trap_of(&src, "f", Limits::default());
+        assert!(
+            matches!(t.kind, TrapKind::OutOfBounds { .. }),
+            "{call}: {t}"
+        );
+        assert_eq!(t.line, line, "{call}");
+    }
+}
+
+#[test]
+fn misaligned_access_is_allowed() {
+    // Linear memory has no alignment requirement (as on x86): misaligned
+    // loads and stores read and write the little-endian bytes.
+    let mut i = instance(
+        "int main() { unsigned char b[12] = {0, 1, 2, 3, 4, 5, 6, 7, 8}; int *p = (int *)(b + 1); int v = *p; double *d = (double *)(b + 3); *d = 0.5; return v == 0x04030201 ? b[10] : -1; }",
+    );
+    assert_eq!(
+        i.call(&mut NoHost, "main", &[]).ok(),
+        Some(Value::I32(0x3f))
+    );
+}
+
+#[test]
+fn fuzz_regressions() {
+    // Inputs that once crashed (or could have crashed) the front end; each must be
+    // rejected with diagnostics, never a panic or a stack overflow.
+    let cases = [
+        // Deeply nested unary operators in `#if` (unbounded recursion before).
+        format!("#if {}1\n#endif\nint x;", "-".repeat(100_000)),
+        format!("#if {}1\n#endif\nint x;", "!~".repeat(50_000)),
+        format!("#if {}1\n#endif\nint x;", "(".repeat(100_000)),
+        // Unterminated literals at the end of input, in directives and macro bodies.
+        "#define S \"abc\nint main() { return S; }".to_string(),
+        "#if 'x\n#endif\nint y = 'a".to_string(),
+        "int s = L\"".to_string(),
+        // Deeply derived types (a stack overflow when dropping/walking the type before).
+        format!("int {}p;", "*".repeat(50_000)),
+        format!("int p{};", "[1]".repeat(50_000)),
+        format!("int p{};", "()".repeat(50_000)),
+        std::iter::once("typedef int *T0;\n".to_string())
+            .chain((1..1000).map(|i| format!("typedef T{} *T{i};\n", i - 1)))
+            .collect::<String>(),
+        // Deeply nested struct definitions (unbounded recursion before).
+        format!(
+            "struct A {}{{int x;}}{};",
+            "{ struct B ".repeat(20_000),
+            " y; }".repeat(20_000)
+        ),
+        // Deeply nested macro calls: argument pre-expansion is charged to max_tokens.
+        format!(
+            "#define F(x) x\nint a = {}1{};",
+            "F(".repeat(100_000),
+            ")".repeat(100_000)
+        ),
+    ];
+    for c in &cases {
+        assert!(build("fuzz.c", c).is_err(), "should not compile: {c:.60}");
+    }
+    // Not an error: unevaluated operands of `#if` may divide by zero.
+    assert!(
+        build(
+            "ok.c",
+            "#if 0 && (1 / 0)\n#endif\n#if 1 || 1 % 0\nint x;\n#endif\n"
+        )
+        .is_ok()
+    );
+}

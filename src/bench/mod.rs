@@ -61,13 +61,13 @@ impl Report {
             }
             .into(),
         );
-        if let Ok(cpu) = std::fs::read_to_string("/proc/cpuinfo") {
-            if let Some(model) = cpu.lines().find_map(|l| l.strip_prefix("model name")) {
-                machine.insert(
-                    "cpu".into(),
-                    model.trim_start_matches([' ', '\t', ':']).to_string(),
-                );
-            }
+        if let Ok(cpu) = std::fs::read_to_string("/proc/cpuinfo")
+            && let Some(model) = cpu.lines().find_map(|l| l.strip_prefix("model name"))
+        {
+            machine.insert(
+                "cpu".into(),
+                model.trim_start_matches([' ', '\t', ':']).to_string(),
+            );
         }
         Report {
             bench: bench.into(),

@@ -1,5 +1,8 @@
 //! Shared helpers of the whole-system tests.
 
+// Each test crate uses its own subset of the helpers.
+#![allow(dead_code)]
+
 pub mod image_compare;
 pub mod snapshot;
 

@@ -212,7 +212,10 @@ pub fn lex(text: &str, file: u32, diags: &mut Diags) -> Vec<Token> {
             {
                 // Wide/unicode prefixes: treated as plain literals.
                 let q = lx.cur().unwrap_or(b'"');
-                lex_quoted(&mut lx, q, pos, diags)
+                match lex_quoted(&mut lx, q, pos, diags) {
+                    Some(t) => t,
+                    None => continue,
+                }
             } else {
                 Tok::Ident(s.into())
             }
@@ -233,7 +236,11 @@ pub fn lex(text: &str, file: u32, diags: &mut Diags) -> Vec<Token> {
             }
             Tok::Num(s.into())
         } else if c == b'"' || c == b'\'' {
-            lex_quoted(&mut lx, c, pos, diags)
+            match lex_quoted(&mut lx, c, pos, diags) {
+                Some(t) => t,
+                // Unterminated: reported, and (as in gcc) no token is produced.
+                None => continue,
+            }
         } else {
             let mut found = None;
             for p in PUNCTS {
@@ -273,7 +280,7 @@ pub fn lex(text: &str, file: u32, diags: &mut Diags) -> Vec<Token> {
     out
 }
 
-fn lex_quoted(lx: &mut Lexer<'_>, q: u8, pos: Pos, diags: &mut Diags) -> Tok {
+fn lex_quoted(lx: &mut Lexer<'_>, q: u8, pos: Pos, diags: &mut Diags) -> Option<Tok> {
     let mut s = String::new();
     s.push(q as char);
     lx.bump();
@@ -308,13 +315,13 @@ fn lex_quoted(lx: &mut Lexer<'_>, q: u8, pos: Pos, diags: &mut Diags) -> Tok {
                 "unterminated character literal"
             },
         );
-        s.push(q as char);
+        return None;
     }
-    if q == b'"' {
+    Some(if q == b'"' {
         Tok::Str(s.into())
     } else {
         Tok::Char(s.into())
-    }
+    })
 }
 
 /// Decodes the escapes of a quoted literal's body (without quotes) into bytes.

@@ -623,6 +623,11 @@ impl<'a> Preprocessor<'a> {
                 item = if raw {
                     args[p].clone()
                 } else {
+                    // Pre-expanding an argument is work proportional to its length:
+                    // charge it, so that deeply nested calls (`F(F(F(…)))`) stay bounded.
+                    if !self.bump_produced(args[p].len(), t.pos) {
+                        return res;
+                    }
                     self.expand(args[p].clone(), depth + 1)
                 };
                 i += 1;

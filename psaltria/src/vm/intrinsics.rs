@@ -108,7 +108,7 @@ fn malloc(ctx: &mut IntrCtx<'_>, size: u64) -> u64 {
 /// and the block's total size.
 fn heap_block(ctx: &IntrCtx<'_>, p: u64) -> Result<(u32, u32), TrapKind> {
     let h = p.wrapping_sub(8);
-    if p % 8 != 0 || h < u64::from(ctx.heap.low) || h >= ctx.mem.len() as u64 {
+    if !p.is_multiple_of(8) || h < u64::from(ctx.heap.low) || h >= ctx.mem.len() as u64 {
         return Err(TrapKind::InvalidFree { address: p });
     }
     if ctx.heap.free.iter().any(|&(a, _)| u64::from(a) == h) {

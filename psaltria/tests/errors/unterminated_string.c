@@ -1,9 +1,8 @@
-// Unterminated string and character literals are reported where they start; the
-// literal swallows the rest of its line, so the `;` is then missing too.
-// expect-error: 7:17: unterminated string literal
-// expect-error: 7:23: expected `;`, found `int`
-// expect-error: 8:9: unterminated character literal
-// expect-error: 8:13: expected `;`, found `int`
+// Unterminated string and character literals are reported where they start and
+// (as in gcc) produce no token, so the declaration then lacks its initialiser.
+// expect-error: 6:17: unterminated string literal
+// expect-error: 7:1: expected expression, found `int`
+// expect-error: 7:9: unterminated character literal
 const char *s = "abc;
 int c = 'x;
 int ok = 1;

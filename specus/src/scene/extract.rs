@@ -102,6 +102,9 @@ impl SceneGraph {
             let Some(node) = self.nodes.get(&id) else {
                 continue;
             };
+            if !node.visible {
+                continue;
+            }
             let world = parent_world * local_matrix(node.desc.as_ref());
             match node.desc.as_ref() {
                 Some(SgNodeDesc::Mesh { .. }) => self.extract_mesh(id, world, &mut out),

@@ -81,6 +81,7 @@ impl SceneGraph {
             SgMessage::AttachSgNodeToSgNode { child, parent } => self.attach(m, *child, *parent),
             SgMessage::DetachSgNode { id } => self.detach(m, *id),
             SgMessage::DeleteSgNode { id } => self.delete(m, *id),
+            SgMessage::SetSgNodeVisible { id, visible } => self.set_visible(m, *id, *visible),
         }
     }
 
@@ -236,6 +237,22 @@ impl SceneGraph {
         if let Some(p) = parent.and_then(|p| self.nodes.get_mut(&p)) {
             p.children.retain(|&c| c != child);
         }
+    }
+
+    fn set_visible(
+        &mut self,
+        msg: &'static str,
+        id: NodeId,
+        visible: bool,
+    ) -> Result<(), SceneError> {
+        if id == NodeId::ROOT {
+            return Err(SceneError::RootImmutable { msg, id });
+        }
+        self.get(msg, id)?;
+        if let Some(node) = self.nodes.get_mut(&id) {
+            node.visible = visible;
+        }
+        Ok(())
     }
 
     fn detach(&mut self, msg: &'static str, id: NodeId) -> Result<(), SceneError> {

@@ -116,6 +116,7 @@ impl SceneGraph {
             h.u32(id.0);
             h.u32(node.kind as u32);
             h.u32(u32::from(node.initialized));
+            h.u32(u32::from(node.visible));
             match node.parent {
                 Some(NodeId(p)) => {
                     h.u32(1);

@@ -8,6 +8,8 @@ pub struct Node {
     pub(crate) kind: SgNodeKind,
     pub(crate) desc: Option<SgNodeDesc>,
     pub(crate) initialized: bool,
+    /// Hidden nodes (and their subtrees) are skipped by extraction.
+    pub(crate) visible: bool,
     pub(crate) parent: Option<NodeId>,
     /// Children in attach order (the deterministic traversal order).
     pub(crate) children: Vec<NodeId>,
@@ -23,6 +25,7 @@ impl Node {
             kind,
             desc: None,
             initialized: false,
+            visible: true,
             parent: None,
             children: Vec::new(),
             generation,
@@ -40,6 +43,10 @@ impl Node {
 
     pub fn is_initialized(&self) -> bool {
         self.initialized
+    }
+
+    pub fn is_visible(&self) -> bool {
+        self.visible
     }
 
     pub fn parent(&self) -> Option<NodeId> {

@@ -677,3 +677,48 @@ fn scene_hash_is_deterministic_and_content_sensitive() {
         .expect("detach");
     assert_ne!(a.scene_hash(), d.scene_hash());
 }
+
+#[test]
+fn hidden_nodes_hide_their_subtree_and_change_the_hash() {
+    let mut sg = SceneGraph::new();
+    group(&mut sg, 1, Transform::IDENTITY, 0);
+    element(&mut sg, 10, Transform::IDENTITY, 1);
+    element(&mut sg, 20, Transform::IDENTITY, 0);
+    let shown = sg.scene_hash();
+    let hide = SgMessage::SetSgNodeVisible {
+        id: id(1),
+        visible: false,
+    };
+    sg.apply(&hide).expect("hide");
+    assert_eq!(
+        sg.extract_drawables()
+            .iter()
+            .map(|d| d.mesh)
+            .collect::<Vec<_>>(),
+        vec![id(20)]
+    );
+    assert_ne!(sg.scene_hash(), shown);
+    sg.apply(&SgMessage::SetSgNodeVisible {
+        id: id(1),
+        visible: true,
+    })
+    .expect("show");
+    assert_eq!(sg.extract_drawables().len(), 2);
+    assert_eq!(sg.scene_hash(), shown);
+    let root = SgMessage::SetSgNodeVisible {
+        id: ROOT,
+        visible: false,
+    };
+    assert!(matches!(
+        sg.apply(&root),
+        Err(SceneError::RootImmutable { .. })
+    ));
+    let unknown = SgMessage::SetSgNodeVisible {
+        id: id(99),
+        visible: false,
+    };
+    assert!(matches!(
+        sg.apply(&unknown),
+        Err(SceneError::UnknownNode { .. })
+    ));
+}

@@ -216,6 +216,13 @@ impl Parser<'_> {
     }
 
     pub(super) fn struct_spec(&mut self, is_union: bool, pos: Pos) -> PResult<Type> {
+        self.enter()?;
+        let r = self.struct_spec_inner(is_union, pos);
+        self.leave();
+        r
+    }
+
+    fn struct_spec_inner(&mut self, is_union: bool, pos: Pos) -> PResult<Type> {
         let tag = if let Some(s) = self.peek().ident().cloned() {
             if is_keyword(&s) {
                 return self.error(self.pos(), "expected struct tag or `{`");
@@ -326,8 +333,15 @@ impl Parser<'_> {
     }
 
     pub(super) fn declarator_inner(&mut self, base: Type) -> PResult<Declarator> {
+        // Derived types are bounded by the nesting limit: deeper ones would make
+        // every recursive walk over the type (and its drop) overflow the stack.
+        let mut depth = derivation_depth(&base);
         let mut ty = base;
         while self.eat("*") {
+            depth += 1;
+            if depth > self.max_depth {
+                return self.error(self.pos(), "type is nested too deeply");
+            }
             ty = Type::ptr(ty);
             while self.eat_kw("const") || self.eat_kw("volatile") || self.eat_kw("restrict") {}
         }
@@ -348,6 +362,9 @@ impl Parser<'_> {
         let mut suffixes: Vec<Suffix> = Vec::new();
         let mut param_names = Vec::new();
         loop {
+            if (self.is("[") || self.is("(")) && depth + suffixes.len() as u32 >= self.max_depth {
+                return self.error(self.pos(), "type is nested too deeply");
+            }
             if self.eat("[") {
                 if self.eat("]") {
                     suffixes.push(Suffix::Array(None));
@@ -390,6 +407,9 @@ impl Parser<'_> {
             };
         }
         if let Some((n, inner, ipos, iparams)) = nested {
+            if derivation_depth(&inner) + derivation_depth(&ty) > self.max_depth {
+                return self.error(ipos, "type is nested too deeply");
+            }
             let t = substitute(&inner, &ty);
             let ps = if iparams.is_empty() {
                 param_names
@@ -481,6 +501,22 @@ pub(super) type Declarator = (Option<Rc<str>>, Type, Pos, ParamNames);
 pub(super) enum Suffix {
     Array(Option<u32>),
     Func(FuncSig),
+}
+
+/// Number of pointer/array/function derivations from `t` down to its base type
+/// (computed without recursion).
+pub(super) fn derivation_depth(t: &Type) -> u32 {
+    let mut n = 0;
+    let mut t = t;
+    loop {
+        t = match t {
+            Type::Ptr(p) => p,
+            Type::Array(e, _) => e,
+            Type::Func(s) => &s.ret,
+            _ => return n,
+        };
+        n += 1;
+    }
 }
 
 /// Replaces the innermost `Void` placeholder of a nested declarator with `t`.
