@@ -4,7 +4,7 @@ mod support;
 
 use std::path::Path;
 
-use ermes::{Envelope, LogReader, LogWriter, Message, SgMessage, SgNodeDesc};
+use ermes::{Envelope, LogReader, LogWriter, Message, SgNodeDesc};
 use support::{root, scratch, snapshot, text, ultraport};
 
 fn record(dir: &Path, name: &str, frames: &str) -> std::path::PathBuf {
