@@ -271,3 +271,30 @@ fn a_tabula_can_hide_its_nodes_and_its_cellula() {
         .collect();
     assert_eq!(hidden, vec![(NodeId(2), false), (NodeId(1), false)]);
 }
+
+#[test]
+fn the_psaltria_reference_page_lists_every_ali_function_and_constant() {
+    let page = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../psaltria/README.md"
+    ))
+    .expect("psaltria/README.md");
+    for f in nucleus::ali::ALI_FUNCTIONS {
+        assert!(
+            page.contains(&format!("`{}`", f.name)),
+            "psaltria/README.md does not list {}",
+            f.name
+        );
+        assert!(
+            page.contains(f.doc),
+            "psaltria/README.md has a stale description of {}",
+            f.name
+        );
+    }
+    for (name, value, _) in nucleus::ali::ALI_CONSTANTS {
+        assert!(
+            page.contains(&format!("| `{name}` | `{value}` |")),
+            "psaltria/README.md does not list {name} = {value}"
+        );
+    }
+}

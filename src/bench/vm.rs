@@ -79,6 +79,37 @@ fn compile(name: &str, src: &str, n: u32) -> Result<Program> {
     psaltria::compile(&format!("bench/vm/{name}.c"), src, &opts).map_err(|e| anyhow::anyhow!("{e}"))
 }
 
+/// CPU time consumed so far by the calling thread, in seconds (Linux `schedstat`), so that
+/// Carmina is timed on the same clock as Lua's `os.clock()` (process CPU time): on a loaded
+/// machine wall-clock time would also count the time the thread spends descheduled.
+fn thread_cpu_s() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: u64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns as f64 * 1e-9)
+}
+
+/// Seconds between two readings: thread CPU time where available, else wall-clock time.
+struct Clock {
+    wall: Instant,
+    cpu: Option<f64>,
+}
+
+impl Clock {
+    fn start() -> Clock {
+        Clock {
+            cpu: thread_cpu_s(),
+            wall: Instant::now(),
+        }
+    }
+    fn elapsed_s(&self) -> f64 {
+        let wall = self.wall.elapsed().as_secs_f64();
+        match (self.cpu, thread_cpu_s()) {
+            (Some(a), Some(b)) if b >= a => b - a,
+            _ => wall,
+        }
+    }
+}
+
 /// Median time of `main` (a fresh instance per run, creation not timed, one warm-up run), its
 /// output and its instruction count.
 fn run_carmina(prog: &Arc<Program>, metered: bool, reps: usize) -> Result<(f64, String, u64)> {
@@ -88,10 +119,10 @@ fn run_carmina(prog: &Arc<Program>, metered: bool, reps: usize) -> Result<(f64, 
     for _ in 0..=reps.max(1) {
         let mut inst =
             Instance::new(Arc::clone(prog), limits(metered)).map_err(|e| anyhow::anyhow!("{e}"))?;
-        let start = Instant::now();
+        let clock = Clock::start();
         inst.call(&mut NoHost, "main", &[])
             .map_err(|e| anyhow::anyhow!("carmina: {e}"))?;
-        times.push(start.elapsed().as_secs_f64());
+        times.push(clock.elapsed_s());
         out = inst.take_output();
         instrs = inst.last_call_instructions();
     }
@@ -221,5 +252,10 @@ pub fn run(quick: bool) -> Result<Report> {
     report.notes.push(format!(
         "Lua: {LUA}; Carmina: in-process Instance::call of main"
     ));
+    report.notes.push(
+        "both timed in CPU time (Lua: os.clock(); Carmina: the thread's schedstat run time, \
+         wall clock where unavailable)"
+            .to_string(),
+    );
     Ok(report)
 }

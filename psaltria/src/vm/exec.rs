@@ -19,7 +19,6 @@ pub(crate) struct Frame {
     ret_pc: u32,
     base: u32,
     fp: u32,
-    func: u32,
 }
 
 /// Mutable machine state owned by an instance.
@@ -101,6 +100,74 @@ fn w32(v: u32) -> u64 {
     u64::from(v)
 }
 
+/// The function whose code contains `pc` (functions are laid out in order of their entries).
+fn func_at(prog: &Program, pc: u32) -> u32 {
+    prog.funcs
+        .partition_point(|f| f.entry <= pc)
+        .saturating_sub(1) as u32
+}
+
+/// Builds the fault for a trap at `pc` (kept out of the dispatch loop).
+#[cold]
+#[inline(never)]
+fn fault_at(prog: &Program, kind: TrapKind, pc: u32) -> Fault {
+    Fault {
+        kind,
+        pc,
+        func: func_at(prog, pc),
+    }
+}
+
+/// Pushes the caller's frame and reserves the callee's registers and memory frame; returns the
+/// callee's entry and new stack pointer. Kept out of the dispatch loop.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn enter_call(
+    prog: &Program,
+    frames: &mut Vec<Frame>,
+    regs: &mut Vec<u64>,
+    heap_low: u32,
+    max_depth: u32,
+    target: u32,
+    nb: usize,
+    frame: Frame,
+    sp: u32,
+) -> Result<(u32, u32), TrapKind> {
+    let Some(fi) = prog.funcs.get(target as usize) else {
+        return Err(TrapKind::BadFunctionPointer);
+    };
+    if frames.len() + 1 >= max_depth as usize {
+        return Err(TrapKind::CallDepth { limit: max_depth });
+    }
+    let need = nb + WIN;
+    if regs.len() < need {
+        regs.resize(need, 0);
+    }
+    let nsp = match sp.checked_add(fi.frame_size) {
+        Some(s) if s <= heap_low => s,
+        _ => return Err(TrapKind::MemoryExhausted),
+    };
+    frames.push(frame);
+    Ok((fi.entry, nsp))
+}
+
+/// Calls host import `i` with the arguments in `w[b..]`.
+#[inline(never)]
+fn call_import(prog: &Program, host: &mut dyn Host, w: &[u64], i: u32, b: R) -> Result<u64, TrapKind> {
+    let Some((ps, ret)) = prog.import_sigs.get(i as usize) else {
+        return Err(TrapKind::Other("bad import".into()));
+    };
+    let args: Vec<Value> = ps
+        .iter()
+        .enumerate()
+        .map(|(k, p)| p.decode(w.get(b as usize + k).copied().unwrap_or(0)))
+        .collect();
+    match host.call(i as usize, &args) {
+        Ok(v) => Ok(ret.encode(&v)),
+        Err(e) => Err(TrapKind::Host(e.0)),
+    }
+}
+
 /// Checks an access of `size` bytes at `ea`; returns the index.
 #[inline(always)]
 pub(crate) fn check(mem_len: usize, ea: u64, size: u32) -> Result<usize, TrapKind> {
@@ -172,7 +239,6 @@ impl Machine {
                 func,
             });
         };
-        let mut cur = func;
         let mut pc = fi.entry as usize;
         let mut base: usize = 0;
         let mut fp: u32 = self.stack_base;
@@ -209,11 +275,7 @@ impl Machine {
         }
         macro_rules! fault {
             ($k:expr) => {
-                return Err(Fault {
-                    kind: $k,
-                    pc: (pc - 1) as u32,
-                    func: cur,
-                })
+                return Err(fault_at(prog, $k, (pc - 1) as u32))
             };
         }
         // Charges the block whose leader is at `pc` (control has just been transferred there).
@@ -223,11 +285,11 @@ impl Machine {
                     let n = u64::from(fuel_at.get(pc).copied().unwrap_or(0));
                     if *fuel < n {
                         *fuel = 0;
-                        return Err(Fault {
-                            kind: TrapKind::InstructionBudget { limit: 0 },
-                            pc: pc as u32,
-                            func: cur,
-                        });
+                        return Err(fault_at(
+                            prog,
+                            TrapKind::InstructionBudget { limit: 0 },
+                            pc as u32,
+                        ));
                     }
                     *fuel -= n;
                 }
@@ -313,25 +375,25 @@ impl Machine {
         }
         charge!();
         loop {
-            let Some(&ins) = code.get(pc) else {
-                return Err(Fault {
-                    kind: TrapKind::Other("control left the code".into()),
-                    pc: pc as u32,
-                    func: cur,
-                });
+            let Some(ins) = code.get(pc) else {
+                return Err(fault_at(
+                    prog,
+                    TrapKind::Other("control left the code".into()),
+                    pc as u32,
+                ));
             };
             pc += 1;
-            match ins {
+            match *ins {
                 Instr::Fuel(n) => {
                     if METER {
                         let n = u64::from(n);
                         if *fuel < n {
                             *fuel = 0;
-                            return Err(Fault {
-                                kind: TrapKind::InstructionBudget { limit: 0 },
-                                pc: pc as u32,
-                                func: cur,
-                            });
+                            return Err(fault_at(
+                                prog,
+                                TrapKind::InstructionBudget { limit: 0 },
+                                pc as u32,
+                            ));
                         }
                         *fuel -= n;
                     }
@@ -352,7 +414,7 @@ impl Machine {
                     if x == i32::MIN && y == -1 {
                         fault!(TrapKind::IntegerOverflow);
                     }
-                    let v = if matches!(ins, Instr::DivSI32(..)) {
+                    let v = if matches!(*ins, Instr::DivSI32(..)) {
                         x / y
                     } else {
                         x % y
@@ -365,7 +427,7 @@ impl Machine {
                     if y == 0 {
                         fault!(TrapKind::DivisionByZero);
                     }
-                    r!(d) = w32(if matches!(ins, Instr::DivUI32(..)) {
+                    r!(d) = w32(if matches!(*ins, Instr::DivUI32(..)) {
                         x / y
                     } else {
                         x % y
@@ -406,7 +468,7 @@ impl Machine {
                     if x == i64::MIN && y == -1 {
                         fault!(TrapKind::IntegerOverflow);
                     }
-                    r!(d) = (if matches!(ins, Instr::DivSI64(..)) {
+                    r!(d) = (if matches!(*ins, Instr::DivSI64(..)) {
                         x / y
                     } else {
                         x % y
@@ -418,7 +480,7 @@ impl Machine {
                     if y == 0 {
                         fault!(TrapKind::DivisionByZero);
                     }
-                    r!(d) = if matches!(ins, Instr::DivUI64(..)) {
+                    r!(d) = if matches!(*ins, Instr::DivUI64(..)) {
                         x / y
                     } else {
                         x % y
@@ -569,7 +631,7 @@ impl Machine {
                     charge!();
                 }
                 Instr::Call(_, b) | Instr::CallInd(_, b) => {
-                    let target = if let Instr::CallInd(f, _) = ins {
+                    let target = if let Instr::CallInd(f, _) = *ins {
                         let v = r!(f);
                         match v.checked_sub(1) {
                             Some(i)
@@ -580,54 +642,42 @@ impl Machine {
                             }
                             _ => fault!(TrapKind::BadFunctionPointer),
                         }
-                    } else if let Instr::Call(f, _) = ins {
+                    } else if let Instr::Call(f, _) = *ins {
                         f
                     } else {
                         0
                     };
-                    let Some(fi) = prog.funcs.get(target as usize) else {
-                        fault!(TrapKind::BadFunctionPointer)
-                    };
-                    if self.frames.len() + 1 >= max_depth as usize {
-                        fault!(TrapKind::CallDepth { limit: max_depth });
-                    }
                     let nb = base + b as usize;
-                    let need = nb + WIN;
-                    if regs.len() < need {
-                        regs.resize(need, 0);
-                    }
-                    let nsp = match sp.checked_add(fi.frame_size) {
-                        Some(s) if s <= self.heap.low => s,
-                        _ => fault!(TrapKind::MemoryExhausted),
-                    };
-                    self.frames.push(Frame {
+                    let frame = Frame {
                         ret_pc: pc as u32,
                         base: base as u32,
                         fp,
-                        func: cur,
-                    });
+                    };
+                    let (entry, nsp) = match enter_call(
+                        prog,
+                        &mut self.frames,
+                        regs,
+                        self.heap.low,
+                        max_depth,
+                        target,
+                        nb,
+                        frame,
+                        sp,
+                    ) {
+                        Ok(x) => x,
+                        Err(k) => fault!(k),
+                    };
                     base = nb;
                     fp = sp;
                     sp = nsp;
-                    cur = target;
-                    pc = fi.entry as usize;
+                    pc = entry as usize;
                     window!();
                     charge!();
                 }
-                Instr::CallImport(i, b) => {
-                    let Some((ps, ret)) = prog.import_sigs.get(i as usize) else {
-                        fault!(TrapKind::Other("bad import".into()))
-                    };
-                    let args: Vec<Value> = ps
-                        .iter()
-                        .enumerate()
-                        .map(|(k, p)| p.decode(r!(b as usize + k)))
-                        .collect();
-                    match host.call(i as usize, &args) {
-                        Ok(v) => r!(b) = ret.encode(&v),
-                        Err(e) => fault!(TrapKind::Host(e.0)),
-                    }
-                }
+                Instr::CallImport(i, b) => match call_import(prog, host, &w[..], i, b) {
+                    Ok(v) => r!(b) = v,
+                    Err(k) => fault!(k),
+                },
                 Instr::CallIntr(id, b, n) => {
                     let lo = b as usize;
                     let mut ctx = IntrCtx {
@@ -657,7 +707,6 @@ impl Machine {
                             fp = fr.fp;
                             base = fr.base as usize;
                             pc = fr.ret_pc as usize;
-                            cur = fr.func;
                             window!();
                         }
                     }
@@ -669,7 +718,6 @@ impl Machine {
                         fp = fr.fp;
                         base = fr.base as usize;
                         pc = fr.ret_pc as usize;
-                        cur = fr.func;
                         window!();
                     }
                 },
