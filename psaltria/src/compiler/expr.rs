@@ -583,6 +583,10 @@ impl FnGen<'_> {
         match self.targets.get(id as usize).copied().flatten() {
             Some(Target::Func(f)) => self.emit(Instr::Call(f, base)),
             Some(Target::Import(i)) => self.emit(Instr::CallImport(i, base)),
+            // Intrinsic 10 is `double sqrt(double)`: one instruction without the call.
+            Some(Target::Intrinsic(10)) if args.len() == 1 => {
+                self.emit(Instr::SqrtF64(base, base))
+            }
             Some(Target::Intrinsic(i)) => self.emit(Instr::CallIntr(i, base, args.len() as u16)),
             None => {
                 let name = self
@@ -748,10 +752,10 @@ impl FnGen<'_> {
                 let c = if when { c } else { c.negate() };
                 let ra = self.expr(a, None);
                 if let TK::Const(v) = b.kind {
-                    self.emit(Instr::BrCmpI32Imm(c, ra, v as u32 as i32, label));
+                    self.emit(Instr::br_cmp_i32_imm(c, ra, v as u32 as i32, label));
                 } else {
                     let rb = self.expr(b, None);
-                    self.emit(Instr::BrCmpI32(c, ra, rb, label));
+                    self.emit(Instr::br_cmp_i32(c, ra, rb, label));
                 }
             }
             _ => {

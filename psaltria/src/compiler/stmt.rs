@@ -118,7 +118,7 @@ impl FnGen<'_> {
                 for (v, id) in cases {
                     let l = self.case_labels.get(*id as usize).copied().unwrap_or(end);
                     if cond.ty.class() == Class::I32 {
-                        self.emit(Instr::BrCmpI32Imm(Cmp::Eq, r, *v as u32 as i32, l));
+                        self.emit(Instr::br_cmp_i32_imm(Cmp::Eq, r, *v as u32 as i32, l));
                     } else {
                         let k = self.konst64(*v);
                         let t = self.tmp();

@@ -373,6 +373,15 @@ impl Machine {
                 r!($d) = $f(x);
             }};
         }
+        // Conditional branch: taken or not, the block control lands in is charged.
+        macro_rules! br {
+            ($cond:expr, $t:expr) => {{
+                if $cond {
+                    pc = $t as usize;
+                }
+                charge!();
+            }};
+        }
         charge!();
         loop {
             let Some(ins) = code.get(pc) else {
@@ -517,6 +526,7 @@ impl Machine {
                 Instr::MulF64(d, a, b) => binf64!(d, a, b, *),
                 Instr::DivF64(d, a, b) => binf64!(d, a, b, /),
                 Instr::NegF64(d, a) => r!(d) = (-f64::from_bits(r!(a))).to_bits(),
+                Instr::SqrtF64(d, a) => r!(d) = f64::from_bits(r!(a)).sqrt().to_bits(),
                 Instr::CmpF64(c, d, a, b) => {
                     r!(d) = u64::from(cmp_f(c, f64::from_bits(r!(a)), f64::from_bits(r!(b))))
                 }
@@ -630,6 +640,18 @@ impl Machine {
                     }
                     charge!();
                 }
+                Instr::BrEqI32(a, b, t) => br!(r!(a) as u32 == r!(b) as u32, t),
+                Instr::BrNeI32(a, b, t) => br!(r!(a) as u32 != r!(b) as u32, t),
+                Instr::BrLtSI32(a, b, t) => br!((r!(a) as i32) < (r!(b) as i32), t),
+                Instr::BrLeSI32(a, b, t) => br!((r!(a) as i32) <= (r!(b) as i32), t),
+                Instr::BrGtSI32(a, b, t) => br!((r!(a) as i32) > (r!(b) as i32), t),
+                Instr::BrGeSI32(a, b, t) => br!((r!(a) as i32) >= (r!(b) as i32), t),
+                Instr::BrEqI32Imm(a, k, t) => br!(r!(a) as i32 == k, t),
+                Instr::BrNeI32Imm(a, k, t) => br!(r!(a) as i32 != k, t),
+                Instr::BrLtSI32Imm(a, k, t) => br!((r!(a) as i32) < k, t),
+                Instr::BrLeSI32Imm(a, k, t) => br!((r!(a) as i32) <= k, t),
+                Instr::BrGtSI32Imm(a, k, t) => br!((r!(a) as i32) > k, t),
+                Instr::BrGeSI32Imm(a, k, t) => br!((r!(a) as i32) >= k, t),
                 Instr::Call(_, b) | Instr::CallInd(_, b) => {
                     let target = if let Instr::CallInd(f, _) = *ins {
                         let v = r!(f);

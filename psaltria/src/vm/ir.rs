@@ -114,6 +114,8 @@ pub enum Instr {
     DivF64(R, R, R),
     NegF64(R, R),
     CmpF64(Cmp, R, R, R),
+    /// `sqrt` of an f64 (correctly rounded, like the intrinsic it replaces).
+    SqrtF64(R, R),
 
     Sext8(R, R),
     Sext16(R, R),
@@ -171,6 +173,20 @@ pub enum Instr {
     BrIfNot(R, u32),
     BrCmpI32(Cmp, R, R, u32),
     BrCmpI32Imm(Cmp, R, i32, u32),
+    /// Condition-specialised forms of `BrCmpI32` / `BrCmpI32Imm` (one dispatch, no second
+    /// jump on the condition); built by [`Instr::br_cmp_i32`] / [`Instr::br_cmp_i32_imm`].
+    BrEqI32(R, R, u32),
+    BrNeI32(R, R, u32),
+    BrLtSI32(R, R, u32),
+    BrLeSI32(R, R, u32),
+    BrGtSI32(R, R, u32),
+    BrGeSI32(R, R, u32),
+    BrEqI32Imm(R, i32, u32),
+    BrNeI32Imm(R, i32, u32),
+    BrLtSI32Imm(R, i32, u32),
+    BrLeSI32Imm(R, i32, u32),
+    BrGtSI32Imm(R, i32, u32),
+    BrGeSI32Imm(R, i32, u32),
     /// Call function, arguments in `base..`; result lands in `base`.
     Call(u32, R),
     CallImport(u32, R),
@@ -182,28 +198,63 @@ pub enum Instr {
     RetVoid,
 }
 
+macro_rules! branch_targets {
+    ($s:expr, $t:ident => $e:expr, $other:expr) => {
+        match $s {
+            Instr::Jmp($t)
+            | Instr::BrIf(_, $t)
+            | Instr::BrIfNot(_, $t)
+            | Instr::BrCmpI32(_, _, _, $t)
+            | Instr::BrCmpI32Imm(_, _, _, $t)
+            | Instr::BrEqI32(_, _, $t)
+            | Instr::BrNeI32(_, _, $t)
+            | Instr::BrLtSI32(_, _, $t)
+            | Instr::BrLeSI32(_, _, $t)
+            | Instr::BrGtSI32(_, _, $t)
+            | Instr::BrGeSI32(_, _, $t)
+            | Instr::BrEqI32Imm(_, _, $t)
+            | Instr::BrNeI32Imm(_, _, $t)
+            | Instr::BrLtSI32Imm(_, _, $t)
+            | Instr::BrLeSI32Imm(_, _, $t)
+            | Instr::BrGtSI32Imm(_, _, $t)
+            | Instr::BrGeSI32Imm(_, _, $t) => $e,
+            _ => $other,
+        }
+    };
+}
+
 impl Instr {
+    /// Branch to `t` if `cmp(a, b)` (specialised form where there is one).
+    pub fn br_cmp_i32(c: Cmp, a: R, b: R, t: u32) -> Instr {
+        match c {
+            Cmp::Eq => Instr::BrEqI32(a, b, t),
+            Cmp::Ne => Instr::BrNeI32(a, b, t),
+            Cmp::LtS => Instr::BrLtSI32(a, b, t),
+            Cmp::LeS => Instr::BrLeSI32(a, b, t),
+            Cmp::GtS => Instr::BrGtSI32(a, b, t),
+            Cmp::GeS => Instr::BrGeSI32(a, b, t),
+            _ => Instr::BrCmpI32(c, a, b, t),
+        }
+    }
+    /// Branch to `t` if `cmp(a, k)` (specialised form where there is one).
+    pub fn br_cmp_i32_imm(c: Cmp, a: R, k: i32, t: u32) -> Instr {
+        match c {
+            Cmp::Eq => Instr::BrEqI32Imm(a, k, t),
+            Cmp::Ne => Instr::BrNeI32Imm(a, k, t),
+            Cmp::LtS => Instr::BrLtSI32Imm(a, k, t),
+            Cmp::LeS => Instr::BrLeSI32Imm(a, k, t),
+            Cmp::GtS => Instr::BrGtSI32Imm(a, k, t),
+            Cmp::GeS => Instr::BrGeSI32Imm(a, k, t),
+            _ => Instr::BrCmpI32Imm(c, a, k, t),
+        }
+    }
     /// Jump target, if this is a branch.
     pub fn target(&self) -> Option<u32> {
-        match *self {
-            Instr::Jmp(t)
-            | Instr::BrIf(_, t)
-            | Instr::BrIfNot(_, t)
-            | Instr::BrCmpI32(_, _, _, t)
-            | Instr::BrCmpI32Imm(_, _, _, t) => Some(t),
-            _ => None,
-        }
+        branch_targets!(*self, t => Some(t), None)
     }
     /// Rewrites the jump target.
     pub fn set_target(&mut self, nt: u32) {
-        match self {
-            Instr::Jmp(t)
-            | Instr::BrIf(_, t)
-            | Instr::BrIfNot(_, t)
-            | Instr::BrCmpI32(_, _, _, t)
-            | Instr::BrCmpI32Imm(_, _, _, t) => *t = nt,
-            _ => {}
-        }
+        branch_targets!(self, t => *t = nt, {})
     }
     /// Ends a basic block (control may not fall through to the next instruction unconditionally).
     pub fn ends_block(&self) -> bool {
