@@ -2,7 +2,7 @@
 //!
 //! The programs live in `bench/vm/` (`<kernel>.c` and `<kernel>.lua`, same algorithm, same printed
 //! checksum, which is verified). Carmina runs in process: compiled once, then `Instance::call` of
-//! `main` is timed. Lua runs as a subprocess that times its kernel with `os.clock()` and prints the
+//! `main` is timed in thread CPU time (the clock Lua's `os.clock()` reads). Lua runs as a subprocess that times its kernel with `os.clock()` and prints the
 //! time, so process start-up is excluded. All timings are medians.
 //!
 //! Metrics: `<kernel>_carmina_s`, `<kernel>_lua_s`, `<kernel>_ratio` (Carmina / Lua, metering on),

@@ -584,9 +584,7 @@ impl FnGen<'_> {
             Some(Target::Func(f)) => self.emit(Instr::Call(f, base)),
             Some(Target::Import(i)) => self.emit(Instr::CallImport(i, base)),
             // Intrinsic 10 is `double sqrt(double)`: one instruction without the call.
-            Some(Target::Intrinsic(10)) if args.len() == 1 => {
-                self.emit(Instr::SqrtF64(base, base))
-            }
+            Some(Target::Intrinsic(10)) if args.len() == 1 => self.emit(Instr::SqrtF64(base, base)),
             Some(Target::Intrinsic(i)) => self.emit(Instr::CallIntr(i, base, args.len() as u16)),
             None => {
                 let name = self

@@ -162,14 +162,6 @@ pub fn compile_unit(
             ret,
         });
     }
-    if std::env::var_os("PSALTRIA_DUMP").is_some() {
-        for f in &prog.funcs {
-            eprintln!("== {} @{}", f.name, f.entry);
-        }
-        for (i, ins) in prog.code.iter().enumerate() {
-            eprintln!("{i:5} [{}] {ins:?}", prog.fuel[i]);
-        }
-    }
     if diags.has_errors() { None } else { Some(prog) }
 }
 

@@ -1,13 +1,15 @@
 //! The executor: a tight `match` loop over the program's instruction vector.
 //!
 //! Registers of all active calls live in one flat `Vec<u64>`; each call sees a
-//! window starting at its `base`. Fuel is charged per basic block by `Fuel`
-//! instructions (inserted by the compiler at block leaders), so the executed
-//! instruction count is exact and deterministic while the check costs one
-//! compare per block.
+//! window starting at its `base`. Fuel is charged per basic block when control
+//! enters it: at taken and not-taken branches and at calls (from the program's
+//! per-leader fuel table), and by a `Fuel` instruction only where a block falls
+//! through into a leader, so the executed instruction count is exact and
+//! deterministic while metering costs one compare per block. The current
+//! function is not tracked: a fault's function is derived from its pc.
 
 use super::intrinsics::{self, IntrCtx};
-use super::ir::{Cmp, FPREG, Instr, NOREG, R};
+use super::ir::{Cmp, FPREG, Instr, R};
 use crate::error::TrapKind;
 use crate::front::check::NULL_GUARD;
 use crate::program::Program;
@@ -119,7 +121,8 @@ fn fault_at(prog: &Program, kind: TrapKind, pc: u32) -> Fault {
 }
 
 /// Pushes the caller's frame and reserves the callee's registers and memory frame; returns the
-/// callee's entry and new stack pointer. Kept out of the dispatch loop.
+/// callee's entry and new stack pointer. Kept out of the dispatch loop (inlining it makes
+/// fib ~17% cheaper but every other kernel 3-5% dearer through register pressure).
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
 fn enter_call(
@@ -153,7 +156,13 @@ fn enter_call(
 
 /// Calls host import `i` with the arguments in `w[b..]`.
 #[inline(never)]
-fn call_import(prog: &Program, host: &mut dyn Host, w: &[u64], i: u32, b: R) -> Result<u64, TrapKind> {
+fn call_import(
+    prog: &Program,
+    host: &mut dyn Host,
+    w: &[u64],
+    i: u32,
+    b: R,
+) -> Result<u64, TrapKind> {
     let Some((ps, ret)) = prog.import_sigs.get(i as usize) else {
         return Err(TrapKind::Other("bad import".into()));
     };
@@ -231,7 +240,14 @@ impl Machine {
         max_depth: u32,
     ) -> Result<u64, Fault> {
         let code = &prog.code[..];
-        let fuel_at = &prog.fuel[..];
+        // Same length as `code`, so one length serves both bounds checks.
+        let Some(fuel_at) = prog.fuel.get(..code.len()) else {
+            return Err(Fault {
+                kind: TrapKind::Other("fuel table".into()),
+                pc: 0,
+                func,
+            });
+        };
         let Some(fi) = prog.funcs.get(func as usize) else {
             return Err(Fault {
                 kind: TrapKind::UnknownFunction(String::new()),
@@ -310,12 +326,13 @@ impl Machine {
         macro_rules! ea {
             ($a:expr, $off:expr) => {{
                 let a: R = $a;
-                let b = if a == NOREG {
-                    0u64
+                // One compare on the common path: both sentinels sit above every register.
+                let b = if a < FPREG {
+                    r!(a)
                 } else if a == FPREG {
                     u64::from(fp)
                 } else {
-                    r!(a)
+                    0u64
                 };
                 b.wrapping_add($off as i64 as u64)
             }};
