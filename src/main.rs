@@ -5,9 +5,11 @@
 
 mod bench;
 mod carmina;
+mod legion_cmd;
 mod play;
 mod replay;
 mod session;
+mod tabularium_cmd;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -35,6 +37,10 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Compiles and runs (or only checks) a stand-alone Carmina C program.
     Carmina(carmina::CarminaArgs),
+    /// Builds legion folders into the local Tabularium store.
+    Legion(legion_cmd::LegionArgs),
+    /// Lists, shows, verifies and garbage-collects the local Tabularium store.
+    Tabularium(tabularium_cmd::TabulariumArgs),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +51,8 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::bench(&args).map(|()| ExitCode::SUCCESS),
         // `carmina run` exits with the program's own status.
         Command::Carmina(args) => carmina::carmina(&args),
+        Command::Legion(args) => legion_cmd::legion(&args).map(|()| ExitCode::SUCCESS),
+        Command::Tabularium(args) => tabularium_cmd::tabularium(&args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,

@@ -6,6 +6,7 @@
 //! runs), never different code.
 
 pub mod ermes_bench;
+pub mod tabularium_bench;
 pub mod vm;
 
 use std::collections::BTreeMap;
@@ -17,7 +18,7 @@ use serde::Serialize;
 
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
-    /// Which benchmark: ermes, vm.
+    /// Which benchmark: ermes, vm, tabularium.
     pub name: String,
     /// Fewer and smaller repetitions.
     #[arg(long)]
@@ -101,7 +102,8 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
     let report = match args.name.as_str() {
         "ermes" => ermes_bench::run(args.quick)?,
         "vm" => vm::run(args.quick)?,
-        other => anyhow::bail!("unknown benchmark `{other}`; known: ermes, vm"),
+        "tabularium" => tabularium_bench::run(args.quick)?,
+        other => anyhow::bail!("unknown benchmark `{other}`; known: ermes, vm, tabularium"),
     };
     if cfg!(debug_assertions) {
         eprintln!("warning: this is a debug build; benchmark numbers need `cargo run --release`");

@@ -10,6 +10,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use crate::record::{DataEntry, DataKind, Procedural, Record, Reference};
 use crate::serial::Serial;
 use crate::tabula::{DataItem, Tabula};
 
@@ -165,6 +166,67 @@ impl Legion {
         out.push_str("#endif\n");
         out
     }
+}
+
+impl Legion {
+    /// The legion's tabulae as store records (version 1, Interface empty: legion folders do not declare
+    /// parameters yet, Procedural not yet tagged as compiled). The source path is kept relative,
+    /// `<legion>/<file>`, so the record does not depend on where the folder lies. References are the
+    /// `UM_TAB_<legion>_<name>` constants of this legion that the source mentions, unpinned.
+    pub fn records(&self) -> Vec<Record> {
+        let prefix = format!("UM_TAB_{}_", self.name);
+        let by_name: BTreeMap<&str, Serial> = self
+            .tabulae
+            .iter()
+            .map(|t| (t.name.as_str(), t.serial))
+            .collect();
+        self.tabulae
+            .iter()
+            .map(|t| {
+                let mut record = Record::new(t.serial, &t.legion, &t.name);
+                if let Some((path, source)) = &t.procedural {
+                    let file = Path::new(path)
+                        .file_name()
+                        .map(|f| f.to_string_lossy().into_owned())
+                        .unwrap_or_default();
+                    let mut refs: Vec<Reference> = identifiers(source)
+                        .filter_map(|id| id.strip_prefix(&prefix))
+                        .filter_map(|name| by_name.get(name).copied())
+                        .filter(|s| *s != t.serial)
+                        .map(|serial| Reference {
+                            serial,
+                            pinned: None,
+                        })
+                        .collect();
+                    refs.sort();
+                    refs.dedup();
+                    record.references = refs;
+                    record.procedural = Some(Procedural {
+                        source_path: format!("{}/{file}", self.name),
+                        source: source.clone(),
+                        compiled: None,
+                    });
+                }
+                record.data = t
+                    .data
+                    .values()
+                    .map(|d| DataEntry {
+                        name: d.name.clone(),
+                        kind: DataKind::from_file_name(&d.name),
+                        bytes: d.bytes.clone(),
+                    })
+                    .collect();
+                record
+            })
+            .collect()
+    }
+}
+
+/// The C identifiers of `source` (comments and strings included: a mention is enough).
+fn identifiers(source: &str) -> impl Iterator<Item = &str> {
+    source
+        .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .filter(|w| w.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_'))
 }
 
 /// The tabulae known to this Ultraport, by serial.

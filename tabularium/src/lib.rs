@@ -4,12 +4,21 @@
 //! (parameters), an optional Procedural portion (Carmina C source) and a Data portion (images, meshes...).
 //! Tabulae are grouped in legions. This crate holds the record types ([`tabula`]), serial numbers
 //! ([`serial`]) and legions loaded from a source folder ([`legion`]), including the generated header of
-//! serial constants (`UM_TAB_<legion>_<name>`) that Carmina code includes.
+//! serial constants (`UM_TAB_<legion>_<name>`) that Carmina code includes; the stored record and its
+//! versioned binary format ([`record`], format spec in its module doc) and the local redb store of
+//! records by serial and version ([`store`]).
 
 pub mod legion;
+pub mod record;
 pub mod serial;
+pub mod store;
 pub mod tabula;
 
 pub use legion::{Legion, LegionError, Tabularium};
+pub use record::{
+    Compiled, DataEntry, DataKind, DecodeError, DecodeErrorKind, Param, ParamValue, Procedural,
+    Record, Reference,
+};
 pub use serial::Serial;
+pub use store::{Store, StoreError, Version};
 pub use tabula::{DataItem, Tabula};

@@ -1,0 +1,156 @@
+//! Whole-system tests of `ultraport legion build` and `ultraport tabularium ls|show|verify|gc`, through
+//! the built binary, on a real store file in a scratch folder.
+
+mod support;
+
+use std::path::Path;
+
+use support::{copy_tree, root, scratch, text, ultraport};
+
+fn run_ok(args: &[&str], envs: &[(&str, &str)]) -> String {
+    let out = ultraport(args, envs);
+    assert!(
+        out.status.success(),
+        "ultraport {args:?} failed:\n{}\n{}",
+        text(&out.stdout),
+        text(&out.stderr)
+    );
+    text(&out.stdout)
+}
+
+fn s(p: &Path) -> String {
+    p.to_string_lossy().into_owned()
+}
+
+#[test]
+fn legion_build_is_idempotent_and_versions_only_what_changed() {
+    let dir = scratch("tabularium-build");
+    let legion = dir.join("zsmpl_library");
+    copy_tree(&root().join("channels/001-boxes/zsmpl_library"), &legion);
+    let db = dir.join("store").join("t.redb");
+    let header = dir.join("zsmpl_library.h");
+    let (legion_s, db_s, header_s) = (s(&legion), s(&db), s(&header));
+
+    let out = run_ok(
+        &[
+            "legion",
+            "build",
+            &legion_s,
+            "--db",
+            &db_s,
+            "--header-out",
+            &header_s,
+        ],
+        &[],
+    );
+    assert!(out.contains("6 tabulae, 6 new version(s)"), "{out}");
+    let h = std::fs::read_to_string(&header).expect("header written");
+    assert!(h.contains("#define UM_TAB_zsmpl_library_Box "), "{h}");
+    assert!(
+        !legion.join("zsmpl_library.h").exists(),
+        "the source folder is not written"
+    );
+
+    let before = std::fs::read(&db).expect("store file");
+    let out = run_ok(&["legion", "build", &legion_s, "--db", &db_s], &[]);
+    assert!(
+        out.contains("0 new version(s), 6 unchanged, nothing written"),
+        "{out}"
+    );
+    assert_eq!(
+        std::fs::read(&db).expect("store file"),
+        before,
+        "store bytes unchanged"
+    );
+
+    // The stored header is the one written.
+    let stored = run_ok(&["legion", "header", "zsmpl_library", "--db", &db_s], &[]);
+    assert_eq!(stored, h);
+
+    // Change one tabula's data: only it gets a new version.
+    let png = legion.join("TextureAlpha.png");
+    let mut bytes = std::fs::read(&png).expect("png");
+    bytes.push(0);
+    std::fs::write(&png, bytes).expect("write png");
+    let out = run_ok(&["legion", "build", &legion_s, "--db", &db_s], &[]);
+    assert!(out.contains("1 new version(s), 5 unchanged"), "{out}");
+    assert!(out.contains("v2 zsmpl_library/TextureAlpha"), "{out}");
+
+    let ls = run_ok(&["tabularium", "ls", "--db", &db_s], &[]);
+    let alpha = ls
+        .lines()
+        .find(|l| l.ends_with("zsmpl_library/TextureAlpha"))
+        .expect("listed");
+    let cols: Vec<&str> = alpha.split_whitespace().collect();
+    assert_eq!(&cols[1..3], ["2", "2"], "{ls}");
+    assert!(ls.contains("6 tabulae"), "{ls}");
+
+    // gc drops the old TextureAlpha version (nothing pins it), verify stays clean.
+    let gc = run_ok(&["tabularium", "gc", "--db", &db_s], &[]);
+    assert!(gc.contains("kept 6 record(s), removed 1"), "{gc}");
+    let verify = run_ok(&["tabularium", "verify", "--db", &db_s], &[]);
+    assert!(
+        verify.contains("verified 6 record(s) of 6 tabulae: 0 problem(s)"),
+        "{verify}"
+    );
+}
+
+#[test]
+fn show_and_verify_and_the_default_store_path() {
+    let dir = scratch("tabularium-show");
+    let data_home = s(&dir.join("xdg"));
+    let env = [("XDG_DATA_HOME", data_home.as_str())];
+    let legion = s(&root().join("channels/001-boxes/zsmpl_library"));
+    run_ok(&["legion", "build", &legion], &env);
+    assert!(
+        dir.join("xdg/ultraport/tabularium.redb").is_file(),
+        "default store under $XDG_DATA_HOME"
+    );
+
+    let show = run_ok(&["tabularium", "show", "zsmpl_library/Boxes"], &env);
+    assert!(show.contains("zsmpl_library/Boxes"), "{show}");
+    assert!(show.contains("procedural: zsmpl_library/Boxes.c"), "{show}");
+    assert!(show.contains("compiled by psaltria "), "{show}");
+    assert!(show.contains("references: 5"), "{show}");
+    assert!(show.contains("-> zsmpl_library/Box v1"), "{show}");
+
+    // By number, and the Data portion of a texture.
+    let ls = run_ok(&["tabularium", "ls"], &env);
+    let serial = ls
+        .lines()
+        .find(|l| l.ends_with("zsmpl_library/TextureRefGrid"))
+        .and_then(|l| l.split_whitespace().next())
+        .expect("serial")
+        .to_string();
+    let show = run_ok(&["tabularium", "show", &serial], &env);
+    assert!(show.contains("TextureRefGrid.png (texture, "), "{show}");
+
+    let verify = run_ok(&["tabularium", "verify"], &env);
+    assert!(verify.contains("0 problem(s)"), "{verify}");
+
+    let out = ultraport(&["tabularium", "show", "999", "--version", "3"], &env);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("#999"), "{}", text(&out.stderr));
+}
+
+#[test]
+fn a_legion_that_does_not_compile_stores_nothing() {
+    let dir = scratch("tabularium-bad");
+    let legion = dir.join("bad_lib");
+    std::fs::create_dir_all(&legion).expect("mkdir");
+    std::fs::write(
+        legion.join("Broken.c"),
+        "void _new_() { undefined_thing(; }\n",
+    )
+    .expect("write");
+    let db = s(&dir.join("t.redb"));
+    let out = ultraport(&["legion", "build", &s(&legion), "--db", &db], &[]);
+    assert!(!out.status.success());
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("bad_lib/Broken") && err.contains("nothing was stored"),
+        "{err}"
+    );
+    let ls = run_ok(&["tabularium", "ls", "--db", &db], &[]);
+    assert!(ls.contains("0 tabulae"), "{ls}");
+}
