@@ -32,6 +32,9 @@ impl std::fmt::Debug for Recorder {
 
 impl Recorder {
     pub fn create(path: &Path) -> Result<Recorder> {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        }
         let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
         Ok(Recorder {
             path: path.to_path_buf(),

@@ -8,7 +8,8 @@ use ermes::{Envelope, LogReader, LogWriter, Message, SgNodeDesc};
 use support::{root, scratch, snapshot, text, ultraport};
 
 fn record(dir: &Path, name: &str, frames: &str) -> std::path::PathBuf {
-    let log = dir.join(name);
+    // A folder that does not exist yet: recording creates it.
+    let log = dir.join("logs").join(name);
     let run = ultraport(
         &[
             "play",
