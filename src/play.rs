@@ -37,8 +37,9 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             "nothing to do: give --out DIR to write frames, --record FILE to record, or both"
         );
     }
-    // Load once up front so a bad channel fails before any GPU or file work.
-    let config = Channel::load(&args.channel)?.config;
+    // Load first, so a bad channel fails before any GPU or file work.
+    let channel = Channel::load(&args.channel)?;
+    let config = channel.config.clone();
     let (width, height) = (
         args.width.unwrap_or(config.width),
         args.height.unwrap_or(config.height),
@@ -66,6 +67,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
     };
     session::play_session(
         &args.channel,
+        channel,
         args.frames,
         (args.width, args.height),
         &mut record,

@@ -108,7 +108,8 @@ pub fn run(
     else {
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
-    let (mut session, _, startup) = Session::start(std::path::Path::new(channel))?;
+    let channel = nucleus::Channel::load(std::path::Path::new(channel))?;
+    let (mut session, _, startup) = Session::start(channel)?;
     let mut pending: VecDeque<SgMessage> = session::sg_of(&startup).cloned().collect();
     session.apply(None, &startup)?;
     let mut frame: Option<u64> = None;

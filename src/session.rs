@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use ermes::{Address, Envelope, LogWriter, Message, SessionMark, SgMessage, Subsystem, Tick};
+use nucleus::channel::ChannelConfig;
 use nucleus::{Channel, Nucleus, NucleusLimits};
 use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
 
@@ -98,28 +99,24 @@ pub struct Session {
 }
 
 impl Session {
-    /// Loads the channel and starts its root tabula; returns the session and the start-up messages.
-    pub fn start(channel_dir: &Path) -> Result<(Session, Channel, Vec<Envelope>)> {
-        let channel = Channel::load(channel_dir)?;
-        let root = channel.tabularium.by_name(&channel.config.root)?.serial;
-        let mut nucleus = Nucleus::new(channel.tabularium.clone(), NucleusLimits::default());
-        nucleus.start(root).with_context(|| {
-            format!(
-                "starting channel {} ({})",
-                channel.config.number, channel.config.title
-            )
-        })?;
+    /// Starts the channel's root tabula; returns the session, the channel's configuration and the
+    /// start-up messages. The channel's Tabularium moves into the Nucleus.
+    pub fn start(channel: Channel) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
+        let Channel {
+            config, tabularium, ..
+        } = channel;
+        let root = tabularium.by_name(&config.root)?.serial;
+        let mut nucleus = Nucleus::new(tabularium, NucleusLimits::default());
+        nucleus
+            .start(root)
+            .with_context(|| format!("starting channel {} ({})", config.number, config.title))?;
         let produced = nucleus.drain_specus();
-        let fps = channel.config.fps;
-        Ok((
-            Session {
-                nucleus,
-                scene: SceneGraph::new(),
-                fps,
-            },
-            channel,
-            produced,
-        ))
+        let session = Session {
+            nucleus,
+            scene: SceneGraph::new(),
+            fps: config.fps,
+        };
+        Ok((session, config, produced))
     }
 
     pub fn tick_for(&self, frame: u64) -> Tick {
@@ -165,17 +162,18 @@ pub fn sg_of(envelopes: &[Envelope]) -> impl Iterator<Item = &SgMessage> {
     })
 }
 
-/// Plays `frames` frames of the channel in `channel_dir`: every record of the session goes to `record`
+/// Plays `frames` frames of `channel`, loaded from `channel_dir`: every record of the session goes to `record`
 /// (in log order, numbered), and after each frame's messages are applied `on_frame` sees the scene.
 /// `size` overrides the channel's image size. Returns the final scene-graph hash.
 pub fn play_session(
     channel_dir: &Path,
+    channel: Channel,
     frames: u64,
     size: (Option<u32>, Option<u32>),
     record: &mut dyn FnMut(Envelope) -> Result<()>,
     on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
 ) -> Result<u64> {
-    let (mut session, channel, startup) = Session::start(channel_dir)?;
+    let (mut session, config, startup) = Session::start(channel)?;
     let mut seq = 0u64;
     let mut emit = |from, to, body| {
         let e = Envelope {
@@ -192,10 +190,10 @@ pub fn play_session(
         NUCLEUS,
         Message::Session(Box::new(SessionMark::Start {
             channel: channel_dir.display().to_string(),
-            root: channel.config.root.clone(),
-            width: size.0.unwrap_or(channel.config.width),
-            height: size.1.unwrap_or(channel.config.height),
-            fps: channel.config.fps,
+            root: config.root.clone(),
+            width: size.0.unwrap_or(config.width),
+            height: size.1.unwrap_or(config.height),
+            fps: config.fps,
         })),
     )?;
     for m in sg_of(&startup) {

@@ -86,8 +86,10 @@ fn latency(n: usize, batch: usize) -> (f64, f64) {
 /// Records `frames` frames of channel 1 in memory, without rendering.
 fn record_channel(frames: u64) -> Result<Vec<Envelope>> {
     let mut records = Vec::new();
+    let dir = Path::new("channels/001-boxes");
     crate::session::play_session(
-        Path::new("channels/001-boxes"),
+        dir,
+        nucleus::Channel::load(dir)?,
         frames,
         (None, None),
         &mut |e| {
