@@ -25,7 +25,9 @@ pub enum WireError {
     Io(#[from] std::io::Error),
     #[error("not an Ermes stream: bad magic at byte 0")]
     BadMagic,
-    #[error("Ermes stream version {found} is not supported (this build reads version {VERSION})")]
+    #[error(
+        "Ermes stream version {found} is not supported (header byte 4; this build reads version {VERSION})"
+    )]
     Version { found: u16 },
     #[error("truncated stream at byte {offset} (record {record}): {what}")]
     Truncated {
