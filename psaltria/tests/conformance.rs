@@ -250,6 +250,30 @@ fn host_import_converts_args_and_result() {
 }
 
 #[test]
+fn host_import_rejects_struct_by_value() {
+    for (decl, call) in [
+        ("void H_Put(struct P p);", "H_Put(p);"),
+        ("struct P H_Get(int k);", "p = H_Get(1);"),
+        ("int H_Mix(int a, union U u);", "H_Mix(1, u);"),
+    ] {
+        let src = format!(
+            "struct P {{ int x, y; }};\nunion U {{ int i; float f; }};\n{decl}\n\
+             int main() {{ struct P p; union U u; p.x = 1; u.i = 2; {call} return p.x + u.i; }}\n"
+        );
+        let err = build("hs.c", &src)
+            .err()
+            .unwrap_or_else(|| panic!("expected errors for `{decl}`"));
+        let shown = err.to_string();
+        assert!(
+            shown.contains("cannot take or return a struct/union by value"),
+            "{decl}: {shown}"
+        );
+        assert_eq!(err.diagnostics.len(), 1, "{shown}");
+        assert_eq!(err.diagnostics[0].line, 3, "{shown}");
+    }
+}
+
+#[test]
 fn host_error_becomes_trap() {
     struct Failing;
     impl Host for Failing {

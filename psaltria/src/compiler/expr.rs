@@ -586,6 +586,8 @@ impl FnGen<'_> {
             // Intrinsic 10 is `double sqrt(double)`: one instruction without the call.
             Some(Target::Intrinsic(10)) if args.len() == 1 => self.emit(Instr::SqrtF64(base, base)),
             Some(Target::Intrinsic(i)) => self.emit(Instr::CallIntr(i, base, args.len() as u16)),
+            // Rejected host functions were reported at their declaration.
+            None if self.diags.has_errors() => {}
             None => {
                 let name = self
                     .funcs

@@ -40,6 +40,18 @@ pub fn compile_unit(
         } else if let Some(id) = f.intrinsic {
             targets.push(Some(Target::Intrinsic(id)));
         } else if f.used {
+            let by_value = |t: &Type| matches!(t, Type::Struct(_));
+            if f.sig.params.iter().any(by_value) || by_value(&f.sig.ret) {
+                diags.error(
+                    f.pos,
+                    format!(
+                        "host function `{}` cannot take or return a struct/union by value (pass a pointer)",
+                        f.name
+                    ),
+                );
+                targets.push(None);
+                continue;
+            }
             let ps: Option<Vec<Scalar>> = f.sig.params.iter().map(Scalar::of).collect();
             let (Some(ps), Some(r)) = (ps, Scalar::of(&f.sig.ret)) else {
                 diags.error(
@@ -95,12 +107,12 @@ pub fn compile_unit(
     let mut all: Vec<(String, &TFunc, Vec<Type>, Type)> = Vec::new();
     for (fid, body) in &funcs_out {
         let f = &unit.funcs[*fid as usize];
-        all.push((
-            f.name.to_string(),
-            body,
-            f.sig.params.clone(),
-            f.sig.ret.clone(),
-        ));
+        // Struct parameters and the hidden return-slot parameter are pointers.
+        let params = body.locals[..(body.nparams as usize).min(body.locals.len())]
+            .iter()
+            .map(|l| l.ty.clone())
+            .collect();
+        all.push((f.name.to_string(), body, params, f.sig.ret.clone()));
     }
     let init_body;
     if !unit.global_init.is_empty() {
@@ -149,7 +161,10 @@ pub fn compile_unit(
             .iter()
             .map(|p| Scalar::of(p).unwrap_or(Scalar::U64))
             .collect();
-        let ret = Scalar::of(&ret).unwrap_or(Scalar::Void);
+        let ret = match ret {
+            Type::Struct(_) => Scalar::Ptr,
+            r => Scalar::of(&r).unwrap_or(Scalar::Void),
+        };
         if !name.starts_with('<') {
             prog.by_name.insert(name.clone(), prog.funcs.len() as u32);
         }

@@ -22,6 +22,15 @@ fn konst(v: u64, ty: Type, pos: Pos) -> TExpr {
 fn b(e: TExpr) -> Box<TExpr> {
     Box::new(e)
 }
+/// A function call's struct result, or a `.` member of one: an rvalue in C even
+/// though it is lowered to an object in a temporary.
+fn call_result(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Call(..) => true,
+        ExprKind::Member(base, _, false) => call_result(base),
+        _ => false,
+    }
+}
 
 impl Checker<'_> {
     /// Array → pointer and function → pointer decay.
@@ -194,6 +203,16 @@ impl Checker<'_> {
                         .ok_or(super::Fail)?;
                     mk(TK::Local(id), ty, pos)
                 }
+                Some(LSym::ByRef(id)) => {
+                    let pty = self
+                        .f
+                        .as_ref()
+                        .and_then(|f| f.locals.get(id as usize))
+                        .map(|l| l.ty.clone())
+                        .ok_or(super::Fail)?;
+                    let ty = pty.pointee().cloned().ok_or(super::Fail)?;
+                    mk(TK::Deref(b(mk(TK::Local(id), pty, pos))), ty, pos)
+                }
                 Some(LSym::Global(a, t)) => self.global_lvalue(a, t, pos),
                 None => match self.globals.get(name).cloned() {
                     Some(GSym::Var(a, t)) => self.global_lvalue(a, t, pos),
@@ -209,7 +228,14 @@ impl Checker<'_> {
             ExprKind::Unary(op, a) => self.unary(*op, a, pos)?,
             ExprKind::IncDec { pre, inc, e: inner } => {
                 let lv = self.expr(inner)?;
-                self.check_lvalue(&lv, if *inc { "increment" } else { "decrement" }, pos)?;
+                let what = if *inc { "increment" } else { "decrement" };
+                if call_result(inner) {
+                    return self.err(
+                        pos,
+                        format!("expression is not assignable (cannot {what} an rvalue)"),
+                    );
+                }
+                self.check_lvalue(&lv, what, pos)?;
                 let sign = if *inc { 1 } else { -1 };
                 let delta = match &lv.ty {
                     Type::Ptr(t) => match t.size(&self.tt) {
@@ -240,6 +266,12 @@ impl Checker<'_> {
             ExprKind::Binary(op, l, r) => self.binary(*op, l, r, pos)?,
             ExprKind::Assign(op, l, r) => {
                 let lv = self.expr(l)?;
+                if call_result(l) {
+                    return self.err(
+                        pos,
+                        "expression is not assignable (cannot assign to an rvalue)",
+                    );
+                }
                 self.check_lvalue(&lv, "assign to", pos)?;
                 let rv = self.expr(r)?;
                 match op {
@@ -541,12 +573,96 @@ impl Checker<'_> {
         if failed {
             return Err(super::Fail);
         }
+        // Struct arguments: pass the address of a copy in the caller's frame.
+        for ta in &mut targs {
+            if let Type::Struct(_) = ta.ty {
+                let a = std::mem::replace(ta, konst(0, Type::I32, pos));
+                *ta = self.struct_arg(a)?;
+            }
+        }
         let ret = sig.ret.clone();
-        Ok(match (target, fid) {
-            (None, Some(id)) => mk(TK::Call(id, targs), ret, pos),
-            (Some(t), _) => mk(TK::CallPtr(b(t), targs, sig), ret, pos),
+        let mut call_ty = ret.clone();
+        if let Type::Struct(_) = ret {
+            // Hidden first argument: the address of a return slot in the caller's frame.
+            let slot = self.hidden_local(&ret, pos)?;
+            let pt = Type::ptr(ret.clone());
+            let addr = mk(
+                TK::AddrOf(b(mk(TK::Local(slot), ret.clone(), pos))),
+                pt.clone(),
+                pos,
+            );
+            targs.insert(0, addr);
+            call_ty = pt;
+        }
+        let call = match (target, fid) {
+            (None, Some(id)) => mk(TK::Call(id, targs), call_ty, pos),
+            (Some(t), _) => mk(TK::CallPtr(b(t), targs, sig), call_ty, pos),
             (None, None) => return self.err(pos, "bad call"),
+        };
+        Ok(if let Type::Struct(_) = ret {
+            // The call yields the slot's address; the value is the object there.
+            mk(TK::Deref(b(call)), ret, pos)
+        } else {
+            call
         })
+    }
+
+    /// A fresh memory local of struct type `ty` (argument copy or return slot).
+    fn hidden_local(&mut self, ty: &Type, pos: Pos) -> CResult<u32> {
+        if ty.size(&self.tt).is_none() {
+            return self.err(
+                pos,
+                format!("struct value of incomplete type `{}`", self.tname(ty)),
+            );
+        }
+        let Some(f) = self.f.as_mut() else {
+            return self.err(pos, "struct call outside of a function");
+        };
+        let id = f.locals.len() as u32;
+        f.locals.push(crate::front::typed::LocalInfo {
+            name: "<struct tmp>".into(),
+            ty: ty.clone(),
+            in_mem: true,
+        });
+        Ok(id)
+    }
+
+    /// Lowers a struct-valued argument to a pointer to a private copy.
+    fn struct_arg(&mut self, a: TExpr) -> CResult<TExpr> {
+        let pos = a.pos;
+        let ty = a.ty.clone();
+        let pt = Type::ptr(ty.clone());
+        if let TK::Deref(p) = &a.kind
+            && matches!(p.kind, TK::Call(..) | TK::CallPtr(..))
+        {
+            // Already a fresh temporary (the return slot of another call).
+            return Ok(self.addr_of_lvalue(a, pt, pos));
+        }
+        if !matches!(a.kind, TK::Local(_) | TK::Deref(_)) {
+            return self.err(pos, "struct value must be an lvalue here");
+        }
+        let tmp = self.hidden_local(&ty, pos)?;
+        let src = self.addr_of_lvalue(a, pt.clone(), pos);
+        let dst = mk(
+            TK::AddrOf(b(mk(TK::Local(tmp), ty.clone(), pos))),
+            pt.clone(),
+            pos,
+        );
+        let copy = mk(TK::Copy(b(dst.clone()), b(src)), ty, pos);
+        Ok(mk(TK::Comma(b(copy), b(dst)), pt, pos))
+    }
+
+    /// `return e;` in a struct-returning function: copy `e` into the caller's slot
+    /// (local `sret` holds its address) and return that address.
+    pub(super) fn struct_return(&mut self, e: TExpr, sret: u32, pos: Pos) -> CResult<TExpr> {
+        if !matches!(e.kind, TK::Local(_) | TK::Deref(_)) {
+            return self.err(pos, "struct value must be an lvalue here");
+        }
+        let ty = e.ty.clone();
+        let pt = Type::ptr(ty.clone());
+        let src = self.addr_of_lvalue(e, pt.clone(), pos);
+        let dst = mk(TK::Local(sret), pt, pos);
+        Ok(mk(TK::Copy(b(dst), b(src)), ty, pos))
     }
 
     fn unary(&mut self, op: UnOp, a: &Expr, pos: Pos) -> CResult<TExpr> {
@@ -613,6 +729,9 @@ impl Checker<'_> {
             }
             UnOp::AddrOf => {
                 let x = self.expr(a)?;
+                if call_result(a) {
+                    return self.err(pos, "cannot take the address of an rvalue");
+                }
                 match &x.kind {
                     TK::FuncRef(_) => {
                         let t = Type::ptr(x.ty.clone());

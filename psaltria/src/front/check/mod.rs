@@ -32,6 +32,9 @@ enum GSym {
 #[derive(Debug, Clone)]
 enum LSym {
     Local(u32),
+    /// A struct parameter passed by reference: the local holds a pointer to the
+    /// caller's copy, and the name denotes `*local`.
+    ByRef(u32),
     Global(u32, Type),
 }
 
@@ -47,6 +50,8 @@ struct FnCtx {
     switches: Vec<SwitchCtx>,
     ncases: u32,
     loops: u32,
+    /// Hidden parameter holding the caller's return slot (struct-returning functions).
+    sret: Option<u32>,
 }
 
 /// Checker state for one translation unit.
@@ -313,9 +318,6 @@ impl<'a> Checker<'a> {
             return self.err(fd.pos, format!("redefinition of function `{}`", fd.name));
         }
         let sig = fd.sig.clone();
-        if matches!(sig.ret, Type::Struct(_)) {
-            return self.err(fd.pos, "functions returning structs are not supported");
-        }
         let mut ctx = FnCtx {
             ret: sig.ret.clone(),
             locals: Vec::new(),
@@ -324,27 +326,76 @@ impl<'a> Checker<'a> {
             switches: Vec::new(),
             ncases: 0,
             loops: 0,
+            sret: None,
         };
-        for (i, (name, ppos)) in fd.params.iter().enumerate() {
-            let ty = sig.params.get(i).cloned().unwrap_or(Type::I32);
-            if matches!(ty, Type::Struct(_)) {
+        let mut bad = false;
+        if let Type::Struct(_) = sig.ret {
+            if sig.ret.size(&self.tt).is_none() {
                 self.diags.error(
-                    *ppos,
-                    "struct parameters by value are not supported (pass a pointer)",
+                    fd.pos,
+                    format!(
+                        "function `{}` returns incomplete type `{}`",
+                        fd.name,
+                        self.tname(&sig.ret)
+                    ),
                 );
+                bad = true;
+            }
+            // Hidden first parameter: the address of the caller's return slot.
+            ctx.sret = Some(0);
+            ctx.locals.push(LocalInfo {
+                name: "<retslot>".into(),
+                ty: Type::ptr(sig.ret.clone()),
+                in_mem: false,
+            });
+        }
+        let first = ctx.locals.len() as u32;
+        for (i, (name, ppos)) in fd.params.iter().enumerate() {
+            let mut ty = sig.params.get(i).cloned().unwrap_or(Type::I32);
+            let by_ref = matches!(ty, Type::Struct(_));
+            if by_ref {
+                if ty.size(&self.tt).is_none() {
+                    self.diags.error(
+                        *ppos,
+                        format!("parameter has incomplete type `{}`", self.tname(&ty)),
+                    );
+                    bad = true;
+                }
+                // Passed as a pointer to a copy made by the caller.
+                ty = Type::ptr(ty);
             }
             let name: Rc<str> = name.clone().unwrap_or_else(|| format!("<param{i}>").into());
+            let id = first + i as u32;
             ctx.locals.push(LocalInfo {
                 name: name.clone(),
                 ty,
                 in_mem: false,
             });
             if let Some(s) = ctx.scopes.last_mut() {
-                s.insert(name, LSym::Local(i as u32));
+                s.insert(
+                    name,
+                    if by_ref {
+                        LSym::ByRef(id)
+                    } else {
+                        LSym::Local(id)
+                    },
+                );
             }
         }
+        if bad {
+            return Err(Fail);
+        }
         self.f = Some(ctx);
-        let body = self.stmt(&fd.body).unwrap_or(TStmt::Empty);
+        let mut body = self.stmt(&fd.body).unwrap_or(TStmt::Empty);
+        if let Some(sr) = self.f.as_ref().and_then(|f| f.sret) {
+            // Falling off the end returns the (unchanged) return slot.
+            let slot = TExpr {
+                kind: TK::Local(sr),
+                ty: Type::ptr(sig.ret.clone()),
+                pos: fd.pos,
+            };
+            body = TStmt::Block(vec![body, TStmt::Return(Some(slot), fd.pos)]);
+        }
         let Some(ctx) = self.f.take() else {
             return Err(Fail);
         };
@@ -360,7 +411,7 @@ impl<'a> Checker<'a> {
                 .error(p, format!("label `{n}` used but not defined"));
         }
         let tf = TFunc {
-            nparams: fd.params.len() as u32,
+            nparams: first + fd.params.len() as u32,
             locals: ctx.locals,
             body,
             nlabels: ctx.labels.len() as u32,
@@ -545,6 +596,12 @@ impl<'a> Checker<'a> {
                             return self.err(e.pos, "void function cannot return a value");
                         }
                         TStmt::Block(vec![TStmt::Expr(te), TStmt::Return(None, s.pos)])
+                    }
+                    (Some(e), r @ Type::Struct(_)) => {
+                        let te = self.expr(e)?;
+                        let te = self.assign_conv(te, r, "return")?;
+                        let sr = self.ctx()?.sret.ok_or(Fail)?;
+                        TStmt::Return(Some(self.struct_return(te, sr, e.pos)?), s.pos)
                     }
                     (Some(e), r) => {
                         let te = self.expr(e)?;
