@@ -3,6 +3,7 @@
 //! assignment conversions), lays out globals in the data segment and flattens
 //! initialisers. Reports every error it finds and keeps going.
 
+mod call;
 mod expr;
 pub mod fold;
 mod init;

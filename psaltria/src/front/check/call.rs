@@ -1,0 +1,195 @@
+//! Function calls: argument conversion against the callee's prototype, intrinsics and host imports,
+//! and structs by value (caller-side copies and hidden return slots).
+
+use super::expr::{b, konst, mk};
+use super::{CResult, Checker, GSym};
+use crate::front::ast::{Expr, ExprKind};
+use crate::front::intrinsic_sigs;
+use crate::front::source::Pos;
+use crate::front::typed::{TExpr, TK};
+use crate::front::types::Type;
+use std::rc::Rc;
+
+impl Checker<'_> {
+    pub(super) fn call(&mut self, callee: &Expr, args: &[Expr], pos: Pos) -> CResult<TExpr> {
+        // Implicitly available intrinsics.
+        if let ExprKind::Ident(name) = &callee.kind
+            && self.lookup_local(name).is_none()
+            && !self.globals.contains_key(name)
+        {
+            if let Some((_, sig)) = intrinsic_sigs::lookup(name) {
+                self.declare_func(name, &Rc::new(sig), callee.pos, false)?;
+            } else {
+                return self.err(callee.pos, format!("call to undeclared function `{name}`"));
+            }
+        }
+        let f = self.expr(callee)?;
+        let (target, sig, fname) = match f.kind {
+            TK::FuncRef(id) => {
+                let sig = self.funcs[id as usize].sig.clone();
+                (None, sig, self.funcs[id as usize].name.to_string())
+            }
+            _ => {
+                let f = self.rvalue(f);
+                match f.ty.pointee() {
+                    Some(Type::Func(sig)) => {
+                        let sig = sig.clone();
+                        (Some(f), sig, "function pointer".to_string())
+                    }
+                    _ => {
+                        return self.err(
+                            pos,
+                            format!(
+                                "called object of type `{}` is not a function",
+                                self.tname(&f.ty)
+                            ),
+                        );
+                    }
+                }
+            }
+        };
+        let fid = match &callee.kind {
+            ExprKind::Ident(n) if target.is_none() => match self.globals.get(n) {
+                Some(GSym::Func(id)) => Some(*id),
+                _ => None,
+            },
+            _ => None,
+        };
+        let np = sig.params.len();
+        if !sig.unspecified && (args.len() < np || (args.len() > np && !sig.variadic)) {
+            return self.err(
+                pos,
+                format!(
+                    "too {} arguments to {} `{fname}` (expected {np}, have {})",
+                    if args.len() < np { "few" } else { "many" },
+                    if target.is_some() {
+                        "call through"
+                    } else {
+                        "function"
+                    },
+                    args.len()
+                ),
+            );
+        }
+        let mut targs = Vec::with_capacity(args.len());
+        let mut failed = false;
+        for (k, a) in args.iter().enumerate() {
+            let Ok(ta) = self.expr(a) else {
+                failed = true;
+                continue;
+            };
+            let r = if let Some(pt) = sig.params.get(k).filter(|_| !sig.unspecified) {
+                self.assign_conv(ta, pt, &format!("argument {} of `{fname}`", k + 1))
+            } else {
+                let ta = self.rvalue(ta);
+                if !ta.ty.is_scalar() {
+                    self.err(a.pos, "struct arguments are not supported")
+                } else {
+                    let t = if ta.ty == Type::F32 {
+                        Type::F64
+                    } else {
+                        ta.ty.promote()
+                    };
+                    Ok(self.convert(ta, &t))
+                }
+            };
+            match r {
+                Ok(t) => targs.push(t),
+                Err(_) => failed = true,
+            }
+        }
+        if failed {
+            return Err(super::Fail);
+        }
+        // Struct arguments: pass the address of a copy in the caller's frame.
+        for ta in &mut targs {
+            if let Type::Struct(_) = ta.ty {
+                let a = std::mem::replace(ta, konst(0, Type::I32, pos));
+                *ta = self.struct_arg(a)?;
+            }
+        }
+        let ret = sig.ret.clone();
+        let mut call_ty = ret.clone();
+        if let Type::Struct(_) = ret {
+            // Hidden first argument: the address of a return slot in the caller's frame.
+            let slot = self.hidden_local(&ret, pos)?;
+            let pt = Type::ptr(ret.clone());
+            let addr = mk(
+                TK::AddrOf(b(mk(TK::Local(slot), ret.clone(), pos))),
+                pt.clone(),
+                pos,
+            );
+            targs.insert(0, addr);
+            call_ty = pt;
+        }
+        let call = match (target, fid) {
+            (None, Some(id)) => mk(TK::Call(id, targs), call_ty, pos),
+            (Some(t), _) => mk(TK::CallPtr(b(t), targs, sig), call_ty, pos),
+            (None, None) => return self.err(pos, "bad call"),
+        };
+        Ok(if let Type::Struct(_) = ret {
+            // The call yields the slot's address; the value is the object there.
+            mk(TK::Deref(b(call)), ret, pos)
+        } else {
+            call
+        })
+    }
+
+    /// A fresh memory local of struct type `ty` (argument copy or return slot).
+    pub(super) fn hidden_local(&mut self, ty: &Type, pos: Pos) -> CResult<u32> {
+        if ty.size(&self.tt).is_none() {
+            return self.err(
+                pos,
+                format!("struct value of incomplete type `{}`", self.tname(ty)),
+            );
+        }
+        let Some(f) = self.f.as_mut() else {
+            return self.err(pos, "struct call outside of a function");
+        };
+        let id = f.locals.len() as u32;
+        f.locals.push(crate::front::typed::LocalInfo {
+            name: "<struct tmp>".into(),
+            ty: ty.clone(),
+            in_mem: true,
+        });
+        Ok(id)
+    }
+
+    /// Lowers a struct-valued argument to a pointer to a private copy.
+    pub(super) fn struct_arg(&mut self, a: TExpr) -> CResult<TExpr> {
+        let pos = a.pos;
+        let ty = a.ty.clone();
+        let pt = Type::ptr(ty.clone());
+        if let TK::Deref(p) = &a.kind
+            && matches!(p.kind, TK::Call(..) | TK::CallPtr(..))
+        {
+            // Already a fresh temporary (the return slot of another call).
+            return Ok(self.addr_of_lvalue(a, pt, pos));
+        }
+        if !matches!(a.kind, TK::Local(_) | TK::Deref(_)) {
+            return self.err(pos, "struct value must be an lvalue here");
+        }
+        let tmp = self.hidden_local(&ty, pos)?;
+        let src = self.addr_of_lvalue(a, pt.clone(), pos);
+        let dst = mk(
+            TK::AddrOf(b(mk(TK::Local(tmp), ty.clone(), pos))),
+            pt.clone(),
+            pos,
+        );
+        let copy = mk(TK::Copy(b(dst.clone()), b(src)), ty, pos);
+        Ok(mk(TK::Comma(b(copy), b(dst)), pt, pos))
+    }
+
+    /// `return e;` in a struct-returning function: copy `e` into the caller's slot
+    /// (local `sret` holds its address) and return that address.
+    pub(super) fn struct_return(&mut self, e: TExpr, sret: u32, pos: Pos) -> CResult<TExpr> {
+        if !matches!(e.kind, TK::Local(_) | TK::Deref(_)) {
+            return self.err(pos, "struct value must be an lvalue here");
+        }
+        let ty = e.ty.clone();
+        let pt = Type::ptr(ty.clone());
+        let src = self.addr_of_lvalue(e, pt.clone(), pos);
+        let dst = mk(TK::Local(sret), pt, pos);
+        Ok(mk(TK::Copy(b(dst), b(src)), ty, pos))
+    }
+}
