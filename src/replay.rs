@@ -110,7 +110,7 @@ pub fn run(
     };
     let channel = nucleus::Channel::load(std::path::Path::new(channel))?;
     let (mut session, _, startup) = Session::start(channel)?;
-    let mut pending: VecDeque<SgMessage> = session::sg_of(&startup).cloned().collect();
+    let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();
     session.apply(None, &startup)?;
     let mut frame: Option<u64> = None;
     let mut index = 0usize;
@@ -139,7 +139,7 @@ pub fn run(
                 frame = Some(tick.frame);
                 index = 0;
                 let produced = session.tick(*tick)?;
-                pending.extend(session::sg_of(&produced).cloned());
+                pending.extend(nucleus::sg_messages(&produced).cloned());
                 session.apply(Some(tick.frame), &produced)?;
                 if let Some((output, dir)) = out.as_mut() {
                     let image = output.render(&session.scene)?;

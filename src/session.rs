@@ -11,9 +11,9 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use ermes::{Address, Envelope, LogWriter, Message, SessionMark, SgMessage, Subsystem, Tick};
+use ermes::{Address, Envelope, LogWriter, Message, SessionMark, Subsystem, Tick};
 use nucleus::channel::ChannelConfig;
-use nucleus::{Channel, Nucleus, NucleusLimits};
+use nucleus::{Channel, Nucleus, NucleusLimits, sg_messages};
 use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
 
 pub const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
@@ -154,14 +154,6 @@ impl Session {
     }
 }
 
-/// The scene-graph messages among envelopes.
-pub fn sg_of(envelopes: &[Envelope]) -> impl Iterator<Item = &SgMessage> {
-    envelopes.iter().filter_map(|e| match &e.body {
-        Message::Sg(m) => Some(m),
-        _ => None,
-    })
-}
-
 /// Plays `frames` frames of `channel`, loaded from `channel_dir`: every record of the session goes to `record`
 /// (in log order, numbered), and after each frame's messages are applied `on_frame` sees the scene.
 /// `size` overrides the channel's image size. Returns the final scene-graph hash.
@@ -196,7 +188,7 @@ pub fn play_session(
             fps: config.fps,
         })),
     )?;
-    for m in sg_of(&startup) {
+    for m in sg_messages(&startup) {
         emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
     }
     session.apply(None, &startup)?;
@@ -204,7 +196,7 @@ pub fn play_session(
         let tick = session.tick_for(frame);
         let produced = session.tick(tick)?;
         emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
-        for m in sg_of(&produced) {
+        for m in sg_messages(&produced) {
             emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
         }
         session.apply(Some(frame), &produced)?;

@@ -14,4 +14,4 @@ pub mod scene_out;
 
 pub use channel::Channel;
 pub use error::NucleusError;
-pub use nucleus::{Nucleus, NucleusLimits};
+pub use nucleus::{Nucleus, NucleusLimits, sg_messages};

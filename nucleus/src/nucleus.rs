@@ -236,6 +236,11 @@ impl Nucleus {
             has_tick: program.has_function("_tick_"),
         });
         let index = self.instances.len() - 1;
+        if program.has_function("_tick_") {
+            // Subscribed to the time base: ticks reach it through its Ermes queue.
+            self.bus
+                .register(Address::Tabula(InstanceId(spawn.instance)));
+        }
         if program.has_function("_new_") {
             self.run(index, "_new_", &[])?;
         }
@@ -292,7 +297,6 @@ impl Nucleus {
         for index in 0..self.instances.len() {
             if self.instances[index].has_tick {
                 let id = self.instances[index].id;
-                self.bus.register(Address::Tabula(id));
                 self.bus
                     .post(NUCLEUS, Address::Tabula(id), Message::Tick(tick))?;
                 while let Some(env) = self.bus.recv(Address::Tabula(id)) {
