@@ -33,6 +33,11 @@ pub enum CarminaCommand {
         #[arg(long, default_value_t = Limits::default().instructions_per_call)]
         budget: u64,
     },
+    /// Compiles FILE and prints its register IR (for compiler work; the format is not stable).
+    Ir {
+        /// The Carmina C source file.
+        file: PathBuf,
+    },
     /// Compiles FILE only: exit status 0, or 2 with the diagnostics on stderr.
     Check {
         /// The Carmina C source file.
@@ -79,6 +84,16 @@ pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
     match &args.command {
         CarminaCommand::Check { file } => match compile(file, &Limits::default())? {
             Ok(_) => Ok(ExitCode::SUCCESS),
+            Err(diags) => {
+                eprint!("{diags}");
+                Ok(ExitCode::from(COMPILE_ERROR))
+            }
+        },
+        CarminaCommand::Ir { file } => match compile(file, &Limits::default())? {
+            Ok(p) => {
+                print!("{}", p.disassemble());
+                Ok(ExitCode::SUCCESS)
+            }
             Err(diags) => {
                 eprint!("{diags}");
                 Ok(ExitCode::from(COMPILE_ERROR))

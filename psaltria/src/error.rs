@@ -98,6 +98,37 @@ pub enum TrapKind {
     /// Memory stack or heap exhausted.
     #[error("instance memory exhausted")]
     MemoryExhausted,
+    /// A scalar access whose address is not a multiple of its size.
+    #[error("misaligned {size}-byte access at address {address:#x}")]
+    Misaligned {
+        /// Effective address.
+        address: u64,
+        /// Access size in bytes.
+        size: u32,
+    },
+    /// An access to the free memory between the stack and the heap: stack memory of a call
+    /// that has returned (a dangling pointer to a local) or a stray pointer.
+    #[error(
+        "access to {address:#x}, in free memory above the stack (a pointer to a local of a function that has returned, or a stray pointer)"
+    )]
+    DeadStack {
+        /// Effective address.
+        address: u64,
+    },
+    /// An access to a heap block after it was freed.
+    #[error("use after free: access to {address:#x}, in a freed heap block")]
+    UseAfterFree {
+        /// Effective address.
+        address: u64,
+    },
+    /// An access outside every live heap block (past the end of one, or into allocator data).
+    #[error("heap buffer overflow: {size}-byte access at {address:#x} is outside every live block")]
+    HeapOverflow {
+        /// Effective address.
+        address: u64,
+        /// Access size in bytes.
+        size: u32,
+    },
     /// `free`/`realloc` of a block that is already free.
     #[error("double free of {address:#x}")]
     DoubleFree {

@@ -3,7 +3,7 @@
 use crate::error::{Trap, TrapKind};
 use crate::program::Program;
 use crate::vm::exec::{Fault, Machine};
-use crate::vm::intrinsics::Heap;
+use crate::vm::memory::Heap;
 use crate::{Host, Limits, Value};
 use std::sync::Arc;
 
@@ -48,10 +48,7 @@ impl Instance {
             regs: Vec::new(),
             frames: Vec::new(),
             stack_base,
-            heap: Heap {
-                low: limits.memory_bytes,
-                free: Vec::new(),
-            },
+            heap: Heap::new(size),
             output: String::new(),
             max_output: MAX_OUTPUT,
             rand: 1,
@@ -180,8 +177,11 @@ impl Instance {
 
     /// Reads a NUL-terminated string from instance memory (e.g. a `const char*` import argument).
     pub fn read_c_string(&self, addr: u64) -> Option<String> {
-        crate::vm::intrinsics::cstr(&self.m.mem, addr)
-            .ok()
+        // Hosts read anything inside the sandbox: no liveness rules, only the memory's bounds.
+        let tail = self.m.mem.get(usize::try_from(addr).ok()?..)?;
+        let n = tail.iter().position(|&b| b == 0)?;
+        (addr >= u64::from(crate::front::check::NULL_GUARD))
+            .then(|| &tail[..n])
             .map(|b| String::from_utf8_lossy(b).into_owned())
     }
 }

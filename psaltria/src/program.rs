@@ -168,4 +168,38 @@ impl Program {
     pub fn code_len(&self) -> usize {
         self.code.len()
     }
+    /// A listing of the register IR, function by function: `pc  fuel  instruction  line:col`
+    /// (fuel is what entering that instruction as a block leader charges). For compiler work
+    /// and `ultraport carmina ir`; the format is not stable.
+    pub fn disassemble(&self) -> String {
+        use std::fmt::Write;
+        let mut out = String::new();
+        for (k, f) in self.funcs.iter().enumerate() {
+            let end = self
+                .funcs
+                .get(k + 1)
+                .map_or(self.code.len(), |g| g.entry as usize);
+            let _ = writeln!(
+                out,
+                "{}: regs {} frame {} bytes",
+                f.name, f.nregs, f.frame_size
+            );
+            for pc in f.entry as usize..end {
+                let fuel = self.fuel.get(pc).copied().unwrap_or(0);
+                let pos = self.pos.get(pc).copied().unwrap_or_default();
+                let fuel = if fuel > 0 {
+                    fuel.to_string()
+                } else {
+                    String::new()
+                };
+                let ins = self
+                    .code
+                    .get(pc)
+                    .map(|i| format!("{i:?}"))
+                    .unwrap_or_default();
+                let _ = writeln!(out, "{pc:6} {fuel:>4}  {ins:<40} {}:{}", pos.line, pos.col);
+            }
+        }
+        out
+    }
 }

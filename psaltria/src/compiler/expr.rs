@@ -146,7 +146,7 @@ impl FnGen<'_> {
         }
     }
 
-    fn write_lv(&mut self, lv: Lv, ty: &Type, v: R) {
+    pub(crate) fn write_lv(&mut self, lv: Lv, ty: &Type, v: R) {
         match lv {
             Lv::Reg(r) => {
                 if r != v {
@@ -523,6 +523,23 @@ impl FnGen<'_> {
                 mov_into(self, base, dst)
             }
             TK::Cast(a) => {
+                // `(unsigned char)c` of a `char` in memory (and the like): load it as the
+                // target type instead of loading and converting.
+                if matches!(
+                    (&a.ty, &e.ty),
+                    (Type::I8, Type::U8)
+                        | (Type::U8, Type::I8)
+                        | (Type::I16, Type::U16)
+                        | (Type::U16, Type::I16)
+                ) && matches!(a.kind, TK::Local(_) | TK::Deref(_))
+                {
+                    let lv = self.lvalue(a);
+                    if let Lv::Mem(..) = lv {
+                        return self.read_lv(lv, &e.ty, dst);
+                    }
+                    let r = self.read_lv(lv, &a.ty, None);
+                    return self.conv(r, &a.ty, &e.ty, dst);
+                }
                 let r = self.expr(a, None);
                 if e.ty == Type::Void {
                     return r;
@@ -609,6 +626,28 @@ impl FnGen<'_> {
     }
 
     fn binop(&mut self, op: TBin, a: &TExpr, b: &TExpr, dst: Option<R>) -> R {
+        // `k - x`: one reverse-subtract-immediate instead of a constant load and a subtract.
+        if let TK::Const(v) = a.kind
+            && op == TBin::Sub
+            && !matches!(b.kind, TK::Const(_))
+            && a.ty == b.ty
+        {
+            let imm = match a.ty.class() {
+                Class::I32 => Some((v as u32 as i32, true)),
+                Class::I64 => i32::try_from(v as i64).ok().map(|k| (k, false)),
+                _ => None,
+            };
+            if let Some((k, is32)) = imm {
+                let rb = self.expr(b, None);
+                let d = dst.unwrap_or_else(|| self.tmp());
+                self.emit(if is32 {
+                    Instr::RSubI32Imm(d, rb, k)
+                } else {
+                    Instr::RSubI64Imm(d, rb, k)
+                });
+                return d;
+            }
+        }
         // `k op x` with a commutative integer op: use the immediate form `x op k`.
         if matches!(a.kind, TK::Const(_))
             && !matches!(b.kind, TK::Const(_))
@@ -647,6 +686,15 @@ impl FnGen<'_> {
                         (Class::I32, TBin::Shl) => Instr::ShlI32Imm(d, ra, k),
                         (Class::I32, TBin::Shr) if signed => Instr::ShrSI32Imm(d, ra, k),
                         (Class::I32, TBin::Shr) => Instr::ShrUI32Imm(d, ra, k),
+                        // Division by a constant other than 0 and -1 cannot trap.
+                        (Class::I32, TBin::Div) if signed && k != 0 && k != -1 => {
+                            Instr::DivSI32Imm(d, ra, k)
+                        }
+                        (Class::I32, TBin::Rem) if signed && k != 0 && k != -1 => {
+                            Instr::RemSI32Imm(d, ra, k)
+                        }
+                        (Class::I32, TBin::Div) if !signed && k != 0 => Instr::DivUI32Imm(d, ra, k),
+                        (Class::I32, TBin::Rem) if !signed && k != 0 => Instr::RemUI32Imm(d, ra, k),
                         (Class::I32, o) if o.is_cmp() => {
                             Instr::CmpI32Imm(cmp_of(o, signed), d, ra, k)
                         }

@@ -2,10 +2,24 @@
 
 use super::FnGen;
 use crate::front::typed::{TExpr, TK, TStmt};
-use crate::front::types::Class;
+use crate::front::types::{Class, Type};
 use crate::vm::ir::{Cmp, FPREG, Instr};
 
 impl FnGen<'_> {
+    /// Whether assigning to `lv` stores to memory (not to a register local).
+    fn is_memory_lvalue(&self, lv: &TExpr) -> bool {
+        match &lv.kind {
+            TK::Deref(_) => true,
+            TK::Local(id) => self
+                .local_off
+                .get(*id as usize)
+                .copied()
+                .flatten()
+                .is_some(),
+            _ => false,
+        }
+    }
+
     fn reset_temps(&mut self) {
         self.next = self.nlocals;
     }
@@ -28,6 +42,21 @@ impl FnGen<'_> {
                 pos: e.pos,
             };
             self.expr(&pre, None);
+        } else if let TK::Assign(lv, rv) = &e.kind
+            && let TK::Cast(inner) = &rv.kind
+            && matches!(lv.ty, Type::I8 | Type::U8 | Type::I16 | Type::U16)
+            && rv.ty == lv.ty
+            && inner.ty.is_integer()
+            && inner.ty.size(self.tt).unwrap_or(0) >= lv.ty.size(self.tt).unwrap_or(u32::MAX)
+            && self.is_memory_lvalue(lv)
+        {
+            // A discarded narrowing store to memory: the store itself truncates, so the
+            // conversion of the stored value is not needed.
+            self.set_pos(e.pos);
+            let l = self.lvalue(lv);
+            let v = self.expr(inner, None);
+            self.set_pos(e.pos);
+            self.write_lv(l, &lv.ty, v);
         } else {
             self.expr(e, None);
         }

@@ -10,6 +10,7 @@
 
 use super::intrinsics::{self, IntrCtx};
 use super::ir::{Cmp, FPREG, Instr, R};
+use super::memory::Heap;
 use crate::error::TrapKind;
 use crate::front::check::NULL_GUARD;
 use crate::program::Program;
@@ -30,7 +31,7 @@ pub(crate) struct Machine {
     pub regs: Vec<u64>,
     pub frames: Vec<Frame>,
     pub stack_base: u32,
-    pub heap: intrinsics::Heap,
+    pub heap: Heap,
     pub output: String,
     pub max_output: usize,
     pub rand: u32,
@@ -174,21 +175,6 @@ fn call_import(
     match host.call(i as usize, &args) {
         Ok(v) => Ok(ret.encode(&v)),
         Err(e) => Err(TrapKind::Host(e.0)),
-    }
-}
-
-/// Checks an access of `size` bytes at `ea`; returns the index.
-#[inline(always)]
-pub(crate) fn check(mem_len: usize, ea: u64, size: u32) -> Result<usize, TrapKind> {
-    if ea < u64::from(NULL_GUARD) {
-        return Err(TrapKind::NullPointer);
-    }
-    match ea.checked_add(u64::from(size)) {
-        Some(end) if end <= mem_len as u64 => Ok(ea as usize),
-        _ => Err(TrapKind::OutOfBounds {
-            address: ea as i64,
-            size,
-        }),
     }
 }
 
@@ -337,27 +323,54 @@ impl Machine {
                 b.wrapping_add($off as i64 as u64)
             }};
         }
+        // Checks an aligned `$n`-byte access at `$e`: null, alignment, then one compare against
+        // the stack pointer (below it: globals and live frames); above it the heap's shadow
+        // decides (see `memory`). Yields the byte index.
+        macro_rules! at {
+            ($e:expr, $n:literal) => {{
+                let e: u64 = $e;
+                if e < u64::from(NULL_GUARD) {
+                    fault!(TrapKind::NullPointer);
+                }
+                if !e.is_multiple_of($n) {
+                    fault!(TrapKind::Misaligned {
+                        address: e,
+                        size: $n
+                    });
+                }
+                if e >= u64::from(sp)
+                    && let Err(k) = self.heap.check_high(mem.len(), e, $n)
+                {
+                    fault!(k);
+                }
+                e as usize
+            }};
+        }
         macro_rules! load {
             ($d:expr, $a:expr, $off:expr, $n:literal, $conv:expr) => {{
-                let e = ea!($a, $off);
-                let i = match check(mem.len(), e, $n) {
-                    Ok(i) => i,
-                    Err(k) => fault!(k),
+                let i = at!(ea!($a, $off), $n);
+                let Some(bytes) = mem.get(i..i + $n) else {
+                    fault!(TrapKind::OutOfBounds {
+                        address: i as i64,
+                        size: $n
+                    })
                 };
                 let mut buf = [0u8; $n];
-                buf.copy_from_slice(&mem[i..i + $n]);
+                buf.copy_from_slice(bytes);
                 r!($d) = $conv(buf);
             }};
         }
         macro_rules! store {
             ($v:expr, $a:expr, $off:expr, $n:literal) => {{
-                let e = ea!($a, $off);
-                let i = match check(mem.len(), e, $n) {
-                    Ok(i) => i,
-                    Err(k) => fault!(k),
-                };
+                let i = at!(ea!($a, $off), $n);
                 let v = r!($v).to_le_bytes();
-                mem[i..i + $n].copy_from_slice(&v[..$n]);
+                let Some(bytes) = mem.get_mut(i..i + $n) else {
+                    fault!(TrapKind::OutOfBounds {
+                        address: i as i64,
+                        size: $n
+                    })
+                };
+                bytes.copy_from_slice(&v[..$n]);
             }};
         }
         macro_rules! bin32 {
@@ -469,6 +482,32 @@ impl Machine {
                 Instr::ShrUI32(d, a, b) => bin32!(d, a, b, u32::wrapping_shr),
                 Instr::AddI32Imm(d, a, k) => r!(d) = w32((r!(a) as u32).wrapping_add(k as u32)),
                 Instr::MulI32Imm(d, a, k) => r!(d) = w32((r!(a) as u32).wrapping_mul(k as u32)),
+                Instr::RSubI32Imm(d, a, k) => r!(d) = w32((k as u32).wrapping_sub(r!(a) as u32)),
+                // The compiler emits these only for k ∉ {0, −1}; wrapping_* keeps any other IR
+                // from panicking (k = 0 would still be caught by Rust's own check, as a panic,
+                // so it is mapped to a trap).
+                Instr::DivSI32Imm(d, a, k) => {
+                    let x = r!(a) as u32 as i32;
+                    match x.checked_div(k) {
+                        Some(v) => r!(d) = w32(v as u32),
+                        None => fault!(TrapKind::DivisionByZero),
+                    }
+                }
+                Instr::RemSI32Imm(d, a, k) => {
+                    let x = r!(a) as u32 as i32;
+                    match x.checked_rem(k) {
+                        Some(v) => r!(d) = w32(v as u32),
+                        None => fault!(TrapKind::DivisionByZero),
+                    }
+                }
+                Instr::DivUI32Imm(d, a, k) => match (r!(a) as u32).checked_div(k as u32) {
+                    Some(v) => r!(d) = w32(v),
+                    None => fault!(TrapKind::DivisionByZero),
+                },
+                Instr::RemUI32Imm(d, a, k) => match (r!(a) as u32).checked_rem(k as u32) {
+                    Some(v) => r!(d) = w32(v),
+                    None => fault!(TrapKind::DivisionByZero),
+                },
                 Instr::AndI32Imm(d, a, k) => r!(d) = w32(r!(a) as u32 & k as u32),
                 Instr::OrI32Imm(d, a, k) => r!(d) = w32(r!(a) as u32 | k as u32),
                 Instr::XorI32Imm(d, a, k) => r!(d) = w32(r!(a) as u32 ^ k as u32),
@@ -525,6 +564,7 @@ impl Machine {
                     bin64!(d, a, b, |x: u64, y: u64| x.wrapping_shr(y as u32))
                 }
                 Instr::AddI64Imm(d, a, k) => r!(d) = r!(a).wrapping_add(k as i64 as u64),
+                Instr::RSubI64Imm(d, a, k) => r!(d) = (k as i64 as u64).wrapping_sub(r!(a)),
                 Instr::MulI64Imm(d, a, k) => r!(d) = r!(a).wrapping_mul(k as i64 as u64),
                 Instr::CmpI64(c, d, a, b) => r!(d) = u64::from(cmp_i64(c, r!(a), r!(b))),
                 Instr::NegI64(d, a) => r!(d) = r!(a).wrapping_neg(),
@@ -597,7 +637,7 @@ impl Machine {
                 Instr::LocalAddr(d, o) => r!(d) = u64::from(fp) + u64::from(o),
                 Instr::MemZero(a, n) => {
                     let e = r!(a);
-                    let i = match check(mem.len(), e, n) {
+                    let i = match self.heap.check_range(mem.len(), sp, e, u64::from(n)) {
                         Ok(i) => i,
                         Err(k) => fault!(k),
                     };
@@ -605,11 +645,11 @@ impl Machine {
                 }
                 Instr::MemCopy(dst, src, n) => {
                     let (de, se) = (r!(dst), r!(src));
-                    let di = match check(mem.len(), de, n) {
+                    let di = match self.heap.check_range(mem.len(), sp, de, u64::from(n)) {
                         Ok(i) => i,
                         Err(k) => fault!(k),
                     };
-                    let si = match check(mem.len(), se, n) {
+                    let si = match self.heap.check_range(mem.len(), sp, se, u64::from(n)) {
                         Ok(i) => i,
                         Err(k) => fault!(k),
                     };

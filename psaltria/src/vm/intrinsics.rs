@@ -1,19 +1,9 @@
 //! Implementations of the C library intrinsics (math, stdlib, stdio, string),
 //! all operating on the instance's bounds-checked linear memory.
 
-use super::exec::check;
+use super::memory::{Heap, Space};
 use super::printf;
 use crate::error::TrapKind;
-
-/// Heap allocator state: the heap grows down from the top of memory; freed
-/// blocks go to a first-fit free list. Block header: 8 bytes holding the size.
-#[derive(Debug, Clone)]
-pub(crate) struct Heap {
-    /// Lowest heap address in use (the memory stack must stay below it).
-    pub low: u32,
-    /// Free blocks (address of header, total size).
-    pub free: Vec<(u32, u32)>,
-}
 
 /// What an intrinsic may touch.
 pub(crate) struct IntrCtx<'a> {
@@ -38,30 +28,6 @@ fn rf(v: f32) -> u64 {
     u64::from(v.to_bits())
 }
 
-/// Reads a NUL-terminated string starting at `addr` (bounded by memory).
-pub(crate) fn cstr(mem: &[u8], addr: u64) -> Result<&[u8], TrapKind> {
-    let start = check(mem.len(), addr, 1)?;
-    let rest = &mem[start..];
-    match rest.iter().position(|&b| b == 0) {
-        Some(n) => Ok(&rest[..n]),
-        None => Err(TrapKind::OutOfBounds {
-            address: addr as i64,
-            size: rest.len() as u32 + 1,
-        }),
-    }
-}
-
-fn range(mem: &[u8], addr: u64, n: u64) -> Result<usize, TrapKind> {
-    let n32 = u32::try_from(n).map_err(|_| TrapKind::OutOfBounds {
-        address: addr as i64,
-        size: u32::MAX,
-    })?;
-    if n32 == 0 {
-        return Ok(0);
-    }
-    check(mem.len(), addr, n32)
-}
-
 /// Appends text to the output buffer, respecting the output limit.
 pub(crate) fn emit(ctx: &mut IntrCtx<'_>, s: &str) {
     let room = ctx.max_output.saturating_sub(ctx.out.len());
@@ -76,84 +42,20 @@ pub(crate) fn emit(ctx: &mut IntrCtx<'_>, s: &str) {
     }
 }
 
-fn malloc(ctx: &mut IntrCtx<'_>, size: u64) -> u64 {
-    let Some(total) = size
-        .checked_add(15)
-        .map(|s| (s & !7) + 8)
-        .and_then(|t| u32::try_from(t).ok())
-    else {
-        return 0;
-    };
-    if let Some(k) = ctx.heap.free.iter().position(|&(_, s)| s >= total) {
-        let (a, s) = ctx.heap.free.remove(k);
-        if let Some(h) = ctx.mem.get_mut(a as usize..a as usize + 4) {
-            h.copy_from_slice(&s.to_le_bytes());
+impl IntrCtx<'_> {
+    fn space(&self) -> Space<'_> {
+        Space {
+            mem: self.mem,
+            heap: self.heap,
+            sp: self.sp,
         }
-        return u64::from(a) + 8;
     }
-    let Some(a) = ctx.heap.low.checked_sub(total) else {
-        return 0;
-    };
-    if a < ctx.sp.saturating_add(256) {
-        return 0;
+    fn range(&self, addr: u64, n: u64) -> Result<usize, TrapKind> {
+        self.heap.check_range(self.mem.len(), self.sp, addr, n)
     }
-    ctx.heap.low = a;
-    if let Some(h) = ctx.mem.get_mut(a as usize..a as usize + 4) {
-        h.copy_from_slice(&total.to_le_bytes());
+    fn cstr(&self, addr: u64) -> Result<&[u8], TrapKind> {
+        self.space().cstr(addr)
     }
-    u64::from(a) + 8
-}
-
-/// Validates a pointer returned by `malloc`: the address of its block header
-/// and the block's total size.
-fn heap_block(ctx: &IntrCtx<'_>, p: u64) -> Result<(u32, u32), TrapKind> {
-    let h = p.wrapping_sub(8);
-    if !p.is_multiple_of(8) || h < u64::from(ctx.heap.low) || h >= ctx.mem.len() as u64 {
-        return Err(TrapKind::InvalidFree { address: p });
-    }
-    if ctx.heap.free.iter().any(|&(a, _)| u64::from(a) == h) {
-        return Err(TrapKind::DoubleFree { address: p });
-    }
-    let i = check(ctx.mem.len(), h, 4)?;
-    let mut b = [0u8; 4];
-    b.copy_from_slice(&ctx.mem[i..i + 4]);
-    Ok((h as u32, u32::from_le_bytes(b)))
-}
-
-fn free(ctx: &mut IntrCtx<'_>, p: u64) -> Result<(), TrapKind> {
-    if p == 0 {
-        return Ok(());
-    }
-    let (h, size) = heap_block(ctx, p)?;
-    ctx.heap.free.push((h, size));
-    Ok(())
-}
-
-/// `realloc`: keeps the block when it is big enough, else moves the contents
-/// to a new block. `realloc(0, n)` is `malloc(n)`; `realloc(p, 0)` frees `p`
-/// and returns null. On failure the old block is left untouched.
-fn realloc(ctx: &mut IntrCtx<'_>, p: u64, n: u64) -> Result<u64, TrapKind> {
-    if p == 0 {
-        return Ok(malloc(ctx, n));
-    }
-    if n == 0 {
-        free(ctx, p)?;
-        return Ok(0);
-    }
-    let (_, total) = heap_block(ctx, p)?;
-    let usable = u64::from(total.saturating_sub(8));
-    if n <= usable {
-        return Ok(p);
-    }
-    let q = malloc(ctx, n);
-    if q == 0 {
-        return Ok(0);
-    }
-    let si = range(ctx.mem, p, usable)?;
-    let di = range(ctx.mem, q, usable)?;
-    ctx.mem.copy_within(si..si + usable as usize, di);
-    free(ctx, p)?;
-    Ok(q)
 }
 
 /// Calls intrinsic `id` with raw argument registers; returns the raw result.
@@ -192,20 +94,20 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
         29 => u64::from((arg(0) as u32 as i32).wrapping_abs() as u32),
         30 => (arg(0) as i64).wrapping_abs() as u64,
         31 => {
-            let s = printf::format(ctx.mem, arg(0), &a[1.min(a.len())..])?;
+            let s = printf::format(&ctx.space(), arg(0), &a[1.min(a.len())..])?;
             let n = s.len();
             emit(ctx, &String::from_utf8_lossy(&s));
             n as u64 & 0xffff_ffff
         }
         32 => {
-            let s = printf::format(ctx.mem, arg(1), &a[2.min(a.len())..])?;
-            let i = range(ctx.mem, arg(0), s.len() as u64 + 1)?;
+            let s = printf::format(&ctx.space(), arg(1), &a[2.min(a.len())..])?;
+            let i = ctx.range(arg(0), s.len() as u64 + 1)?;
             ctx.mem[i..i + s.len()].copy_from_slice(&s);
             ctx.mem[i + s.len()] = 0;
             s.len() as u64 & 0xffff_ffff
         }
         33 => {
-            let s = String::from_utf8_lossy(cstr(ctx.mem, arg(0))?).into_owned();
+            let s = String::from_utf8_lossy(ctx.cstr(arg(0))?).into_owned();
             emit(ctx, &s);
             emit(ctx, "\n");
             0
@@ -216,10 +118,10 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
             emit(ctx, &s);
             u64::from(c)
         }
-        35 => cstr(ctx.mem, arg(0))?.len() as u64,
+        35 => ctx.cstr(arg(0))?.len() as u64,
         36 | 37 => {
-            let x = cstr(ctx.mem, arg(0))?;
-            let y = cstr(ctx.mem, arg(1))?;
+            let x = ctx.cstr(arg(0))?;
+            let y = ctx.cstr(arg(1))?;
             let (x, y) = if id == 37 {
                 let n = arg(2) as usize;
                 (&x[..x.len().min(n)], &y[..y.len().min(n)])
@@ -233,65 +135,65 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
             }
         }
         38 => {
-            let s = cstr(ctx.mem, arg(1))?.to_vec();
-            let i = range(ctx.mem, arg(0), s.len() as u64 + 1)?;
+            let s = ctx.cstr(arg(1))?.to_vec();
+            let i = ctx.range(arg(0), s.len() as u64 + 1)?;
             ctx.mem[i..i + s.len()].copy_from_slice(&s);
             ctx.mem[i + s.len()] = 0;
             arg(0)
         }
         39 => {
             let n = arg(2);
-            let s = cstr(ctx.mem, arg(1))?.to_vec();
-            let i = range(ctx.mem, arg(0), n)?;
+            let s = ctx.cstr(arg(1))?.to_vec();
+            let i = ctx.range(arg(0), n)?;
             for k in 0..n as usize {
                 ctx.mem[i + k] = s.get(k).copied().unwrap_or(0);
             }
             arg(0)
         }
         40 => {
-            let dl = cstr(ctx.mem, arg(0))?.len() as u64;
-            let s = cstr(ctx.mem, arg(1))?.to_vec();
-            let i = range(ctx.mem, arg(0).wrapping_add(dl), s.len() as u64 + 1)?;
+            let dl = ctx.cstr(arg(0))?.len() as u64;
+            let s = ctx.cstr(arg(1))?.to_vec();
+            let i = ctx.range(arg(0).wrapping_add(dl), s.len() as u64 + 1)?;
             ctx.mem[i..i + s.len()].copy_from_slice(&s);
             ctx.mem[i + s.len()] = 0;
             arg(0)
         }
         41 => {
-            let i = range(ctx.mem, arg(0), arg(2))?;
+            let i = ctx.range(arg(0), arg(2))?;
             ctx.mem[i..i + arg(2) as usize].fill(arg(1) as u8);
             arg(0)
         }
         42 | 43 => {
             let n = arg(2);
-            let di = range(ctx.mem, arg(0), n)?;
-            let si = range(ctx.mem, arg(1), n)?;
+            let di = ctx.range(arg(0), n)?;
+            let si = ctx.range(arg(1), n)?;
             ctx.mem.copy_within(si..si + n as usize, di);
             arg(0)
         }
         44 => {
             let n = arg(2);
-            let x = range(ctx.mem, arg(0), n)?;
-            let y = range(ctx.mem, arg(1), n)?;
+            let x = ctx.range(arg(0), n)?;
+            let y = ctx.range(arg(1), n)?;
             match ctx.mem[x..x + n as usize].cmp(&ctx.mem[y..y + n as usize]) {
                 std::cmp::Ordering::Less => u64::from(u32::MAX),
                 std::cmp::Ordering::Equal => 0,
                 std::cmp::Ordering::Greater => 1,
             }
         }
-        45 => malloc(ctx, arg(0)),
+        45 => ctx.heap.malloc(ctx.mem, ctx.sp, arg(0)),
         46 => {
             let Some(n) = arg(0).checked_mul(arg(1)) else {
                 return Ok(0);
             };
-            let p = malloc(ctx, n);
+            let p = ctx.heap.malloc(ctx.mem, ctx.sp, n);
             if p != 0 {
-                let i = range(ctx.mem, p, n)?;
+                let i = ctx.range(p, n)?;
                 ctx.mem[i..i + n as usize].fill(0);
             }
             p
         }
         47 => {
-            free(ctx, arg(0))?;
+            ctx.heap.free(ctx.mem, arg(0))?;
             0
         }
         48 => {
@@ -302,9 +204,9 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
             *ctx.rand = arg(0) as u32;
             0
         }
-        50 => realloc(ctx, arg(0), arg(1))?,
+        50 => ctx.heap.realloc(ctx.mem, ctx.sp, arg(0), arg(1))?,
         51 => {
-            let s = cstr(ctx.mem, arg(0))?;
+            let s = ctx.cstr(arg(0))?;
             let c = arg(1) as u8;
             match s.iter().position(|&b| b == c) {
                 Some(k) => arg(0) + k as u64,

@@ -71,6 +71,13 @@ pub enum Instr {
     ShrSI32(R, R, R),
     ShrUI32(R, R, R),
     AddI32Imm(R, R, i32),
+    /// dst = imm − src.
+    RSubI32Imm(R, R, i32),
+    /// Division and remainder by a constant that is neither 0 nor −1 (never trap).
+    DivSI32Imm(R, R, i32),
+    DivUI32Imm(R, R, i32),
+    RemSI32Imm(R, R, i32),
+    RemUI32Imm(R, R, i32),
     MulI32Imm(R, R, i32),
     AndI32Imm(R, R, i32),
     OrI32Imm(R, R, i32),
@@ -97,6 +104,8 @@ pub enum Instr {
     ShrSI64(R, R, R),
     ShrUI64(R, R, R),
     AddI64Imm(R, R, i32),
+    /// dst = imm (sign-extended) − src.
+    RSubI64Imm(R, R, i32),
     MulI64Imm(R, R, i32),
     CmpI64(Cmp, R, R, R),
     NegI64(R, R),

@@ -3,4 +3,5 @@
 pub mod exec;
 pub(crate) mod intrinsics;
 pub mod ir;
+pub(crate) mod memory;
 mod printf;

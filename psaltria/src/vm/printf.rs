@@ -1,7 +1,7 @@
 //! `printf`-family formatting: `%d %i %u %x %X %o %c %s %f %F %e %E %g %G %p %%`
 //! with flags `-+ 0#`, width, precision (`*` too) and length modifiers `hh h l ll z`.
 
-use super::intrinsics::cstr;
+use super::memory::Space;
 use crate::error::TrapKind;
 
 #[derive(Default)]
@@ -123,8 +123,8 @@ fn float_str(v: f64, conv: u8, sp: &Spec) -> String {
 }
 
 /// Formats `fmt` (address in memory) with raw variadic argument registers.
-pub(crate) fn format(mem: &[u8], fmt: u64, args: &[u64]) -> Result<Vec<u8>, TrapKind> {
-    let f = cstr(mem, fmt)?.to_vec();
+pub(crate) fn format(mem: &Space<'_>, fmt: u64, args: &[u64]) -> Result<Vec<u8>, TrapKind> {
+    let f = mem.cstr(fmt)?.to_vec();
     let mut out = Vec::new();
     let mut ai = 0;
     let mut next = || {
@@ -278,7 +278,7 @@ pub(crate) fn format(mem: &[u8], fmt: u64, args: &[u64]) -> Result<Vec<u8>, Trap
                 let bytes: Vec<u8> = if p == 0 {
                     b"(null)".to_vec()
                 } else {
-                    cstr(mem, p)?.to_vec()
+                    mem.cstr(p)?.to_vec()
                 };
                 let bytes = match sp.prec {
                     Some(n) if n < bytes.len() => bytes[..n].to_vec(),
