@@ -7,6 +7,8 @@
 #endif
 int printf(const char *format, ...);
 int sprintf(char *buf, const char *format, ...);
+int vprintf(const char *format, char *ap);
+int vsprintf(char *buf, const char *format, char *ap);
 int puts(const char *s);
 int putchar(int c);
 #endif

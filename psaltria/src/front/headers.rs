@@ -11,6 +11,7 @@ pub fn builtin(name: &str) -> Option<&'static str> {
         "stddef.h" => include_str!("../../include/stddef.h"),
         "limits.h" => include_str!("../../include/limits.h"),
         "stdbool.h" => include_str!("../../include/stdbool.h"),
+        "stdarg.h" => include_str!("../../include/stdarg.h"),
         _ => return None,
     })
 }

@@ -59,6 +59,8 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     ("srand", 'v', "u", false),
     ("realloc", 'p', "pL", false),
     ("strchr", 'p', "pi", false),
+    ("vprintf", 'i', "pp", false),
+    ("vsprintf", 'i', "ppp", false),
 ];
 
 fn ty(c: char) -> Type {

@@ -56,6 +56,25 @@ impl IntrCtx<'_> {
     fn cstr(&self, addr: u64) -> Result<&[u8], TrapKind> {
         self.space().cstr(addr)
     }
+    /// The variable-argument slots at `ap` (see `stdarg.h`) that format `fmt` can consume: at
+    /// most one per `%` or `*` in it, stopping at the first slot that is not addressable.
+    fn va_slots(&self, fmt: u64, ap: u64) -> Result<Vec<u64>, TrapKind> {
+        let wanted = self
+            .cstr(fmt)?
+            .iter()
+            .filter(|&&c| c == b'%' || c == b'*')
+            .count() as u64;
+        let mut out = Vec::new();
+        for k in 0..wanted {
+            let Ok(i) = self.range(ap.wrapping_add(8 * k), 8) else {
+                break;
+            };
+            let mut b = [0u8; 8];
+            b.copy_from_slice(&self.mem[i..i + 8]);
+            out.push(u64::from_le_bytes(b));
+        }
+        Ok(out)
+    }
 }
 
 /// Calls intrinsic `id` with raw argument registers; returns the raw result.
@@ -213,6 +232,24 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
                 None if c == 0 => arg(0) + s.len() as u64,
                 None => 0,
             }
+        }
+        52 | 53 => {
+            let (buf, fmt, ap) = if id == 52 {
+                (None, arg(0), arg(1))
+            } else {
+                (Some(arg(0)), arg(1), arg(2))
+            };
+            let args = ctx.va_slots(fmt, ap)?;
+            let s = printf::format(&ctx.space(), fmt, &args)?;
+            match buf {
+                None => emit(ctx, &String::from_utf8_lossy(&s)),
+                Some(b) => {
+                    let i = ctx.range(b, s.len() as u64 + 1)?;
+                    ctx.mem[i..i + s.len()].copy_from_slice(&s);
+                    ctx.mem[i + s.len()] = 0;
+                }
+            }
+            s.len() as u64 & 0xffff_ffff
         }
         _ => return Err(TrapKind::Other(format!("unknown intrinsic {id}"))),
     })

@@ -12,6 +12,12 @@ use std::rc::Rc;
 
 impl Checker<'_> {
     pub(super) fn call(&mut self, callee: &Expr, args: &[Expr], pos: Pos) -> CResult<TExpr> {
+        if let ExprKind::Ident(name) = &callee.kind
+            && &**name == "__builtin_va_start"
+            && self.lookup_local(name).is_none()
+        {
+            return self.va_start(args, pos);
+        }
         // Implicitly available intrinsics.
         if let ExprKind::Ident(name) = &callee.kind
             && self.lookup_local(name).is_none()
@@ -83,7 +89,14 @@ impl Checker<'_> {
             } else {
                 let ta = self.rvalue(ta);
                 if !ta.ty.is_scalar() {
-                    self.err(a.pos, "struct arguments are not supported")
+                    self.err(
+                        a.pos,
+                        if sig.unspecified {
+                            "struct arguments to a function without a prototype are not supported"
+                        } else {
+                            "struct arguments to `...` are not supported"
+                        },
+                    )
                 } else {
                     let t = if ta.ty == Type::F32 {
                         Type::F64
@@ -100,6 +113,15 @@ impl Checker<'_> {
         }
         if failed {
             return Err(super::Fail);
+        }
+        // Variable arguments of a Carmina function (never of a library function, whose
+        // address cannot be taken): one 8-byte slot each in a block of the caller's frame.
+        let script =
+            target.is_some() || fid.is_some_and(|id| self.funcs[id as usize].intrinsic.is_none());
+        if sig.variadic && script && !sig.unspecified {
+            let extras = targs.split_off(np.min(targs.len()));
+            let block = self.va_block(extras, pos)?;
+            targs.push(block);
         }
         // Struct arguments: pass the address of a copy in the caller's frame.
         for ta in &mut targs {
@@ -133,6 +155,76 @@ impl Checker<'_> {
         } else {
             call
         })
+    }
+
+    /// `__builtin_va_start(last)` (what `va_start` expands to): the address of the current
+    /// variadic function's variable arguments.
+    fn va_start(&mut self, args: &[Expr], pos: Pos) -> CResult<TExpr> {
+        let Some(f) = self.f.as_ref() else {
+            return self.err(pos, "`va_start` outside of a function");
+        };
+        let (Some(va), last) = (f.va, f.last_param.clone()) else {
+            return self.err(pos, "`va_start` used in a function with fixed arguments");
+        };
+        let named = match args {
+            [a] => match &a.kind {
+                ExprKind::Ident(n) => Some(n.clone()),
+                _ => None,
+            },
+            _ => None,
+        };
+        if named.is_none() || named != last {
+            return self.err(
+                pos,
+                format!(
+                    "the second argument of `va_start` must be the last named parameter{}",
+                    last.map(|l| format!(" (`{l}`)")).unwrap_or_default()
+                ),
+            );
+        }
+        Ok(mk(TK::Local(va), Type::ptr(Type::I8), pos))
+    }
+
+    /// Stores the promoted variable arguments `extras` in 8-byte slots of a fresh block in
+    /// the caller's frame; yields the block's address (evaluating the stores first).
+    fn va_block(&mut self, extras: Vec<TExpr>, pos: Pos) -> CResult<TExpr> {
+        let n = u32::try_from(extras.len().max(1)).map_err(|_| super::Fail)?;
+        let slot_ty = Type::U64;
+        let block_ty = Type::Array(Rc::new(slot_ty.clone()), Some(n));
+        let Some(f) = self.f.as_mut() else {
+            return self.err(pos, "call outside of a function");
+        };
+        let id = f.locals.len() as u32;
+        f.locals.push(crate::front::typed::LocalInfo {
+            name: "<va block>".into(),
+            ty: block_ty.clone(),
+            in_mem: true,
+        });
+        let slot_ptr = Type::ptr(slot_ty);
+        let base = mk(
+            TK::AddrOf(b(mk(TK::Local(id), block_ty, pos))),
+            slot_ptr.clone(),
+            pos,
+        );
+        let mut out = base.clone();
+        for (k, x) in extras.into_iter().enumerate().rev() {
+            if !x.ty.is_scalar() {
+                return self.err(x.pos, "struct arguments to `...` are not supported");
+            }
+            let at = mk(
+                TK::PtrAdd(b(base.clone()), b(konst(k as u64, Type::I64, pos)), 8),
+                slot_ptr.clone(),
+                pos,
+            );
+            let typed = mk(TK::Cast(b(at)), Type::ptr(x.ty.clone()), pos);
+            let store = mk(
+                TK::Assign(b(mk(TK::Deref(b(typed)), x.ty.clone(), pos)), b(x.clone())),
+                x.ty,
+                pos,
+            );
+            out = mk(TK::Comma(b(store), b(out.clone())), slot_ptr.clone(), pos);
+        }
+        Ok(out)
     }
 
     /// A fresh memory local of struct type `ty` (argument copy or return slot).

@@ -53,6 +53,10 @@ struct FnCtx {
     loops: u32,
     /// Hidden parameter holding the caller's return slot (struct-returning functions).
     sret: Option<u32>,
+    /// Hidden last parameter of a variadic function: the address of its variable arguments.
+    va: Option<u32>,
+    /// The name of the last named parameter (what `va_start` must be given).
+    last_param: Option<Rc<str>>,
 }
 
 /// Checker state for one translation unit.
@@ -328,6 +332,8 @@ impl<'a> Checker<'a> {
             ncases: 0,
             loops: 0,
             sret: None,
+            va: None,
+            last_param: None,
         };
         let mut bad = false;
         if let Type::Struct(_) = sig.ret {
@@ -383,6 +389,17 @@ impl<'a> Checker<'a> {
                 );
             }
         }
+        let mut nparams = first + fd.params.len() as u32;
+        if sig.variadic {
+            ctx.va = Some(nparams);
+            ctx.last_param = fd.params.last().and_then(|(n, _)| n.clone());
+            ctx.locals.push(LocalInfo {
+                name: "<va>".into(),
+                ty: Type::ptr(Type::I8),
+                in_mem: false,
+            });
+            nparams += 1;
+        }
         if bad {
             return Err(Fail);
         }
@@ -412,7 +429,7 @@ impl<'a> Checker<'a> {
                 .error(p, format!("label `{n}` used but not defined"));
         }
         let tf = TFunc {
-            nparams: first + fd.params.len() as u32,
+            nparams,
             locals: ctx.locals,
             body,
             nlabels: ctx.labels.len() as u32,

@@ -1,0 +1,24 @@
+// va_start outside a variadic function, with the wrong parameter, and struct arguments to `...`.
+// expect-error: 10:5: `va_start` used in a function with fixed arguments
+// expect-error: 16:5: the second argument of `va_start` must be the last named parameter (`b`)
+// expect-error: 22:15: struct arguments to `...` are not supported
+#include <stdarg.h>
+struct s { int v; };
+int fixed(int a)
+{
+    va_list ap;
+    va_start(ap, a);
+    return a;
+}
+int two(int a, int b, ...)
+{
+    va_list ap;
+    va_start(ap, a);
+    return b;
+}
+int user(void)
+{
+    struct s x = {1};
+    two(1, 2, x);
+    return fixed(1);
+}
