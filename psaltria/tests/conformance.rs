@@ -785,6 +785,21 @@ fn trap_dangling_pointer_to_a_returned_frame() {
 }
 
 #[test]
+fn bit_field_layout_is_msvc_style() {
+    // Sizes and unit sharing as documented in the README (C leaves bit-field layout to the
+    // implementation; the gcc-checked programs print no layout-dependent values).
+    let mut i = instance(
+        "struct a { int x : 4; char c; };\nstruct b { unsigned x : 20, y : 12; };\nstruct c { unsigned x : 20, y : 13; };\nstruct d { char x : 3; int y : 3; };\nstruct e { unsigned x : 1; unsigned : 0; unsigned y : 1; };\nunion u { unsigned x : 3; long y : 40; };\nint main() { return sizeof(struct a) * 100000 + sizeof(struct b) * 10000 + sizeof(struct c) * 1000 + sizeof(struct d) * 100 + sizeof(struct e) * 10 + sizeof(union u) / 8; }",
+    );
+    assert_eq!(
+        i.call(&mut NoHost, "main", &[]).ok(),
+        Some(Value::I32(
+            8 * 100000 + 4 * 10000 + 8 * 1000 + 8 * 100 + 8 * 10 + 1
+        ))
+    );
+}
+
+#[test]
 fn trap_misaligned_access() {
     // A scalar access must be aligned to its size; byte-wise library functions need not be.
     let t = trap_of(

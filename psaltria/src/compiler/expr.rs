@@ -10,6 +10,13 @@ use crate::vm::ir::{Cmp, FPREG, Instr, NOREG, R};
 pub(crate) enum Lv {
     Reg(R),
     Mem(R, i32),
+    /// Bits `shift..shift + width` of the storage unit at address operand + offset.
+    Bits {
+        a: R,
+        off: i32,
+        shift: u8,
+        width: u8,
+    },
 }
 
 fn mov_into(g: &mut FnGen<'_>, r: R, dst: Option<R>) -> R {
@@ -130,6 +137,18 @@ impl FnGen<'_> {
                 let (a, o) = self.addr(p);
                 Lv::Mem(a, o)
             }
+            TK::BitField { unit, shift, width } => {
+                let (a, off) = match &unit.kind {
+                    TK::Deref(p) => self.addr(p),
+                    _ => (self.expr(unit, None), 0),
+                };
+                Lv::Bits {
+                    a,
+                    off,
+                    shift: *shift,
+                    width: *width,
+                }
+            }
             _ => Lv::Reg(self.expr(lv, None)),
         }
     }
@@ -137,6 +156,47 @@ impl FnGen<'_> {
     fn read_lv(&mut self, lv: Lv, ty: &Type, dst: Option<R>) -> R {
         match lv {
             Lv::Reg(r) => mov_into(self, r, dst),
+            Lv::Bits {
+                a,
+                off,
+                shift,
+                width,
+            } => {
+                let d = dst.unwrap_or_else(|| self.tmp());
+                let op = self.load_op(ty, d, a, off);
+                self.emit(op);
+                // Move the field to the top bits, then shift it down, arithmetically when
+                // the declared type is signed.
+                let (bits, signed) = (
+                    if ty.class() == Class::I64 { 64 } else { 32 },
+                    ty.is_signed(),
+                );
+                let up = i32::from(bits - shift - width);
+                let down = i32::from(bits - width);
+                match (ty.class(), signed) {
+                    (Class::I64, true) => {
+                        self.emit(Instr::ShlI64Imm(d, d, up));
+                        self.emit(Instr::ShrSI64Imm(d, d, down));
+                    }
+                    (Class::I64, false) => {
+                        self.emit(Instr::ShlI64Imm(d, d, up));
+                        self.emit(Instr::ShrUI64Imm(d, d, down));
+                    }
+                    (_, true) => {
+                        self.emit(Instr::ShlI32Imm(d, d, up));
+                        self.emit(Instr::ShrSI32Imm(d, d, down));
+                    }
+                    _ => {
+                        self.emit(Instr::ShlI32Imm(d, d, up));
+                        self.emit(Instr::ShrUI32Imm(d, d, down));
+                    }
+                }
+                // Sub-int units keep their register normalised (sign/zero-extended).
+                if matches!(ty, Type::I8 | Type::U8 | Type::I16 | Type::U16) {
+                    return self.conv(d, &Type::I32, ty, Some(d));
+                }
+                d
+            }
             Lv::Mem(a, o) => {
                 let d = dst.unwrap_or_else(|| self.tmp());
                 let op = self.load_op(ty, d, a, o);
@@ -146,8 +206,53 @@ impl FnGen<'_> {
         }
     }
 
+    /// Stores `v` through `lv` and yields the value the lvalue now holds (for a bit-field,
+    /// `v` truncated to its width).
+    fn store_lv(&mut self, lv: Lv, ty: &Type, v: R, dst: Option<R>) -> R {
+        self.write_lv(lv, ty, v);
+        match lv {
+            Lv::Bits { .. } => self.read_lv(lv, ty, dst),
+            _ => mov_into(self, v, dst),
+        }
+    }
+
     pub(crate) fn write_lv(&mut self, lv: Lv, ty: &Type, v: R) {
         match lv {
+            Lv::Bits {
+                a,
+                off,
+                shift,
+                width,
+            } => {
+                // unit = (unit & ~mask) | ((v << shift) & mask)
+                let mask: u64 = if width >= 64 {
+                    u64::MAX
+                } else {
+                    ((1u64 << width) - 1) << shift
+                };
+                let u = self.tmp();
+                let op = self.load_op(ty, u, a, off);
+                self.emit(op);
+                let t = self.tmp();
+                if ty.class() == Class::I64 {
+                    let m = self.tmp();
+                    let k = self.konst64(!mask);
+                    self.emit(Instr::ConstI64(m, k));
+                    self.emit(Instr::AndI64(u, u, m));
+                    self.emit(Instr::ShlI64Imm(t, v, i32::from(shift)));
+                    let k = self.konst64(mask);
+                    self.emit(Instr::ConstI64(m, k));
+                    self.emit(Instr::AndI64(t, t, m));
+                    self.emit(Instr::OrI64(u, u, t));
+                } else {
+                    self.emit(Instr::AndI32Imm(u, u, !(mask as u32) as i32));
+                    self.emit(Instr::ShlI32Imm(t, v, i32::from(shift)));
+                    self.emit(Instr::AndI32Imm(t, t, mask as u32 as i32));
+                    self.emit(Instr::OrI32(u, u, t));
+                }
+                let op = self.store_op(ty, u, a, off);
+                self.emit(op);
+            }
             Lv::Reg(r) => {
                 if r != v {
                     self.emit(Instr::Mov(r, v));
@@ -294,6 +399,10 @@ impl FnGen<'_> {
                 let lv = self.lvalue(e);
                 self.read_lv(lv, &e.ty, dst)
             }
+            TK::BitField { .. } => {
+                let lv = self.lvalue(e);
+                self.read_lv(lv, &e.ty, dst)
+            }
             TK::FuncRef(id) => {
                 let d = dst.unwrap_or_else(|| self.tmp());
                 let v = match self.targets.get(*id as usize).copied().flatten() {
@@ -423,6 +532,10 @@ impl FnGen<'_> {
                         self.write_lv(l, &lv.ty, v);
                         v
                     }
+                    Lv::Bits { .. } => {
+                        let v = self.expr(rv, None);
+                        self.store_lv(l, &lv.ty, v, dst)
+                    }
                 }
             }
             TK::CompoundAssign { op, lv, rhs, opty } => {
@@ -442,10 +555,9 @@ impl FnGen<'_> {
                 let r = self.binop_regs(*op, &fake_a, wide, rhs, into);
                 let out = match l {
                     Lv::Reg(reg) => self.conv(r, opty, &lv.ty, Some(reg)),
-                    Lv::Mem(..) => {
+                    Lv::Mem(..) | Lv::Bits { .. } => {
                         let v = self.conv(r, opty, &lv.ty, None);
-                        self.write_lv(l, &lv.ty, v);
-                        v
+                        self.store_lv(l, &lv.ty, v, None)
                     }
                 };
                 mov_into(self, out, dst)
@@ -505,10 +617,9 @@ impl FnGen<'_> {
                 }
                 let newv = match l {
                     Lv::Reg(reg) => self.conv(n, &pt, &lv.ty, Some(reg)),
-                    Lv::Mem(..) => {
+                    Lv::Mem(..) | Lv::Bits { .. } => {
                         let v = self.conv(n, &pt, &lv.ty, None);
-                        self.write_lv(l, &lv.ty, v);
-                        v
+                        self.store_lv(l, &lv.ty, v, None)
                     }
                 };
                 mov_into(self, if *pre { newv } else { old }, dst)

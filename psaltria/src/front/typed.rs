@@ -105,6 +105,13 @@ pub enum TK {
     Cast(Box<TExpr>),
     /// Array index checked against `len`; yields the index as `long`.
     Checked(Box<TExpr>, u32),
+    /// Bit-field lvalue: bits `shift..shift + width` of the storage unit `unit` (a `Deref`
+    /// lvalue of the field's declared type); sign-extended when that type is signed.
+    BitField {
+        unit: Box<TExpr>,
+        shift: u8,
+        width: u8,
+    },
     /// Aggregate copy: `*dst = *src` of `ty`'s size; value is dst address.
     Copy(Box<TExpr>, Box<TExpr>),
 }

@@ -59,8 +59,21 @@ pub struct Field {
     pub name: Rc<str>,
     /// Member type.
     pub ty: Type,
-    /// Byte offset.
+    /// Byte offset (of the storage unit, for a bit-field).
     pub offset: u32,
+    /// For a bit-field: (shift, width) in bits within its storage unit, an object of `ty`.
+    pub bits: Option<(u8, u8)>,
+}
+
+/// One member as declared: `name` is `None` only for an unnamed bit-field.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldDecl {
+    /// Member name.
+    pub name: Option<Rc<str>>,
+    /// Member type.
+    pub ty: Type,
+    /// Bit-field width.
+    pub width: Option<u32>,
 }
 
 /// A struct or union definition.
@@ -251,34 +264,71 @@ impl Type {
 
 impl TypeTable {
     /// Computes offsets, size and alignment of struct `id` from `fields`.
-    pub fn complete(&mut self, id: u32, fields: Vec<(Rc<str>, Type)>) -> Result<(), String> {
+    ///
+    /// Bit-fields (whose layout C leaves to the implementation) are allocated in storage
+    /// units of their declared type, as MSVC does: consecutive bit-fields of types of the same
+    /// size share a unit, low bits first, while they fit; a bit-field that does not fit, a
+    /// bit-field of another size, a zero-width bit-field or an ordinary member closes the unit.
+    /// A unit holds nothing but bit-fields.
+    pub fn complete(&mut self, id: u32, fields: Vec<FieldDecl>) -> Result<(), String> {
         let mut off: u32 = 0;
         let mut align = 1;
         let mut size: u32 = 0;
         let is_union = self.structs.get(id as usize).is_some_and(|s| s.is_union);
         let mut out = Vec::new();
-        for (name, ty) in fields {
+        // The open bit-field unit: (offset, size in bytes, bits used).
+        let mut unit: Option<(u32, u32, u32)> = None;
+        for FieldDecl { name, ty, width } in fields {
             let Some(sz) = ty.size(self) else {
                 return Err(format!(
-                    "member `{name}` has incomplete type `{}`",
+                    "member `{}` has incomplete type `{}`",
+                    name.as_deref().unwrap_or("<unnamed>"),
                     ty.name(self)
                 ));
             };
             let a = ty.align(self);
-            align = align.max(a);
-            let o = if is_union {
-                0
-            } else {
-                off.checked_next_multiple_of(a).ok_or("struct too large")?
+            let place = |off: u32| -> Result<u32, String> {
+                if is_union {
+                    Ok(0)
+                } else {
+                    Ok(off.checked_next_multiple_of(a).ok_or("struct too large")?)
+                }
             };
-            out.push(Field {
-                name,
-                ty,
-                offset: o,
-            });
+            let (o, bits) = match width {
+                Some(0) => {
+                    unit = None;
+                    continue;
+                }
+                Some(w) => match unit {
+                    Some((uo, us, used)) if us == sz && used + w <= sz * 8 && !is_union => {
+                        unit = Some((uo, us, used + w));
+                        (uo, Some((used as u8, w as u8)))
+                    }
+                    _ => {
+                        let uo = place(off)?;
+                        unit = Some((uo, sz, w));
+                        (uo, Some((0, w as u8)))
+                    }
+                },
+                None => {
+                    unit = None;
+                    (place(off)?, None)
+                }
+            };
+            if name.is_some() || bits.is_none() {
+                align = align.max(a);
+            }
             let end = o.checked_add(sz).ok_or("struct too large")?;
-            off = end;
+            off = off.max(end);
             size = size.max(end);
+            if let Some(name) = name {
+                out.push(Field {
+                    name,
+                    ty,
+                    offset: o,
+                    bits,
+                });
+            }
         }
         let size = size
             .checked_next_multiple_of(align)

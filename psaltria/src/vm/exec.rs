@@ -565,6 +565,9 @@ impl Machine {
                 }
                 Instr::AddI64Imm(d, a, k) => r!(d) = r!(a).wrapping_add(k as i64 as u64),
                 Instr::RSubI64Imm(d, a, k) => r!(d) = (k as i64 as u64).wrapping_sub(r!(a)),
+                Instr::ShlI64Imm(d, a, k) => r!(d) = r!(a).wrapping_shl(k as u32),
+                Instr::ShrSI64Imm(d, a, k) => r!(d) = (r!(a) as i64).wrapping_shr(k as u32) as u64,
+                Instr::ShrUI64Imm(d, a, k) => r!(d) = r!(a).wrapping_shr(k as u32),
                 Instr::MulI64Imm(d, a, k) => r!(d) = r!(a).wrapping_mul(k as i64 as u64),
                 Instr::CmpI64(c, d, a, b) => r!(d) = u64::from(cmp_i64(c, r!(a), r!(b))),
                 Instr::NegI64(d, a) => r!(d) = r!(a).wrapping_neg(),

@@ -106,6 +106,9 @@ pub enum Instr {
     AddI64Imm(R, R, i32),
     /// dst = imm (sign-extended) − src.
     RSubI64Imm(R, R, i32),
+    ShlI64Imm(R, R, i32),
+    ShrSI64Imm(R, R, i32),
+    ShrUI64Imm(R, R, i32),
     MulI64Imm(R, R, i32),
     CmpI64(Cmp, R, R, R),
     NegI64(R, R),

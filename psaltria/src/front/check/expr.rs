@@ -34,6 +34,14 @@ pub(super) fn call_result(e: &Expr) -> bool {
 impl Checker<'_> {
     /// Array → pointer and function → pointer decay.
     pub(super) fn rvalue(&mut self, e: TExpr) -> TExpr {
+        // A bit-field whose values all fit in `int` is promoted to `int` (C89 3.2.1.1).
+        if let TK::BitField { width, .. } = e.kind
+            && matches!(e.ty, Type::U32 | Type::U64 | Type::I64)
+            && width < 32
+        {
+            let pos = e.pos;
+            return mk(TK::Cast(b(e)), Type::I32, pos);
+        }
         match &e.ty {
             Type::Array(el, _) => {
                 let t = Type::Ptr(el.clone());
@@ -142,7 +150,7 @@ impl Checker<'_> {
         match (&e.kind, &e.ty) {
             (_, Type::Array(..)) => self.err(op_pos, format!("cannot {what} an array")),
             (_, Type::Func(_)) => self.err(op_pos, format!("cannot {what} a function")),
-            (TK::Local(_) | TK::Deref(_), _) => Ok(()),
+            (TK::Local(_) | TK::Deref(_) | TK::BitField { .. }, _) => Ok(()),
             _ => self.err(
                 op_pos,
                 format!("expression is not assignable (cannot {what} an rvalue)"),
@@ -420,7 +428,19 @@ impl Checker<'_> {
                 let off = konst(u64::from(f.offset), Type::I64, pos);
                 let p = self.ptr_add(p, off, 1, pos);
                 let p = self.retype_ptr(p, Type::ptr(f.ty.clone()));
-                mk(TK::Deref(b(p)), f.ty, pos)
+                let unit = mk(TK::Deref(b(p)), f.ty.clone(), pos);
+                match f.bits {
+                    Some((shift, width)) => mk(
+                        TK::BitField {
+                            unit: b(unit),
+                            shift,
+                            width,
+                        },
+                        f.ty,
+                        pos,
+                    ),
+                    None => unit,
+                }
             }
             ExprKind::Cast(t, a) => {
                 let a = self.expr(a)?;
@@ -445,6 +465,9 @@ impl Checker<'_> {
             }
             ExprKind::SizeofExpr(a) => {
                 let a = self.expr(a)?;
+                if let TK::BitField { .. } = a.kind {
+                    return self.err(pos, "invalid application of sizeof to a bit-field");
+                }
                 match a.ty.size(&self.tt) {
                     Some(s) => konst(u64::from(s), Type::U64, pos),
                     None => {
@@ -558,6 +581,7 @@ impl Checker<'_> {
                         let t = Type::ptr(x.ty.clone());
                         Ok(self.addr_of_lvalue(x, t, pos))
                     }
+                    TK::BitField { .. } => self.err(pos, "cannot take the address of a bit-field"),
                     _ => self.err(pos, "cannot take the address of an rvalue"),
                 }
             }

@@ -2,10 +2,12 @@
 //! (with brace elision and string literals for char arrays) into
 //! `(offset, converted scalar)` stores.
 
+use super::expr::{b, konst, mk};
+use super::fold::norm;
 use super::{CResult, Checker};
 use crate::front::ast::{Expr, ExprKind, Init};
 use crate::front::source::Pos;
-use crate::front::typed::{TExpr, TK};
+use crate::front::typed::{TBin, TExpr, TK};
 use crate::front::types::Type;
 use std::rc::Rc;
 
@@ -155,11 +157,34 @@ impl Checker<'_> {
                 } else {
                     &s.fields[..]
                 };
+                // Bit-fields sharing a storage unit become one item: their values masked,
+                // shifted into place and or-ed (a unit holds nothing but bit-fields).
+                let mut unit_at: Option<u32> = None;
                 for f in fields {
                     if *idx >= items.len() {
                         break;
                     }
+                    let start = out.len();
                     self.init_member(&f.ty, off + f.offset, items, idx, out)?;
+                    let Some((shift, width)) = f.bits else {
+                        unit_at = None;
+                        continue;
+                    };
+                    if out.len() != start + 1 {
+                        continue;
+                    }
+                    let Some((o, v)) = out.pop() else {
+                        continue;
+                    };
+                    let placed = bits_into_unit(v, &f.ty, shift, width);
+                    match out.last_mut() {
+                        Some((po, prev)) if unit_at == Some(o) && *po == o => {
+                            let p = std::mem::replace(prev, konst(0, f.ty.clone(), placed.pos));
+                            *prev = or_bits(p, placed);
+                        }
+                        _ => out.push((o, placed)),
+                    }
+                    unit_at = Some(o);
                 }
                 Ok(())
             }
@@ -218,4 +243,48 @@ impl Checker<'_> {
             }
         }
     }
+}
+
+/// `(v & (2^width - 1)) << shift`, in the unit's type (folded when `v` is a constant).
+fn bits_into_unit(v: TExpr, ty: &Type, shift: u8, width: u8) -> TExpr {
+    // A `_Bool` unit is stored as the byte it is.
+    let ty = if *ty == Type::Bool { &Type::U8 } else { ty };
+    let low = if width >= 64 {
+        u64::MAX
+    } else {
+        (1u64 << width) - 1
+    };
+    if let TK::Const(c) = v.kind {
+        return konst(norm(ty, (c & low) << shift), ty.clone(), v.pos);
+    }
+    let v = if v.ty == *ty {
+        v
+    } else {
+        let pos = v.pos;
+        mk(TK::Cast(b(v)), ty.clone(), pos)
+    };
+    let pos = v.pos;
+    let masked = mk(
+        TK::Bin(TBin::And, b(v), b(konst(norm(ty, low), ty.clone(), pos))),
+        ty.clone(),
+        pos,
+    );
+    mk(
+        TK::Bin(
+            TBin::Shl,
+            b(masked),
+            b(konst(u64::from(shift), ty.clone(), pos)),
+        ),
+        ty.clone(),
+        pos,
+    )
+}
+
+/// `a | b` of two placed bit-field values (folded when both are constants).
+fn or_bits(a: TExpr, c: TExpr) -> TExpr {
+    let (ty, pos) = (a.ty.clone(), a.pos);
+    if let (TK::Const(x), TK::Const(y)) = (&a.kind, &c.kind) {
+        return konst(x | y, ty, pos);
+    }
+    mk(TK::Bin(TBin::Or, b(a), b(c)), ty, pos)
 }

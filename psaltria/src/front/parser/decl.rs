@@ -5,7 +5,7 @@
 use super::{PResult, Parser, Sym, is_keyword};
 use crate::front::ast::*;
 use crate::front::source::Pos;
-use crate::front::types::{FuncSig, StructDef, Type};
+use crate::front::types::{FieldDecl, FuncSig, StructDef, Type};
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -252,25 +252,33 @@ impl Parser<'_> {
             return Ok(Type::Struct(id));
         }
         self.i += 1;
-        let mut fields: Vec<(Rc<str>, Type)> = Vec::new();
+        let mut fields: Vec<FieldDecl> = Vec::new();
         while !self.is("}") {
             if self.at_eof() {
                 return self.error(pos, "unterminated struct definition");
             }
             let (base, _) = self.decl_specs(false)?;
             loop {
-                let (name, ty, fpos, _) = self.declarator(base.clone())?;
-                if self.is(":") {
-                    return self.error(self.pos(), "bit-fields are not supported");
-                }
-                match name {
-                    Some(n) => {
-                        if fields.iter().any(|(f, _)| *f == n) {
-                            return self.error(fpos, format!("duplicate member `{n}`"));
-                        }
-                        fields.push((n, ty))
+                let (name, ty, fpos) = if self.is(":") {
+                    (None, base.clone(), self.pos())
+                } else {
+                    let (name, ty, fpos, _) = self.declarator(base.clone())?;
+                    (name, ty, fpos)
+                };
+                let width = if self.eat(":") {
+                    let e = self.cond_expr()?;
+                    let epos = e.pos;
+                    let w = self.const_int(&e)?;
+                    Some(self.bit_field_width(&name, &ty, w, epos))
+                } else {
+                    None
+                };
+                match &name {
+                    Some(n) if fields.iter().any(|f| f.name.as_ref() == Some(n)) => {
+                        return self.error(fpos, format!("duplicate member `{n}`"));
                     }
-                    None => return self.error(fpos, "expected member name"),
+                    None if width.is_none() => return self.error(fpos, "expected member name"),
+                    _ => fields.push(FieldDecl { name, ty, width }),
                 }
                 if !self.eat(",") {
                     break;
@@ -283,6 +291,40 @@ impl Parser<'_> {
             return self.error(pos, m);
         }
         Ok(Type::Struct(id))
+    }
+
+    /// Checks a bit-field's width against its type (an integer type, at most its size in
+    /// bits; zero only without a name). A bad width is reported and parsing goes on with a
+    /// width that is valid.
+    fn bit_field_width(&mut self, name: &Option<Rc<str>>, ty: &Type, w: i64, pos: Pos) -> u32 {
+        let what = name
+            .as_ref()
+            .map(|n| format!("bit-field `{n}`"))
+            .unwrap_or_else(|| "unnamed bit-field".into());
+        let bits = i64::from(ty.size(&self.types).unwrap_or(0)) * 8;
+        let problem = if !ty.is_integer() {
+            Some(format!(
+                "{what} has non-integer type `{}`",
+                ty.name(&self.types)
+            ))
+        } else if w < 0 {
+            Some(format!("{what} has negative width ({w})"))
+        } else if w == 0 && name.is_some() {
+            Some(format!("{what} has zero width"))
+        } else if w > bits {
+            Some(format!(
+                "width of {what} ({w} bits) exceeds the width of its type ({bits} bits)"
+            ))
+        } else {
+            None
+        };
+        match problem {
+            Some(m) => {
+                self.diags.error(pos, m);
+                1
+            }
+            None => w as u32,
+        }
     }
 
     pub(super) fn new_struct(&mut self, tag: Option<Rc<str>>, is_union: bool) -> u32 {
