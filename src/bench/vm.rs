@@ -2,8 +2,10 @@
 //!
 //! The programs live in `bench/vm/` (`<kernel>.c` and `<kernel>.lua`, same algorithm, same printed
 //! checksum, which is verified). Carmina runs in process: compiled once, then `Instance::call` of
-//! `main` is timed in thread CPU time (the clock Lua's `os.clock()` reads). Lua runs as a subprocess that times its kernel with `os.clock()` and prints the
-//! time, so process start-up is excluded. All timings are medians.
+//! `main` is timed in thread CPU time (the clock Lua's `os.clock()` reads). Lua runs as a
+//! subprocess that times its kernel with `os.clock()` and prints the time, so process start-up is
+//! excluded. All timings are medians (7 runs, quick 3, after a warm-up); metered and unmetered
+//! runs are interleaved so that a change in machine load affects both alike.
 //!
 //! Metrics: `<kernel>_carmina_s`, `<kernel>_lua_s`, `<kernel>_ratio` (Carmina / Lua, metering on),
 //! `<kernel>_carmina_unmetered_s`, `<kernel>_metering_overhead` (on / off − 1) and
@@ -110,25 +112,38 @@ impl Clock {
     }
 }
 
-/// Median time of `main` (a fresh instance per run, creation not timed, one warm-up run), its
-/// output and its instruction count.
-fn run_carmina(prog: &Arc<Program>, metered: bool, reps: usize) -> Result<(f64, String, u64)> {
-    let mut out = String::new();
-    let mut instrs = 0;
-    let mut times = Vec::with_capacity(reps + 1);
-    for _ in 0..=reps.max(1) {
-        let mut inst =
-            Instance::new(Arc::clone(prog), limits(metered)).map_err(|e| anyhow::anyhow!("{e}"))?;
-        let clock = Clock::start();
-        inst.call(&mut NoHost, "main", &[])
-            .map_err(|e| anyhow::anyhow!("carmina: {e}"))?;
-        times.push(clock.elapsed_s());
-        out = inst.take_output();
-        instrs = inst.last_call_instructions();
+/// One timed run of `main` in a fresh instance (creation not timed): time, output, instructions.
+fn run_once(prog: &Arc<Program>, metered: bool) -> Result<(f64, String, u64)> {
+    let mut inst =
+        Instance::new(Arc::clone(prog), limits(metered)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let clock = Clock::start();
+    inst.call(&mut NoHost, "main", &[])
+        .map_err(|e| anyhow::anyhow!("carmina: {e}"))?;
+    let t = clock.elapsed_s();
+    Ok((t, inst.take_output(), inst.last_call_instructions()))
+}
+
+/// Median times of `main` metered and unmetered, runs interleaved (on, off, on, off...) after
+/// one warm-up of each, so that drifting machine load hits both alike; the metered output and
+/// instruction count, and the unmetered output.
+#[allow(clippy::type_complexity)]
+fn run_carmina(prog: &Arc<Program>, reps: usize) -> Result<((f64, f64), String, String, u64)> {
+    let (mut on, mut off) = (Vec::new(), Vec::new());
+    let (mut out, mut out_off, mut instrs) = (String::new(), String::new(), 0);
+    for k in 0..=reps.max(1) {
+        let (t_on, o, n) = run_once(prog, true)?;
+        let (t_off, o2, _) = run_once(prog, false)?;
+        if k > 0 {
+            on.push(t_on);
+            off.push(t_off);
+        }
+        (out, out_off, instrs) = (o, o2, n);
     }
-    times.remove(0); // warm-up
-    times.sort_by(f64::total_cmp);
-    Ok((times[times.len() / 2], out, instrs))
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    Ok(((median(&mut on), median(&mut off)), out, out_off, instrs))
 }
 
 /// Median kernel time reported by Lua itself, and its checksum line.
@@ -191,15 +206,14 @@ pub fn run(quick: bool) -> Result<Report> {
         );
     }
     let mut report = Report::new("vm", quick);
-    let reps = if quick { 3 } else { 5 };
+    let reps = if quick { 3 } else { 7 };
     let mut overheads = Vec::new();
     let mut total_instrs = 0u64;
     let mut total_time = 0.0;
     for &(name, c_src, lua_src, full, small) in KERNELS {
         let n = if quick { small } else { full };
         let prog = Arc::new(compile(name, c_src, n)?);
-        let (on, out, instrs) = run_carmina(&prog, true, reps)?;
-        let (off, out_off, _) = run_carmina(&prog, false, reps)?;
+        let ((on, off), out, out_off, instrs) = run_carmina(&prog, reps)?;
         let (lua, lua_sum) = run_lua(name, lua_src, n, reps)?;
         let sum = out.trim();
         if sum != lua_sum || out_off.trim() != sum {
