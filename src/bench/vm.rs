@@ -15,7 +15,6 @@
 
 use std::process::Command;
 use std::sync::Arc;
-use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use psaltria::{CompileOptions, Instance, Limits, NoHost, NoIncludes, Program};
@@ -81,34 +80,19 @@ fn compile(name: &str, src: &str, n: u32) -> Result<Program> {
     psaltria::compile(&format!("bench/vm/{name}.c"), src, &opts).map_err(|e| anyhow::anyhow!("{e}"))
 }
 
-/// CPU time consumed so far by the calling thread, in seconds (Linux `schedstat`), so that
-/// Carmina is timed on the same clock as Lua's `os.clock()` (process CPU time): on a loaded
-/// machine wall-clock time would also count the time the thread spends descheduled.
-fn thread_cpu_s() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: u64 = s.split_whitespace().next()?.parse().ok()?;
-    Some(ns as f64 * 1e-9)
-}
-
-/// Seconds between two readings: thread CPU time where available, else wall-clock time.
-struct Clock {
-    wall: Instant,
-    cpu: Option<f64>,
-}
+/// Thread CPU time (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`, nanosecond resolution), so that
+/// Carmina is timed on the same kind of clock as Lua's `os.clock()` (process CPU time): on a
+/// loaded machine wall-clock time would also count the time the thread spends descheduled.
+/// (`/proc/thread-self/schedstat`, used before, advances in scheduler ticks on some kernels:
+/// 4 ms steps, several per cent of a kernel's time.)
+struct Clock(cpu_time::ThreadTime);
 
 impl Clock {
     fn start() -> Clock {
-        Clock {
-            cpu: thread_cpu_s(),
-            wall: Instant::now(),
-        }
+        Clock(cpu_time::ThreadTime::now())
     }
     fn elapsed_s(&self) -> f64 {
-        let wall = self.wall.elapsed().as_secs_f64();
-        match (self.cpu, thread_cpu_s()) {
-            (Some(a), Some(b)) if b >= a => b - a,
-            _ => wall,
-        }
+        self.0.elapsed().as_secs_f64()
     }
 }
 

@@ -10,6 +10,14 @@ use crate::vm::ir::{Cmp, FPREG, Instr, NOREG, R};
 pub(crate) enum Lv {
     Reg(R),
     Mem(R, i32),
+    /// Element `idx` (an `int` register, checked against `len`) of an array of scalars at
+    /// address operand `base` + `off`: a subscript fused with its bounds check.
+    Idx {
+        base: R,
+        off: i32,
+        idx: R,
+        len: u32,
+    },
     /// Bits `shift..shift + width` of the storage unit at address operand + offset.
     Bits {
         a: R,
@@ -134,6 +142,9 @@ impl FnGen<'_> {
                 None => Lv::Reg(self.local_reg.get(*id as usize).copied().unwrap_or(0)),
             },
             TK::Deref(p) => {
+                if let Some(lv) = self.subscript(p, &lv.ty) {
+                    return lv;
+                }
                 let (a, o) = self.addr(p);
                 Lv::Mem(a, o)
             }
@@ -153,8 +164,56 @@ impl FnGen<'_> {
         }
     }
 
+    /// `base[i]` with `i` an `int` checked against the array length and an element as large as
+    /// the access: the fused form, else `None`.
+    fn subscript(&mut self, p: &TExpr, ty: &Type) -> Option<Lv> {
+        let TK::PtrAdd(base, idx, scale) = &p.kind else {
+            return None;
+        };
+        let TK::Checked(i, len) = &idx.kind else {
+            return None;
+        };
+        let TK::Cast(a) = &i.kind else {
+            return None;
+        };
+        if !matches!(a.ty, Type::I8 | Type::I16 | Type::I32)
+            || i.ty != Type::I64
+            || !ty.is_scalar()
+            || ty.size(self.tt) != Some(*scale)
+        {
+            return None;
+        }
+        let (b, off) = self.addr(base);
+        let ri = self.expr(a, None);
+        // The bounds check traps at the subscript.
+        self.set_pos(idx.pos);
+        Some(Lv::Idx {
+            base: b,
+            off,
+            idx: ri,
+            len: *len,
+        })
+    }
+
     fn read_lv(&mut self, lv: Lv, ty: &Type, dst: Option<R>) -> R {
         match lv {
+            Lv::Idx {
+                base,
+                off,
+                idx,
+                len,
+            } => {
+                let d = dst.unwrap_or_else(|| self.tmp());
+                self.emit(match ty {
+                    Type::Bool | Type::U8 => Instr::LdIdx8U(d, idx, base, len, off),
+                    Type::I8 => Instr::LdIdx8S(d, idx, base, len, off),
+                    Type::I16 => Instr::LdIdx16S(d, idx, base, len, off),
+                    Type::U16 => Instr::LdIdx16U(d, idx, base, len, off),
+                    Type::I32 | Type::U32 | Type::F32 => Instr::LdIdx32(d, idx, base, len, off),
+                    _ => Instr::LdIdx64(d, idx, base, len, off),
+                });
+                d
+            }
             Lv::Reg(r) => mov_into(self, r, dst),
             Lv::Bits {
                 a,
@@ -218,6 +277,19 @@ impl FnGen<'_> {
 
     pub(crate) fn write_lv(&mut self, lv: Lv, ty: &Type, v: R) {
         match lv {
+            Lv::Idx {
+                base,
+                off,
+                idx,
+                len,
+            } => {
+                self.emit(match ty.size(self.tt) {
+                    Some(1) => Instr::StIdx8(v, idx, base, len, off),
+                    Some(2) => Instr::StIdx16(v, idx, base, len, off),
+                    Some(4) => Instr::StIdx32(v, idx, base, len, off),
+                    _ => Instr::StIdx64(v, idx, base, len, off),
+                });
+            }
             Lv::Bits {
                 a,
                 off,
@@ -527,7 +599,7 @@ impl FnGen<'_> {
                         self.expr(rv, Some(r));
                         mov_into(self, r, dst)
                     }
-                    Lv::Mem(..) => {
+                    Lv::Mem(..) | Lv::Idx { .. } => {
                         let v = self.expr(rv, dst);
                         self.write_lv(l, &lv.ty, v);
                         v
@@ -555,7 +627,7 @@ impl FnGen<'_> {
                 let r = self.binop_regs(*op, &fake_a, wide, rhs, into);
                 let out = match l {
                     Lv::Reg(reg) => self.conv(r, opty, &lv.ty, Some(reg)),
-                    Lv::Mem(..) | Lv::Bits { .. } => {
+                    Lv::Mem(..) | Lv::Idx { .. } | Lv::Bits { .. } => {
                         let v = self.conv(r, opty, &lv.ty, None);
                         self.store_lv(l, &lv.ty, v, None)
                     }
@@ -617,7 +689,7 @@ impl FnGen<'_> {
                 }
                 let newv = match l {
                     Lv::Reg(reg) => self.conv(n, &pt, &lv.ty, Some(reg)),
-                    Lv::Mem(..) | Lv::Bits { .. } => {
+                    Lv::Mem(..) | Lv::Idx { .. } | Lv::Bits { .. } => {
                         let v = self.conv(n, &pt, &lv.ty, None);
                         self.store_lv(l, &lv.ty, v, None)
                     }
@@ -645,7 +717,7 @@ impl FnGen<'_> {
                 ) && matches!(a.kind, TK::Local(_) | TK::Deref(_))
                 {
                     let lv = self.lvalue(a);
-                    if let Lv::Mem(..) = lv {
+                    if let Lv::Mem(..) | Lv::Idx { .. } = lv {
                         return self.read_lv(lv, &e.ty, dst);
                     }
                     let r = self.read_lv(lv, &a.ty, None);

@@ -429,6 +429,14 @@ impl<'a> FnGen<'a> {
                 ins.set_target(map[old.min(n)]);
             }
         }
+        // Fused compare-and-branches carry the fuel of both blocks they can enter.
+        for k in 0..out.len() {
+            if let Some(t) = out[k].target() {
+                let taken = fuel.get(t as usize).copied().unwrap_or(0);
+                let fall = fuel.get(k + 1).copied().unwrap_or(0);
+                crate::vm::ir::BranchFuel::embed(&mut out[k], taken, fall);
+            }
+        }
         (out, opos, fuel)
     }
 }

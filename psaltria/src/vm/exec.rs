@@ -9,7 +9,7 @@
 //! function is not tracked: a fault's function is derived from its pc.
 
 use super::intrinsics::{self, IntrCtx};
-use super::ir::{Cmp, FPREG, Instr, R};
+use super::ir::{BranchFuel, Cmp, FPREG, Instr, R};
 use super::memory::Heap;
 use crate::error::TrapKind;
 use crate::front::check::NULL_GUARD;
@@ -281,6 +281,29 @@ impl Machine {
             };
         }
         // Charges the block whose leader is at `pc` (control has just been transferred there).
+        // Charges `$n` for the block control has just entered at `pc`; `u16::MAX` means the
+        // block's cost is in the fuel table.
+        macro_rules! charge_n {
+            ($n:expr) => {
+                if METER {
+                    let n: u16 = $n;
+                    let n = if n == u16::MAX {
+                        u64::from(fuel_at.get(pc).copied().unwrap_or(0))
+                    } else {
+                        u64::from(n)
+                    };
+                    if *fuel < n {
+                        *fuel = 0;
+                        return Err(fault_at(
+                            prog,
+                            TrapKind::InstructionBudget { limit: 0 },
+                            pc as u32,
+                        ));
+                    }
+                    *fuel -= n;
+                }
+            };
+        }
         macro_rules! charge {
             () => {
                 if METER {
@@ -373,6 +396,46 @@ impl Machine {
                 bytes.copy_from_slice(&v[..$n]);
             }};
         }
+        // Subscript: checks the index, yields the effective address.
+        macro_rules! idx_ea {
+            ($i:expr, $b:expr, $len:expr, $off:expr, $n:literal) => {{
+                let i = i64::from(r!($i) as u32 as i32);
+                if i < 0 || i >= i64::from($len) {
+                    fault!(TrapKind::IndexOutOfBounds {
+                        index: i,
+                        len: $len
+                    });
+                }
+                ea!($b, $off).wrapping_add((i as u64).wrapping_mul($n))
+            }};
+        }
+        macro_rules! load_idx {
+            ($d:expr, $i:expr, $b:expr, $len:expr, $off:expr, $n:literal, $conv:expr) => {{
+                let i = at!(idx_ea!($i, $b, $len, $off, $n), $n);
+                let Some(bytes) = mem.get(i..i + $n) else {
+                    fault!(TrapKind::OutOfBounds {
+                        address: i as i64,
+                        size: $n
+                    })
+                };
+                let mut buf = [0u8; $n];
+                buf.copy_from_slice(bytes);
+                r!($d) = $conv(buf);
+            }};
+        }
+        macro_rules! store_idx {
+            ($v:expr, $i:expr, $b:expr, $len:expr, $off:expr, $n:literal) => {{
+                let i = at!(idx_ea!($i, $b, $len, $off, $n), $n);
+                let v = r!($v).to_le_bytes();
+                let Some(bytes) = mem.get_mut(i..i + $n) else {
+                    fault!(TrapKind::OutOfBounds {
+                        address: i as i64,
+                        size: $n
+                    })
+                };
+                bytes.copy_from_slice(&v[..$n]);
+            }};
+        }
         macro_rules! bin32 {
             ($d:expr, $a:expr, $b:expr, $f:expr) => {{
                 let x = r!($a) as u32;
@@ -403,13 +466,17 @@ impl Machine {
                 r!($d) = $f(x);
             }};
         }
-        // Conditional branch: taken or not, the block control lands in is charged.
-        macro_rules! br {
-            ($cond:expr, $t:expr) => {{
+        // Fused compare-and-branch: the block control lands in is charged from the fuel the
+        // instruction carries.
+        macro_rules! brf {
+            ($cond:expr, $t:expr, $f:expr) => {{
+                let f: BranchFuel = $f;
                 if $cond {
                     pc = $t as usize;
+                    charge_n!(f.taken);
+                } else {
+                    charge_n!(f.fall);
                 }
-                charge!();
             }};
         }
         charge!();
@@ -637,6 +704,30 @@ impl Machine {
                 Instr::Store16(v, a, o) => store!(v, a, o, 2),
                 Instr::Store32(v, a, o) => store!(v, a, o, 4),
                 Instr::Store64(v, a, o) => store!(v, a, o, 8),
+                Instr::LdIdx8S(d, i, b, n, o) => {
+                    load_idx!(d, i, b, n, o, 1, |x: [u8; 1]| w32(x[0] as i8 as i32 as u32))
+                }
+                Instr::LdIdx8U(d, i, b, n, o) => {
+                    load_idx!(d, i, b, n, o, 1, |x: [u8; 1]| u64::from(x[0]))
+                }
+                Instr::LdIdx16S(d, i, b, n, o) => load_idx!(d, i, b, n, o, 2, |x: [u8; 2]| w32(
+                    i16::from_le_bytes(x) as i32 as u32
+                )),
+                Instr::LdIdx16U(d, i, b, n, o) => {
+                    load_idx!(d, i, b, n, o, 2, |x: [u8; 2]| u64::from(
+                        u16::from_le_bytes(x)
+                    ))
+                }
+                Instr::LdIdx32(d, i, b, n, o) => {
+                    load_idx!(d, i, b, n, o, 4, |x: [u8; 4]| u64::from(
+                        u32::from_le_bytes(x)
+                    ))
+                }
+                Instr::LdIdx64(d, i, b, n, o) => load_idx!(d, i, b, n, o, 8, u64::from_le_bytes),
+                Instr::StIdx8(v, i, b, n, o) => store_idx!(v, i, b, n, o, 1),
+                Instr::StIdx16(v, i, b, n, o) => store_idx!(v, i, b, n, o, 2),
+                Instr::StIdx32(v, i, b, n, o) => store_idx!(v, i, b, n, o, 4),
+                Instr::StIdx64(v, i, b, n, o) => store_idx!(v, i, b, n, o, 8),
                 Instr::LocalAddr(d, o) => r!(d) = u64::from(fp) + u64::from(o),
                 Instr::MemZero(a, n) => {
                     let e = r!(a);
@@ -688,30 +779,22 @@ impl Machine {
                     }
                     charge!();
                 }
-                Instr::BrCmpI32(c, a, b, t) => {
-                    if cmp_i32(c, r!(a), r!(b)) {
-                        pc = t as usize;
-                    }
-                    charge!();
+                Instr::BrCmpI32(c, a, b, t, f) => brf!(cmp_i32(c, r!(a), r!(b)), t, f),
+                Instr::BrCmpI32Imm(c, a, k, t, f) => {
+                    brf!(cmp_i32(c, r!(a), w32(k as u32)), t, f)
                 }
-                Instr::BrCmpI32Imm(c, a, k, t) => {
-                    if cmp_i32(c, r!(a), w32(k as u32)) {
-                        pc = t as usize;
-                    }
-                    charge!();
-                }
-                Instr::BrEqI32(a, b, t) => br!(r!(a) as u32 == r!(b) as u32, t),
-                Instr::BrNeI32(a, b, t) => br!(r!(a) as u32 != r!(b) as u32, t),
-                Instr::BrLtSI32(a, b, t) => br!((r!(a) as i32) < (r!(b) as i32), t),
-                Instr::BrLeSI32(a, b, t) => br!((r!(a) as i32) <= (r!(b) as i32), t),
-                Instr::BrGtSI32(a, b, t) => br!((r!(a) as i32) > (r!(b) as i32), t),
-                Instr::BrGeSI32(a, b, t) => br!((r!(a) as i32) >= (r!(b) as i32), t),
-                Instr::BrEqI32Imm(a, k, t) => br!(r!(a) as i32 == k, t),
-                Instr::BrNeI32Imm(a, k, t) => br!(r!(a) as i32 != k, t),
-                Instr::BrLtSI32Imm(a, k, t) => br!((r!(a) as i32) < k, t),
-                Instr::BrLeSI32Imm(a, k, t) => br!((r!(a) as i32) <= k, t),
-                Instr::BrGtSI32Imm(a, k, t) => br!((r!(a) as i32) > k, t),
-                Instr::BrGeSI32Imm(a, k, t) => br!((r!(a) as i32) >= k, t),
+                Instr::BrEqI32(a, b, t, f) => brf!(r!(a) as u32 == r!(b) as u32, t, f),
+                Instr::BrNeI32(a, b, t, f) => brf!(r!(a) as u32 != r!(b) as u32, t, f),
+                Instr::BrLtSI32(a, b, t, f) => brf!((r!(a) as i32) < (r!(b) as i32), t, f),
+                Instr::BrLeSI32(a, b, t, f) => brf!((r!(a) as i32) <= (r!(b) as i32), t, f),
+                Instr::BrGtSI32(a, b, t, f) => brf!((r!(a) as i32) > (r!(b) as i32), t, f),
+                Instr::BrGeSI32(a, b, t, f) => brf!((r!(a) as i32) >= (r!(b) as i32), t, f),
+                Instr::BrEqI32Imm(a, k, t, f) => brf!(r!(a) as i32 == k, t, f),
+                Instr::BrNeI32Imm(a, k, t, f) => brf!(r!(a) as i32 != k, t, f),
+                Instr::BrLtSI32Imm(a, k, t, f) => brf!((r!(a) as i32) < k, t, f),
+                Instr::BrLeSI32Imm(a, k, t, f) => brf!((r!(a) as i32) <= k, t, f),
+                Instr::BrGtSI32Imm(a, k, t, f) => brf!((r!(a) as i32) > k, t, f),
+                Instr::BrGeSI32Imm(a, k, t, f) => brf!((r!(a) as i32) >= k, t, f),
                 Instr::Call(_, b) | Instr::CallInd(_, b) => {
                     let target = if let Instr::CallInd(f, _) = *ins {
                         let v = r!(f);

@@ -46,6 +46,54 @@ impl Cmp {
     }
 }
 
+/// The fuel of the two blocks a conditional branch can enter: `taken` (its target) and `fall`
+/// (the next instruction). [`BranchFuel::TABLE`] (either half `u16::MAX`) means: look the cost up
+/// in the program's fuel table (blocks of 65 535 instructions or more).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BranchFuel {
+    pub taken: u16,
+    pub fall: u16,
+}
+
+impl BranchFuel {
+    /// Both costs come from the fuel table.
+    pub const TABLE: BranchFuel = BranchFuel {
+        taken: u16::MAX,
+        fall: u16::MAX,
+    };
+
+    /// Embeds the two costs where they fit.
+    pub fn new(taken: u32, fall: u32) -> BranchFuel {
+        let fit = |n: u32| u16::try_from(n).unwrap_or(u16::MAX);
+        BranchFuel {
+            taken: fit(taken),
+            fall: fit(fall),
+        }
+    }
+
+    /// Sets the costs of a fused compare-and-branch instruction; other instructions are left.
+    pub fn embed(ins: &mut Instr, taken: u32, fall: u32) {
+        let f = BranchFuel::new(taken, fall);
+        match ins {
+            Instr::BrCmpI32(_, _, _, _, x)
+            | Instr::BrCmpI32Imm(_, _, _, _, x)
+            | Instr::BrEqI32(_, _, _, x)
+            | Instr::BrNeI32(_, _, _, x)
+            | Instr::BrLtSI32(_, _, _, x)
+            | Instr::BrLeSI32(_, _, _, x)
+            | Instr::BrGtSI32(_, _, _, x)
+            | Instr::BrGeSI32(_, _, _, x)
+            | Instr::BrEqI32Imm(_, _, _, x)
+            | Instr::BrNeI32Imm(_, _, _, x)
+            | Instr::BrLtSI32Imm(_, _, _, x)
+            | Instr::BrLeSI32Imm(_, _, _, x)
+            | Instr::BrGtSI32Imm(_, _, _, x)
+            | Instr::BrGeSI32Imm(_, _, _, x) => *x = f,
+            _ => {}
+        }
+    }
+}
+
 /// One IR instruction. Operand order: destination first.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[allow(missing_docs)]
@@ -171,6 +219,20 @@ pub enum Instr {
     Store16(R, R, i32),
     Store32(R, R, i32),
     Store64(R, R, i32),
+    /// Bounds-checked indexed access to an array of scalars (a subscript fused with its check):
+    /// dst/value, index register (an `int`, sign-extended), base (register or NOREG/FPREG),
+    /// length, offset; address = base + offset + index × access size; trap unless
+    /// 0 <= index < length.
+    LdIdx8S(R, R, R, u32, i32),
+    LdIdx8U(R, R, R, u32, i32),
+    LdIdx16S(R, R, R, u32, i32),
+    LdIdx16U(R, R, R, u32, i32),
+    LdIdx32(R, R, R, u32, i32),
+    LdIdx64(R, R, R, u32, i32),
+    StIdx8(R, R, R, u32, i32),
+    StIdx16(R, R, R, u32, i32),
+    StIdx32(R, R, R, u32, i32),
+    StIdx64(R, R, R, u32, i32),
     /// dst = frame pointer + offset
     LocalAddr(R, u32),
     MemZero(R, u32),
@@ -183,22 +245,24 @@ pub enum Instr {
     Jmp(u32),
     BrIf(R, u32),
     BrIfNot(R, u32),
-    BrCmpI32(Cmp, R, R, u32),
-    BrCmpI32Imm(Cmp, R, i32, u32),
+    /// Fused compare-and-branch forms carry the fuel of the two blocks they can enter (a
+    /// [`BranchFuel`]), so metering them reads no table.
+    BrCmpI32(Cmp, R, R, u32, BranchFuel),
+    BrCmpI32Imm(Cmp, R, i32, u32, BranchFuel),
     /// Condition-specialised forms of `BrCmpI32` / `BrCmpI32Imm` (one dispatch, no second
     /// jump on the condition); built by [`Instr::br_cmp_i32`] / [`Instr::br_cmp_i32_imm`].
-    BrEqI32(R, R, u32),
-    BrNeI32(R, R, u32),
-    BrLtSI32(R, R, u32),
-    BrLeSI32(R, R, u32),
-    BrGtSI32(R, R, u32),
-    BrGeSI32(R, R, u32),
-    BrEqI32Imm(R, i32, u32),
-    BrNeI32Imm(R, i32, u32),
-    BrLtSI32Imm(R, i32, u32),
-    BrLeSI32Imm(R, i32, u32),
-    BrGtSI32Imm(R, i32, u32),
-    BrGeSI32Imm(R, i32, u32),
+    BrEqI32(R, R, u32, BranchFuel),
+    BrNeI32(R, R, u32, BranchFuel),
+    BrLtSI32(R, R, u32, BranchFuel),
+    BrLeSI32(R, R, u32, BranchFuel),
+    BrGtSI32(R, R, u32, BranchFuel),
+    BrGeSI32(R, R, u32, BranchFuel),
+    BrEqI32Imm(R, i32, u32, BranchFuel),
+    BrNeI32Imm(R, i32, u32, BranchFuel),
+    BrLtSI32Imm(R, i32, u32, BranchFuel),
+    BrLeSI32Imm(R, i32, u32, BranchFuel),
+    BrGtSI32Imm(R, i32, u32, BranchFuel),
+    BrGeSI32Imm(R, i32, u32, BranchFuel),
     /// Call function, arguments in `base..`; result lands in `base`.
     Call(u32, R),
     CallImport(u32, R),
@@ -216,20 +280,20 @@ macro_rules! branch_targets {
             Instr::Jmp($t)
             | Instr::BrIf(_, $t)
             | Instr::BrIfNot(_, $t)
-            | Instr::BrCmpI32(_, _, _, $t)
-            | Instr::BrCmpI32Imm(_, _, _, $t)
-            | Instr::BrEqI32(_, _, $t)
-            | Instr::BrNeI32(_, _, $t)
-            | Instr::BrLtSI32(_, _, $t)
-            | Instr::BrLeSI32(_, _, $t)
-            | Instr::BrGtSI32(_, _, $t)
-            | Instr::BrGeSI32(_, _, $t)
-            | Instr::BrEqI32Imm(_, _, $t)
-            | Instr::BrNeI32Imm(_, _, $t)
-            | Instr::BrLtSI32Imm(_, _, $t)
-            | Instr::BrLeSI32Imm(_, _, $t)
-            | Instr::BrGtSI32Imm(_, _, $t)
-            | Instr::BrGeSI32Imm(_, _, $t) => $e,
+            | Instr::BrCmpI32(_, _, _, $t, _)
+            | Instr::BrCmpI32Imm(_, _, _, $t, _)
+            | Instr::BrEqI32(_, _, $t, _)
+            | Instr::BrNeI32(_, _, $t, _)
+            | Instr::BrLtSI32(_, _, $t, _)
+            | Instr::BrLeSI32(_, _, $t, _)
+            | Instr::BrGtSI32(_, _, $t, _)
+            | Instr::BrGeSI32(_, _, $t, _)
+            | Instr::BrEqI32Imm(_, _, $t, _)
+            | Instr::BrNeI32Imm(_, _, $t, _)
+            | Instr::BrLtSI32Imm(_, _, $t, _)
+            | Instr::BrLeSI32Imm(_, _, $t, _)
+            | Instr::BrGtSI32Imm(_, _, $t, _)
+            | Instr::BrGeSI32Imm(_, _, $t, _) => $e,
             _ => $other,
         }
     };
@@ -239,25 +303,25 @@ impl Instr {
     /// Branch to `t` if `cmp(a, b)` (specialised form where there is one).
     pub fn br_cmp_i32(c: Cmp, a: R, b: R, t: u32) -> Instr {
         match c {
-            Cmp::Eq => Instr::BrEqI32(a, b, t),
-            Cmp::Ne => Instr::BrNeI32(a, b, t),
-            Cmp::LtS => Instr::BrLtSI32(a, b, t),
-            Cmp::LeS => Instr::BrLeSI32(a, b, t),
-            Cmp::GtS => Instr::BrGtSI32(a, b, t),
-            Cmp::GeS => Instr::BrGeSI32(a, b, t),
-            _ => Instr::BrCmpI32(c, a, b, t),
+            Cmp::Eq => Instr::BrEqI32(a, b, t, BranchFuel::TABLE),
+            Cmp::Ne => Instr::BrNeI32(a, b, t, BranchFuel::TABLE),
+            Cmp::LtS => Instr::BrLtSI32(a, b, t, BranchFuel::TABLE),
+            Cmp::LeS => Instr::BrLeSI32(a, b, t, BranchFuel::TABLE),
+            Cmp::GtS => Instr::BrGtSI32(a, b, t, BranchFuel::TABLE),
+            Cmp::GeS => Instr::BrGeSI32(a, b, t, BranchFuel::TABLE),
+            _ => Instr::BrCmpI32(c, a, b, t, BranchFuel::TABLE),
         }
     }
     /// Branch to `t` if `cmp(a, k)` (specialised form where there is one).
     pub fn br_cmp_i32_imm(c: Cmp, a: R, k: i32, t: u32) -> Instr {
         match c {
-            Cmp::Eq => Instr::BrEqI32Imm(a, k, t),
-            Cmp::Ne => Instr::BrNeI32Imm(a, k, t),
-            Cmp::LtS => Instr::BrLtSI32Imm(a, k, t),
-            Cmp::LeS => Instr::BrLeSI32Imm(a, k, t),
-            Cmp::GtS => Instr::BrGtSI32Imm(a, k, t),
-            Cmp::GeS => Instr::BrGeSI32Imm(a, k, t),
-            _ => Instr::BrCmpI32Imm(c, a, k, t),
+            Cmp::Eq => Instr::BrEqI32Imm(a, k, t, BranchFuel::TABLE),
+            Cmp::Ne => Instr::BrNeI32Imm(a, k, t, BranchFuel::TABLE),
+            Cmp::LtS => Instr::BrLtSI32Imm(a, k, t, BranchFuel::TABLE),
+            Cmp::LeS => Instr::BrLeSI32Imm(a, k, t, BranchFuel::TABLE),
+            Cmp::GtS => Instr::BrGtSI32Imm(a, k, t, BranchFuel::TABLE),
+            Cmp::GeS => Instr::BrGeSI32Imm(a, k, t, BranchFuel::TABLE),
+            _ => Instr::BrCmpI32Imm(c, a, k, t, BranchFuel::TABLE),
         }
     }
     /// Jump target, if this is a branch.
