@@ -430,11 +430,11 @@ impl<'a> FnGen<'a> {
             }
         }
         // Fused compare-and-branches carry the fuel of both blocks they can enter.
-        for k in 0..out.len() {
-            if let Some(t) = out[k].target() {
+        for (k, ins) in out.iter_mut().enumerate() {
+            if let Some(t) = ins.target() {
                 let taken = fuel.get(t as usize).copied().unwrap_or(0);
                 let fall = fuel.get(k + 1).copied().unwrap_or(0);
-                crate::vm::ir::BranchFuel::embed(&mut out[k], taken, fall);
+                crate::vm::ir::BranchFuel::embed(ins, taken, fall);
             }
         }
         (out, opos, fuel)
