@@ -25,8 +25,10 @@ struct Material {
     diffuse: vec4<f32>,
     // rgb: specular colour, w: shininess.
     specular: vec4<f32>,
+    // rgb: emissive colour, w: alpha cutoff (when flags.z is set).
     emissive: vec4<f32>,
-    // x: apply mode (0 Replace, 1 Modulate, 2 Hard Add, 3 Soft Add, 4 Decal), y: has texture.
+    // x: apply mode (0 Replace, 1 Modulate, 2 Hard Add, 3 Soft Add, 4 Decal), y: has texture,
+    // z: alpha-masked (glTF MASK: fragments with alpha below emissive.w are discarded).
     flags: vec4<u32>,
 };
 
@@ -124,6 +126,9 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     var c = ill;
     if material.flags.y != 0u {
         c = apply_texture(material.flags.x, t, ill);
+    }
+    if material.flags.z != 0u && c.a < material.emissive.w {
+        discard;
     }
     // The target is Rgba8UnormSrgb: the hardware encodes linear -> sRGB on store. Every surface is
     // drawn opaque (no blending yet), so the frame's alpha is 1: texture and material alpha only act

@@ -1,10 +1,12 @@
 //! `ultraport`: the command line of the Ultraport runtime.
 //!
 //! `ultraport play CHANNEL --frames N --out DIR` plays a numbered channel headless and writes one PNG per
-//! frame. Errors are printed as a chain of causes, with a non-zero exit status, never as a panic.
+//! frame; `ultraport import MODEL.gltf` turns a glTF model into tabulae that `play --tabula` plays.
+//! Errors are printed as a chain of causes, with a non-zero exit status, never as a panic.
 
 mod bench;
 mod carmina;
+mod import_cmd;
 mod legion_cmd;
 mod play;
 mod replay;
@@ -41,6 +43,8 @@ enum Command {
     Legion(legion_cmd::LegionArgs),
     /// Lists, shows, verifies and garbage-collects the local Tabularium store.
     Tabularium(tabularium_cmd::TabulariumArgs),
+    /// Imports a glTF 2.0 model (.gltf or .glb) into the local Tabularium store as tabulae.
+    Import(import_cmd::ImportArgs),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +57,7 @@ fn main() -> ExitCode {
         Command::Carmina(args) => carmina::carmina(&args),
         Command::Legion(args) => legion_cmd::legion(&args).map(|()| ExitCode::SUCCESS),
         Command::Tabularium(args) => tabularium_cmd::tabularium(&args).map(|()| ExitCode::SUCCESS),
+        Command::Import(args) => import_cmd::import(&args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,

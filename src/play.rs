@@ -1,19 +1,36 @@
 //! Scripted channel playback: the Nucleus runs the channel's tabulae tick by tick, their scene-graph
 //! messages go through Ermes to the Specus scene graph, and each frame is rendered off-screen to a PNG.
 //! `--record` also writes the session to an Ermes log for `ultraport replay`.
+//!
+//! `--tabula legion/name [--db PATH]` plays a tabula from the local store instead of a channel: the
+//! tabula and everything it references are loaded (`Store::tabularium_for`) and it is started as the
+//! root cellula, at 640x480 and 2 frames per second of simulation time unless told otherwise. An
+//! imported model plays through its view tabula (`<legion>/View`). Such sessions are not recorded yet
+//! (replay re-creates a session from a channel folder).
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
+use ermes::SessionMark;
 use nucleus::Channel;
+use tabularium::Store;
 
-use crate::session::{self, Output, Recorder};
+use crate::session::{self, Output, Recorder, Session};
+
+/// Simulation time per played frame of a tabula from the store (as channel 1's).
+const TABULA_FPS: f64 = 2.0;
 
 #[derive(Debug, clap::Args)]
 pub struct PlayArgs {
     /// The channel folder (holding channel.toml), e.g. channels/001-boxes.
-    #[arg(value_parser = crate::existing_dir)]
-    pub channel: PathBuf,
+    #[arg(value_parser = crate::existing_dir, required_unless_present = "tabula", conflicts_with = "tabula")]
+    pub channel: Option<PathBuf>,
+    /// Play this tabula (`legion/name`) from the store instead of a channel.
+    #[arg(long, conflicts_with = "record")]
+    pub tabula: Option<String>,
+    /// The store file for --tabula (default: $XDG_DATA_HOME/ultraport/tabularium.redb).
+    #[arg(long, requires = "tabula")]
+    pub db: Option<PathBuf>,
     /// How many frames to play.
     #[arg(long, default_value_t = 3)]
     pub frames: u64,
@@ -37,20 +54,20 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             "nothing to do: give --out DIR to write frames, --record FILE to record, or both"
         );
     }
+    if let Some(tabula) = &args.tabula {
+        return play_tabula(args, tabula);
+    }
+    let Some(channel_dir) = &args.channel else {
+        bail!("give a channel folder or --tabula legion/name");
+    };
     // Load first, so a bad channel fails before any GPU or file work.
-    let channel = Channel::load(&args.channel)?;
+    let channel = Channel::load(channel_dir)?;
     let config = channel.config.clone();
     let (width, height) = (
         args.width.unwrap_or(config.width),
         args.height.unwrap_or(config.height),
     );
-    let mut output = match &args.out {
-        Some(dir) => {
-            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-            Some(Output::new(width, height)?)
-        }
-        None => None,
-    };
+    let mut output = frame_writer(args, width, height)?;
     let mut recorder = args.record.as_deref().map(Recorder::create).transpose()?;
     let mut record = |e| match recorder.as_mut() {
         Some(r) => r.write(&e),
@@ -66,7 +83,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         Ok(())
     };
     session::play_session(
-        &args.channel,
+        channel_dir,
         channel,
         args.frames,
         (args.width, args.height),
@@ -76,5 +93,69 @@ pub fn play(args: &PlayArgs) -> Result<()> {
     if let Some(r) = recorder {
         r.finish()?;
     }
+    Ok(())
+}
+
+/// Renders the frames of `args` to `--out` as they are played.
+fn frame_writer(args: &PlayArgs, width: u32, height: u32) -> Result<Option<Output>> {
+    match &args.out {
+        Some(dir) => {
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+            Ok(Some(Output::new(width, height)?))
+        }
+        None => Ok(None),
+    }
+}
+
+/// `play --tabula legion/name`: a tabula and its references from the store.
+fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
+    let path = crate::legion_cmd::db_path(args.db.as_ref())?;
+    if !path.exists() {
+        bail!(
+            "no tabularium store at {} (import a model or build a legion first, or pass --db)",
+            path.display()
+        );
+    }
+    let (legion, name) = qualified
+        .split_once('/')
+        .with_context(|| format!("--tabula {qualified}: give it as legion/name"))?;
+    let serial = tabularium::legion::serial_for(legion, name);
+    // Load everything before any GPU work, from a read-only open that never writes the file.
+    let (store, _repaired) = Store::open_read_only_repairing(&path)?;
+    match store.get(serial, tabularium::Version::Latest)? {
+        Some(r) if r.legion == legion && r.name == name => {}
+        _ => bail!("no tabula `{qualified}` in {}", path.display()),
+    }
+    let tabularium = store
+        .tabularium_for(serial)
+        .with_context(|| format!("loading {qualified} from {}", path.display()))?;
+    drop(store);
+    let (width, height) = (args.width.unwrap_or(640), args.height.unwrap_or(480));
+    let mut output = frame_writer(args, width, height)?;
+    let (session, startup) = Session::start_tabula(tabularium, serial, qualified, TABULA_FPS)?;
+    let start = SessionMark::Start {
+        channel: format!("tabularium:{}", path.display()),
+        root: qualified.to_string(),
+        width,
+        height,
+        fps: TABULA_FPS,
+    };
+    let mut on_frame = |frame, scene: &specus::SceneGraph| -> Result<()> {
+        if let (Some(out), Some(dir)) = (output.as_mut(), &args.out) {
+            let image = out
+                .render(scene)
+                .with_context(|| format!("rendering frame {frame}"))?;
+            println!("{}", session::write_frame(dir, frame, &image)?.display());
+        }
+        Ok(())
+    };
+    session::play_started(
+        session,
+        startup,
+        start,
+        args.frames,
+        &mut |_| Ok(()),
+        &mut on_frame,
+    )?;
     Ok(())
 }

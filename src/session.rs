@@ -119,6 +119,27 @@ impl Session {
         Ok((session, config, produced))
     }
 
+    /// Starts tabula `root` of `tabularium` (e.g. loaded from the store) as the root cellula; `what`
+    /// names it in errors.
+    pub fn start_tabula(
+        tabularium: tabularium::Tabularium,
+        root: tabularium::Serial,
+        what: &str,
+        fps: f64,
+    ) -> Result<(Session, Vec<Envelope>)> {
+        let mut nucleus = Nucleus::new(tabularium, NucleusLimits::default());
+        nucleus
+            .start(root)
+            .with_context(|| format!("starting tabula {what}"))?;
+        let produced = nucleus.drain_specus();
+        let session = Session {
+            nucleus,
+            scene: SceneGraph::new(),
+            fps,
+        };
+        Ok((session, produced))
+    }
+
     pub fn tick_for(&self, frame: u64) -> Tick {
         Tick {
             frame,
@@ -165,7 +186,28 @@ pub fn play_session(
     record: &mut dyn FnMut(Envelope) -> Result<()>,
     on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
 ) -> Result<u64> {
-    let (mut session, config, startup) = Session::start(channel)?;
+    let (session, config, startup) = Session::start(channel)?;
+    let start = SessionMark::Start {
+        channel: channel_dir.display().to_string(),
+        root: config.root.clone(),
+        width: size.0.unwrap_or(config.width),
+        height: size.1.unwrap_or(config.height),
+        fps: config.fps,
+    };
+    play_started(session, startup, start, frames, record, on_frame)
+}
+
+/// Plays `frames` frames of a started session: `start` (a `SessionMark::Start`) and the start-up
+/// messages, then each frame's tick and messages, then the end mark, all to `record`. Returns the
+/// final scene-graph hash.
+pub fn play_started(
+    mut session: Session,
+    startup: Vec<Envelope>,
+    start: SessionMark,
+    frames: u64,
+    record: &mut dyn FnMut(Envelope) -> Result<()>,
+    on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
+) -> Result<u64> {
     let mut seq = 0u64;
     let mut emit = |from, to, body| {
         let e = Envelope {
@@ -177,17 +219,7 @@ pub fn play_session(
         seq += 1;
         record(e)
     };
-    emit(
-        NUCLEUS,
-        NUCLEUS,
-        Message::Session(Box::new(SessionMark::Start {
-            channel: channel_dir.display().to_string(),
-            root: config.root.clone(),
-            width: size.0.unwrap_or(config.width),
-            height: size.1.unwrap_or(config.height),
-            fps: config.fps,
-        })),
-    )?;
+    emit(NUCLEUS, NUCLEUS, Message::Session(Box::new(start)))?;
     for m in sg_messages(&startup) {
         emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
     }

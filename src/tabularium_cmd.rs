@@ -1,8 +1,13 @@
-//! `ultraport tabularium ls | show SERIAL | verify | gc [--db PATH]`: the local store of tabula records.
+//! `ultraport tabularium ls | show SERIAL | verify | gc | serve | fetch [--db PATH]`: the local store of
+//! tabula records, and the Primum Tabularium.
 //!
 //! SERIAL is a number (`123` or `#123`) or a qualified name `legion/name`. `verify` exits non-zero when
 //! it finds any problem, after listing them all. `gc` removes versions that are no longer live (the
-//! rule is in `tabularium::store`).
+//! rule is in `tabularium::store`). `serve` serves the store over HTTP; `fetch SERIAL[@VERSION] --remote
+//! URL` and `show SERIAL --remote URL` fetch a tabula and what it references when they are missing
+//! (`remote.rs`).
+
+mod remote;
 
 use std::path::PathBuf;
 
@@ -31,11 +36,18 @@ enum TabulariumCommand {
         /// A version (default: the latest).
         #[arg(long)]
         version: Option<u64>,
+        /// A Primum Tabularium to fetch the tabula (and what it references) from when missing.
+        #[arg(long, value_name = "URL")]
+        remote: Option<String>,
     },
     /// Checks every record's checksum and that every reference resolves.
     Verify,
     /// Removes versions that are neither latest nor pinned by a live version.
     Gc,
+    /// Serves the store over HTTP as a Primum Tabularium, until stopped.
+    Serve(remote::ServeArgs),
+    /// Fetches a tabula and everything it references from a Primum Tabularium into the store.
+    Fetch(remote::FetchArgs),
 }
 
 fn parse_serial(store: &Store, s: &str) -> Result<Serial> {
@@ -63,17 +75,35 @@ fn value(v: &ParamValue) -> String {
 
 pub fn tabularium(args: &TabulariumArgs) -> Result<()> {
     let path = db_path(args.db.as_ref())?;
-    if !path.exists() {
+    // Fetching creates the store; every other command needs one.
+    let fetches = matches!(
+        args.command,
+        TabulariumCommand::Fetch(_)
+            | TabulariumCommand::Show {
+                remote: Some(_),
+                ..
+            }
+    );
+    if !path.exists() && !fetches {
         bail!(
             "no tabularium store at {} (build a legion first, or pass --db)",
             path.display()
         );
     }
-    // Only gc writes; every other command opens the file read-only and never changes it.
-    let store = if matches!(args.command, TabulariumCommand::Gc) {
+    // Only gc and fetching write; every other command opens the file read-only and never changes it
+    // (except to repair a store a crash left unclean, which only rolls back what was never committed).
+    let store = if fetches || matches!(args.command, TabulariumCommand::Gc) {
         Store::open(&path)?
     } else {
-        Store::open_read_only(&path)?
+        // A store a crash left unclean is repaired to its last commit first (said on stderr).
+        let (store, repaired) = Store::open_read_only_repairing(&path)?;
+        if repaired {
+            eprintln!(
+                "note: {} was not closed cleanly; repaired to its last committed transaction",
+                path.display()
+            );
+        }
+        store
     };
     match &args.command {
         TabulariumCommand::Ls => {
@@ -90,9 +120,16 @@ pub fn tabularium(args: &TabulariumArgs) -> Result<()> {
             }
             println!("{} tabulae in {}", list.len(), path.display());
         }
-        TabulariumCommand::Show { serial, version } => {
+        TabulariumCommand::Show {
+            serial,
+            version,
+            remote,
+        } => {
             let serial = parse_serial(&store, serial)?;
             let want = version.map_or(Version::Latest, Version::Exact);
+            if let Some(url) = remote {
+                remote::ensure(&store, url, serial, want, None)?;
+            }
             let Some(r) = store.get(serial, want)? else {
                 bail!("tabula {serial} ({want}) is not in {}", path.display());
             };
@@ -165,6 +202,8 @@ pub fn tabularium(args: &TabulariumArgs) -> Result<()> {
                 bail!("{} problem(s) in {}", report.problems.len(), path.display());
             }
         }
+        TabulariumCommand::Serve(serve) => remote::serve(store, &path, serve)?,
+        TabulariumCommand::Fetch(fetch) => remote::fetch(&store, fetch)?,
         TabulariumCommand::Gc => {
             let report = store.gc()?;
             for (s, v) in &report.removed {

@@ -154,3 +154,181 @@ fn a_legion_that_does_not_compile_stores_nothing() {
     let ls = run_ok(&["tabularium", "ls", "--db", &db], &[]);
     assert!(ls.contains("0 tabulae"), "{ls}");
 }
+
+/// `ultraport tabularium serve` on a free port (`--addr 127.0.0.1:0`, the URL read from its first
+/// line), killed when dropped.
+struct Served {
+    child: std::process::Child,
+    url: String,
+    // Kept open: the server's stdout must not become a broken pipe.
+    _stdout: std::io::BufReader<std::process::ChildStdout>,
+}
+
+impl Drop for Served {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn serve(db: &str) -> Served {
+    use std::io::BufRead;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_ultraport"))
+        .current_dir(root())
+        .args(["tabularium", "serve", "--db", db, "--addr", "127.0.0.1:0"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn ultraport tabularium serve");
+    let mut stdout = std::io::BufReader::new(child.stdout.take().expect("stdout"));
+    let mut line = String::new();
+    stdout.read_line(&mut line).expect("read the first line");
+    let url = line
+        .trim()
+        .strip_prefix("listening on ")
+        .unwrap_or_else(|| panic!("serve printed {line:?}"))
+        .to_string();
+    let served = Served {
+        child,
+        url,
+        _stdout: stdout,
+    };
+    // Wait until it accepts (bounded).
+    let addr = served.url.trim_start_matches("http://").to_string();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+    while std::net::TcpStream::connect(&addr).is_err() {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "{addr} never accepted"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    served
+}
+
+#[test]
+fn serve_and_fetch_a_legion_closure_then_work_offline() {
+    let dir = scratch("tabularium-remote");
+    let server_db = s(&dir.join("server.redb"));
+    let local_db = s(&dir.join("local.redb"));
+    let legion = s(&root().join("channels/001-boxes/zsmpl_library"));
+    run_ok(&["legion", "build", &legion, "--db", &server_db], &[]);
+    let ls = run_ok(&["tabularium", "ls", "--db", &server_db], &[]);
+    let boxes = ls
+        .lines()
+        .find(|l| l.ends_with("zsmpl_library/Boxes"))
+        .and_then(|l| l.split_whitespace().next())
+        .expect("Boxes listed")
+        .to_string();
+
+    let server = serve(&server_db);
+    let url = server.url.clone();
+    let out = run_ok(
+        &[
+            "tabularium",
+            "fetch",
+            &boxes,
+            "--remote",
+            &url,
+            "--db",
+            &local_db,
+        ],
+        &[],
+    );
+    assert!(out.contains("fetched 6 record(s)"), "{out}");
+    assert!(
+        out.contains(&format!("tabula #{boxes} v1 is ready")),
+        "{out}"
+    );
+    let verify = run_ok(&["tabularium", "verify", "--db", &local_db], &[]);
+    assert!(
+        verify.contains("verified 6 record(s) of 6 tabulae: 0 problem(s)"),
+        "{verify}"
+    );
+    let show = run_ok(
+        &[
+            "tabularium",
+            "show",
+            "zsmpl_library/Boxes",
+            "--db",
+            &local_db,
+        ],
+        &[],
+    );
+    assert!(show.contains("references: 5"), "{show}");
+    assert!(show.contains("-> zsmpl_library/Box v1"), "{show}");
+
+    // `show --remote` into a fresh store fetches first.
+    let fresh = s(&dir.join("fresh.redb"));
+    let show = run_ok(
+        &[
+            "tabularium",
+            "show",
+            &boxes,
+            "--remote",
+            &url,
+            "--db",
+            &fresh,
+        ],
+        &[],
+    );
+    assert!(show.contains("fetched 6 record(s)"), "{show}");
+    assert!(show.contains("-> zsmpl_library/Box v1"), "{show}");
+
+    // A serial the server does not have.
+    let out = ultraport(
+        &[
+            "tabularium",
+            "fetch",
+            "999",
+            "--remote",
+            &url,
+            "--db",
+            &local_db,
+        ],
+        &[],
+    );
+    assert!(!out.status.success());
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("tabula #999 (latest) does not exist on") && err.contains(&url),
+        "{err}"
+    );
+
+    // Offline: the server is gone and the closure is cached.
+    drop(server);
+    let out = run_ok(
+        &[
+            "tabularium",
+            "fetch",
+            &format!("{boxes}@1"),
+            "--remote",
+            &url,
+            "--db",
+            &local_db,
+        ],
+        &[],
+    );
+    assert!(
+        out.contains("fetched 0 record(s)") && out.contains("6 already stored"),
+        "{out}"
+    );
+    let out = ultraport(
+        &[
+            "tabularium",
+            "fetch",
+            "999",
+            "--remote",
+            &url,
+            "--db",
+            &local_db,
+        ],
+        &[],
+    );
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr).contains("gave up after"),
+        "{}",
+        text(&out.stderr)
+    );
+}

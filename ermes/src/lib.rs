@@ -22,7 +22,7 @@ pub use address::{Address, InstanceId, Subsystem};
 pub use bus::{Bus, BusError};
 pub use message::{Envelope, FrameStats, Message, SessionMark, Tick, TunnelInput};
 pub use scene::{
-    ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc,
-    SgNodeKind, TextureDesc, Transform,
+    AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,
+    SgNodeDesc, SgNodeKind, TextureDesc, Transform,
 };
 pub use wire::{LogReader, LogWriter, WireError};

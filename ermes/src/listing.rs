@@ -2,7 +2,7 @@
 //! Bulk data (vertices, texels, payloads) is summarised by size and a checksum, never printed whole.
 
 use crate::message::{Message, SessionMark, TunnelInput};
-use crate::scene::{LightDesc, SgMessage, SgNodeDesc};
+use crate::scene::{AlphaMode, LightDesc, SgMessage, SgNodeDesc};
 
 fn v3<T: std::fmt::Display>(v: &[T; 3]) -> String {
     format!("({}, {}, {})", v[0], v[1], v[2])
@@ -12,10 +12,17 @@ fn desc(d: &SgNodeDesc) -> String {
     match d {
         SgNodeDesc::Group { transform } => format!("Group at {}", v3(&transform.translation)),
         SgNodeDesc::Mesh { transform } => format!("Mesh at {}", v3(&transform.translation)),
-        SgNodeDesc::Material(m) => format!(
-            "Material diffuse ({}, {}, {}, {}) shininess {} mode {:?}",
-            m.diffuse[0], m.diffuse[1], m.diffuse[2], m.diffuse[3], m.shininess, m.apply_mode
-        ),
+        SgNodeDesc::Material(m) => {
+            let alpha = match m.alpha {
+                AlphaMode::Opaque => String::new(),
+                AlphaMode::Mask { cutoff } => format!(" alpha mask {cutoff}"),
+                AlphaMode::Blend => " alpha blend".into(),
+            };
+            format!(
+                "Material diffuse ({}, {}, {}, {}) shininess {} mode {:?}{alpha}",
+                m.diffuse[0], m.diffuse[1], m.diffuse[2], m.diffuse[3], m.shininess, m.apply_mode
+            )
+        }
         SgNodeDesc::Primitives(p) => {
             let mut crc = crc32fast::Hasher::new();
             for q in &p.positions {

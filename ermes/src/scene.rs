@@ -109,6 +109,18 @@ impl ApplyMode {
     }
 }
 
+/// How a material's alpha (diffuse opacity times texture alpha) is used, as glTF's `alphaMode`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub enum AlphaMode {
+    /// Alpha is ignored: the surface is drawn opaque.
+    #[default]
+    Opaque,
+    /// Fragments whose alpha is below `cutoff` are not drawn; the rest are opaque.
+    Mask { cutoff: f32 },
+    /// Blended with what is behind (Specus draws it opaque until it sorts transparent objects).
+    Blend,
+}
+
 /// A Phong material (seed G9). Colours are linear RGB in [0, 1].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MaterialDesc {
@@ -120,6 +132,8 @@ pub struct MaterialDesc {
     pub shininess: f32,
     /// How an attached texture combines with the lit colour.
     pub apply_mode: ApplyMode,
+    /// How alpha is used.
+    pub alpha: AlphaMode,
 }
 
 impl Default for MaterialDesc {
@@ -131,6 +145,7 @@ impl Default for MaterialDesc {
             emissive: [0.0; 3],
             shininess: 16.0,
             apply_mode: ApplyMode::Modulate,
+            alpha: AlphaMode::Opaque,
         }
     }
 }

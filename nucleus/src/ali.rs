@@ -12,6 +12,7 @@ use ermes::{CameraDesc, LightDesc, NodeId, SgNodeDesc, SgNodeKind, TextureDesc};
 use psaltria::{ValType, Value};
 use tabularium::{Serial, Tabularium};
 
+use crate::frame::{CellulaTransform, Frame};
 use crate::scene_out::{self, Owner, SceneOut};
 
 /// A tabula parameter value (seed T2, Interface portion).
@@ -31,6 +32,7 @@ pub enum AliFn {
     GetTabulaParamFloat,
     GetTabulaParamInt,
     InstanceTranslatedCellula,
+    InstanceCellula,
     SgCreateNode,
     SgSetTranslation,
     SgMaterialColor,
@@ -45,6 +47,9 @@ pub enum AliFn {
     SgInitialize,
     SgAttach,
     SgSetVisible,
+    SgPrimitivesFromData,
+    SgMaterialAlpha,
+    SgCameraClip,
 }
 
 /// One entry of the ALI table.
@@ -100,6 +105,26 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: U32,
         doc: "Instances tabula `serial` in a child cellula translated by (x, y, z) metres, with the parameters set so far; returns the instance id. Its `_new_` runs after the caller returns.",
+    },
+    AliSignature {
+        function: AliFn::InstanceCellula,
+        name: "ALI_InstanceCellula",
+        params: &[
+            (U32, "serial"),
+            (U32, "fixed"),
+            (F64, "x"),
+            (F64, "y"),
+            (F64, "z"),
+            (F64, "qx"),
+            (F64, "qy"),
+            (F64, "qz"),
+            (F64, "qw"),
+            (F64, "sx"),
+            (F64, "sy"),
+            (F64, "sz"),
+        ],
+        ret: U32,
+        doc: "Instances tabula `serial` in a child cellula with a full transform: scale (sx, sy, sz), then rotation by the quaternion (qx, qy, qz, qw) (normalised), then translation by (x, y, z) metres, composed in f64 with the caller's frame; otherwise as ALI_InstanceTranslatedCellula.",
     },
     AliSignature {
         function: AliFn::SgCreateNode,
@@ -233,6 +258,27 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ret: Void,
         doc: "Shows (visible != 0) or hides one of the tabula's nodes and its subtree.",
     },
+    AliSignature {
+        function: AliFn::SgPrimitivesFromData,
+        name: "ALI_SgPrimitivesFromData",
+        params: &[(U32, "node"), (U32, "item"), (U32, "flags")],
+        ret: U32,
+        doc: "Fills a primitives node from Data item number `item` (from 0, in name order) of the calling tabula, a mesh in the Tabularium mesh format; flag UM_SG_DATA_COLORS also sends its vertex colours (which turn lighting off). Returns its triangle count.",
+    },
+    AliSignature {
+        function: AliFn::SgMaterialAlpha,
+        name: "ALI_SgMaterialAlpha",
+        params: &[(U32, "node"), (U32, "mode"), (F32, "cutoff")],
+        ret: Void,
+        doc: "Sets how a material uses alpha: UM_SG_ALPHA_OPAQUE, _MASK (fragments with alpha below `cutoff`, 0..1, are not drawn) or _BLEND.",
+    },
+    AliSignature {
+        function: AliFn::SgCameraClip,
+        name: "ALI_SgCameraClip",
+        params: &[(U32, "node"), (F32, "near"), (F32, "far")],
+        ret: Void,
+        doc: "Sets a camera node's near and far clip distances in metres (0 < near < far); call it after ALI_SgCamera, which resets them to 0.1 and 1000.",
+    },
 ];
 
 /// Constants defined in `ali.h`: (name, value, comment).
@@ -299,6 +345,26 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
     ("UM_SG_DIFFUSE", "1", "material colour"),
     ("UM_SG_SPECULAR", "2", "material colour"),
     ("UM_SG_EMISSIVE", "3", "material colour"),
+    (
+        "UM_SG_ALPHA_OPAQUE",
+        "0",
+        "material alpha mode: alpha ignored",
+    ),
+    (
+        "UM_SG_ALPHA_MASK",
+        "1",
+        "material alpha mode: cut out below the cutoff",
+    ),
+    (
+        "UM_SG_ALPHA_BLEND",
+        "2",
+        "material alpha mode: blended (drawn opaque for now)",
+    ),
+    (
+        "UM_SG_DATA_COLORS",
+        "1",
+        "ALI_SgPrimitivesFromData flag: send the vertex colours",
+    ),
 ];
 
 /// Handle Carmina code uses for "my cellula's group node".
@@ -370,7 +436,7 @@ pub struct Spawn {
     pub serial: Serial,
     pub parent: usize,
     pub params: Params,
-    pub translation: [f64; 3],
+    pub transform: CellulaTransform,
     pub fixed: bool,
     pub instance: u32,
 }
@@ -407,22 +473,24 @@ impl Default for HostState {
 #[derive(Debug)]
 pub struct AliCall<'a> {
     pub caller: usize,
+    /// The caller's tabula.
+    pub serial: Serial,
     pub cellula_group: NodeId,
-    /// The caller's cellula origin relative to the root cellula, in metres.
-    pub cellula_origin: [f64; 3],
+    /// The caller's cellula frame relative to the root cellula, in metres.
+    pub cellula_frame: Frame,
     pub own_params: &'a Params,
     pub bindings: &'a [AliFn],
     pub state: &'a mut HostState,
     pub tabularium: &'a Tabularium,
 }
 
-fn f(args: &[Value], i: usize) -> f64 {
+pub(crate) fn f(args: &[Value], i: usize) -> f64 {
     args.get(i).map(Value::as_f64).unwrap_or(0.0)
 }
-fn u(args: &[Value], i: usize) -> u32 {
+pub(crate) fn u(args: &[Value], i: usize) -> u32 {
     args.get(i).map(|v| v.as_i64() as u32).unwrap_or(0)
 }
-fn finite(values: &[f64], what: &str) -> Result<(), String> {
+pub(crate) fn finite(values: &[f64], what: &str) -> Result<(), String> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
@@ -431,11 +499,11 @@ fn finite(values: &[f64], what: &str) -> Result<(), String> {
 }
 
 impl AliCall<'_> {
-    fn owner(&self) -> Owner {
+    pub(crate) fn owner(&self) -> Owner {
         Owner::Instance(self.caller)
     }
 
-    fn node(&self, handle: u32) -> NodeId {
+    pub(crate) fn node(&self, handle: u32) -> NodeId {
         if handle == CELLULA_HANDLE {
             self.cellula_group
         } else {
@@ -443,7 +511,7 @@ impl AliCall<'_> {
         }
     }
 
-    fn desc(&mut self, handle: u32) -> Result<&mut SgNodeDesc, String> {
+    pub(crate) fn desc(&mut self, handle: u32) -> Result<&mut SgNodeDesc, String> {
         let owner = self.owner();
         let id = self.node(handle);
         self.state.scene.desc_mut(owner, id)
@@ -523,7 +591,7 @@ impl AliCall<'_> {
                     serial,
                     parent: self.caller,
                     params,
-                    translation,
+                    transform: CellulaTransform::translated(translation),
                     fixed: u(a, 1) != 0,
                     instance,
                 });
@@ -662,23 +730,41 @@ impl AliCall<'_> {
                         "camera field of view {fov} is not within 1..179 degrees"
                     ));
                 }
-                let o = self.cellula_origin;
-                let eye = [o[0] + v[0], o[1] + v[1], o[2] + v[2]];
-                let target = [o[0] + v[3], o[1] + v[4], o[2] + v[5]];
+                let frame = self.cellula_frame;
+                let eye = frame.point([v[0], v[1], v[2]]);
+                let target = frame.point([v[3], v[4], v[5]]);
                 if eye == target {
                     return Err("the camera eye and target coincide".into());
                 }
                 let d = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
-                if d[0].hypot(d[1]) <= 1e-9 * d[2].abs() {
+                let up = frame.vector([0.0, 0.0, 1.0]);
+                let along_up = match frame.linear {
+                    None => d[0].hypot(d[1]) <= 1e-9 * d[2].abs(),
+                    Some(_) => {
+                        let c = [
+                            d[1] * up[2] - d[2] * up[1],
+                            d[2] * up[0] - d[0] * up[2],
+                            d[0] * up[1] - d[1] * up[0],
+                        ];
+                        let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                        len(c) <= 1e-9 * len(d) * len(up)
+                    }
+                };
+                if along_up {
                     return Err(
                         "the camera looks straight up or down, along its up axis (Z)".into(),
                     );
                 }
+                let up = match frame.linear {
+                    None => CameraDesc::default().up,
+                    Some(_) => up.map(|x| x as f32),
+                };
                 match self.desc(u(a, 0))? {
                     SgNodeDesc::Camera(c) => {
                         *c = CameraDesc {
                             eye,
                             target,
+                            up,
                             fov_y_deg: fov,
                             ..CameraDesc::default()
                         }
@@ -706,6 +792,10 @@ impl AliCall<'_> {
                 };
                 self.state.scene.set_visible(owner, id, u(a, 1) != 0)?;
             }
+            AliFn::InstanceCellula => return self.instance_cellula(a),
+            AliFn::SgPrimitivesFromData => return self.primitives_from_data(a),
+            AliFn::SgMaterialAlpha => self.material_alpha(a)?,
+            AliFn::SgCameraClip => self.camera_clip(a)?,
             AliFn::SgAttach => {
                 let owner = self.owner();
                 let (child, parent) = (self.node(u(a, 0)), self.node(u(a, 1)));

@@ -5,12 +5,22 @@
 //! `_new_` when it is instanced, `_tick_` on each time-base tick if it defines one). Tabulae reach the
 //! world through the ALI host interface ([`ali`]); the scene-graph calls become Ermes messages for Specus
 //! ([`scene_out`]). A channel ([`channel`]) names the legions and the root tabula to start.
+//!
+//! Space is a tree of cellulae ([`cellula`]: frames with equations of motion, time periods and
+//! path-relative transforms), and what is generated in it is chosen by the two-pass, resource-budgeted
+//! generator ([`generation`]). The time base ([`timebase`]) runs creation and rendering in parallel
+//! each period and adapts the resource budget from their timings.
 
 pub mod ali;
+mod ali_calls;
+pub mod cellula;
 pub mod channel;
 pub mod error;
+pub mod frame;
+pub mod generation;
 pub mod nucleus;
 pub mod scene_out;
+pub mod timebase;
 
 pub use channel::Channel;
 pub use error::NucleusError;

@@ -18,6 +18,7 @@ use tabularium::{Serial, Tabularium};
 
 use crate::ali::{self, AliCall, AliFn, HostState, Params};
 use crate::error::NucleusError;
+use crate::frame::{CellulaTransform, Frame};
 use crate::scene_out::Owner;
 
 /// Budgets of the Nucleus.
@@ -49,7 +50,7 @@ struct TabulaInstance {
     bindings: Arc<Vec<AliFn>>,
     params: Params,
     cellula_group: NodeId,
-    cellula_origin: [f64; 3],
+    cellula_frame: Frame,
     has_tick: bool,
 }
 
@@ -179,7 +180,7 @@ impl Nucleus {
             serial: root,
             parent: usize::MAX,
             params: Params::new(),
-            translation: [0.0; 3],
+            transform: CellulaTransform::translated([0.0; 3]),
             fixed: true,
             instance,
         })?;
@@ -207,19 +208,24 @@ impl Nucleus {
                     trap,
                 }
             })?;
-        let (parent_group, parent_origin) = match self.instances.get(spawn.parent) {
-            Some(p) => (p.cellula_group, p.cellula_origin),
-            None => (NodeId::ROOT, [0.0; 3]),
+        let (parent_group, parent_frame) = match self.instances.get(spawn.parent) {
+            Some(p) => (p.cellula_group, p.cellula_frame),
+            None => (NodeId::ROOT, Frame::ROOT),
         };
-        // The cellula is a group node, translated relative to its parent cellula.
+        // The cellula is a group node, placed relative to its parent cellula.
         let group = self.state.scene.create(Owner::Nucleus, SgNodeKind::Group);
-        let transform = Transform::from_translation(spawn.translation);
+        let t = &spawn.transform;
+        let transform = Transform {
+            translation: t.translation,
+            rotation: t.rotation.map(|x| x as f32),
+            scale: t.scale.map(|x| x as f32),
+        };
         if let Ok(desc) = self.state.scene.desc_mut(Owner::Nucleus, group) {
             *desc = SgNodeDesc::Group { transform };
         }
         let _ = self.state.scene.initialize(Owner::Nucleus, group);
         self.state.scene.attach_any(group, parent_group);
-        let t = spawn.translation;
+        let cellula_frame = parent_frame.child(&spawn.transform);
         self.instances.push(TabulaInstance {
             id: InstanceId(spawn.instance),
             serial: spawn.serial,
@@ -228,11 +234,7 @@ impl Nucleus {
             bindings,
             params: spawn.params,
             cellula_group: group,
-            cellula_origin: [
-                parent_origin[0] + t[0],
-                parent_origin[1] + t[1],
-                parent_origin[2] + t[2],
-            ],
+            cellula_frame,
             has_tick: program.has_function("_tick_"),
         });
         let index = self.instances.len() - 1;
@@ -267,8 +269,9 @@ impl Nucleus {
         };
         let mut call = AliCall {
             caller: index,
+            serial: inst.serial,
             cellula_group: inst.cellula_group,
-            cellula_origin: inst.cellula_origin,
+            cellula_frame: inst.cellula_frame,
             own_params: &inst.params,
             bindings: &inst.bindings,
             state: &mut self.state,

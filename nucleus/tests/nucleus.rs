@@ -1,6 +1,13 @@
 //! Integration tests of the Nucleus: legions in scratch folders, run through Psaltria, checked by the
 //! Ermes scene-graph messages they produce.
 
+#[path = "nucleus/cellula.rs"]
+mod cellula;
+#[path = "nucleus/generation.rs"]
+mod generation;
+#[path = "nucleus/precision.rs"]
+mod precision;
+
 use std::path::PathBuf;
 
 use ermes::{Message, NodeId, SgMessage, SgNodeDesc, SgNodeKind, Tick};

@@ -2,8 +2,8 @@
 //! These fail, not skip, when no adapter is available.
 
 use ermes::{
-    ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc,
-    TextureDesc, Transform,
+    AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,
+    SgNodeDesc, TextureDesc, Transform,
 };
 use specus::render::{linear_to_srgb, srgb_to_linear};
 use specus::{Frame, Gpu, RenderError, RenderSettings, Renderer, SceneGraph};
@@ -84,6 +84,7 @@ fn white() -> MaterialDesc {
         emissive: [0.0; 3],
         shininess: 16.0,
         apply_mode: ApplyMode::Modulate,
+        alpha: AlphaMode::Opaque,
     }
 }
 

@@ -6,6 +6,7 @@
 //! runs), never different code.
 
 pub mod ermes_bench;
+pub mod generation;
 pub mod tabularium_bench;
 pub mod vm;
 
@@ -18,7 +19,7 @@ use serde::Serialize;
 
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
-    /// Which benchmark: ermes, vm, tabularium.
+    /// Which benchmark: ermes, vm, tabularium, generation.
     pub name: String,
     /// Fewer and smaller repetitions.
     #[arg(long)]
@@ -103,7 +104,10 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         "ermes" => ermes_bench::run(args.quick)?,
         "vm" => vm::run(args.quick)?,
         "tabularium" => tabularium_bench::run(args.quick)?,
-        other => anyhow::bail!("unknown benchmark `{other}`; known: ermes, vm, tabularium"),
+        "generation" => generation::run(args.quick)?,
+        other => {
+            anyhow::bail!("unknown benchmark `{other}`; known: ermes, vm, tabularium, generation")
+        }
     };
     if cfg!(debug_assertions) {
         eprintln!("warning: this is a debug build; benchmark numbers need `cargo run --release`");

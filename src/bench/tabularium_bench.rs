@@ -10,6 +10,10 @@
 //!   call.
 //! - `cold_open_100k_ms`: `Store::open` of an existing 100 000-record file plus the first `get`, in a
 //!   fresh `Store` (the OS page cache is not dropped); target < 100 ms.
+//! - `fetch_mb_per_s`, `fetch_records_per_s`: fetching 2 000 records of ~16 KiB from a Primum
+//!   Tabularium on loopback into a cold local store (`fetch.rs`).
+//! - `flighthelmet_import_ms`: `ultraport import` of the FlightHelmet glTF model into a fresh store
+//!   (`gltf_import.rs`).
 //!
 //! Records are 100 000 small tabulae (~300 bytes: a short source, one 128-byte data item, one
 //! reference). `--quick` does fewer reads and repetitions, and fewer single puts; the store is the same
@@ -22,6 +26,9 @@ use anyhow::{Context, Result};
 use tabularium::{DataEntry, DataKind, Procedural, Record, Reference, Serial, Store, Version};
 
 use super::{Report, median_time};
+
+mod fetch;
+mod gltf_import;
 
 const N: u64 = 100_000;
 const BATCH: usize = 1_000;
@@ -146,6 +153,9 @@ pub fn run(quick: bool) -> Result<Report> {
     }
     opens.sort_by(f64::total_cmp);
     report.metric("cold_open_100k_ms", opens[opens.len() / 2]);
+
+    fetch::run(&mut report, &dir.0, quick)?;
+    gltf_import::run(&mut report, &dir.0, quick)?;
 
     report.notes.push(format!(
         "{N} records, {BATCH} per durable transaction; {reads} snapshot reads; {singles} single puts; \

@@ -6,10 +6,15 @@
 //! ([`serial`]) and legions loaded from a source folder ([`legion`]), including the generated header of
 //! serial constants (`UM_TAB_<legion>_<name>`) that Carmina code includes; the stored record and its
 //! versioned binary format ([`record`], format spec in its module doc) and the local redb store of
-//! records by serial and version ([`store`]).
+//! records by serial and version ([`store`]); glTF import into tabulae ([`import`], its mesh format
+//! in [`import::mesh`]); and, with the default feature `remote`, the Primum
+//! Tabularium server and the client that fetches missing tabulae into the local store ([`remote`]).
 
+pub mod import;
 pub mod legion;
 pub mod record;
+#[cfg(feature = "remote")]
+pub mod remote;
 pub mod serial;
 pub mod store;
 pub mod tabula;

@@ -89,6 +89,10 @@ pub enum StoreError {
     ReadOnly(PathBuf),
     #[error("gc refused: {0} record(s) are unreadable, so their pins are unknown; run verify")]
     GcUnreadable(usize),
+    #[error("tabula {serial} v{version}: a different record is already stored under that version")]
+    VersionConflict { serial: Serial, version: u64 },
+    #[error("tabula {serial}: version 0 is never stored")]
+    VersionZero { serial: Serial },
 }
 
 macro_rules! db_err {
@@ -352,6 +356,23 @@ impl Store {
         // Fail early, with redb's message, on a file that is not a store (or lacks its tables).
         store.snapshot()?;
         Ok(store)
+    }
+
+    /// As [`open_read_only`](Self::open_read_only), but a store that a crash left unclean (redb
+    /// refuses to read it without a repair) is first opened read-write once, which repairs it back
+    /// to its last committed transaction — a killed write leaves none of itself — and then opened
+    /// read-only. Returns whether that repair was made.
+    pub fn open_read_only_repairing(path: &Path) -> Result<(Store, bool), StoreError> {
+        match Store::open_read_only(path) {
+            Err(StoreError::Open {
+                source: redb::DatabaseError::RepairAborted,
+                ..
+            }) => {
+                drop(Store::open(path)?);
+                Ok((Store::open_read_only(path)?, true))
+            }
+            other => other.map(|store| (store, false)),
+        }
     }
 
     fn begin_read(&self) -> Result<ReadTransaction, redb::TransactionError> {
@@ -736,6 +757,12 @@ fn put_in(
         created: true,
     })
 }
+
+mod batch;
+mod closure;
+mod exact;
+
+pub use closure::LoadError;
 
 #[cfg(test)]
 mod tests;

@@ -3,6 +3,7 @@
 // Each test crate uses its own subset of the helpers.
 #![allow(dead_code)]
 
+pub mod gltf;
 pub mod image_compare;
 pub mod snapshot;
 

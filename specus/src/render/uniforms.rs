@@ -5,7 +5,7 @@
 //! the world origin renders as precisely as one at the origin.
 
 use bytemuck::{Pod, Zeroable};
-use ermes::{ApplyMode, LightDesc, MaterialDesc};
+use ermes::{AlphaMode, ApplyMode, LightDesc, MaterialDesc};
 use glam::{DMat3, DMat4, DVec3, DVec4, Mat4, Vec4};
 
 use crate::scene::{ExtractedCamera, ExtractedLight};
@@ -51,12 +51,17 @@ impl MaterialUniforms {
     pub fn new(m: &MaterialDesc, has_texture: bool) -> Self {
         let v3 = |c: [f32; 3], w: f32| [c[0], c[1], c[2], w];
         let mode: ApplyMode = m.apply_mode;
+        // flags.z: 1 when alpha-masked, with the cutoff in emissive.w (Blend draws opaque for now).
+        let (mask, cutoff) = match m.alpha {
+            AlphaMode::Mask { cutoff } => (1, cutoff),
+            AlphaMode::Opaque | AlphaMode::Blend => (0, 0.0),
+        };
         MaterialUniforms {
             ambient: v3(m.ambient, 0.0),
             diffuse: m.diffuse,
             specular: v3(m.specular, m.shininess),
-            emissive: v3(m.emissive, 0.0),
-            flags: [mode.index(), u32::from(has_texture), 0, 0],
+            emissive: v3(m.emissive, cutoff),
+            flags: [mode.index(), u32::from(has_texture), mask, 0],
         }
     }
 }

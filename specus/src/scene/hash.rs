@@ -5,7 +5,7 @@
 //! hash is a function of the scene's content: equal message sequences give equal hashes, and any
 //! accepted change to a description changes it.
 
-use ermes::{LightDesc, NodeId, SgNodeDesc, Transform};
+use ermes::{AlphaMode, LightDesc, NodeId, SgNodeDesc, Transform};
 
 use super::graph::SceneGraph;
 
@@ -67,6 +67,15 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.f32s(&m.emissive);
             h.f32s(&[m.shininess]);
             h.u32(m.apply_mode.index());
+            // Opaque adds nothing, so scenes without alpha keep the hashes they had before alpha modes.
+            match m.alpha {
+                AlphaMode::Opaque => {}
+                AlphaMode::Mask { cutoff } => {
+                    h.u32(1);
+                    h.f32s(&[cutoff]);
+                }
+                AlphaMode::Blend => h.u32(2),
+            }
         }
         SgNodeDesc::Primitives(p) => {
             h.u32(4);

@@ -1,0 +1,128 @@
+//! The ALI calls that bring stored models to life: instancing with a full transform, primitives from a
+//! Data item of the calling tabula (the Tabularium mesh format), a material's alpha mode and a camera's
+//! clip range. Their signatures are in [`crate::ali::ALI_FUNCTIONS`] with the others.
+
+use ermes::{AlphaMode, SgNodeDesc};
+use psaltria::Value;
+use tabularium::Serial;
+use tabularium::import::mesh;
+
+use crate::ali::{AliCall, Spawn, f, finite, u};
+use crate::frame::CellulaTransform;
+use crate::scene_out;
+
+/// `ALI_SgPrimitivesFromData` flag: send the vertex colours.
+const DATA_COLORS: u32 = 1;
+
+impl AliCall<'_> {
+    /// `ALI_InstanceCellula(serial, fixed, x, y, z, qx, qy, qz, qw, sx, sy, sz)`.
+    pub(crate) fn instance_cellula(&mut self, a: &[Value]) -> Result<Value, String> {
+        let serial = Serial(u64::from(u(a, 0)));
+        if self.tabularium.get(serial).is_none() {
+            return Err(format!("no tabula with serial {serial}"));
+        }
+        let v: Vec<f64> = (2..12).map(|i| f(a, i)).collect();
+        finite(&v, "the transform")?;
+        let q = [v[3], v[4], v[5], v[6]];
+        let norm = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if !(norm > 1e-9 && norm.is_finite()) {
+            return Err(format!("the rotation quaternion {q:?} has no direction"));
+        }
+        let transform = CellulaTransform {
+            translation: [v[0], v[1], v[2]],
+            rotation: if norm == 1.0 { q } else { q.map(|x| x / norm) },
+            scale: [v[7], v[8], v[9]],
+        };
+        let instance = self.state.next_instance;
+        self.state.next_instance += 1;
+        let params = std::mem::take(&mut self.state.pending_params);
+        self.state.spawns.push(Spawn {
+            serial,
+            parent: self.caller,
+            params,
+            transform,
+            fixed: u(a, 1) != 0,
+            instance,
+        });
+        Ok(Value::U32(instance))
+    }
+
+    /// `ALI_SgPrimitivesFromData(node, item, flags)`.
+    pub(crate) fn primitives_from_data(&mut self, a: &[Value]) -> Result<Value, String> {
+        let (item, flags) = (u(a, 1), u(a, 2));
+        if flags & !DATA_COLORS != 0 {
+            return Err(format!("unknown flags {flags:#x} (only UM_SG_DATA_COLORS)"));
+        }
+        let tabula = self
+            .tabularium
+            .get(self.serial)
+            .ok_or_else(|| format!("the calling tabula {} is not loaded", self.serial))?;
+        let entry = tabula.data.values().nth(item as usize).ok_or_else(|| {
+            format!(
+                "tabula {} has no Data item {item} (it has {})",
+                tabula.qualified_name(),
+                tabula.data.len()
+            )
+        })?;
+        let data = mesh::decode(&entry.bytes)
+            .map_err(|e| format!("tabula {}: {}: {e}", tabula.qualified_name(), entry.name))?;
+        let triangles = u32::try_from(data.triangle_count()).unwrap_or(u32::MAX);
+        let p = scene_out::primitives(self.desc(u(a, 0))?)?;
+        p.positions = data.positions;
+        p.normals = data.normals;
+        p.uvs = data.uvs;
+        p.colors = if flags & DATA_COLORS != 0 {
+            data.colors
+        } else {
+            Vec::new()
+        };
+        p.indices = data.indices;
+        Ok(Value::U32(triangles))
+    }
+
+    /// `ALI_SgMaterialAlpha(node, mode, cutoff)`.
+    pub(crate) fn material_alpha(&mut self, a: &[Value]) -> Result<(), String> {
+        let cutoff = f(a, 2);
+        let alpha = match u(a, 1) {
+            0 => AlphaMode::Opaque,
+            1 => {
+                if !(0.0..=1.0).contains(&cutoff) {
+                    return Err(format!("the alpha cutoff {cutoff} is not within 0..1"));
+                }
+                AlphaMode::Mask {
+                    cutoff: cutoff as f32,
+                }
+            }
+            2 => AlphaMode::Blend,
+            m => {
+                return Err(format!(
+                    "alpha mode {m} is not one of UM_SG_ALPHA_OPAQUE..UM_SG_ALPHA_BLEND"
+                ));
+            }
+        };
+        scene_out::material(self.desc(u(a, 0))?)?.alpha = alpha;
+        Ok(())
+    }
+
+    /// `ALI_SgCameraClip(node, near, far)`.
+    pub(crate) fn camera_clip(&mut self, a: &[Value]) -> Result<(), String> {
+        let (near, far) = (f(a, 1) as f32, f(a, 2) as f32);
+        finite(&[f64::from(near), f64::from(far)], "the clip distances")?;
+        if !(near > 0.0 && far > near) {
+            return Err(format!(
+                "clip distances near {near}, far {far}: need 0 < near < far"
+            ));
+        }
+        match self.desc(u(a, 0))? {
+            SgNodeDesc::Camera(c) => {
+                c.near = near;
+                c.far = far;
+                Ok(())
+            }
+            other => Err(format!(
+                "expected a camera node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+}

@@ -1,0 +1,367 @@
+//! The cellula tree: an arena of frames addressed by [`CellulaId`], each with its motion relative to its
+//! parent, orientation, enclosing radius and time periods (seed C1–C3).
+//!
+//! Ids are indices into the arena and stay valid for the tree's lifetime (cellulae are never removed;
+//! a world that drops content changes a cellula's period tag instead). The root is id 0.
+
+use glam::{DAffine3, DQuat, DVec3};
+
+use super::CellulaError;
+use super::motion::{Motion, Spin};
+
+/// Index of a cellula in its [`CellulaTree`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct CellulaId(pub u32);
+
+impl CellulaId {
+    pub const ROOT: CellulaId = CellulaId(0);
+
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl std::fmt::Display for CellulaId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "#{}", self.0)
+    }
+}
+
+/// What a cellula holds during one time period: an opaque tag (e.g. a tabula serial or an era number).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ContentTag(pub u64);
+
+/// What describes a new cellula.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellulaSpec {
+    pub name: String,
+    pub motion: Motion,
+    /// Base orientation of the cellula's axes in its parent's frame.
+    pub orientation: DQuat,
+    pub spin: Option<Spin>,
+    /// Radius of the cellula's own content (metres); the enclosing radius also covers the children.
+    pub own_radius: f64,
+}
+
+impl CellulaSpec {
+    /// A cellula at rest at `position`, axes aligned with its parent's, of `own_radius`.
+    pub fn fixed(name: &str, position: DVec3, own_radius: f64) -> CellulaSpec {
+        CellulaSpec {
+            name: name.to_string(),
+            motion: Motion::Fixed { position },
+            orientation: DQuat::IDENTITY,
+            spin: None,
+            own_radius,
+        }
+    }
+}
+
+/// One cellula of the arena.
+#[derive(Debug, Clone)]
+pub struct Cellula {
+    pub name: String,
+    parent: Option<CellulaId>,
+    children: Vec<CellulaId>,
+    depth: u32,
+    motion: Motion,
+    orientation: DQuat,
+    spin: Option<Spin>,
+    own_radius: f64,
+    radius: f64,
+    /// Sorted by start time; content before the first start is `None`.
+    periods: Vec<(f64, ContentTag)>,
+}
+
+impl Cellula {
+    pub fn parent(&self) -> Option<CellulaId> {
+        self.parent
+    }
+    pub fn children(&self) -> &[CellulaId] {
+        &self.children
+    }
+    /// Number of edges from the root.
+    pub fn depth(&self) -> u32 {
+        self.depth
+    }
+    pub fn motion(&self) -> &Motion {
+        &self.motion
+    }
+    pub fn spin(&self) -> Option<&Spin> {
+        self.spin.as_ref()
+    }
+    pub fn own_radius(&self) -> f64 {
+        self.own_radius
+    }
+    /// Radius enclosing the cellula's own content and all its children (as of the last radius update).
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+    pub fn periods(&self) -> &[(f64, ContentTag)] {
+        &self.periods
+    }
+
+    /// Centre in the parent's frame at time `t`.
+    pub fn centre(&self, t: f64) -> DVec3 {
+        self.motion.position(t)
+    }
+
+    /// Orientation in the parent's frame at time `t`.
+    pub fn orientation(&self, t: f64) -> DQuat {
+        match &self.spin {
+            None => self.orientation,
+            Some(s) => self.orientation * s.rotation(t),
+        }
+    }
+
+    /// The transform from this cellula's frame to its parent's at time `t`.
+    pub fn local_transform(&self, t: f64) -> DAffine3 {
+        DAffine3::from_rotation_translation(self.orientation(t), self.centre(t))
+    }
+
+    /// Maps a point of the parent's frame into this cellula's frame at time `t`.
+    pub fn from_parent(&self, t: f64, p: DVec3) -> DVec3 {
+        self.orientation(t).inverse() * (p - self.centre(t))
+    }
+
+    /// Maps a point of this cellula's frame into its parent's frame at time `t`.
+    pub fn to_parent(&self, t: f64, p: DVec3) -> DVec3 {
+        self.orientation(t) * p + self.centre(t)
+    }
+
+    /// Whether the cellula's frame moves or turns relative to its parent.
+    pub fn is_animated(&self) -> bool {
+        self.motion.is_moving() || self.spin.is_some()
+    }
+
+    /// The content during the period containing `t`, `None` before the first period.
+    pub fn content_at(&self, t: f64) -> Option<ContentTag> {
+        let n = self.periods.partition_point(|(start, _)| *start <= t);
+        n.checked_sub(1).map(|i| self.periods[i].1)
+    }
+}
+
+/// Where a cellula's content changes between two times (seed C3: "which periods it differs in, and
+/// where").
+#[derive(Debug, Clone, PartialEq)]
+pub struct PeriodChange {
+    pub cellula: CellulaId,
+    /// Content at the earlier and the later time.
+    pub before: Option<ContentTag>,
+    pub after: Option<ContentTag>,
+    /// Period starts crossed, in time order, with the content that starts there.
+    pub boundaries: Vec<(f64, ContentTag)>,
+    /// The cellula's centre in the query root's frame at the later time (path-relative).
+    pub centre: DVec3,
+    pub radius: f64,
+}
+
+/// The arena of cellulae.
+#[derive(Debug, Clone)]
+pub struct CellulaTree {
+    nodes: Vec<Cellula>,
+}
+
+fn check_spec(id: CellulaId, spec: &CellulaSpec) -> Result<(), CellulaError> {
+    let bad = |what: &str| CellulaError::Invalid {
+        cellula: id,
+        name: spec.name.clone(),
+        what: what.to_string(),
+    };
+    spec.motion.validate().map_err(bad)?;
+    if let Some(s) = &spec.spin {
+        s.validate().map_err(bad)?;
+    }
+    if !(spec.orientation.is_finite() && spec.orientation.length_squared() > 1e-12) {
+        return Err(bad("orientation must be a finite non-zero quaternion"));
+    }
+    if !(spec.own_radius.is_finite() && spec.own_radius >= 0.0) {
+        return Err(bad("own radius must be finite and >= 0"));
+    }
+    Ok(())
+}
+
+impl CellulaTree {
+    /// A tree holding only the root.
+    pub fn new(root: CellulaSpec) -> Result<CellulaTree, CellulaError> {
+        check_spec(CellulaId::ROOT, &root)?;
+        let mut tree = CellulaTree { nodes: Vec::new() };
+        tree.push(None, 0, root);
+        Ok(tree)
+    }
+
+    fn push(&mut self, parent: Option<CellulaId>, depth: u32, spec: CellulaSpec) -> CellulaId {
+        let id = CellulaId(self.nodes.len() as u32);
+        self.nodes.push(Cellula {
+            name: spec.name,
+            parent,
+            children: Vec::new(),
+            depth,
+            motion: spec.motion,
+            orientation: spec.orientation.normalize(),
+            spin: spec.spin,
+            own_radius: spec.own_radius,
+            radius: spec.own_radius,
+            periods: Vec::new(),
+        });
+        id
+    }
+
+    /// Adds a child of `parent`. The parent's radius is not updated until [`Self::update_radii`] or
+    /// [`Self::update_radius`].
+    pub fn add_child(
+        &mut self,
+        parent: CellulaId,
+        spec: CellulaSpec,
+    ) -> Result<CellulaId, CellulaError> {
+        let depth = self.get(parent)?.depth + 1;
+        let next = CellulaId(u32::try_from(self.nodes.len()).map_err(|_| CellulaError::Full)?);
+        if next.0 == u32::MAX {
+            return Err(CellulaError::Full);
+        }
+        check_spec(next, &spec)?;
+        let id = self.push(Some(parent), depth, spec);
+        self.nodes[parent.index()].children.push(id);
+        Ok(id)
+    }
+
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    pub fn root(&self) -> CellulaId {
+        CellulaId::ROOT
+    }
+
+    pub fn get(&self, id: CellulaId) -> Result<&Cellula, CellulaError> {
+        self.nodes
+            .get(id.index())
+            .ok_or(CellulaError::UnknownCellula(id))
+    }
+
+    /// The cellula `id`; panics on an id not from this tree (use [`Self::get`] for untrusted ids).
+    pub fn node(&self, id: CellulaId) -> &Cellula {
+        &self.nodes[id.index()]
+    }
+
+    /// All cellulae in id order (parents before children).
+    pub fn iter(&self) -> impl Iterator<Item = (CellulaId, &Cellula)> {
+        self.nodes
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (CellulaId(i as u32), c))
+    }
+
+    /// Replaces the motion of `id`.
+    pub fn set_motion(&mut self, id: CellulaId, motion: Motion) -> Result<(), CellulaError> {
+        let c = self.get(id)?;
+        motion.validate().map_err(|what| CellulaError::Invalid {
+            cellula: id,
+            name: c.name.clone(),
+            what: what.to_string(),
+        })?;
+        self.nodes[id.index()].motion = motion;
+        Ok(())
+    }
+
+    /// Sets the time periods of `id`: `(start_time, content)` pairs, sorted by strictly increasing
+    /// start time, all finite.
+    pub fn set_periods(
+        &mut self,
+        id: CellulaId,
+        periods: Vec<(f64, ContentTag)>,
+    ) -> Result<(), CellulaError> {
+        let c = self.get(id)?;
+        let bad = |what: &str| CellulaError::Invalid {
+            cellula: id,
+            name: c.name.clone(),
+            what: what.to_string(),
+        };
+        if periods.iter().any(|(s, _)| !s.is_finite()) {
+            return Err(bad("period start time is not finite"));
+        }
+        if periods.windows(2).any(|w| w[0].0 >= w[1].0) {
+            return Err(bad("period start times must be strictly increasing"));
+        }
+        self.nodes[id.index()].periods = periods;
+        Ok(())
+    }
+
+    /// Recomputes the enclosing radius of `id` from its own radius and its children's reach and radii
+    /// (as of time `t`, which matters only for linear motion). Fails, naming the cellula, when the
+    /// result is not finite.
+    pub fn update_radius(&mut self, id: CellulaId, t: f64) -> Result<f64, CellulaError> {
+        let c = self.get(id)?;
+        if !t.is_finite() {
+            return Err(CellulaError::NonFiniteTime(t));
+        }
+        let mut r = c.own_radius;
+        for &k in &c.children {
+            let child = &self.nodes[k.index()];
+            r = r.max(child.motion.reach(t) + child.radius);
+        }
+        if !r.is_finite() {
+            return Err(CellulaError::RadiusOverflow {
+                cellula: id,
+                name: c.name.clone(),
+            });
+        }
+        self.nodes[id.index()].radius = r;
+        Ok(r)
+    }
+
+    /// Recomputes every enclosing radius, leaves first.
+    pub fn update_radii(&mut self, t: f64) -> Result<(), CellulaError> {
+        // Children have larger ids than their parents, so reverse id order visits leaves first.
+        for i in (0..self.nodes.len()).rev() {
+            self.update_radius(CellulaId(i as u32), t)?;
+        }
+        Ok(())
+    }
+
+    /// The cellulae of the subtree under `top` (itself included) whose content differs between `t0`
+    /// and `t1`: those with a period boundary in between. Each is reported with its centre in `top`'s
+    /// frame at the later time, composed down the tree from `top` (never through the root).
+    pub fn period_changes(
+        &self,
+        top: CellulaId,
+        t0: f64,
+        t1: f64,
+    ) -> Result<Vec<PeriodChange>, CellulaError> {
+        self.get(top)?;
+        if !t0.is_finite() {
+            return Err(CellulaError::NonFiniteTime(t0));
+        }
+        if !t1.is_finite() {
+            return Err(CellulaError::NonFiniteTime(t1));
+        }
+        let (a, b) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+        let mut out = Vec::new();
+        // (cellula, transform from its frame to top's frame at time b).
+        let mut stack = vec![(top, DAffine3::IDENTITY)];
+        while let Some((id, to_top)) = stack.pop() {
+            let c = &self.nodes[id.index()];
+            let lo = c.periods.partition_point(|(s, _)| *s <= a);
+            let hi = c.periods.partition_point(|(s, _)| *s <= b);
+            if hi > lo {
+                out.push(PeriodChange {
+                    cellula: id,
+                    before: c.content_at(t0),
+                    after: c.content_at(t1),
+                    boundaries: c.periods[lo..hi].to_vec(),
+                    centre: to_top.translation,
+                    radius: c.radius,
+                });
+            }
+            for &k in c.children.iter().rev() {
+                let local = self.nodes[k.index()].local_transform(b);
+                stack.push((k, to_top * local));
+            }
+        }
+        out.sort_by_key(|p| p.cellula);
+        Ok(out)
+    }
+}

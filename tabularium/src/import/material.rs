@@ -1,0 +1,272 @@
+//! glTF materials (metallic-roughness PBR) mapped onto the scene graph's Phong material (seed G9), and
+//! the Carmina C function that builds one.
+//!
+//! The mapping, as far as the scene graph supports it:
+//! - diffuse = `baseColorFactor` (RGB and opacity); ambient = its RGB (so the ambient light tints it);
+//! - `baseColorTexture` → a texture node (apply mode Modulate: `C = Tex * Ill`, which is glTF's
+//!   `baseColorFactor * texture * lighting`), its image from the catalogue; its `texCoord` picks the
+//!   UV set stored with the mesh;
+//! - specular and shininess from the factors: `specular = (1 - roughness)² · (0.04 + 0.46 · metallic)`
+//!   (grey), `shininess = 2 / α² - 2` with `α = max(roughness², 0.03)`, clamped to 1..512. Metallic does
+//!   not darken the diffuse colour: without environment lighting a metal would render black;
+//! - emissive = `emissiveFactor · emissiveStrength` (KHR_materials_emissive_strength), times the mean
+//!   colour of `emissiveTexture` when there is one (a material has one texture slot);
+//! - `alphaMode` OPAQUE / MASK (with `alphaCutoff`, default 0.5) / BLEND (drawn opaque by Specus for
+//!   now); KHR_materials_unlit: no diffuse or ambient, emissive = base colour, vertex colours on.
+//!
+//! Dropped: metallic-roughness, normal and occlusion textures, texture transforms and samplers (Specus
+//! samples with repeat and trilinear filtering). `doubleSided` needs nothing: Specus draws both sides.
+
+use gltf::json::Root;
+use gltf::json::material::AlphaMode;
+use gltf::json::validation::Checked;
+
+use super::carmina::{f32_lit, text_comment};
+use super::error::{Ctx, ImportError};
+
+/// How alpha is used.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Alpha {
+    Opaque,
+    Mask(f32),
+    Blend,
+}
+
+/// A material as the scene graph will get it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MaterialSpec {
+    /// The glTF index (`None`: the default material of primitives without one).
+    pub index: Option<usize>,
+    pub name: String,
+    pub ambient: [f32; 3],
+    pub diffuse: [f32; 4],
+    pub specular: [f32; 3],
+    pub shininess: f32,
+    pub emissive: [f32; 3],
+    pub alpha: Alpha,
+    /// The base colour image (catalogue index) and the UV set it uses.
+    pub texture: Option<(usize, u32)>,
+    pub unlit: bool,
+}
+
+impl MaterialSpec {
+    /// glTF's default material: white, metallic 1, roughness 1.
+    pub fn default_material() -> MaterialSpec {
+        MaterialSpec {
+            index: None,
+            name: "default".into(),
+            ambient: [1.0; 3],
+            diffuse: [1.0; 4],
+            specular: [0.0; 3],
+            shininess: 1.0,
+            emissive: [0.0; 3],
+            alpha: Alpha::Opaque,
+            texture: None,
+            unlit: false,
+        }
+    }
+
+    /// The UV set the mesh must carry for this material.
+    pub fn tex_coord(&self) -> u32 {
+        self.texture.map_or(0, |(_, set)| set)
+    }
+
+    /// A Carmina C function `u32 NAME()` that creates, initialises and returns this material's node,
+    /// with its texture node attached. `image_constant` names the texture's tabula.
+    pub fn carmina(&self, fn_name: &str, image_constant: Option<&str>) -> String {
+        let c3 = |c: [f32; 3], a: f32| {
+            format!(
+                "{}, {}, {}, {}",
+                f32_lit(c[0]),
+                f32_lit(c[1]),
+                f32_lit(c[2]),
+                f32_lit(a)
+            )
+        };
+        let d = self.diffuse;
+        let index = self
+            .index
+            .map_or("the glTF default material".to_string(), |i| {
+                format!("glTF material {i}")
+            });
+        let mut s = format!(
+            "/* {index} {} */\nu32 {fn_name}()\n{{\n    u32 m, t;\n    m = ALI_SgCreateNode(UM_SG_MATERIAL);\n",
+            text_comment(&self.name)
+        );
+        s += &format!(
+            "    ALI_SgMaterialColor(m, UM_SG_AMBIENT, {});\n",
+            c3(self.ambient, 1.0)
+        );
+        s += &format!(
+            "    ALI_SgMaterialColor(m, UM_SG_DIFFUSE, {});\n",
+            c3([d[0], d[1], d[2]], d[3])
+        );
+        s += &format!(
+            "    ALI_SgMaterialColor(m, UM_SG_SPECULAR, {});\n",
+            c3(self.specular, 1.0)
+        );
+        s += &format!(
+            "    ALI_SgMaterialColor(m, UM_SG_EMISSIVE, {});\n",
+            c3(self.emissive, 1.0)
+        );
+        s += &format!(
+            "    ALI_SgMaterialShininess(m, {});\n    ALI_SgMaterialApplyMode(m, UM_TEXT_F_AM_MODULATE);\n",
+            f32_lit(self.shininess)
+        );
+        match self.alpha {
+            Alpha::Opaque => {}
+            Alpha::Mask(cutoff) => {
+                s += &format!(
+                    "    ALI_SgMaterialAlpha(m, UM_SG_ALPHA_MASK, {});\n",
+                    f32_lit(cutoff)
+                )
+            }
+            Alpha::Blend => s += "    ALI_SgMaterialAlpha(m, UM_SG_ALPHA_BLEND, 0.0);\n",
+        }
+        s += "    ALI_SgInitialize(m);\n";
+        if let Some(image) = image_constant {
+            s += &format!(
+                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {image});\n    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n"
+            );
+        }
+        s += "    return m;\n}\n";
+        s
+    }
+}
+
+fn finite3(ctx: &Ctx, path: &str, v: [f32; 3]) -> Result<[f32; 3], ImportError> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(v)
+    } else {
+        Err(ctx.invalid(path, format!("{v:?} is not finite")))
+    }
+}
+
+/// Loads the image of texture `texture` (the JSON path of the reference given for errors) into the
+/// catalogue; its index there and its mean linear colour.
+pub(crate) type ImageLoader<'l> =
+    dyn FnMut(usize, &str) -> Result<(usize, [f32; 4]), ImportError> + 'l;
+
+/// The material `index` of the model, its images loaded through `load_texture`.
+pub(crate) fn material(
+    ctx: &Ctx,
+    root: &Root,
+    index: usize,
+    load_texture: &mut ImageLoader<'_>,
+) -> Result<MaterialSpec, ImportError> {
+    let path = format!("materials[{index}]");
+    let m = root
+        .materials
+        .get(index)
+        .ok_or_else(|| ctx.invalid(&path, "does not exist"))?;
+    let pbr = &m.pbr_metallic_roughness;
+    let base = pbr.base_color_factor.0;
+    if !base.iter().all(|x| x.is_finite()) {
+        return Err(ctx.invalid(
+            format!("{path}.pbrMetallicRoughness.baseColorFactor"),
+            "is not finite",
+        ));
+    }
+    let base = base.map(|x| x.clamp(0.0, 1.0));
+    let metallic = pbr.metallic_factor.0;
+    let roughness = pbr.roughness_factor.0;
+    if !(metallic.is_finite() && roughness.is_finite()) {
+        return Err(ctx.invalid(
+            format!("{path}.pbrMetallicRoughness"),
+            "metallicFactor or roughnessFactor is not finite",
+        ));
+    }
+    let (metallic, roughness) = (metallic.clamp(0.0, 1.0), roughness.clamp(0.0, 1.0));
+    let spec = (1.0 - roughness).powi(2) * (0.04 + 0.46 * metallic);
+    let alpha_r = (roughness * roughness).max(0.03);
+    let shininess = (2.0 / (alpha_r * alpha_r) - 2.0).clamp(1.0, 512.0);
+
+    let texture = match &pbr.base_color_texture {
+        Some(info) => Some((
+            load_texture(
+                info.index.value(),
+                &format!("{path}.pbrMetallicRoughness.baseColorTexture"),
+            )?
+            .0,
+            info.tex_coord,
+        )),
+        None => None,
+    };
+    let mut emissive = finite3(ctx, &format!("{path}.emissiveFactor"), m.emissive_factor.0)?;
+    let strength = m
+        .extensions
+        .as_ref()
+        .and_then(|e| e.emissive_strength.as_ref())
+        .map_or(1.0, |s| s.emissive_strength.0);
+    if !strength.is_finite() {
+        return Err(ctx.invalid(
+            format!("{path}.extensions.KHR_materials_emissive_strength"),
+            "is not finite",
+        ));
+    }
+    if let Some(info) = &m.emissive_texture {
+        let (_, mean) = load_texture(info.index.value(), &format!("{path}.emissiveTexture"))?;
+        (0..3).for_each(|k| emissive[k] *= mean[k]);
+    }
+    let emissive = emissive.map(|e| (e * strength).clamp(0.0, 1000.0));
+    let alpha = match m.alpha_mode {
+        Checked::Valid(AlphaMode::Opaque) => Alpha::Opaque,
+        Checked::Valid(AlphaMode::Mask) => {
+            let cutoff = m.alpha_cutoff.map_or(0.5, |c| c.0);
+            if !(cutoff.is_finite() && cutoff >= 0.0) {
+                return Err(ctx.invalid(
+                    format!("{path}.alphaCutoff"),
+                    format!("{cutoff} is not >= 0"),
+                ));
+            }
+            Alpha::Mask(cutoff.min(1.0))
+        }
+        Checked::Valid(AlphaMode::Blend) => Alpha::Blend,
+        Checked::Invalid => return Err(ctx.invalid(format!("{path}.alphaMode"), "invalid")),
+    };
+    let unlit = m.extensions.as_ref().is_some_and(|e| e.unlit.is_some());
+    let rgb = [base[0], base[1], base[2]];
+    Ok(MaterialSpec {
+        index: Some(index),
+        name: m.name.clone().unwrap_or_default(),
+        ambient: if unlit { [0.0; 3] } else { rgb },
+        diffuse: if unlit {
+            [0.0, 0.0, 0.0, base[3]]
+        } else {
+            base
+        },
+        specular: if unlit { [0.0; 3] } else { [spec; 3] },
+        shininess,
+        emissive: if unlit { rgb } else { emissive },
+        alpha,
+        texture,
+        unlit,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_generated_function_sets_every_colour_and_the_alpha_mode() {
+        let mut m = MaterialSpec::default_material();
+        m.alpha = Alpha::Mask(0.25);
+        let src = m.carmina("material_d", Some("UM_TAB_images_img_00"));
+        assert!(src.contains("u32 material_d()"), "{src}");
+        assert!(
+            src.contains("ALI_SgMaterialAlpha(m, UM_SG_ALPHA_MASK, 0.25);"),
+            "{src}"
+        );
+        assert!(
+            src.contains("ALI_SgTextureFromTabula(t, UM_TAB_images_img_00);"),
+            "{src}"
+        );
+        assert!(src.contains("UM_SG_DIFFUSE, 1.0, 1.0, 1.0, 1.0"), "{src}");
+        let plain = MaterialSpec::default_material().carmina("material_d", None);
+        assert!(
+            !plain.contains("ALI_SgMaterialAlpha") && !plain.contains("TEXTURE"),
+            "{plain}"
+        );
+    }
+}

@@ -1,0 +1,214 @@
+//! glTF 2.0 import: a model becomes tabulae (seed ch. 7, the Extractor and its LSG files, with glTF
+//! in the role of VRML/3DS).
+//!
+//! A `.gltf` (with external or `data:` buffers and images) or `.glb` file is read ([`source`]),
+//! validated (gltf-json's checks plus every accessor bound, [`accessor`]) and turned into records:
+//!
+//! - one **node tabula** per glTF node the scene reaches, `<legion>/N<i>_<name>`: its Carmina C
+//!   instances its mesh tabula and its child node tabulae, each in a child cellula with the child's
+//!   full transform (`ALI_InstanceCellula`: translation, rotation quaternion, scale — a glTF matrix is
+//!   decomposed into these, in f64). The node hierarchy is the cellula hierarchy; a mesh used by
+//!   several nodes is one tabula instanced several times (seed T3);
+//! - one **mesh tabula** per glTF mesh, `<legion>/M<i>_<name>`: one Data item per drawable primitive
+//!   (`p000.umesh`, ... in the mesh format of [`mesh`]) and Carmina C that makes, per primitive, a
+//!   mesh node with its material node (built by generated ALI calls, [`material`]) and a primitives
+//!   node filled from the Data item (`ALI_SgPrimitivesFromData`);
+//! - one **image tabula** per distinct image a material uses, in the catalogue legion `images`,
+//!   named by content hash and referenced by serial from every material using it ([`images`]);
+//! - the **root tabula** `<legion>/Scene`, the model as a whole: it instances the scene's root nodes,
+//!   turned from glTF's Y-up to Ultraport's Z-up ([`scene`]); its Interface records the source file
+//!   and the Z-up bounding box;
+//! - a **view tabula** `<legion>/View` that plays the model: ambient and sun lights and a camera
+//!   framing the bounding box (orbiting slowly with time), and the root tabula instanced at the origin.
+//!
+//! Every record references the tabulae its code names, so loading the view (or the root) from the
+//! store with everything it references gives all the Nucleus needs. [`Import::store`] writes all
+//! records, the legion's membership and its header `<legion>.h` in **one** redb transaction: a failed
+//! or interrupted import leaves the store as it was. Nothing is written before the whole model has
+//! been read and checked; every failure is an [`ImportError`] naming the file and the JSON path.
+//!
+//! Not imported (noted in [`ImportStats::notes`]): cameras, lights, animations, skins and morph
+//! targets; points and lines; material features the scene graph lacks (see [`material`]).
+
+pub mod accessor;
+pub mod carmina;
+pub mod error;
+pub mod images;
+pub mod material;
+pub mod mesh;
+pub mod primitives;
+pub mod scene;
+pub mod source;
+mod tabulae;
+#[cfg(test)]
+mod tests;
+
+use std::path::Path;
+
+pub use error::ImportError;
+pub use images::IMAGE_LEGION;
+pub use source::{Folder, NoResources, Resources};
+
+use crate::record::Record;
+use crate::serial::Serial;
+
+/// Bounds on what one import may build (a model is untrusted input).
+#[derive(Debug, Clone)]
+pub struct ImportLimits {
+    /// Elements of one accessor.
+    pub max_accessor_elements: u64,
+    /// Vertices of all primitives together.
+    pub max_total_vertices: u64,
+    /// Pixels of one image.
+    pub max_image_pixels: u64,
+    /// Cellulae playing the model instances (the Nucleus' default instance limit).
+    pub max_instances: u64,
+}
+
+impl Default for ImportLimits {
+    fn default() -> Self {
+        ImportLimits {
+            max_accessor_elements: 1 << 26,
+            max_total_vertices: 1 << 27,
+            max_image_pixels: 8192 * 8192,
+            max_instances: 100_000,
+        }
+    }
+}
+
+/// How to import.
+#[derive(Debug, Clone, Default)]
+pub struct ImportOptions {
+    /// The legion of the model's tabulae (default: the file's stem as a C identifier).
+    pub legion: Option<String>,
+    pub limits: ImportLimits,
+}
+
+/// What an import found.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ImportStats {
+    pub nodes: usize,
+    pub meshes: usize,
+    /// Drawable primitives (Data items).
+    pub primitives: usize,
+    pub triangles: u64,
+    pub vertices: u64,
+    /// Distinct images stored.
+    pub images: usize,
+    /// Image references that found an image already in the catalogue of this import.
+    pub images_shared: usize,
+    /// Cellulae playing the view instances.
+    pub instances: u64,
+    /// What was skipped or approximated, one line each.
+    pub notes: Vec<String>,
+}
+
+/// A model turned into records, not yet stored.
+#[derive(Debug, Clone)]
+pub struct Import {
+    pub legion: String,
+    /// The root tabula (`<legion>/Scene`).
+    pub root: Serial,
+    /// The view tabula (`<legion>/View`).
+    pub view: Serial,
+    /// Every record: the model legion's, then the catalogue images.
+    pub records: Vec<Record>,
+    /// `<legion>.h`: the serial constants of the model's tabulae.
+    pub header: String,
+    /// `images.h` for this import's images (the catalogue legion holds more in a store).
+    pub images_header: String,
+    /// The model's Z-up bounding box in metres (`None` when nothing is drawn).
+    pub bounds: Option<([f64; 3], [f64; 3])>,
+    pub stats: ImportStats,
+}
+
+/// What [`Import::store`] wrote.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct StoreOutcome {
+    /// New versions, as `(serial, version)`.
+    pub created: Vec<(Serial, u64)>,
+    pub unchanged: usize,
+}
+
+/// Imports the model file at `path`; external URIs are read from its folder.
+pub fn import_file(path: &Path, options: &ImportOptions) -> Result<Import, ImportError> {
+    let bytes = std::fs::read(path).map_err(|source| ImportError::Read {
+        file: path.to_path_buf(),
+        source,
+    })?;
+    import_slice(&bytes, path, &Folder(source::model_folder(path)), options)
+}
+
+/// Imports a model from its bytes; `file` names it (errors, default legion), `resources` resolves
+/// its external URIs.
+pub fn import_slice(
+    bytes: &[u8],
+    file: &Path,
+    resources: &dyn Resources,
+    options: &ImportOptions,
+) -> Result<Import, ImportError> {
+    tabulae::build(bytes, file, resources, options)
+}
+
+impl Import {
+    /// The header of `name` (`<legion>.h` or `images.h`) as this import generates it.
+    pub fn header_for(&self, name: &str) -> Option<&str> {
+        if name == format!("{}.h", self.legion) {
+            Some(&self.header)
+        } else if name == format!("{IMAGE_LEGION}.h") {
+            Some(&self.images_header)
+        } else {
+            None
+        }
+    }
+
+    /// Whether `store` already holds exactly this import (every record as latest, the legion's
+    /// membership and header), so that storing it would write nothing. Works on a read-only store.
+    pub fn is_stored_in(&self, store: &crate::Store) -> Result<bool, ImportError> {
+        let (own, others): (Vec<Record>, Vec<Record>) = self
+            .records
+            .iter()
+            .cloned()
+            .partition(|r| r.legion == self.legion);
+        if !store.legion_unchanged(&self.legion, &self.header, &own)? {
+            return Ok(false);
+        }
+        let legions = store.legions()?;
+        let snap = store.snapshot()?;
+        for r in &others {
+            let member = legions
+                .get(&r.legion)
+                .is_some_and(|m| m.contains(&r.serial));
+            let same = snap
+                .get(r.serial, crate::Version::Latest)?
+                .is_some_and(|l| l.same_content(r));
+            if !(member && same) {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    }
+
+    /// Writes the import in one transaction (module doc). A serial already used by a tabula of another
+    /// name is refused before anything is written.
+    pub fn store(&self, store: &crate::Store) -> Result<StoreOutcome, ImportError> {
+        let snap = store.snapshot()?;
+        for r in &self.records {
+            if let Some(old) = snap.get(r.serial, crate::Version::Latest)?
+                && (old.legion != r.legion || old.name != r.name)
+            {
+                return Err(ImportError::SerialCollision {
+                    new: r.qualified_name(),
+                    existing: old.qualified_name(),
+                    serial: r.serial,
+                });
+            }
+        }
+        drop(snap);
+        let outcome = store.put_import(&self.legion, &self.header, &self.records)?;
+        Ok(StoreOutcome {
+            created: outcome.created,
+            unchanged: outcome.unchanged,
+        })
+    }
+}

@@ -1,0 +1,230 @@
+//! One record over HTTP: the request with bounded retries and backoff, then the checks — the
+//! SHA-256 header against the bytes, the decoding, and that the record is the one asked for.
+
+use std::time::Duration;
+
+use sha2::{Digest, Sha256};
+
+use super::error::RemoteError;
+use super::{HEADER_SHA256, HEADER_VERSION, hex};
+use crate::record::Record;
+use crate::serial::Serial;
+use crate::store::Version;
+
+/// A record wanted: a serial and a version, `None` for the latest.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(super) struct Want {
+    pub serial: Serial,
+    pub pin: Option<u64>,
+}
+
+impl Want {
+    pub fn version(self) -> Version {
+        self.pin.map_or(Version::Latest, Version::Exact)
+    }
+
+    pub fn url(self, base: &str) -> String {
+        match self.pin {
+            None => format!("{base}/v1/records/{}/latest", self.serial.0),
+            Some(v) => format!("{base}/v1/records/{}/{v}", self.serial.0),
+        }
+    }
+}
+
+/// How hard to try.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Policy {
+    pub attempts: u32,
+    pub backoff: Duration,
+    pub max_backoff: Duration,
+    pub max_bytes: u64,
+}
+
+/// A verified record.
+#[derive(Debug)]
+pub(super) struct Fetched {
+    pub want: Want,
+    pub record: Record,
+    pub len: usize,
+    pub retries: u32,
+}
+
+/// Why one attempt failed: worth another try (connection trouble, 5xx), or final.
+enum Failure {
+    Retry(String),
+    Fatal(RemoteError),
+}
+
+/// Fetches and verifies one record, retrying connection errors, timeouts and 5xx answers up to
+/// `policy.attempts` times in all, sleeping `backoff`, then twice that, ... up to `max_backoff`.
+pub(super) async fn fetch(
+    http: reqwest::Client,
+    base: std::sync::Arc<str>,
+    want: Want,
+    policy: Policy,
+) -> Result<Fetched, RemoteError> {
+    let url = want.url(&base);
+    let mut delay = policy.backoff;
+    let mut attempt = 1;
+    loop {
+        match attempt_once(&http, &url, want, policy.max_bytes).await {
+            Ok((bytes, sha, header_version)) => {
+                let record = verify(&url, want, &bytes, &sha, header_version)?;
+                return Ok(Fetched {
+                    want,
+                    record,
+                    len: bytes.len(),
+                    retries: attempt - 1,
+                });
+            }
+            Err(Failure::Fatal(e)) => return Err(e),
+            Err(Failure::Retry(last)) if attempt >= policy.attempts.max(1) => {
+                return Err(RemoteError::Unreachable {
+                    serial: want.serial,
+                    version: want.version(),
+                    url,
+                    attempts: attempt,
+                    last,
+                });
+            }
+            Err(Failure::Retry(_)) => {
+                tokio::time::sleep(delay).await;
+                delay = (delay * 2).min(policy.max_backoff);
+                attempt += 1;
+            }
+        }
+    }
+}
+
+/// One GET: the body, the SHA-256 header and the version header.
+async fn attempt_once(
+    http: &reqwest::Client,
+    url: &str,
+    want: Want,
+    max_bytes: u64,
+) -> Result<(Vec<u8>, String, u64), Failure> {
+    let (serial, version) = (want.serial, want.version());
+    let mut resp = http
+        .get(url)
+        .send()
+        .await
+        .map_err(|e| Failure::Retry(chain(&e)))?;
+    let status = resp.status();
+    if status == reqwest::StatusCode::NOT_FOUND {
+        return Err(Failure::Fatal(RemoteError::NotFound {
+            serial,
+            version,
+            url: url.to_string(),
+        }));
+    }
+    if status.is_server_error() || status == reqwest::StatusCode::TOO_MANY_REQUESTS {
+        return Err(Failure::Retry(format!("HTTP status {}", status.as_u16())));
+    }
+    if !status.is_success() {
+        let body = resp.text().await.unwrap_or_default();
+        return Err(Failure::Fatal(RemoteError::Status {
+            serial,
+            version,
+            url: url.to_string(),
+            status: status.as_u16(),
+            body: body.trim().chars().take(200).collect(),
+        }));
+    }
+    let bad_header = |header| {
+        Failure::Fatal(RemoteError::BadHeader {
+            serial,
+            version,
+            url: url.to_string(),
+            header,
+        })
+    };
+    let header = |name| {
+        resp.headers()
+            .get(name)
+            .and_then(|v| v.to_str().ok())
+            .map(str::to_string)
+    };
+    let sha = header(HEADER_SHA256)
+        .filter(|s| s.len() == 64 && s.bytes().all(|b| b.is_ascii_hexdigit()))
+        .ok_or_else(|| bad_header(HEADER_SHA256))?;
+    let header_version = header(HEADER_VERSION)
+        .and_then(|v| v.parse::<u64>().ok())
+        .ok_or_else(|| bad_header(HEADER_VERSION))?;
+    let too_large = || {
+        Failure::Fatal(RemoteError::TooLarge {
+            serial,
+            version,
+            url: url.to_string(),
+            limit: max_bytes,
+        })
+    };
+    if resp.content_length().is_some_and(|n| n > max_bytes) {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::with_capacity(
+        resp.content_length()
+            .map_or(0, |n| usize::try_from(n).unwrap_or(0)),
+    );
+    while let Some(chunk) = resp.chunk().await.map_err(|e| Failure::Retry(chain(&e)))? {
+        bytes.extend_from_slice(&chunk);
+        if bytes.len() as u64 > max_bytes {
+            return Err(too_large());
+        }
+    }
+    Ok((bytes, sha, header_version))
+}
+
+/// The checks of a received record; see the module doc.
+fn verify(
+    url: &str,
+    want: Want,
+    bytes: &[u8],
+    sha: &str,
+    header_version: u64,
+) -> Result<Record, RemoteError> {
+    let (serial, version) = (want.serial, want.version());
+    let actual = hex(&Sha256::digest(bytes));
+    if !actual.eq_ignore_ascii_case(sha) {
+        return Err(RemoteError::HashMismatch {
+            serial,
+            version,
+            url: url.to_string(),
+            expected: sha.to_ascii_lowercase(),
+            actual,
+            len: bytes.len(),
+        });
+    }
+    let record = Record::decode(bytes).map_err(|source| RemoteError::Decode {
+        serial,
+        version,
+        url: url.to_string(),
+        source,
+    })?;
+    let right = record.serial == serial
+        && record.version == header_version
+        && record.version != 0
+        && want.pin.is_none_or(|p| p == record.version);
+    if !right {
+        return Err(RemoteError::WrongRecord {
+            serial,
+            version,
+            url: url.to_string(),
+            found_serial: record.serial,
+            found_version: record.version,
+            header_version,
+        });
+    }
+    Ok(record)
+}
+
+/// An error with its causes, `: `-separated (reqwest's own message omits them).
+fn chain(e: &dyn std::error::Error) -> String {
+    let mut out = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        out.push_str(": ");
+        out.push_str(&c.to_string());
+        cause = c.source();
+    }
+    out
+}
