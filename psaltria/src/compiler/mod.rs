@@ -4,6 +4,7 @@
 //! to branches and finally inserts per-basic-block fuel instructions.
 
 mod expr;
+mod lvalue;
 mod stmt;
 
 use crate::front::source::{Diags, Pos};
