@@ -22,7 +22,8 @@ pub use address::{Address, InstanceId, Subsystem};
 pub use bus::{Bus, BusError};
 pub use message::{Envelope, FrameStats, Message, SessionMark, Tick, TunnelInput};
 pub use scene::{
-    AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,
-    SgNodeDesc, SgNodeKind, TextureDesc, Transform,
+    AlphaMode, ApplyMode, CameraDesc, FogDesc, FogMode, LightDesc, MAX_TEXTURE_LAYERS,
+    MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc, SgNodeKind, TextureCombine,
+    TextureDesc, Transform,
 };
 pub use wire::{LogReader, LogWriter, WireError};

@@ -2,7 +2,7 @@
 //! Bulk data (vertices, texels, payloads) is summarised by size and a checksum, never printed whole.
 
 use crate::message::{Message, SessionMark, TunnelInput};
-use crate::scene::{AlphaMode, LightDesc, SgMessage, SgNodeDesc};
+use crate::scene::{AlphaMode, FogMode, LightDesc, SgMessage, SgNodeDesc, TextureCombine};
 
 fn v3<T: std::fmt::Display>(v: &[T; 3]) -> String {
     format!("({}, {}, {})", v[0], v[1], v[2])
@@ -17,6 +17,11 @@ fn desc(d: &SgNodeDesc) -> String {
                 AlphaMode::Opaque => String::new(),
                 AlphaMode::Mask { cutoff } => format!(" alpha mask {cutoff}"),
                 AlphaMode::Blend => " alpha blend".into(),
+            };
+            // The default combination is left out, so listings of single-texture scenes are unchanged.
+            let alpha = match m.combine {
+                TextureCombine::Modulate => alpha,
+                c => format!(" combine {c:?}{alpha}"),
             };
             format!(
                 "Material diffuse ({}, {}, {}, {}) shininess {} mode {:?}{alpha}",
@@ -48,6 +53,37 @@ fn desc(d: &SgNodeDesc) -> String {
         SgNodeDesc::Light(LightDesc::Directional { direction, color }) => {
             format!("Light directional {} colour {}", v3(direction), v3(color))
         }
+        SgNodeDesc::Light(LightDesc::Point {
+            position,
+            color,
+            attenuation,
+        }) => format!(
+            "Light point at {} colour {} attenuation {}",
+            v3(position),
+            v3(color),
+            v3(attenuation)
+        ),
+        SgNodeDesc::Light(LightDesc::Spot {
+            position,
+            direction,
+            color,
+            cutoff_deg,
+            exponent,
+            attenuation,
+        }) => format!(
+            "Light spot at {} along {} colour {} cutoff {cutoff_deg} exponent {exponent} attenuation {}",
+            v3(position),
+            v3(direction),
+            v3(color),
+            v3(attenuation)
+        ),
+        SgNodeDesc::Fog(f) => match f.mode {
+            FogMode::Linear { start, end } => {
+                format!("Fog linear {start}..{end} colour {}", v3(&f.color))
+            }
+            FogMode::Exp { density } => format!("Fog exp {density} colour {}", v3(&f.color)),
+            FogMode::Exp2 { density } => format!("Fog exp2 {density} colour {}", v3(&f.color)),
+        },
         SgNodeDesc::Camera(c) => format!(
             "Camera eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {}",
             c.eye[0], c.eye[1], c.eye[2], c.target[0], c.target[1], c.target[2], c.fov_y_deg
@@ -122,5 +158,52 @@ pub fn describe(m: &Message) -> String {
                 format!("SessionEnd after {frames} frames, scene hash {scene_hash:016x}")
             }
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{FogDesc, NodeId};
+
+    fn set(desc: SgNodeDesc) -> String {
+        describe_sg(&SgMessage::SetSgNode {
+            id: NodeId(3),
+            desc: Box::new(desc),
+        })
+    }
+
+    #[test]
+    fn point_spot_and_fog_are_listed_in_full() {
+        let point = set(SgNodeDesc::Light(LightDesc::Point {
+            position: [1.0, 2.0, 3.0],
+            color: [0.5; 3],
+            attenuation: [1.0, 0.0, 0.25],
+        }));
+        assert_eq!(
+            point,
+            "SetSgNode node#3 Light point at (1, 2, 3) colour (0.5, 0.5, 0.5) attenuation (1, 0, 0.25)"
+        );
+        let spot = set(SgNodeDesc::Light(LightDesc::Spot {
+            position: [0.0; 3],
+            direction: [0.0, 0.0, -1.0],
+            color: [1.0; 3],
+            cutoff_deg: 30.0,
+            exponent: 2.0,
+            attenuation: [1.0, 0.0, 0.0],
+        }));
+        assert_eq!(
+            spot,
+            "SetSgNode node#3 Light spot at (0, 0, 0) along (0, 0, -1) colour (1, 1, 1) cutoff 30 \
+             exponent 2 attenuation (1, 0, 0)"
+        );
+        let fog = set(SgNodeDesc::Fog(FogDesc {
+            mode: FogMode::Exp { density: 0.5 },
+            color: [0.25; 3],
+        }));
+        assert_eq!(
+            fog,
+            "SetSgNode node#3 Fog exp 0.5 colour (0.25, 0.25, 0.25)"
+        );
     }
 }

@@ -32,10 +32,13 @@ pub enum SgNodeKind {
     Mesh,
     Material,
     Primitives,
-    /// An image, attached to a material.
+    /// An image, attached to a material: up to [`MAX_TEXTURE_LAYERS`] per material, layered in
+    /// attach order.
     Texture,
     Light,
     Camera,
+    /// Fog render state, attached to a group (applies to its subtree).
+    Fog,
 }
 
 /// A rigid transform with scale. Translation is in f64 metres so that large worlds keep their precision
@@ -109,6 +112,48 @@ impl ApplyMode {
     }
 }
 
+/// How the second texture of a material combines with the first (seed G6), `T0` and `T1` in [0, 1];
+/// from the third texture on, each further texture modulates (`T = T * Tk`). The combined `T` then
+/// meets the lit colour through the material's [`ApplyMode`]. Alpha: Modulate, Hard Add and Soft Add
+/// multiply the alphas; Decal keeps `T0.a`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum TextureCombine {
+    /// `T = T0 * T1`
+    #[default]
+    Modulate,
+    /// `T = saturate(T0 + T1)`
+    HardAdd,
+    /// `T = (1 - T0) * T1 + T0`
+    SoftAdd,
+    /// `T = (1 - T1.a) * T0 + T1.a * T1`
+    Decal,
+}
+
+impl TextureCombine {
+    /// Numbered as the apply modes they mirror (1 Modulate, 2 Hard Add, 3 Soft Add, 4 Decal).
+    pub fn index(self) -> u32 {
+        match self {
+            TextureCombine::Modulate => 1,
+            TextureCombine::HardAdd => 2,
+            TextureCombine::SoftAdd => 3,
+            TextureCombine::Decal => 4,
+        }
+    }
+
+    pub fn from_index(i: i64) -> Option<TextureCombine> {
+        Some(match i {
+            1 => TextureCombine::Modulate,
+            2 => TextureCombine::HardAdd,
+            3 => TextureCombine::SoftAdd,
+            4 => TextureCombine::Decal,
+            _ => return None,
+        })
+    }
+}
+
+/// How many textures a material may hold (seed G6).
+pub const MAX_TEXTURE_LAYERS: usize = 8;
+
 /// How a material's alpha (diffuse opacity times texture alpha) is used, as glTF's `alphaMode`.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub enum AlphaMode {
@@ -117,7 +162,8 @@ pub enum AlphaMode {
     Opaque,
     /// Fragments whose alpha is below `cutoff` are not drawn; the rest are opaque.
     Mask { cutoff: f32 },
-    /// Blended with what is behind (Specus draws it opaque until it sorts transparent objects).
+    /// Blended over what is behind (`src * a + dst * (1 - a)`, depth tested but not written): Specus
+    /// draws these after the opaque objects, sorted far to near (seed G3).
     Blend,
 }
 
@@ -130,8 +176,10 @@ pub struct MaterialDesc {
     pub specular: [f32; 3],
     pub emissive: [f32; 3],
     pub shininess: f32,
-    /// How an attached texture combines with the lit colour.
+    /// How the (combined) texture meets the lit colour.
     pub apply_mode: ApplyMode,
+    /// How the second texture combines with the first (multitexture; ignored with fewer than two).
+    pub combine: TextureCombine,
     /// How alpha is used.
     pub alpha: AlphaMode,
 }
@@ -145,6 +193,7 @@ impl Default for MaterialDesc {
             emissive: [0.0; 3],
             shininess: 16.0,
             apply_mode: ApplyMode::Modulate,
+            combine: TextureCombine::Modulate,
             alpha: AlphaMode::Opaque,
         }
     }
@@ -169,7 +218,14 @@ pub struct TextureDesc {
     pub rgba8: Vec<u8>,
 }
 
-/// A light (seed G9). Directions point from the light towards the scene.
+/// A light (seed G9). Directions point from the light towards the scene. Positions are in the light
+/// node's frame, in f64 metres, and are composed with its parents' transforms in f64.
+///
+/// Point and spot lights are attenuated as in the fixed-function pipeline: with `d` the distance
+/// from the light to the lit point and `attenuation = [kc, kl, kq]`, the factor is
+/// `1 / (kc + kl d + kq d²)`. A spot light also multiplies by `max(-L·D, 0)^exponent` inside its cone
+/// (`-L·D >= cos(cutoff_deg)`, `L` the unit vector from the point to the light, `D` the unit spot
+/// direction) and by 0 outside it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum LightDesc {
     Ambient {
@@ -179,6 +235,56 @@ pub enum LightDesc {
         direction: [f32; 3],
         color: [f32; 3],
     },
+    /// A light radiating in all directions from `position`.
+    Point {
+        position: [f64; 3],
+        color: [f32; 3],
+        /// Constant, linear and quadratic attenuation coefficients (`[1, 0, 0]`: none).
+        attenuation: [f32; 3],
+    },
+    /// A cone of light from `position` along `direction`.
+    Spot {
+        position: [f64; 3],
+        direction: [f32; 3],
+        color: [f32; 3],
+        /// The cone's half-angle in degrees, in (0, 90].
+        cutoff_deg: f32,
+        /// The spot exponent: how fast light falls off from the axis to the cone's edge (>= 0).
+        exponent: f32,
+        /// Constant, linear and quadratic attenuation coefficients (`[1, 0, 0]`: none).
+        attenuation: [f32; 3],
+    },
+}
+
+/// How fog thickens with the distance `z` from the eye (seed fixed-function fog). The fog factor
+/// `f` (1: no fog, 0: only fog) is `(end - z) / (end - start)` (linear), `exp(-density z)` (exp) or
+/// `exp(-(density z)²)` (exp2), clamped to [0, 1]; the colour is `f C + (1 - f) fog_color`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum FogMode {
+    Linear { start: f32, end: f32 },
+    Exp { density: f32 },
+    Exp2 { density: f32 },
+}
+
+/// Fog, a render state: a fog node attached to a group applies to every mesh of that group's
+/// subtree; the nearest enclosing fog wins.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FogDesc {
+    pub mode: FogMode,
+    /// Linear RGB in [0, 1].
+    pub color: [f32; 3],
+}
+
+impl Default for FogDesc {
+    fn default() -> Self {
+        FogDesc {
+            mode: FogMode::Linear {
+                start: 0.0,
+                end: 1.0e30,
+            },
+            color: [0.0; 3],
+        }
+    }
 }
 
 /// A perspective camera looking from `eye` at `target`.
@@ -215,6 +321,7 @@ pub enum SgNodeDesc {
     Texture(TextureDesc),
     Light(LightDesc),
     Camera(CameraDesc),
+    Fog(FogDesc),
 }
 
 impl SgNodeDesc {
@@ -227,6 +334,7 @@ impl SgNodeDesc {
             SgNodeDesc::Texture(_) => SgNodeKind::Texture,
             SgNodeDesc::Light(_) => SgNodeKind::Light,
             SgNodeDesc::Camera(_) => SgNodeKind::Camera,
+            SgNodeDesc::Fog(_) => SgNodeKind::Fog,
         }
     }
 }

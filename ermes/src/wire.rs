@@ -10,14 +10,16 @@
 //! Every decoding failure names the byte offset and record index where it happened.
 //!
 //! Version 2 added the alpha mode to material descriptions (`MaterialDesc::alpha`); a version-1 log
-//! is refused with a version error rather than misread.
+//! is refused with a version error rather than misread. Version 3 added point and spot lights
+//! (`LightDesc::Point`, `LightDesc::Spot`), fog nodes (`SgNodeKind::Fog`, `SgNodeDesc::Fog`) and the
+//! multitexture combination of materials (`MaterialDesc::combine`).
 
 use std::io::{Read, Write};
 
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 2;
+pub const VERSION: u16 = 3;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;
@@ -260,6 +262,51 @@ mod tests {
             .collect::<Result<_, _>>()
             .expect("records");
         assert_eq!(back, sample());
+    }
+
+    /// The descriptions added in version 3 survive the round trip.
+    #[test]
+    fn version_3_lights_and_fog_round_trip() {
+        use crate::scene::{FogDesc, FogMode, LightDesc, SgNodeDesc};
+        let descs = [
+            SgNodeDesc::Light(LightDesc::Point {
+                position: [1.5e11, -2.0, 3.25],
+                color: [1.0, 0.5, 0.25],
+                attenuation: [1.0, 0.1, 0.01],
+            }),
+            SgNodeDesc::Light(LightDesc::Spot {
+                position: [0.0, 0.0, 10.0],
+                direction: [0.0, 0.0, -1.0],
+                color: [1.0; 3],
+                cutoff_deg: 30.0,
+                exponent: 8.0,
+                attenuation: [1.0, 0.0, 0.0],
+            }),
+            SgNodeDesc::Fog(FogDesc {
+                mode: FogMode::Exp2 { density: 0.05 },
+                color: [0.5; 3],
+            }),
+        ];
+        let envs: Vec<Envelope> = descs
+            .into_iter()
+            .enumerate()
+            .map(|(i, d)| Envelope {
+                seq: i as u64,
+                from: Address::Subsystem(Subsystem::Nucleus),
+                to: Address::Subsystem(Subsystem::Specus),
+                body: Message::Sg(SgMessage::SetSgNode {
+                    id: NodeId(i as u32 + 1),
+                    desc: Box::new(d),
+                }),
+            })
+            .collect();
+        let bytes = write_all(&envs);
+        assert_eq!(u16::from_le_bytes([bytes[4], bytes[5]]), 3);
+        let back: Vec<Envelope> = LogReader::new(&bytes[..])
+            .expect("header")
+            .collect::<Result<_, _>>()
+            .expect("records");
+        assert_eq!(back, envs);
     }
 
     #[test]

@@ -43,6 +43,10 @@ pub enum AliFn {
     SgAddTriangle,
     SgLightAmbient,
     SgLightDirectional,
+    SgLightPoint,
+    SgLightSpot,
+    SgFog,
+    SgMaterialCombine,
     SgCamera,
     SgInitialize,
     SgAttach,
@@ -222,6 +226,70 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         doc: "Makes a light node a directional light shining along (dx, dy, dz).",
     },
     AliSignature {
+        function: AliFn::SgLightPoint,
+        name: "ALI_SgLightPoint",
+        params: &[
+            (U32, "node"),
+            (F64, "x"),
+            (F64, "y"),
+            (F64, "z"),
+            (F32, "r"),
+            (F32, "g"),
+            (F32, "b"),
+            (F32, "kc"),
+            (F32, "kl"),
+            (F32, "kq"),
+        ],
+        ret: Void,
+        doc: "Makes a light node a point light at (x, y, z) in its parent's frame, attenuated by 1 / (kc + kl d + kq d^2) at distance d (kc, kl, kq >= 0, not all 0; 1, 0, 0 is none).",
+    },
+    AliSignature {
+        function: AliFn::SgLightSpot,
+        name: "ALI_SgLightSpot",
+        params: &[
+            (U32, "node"),
+            (F64, "x"),
+            (F64, "y"),
+            (F64, "z"),
+            (F32, "dx"),
+            (F32, "dy"),
+            (F32, "dz"),
+            (F32, "r"),
+            (F32, "g"),
+            (F32, "b"),
+            (F32, "cutoff_deg"),
+            (F32, "exponent"),
+            (F32, "kc"),
+            (F32, "kl"),
+            (F32, "kq"),
+        ],
+        ret: Void,
+        doc: "Makes a light node a spot light at (x, y, z) shining along (dx, dy, dz): inside the cone of half-angle `cutoff_deg` (0..90] the light is scaled by cos(angle)^exponent and attenuated as a point light; outside it, nothing.",
+    },
+    AliSignature {
+        function: AliFn::SgFog,
+        name: "ALI_SgFog",
+        params: &[
+            (U32, "node"),
+            (U32, "mode"),
+            (F32, "start"),
+            (F32, "end"),
+            (F32, "density"),
+            (F32, "r"),
+            (F32, "g"),
+            (F32, "b"),
+        ],
+        ret: Void,
+        doc: "Makes a fog node: UM_SG_FOG_LINEAR (from `start` to `end` metres from the eye), _EXP or _EXP2 (with `density` per metre), of colour (r, g, b); attached to a group, it fogs that group's subtree (the nearest fog wins).",
+    },
+    AliSignature {
+        function: AliFn::SgMaterialCombine,
+        name: "ALI_SgMaterialCombine",
+        params: &[(U32, "node"), (U32, "combine")],
+        ret: Void,
+        doc: "Sets how a material's second texture combines with its first: UM_TEXT_F_AM_MODULATE, _ADD, _BLEND (soft add) or _DECAL; further textures (up to 8 per material) modulate.",
+    },
+    AliSignature {
         function: AliFn::SgCamera,
         name: "ALI_SgCamera",
         params: &[
@@ -335,6 +403,18 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
     ("UM_SG_TEXTURE", "4", "node kind"),
     ("UM_SG_LIGHT", "5", "node kind"),
     ("UM_SG_CAMERA", "6", "node kind"),
+    (
+        "UM_SG_FOG",
+        "7",
+        "node kind: fog, attached to a group (applies to its subtree)",
+    ),
+    (
+        "UM_SG_FOG_LINEAR",
+        "0",
+        "fog mode: f = (end - z) / (end - start)",
+    ),
+    ("UM_SG_FOG_EXP", "1", "fog mode: f = exp(-density z)"),
+    ("UM_SG_FOG_EXP2", "2", "fog mode: f = exp(-(density z)^2)"),
     ("UM_SG_ROOT", "0u", "node handle: the scene root"),
     (
         "UM_SG_CELLULA",
@@ -358,7 +438,7 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
     (
         "UM_SG_ALPHA_BLEND",
         "2",
-        "material alpha mode: blended (drawn opaque for now)",
+        "material alpha mode: blended over what is behind, drawn after opaque objects, far to near",
     ),
     (
         "UM_SG_DATA_COLORS",
@@ -606,9 +686,10 @@ impl AliCall<'_> {
                     4 => SgNodeKind::Texture,
                     5 => SgNodeKind::Light,
                     6 => SgNodeKind::Camera,
+                    7 => SgNodeKind::Fog,
                     k => {
                         return Err(format!(
-                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_CAMERA"
+                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_FOG"
                         ));
                     }
                 };
@@ -795,6 +876,10 @@ impl AliCall<'_> {
             AliFn::InstanceCellula => return self.instance_cellula(a),
             AliFn::SgPrimitivesFromData => return self.primitives_from_data(a),
             AliFn::SgMaterialAlpha => self.material_alpha(a)?,
+            AliFn::SgLightPoint => self.light_point(a)?,
+            AliFn::SgLightSpot => self.light_spot(a)?,
+            AliFn::SgFog => self.fog(a)?,
+            AliFn::SgMaterialCombine => self.material_combine(a)?,
             AliFn::SgCameraClip => self.camera_clip(a)?,
             AliFn::SgAttach => {
                 let owner = self.owner();

@@ -13,6 +13,8 @@
 
 pub mod ali;
 mod ali_calls;
+mod ali_effects;
+mod ali_lights;
 pub mod cellula;
 pub mod channel;
 pub mod error;

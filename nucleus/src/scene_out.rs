@@ -8,8 +8,8 @@
 use std::collections::BTreeMap;
 
 use ermes::{
-    ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc,
-    SgNodeKind, TextureDesc, Transform,
+    ApplyMode, CameraDesc, FogDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,
+    SgNodeDesc, SgNodeKind, TextureDesc, Transform,
 };
 
 /// Who owns a node: the tabula instance (by index) that created it, or the Nucleus itself.
@@ -46,6 +46,7 @@ fn empty_desc(kind: SgNodeKind) -> SgNodeDesc {
         SgNodeKind::Texture => SgNodeDesc::Texture(TextureDesc::default()),
         SgNodeKind::Light => SgNodeDesc::Light(LightDesc::Ambient { color: [0.0; 3] }),
         SgNodeKind::Camera => SgNodeDesc::Camera(CameraDesc::default()),
+        SgNodeKind::Fog => SgNodeDesc::Fog(FogDesc::default()),
     }
 }
 

@@ -305,3 +305,148 @@ fn the_psaltria_reference_page_lists_every_ali_function_and_constant() {
         );
     }
 }
+
+#[test]
+fn point_and_spot_lights_are_sent_with_their_parameters() {
+    let root = r#"
+#include "ali.h"
+void _new_() {
+    u32 p = ALI_SgCreateNode(UM_SG_LIGHT);
+    ALI_SgLightPoint(p, 1.5e11, -2.0, 3.25, 1.0, 0.5, 0.25, 1.0, 0.125, 0.0625);
+    ALI_SgInitialize(p);
+    u32 s = ALI_SgCreateNode(UM_SG_LIGHT);
+    ALI_SgLightSpot(s, 0, 0, 10, 0, 0, -1, 2, 2, 2, 30, 8, 1, 0, 0);
+    ALI_SgInitialize(s);
+}
+"#;
+    let mut n = start(channel("lights", &[("Root.c", root)])).expect("start");
+    let lights: Vec<ermes::LightDesc> = sg(&mut n)
+        .iter()
+        .filter_map(|m| match m.set_desc() {
+            Some(SgNodeDesc::Light(l)) => Some(*l),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(
+        lights,
+        vec![
+            ermes::LightDesc::Point {
+                position: [1.5e11, -2.0, 3.25],
+                color: [1.0, 0.5, 0.25],
+                attenuation: [1.0, 0.125, 0.0625],
+            },
+            ermes::LightDesc::Spot {
+                position: [0.0, 0.0, 10.0],
+                direction: [0.0, 0.0, -1.0],
+                color: [2.0; 3],
+                cutoff_deg: 30.0,
+                exponent: 8.0,
+                attenuation: [1.0, 0.0, 0.0],
+            },
+        ]
+    );
+}
+
+#[test]
+fn bad_point_and_spot_lights_stop_the_tabula_with_a_clear_error() {
+    let cases = [
+        (
+            "ALI_SgLightPoint(ALI_SgCreateNode(UM_SG_LIGHT), 0, 0, 0, 1, 1, 1, 0, 0, 0);",
+            "not all zero",
+        ),
+        (
+            "ALI_SgLightPoint(ALI_SgCreateNode(UM_SG_MESH), 0, 0, 0, 1, 1, 1, 1, 0, 0);",
+            "expected a light node",
+        ),
+        (
+            "ALI_SgLightSpot(ALI_SgCreateNode(UM_SG_LIGHT), 0, 0, 0, 0, 0, -1, 1, 1, 1, 120, 1, 1, 0, 0);",
+            "spot cutoff 120",
+        ),
+        (
+            "ALI_SgLightSpot(ALI_SgCreateNode(UM_SG_LIGHT), 0, 0, 0, 0, 0, 0, 1, 1, 1, 30, 1, 1, 0, 0);",
+            "non-zero direction",
+        ),
+        (
+            "ALI_SgLightSpot(ALI_SgCreateNode(UM_SG_LIGHT), 0, 0, 0, 0, 0, -1, 1, 1, 1, 30, -2, 1, 0, 0);",
+            "spot exponent -2",
+        ),
+    ];
+    for (i, (body, expect)) in cases.iter().enumerate() {
+        let src = format!("#include \"ali.h\"\nvoid _new_() {{\n    {body}\n}}\n");
+        let err = start(channel(&format!("badlight{i}"), &[("Root.c", &src)])).expect_err(body);
+        let msg = err.to_string();
+        assert!(msg.contains(expect), "{body}: {msg}");
+        assert!(msg.contains("lib/Root"), "the tabula is not named: {msg}");
+    }
+}
+
+#[test]
+fn fog_nodes_and_texture_combinations_are_sent() {
+    let root = r#"
+#include "ali.h"
+void _new_() {
+    u32 g = ALI_SgCreateNode(UM_SG_GROUP);
+    u32 fog = ALI_SgCreateNode(UM_SG_FOG);
+    ALI_SgFog(fog, UM_SG_FOG_EXP2, 0, 0, 0.125, 0.5, 0.25, 1);
+    ALI_SgInitialize(fog);
+    ALI_SgInitialize(g);
+    ALI_SgAttach(fog, g);
+    u32 m = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgMaterialCombine(m, UM_TEXT_F_AM_DECAL);
+    ALI_SgInitialize(m);
+}
+"#;
+    let mut n = start(channel("fog", &[("Root.c", root)])).expect("start");
+    let msgs = sg(&mut n);
+    let (fog_id, fog) = msgs
+        .iter()
+        .find_map(|m| match m {
+            SgMessage::SetSgNode { id, desc } => match **desc {
+                SgNodeDesc::Fog(f) => Some((*id, f)),
+                _ => None,
+            },
+            _ => None,
+        })
+        .expect("a fog node is sent");
+    let fog = Some(fog);
+    assert_eq!(
+        fog,
+        Some(ermes::FogDesc {
+            mode: ermes::FogMode::Exp2 { density: 0.125 },
+            color: [0.5, 0.25, 1.0],
+        })
+    );
+    let combine = msgs.iter().find_map(|m| match m.set_desc() {
+        Some(SgNodeDesc::Material(mat)) => Some(mat.combine),
+        _ => None,
+    });
+    assert_eq!(combine, Some(ermes::TextureCombine::Decal));
+    assert!(msgs.iter().any(|m| matches!(
+        m,
+        SgMessage::AttachSgNodeToSgNode { child, .. } if *child == fog_id
+    )));
+    let cases = [
+        (
+            "ALI_SgFog(ALI_SgCreateNode(UM_SG_FOG), UM_SG_FOG_LINEAR, 10, 5, 0, 1, 1, 1);",
+            "linear fog needs start < end",
+        ),
+        (
+            "ALI_SgFog(ALI_SgCreateNode(UM_SG_FOG), 9, 0, 1, 0, 1, 1, 1);",
+            "fog mode 9",
+        ),
+        (
+            "ALI_SgFog(ALI_SgCreateNode(UM_SG_MESH), UM_SG_FOG_EXP, 0, 1, 0.1, 1, 1, 1);",
+            "expected a fog node",
+        ),
+        (
+            "ALI_SgMaterialCombine(ALI_SgCreateNode(UM_SG_MATERIAL), UM_TEXT_F_AM_REPLACE);",
+            "texture combination 0",
+        ),
+    ];
+    for (i, (body, expect)) in cases.iter().enumerate() {
+        let src = format!("#include \"ali.h\"\nvoid _new_() {{\n    {body}\n}}\n");
+        let err = start(channel(&format!("badfog{i}"), &[("Root.c", &src)])).expect_err(body);
+        let msg = err.to_string();
+        assert!(msg.contains(expect), "{body}: {msg}");
+    }
+}

@@ -3,7 +3,7 @@
 
 use ermes::{
     AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,
-    SgNodeDesc, TextureDesc, Transform,
+    SgNodeDesc, TextureCombine, TextureDesc, Transform,
 };
 use specus::render::{linear_to_srgb, srgb_to_linear};
 use specus::{Frame, Gpu, RenderError, RenderSettings, Renderer, SceneGraph};
@@ -84,6 +84,7 @@ fn white() -> MaterialDesc {
         emissive: [0.0; 3],
         shininess: 16.0,
         apply_mode: ApplyMode::Modulate,
+        combine: TextureCombine::Modulate,
         alpha: AlphaMode::Opaque,
     }
 }

@@ -1,46 +1,40 @@
-//! Per-draw uniform slots: one buffer, one aligned slot per draw, bound with dynamic offsets.
+//! The per-instance storage buffer: one [`InstanceGpu`] per drawn object, in batch order, read by the
+//! vertex shader at `instance_index` (batches draw `first..first + count`).
 
-use super::uniforms::DrawUniforms;
+use super::uniforms::InstanceGpu;
 
-/// Per-draw uniforms live in one buffer, one aligned slot per draw (dynamic offsets).
+/// Per-instance data of a frame, grown to the next power of two when a frame needs more.
 #[derive(Debug)]
-pub(crate) struct DrawSlots {
+pub(crate) struct InstanceBuffer {
     pub buffer: wgpu::Buffer,
     pub bind_group: wgpu::BindGroup,
-    pub stride: u64,
     pub capacity: usize,
 }
 
-impl DrawSlots {
+impl InstanceBuffer {
     pub fn new(
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
         capacity: usize,
-    ) -> DrawSlots {
-        let align = u64::from(device.limits().min_uniform_buffer_offset_alignment);
-        let stride = (size_of::<DrawUniforms>() as u64).next_multiple_of(align);
+    ) -> InstanceBuffer {
+        let capacity = capacity.max(1);
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("specus draws"),
-            size: stride * capacity as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            label: Some("specus instances"),
+            size: (size_of::<InstanceGpu>() * capacity) as u64,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("specus draws"),
+            label: Some("specus instances"),
             layout,
             entries: &[wgpu::BindGroupEntry {
                 binding: 0,
-                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                    buffer: &buffer,
-                    offset: 0,
-                    size: wgpu::BufferSize::new(size_of::<DrawUniforms>() as u64),
-                }),
+                resource: buffer.as_entire_binding(),
             }],
         });
-        DrawSlots {
+        InstanceBuffer {
             buffer,
             bind_group,
-            stride,
             capacity,
         }
     }

@@ -16,6 +16,8 @@ pub enum RenderError {
         height: u32,
         max: u32,
     },
+    #[error(transparent)]
+    Cull(#[from] crate::scene::CullError),
     #[error("GPU error: {0}")]
     Gpu(String),
     #[error("reading the frame back failed: {0}")]

@@ -1,46 +1,47 @@
 //! The headless renderer: draws a [`SceneGraph`] off-screen and reads the image back.
 //!
-//! A frame runs in stages: `prepare_*` (mirror changed nodes into GPU buffers and textures, free the
-//! resources of deleted nodes, write per-frame and per-draw uniforms) then `draw_*` (one render pass:
-//! reversed-Z Depth32Float, 4x MSAA resolved into Rgba8UnormSrgb) then the read-back.
+//! A frame runs in stages: extraction (drawables, camera, lights, fog), frustum culling to the visible
+//! set, `prepare_*` (mirror changed nodes into GPU buffers and textures, free the resources of deleted
+//! nodes, write the frame uniforms and the per-instance data), the draw plan (`batch`: opaque first,
+//! state-sorted and instanced, then blended far to near), then `draw_*` (one render pass: reversed-Z
+//! Depth32Float, 4x MSAA resolved into Rgba8UnormSrgb) and the read-back.
 
+mod batch;
 mod draws;
 mod error;
 mod frame;
 mod mipmap;
 mod pipeline;
+mod prepare;
 mod resources;
 mod settings;
 mod targets;
 mod uniforms;
 mod vertex;
 
+pub use batch::{
+    Batch, DrawKey, DrawPlan, far_to_near, opaque_state_order, plan_draws, plan_in_order,
+    transparent_order,
+};
 pub use error::RenderError;
 pub use frame::Frame;
 pub use settings::RenderSettings;
 
 pub use mipmap::{linear_to_srgb, srgb_to_linear};
 pub use pipeline::{COLOR_FORMAT, DEPTH_FORMAT};
-pub use resources::RenderStats;
+pub use resources::{MaterialKey, RenderStats};
 pub use uniforms::MAX_LIGHTS;
 
-use ermes::NodeId;
+use std::time::Instant;
 
 use crate::gpu::Gpu;
-use crate::scene::{Extracted, SceneGraph};
-use draws::DrawSlots;
+use crate::scene::{ExtractCache, Frustum, SceneGraph};
+use draws::InstanceBuffer;
 use pipeline::MeshPipeline;
+use prepare::Prepared;
 use resources::Resources;
 use targets::Targets;
-use uniforms::{DrawUniforms, FrameUniforms, draw_uniforms, frame_uniforms};
-
-/// One draw of the frame, resolved against the GPU resources.
-#[derive(Debug, Clone, Copy)]
-struct DrawItem {
-    primitives: NodeId,
-    material: Option<NodeId>,
-    slot: u32,
-}
+use uniforms::{FrameUniforms, frame_uniforms};
 
 /// The off-screen renderer. Holds GPU mirrors of scene nodes between frames.
 #[derive(Debug)]
@@ -51,8 +52,12 @@ pub struct Renderer {
     targets: Targets,
     frame_buffer: wgpu::Buffer,
     frame_bind_group: wgpu::BindGroup,
-    draws: DrawSlots,
+    instances: InstanceBuffer,
     resources: Resources,
+    /// The extraction reused while the scene's revision is unchanged.
+    cache: ExtractCache,
+    /// What was derived from that extraction.
+    prepared: Prepared,
 }
 
 impl Renderer {
@@ -90,7 +95,7 @@ impl Renderer {
                 resource: frame_buffer.as_entire_binding(),
             }],
         });
-        let draws = DrawSlots::new(device, &pipeline.draw_layout, 64);
+        let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64);
         let resources = Resources::new(device, &gpu.queue);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(e.to_string()));
@@ -105,8 +110,10 @@ impl Renderer {
             targets,
             frame_buffer,
             frame_bind_group,
-            draws,
+            instances,
             resources,
+            cache: ExtractCache::default(),
+            prepared: Prepared::default(),
         })
     }
 
@@ -145,13 +152,44 @@ impl Renderer {
 
     /// Renders the scene from its active camera and reads the image back.
     pub fn render(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<Frame, RenderError> {
-        let extracted = scene.extract_frame();
-        if extracted.camera.is_none() {
-            return Err(RenderError::NoCamera);
-        }
+        self.scoped(gpu, |r| {
+            r.encode_and_submit(gpu, scene)?;
+            let rgba8 = r.targets.read(&gpu.device)?;
+            Ok(Frame {
+                width: r.targets.width,
+                height: r.targets.height,
+                rgba8,
+            })
+        })
+    }
+
+    /// Builds and submits a frame without reading it back (for benchmarks and on-screen use):
+    /// extraction, culling, uploads, the draw plan, encoding and `queue.submit`. Returns the frame's
+    /// counters; the GPU may still be drawing when this returns.
+    pub fn submit(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<RenderStats, RenderError> {
+        self.scoped(gpu, |r| r.encode_and_submit(gpu, scene))?;
+        Ok(self.resources.stats)
+    }
+
+    /// Blocks until the GPU has finished all submitted work (e.g. the frames of [`submit`]).
+    ///
+    /// [`submit`]: Self::submit
+    pub fn wait_idle(&self, gpu: &Gpu) -> Result<(), RenderError> {
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| RenderError::Gpu(e.to_string()))
+    }
+
+    /// Runs `f` inside GPU error scopes, turning validation and out-of-memory errors into errors.
+    fn scoped<T>(
+        &mut self,
+        gpu: &Gpu,
+        f: impl FnOnce(&mut Self) -> Result<T, RenderError>,
+    ) -> Result<T, RenderError> {
         let oom = gpu.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let result = self.render_inner(gpu, scene, &extracted);
+        let result = f(self);
         let validation = pollster::block_on(validation.pop());
         let oom = pollster::block_on(oom.pop());
         match (result, validation.or(oom)) {
@@ -160,90 +198,78 @@ impl Renderer {
         }
     }
 
-    fn render_inner(
-        &mut self,
-        gpu: &Gpu,
-        scene: &SceneGraph,
-        ex: &Extracted,
-    ) -> Result<Frame, RenderError> {
-        let items = self.prepare_resources(gpu, scene, ex)?;
-        self.prepare_uniforms(gpu, ex)?;
+    fn encode_and_submit(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<(), RenderError> {
+        let start = Instant::now();
+        if self.cache.refresh(scene) {
+            let built = Prepared::build(
+                &mut self.resources,
+                gpu,
+                &self.pipeline,
+                scene,
+                &self.cache.extracted().drawables,
+            );
+            match built {
+                Ok(p) => self.prepared = p,
+                Err(e) => {
+                    // Re-extract and retry the uploads next frame.
+                    self.cache.invalidate();
+                    return Err(e);
+                }
+            }
+        }
+        let ex = self.cache.extracted();
+        let cam = ex.camera.ok_or(RenderError::NoCamera)?;
+        let aspect = self.targets.width as f32 / self.targets.height as f32;
+        let frustum = Frustum::new(&cam, f64::from(aspect));
+        let (mask, visible) = self.prepared.cull(&frustum)?;
+        let (plan, instances) = self.prepared.frame(&mask, cam.eye);
+        let fu = frame_uniforms(&cam, &ex.lights, aspect);
+        gpu.queue
+            .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
+        if instances.len() > self.instances.capacity {
+            let cap = instances.len().next_power_of_two();
+            self.instances = InstanceBuffer::new(&gpu.device, &self.pipeline.instance_layout, cap);
+        }
+        if !instances.is_empty() {
+            gpu.queue
+                .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(instances));
+        }
+        let triangles = plan
+            .batches
+            .iter()
+            .map(|b| {
+                let tris = self
+                    .resources
+                    .primitives(&b.primitives)
+                    .map_or(0, |p| u64::from(p.index_count / 3));
+                tris * u64::from(b.count)
+            })
+            .sum();
+        let total = self.prepared.drawables();
+        let stats = &mut self.resources.stats;
+        stats.visible_objects = visible;
+        stats.culled_objects = total - visible;
+        stats.draws = plan.batches.len();
+        stats.triangles = triangles;
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("specus frame"),
             });
-        self.draw_meshes(&mut encoder, &items);
+        self.draw_meshes(&mut encoder, &plan);
         self.targets.encode_copy(&mut encoder);
-        gpu.queue.submit([encoder.finish()]);
-        let rgba8 = self.targets.read(&gpu.device)?;
-        Ok(Frame {
-            width: self.targets.width,
-            height: self.targets.height,
-            rgba8,
-        })
-    }
-
-    /// Uploads changed primitives, textures and materials; frees those of deleted nodes.
-    fn prepare_resources(
-        &mut self,
-        gpu: &Gpu,
-        scene: &SceneGraph,
-        ex: &Extracted,
-    ) -> Result<Vec<DrawItem>, RenderError> {
-        let res = &mut self.resources;
-        res.sweep(scene);
-        let mut items = Vec::with_capacity(ex.drawables.len());
-        for d in &ex.drawables {
-            res.prepare_primitives(&gpu.device, scene, d);
-            res.prepare_texture(&gpu.device, &gpu.queue, scene, d)?;
-            res.prepare_material(&gpu.device, &self.pipeline, scene, d);
-            if res.primitives(d.primitives).is_some() {
-                let slot = items.len() as u32;
-                items.push(DrawItem {
-                    primitives: d.primitives,
-                    material: d.material,
-                    slot,
-                });
-            }
-        }
-        res.sweep(scene);
-        res.stats.draws = items.len();
-        Ok(items)
-    }
-
-    /// Writes the frame uniforms and every draw's camera-relative model matrix.
-    fn prepare_uniforms(&mut self, gpu: &Gpu, ex: &Extracted) -> Result<(), RenderError> {
-        let cam = ex.camera.as_ref().ok_or(RenderError::NoCamera)?;
-        let aspect = self.targets.width as f32 / self.targets.height as f32;
-        let fu = frame_uniforms(cam, &ex.lights, aspect);
-        gpu.queue
-            .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
-
-        let drawn: Vec<_> = ex
-            .drawables
-            .iter()
-            .filter_map(|d| Some((d, self.resources.primitives(d.primitives)?.has_colors)))
-            .collect();
-        if drawn.len() > self.draws.capacity {
-            let cap = drawn.len().next_power_of_two();
-            self.draws = DrawSlots::new(&gpu.device, &self.pipeline.draw_layout, cap);
-        }
-        let stride = self.draws.stride as usize;
-        let mut bytes = vec![0u8; stride * drawn.len()];
-        for (i, (d, has_colors)) in drawn.iter().enumerate() {
-            let u = draw_uniforms(&d.world, cam.eye, *has_colors);
-            let dst = &mut bytes[i * stride..i * stride + size_of::<DrawUniforms>()];
-            dst.copy_from_slice(bytemuck::bytes_of(&u));
-        }
-        if !bytes.is_empty() {
-            gpu.queue.write_buffer(&self.draws.buffer, 0, &bytes);
-        }
+        let commands = encoder.finish();
+        let submit = Instant::now();
+        gpu.queue.submit([commands]);
+        let stats = &mut self.resources.stats;
+        stats.build_ns = (submit - start).as_nanos() as u64;
+        stats.submit_ns = submit.elapsed().as_nanos() as u64;
         Ok(())
     }
 
-    /// The main pass: clear, then one indexed draw per drawable.
-    fn draw_meshes(&self, encoder: &mut wgpu::CommandEncoder, items: &[DrawItem]) {
+    /// The main pass: clear, then one instanced indexed draw per batch of the plan, binding only
+    /// what changes between batches.
+    fn draw_meshes(&self, encoder: &mut wgpu::CommandEncoder, plan: &DrawPlan) {
         let c = self.settings.clear_color;
         let clear = wgpu::Color {
             r: f64::from(srgb_to_linear(c[0])),
@@ -266,21 +292,37 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_pipeline(&self.pipeline.pipeline);
         pass.set_bind_group(0, &self.frame_bind_group, &[]);
-        for item in items {
+        pass.set_bind_group(2, &self.instances.bind_group, &[]);
+        let mut bound_pipeline = None;
+        let mut bound_material = None;
+        let mut bound_primitives = None;
+        for b in &plan.batches {
             let (Some(prims), Some(mat)) = (
-                self.resources.primitives(item.primitives),
-                self.resources.material(item.material),
+                self.resources.primitives(&b.primitives),
+                self.resources.material(&b.material),
             ) else {
                 continue;
             };
-            pass.set_bind_group(1, &mat.bind_group, &[]);
-            let offset = (u64::from(item.slot) * self.draws.stride) as u32;
-            pass.set_bind_group(2, &self.draws.bind_group, &[offset]);
-            pass.set_vertex_buffer(0, prims.vertices.slice(..));
-            pass.set_index_buffer(prims.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..prims.index_count, 0, 0..1);
+            if bound_pipeline != Some(b.transparent) {
+                let p = if b.transparent {
+                    &self.pipeline.blend
+                } else {
+                    &self.pipeline.opaque
+                };
+                pass.set_pipeline(p);
+                bound_pipeline = Some(b.transparent);
+            }
+            if bound_material != Some(b.material) {
+                pass.set_bind_group(1, &mat.bind_group, &[]);
+                bound_material = Some(b.material);
+            }
+            if bound_primitives != Some(b.primitives) {
+                pass.set_vertex_buffer(0, prims.vertices.slice(..));
+                pass.set_index_buffer(prims.indices.slice(..), wgpu::IndexFormat::Uint32);
+                bound_primitives = Some(b.primitives);
+            }
+            pass.draw_indexed(0..prims.index_count, 0, b.first..b.first + b.count);
         }
     }
 }

@@ -1,22 +1,24 @@
-//! GPU resources mirrored from scene nodes, keyed by [`NodeId`] and refreshed by generation.
+//! GPU resources mirrored from scene nodes, keyed by the nodes' content digests.
 //!
-//! `prepare_*` uploads what is new or changed (node generation differs from the cached one) and
-//! [`Resources::sweep`] frees what belongs to deleted or changed-and-undrawn nodes.
+//! Primitives, textures and materials are cached by [`ContentKey`]: nodes with identical content
+//! share one upload (so a city of repeated buildings holds each building mesh once, and its copies
+//! can be drawn instanced). `prepare_*` uploads what is not resident; [`Resources::sweep`] frees what
+//! no live node describes any more (deleted or changed nodes), and runs only when the scene changed.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
-use ermes::{MaterialDesc, NodeId, SgNodeDesc, TextureDesc};
+use ermes::{MAX_TEXTURE_LAYERS, MaterialDesc, SgNodeDesc, SgNodeKind, TextureDesc};
 use wgpu::util::DeviceExt;
 
 use super::RenderError;
 use super::mipmap::mip_chain;
-use super::pipeline::MeshPipeline;
+use super::pipeline::{MeshPipeline, SAMPLER_BINDING, TEXTURE_BINDINGS};
 use super::uniforms::MaterialUniforms;
 use super::vertex::build_vertices;
-use crate::scene::{Drawable, SceneGraph};
+use crate::scene::{ContentKey, Drawable, SceneGraph, keys_digest};
 
 /// Counters of the renderer's GPU work, cumulative since it was created (uploads) or current
-/// (resident).
+/// (resident, last frame).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct RenderStats {
     pub primitives_uploads: u64,
@@ -25,52 +27,67 @@ pub struct RenderStats {
     pub resident_primitives: usize,
     pub resident_textures: usize,
     pub resident_materials: usize,
-    /// Draw calls in the last frame.
+    /// Draw calls in the last frame (one per instanced batch).
     pub draws: usize,
+    /// Objects (mesh elements) that passed frustum culling in the last frame.
+    pub visible_objects: usize,
+    /// Objects culled (outside the frustum) in the last frame.
+    pub culled_objects: usize,
+    /// Triangles submitted in the last frame (over all instances).
+    pub triangles: u64,
+    /// Wall time of the last frame's CPU build, in ns: extraction, culling, uploads, the draw plan,
+    /// per-instance data and command encoding.
+    pub build_ns: u64,
+    /// Wall time of the last frame's `queue.submit`, in ns (on a GL backend it includes the driver's
+    /// processing of the commands).
+    pub submit_ns: u64,
 }
 
 #[derive(Debug)]
 pub(crate) struct GpuPrimitives {
-    generation: u64,
     pub vertices: wgpu::Buffer,
     pub indices: wgpu::Buffer,
     pub index_count: u32,
     pub has_colors: bool,
 }
 
-#[derive(Debug)]
-struct GpuTexture {
-    generation: u64,
-    view: wgpu::TextureView,
+/// What a material bind group is built from: the material's content (`None`: the default material of
+/// meshes without one) and the digest of its texture layers' contents (`None`: no texture).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct MaterialKey {
+    pub material: Option<ContentKey>,
+    pub textures: Option<ContentKey>,
 }
 
-/// What a material bind group was built from; any difference rebuilds it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct MaterialKey {
-    material_generation: u64,
-    texture: Option<(NodeId, u64)>,
+impl MaterialKey {
+    pub fn of(d: &Drawable) -> MaterialKey {
+        Self::new(d.material_key, &d.texture_keys)
+    }
+
+    pub fn new(material: Option<ContentKey>, textures: &[ContentKey]) -> MaterialKey {
+        MaterialKey {
+            material,
+            textures: (!textures.is_empty()).then(|| keys_digest(textures)),
+        }
+    }
 }
 
 #[derive(Debug)]
 pub(crate) struct GpuMaterial {
-    key: MaterialKey,
     pub bind_group: wgpu::BindGroup,
 }
 
 /// All node-derived GPU resources of a renderer.
 #[derive(Debug)]
 pub(crate) struct Resources {
-    primitives: HashMap<NodeId, GpuPrimitives>,
-    textures: HashMap<NodeId, GpuTexture>,
-    /// Keyed by material node; `None` is the default material of meshes without one.
-    materials: HashMap<Option<NodeId>, GpuMaterial>,
+    primitives: HashMap<ContentKey, GpuPrimitives>,
+    textures: HashMap<ContentKey, wgpu::TextureView>,
+    materials: HashMap<MaterialKey, GpuMaterial>,
     white: wgpu::TextureView,
     sampler: wgpu::Sampler,
+    /// The scene generation of the last sweep: no change, nothing to free.
+    swept_at: Option<u64>,
     pub stats: RenderStats,
-}
-
-fn generation(scene: &SceneGraph, id: NodeId) -> u64 {
-    scene.node(id).map_or(0, |n| n.generation())
 }
 
 impl Resources {
@@ -100,26 +117,23 @@ impl Resources {
             materials: HashMap::new(),
             white,
             sampler,
+            swept_at: None,
             stats: RenderStats::default(),
         }
     }
 
-    pub fn primitives(&self, id: NodeId) -> Option<&GpuPrimitives> {
-        self.primitives.get(&id)
+    pub fn primitives(&self, key: &ContentKey) -> Option<&GpuPrimitives> {
+        self.primitives.get(key)
     }
 
-    pub fn material(&self, id: Option<NodeId>) -> Option<&GpuMaterial> {
-        self.materials.get(&id)
+    pub fn material(&self, key: &MaterialKey) -> Option<&GpuMaterial> {
+        self.materials.get(key)
     }
 
-    /// Uploads vertex and index buffers of new or changed primitives nodes.
+    /// Uploads the vertex and index buffers of the drawable's primitives if no node of the same
+    /// content is resident.
     pub fn prepare_primitives(&mut self, device: &wgpu::Device, scene: &SceneGraph, d: &Drawable) {
-        let g = generation(scene, d.primitives);
-        if self
-            .primitives
-            .get(&d.primitives)
-            .is_some_and(|p| p.generation == g)
-        {
+        if self.primitives.contains_key(&d.primitives_key) {
             return;
         }
         let Some(SgNodeDesc::Primitives(desc)) = scene.node(d.primitives).and_then(|n| n.desc())
@@ -127,7 +141,6 @@ impl Resources {
             return;
         };
         if desc.indices.is_empty() {
-            self.primitives.remove(&d.primitives);
             return;
         }
         let (vertices, has_colors) = build_vertices(desc);
@@ -141,29 +154,39 @@ impl Resources {
             contents: bytemuck::cast_slice(&desc.indices),
             usage: wgpu::BufferUsages::INDEX,
         });
-        let index_count = desc.indices.len() as u32;
         let gp = GpuPrimitives {
-            generation: g,
             vertices,
             indices,
-            index_count,
+            index_count: desc.indices.len() as u32,
             has_colors,
         };
-        self.primitives.insert(d.primitives, gp);
+        self.primitives.insert(d.primitives_key, gp);
         self.stats.primitives_uploads += 1;
     }
 
-    /// Uploads (with a full mip chain) the texture of the drawable's material if new or changed.
-    pub fn prepare_texture(
+    /// Uploads (each with a full mip chain) the textures of the drawable's material not resident.
+    pub fn prepare_textures(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         scene: &SceneGraph,
         d: &Drawable,
     ) -> Result<(), RenderError> {
-        let Some(id) = d.texture else { return Ok(()) };
-        let g = generation(scene, id);
-        if self.textures.get(&id).is_some_and(|t| t.generation == g) {
+        for (&id, &key) in d.textures.iter().zip(&d.texture_keys) {
+            self.prepare_texture(device, queue, scene, id, key)?;
+        }
+        Ok(())
+    }
+
+    fn prepare_texture(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &SceneGraph,
+        id: ermes::NodeId,
+        key: ContentKey,
+    ) -> Result<(), RenderError> {
+        if self.textures.contains_key(&key) {
             return Ok(());
         }
         let Some(SgNodeDesc::Texture(desc)) = scene.node(id).and_then(|n| n.desc()) else {
@@ -179,81 +202,103 @@ impl Resources {
             });
         }
         let view = upload_texture(device, queue, desc, "specus texture");
-        self.textures.insert(
-            id,
-            GpuTexture {
-                generation: g,
-                view,
-            },
-        );
+        self.textures.insert(key, view);
         self.stats.texture_uploads += 1;
         Ok(())
     }
 
-    /// Builds the material's uniform buffer and bind group if the material or its texture changed.
-    pub fn prepare_material(
-        &mut self,
-        device: &wgpu::Device,
-        p: &MeshPipeline,
-        s: &SceneGraph,
-        d: &Drawable,
-    ) {
-        let texture = d.texture.filter(|t| self.textures.contains_key(t));
-        let key = MaterialKey {
-            material_generation: d.material.map_or(0, |m| generation(s, m)),
-            texture: texture.map(|t| (t, generation(s, t))),
-        };
-        if self
-            .materials
-            .get(&d.material)
-            .is_some_and(|m| m.key == key)
-        {
+    /// Builds the material's uniform buffer and bind group if no material of the same content and
+    /// texture is resident.
+    pub fn prepare_material(&mut self, device: &wgpu::Device, p: &MeshPipeline, d: &Drawable) {
+        let key = MaterialKey::of(d);
+        if self.materials.contains_key(&key) {
             return;
         }
+        let layers: Vec<&wgpu::TextureView> = d
+            .texture_keys
+            .iter()
+            .filter_map(|t| self.textures.get(t))
+            .take(MAX_TEXTURE_LAYERS)
+            .collect();
         let desc: MaterialDesc = d.material_desc;
-        let uniforms = MaterialUniforms::new(&desc, texture.is_some());
+        let uniforms = MaterialUniforms::new(&desc, layers.len() as u32);
         let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("specus material"),
             contents: bytemuck::bytes_of(&uniforms),
             usage: wgpu::BufferUsages::UNIFORM,
         });
-        let view = texture
-            .and_then(|t| self.textures.get(&t))
-            .map_or(&self.white, |t| &t.view);
+        // Layer k is at binding TEXTURE_BINDINGS[k]; absent layers are the white texture (unused).
+        let mut entries = vec![
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: SAMPLER_BINDING,
+                resource: wgpu::BindingResource::Sampler(&self.sampler),
+            },
+        ];
+        for (k, &binding) in TEXTURE_BINDINGS.iter().enumerate() {
+            let view = layers.get(k).copied().unwrap_or(&self.white);
+            entries.push(wgpu::BindGroupEntry {
+                binding,
+                resource: wgpu::BindingResource::TextureView(view),
+            });
+        }
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("specus material"),
             layout: &p.material_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: buffer.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::TextureView(view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: wgpu::BindingResource::Sampler(&self.sampler),
-                },
-            ],
+            entries: &entries,
         });
-        self.materials
-            .insert(d.material, GpuMaterial { key, bind_group });
+        self.materials.insert(key, GpuMaterial { bind_group });
         self.stats.material_uploads += 1;
     }
 
-    /// Frees the resources of nodes that were deleted, or changed since upload (re-uploaded on use).
+    /// Frees the resources whose content no live node describes any more (deleted or changed
+    /// nodes). The default material is kept only while some mesh lacks a material. Skipped when the
+    /// scene has not changed since the last sweep.
     pub fn sweep(&mut self, scene: &SceneGraph) {
-        let live = |id: NodeId, g: u64| scene.node(id).is_some_and(|n| n.generation() == g);
-        self.primitives.retain(|&id, p| live(id, p.generation));
-        self.textures.retain(|&id, t| live(id, t.generation));
-        self.materials.retain(|&id, m| match id {
-            None => true,
-            Some(id) => {
-                live(id, m.key.material_generation) && m.key.texture.is_none_or(|(t, g)| live(t, g))
+        if self.swept_at == Some(scene.generation()) {
+            return;
+        }
+        self.swept_at = Some(scene.generation());
+        let mut prims = HashSet::new();
+        let mut textures = HashSet::new();
+        let mut materials = HashSet::new();
+        for id in scene.node_ids() {
+            let Some(n) = scene.node(id) else { continue };
+            let child = |kind: SgNodeKind| {
+                n.children()
+                    .iter()
+                    .find(|c| scene.node(**c).is_some_and(|c| c.kind() == kind))
+            };
+            match n.kind() {
+                SgNodeKind::Primitives => prims.extend(n.content()),
+                SgNodeKind::Texture => textures.extend(n.content()),
+                SgNodeKind::Material => {
+                    let layers: Vec<ContentKey> = n
+                        .children()
+                        .iter()
+                        .filter_map(|c| scene.node(*c))
+                        .filter(|c| c.kind() == SgNodeKind::Texture)
+                        .filter_map(|c| c.content())
+                        .collect();
+                    materials.insert(MaterialKey::new(n.content(), &layers));
+                }
+                SgNodeKind::Mesh if child(SgNodeKind::Material).is_none() => {
+                    materials.insert(MaterialKey::new(None, &[]));
+                }
+                _ => {}
             }
-        });
+        }
+        self.primitives.retain(|k, _| prims.contains(k));
+        self.textures.retain(|k, _| textures.contains(k));
+        self.materials.retain(|k, _| materials.contains(k));
+        self.count_resident();
+    }
+
+    /// Refreshes the resident counters of [`RenderStats`].
+    pub fn count_resident(&mut self) {
         self.stats.resident_primitives = self.primitives.len();
         self.stats.resident_textures = self.textures.len();
         self.stats.resident_materials = self.materials.len();

@@ -5,19 +5,32 @@
 //! the world origin renders as precisely as one at the origin.
 
 use bytemuck::{Pod, Zeroable};
-use ermes::{AlphaMode, ApplyMode, LightDesc, MaterialDesc};
+use ermes::{AlphaMode, ApplyMode, FogDesc, FogMode, LightDesc, MaterialDesc};
 use glam::{DMat3, DMat4, DVec3, DVec4, Mat4, Vec4};
 
 use crate::scene::{ExtractedCamera, ExtractedLight};
 
-/// Directional lights beyond this many are ignored (ambient lights are summed, unlimited).
+/// Directional, point and spot lights beyond this many (in traversal order) are ignored; ambient
+/// lights are summed, unlimited.
 pub const MAX_LIGHTS: usize = 8;
 
+/// Light kinds as the shader numbers them (`LightGpu::position.w`).
+const KIND_DIRECTIONAL: f32 = 0.0;
+const KIND_POINT: f32 = 1.0;
+const KIND_SPOT: f32 = 2.0;
+
+/// One non-ambient light, camera-relative.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
-pub(crate) struct DirLightGpu {
+pub(crate) struct LightGpu {
+    /// xyz: camera-relative position (point, spot); w: kind (0 directional, 1 point, 2 spot).
+    pub position: [f32; 4],
+    /// xyz: unit direction from the light towards the scene (directional, spot); w: cos(cutoff).
     pub direction: [f32; 4],
+    /// rgb: colour; w: spot exponent.
     pub color: [f32; 4],
+    /// Constant, linear, quadratic attenuation; w unused.
+    pub attenuation: [f32; 4],
 }
 
 #[repr(C)]
@@ -26,7 +39,7 @@ pub(crate) struct FrameUniforms {
     pub view_proj: [[f32; 4]; 4],
     pub ambient: [f32; 4],
     pub counts: [u32; 4],
-    pub lights: [DirLightGpu; MAX_LIGHTS],
+    pub lights: [LightGpu; MAX_LIGHTS],
 }
 
 #[repr(C)]
@@ -37,31 +50,43 @@ pub(crate) struct MaterialUniforms {
     pub specular: [f32; 4],
     pub emissive: [f32; 4],
     pub flags: [u32; 4],
+    /// x: how texture 1 combines with texture 0 ([`ermes::TextureCombine::index`]).
+    pub combine: [u32; 4],
 }
 
+/// One instance of a batch (an element of the instance storage buffer).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
-pub(crate) struct DrawUniforms {
+pub(crate) struct InstanceGpu {
     pub model: [[f32; 4]; 4],
     pub normal: [[f32; 4]; 4],
+    /// x: vertex colours (lighting off); y: fog mode (0 none, 1 linear, 2 exp, 3 exp2).
     pub flags: [u32; 4],
+    /// x: start (linear) or density (exp, exp2); y: end (linear).
+    pub fog: [f32; 4],
+    /// rgb: fog colour.
+    pub fog_color: [f32; 4],
 }
 
 impl MaterialUniforms {
-    pub fn new(m: &MaterialDesc, has_texture: bool) -> Self {
+    /// The uniforms of a material with `layers` textures (0..=8).
+    pub fn new(m: &MaterialDesc, layers: u32) -> Self {
         let v3 = |c: [f32; 3], w: f32| [c[0], c[1], c[2], w];
         let mode: ApplyMode = m.apply_mode;
-        // flags.z: 1 when alpha-masked, with the cutoff in emissive.w (Blend draws opaque for now).
+        // flags.z: 1 when alpha-masked, with the cutoff in emissive.w; flags.w: 1 when blended (the
+        // fragment's alpha is written for the blend pipeline; otherwise alpha is 1).
         let (mask, cutoff) = match m.alpha {
             AlphaMode::Mask { cutoff } => (1, cutoff),
             AlphaMode::Opaque | AlphaMode::Blend => (0, 0.0),
         };
+        let blend = u32::from(matches!(m.alpha, AlphaMode::Blend));
         MaterialUniforms {
             ambient: v3(m.ambient, 0.0),
             diffuse: m.diffuse,
             specular: v3(m.specular, m.shininess),
             emissive: v3(m.emissive, cutoff),
-            flags: [mode.index(), u32::from(has_texture), mask, 0],
+            flags: [mode.index(), layers, mask, blend],
+            combine: [m.combine.index(), 0, 0, 0],
         }
     }
 }
@@ -105,18 +130,11 @@ pub(crate) fn frame_uniforms(
     let mut ambient = [0.0f32; 3];
     let mut n = 0;
     for l in lights {
-        match l.light {
-            LightDesc::Ambient { color } => {
-                (0..3).for_each(|i| ambient[i] += color[i]);
-            }
-            LightDesc::Directional { direction, color } if n < MAX_LIGHTS => {
-                u.lights[n] = DirLightGpu {
-                    direction: [direction[0], direction[1], direction[2], 0.0],
-                    color: [color[0], color[1], color[2], 0.0],
-                };
-                n += 1;
-            }
-            LightDesc::Directional { .. } => {}
+        if let LightDesc::Ambient { color } = l.light {
+            (0..3).for_each(|i| ambient[i] += color[i]);
+        } else if n < MAX_LIGHTS {
+            u.lights[n] = light_gpu(&l.light, cam.eye);
+            n += 1;
         }
     }
     u.ambient = [ambient[0], ambient[1], ambient[2], 0.0];
@@ -124,8 +142,68 @@ pub(crate) fn frame_uniforms(
     u
 }
 
-/// The per-draw uniforms: the model matrix made relative to the eye in f64, then cast to f32.
-pub(crate) fn draw_uniforms(world: &DMat4, eye: DVec3, vertex_colors: bool) -> DrawUniforms {
+/// A non-ambient light for the shader: positions made relative to the eye in f64, then cast.
+fn light_gpu(l: &LightDesc, eye: DVec3) -> LightGpu {
+    let v4 = |v: [f32; 3], w: f32| [v[0], v[1], v[2], w];
+    let rel = |p: [f64; 3]| (DVec3::from(p) - eye).as_vec3().to_array();
+    match *l {
+        LightDesc::Directional { direction, color } => LightGpu {
+            position: [0.0, 0.0, 0.0, KIND_DIRECTIONAL],
+            direction: v4(direction, 0.0),
+            color: v4(color, 0.0),
+            attenuation: [1.0, 0.0, 0.0, 0.0],
+        },
+        LightDesc::Point {
+            position,
+            color,
+            attenuation,
+        } => LightGpu {
+            position: v4(rel(position), KIND_POINT),
+            direction: [0.0, 0.0, -1.0, -1.0],
+            color: v4(color, 0.0),
+            attenuation: v4(attenuation, 0.0),
+        },
+        LightDesc::Spot {
+            position,
+            direction,
+            color,
+            cutoff_deg,
+            exponent,
+            attenuation,
+        } => LightGpu {
+            position: v4(rel(position), KIND_SPOT),
+            direction: v4(direction, cutoff_deg.to_radians().cos()),
+            color: v4(color, exponent),
+            attenuation: v4(attenuation, 0.0),
+        },
+        LightDesc::Ambient { .. } => LightGpu::zeroed(),
+    }
+}
+
+/// The fog fields of an instance: (mode, params, colour).
+fn fog_gpu(fog: Option<&FogDesc>) -> (u32, [f32; 4], [f32; 4]) {
+    let Some(f) = fog else {
+        return (0, [0.0; 4], [0.0; 4]);
+    };
+    let (mode, a, b) = match f.mode {
+        FogMode::Linear { start, end } => (1, start, end),
+        FogMode::Exp { density } => (2, density, 0.0),
+        FogMode::Exp2 { density } => (3, density, 0.0),
+    };
+    (
+        mode,
+        [a, b, 0.0, 0.0],
+        [f.color[0], f.color[1], f.color[2], 0.0],
+    )
+}
+
+/// One instance: the model matrix made relative to the eye in f64, then cast to f32, and its fog.
+pub(crate) fn instance_gpu(
+    world: &DMat4,
+    eye: DVec3,
+    vertex_colors: bool,
+    fog: Option<&FogDesc>,
+) -> InstanceGpu {
     let rel = DMat4::from_translation(-eye) * *world;
     let linear = DMat3::from_mat4(*world);
     let normal = if linear.determinant().abs() > 1e-300 {
@@ -133,9 +211,12 @@ pub(crate) fn draw_uniforms(world: &DMat4, eye: DVec3, vertex_colors: bool) -> D
     } else {
         DMat4::IDENTITY
     };
-    DrawUniforms {
+    let (fog_mode, fog, fog_color) = fog_gpu(fog);
+    InstanceGpu {
         model: rel.as_mat4().to_cols_array_2d(),
         normal: normal.as_mat4().to_cols_array_2d(),
-        flags: [u32::from(vertex_colors), 0, 0, 0],
+        flags: [u32::from(vertex_colors), fog_mode, 0, 0],
+        fog,
+        fog_color,
     }
 }

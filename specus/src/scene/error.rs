@@ -60,6 +60,17 @@ pub enum SceneError {
         kind: SgNodeKind,
     },
 
+    #[error(
+        "{msg}: {parent} already holds {max} {kind:?} nodes, the most it may; {child} not attached"
+    )]
+    SlotsFull {
+        msg: &'static str,
+        parent: NodeId,
+        child: NodeId,
+        kind: SgNodeKind,
+        max: usize,
+    },
+
     #[error("{msg}: {child} is already attached under {parent}; detach it first")]
     AlreadyAttached {
         msg: &'static str,
@@ -107,6 +118,7 @@ impl SceneError {
             | SceneError::Cycle { msg, .. }
             | SceneError::InvalidParent { msg, .. }
             | SceneError::SlotTaken { msg, .. }
+            | SceneError::SlotsFull { msg, .. }
             | SceneError::AlreadyAttached { msg, .. }
             | SceneError::NotAttached { msg, .. }
             | SceneError::RootImmutable { msg, .. }
@@ -132,6 +144,7 @@ impl SceneError {
             SceneError::Cycle { child, .. }
             | SceneError::InvalidParent { child, .. }
             | SceneError::SlotTaken { child, .. }
+            | SceneError::SlotsFull { child, .. }
             | SceneError::AlreadyAttached { child, .. } => child,
         }
     }

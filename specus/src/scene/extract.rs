@@ -3,11 +3,19 @@
 //! Traversal is a depth-first walk from [`NodeId::ROOT`], children in attach order, so the result is
 //! deterministic. Only nodes reachable from the root are extracted. Transforms stay in f64 here; the
 //! renderer makes them camera-relative before casting to f32.
+//!
+//! Render state propagates down the tree: a fog node attached to a group applies to every mesh of that
+//! group's subtree, the nearest enclosing fog winning. Lights are global to the frame (every light
+//! reachable from the root lights every mesh), with positions and directions in world space.
 
-use ermes::{LightDesc, MaterialDesc, NodeId, SgNodeDesc, SgNodeKind, Transform};
+use ermes::{
+    CameraDesc, FogDesc, LightDesc, MaterialDesc, NodeId, SgNodeDesc, SgNodeKind, Transform,
+};
 use glam::{DMat4, DQuat, DVec3};
 
+use super::bounds::BoundingSphere;
 use super::graph::SceneGraph;
+use super::hash::ContentKey;
 
 /// A mesh element ready to draw: a mesh node with an initialized primitives node attached.
 #[derive(Debug, Clone, PartialEq)]
@@ -20,7 +28,18 @@ pub struct Drawable {
     pub material_desc: MaterialDesc,
     /// The texture attached to the material, if any.
     pub texture: Option<NodeId>,
+    /// All texture layers of the material, in attach order (the first is `texture`).
+    pub textures: Vec<NodeId>,
     pub primitives: NodeId,
+    /// Content digests of the primitives, the material (`None`: default) and its textures: drawables
+    /// with equal digests share GPU resources and are drawn instanced.
+    pub primitives_key: ContentKey,
+    pub material_key: Option<ContentKey>,
+    pub texture_keys: Vec<ContentKey>,
+    /// The primitives' bounding sphere in world space (`None`: no vertices).
+    pub bounds: Option<BoundingSphere>,
+    /// The fog of the nearest enclosing group that has one.
+    pub fog: Option<FogDesc>,
 }
 
 /// The active camera, in world space (its parents' transforms applied).
@@ -35,7 +54,8 @@ pub struct ExtractedCamera {
     pub far: f32,
 }
 
-/// A light in world space (a directional light's direction rotated by its parents' transforms).
+/// A light in world space: directions rotated and positions transformed (in f64) by the light node's
+/// parents.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExtractedLight {
     pub node: NodeId,
@@ -49,6 +69,10 @@ pub struct Extracted {
     /// The first camera met by the DFS from the root.
     pub camera: Option<ExtractedCamera>,
     pub lights: Vec<ExtractedLight>,
+    /// The camera and light nodes met, in DFS order: what [`ExtractCache`] re-reads every frame.
+    ///
+    /// [`ExtractCache`]: super::ExtractCache
+    pub view_nodes: Vec<NodeId>,
 }
 
 /// The local matrix of a transform (scale, then rotation, then translation), in f64.
@@ -97,8 +121,9 @@ impl SceneGraph {
     /// Walks the tree from the root and collects drawables, the active camera and the lights.
     pub fn extract_frame(&self) -> Extracted {
         let mut out = Extracted::default();
-        let mut stack = vec![(NodeId::ROOT, DMat4::IDENTITY)];
-        while let Some((id, parent_world)) = stack.pop() {
+        let mut stack: Vec<(NodeId, DMat4, Option<FogDesc>)> =
+            vec![(NodeId::ROOT, DMat4::IDENTITY, None)];
+        while let Some((id, parent_world, parent_fog)) = stack.pop() {
             let Some(node) = self.nodes.get(&id) else {
                 continue;
             };
@@ -107,64 +132,144 @@ impl SceneGraph {
             }
             let world = parent_world * local_matrix(node.desc.as_ref());
             match node.desc.as_ref() {
-                Some(SgNodeDesc::Mesh { .. }) => self.extract_mesh(id, world, &mut out),
-                Some(SgNodeDesc::Camera(c)) if out.camera.is_none() => {
-                    out.camera = Some(ExtractedCamera {
-                        node: id,
-                        eye: world.transform_point3(DVec3::from(c.eye)),
-                        target: world.transform_point3(DVec3::from(c.target)),
-                        up: world.transform_vector3(DVec3::from(c.up.map(f64::from))),
-                        fov_y_deg: c.fov_y_deg,
-                        near: c.near,
-                        far: c.far,
-                    });
+                Some(SgNodeDesc::Mesh { .. }) => self.extract_mesh(id, world, parent_fog, &mut out),
+                Some(SgNodeDesc::Camera(c)) => {
+                    out.view_nodes.push(id);
+                    if out.camera.is_none() {
+                        out.camera = Some(world_camera(id, c, &world));
+                    }
                 }
                 Some(SgNodeDesc::Light(l)) => {
-                    let light = match *l {
-                        LightDesc::Directional { direction, color } => {
-                            let d = world.transform_vector3(DVec3::from(direction.map(f64::from)));
-                            let d = d.normalize_or(DVec3::NEG_Z).as_vec3();
-                            LightDesc::Directional {
-                                direction: d.to_array(),
-                                color,
-                            }
-                        }
-                        ambient => ambient,
-                    };
+                    out.view_nodes.push(id);
+                    let light = world_light(l, &world);
                     out.lights.push(ExtractedLight { node: id, light });
                 }
                 _ => {}
             }
             if matches!(node.kind, SgNodeKind::Group) {
+                let fog = self
+                    .child_of_kind(id, SgNodeKind::Fog)
+                    .and_then(|f| self.nodes.get(&f))
+                    .filter(|n| n.visible)
+                    .and_then(|n| match n.desc.as_ref() {
+                        Some(SgNodeDesc::Fog(fog)) => Some(*fog),
+                        _ => None,
+                    })
+                    .or(parent_fog);
                 // Reverse so that the first-attached child is visited first.
-                stack.extend(node.children.iter().rev().map(|&c| (c, world)));
+                stack.extend(node.children.iter().rev().map(|&c| (c, world, fog)));
             }
         }
         out
     }
 
-    fn extract_mesh(&self, mesh: NodeId, world: DMat4, out: &mut Extracted) {
+    fn extract_mesh(&self, mesh: NodeId, world: DMat4, fog: Option<FogDesc>, out: &mut Extracted) {
         let Some(primitives) = self.child_of_kind(mesh, SgNodeKind::Primitives) else {
             return;
         };
         let material = self.child_of_kind(mesh, SgNodeKind::Material);
-        let material_desc = match material.and_then(|m| self.nodes.get(&m)?.desc.as_ref()) {
-            Some(SgNodeDesc::Material(d)) => *d,
-            _ => MaterialDesc::default(),
+        let material_node = material.and_then(|m| self.nodes.get(&m));
+        let (material_desc, material_key) = match material_node {
+            Some(n) => match n.desc.as_ref() {
+                Some(SgNodeDesc::Material(d)) => (*d, n.content),
+                _ => (MaterialDesc::default(), None),
+            },
+            None => (MaterialDesc::default(), None),
         };
-        let texture = material.and_then(|m| self.child_of_kind(m, SgNodeKind::Texture));
+        let textures: Vec<NodeId> = material_node.map_or_else(Vec::new, |m| {
+            m.children
+                .iter()
+                .copied()
+                .filter(|c| {
+                    self.nodes
+                        .get(c)
+                        .is_some_and(|n| n.kind == SgNodeKind::Texture)
+                })
+                .collect()
+        });
+        let texture = textures.first().copied();
+        let texture_keys = textures
+            .iter()
+            .filter_map(|t| self.nodes.get(t)?.content)
+            .collect();
+        let Some(prims) = self.nodes.get(&primitives) else {
+            return;
+        };
+        let Some(primitives_key) = prims.content else {
+            return;
+        };
+        let bounds = prims.bounds.map(|b| b.transformed(&world));
         out.drawables.push(Drawable {
             mesh,
             world,
             material,
             material_desc,
             texture,
+            textures,
             primitives,
+            primitives_key,
+            material_key,
+            texture_keys,
+            bounds,
+            fog,
         });
     }
 
     /// The drawables of [`extract_frame`](Self::extract_frame), in DFS order.
     pub fn extract_drawables(&self) -> Vec<Drawable> {
         self.extract_frame().drawables
+    }
+}
+
+/// A camera description carried to world space by `world` (the camera node's world matrix).
+pub(crate) fn world_camera(node: NodeId, c: &CameraDesc, world: &DMat4) -> ExtractedCamera {
+    ExtractedCamera {
+        node,
+        eye: world.transform_point3(DVec3::from(c.eye)),
+        target: world.transform_point3(DVec3::from(c.target)),
+        up: world.transform_vector3(DVec3::from(c.up.map(f64::from))),
+        fov_y_deg: c.fov_y_deg,
+        near: c.near,
+        far: c.far,
+    }
+}
+
+/// A light description carried to world space by `world` (the light node's world matrix).
+pub(crate) fn world_light(l: &LightDesc, world: &DMat4) -> LightDesc {
+    let dir = |d: [f32; 3]| {
+        let d = world.transform_vector3(DVec3::from(d.map(f64::from)));
+        d.normalize_or(DVec3::NEG_Z).as_vec3().to_array()
+    };
+    let pos = |p: [f64; 3]| world.transform_point3(DVec3::from(p)).to_array();
+    match *l {
+        LightDesc::Ambient { color } => LightDesc::Ambient { color },
+        LightDesc::Directional { direction, color } => LightDesc::Directional {
+            direction: dir(direction),
+            color,
+        },
+        LightDesc::Point {
+            position,
+            color,
+            attenuation,
+        } => LightDesc::Point {
+            position: pos(position),
+            color,
+            attenuation,
+        },
+        LightDesc::Spot {
+            position,
+            direction,
+            color,
+            cutoff_deg,
+            exponent,
+            attenuation,
+        } => LightDesc::Spot {
+            position: pos(position),
+            direction: dir(direction),
+            color,
+            cutoff_deg,
+            exponent,
+            attenuation,
+        },
     }
 }

@@ -4,20 +4,43 @@
 //! scene exactly as it was.
 
 use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use ermes::{NodeId, SgMessage, SgNodeDesc, SgNodeKind, Transform};
 
+use super::bounds::BoundingSphere;
 use super::error::SceneError;
+use super::hash::content_key;
 use super::node::{Node, Slot, slot_for};
 use super::validate::{DescFault, validate_desc};
 
+/// Gives every scene graph (and every clone) its own identity, for caches keyed by revision.
+static NEXT_IDENTITY: AtomicU64 = AtomicU64::new(1);
+
 /// The scene graph of one Ultraport instance, built only from [`SgMessage`]s.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct SceneGraph {
     /// Ordered by id so that iteration (hashing, sweeps) is deterministic.
     pub(crate) nodes: BTreeMap<NodeId, Node>,
     /// Scene-wide change counter; each change stamps the changed node with the next value.
     generation: u64,
+    /// Counts accepted messages that can change what extraction finds besides camera and light
+    /// descriptions (see [`revision`](Self::revision)).
+    revision: u64,
+    /// Unique per graph and per clone: a revision means something only together with it.
+    identity: u64,
+}
+
+impl Clone for SceneGraph {
+    /// A clone is a new graph: same content, its own [`identity`](SceneGraph::identity).
+    fn clone(&self) -> Self {
+        SceneGraph {
+            nodes: self.nodes.clone(),
+            generation: self.generation,
+            revision: self.revision,
+            identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
+        }
+    }
 }
 
 impl Default for SceneGraph {
@@ -39,6 +62,8 @@ impl SceneGraph {
         SceneGraph {
             nodes,
             generation: 0,
+            revision: 0,
+            identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
         }
     }
 
@@ -71,8 +96,33 @@ impl SceneGraph {
         self.generation
     }
 
+    /// The extraction revision: it grows on every accepted message except a new description of a
+    /// camera or light node (those [`ExtractCache`](super::ExtractCache) re-reads every frame), so a
+    /// moving camera does not make the renderer re-extract ten thousand meshes. Visibility changes
+    /// count.
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// This graph's identity, unique among the graphs (and clones) of the process, so that a cache of
+    /// one graph's extraction is never taken for another's at the same revision.
+    pub fn identity(&self) -> u64 {
+        self.identity
+    }
+
     /// Applies one message, or rejects it and leaves the scene unchanged.
     pub fn apply(&mut self, msg: &SgMessage) -> Result<(), SceneError> {
+        self.apply_inner(msg)?;
+        let view_only = msg
+            .set_desc()
+            .is_some_and(|d| matches!(d, SgNodeDesc::Camera(_) | SgNodeDesc::Light(_)));
+        if !view_only {
+            self.revision += 1;
+        }
+        Ok(())
+    }
+
+    fn apply_inner(&mut self, msg: &SgMessage) -> Result<(), SceneError> {
         let m = msg.kind_name();
         match msg {
             SgMessage::CreateSgNode { id, kind } => self.create(m, *id, *kind),
@@ -135,6 +185,16 @@ impl SceneGraph {
         })?;
         let g = self.bump();
         if let Some(node) = self.nodes.get_mut(&id) {
+            node.bounds = match desc {
+                SgNodeDesc::Primitives(p) => BoundingSphere::from_primitives(p),
+                _ => None,
+            };
+            node.content = match desc {
+                SgNodeDesc::Primitives(_) | SgNodeDesc::Material(_) | SgNodeDesc::Texture(_) => {
+                    Some(content_key(desc))
+                }
+                _ => None,
+            };
             node.desc = Some(desc.clone());
             node.generation = g;
         }
@@ -203,6 +263,22 @@ impl SceneGraph {
         })?;
         if self.is_ancestor_or_self(child, parent) {
             return Err(SceneError::Cycle { msg, child, parent });
+        }
+        if let Slot::UpTo(max) = slot {
+            let held = p
+                .children
+                .iter()
+                .filter(|id| self.nodes.get(id).is_some_and(|n| n.kind == c.kind))
+                .count();
+            if held >= max {
+                return Err(SceneError::SlotsFull {
+                    msg,
+                    parent,
+                    child,
+                    kind: c.kind,
+                    max,
+                });
+            }
         }
         if slot == Slot::One {
             let existing = p

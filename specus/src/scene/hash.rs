@@ -5,7 +5,7 @@
 //! hash is a function of the scene's content: equal message sequences give equal hashes, and any
 //! accepted change to a description changes it.
 
-use ermes::{AlphaMode, LightDesc, NodeId, SgNodeDesc, Transform};
+use ermes::{AlphaMode, FogMode, LightDesc, NodeId, SgNodeDesc, TextureCombine, Transform};
 
 use super::graph::SceneGraph;
 
@@ -32,6 +32,9 @@ impl Fnv1a {
     pub fn u64(&mut self, v: u64) {
         self.bytes(&v.to_le_bytes());
     }
+    pub fn u64s(&mut self, v: &[u64]) {
+        v.iter().for_each(|&x| self.u64(x));
+    }
     pub fn f32s(&mut self, v: &[f32]) {
         v.iter().for_each(|x| self.u32(x.to_bits()));
     }
@@ -41,6 +44,32 @@ impl Fnv1a {
     pub fn finish(self) -> u64 {
         self.0
     }
+}
+
+/// A 128-bit digest of a node's description: two FNV-1a 64 passes with different offset bases over
+/// the same canonical stream as [`SceneGraph::scene_hash`]. The renderer keys its GPU buffers,
+/// textures and materials by it, so nodes with identical content share one upload and can be drawn
+/// instanced. (A deliberate collision would only make a sender's own mesh look like another.)
+pub type ContentKey = [u64; 2];
+
+/// The [`ContentKey`] of a description.
+pub fn content_key(desc: &SgNodeDesc) -> ContentKey {
+    let mut a = Fnv1a::default();
+    let mut b = Fnv1a(0x6c62_272e_07bb_0142);
+    hash_desc(&mut a, desc);
+    hash_desc(&mut b, desc);
+    [a.finish(), b.finish()]
+}
+
+/// One [`ContentKey`] for an ordered list of keys (a material's texture layers).
+pub fn keys_digest(keys: &[ContentKey]) -> ContentKey {
+    let mut a = Fnv1a::default();
+    let mut b = Fnv1a(0x6c62_272e_07bb_0142);
+    for h in [&mut a, &mut b] {
+        h.u64(keys.len() as u64);
+        keys.iter().for_each(|k| h.u64s(k));
+    }
+    [a.finish(), b.finish()]
 }
 
 fn hash_transform(h: &mut Fnv1a, t: &Transform) {
@@ -76,6 +105,11 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
                 }
                 AlphaMode::Blend => h.u32(2),
             }
+            // Likewise the default texture combination adds nothing.
+            if m.combine != TextureCombine::Modulate {
+                h.u32(0x636f_6d62);
+                h.u32(m.combine.index());
+            }
         }
         SgNodeDesc::Primitives(p) => {
             h.u32(4);
@@ -105,6 +139,49 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.u32(7);
             h.f32s(direction);
             h.f32s(color);
+        }
+        SgNodeDesc::Light(LightDesc::Point {
+            position,
+            color,
+            attenuation,
+        }) => {
+            h.u32(9);
+            h.f64s(position);
+            h.f32s(color);
+            h.f32s(attenuation);
+        }
+        SgNodeDesc::Light(LightDesc::Spot {
+            position,
+            direction,
+            color,
+            cutoff_deg,
+            exponent,
+            attenuation,
+        }) => {
+            h.u32(10);
+            h.f64s(position);
+            h.f32s(direction);
+            h.f32s(color);
+            h.f32s(&[*cutoff_deg, *exponent]);
+            h.f32s(attenuation);
+        }
+        SgNodeDesc::Fog(f) => {
+            h.u32(11);
+            match f.mode {
+                FogMode::Linear { start, end } => {
+                    h.u32(0);
+                    h.f32s(&[start, end]);
+                }
+                FogMode::Exp { density } => {
+                    h.u32(1);
+                    h.f32s(&[density]);
+                }
+                FogMode::Exp2 { density } => {
+                    h.u32(2);
+                    h.f32s(&[density]);
+                }
+            }
+            h.f32s(&f.color);
         }
         SgNodeDesc::Camera(c) => {
             h.u32(8);

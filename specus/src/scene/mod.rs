@@ -1,7 +1,10 @@
 //! The scene graph (pure data, no GPU): nodes built by Ermes [`SgMessage`](ermes::SgMessage)s,
-//! validated, with per-node change generations, f64 world transforms, drawable extraction and a
-//! deterministic content hash.
+//! validated, with per-node change generations, f64 world transforms, drawable extraction with
+//! render state (lights, fog), bounding spheres and frustum culling, and a deterministic content hash.
 
+mod bounds;
+mod cache;
+mod cull;
 mod error;
 mod extract;
 mod graph;
@@ -10,10 +13,15 @@ mod node;
 mod validate;
 
 #[cfg(test)]
+mod render_state_tests;
+#[cfg(test)]
 mod tests;
 
+pub use bounds::BoundingSphere;
+pub use cache::ExtractCache;
+pub use cull::{Containment, CullError, Frustum, visible_set};
 pub use error::{PrimitivesFault, SceneError, TextureFault};
 pub use extract::{Drawable, Extracted, ExtractedCamera, ExtractedLight, transform_matrix};
 pub use graph::SceneGraph;
-pub use hash::Fnv1a;
+pub use hash::{ContentKey, Fnv1a, content_key, keys_digest};
 pub use node::Node;

@@ -2,6 +2,9 @@
 
 use ermes::{NodeId, SgNodeDesc, SgNodeKind};
 
+use super::bounds::BoundingSphere;
+use super::hash::ContentKey;
+
 /// A node of the scene graph, as built by the messages so far.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Node {
@@ -17,6 +20,10 @@ pub struct Node {
     /// attachment: moving a node does not make the renderer re-upload it). A node
     /// re-created under a reused id always gets a larger generation than the node it replaces.
     pub(crate) generation: u64,
+    /// Object-space bounds of a primitives node's positions, computed when its description is set.
+    pub(crate) bounds: Option<BoundingSphere>,
+    /// The content digest of a primitives, material or texture node's description.
+    pub(crate) content: Option<ContentKey>,
 }
 
 impl Node {
@@ -29,7 +36,19 @@ impl Node {
             parent: None,
             children: Vec::new(),
             generation,
+            bounds: None,
+            content: None,
         }
+    }
+
+    /// The content digest of a primitives, material or texture node (`None` for other kinds).
+    pub fn content(&self) -> Option<ContentKey> {
+        self.content
+    }
+
+    /// The object-space bounding sphere of a primitives node (`None` for other kinds or no vertices).
+    pub fn bounds(&self) -> Option<BoundingSphere> {
+        self.bounds
     }
 
     pub fn kind(&self) -> SgNodeKind {
@@ -68,22 +87,26 @@ impl Node {
 pub(crate) enum Slot {
     /// Any number (in attach order).
     Many,
-    /// At most one (a mesh's material and primitives, a material's texture).
+    /// At most one (a mesh's material and primitives, a group's fog).
     One,
+    /// At most this many (a material's texture layers).
+    UpTo(usize),
 }
 
 /// The containment rules: which kind may be attached under which.
 ///
-/// - Group: Group, Mesh, Light, Camera (any number)
+/// - Group: Group, Mesh, Light, Camera (any number), one Fog (its subtree's fog render state)
 /// - Mesh: one Material, one Primitives
-/// - Material: one Texture
-/// - Primitives, Texture, Light, Camera: nothing (leaves)
+/// - Material: up to [`MAX_TEXTURE_LAYERS`](ermes::MAX_TEXTURE_LAYERS) Textures (layers in attach
+///   order)
+/// - Primitives, Texture, Light, Camera, Fog: nothing (leaves)
 pub(crate) fn slot_for(parent: SgNodeKind, child: SgNodeKind) -> Option<Slot> {
     use SgNodeKind as K;
     match (parent, child) {
         (K::Group, K::Group | K::Mesh | K::Light | K::Camera) => Some(Slot::Many),
         (K::Mesh, K::Material | K::Primitives) => Some(Slot::One),
-        (K::Material, K::Texture) => Some(Slot::One),
+        (K::Group, K::Fog) => Some(Slot::One),
+        (K::Material, K::Texture) => Some(Slot::UpTo(ermes::MAX_TEXTURE_LAYERS)),
         _ => None,
     }
 }

@@ -1,7 +1,8 @@
 //! Validation of node descriptions, run before a `SetSgNode` touches the scene.
 
 use ermes::{
-    CameraDesc, LightDesc, MaterialDesc, PrimitivesDesc, SgNodeDesc, TextureDesc, Transform,
+    CameraDesc, FogDesc, FogMode, LightDesc, MaterialDesc, PrimitivesDesc, SgNodeDesc, TextureDesc,
+    Transform,
 };
 
 use super::error::{PrimitivesFault, TextureFault};
@@ -25,6 +26,7 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
         SgNodeDesc::Texture(t) => validate_texture(t).map_err(DescFault::Texture),
         SgNodeDesc::Light(l) => validate_light(l).map_err(DescFault::Other),
         SgNodeDesc::Camera(c) => validate_camera(c).map_err(DescFault::Other),
+        SgNodeDesc::Fog(f) => validate_fog(f).map_err(DescFault::Other),
     }
 }
 
@@ -144,6 +146,67 @@ fn validate_light(l: &LightDesc) -> Result<(), &'static str> {
             }
             if direction.iter().map(|x| x * x).sum::<f32>() < 1e-12 {
                 return Err("directional light has a zero direction");
+            }
+        }
+        LightDesc::Point {
+            position,
+            color,
+            attenuation,
+        } => {
+            if !position.iter().all(|x| x.is_finite()) || !finite(color) {
+                return Err("point light position or colour is not finite");
+            }
+            validate_attenuation(attenuation)?;
+        }
+        LightDesc::Spot {
+            position,
+            direction,
+            color,
+            cutoff_deg,
+            exponent,
+            attenuation,
+        } => {
+            if !position.iter().all(|x| x.is_finite()) || !finite(color) || !finite(direction) {
+                return Err("spot light position, direction or colour is not finite");
+            }
+            if direction.iter().map(|x| x * x).sum::<f32>() < 1e-12 {
+                return Err("spot light has a zero direction");
+            }
+            if !(*cutoff_deg > 0.0 && *cutoff_deg <= 90.0) {
+                return Err("spot light cutoff must be in (0, 90] degrees");
+            }
+            if !(exponent.is_finite() && *exponent >= 0.0) {
+                return Err("spot light exponent must be finite and >= 0");
+            }
+            validate_attenuation(attenuation)?;
+        }
+    }
+    Ok(())
+}
+
+fn validate_attenuation(a: &[f32; 3]) -> Result<(), &'static str> {
+    if !finite(a) || a.iter().any(|&k| k < 0.0) {
+        return Err("light attenuation coefficients must be finite and >= 0");
+    }
+    if a.iter().sum::<f32>() <= 0.0 {
+        return Err("light attenuation coefficients are all zero");
+    }
+    Ok(())
+}
+
+fn validate_fog(f: &FogDesc) -> Result<(), &'static str> {
+    if !finite(&f.color) {
+        return Err("fog colour is not finite");
+    }
+    match f.mode {
+        FogMode::Linear { start, end } => {
+            if !(start.is_finite() && end.is_finite() && end > start) {
+                return Err("linear fog needs finite start < end");
+            }
+        }
+        FogMode::Exp { density } | FogMode::Exp2 { density } => {
+            if !(density.is_finite() && density >= 0.0) {
+                return Err("fog density must be finite and >= 0");
             }
         }
     }

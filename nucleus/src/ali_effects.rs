@@ -1,0 +1,56 @@
+//! The ALI calls of render effects: fog nodes (a group's subtree render state) and the multitexture
+//! combination of a material's first two textures (seed G6). Their signatures are in
+//! [`crate::ali::ALI_FUNCTIONS`] with the others; the equations are those of [`ermes::FogMode`] and
+//! [`ermes::TextureCombine`].
+
+use ermes::{FogDesc, FogMode, SgNodeDesc, TextureCombine};
+use psaltria::Value;
+
+use crate::ali::{AliCall, f, finite, u};
+use crate::scene_out;
+
+impl AliCall<'_> {
+    /// `ALI_SgFog(node, mode, start, end, density, r, g, b)`.
+    pub(crate) fn fog(&mut self, a: &[Value]) -> Result<(), String> {
+        let v: Vec<f64> = (2..8).map(|i| f(a, i)).collect();
+        finite(&v, "the fog")?;
+        let (start, end, density) = (v[0] as f32, v[1] as f32, v[2] as f32);
+        let mode = match u(a, 1) {
+            0 if end > start => FogMode::Linear { start, end },
+            0 => return Err(format!("linear fog needs start < end, got {start}..{end}")),
+            1 | 2 if density < 0.0 => {
+                return Err(format!("fog density {density} is negative"));
+            }
+            1 => FogMode::Exp { density },
+            2 => FogMode::Exp2 { density },
+            m => {
+                return Err(format!(
+                    "fog mode {m} is not one of UM_SG_FOG_LINEAR..UM_SG_FOG_EXP2"
+                ));
+            }
+        };
+        let color = [v[3] as f32, v[4] as f32, v[5] as f32];
+        match self.desc(u(a, 0))? {
+            SgNodeDesc::Fog(fog) => {
+                *fog = FogDesc { mode, color };
+                Ok(())
+            }
+            other => Err(format!(
+                "expected a fog node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
+    /// `ALI_SgMaterialCombine(node, combine)`.
+    pub(crate) fn material_combine(&mut self, a: &[Value]) -> Result<(), String> {
+        let combine = TextureCombine::from_index(i64::from(u(a, 1))).ok_or_else(|| {
+            format!(
+                "texture combination {} is not one of UM_TEXT_F_AM_MODULATE..UM_TEXT_F_AM_DECAL",
+                u(a, 1)
+            )
+        })?;
+        scene_out::material(self.desc(u(a, 0))?)?.combine = combine;
+        Ok(())
+    }
+}

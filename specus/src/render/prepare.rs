@@ -1,0 +1,116 @@
+//! What the renderer derives from an extraction once, and per frame only what the camera changes.
+//!
+//! On a new extraction ([`Prepared::build`]): every drawable's resources are made resident (so culled
+//! objects cost nothing when they come into view), its draw key and the static part of its instance
+//! data (linear model matrix, normal matrix, vertex-colour flag, fog) are computed, and the opaque
+//! objects are sorted by state. Per frame ([`Prepared::frame`]): the visible opaque objects are taken
+//! in that order, the visible transparent ones sorted far to near, and each instance gets its
+//! camera-relative translation (world translation minus eye, in f64, then cast).
+
+use glam::DVec3;
+
+use super::RenderError;
+use super::batch::{DrawKey, DrawPlan, opaque_state_order, plan_in_order, transparent_order};
+use super::pipeline::MeshPipeline;
+use super::resources::{MaterialKey, Resources};
+use super::uniforms::{InstanceGpu, instance_gpu};
+use crate::gpu::Gpu;
+use crate::scene::{BoundingSphere, CullError, Drawable, Frustum, SceneGraph, visible_set};
+use ermes::NodeId;
+
+/// Per-object data of one extraction, indexed by key.
+#[derive(Debug, Default)]
+pub(crate) struct Prepared {
+    keys: Vec<DrawKey>,
+    /// The drawable index of each key.
+    drawable: Vec<usize>,
+    opaque_order: Vec<usize>,
+    /// Instance data with a zero translation, filled per frame.
+    instances: Vec<InstanceGpu>,
+    translations: Vec<DVec3>,
+    /// Every drawable's mesh node and world bounds, packed for the per-frame culling pass.
+    spheres: Vec<(NodeId, Option<BoundingSphere>)>,
+    /// This frame's instance data, kept between frames so that its memory is reused.
+    frame_instances: Vec<InstanceGpu>,
+}
+
+impl Prepared {
+    /// Uploads what the drawables need and derives their static data. Drawables without geometry
+    /// (no indices) get no key.
+    pub fn build(
+        res: &mut Resources,
+        gpu: &Gpu,
+        pipeline: &MeshPipeline,
+        scene: &SceneGraph,
+        drawables: &[Drawable],
+    ) -> Result<Prepared, RenderError> {
+        res.sweep(scene);
+        let mut p = Prepared {
+            spheres: drawables.iter().map(|d| (d.mesh, d.bounds)).collect(),
+            ..Prepared::default()
+        };
+        for (i, d) in drawables.iter().enumerate() {
+            res.prepare_primitives(&gpu.device, scene, d);
+            res.prepare_textures(&gpu.device, &gpu.queue, scene, d)?;
+            res.prepare_material(&gpu.device, pipeline, d);
+            let Some(prims) = res.primitives(&d.primitives_key) else {
+                continue;
+            };
+            let t = d.world.w_axis.truncate();
+            p.keys.push(DrawKey {
+                mesh: d.mesh,
+                primitives: d.primitives_key,
+                material: MaterialKey::of(d),
+                transparent: matches!(d.material_desc.alpha, ermes::AlphaMode::Blend),
+                distance: 0.0,
+            });
+            p.drawable.push(i);
+            p.instances
+                .push(instance_gpu(&d.world, t, prims.has_colors, d.fog.as_ref()));
+            p.translations.push(t);
+        }
+        res.count_resident();
+        p.opaque_order = opaque_state_order(&p.keys);
+        Ok(p)
+    }
+
+    /// Culls the drawables against `frustum`: whether each is visible, and how many are.
+    pub fn cull(&self, frustum: &Frustum) -> Result<(Vec<bool>, usize), CullError> {
+        let visible = visible_set(frustum, self.spheres.iter().copied())?;
+        let mut mask = vec![false; self.spheres.len()];
+        visible.iter().for_each(|&i| mask[i] = true);
+        Ok((mask, visible.len()))
+    }
+
+    /// The number of drawables (visible or not).
+    pub fn drawables(&self) -> usize {
+        self.spheres.len()
+    }
+
+    /// The plan and instance data of a frame: `visible[i]` tells whether drawable `i` passed culling.
+    pub fn frame(&mut self, visible: &[bool], eye: DVec3) -> (DrawPlan, &[InstanceGpu]) {
+        let seen = |k: usize| visible.get(self.drawable[k]).copied().unwrap_or(false);
+        let mut order: Vec<usize> = self
+            .opaque_order
+            .iter()
+            .copied()
+            .filter(|&k| seen(k))
+            .collect();
+        let transparent: Vec<usize> = (0..self.keys.len())
+            .filter(|&k| self.keys[k].transparent && seen(k))
+            .collect();
+        for &k in &transparent {
+            let bounds = self.spheres[self.drawable[k]].1;
+            self.keys[k].distance = bounds.map_or(0.0, |b| (b.center - eye).length());
+        }
+        order.extend(transparent_order(&self.keys, transparent));
+        self.frame_instances.clear();
+        self.frame_instances.extend(order.iter().map(|&k| {
+            let mut inst = self.instances[k];
+            let rel = (self.translations[k] - eye).as_vec3();
+            inst.model[3] = [rel.x, rel.y, rel.z, 1.0];
+            inst
+        }));
+        (plan_in_order(&self.keys, order), &self.frame_instances)
+    }
+}
