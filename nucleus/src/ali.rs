@@ -33,6 +33,8 @@ pub enum AliFn {
     GetTabulaParamInt,
     InstanceTranslatedCellula,
     InstanceCellula,
+    CellulaContent,
+    CellulaLevel,
     SgCreateNode,
     SgSetTranslation,
     SgMaterialColor,
@@ -125,6 +127,25 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: U32,
         doc: "Instances tabula `serial` in a child cellula with a full transform: scale (sx, sy, sz), then rotation by the quaternion (qx, qy, qz, qw) (normalised), then translation by (x, y, z) metres, composed in f64 with the caller's frame; otherwise as ALI_InstanceTranslatedCellula.",
+    },
+    AliSignature {
+        function: AliFn::CellulaContent,
+        name: "ALI_CellulaContent",
+        params: &[(F64, "radius"), (F64, "importance"), (F64, "min_score")],
+        ret: Void,
+        doc: "Says, for two-pass generation, what the caller's cellula holds: the radius (m) of its own content, the author's importance coefficient (0 never generates it) and the smallest weighted angular size (importance x radius / distance) at which it is generated at all. Detail levels follow with ALI_CellulaLevel; `_detail_(s32 level)` is then called whenever the level the cellula can afford changes (-1: nothing).",
+    },
+    AliSignature {
+        function: AliFn::CellulaLevel,
+        name: "ALI_CellulaLevel",
+        params: &[
+            (F64, "min_score"),
+            (I64, "triangles"),
+            (I64, "texture_bytes"),
+            (I64, "instructions"),
+        ],
+        ret: U32,
+        doc: "Adds the next detail level of the caller's cellula (cheapest first): the smallest weighted angular size at which it is worth generating and what it costs per frame (triangles, texture bytes, Carmina instructions per tick, all >= 0 and not below the previous level's). Returns the level's number.",
     },
     AliSignature {
         function: AliFn::SgCreateNode,
@@ -449,6 +470,15 @@ pub struct HostState {
     pub spawns: Vec<Spawn>,
     pub next_instance: u32,
     pub textures: BTreeMap<Serial, Arc<TextureDesc>>,
+    /// What instances declared for generation (`ALI_CellulaContent`, `ALI_CellulaLevel`), by
+    /// instance index.
+    pub content: BTreeMap<usize, crate::generation::Content>,
+    /// Set when `content` changed since the Nucleus last read it.
+    pub content_changed: bool,
+    /// Radii of the instances' own content (`ALI_CellulaContent`), by instance index.
+    pub radius: BTreeMap<usize, f64>,
+    /// The ultranaut: the instance that last set a camera, and the eye in its cellula's frame.
+    pub ultranaut: Option<(usize, [f64; 3])>,
 }
 
 impl HostState {
@@ -459,6 +489,10 @@ impl HostState {
             spawns: Vec::new(),
             next_instance: 0,
             textures: BTreeMap::new(),
+            content: BTreeMap::new(),
+            content_changed: false,
+            radius: BTreeMap::new(),
+            ultranaut: None,
         }
     }
 }
@@ -731,6 +765,7 @@ impl AliCall<'_> {
                     ));
                 }
                 let frame = self.cellula_frame;
+                self.state.ultranaut = Some((self.caller, [v[0], v[1], v[2]]));
                 let eye = frame.point([v[0], v[1], v[2]]);
                 let target = frame.point([v[3], v[4], v[5]]);
                 if eye == target {
@@ -793,6 +828,8 @@ impl AliCall<'_> {
                 self.state.scene.set_visible(owner, id, u(a, 1) != 0)?;
             }
             AliFn::InstanceCellula => return self.instance_cellula(a),
+            AliFn::CellulaContent => self.cellula_content(a)?,
+            AliFn::CellulaLevel => return self.cellula_level(a),
             AliFn::SgPrimitivesFromData => return self.primitives_from_data(a),
             AliFn::SgMaterialAlpha => self.material_alpha(a)?,
             AliFn::SgCameraClip => self.camera_clip(a)?,

@@ -40,6 +40,12 @@ pub enum NucleusError {
     UnknownSerial(Serial),
     #[error("too many tabula instances (limit {limit})")]
     TooManyInstances { limit: usize },
+    #[error("generation, under tabula {name} ({serial}): {message}")]
+    Generation {
+        serial: Serial,
+        name: String,
+        message: String,
+    },
     #[error("Ermes: {0}")]
     Bus(#[from] ermes::BusError),
 }

@@ -13,8 +13,10 @@
 
 pub mod ali;
 mod ali_calls;
+mod ali_cellula;
 pub mod cellula;
 pub mod channel;
+pub mod detail;
 pub mod error;
 pub mod frame;
 pub mod generation;

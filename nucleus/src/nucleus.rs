@@ -10,15 +10,17 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use ermes::{
-    Address, Bus, Envelope, InstanceId, Message, NodeId, SgMessage, SgNodeDesc, SgNodeKind,
-    Subsystem, Tick, Transform,
+    Address, Bus, Envelope, FrameStats, InstanceId, Message, NodeId, SgMessage, SgNodeDesc,
+    SgNodeKind, Subsystem, Tick, Transform,
 };
 use psaltria::{CompileOptions, IncludeResolver, Program, Value};
 use tabularium::{Serial, Tabularium};
 
 use crate::ali::{self, AliCall, AliFn, HostState, Params};
+use crate::detail::Detail;
 use crate::error::NucleusError;
 use crate::frame::{CellulaTransform, Frame};
+use crate::generation::{CostVector, MachineProbe};
 use crate::scene_out::Owner;
 
 /// Budgets of the Nucleus.
@@ -28,6 +30,11 @@ pub struct NucleusLimits {
     pub max_instances: usize,
     /// Capacity of each Ermes destination queue.
     pub bus_capacity: usize,
+    /// The maximum resource vector two-pass generation distributes before the time base scales it;
+    /// `None`: probe this machine ([`MachineProbe::host`]).
+    pub generation_budget: Option<CostVector>,
+    /// The time base's target period, against which `Stats` timings are judged.
+    pub period_s: f64,
 }
 
 impl Default for NucleusLimits {
@@ -36,6 +43,8 @@ impl Default for NucleusLimits {
             vm: psaltria::Limits::default(),
             max_instances: 100_000,
             bus_capacity: 1 << 20,
+            generation_budget: None,
+            period_s: 1.0 / 50.0,
         }
     }
 }
@@ -52,6 +61,7 @@ struct TabulaInstance {
     cellula_group: NodeId,
     cellula_frame: Frame,
     has_tick: bool,
+    has_detail: bool,
 }
 
 #[derive(Debug)]
@@ -87,6 +97,7 @@ pub struct Nucleus {
     instances: Vec<TabulaInstance>,
     state: HostState,
     bus: Bus,
+    detail: Detail,
 }
 
 const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
@@ -96,7 +107,13 @@ impl Nucleus {
     pub fn new(tabularium: Tabularium, limits: NucleusLimits) -> Self {
         let mut bus = Bus::new(limits.bus_capacity);
         bus.register(SPECUS);
+        bus.register(NUCLEUS);
+        let budget = limits
+            .generation_budget
+            .unwrap_or_else(|| MachineProbe::host().budget());
+        let detail = Detail::new(budget, limits.period_s);
         Nucleus {
+            detail,
             tabularium,
             limits,
             ali_header: ali::ali_header(),
@@ -184,7 +201,8 @@ impl Nucleus {
             fixed: true,
             instance,
         })?;
-        self.settle()
+        self.settle()?;
+        self.generate(0.0)
     }
 
     fn spawn(&mut self, spawn: ali::Spawn) -> Result<(), NucleusError> {
@@ -226,6 +244,14 @@ impl Nucleus {
         let _ = self.state.scene.initialize(Owner::Nucleus, group);
         self.state.scene.attach_any(group, parent_group);
         let cellula_frame = parent_frame.child(&spawn.transform);
+        let parent = (spawn.parent < self.instances.len()).then_some(spawn.parent);
+        self.detail
+            .add(parent, cellula_frame, &name)
+            .map_err(|e| NucleusError::Generation {
+                serial: spawn.serial,
+                name: name.clone(),
+                message: e.to_string(),
+            })?;
         self.instances.push(TabulaInstance {
             id: InstanceId(spawn.instance),
             serial: spawn.serial,
@@ -236,6 +262,7 @@ impl Nucleus {
             cellula_group: group,
             cellula_frame,
             has_tick: program.has_function("_tick_"),
+            has_detail: program.has_function("_detail_"),
         });
         let index = self.instances.len() - 1;
         if program.has_function("_tick_") {
@@ -295,8 +322,50 @@ impl Nucleus {
         Ok(())
     }
 
-    /// One tick of the time base: `_tick_(time_s)` in every instance that defines it.
+    /// Runs two-pass generation at time `t` and `_detail_(level)` in every instance whose level
+    /// changed (see [`crate::detail`]).
+    fn generate(&mut self, t: f64) -> Result<(), NucleusError> {
+        let changed =
+            self.detail
+                .run(t, &mut self.state)
+                .map_err(|e| NucleusError::Generation {
+                    serial: self.instances.first().map_or(Serial(0), |i| i.serial),
+                    name: self
+                        .instances
+                        .first()
+                        .map(|i| i.name.clone())
+                        .unwrap_or_default(),
+                    message: e.to_string(),
+                })?;
+        for (index, level) in changed {
+            if self.instances[index].has_detail {
+                self.run(index, "_detail_", &[Value::I32(level)])?;
+            }
+        }
+        self.settle()
+    }
+
+    /// Delivers one period's statistics (time base and Specus) to the Nucleus as an Ermes `Stats`
+    /// message; it is read at the next tick and adapts the generation budget.
+    pub fn post_stats(&mut self, stats: FrameStats) -> Result<(), NucleusError> {
+        self.bus
+            .post(SPECUS, NUCLEUS, Message::Stats(Box::new(stats)))?;
+        Ok(())
+    }
+
+    /// The generation state: budget, scale, levels.
+    pub fn detail(&self) -> &Detail {
+        &self.detail
+    }
+
+    /// One tick of the time base: the statistics that arrived are read, `_tick_(time_s)` runs in
+    /// every instance that defines it, then generation (and `_detail_` where levels changed).
     pub fn tick(&mut self, tick: Tick) -> Result<(), NucleusError> {
+        while let Some(env) = self.bus.recv(NUCLEUS) {
+            if let Message::Stats(stats) = env.body {
+                self.detail.observe(&stats);
+            }
+        }
         for index in 0..self.instances.len() {
             if self.instances[index].has_tick {
                 let id = self.instances[index].id;
@@ -309,7 +378,8 @@ impl Nucleus {
                 }
             }
         }
-        self.settle()
+        self.settle()?;
+        self.generate(tick.time_s)
     }
 
     /// Takes the messages waiting for Specus, in order.

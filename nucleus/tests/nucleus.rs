@@ -3,6 +3,8 @@
 
 #[path = "nucleus/cellula.rs"]
 mod cellula;
+#[path = "nucleus/detail.rs"]
+mod detail;
 #[path = "nucleus/generation.rs"]
 mod generation;
 #[path = "nucleus/precision.rs"]

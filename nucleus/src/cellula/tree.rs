@@ -159,6 +159,8 @@ pub struct PeriodChange {
 #[derive(Debug, Clone)]
 pub struct CellulaTree {
     nodes: Vec<Cellula>,
+    /// Bumped by every change of shape or geometry (see [`CellulaTree::revision`]).
+    revision: u64,
 }
 
 fn check_spec(id: CellulaId, spec: &CellulaSpec) -> Result<(), CellulaError> {
@@ -184,7 +186,10 @@ impl CellulaTree {
     /// A tree holding only the root.
     pub fn new(root: CellulaSpec) -> Result<CellulaTree, CellulaError> {
         check_spec(CellulaId::ROOT, &root)?;
-        let mut tree = CellulaTree { nodes: Vec::new() };
+        let mut tree = CellulaTree {
+            nodes: Vec::new(),
+            revision: 0,
+        };
         tree.push(None, 0, root);
         Ok(tree)
     }
@@ -221,11 +226,19 @@ impl CellulaTree {
         check_spec(next, &spec)?;
         let id = self.push(Some(parent), depth, spec);
         self.nodes[parent.index()].children.push(id);
+        self.revision += 1;
         Ok(id)
     }
 
     pub fn len(&self) -> usize {
         self.nodes.len()
+    }
+
+    /// A number that changes whenever a cellula is added, moves differently or changes radius (not
+    /// when only time periods change), so that caches of the tree's geometry (the generator's) know
+    /// when to refresh.
+    pub fn revision(&self) -> u64 {
+        self.revision
     }
 
     pub fn is_empty(&self) -> bool {
@@ -264,6 +277,23 @@ impl CellulaTree {
             what: what.to_string(),
         })?;
         self.nodes[id.index()].motion = motion;
+        self.revision += 1;
+        Ok(())
+    }
+
+    /// Replaces the radius of `id`'s own content (finite, >= 0). Enclosing radii are not updated until
+    /// [`Self::update_radii`].
+    pub fn set_own_radius(&mut self, id: CellulaId, own_radius: f64) -> Result<(), CellulaError> {
+        let c = self.get(id)?;
+        if !(own_radius.is_finite() && own_radius >= 0.0) {
+            return Err(CellulaError::Invalid {
+                cellula: id,
+                name: c.name.clone(),
+                what: "own radius must be finite and >= 0".into(),
+            });
+        }
+        self.nodes[id.index()].own_radius = own_radius;
+        self.revision += 1;
         Ok(())
     }
 
@@ -309,7 +339,10 @@ impl CellulaTree {
                 name: c.name.clone(),
             });
         }
-        self.nodes[id.index()].radius = r;
+        if r.to_bits() != self.nodes[id.index()].radius.to_bits() {
+            self.nodes[id.index()].radius = r;
+            self.revision += 1;
+        }
         Ok(r)
     }
 

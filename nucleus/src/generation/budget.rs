@@ -96,7 +96,7 @@ impl Generator {
         self.pass1(tree, t, viewer, true, &mut stats)?;
         self.hysteresis_on = false;
         self.budget_changed = true;
-        self.pass2(true, &mut stats);
+        self.pass2(tree, t, true, &mut stats)?;
         Ok(stats)
     }
 
@@ -114,7 +114,7 @@ impl Generator {
         let mut stats = PassStats::default();
         self.pass1(tree, t, viewer, false, &mut stats)?;
         self.hysteresis_on = true;
-        self.pass2(false, &mut stats);
+        self.pass2(tree, t, false, &mut stats)?;
         Ok(stats)
     }
 
@@ -184,7 +184,16 @@ impl Generator {
     }
 
     /// Pass 2 from the root.
-    fn pass2(&mut self, force: bool, stats: &mut PassStats) {
+    fn pass2(
+        &mut self,
+        tree: &CellulaTree,
+        t: f64,
+        force: bool,
+        stats: &mut PassStats,
+    ) -> Result<(), GenerationError> {
+        if force {
+            return self.sweep2(tree, t, stats);
+        }
         let root = 0usize;
         let mut stack: Vec<(u32, CostVector)> = Vec::new();
         if force || self.budget_changed || self.dirty[root] || self.dirty_below[root] {
@@ -202,6 +211,10 @@ impl Generator {
             if recompute {
                 stats.allocated += 1;
                 self.received[ci] = r;
+                if let Err(e) = self.prepare_order(tree, t, ci, stats) {
+                    self.gives = gives;
+                    return Err(e);
+                }
                 self.allocate(ci, &mut gives);
                 for j in (0..len).rev() {
                     let k = self.order[s + j] as usize;
@@ -220,6 +233,42 @@ impl Generator {
             }
         }
         self.gives = gives;
+        Ok(())
+    }
+
+    /// The forced pass 2 as one sweep in id order (parents before children), computing what the
+    /// walk computes with every cellula recomputed.
+    fn sweep2(
+        &mut self,
+        tree: &CellulaTree,
+        t: f64,
+        stats: &mut PassStats,
+    ) -> Result<(), GenerationError> {
+        self.budget_changed = false;
+        let mut gives = std::mem::take(&mut self.gives);
+        let mut result = Ok(());
+        for ci in 0..self.n {
+            if !self.instanced[ci] {
+                continue;
+            }
+            if ci == 0 {
+                self.received[0] = self.budget;
+            }
+            self.dirty[ci] = false;
+            self.dirty_below[ci] = false;
+            stats.allocated += 1;
+            if let Err(e) = self.prepare_order(tree, t, ci, stats) {
+                result = Err(e);
+                break;
+            }
+            self.allocate(ci, &mut gives);
+            let s = self.child_start[ci] as usize;
+            for (j, g) in gives.iter().enumerate() {
+                self.received[self.order[s + j] as usize] = g.0;
+            }
+        }
+        self.gives = gives;
+        result
     }
 
     /// Distributes `received[ci]` (module doc); writes the children's shares, in priority order, to

@@ -44,6 +44,8 @@
 
 pub mod budget;
 pub mod cost;
+mod geometry;
+mod order;
 pub mod pass;
 pub mod probe;
 

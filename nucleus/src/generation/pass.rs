@@ -9,23 +9,29 @@
 //! whose `min_score ≤ score`. Its *need* is that level's cost plus its instanced children's needs; its
 //! *minimum* is its level 0's cost.
 //!
-//! **Incremental updates and dirty propagation.** Everything a cellula decides about its children
-//! (instanced or not, wanted level, priority order) changes only when some distance crosses a
-//! threshold. When a cellula is evaluated it records its *slack*: how far the ultranaut may move before
-//! any of those decisions could change — the distance to the nearest threshold of every child
-//! (`|max(d, r) − a / threshold|`), and for each pair of neighbours in priority order the displacement
-//! `δ = (aᵢ dⱼ − aⱼ dᵢ) / (aᵢ + aⱼ)` at which they could swap. A subtree's slack is the minimum over it,
-//! less what the ultranaut has moved since each part was last visited. Frames are rigid, so the
-//! ultranaut moves by the same distance in all of them: a subtree whose slack exceeds the distance moved
-//! is skipped whole. When time advances, cellulae whose children move or which spin are re-evaluated
-//! (their ancestors are visited to reach them). The same code with every check forced is the full pass,
-//! so an update computes exactly what a full pass would.
+//! **Incremental updates and dirty propagation.** What a cellula decides about its children (instanced
+//! or not, wanted level) changes only when some distance crosses a threshold. When a cellula is
+//! evaluated it records its *slack*: how far the ultranaut may move before any of those decisions could
+//! change — the distance to the nearest threshold of every child (`|max(d, r) − a / threshold|`, with
+//! `a = importance · r`). The priority order of its children matters only where the second pass
+//! rations them (see [`order`](super::order)); there the slack also covers, for each pair of neighbours
+//! in priority order, the displacement `δ = (aᵢ dⱼ − aⱼ dᵢ) / (aᵢ + aⱼ)` at which they could swap. A
+//! subtree's slack is the minimum over it, less what the ultranaut has moved since each part was last
+//! visited. Frames are rigid, so the ultranaut moves by the same distance in all of them: a subtree whose
+//! slack exceeds the distance moved is skipped whole. When time advances, cellulae whose children move
+//! or which spin are re-evaluated (their ancestors are visited to reach them). The full pass evaluates
+//! every instanced cellula with the same functions, in linear sweeps instead of the walk; an update
+//! computes exactly what a full pass would (tested bit for bit on random worlds).
+//!
+//! **Layout.** Everything per cellula is a flat array indexed by id (structure of arrays); the tree's
+//! geometry is read from a compact copy ([`Geometry`]) refreshed when the tree's revision changes.
 
 use glam::DVec3;
 
 use super::GenerationError;
 use super::budget::Hysteresis;
 use super::cost::{Content, CostVector, DetailLevel};
+use super::geometry::Geometry;
 use crate::cellula::{CellulaId, CellulaTree, UltranautPath};
 
 /// "No level": the cellula generates nothing of its own.
@@ -34,7 +40,7 @@ pub const NO_LEVEL: u8 = u8::MAX;
 /// What one pass touched.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct PassStats {
-    /// Cellulae whose children were re-scored in pass 1.
+    /// Cellulae whose children were re-scored in pass 1 (or re-sorted in pass 2).
     pub evaluated: usize,
     /// Cellulae visited in pass 1 (evaluated or descended through).
     pub visited: usize,
@@ -59,6 +65,13 @@ pub struct Generator {
     pub(super) min_score: Vec<f64>,
     pub(super) level_start: Vec<u32>,
     pub(super) levels: Vec<DetailLevel>,
+    pub(super) geo: Geometry,
+    /// `importance · radius`.
+    pub(super) weight: Vec<f64>,
+    /// Per cellula `i`, at `level_start[i] + i ..= level_start[i + 1] + i`: the effective distances
+    /// `weight / min_score` of its instancing threshold and of each level's (infinite for a zero
+    /// threshold).
+    thresh: Vec<f64>,
     /// Children move in this cellula's frame, or it spins: re-evaluate when time changes.
     anim_here: Vec<bool>,
     /// `anim_here` somewhere in the subtree.
@@ -69,11 +82,24 @@ pub struct Generator {
     pub(super) need: Vec<CostVector>,
     valid: Vec<bool>,
     eval_pos: Vec<DVec3>,
-    visit_pos: Vec<DVec3>,
+    pub(super) visit_pos: Vec<DVec3>,
+    /// The pass that last set `visit_pos` (it is the ultranaut's current position when equal to
+    /// `pass_no`).
+    pub(super) visit_stamp: Vec<u32>,
     own_slack: Vec<f64>,
-    sub_slack: Vec<f64>,
+    pub(super) sub_slack: Vec<f64>,
     moved: Vec<f64>,
     pub(super) last_t: f64,
+    pub(super) pass_no: u32,
+    /// The ultranaut's path and its positions in the path's frames, as of the last pass 1.
+    pub(super) path: Vec<CellulaId>,
+    pub(super) path_pos: Vec<DVec3>,
+    // Priority-order state (see `order.rs`).
+    pub(super) order_pos: Vec<DVec3>,
+    pub(super) order_slack: Vec<f64>,
+    pub(super) order_stamp: Vec<u32>,
+    /// Whether the last allocation of the cellula depended on its children's order.
+    pub(super) rationed: Vec<bool>,
     // Pass-2 state.
     pub(super) received: Vec<CostVector>,
     pub(super) spent: Vec<CostVector>,
@@ -89,16 +115,18 @@ pub struct Generator {
     pub(super) hysteresis_on: bool,
     pub(super) instanced_count: usize,
     pub(super) gives: Vec<(CostVector, bool)>,
-    scratch: Vec<Scored>,
+    pub(super) scratch: Vec<Scored>,
+    pub(super) ids: Vec<u32>,
     stack: Vec<Frame>,
 }
 
+/// A child's score at one ultranaut position.
 #[derive(Debug, Clone, Copy)]
-struct Scored {
-    score: f64,
-    weight: f64,
-    dist: f64,
-    id: u32,
+pub(super) struct Scored {
+    pub score: f64,
+    pub weight: f64,
+    pub dist: f64,
+    pub id: u32,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -107,7 +135,7 @@ enum Frame {
     Exit(u32),
 }
 
-const NONE: u32 = u32::MAX;
+pub(super) const NONE: u32 = u32::MAX;
 
 impl Generator {
     /// A generator for `tree` with `content[i]` for cellula `i`, spending at most `budget` per frame.
@@ -127,27 +155,14 @@ impl Generator {
         let mut parent = vec![NONE; n];
         let mut child_start = Vec::with_capacity(n + 1);
         let mut order = Vec::with_capacity(n);
-        let mut anim_here = vec![false; n];
         for (id, c) in tree.iter() {
             child_start.push(order.len() as u32);
             for &k in c.children() {
                 parent[k.index()] = id.0;
                 order.push(k.0);
-                if tree.node(k).motion().is_moving() {
-                    anim_here[id.index()] = true;
-                }
-            }
-            if c.spin().is_some() {
-                anim_here[id.index()] = true;
             }
         }
         child_start.push(order.len() as u32);
-        let mut anim_below = anim_here.clone();
-        for i in (1..n).rev() {
-            if anim_below[i] {
-                anim_below[parent[i] as usize] = true;
-            }
-        }
         let mut level_start = Vec::with_capacity(n + 1);
         let mut levels = Vec::new();
         for (i, c) in content.iter().enumerate() {
@@ -160,7 +175,7 @@ impl Generator {
             levels.extend_from_slice(&c.levels);
         }
         level_start.push(levels.len() as u32);
-        Ok(Generator {
+        let mut g = Generator {
             n,
             parent,
             child_start,
@@ -170,18 +185,29 @@ impl Generator {
             min_score: content.iter().map(|c| c.min_score).collect(),
             level_start,
             levels,
-            anim_here,
-            anim_below,
+            geo: Geometry::of(tree),
+            weight: Vec::new(),
+            thresh: Vec::new(),
+            anim_here: Vec::new(),
+            anim_below: Vec::new(),
             instanced: vec![false; n],
             desired: vec![NO_LEVEL; n],
             need: vec![CostVector::ZERO; n],
             valid: vec![false; n],
             eval_pos: vec![DVec3::ZERO; n],
             visit_pos: vec![DVec3::ZERO; n],
+            visit_stamp: vec![0; n],
             own_slack: vec![0.0; n],
             sub_slack: vec![0.0; n],
             moved: vec![0.0; n],
             last_t: f64::NAN,
+            pass_no: 0,
+            path: Vec::new(),
+            path_pos: Vec::new(),
+            order_pos: vec![DVec3::ZERO; n],
+            order_slack: vec![0.0; n],
+            order_stamp: vec![0; n],
+            rationed: vec![false; n],
             received: vec![CostVector::ZERO; n],
             spent: vec![CostVector::ZERO; n],
             spare: vec![CostVector::ZERO; n],
@@ -197,8 +223,51 @@ impl Generator {
             instanced_count: 0,
             gives: Vec::new(),
             scratch: Vec::new(),
+            ids: Vec::new(),
             stack: Vec::new(),
-        })
+        };
+        g.derive_from_geometry();
+        Ok(g)
+    }
+
+    /// Recomputes what depends on the geometry copy: weights, threshold distances, animation flags.
+    fn derive_from_geometry(&mut self) {
+        let n = self.n;
+        self.weight = (0..n)
+            .map(|i| self.importance[i] * self.geo.radius[i])
+            .collect();
+        self.thresh.clear();
+        let dist = |w: f64, ms: f64| if ms > 0.0 { w / ms } else { f64::INFINITY };
+        for i in 0..n {
+            let w = self.weight[i];
+            self.thresh.push(dist(w, self.min_score[i]));
+            let (a, b) = (
+                self.level_start[i] as usize,
+                self.level_start[i + 1] as usize,
+            );
+            for l in &self.levels[a..b] {
+                self.thresh.push(dist(w, l.min_score));
+            }
+        }
+        let mut here = vec![false; n];
+        for k in 1..n {
+            if self.geo.moving[k] {
+                here[self.parent[k] as usize] = true;
+            }
+        }
+        for (i, h) in here.iter_mut().enumerate() {
+            if self.geo.spinning[i] {
+                *h = true;
+            }
+        }
+        let mut below = here.clone();
+        for i in (1..n).rev() {
+            if below[i] {
+                below[self.parent[i] as usize] = true;
+            }
+        }
+        self.anim_here = here;
+        self.anim_below = below;
     }
 
     pub(super) fn levels_of(&self, i: usize) -> &[DetailLevel] {
@@ -226,7 +295,9 @@ impl Generator {
 
     /// Forgets the state of the instanced subtree under `i` (which is no longer instanced).
     fn clear_subtree(&mut self, i: usize) {
-        let mut stack = vec![i as u32];
+        let mut stack = std::mem::take(&mut self.ids);
+        stack.clear();
+        stack.push(i as u32);
         while let Some(c) = stack.pop() {
             let c = c as usize;
             let s = self.child_start[c] as usize;
@@ -239,6 +310,7 @@ impl Generator {
             self.need[c] = CostVector::ZERO;
             self.valid[c] = false;
             self.order_len[c] = 0;
+            self.rationed[c] = false;
             self.received[c] = CostVector::ZERO;
             self.spent[c] = CostVector::ZERO;
             self.spare[c] = CostVector::ZERO;
@@ -248,6 +320,7 @@ impl Generator {
             self.dirty[c] = false;
             self.dirty_below[c] = false;
         }
+        self.ids = stack;
     }
 
     fn wanted_level(&self, i: usize, score: f64) -> u8 {
@@ -256,18 +329,39 @@ impl Generator {
     }
 
     /// Distance (in the effective distance `max(d, r)`) to the nearest threshold of cellula `i`.
-    fn threshold_slack(&self, i: usize, weight: f64, dist: f64) -> f64 {
-        let mut s = f64::INFINITY;
-        let mut check = |t: f64| {
-            if t > 0.0 {
-                s = s.min((dist - weight / t).abs());
-            }
-        };
-        check(self.min_score[i]);
-        for l in self.levels_of(i) {
-            check(l.min_score);
+    #[inline]
+    fn threshold_slack(&self, i: usize, dist: f64) -> f64 {
+        let a = self.level_start[i] as usize + i;
+        let b = self.level_start[i + 1] as usize + i + 1;
+        self.thresh[a..b]
+            .iter()
+            .fold(f64::INFINITY, |s, &t| s.min((dist - t).abs()))
+    }
+
+    /// Child `k`'s score with the ultranaut at `v` in its parent's frame.
+    #[inline]
+    pub(super) fn score(
+        &self,
+        tree: &CellulaTree,
+        t: f64,
+        k: u32,
+        v: DVec3,
+    ) -> Result<Scored, GenerationError> {
+        let ki = k as usize;
+        let r = self.geo.radius[ki];
+        let d = (v - self.geo.centre(tree, t, ki)).length();
+        if !d.is_finite() {
+            return Err(GenerationError::NonFinitePosition(CellulaId(k)));
         }
-        s
+        let dist = d.max(r);
+        let weight = self.weight[ki];
+        let score = if weight > 0.0 { weight / dist } else { 0.0 };
+        Ok(Scored {
+            score,
+            weight,
+            dist,
+            id: k,
+        })
     }
 
     /// Pass 1. `force` re-evaluates everything (the full pass).
@@ -276,7 +370,7 @@ impl Generator {
         tree: &CellulaTree,
         t: f64,
         viewer: &UltranautPath,
-        force: bool,
+        mut force: bool,
         stats: &mut PassStats,
     ) -> Result<(), GenerationError> {
         if tree.len() != self.n {
@@ -288,15 +382,22 @@ impl Generator {
         if !t.is_finite() {
             return Err(GenerationError::NonFiniteTime(t));
         }
+        if tree.revision() != self.geo.revision {
+            self.geo = Geometry::of(tree);
+            self.derive_from_geometry();
+            force = true;
+        }
         let path_pos = viewer.positions(tree, t)?;
-        let path = viewer.cellulae();
+        self.path.clear();
+        self.path.extend_from_slice(viewer.cellulae());
         let t_changed = t.to_bits() != self.last_t.to_bits();
         self.last_t = t;
+        self.pass_no = self.pass_no.wrapping_add(1);
 
         // The root's own wanted level.
         let root = tree.root().index();
-        let rr = tree.node(tree.root()).radius();
-        let rw = self.importance[root] * rr;
+        let rr = self.geo.radius[root];
+        let rw = self.weight[root];
         let root_score = if rw > 0.0 {
             rw / path_pos[0].length().max(rr)
         } else {
@@ -312,20 +413,81 @@ impl Generator {
             self.mark(root);
         }
 
-        let mut stack = std::mem::take(&mut self.stack);
-        let mut scratch = std::mem::take(&mut self.scratch);
-        stack.clear();
-        stack.push(Frame::Enter(root as u32, path_pos[0], 0));
+        let result = if force {
+            self.sweep(tree, t, &path_pos, stats)
+        } else {
+            let mut stack = std::mem::take(&mut self.stack);
+            stack.clear();
+            stack.push(Frame::Enter(root as u32, path_pos[0], 0));
+            let r = self.walk(tree, t, &path_pos, t_changed, &mut stack, stats);
+            self.stack = stack;
+            r
+        };
+        self.path_pos = path_pos;
+        stats.instanced = self.instanced_count;
+        result
+    }
+
+    /// The forced pass 1 as two linear sweeps over the arrays: evaluation in id order (parents have
+    /// smaller ids than their children, so each cellula's parent is done first), then needs and slack
+    /// in reverse id order. It computes exactly what [`Self::walk`] computes with every check forced,
+    /// but streams through memory instead of following the tree.
+    fn sweep(
+        &mut self,
+        tree: &CellulaTree,
+        t: f64,
+        path_pos: &[DVec3],
+        stats: &mut PassStats,
+    ) -> Result<(), GenerationError> {
+        for ci in 0..self.n {
+            if !self.instanced[ci] {
+                continue;
+            }
+            let v = match self.path.iter().position(|p| p.index() == ci) {
+                Some(d) => path_pos[d],
+                None => {
+                    let p = self.parent[ci] as usize;
+                    self.geo.to_child(tree, t, ci, self.visit_pos[p])
+                }
+            };
+            stats.visited += 1;
+            stats.evaluated += 1;
+            self.moved[ci] = 0.0;
+            self.visit_pos[ci] = v;
+            self.visit_stamp[ci] = self.pass_no;
+            self.eval_pos[ci] = v;
+            self.valid[ci] = true;
+            self.evaluate(tree, t, ci, v)?;
+        }
+        for ci in (0..self.n).rev() {
+            if self.instanced[ci] {
+                self.exit(ci);
+            }
+        }
+        Ok(())
+    }
+
+    /// Pass 1 as an update: a depth-first walk that skips subtrees whose slack covers the move.
+    fn walk(
+        &mut self,
+        tree: &CellulaTree,
+        t: f64,
+        path_pos: &[DVec3],
+        t_changed: bool,
+        stack: &mut Vec<Frame>,
+        stats: &mut PassStats,
+    ) -> Result<(), GenerationError> {
         while let Some(frame) = stack.pop() {
             match frame {
                 Frame::Enter(c, v, depth) => {
                     let ci = c as usize;
                     let eval_moved = (v - self.eval_pos[ci]).length();
                     let visit_moved = (v - self.visit_pos[ci]).length();
-                    let reeval = force
-                        || !self.valid[ci]
+                    let reeval = !self.valid[ci]
                         || (t_changed && self.anim_here[ci])
-                        || eval_moved >= self.own_slack[ci];
+                        || eval_moved >= self.own_slack[ci]
+                        || (self.rationed[ci]
+                            && (v - self.order_pos[ci]).length() >= self.order_slack[ci]);
                     let descend = reeval
                         || (t_changed && self.anim_below[ci])
                         || visit_moved >= self.sub_slack[ci];
@@ -336,52 +498,55 @@ impl Generator {
                     stats.visited += 1;
                     self.moved[ci] = 0.0;
                     self.visit_pos[ci] = v;
+                    self.visit_stamp[ci] = self.pass_no;
                     if reeval {
                         stats.evaluated += 1;
                         self.eval_pos[ci] = v;
                         self.valid[ci] = true;
-                        self.evaluate(tree, t, ci, v, &mut scratch)?;
+                        self.evaluate(tree, t, ci, v)?;
                     }
                     stack.push(Frame::Exit(c));
-                    let on_path = path.get(depth as usize + 1).copied();
+                    let next = depth as usize + 1;
+                    let on_path = self.path.get(next).map(|p| p.0);
                     let s = self.child_start[ci] as usize;
                     for j in (s..s + self.order_len[ci] as usize).rev() {
                         let k = self.order[j];
-                        let vk = if on_path == Some(CellulaId(k)) {
-                            path_pos[depth as usize + 1]
+                        let vk = if on_path == Some(k) {
+                            path_pos[next]
                         } else {
-                            tree.node(CellulaId(k)).from_parent(t, v)
+                            self.geo.to_child(tree, t, k as usize, v)
                         };
                         stack.push(Frame::Enter(k, vk, depth + 1));
                     }
                 }
-                Frame::Exit(c) => {
-                    let ci = c as usize;
-                    let own_left =
-                        self.own_slack[ci] - (self.visit_pos[ci] - self.eval_pos[ci]).length();
-                    let mut sub = own_left;
-                    let mut need = self.cost_of(ci, self.desired[ci]);
-                    let s = self.child_start[ci] as usize;
-                    for j in s..s + self.order_len[ci] as usize {
-                        let k = self.order[j] as usize;
-                        need.add_assign(&self.need[k]);
-                        sub = sub.min(self.sub_slack[k] - self.moved[k]);
-                    }
-                    self.sub_slack[ci] = sub;
-                    if need != self.need[ci] {
-                        self.need[ci] = need;
-                        let p = self.parent[ci];
-                        if p != NONE {
-                            self.mark(p as usize);
-                        }
-                    }
-                }
+                Frame::Exit(c) => self.exit(c as usize),
             }
         }
-        self.stack = stack;
-        self.scratch = scratch;
-        stats.instanced = self.instanced_count;
         Ok(())
+    }
+
+    /// After a cellula's subtree: its need and its subtree's slack.
+    fn exit(&mut self, ci: usize) {
+        let v = self.visit_pos[ci];
+        let mut sub = self.own_slack[ci] - (v - self.eval_pos[ci]).length();
+        if self.rationed[ci] {
+            sub = sub.min(self.order_slack[ci] - (v - self.order_pos[ci]).length());
+        }
+        let mut need = self.cost_of(ci, self.desired[ci]);
+        let s = self.child_start[ci] as usize;
+        for j in s..s + self.order_len[ci] as usize {
+            let k = self.order[j] as usize;
+            need.add_assign(&self.need[k]);
+            sub = sub.min(self.sub_slack[k] - self.moved[k]);
+        }
+        self.sub_slack[ci] = sub;
+        if need != self.need[ci] {
+            self.need[ci] = need;
+            let p = self.parent[ci];
+            if p != NONE {
+                self.mark(p as usize);
+            }
+        }
     }
 
     /// Re-scores the children of `ci` with the ultranaut at `v` in its frame.
@@ -391,8 +556,8 @@ impl Generator {
         t: f64,
         ci: usize,
         v: DVec3,
-        scratch: &mut Vec<Scored>,
     ) -> Result<(), GenerationError> {
+        let mut scratch = std::mem::take(&mut self.scratch);
         scratch.clear();
         let s = self.child_start[ci] as usize;
         let e = self.child_start[ci + 1] as usize;
@@ -401,29 +566,18 @@ impl Generator {
         for j in s..e {
             let k = self.order[j];
             let ki = k as usize;
-            let child = tree.node(CellulaId(k));
-            let r = child.radius();
-            let d = (v - child.centre(t)).length();
-            if !d.is_finite() {
-                return Err(GenerationError::NonFinitePosition(CellulaId(k)));
-            }
-            let dist = d.max(r);
-            let weight = self.importance[ki] * r;
-            let score = if weight > 0.0 { weight / dist } else { 0.0 };
-            slack = slack.min(self.threshold_slack(ki, weight, dist));
-            let inst = weight > 0.0 && score >= self.min_score[ki];
-            let want = if inst {
-                self.wanted_level(ki, score)
-            } else {
-                NO_LEVEL
+            let sc = match self.score(tree, t, k, v) {
+                Ok(sc) => sc,
+                Err(err) => {
+                    self.scratch = scratch;
+                    return Err(err);
+                }
             };
+            slack = slack.min(self.threshold_slack(ki, sc.dist));
+            let inst = sc.weight > 0.0 && sc.score >= self.min_score[ki];
             if inst {
-                scratch.push(Scored {
-                    score,
-                    weight,
-                    dist,
-                    id: k,
-                });
+                let want = self.wanted_level(ki, sc.score);
+                scratch.push(sc);
                 if !self.instanced[ki] {
                     self.instanced_count += 1;
                     self.instanced[ki] = true;
@@ -443,39 +597,11 @@ impl Generator {
                 changed = true;
             }
         }
-        scratch.sort_unstable_by(|a, b| b.score.total_cmp(&a.score).then(a.id.cmp(&b.id)));
-        for w in scratch.windows(2) {
-            let (a, b) = (w[0], w[1]);
-            let sum = a.weight + b.weight;
-            if sum > 0.0 {
-                slack = slack.min((a.weight * b.dist - b.weight * a.dist) / sum);
-            }
-        }
         // A margin for rounding, so skipping is never less conservative than re-evaluating.
         self.own_slack[ci] = slack - 1e-9 * (1.0 + v.length());
-        // Write the new priority order (instanced first), noting whether it changed.
-        let len = scratch.len();
-        if len != self.order_len[ci] as usize {
-            changed = true;
-        }
-        for (j, sc) in scratch.iter().enumerate() {
-            if self.order[s + j] != sc.id {
-                changed = true;
-            }
-        }
-        if changed {
-            // Rebuild the range: instanced in priority order, then the rest in id order.
-            let mut rest: Vec<u32> = self.order[s..e]
-                .iter()
-                .copied()
-                .filter(|k| !self.instanced[*k as usize])
-                .collect();
-            rest.sort_unstable();
-            for (j, sc) in scratch.iter().enumerate() {
-                self.order[s + j] = sc.id;
-            }
-            self.order[s + len..e].copy_from_slice(&rest);
-            self.order_len[ci] = len as u32;
+        let reordered = self.store_order(ci, v, &mut scratch, changed);
+        self.scratch = scratch;
+        if changed || (reordered && self.rationed[ci]) {
             self.mark(ci);
         }
         Ok(())

@@ -404,7 +404,7 @@ fn incremental_update_equals_full_pass() {
     for round in 0..30 {
         let n = 50 + rng.below(2000) as usize;
         let (tree, content) = random_world(&mut rng, n);
-        let budget = random_budget(&mut rng).add(&CostVector::new(5000, 50_000, 5000, 10));
+        let mut budget = random_budget(&mut rng).add(&CostVector::new(5000, 50_000, 5000, 10));
         let leaf = CellulaId(rng.below(n as u64) as u32);
         let hyst = if round % 2 == 0 {
             Hysteresis {
@@ -426,6 +426,11 @@ fn incremental_update_equals_full_pass() {
             me.set_offset(pos).expect("offset");
             if moving_time {
                 t = f64::from(tick) * 0.02;
+            }
+            if tick % 37 == 36 {
+                // A budget change mid-flight re-rations cellulae whose order was not being watched.
+                budget = random_budget(&mut rng).add(&CostVector::new(2000, 20_000, 2000, 4));
+                inc.set_budget(budget);
             }
             let stats = inc.update(&tree, t, &me).expect("update");
             touched += stats.evaluated;
@@ -467,6 +472,38 @@ fn incremental_update_equals_full_pass() {
                 "round {round}: {touched} evaluations for {n} cellulae"
             );
         }
+    }
+}
+
+#[test]
+fn a_changed_tree_is_seen_by_the_next_update() {
+    let mut rng = Rng(0xbeef);
+    let (mut tree, content) = random_world(&mut rng, 400);
+    let budget = CostVector::new(20_000, 200_000, 20_000, 40);
+    let me = UltranautPath::to_leaf(&tree, CellulaId(17), DVec3::ZERO).expect("path");
+    let mut inc = Generator::new(&tree, &content, budget, Hysteresis::default()).expect("gen");
+    inc.update(&tree, 0.0, &me).expect("update");
+    // Move a cellula and grow radii: the generator's copy of the geometry must follow.
+    for k in [3u32, 40, 41, 200] {
+        tree.set_motion(
+            CellulaId(k),
+            Motion::Fixed {
+                position: rng.vec(3000.0),
+            },
+        )
+        .expect("motion");
+    }
+    tree.update_radii(0.0).expect("radii");
+    let stats = inc.update(&tree, 0.0, &me).expect("update");
+    assert!(stats.evaluated > 0);
+    let mut full = Generator::new(&tree, &content, budget, Hysteresis::default()).expect("gen");
+    full.full(&tree, 0.0, &me).expect("full");
+    for (i, (a, b)) in inc.states().iter().zip(full.states()).enumerate() {
+        assert_eq!(
+            (a.instanced, a.wanted, a.need),
+            (b.instanced, b.wanted, b.need),
+            "cellula {i}"
+        );
     }
 }
 

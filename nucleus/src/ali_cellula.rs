@@ -1,0 +1,61 @@
+//! The ALI calls with which a tabula tells two-pass generation what its cellula holds: its own
+//! radius, importance and threshold (`ALI_CellulaContent`) and its detail levels with their costs
+//! (`ALI_CellulaLevel`). The Nucleus reads them into [`Content`] for the generator (see
+//! [`crate::detail`]). Their signatures are in [`crate::ali::ALI_FUNCTIONS`] with the others.
+
+use psaltria::Value;
+
+use crate::ali::{AliCall, f, finite};
+use crate::generation::{Content, CostVector, DetailLevel};
+
+fn count(a: &[Value], i: usize, what: &str) -> Result<u64, String> {
+    let v = a.get(i).map(Value::as_i64).unwrap_or(0);
+    u64::try_from(v).map_err(|_| format!("{what} must be >= 0, got {v}"))
+}
+
+impl AliCall<'_> {
+    /// `ALI_CellulaContent(radius, importance, min_score)`.
+    pub(crate) fn cellula_content(&mut self, a: &[Value]) -> Result<(), String> {
+        let (radius, importance, min_score) = (f(a, 0), f(a, 1), f(a, 2));
+        finite(&[radius, importance, min_score], "the cellula content")?;
+        if radius < 0.0 || importance < 0.0 || min_score < 0.0 {
+            return Err(format!(
+                "radius, importance and min_score must be >= 0, got {radius}, {importance}, {min_score}"
+            ));
+        }
+        let c = self.state.content.entry(self.caller).or_default();
+        c.importance = importance;
+        c.min_score = min_score;
+        self.state.radius.insert(self.caller, radius);
+        self.state.content_changed = true;
+        Ok(())
+    }
+
+    /// `ALI_CellulaLevel(min_score, triangles, texture_bytes, instructions)`.
+    pub(crate) fn cellula_level(&mut self, a: &[Value]) -> Result<Value, String> {
+        let min_score = f(a, 0);
+        finite(&[min_score], "the level's min_score")?;
+        let cost = CostVector::new(
+            count(a, 1, "triangles")?,
+            count(a, 2, "texture_bytes")?,
+            count(a, 3, "instructions")?,
+            0,
+        );
+        let c = self
+            .state
+            .content
+            .entry(self.caller)
+            .or_insert_with(|| Content {
+                importance: 1.0,
+                ..Content::default()
+            });
+        let mut next = c.clone();
+        next.levels.push(DetailLevel { min_score, cost });
+        next.validate()
+            .map_err(|e| format!("level {}: {e}", c.levels.len()))?;
+        let n = next.levels.len() - 1;
+        *c = next;
+        self.state.content_changed = true;
+        Ok(Value::U32(n as u32))
+    }
+}

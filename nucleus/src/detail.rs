@@ -1,0 +1,208 @@
+//! Two-pass generation driven by the Nucleus: the cellula tree of the live tabula instances, the
+//! content they declare, the ultranaut from the camera, and the budget adapted from the time base's
+//! statistics.
+//!
+//! - **Cellulae.** Every tabula instance has a cellula in a [`CellulaTree`], placed relative to its
+//!   parent instance's. Cellula frames here keep the root's axes: a child's centre is its origin
+//!   relative to its parent's, composed in f64 from the instancing transforms (rotation and scale act
+//!   on the content inside a frame, not on the frame), so nothing is ever expressed in absolute root
+//!   coordinates.
+//! - **Content.** A tabula declares in `_new_` its own radius, importance and threshold
+//!   (`ALI_CellulaContent`) and its detail levels with their costs (`ALI_CellulaLevel`). One that
+//!   declares nothing is a grouping frame: importance 1, threshold 0, no levels of its own.
+//! - **The ultranaut** is the camera: the instance that last set one, and the eye in its cellula's
+//!   frame, as an [`UltranautPath`] (seed C5). With no camera nothing is generated.
+//! - **Budget.** The machine's maximum resource vector (from [`MachineProbe`], or fixed by
+//!   [`crate::NucleusLimits`]) scaled by the time base's [`BudgetController`], which reads each
+//!   period's Ermes `Stats` (see [`crate::timebase`] for the strategy).
+//! - **Each tick** the generator updates incrementally (rebuilt with a full pass when instances or
+//!   content were added); every instance with levels whose affordable level changed is reported, and
+//!   the Nucleus calls its `_detail_(level)` (−1: nothing) — event–action: a cellula whose level holds
+//!   runs no code.
+
+use ermes::FrameStats;
+use glam::DVec3;
+
+use crate::ali::HostState;
+use crate::cellula::{CellulaError, CellulaId, CellulaSpec, CellulaTree, UltranautPath};
+use crate::frame::Frame;
+use crate::generation::{Content, CostVector, GenerationError, Generator, Hysteresis};
+use crate::timebase::BudgetController;
+
+/// The Nucleus' generation state.
+#[derive(Debug)]
+pub struct Detail {
+    tree: Option<CellulaTree>,
+    /// The cellula of each instance, by instance index.
+    cellula: Vec<CellulaId>,
+    /// The world frame of each instance's cellula (for placing its children).
+    frames: Vec<Frame>,
+    content: Vec<Content>,
+    generator: Option<Generator>,
+    base_budget: CostVector,
+    controller: BudgetController,
+    period_s: f64,
+    /// The level last reported to each instance: `None` before the first report.
+    reported: Vec<Option<i32>>,
+    last_budget: CostVector,
+}
+
+fn grouping() -> Content {
+    Content {
+        importance: 1.0,
+        min_score: 0.0,
+        levels: Vec::new(),
+    }
+}
+
+impl Detail {
+    pub fn new(base_budget: CostVector, period_s: f64) -> Detail {
+        Detail {
+            tree: None,
+            cellula: Vec::new(),
+            frames: Vec::new(),
+            content: Vec::new(),
+            generator: None,
+            base_budget,
+            controller: BudgetController::default(),
+            period_s,
+            reported: Vec::new(),
+            last_budget: base_budget,
+        }
+    }
+
+    /// Adds the cellula of instance `instance` (the next index), child of instance `parent` (`None`
+    /// for the root), with `frame` its world frame.
+    pub fn add(
+        &mut self,
+        parent: Option<usize>,
+        frame: Frame,
+        name: &str,
+    ) -> Result<(), CellulaError> {
+        let id = match (
+            &mut self.tree,
+            parent.and_then(|p| self.cellula.get(p).copied()),
+        ) {
+            (Some(tree), Some(pc)) => {
+                let po = self.frames[pc.index()].point([0.0; 3]);
+                let o = frame.point([0.0; 3]);
+                let at = DVec3::new(o[0] - po[0], o[1] - po[1], o[2] - po[2]);
+                tree.add_child(pc, CellulaSpec::fixed(name, at, 0.0))?
+            }
+            (tree, _) => {
+                if tree.is_some() {
+                    // A second root cannot happen: every instance but the first has a parent.
+                    return Err(CellulaError::UnknownCellula(CellulaId(u32::MAX)));
+                }
+                *tree = Some(CellulaTree::new(CellulaSpec::fixed(
+                    name,
+                    DVec3::ZERO,
+                    0.0,
+                ))?);
+                CellulaId::ROOT
+            }
+        };
+        self.cellula.push(id);
+        self.frames.push(frame);
+        self.content.push(grouping());
+        self.reported.push(None);
+        self.generator = None;
+        Ok(())
+    }
+
+    /// Adapts the budget scale to one period's statistics (an Ermes `Stats` message).
+    pub fn observe(&mut self, stats: &FrameStats) {
+        self.controller.update(stats, self.period_s);
+    }
+
+    /// The budget the next pass distributes.
+    pub fn budget(&self) -> CostVector {
+        let s = self.controller.scale();
+        let mut b = self.base_budget;
+        for v in &mut b.0 {
+            *v = (*v as f64 * s).floor() as u64;
+        }
+        b
+    }
+
+    /// The budget scale in `[min_scale, 1]`.
+    pub fn scale(&self) -> f64 {
+        self.controller.scale()
+    }
+
+    /// The budget of the last pass and what was spent of it.
+    pub fn spent(&self) -> (CostVector, CostVector) {
+        let spent = self
+            .generator
+            .as_ref()
+            .map(Generator::total_spent)
+            .unwrap_or_default();
+        (self.last_budget, spent)
+    }
+
+    /// The level instance `i` generates, if it has levels (`-1`: nothing).
+    pub fn level_of(&self, i: usize) -> Option<i32> {
+        self.reported.get(i).copied().flatten()
+    }
+
+    /// Runs generation at simulation time `t`; returns `(instance, level)` for each instance with
+    /// levels whose level changed (or was never reported).
+    pub fn run(
+        &mut self,
+        t: f64,
+        state: &mut HostState,
+    ) -> Result<Vec<(usize, i32)>, GenerationError> {
+        let budget = self.budget();
+        let Some(tree) = &mut self.tree else {
+            return Ok(Vec::new());
+        };
+        if state.content_changed {
+            state.content_changed = false;
+            for (&i, c) in &state.content {
+                if let Some(slot) = self.content.get_mut(i) {
+                    *slot = c.clone();
+                }
+            }
+            for (&i, &r) in &state.radius {
+                if let Some(&id) = self.cellula.get(i) {
+                    tree.set_own_radius(id, r)?;
+                }
+            }
+            tree.update_radii(t)?;
+            self.generator = None;
+        }
+        let Some((who, eye)) = state.ultranaut else {
+            return Ok(Vec::new());
+        };
+        let Some(&leaf) = self.cellula.get(who) else {
+            return Ok(Vec::new());
+        };
+        let off = self.frames[leaf.index()].vector(eye);
+        let me = UltranautPath::to_leaf(tree, leaf, DVec3::from_array(off))?;
+        self.last_budget = budget;
+        let generator = match &mut self.generator {
+            Some(g) => {
+                g.set_budget(budget);
+                g.update(tree, t, &me)?;
+                g
+            }
+            None => {
+                let mut g = Generator::new(tree, &self.content, budget, Hysteresis::default())?;
+                g.full(tree, t, &me)?;
+                self.generator.insert(g)
+            }
+        };
+        let mut changed = Vec::new();
+        for (i, &id) in self.cellula.iter().enumerate() {
+            if self.content[id.index()].levels.is_empty() {
+                continue;
+            }
+            let level = generator.level(id).map_or(-1, i32::from);
+            if self.reported[i] != Some(level) {
+                self.reported[i] = Some(level);
+                changed.push((i, level));
+            }
+        }
+        Ok(changed)
+    }
+}
