@@ -46,6 +46,11 @@ pub struct PlayArgs {
     /// Record the session (inputs and scene-graph messages) to this Ermes log.
     #[arg(long)]
     pub record: Option<PathBuf>,
+    /// Adapt the generation budget to each period's timings against the 50 Hz target (as the viewer
+    /// does); the timings are then inputs and are recorded, so replay reproduces the run. Off by
+    /// default, so that frames do not depend on the machine's speed.
+    #[arg(long)]
+    pub adaptive: bool,
 }
 
 pub fn play(args: &PlayArgs) -> Result<()> {
@@ -87,6 +92,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         channel,
         args.frames,
         (args.width, args.height),
+        args.adaptive,
         &mut record,
         &mut on_frame,
     )?;
@@ -132,7 +138,9 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
     drop(store);
     let (width, height) = (args.width.unwrap_or(640), args.height.unwrap_or(480));
     let mut output = frame_writer(args, width, height)?;
-    let (session, startup) = Session::start_tabula(tabularium, serial, qualified, TABULA_FPS)?;
+    let (mut session, startup) =
+        Session::start_tabula(tabularium, serial, qualified, TABULA_FPS)?;
+    session.adaptive = args.adaptive;
     let start = SessionMark::Start {
         channel: format!("tabularium:{}", path.display()),
         root: qualified.to_string(),

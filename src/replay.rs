@@ -149,6 +149,8 @@ pub fn run(
                     );
                 }
             }
+            // Recorded timings of an adaptive session are inputs: fed back where they were read.
+            Message::Stats(stats) => session.nucleus.post_stats(**stats)?,
             Message::Session(mark) => {
                 let SessionMark::End { frames, scene_hash } = **mark else {
                     bail!(

@@ -5,13 +5,23 @@
 //! the start-up, then for each frame its `Tick` (the input) followed by the scene-graph messages it
 //! produced, and finally `SessionEnd` with the frame count and the hash of the final scene graph. In a
 //! log, an envelope's `seq` is its record index.
+//!
+//! Frames run on the time base ([`nucleus::timebase::TimeBase`], seed R1–R3): in each period the
+//! Nucleus creates frame N+1 on a worker thread while this thread renders frame N; frame N+1's
+//! messages are applied after both finish (the scene state is double-buffered by the messages). The
+//! images and messages are the same as one-after-the-other, only overlapped. With
+//! [`Session::adaptive`] each period's timings go to the Nucleus as an Ermes `Stats` message and adapt
+//! its generation budget; they are then inputs, so they are recorded after the period's messages and
+//! replay feeds them back at the same place. Without it (the default for scripted playback) the
+//! budget stays the machine's, and output does not depend on how fast the machine is.
 
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use ermes::{Address, Envelope, LogWriter, Message, SessionMark, Subsystem, Tick};
+use ermes::{Address, Envelope, FrameStats, LogWriter, Message, SessionMark, Subsystem, Tick};
+use nucleus::timebase::{TimeBase, TimeBaseConfig};
 use nucleus::channel::ChannelConfig;
 use nucleus::{Channel, Nucleus, NucleusLimits, sg_messages};
 use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
@@ -96,6 +106,8 @@ pub struct Session {
     pub nucleus: Nucleus,
     pub scene: SceneGraph,
     pub fps: f64,
+    /// Send each period's timings to the Nucleus (see the module doc).
+    pub adaptive: bool,
 }
 
 impl Session {
@@ -106,7 +118,15 @@ impl Session {
             config, tabularium, ..
         } = channel;
         let root = tabularium.by_name(&config.root)?.serial;
-        let mut nucleus = Nucleus::new(tabularium, NucleusLimits::default());
+        let limits = NucleusLimits {
+            generation_budget: Some(
+                config
+                    .budget
+                    .apply(nucleus::generation::MachineProbe::host().budget()),
+            ),
+            ..NucleusLimits::default()
+        };
+        let mut nucleus = Nucleus::new(tabularium, limits);
         nucleus
             .start(root)
             .with_context(|| format!("starting channel {} ({})", config.number, config.title))?;
@@ -115,6 +135,7 @@ impl Session {
             nucleus,
             scene: SceneGraph::new(),
             fps: config.fps,
+            adaptive: false,
         };
         Ok((session, config, produced))
     }
@@ -136,6 +157,7 @@ impl Session {
             nucleus,
             scene: SceneGraph::new(),
             fps,
+            adaptive: false,
         };
         Ok((session, produced))
     }
@@ -177,16 +199,19 @@ impl Session {
 
 /// Plays `frames` frames of `channel`, loaded from `channel_dir`: every record of the session goes to `record`
 /// (in log order, numbered), and after each frame's messages are applied `on_frame` sees the scene.
-/// `size` overrides the channel's image size. Returns the final scene-graph hash.
+/// `size` overrides the channel's image size; `adaptive` as [`Session::adaptive`]. Returns the final
+/// scene-graph hash.
 pub fn play_session(
     channel_dir: &Path,
     channel: Channel,
     frames: u64,
     size: (Option<u32>, Option<u32>),
+    adaptive: bool,
     record: &mut dyn FnMut(Envelope) -> Result<()>,
     on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
 ) -> Result<u64> {
-    let (session, config, startup) = Session::start(channel)?;
+    let (mut session, config, startup) = Session::start(channel)?;
+    session.adaptive = adaptive;
     let start = SessionMark::Start {
         channel: channel_dir.display().to_string(),
         root: config.root.clone(),
@@ -224,15 +249,59 @@ pub fn play_started(
         emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
     }
     session.apply(None, &startup)?;
-    for frame in 0..frames {
-        let tick = session.tick_for(frame);
+    let mut time_base = TimeBase::new(TimeBaseConfig::default());
+    if frames > 0 {
+        let tick = session.tick_for(0);
         let produced = session.tick(tick)?;
         emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
         for m in sg_messages(&produced) {
             emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
         }
-        session.apply(Some(frame), &produced)?;
-        on_frame(frame, &session.scene)?;
+        session.apply(Some(0), &produced)?;
+    }
+    for frame in 0..frames {
+        // Create frame + 1 while rendering frame.
+        let next = (frame + 1 < frames).then(|| session.tick_for(frame + 1));
+        let Session { nucleus, scene, .. } = &mut session;
+        let (created, rendered, stats) = time_base.run_period(
+            || -> Result<Option<Vec<Envelope>>> {
+                match next {
+                    Some(tick) => {
+                        nucleus
+                            .tick(tick)
+                            .with_context(|| format!("frame {}", tick.frame))?;
+                        Ok(Some(nucleus.drain_specus()))
+                    }
+                    None => Ok(None),
+                }
+            },
+            || on_frame(frame, scene),
+        );
+        rendered?;
+        if let (Some(tick), Some(produced)) = (next, created?) {
+            emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
+            for m in sg_messages(&produced) {
+                emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
+            }
+            session.apply(Some(tick.frame), &produced)?;
+        }
+        if session.adaptive {
+            let stats = FrameStats {
+                draw_calls: 0,
+                triangles: 0,
+                ..stats
+            };
+            emit(SPECUS, NUCLEUS, Message::Stats(Box::new(stats)))?;
+            session.nucleus.post_stats(stats)?;
+        }
+    }
+    if session.adaptive {
+        eprintln!(
+            "time base: {} of {frames} periods overran the {:.0} ms target; generation budget scale {:.2}",
+            time_base.overruns(),
+            time_base.config().period_s * 1e3,
+            session.nucleus.detail().scale()
+        );
     }
     let scene_hash = session.scene.scene_hash();
     emit(

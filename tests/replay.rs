@@ -256,3 +256,102 @@ fn bad_logs_are_clear_errors_with_offsets() {
         text(&run.stderr)
     );
 }
+
+/// A channel whose near tower wants 8000 of a 9000-triangle budget: halving the budget changes its
+/// level, so the recorded timings of an adaptive session decide what the Nucleus generates.
+fn tower_channel(dir: &Path) -> std::path::PathBuf {
+    let ch = dir.join("towers");
+    std::fs::create_dir_all(ch.join("lib")).expect("mkdir");
+    std::fs::write(
+        ch.join("channel.toml"),
+        "number = 90\ntitle = \"towers\"\nroot = \"lib/Root\"\nfps = 10.0\n[budget]\ntriangles = 9000\n",
+    )
+    .expect("write");
+    let root = r#"
+#include "ali.h"
+#include "lib.h"
+u32 cam;
+void _new_() {
+    cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, 0, 2, 1, 0, 2, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Tower, true, 40, 0, 0);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Tower, true, 1000, 0, 0);
+}
+"#;
+    let tower = r#"
+#include "ali.h"
+u32 lod[3];
+s32 shown = -2;
+void _new_() {
+    int i;
+    ALI_CellulaContent(5.0, 1.0, 0.0005);
+    ALI_CellulaLevel(0.0005, 12, 0, 0);
+    ALI_CellulaLevel(0.01, 500, 0, 0);
+    ALI_CellulaLevel(0.1, 8000, 0, 0);
+    for (i = 0; i < 3; i++) {
+        lod[i] = ALI_SgCreateNode(UM_SG_GROUP);
+        ALI_SgInitialize(lod[i]);
+        ALI_SgAttach(lod[i], UM_SG_CELLULA);
+        ALI_SgSetVisible(lod[i], false);
+    }
+}
+void _detail_(s32 level) {
+    if (shown >= 0) ALI_SgSetVisible(lod[shown], false);
+    if (level >= 0) ALI_SgSetVisible(lod[level], true);
+    shown = level;
+}
+"#;
+    std::fs::write(ch.join("lib/Root.c"), root).expect("write");
+    std::fs::write(ch.join("lib/Tower.c"), tower).expect("write");
+    ch
+}
+
+#[test]
+fn an_adaptive_session_records_its_timings_and_replay_feeds_them_back() {
+    let dir = scratch("replay-adaptive");
+    let ch = tower_channel(&dir);
+    let log = dir.join("adaptive.ermes");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "6",
+            "--adaptive",
+            "--record",
+            &log.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    assert!(
+        text(&run.stderr).contains("periods overran"),
+        "{}",
+        text(&run.stderr)
+    );
+    let mut records = read(&log);
+    let stats: Vec<usize> = records
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| matches!(e.body, Message::Stats(_)))
+        .map(|(i, _)| i)
+        .collect();
+    assert_eq!(stats.len(), 6, "one Stats record per period");
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    // Claim the first period took ten seconds to render: replaying that, the budget halves and the
+    // near tower drops a level, which the recording never did.
+    if let Message::Stats(s) = &mut records[stats[0]].body {
+        s.render_s = 10.0;
+    }
+    write(&log, &records);
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(!run.status.success(), "{}", text(&run.stdout));
+    assert!(
+        text(&run.stderr).contains("replay diverges"),
+        "{}",
+        text(&run.stderr)
+    );
+}

@@ -7,6 +7,10 @@
 //! width = 640                      # default image size for playback
 //! height = 480
 //! fps = 2.0                        # simulation time advances 1/fps per played frame
+//!
+//! [budget]                         # optional: cap the generation budget (any subset; the
+//! triangles = 200000               # others stay the machine's), e.g. to play as a small
+//! texture_bytes = 67108864         # machine would
 //! ```
 //! Every sub-folder of the channel folder is a legion.
 
@@ -29,6 +33,37 @@ pub struct ChannelConfig {
     pub height: u32,
     #[serde(default = "default_fps")]
     pub fps: f64,
+    #[serde(default)]
+    pub budget: BudgetConfig,
+}
+
+/// Caps of the generation budget per resource (`None`: the machine's).
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BudgetConfig {
+    pub triangles: Option<u64>,
+    pub texture_bytes: Option<u64>,
+    pub instructions: Option<u64>,
+    pub audio_channels: Option<u64>,
+}
+
+impl BudgetConfig {
+    /// `machine` with the caps applied.
+    pub fn apply(&self, machine: crate::generation::CostVector) -> crate::generation::CostVector {
+        let mut b = machine;
+        let caps = [
+            self.triangles,
+            self.texture_bytes,
+            self.instructions,
+            self.audio_channels,
+        ];
+        for (v, cap) in b.0.iter_mut().zip(caps) {
+            if let Some(c) = cap {
+                *v = (*v).min(c);
+            }
+        }
+        b
+    }
 }
 
 fn default_width() -> u32 {

@@ -92,6 +92,7 @@ fn record_channel(frames: u64) -> Result<Vec<Envelope>> {
         nucleus::Channel::load(dir)?,
         frames,
         (None, None),
+        false,
         &mut |e| {
             records.push(e);
             Ok(())
