@@ -138,8 +138,7 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
     drop(store);
     let (width, height) = (args.width.unwrap_or(640), args.height.unwrap_or(480));
     let mut output = frame_writer(args, width, height)?;
-    let (mut session, startup) =
-        Session::start_tabula(tabularium, serial, qualified, TABULA_FPS)?;
+    let (mut session, startup) = Session::start_tabula(tabularium, serial, qualified, TABULA_FPS)?;
     session.adaptive = args.adaptive;
     let start = SessionMark::Start {
         channel: format!("tabularium:{}", path.display()),

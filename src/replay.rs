@@ -151,6 +151,12 @@ pub fn run(
             }
             // Recorded timings of an adaptive session are inputs: fed back where they were read.
             Message::Stats(stats) => session.nucleus.post_stats(**stats)?,
+            Message::Input(input) => {
+                session.nucleus.input((**input).clone())?;
+                let produced = session.nucleus.drain_specus();
+                pending.extend(nucleus::sg_messages(&produced).cloned());
+                session.apply(frame, &produced)?;
+            }
             Message::Session(mark) => {
                 let SessionMark::End { frames, scene_hash } = **mark else {
                     bail!(

@@ -21,8 +21,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use ermes::{Address, Envelope, FrameStats, LogWriter, Message, SessionMark, Subsystem, Tick};
-use nucleus::timebase::{TimeBase, TimeBaseConfig};
 use nucleus::channel::ChannelConfig;
+use nucleus::timebase::{TimeBase, TimeBaseConfig};
 use nucleus::{Channel, Nucleus, NucleusLimits, sg_messages};
 use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
 

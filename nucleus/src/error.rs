@@ -46,6 +46,8 @@ pub enum NucleusError {
         name: String,
         message: String,
     },
+    #[error("input: {0}")]
+    UnsupportedInput(&'static str),
     #[error("Ermes: {0}")]
     Bus(#[from] ermes::BusError),
 }

@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use ermes::{
     Address, Bus, Envelope, FrameStats, InstanceId, Message, NodeId, SgMessage, SgNodeDesc,
-    SgNodeKind, Subsystem, Tick, Transform,
+    SgNodeKind, Subsystem, Tick, Transform, TunnelInput,
 };
 use psaltria::{CompileOptions, IncludeResolver, Program, Value};
 use tabularium::{Serial, Tabularium};
@@ -62,6 +62,8 @@ struct TabulaInstance {
     cellula_frame: Frame,
     has_tick: bool,
     has_detail: bool,
+    /// Defines `_key_` or `_pointer_`: a tunnel endpoint subscribed to input.
+    has_input: bool,
 }
 
 #[derive(Debug)]
@@ -263,9 +265,13 @@ impl Nucleus {
             cellula_frame,
             has_tick: program.has_function("_tick_"),
             has_detail: program.has_function("_detail_"),
+            has_input: program.has_function("_key_") || program.has_function("_pointer_"),
         });
         let index = self.instances.len() - 1;
-        if program.has_function("_tick_") {
+        if program.has_function("_tick_")
+            || program.has_function("_key_")
+            || program.has_function("_pointer_")
+        {
             // Subscribed to the time base: ticks reach it through its Ermes queue.
             self.bus
                 .register(Address::Tabula(InstanceId(spawn.instance)));
@@ -351,6 +357,51 @@ impl Nucleus {
         self.bus
             .post(SPECUS, NUCLEUS, Message::Stats(Box::new(stats)))?;
         Ok(())
+    }
+
+    /// Delivers tunnel input to every tabula that handles it, in creation order, through its Ermes
+    /// queue: keys to `_key_(u32 code, u32 pressed)`, the pointer to `_pointer_(f64 x, f64 y,
+    /// u32 buttons)`. Tabulae without the handler never run. Network and file input have no
+    /// Carmina handler yet and are refused.
+    pub fn input(&mut self, input: TunnelInput) -> Result<(), NucleusError> {
+        let (function, args) = match &input {
+            TunnelInput::Key { code, pressed } => (
+                "_key_",
+                vec![Value::U32(*code), Value::U32(u32::from(*pressed))],
+            ),
+            TunnelInput::Pointer { x, y, buttons } => (
+                "_pointer_",
+                vec![
+                    Value::F64(f64::from(*x)),
+                    Value::F64(f64::from(*y)),
+                    Value::U32(*buttons),
+                ],
+            ),
+            TunnelInput::Network { .. } | TunnelInput::File { .. } => {
+                return Err(NucleusError::UnsupportedInput(
+                    "network and file input have no Carmina handler yet",
+                ));
+            }
+        };
+        for index in 0..self.instances.len() {
+            if !self.instances[index].has_input {
+                continue;
+            }
+            let id = self.instances[index].id;
+            self.bus.post(
+                NUCLEUS,
+                Address::Tabula(id),
+                Message::Input(Box::new(input.clone())),
+            )?;
+            while let Some(env) = self.bus.recv(Address::Tabula(id)) {
+                if matches!(env.body, Message::Input(_))
+                    && self.instances[index].vm.program().has_function(function)
+                {
+                    self.run(index, function, &args)?;
+                }
+            }
+        }
+        self.settle()
     }
 
     /// The generation state: budget, scale, levels.

@@ -307,3 +307,66 @@ fn the_psaltria_reference_page_lists_every_ali_function_and_constant() {
         );
     }
 }
+
+#[test]
+fn tunnel_input_reaches_only_the_tabulae_that_handle_it() {
+    let root = r#"
+#include "ali.h"
+#include "lib.h"
+u32 cam;
+f64 x = 0;
+void _new_() {
+    cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, x, 0, 2, x + 1, 0, 2, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Child, false, 5, 0, 0);
+}
+/* The avatar's tunnel: W (code 87) pressed moves the ultranaut 1 m forward. */
+void _key_(u32 code, u32 pressed) {
+    if (code == 87 && pressed) {
+        x = x + 1.0;
+        ALI_SgCamera(cam, x, 0, 2, x + 1, 0, 2, 60.0);
+        ALI_SgInitialize(cam);
+    }
+}
+"#;
+    let mut n = start(channel("input", &[("Root.c", root), ("Child.c", CHILD)])).expect("start");
+    sg(&mut n);
+    let before = n.instructions_executed();
+    // No tabula handles the pointer: nothing runs.
+    n.input(ermes::TunnelInput::Pointer {
+        x: 3.0,
+        y: 4.0,
+        buttons: 1,
+    })
+    .expect("pointer");
+    assert_eq!(n.instructions_executed(), before);
+    assert!(sg(&mut n).is_empty());
+    n.input(ermes::TunnelInput::Key {
+        code: 87,
+        pressed: true,
+    })
+    .expect("key");
+    let msgs = sg(&mut n);
+    let eye = msgs.iter().find_map(|m| match m.set_desc() {
+        Some(SgNodeDesc::Camera(c)) => Some(c.eye),
+        _ => None,
+    });
+    assert_eq!(eye, Some([1.0, 0.0, 2.0]));
+    // Ticks do not run a tabula that only handles input.
+    let before = n.instructions_executed();
+    n.tick(Tick {
+        frame: 0,
+        time_s: 0.0,
+    })
+    .expect("tick");
+    assert_eq!(n.instructions_executed(), before);
+    let err = n
+        .input(ermes::TunnelInput::File {
+            path: "x".into(),
+            bytes: vec![],
+        })
+        .expect_err("file input");
+    assert!(err.to_string().contains("no Carmina handler"), "{err}");
+}
