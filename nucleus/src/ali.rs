@@ -35,6 +35,19 @@ pub enum AliFn {
     InstanceCellula,
     CellulaContent,
     CellulaLevel,
+    CanvasCreate,
+    CanvasDelete,
+    CanvasFill,
+    CanvasRect,
+    CanvasMoveTo,
+    CanvasLineTo,
+    CanvasCubicTo,
+    CanvasClose,
+    CanvasFillPath,
+    CanvasStrokePath,
+    CanvasGradientStop,
+    CanvasRadialGradient,
+    SgTextureFromCanvas,
     SgCreateNode,
     SgSetTranslation,
     SgMaterialColor,
@@ -146,6 +159,150 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: U32,
         doc: "Adds the next detail level of the caller's cellula (cheapest first): the smallest weighted angular size at which it is worth generating and what it costs per frame (triangles, texture bytes, Carmina instructions per tick, all >= 0 and not below the previous level's). Returns the level's number.",
+    },
+    AliSignature {
+        function: AliFn::CanvasCreate,
+        name: "ALI_CanvasCreate",
+        params: &[(U32, "width"), (U32, "height")],
+        ret: U32,
+        doc: "Creates a transparent 2D canvas of width x height pixels (1..4096 each) for drawing a procedural texture; returns its handle. Colours are straight-alpha RGBA in 0..1, coordinates pixels from the top-left corner; shapes are anti-aliased and composited source-over.",
+    },
+    AliSignature {
+        function: AliFn::CanvasDelete,
+        name: "ALI_CanvasDelete",
+        params: &[(U32, "canvas")],
+        ret: Void,
+        doc: "Frees a canvas (textures made from it keep their pixels).",
+    },
+    AliSignature {
+        function: AliFn::CanvasFill,
+        name: "ALI_CanvasFill",
+        params: &[
+            (U32, "canvas"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Replaces every pixel of the canvas with the colour.",
+    },
+    AliSignature {
+        function: AliFn::CanvasRect,
+        name: "ALI_CanvasRect",
+        params: &[
+            (U32, "canvas"),
+            (F64, "x"),
+            (F64, "y"),
+            (F64, "w"),
+            (F64, "h"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Fills the rectangle (x, y, w, h) with the colour.",
+    },
+    AliSignature {
+        function: AliFn::CanvasMoveTo,
+        name: "ALI_CanvasMoveTo",
+        params: &[(U32, "canvas"), (F64, "x"), (F64, "y")],
+        ret: Void,
+        doc: "Starts a new contour of the canvas' path at (x, y).",
+    },
+    AliSignature {
+        function: AliFn::CanvasLineTo,
+        name: "ALI_CanvasLineTo",
+        params: &[(U32, "canvas"), (F64, "x"), (F64, "y")],
+        ret: Void,
+        doc: "Adds a line to (x, y) to the path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasCubicTo,
+        name: "ALI_CanvasCubicTo",
+        params: &[
+            (U32, "canvas"),
+            (F64, "x1"),
+            (F64, "y1"),
+            (F64, "x2"),
+            (F64, "y2"),
+            (F64, "x"),
+            (F64, "y"),
+        ],
+        ret: Void,
+        doc: "Adds a cubic Bezier curve with control points (x1, y1), (x2, y2) ending at (x, y) to the path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasClose,
+        name: "ALI_CanvasClose",
+        params: &[(U32, "canvas")],
+        ret: Void,
+        doc: "Closes the current contour of the path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasFillPath,
+        name: "ALI_CanvasFillPath",
+        params: &[
+            (U32, "canvas"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Fills the path (non-zero winding) with the colour, then starts a new path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasStrokePath,
+        name: "ALI_CanvasStrokePath",
+        params: &[
+            (U32, "canvas"),
+            (F64, "width"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Strokes the path width pixels wide with the colour, then starts a new path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasGradientStop,
+        name: "ALI_CanvasGradientStop",
+        params: &[
+            (U32, "canvas"),
+            (F64, "t"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Adds a stop at position t (0..1, increasing) to the canvas' next gradient (at most 16).",
+    },
+    AliSignature {
+        function: AliFn::CanvasRadialGradient,
+        name: "ALI_CanvasRadialGradient",
+        params: &[
+            (U32, "canvas"),
+            (F64, "cx"),
+            (F64, "cy"),
+            (F64, "radius"),
+            (F64, "x"),
+            (F64, "y"),
+            (F64, "w"),
+            (F64, "h"),
+        ],
+        ret: Void,
+        doc: "Fills the rectangle (x, y, w, h) with a radial gradient of the stops added so far, from the centre (cx, cy) out to radius, padded beyond; the stops are then cleared.",
+    },
+    AliSignature {
+        function: AliFn::SgTextureFromCanvas,
+        name: "ALI_SgTextureFromCanvas",
+        params: &[(U32, "node"), (U32, "canvas")],
+        ret: Void,
+        doc: "Sets a texture node's image to the canvas' current pixels.",
     },
     AliSignature {
         function: AliFn::SgCreateNode,
@@ -479,6 +636,8 @@ pub struct HostState {
     pub radius: BTreeMap<usize, f64>,
     /// The ultranaut: the instance that last set a camera, and the eye in its cellula's frame.
     pub ultranaut: Option<(usize, [f64; 3])>,
+    /// Procedural-texture canvases (`ALI_Canvas*`).
+    pub canvases: crate::canvas::Canvases,
 }
 
 impl HostState {
@@ -493,6 +652,7 @@ impl HostState {
             content_changed: false,
             radius: BTreeMap::new(),
             ultranaut: None,
+            canvases: crate::canvas::Canvases::default(),
         }
     }
 }
@@ -516,6 +676,8 @@ pub struct AliCall<'a> {
     pub bindings: &'a [AliFn],
     pub state: &'a mut HostState,
     pub tabularium: &'a Tabularium,
+    /// Running a texture tabula's `_texture_`: only the canvas functions are allowed.
+    pub painter: bool,
 }
 
 pub(crate) fn f(args: &[Value], i: usize) -> f64 {
@@ -583,6 +745,27 @@ impl AliCall<'_> {
 
     /// Runs one ALI function.
     pub fn dispatch(&mut self, function: AliFn, a: &[Value]) -> Result<Value, String> {
+        let canvas = matches!(
+            function,
+            AliFn::CanvasCreate
+                | AliFn::CanvasDelete
+                | AliFn::CanvasFill
+                | AliFn::CanvasRect
+                | AliFn::CanvasMoveTo
+                | AliFn::CanvasLineTo
+                | AliFn::CanvasCubicTo
+                | AliFn::CanvasClose
+                | AliFn::CanvasFillPath
+                | AliFn::CanvasStrokePath
+                | AliFn::CanvasGradientStop
+                | AliFn::CanvasRadialGradient
+        );
+        if self.painter && !canvas {
+            return Err("only the ALI_Canvas* functions may be called from _texture_".into());
+        }
+        if canvas {
+            return self.canvas_call(function, a);
+        }
         match function {
             AliFn::SetTabulaParamFloat => {
                 self.state
@@ -830,6 +1013,19 @@ impl AliCall<'_> {
             AliFn::InstanceCellula => return self.instance_cellula(a),
             AliFn::CellulaContent => self.cellula_content(a)?,
             AliFn::CellulaLevel => return self.cellula_level(a),
+            AliFn::CanvasCreate
+            | AliFn::CanvasDelete
+            | AliFn::CanvasFill
+            | AliFn::CanvasRect
+            | AliFn::CanvasMoveTo
+            | AliFn::CanvasLineTo
+            | AliFn::CanvasCubicTo
+            | AliFn::CanvasClose
+            | AliFn::CanvasFillPath
+            | AliFn::CanvasStrokePath
+            | AliFn::CanvasGradientStop
+            | AliFn::CanvasRadialGradient
+            | AliFn::SgTextureFromCanvas => return self.canvas_call(function, a),
             AliFn::SgPrimitivesFromData => return self.primitives_from_data(a),
             AliFn::SgMaterialAlpha => self.material_alpha(a)?,
             AliFn::SgCameraClip => self.camera_clip(a)?,

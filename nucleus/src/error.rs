@@ -46,6 +46,12 @@ pub enum NucleusError {
         name: String,
         message: String,
     },
+    #[error("texture tabula {name} ({serial}): {message}")]
+    Texture {
+        serial: Serial,
+        name: String,
+        message: String,
+    },
     #[error("input: {0}")]
     UnsupportedInput(&'static str),
     #[error("Ermes: {0}")]

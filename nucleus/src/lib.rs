@@ -13,7 +13,9 @@
 
 pub mod ali;
 mod ali_calls;
+mod ali_canvas;
 mod ali_cellula;
+pub mod canvas;
 pub mod cellula;
 pub mod channel;
 pub mod detail;

@@ -191,8 +191,77 @@ impl Nucleus {
             .ok_or(NucleusError::UnknownSerial(serial))
     }
 
+    /// Paints every procedural texture tabula: one whose Carmina code defines `u32 _texture_()`,
+    /// which draws on a canvas it creates (`ALI_Canvas*`, nothing else is allowed) and returns it.
+    /// The picture becomes the tabula's texture, which `ALI_SgTextureFromTabula` then gives like a
+    /// PNG's. Each runs once, in its own sandboxed instance, before the world starts.
+    fn paint_textures(&mut self) -> Result<(), NucleusError> {
+        let painters: Vec<Serial> = self
+            .tabularium
+            .legions()
+            .iter()
+            .flat_map(|l| &l.tabulae)
+            .filter(|t| {
+                t.procedural
+                    .as_ref()
+                    .is_some_and(|(_, src)| src.contains("_texture_"))
+            })
+            .map(|t| t.serial)
+            .collect();
+        for serial in painters {
+            let compiled = self.compiled(serial)?;
+            if !compiled.program.has_function("_texture_") {
+                continue;
+            }
+            let (program, bindings) = (compiled.program.clone(), compiled.bindings.clone());
+            let name = self
+                .tabularium
+                .get(serial)
+                .map(|t| t.qualified_name())
+                .unwrap_or_default();
+            let trap = |trap| NucleusError::Trap {
+                serial,
+                name: name.clone(),
+                trap,
+            };
+            let mut vm = psaltria::Instance::new(program, self.limits.vm.clone()).map_err(trap)?;
+            let mut scratch = HostState::new();
+            let params = Params::new();
+            let mut call = AliCall {
+                caller: usize::MAX,
+                serial,
+                cellula_group: NodeId::ROOT,
+                cellula_frame: Frame::ROOT,
+                own_params: &params,
+                bindings: &bindings,
+                state: &mut scratch,
+                tabularium: &self.tabularium,
+                painter: true,
+            };
+            let handle = vm.call(&mut call, "_texture_", &[]).map_err(trap)?;
+            let bad = |message: String| NucleusError::Texture {
+                serial,
+                name: name.clone(),
+                message,
+            };
+            let Value::U32(handle) = handle else {
+                return Err(bad(format!(
+                    "_texture_ must return the canvas handle as u32, it returned {handle:?}"
+                )));
+            };
+            let texture = scratch
+                .canvases
+                .get(usize::MAX, handle)
+                .map_err(bad)?
+                .texture();
+            self.state.textures.insert(serial, Arc::new(texture));
+        }
+        Ok(())
+    }
+
     /// Instances the root tabula in the root cellula and runs every constructor this causes.
     pub fn start(&mut self, root: Serial) -> Result<(), NucleusError> {
+        self.paint_textures()?;
         let instance = self.state.next_instance;
         self.state.next_instance += 1;
         self.spawn(ali::Spawn {
@@ -309,6 +378,7 @@ impl Nucleus {
             bindings: &inst.bindings,
             state: &mut self.state,
             tabularium: &self.tabularium,
+            painter: false,
         };
         // Parameters set but not consumed by an instancing call do not leak into the next tabula.
         let result = inst.vm.call(&mut call, function, args);

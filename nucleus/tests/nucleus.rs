@@ -1,6 +1,8 @@
 //! Integration tests of the Nucleus: legions in scratch folders, run through Psaltria, checked by the
 //! Ermes scene-graph messages they produce.
 
+#[path = "nucleus/canvas.rs"]
+mod canvas;
 #[path = "nucleus/cellula.rs"]
 mod cellula;
 #[path = "nucleus/detail.rs"]
