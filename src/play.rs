@@ -51,6 +51,10 @@ pub struct PlayArgs {
     /// default, so that frames do not depend on the machine's speed.
     #[arg(long)]
     pub adaptive: bool,
+    /// Pick pixel X,Y of frame FRAME (FRAME:X:Y, repeatable): the tabula under it gets a
+    /// PickReply and runs `_pick_(u32 node, u32 x, u32 y)`; recorded, so replay repeats it.
+    #[arg(long = "pick", value_name = "FRAME:X:Y")]
+    pub picks: Vec<crate::session::PickAt>,
 }
 
 pub fn play(args: &PlayArgs) -> Result<()> {
@@ -92,7 +96,10 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         channel,
         args.frames,
         (args.width, args.height),
-        args.adaptive,
+        session::PlayOptions {
+            adaptive: args.adaptive,
+            picks: args.picks.clone(),
+        },
         &mut record,
         &mut on_frame,
     )?;
@@ -140,6 +147,7 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
     let mut output = frame_writer(args, width, height)?;
     let (mut session, startup) = Session::start_tabula(tabularium, serial, qualified, TABULA_FPS)?;
     session.adaptive = args.adaptive;
+    session.picks = args.picks.clone();
     let start = SessionMark::Start {
         channel: format!("tabularium:{}", path.display()),
         root: qualified.to_string(),

@@ -103,8 +103,12 @@ pub fn run(
     records: &[Envelope],
     mut out: Option<(&mut Output, &std::path::Path)>,
 ) -> Result<ReplayReport> {
-    let Some(SessionMark::Start { channel, .. }) =
-        records.first().and_then(|e| e.body.session_mark())
+    let Some(SessionMark::Start {
+        channel,
+        width,
+        height,
+        ..
+    }) = records.first().and_then(|e| e.body.session_mark())
     else {
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
@@ -112,6 +116,8 @@ pub fn run(
     let (mut session, _, startup) = Session::start(channel)?;
     let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();
     session.apply(None, &startup)?;
+    let size = (*width, *height);
+    let mut pending_reply: Option<Message> = None;
     let mut frame: Option<u64> = None;
     let mut index = 0usize;
     let mut messages = 0usize;
@@ -151,6 +157,24 @@ pub fn run(
             }
             // Recorded timings of an adaptive session are inputs: fed back where they were read.
             Message::Stats(stats) => session.nucleus.post_stats(**stats)?,
+            Message::PickRequest { x, y, .. } => {
+                let (width, height) = size;
+                let (reply, produced) = session.pick(*x, *y, width, height)?;
+                pending_reply = Some(reply);
+                pending.extend(nucleus::sg_messages(&produced).cloned());
+                session.apply(frame, &produced)?;
+            }
+            reply @ Message::PickReply { .. } => {
+                let got = pending_reply.take();
+                if got.as_ref() != Some(reply) {
+                    bail!(
+                        "replay diverges at frame {}: the pick was answered {}, recorded {}",
+                        frame.map_or("start-up".into(), |f| f.to_string()),
+                        got.map_or("never".into(), |g| ermes::listing::describe(&g)),
+                        ermes::listing::describe(reply)
+                    );
+                }
+            }
             Message::Input(input) => {
                 session.nucleus.input((**input).clone())?;
                 let produced = session.nucleus.drain_specus();

@@ -108,6 +108,41 @@ pub struct Session {
     pub fps: f64,
     /// Send each period's timings to the Nucleus (see the module doc).
     pub adaptive: bool,
+    /// Picks to make during playback.
+    pub picks: Vec<PickAt>,
+}
+
+/// How a playback runs besides its channel: [`Session::adaptive`] and [`Session::picks`].
+#[derive(Debug, Clone, Default)]
+pub struct PlayOptions {
+    pub adaptive: bool,
+    pub picks: Vec<PickAt>,
+}
+
+/// A pick made during playback: at `frame` (after its messages are applied, before it is rendered),
+/// pixel `(x, y)` of the played image. Recorded as `PickRequest` and `PickReply`, so replay repeats it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PickAt {
+    pub frame: u64,
+    pub x: u32,
+    pub y: u32,
+}
+
+impl std::str::FromStr for PickAt {
+    type Err = String;
+    fn from_str(s: &str) -> Result<PickAt, String> {
+        let parts: Vec<&str> = s.split(':').collect();
+        let [f, x, y] = parts[..] else {
+            return Err(format!("`{s}`: give a pick as FRAME:X:Y"));
+        };
+        let num = |v: &str| v.parse::<u64>().map_err(|e| format!("`{s}`: {v}: {e}"));
+        let px = |v: &str| v.parse::<u32>().map_err(|e| format!("`{s}`: {v}: {e}"));
+        Ok(PickAt {
+            frame: num(f)?,
+            x: px(x)?,
+            y: px(y)?,
+        })
+    }
 }
 
 impl Session {
@@ -136,6 +171,7 @@ impl Session {
             scene: SceneGraph::new(),
             fps: config.fps,
             adaptive: false,
+            picks: Vec::new(),
         };
         Ok((session, config, produced))
     }
@@ -158,6 +194,7 @@ impl Session {
             scene: SceneGraph::new(),
             fps,
             adaptive: false,
+            picks: Vec::new(),
         };
         Ok((session, produced))
     }
@@ -175,6 +212,24 @@ impl Session {
             .tick(tick)
             .with_context(|| format!("frame {}", tick.frame))?;
         Ok(self.nucleus.drain_specus())
+    }
+
+    /// Picks pixel `(x, y)` of a `width x height` image of the current scene (its centre) and delivers
+    /// the answer to the tabula under it; returns the reply and the messages its `_pick_` produced
+    /// (not yet applied).
+    pub fn pick(
+        &mut self,
+        x: u32,
+        y: u32,
+        width: u32,
+        height: u32,
+    ) -> Result<(Message, Vec<Envelope>)> {
+        let hit = self
+            .scene
+            .pick(f64::from(x) + 0.5, f64::from(y) + 0.5, width, height)
+            .with_context(|| format!("picking ({x}, {y})"))?;
+        let reply = self.nucleus.pick_reply(x, y, hit.map(|h| h.mesh))?;
+        Ok((reply, self.nucleus.drain_specus()))
     }
 
     /// Applies scene-graph messages to the scene graph.
@@ -199,19 +254,20 @@ impl Session {
 
 /// Plays `frames` frames of `channel`, loaded from `channel_dir`: every record of the session goes to `record`
 /// (in log order, numbered), and after each frame's messages are applied `on_frame` sees the scene.
-/// `size` overrides the channel's image size; `adaptive` as [`Session::adaptive`]. Returns the final
+/// `size` overrides the channel's image size; `options` as [`PlayOptions`]. Returns the final
 /// scene-graph hash.
 pub fn play_session(
     channel_dir: &Path,
     channel: Channel,
     frames: u64,
     size: (Option<u32>, Option<u32>),
-    adaptive: bool,
+    options: PlayOptions,
     record: &mut dyn FnMut(Envelope) -> Result<()>,
     on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
 ) -> Result<u64> {
     let (mut session, config, startup) = Session::start(channel)?;
-    session.adaptive = adaptive;
+    session.adaptive = options.adaptive;
+    session.picks = options.picks;
     let start = SessionMark::Start {
         channel: channel_dir.display().to_string(),
         root: config.root.clone(),
@@ -244,7 +300,36 @@ pub fn play_started(
         seq += 1;
         record(e)
     };
+    let size = match &start {
+        SessionMark::Start { width, height, .. } => (*width, *height),
+        SessionMark::End { .. } => (0, 0),
+    };
     emit(NUCLEUS, NUCLEUS, Message::Session(Box::new(start)))?;
+    // The picks of a frame, once its messages are applied.
+    let picks = std::mem::take(&mut session.picks);
+    let pick_at = |session: &mut Session,
+                   frame: u64,
+                   emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>|
+     -> Result<()> {
+        for p in picks.iter().filter(|p| p.frame == frame) {
+            emit(
+                SPECUS,
+                SPECUS,
+                Message::PickRequest {
+                    x: p.x,
+                    y: p.y,
+                    reply_to: NUCLEUS,
+                },
+            )?;
+            let (reply, produced) = session.pick(p.x, p.y, size.0, size.1)?;
+            emit(SPECUS, NUCLEUS, reply)?;
+            for m in sg_messages(&produced) {
+                emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
+            }
+            session.apply(Some(frame), &produced)?;
+        }
+        Ok(())
+    };
     for m in sg_messages(&startup) {
         emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
     }
@@ -258,6 +343,7 @@ pub fn play_started(
             emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
         }
         session.apply(Some(0), &produced)?;
+        pick_at(&mut session, 0, &mut emit)?;
     }
     for frame in 0..frames {
         // Create frame + 1 while rendering frame.
@@ -284,6 +370,7 @@ pub fn play_started(
                 emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
             }
             session.apply(Some(tick.frame), &produced)?;
+            pick_at(&mut session, tick.frame, &mut emit)?;
         }
         if session.adaptive {
             let stats = FrameStats {

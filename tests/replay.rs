@@ -355,3 +355,133 @@ fn an_adaptive_session_records_its_timings_and_replay_feeds_them_back() {
         text(&run.stderr)
     );
 }
+
+/// A channel with one self-lit red square facing the camera; picking it turns it green.
+fn pick_channel(dir: &Path) -> std::path::PathBuf {
+    let ch = dir.join("pickable");
+    std::fs::create_dir_all(ch.join("lib")).expect("mkdir");
+    std::fs::write(
+        ch.join("channel.toml"),
+        "number = 91\ntitle = \"pick\"\nroot = \"lib/Root\"\nwidth = 64\nheight = 48\nfps = 10.0\n",
+    )
+    .expect("write");
+    let root = r#"
+#include "ali.h"
+#include "lib.h"
+void _new_() {
+    u32 cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, -6, 0, 0, 0, 0, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Square, true, 0, 0, 0);
+}
+"#;
+    let square = r#"
+#include "ali.h"
+u32 material;
+void _new_() {
+    u32 prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    u32 mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgAddVertex(prims, -1, 0, -1, 0, -1, 0, 0, 1);
+    ALI_SgAddVertex(prims, 1, 0, -1, 0, -1, 0, 1, 1);
+    ALI_SgAddVertex(prims, 1, 0, 1, 0, -1, 0, 1, 0);
+    ALI_SgAddVertex(prims, -1, 0, 1, 0, -1, 0, 0, 0);
+    ALI_SgAddTriangle(prims, 0, 1, 2);
+    ALI_SgAddTriangle(prims, 0, 2, 3);
+    ALI_SgInitialize(prims);
+    material = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgMaterialColor(material, UM_SG_AMBIENT, 0, 0, 0, 1);
+    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, 0, 0, 0, 1);
+    ALI_SgMaterialColor(material, UM_SG_EMISSIVE, 1, 0, 0, 1);
+    ALI_SgInitialize(material);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(material, mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+}
+void _pick_(u32 node, u32 x, u32 y) {
+    ALI_SgMaterialColor(material, UM_SG_EMISSIVE, 0, 1, 0, 1);
+    ALI_SgInitialize(material);
+}
+"#;
+    std::fs::write(ch.join("lib/Root.c"), root).expect("write");
+    std::fs::write(ch.join("lib/Square.c"), square).expect("write");
+    ch
+}
+
+#[test]
+fn a_pick_reaches_the_tabula_under_the_pixel_and_replays() {
+    let dir = scratch("replay-pick");
+    let ch = pick_channel(&dir);
+    let log = dir.join("pick.ermes");
+    let out = dir.join("frames");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "3",
+            "--pick",
+            "0:2:2",
+            "--pick",
+            "1:32:24",
+            "--record",
+            &log.to_string_lossy(),
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let records = read(&log);
+    let replies: Vec<&Message> = records
+        .iter()
+        .map(|e| &e.body)
+        .filter(|m| matches!(m, Message::PickReply { .. }))
+        .collect();
+    assert_eq!(replies.len(), 2);
+    // The corner is background: nobody is told. The centre is the square: its tabula is.
+    assert!(matches!(
+        replies[0],
+        Message::PickReply {
+            node: None,
+            tabula: None,
+            ..
+        }
+    ));
+    assert!(matches!(
+        replies[1],
+        Message::PickReply {
+            node: Some(_),
+            tabula: Some(_),
+            ..
+        }
+    ));
+    // Frame 0 is red at the centre; the pick in frame 1 turned the square green before it was drawn.
+    let centre = |f: &str| {
+        let img = image::open(out.join(f)).expect("frame").to_rgba8();
+        img.get_pixel(32, 24).0
+    };
+    let (a, b) = (centre("frame-0000.png"), centre("frame-0001.png"));
+    assert!(a[0] > 200 && a[1] < 30, "frame 0 centre {a:?}");
+    assert!(b[1] > 200 && b[0] < 30, "frame 1 centre {b:?}");
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let bad = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--pick",
+            "1:2",
+            "--record",
+            "x",
+        ],
+        &[],
+    );
+    assert!(!bad.status.success());
+    assert!(
+        text(&bad.stderr).contains("FRAME:X:Y"),
+        "{}",
+        text(&bad.stderr)
+    );
+}

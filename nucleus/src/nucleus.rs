@@ -340,6 +340,7 @@ impl Nucleus {
         if program.has_function("_tick_")
             || program.has_function("_key_")
             || program.has_function("_pointer_")
+            || program.has_function("_pick_")
         {
             // Subscribed to the time base: ticks reach it through its Ermes queue.
             self.bus
@@ -472,6 +473,56 @@ impl Nucleus {
             }
         }
         self.settle()
+    }
+
+    /// The tabula that owns scene-graph node `node` (`None` for the Nucleus' own nodes, such as
+    /// cellula groups, and for unknown nodes).
+    pub fn tabula_of(&self, node: NodeId) -> Option<InstanceId> {
+        match self.state.scene.owner(node)? {
+            Owner::Instance(i) => self.instances.get(i).map(|inst| inst.id),
+            Owner::Nucleus => None,
+        }
+    }
+
+    /// Answers a pick: Specus found `node` under pixel `(x, y)` (or nothing). The owning tabula gets
+    /// a `PickReply` through its Ermes queue and, if it defines it, `_pick_(u32 node, u32 x, u32 y)`
+    /// runs. Returns the reply (to record) with the tabula it went to.
+    pub fn pick_reply(
+        &mut self,
+        x: u32,
+        y: u32,
+        node: Option<NodeId>,
+    ) -> Result<Message, NucleusError> {
+        let tabula = node.and_then(|n| self.tabula_of(n));
+        let reply = Message::PickReply { x, y, node, tabula };
+        let Some(id) = tabula else {
+            return Ok(reply);
+        };
+        let Some(index) = self.instances.iter().position(|i| i.id == id) else {
+            return Ok(reply);
+        };
+        let wants = self.instances[index].vm.program().has_function("_pick_");
+        if !wants {
+            return Ok(reply);
+        }
+        self.bus.post(SPECUS, Address::Tabula(id), reply.clone())?;
+        while let Some(env) = self.bus.recv(Address::Tabula(id)) {
+            if let Message::PickReply {
+                x,
+                y,
+                node: Some(n),
+                ..
+            } = env.body
+            {
+                self.run(
+                    index,
+                    "_pick_",
+                    &[Value::U32(n.0), Value::U32(x), Value::U32(y)],
+                )?;
+            }
+        }
+        self.settle()?;
+        Ok(reply)
     }
 
     /// The generation state: budget, scale, levels.

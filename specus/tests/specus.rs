@@ -1,6 +1,9 @@
 //! Integration tests of Specus: messages in, pixels out, on the real (software) GPU driver.
 //! These fail, not skip, when no adapter is available.
 
+#[path = "specus/pick.rs"]
+mod pick;
+
 use ermes::{
     AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,
     SgNodeDesc, TextureDesc, Transform,

@@ -92,7 +92,7 @@ fn record_channel(frames: u64) -> Result<Vec<Envelope>> {
         nucleus::Channel::load(dir)?,
         frames,
         (None, None),
-        false,
+        crate::session::PlayOptions::default(),
         &mut |e| {
             records.push(e);
             Ok(())

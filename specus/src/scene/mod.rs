@@ -7,6 +7,7 @@ mod extract;
 mod graph;
 mod hash;
 mod node;
+mod pick;
 mod validate;
 
 #[cfg(test)]
@@ -17,3 +18,4 @@ pub use extract::{Drawable, Extracted, ExtractedCamera, ExtractedLight, transfor
 pub use graph::SceneGraph;
 pub use hash::Fnv1a;
 pub use node::Node;
+pub use pick::{Pick, PickError, pixel_ray};
