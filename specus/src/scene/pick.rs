@@ -63,7 +63,9 @@ fn hit_triangle(dir: DVec3, a: DVec3, b: DVec3, c: DVec3) -> Option<f64> {
     let det = e1.dot(p);
     // Relative to the triangle's size, so tiny triangles are not mistaken for degenerate ones.
     let scale = e1.length() * e2.length();
-    if !(det.abs() > 1e-12 * scale) {
+    // NaN compares false, so a NaN determinant is rejected too.
+    let solid = det.abs() > 1e-12 * scale;
+    if !solid {
         return None;
     }
     let inv = 1.0 / det;
@@ -122,7 +124,8 @@ impl SceneGraph {
             let radius = verts.iter().map(|v| v.distance(centre)).fold(0.0, f64::max);
             let along = centre.dot(dir);
             let miss2 = centre.length_squared() - along * along;
-            if !(miss2 <= radius * radius * (1.0 + 1e-9) + 1e-18) || along + radius < 0.0 {
+            let meets = miss2 <= radius * radius * (1.0 + 1e-9) + 1e-18;
+            if !meets || along + radius < 0.0 {
                 continue;
             }
             for (t, tri) in p.indices.chunks_exact(3).enumerate() {
