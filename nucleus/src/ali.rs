@@ -35,6 +35,7 @@ pub enum AliFn {
     InstanceCellula,
     CellulaContent,
     CellulaLevel,
+    SgVertexColor,
     CanvasCreate,
     CanvasDelete,
     CanvasFill,
@@ -159,6 +160,20 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: U32,
         doc: "Adds the next detail level of the caller's cellula (cheapest first): the smallest weighted angular size at which it is worth generating and what it costs per frame (triangles, texture bytes, Carmina instructions per tick, all >= 0 and not below the previous level's). Returns the level's number.",
+    },
+    AliSignature {
+        function: AliFn::SgVertexColor,
+        name: "ALI_SgVertexColor",
+        params: &[
+            (U32, "node"),
+            (U32, "index"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Gives vertex `index` of a primitives node the colour (r, g, b, a) in 0..1. Once any vertex has a colour, every vertex has one (white until set) and the geometry is not lit: it shows exactly the colours set (seed G8).",
     },
     AliSignature {
         function: AliFn::CanvasCreate,
@@ -888,6 +903,9 @@ impl AliCall<'_> {
                 p.positions.push([v[0] as f32, v[1] as f32, v[2] as f32]);
                 p.normals.push([v[3] as f32, v[4] as f32, v[5] as f32]);
                 p.uvs.push([v[6] as f32, v[7] as f32]);
+                if !p.colors.is_empty() {
+                    p.colors.push([1.0; 4]);
+                }
                 return Ok(Value::U32(index));
             }
             AliFn::SgAddTriangle => {
@@ -1013,6 +1031,7 @@ impl AliCall<'_> {
             AliFn::InstanceCellula => return self.instance_cellula(a),
             AliFn::CellulaContent => self.cellula_content(a)?,
             AliFn::CellulaLevel => return self.cellula_level(a),
+            AliFn::SgVertexColor => self.vertex_color(a)?,
             AliFn::CanvasCreate
             | AliFn::CanvasDelete
             | AliFn::CanvasFill

@@ -15,6 +15,26 @@ use crate::scene_out;
 const DATA_COLORS: u32 = 1;
 
 impl AliCall<'_> {
+    /// `ALI_SgVertexColor(node, index, r, g, b, a)`.
+    pub(crate) fn vertex_color(&mut self, a: &[Value]) -> Result<(), String> {
+        let c: Vec<f64> = (2..6).map(|i| f(a, i)).collect();
+        finite(&c, "the vertex colour")?;
+        if c.iter().any(|v| !(0.0..=1.0).contains(v)) {
+            return Err(format!("vertex colour components must be within 0..1, got {c:?}"));
+        }
+        let index = u(a, 1) as usize;
+        let p = scene_out::primitives(self.desc(u(a, 0))?)?;
+        if index >= p.positions.len() {
+            return Err(format!(
+                "vertex {index} does not exist (the node has {})",
+                p.positions.len()
+            ));
+        }
+        p.colors.resize(p.positions.len(), [1.0; 4]);
+        p.colors[index] = [c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32];
+        Ok(())
+    }
+
     /// `ALI_InstanceCellula(serial, fixed, x, y, z, qx, qy, qz, qw, sx, sy, sz)`.
     pub(crate) fn instance_cellula(&mut self, a: &[Value]) -> Result<Value, String> {
         let serial = Serial(u64::from(u(a, 0)));
