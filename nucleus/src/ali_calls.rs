@@ -20,7 +20,9 @@ impl AliCall<'_> {
         let c: Vec<f64> = (2..6).map(|i| f(a, i)).collect();
         finite(&c, "the vertex colour")?;
         if c.iter().any(|v| !(0.0..=1.0).contains(v)) {
-            return Err(format!("vertex colour components must be within 0..1, got {c:?}"));
+            return Err(format!(
+                "vertex colour components must be within 0..1, got {c:?}"
+            ));
         }
         let index = u(a, 1) as usize;
         let p = scene_out::primitives(self.desc(u(a, 0))?)?;

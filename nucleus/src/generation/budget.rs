@@ -1,6 +1,6 @@
 //! The second pass (seed 4.1.7, second pass) and hysteresis: the maximum resource vector is distributed
-//! from the root down; each cellula stores what it received, what it spent on its own content and what
-//! it handed on, and picks the detail level it can afford.
+//! from the root down; each cellula stores what it received and picks the detail level it can afford
+//! (what it spent on its own content and what it kept follow from those and its children's shares).
 //!
 //! **Distribution at one cellula** with `R` received (all arithmetic per resource, exact integers):
 //! 1. if its level 0 does not fit in `R`, it generates nothing and hands on nothing;
@@ -150,8 +150,8 @@ impl Generator {
             level: opt(self.level[i]),
             need: self.need[i],
             received: self.received[i],
-            spent: self.spent[i],
-            spare: self.spare[i],
+            spent: self.spent(i),
+            spare: self.spare(i),
         })
     }
 
@@ -170,9 +170,9 @@ impl Generator {
     /// The sum of what all cellulae spend on their own content.
     pub fn total_spent(&self) -> CostVector {
         let mut s = CostVector::ZERO;
-        for (i, c) in self.spent.iter().enumerate() {
+        for i in 0..self.n {
             if self.instanced[i] {
-                s.add_assign(c);
+                s.add_assign(&self.spent(i));
             }
         }
         s
@@ -283,8 +283,7 @@ impl Generator {
         let own_min = self.cost_of(ci, if want == NO_LEVEL { NO_LEVEL } else { 0 });
         if !own_min.fits(&avail) {
             self.pending_count[ci] = 0;
-            self.set_level(ci, NO_LEVEL, CostVector::ZERO);
-            self.spare[ci] = avail;
+            self.set_level(ci, NO_LEVEL);
             return;
         }
         avail = avail.sub(&own_min);
@@ -322,7 +321,7 @@ impl Generator {
         if chosen == NO_LEVEL {
             avail.add_assign(&own_min);
         }
-        self.set_level(ci, chosen, own);
+        self.set_level(ci, chosen);
         // Round 2: top up towards the needs, in priority order.
         for (j, g) in gives.iter_mut().enumerate() {
             if !g.1 {
@@ -333,7 +332,6 @@ impl Generator {
             avail = avail.sub(&extra);
             g.0.add_assign(&extra);
         }
-        self.spare[ci] = avail;
     }
 
     /// The level to show given the affordable one and the hysteresis state.
@@ -352,7 +350,7 @@ impl Generator {
         }
         // The current level must still be wanted-compatible and fit the budget.
         let fits = cur != NO_LEVEL
-            && usize::from(cur) < self.levels_of(ci).len()
+            && usize::from(cur) < self.level_count(ci)
             && self.cost_of(ci, cur).sub(own_min).fits(avail);
         if cur != NO_LEVEL && !fits {
             self.pending_count[ci] = 0;
@@ -378,8 +376,23 @@ impl Generator {
         }
     }
 
-    fn set_level(&mut self, ci: usize, level: u8, own: CostVector) {
+    fn set_level(&mut self, ci: usize, level: u8) {
         self.level[ci] = level;
-        self.spent[ci] = own;
+    }
+
+    /// What cellula `i` spends on its own content: its level's cost.
+    fn spent(&self, i: usize) -> CostVector {
+        self.cost_of(i, self.level[i])
+    }
+
+    /// What cellula `i` kept unused: what it received less its own level and what it handed on
+    /// (its instanced children received exactly their shares).
+    fn spare(&self, i: usize) -> CostVector {
+        let s = self.child_start[i] as usize;
+        let mut out = self.spent(i);
+        for j in s..s + self.order_len[i] as usize {
+            out.add_assign(&self.received[self.order[j] as usize]);
+        }
+        self.received[i].sub(&out)
     }
 }

@@ -30,7 +30,7 @@ use glam::DVec3;
 
 use super::GenerationError;
 use super::budget::Hysteresis;
-use super::cost::{Content, CostVector, DetailLevel};
+use super::cost::{Content, CostVector};
 use super::geometry::Geometry;
 use crate::cellula::{CellulaId, CellulaTree, UltranautPath};
 
@@ -64,7 +64,10 @@ pub struct Generator {
     pub(super) importance: Vec<f64>,
     pub(super) min_score: Vec<f64>,
     pub(super) level_start: Vec<u32>,
-    pub(super) levels: Vec<DetailLevel>,
+    /// Every cellula's levels' thresholds and costs, flat, at `level_start[i]..level_start[i + 1]`
+    /// (split so that scoring reads only thresholds).
+    pub(super) level_ms: Vec<f64>,
+    pub(super) level_cost: Vec<CostVector>,
     pub(super) geo: Geometry,
     /// `importance · radius`.
     pub(super) weight: Vec<f64>,
@@ -102,8 +105,6 @@ pub struct Generator {
     pub(super) rationed: Vec<bool>,
     // Pass-2 state.
     pub(super) received: Vec<CostVector>,
-    pub(super) spent: Vec<CostVector>,
-    pub(super) spare: Vec<CostVector>,
     pub(super) level: Vec<u8>,
     pub(super) pending_target: Vec<u8>,
     pub(super) pending_count: Vec<u8>,
@@ -184,7 +185,8 @@ impl Generator {
             importance: content.iter().map(|c| c.importance).collect(),
             min_score: content.iter().map(|c| c.min_score).collect(),
             level_start,
-            levels,
+            level_ms: levels.iter().map(|l| l.min_score).collect(),
+            level_cost: levels.iter().map(|l| l.cost).collect(),
             geo: Geometry::of(tree),
             weight: Vec::new(),
             thresh: Vec::new(),
@@ -209,8 +211,6 @@ impl Generator {
             order_stamp: vec![0; n],
             rationed: vec![false; n],
             received: vec![CostVector::ZERO; n],
-            spent: vec![CostVector::ZERO; n],
-            spare: vec![CostVector::ZERO; n],
             level: vec![NO_LEVEL; n],
             pending_target: vec![NO_LEVEL; n],
             pending_count: vec![0; n],
@@ -245,8 +245,8 @@ impl Generator {
                 self.level_start[i] as usize,
                 self.level_start[i + 1] as usize,
             );
-            for l in &self.levels[a..b] {
-                self.thresh.push(dist(w, l.min_score));
+            for &ms in &self.level_ms[a..b] {
+                self.thresh.push(dist(w, ms));
             }
         }
         let mut here = vec![false; n];
@@ -270,8 +270,9 @@ impl Generator {
         self.anim_below = below;
     }
 
-    pub(super) fn levels_of(&self, i: usize) -> &[DetailLevel] {
-        &self.levels[self.level_start[i] as usize..self.level_start[i + 1] as usize]
+    /// How many levels cellula `i` has.
+    pub(super) fn level_count(&self, i: usize) -> usize {
+        (self.level_start[i + 1] - self.level_start[i]) as usize
     }
 
     /// The cost of `level` of cellula `i` (zero for [`NO_LEVEL`]).
@@ -279,7 +280,7 @@ impl Generator {
         if level == NO_LEVEL {
             CostVector::ZERO
         } else {
-            self.levels[self.level_start[i] as usize + usize::from(level)].cost
+            self.level_cost[self.level_start[i] as usize + usize::from(level)]
         }
     }
 
@@ -312,8 +313,6 @@ impl Generator {
             self.order_len[c] = 0;
             self.rationed[c] = false;
             self.received[c] = CostVector::ZERO;
-            self.spent[c] = CostVector::ZERO;
-            self.spare[c] = CostVector::ZERO;
             self.level[c] = NO_LEVEL;
             self.pending_count[c] = 0;
             self.pending_target[c] = NO_LEVEL;
@@ -324,7 +323,8 @@ impl Generator {
     }
 
     fn wanted_level(&self, i: usize, score: f64) -> u8 {
-        let n = self.levels_of(i).partition_point(|l| l.min_score <= score);
+        let ms = &self.level_ms[self.level_start[i] as usize..self.level_start[i + 1] as usize];
+        let n = ms.partition_point(|&m| m <= score);
         if n == 0 { NO_LEVEL } else { (n - 1) as u8 }
     }
 
