@@ -7,6 +7,7 @@
 //! - [`message`]: the message enum and its envelope.
 //! - [`bus`]: in-process delivery, FIFO per destination with a deterministic global order.
 //! - [`listing`]: readable one-line descriptions, for log listings.
+//! - [`texenv`]: the seed's exact texture-environment equations (apply modes, multitexture).
 //! - [`wire`]: the one versioned binary encoding, used for logs and transports.
 //!
 //! Invariant: this crate depends on no other crate of the workspace.
@@ -16,6 +17,7 @@ pub mod bus;
 pub mod listing;
 pub mod message;
 pub mod scene;
+pub mod texenv;
 pub mod wire;
 
 pub use address::{Address, InstanceId, Subsystem};
@@ -25,4 +27,5 @@ pub use scene::{
     AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,
     SgNodeDesc, SgNodeKind, TextureDesc, Transform,
 };
+pub use texenv::TextureCombine;
 pub use wire::{LogReader, LogWriter, WireError};
