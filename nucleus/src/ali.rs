@@ -36,6 +36,7 @@ pub enum AliFn {
     CellulaContent,
     CellulaLevel,
     SgVertexColor,
+    CellulaOrbit,
     CanvasCreate,
     CanvasDelete,
     CanvasFill,
@@ -160,6 +161,22 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: U32,
         doc: "Adds the next detail level of the caller's cellula (cheapest first): the smallest weighted angular size at which it is worth generating and what it costs per frame (triangles, texture bytes, Carmina instructions per tick, all >= 0 and not below the previous level's). Returns the level's number.",
+    },
+    AliSignature {
+        function: AliFn::CellulaOrbit,
+        name: "ALI_CellulaOrbit",
+        params: &[
+            (F64, "semi_major"),
+            (F64, "eccentricity"),
+            (F64, "period"),
+            (F64, "phase"),
+            (F64, "qx"),
+            (F64, "qy"),
+            (F64, "qz"),
+            (F64, "qw"),
+        ],
+        ret: Void,
+        doc: "Puts the caller's cellula on a Kepler orbit about its parent cellula's centre, evaluated at simulation time: semi-major axis (m), eccentricity (0 <= e <= 0.999; 0 is a circle), period (s), mean anomaly at t = 0 (rad), and the quaternion turning the orbit's plane (x-y, perihelion on +x) into the parent's frame. The cellula's group moves every tick; its children move with it. The parent must be neither rotated nor scaled.",
     },
     AliSignature {
         function: AliFn::SgVertexColor,
@@ -651,6 +668,8 @@ pub struct HostState {
     pub radius: BTreeMap<usize, f64>,
     /// The ultranaut: the instance that last set a camera, and the eye in its cellula's frame.
     pub ultranaut: Option<(usize, [f64; 3])>,
+    /// Orbits declared since the Nucleus last read them (`ALI_CellulaOrbit`), by instance index.
+    pub orbits: Vec<(usize, crate::cellula::Motion)>,
     /// Procedural-texture canvases (`ALI_Canvas*`).
     pub canvases: crate::canvas::Canvases,
 }
@@ -667,6 +686,7 @@ impl HostState {
             content_changed: false,
             radius: BTreeMap::new(),
             ultranaut: None,
+            orbits: Vec::new(),
             canvases: crate::canvas::Canvases::default(),
         }
     }
@@ -1032,6 +1052,7 @@ impl AliCall<'_> {
             AliFn::CellulaContent => self.cellula_content(a)?,
             AliFn::CellulaLevel => return self.cellula_level(a),
             AliFn::SgVertexColor => self.vertex_color(a)?,
+            AliFn::CellulaOrbit => self.cellula_orbit(a)?,
             AliFn::CanvasCreate
             | AliFn::CanvasDelete
             | AliFn::CanvasFill

@@ -14,6 +14,30 @@ fn count(a: &[Value], i: usize, what: &str) -> Result<u64, String> {
 }
 
 impl AliCall<'_> {
+    /// `ALI_CellulaOrbit(semi_major, eccentricity, period, phase, qx, qy, qz, qw)`.
+    pub(crate) fn cellula_orbit(&mut self, a: &[Value]) -> Result<(), String> {
+        let v: Vec<f64> = (0..8).map(|i| f(a, i)).collect();
+        finite(&v, "the orbit")?;
+        let q = glam::DQuat::from_xyzw(v[4], v[5], v[6], v[7]);
+        let turns = q.length() > 1e-9;
+        if !turns {
+            return Err(format!(
+                "the orbit's quaternion {:?} has no direction",
+                &v[4..]
+            ));
+        }
+        let motion = crate::cellula::Motion::Elliptical {
+            semi_major: v[0],
+            eccentricity: v[1],
+            period: v[2],
+            phase: v[3],
+            orientation: q.normalize(),
+        };
+        motion.validate().map_err(|e| format!("the orbit: {e}"))?;
+        self.state.orbits.push((self.caller, motion));
+        Ok(())
+    }
+
     /// `ALI_CellulaContent(radius, importance, min_score)`.
     pub(crate) fn cellula_content(&mut self, a: &[Value]) -> Result<(), String> {
         let (radius, importance, min_score) = (f(a, 0), f(a, 1), f(a, 2));

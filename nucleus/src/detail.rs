@@ -110,6 +110,38 @@ impl Detail {
         Ok(())
     }
 
+    /// Sets the motion of instance `i`'s cellula relative to its parent's (an orbit); the parent's
+    /// frame must keep the root's axes and scale, since cellula frames here do.
+    pub fn set_motion(
+        &mut self,
+        i: usize,
+        motion: crate::cellula::Motion,
+    ) -> Result<(), CellulaError> {
+        let (Some(tree), Some(&id)) = (&mut self.tree, self.cellula.get(i)) else {
+            return Ok(());
+        };
+        let parent = tree.node(id).parent();
+        if let Some(p) = parent
+            && self.frames[p.index()].vector([1.0, 2.0, 3.0]) != [1.0, 2.0, 3.0]
+        {
+            return Err(CellulaError::Invalid {
+                cellula: id,
+                name: tree.node(id).name.clone(),
+                what: "an orbiting cellula's parent must be neither rotated nor scaled".into(),
+            });
+        }
+        tree.set_motion(id, motion)?;
+        tree.update_radii(0.0)?;
+        Ok(())
+    }
+
+    /// Records instance `i`'s current world frame (after its cellula moved).
+    pub fn set_frame(&mut self, i: usize, frame: Frame) {
+        if let Some(f) = self.frames.get_mut(i) {
+            *f = frame;
+        }
+    }
+
     /// Adapts the budget scale to one period's statistics (an Ermes `Stats` message).
     pub fn observe(&mut self, stats: &FrameStats) {
         self.controller.update(stats, self.period_s);

@@ -17,6 +17,7 @@ use psaltria::{CompileOptions, IncludeResolver, Program, Value};
 use tabularium::{Serial, Tabularium};
 
 use crate::ali::{self, AliCall, AliFn, HostState, Params};
+use crate::cellula::Motion;
 use crate::detail::Detail;
 use crate::error::NucleusError;
 use crate::frame::{CellulaTransform, Frame};
@@ -60,6 +61,11 @@ struct TabulaInstance {
     params: Params,
     cellula_group: NodeId,
     cellula_frame: Frame,
+    /// The instancing transform relative to the parent instance's cellula, and that parent.
+    transform: CellulaTransform,
+    parent: Option<usize>,
+    /// An orbit about the parent cellula's centre (`ALI_CellulaOrbit`), in the parent's frame.
+    orbit: Option<Motion>,
     has_tick: bool,
     has_detail: bool,
     /// Defines `_key_` or `_pointer_`: a tunnel endpoint subscribed to input.
@@ -332,6 +338,9 @@ impl Nucleus {
             params: spawn.params,
             cellula_group: group,
             cellula_frame,
+            transform: spawn.transform,
+            parent,
+            orbit: None,
             has_tick: program.has_function("_tick_"),
             has_detail: program.has_function("_detail_"),
             has_input: program.has_function("_key_") || program.has_function("_pointer_"),
@@ -402,6 +411,10 @@ impl Nucleus {
     /// Runs two-pass generation at time `t` and `_detail_(level)` in every instance whose level
     /// changed (see [`crate::detail`]).
     fn generate(&mut self, t: f64) -> Result<(), NucleusError> {
+        if !self.state.orbits.is_empty() {
+            // Orbits declared by constructors just run take effect at once.
+            self.move_cellulae(t)?;
+        }
         let changed =
             self.detail
                 .run(t, &mut self.state)
@@ -420,6 +433,51 @@ impl Nucleus {
             }
         }
         self.settle()
+    }
+
+    /// Puts orbiting cellulae where their orbits are at time `t`: takes the orbits declared since the
+    /// last time, moves each one's cellula group (an Ermes `SetSgNode` of its transform) and
+    /// recomposes the cellula frames below it, all in f64.
+    fn move_cellulae(&mut self, t: f64) -> Result<(), NucleusError> {
+        for (index, motion) in std::mem::take(&mut self.state.orbits) {
+            let Some(inst) = self.instances.get_mut(index) else {
+                continue;
+            };
+            inst.orbit = Some(motion);
+            self.detail
+                .set_motion(index, motion)
+                .map_err(|e| NucleusError::Generation {
+                    serial: inst.serial,
+                    name: inst.name.clone(),
+                    message: e.to_string(),
+                })?;
+        }
+        if self.instances.iter().all(|i| i.orbit.is_none()) {
+            return Ok(());
+        }
+        for index in 0..self.instances.len() {
+            let (parent_frame, moved) = {
+                let inst = &self.instances[index];
+                let parent_frame = inst
+                    .parent
+                    .map_or(Frame::ROOT, |p| self.instances[p].cellula_frame);
+                (parent_frame, inst.orbit.map(|m| m.position(t).to_array()))
+            };
+            let inst = &mut self.instances[index];
+            if let Some(at) = moved {
+                inst.transform.translation = at;
+                let group = inst.cellula_group;
+                if let Ok(SgNodeDesc::Group { transform }) =
+                    self.state.scene.desc_mut(Owner::Nucleus, group)
+                {
+                    transform.translation = at;
+                }
+                let _ = self.state.scene.initialize(Owner::Nucleus, group);
+            }
+            inst.cellula_frame = parent_frame.child(&inst.transform);
+            self.detail.set_frame(index, inst.cellula_frame);
+        }
+        Ok(())
     }
 
     /// Delivers one period's statistics (time base and Specus) to the Nucleus as an Ermes `Stats`
@@ -530,14 +588,17 @@ impl Nucleus {
         &self.detail
     }
 
-    /// One tick of the time base: the statistics that arrived are read, `_tick_(time_s)` runs in
-    /// every instance that defines it, then generation (and `_detail_` where levels changed).
+    /// One tick of the time base: the statistics that arrived are read, orbiting cellulae move to
+    /// their positions at `time_s`, `_tick_(time_s)` runs in every instance that defines it, then
+    /// generation (and `_detail_` where levels changed).
     pub fn tick(&mut self, tick: Tick) -> Result<(), NucleusError> {
         while let Some(env) = self.bus.recv(NUCLEUS) {
             if let Message::Stats(stats) = env.body {
                 self.detail.observe(&stats);
             }
         }
+        // Cellulae move first, so that tabulae run in their frames at this tick's time.
+        self.move_cellulae(tick.time_s)?;
         for index in 0..self.instances.len() {
             if self.instances[index].has_tick {
                 let id = self.instances[index].id;

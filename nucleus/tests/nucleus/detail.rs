@@ -187,3 +187,86 @@ void _new_() {
     assert!(err.contains("level costs must not decrease"), "{err}");
     assert!(err.contains("lib/Root"), "{err}");
 }
+
+#[test]
+fn an_orbiting_cellula_carries_its_children_and_the_ultranaut() {
+    // The sun's root; the earth on a Kepler orbit (a = 1.496e11 m, e = 0.0167, one year); a 1 cm
+    // brick on its surface, which keeps the camera 1 m away and has three levels.
+    let root = r#"
+#include "ali.h"
+#include "lib.h"
+void _new_() { ALI_InstanceTranslatedCellula(UM_TAB_lib_Earth, false, 1.496e11, 0, 0); }
+"#;
+    let earth = r#"
+#include "ali.h"
+#include "lib.h"
+void _new_() {
+    ALI_CellulaOrbit(1.496e11, 0.0167, 31557600.0, 0.0, 0, 0, 0, 1);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Brick, false, 6.371e6, 0, 0);
+}
+"#;
+    let brick = r#"
+#include "ali.h"
+u32 cam;
+void _new_() {
+    ALI_CellulaContent(0.01, 1.0, 0.0001);
+    ALI_CellulaLevel(0.0001, 12, 0, 0);
+    ALI_CellulaLevel(0.001, 100, 0, 0);
+    cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 1.0, 0, 0, 0, 0, 0, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+}
+void _tick_(f64 t) {
+    ALI_SgCamera(cam, 1.0, 0, 0, 0, 0, 0, 60.0);
+    ALI_SgInitialize(cam);
+}
+"#;
+    let ch = channel(
+        "detail-orbit",
+        &[("Root.c", root), ("Earth.c", earth), ("Brick.c", brick)],
+    );
+    let serial = ch.tabularium.by_name(&ch.config.root).expect("root").serial;
+    let mut n = Nucleus::new(ch.tabularium, NucleusLimits::default());
+    n.start(serial).expect("start");
+    sg(&mut n);
+    let orbit = nucleus::cellula::Motion::Elliptical {
+        semi_major: 1.496e11,
+        eccentricity: 0.0167,
+        period: 31_557_600.0,
+        phase: 0.0,
+        orientation: glam::DQuat::IDENTITY,
+    };
+    for (frame, t) in [(1u64, 0.0), (2, 86_400.0), (3, 91.0 * 86_400.0)] {
+        tick(&mut n, frame, t);
+        let msgs = sg(&mut n);
+        let earth_at = orbit.position(t);
+        // The earth's cellula group moved to the orbit's position at t (in f64, exactly).
+        let moved = msgs.iter().any(|m| match m.set_desc() {
+            Some(ermes::SgNodeDesc::Group { transform }) => {
+                transform.translation == earth_at.to_array()
+            }
+            _ => false,
+        });
+        assert!(
+            moved,
+            "t = {t}: the earth's group did not move to {earth_at}"
+        );
+        // The brick's camera, set in its own frame, is 1 m off the brick wherever the earth is.
+        let eye = msgs
+            .iter()
+            .find_map(|m| match m.set_desc() {
+                Some(ermes::SgNodeDesc::Camera(c)) => Some(c.eye),
+                _ => None,
+            })
+            .expect("camera");
+        let want = [earth_at.x + 6.371e6 + 1.0, earth_at.y, earth_at.z];
+        for (a, b) in eye.iter().zip(want) {
+            assert!((a - b).abs() < 1e-4, "t = {t}: eye {eye:?}, want {want:?}");
+        }
+        // Seen from 1 m, the brick keeps its top level while the earth travels (path-relative).
+        assert_eq!(n.detail().level_of(2), Some(1), "t = {t}");
+    }
+    // At perihelion (t = 0) the earth is a(1 - e) from the sun.
+    assert!((orbit.position(0.0).length() - 1.496e11 * (1.0 - 0.0167)).abs() < 1.0);
+}
