@@ -13,6 +13,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use ermes::SessionMark;
 use nucleus::Channel;
+use nucleus::generation::MachineProbe;
 use tabularium::Store;
 
 use crate::session::{self, Output, Recorder, Session};
@@ -82,6 +83,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         Some(r) => r.write(&e),
         None => Ok(()),
     };
+    let machine = machine(output.as_ref());
     let mut on_frame = |frame, scene: &specus::SceneGraph| -> Result<()> {
         if let (Some(out), Some(dir)) = (output.as_mut(), &args.out) {
             let image = out
@@ -99,6 +101,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         session::PlayOptions {
             adaptive: args.adaptive,
             picks: args.picks.clone(),
+            machine,
         },
         &mut record,
         &mut on_frame,
@@ -107,6 +110,15 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         r.finish()?;
     }
     Ok(())
+}
+
+/// The machine the generation budget is probed from: this host, and the GPU when rendering.
+fn machine(output: Option<&Output>) -> MachineProbe {
+    let host = MachineProbe::host();
+    match output {
+        Some(o) => host.with_gpu(o.gpu_limits()),
+        None => host,
+    }
 }
 
 /// Renders the frames of `args` to `--out` as they are played.
@@ -145,7 +157,9 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
     drop(store);
     let (width, height) = (args.width.unwrap_or(640), args.height.unwrap_or(480));
     let mut output = frame_writer(args, width, height)?;
-    let (mut session, startup) = Session::start_tabula(tabularium, serial, qualified, TABULA_FPS)?;
+    let machine = machine(output.as_ref());
+    let (mut session, startup) =
+        Session::start_tabula(tabularium, serial, qualified, TABULA_FPS, machine.budget())?;
     session.adaptive = args.adaptive;
     session.picks = args.picks.clone();
     let start = SessionMark::Start {
@@ -154,6 +168,7 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
         width,
         height,
         fps: TABULA_FPS,
+        budget: session.budget.0,
     };
     let mut on_frame = |frame, scene: &specus::SceneGraph| -> Result<()> {
         if let (Some(out), Some(dir)) = (output.as_mut(), &args.out) {

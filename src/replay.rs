@@ -107,13 +107,15 @@ pub fn run(
         channel,
         width,
         height,
+        budget,
         ..
     }) = records.first().and_then(|e| e.body.session_mark())
     else {
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
     let channel = nucleus::Channel::load(std::path::Path::new(channel))?;
-    let (mut session, _, startup) = Session::start(channel)?;
+    let (mut session, _, startup) =
+        Session::start_budgeted(channel, nucleus::generation::CostVector(*budget))?;
     let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();
     session.apply(None, &startup)?;
     let size = (*width, *height);

@@ -22,6 +22,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use ermes::{Address, Envelope, FrameStats, LogWriter, Message, SessionMark, Subsystem, Tick};
 use nucleus::channel::ChannelConfig;
+use nucleus::generation::{CostVector, GpuLimits, MachineProbe};
 use nucleus::timebase::{TimeBase, TimeBaseConfig};
 use nucleus::{Channel, Nucleus, NucleusLimits, sg_messages};
 use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
@@ -75,6 +76,24 @@ pub struct Output {
 }
 
 impl Output {
+    /// What the Nucleus' machine probe learns of the GPU: the adapter's limits, whether it is a
+    /// software rasteriser, and its memory — which wgpu does not report, so it is estimated as the
+    /// largest buffer the adapter accepts, at most 8 GiB (0 for a software rasteriser).
+    pub fn gpu_limits(&self) -> GpuLimits {
+        let limits = self.gpu.adapter.limits();
+        let software = self.gpu.adapter_info().device_type == "Cpu";
+        GpuLimits {
+            memory_bytes: if software {
+                0
+            } else {
+                limits.max_buffer_size.min(8 << 30)
+            },
+            max_buffer_bytes: limits.max_buffer_size,
+            max_texture_dimension_2d: limits.max_texture_dimension_2d,
+            software,
+        }
+    }
+
     pub fn new(width: u32, height: u32) -> Result<Output> {
         let gpu = Gpu::headless()?;
         let renderer = Renderer::with_settings(&gpu, RenderSettings::new(width, height))?;
@@ -110,13 +129,27 @@ pub struct Session {
     pub adaptive: bool,
     /// Picks to make during playback.
     pub picks: Vec<PickAt>,
+    /// The generation budget the Nucleus distributes (recorded in the start mark).
+    pub budget: CostVector,
 }
 
 /// How a playback runs besides its channel: [`Session::adaptive`] and [`Session::picks`].
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct PlayOptions {
     pub adaptive: bool,
     pub picks: Vec<PickAt>,
+    /// The machine the budget is probed from (the renderer's GPU included when there is one).
+    pub machine: MachineProbe,
+}
+
+impl Default for PlayOptions {
+    fn default() -> Self {
+        PlayOptions {
+            adaptive: false,
+            picks: Vec::new(),
+            machine: MachineProbe::host(),
+        }
+    }
 }
 
 /// A pick made during playback: at `frame` (after its messages are applied, before it is rendered),
@@ -148,17 +181,25 @@ impl std::str::FromStr for PickAt {
 impl Session {
     /// Starts the channel's root tabula; returns the session, the channel's configuration and the
     /// start-up messages. The channel's Tabularium moves into the Nucleus.
-    pub fn start(channel: Channel) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
+    pub fn start(
+        channel: Channel,
+        machine: &MachineProbe,
+    ) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
+        let budget = channel.config.budget.apply(machine.budget());
+        Self::start_budgeted(channel, budget)
+    }
+
+    /// As [`Session::start`], with the generation budget given (a recording's).
+    pub fn start_budgeted(
+        channel: Channel,
+        budget: CostVector,
+    ) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
         let Channel {
             config, tabularium, ..
         } = channel;
         let root = tabularium.by_name(&config.root)?.serial;
         let limits = NucleusLimits {
-            generation_budget: Some(
-                config
-                    .budget
-                    .apply(nucleus::generation::MachineProbe::host().budget()),
-            ),
+            generation_budget: Some(budget),
             ..NucleusLimits::default()
         };
         let mut nucleus = Nucleus::new(tabularium, limits);
@@ -172,6 +213,7 @@ impl Session {
             fps: config.fps,
             adaptive: false,
             picks: Vec::new(),
+            budget,
         };
         Ok((session, config, produced))
     }
@@ -183,8 +225,13 @@ impl Session {
         root: tabularium::Serial,
         what: &str,
         fps: f64,
+        budget: CostVector,
     ) -> Result<(Session, Vec<Envelope>)> {
-        let mut nucleus = Nucleus::new(tabularium, NucleusLimits::default());
+        let limits = NucleusLimits {
+            generation_budget: Some(budget),
+            ..NucleusLimits::default()
+        };
+        let mut nucleus = Nucleus::new(tabularium, limits);
         nucleus
             .start(root)
             .with_context(|| format!("starting tabula {what}"))?;
@@ -195,6 +242,7 @@ impl Session {
             fps,
             adaptive: false,
             picks: Vec::new(),
+            budget,
         };
         Ok((session, produced))
     }
@@ -265,7 +313,7 @@ pub fn play_session(
     record: &mut dyn FnMut(Envelope) -> Result<()>,
     on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
 ) -> Result<u64> {
-    let (mut session, config, startup) = Session::start(channel)?;
+    let (mut session, config, startup) = Session::start(channel, &options.machine)?;
     session.adaptive = options.adaptive;
     session.picks = options.picks;
     let start = SessionMark::Start {
@@ -274,6 +322,7 @@ pub fn play_session(
         width: size.0.unwrap_or(config.width),
         height: size.1.unwrap_or(config.height),
         fps: config.fps,
+        budget: session.budget.0,
     };
     play_started(session, startup, start, frames, record, on_frame)
 }

@@ -485,3 +485,42 @@ fn a_pick_reaches_the_tabula_under_the_pixel_and_replays() {
         text(&bad.stderr)
     );
 }
+
+#[test]
+fn replay_distributes_the_recorded_budget() {
+    let dir = scratch("replay-budget");
+    let ch = tower_channel(&dir);
+    let log = dir.join("budget.ermes");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "2",
+            "--record",
+            &log.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let mut records = read(&log);
+    let Message::Session(mark) = &mut records[0].body else {
+        panic!("record 0 is not the start mark");
+    };
+    let ermes::SessionMark::Start { budget, .. } = &mut **mark else {
+        panic!("record 0 is not SessionStart");
+    };
+    // The channel fixes 9000 triangles; the rest is the machine's probe.
+    assert_eq!(budget[0], 9000);
+    // A recording made where only 4000 triangles were affordable replays as such: the near tower
+    // (8000 triangles at its top level) is generated lower, and replay says so.
+    budget[0] = 4000;
+    write(&log, &records);
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(!run.status.success(), "{}", text(&run.stdout));
+    assert!(
+        text(&run.stderr).contains("replay diverges"),
+        "{}",
+        text(&run.stderr)
+    );
+}

@@ -113,9 +113,10 @@ pub fn describe(m: &Message) -> String {
                 width,
                 height,
                 fps,
+                budget,
             } => {
                 format!(
-                    "SessionStart channel {channel:?} root {root} {width}x{height} at {fps} fps"
+                    "SessionStart channel {channel:?} root {root} {width}x{height} at {fps} fps, budget {budget:?}"
                 )
             }
             SessionMark::End { frames, scene_hash } => {

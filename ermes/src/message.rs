@@ -58,6 +58,10 @@ pub enum SessionMark {
         width: u32,
         height: u32,
         fps: f64,
+        /// The generation budget the Nucleus distributed (triangles, texture bytes, Carmina
+        /// instructions, audio channels): the machine's probe with the channel's caps. Replay gives
+        /// the Nucleus the same, so a recording replays alike on any machine.
+        budget: [u64; 4],
     },
     /// The number of frames played and the hash of the final scene graph.
     End { frames: u64, scene_hash: u64 },

@@ -9,15 +9,16 @@
 //!
 //! Every decoding failure names the byte offset and record index where it happened.
 //!
-//! Version 2 added the alpha mode to material descriptions (`MaterialDesc::alpha`); a version-1 log
-//! is refused with a version error rather than misread.
+//! Version 2 added the alpha mode to material descriptions (`MaterialDesc::alpha`); version 3 the
+//! generation budget to the session's start mark. An older log is refused with a version error
+//! rather than misread.
 
 use std::io::{Read, Write};
 
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 2;
+pub const VERSION: u16 = 3;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

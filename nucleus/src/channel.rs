@@ -8,9 +8,9 @@
 //! height = 480
 //! fps = 2.0                        # simulation time advances 1/fps per played frame
 //!
-//! [budget]                         # optional: cap the generation budget (any subset; the
-//! triangles = 200000               # others stay the machine's), e.g. to play as a small
-//! texture_bytes = 67108864         # machine would
+//! [budget]                         # optional: fix the generation budget (any subset; the
+//! triangles = 200000               # others are the machine's probe), e.g. to play as a
+//! texture_bytes = 67108864         # reference machine would on every machine
 //! ```
 //! Every sub-folder of the channel folder is a legion.
 
@@ -37,7 +37,7 @@ pub struct ChannelConfig {
     pub budget: BudgetConfig,
 }
 
-/// Caps of the generation budget per resource (`None`: the machine's).
+/// The generation budget per resource a channel fixes (`None`: the machine's probe).
 #[derive(Debug, Clone, Copy, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BudgetConfig {
@@ -48,18 +48,18 @@ pub struct BudgetConfig {
 }
 
 impl BudgetConfig {
-    /// `machine` with the caps applied.
+    /// `machine` with the channel's values in place of the probe's.
     pub fn apply(&self, machine: crate::generation::CostVector) -> crate::generation::CostVector {
         let mut b = machine;
-        let caps = [
+        let values = [
             self.triangles,
             self.texture_bytes,
             self.instructions,
             self.audio_channels,
         ];
-        for (v, cap) in b.0.iter_mut().zip(caps) {
+        for (v, cap) in b.0.iter_mut().zip(values) {
             if let Some(c) = cap {
-                *v = (*v).min(c);
+                *v = c;
             }
         }
         b
