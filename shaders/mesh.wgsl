@@ -152,21 +152,23 @@ fn illuminate(rel_pos: vec3<f32>, normal_in: vec3<f32>, front: bool) -> vec3<f32
     return rgb;
 }
 
-// The seed's apply modes (G5); alpha follows the classic texture-environment rules.
+// The seed's apply modes (G5), on all four channels as the seed's pixel shaders compute them on
+// float4 (listing A.1); the CPU reference is ermes::texenv.
 fn apply_texture(mode: u32, t: vec4<f32>, ill: vec4<f32>) -> vec4<f32> {
     switch mode {
         case 0u: { return t; }
         case 1u: { return t * ill; }
-        case 2u: { return vec4<f32>(saturate(t.rgb + ill.rgb), t.a * ill.a); }
-        case 3u: { return vec4<f32>((vec3<f32>(1.0) - ill.rgb) * t.rgb + ill.rgb, t.a * ill.a); }
-        case 4u: { return vec4<f32>((1.0 - t.a) * ill.rgb + t.a * t.rgb, ill.a); }
+        case 2u: { return saturate(t + ill); }
+        case 3u: { return (vec4<f32>(1.0) - ill) * t + ill; }
+        case 4u: { return (1.0 - t.a) * ill + t.a * t; }
         default: { return ill; }
     }
 }
 
-// The material's texture layers combined (seed G6): T = T0 (+) T1 with the material's combination
-// (the apply-mode equations with T0 in the role of Ill and T1 of Tex: Modulate T0*T1, Hard Add
-// saturate(T0+T1), Soft Add (1-T0)*T1+T0, Decal (1-T1.a)*T0+T1.a*T1), then T = T * Tk for k >= 2.
+// The material's texture layers combined (seed G6): two layers as T = T0 (+) T1 with the material's
+// combination (the apply-mode equations with T0 in the role of Ill and T1 of Tex: Modulate T0*T1,
+// Hard Add saturate(T0+T1), Soft Add (1-T0)*T1+T0, Decal (1-T1.a)*T0+T1.a*T1); three to eight as
+// the product T0*T1*...*Tn.
 // Every layer is sampled (uniform control flow); only the first `layers` count.
 fn combined_texture(uv: vec2<f32>, layers: u32) -> vec4<f32> {
     var s: array<vec4<f32>, 8>;
@@ -179,8 +181,11 @@ fn combined_texture(uv: vec2<f32>, layers: u32) -> vec4<f32> {
     s[6] = textureSample(tex6, tex_sampler, uv);
     s[7] = textureSample(tex7, tex_sampler, uv);
     var t = s[0];
-    if layers >= 2u {
+    if layers == 2u {
         t = apply_texture(material.combine.x, s[1], t);
+    } else if layers > 2u {
+        // Three to eight layers modulate, whatever the combination says (seed listing A.1).
+        t = t * s[1];
     }
     for (var k = 2u; k < min(layers, 8u); k = k + 1u) {
         t = t * s[k];
@@ -216,7 +221,10 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     }
     ill = saturate(ill);
     var c = ill;
-    if material.flags.y != 0u {
+    if material.flags.y >= 3u {
+        // Three to eight layers: everything modulates, the light too (seed listing A.1).
+        c = t * ill;
+    } else if material.flags.y != 0u {
         c = apply_texture(material.flags.x, t, ill);
     }
     if material.flags.z != 0u && c.a < material.emissive.w {

@@ -13,6 +13,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use ermes::SessionMark;
 use nucleus::Channel;
+use nucleus::generation::MachineProbe;
 use tabularium::Store;
 
 use crate::session::{self, Output, Recorder, Session};
@@ -46,6 +47,15 @@ pub struct PlayArgs {
     /// Record the session (inputs and scene-graph messages) to this Ermes log.
     #[arg(long)]
     pub record: Option<PathBuf>,
+    /// Adapt the generation budget to each period's timings against the 50 Hz target (as the viewer
+    /// does); the timings are then inputs and are recorded, so replay reproduces the run. Off by
+    /// default, so that frames do not depend on the machine's speed.
+    #[arg(long)]
+    pub adaptive: bool,
+    /// Pick pixel X,Y of frame FRAME (FRAME:X:Y, repeatable): the tabula under it gets a
+    /// PickReply and runs `_pick_(u32 node, u32 x, u32 y)`; recorded, so replay repeats it.
+    #[arg(long = "pick", value_name = "FRAME:X:Y")]
+    pub picks: Vec<crate::session::PickAt>,
 }
 
 pub fn play(args: &PlayArgs) -> Result<()> {
@@ -73,6 +83,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         Some(r) => r.write(&e),
         None => Ok(()),
     };
+    let machine = machine(output.as_ref());
     let mut on_frame = |frame, scene: &specus::SceneGraph| -> Result<()> {
         if let (Some(out), Some(dir)) = (output.as_mut(), &args.out) {
             let image = out
@@ -87,6 +98,11 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         channel,
         args.frames,
         (args.width, args.height),
+        session::PlayOptions {
+            adaptive: args.adaptive,
+            picks: args.picks.clone(),
+            machine,
+        },
         &mut record,
         &mut on_frame,
     )?;
@@ -94,6 +110,15 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         r.finish()?;
     }
     Ok(())
+}
+
+/// The machine the generation budget is probed from: this host, and the GPU when rendering.
+fn machine(output: Option<&Output>) -> MachineProbe {
+    let host = MachineProbe::host();
+    match output {
+        Some(o) => host.with_gpu(o.gpu_limits()),
+        None => host,
+    }
 }
 
 /// Renders the frames of `args` to `--out` as they are played.
@@ -132,13 +157,18 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
     drop(store);
     let (width, height) = (args.width.unwrap_or(640), args.height.unwrap_or(480));
     let mut output = frame_writer(args, width, height)?;
-    let (session, startup) = Session::start_tabula(tabularium, serial, qualified, TABULA_FPS)?;
+    let machine = machine(output.as_ref());
+    let (mut session, startup) =
+        Session::start_tabula(tabularium, serial, qualified, TABULA_FPS, machine.budget())?;
+    session.adaptive = args.adaptive;
+    session.picks = args.picks.clone();
     let start = SessionMark::Start {
         channel: format!("tabularium:{}", path.display()),
         root: qualified.to_string(),
         width,
         height,
         fps: TABULA_FPS,
+        budget: session.budget.0,
     };
     let mut on_frame = |frame, scene: &specus::SceneGraph| -> Result<()> {
         if let (Some(out), Some(dir)) = (output.as_mut(), &args.out) {

@@ -103,15 +103,23 @@ pub fn run(
     records: &[Envelope],
     mut out: Option<(&mut Output, &std::path::Path)>,
 ) -> Result<ReplayReport> {
-    let Some(SessionMark::Start { channel, .. }) =
-        records.first().and_then(|e| e.body.session_mark())
+    let Some(SessionMark::Start {
+        channel,
+        width,
+        height,
+        budget,
+        ..
+    }) = records.first().and_then(|e| e.body.session_mark())
     else {
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
     let channel = nucleus::Channel::load(std::path::Path::new(channel))?;
-    let (mut session, _, startup) = Session::start(channel)?;
+    let (mut session, _, startup) =
+        Session::start_budgeted(channel, nucleus::generation::CostVector(*budget))?;
     let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();
     session.apply(None, &startup)?;
+    let size = (*width, *height);
+    let mut pending_reply: Option<Message> = None;
     let mut frame: Option<u64> = None;
     let mut index = 0usize;
     let mut messages = 0usize;
@@ -148,6 +156,32 @@ pub fn run(
                         session::write_frame(dir, tick.frame, &image)?.display()
                     );
                 }
+            }
+            // Recorded timings of an adaptive session are inputs: fed back where they were read.
+            Message::Stats(stats) => session.nucleus.post_stats(**stats)?,
+            Message::PickRequest { x, y, .. } => {
+                let (width, height) = size;
+                let (reply, produced) = session.pick(*x, *y, width, height)?;
+                pending_reply = Some(reply);
+                pending.extend(nucleus::sg_messages(&produced).cloned());
+                session.apply(frame, &produced)?;
+            }
+            reply @ Message::PickReply { .. } => {
+                let got = pending_reply.take();
+                if got.as_ref() != Some(reply) {
+                    bail!(
+                        "replay diverges at frame {}: the pick was answered {}, recorded {}",
+                        frame.map_or("start-up".into(), |f| f.to_string()),
+                        got.map_or("never".into(), |g| ermes::listing::describe(&g)),
+                        ermes::listing::describe(reply)
+                    );
+                }
+            }
+            Message::Input(input) => {
+                session.nucleus.input((**input).clone())?;
+                let produced = session.nucleus.drain_specus();
+                pending.extend(nucleus::sg_messages(&produced).cloned());
+                session.apply(frame, &produced)?;
             }
             Message::Session(mark) => {
                 let SessionMark::End { frames, scene_hash } = **mark else {

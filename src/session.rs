@@ -5,14 +5,25 @@
 //! the start-up, then for each frame its `Tick` (the input) followed by the scene-graph messages it
 //! produced, and finally `SessionEnd` with the frame count and the hash of the final scene graph. In a
 //! log, an envelope's `seq` is its record index.
+//!
+//! Frames run on the time base ([`nucleus::timebase::TimeBase`], seed R1–R3): in each period the
+//! Nucleus creates frame N+1 on a worker thread while this thread renders frame N; frame N+1's
+//! messages are applied after both finish (the scene state is double-buffered by the messages). The
+//! images and messages are the same as one-after-the-other, only overlapped. With
+//! [`Session::adaptive`] each period's timings go to the Nucleus as an Ermes `Stats` message and adapt
+//! its generation budget; they are then inputs, so they are recorded after the period's messages and
+//! replay feeds them back at the same place. Without it (the default for scripted playback) the
+//! budget stays the machine's, and output does not depend on how fast the machine is.
 
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use ermes::{Address, Envelope, LogWriter, Message, SessionMark, Subsystem, Tick};
+use ermes::{Address, Envelope, FrameStats, LogWriter, Message, SessionMark, Subsystem, Tick};
 use nucleus::channel::ChannelConfig;
+use nucleus::generation::{CostVector, GpuLimits, MachineProbe};
+use nucleus::timebase::{TimeBase, TimeBaseConfig};
 use nucleus::{Channel, Nucleus, NucleusLimits, sg_messages};
 use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
 
@@ -65,6 +76,24 @@ pub struct Output {
 }
 
 impl Output {
+    /// What the Nucleus' machine probe learns of the GPU: the adapter's limits, whether it is a
+    /// software rasteriser, and its memory — which wgpu does not report, so it is estimated as the
+    /// largest buffer the adapter accepts, at most 8 GiB (0 for a software rasteriser).
+    pub fn gpu_limits(&self) -> GpuLimits {
+        let limits = self.gpu.adapter.limits();
+        let software = self.gpu.adapter_info().device_type == "Cpu";
+        GpuLimits {
+            memory_bytes: if software {
+                0
+            } else {
+                limits.max_buffer_size.min(8 << 30)
+            },
+            max_buffer_bytes: limits.max_buffer_size,
+            max_texture_dimension_2d: limits.max_texture_dimension_2d,
+            software,
+        }
+    }
+
     pub fn new(width: u32, height: u32) -> Result<Output> {
         let gpu = Gpu::headless()?;
         let renderer = Renderer::with_settings(&gpu, RenderSettings::new(width, height))?;
@@ -96,17 +125,84 @@ pub struct Session {
     pub nucleus: Nucleus,
     pub scene: SceneGraph,
     pub fps: f64,
+    /// Send each period's timings to the Nucleus (see the module doc).
+    pub adaptive: bool,
+    /// Picks to make during playback.
+    pub picks: Vec<PickAt>,
+    /// The generation budget the Nucleus distributes (recorded in the start mark).
+    pub budget: CostVector,
+}
+
+/// How a playback runs besides its channel: [`Session::adaptive`] and [`Session::picks`].
+#[derive(Debug, Clone)]
+pub struct PlayOptions {
+    pub adaptive: bool,
+    pub picks: Vec<PickAt>,
+    /// The machine the budget is probed from (the renderer's GPU included when there is one).
+    pub machine: MachineProbe,
+}
+
+impl Default for PlayOptions {
+    fn default() -> Self {
+        PlayOptions {
+            adaptive: false,
+            picks: Vec::new(),
+            machine: MachineProbe::host(),
+        }
+    }
+}
+
+/// A pick made during playback: at `frame` (after its messages are applied, before it is rendered),
+/// pixel `(x, y)` of the played image. Recorded as `PickRequest` and `PickReply`, so replay repeats it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PickAt {
+    pub frame: u64,
+    pub x: u32,
+    pub y: u32,
+}
+
+impl std::str::FromStr for PickAt {
+    type Err = String;
+    fn from_str(s: &str) -> Result<PickAt, String> {
+        let parts: Vec<&str> = s.split(':').collect();
+        let [f, x, y] = parts[..] else {
+            return Err(format!("`{s}`: give a pick as FRAME:X:Y"));
+        };
+        let num = |v: &str| v.parse::<u64>().map_err(|e| format!("`{s}`: {v}: {e}"));
+        let px = |v: &str| v.parse::<u32>().map_err(|e| format!("`{s}`: {v}: {e}"));
+        Ok(PickAt {
+            frame: num(f)?,
+            x: px(x)?,
+            y: px(y)?,
+        })
+    }
 }
 
 impl Session {
     /// Starts the channel's root tabula; returns the session, the channel's configuration and the
     /// start-up messages. The channel's Tabularium moves into the Nucleus.
-    pub fn start(channel: Channel) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
+    pub fn start(
+        channel: Channel,
+        machine: &MachineProbe,
+    ) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
+        let budget = channel.config.budget.apply(machine.budget());
+        Self::start_budgeted(channel, budget)
+    }
+
+    /// As [`Session::start`], with the generation budget given (a recording's).
+    pub fn start_budgeted(
+        channel: Channel,
+        budget: CostVector,
+    ) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
         let Channel {
             config, tabularium, ..
         } = channel;
         let root = tabularium.by_name(&config.root)?.serial;
-        let mut nucleus = Nucleus::new(tabularium, NucleusLimits::default());
+        let limits = NucleusLimits {
+            generation_budget: Some(budget),
+            ..NucleusLimits::default()
+        };
+        let mut nucleus = Nucleus::new(tabularium, limits);
         nucleus
             .start(root)
             .with_context(|| format!("starting channel {} ({})", config.number, config.title))?;
@@ -115,6 +211,9 @@ impl Session {
             nucleus,
             scene: SceneGraph::new(),
             fps: config.fps,
+            adaptive: false,
+            picks: Vec::new(),
+            budget,
         };
         Ok((session, config, produced))
     }
@@ -126,8 +225,13 @@ impl Session {
         root: tabularium::Serial,
         what: &str,
         fps: f64,
+        budget: CostVector,
     ) -> Result<(Session, Vec<Envelope>)> {
-        let mut nucleus = Nucleus::new(tabularium, NucleusLimits::default());
+        let limits = NucleusLimits {
+            generation_budget: Some(budget),
+            ..NucleusLimits::default()
+        };
+        let mut nucleus = Nucleus::new(tabularium, limits);
         nucleus
             .start(root)
             .with_context(|| format!("starting tabula {what}"))?;
@@ -136,6 +240,9 @@ impl Session {
             nucleus,
             scene: SceneGraph::new(),
             fps,
+            adaptive: false,
+            picks: Vec::new(),
+            budget,
         };
         Ok((session, produced))
     }
@@ -153,6 +260,24 @@ impl Session {
             .tick(tick)
             .with_context(|| format!("frame {}", tick.frame))?;
         Ok(self.nucleus.drain_specus())
+    }
+
+    /// Picks pixel `(x, y)` of a `width x height` image of the current scene (its centre) and delivers
+    /// the answer to the tabula under it; returns the reply and the messages its `_pick_` produced
+    /// (not yet applied).
+    pub fn pick(
+        &mut self,
+        x: u32,
+        y: u32,
+        width: u32,
+        height: u32,
+    ) -> Result<(Message, Vec<Envelope>)> {
+        let hit = self
+            .scene
+            .pick(f64::from(x) + 0.5, f64::from(y) + 0.5, width, height)
+            .with_context(|| format!("picking ({x}, {y})"))?;
+        let reply = self.nucleus.pick_reply(x, y, hit.map(|h| h.mesh))?;
+        Ok((reply, self.nucleus.drain_specus()))
     }
 
     /// Applies scene-graph messages to the scene graph.
@@ -177,22 +302,27 @@ impl Session {
 
 /// Plays `frames` frames of `channel`, loaded from `channel_dir`: every record of the session goes to `record`
 /// (in log order, numbered), and after each frame's messages are applied `on_frame` sees the scene.
-/// `size` overrides the channel's image size. Returns the final scene-graph hash.
+/// `size` overrides the channel's image size; `options` as [`PlayOptions`]. Returns the final
+/// scene-graph hash.
 pub fn play_session(
     channel_dir: &Path,
     channel: Channel,
     frames: u64,
     size: (Option<u32>, Option<u32>),
+    options: PlayOptions,
     record: &mut dyn FnMut(Envelope) -> Result<()>,
     on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
 ) -> Result<u64> {
-    let (session, config, startup) = Session::start(channel)?;
+    let (mut session, config, startup) = Session::start(channel, &options.machine)?;
+    session.adaptive = options.adaptive;
+    session.picks = options.picks;
     let start = SessionMark::Start {
         channel: channel_dir.display().to_string(),
         root: config.root.clone(),
         width: size.0.unwrap_or(config.width),
         height: size.1.unwrap_or(config.height),
         fps: config.fps,
+        budget: session.budget.0,
     };
     play_started(session, startup, start, frames, record, on_frame)
 }
@@ -219,20 +349,95 @@ pub fn play_started(
         seq += 1;
         record(e)
     };
+    let size = match &start {
+        SessionMark::Start { width, height, .. } => (*width, *height),
+        SessionMark::End { .. } => (0, 0),
+    };
     emit(NUCLEUS, NUCLEUS, Message::Session(Box::new(start)))?;
+    // The picks of a frame, once its messages are applied.
+    let picks = std::mem::take(&mut session.picks);
+    let pick_at = |session: &mut Session,
+                   frame: u64,
+                   emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>|
+     -> Result<()> {
+        for p in picks.iter().filter(|p| p.frame == frame) {
+            emit(
+                SPECUS,
+                SPECUS,
+                Message::PickRequest {
+                    x: p.x,
+                    y: p.y,
+                    reply_to: NUCLEUS,
+                },
+            )?;
+            let (reply, produced) = session.pick(p.x, p.y, size.0, size.1)?;
+            emit(SPECUS, NUCLEUS, reply)?;
+            for m in sg_messages(&produced) {
+                emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
+            }
+            session.apply(Some(frame), &produced)?;
+        }
+        Ok(())
+    };
     for m in sg_messages(&startup) {
         emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
     }
     session.apply(None, &startup)?;
-    for frame in 0..frames {
-        let tick = session.tick_for(frame);
+    let mut time_base = TimeBase::new(TimeBaseConfig::default());
+    if frames > 0 {
+        let tick = session.tick_for(0);
         let produced = session.tick(tick)?;
         emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
         for m in sg_messages(&produced) {
             emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
         }
-        session.apply(Some(frame), &produced)?;
-        on_frame(frame, &session.scene)?;
+        session.apply(Some(0), &produced)?;
+        pick_at(&mut session, 0, &mut emit)?;
+    }
+    for frame in 0..frames {
+        // Create frame + 1 while rendering frame.
+        let next = (frame + 1 < frames).then(|| session.tick_for(frame + 1));
+        let Session { nucleus, scene, .. } = &mut session;
+        let (created, rendered, stats) = time_base.run_period(
+            || -> Result<Option<Vec<Envelope>>> {
+                match next {
+                    Some(tick) => {
+                        nucleus
+                            .tick(tick)
+                            .with_context(|| format!("frame {}", tick.frame))?;
+                        Ok(Some(nucleus.drain_specus()))
+                    }
+                    None => Ok(None),
+                }
+            },
+            || on_frame(frame, scene),
+        );
+        rendered?;
+        if let (Some(tick), Some(produced)) = (next, created?) {
+            emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
+            for m in sg_messages(&produced) {
+                emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
+            }
+            session.apply(Some(tick.frame), &produced)?;
+            pick_at(&mut session, tick.frame, &mut emit)?;
+        }
+        if session.adaptive {
+            let stats = FrameStats {
+                draw_calls: 0,
+                triangles: 0,
+                ..stats
+            };
+            emit(SPECUS, NUCLEUS, Message::Stats(Box::new(stats)))?;
+            session.nucleus.post_stats(stats)?;
+        }
+    }
+    if session.adaptive {
+        eprintln!(
+            "time base: {} of {frames} periods overran the {:.0} ms target; generation budget scale {:.2}",
+            time_base.overruns(),
+            time_base.config().period_s * 1e3,
+            session.nucleus.detail().scale()
+        );
     }
     let scene_hash = session.scene.scene_hash();
     emit(

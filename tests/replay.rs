@@ -256,3 +256,271 @@ fn bad_logs_are_clear_errors_with_offsets() {
         text(&run.stderr)
     );
 }
+
+/// A channel whose near tower wants 8000 of a 9000-triangle budget: halving the budget changes its
+/// level, so the recorded timings of an adaptive session decide what the Nucleus generates.
+fn tower_channel(dir: &Path) -> std::path::PathBuf {
+    let ch = dir.join("towers");
+    std::fs::create_dir_all(ch.join("lib")).expect("mkdir");
+    std::fs::write(
+        ch.join("channel.toml"),
+        "number = 90\ntitle = \"towers\"\nroot = \"lib/Root\"\nfps = 10.0\n[budget]\ntriangles = 9000\n",
+    )
+    .expect("write");
+    let root = r#"
+#include "ali.h"
+#include "lib.h"
+u32 cam;
+void _new_() {
+    cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, 0, 2, 1, 0, 2, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Tower, true, 40, 0, 0);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Tower, true, 1000, 0, 0);
+}
+"#;
+    let tower = r#"
+#include "ali.h"
+u32 lod[3];
+s32 shown = -2;
+void _new_() {
+    int i;
+    ALI_CellulaContent(5.0, 1.0, 0.0005);
+    ALI_CellulaLevel(0.0005, 12, 0, 0);
+    ALI_CellulaLevel(0.01, 500, 0, 0);
+    ALI_CellulaLevel(0.1, 8000, 0, 0);
+    for (i = 0; i < 3; i++) {
+        lod[i] = ALI_SgCreateNode(UM_SG_GROUP);
+        ALI_SgInitialize(lod[i]);
+        ALI_SgAttach(lod[i], UM_SG_CELLULA);
+        ALI_SgSetVisible(lod[i], false);
+    }
+}
+void _detail_(s32 level) {
+    if (shown >= 0) ALI_SgSetVisible(lod[shown], false);
+    if (level >= 0) ALI_SgSetVisible(lod[level], true);
+    shown = level;
+}
+"#;
+    std::fs::write(ch.join("lib/Root.c"), root).expect("write");
+    std::fs::write(ch.join("lib/Tower.c"), tower).expect("write");
+    ch
+}
+
+#[test]
+fn an_adaptive_session_records_its_timings_and_replay_feeds_them_back() {
+    let dir = scratch("replay-adaptive");
+    let ch = tower_channel(&dir);
+    let log = dir.join("adaptive.ermes");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "6",
+            "--adaptive",
+            "--record",
+            &log.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    assert!(
+        text(&run.stderr).contains("periods overran"),
+        "{}",
+        text(&run.stderr)
+    );
+    let mut records = read(&log);
+    let stats: Vec<usize> = records
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| matches!(e.body, Message::Stats(_)))
+        .map(|(i, _)| i)
+        .collect();
+    assert_eq!(stats.len(), 6, "one Stats record per period");
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    // Claim the first period took ten seconds to render: replaying that, the budget halves and the
+    // near tower drops a level, which the recording never did.
+    if let Message::Stats(s) = &mut records[stats[0]].body {
+        s.render_s = 10.0;
+    }
+    write(&log, &records);
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(!run.status.success(), "{}", text(&run.stdout));
+    assert!(
+        text(&run.stderr).contains("replay diverges"),
+        "{}",
+        text(&run.stderr)
+    );
+}
+
+/// A channel with one self-lit red square facing the camera; picking it turns it green.
+fn pick_channel(dir: &Path) -> std::path::PathBuf {
+    let ch = dir.join("pickable");
+    std::fs::create_dir_all(ch.join("lib")).expect("mkdir");
+    std::fs::write(
+        ch.join("channel.toml"),
+        "number = 91\ntitle = \"pick\"\nroot = \"lib/Root\"\nwidth = 64\nheight = 48\nfps = 10.0\n",
+    )
+    .expect("write");
+    let root = r#"
+#include "ali.h"
+#include "lib.h"
+void _new_() {
+    u32 cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, -6, 0, 0, 0, 0, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Square, true, 0, 0, 0);
+}
+"#;
+    let square = r#"
+#include "ali.h"
+u32 material;
+void _new_() {
+    u32 prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    u32 mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgAddVertex(prims, -1, 0, -1, 0, -1, 0, 0, 1);
+    ALI_SgAddVertex(prims, 1, 0, -1, 0, -1, 0, 1, 1);
+    ALI_SgAddVertex(prims, 1, 0, 1, 0, -1, 0, 1, 0);
+    ALI_SgAddVertex(prims, -1, 0, 1, 0, -1, 0, 0, 0);
+    ALI_SgAddTriangle(prims, 0, 1, 2);
+    ALI_SgAddTriangle(prims, 0, 2, 3);
+    ALI_SgInitialize(prims);
+    material = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgMaterialColor(material, UM_SG_AMBIENT, 0, 0, 0, 1);
+    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, 0, 0, 0, 1);
+    ALI_SgMaterialColor(material, UM_SG_EMISSIVE, 1, 0, 0, 1);
+    ALI_SgInitialize(material);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(material, mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+}
+void _pick_(u32 node, u32 x, u32 y) {
+    ALI_SgMaterialColor(material, UM_SG_EMISSIVE, 0, 1, 0, 1);
+    ALI_SgInitialize(material);
+}
+"#;
+    std::fs::write(ch.join("lib/Root.c"), root).expect("write");
+    std::fs::write(ch.join("lib/Square.c"), square).expect("write");
+    ch
+}
+
+#[test]
+fn a_pick_reaches_the_tabula_under_the_pixel_and_replays() {
+    let dir = scratch("replay-pick");
+    let ch = pick_channel(&dir);
+    let log = dir.join("pick.ermes");
+    let out = dir.join("frames");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "3",
+            "--pick",
+            "0:2:2",
+            "--pick",
+            "1:32:24",
+            "--record",
+            &log.to_string_lossy(),
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let records = read(&log);
+    let replies: Vec<&Message> = records
+        .iter()
+        .map(|e| &e.body)
+        .filter(|m| matches!(m, Message::PickReply { .. }))
+        .collect();
+    assert_eq!(replies.len(), 2);
+    // The corner is background: nobody is told. The centre is the square: its tabula is.
+    assert!(matches!(
+        replies[0],
+        Message::PickReply {
+            node: None,
+            tabula: None,
+            ..
+        }
+    ));
+    assert!(matches!(
+        replies[1],
+        Message::PickReply {
+            node: Some(_),
+            tabula: Some(_),
+            ..
+        }
+    ));
+    // Frame 0 is red at the centre; the pick in frame 1 turned the square green before it was drawn.
+    let centre = |f: &str| {
+        let img = image::open(out.join(f)).expect("frame").to_rgba8();
+        img.get_pixel(32, 24).0
+    };
+    let (a, b) = (centre("frame-0000.png"), centre("frame-0001.png"));
+    assert!(a[0] > 200 && a[1] < 30, "frame 0 centre {a:?}");
+    assert!(b[1] > 200 && b[0] < 30, "frame 1 centre {b:?}");
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let bad = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--pick",
+            "1:2",
+            "--record",
+            "x",
+        ],
+        &[],
+    );
+    assert!(!bad.status.success());
+    assert!(
+        text(&bad.stderr).contains("FRAME:X:Y"),
+        "{}",
+        text(&bad.stderr)
+    );
+}
+
+#[test]
+fn replay_distributes_the_recorded_budget() {
+    let dir = scratch("replay-budget");
+    let ch = tower_channel(&dir);
+    let log = dir.join("budget.ermes");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "2",
+            "--record",
+            &log.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let mut records = read(&log);
+    let Message::Session(mark) = &mut records[0].body else {
+        panic!("record 0 is not the start mark");
+    };
+    let ermes::SessionMark::Start { budget, .. } = &mut **mark else {
+        panic!("record 0 is not SessionStart");
+    };
+    // The channel fixes 9000 triangles; the rest is the machine's probe.
+    assert_eq!(budget[0], 9000);
+    // A recording made where only 4000 triangles were affordable replays as such: the near tower
+    // (8000 triangles at its top level) is generated lower, and replay says so.
+    budget[0] = 4000;
+    write(&log, &records);
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(!run.status.success(), "{}", text(&run.stdout));
+    assert!(
+        text(&run.stderr).contains("replay diverges"),
+        "{}",
+        text(&run.stderr)
+    );
+}

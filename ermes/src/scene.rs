@@ -113,9 +113,9 @@ impl ApplyMode {
 }
 
 /// How the second texture of a material combines with the first (seed G6), `T0` and `T1` in [0, 1];
-/// from the third texture on, each further texture modulates (`T = T * Tk`). The combined `T` then
-/// meets the lit colour through the material's [`ApplyMode`]. Alpha: Modulate, Hard Add and Soft Add
-/// multiply the alphas; Decal keeps `T0.a`.
+/// the combined `T` then meets the lit colour through the material's [`ApplyMode`]. With three to eight
+/// textures everything modulates, the light too (`T0 * T1 * ... * Ill`, seed listing A.1). Every equation acts on all four channels, alpha included, as the seed's
+/// pixel shaders do on `float4` (the CPU reference is [`crate::texenv`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum TextureCombine {
     /// `T = T0 * T1`

@@ -9,17 +9,18 @@
 //!
 //! Every decoding failure names the byte offset and record index where it happened.
 //!
-//! Version 2 added the alpha mode to material descriptions (`MaterialDesc::alpha`); a version-1 log
-//! is refused with a version error rather than misread. Version 3 added point and spot lights
-//! (`LightDesc::Point`, `LightDesc::Spot`), fog nodes (`SgNodeKind::Fog`, `SgNodeDesc::Fog`) and the
-//! multitexture combination of materials (`MaterialDesc::combine`).
+//! Version 2 added the alpha mode to material descriptions (`MaterialDesc::alpha`). Version 3 added
+//! point and spot lights (`LightDesc::Point`, `LightDesc::Spot`), fog nodes (`SgNodeKind::Fog`,
+//! `SgNodeDesc::Fog`) and the multitexture combination of materials (`MaterialDesc::combine`).
+//! Version 4 added the generation budget to the session's start mark. An older log is refused with a
+//! version error rather than misread.
 
 use std::io::{Read, Write};
 
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 3;
+pub const VERSION: u16 = 4;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;
@@ -266,7 +267,7 @@ mod tests {
 
     /// The descriptions added in version 3 survive the round trip.
     #[test]
-    fn version_3_lights_and_fog_round_trip() {
+    fn lights_and_fog_round_trip() {
         use crate::scene::{FogDesc, FogMode, LightDesc, SgNodeDesc};
         let descs = [
             SgNodeDesc::Light(LightDesc::Point {
@@ -301,7 +302,7 @@ mod tests {
             })
             .collect();
         let bytes = write_all(&envs);
-        assert_eq!(u16::from_le_bytes([bytes[4], bytes[5]]), 3);
+        assert_eq!(u16::from_le_bytes([bytes[4], bytes[5]]), VERSION);
         let back: Vec<Envelope> = LogReader::new(&bytes[..])
             .expect("header")
             .collect::<Result<_, _>>()

@@ -33,6 +33,23 @@ pub enum AliFn {
     GetTabulaParamInt,
     InstanceTranslatedCellula,
     InstanceCellula,
+    CellulaContent,
+    CellulaLevel,
+    SgVertexColor,
+    CellulaOrbit,
+    CanvasCreate,
+    CanvasDelete,
+    CanvasFill,
+    CanvasRect,
+    CanvasMoveTo,
+    CanvasLineTo,
+    CanvasCubicTo,
+    CanvasClose,
+    CanvasFillPath,
+    CanvasStrokePath,
+    CanvasGradientStop,
+    CanvasRadialGradient,
+    SgTextureFromCanvas,
     SgCreateNode,
     SgSetTranslation,
     SgMaterialColor,
@@ -129,6 +146,199 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: U32,
         doc: "Instances tabula `serial` in a child cellula with a full transform: scale (sx, sy, sz), then rotation by the quaternion (qx, qy, qz, qw) (normalised), then translation by (x, y, z) metres, composed in f64 with the caller's frame; otherwise as ALI_InstanceTranslatedCellula.",
+    },
+    AliSignature {
+        function: AliFn::CellulaContent,
+        name: "ALI_CellulaContent",
+        params: &[(F64, "radius"), (F64, "importance"), (F64, "min_score")],
+        ret: Void,
+        doc: "Says, for two-pass generation, what the caller's cellula holds: the radius (m) of its own content, the author's importance coefficient (0 never generates it) and the smallest weighted angular size (importance x radius / distance) at which it is generated at all. Detail levels follow with ALI_CellulaLevel; `_detail_(s32 level)` is then called whenever the level the cellula can afford changes (-1: nothing).",
+    },
+    AliSignature {
+        function: AliFn::CellulaLevel,
+        name: "ALI_CellulaLevel",
+        params: &[
+            (F64, "min_score"),
+            (I64, "triangles"),
+            (I64, "texture_bytes"),
+            (I64, "instructions"),
+        ],
+        ret: U32,
+        doc: "Adds the next detail level of the caller's cellula (cheapest first): the smallest weighted angular size at which it is worth generating and what it costs per frame (triangles, texture bytes, Carmina instructions per tick, all >= 0 and not below the previous level's). Returns the level's number.",
+    },
+    AliSignature {
+        function: AliFn::CellulaOrbit,
+        name: "ALI_CellulaOrbit",
+        params: &[
+            (F64, "semi_major"),
+            (F64, "eccentricity"),
+            (F64, "period"),
+            (F64, "phase"),
+            (F64, "qx"),
+            (F64, "qy"),
+            (F64, "qz"),
+            (F64, "qw"),
+        ],
+        ret: Void,
+        doc: "Puts the caller's cellula on a Kepler orbit about its parent cellula's centre, evaluated at simulation time: semi-major axis (m), eccentricity (0 <= e <= 0.999; 0 is a circle), period (s), mean anomaly at t = 0 (rad), and the quaternion turning the orbit's plane (x-y, perihelion on +x) into the parent's frame. The cellula's group moves every tick; its children move with it. The parent must be neither rotated nor scaled.",
+    },
+    AliSignature {
+        function: AliFn::SgVertexColor,
+        name: "ALI_SgVertexColor",
+        params: &[
+            (U32, "node"),
+            (U32, "index"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Gives vertex `index` of a primitives node the colour (r, g, b, a) in 0..1. Once any vertex has a colour, every vertex has one (white until set) and the geometry is not lit: it shows exactly the colours set (seed G8).",
+    },
+    AliSignature {
+        function: AliFn::CanvasCreate,
+        name: "ALI_CanvasCreate",
+        params: &[(U32, "width"), (U32, "height")],
+        ret: U32,
+        doc: "Creates a transparent 2D canvas of width x height pixels (1..4096 each) for drawing a procedural texture; returns its handle. Colours are straight-alpha RGBA in 0..1, coordinates pixels from the top-left corner; shapes are anti-aliased and composited source-over.",
+    },
+    AliSignature {
+        function: AliFn::CanvasDelete,
+        name: "ALI_CanvasDelete",
+        params: &[(U32, "canvas")],
+        ret: Void,
+        doc: "Frees a canvas (textures made from it keep their pixels).",
+    },
+    AliSignature {
+        function: AliFn::CanvasFill,
+        name: "ALI_CanvasFill",
+        params: &[
+            (U32, "canvas"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Replaces every pixel of the canvas with the colour.",
+    },
+    AliSignature {
+        function: AliFn::CanvasRect,
+        name: "ALI_CanvasRect",
+        params: &[
+            (U32, "canvas"),
+            (F64, "x"),
+            (F64, "y"),
+            (F64, "w"),
+            (F64, "h"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Fills the rectangle (x, y, w, h) with the colour.",
+    },
+    AliSignature {
+        function: AliFn::CanvasMoveTo,
+        name: "ALI_CanvasMoveTo",
+        params: &[(U32, "canvas"), (F64, "x"), (F64, "y")],
+        ret: Void,
+        doc: "Starts a new contour of the canvas' path at (x, y).",
+    },
+    AliSignature {
+        function: AliFn::CanvasLineTo,
+        name: "ALI_CanvasLineTo",
+        params: &[(U32, "canvas"), (F64, "x"), (F64, "y")],
+        ret: Void,
+        doc: "Adds a line to (x, y) to the path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasCubicTo,
+        name: "ALI_CanvasCubicTo",
+        params: &[
+            (U32, "canvas"),
+            (F64, "x1"),
+            (F64, "y1"),
+            (F64, "x2"),
+            (F64, "y2"),
+            (F64, "x"),
+            (F64, "y"),
+        ],
+        ret: Void,
+        doc: "Adds a cubic Bezier curve with control points (x1, y1), (x2, y2) ending at (x, y) to the path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasClose,
+        name: "ALI_CanvasClose",
+        params: &[(U32, "canvas")],
+        ret: Void,
+        doc: "Closes the current contour of the path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasFillPath,
+        name: "ALI_CanvasFillPath",
+        params: &[
+            (U32, "canvas"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Fills the path (non-zero winding) with the colour, then starts a new path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasStrokePath,
+        name: "ALI_CanvasStrokePath",
+        params: &[
+            (U32, "canvas"),
+            (F64, "width"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Strokes the path width pixels wide with the colour, then starts a new path.",
+    },
+    AliSignature {
+        function: AliFn::CanvasGradientStop,
+        name: "ALI_CanvasGradientStop",
+        params: &[
+            (U32, "canvas"),
+            (F64, "t"),
+            (F64, "r"),
+            (F64, "g"),
+            (F64, "b"),
+            (F64, "a"),
+        ],
+        ret: Void,
+        doc: "Adds a stop at position t (0..1, increasing) to the canvas' next gradient (at most 16).",
+    },
+    AliSignature {
+        function: AliFn::CanvasRadialGradient,
+        name: "ALI_CanvasRadialGradient",
+        params: &[
+            (U32, "canvas"),
+            (F64, "cx"),
+            (F64, "cy"),
+            (F64, "radius"),
+            (F64, "x"),
+            (F64, "y"),
+            (F64, "w"),
+            (F64, "h"),
+        ],
+        ret: Void,
+        doc: "Fills the rectangle (x, y, w, h) with a radial gradient of the stops added so far, from the centre (cx, cy) out to radius, padded beyond; the stops are then cleared.",
+    },
+    AliSignature {
+        function: AliFn::SgTextureFromCanvas,
+        name: "ALI_SgTextureFromCanvas",
+        params: &[(U32, "node"), (U32, "canvas")],
+        ret: Void,
+        doc: "Sets a texture node's image to the canvas' current pixels.",
     },
     AliSignature {
         function: AliFn::SgCreateNode,
@@ -529,6 +739,19 @@ pub struct HostState {
     pub spawns: Vec<Spawn>,
     pub next_instance: u32,
     pub textures: BTreeMap<Serial, Arc<TextureDesc>>,
+    /// What instances declared for generation (`ALI_CellulaContent`, `ALI_CellulaLevel`), by
+    /// instance index.
+    pub content: BTreeMap<usize, crate::generation::Content>,
+    /// Set when `content` changed since the Nucleus last read it.
+    pub content_changed: bool,
+    /// Radii of the instances' own content (`ALI_CellulaContent`), by instance index.
+    pub radius: BTreeMap<usize, f64>,
+    /// The ultranaut: the instance that last set a camera, and the eye in its cellula's frame.
+    pub ultranaut: Option<(usize, [f64; 3])>,
+    /// Orbits declared since the Nucleus last read them (`ALI_CellulaOrbit`), by instance index.
+    pub orbits: Vec<(usize, crate::cellula::Motion)>,
+    /// Procedural-texture canvases (`ALI_Canvas*`).
+    pub canvases: crate::canvas::Canvases,
 }
 
 impl HostState {
@@ -539,6 +762,12 @@ impl HostState {
             spawns: Vec::new(),
             next_instance: 0,
             textures: BTreeMap::new(),
+            content: BTreeMap::new(),
+            content_changed: false,
+            radius: BTreeMap::new(),
+            ultranaut: None,
+            orbits: Vec::new(),
+            canvases: crate::canvas::Canvases::default(),
         }
     }
 }
@@ -562,6 +791,8 @@ pub struct AliCall<'a> {
     pub bindings: &'a [AliFn],
     pub state: &'a mut HostState,
     pub tabularium: &'a Tabularium,
+    /// Running a texture tabula's `_texture_`: only the canvas functions are allowed.
+    pub painter: bool,
 }
 
 pub(crate) fn f(args: &[Value], i: usize) -> f64 {
@@ -629,6 +860,27 @@ impl AliCall<'_> {
 
     /// Runs one ALI function.
     pub fn dispatch(&mut self, function: AliFn, a: &[Value]) -> Result<Value, String> {
+        let canvas = matches!(
+            function,
+            AliFn::CanvasCreate
+                | AliFn::CanvasDelete
+                | AliFn::CanvasFill
+                | AliFn::CanvasRect
+                | AliFn::CanvasMoveTo
+                | AliFn::CanvasLineTo
+                | AliFn::CanvasCubicTo
+                | AliFn::CanvasClose
+                | AliFn::CanvasFillPath
+                | AliFn::CanvasStrokePath
+                | AliFn::CanvasGradientStop
+                | AliFn::CanvasRadialGradient
+        );
+        if self.painter && !canvas {
+            return Err("only the ALI_Canvas* functions may be called from _texture_".into());
+        }
+        if canvas {
+            return self.canvas_call(function, a);
+        }
         match function {
             AliFn::SetTabulaParamFloat => {
                 self.state
@@ -752,6 +1004,9 @@ impl AliCall<'_> {
                 p.positions.push([v[0] as f32, v[1] as f32, v[2] as f32]);
                 p.normals.push([v[3] as f32, v[4] as f32, v[5] as f32]);
                 p.uvs.push([v[6] as f32, v[7] as f32]);
+                if !p.colors.is_empty() {
+                    p.colors.push([1.0; 4]);
+                }
                 return Ok(Value::U32(index));
             }
             AliFn::SgAddTriangle => {
@@ -812,6 +1067,7 @@ impl AliCall<'_> {
                     ));
                 }
                 let frame = self.cellula_frame;
+                self.state.ultranaut = Some((self.caller, [v[0], v[1], v[2]]));
                 let eye = frame.point([v[0], v[1], v[2]]);
                 let target = frame.point([v[3], v[4], v[5]]);
                 if eye == target {
@@ -874,6 +1130,23 @@ impl AliCall<'_> {
                 self.state.scene.set_visible(owner, id, u(a, 1) != 0)?;
             }
             AliFn::InstanceCellula => return self.instance_cellula(a),
+            AliFn::CellulaContent => self.cellula_content(a)?,
+            AliFn::CellulaLevel => return self.cellula_level(a),
+            AliFn::SgVertexColor => self.vertex_color(a)?,
+            AliFn::CellulaOrbit => self.cellula_orbit(a)?,
+            AliFn::CanvasCreate
+            | AliFn::CanvasDelete
+            | AliFn::CanvasFill
+            | AliFn::CanvasRect
+            | AliFn::CanvasMoveTo
+            | AliFn::CanvasLineTo
+            | AliFn::CanvasCubicTo
+            | AliFn::CanvasClose
+            | AliFn::CanvasFillPath
+            | AliFn::CanvasStrokePath
+            | AliFn::CanvasGradientStop
+            | AliFn::CanvasRadialGradient
+            | AliFn::SgTextureFromCanvas => return self.canvas_call(function, a),
             AliFn::SgPrimitivesFromData => return self.primitives_from_data(a),
             AliFn::SgMaterialAlpha => self.material_alpha(a)?,
             AliFn::SgLightPoint => self.light_point(a)?,

@@ -7,6 +7,10 @@
 //! width = 640                      # default image size for playback
 //! height = 480
 //! fps = 2.0                        # simulation time advances 1/fps per played frame
+//!
+//! [budget]                         # optional: fix the generation budget (any subset; the
+//! triangles = 200000               # others are the machine's probe), e.g. to play as a
+//! texture_bytes = 67108864         # reference machine would on every machine
 //! ```
 //! Every sub-folder of the channel folder is a legion.
 
@@ -29,6 +33,37 @@ pub struct ChannelConfig {
     pub height: u32,
     #[serde(default = "default_fps")]
     pub fps: f64,
+    #[serde(default)]
+    pub budget: BudgetConfig,
+}
+
+/// The generation budget per resource a channel fixes (`None`: the machine's probe).
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BudgetConfig {
+    pub triangles: Option<u64>,
+    pub texture_bytes: Option<u64>,
+    pub instructions: Option<u64>,
+    pub audio_channels: Option<u64>,
+}
+
+impl BudgetConfig {
+    /// `machine` with the channel's values in place of the probe's.
+    pub fn apply(&self, machine: crate::generation::CostVector) -> crate::generation::CostVector {
+        let mut b = machine;
+        let values = [
+            self.triangles,
+            self.texture_bytes,
+            self.instructions,
+            self.audio_channels,
+        ];
+        for (v, cap) in b.0.iter_mut().zip(values) {
+            if let Some(c) = cap {
+                *v = c;
+            }
+        }
+        b
+    }
 }
 
 fn default_width() -> u32 {

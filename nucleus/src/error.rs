@@ -40,6 +40,20 @@ pub enum NucleusError {
     UnknownSerial(Serial),
     #[error("too many tabula instances (limit {limit})")]
     TooManyInstances { limit: usize },
+    #[error("generation, under tabula {name} ({serial}): {message}")]
+    Generation {
+        serial: Serial,
+        name: String,
+        message: String,
+    },
+    #[error("texture tabula {name} ({serial}): {message}")]
+    Texture {
+        serial: Serial,
+        name: String,
+        message: String,
+    },
+    #[error("input: {0}")]
+    UnsupportedInput(&'static str),
     #[error("Ermes: {0}")]
     Bus(#[from] ermes::BusError),
 }

@@ -13,10 +13,14 @@
 
 pub mod ali;
 mod ali_calls;
+mod ali_canvas;
+mod ali_cellula;
 mod ali_effects;
 mod ali_lights;
+pub mod canvas;
 pub mod cellula;
 pub mod channel;
+pub mod detail;
 pub mod error;
 pub mod frame;
 pub mod generation;

@@ -10,15 +10,18 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use ermes::{
-    Address, Bus, Envelope, InstanceId, Message, NodeId, SgMessage, SgNodeDesc, SgNodeKind,
-    Subsystem, Tick, Transform,
+    Address, Bus, Envelope, FrameStats, InstanceId, Message, NodeId, SgMessage, SgNodeDesc,
+    SgNodeKind, Subsystem, Tick, Transform, TunnelInput,
 };
 use psaltria::{CompileOptions, IncludeResolver, Program, Value};
 use tabularium::{Serial, Tabularium};
 
 use crate::ali::{self, AliCall, AliFn, HostState, Params};
+use crate::cellula::Motion;
+use crate::detail::Detail;
 use crate::error::NucleusError;
 use crate::frame::{CellulaTransform, Frame};
+use crate::generation::{CostVector, MachineProbe};
 use crate::scene_out::Owner;
 
 /// Budgets of the Nucleus.
@@ -28,6 +31,11 @@ pub struct NucleusLimits {
     pub max_instances: usize,
     /// Capacity of each Ermes destination queue.
     pub bus_capacity: usize,
+    /// The maximum resource vector two-pass generation distributes before the time base scales it;
+    /// `None`: probe this machine ([`MachineProbe::host`]).
+    pub generation_budget: Option<CostVector>,
+    /// The time base's target period, against which `Stats` timings are judged.
+    pub period_s: f64,
 }
 
 impl Default for NucleusLimits {
@@ -36,6 +44,8 @@ impl Default for NucleusLimits {
             vm: psaltria::Limits::default(),
             max_instances: 100_000,
             bus_capacity: 1 << 20,
+            generation_budget: None,
+            period_s: 1.0 / 50.0,
         }
     }
 }
@@ -51,7 +61,15 @@ struct TabulaInstance {
     params: Params,
     cellula_group: NodeId,
     cellula_frame: Frame,
+    /// The instancing transform relative to the parent instance's cellula, and that parent.
+    transform: CellulaTransform,
+    parent: Option<usize>,
+    /// An orbit about the parent cellula's centre (`ALI_CellulaOrbit`), in the parent's frame.
+    orbit: Option<Motion>,
     has_tick: bool,
+    has_detail: bool,
+    /// Defines `_key_` or `_pointer_`: a tunnel endpoint subscribed to input.
+    has_input: bool,
 }
 
 #[derive(Debug)]
@@ -87,6 +105,7 @@ pub struct Nucleus {
     instances: Vec<TabulaInstance>,
     state: HostState,
     bus: Bus,
+    detail: Detail,
 }
 
 const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
@@ -96,7 +115,13 @@ impl Nucleus {
     pub fn new(tabularium: Tabularium, limits: NucleusLimits) -> Self {
         let mut bus = Bus::new(limits.bus_capacity);
         bus.register(SPECUS);
+        bus.register(NUCLEUS);
+        let budget = limits
+            .generation_budget
+            .unwrap_or_else(|| MachineProbe::host().budget());
+        let detail = Detail::new(budget, limits.period_s);
         Nucleus {
+            detail,
             tabularium,
             limits,
             ali_header: ali::ali_header(),
@@ -172,8 +197,77 @@ impl Nucleus {
             .ok_or(NucleusError::UnknownSerial(serial))
     }
 
+    /// Paints every procedural texture tabula: one whose Carmina code defines `u32 _texture_()`,
+    /// which draws on a canvas it creates (`ALI_Canvas*`, nothing else is allowed) and returns it.
+    /// The picture becomes the tabula's texture, which `ALI_SgTextureFromTabula` then gives like a
+    /// PNG's. Each runs once, in its own sandboxed instance, before the world starts.
+    fn paint_textures(&mut self) -> Result<(), NucleusError> {
+        let painters: Vec<Serial> = self
+            .tabularium
+            .legions()
+            .iter()
+            .flat_map(|l| &l.tabulae)
+            .filter(|t| {
+                t.procedural
+                    .as_ref()
+                    .is_some_and(|(_, src)| src.contains("_texture_"))
+            })
+            .map(|t| t.serial)
+            .collect();
+        for serial in painters {
+            let compiled = self.compiled(serial)?;
+            if !compiled.program.has_function("_texture_") {
+                continue;
+            }
+            let (program, bindings) = (compiled.program.clone(), compiled.bindings.clone());
+            let name = self
+                .tabularium
+                .get(serial)
+                .map(|t| t.qualified_name())
+                .unwrap_or_default();
+            let trap = |trap| NucleusError::Trap {
+                serial,
+                name: name.clone(),
+                trap,
+            };
+            let mut vm = psaltria::Instance::new(program, self.limits.vm.clone()).map_err(trap)?;
+            let mut scratch = HostState::new();
+            let params = Params::new();
+            let mut call = AliCall {
+                caller: usize::MAX,
+                serial,
+                cellula_group: NodeId::ROOT,
+                cellula_frame: Frame::ROOT,
+                own_params: &params,
+                bindings: &bindings,
+                state: &mut scratch,
+                tabularium: &self.tabularium,
+                painter: true,
+            };
+            let handle = vm.call(&mut call, "_texture_", &[]).map_err(trap)?;
+            let bad = |message: String| NucleusError::Texture {
+                serial,
+                name: name.clone(),
+                message,
+            };
+            let Value::U32(handle) = handle else {
+                return Err(bad(format!(
+                    "_texture_ must return the canvas handle as u32, it returned {handle:?}"
+                )));
+            };
+            let texture = scratch
+                .canvases
+                .get(usize::MAX, handle)
+                .map_err(bad)?
+                .texture();
+            self.state.textures.insert(serial, Arc::new(texture));
+        }
+        Ok(())
+    }
+
     /// Instances the root tabula in the root cellula and runs every constructor this causes.
     pub fn start(&mut self, root: Serial) -> Result<(), NucleusError> {
+        self.paint_textures()?;
         let instance = self.state.next_instance;
         self.state.next_instance += 1;
         self.spawn(ali::Spawn {
@@ -184,7 +278,8 @@ impl Nucleus {
             fixed: true,
             instance,
         })?;
-        self.settle()
+        self.settle()?;
+        self.generate(0.0)
     }
 
     fn spawn(&mut self, spawn: ali::Spawn) -> Result<(), NucleusError> {
@@ -226,6 +321,14 @@ impl Nucleus {
         let _ = self.state.scene.initialize(Owner::Nucleus, group);
         self.state.scene.attach_any(group, parent_group);
         let cellula_frame = parent_frame.child(&spawn.transform);
+        let parent = (spawn.parent < self.instances.len()).then_some(spawn.parent);
+        self.detail
+            .add(parent, cellula_frame, &name)
+            .map_err(|e| NucleusError::Generation {
+                serial: spawn.serial,
+                name: name.clone(),
+                message: e.to_string(),
+            })?;
         self.instances.push(TabulaInstance {
             id: InstanceId(spawn.instance),
             serial: spawn.serial,
@@ -235,10 +338,19 @@ impl Nucleus {
             params: spawn.params,
             cellula_group: group,
             cellula_frame,
+            transform: spawn.transform,
+            parent,
+            orbit: None,
             has_tick: program.has_function("_tick_"),
+            has_detail: program.has_function("_detail_"),
+            has_input: program.has_function("_key_") || program.has_function("_pointer_"),
         });
         let index = self.instances.len() - 1;
-        if program.has_function("_tick_") {
+        if program.has_function("_tick_")
+            || program.has_function("_key_")
+            || program.has_function("_pointer_")
+            || program.has_function("_pick_")
+        {
             // Subscribed to the time base: ticks reach it through its Ermes queue.
             self.bus
                 .register(Address::Tabula(InstanceId(spawn.instance)));
@@ -276,6 +388,7 @@ impl Nucleus {
             bindings: &inst.bindings,
             state: &mut self.state,
             tabularium: &self.tabularium,
+            painter: false,
         };
         // Parameters set but not consumed by an instancing call do not leak into the next tabula.
         let result = inst.vm.call(&mut call, function, args);
@@ -295,8 +408,197 @@ impl Nucleus {
         Ok(())
     }
 
-    /// One tick of the time base: `_tick_(time_s)` in every instance that defines it.
+    /// Runs two-pass generation at time `t` and `_detail_(level)` in every instance whose level
+    /// changed (see [`crate::detail`]).
+    fn generate(&mut self, t: f64) -> Result<(), NucleusError> {
+        if !self.state.orbits.is_empty() {
+            // Orbits declared by constructors just run take effect at once.
+            self.move_cellulae(t)?;
+        }
+        let changed =
+            self.detail
+                .run(t, &mut self.state)
+                .map_err(|e| NucleusError::Generation {
+                    serial: self.instances.first().map_or(Serial(0), |i| i.serial),
+                    name: self
+                        .instances
+                        .first()
+                        .map(|i| i.name.clone())
+                        .unwrap_or_default(),
+                    message: e.to_string(),
+                })?;
+        for (index, level) in changed {
+            if self.instances[index].has_detail {
+                self.run(index, "_detail_", &[Value::I32(level)])?;
+            }
+        }
+        self.settle()
+    }
+
+    /// Puts orbiting cellulae where their orbits are at time `t`: takes the orbits declared since the
+    /// last time, moves each one's cellula group (an Ermes `SetSgNode` of its transform) and
+    /// recomposes the cellula frames below it, all in f64.
+    fn move_cellulae(&mut self, t: f64) -> Result<(), NucleusError> {
+        for (index, motion) in std::mem::take(&mut self.state.orbits) {
+            let Some(inst) = self.instances.get_mut(index) else {
+                continue;
+            };
+            inst.orbit = Some(motion);
+            self.detail
+                .set_motion(index, motion)
+                .map_err(|e| NucleusError::Generation {
+                    serial: inst.serial,
+                    name: inst.name.clone(),
+                    message: e.to_string(),
+                })?;
+        }
+        if self.instances.iter().all(|i| i.orbit.is_none()) {
+            return Ok(());
+        }
+        for index in 0..self.instances.len() {
+            let (parent_frame, moved) = {
+                let inst = &self.instances[index];
+                let parent_frame = inst
+                    .parent
+                    .map_or(Frame::ROOT, |p| self.instances[p].cellula_frame);
+                (parent_frame, inst.orbit.map(|m| m.position(t).to_array()))
+            };
+            let inst = &mut self.instances[index];
+            if let Some(at) = moved {
+                inst.transform.translation = at;
+                let group = inst.cellula_group;
+                if let Ok(SgNodeDesc::Group { transform }) =
+                    self.state.scene.desc_mut(Owner::Nucleus, group)
+                {
+                    transform.translation = at;
+                }
+                let _ = self.state.scene.initialize(Owner::Nucleus, group);
+            }
+            inst.cellula_frame = parent_frame.child(&inst.transform);
+            self.detail.set_frame(index, inst.cellula_frame);
+        }
+        Ok(())
+    }
+
+    /// Delivers one period's statistics (time base and Specus) to the Nucleus as an Ermes `Stats`
+    /// message; it is read at the next tick and adapts the generation budget.
+    pub fn post_stats(&mut self, stats: FrameStats) -> Result<(), NucleusError> {
+        self.bus
+            .post(SPECUS, NUCLEUS, Message::Stats(Box::new(stats)))?;
+        Ok(())
+    }
+
+    /// Delivers tunnel input to every tabula that handles it, in creation order, through its Ermes
+    /// queue: keys to `_key_(u32 code, u32 pressed)`, the pointer to `_pointer_(f64 x, f64 y,
+    /// u32 buttons)`. Tabulae without the handler never run. Network and file input have no
+    /// Carmina handler yet and are refused.
+    pub fn input(&mut self, input: TunnelInput) -> Result<(), NucleusError> {
+        let (function, args) = match &input {
+            TunnelInput::Key { code, pressed } => (
+                "_key_",
+                vec![Value::U32(*code), Value::U32(u32::from(*pressed))],
+            ),
+            TunnelInput::Pointer { x, y, buttons } => (
+                "_pointer_",
+                vec![
+                    Value::F64(f64::from(*x)),
+                    Value::F64(f64::from(*y)),
+                    Value::U32(*buttons),
+                ],
+            ),
+            TunnelInput::Network { .. } | TunnelInput::File { .. } => {
+                return Err(NucleusError::UnsupportedInput(
+                    "network and file input have no Carmina handler yet",
+                ));
+            }
+        };
+        for index in 0..self.instances.len() {
+            if !self.instances[index].has_input {
+                continue;
+            }
+            let id = self.instances[index].id;
+            self.bus.post(
+                NUCLEUS,
+                Address::Tabula(id),
+                Message::Input(Box::new(input.clone())),
+            )?;
+            while let Some(env) = self.bus.recv(Address::Tabula(id)) {
+                if matches!(env.body, Message::Input(_))
+                    && self.instances[index].vm.program().has_function(function)
+                {
+                    self.run(index, function, &args)?;
+                }
+            }
+        }
+        self.settle()
+    }
+
+    /// The tabula that owns scene-graph node `node` (`None` for the Nucleus' own nodes, such as
+    /// cellula groups, and for unknown nodes).
+    pub fn tabula_of(&self, node: NodeId) -> Option<InstanceId> {
+        match self.state.scene.owner(node)? {
+            Owner::Instance(i) => self.instances.get(i).map(|inst| inst.id),
+            Owner::Nucleus => None,
+        }
+    }
+
+    /// Answers a pick: Specus found `node` under pixel `(x, y)` (or nothing). The owning tabula gets
+    /// a `PickReply` through its Ermes queue and, if it defines it, `_pick_(u32 node, u32 x, u32 y)`
+    /// runs. Returns the reply (to record) with the tabula it went to.
+    pub fn pick_reply(
+        &mut self,
+        x: u32,
+        y: u32,
+        node: Option<NodeId>,
+    ) -> Result<Message, NucleusError> {
+        let tabula = node.and_then(|n| self.tabula_of(n));
+        let reply = Message::PickReply { x, y, node, tabula };
+        let Some(id) = tabula else {
+            return Ok(reply);
+        };
+        let Some(index) = self.instances.iter().position(|i| i.id == id) else {
+            return Ok(reply);
+        };
+        let wants = self.instances[index].vm.program().has_function("_pick_");
+        if !wants {
+            return Ok(reply);
+        }
+        self.bus.post(SPECUS, Address::Tabula(id), reply.clone())?;
+        while let Some(env) = self.bus.recv(Address::Tabula(id)) {
+            if let Message::PickReply {
+                x,
+                y,
+                node: Some(n),
+                ..
+            } = env.body
+            {
+                self.run(
+                    index,
+                    "_pick_",
+                    &[Value::U32(n.0), Value::U32(x), Value::U32(y)],
+                )?;
+            }
+        }
+        self.settle()?;
+        Ok(reply)
+    }
+
+    /// The generation state: budget, scale, levels.
+    pub fn detail(&self) -> &Detail {
+        &self.detail
+    }
+
+    /// One tick of the time base: the statistics that arrived are read, orbiting cellulae move to
+    /// their positions at `time_s`, `_tick_(time_s)` runs in every instance that defines it, then
+    /// generation (and `_detail_` where levels changed).
     pub fn tick(&mut self, tick: Tick) -> Result<(), NucleusError> {
+        while let Some(env) = self.bus.recv(NUCLEUS) {
+            if let Message::Stats(stats) = env.body {
+                self.detail.observe(&stats);
+            }
+        }
+        // Cellulae move first, so that tabulae run in their frames at this tick's time.
+        self.move_cellulae(tick.time_s)?;
         for index in 0..self.instances.len() {
             if self.instances[index].has_tick {
                 let id = self.instances[index].id;
@@ -309,7 +611,8 @@ impl Nucleus {
                 }
             }
         }
-        self.settle()
+        self.settle()?;
+        self.generate(tick.time_s)
     }
 
     /// Takes the messages waiting for Specus, in order.

@@ -42,49 +42,23 @@ const COMBINES: [TextureCombine; 4] = [
     TextureCombine::Decal,
 ];
 
-type Rgba = [f64; 4];
-
-/// The seed's apply-mode equations (G5) with the texture-environment alpha rules.
-fn apply(mode: u32, t: Rgba, ill: Rgba) -> Rgba {
-    let rgb =
-        |f: &dyn Fn(f64, f64) -> f64| -> [f64; 3] { std::array::from_fn(|i| f(t[i], ill[i])) };
-    let with = |c: [f64; 3], a: f64| [c[0], c[1], c[2], a];
-    match mode {
-        0 => t,
-        1 => std::array::from_fn(|i| t[i] * ill[i]),
-        2 => with(rgb(&|t, i| (t + i).min(1.0)), t[3] * ill[3]),
-        3 => with(rgb(&|t, i| (1.0 - i) * t + i), t[3] * ill[3]),
-        4 => with(rgb(&|tc, i| (1.0 - t[3]) * i + t[3] * tc), ill[3]),
-        _ => unreachable!("mode {mode}"),
-    }
-}
+type Rgba = [f32; 4];
 
 fn texel(c: [u8; 4]) -> Rgba {
     [
-        f64::from(srgb_to_linear(c[0])),
-        f64::from(srgb_to_linear(c[1])),
-        f64::from(srgb_to_linear(c[2])),
-        f64::from(c[3]) / 255.0,
+        srgb_to_linear(c[0]),
+        srgb_to_linear(c[1]),
+        srgb_to_linear(c[2]),
+        f32::from(c[3]) / 255.0,
     ]
 }
 
-/// The colour the seed's equations give for `layers` textures, the combination and the apply mode.
+/// The colour the seed's equations ([`ermes::texenv`], evaluated on the CPU) give for `layers`
+/// textures, the combination and the apply mode.
 fn expected(mode: ApplyMode, combine: TextureCombine, layers: usize) -> [u8; 3] {
-    let ill = ILL.map(f64::from);
-    let c = if layers == 0 {
-        ill
-    } else {
-        let mut t = texel(LAYERS[0]);
-        if layers >= 2 {
-            t = apply(combine.index(), texel(LAYERS[1]), t);
-        }
-        for layer in LAYERS.iter().take(layers).skip(2) {
-            let k = texel(*layer);
-            t = std::array::from_fn(|i| t[i] * k[i]);
-        }
-        apply(mode.index(), t, ill)
-    };
-    [c[0], c[1], c[2]].map(encode)
+    let texels: Vec<Rgba> = LAYERS.iter().take(layers).map(|c| texel(*c)).collect();
+    let c = ermes::texenv::shade(mode, combine, &texels, ILL);
+    [c[0], c[1], c[2]].map(|v| encode(f64::from(v)))
 }
 
 /// One cell of the pattern.

@@ -7,6 +7,7 @@
 
 pub mod ermes_bench;
 pub mod generation;
+pub mod render;
 pub mod tabularium_bench;
 pub mod vm;
 
@@ -19,7 +20,7 @@ use serde::Serialize;
 
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
-    /// Which benchmark: ermes, vm, tabularium, generation.
+    /// Which benchmark: ermes, vm, tabularium, generation, render.
     pub name: String,
     /// Fewer and smaller repetitions.
     #[arg(long)]
@@ -105,8 +106,11 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         "vm" => vm::run(args.quick)?,
         "tabularium" => tabularium_bench::run(args.quick)?,
         "generation" => generation::run(args.quick)?,
+        "render" => render::run(args.quick)?,
         other => {
-            anyhow::bail!("unknown benchmark `{other}`; known: ermes, vm, tabularium, generation")
+            anyhow::bail!(
+                "unknown benchmark `{other}`; known: ermes, vm, tabularium, generation, render"
+            )
         }
     };
     if cfg!(debug_assertions) {

@@ -10,6 +10,7 @@ mod extract;
 mod graph;
 mod hash;
 mod node;
+mod pick;
 mod validate;
 
 #[cfg(test)]
@@ -25,3 +26,4 @@ pub use extract::{Drawable, Extracted, ExtractedCamera, ExtractedLight, transfor
 pub use graph::SceneGraph;
 pub use hash::{ContentKey, Fnv1a, content_key, keys_digest};
 pub use node::Node;
+pub use pick::{Pick, PickError, pixel_ray};
