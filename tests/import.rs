@@ -416,7 +416,10 @@ fn masked_blended_and_jpeg_textures_render() {
     }
     assert_eq!(count_hue(&mask, 1), 0, "MASK cuts the transparent half out");
     assert!(count_hue(&opaque, 1) > 200, "OPAQUE ignores alpha");
-    assert!(count_hue(&blend, 1) > 200, "BLEND draws opaque for now");
+    // BLEND composes over what is behind: the fully transparent half leaves no green (but for a
+    // few filtered texels on the seam between the halves).
+    let seam = count_hue(&blend, 1);
+    assert!(seam < 20, "BLEND shows through the transparent half ({seam} green pixels)");
     verify_clean(&db);
 }
 
