@@ -419,7 +419,10 @@ fn masked_blended_and_jpeg_textures_render() {
     // BLEND composes over what is behind: the fully transparent half leaves no green (but for a
     // few filtered texels on the seam between the halves).
     let seam = count_hue(&blend, 1);
-    assert!(seam < 20, "BLEND shows through the transparent half ({seam} green pixels)");
+    assert!(
+        seam < 20,
+        "BLEND shows through the transparent half ({seam} green pixels)"
+    );
     verify_clean(&db);
 }
 

@@ -60,6 +60,43 @@ fn channel_001_boxes_renders_its_reference_frames() {
     }
 }
 
+/// Channel 2, the gallery: procedural texture tabulae under every apply mode, lit and
+/// vertex-coloured, multitexture, cut-outs and semi-transparent materials over a wall.
+#[test]
+fn channel_002_gallery_renders_its_reference_frames() {
+    let out = scratch("play-002");
+    let out_s = out.to_string_lossy().into_owned();
+    let run = ultraport(
+        &[
+            "play",
+            "channels/002-gallery",
+            "--frames",
+            "2",
+            "--width",
+            "480",
+            "--height",
+            "270",
+            "--out",
+            &out_s,
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "play failed:\n{}", text(&run.stderr));
+    let mut failures = Vec::new();
+    for i in 0..2 {
+        let path = out.join(format!("frame-{i:04}.png"));
+        let img = image::open(&path)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+            .to_rgba8();
+        assert_eq!(img.dimensions(), (480, 270));
+        let reference = root().join(format!("tests/reference/002-gallery/frame-{i:04}.png"));
+        if let Err(e) = check_image(&img, &reference, FRAME_THRESHOLDS) {
+            failures.push(e);
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 #[test]
 fn playback_is_deterministic() {
     let a = scratch("play-det-a");

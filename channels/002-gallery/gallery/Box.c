@@ -4,7 +4,9 @@
  * Gallery parameters:
  *   GALLERY_VERTEX_COLOURS  1: each corner gets its own vertex colour, so the box is self-lit (G8);
  *   GALLERY_OPACITY         the material's opacity (0 or unset: opaque);
- *   GALLERY_ALPHA_MODE      UM_SG_ALPHA_OPAQUE, _MASK (cut-out below 0.5) or _BLEND.
+ *   GALLERY_ALPHA_MODE      UM_SG_ALPHA_OPAQUE, _MASK (cut-out below 0.5) or _BLEND;
+ *   GALLERY_TEXTURE_2, _3   second and third texture layers (multitexture, seed G6);
+ *   GALLERY_COMBINE         how the second layer combines with the first (UM_TEXT_F_AM_*).
  * Its diffuse colour is UM_VB_MESS_COLOR_R/G/B when any is set, else a light grey.
  */
 #include "ali.h"
@@ -12,6 +14,21 @@
 #define GALLERY_VERTEX_COLOURS 20
 #define GALLERY_OPACITY 21
 #define GALLERY_ALPHA_MODE 22
+#define GALLERY_TEXTURE_2 23
+#define GALLERY_COMBINE 24
+#define GALLERY_TEXTURE_3 25
+
+/* Attaches texture tabula `serial` (none when 0) to `material` as its next layer. */
+void add_layer(u32 material, u32 serial)
+{
+    u32 texture;
+    if (serial == 0)
+        return;
+    texture = ALI_SgCreateNode(UM_SG_TEXTURE);
+    ALI_SgTextureFromTabula(texture, serial);
+    ALI_SgInitialize(texture);
+    ALI_SgAttach(texture, material);
+}
 
 f32 fNormal[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
 f32 fAxisU[6][3]  = { { 0, 1, 0 }, { 0, -1, 0 }, { -1, 0, 0 }, { 1, 0, 0 }, { 1, 0, 0 }, { 1, 0, 0 } };
@@ -29,7 +46,7 @@ void _new_()
     f64 half[3];
     f32 r, g, b, opacity;
     f32 p[3];
-    u32 mesh, material, prims, texture, serial, base, index, mode;
+    u32 mesh, material, prims, base, index, mode, combine;
     int face, corner, k, coloured;
 
     half[0] = ALI_GetTabulaParamFloat(UM_VB_MESS_X_DIMENSION) / 2;
@@ -79,16 +96,14 @@ void _new_()
     mode = ALI_GetTabulaParamInt(GALLERY_ALPHA_MODE);
     if (mode != UM_SG_ALPHA_OPAQUE)
         ALI_SgMaterialAlpha(material, mode, 0.5f);
+    combine = ALI_GetTabulaParamInt(GALLERY_COMBINE);
+    if (combine != 0)
+        ALI_SgMaterialCombine(material, combine);
     ALI_SgInitialize(material);
 
-    serial = ALI_GetTabulaParamInt(UM_VB_MESS_TEXTURE);
-    if (serial != 0)
-    {
-        texture = ALI_SgCreateNode(UM_SG_TEXTURE);
-        ALI_SgTextureFromTabula(texture, serial);
-        ALI_SgInitialize(texture);
-        ALI_SgAttach(texture, material);
-    }
+    add_layer(material, ALI_GetTabulaParamInt(UM_VB_MESS_TEXTURE));
+    add_layer(material, ALI_GetTabulaParamInt(GALLERY_TEXTURE_2));
+    add_layer(material, ALI_GetTabulaParamInt(GALLERY_TEXTURE_3));
 
     mesh = ALI_SgCreateNode(UM_SG_MESH);
     ALI_SgInitialize(mesh);

@@ -8,6 +8,9 @@
  *   - east block: vertex-coloured, so lighting is off and Ill is the vertex colour (Figure 4.7b).
  * In front of them, a row of cut-outs (the alpha texture masked, then blended) and a row of textured
  * boxes of semi-transparent material before a red wall, which must show through (Figures 4.8, 4.9).
+ * Behind the blocks, the multitexture row: the reference image with the cut-out over it in the four
+ * ways two textures combine (Modulate, Hard Add, Soft Add, Decal), then three layers (image x grid x
+ * spot, all modulating), lit.
  * The camera tours slowly around the gallery.
  */
 #include <math.h>
@@ -17,6 +20,9 @@
 #define GALLERY_VERTEX_COLOURS 20
 #define GALLERY_OPACITY 21
 #define GALLERY_ALPHA_MODE 22
+#define GALLERY_TEXTURE_2 23
+#define GALLERY_COMBINE 24
+#define GALLERY_TEXTURE_3 25
 
 #define ROW_SPACING 3.0
 #define MODE_SPACING 2.6
@@ -85,6 +91,17 @@ void _new_()
                     unApplyMode[j]);
             }
         }
+    }
+
+    /* Multitexture: T0 the reference image, T1 the cut-out, in the four combinations; then three layers. */
+    for (j = 0; j < 5; j++)
+    {
+        ALI_SetTabulaParamInt(GALLERY_TEXTURE_2, j < 4 ? UM_TAB_gallery_TexAlpha : UM_TAB_gallery_TexGrid);
+        if (j < 4)
+            ALI_SetTabulaParamInt(GALLERY_COMBINE, unApplyMode[j + 1]);
+        else
+            ALI_SetTabulaParamInt(GALLERY_TEXTURE_3, UM_TAB_gallery_TexSpot);
+        box(-6.0 + j * 3.0, 16.5, 0, 2.2, 2.2, 2.2, UM_TAB_gallery_TexRefImage, UM_TEXT_F_AM_MODULATE);
     }
 
     /* Cut-outs: the alpha texture replaced, masked (two boxes) and blended (two boxes). */
