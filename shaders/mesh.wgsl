@@ -19,9 +19,9 @@ struct Light {
 struct FrameUniforms {
     // Camera-relative world -> clip (reversed Z).
     view_proj: mat4x4<f32>,
-    // rgb: sum of the ambient lights.
-    ambient: vec4<f32>,
-    // x: number of directional, point and spot lights in use.
+    // rgb of each ambient light.
+    ambients: array<vec4<f32>, MAX_LIGHTS>,
+    // x: number of directional, point and spot lights in use; y: of ambient lights.
     counts: vec4<u32>,
     lights: array<Light, MAX_LIGHTS>,
 };
@@ -46,7 +46,9 @@ struct Instance {
     model: mat4x4<f32>,
     // Inverse transpose of the model's linear part, in a mat4 for layout simplicity.
     normal: mat4x4<f32>,
-    // x: the primitives have vertex colours; y: fog mode (0 none, 1 linear, 2 exp, 3 exp2).
+    // x: the primitives have vertex colours; y: fog mode (0 none, 1 linear, 2 exp, 3 exp2);
+    // z: which lights light it (bit i: lights[i]); w: which ambient lights (bit i: ambients[i]) —
+    // a light lights the subtree of the group it is attached to.
     flags: vec4<u32>,
     // x: fog start (linear) or density (exp, exp2); y: fog end (linear).
     fog: vec4<f32>,
@@ -122,15 +124,24 @@ fn light_scale(light: Light, d: f32, l: vec3<f32>) -> f32 {
 // Phong lighting (seed G9): emissive + ambient + sum over lights of (Lambert diffuse + Blinn-Phong
 // specular) times the light's attenuation and spot factor. Two-sided: back faces light with the
 // flipped normal.
-fn illuminate(rel_pos: vec3<f32>, normal_in: vec3<f32>, front: bool) -> vec3<f32> {
+fn illuminate(rel_pos: vec3<f32>, normal_in: vec3<f32>, front: bool, lights: u32, ambients: u32) -> vec3<f32> {
     var n = normalize(normal_in);
     if !front {
         n = -n;
     }
     let v = normalize(-rel_pos);
-    var rgb = material.emissive.rgb + material.ambient.rgb * frame.ambient.rgb;
+    var ambient = vec3<f32>(0.0);
+    for (var i = 0u; i < min(frame.counts.y, MAX_LIGHTS); i = i + 1u) {
+        if ((ambients >> i) & 1u) != 0u {
+            ambient += frame.ambients[i].rgb;
+        }
+    }
+    var rgb = material.emissive.rgb + material.ambient.rgb * ambient;
     let count = min(frame.counts.x, MAX_LIGHTS);
     for (var i = 0u; i < count; i = i + 1u) {
+        if ((lights >> i) & 1u) == 0u {
+            continue;
+        }
         let light = frame.lights[i];
         var l = -normalize(light.direction.xyz);
         var d = 0.0;
@@ -217,7 +228,10 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if inst.flags.x != 0u {
         ill = in.color;
     } else {
-        ill = vec4<f32>(illuminate(in.rel_pos, in.normal, front), material.diffuse.a);
+        ill = vec4<f32>(
+            illuminate(in.rel_pos, in.normal, front, inst.flags.z, inst.flags.w),
+            material.diffuse.a,
+        );
     }
     ill = saturate(ill);
     var c = ill;

@@ -195,3 +195,65 @@ fn far_point_light_at_huge_coordinates_matches() {
         "{compared} {lit}"
     );
 }
+
+/// A light lights the subtree of the group it is attached to (render state, seed G1/G2): two quads
+/// under two groups; the sun attached to group A lights only A's quad, the sky attached to the root
+/// lights both. Each quad's centre is checked against the formula with its own set of lights.
+#[test]
+fn a_light_lights_only_the_subtree_of_its_group() {
+    let g = gpu();
+    let cam = CameraDesc {
+        eye: [0.0, 0.0, 10.0],
+        target: [0.0; 3],
+        up: [0.0, 1.0, 0.0],
+        fov_y_deg: 60.0,
+        near: 0.1,
+        far: 100.0,
+    };
+    let material = MaterialDesc {
+        ambient: [0.5; 3],
+        ..matte([0.8, 0.6, 0.4, 1.0])
+    };
+    let mut sg = SceneGraph::new();
+    node(&mut sg, 1, SgNodeDesc::Camera(cam), 0);
+    let group = || SgNodeDesc::Group {
+        transform: ermes::Transform::IDENTITY,
+    };
+    node(&mut sg, 100, group(), 0);
+    node(&mut sg, 200, group(), 0);
+    let sun = LightDesc::Directional {
+        direction: [0.0, 0.0, -1.0],
+        color: [0.7, 0.7, 0.7],
+    };
+    node(&mut sg, 101, SgNodeDesc::Light(sun), 100);
+    node(
+        &mut sg,
+        2,
+        SgNodeDesc::Light(LightDesc::Ambient {
+            color: [0.25, 0.25, 0.25],
+        }),
+        0,
+    );
+    element(&mut sg, 110, 100, [-2.5, 0.0, 0.0], material, quad(2.0));
+    element(&mut sg, 210, 200, [2.5, 0.0, 0.0], material, quad(2.0));
+    let f = render_single_sample(&g, &sg);
+    let at = |x: f64| {
+        let px = (f64::from(W) / 2.0 + x / (10.0 * (30f64).to_radians().tan()) * f64::from(H) / 2.0)
+            as u32;
+        f.pixel(px, H / 2)
+    };
+    // Ambient term 0.5 x 0.25 from the root's sky; diffuse x 0.7 where the sun reaches (N.L = 1).
+    let expect = |lit: f64| [0.8, 0.6, 0.4].map(|d| encode(0.5 * 0.25 + d * lit));
+    let (a, b) = (at(-2.5), at(2.5));
+    let (want_a, want_b) = (expect(0.7), expect(0.0));
+    for k in 0..3 {
+        assert!(
+            a[k].abs_diff(want_a[k]) <= 2,
+            "group A's quad {a:?}, want {want_a:?}"
+        );
+        assert!(
+            b[k].abs_diff(want_b[k]) <= 2,
+            "group B's quad {b:?}, want {want_b:?}"
+        );
+    }
+}

@@ -207,6 +207,7 @@ impl Renderer {
                 &self.pipeline,
                 scene,
                 &self.cache.extracted().drawables,
+                &self.cache.extracted().lights,
             );
             match built {
                 Ok(p) => self.prepared = p,

@@ -13,9 +13,11 @@ use super::RenderError;
 use super::batch::{DrawKey, DrawPlan, opaque_state_order, plan_in_order, transparent_order};
 use super::pipeline::MeshPipeline;
 use super::resources::{MaterialKey, Resources};
-use super::uniforms::{InstanceGpu, instance_gpu};
+use super::uniforms::{InstanceGpu, instance_gpu, light_slots, slot_masks};
 use crate::gpu::Gpu;
-use crate::scene::{BoundingSphere, CullError, Drawable, Frustum, SceneGraph, visible_set};
+use crate::scene::{
+    BoundingSphere, CullError, Drawable, ExtractedLight, Frustum, SceneGraph, visible_set,
+};
 use ermes::NodeId;
 
 /// Per-object data of one extraction, indexed by key.
@@ -43,7 +45,9 @@ impl Prepared {
         pipeline: &MeshPipeline,
         scene: &SceneGraph,
         drawables: &[Drawable],
+        lights: &[ExtractedLight],
     ) -> Result<Prepared, RenderError> {
+        let slots = light_slots(lights);
         res.sweep(scene);
         let mut p = Prepared {
             spheres: drawables.iter().map(|d| (d.mesh, d.bounds)).collect(),
@@ -65,8 +69,13 @@ impl Prepared {
                 distance: 0.0,
             });
             p.drawable.push(i);
-            p.instances
-                .push(instance_gpu(&d.world, t, prims.has_colors, d.fog.as_ref()));
+            p.instances.push(instance_gpu(
+                &d.world,
+                t,
+                prims.has_colors,
+                d.fog.as_ref(),
+                slot_masks(d.light_mask, &slots),
+            ));
             p.translations.push(t);
         }
         res.count_resident();

@@ -37,9 +37,54 @@ pub(crate) struct LightGpu {
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 pub(crate) struct FrameUniforms {
     pub view_proj: [[f32; 4]; 4],
-    pub ambient: [f32; 4],
+    /// rgb of each ambient light slot.
+    pub ambients: [[f32; 4]; MAX_LIGHTS],
+    /// x: non-ambient lights in use; y: ambient lights in use.
     pub counts: [u32; 4],
     pub lights: [LightGpu; MAX_LIGHTS],
+}
+
+/// Where a frame's light goes in the uniforms: an ambient slot or a light slot (each at most
+/// [`MAX_LIGHTS`]; lights beyond are ignored).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum LightSlot {
+    Ambient(usize),
+    Light(usize),
+}
+
+/// The slot of each of the frame's lights, in order.
+pub(crate) fn light_slots(lights: &[ExtractedLight]) -> Vec<Option<LightSlot>> {
+    let (mut a, mut n) = (0, 0);
+    lights
+        .iter()
+        .map(|l| match l.light {
+            LightDesc::Ambient { .. } if a < MAX_LIGHTS => {
+                a += 1;
+                Some(LightSlot::Ambient(a - 1))
+            }
+            LightDesc::Ambient { .. } => None,
+            _ if n < MAX_LIGHTS => {
+                n += 1;
+                Some(LightSlot::Light(n - 1))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// The shader's masks of a drawable's lights (its extraction `light_mask` mapped to slots):
+/// `(light slots, ambient slots)`.
+pub(crate) fn slot_masks(light_mask: u64, slots: &[Option<LightSlot>]) -> (u32, u32) {
+    let (mut lights, mut ambients) = (0u32, 0u32);
+    for (i, s) in slots.iter().enumerate() {
+        let on = i >= 64 || (light_mask >> i) & 1 == 1;
+        match (on, s) {
+            (true, Some(LightSlot::Light(k))) => lights |= 1 << k,
+            (true, Some(LightSlot::Ambient(k))) => ambients |= 1 << k,
+            _ => {}
+        }
+    }
+    (lights, ambients)
 }
 
 #[repr(C)]
@@ -60,7 +105,8 @@ pub(crate) struct MaterialUniforms {
 pub(crate) struct InstanceGpu {
     pub model: [[f32; 4]; 4],
     pub normal: [[f32; 4]; 4],
-    /// x: vertex colours (lighting off); y: fog mode (0 none, 1 linear, 2 exp, 3 exp2).
+    /// x: vertex colours (lighting off); y: fog mode (0 none, 1 linear, 2 exp, 3 exp2); z: the light
+    /// slots that light it (bit mask); w: the ambient slots.
     pub flags: [u32; 4],
     /// x: start (linear) or density (exp, exp2); y: end (linear).
     pub fog: [f32; 4],
@@ -127,18 +173,21 @@ pub(crate) fn frame_uniforms(
     let proj = perspective_reversed_z(cam.fov_y_deg.to_radians(), aspect, cam.near, cam.far);
     let mut u = FrameUniforms::zeroed();
     u.view_proj = (proj * view).to_cols_array_2d();
-    let mut ambient = [0.0f32; 3];
-    let mut n = 0;
-    for l in lights {
-        if let LightDesc::Ambient { color } = l.light {
-            (0..3).for_each(|i| ambient[i] += color[i]);
-        } else if n < MAX_LIGHTS {
-            u.lights[n] = light_gpu(&l.light, cam.eye);
-            n += 1;
+    let (mut n, mut a) = (0u32, 0u32);
+    for (l, slot) in lights.iter().zip(light_slots(lights)) {
+        match (slot, l.light) {
+            (Some(LightSlot::Ambient(k)), LightDesc::Ambient { color }) => {
+                u.ambients[k] = [color[0], color[1], color[2], 0.0];
+                a += 1;
+            }
+            (Some(LightSlot::Light(k)), light) => {
+                u.lights[k] = light_gpu(&light, cam.eye);
+                n += 1;
+            }
+            _ => {}
         }
     }
-    u.ambient = [ambient[0], ambient[1], ambient[2], 0.0];
-    u.counts = [n as u32, 0, 0, 0];
+    u.counts = [n, a, 0, 0];
     u
 }
 
@@ -203,6 +252,7 @@ pub(crate) fn instance_gpu(
     eye: DVec3,
     vertex_colors: bool,
     fog: Option<&FogDesc>,
+    (light_slots, ambient_slots): (u32, u32),
 ) -> InstanceGpu {
     let rel = DMat4::from_translation(-eye) * *world;
     let linear = DMat3::from_mat4(*world);
@@ -215,7 +265,12 @@ pub(crate) fn instance_gpu(
     InstanceGpu {
         model: rel.as_mat4().to_cols_array_2d(),
         normal: normal.as_mat4().to_cols_array_2d(),
-        flags: [u32::from(vertex_colors), fog_mode, 0, 0],
+        flags: [
+            u32::from(vertex_colors),
+            fog_mode,
+            light_slots,
+            ambient_slots,
+        ],
         fog,
         fog_color,
     }

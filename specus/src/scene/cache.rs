@@ -3,7 +3,7 @@
 //! the lights, which move every frame, are re-read from their nodes each frame (their world transforms
 //! recomposed in f64 through their parents).
 
-use ermes::SgNodeDesc;
+use ermes::{NodeId, SgNodeDesc};
 
 use super::extract::{Extracted, ExtractedLight, world_camera, world_light};
 use super::graph::SceneGraph;
@@ -55,6 +55,7 @@ impl ExtractCache {
                 Some(SgNodeDesc::Light(l)) => ex.lights.push(ExtractedLight {
                     node: id,
                     light: world_light(l, &world),
+                    scope: node.parent().unwrap_or(NodeId::ROOT),
                 }),
                 _ => {}
             }

@@ -5,8 +5,9 @@
 //! renderer makes them camera-relative before casting to f32.
 //!
 //! Render state propagates down the tree: a fog node attached to a group applies to every mesh of that
-//! group's subtree, the nearest enclosing fog winning. Lights are global to the frame (every light
-//! reachable from the root lights every mesh), with positions and directions in world space.
+//! group's subtree, the nearest enclosing fog winning. A light lights the subtree of the group it is
+//! attached to (one attached to the root lights everything): each drawable carries the mask of the
+//! frame's lights in its scope. Positions and directions are in world space.
 
 use ermes::{
     CameraDesc, FogDesc, LightDesc, MaterialDesc, NodeId, SgNodeDesc, SgNodeKind, Transform,
@@ -40,6 +41,9 @@ pub struct Drawable {
     pub bounds: Option<BoundingSphere>,
     /// The fog of the nearest enclosing group that has one.
     pub fog: Option<FogDesc>,
+    /// Bit `i` set: `Extracted::lights[i]` lights this drawable (lights beyond the 64th light
+    /// everything).
+    pub light_mask: u64,
 }
 
 /// The active camera, in world space (its parents' transforms applied).
@@ -60,6 +64,8 @@ pub struct ExtractedCamera {
 pub struct ExtractedLight {
     pub node: NodeId,
     pub light: LightDesc,
+    /// The group whose subtree it lights (the node it is attached to).
+    pub scope: NodeId,
 }
 
 /// Everything a frame needs from the scene.
@@ -142,7 +148,12 @@ impl SceneGraph {
                 Some(SgNodeDesc::Light(l)) => {
                     out.view_nodes.push(id);
                     let light = world_light(l, &world);
-                    out.lights.push(ExtractedLight { node: id, light });
+                    let scope = node.parent.unwrap_or(NodeId::ROOT);
+                    out.lights.push(ExtractedLight {
+                        node: id,
+                        light,
+                        scope,
+                    });
                 }
                 _ => {}
             }
@@ -160,7 +171,27 @@ impl SceneGraph {
                 stack.extend(node.children.iter().rev().map(|&c| (c, world, fog)));
             }
         }
+        self.scope_lights(&mut out);
         out
+    }
+
+    /// Sets each drawable's light mask: the lights attached to one of its mesh's ancestors.
+    fn scope_lights(&self, out: &mut Extracted) {
+        let mut ancestors = Vec::new();
+        for d in &mut out.drawables {
+            ancestors.clear();
+            let mut cur = self.nodes.get(&d.mesh).and_then(|n| n.parent);
+            while let Some(p) = cur {
+                ancestors.push(p);
+                cur = self.nodes.get(&p).and_then(|n| n.parent);
+            }
+            d.light_mask = 0;
+            for (i, l) in out.lights.iter().enumerate() {
+                if i >= 64 || ancestors.contains(&l.scope) {
+                    d.light_mask |= 1u64.checked_shl(i as u32).unwrap_or(0);
+                }
+            }
+        }
     }
 
     fn extract_mesh(&self, mesh: NodeId, world: DMat4, fog: Option<FogDesc>, out: &mut Extracted) {
@@ -212,6 +243,7 @@ impl SceneGraph {
             texture_keys,
             bounds,
             fog,
+            light_mask: u64::MAX,
         });
     }
 
