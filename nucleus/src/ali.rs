@@ -119,6 +119,8 @@ pub struct HostState {
     pub ultranaut: Option<(usize, [f64; 3])>,
     /// Orbits declared since the Nucleus last read them (`ALI_CellulaOrbit`), by instance index.
     pub orbits: Vec<(usize, crate::cellula::Motion)>,
+    /// The tunnel input being delivered (`_network_`, `_file_`), read by `ALI_TunnelByte`.
+    pub tunnel: Option<ermes::TunnelInput>,
     /// Procedural-texture canvases (`ALI_Canvas*`).
     pub canvases: crate::canvas::Canvases,
 }
@@ -136,6 +138,7 @@ impl HostState {
             radius: BTreeMap::new(),
             ultranaut: None,
             orbits: Vec::new(),
+            tunnel: None,
             canvases: crate::canvas::Canvases::default(),
         }
     }
@@ -503,6 +506,7 @@ impl AliCall<'_> {
             AliFn::CellulaLevel => return self.cellula_level(a),
             AliFn::SgVertexColor => self.vertex_color(a)?,
             AliFn::CellulaOrbit => self.cellula_orbit(a)?,
+            AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),
             AliFn::CanvasCreate
             | AliFn::CanvasDelete
             | AliFn::CanvasFill

@@ -15,6 +15,40 @@ use crate::scene_out;
 const DATA_COLORS: u32 = 1;
 
 impl AliCall<'_> {
+    /// `ALI_TunnelByte(index)` and `ALI_TunnelPathByte(index)`.
+    pub(crate) fn tunnel_byte(
+        &mut self,
+        function: crate::ali::AliFn,
+        a: &[Value],
+    ) -> Result<Value, String> {
+        use ermes::TunnelInput;
+        let index = u(a, 0) as usize;
+        let (bytes, what): (&[u8], &str) = match (&self.state.tunnel, function) {
+            (Some(TunnelInput::Network { bytes, .. }), crate::ali::AliFn::TunnelByte)
+            | (Some(TunnelInput::File { bytes, .. }), crate::ali::AliFn::TunnelByte) => {
+                (bytes, "data")
+            }
+            (Some(TunnelInput::File { path, .. }), crate::ali::AliFn::TunnelPathByte) => {
+                (path.as_bytes(), "path")
+            }
+            _ => {
+                return Err(
+                    "no tunnel data to read: call it from _network_ or _file_ (the path only from _file_)"
+                        .into(),
+                );
+            }
+        };
+        bytes
+            .get(index)
+            .map(|&b| Value::U32(u32::from(b)))
+            .ok_or_else(|| {
+                format!(
+                    "{what} byte {index} is past the end ({} bytes)",
+                    bytes.len()
+                )
+            })
+    }
+
     /// `ALI_SgVertexColor(node, index, r, g, b, a)`.
     pub(crate) fn vertex_color(&mut self, a: &[Value]) -> Result<(), String> {
         let c: Vec<f64> = (2..6).map(|i| f(a, i)).collect();

@@ -343,13 +343,17 @@ impl Nucleus {
             orbit: None,
             has_tick: program.has_function("_tick_"),
             has_detail: program.has_function("_detail_"),
-            has_input: program.has_function("_key_") || program.has_function("_pointer_"),
+            has_input: ["_key_", "_pointer_", "_network_", "_file_"]
+                .iter()
+                .any(|f| program.has_function(f)),
         });
         let index = self.instances.len() - 1;
         if program.has_function("_tick_")
             || program.has_function("_key_")
             || program.has_function("_pointer_")
             || program.has_function("_pick_")
+            || program.has_function("_network_")
+            || program.has_function("_file_")
         {
             // Subscribed to the time base: ticks reach it through its Ermes queue.
             self.bus
@@ -490,9 +494,15 @@ impl Nucleus {
 
     /// Delivers tunnel input to every tabula that handles it, in creation order, through its Ermes
     /// queue: keys to `_key_(u32 code, u32 pressed)`, the pointer to `_pointer_(f64 x, f64 y,
-    /// u32 buttons)`. Tabulae without the handler never run. Network and file input have no
-    /// Carmina handler yet and are refused.
+    /// u32 buttons)`, network data to `_network_(u32 channel, u32 length)`, a file to
+    /// `_file_(u32 length, u32 path_length)`; during those two the data (and the path) are read a
+    /// byte at a time with `ALI_TunnelByte` (and `ALI_TunnelPathByte`), bounds-checked, so no guest
+    /// memory is written by the host. Tabulae without the handler never run.
     pub fn input(&mut self, input: TunnelInput) -> Result<(), NucleusError> {
+        let len = |n: usize| {
+            u32::try_from(n)
+                .map_err(|_| NucleusError::UnsupportedInput("tunnel input larger than 4 GiB"))
+        };
         let (function, args) = match &input {
             TunnelInput::Key { code, pressed } => (
                 "_key_",
@@ -506,12 +516,28 @@ impl Nucleus {
                     Value::U32(*buttons),
                 ],
             ),
-            TunnelInput::Network { .. } | TunnelInput::File { .. } => {
-                return Err(NucleusError::UnsupportedInput(
-                    "network and file input have no Carmina handler yet",
-                ));
-            }
+            TunnelInput::Network { channel, bytes } => (
+                "_network_",
+                vec![Value::U32(*channel), Value::U32(len(bytes.len())?)],
+            ),
+            TunnelInput::File { path, bytes } => (
+                "_file_",
+                vec![Value::U32(len(bytes.len())?), Value::U32(len(path.len())?)],
+            ),
         };
+        self.state.tunnel = Some(input.clone());
+        let delivered = self.deliver_input(&input, function, &args);
+        self.state.tunnel = None;
+        delivered?;
+        self.settle()
+    }
+
+    fn deliver_input(
+        &mut self,
+        input: &TunnelInput,
+        function: &str,
+        args: &[Value],
+    ) -> Result<(), NucleusError> {
         for index in 0..self.instances.len() {
             if !self.instances[index].has_input {
                 continue;
@@ -526,11 +552,11 @@ impl Nucleus {
                 if matches!(env.body, Message::Input(_))
                     && self.instances[index].vm.program().has_function(function)
                 {
-                    self.run(index, function, &args)?;
+                    self.run(index, function, args)?;
                 }
             }
         }
-        self.settle()
+        Ok(())
     }
 
     /// The tabula that owns scene-graph node `node` (`None` for the Nucleus' own nodes, such as

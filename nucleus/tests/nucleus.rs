@@ -509,11 +509,83 @@ void _key_(u32 code, u32 pressed) {
     })
     .expect("tick");
     assert_eq!(n.instructions_executed(), before);
-    let err = n
-        .input(ermes::TunnelInput::File {
-            path: "x".into(),
-            bytes: vec![],
+    // File input reaches nobody here (no tabula defines `_file_`): nothing runs.
+    n.input(ermes::TunnelInput::File {
+        path: "x".into(),
+        bytes: vec![1, 2],
+    })
+    .expect("file input");
+    assert_eq!(n.instructions_executed(), before);
+}
+
+#[test]
+fn network_and_file_tunnels_deliver_their_bytes() {
+    let root = r#"
+#include "ali.h"
+u32 sum = 0;
+u32 got = 0;
+u32 cam;
+void _new_() {
+    cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, 0, 0, 1, 0, 0, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+}
+/* Network: the sum of the bytes, shown as the camera's x; channel 9 reads one byte too many. */
+void _network_(u32 channel, u32 length) {
+    u32 i;
+    u32 n = channel == 9 ? length + 1 : length;
+    sum = 0;
+    for (i = 0; i < n; i++) sum += ALI_TunnelByte(i);
+    ALI_SgCamera(cam, sum, 0, 0, sum + 1, 0, 0, 60.0);
+    ALI_SgInitialize(cam);
+}
+/* File: the camera's y is the data length, z the path's first byte. */
+void _file_(u32 length, u32 path_length) {
+    ALI_SgCamera(cam, 0, length, ALI_TunnelPathByte(0), 1, length, ALI_TunnelPathByte(0), 60.0);
+    ALI_SgInitialize(cam);
+}
+void _tick_(f64 t) { ALI_TunnelByte(0); }
+"#;
+    let mut n = start(channel("tunnels", &[("Root.c", root)])).expect("start");
+    sg(&mut n);
+    let eye = |n: &mut Nucleus| {
+        sg(n).iter().find_map(|m| match m.set_desc() {
+            Some(SgNodeDesc::Camera(c)) => Some(c.eye),
+            _ => None,
         })
-        .expect_err("file input");
-    assert!(err.to_string().contains("no Carmina handler"), "{err}");
+    };
+    n.input(ermes::TunnelInput::Network {
+        channel: 1,
+        bytes: vec![10, 20, 30],
+    })
+    .expect("network");
+    assert_eq!(eye(&mut n), Some([60.0, 0.0, 0.0]));
+    n.input(ermes::TunnelInput::File {
+        path: "A.txt".into(),
+        bytes: vec![0; 5],
+    })
+    .expect("file");
+    assert_eq!(eye(&mut n), Some([0.0, 5.0, 65.0]));
+    let err = n
+        .input(ermes::TunnelInput::Network {
+            channel: 9,
+            bytes: vec![1, 2],
+        })
+        .expect_err("past the end")
+        .to_string();
+    assert!(
+        err.contains("ALI_TunnelByte") && err.contains("past the end"),
+        "{err}"
+    );
+    // Outside a tunnel handler there is nothing to read.
+    let mut n = start(channel("tunnels2", &[("Root.c", root)])).expect("start");
+    let err = n
+        .tick(Tick {
+            frame: 0,
+            time_s: 0.0,
+        })
+        .expect_err("tick read")
+        .to_string();
+    assert!(err.contains("no tunnel data"), "{err}");
 }
