@@ -24,6 +24,10 @@ struct FrameUniforms {
     // x: number of directional, point and spot lights in use; y: of ambient lights.
     counts: vec4<u32>,
     lights: array<Light, MAX_LIGHTS>,
+    // Camera-relative world -> the projector's clip space (reversed Z).
+    projector: mat4x4<f32>,
+    // x: the projector's apply mode; y: 1 when a projector with a texture is active.
+    projector_mode: vec4<u32>,
 };
 
 struct Material {
@@ -57,6 +61,8 @@ struct Instance {
 };
 
 @group(0) @binding(0) var<uniform> frame: FrameUniforms;
+@group(0) @binding(1) var projector_tex: texture_2d<f32>;
+@group(0) @binding(2) var projector_sampler: sampler;
 @group(1) @binding(0) var<uniform> material: Material;
 @group(1) @binding(2) var tex_sampler: sampler;
 // Texture layers 0..8 (seed G6); absent layers are bound to a white texture and not used.
@@ -244,8 +250,21 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if material.flags.z != 0u && c.a < material.emissive.w {
         discard;
     }
+    // The projected texture (a slide projector): where the point is inside the projector's frustum,
+    // C = apply(mode, T, C). Sampled at level 0 so that it may sit in non-uniform control flow.
+    if ((inst.flags.y >> 8u) & 1u) != 0u && frame.projector_mode.y != 0u {
+        let p = frame.projector * vec4<f32>(in.rel_pos, 1.0);
+        if p.w > 0.0 {
+            let ndc = p.xyz / p.w;
+            if abs(ndc.x) <= 1.0 && abs(ndc.y) <= 1.0 && ndc.z >= 0.0 && ndc.z <= 1.0 {
+                let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
+                let tp = textureSampleLevel(projector_tex, projector_sampler, uv, 0.0);
+                c = apply_texture(frame.projector_mode.x, tp, c);
+            }
+        }
+    }
     // Fog on the camera distance (the eye is the origin of rel_pos), in linear light.
-    let f = fog_factor(inst.flags.y, inst.fog, length(in.rel_pos));
+    let f = fog_factor(inst.flags.y & 0xffu, inst.fog, length(in.rel_pos));
     let rgb = mix(inst.fog_color.rgb, c.rgb, f);
     // The target is Rgba8UnormSrgb: the hardware encodes linear -> sRGB on store, and blends in
     // linear. Opaque and masked surfaces write alpha 1 (texture and material alpha act only through

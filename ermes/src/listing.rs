@@ -84,6 +84,17 @@ fn desc(d: &SgNodeDesc) -> String {
             FogMode::Exp { density } => format!("Fog exp {density} colour {}", v3(&f.color)),
             FogMode::Exp2 { density } => format!("Fog exp2 {density} colour {}", v3(&f.color)),
         },
+        SgNodeDesc::Projector(p) => format!(
+            "Projector eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {} mode {:?}",
+            p.view.eye[0],
+            p.view.eye[1],
+            p.view.eye[2],
+            p.view.target[0],
+            p.view.target[1],
+            p.view.target[2],
+            p.view.fov_y_deg,
+            p.apply_mode
+        ),
         SgNodeDesc::Camera(c) => format!(
             "Camera eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {}",
             c.eye[0], c.eye[1], c.eye[2], c.target[0], c.target[1], c.target[2], c.fov_y_deg

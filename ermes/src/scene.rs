@@ -39,6 +39,9 @@ pub enum SgNodeKind {
     Camera,
     /// Fog render state, attached to a group (applies to its subtree).
     Fog,
+    /// A texture projector (a slide projector), attached to a group: projects its texture onto the
+    /// group's subtree.
+    Projector,
 }
 
 /// A rigid transform with scale. Translation is in f64 metres so that large worlds keep their precision
@@ -311,6 +314,27 @@ impl Default for CameraDesc {
     }
 }
 
+/// A projected texture (seed test Spatium: "projected textures, projected on solids"): the texture
+/// attached to the projector node is cast from `view.eye` towards `view.target` through a square
+/// frustum of `view.fov_y_deg`, onto the surfaces of the subtree of the group the projector is
+/// attached to, between `view.near` and `view.far` along the projector's axis; where it lands, the
+/// surface colour `C` becomes `apply(apply_mode, T, C)` with the seed's apply-mode equations (G5).
+/// Positions are in the projector node's frame, composed in f64.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ProjectorDesc {
+    pub view: CameraDesc,
+    pub apply_mode: ApplyMode,
+}
+
+impl Default for ProjectorDesc {
+    fn default() -> Self {
+        ProjectorDesc {
+            view: CameraDesc::default(),
+            apply_mode: ApplyMode::Modulate,
+        }
+    }
+}
+
 /// The description a `SetSgNode` gives; its variant must match the node's kind.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum SgNodeDesc {
@@ -322,6 +346,7 @@ pub enum SgNodeDesc {
     Light(LightDesc),
     Camera(CameraDesc),
     Fog(FogDesc),
+    Projector(ProjectorDesc),
 }
 
 impl SgNodeDesc {
@@ -335,6 +360,7 @@ impl SgNodeDesc {
             SgNodeDesc::Light(_) => SgNodeKind::Light,
             SgNodeDesc::Camera(_) => SgNodeKind::Camera,
             SgNodeDesc::Fog(_) => SgNodeKind::Fog,
+            SgNodeDesc::Projector(_) => SgNodeKind::Projector,
         }
     }
 }

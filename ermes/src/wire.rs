@@ -12,7 +12,8 @@
 //! Version 2 added the alpha mode to material descriptions (`MaterialDesc::alpha`). Version 3 added
 //! point and spot lights (`LightDesc::Point`, `LightDesc::Spot`), fog nodes (`SgNodeKind::Fog`,
 //! `SgNodeDesc::Fog`) and the multitexture combination of materials (`MaterialDesc::combine`).
-//! Version 4 added the generation budget to the session's start mark. An older log is refused with a
+//! Version 4 added the generation budget to the session's start mark, and texture projectors
+//! (`SgNodeKind::Projector`, `SgNodeDesc::Projector`). An older log is refused with a
 //! version error rather than misread.
 
 use std::io::{Read, Write};

@@ -311,9 +311,10 @@ impl AliCall<'_> {
                     5 => SgNodeKind::Light,
                     6 => SgNodeKind::Camera,
                     7 => SgNodeKind::Fog,
+                    8 => SgNodeKind::Projector,
                     k => {
                         return Err(format!(
-                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_FOG"
+                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_PROJECTOR"
                         ));
                     }
                 };
@@ -506,6 +507,7 @@ impl AliCall<'_> {
             AliFn::CellulaLevel => return self.cellula_level(a),
             AliFn::SgVertexColor => self.vertex_color(a)?,
             AliFn::CellulaOrbit => self.cellula_orbit(a)?,
+            AliFn::SgProjector => self.projector(a)?,
             AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),
             AliFn::CanvasCreate
             | AliFn::CanvasDelete

@@ -3,7 +3,7 @@
 //! [`crate::ali::ALI_FUNCTIONS`] with the others; the equations are those of [`ermes::FogMode`] and
 //! [`ermes::TextureCombine`].
 
-use ermes::{FogDesc, FogMode, SgNodeDesc, TextureCombine};
+use ermes::{ApplyMode, CameraDesc, FogDesc, FogMode, ProjectorDesc, SgNodeDesc, TextureCombine};
 use psaltria::Value;
 
 use crate::ali::{AliCall, f, finite, u};
@@ -37,6 +37,58 @@ impl AliCall<'_> {
             }
             other => Err(format!(
                 "expected a fog node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
+    /// `ALI_SgProjector(node, ex, ey, ez, tx, ty, tz, fov_deg, far, mode)`.
+    pub(crate) fn projector(&mut self, a: &[Value]) -> Result<(), String> {
+        let v: Vec<f64> = (1..9).map(|i| f(a, i)).collect();
+        finite(&v, "the projector")?;
+        let (fov, far) = (v[6] as f32, v[7] as f32);
+        if !(1.0..=179.0).contains(&fov) {
+            return Err(format!(
+                "projector field of view {fov} is not within 1..179 degrees"
+            ));
+        }
+        let reaches = far > 0.1;
+        if !reaches {
+            return Err(format!("projector range {far} must be more than 0.1 m"));
+        }
+        let mode = ApplyMode::from_index(i64::from(u(a, 9)))
+            .ok_or_else(|| format!("apply mode {} is not one of UM_TEXT_F_AM_*", u(a, 9)))?;
+        // In the frame of the group the projector is attached to (the caller's cellula group when
+        // attached to UM_SG_CELLULA): Specus composes the group's transform.
+        let eye = [v[0], v[1], v[2]];
+        let target = [v[3], v[4], v[5]];
+        if eye == target {
+            return Err("the projector's eye and target coincide".into());
+        }
+        let d = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
+        // Up: +Z, or +Y when projecting straight up or down.
+        let up = if d[0].hypot(d[1]) <= 1e-9 * d[2].abs() {
+            [0.0, 1.0, 0.0]
+        } else {
+            [0.0, 0.0, 1.0]
+        };
+        match self.desc(u(a, 0))? {
+            SgNodeDesc::Projector(p) => {
+                *p = ProjectorDesc {
+                    view: CameraDesc {
+                        eye,
+                        target,
+                        up,
+                        fov_y_deg: fov,
+                        near: 0.1,
+                        far,
+                    },
+                    apply_mode: mode,
+                };
+                Ok(())
+            }
+            other => Err(format!(
+                "expected a projector node, found a {:?} node",
                 other.kind()
             )),
         }

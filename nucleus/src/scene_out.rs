@@ -47,6 +47,7 @@ fn empty_desc(kind: SgNodeKind) -> SgNodeDesc {
         SgNodeKind::Light => SgNodeDesc::Light(LightDesc::Ambient { color: [0.0; 3] }),
         SgNodeKind::Camera => SgNodeDesc::Camera(CameraDesc::default()),
         SgNodeKind::Fog => SgNodeDesc::Fog(FogDesc::default()),
+        SgNodeKind::Projector => SgNodeDesc::Projector(ermes::ProjectorDesc::default()),
     }
 }
 

@@ -10,7 +10,8 @@
  * boxes of semi-transparent material before a red wall, which must show through (Figures 4.8, 4.9).
  * Behind the blocks, the multitexture row: the reference image with the cut-out over it in the four
  * ways two textures combine (Modulate, Hard Add, Soft Add, Decal), then three layers (image x grid x
- * spot, all modulating), lit.
+ * spot, all modulating), lit. Nearest the camera, a row of plain boxes under a projector that casts
+ * the reference image onto them (projected textures).
  * The camera tours slowly around the gallery.
  */
 #include <math.h>
@@ -103,6 +104,9 @@ void _new_()
             ALI_SetTabulaParamInt(GALLERY_TEXTURE_3, UM_TAB_gallery_TexSpot);
         box(-6.0 + j * 3.0, 16.5, 0, 2.2, 2.2, 2.2, UM_TAB_gallery_TexRefImage, UM_TEXT_F_AM_MODULATE);
     }
+
+    /* Projected textures: a projector over a row of plain boxes (ProjectedRow). */
+    ALI_InstanceTranslatedCellula(UM_TAB_gallery_ProjectedRow, true, -5.0, -4.5, 0);
 
     /* Cut-outs: the alpha texture replaced, masked (two boxes) and blended (two boxes). */
     for (j = 0; j < 4; j++)

@@ -43,6 +43,34 @@ use resources::Resources;
 use targets::Targets;
 use uniforms::{FrameUniforms, frame_uniforms};
 
+/// The frame bind group: the uniforms and the projector's texture.
+fn frame_bind_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    buffer: &wgpu::Buffer,
+    view: &wgpu::TextureView,
+    sampler: &wgpu::Sampler,
+) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("specus frame"),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(view),
+            },
+            wgpu::BindGroupEntry {
+                binding: 2,
+                resource: wgpu::BindingResource::Sampler(sampler),
+            },
+        ],
+    })
+}
+
 /// The off-screen renderer. Holds GPU mirrors of scene nodes between frames.
 #[derive(Debug)]
 pub struct Renderer {
@@ -52,6 +80,8 @@ pub struct Renderer {
     targets: Targets,
     frame_buffer: wgpu::Buffer,
     frame_bind_group: wgpu::BindGroup,
+    /// The projector texture the frame bind group holds (`None`: the white stand-in).
+    frame_texture: Option<crate::scene::ContentKey>,
     instances: InstanceBuffer,
     resources: Resources,
     /// The extraction reused while the scene's revision is unchanged.
@@ -87,16 +117,12 @@ impl Renderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let frame_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("specus frame"),
-            layout: &pipeline.frame_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: frame_buffer.as_entire_binding(),
-            }],
-        });
         let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64);
-        let resources = Resources::new(device, &gpu.queue);
+        let mut resources = Resources::new(device, &gpu.queue);
+        let scene = SceneGraph::new();
+        let (view, sampler) = resources.projector_texture(device, &gpu.queue, &scene, None)?;
+        let frame_bind_group =
+            frame_bind_group(device, &pipeline.frame_layout, &frame_buffer, view, sampler);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(e.to_string()));
         }
@@ -110,6 +136,7 @@ impl Renderer {
             targets,
             frame_buffer,
             frame_bind_group,
+            frame_texture: None,
             instances,
             resources,
             cache: ExtractCache::default(),
@@ -208,6 +235,7 @@ impl Renderer {
                 scene,
                 &self.cache.extracted().drawables,
                 &self.cache.extracted().lights,
+                self.cache.extracted().projector.map(|p| p.node),
             );
             match built {
                 Ok(p) => self.prepared = p,
@@ -224,7 +252,24 @@ impl Renderer {
         let frustum = Frustum::new(&cam, f64::from(aspect));
         let (mask, visible) = self.prepared.cull(&frustum)?;
         let (plan, instances) = self.prepared.frame(&mask, cam.eye);
-        let fu = frame_uniforms(&cam, &ex.lights, aspect);
+        let fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
+        let projector_texture = ex.projector.and_then(|p| p.texture);
+        if projector_texture.map(|t| t.1) != self.frame_texture {
+            let (view, sampler) = self.resources.projector_texture(
+                &gpu.device,
+                &gpu.queue,
+                scene,
+                projector_texture,
+            )?;
+            self.frame_bind_group = frame_bind_group(
+                &gpu.device,
+                &self.pipeline.frame_layout,
+                &self.frame_buffer,
+                view,
+                sampler,
+            );
+            self.frame_texture = projector_texture.map(|t| t.1);
+        }
         gpu.queue
             .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
         if instances.len() > self.instances.capacity {

@@ -48,7 +48,26 @@ impl MeshPipeline {
         });
         let frame_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("specus frame"),
-            entries: &[uniform_entry(0, size_of::<FrameUniforms>())],
+            entries: &[
+                uniform_entry(0, size_of::<FrameUniforms>()),
+                // The projector's texture and its sampler.
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+            ],
         });
         let mut material_entries = vec![
             uniform_entry(0, size_of::<MaterialUniforms>()),

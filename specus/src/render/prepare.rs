@@ -46,6 +46,7 @@ impl Prepared {
         scene: &SceneGraph,
         drawables: &[Drawable],
         lights: &[ExtractedLight],
+        projector: Option<NodeId>,
     ) -> Result<Prepared, RenderError> {
         let slots = light_slots(lights);
         res.sweep(scene);
@@ -75,6 +76,7 @@ impl Prepared {
                 prims.has_colors,
                 d.fog.as_ref(),
                 slot_masks(d.light_mask, &slots),
+                d.projector.is_some() && d.projector == projector,
             ));
             p.translations.push(t);
         }

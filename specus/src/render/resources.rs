@@ -85,6 +85,8 @@ pub(crate) struct Resources {
     materials: HashMap<MaterialKey, GpuMaterial>,
     white: wgpu::TextureView,
     sampler: wgpu::Sampler,
+    /// Clamped to the edge: a projector's image does not repeat at its frustum's border.
+    projector_sampler: wgpu::Sampler,
     /// The scene generation of the last sweep: no change, nothing to free.
     swept_at: Option<u64>,
     pub stats: RenderStats,
@@ -111,7 +113,14 @@ impl Resources {
             anisotropy_clamp: 1,
             ..Default::default()
         });
+        let projector_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("specus projector clamp bilinear"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
         Resources {
+            projector_sampler,
             primitives: HashMap::new(),
             textures: HashMap::new(),
             materials: HashMap::new(),
@@ -120,6 +129,24 @@ impl Resources {
             swept_at: None,
             stats: RenderStats::default(),
         }
+    }
+
+    /// Makes the projector's texture resident; returns its view (the white texture when there is
+    /// none) and the sampler.
+    pub fn projector_texture(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        scene: &SceneGraph,
+        texture: Option<(ermes::NodeId, ContentKey)>,
+    ) -> Result<(&wgpu::TextureView, &wgpu::Sampler), RenderError> {
+        if let Some((id, key)) = texture {
+            self.prepare_texture(device, queue, scene, id, key)?;
+        }
+        let view = texture
+            .and_then(|(_, k)| self.textures.get(&k))
+            .unwrap_or(&self.white);
+        Ok((view, &self.projector_sampler))
     }
 
     pub fn primitives(&self, key: &ContentKey) -> Option<&GpuPrimitives> {

@@ -8,7 +8,7 @@ use bytemuck::{Pod, Zeroable};
 use ermes::{AlphaMode, ApplyMode, FogDesc, FogMode, LightDesc, MaterialDesc};
 use glam::{DMat3, DMat4, DVec3, DVec4, Mat4, Vec4};
 
-use crate::scene::{ExtractedCamera, ExtractedLight};
+use crate::scene::{ExtractedCamera, ExtractedLight, ExtractedProjector};
 
 /// Directional, point and spot lights beyond this many (in traversal order) are ignored; ambient
 /// lights are summed, unlimited.
@@ -42,6 +42,10 @@ pub(crate) struct FrameUniforms {
     /// x: non-ambient lights in use; y: ambient lights in use.
     pub counts: [u32; 4],
     pub lights: [LightGpu; MAX_LIGHTS],
+    /// Camera-relative world -> the projector's clip space (reversed Z, square frustum).
+    pub projector: [[f32; 4]; 4],
+    /// x: the projector's apply mode; y: 1 when there is a projector with a texture.
+    pub projector_mode: [u32; 4],
 }
 
 /// Where a frame's light goes in the uniforms: an ambient slot or a light slot (each at most
@@ -105,7 +109,8 @@ pub(crate) struct MaterialUniforms {
 pub(crate) struct InstanceGpu {
     pub model: [[f32; 4]; 4],
     pub normal: [[f32; 4]; 4],
-    /// x: vertex colours (lighting off); y: fog mode (0 none, 1 linear, 2 exp, 3 exp2); z: the light
+    /// x: vertex colours (lighting off); y: fog mode (0 none, 1 linear, 2 exp, 3 exp2) in bits 0..8,
+    /// bit 8 set when the frame's projector projects onto it; z: the light
     /// slots that light it (bit mask); w: the ambient slots.
     pub flags: [u32; 4],
     /// x: start (linear) or density (exp, exp2); y: end (linear).
@@ -162,10 +167,11 @@ pub(crate) fn view_from_origin(dir: DVec3, up: DVec3) -> DMat4 {
     )
 }
 
-/// The frame uniforms: camera-relative view-projection and the lights.
+/// The frame uniforms: camera-relative view-projection, the lights and the projector.
 pub(crate) fn frame_uniforms(
     cam: &ExtractedCamera,
     lights: &[ExtractedLight],
+    projector: Option<&ExtractedProjector>,
     aspect: f32,
 ) -> FrameUniforms {
     // The view looks from the origin (the eye) along the f64 direction, cast only once relative.
@@ -188,6 +194,16 @@ pub(crate) fn frame_uniforms(
         }
     }
     u.counts = [n, a, 0, 0];
+    if let Some(p) = projector.filter(|p| p.texture.is_some()) {
+        // From the camera-relative position to the projector's: add (camera eye - projector eye),
+        // computed in f64 and cast once.
+        let v = &p.view;
+        let shift = DMat4::from_translation(cam.eye - v.eye);
+        let view = view_from_origin(v.target - v.eye, v.up) * shift;
+        let proj = perspective_reversed_z(v.fov_y_deg.to_radians(), 1.0, v.near, v.far);
+        u.projector = (proj * view.as_mat4()).to_cols_array_2d();
+        u.projector_mode = [p.apply_mode.index(), 1, 0, 0];
+    }
     u
 }
 
@@ -253,6 +269,7 @@ pub(crate) fn instance_gpu(
     vertex_colors: bool,
     fog: Option<&FogDesc>,
     (light_slots, ambient_slots): (u32, u32),
+    projected: bool,
 ) -> InstanceGpu {
     let rel = DMat4::from_translation(-eye) * *world;
     let linear = DMat3::from_mat4(*world);
@@ -267,7 +284,7 @@ pub(crate) fn instance_gpu(
         normal: normal.as_mat4().to_cols_array_2d(),
         flags: [
             u32::from(vertex_colors),
-            fog_mode,
+            fog_mode | (u32::from(projected) << 8),
             light_slots,
             ambient_slots,
         ],

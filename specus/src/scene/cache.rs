@@ -52,6 +52,9 @@ impl ExtractCache {
                 Some(SgNodeDesc::Camera(c)) if ex.camera.is_none() => {
                     ex.camera = Some(world_camera(id, c, &world));
                 }
+                Some(SgNodeDesc::Projector(p)) if ex.projector.is_some_and(|q| q.node == id) => {
+                    ex.projector = Some(scene.world_projector(id, p, &world));
+                }
                 Some(SgNodeDesc::Light(l)) => ex.lights.push(ExtractedLight {
                     node: id,
                     light: world_light(l, &world),

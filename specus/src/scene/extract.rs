@@ -10,7 +10,8 @@
 //! frame's lights in its scope. Positions and directions are in world space.
 
 use ermes::{
-    CameraDesc, FogDesc, LightDesc, MaterialDesc, NodeId, SgNodeDesc, SgNodeKind, Transform,
+    ApplyMode, CameraDesc, FogDesc, LightDesc, MaterialDesc, NodeId, ProjectorDesc, SgNodeDesc,
+    SgNodeKind, Transform,
 };
 use glam::{DMat4, DQuat, DVec3};
 
@@ -41,6 +42,8 @@ pub struct Drawable {
     pub bounds: Option<BoundingSphere>,
     /// The fog of the nearest enclosing group that has one.
     pub fog: Option<FogDesc>,
+    /// The projector whose subtree it is in.
+    pub projector: Option<NodeId>,
     /// Bit `i` set: `Extracted::lights[i]` lights this drawable (lights beyond the 64th light
     /// everything).
     pub light_mask: u64,
@@ -75,10 +78,25 @@ pub struct Extracted {
     /// The first camera met by the DFS from the root.
     pub camera: Option<ExtractedCamera>,
     pub lights: Vec<ExtractedLight>,
-    /// The camera and light nodes met, in DFS order: what [`ExtractCache`] re-reads every frame.
+    /// The first projector met by the DFS (one projector per frame; drawables in the scope of
+    /// another get none).
+    pub projector: Option<ExtractedProjector>,
+    /// The camera, light and projector nodes met, in DFS order: what [`ExtractCache`] re-reads every
+    /// frame.
     ///
     /// [`ExtractCache`]: super::ExtractCache
     pub view_nodes: Vec<NodeId>,
+}
+
+/// A texture projector in world space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtractedProjector {
+    pub node: NodeId,
+    /// Its frustum, as a camera in world space.
+    pub view: ExtractedCamera,
+    pub apply_mode: ApplyMode,
+    /// The texture it projects, and its content key (`None`: no texture attached yet).
+    pub texture: Option<(NodeId, ContentKey)>,
 }
 
 /// The local matrix of a transform (scale, then rotation, then translation), in f64.
@@ -127,9 +145,9 @@ impl SceneGraph {
     /// Walks the tree from the root and collects drawables, the active camera and the lights.
     pub fn extract_frame(&self) -> Extracted {
         let mut out = Extracted::default();
-        let mut stack: Vec<(NodeId, DMat4, Option<FogDesc>)> =
-            vec![(NodeId::ROOT, DMat4::IDENTITY, None)];
-        while let Some((id, parent_world, parent_fog)) = stack.pop() {
+        let mut stack: Vec<(NodeId, DMat4, Option<FogDesc>, Option<NodeId>)> =
+            vec![(NodeId::ROOT, DMat4::IDENTITY, None, None)];
+        while let Some((id, parent_world, parent_fog, parent_projector)) = stack.pop() {
             let Some(node) = self.nodes.get(&id) else {
                 continue;
             };
@@ -138,7 +156,15 @@ impl SceneGraph {
             }
             let world = parent_world * local_matrix(node.desc.as_ref());
             match node.desc.as_ref() {
-                Some(SgNodeDesc::Mesh { .. }) => self.extract_mesh(id, world, parent_fog, &mut out),
+                Some(SgNodeDesc::Mesh { .. }) => {
+                    self.extract_mesh(id, world, parent_fog, parent_projector, &mut out)
+                }
+                Some(SgNodeDesc::Projector(p)) => {
+                    out.view_nodes.push(id);
+                    if out.projector.is_none() {
+                        out.projector = Some(self.world_projector(id, p, &world));
+                    }
+                }
                 Some(SgNodeDesc::Camera(c)) => {
                     out.view_nodes.push(id);
                     if out.camera.is_none() {
@@ -167,8 +193,17 @@ impl SceneGraph {
                         _ => None,
                     })
                     .or(parent_fog);
+                let projector = self
+                    .child_of_kind(id, SgNodeKind::Projector)
+                    .filter(|p| self.nodes.get(p).is_some_and(|n| n.visible))
+                    .or(parent_projector);
                 // Reverse so that the first-attached child is visited first.
-                stack.extend(node.children.iter().rev().map(|&c| (c, world, fog)));
+                stack.extend(
+                    node.children
+                        .iter()
+                        .rev()
+                        .map(|&c| (c, world, fog, projector)),
+                );
             }
         }
         self.scope_lights(&mut out);
@@ -194,7 +229,33 @@ impl SceneGraph {
         }
     }
 
-    fn extract_mesh(&self, mesh: NodeId, world: DMat4, fog: Option<FogDesc>, out: &mut Extracted) {
+    /// Projector `id` (description `p`, world matrix `world`) in world space.
+    pub(crate) fn world_projector(
+        &self,
+        id: NodeId,
+        p: &ProjectorDesc,
+        world: &DMat4,
+    ) -> ExtractedProjector {
+        let texture = self.child_of_kind(id, SgNodeKind::Texture).and_then(|t| {
+            let n = self.nodes.get(&t)?;
+            Some((t, n.content?))
+        });
+        ExtractedProjector {
+            node: id,
+            view: world_camera(id, &p.view, world),
+            apply_mode: p.apply_mode,
+            texture,
+        }
+    }
+
+    fn extract_mesh(
+        &self,
+        mesh: NodeId,
+        world: DMat4,
+        fog: Option<FogDesc>,
+        projector: Option<NodeId>,
+        out: &mut Extracted,
+    ) {
         let Some(primitives) = self.child_of_kind(mesh, SgNodeKind::Primitives) else {
             return;
         };
@@ -244,6 +305,7 @@ impl SceneGraph {
             bounds,
             fog,
             light_mask: u64::MAX,
+            projector,
         });
     }
 

@@ -165,6 +165,14 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.f32s(&[*cutoff_deg, *exponent]);
             h.f32s(attenuation);
         }
+        SgNodeDesc::Projector(p) => {
+            h.u32(12);
+            h.f64s(&p.view.eye);
+            h.f64s(&p.view.target);
+            h.f32s(&p.view.up);
+            h.f32s(&[p.view.fov_y_deg, p.view.near, p.view.far]);
+            h.u32(p.apply_mode.index());
+        }
         SgNodeDesc::Fog(f) => {
             h.u32(11);
             match f.mode {

@@ -22,7 +22,9 @@ pub use bounds::BoundingSphere;
 pub use cache::ExtractCache;
 pub use cull::{Containment, CullError, Frustum, visible_set};
 pub use error::{PrimitivesFault, SceneError, TextureFault};
-pub use extract::{Drawable, Extracted, ExtractedCamera, ExtractedLight, transform_matrix};
+pub use extract::{
+    Drawable, Extracted, ExtractedCamera, ExtractedLight, ExtractedProjector, transform_matrix,
+};
 pub use graph::SceneGraph;
 pub use hash::{ContentKey, Fnv1a, content_key, keys_digest};
 pub use node::Node;

@@ -95,7 +95,9 @@ pub(crate) enum Slot {
 
 /// The containment rules: which kind may be attached under which.
 ///
-/// - Group: Group, Mesh, Light, Camera (any number), one Fog (its subtree's fog render state)
+/// - Group: Group, Mesh, Light, Camera (any number), one Fog and one Projector (its subtree's
+///   render state)
+/// - Projector: one Texture (the projected image)
 /// - Mesh: one Material, one Primitives
 /// - Material: up to [`MAX_TEXTURE_LAYERS`](ermes::MAX_TEXTURE_LAYERS) Textures (layers in attach
 ///   order)
@@ -105,7 +107,8 @@ pub(crate) fn slot_for(parent: SgNodeKind, child: SgNodeKind) -> Option<Slot> {
     match (parent, child) {
         (K::Group, K::Group | K::Mesh | K::Light | K::Camera) => Some(Slot::Many),
         (K::Mesh, K::Material | K::Primitives) => Some(Slot::One),
-        (K::Group, K::Fog) => Some(Slot::One),
+        (K::Group, K::Fog | K::Projector) => Some(Slot::One),
+        (K::Projector, K::Texture) => Some(Slot::One),
         (K::Material, K::Texture) => Some(Slot::UpTo(ermes::MAX_TEXTURE_LAYERS)),
         _ => None,
     }

@@ -27,6 +27,7 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
         SgNodeDesc::Light(l) => validate_light(l).map_err(DescFault::Other),
         SgNodeDesc::Camera(c) => validate_camera(c).map_err(DescFault::Other),
         SgNodeDesc::Fog(f) => validate_fog(f).map_err(DescFault::Other),
+        SgNodeDesc::Projector(p) => validate_camera(&p.view).map_err(DescFault::Other),
     }
 }
 
