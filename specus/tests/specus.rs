@@ -3,6 +3,8 @@
 
 #[path = "specus/pick.rs"]
 mod pick;
+#[path = "specus/views.rs"]
+mod views;
 
 use ermes::{
     AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,

@@ -7,6 +7,8 @@ use ermes::NodeId;
 pub enum RenderError {
     #[error("the scene has no camera attached under the root")]
     NoCamera,
+    #[error("{0} is not a camera node with a description")]
+    NotACamera(NodeId),
     #[error("invalid frame size {width}x{height} (each side must be 1..={max})")]
     InvalidSize { width: u32, height: u32, max: u32 },
     #[error("texture {id} is {width}x{height}; this GPU allows at most {max} per side")]

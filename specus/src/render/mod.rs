@@ -88,6 +88,10 @@ pub struct Renderer {
     cache: ExtractCache,
     /// What was derived from that extraction.
     prepared: Prepared,
+    /// The camera of an off-screen view being rendered ([`Renderer::render_view`]), if any.
+    view_camera: Option<crate::scene::ExtractedCamera>,
+    /// The off-screen view's own colour and depth targets, kept for the next view of that size.
+    view_targets: Option<Targets>,
 }
 
 impl Renderer {
@@ -140,6 +144,8 @@ impl Renderer {
             instances,
             resources,
             cache: ExtractCache::default(),
+            view_camera: None,
+            view_targets: None,
             prepared: Prepared::default(),
         })
     }
@@ -188,6 +194,41 @@ impl Renderer {
                 rgba8,
             })
         })
+    }
+
+    /// Renders the scene off-screen through camera node `camera` (any camera of the graph, not only
+    /// the active one) into a `width`x`height` target with its own colour and depth buffers (seed
+    /// G4), and reads it back. The renderer's own targets and active camera are untouched, so views
+    /// and frames can alternate (a mirror, a monitor, a map, a light's view for shadows).
+    pub fn render_view(
+        &mut self,
+        gpu: &Gpu,
+        scene: &SceneGraph,
+        camera: ermes::NodeId,
+        width: u32,
+        height: u32,
+    ) -> Result<Frame, RenderError> {
+        let max = gpu.device.limits().max_texture_dimension_2d;
+        if width == 0 || height == 0 || width > max || height > max {
+            return Err(RenderError::InvalidSize { width, height, max });
+        }
+        let (Some(ermes::SgNodeDesc::Camera(c)), Some(world)) = (
+            scene.node(camera).and_then(|n| n.desc()),
+            scene.world_transform(camera),
+        ) else {
+            return Err(RenderError::NotACamera(camera));
+        };
+        let view = crate::scene::world_camera(camera, c, &world);
+        let targets = match self.view_targets.take() {
+            Some(t) if (t.width, t.height) == (width, height) => t,
+            _ => Targets::new(&gpu.device, width, height, self.sample_count),
+        };
+        let own = std::mem::replace(&mut self.targets, targets);
+        self.view_camera = Some(view);
+        let frame = self.render(gpu, scene);
+        self.view_camera = None;
+        self.view_targets = Some(std::mem::replace(&mut self.targets, own));
+        frame
     }
 
     /// Builds and submits a frame without reading it back (for benchmarks and on-screen use):
@@ -247,7 +288,10 @@ impl Renderer {
             }
         }
         let ex = self.cache.extracted();
-        let cam = ex.camera.ok_or(RenderError::NoCamera)?;
+        let cam = self
+            .view_camera
+            .or(ex.camera)
+            .ok_or(RenderError::NoCamera)?;
         let aspect = self.targets.width as f32 / self.targets.height as f32;
         let frustum = Frustum::new(&cam, f64::from(aspect));
         let (mask, visible) = self.prepared.cull(&frustum)?;

@@ -22,6 +22,7 @@ pub use bounds::BoundingSphere;
 pub use cache::ExtractCache;
 pub use cull::{Containment, CullError, Frustum, visible_set};
 pub use error::{PrimitivesFault, SceneError, TextureFault};
+pub(crate) use extract::world_camera;
 pub use extract::{
     Drawable, Extracted, ExtractedCamera, ExtractedLight, ExtractedProjector, transform_matrix,
 };
