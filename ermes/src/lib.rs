@@ -25,7 +25,7 @@ pub use bus::{Bus, BusError};
 pub use message::{Envelope, FrameStats, Message, SessionMark, Tick, TunnelInput};
 pub use scene::{
     AlphaMode, ApplyMode, CameraDesc, FogDesc, FogMode, LightDesc, MAX_TEXTURE_LAYERS,
-    MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc, SgMessage, SgNodeDesc, SgNodeKind,
-    TextureCombine, TextureDesc, Transform,
+    MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc, SamplerDesc, SgMessage, SgNodeDesc,
+    SgNodeKind, TextureCombine, TextureDesc, TextureFilter, TextureWrap, Transform,
 };
 pub use wire::{LogReader, LogWriter, WireError};

@@ -42,8 +42,13 @@ fn desc(d: &SgNodeDesc) -> String {
             )
         }
         SgNodeDesc::Texture(t) => {
+            let sampler = if t.sampler == crate::scene::SamplerDesc::default() {
+                String::new()
+            } else {
+                format!(", sampler {:?}", t.sampler)
+            };
             format!(
-                "Texture {}x{}, crc {:08x}",
+                "Texture {}x{}, crc {:08x}{sampler}",
                 t.width,
                 t.height,
                 crc32fast::hash(&t.rgba8)

@@ -213,12 +213,53 @@ pub struct PrimitivesDesc {
     pub indices: Vec<u32>,
 }
 
-/// An sRGB image with straight alpha, row-major, `width * height * 4` bytes.
+/// An sRGB image with straight alpha, row-major, `width * height * 4` bytes, and how it is sampled.
 #[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct TextureDesc {
     pub width: u32,
     pub height: u32,
     pub rgba8: Vec<u8>,
+    pub sampler: SamplerDesc,
+}
+
+/// How texture coordinates outside [0, 1] are mapped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum TextureWrap {
+    #[default]
+    Repeat,
+    /// To the edge texel.
+    Clamp,
+    /// Repeated, every other copy mirrored.
+    Mirror,
+}
+
+/// How texels are filtered when magnified or minified.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum TextureFilter {
+    /// The nearest texel (hard pixel edges).
+    Nearest,
+    /// Bilinear between texels (trilinear between mipmap levels).
+    #[default]
+    Linear,
+}
+
+/// Sampler settings of a texture. A material samples all its layers with its first layer's settings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct SamplerDesc {
+    pub wrap: TextureWrap,
+    pub filter: TextureFilter,
+    /// Use the mipmap chain when minified (off: always the full-size image).
+    pub mipmaps: bool,
+}
+
+impl Default for SamplerDesc {
+    fn default() -> Self {
+        SamplerDesc {
+            wrap: TextureWrap::Repeat,
+            filter: TextureFilter::Linear,
+            mipmaps: true,
+        }
+    }
 }
 
 /// A light (seed G9). Directions point from the light towards the scene. Positions are in the light

@@ -225,6 +225,7 @@ impl AliCall<'_> {
             width: img.width(),
             height: img.height(),
             rgba8: img.into_raw(),
+            sampler: Default::default(),
         });
         self.state.textures.insert(serial, desc.clone());
         Ok(desc)
@@ -508,6 +509,7 @@ impl AliCall<'_> {
             AliFn::SgVertexColor => self.vertex_color(a)?,
             AliFn::CellulaOrbit => self.cellula_orbit(a)?,
             AliFn::SgProjector => self.projector(a)?,
+            AliFn::SgTextureSampler => self.texture_sampler(a)?,
             AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),
             AliFn::CanvasCreate
             | AliFn::CanvasDelete

@@ -3,7 +3,10 @@
 //! [`crate::ali::ALI_FUNCTIONS`] with the others; the equations are those of [`ermes::FogMode`] and
 //! [`ermes::TextureCombine`].
 
-use ermes::{ApplyMode, CameraDesc, FogDesc, FogMode, ProjectorDesc, SgNodeDesc, TextureCombine};
+use ermes::{
+    ApplyMode, CameraDesc, FogDesc, FogMode, ProjectorDesc, SamplerDesc, SgNodeDesc,
+    TextureCombine, TextureFilter, TextureWrap,
+};
 use psaltria::Value;
 
 use crate::ali::{AliCall, f, finite, u};
@@ -89,6 +92,48 @@ impl AliCall<'_> {
             }
             other => Err(format!(
                 "expected a projector node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
+    /// `ALI_SgTextureSampler(node, wrap, filter, mipmaps)`.
+    pub(crate) fn texture_sampler(&mut self, a: &[Value]) -> Result<(), String> {
+        let wrap = match u(a, 1) {
+            0 => TextureWrap::Repeat,
+            1 => TextureWrap::Clamp,
+            2 => TextureWrap::Mirror,
+            w => {
+                return Err(format!(
+                    "wrap {w} is not one of UM_SG_WRAP_REPEAT..UM_SG_WRAP_MIRROR"
+                ));
+            }
+        };
+        let filter = match u(a, 2) {
+            0 => TextureFilter::Nearest,
+            1 => TextureFilter::Linear,
+            f => {
+                return Err(format!(
+                    "filter {f} is not UM_SG_FILTER_NEAREST or UM_SG_FILTER_LINEAR"
+                ));
+            }
+        };
+        let mipmaps = match u(a, 3) {
+            0 => false,
+            1 => true,
+            m => return Err(format!("mipmaps must be 0 or 1, got {m}")),
+        };
+        match self.desc(u(a, 0))? {
+            SgNodeDesc::Texture(t) => {
+                t.sampler = SamplerDesc {
+                    wrap,
+                    filter,
+                    mipmaps,
+                };
+                Ok(())
+            }
+            other => Err(format!(
+                "expected a texture node, found a {:?} node",
                 other.kind()
             )),
         }

@@ -19,6 +19,7 @@ pub enum AliFn {
     SgVertexColor,
     CellulaOrbit,
     SgProjector,
+    SgTextureSampler,
     TunnelByte,
     TunnelPathByte,
     CanvasCreate,
@@ -165,6 +166,18 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: Void,
         doc: "Puts the caller's cellula on a Kepler orbit about its parent cellula's centre, evaluated at simulation time: semi-major axis (m), eccentricity (0 <= e <= 0.999; 0 is a circle), period (s), mean anomaly at t = 0 (rad), and the quaternion turning the orbit's plane (x-y, perihelion on +x) into the parent's frame. The cellula's group moves every tick; its children move with it. The parent must be neither rotated nor scaled.",
+    },
+    AliSignature {
+        function: AliFn::SgTextureSampler,
+        name: "ALI_SgTextureSampler",
+        params: &[
+            (U32, "node"),
+            (U32, "wrap"),
+            (U32, "filter"),
+            (U32, "mipmaps"),
+        ],
+        ret: Void,
+        doc: "Sets how a texture node is sampled: wrap UM_SG_WRAP_REPEAT, _CLAMP or _MIRROR; filter UM_SG_FILTER_NEAREST or _LINEAR; mipmaps 1 (use the mipmap chain) or 0 (full size only). A material samples all its layers with its first layer's settings.",
     },
     AliSignature {
         function: AliFn::SgProjector,
@@ -633,6 +646,19 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
         "UM_SG_FOG",
         "7",
         "node kind: fog, attached to a group (applies to its subtree)",
+    ),
+    ("UM_SG_WRAP_REPEAT", "0", "texture wrap: repeat"),
+    (
+        "UM_SG_WRAP_CLAMP",
+        "1",
+        "texture wrap: clamp to the edge texel",
+    ),
+    ("UM_SG_WRAP_MIRROR", "2", "texture wrap: mirrored repeat"),
+    ("UM_SG_FILTER_NEAREST", "0", "texture filter: nearest texel"),
+    (
+        "UM_SG_FILTER_LINEAR",
+        "1",
+        "texture filter: bilinear (trilinear with mipmaps)",
     ),
     (
         "UM_SG_PROJECTOR",

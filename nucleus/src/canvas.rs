@@ -238,6 +238,7 @@ impl Canvas {
             width: self.pixmap.width(),
             height: self.pixmap.height(),
             rgba8,
+            sampler: Default::default(),
         }
     }
 }

@@ -146,6 +146,7 @@ fn every_apply_mode_and_two_texture_combination_matches_the_seed_equations() {
                 width: 4,
                 height: 4,
                 rgba8: layer.repeat(16),
+                sampler: Default::default(),
             };
             node(
                 &mut sg,
@@ -206,6 +207,7 @@ fn a_ninth_texture_layer_is_refused_naming_the_material() {
             width: 1,
             height: 1,
             rgba8: vec![255; 4],
+            sampler: Default::default(),
         })
     };
     for k in 0..8 {

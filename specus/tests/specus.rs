@@ -3,6 +3,8 @@
 
 #[path = "specus/pick.rs"]
 mod pick;
+#[path = "specus/sampling.rs"]
+mod sampling;
 #[path = "specus/views.rs"]
 mod views;
 
@@ -249,6 +251,7 @@ fn textured_scene(mode: ApplyMode, texel: [u8; 4]) -> SceneGraph {
             width: 8,
             height: 8,
             rgba8,
+            sampler: Default::default(),
         }),
         11,
     );
@@ -471,6 +474,7 @@ fn texture_orientation_top_left_texel_is_top_left() {
             width: 2,
             height: 2,
             rgba8,
+            sampler: Default::default(),
         }),
         11,
     );

@@ -87,6 +87,8 @@ pub(crate) struct Resources {
     sampler: wgpu::Sampler,
     /// Clamped to the edge: a projector's image does not repeat at its frustum's border.
     projector_sampler: wgpu::Sampler,
+    /// The samplers of textures with other than the default settings.
+    samplers: HashMap<ermes::SamplerDesc, wgpu::Sampler>,
     /// The scene generation of the last sweep: no change, nothing to free.
     swept_at: Option<u64>,
     pub stats: RenderStats,
@@ -98,6 +100,7 @@ impl Resources {
             width: 1,
             height: 1,
             rgba8: vec![255; 4],
+            sampler: Default::default(),
         };
         let white = upload_texture(device, queue, &white_desc, "specus white");
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
@@ -121,6 +124,7 @@ impl Resources {
         });
         Resources {
             projector_sampler,
+            samplers: HashMap::new(),
             primitives: HashMap::new(),
             textures: HashMap::new(),
             materials: HashMap::new(),
@@ -248,6 +252,11 @@ impl Resources {
             .take(MAX_TEXTURE_LAYERS)
             .collect();
         let desc: MaterialDesc = d.material_desc;
+        if d.sampler != ermes::SamplerDesc::default() && !self.samplers.contains_key(&d.sampler) {
+            self.samplers
+                .insert(d.sampler, make_sampler(device, &d.sampler));
+        }
+        let sampler = self.samplers.get(&d.sampler).unwrap_or(&self.sampler);
         let uniforms = MaterialUniforms::new(&desc, layers.len() as u32);
         let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("specus material"),
@@ -262,7 +271,7 @@ impl Resources {
             },
             wgpu::BindGroupEntry {
                 binding: SAMPLER_BINDING,
-                resource: wgpu::BindingResource::Sampler(&self.sampler),
+                resource: wgpu::BindingResource::Sampler(sampler),
             },
         ];
         for (k, &binding) in TEXTURE_BINDINGS.iter().enumerate() {
@@ -333,6 +342,36 @@ impl Resources {
 }
 
 /// Creates an Rgba8UnormSrgb texture with its full mip chain (generated on the CPU in linear light).
+/// A sampler with the settings `s` (anisotropy off, as for the default sampler).
+fn make_sampler(device: &wgpu::Device, s: &ermes::SamplerDesc) -> wgpu::Sampler {
+    let wrap = match s.wrap {
+        ermes::TextureWrap::Repeat => wgpu::AddressMode::Repeat,
+        ermes::TextureWrap::Clamp => wgpu::AddressMode::ClampToEdge,
+        ermes::TextureWrap::Mirror => wgpu::AddressMode::MirrorRepeat,
+    };
+    let filter = match s.filter {
+        ermes::TextureFilter::Nearest => wgpu::FilterMode::Nearest,
+        ermes::TextureFilter::Linear => wgpu::FilterMode::Linear,
+    };
+    let mipmap_filter = match s.filter {
+        ermes::TextureFilter::Nearest => wgpu::MipmapFilterMode::Nearest,
+        ermes::TextureFilter::Linear => wgpu::MipmapFilterMode::Linear,
+    };
+    device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("specus texture sampler"),
+        address_mode_u: wrap,
+        address_mode_v: wrap,
+        address_mode_w: wrap,
+        mag_filter: filter,
+        min_filter: filter,
+        mipmap_filter,
+        // Without mipmaps: only the full-size level is ever read.
+        lod_max_clamp: if s.mipmaps { 32.0 } else { 0.0 },
+        anisotropy_clamp: 1,
+        ..Default::default()
+    })
+}
+
 fn upload_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,

@@ -44,6 +44,8 @@ pub struct Drawable {
     pub fog: Option<FogDesc>,
     /// The projector whose subtree it is in.
     pub projector: Option<NodeId>,
+    /// How its textures are sampled: its first layer's settings.
+    pub sampler: ermes::SamplerDesc,
     /// Bit `i` set: `Extracted::lights[i]` lights this drawable (lights beyond the 64th light
     /// everything).
     pub light_mask: u64,
@@ -280,6 +282,10 @@ impl SceneGraph {
                 .collect()
         });
         let texture = textures.first().copied();
+        let sampler = match texture.and_then(|t| self.nodes.get(&t)?.desc.as_ref()) {
+            Some(SgNodeDesc::Texture(t)) => t.sampler,
+            _ => ermes::SamplerDesc::default(),
+        };
         let texture_keys = textures
             .iter()
             .filter_map(|t| self.nodes.get(t)?.content)
@@ -306,6 +312,7 @@ impl SceneGraph {
             fog,
             light_mask: u64::MAX,
             projector,
+            sampler,
         });
     }
 

@@ -130,6 +130,12 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.u32(t.height);
             h.u64(t.rgba8.len() as u64);
             h.bytes(&t.rgba8);
+            if t.sampler != ermes::SamplerDesc::default() {
+                // Default samplers hash as before, so existing scene hashes stay.
+                h.u32(t.sampler.wrap as u32);
+                h.u32(t.sampler.filter as u32);
+                h.u32(u32::from(t.sampler.mipmaps));
+            }
         }
         SgNodeDesc::Light(LightDesc::Ambient { color }) => {
             h.u32(6);

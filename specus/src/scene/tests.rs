@@ -201,6 +201,7 @@ fn attach_to_non_container_is_rejected() {
             width: 1,
             height: 1,
             rgba8: vec![0; 4],
+            sampler: Default::default(),
         }),
     );
     node(&mut sg, 2, SgNodeDesc::Primitives(tri()));
@@ -427,6 +428,7 @@ fn invalid_textures_are_rejected() {
                 width: 2,
                 height: 2,
                 rgba8: vec![0; 15],
+                sampler: Default::default(),
             }),
         ),
     );
@@ -449,6 +451,7 @@ fn invalid_textures_are_rejected() {
                 width: 0,
                 height: 4,
                 rgba8: vec![],
+                sampler: Default::default(),
             }),
         ),
     );
@@ -615,6 +618,7 @@ fn texture_is_extracted_through_the_material() {
             width: 1,
             height: 1,
             rgba8: vec![9; 4],
+            sampler: Default::default(),
         }),
     );
     sg.apply(&attach(13, 11)).expect("attach texture");
