@@ -257,6 +257,17 @@ fn bad_logs_are_clear_errors_with_offsets() {
     );
 }
 
+/// `replay --check` of `log` fails with a divergence.
+fn expect_divergence(log: &Path) {
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(!run.status.success(), "{}", text(&run.stdout));
+    assert!(
+        text(&run.stderr).contains("replay diverges"),
+        "{}",
+        text(&run.stderr)
+    );
+}
+
 /// A channel whose near tower wants 8000 of a 9000-triangle budget: halving the budget changes its
 /// level, so the recorded timings of an adaptive session decide what the Nucleus generates.
 fn tower_channel(dir: &Path) -> std::path::PathBuf {
@@ -280,29 +291,7 @@ void _new_() {
     ALI_InstanceTranslatedCellula(UM_TAB_lib_Tower, true, 1000, 0, 0);
 }
 "#;
-    let tower = r#"
-#include "ali.h"
-u32 lod[3];
-s32 shown = -2;
-void _new_() {
-    int i;
-    ALI_CellulaContent(5.0, 1.0, 0.0005);
-    ALI_CellulaLevel(0.0005, 12, 0, 0);
-    ALI_CellulaLevel(0.01, 500, 0, 0);
-    ALI_CellulaLevel(0.1, 8000, 0, 0);
-    for (i = 0; i < 3; i++) {
-        lod[i] = ALI_SgCreateNode(UM_SG_GROUP);
-        ALI_SgInitialize(lod[i]);
-        ALI_SgAttach(lod[i], UM_SG_CELLULA);
-        ALI_SgSetVisible(lod[i], false);
-    }
-}
-void _detail_(s32 level) {
-    if (shown >= 0) ALI_SgSetVisible(lod[shown], false);
-    if (level >= 0) ALI_SgSetVisible(lod[level], true);
-    shown = level;
-}
-"#;
+    let tower = include_str!("fixtures/Tower.c");
     std::fs::write(ch.join("lib/Root.c"), root).expect("write");
     std::fs::write(ch.join("lib/Tower.c"), tower).expect("write");
     ch
@@ -347,13 +336,7 @@ fn an_adaptive_session_records_its_timings_and_replay_feeds_them_back() {
         s.render_s = 10.0;
     }
     write(&log, &records);
-    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
-    assert!(!run.status.success(), "{}", text(&run.stdout));
-    assert!(
-        text(&run.stderr).contains("replay diverges"),
-        "{}",
-        text(&run.stderr)
-    );
+    expect_divergence(&log);
 }
 
 /// A channel with one self-lit red square facing the camera; picking it turns it green.
@@ -516,11 +499,5 @@ fn replay_distributes_the_recorded_budget() {
     // (8000 triangles at its top level) is generated lower, and replay says so.
     budget[0] = 4000;
     write(&log, &records);
-    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
-    assert!(!run.status.success(), "{}", text(&run.stdout));
-    assert!(
-        text(&run.stderr).contains("replay diverges"),
-        "{}",
-        text(&run.stderr)
-    );
+    expect_divergence(&log);
 }

@@ -9,29 +9,7 @@ use nucleus::{Nucleus, NucleusLimits};
 use super::{channel, sg};
 
 /// A tower 5 m in radius with three levels; `_detail_` shows the group of the level it got.
-const TOWER: &str = r#"
-#include "ali.h"
-u32 lod[3];
-s32 shown = -2;
-void _new_() {
-    int i;
-    ALI_CellulaContent(5.0, 1.0, 0.0005);
-    ALI_CellulaLevel(0.0005, 12, 0, 0);
-    ALI_CellulaLevel(0.01, 500, 0, 0);
-    ALI_CellulaLevel(0.1, 8000, 0, 0);
-    for (i = 0; i < 3; i++) {
-        lod[i] = ALI_SgCreateNode(UM_SG_GROUP);
-        ALI_SgInitialize(lod[i]);
-        ALI_SgAttach(lod[i], UM_SG_CELLULA);
-        ALI_SgSetVisible(lod[i], false);
-    }
-}
-void _detail_(s32 level) {
-    if (shown >= 0) ALI_SgSetVisible(lod[shown], false);
-    if (level >= 0) ALI_SgSetVisible(lod[level], true);
-    shown = level;
-}
-"#;
+const TOWER: &str = include_str!("../../../tests/fixtures/Tower.c");
 
 /// The avatar: a camera at x = EYE_X (or flying along +x at SPEED m/s when it has a tick handler),
 /// and three towers at 40 m, 1 km and 9 km.
