@@ -117,6 +117,8 @@ pub struct HostState {
     pub radius: BTreeMap<usize, f64>,
     /// The ultranaut: the instance that last set a camera, and the eye in its cellula's frame.
     pub ultranaut: Option<(usize, [f64; 3])>,
+    /// Periods declared since the Nucleus last read them (`ALI_CellulaPeriod`): instance, start, tag.
+    pub periods: Vec<(usize, f64, u32)>,
     /// Orbits declared since the Nucleus last read them (`ALI_CellulaOrbit`), by instance index.
     pub orbits: Vec<(usize, crate::cellula::Motion)>,
     /// The tunnel input being delivered (`_network_`, `_file_`), read by `ALI_TunnelByte`.
@@ -138,6 +140,7 @@ impl HostState {
             radius: BTreeMap::new(),
             ultranaut: None,
             orbits: Vec::new(),
+            periods: Vec::new(),
             tunnel: None,
             canvases: crate::canvas::Canvases::default(),
         }
@@ -508,6 +511,7 @@ impl AliCall<'_> {
             AliFn::CellulaLevel => return self.cellula_level(a),
             AliFn::SgVertexColor => self.vertex_color(a)?,
             AliFn::CellulaOrbit => self.cellula_orbit(a)?,
+            AliFn::CellulaPeriod => self.cellula_period(a)?,
             AliFn::SgProjector => self.projector(a)?,
             AliFn::SgTextureSampler => self.texture_sampler(a)?,
             AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),

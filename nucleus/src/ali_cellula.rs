@@ -14,6 +14,30 @@ fn count(a: &[Value], i: usize, what: &str) -> Result<u64, String> {
 }
 
 impl AliCall<'_> {
+    /// `ALI_CellulaPeriod(start_s, tag)`.
+    pub(crate) fn cellula_period(&mut self, a: &[Value]) -> Result<(), String> {
+        let start = f(a, 0);
+        finite(&[start], "the period's start")?;
+        let tag = a.get(1).map(Value::as_i64).unwrap_or(0);
+        if tag < 1 {
+            return Err(format!("a period's tag must be 1 or more, got {tag}"));
+        }
+        let earlier = self
+            .state
+            .periods
+            .iter()
+            .filter(|(i, _, _)| *i == self.caller)
+            .map(|(_, s, _)| *s)
+            .fold(f64::NEG_INFINITY, f64::max);
+        if start <= earlier {
+            return Err(format!(
+                "period starts must increase: {start} after {earlier}"
+            ));
+        }
+        self.state.periods.push((self.caller, start, tag as u32));
+        Ok(())
+    }
+
     /// `ALI_CellulaOrbit(semi_major, eccentricity, period, phase, qx, qy, qz, qw)`.
     pub(crate) fn cellula_orbit(&mut self, a: &[Value]) -> Result<(), String> {
         let v: Vec<f64> = (0..8).map(|i| f(a, i)).collect();

@@ -18,6 +18,7 @@ pub enum AliFn {
     CellulaLevel,
     SgVertexColor,
     CellulaOrbit,
+    CellulaPeriod,
     SgProjector,
     SgTextureSampler,
     TunnelByte,
@@ -166,6 +167,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: Void,
         doc: "Puts the caller's cellula on a Kepler orbit about its parent cellula's centre, evaluated at simulation time: semi-major axis (m), eccentricity (0 <= e <= 0.999; 0 is a circle), period (s), mean anomaly at t = 0 (rad), and the quaternion turning the orbit's plane (x-y, perihelion on +x) into the parent's frame. The cellula's group moves every tick; its children move with it. The parent must be neither rotated nor scaled.",
+    },
+    AliSignature {
+        function: AliFn::CellulaPeriod,
+        name: "ALI_CellulaPeriod",
+        params: &[(F64, "start_s"), (U32, "tag")],
+        ret: Void,
+        doc: "Adds a time period to the caller's cellula (seed C3): from simulation time `start_s` (later than the previous period's start) its content is `tag` (1 or more). Whenever simulation time crosses a period boundary, forwards or backwards, `_period_(u32 tag)` runs in the tabula with the tag now current (0 before the first period).",
     },
     AliSignature {
         function: AliFn::SgTextureSampler,

@@ -45,6 +45,8 @@ pub struct Detail {
     /// The level last reported to each instance: `None` before the first report.
     reported: Vec<Option<i32>>,
     last_budget: CostVector,
+    /// Every period boundary (start time, instance), sorted by time.
+    boundaries: Vec<(f64, usize)>,
 }
 
 fn grouping() -> Content {
@@ -68,6 +70,7 @@ impl Detail {
             period_s,
             reported: Vec::new(),
             last_budget: base_budget,
+            boundaries: Vec::new(),
         }
     }
 
@@ -133,6 +136,41 @@ impl Detail {
         tree.set_motion(id, motion)?;
         tree.update_radii(0.0)?;
         Ok(())
+    }
+
+    /// Adds a time period to instance `i`'s cellula: from `start` its content is `tag`. Starts must
+    /// increase per cellula (checked by the tree).
+    pub fn add_period(&mut self, i: usize, start: f64, tag: u32) -> Result<(), CellulaError> {
+        let (Some(tree), Some(&id)) = (&mut self.tree, self.cellula.get(i)) else {
+            return Ok(());
+        };
+        let mut periods = tree.node(id).periods().to_vec();
+        periods.push((start, crate::cellula::ContentTag(u64::from(tag))));
+        tree.set_periods(id, periods)?;
+        let at = self.boundaries.partition_point(|&(s, _)| s <= start);
+        self.boundaries.insert(at, (start, i));
+        Ok(())
+    }
+
+    /// The instances whose content changed between times `t0` and `t1` (either order), each once
+    /// in instance order, with the tag current at `t1` (0 before the first period).
+    pub fn period_changes(&self, t0: f64, t1: f64) -> Vec<(usize, u32)> {
+        let (a, b) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+        let lo = self.boundaries.partition_point(|&(s, _)| s <= a);
+        let hi = self.boundaries.partition_point(|&(s, _)| s <= b);
+        let mut who: Vec<usize> = self.boundaries[lo..hi].iter().map(|&(_, i)| i).collect();
+        who.sort_unstable();
+        who.dedup();
+        let Some(tree) = &self.tree else {
+            return Vec::new();
+        };
+        who.into_iter()
+            .filter_map(|i| {
+                let id = *self.cellula.get(i)?;
+                let tag = tree.node(id).content_at(t1).map_or(0, |c| c.0 as u32);
+                Some((i, tag))
+            })
+            .collect()
     }
 
     /// Records instance `i`'s current world frame (after its cellula moved).

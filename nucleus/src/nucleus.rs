@@ -106,6 +106,8 @@ pub struct Nucleus {
     state: HostState,
     bus: Bus,
     detail: Detail,
+    /// The simulation time of the last tick (period changes are what lies between ticks).
+    last_time: Option<f64>,
 }
 
 const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
@@ -122,6 +124,7 @@ impl Nucleus {
         let detail = Detail::new(budget, limits.period_s);
         Nucleus {
             detail,
+            last_time: None,
             tabularium,
             limits,
             ali_header: ali::ali_header(),
@@ -439,6 +442,23 @@ impl Nucleus {
         self.settle()
     }
 
+    /// Takes the periods declared since the last time into the cellula tree.
+    fn take_periods(&mut self) -> Result<(), NucleusError> {
+        for (index, start, tag) in std::mem::take(&mut self.state.periods) {
+            let Some(inst) = self.instances.get(index) else {
+                continue;
+            };
+            self.detail
+                .add_period(index, start, tag)
+                .map_err(|e| NucleusError::Generation {
+                    serial: inst.serial,
+                    name: inst.name.clone(),
+                    message: e.to_string(),
+                })?;
+        }
+        Ok(())
+    }
+
     /// Puts orbiting cellulae where their orbits are at time `t`: takes the orbits declared since the
     /// last time, moves each one's cellula group (an Ermes `SetSgNode` of its transform) and
     /// recomposes the cellula frames below it, all in f64.
@@ -625,6 +645,13 @@ impl Nucleus {
         }
         // Cellulae move first, so that tabulae run in their frames at this tick's time.
         self.move_cellulae(tick.time_s)?;
+        self.take_periods()?;
+        let before = self.last_time.replace(tick.time_s).unwrap_or(0.0);
+        for (index, tag) in self.detail.period_changes(before, tick.time_s) {
+            if self.instances[index].vm.program().has_function("_period_") {
+                self.run(index, "_period_", &[Value::U32(tag)])?;
+            }
+        }
         for index in 0..self.instances.len() {
             if self.instances[index].has_tick {
                 let id = self.instances[index].id;

@@ -248,3 +248,70 @@ void _tick_(f64 t) {
     // At perihelion (t = 0) the earth is a(1 - e) from the sun.
     assert!((orbit.position(0.0).length() - 1.496e11 * (1.0 - 0.0167)).abs() < 1.0);
 }
+
+#[test]
+fn period_handlers_run_when_time_crosses_a_boundary_either_way() {
+    // An era tabula: content 1 from 10 s, 2 from 20 s; `_period_` shows the era's group.
+    let era = r#"
+#include "ali.h"
+u32 shown[3];
+void _new_() {
+    int i;
+    ALI_CellulaPeriod(10.0, 1);
+    ALI_CellulaPeriod(20.0, 2);
+    for (i = 0; i < 3; i++) {
+        shown[i] = ALI_SgCreateNode(UM_SG_GROUP);
+        ALI_SgInitialize(shown[i]);
+        ALI_SgAttach(shown[i], UM_SG_CELLULA);
+        ALI_SgSetVisible(shown[i], i == 0);
+    }
+}
+void _period_(u32 tag) {
+    int i;
+    for (i = 0; i < 3; i++) ALI_SgSetVisible(shown[i], i == tag);
+}
+"#;
+    let bad = "#include \"ali.h\"\nvoid _new_() { ALI_CellulaPeriod(5.0, 1); ALI_CellulaPeriod(5.0, 2); }\n";
+    let ch = channel("detail-periods", &[("Root.c", era)]);
+    let serial = ch.tabularium.by_name(&ch.config.root).expect("root").serial;
+    let mut n = Nucleus::new(ch.tabularium, NucleusLimits::default());
+    n.start(serial).expect("start");
+    sg(&mut n);
+    // Which group is shown after each tick (None: no visibility change at all).
+    let step = |n: &mut Nucleus, frame: u64, t: f64| -> Option<Vec<bool>> {
+        let before = n.instructions_executed();
+        tick(n, frame, t);
+        let msgs = sg(n);
+        let vis: Vec<bool> = msgs
+            .iter()
+            .filter_map(|m| match m {
+                SgMessage::SetSgNodeVisible { visible, .. } => Some(*visible),
+                _ => None,
+            })
+            .collect();
+        if vis.is_empty() {
+            assert_eq!(n.instructions_executed(), before, "code ran at t = {t}");
+            None
+        } else {
+            Some(vis)
+        }
+    };
+    assert_eq!(step(&mut n, 1, 5.0), None);
+    assert_eq!(step(&mut n, 2, 15.0), Some(vec![false, true, false]));
+    assert_eq!(step(&mut n, 3, 16.0), None);
+    // Across both boundaries at once: one call, with the latest era.
+    assert_eq!(step(&mut n, 4, 25.0), Some(vec![false, false, true]));
+    // Backwards in time (a replayed scrub): the earlier era again.
+    assert_eq!(step(&mut n, 5, 12.0), Some(vec![false, true, false]));
+    assert_eq!(step(&mut n, 6, 1.0), Some(vec![true, false, false]));
+    let ch = channel("detail-periods-bad", &[("Root.c", bad)]);
+    let serial = ch.tabularium.by_name(&ch.config.root).expect("root").serial;
+    let err = Nucleus::new(ch.tabularium, NucleusLimits::default())
+        .start(serial)
+        .expect_err("non-increasing starts")
+        .to_string();
+    assert!(
+        err.contains("ALI_CellulaPeriod") && err.contains("must increase"),
+        "{err}"
+    );
+}
