@@ -27,5 +27,6 @@ pub use scene::{
     AlphaMode, ApplyMode, CameraDesc, FogDesc, FogMode, LightDesc, MAX_TEXTURE_LAYERS,
     MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc, SamplerDesc, SgMessage, SgNodeDesc,
     SgNodeKind, TextureCombine, TextureDesc, TextureFilter, TextureWrap, Transform,
+    ViewTextureDesc,
 };
 pub use wire::{LogReader, LogWriter, WireError};

@@ -89,6 +89,10 @@ fn desc(d: &SgNodeDesc) -> String {
             FogMode::Exp { density } => format!("Fog exp {density} colour {}", v3(&f.color)),
             FogMode::Exp2 { density } => format!("Fog exp2 {density} colour {}", v3(&f.color)),
         },
+        SgNodeDesc::ViewTexture(v) => format!(
+            "ViewTexture {}x{} of {} sampler {:?}",
+            v.width, v.height, v.camera, v.sampler
+        ),
         SgNodeDesc::Projector(p) => format!(
             "Projector eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {} mode {:?}",
             p.view.eye[0],

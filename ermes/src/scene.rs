@@ -222,6 +222,19 @@ pub struct TextureDesc {
     pub sampler: SamplerDesc,
 }
 
+/// The description of a texture node that shows live what camera node `camera` sees (seed G4, render
+/// to texture): each frame, before the main pass, the scene is rendered through that camera into a
+/// `width` x `height` target with its own colour and depth, which the materials the texture is
+/// attached to then sample like an image. Drawables that sample the view themselves are left out of
+/// it (a monitor does not show itself).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ViewTextureDesc {
+    pub camera: NodeId,
+    pub width: u32,
+    pub height: u32,
+    pub sampler: SamplerDesc,
+}
+
 /// How texture coordinates outside [0, 1] are mapped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum TextureWrap {
@@ -379,8 +392,12 @@ impl Default for ProjectorDesc {
 /// The description a `SetSgNode` gives; its variant must match the node's kind.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum SgNodeDesc {
-    Group { transform: Transform },
-    Mesh { transform: Transform },
+    Group {
+        transform: Transform,
+    },
+    Mesh {
+        transform: Transform,
+    },
     Material(MaterialDesc),
     Primitives(PrimitivesDesc),
     Texture(TextureDesc),
@@ -388,6 +405,8 @@ pub enum SgNodeDesc {
     Camera(CameraDesc),
     Fog(FogDesc),
     Projector(ProjectorDesc),
+    /// A texture node showing a camera's live view (render to texture).
+    ViewTexture(ViewTextureDesc),
 }
 
 impl SgNodeDesc {
@@ -402,6 +421,7 @@ impl SgNodeDesc {
             SgNodeDesc::Camera(_) => SgNodeKind::Camera,
             SgNodeDesc::Fog(_) => SgNodeKind::Fog,
             SgNodeDesc::Projector(_) => SgNodeKind::Projector,
+            SgNodeDesc::ViewTexture(_) => SgNodeKind::Texture,
         }
     }
 }

@@ -514,6 +514,7 @@ impl AliCall<'_> {
             AliFn::CellulaPeriod => self.cellula_period(a)?,
             AliFn::SgProjector => self.projector(a)?,
             AliFn::SgTextureSampler => self.texture_sampler(a)?,
+            AliFn::SgViewTexture => self.view_texture(a)?,
             AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),
             AliFn::CanvasCreate
             | AliFn::CanvasDelete

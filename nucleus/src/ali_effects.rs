@@ -5,7 +5,7 @@
 
 use ermes::{
     ApplyMode, CameraDesc, FogDesc, FogMode, ProjectorDesc, SamplerDesc, SgNodeDesc,
-    TextureCombine, TextureFilter, TextureWrap,
+    TextureCombine, TextureFilter, TextureWrap, ViewTextureDesc,
 };
 use psaltria::Value;
 
@@ -97,6 +97,39 @@ impl AliCall<'_> {
         }
     }
 
+    /// `ALI_SgViewTexture(node, camera, width, height)`.
+    pub(crate) fn view_texture(&mut self, a: &[Value]) -> Result<(), String> {
+        let (width, height) = (u(a, 2), u(a, 3));
+        if width == 0 || height == 0 || width > 4096 || height > 4096 {
+            return Err(format!(
+                "view texture size {width}x{height} is not within 1..4096 on each side"
+            ));
+        }
+        let camera = self.node(u(a, 1));
+        match self.state.scene.owner(camera) {
+            Some(_) => {}
+            None => return Err(format!("camera {camera} does not exist")),
+        }
+        let desc = self.desc(u(a, 0))?;
+        let sampler = match desc {
+            SgNodeDesc::Texture(t) => t.sampler,
+            SgNodeDesc::ViewTexture(v) => v.sampler,
+            other => {
+                return Err(format!(
+                    "expected a texture node, found a {:?} node",
+                    other.kind()
+                ));
+            }
+        };
+        *desc = SgNodeDesc::ViewTexture(ViewTextureDesc {
+            camera,
+            width,
+            height,
+            sampler,
+        });
+        Ok(())
+    }
+
     /// `ALI_SgTextureSampler(node, wrap, filter, mipmaps)`.
     pub(crate) fn texture_sampler(&mut self, a: &[Value]) -> Result<(), String> {
         let wrap = match u(a, 1) {
@@ -123,13 +156,18 @@ impl AliCall<'_> {
             1 => true,
             m => return Err(format!("mipmaps must be 0 or 1, got {m}")),
         };
+        let sampler = SamplerDesc {
+            wrap,
+            filter,
+            mipmaps,
+        };
         match self.desc(u(a, 0))? {
             SgNodeDesc::Texture(t) => {
-                t.sampler = SamplerDesc {
-                    wrap,
-                    filter,
-                    mipmaps,
-                };
+                t.sampler = sampler;
+                Ok(())
+            }
+            SgNodeDesc::ViewTexture(v) => {
+                v.sampler = sampler;
                 Ok(())
             }
             other => Err(format!(

@@ -21,6 +21,7 @@ pub enum AliFn {
     CellulaPeriod,
     SgProjector,
     SgTextureSampler,
+    SgViewTexture,
     TunnelByte,
     TunnelPathByte,
     CanvasCreate,
@@ -174,6 +175,18 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(F64, "start_s"), (U32, "tag")],
         ret: Void,
         doc: "Adds a time period to the caller's cellula (seed C3): from simulation time `start_s` (later than the previous period's start) its content is `tag` (1 or more). Whenever simulation time crosses a period boundary, forwards or backwards, `_period_(u32 tag)` runs in the tabula with the tag now current (0 before the first period).",
+    },
+    AliSignature {
+        function: AliFn::SgViewTexture,
+        name: "ALI_SgViewTexture",
+        params: &[
+            (U32, "node"),
+            (U32, "camera"),
+            (U32, "width"),
+            (U32, "height"),
+        ],
+        ret: Void,
+        doc: "Makes a texture node show live what camera node `camera` sees (render to texture, seed G4): each frame the scene is rendered through that camera into a width x height target (1..4096 each) with its own depth, which the materials the texture is attached to sample. Surfaces showing the view are left out of it.",
     },
     AliSignature {
         function: AliFn::SgTextureSampler,

@@ -11,7 +11,8 @@
  * Behind the blocks, the multitexture row: the reference image with the cut-out over it in the four
  * ways two textures combine (Modulate, Hard Add, Soft Add, Decal), then three layers (image x grid x
  * spot, all modulating), lit. Nearest the camera, a row of plain boxes under a projector that casts
- * the reference image onto them (projected textures).
+ * the reference image onto them (projected textures). On the right, a monitor shows live what a second
+ * camera above the gallery sees (render to texture, seed G4).
  * The camera tours slowly around the gallery.
  */
 #include <math.h>
@@ -105,6 +106,8 @@ void _new_()
         box(-6.0 + j * 3.0, 16.5, 0, 2.2, 2.2, 2.2, UM_TAB_gallery_TexRefImage, UM_TEXT_F_AM_MODULATE);
     }
 
+    monitor();
+
     /* Projected textures: a projector over a row of plain boxes (ProjectedRow). */
     ALI_InstanceTranslatedCellula(UM_TAB_gallery_ProjectedRow, true, -5.0, -4.5, 0);
 
@@ -126,6 +129,37 @@ void _new_()
         ALI_SetTabulaParamInt(GALLERY_ALPHA_MODE, UM_SG_ALPHA_BLEND);
         box(2.0 + j * 2.3, -1.0, 0, 1.8, 1.0, 1.8, unTextures[(j + 1) % 4], UM_TEXT_F_AM_MODULATE);
     }
+}
+
+/* A monitor on the east side: a quad showing the live view of a camera high above the gallery. */
+void monitor()
+{
+    u32 overhead, screen, view, mesh, prims;
+    overhead = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(overhead, 0.0, -6.0, 30.0, 0.0, 6.0, 0.0, 45.0);
+    ALI_SgInitialize(overhead);
+    ALI_SgAttach(overhead, UM_SG_ROOT);
+
+    prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    ALI_SgAddVertex(prims, 7.0, -3.5, 2.2, 0, -1, 0, 0, 1);
+    ALI_SgAddVertex(prims, 12.0, -3.5, 2.2, 0, -1, 0, 1, 1);
+    ALI_SgAddVertex(prims, 12.0, -3.5, 5.5, 0, -1, 0, 1, 0);
+    ALI_SgAddVertex(prims, 7.0, -3.5, 5.5, 0, -1, 0, 0, 0);
+    ALI_SgAddTriangle(prims, 0, 2, 1);
+    ALI_SgAddTriangle(prims, 0, 3, 2);
+    ALI_SgInitialize(prims);
+    screen = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgMaterialApplyMode(screen, UM_TEXT_F_AM_REPLACE);
+    ALI_SgInitialize(screen);
+    view = ALI_SgCreateNode(UM_SG_TEXTURE);
+    ALI_SgViewTexture(view, overhead, 320, 212);
+    ALI_SgInitialize(view);
+    ALI_SgAttach(view, screen);
+    mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(screen, mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
 }
 
 void _tick_(f64 t)

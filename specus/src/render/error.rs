@@ -9,6 +9,8 @@ pub enum RenderError {
     NoCamera,
     #[error("{0} is not a camera node with a description")]
     NotACamera(NodeId),
+    #[error("view texture {texture} shows {camera}, which is not a camera node with a description")]
+    ViewCamera { texture: NodeId, camera: NodeId },
     #[error("invalid frame size {width}x{height} (each side must be 1..={max})")]
     InvalidSize { width: u32, height: u32, max: u32 },
     #[error("texture {id} is {width}x{height}; this GPU allows at most {max} per side")]

@@ -122,7 +122,7 @@ impl Renderer {
             mapped_at_creation: false,
         });
         let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64);
-        let mut resources = Resources::new(device, &gpu.queue);
+        let mut resources = Resources::new(device, &gpu.queue, sample_count);
         let scene = SceneGraph::new();
         let (view, sampler) = resources.projector_texture(device, &gpu.queue, &scene, None)?;
         let frame_bind_group =
@@ -314,6 +314,8 @@ impl Renderer {
             );
             self.frame_texture = projector_texture.map(|t| t.1);
         }
+        let (plan, instances) = (plan, instances.to_vec());
+        self.draw_views(gpu, scene)?;
         gpu.queue
             .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
         if instances.len() > self.instances.capacity {
@@ -322,7 +324,7 @@ impl Renderer {
         }
         if !instances.is_empty() {
             gpu.queue
-                .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(instances));
+                .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(&instances));
         }
         let triangles = plan
             .batches
@@ -346,7 +348,7 @@ impl Renderer {
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("specus frame"),
             });
-        self.draw_meshes(&mut encoder, &plan);
+        self.draw_meshes(&mut encoder, &plan, &self.targets);
         self.targets.encode_copy(&mut encoder);
         let commands = encoder.finish();
         let submit = Instant::now();
@@ -357,9 +359,62 @@ impl Renderer {
         Ok(())
     }
 
-    /// The main pass: clear, then one instanced indexed draw per batch of the plan, binding only
-    /// what changes between batches.
-    fn draw_meshes(&self, encoder: &mut wgpu::CommandEncoder, plan: &DrawPlan) {
+    /// Renders every view texture's camera into its target, each in its own submission (before the
+    /// main pass's uniforms and instances are written), leaving out the drawables that sample it.
+    fn draw_views(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<(), RenderError> {
+        let ex = self.cache.extracted();
+        let views = ex.view_textures.clone();
+        for (texture, key, v) in views {
+            let ex = self.cache.extracted();
+            let (Some(ermes::SgNodeDesc::Camera(c)), Some(world)) = (
+                scene.node(v.camera).and_then(|n| n.desc()),
+                scene.world_transform(v.camera),
+            ) else {
+                return Err(RenderError::ViewCamera {
+                    texture,
+                    camera: v.camera,
+                });
+            };
+            let cam = crate::scene::world_camera(v.camera, c, &world);
+            let aspect = v.width as f32 / v.height as f32;
+            let frustum = Frustum::new(&cam, f64::from(aspect));
+            let (mut mask, _) = self.prepared.cull(&frustum)?;
+            for (i, d) in ex.drawables.iter().enumerate() {
+                if d.texture_keys.contains(&key) {
+                    mask[i] = false;
+                }
+            }
+            let fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
+            let (plan, instances) = self.prepared.frame(&mask, cam.eye);
+            let instances = instances.to_vec();
+            gpu.queue
+                .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
+            if instances.len() > self.instances.capacity {
+                let cap = instances.len().next_power_of_two();
+                self.instances =
+                    InstanceBuffer::new(&gpu.device, &self.pipeline.instance_layout, cap);
+            }
+            if !instances.is_empty() {
+                gpu.queue
+                    .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(&instances));
+            }
+            let Some(target) = self.resources.view_targets.get(&key) else {
+                continue;
+            };
+            let mut encoder = gpu
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("specus view"),
+                });
+            self.draw_meshes(&mut encoder, &plan, target);
+            gpu.queue.submit([encoder.finish()]);
+        }
+        Ok(())
+    }
+
+    /// A pass into `targets`: clear, then one instanced indexed draw per batch of the plan, binding
+    /// only what changes between batches.
+    fn draw_meshes(&self, encoder: &mut wgpu::CommandEncoder, plan: &DrawPlan, targets: &Targets) {
         let c = self.settings.clear_color;
         let clear = wgpu::Color {
             r: f64::from(srgb_to_linear(c[0])),
@@ -369,9 +424,9 @@ impl Renderer {
         };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("specus main"),
-            color_attachments: &[Some(self.targets.color_attachment(clear))],
+            color_attachments: &[Some(targets.color_attachment(clear))],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &self.targets.depth_view,
+                view: &targets.depth_view,
                 depth_ops: Some(wgpu::Operations {
                     load: wgpu::LoadOp::Clear(0.0),
                     store: wgpu::StoreOp::Discard,

@@ -87,6 +87,10 @@ pub(crate) struct Resources {
     sampler: wgpu::Sampler,
     /// Clamped to the edge: a projector's image does not repeat at its frustum's border.
     projector_sampler: wgpu::Sampler,
+    /// The render targets of view textures, by content key (their colour is in `textures` too).
+    pub view_targets: HashMap<ContentKey, super::targets::Targets>,
+    /// The sample count of the pipeline (view targets are drawn with it).
+    samples: u32,
     /// The samplers of textures with other than the default settings.
     samplers: HashMap<ermes::SamplerDesc, wgpu::Sampler>,
     /// The scene generation of the last sweep: no change, nothing to free.
@@ -95,7 +99,7 @@ pub(crate) struct Resources {
 }
 
 impl Resources {
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Resources {
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, samples: u32) -> Resources {
         let white_desc = TextureDesc {
             width: 1,
             height: 1,
@@ -123,6 +127,8 @@ impl Resources {
             ..Default::default()
         });
         Resources {
+            view_targets: HashMap::new(),
+            samples,
             projector_sampler,
             samplers: HashMap::new(),
             primitives: HashMap::new(),
@@ -218,6 +224,12 @@ impl Resources {
         key: ContentKey,
     ) -> Result<(), RenderError> {
         if self.textures.contains_key(&key) {
+            return Ok(());
+        }
+        if let Some(SgNodeDesc::ViewTexture(v)) = scene.node(id).and_then(|n| n.desc()) {
+            let t = super::targets::Targets::new(device, v.width, v.height, self.samples);
+            self.textures.insert(key, t.resolve_view.clone());
+            self.view_targets.insert(key, t);
             return Ok(());
         }
         let Some(SgNodeDesc::Texture(desc)) = scene.node(id).and_then(|n| n.desc()) else {

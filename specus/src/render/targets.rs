@@ -63,7 +63,8 @@ impl Targets {
             size,
             1,
             COLOR_FORMAT,
-            attach | wgpu::TextureUsages::COPY_SRC,
+            // Sampled too: a view texture's target is bound to the materials that show it.
+            attach | wgpu::TextureUsages::COPY_SRC | wgpu::TextureUsages::TEXTURE_BINDING,
         );
         let resolve_view = resolve.create_view(&Default::default());
         let depth_view = texture(device, "specus depth", size, samples, DEPTH_FORMAT, attach)

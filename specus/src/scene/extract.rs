@@ -80,6 +80,9 @@ pub struct Extracted {
     /// The first camera met by the DFS from the root.
     pub camera: Option<ExtractedCamera>,
     pub lights: Vec<ExtractedLight>,
+    /// The view textures the drawables sample, once each: (texture node, its content key, what it
+    /// shows).
+    pub view_textures: Vec<(NodeId, ContentKey, ermes::ViewTextureDesc)>,
     /// The first projector met by the DFS (one projector per frame; drawables in the scope of
     /// another get none).
     pub projector: Option<ExtractedProjector>,
@@ -284,12 +287,21 @@ impl SceneGraph {
         let texture = textures.first().copied();
         let sampler = match texture.and_then(|t| self.nodes.get(&t)?.desc.as_ref()) {
             Some(SgNodeDesc::Texture(t)) => t.sampler,
+            Some(SgNodeDesc::ViewTexture(v)) => v.sampler,
             _ => ermes::SamplerDesc::default(),
         };
         let texture_keys = textures
             .iter()
             .filter_map(|t| self.nodes.get(t)?.content)
             .collect();
+        for &t in &textures {
+            if let Some(n) = self.nodes.get(&t)
+                && let (Some(SgNodeDesc::ViewTexture(v)), Some(key)) = (n.desc.as_ref(), n.content)
+                && !out.view_textures.iter().any(|(_, k, _)| *k == key)
+            {
+                out.view_textures.push((t, key, *v));
+            }
+        }
         let Some(prims) = self.nodes.get(&primitives) else {
             return;
         };

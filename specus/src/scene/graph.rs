@@ -190,9 +190,10 @@ impl SceneGraph {
                 _ => None,
             };
             node.content = match desc {
-                SgNodeDesc::Primitives(_) | SgNodeDesc::Material(_) | SgNodeDesc::Texture(_) => {
-                    Some(content_key(desc))
-                }
+                SgNodeDesc::Primitives(_)
+                | SgNodeDesc::Material(_)
+                | SgNodeDesc::Texture(_)
+                | SgNodeDesc::ViewTexture(_) => Some(content_key(desc)),
                 _ => None,
             };
             node.desc = Some(desc.clone());

@@ -171,6 +171,15 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.f32s(&[*cutoff_deg, *exponent]);
             h.f32s(attenuation);
         }
+        SgNodeDesc::ViewTexture(v) => {
+            h.u32(13);
+            h.u32(v.camera.0);
+            h.u32(v.width);
+            h.u32(v.height);
+            h.u32(v.sampler.wrap as u32);
+            h.u32(v.sampler.filter as u32);
+            h.u32(u32::from(v.sampler.mipmaps));
+        }
         SgNodeDesc::Projector(p) => {
             h.u32(12);
             h.f64s(&p.view.eye);

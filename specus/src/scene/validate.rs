@@ -28,6 +28,15 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
         SgNodeDesc::Camera(c) => validate_camera(c).map_err(DescFault::Other),
         SgNodeDesc::Fog(f) => validate_fog(f).map_err(DescFault::Other),
         SgNodeDesc::Projector(p) => validate_camera(&p.view).map_err(DescFault::Other),
+        SgNodeDesc::ViewTexture(v) => {
+            if v.width == 0 || v.height == 0 || v.width > 4096 || v.height > 4096 {
+                Err(DescFault::Other(
+                    "view texture size must be 1..=4096 on each side",
+                ))
+            } else {
+                Ok(())
+            }
+        }
     }
 }
 
