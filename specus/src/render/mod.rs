@@ -295,7 +295,6 @@ impl Renderer {
         let aspect = self.targets.width as f32 / self.targets.height as f32;
         let frustum = Frustum::new(&cam, f64::from(aspect));
         let (mask, visible) = self.prepared.cull(&frustum)?;
-        let (plan, instances) = self.prepared.frame(&mask, cam.eye);
         let fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
         let projector_texture = ex.projector.and_then(|p| p.texture);
         if projector_texture.map(|t| t.1) != self.frame_texture {
@@ -314,8 +313,9 @@ impl Renderer {
             );
             self.frame_texture = projector_texture.map(|t| t.1);
         }
-        let (plan, instances) = (plan, instances.to_vec());
+        // The live view textures first (their own submissions), then this frame's plan.
         self.draw_views(gpu, scene)?;
+        let (plan, instances) = self.prepared.frame(&mask, cam.eye);
         gpu.queue
             .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
         if instances.len() > self.instances.capacity {
@@ -324,7 +324,7 @@ impl Renderer {
         }
         if !instances.is_empty() {
             gpu.queue
-                .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(&instances));
+                .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(instances));
         }
         let triangles = plan
             .batches
