@@ -254,9 +254,6 @@ impl AliCall<'_> {
         if self.painter && !canvas {
             return Err("only the ALI_Canvas* functions may be called from _texture_".into());
         }
-        if canvas {
-            return self.canvas_call(function, a);
-        }
         match function {
             AliFn::SetTabulaParamFloat => {
                 self.state

@@ -108,6 +108,8 @@ pub struct Nucleus {
     detail: Detail,
     /// The simulation time of the last tick (period changes are what lies between ticks).
     last_time: Option<f64>,
+    /// Some cellula has an orbit (otherwise ticks skip moving cellulae).
+    orbiting: bool,
 }
 
 const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
@@ -125,6 +127,7 @@ impl Nucleus {
         Nucleus {
             detail,
             last_time: None,
+            orbiting: false,
             tabularium,
             limits,
             ali_header: ali::ali_header(),
@@ -468,6 +471,7 @@ impl Nucleus {
                 continue;
             };
             inst.orbit = Some(motion);
+            self.orbiting = true;
             self.detail
                 .set_motion(index, motion)
                 .map_err(|e| NucleusError::Generation {
@@ -476,7 +480,7 @@ impl Nucleus {
                     message: e.to_string(),
                 })?;
         }
-        if self.instances.iter().all(|i| i.orbit.is_none()) {
+        if !self.orbiting {
             return Ok(());
         }
         for index in 0..self.instances.len() {
