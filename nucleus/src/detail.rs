@@ -253,7 +253,11 @@ impl Detail {
         let generator = match &mut self.generator {
             Some(g) => {
                 g.set_budget(budget);
-                g.update(tree, t, &me)?;
+                // Levels change only where the second pass reallocates: an update that
+                // reallocated nothing changed no level, and the instances need not be scanned.
+                if g.update(tree, t, &me)?.allocated == 0 {
+                    return Ok(Vec::new());
+                }
                 g
             }
             None => {
