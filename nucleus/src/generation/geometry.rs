@@ -70,15 +70,6 @@ impl Geometry {
         g
     }
 
-    /// Centre of cellula `k` in its parent's frame at time `t`.
-    #[inline]
-    pub fn centre(&self, tree: &CellulaTree, t: f64, k: usize) -> DVec3 {
-        match self.kind[k] {
-            FrameKind::Animated => tree.node(CellulaId(k as u32)).centre(t),
-            _ => self.centre[k],
-        }
-    }
-
     /// Maps `p` from the parent's frame into cellula `k`'s at time `t`.
     #[inline]
     pub fn to_child(&self, tree: &CellulaTree, t: f64, k: usize, p: DVec3) -> DVec3 {

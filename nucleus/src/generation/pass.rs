@@ -71,6 +71,8 @@ pub struct Generator {
     pub(super) geo: Geometry,
     /// `importance · radius`.
     pub(super) weight: Vec<f64>,
+    /// What scoring a child reads, packed in one cache line per cellula (see [`Hot`]).
+    hot: Vec<Hot>,
     /// Per cellula `i`, at `level_start[i] + i ..= level_start[i + 1] + i`: the effective distances
     /// `weight / min_score` of its instancing threshold and of each level's (infinite for a zero
     /// threshold).
@@ -119,6 +121,23 @@ pub struct Generator {
     pub(super) scratch: Vec<Scored>,
     pub(super) ids: Vec<u32>,
     stack: Vec<Frame>,
+}
+
+/// What scoring a cellula as a child reads, packed so that one cache line holds it: its centre and
+/// enclosing radius (from the geometry copy), weight, instancing threshold, where its threshold
+/// distances and level thresholds start, and whether its frame is animated.
+#[derive(Debug, Clone, Copy)]
+struct Hot {
+    centre: DVec3,
+    radius: f64,
+    weight: f64,
+    min_score: f64,
+    /// Index of its instancing threshold distance in `thresh` (its level thresholds follow).
+    thresh_start: u32,
+    /// Index of its first level in `level_ms`.
+    level_start: u32,
+    levels: u8,
+    animated: bool,
 }
 
 /// A child's score at one ultranaut position.
@@ -189,6 +208,7 @@ impl Generator {
             level_cost: levels.iter().map(|l| l.cost).collect(),
             geo: Geometry::of(tree),
             weight: Vec::new(),
+            hot: Vec::new(),
             thresh: Vec::new(),
             anim_here: Vec::new(),
             anim_below: Vec::new(),
@@ -249,6 +269,18 @@ impl Generator {
                 self.thresh.push(dist(w, ms));
             }
         }
+        self.hot = (0..n)
+            .map(|i| Hot {
+                centre: self.geo.centre[i],
+                radius: self.geo.radius[i],
+                weight: self.weight[i],
+                min_score: self.min_score[i],
+                thresh_start: self.level_start[i] + i as u32,
+                level_start: self.level_start[i],
+                levels: (self.level_start[i + 1] - self.level_start[i]) as u8,
+                animated: self.geo.kind[i] == super::geometry::FrameKind::Animated,
+            })
+            .collect();
         let mut here = vec![false; n];
         for k in 1..n {
             if self.geo.moving[k] {
@@ -323,7 +355,9 @@ impl Generator {
     }
 
     fn wanted_level(&self, i: usize, score: f64) -> u8 {
-        let ms = &self.level_ms[self.level_start[i] as usize..self.level_start[i + 1] as usize];
+        let h = &self.hot[i];
+        let a = h.level_start as usize;
+        let ms = &self.level_ms[a..a + usize::from(h.levels)];
         let n = ms.partition_point(|&m| m <= score);
         if n == 0 { NO_LEVEL } else { (n - 1) as u8 }
     }
@@ -331,9 +365,9 @@ impl Generator {
     /// Distance (in the effective distance `max(d, r)`) to the nearest threshold of cellula `i`.
     #[inline]
     fn threshold_slack(&self, i: usize, dist: f64) -> f64 {
-        let a = self.level_start[i] as usize + i;
-        let b = self.level_start[i + 1] as usize + i + 1;
-        self.thresh[a..b]
+        let h = &self.hot[i];
+        let a = h.thresh_start as usize;
+        self.thresh[a..a + usize::from(h.levels) + 1]
             .iter()
             .fold(f64::INFINITY, |s, &t| s.min((dist - t).abs()))
     }
@@ -348,13 +382,19 @@ impl Generator {
         v: DVec3,
     ) -> Result<Scored, GenerationError> {
         let ki = k as usize;
-        let r = self.geo.radius[ki];
-        let d = (v - self.geo.centre(tree, t, ki)).length();
+        let h = &self.hot[ki];
+        let centre = if h.animated {
+            tree.node(CellulaId(k)).centre(t)
+        } else {
+            h.centre
+        };
+        let r = h.radius;
+        let d = (v - centre).length();
         if !d.is_finite() {
             return Err(GenerationError::NonFinitePosition(CellulaId(k)));
         }
         let dist = d.max(r);
-        let weight = self.weight[ki];
+        let weight = h.weight;
         let score = if weight > 0.0 { weight / dist } else { 0.0 };
         Ok(Scored {
             score,
@@ -574,7 +614,7 @@ impl Generator {
                 }
             };
             slack = slack.min(self.threshold_slack(ki, sc.dist));
-            let inst = sc.weight > 0.0 && sc.score >= self.min_score[ki];
+            let inst = sc.weight > 0.0 && sc.score >= self.hot[ki].min_score;
             if inst {
                 let want = self.wanted_level(ki, sc.score);
                 scratch.push(sc);
