@@ -26,8 +26,8 @@ use std::time::Instant;
 
 use anyhow::{Result, anyhow};
 use ermes::{
-    AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage,
-    SgNodeDesc, TextureCombine, Transform,
+    AlphaMode, ApplyMode, CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgNodeDesc,
+    TextureCombine, Transform,
 };
 use specus::{Gpu, RenderSettings, Renderer, SceneGraph};
 
@@ -40,23 +40,7 @@ const MATERIALS: u32 = 4;
 
 /// Adds node `id` with `desc` under `parent` (create, set, initialize, attach).
 fn add(sg: &mut SceneGraph, id: u32, desc: SgNodeDesc, parent: u32) -> Result<()> {
-    let id = NodeId(id);
-    let msgs = [
-        SgMessage::CreateSgNode {
-            id,
-            kind: desc.kind(),
-        },
-        SgMessage::SetSgNode {
-            id,
-            desc: Box::new(desc),
-        },
-        SgMessage::InitializeSgNode { id },
-        SgMessage::AttachSgNodeToSgNode {
-            child: id,
-            parent: NodeId(parent),
-        },
-    ];
-    sg.apply_all(&msgs)
+    sg.add_node(NodeId(id), desc, NodeId(parent))
         .map_err(|e| anyhow!("building the city: {e}"))
 }
 

@@ -143,6 +143,27 @@ impl SceneGraph {
         msgs.into_iter().try_for_each(|m| self.apply(m))
     }
 
+    /// The direct-API equivalent of the four messages that bring a node to life: creates node `id`
+    /// of `desc`'s kind, sets `desc`, initializes it and attaches it under `parent`. Stops at the first
+    /// step refused (earlier steps stay applied, as with [`Self::apply_all`]).
+    pub fn add_node(
+        &mut self,
+        id: NodeId,
+        desc: SgNodeDesc,
+        parent: NodeId,
+    ) -> Result<(), SceneError> {
+        let kind = desc.kind();
+        self.apply_all(&[
+            SgMessage::CreateSgNode { id, kind },
+            SgMessage::SetSgNode {
+                id,
+                desc: Box::new(desc),
+            },
+            SgMessage::InitializeSgNode { id },
+            SgMessage::AttachSgNodeToSgNode { child: id, parent },
+        ])
+    }
+
     fn bump(&mut self) -> u64 {
         self.generation += 1;
         self.generation

@@ -9,23 +9,8 @@ use ermes::{
 use super::*;
 
 fn add(sg: &mut SceneGraph, n: u32, desc: SgNodeDesc, parent: u32) {
-    let id = NodeId(n);
-    let msgs = [
-        SgMessage::CreateSgNode {
-            id,
-            kind: desc.kind(),
-        },
-        SgMessage::SetSgNode {
-            id,
-            desc: Box::new(desc),
-        },
-        SgMessage::InitializeSgNode { id },
-        SgMessage::AttachSgNodeToSgNode {
-            child: id,
-            parent: NodeId(parent),
-        },
-    ];
-    sg.apply_all(&msgs).expect("valid node");
+    sg.add_node(NodeId(n), desc, NodeId(parent))
+        .expect("valid node");
 }
 
 fn tri() -> PrimitivesDesc {

@@ -10,7 +10,7 @@ pub mod image_compare;
 use std::path::PathBuf;
 
 use ermes::{
-    AlphaMode, ApplyMode, CameraDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc,
+    AlphaMode, ApplyMode, CameraDesc, MaterialDesc, NodeId, PrimitivesDesc, SgNodeDesc,
     TextureCombine, Transform,
 };
 use glam::DVec3;
@@ -28,26 +28,8 @@ pub fn gpu() -> Gpu {
 
 /// Create, set, initialize and attach node `id` under `parent`.
 pub fn node(sg: &mut SceneGraph, id: u32, desc: SgNodeDesc, parent: u32) {
-    let id = NodeId(id);
-    let msgs = [
-        SgMessage::CreateSgNode {
-            id,
-            kind: desc.kind(),
-        },
-        SgMessage::SetSgNode {
-            id,
-            desc: Box::new(desc),
-        },
-        SgMessage::InitializeSgNode { id },
-        SgMessage::AttachSgNodeToSgNode {
-            child: id,
-            parent: NodeId(parent),
-        },
-    ];
-    for m in &msgs {
-        if let Err(e) = sg.apply(m) {
-            panic!("{e}");
-        }
+    if let Err(e) = sg.add_node(NodeId(id), desc, NodeId(parent)) {
+        panic!("{e}");
     }
 }
 
