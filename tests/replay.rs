@@ -271,13 +271,6 @@ fn expect_divergence(log: &Path) {
 /// A channel whose near tower wants 8000 of a 9000-triangle budget: halving the budget changes its
 /// level, so the recorded timings of an adaptive session decide what the Nucleus generates.
 fn tower_channel(dir: &Path) -> std::path::PathBuf {
-    let ch = dir.join("towers");
-    std::fs::create_dir_all(ch.join("lib")).expect("mkdir");
-    std::fs::write(
-        ch.join("channel.toml"),
-        "number = 90\ntitle = \"towers\"\nroot = \"lib/Root\"\nfps = 10.0\n[budget]\ntriangles = 9000\n",
-    )
-    .expect("write");
     let root = r#"
 #include "ali.h"
 #include "lib.h"
@@ -292,8 +285,22 @@ void _new_() {
 }
 "#;
     let tower = include_str!("fixtures/Tower.c");
-    std::fs::write(ch.join("lib/Root.c"), root).expect("write");
-    std::fs::write(ch.join("lib/Tower.c"), tower).expect("write");
+    write_channel(
+        dir,
+        "towers",
+        "number = 90\ntitle = \"towers\"\nroot = \"lib/Root\"\nfps = 10.0\n[budget]\ntriangles = 9000\n",
+        &[("Root.c", root), ("Tower.c", tower)],
+    )
+}
+
+/// Writes channel `name` under `dir`: its `channel.toml` and the files of its legion `lib`.
+fn write_channel(dir: &Path, name: &str, toml: &str, files: &[(&str, &str)]) -> std::path::PathBuf {
+    let ch = dir.join(name);
+    std::fs::create_dir_all(ch.join("lib")).expect("mkdir");
+    std::fs::write(ch.join("channel.toml"), toml).expect("write");
+    for (file, text) in files {
+        std::fs::write(ch.join("lib").join(file), text).expect("write");
+    }
     ch
 }
 
@@ -341,13 +348,6 @@ fn an_adaptive_session_records_its_timings_and_replay_feeds_them_back() {
 
 /// A channel with one self-lit red square facing the camera; picking it turns it green.
 fn pick_channel(dir: &Path) -> std::path::PathBuf {
-    let ch = dir.join("pickable");
-    std::fs::create_dir_all(ch.join("lib")).expect("mkdir");
-    std::fs::write(
-        ch.join("channel.toml"),
-        "number = 91\ntitle = \"pick\"\nroot = \"lib/Root\"\nwidth = 64\nheight = 48\nfps = 10.0\n",
-    )
-    .expect("write");
     let root = r#"
 #include "ali.h"
 #include "lib.h"
@@ -387,9 +387,12 @@ void _pick_(u32 node, u32 x, u32 y) {
     ALI_SgInitialize(material);
 }
 "#;
-    std::fs::write(ch.join("lib/Root.c"), root).expect("write");
-    std::fs::write(ch.join("lib/Square.c"), square).expect("write");
-    ch
+    write_channel(
+        dir,
+        "pickable",
+        "number = 91\ntitle = \"pick\"\nroot = \"lib/Root\"\nwidth = 64\nheight = 48\nfps = 10.0\n",
+        &[("Root.c", root), ("Square.c", square)],
+    )
 }
 
 #[test]
