@@ -4,6 +4,32 @@
 // their model matrices from a storage buffer at instance_index.
 
 const MAX_LIGHTS: u32 = 8u;
+const MAX_SHADOWERS: u32 = 4u;
+const SHADOW_SIMPLE: u32 = 0u;
+const SHADOW_PCF: u32 = 1u;
+const SHADOW_GRADIENT: u32 = 2u;
+// A shadower with nothing to shadow this frame.
+const SHADOW_NONE: u32 = 3u;
+
+// One shadower's light frustum and parameters (specus/src/render/shadow/gpu.rs: ShadowerGpu).
+struct Shadower {
+    // Camera-relative world -> the light's clip space (depth 0 near .. 1 far).
+    clip: mat4x4<f32>,
+    // x: the light slot it shadows; y: filter (0 simple, 1 PCF, 2 gradient); z: PCF radius;
+    // w: map size in texels.
+    mode: vec4<u32>,
+    // x: depth bias (m), y: slope bias (texels), z: normal bias (texels), w: texel size (m, or
+    // m per m of distance along the axis for a perspective light).
+    bias: vec4<f32>,
+    // xyz: unit direction the light travels; w: 0 orthographic, 1 perspective.
+    light: vec4<f32>,
+    // xyz: camera-relative light position (perspective).
+    position: vec4<f32>,
+    // x: gradient clamp, y: gradient scale bias, z: fuzzy width (seed D6); w: near (m).
+    gradient: vec4<f32>,
+    // x: far (m).
+    range: vec4<f32>,
+};
 
 struct Light {
     // xyz: camera-relative position (point, spot); w: kind (0 directional, 1 point, 2 spot).
@@ -28,6 +54,9 @@ struct FrameUniforms {
     projector: mat4x4<f32>,
     // x: the projector's apply mode; y: 1 when a projector with a texture is active.
     projector_mode: vec4<u32>,
+    shadowers: array<Shadower, MAX_SHADOWERS>,
+    // x: shadowers in use; y: 1 when the shadow mask holds this view's gradient visibility.
+    shadow: vec4<u32>,
 };
 
 struct Material {
@@ -50,7 +79,8 @@ struct Instance {
     model: mat4x4<f32>,
     // Inverse transpose of the model's linear part, in a mat4 for layout simplicity.
     normal: mat4x4<f32>,
-    // x: the primitives have vertex colours; y: fog mode (0 none, 1 linear, 2 exp, 3 exp2);
+    // x: the primitives have vertex colours; y: fog mode (0 none, 1 linear, 2 exp, 3 exp2) in bits
+    // 0..8, bit 8 projected onto, bits 16..20 the shadowers whose subtree it is in;
     // z: which lights light it (bit i: lights[i]); w: which ambient lights (bit i: ambients[i]) —
     // a light lights the subtree of the group it is attached to.
     flags: vec4<u32>,
@@ -63,6 +93,14 @@ struct Instance {
 @group(0) @binding(0) var<uniform> frame: FrameUniforms;
 @group(0) @binding(1) var projector_tex: texture_2d<f32>;
 @group(0) @binding(2) var projector_sampler: sampler;
+// The shadowers' depth maps (Depth32Float; unused slots hold a 1x1 map), their comparison sampler
+// and the window-sized shadow mask (channel s: shadower s's blurred gradient visibility).
+@group(0) @binding(3) var shadow_map0: texture_depth_2d;
+@group(0) @binding(4) var shadow_map1: texture_depth_2d;
+@group(0) @binding(5) var shadow_map2: texture_depth_2d;
+@group(0) @binding(6) var shadow_map3: texture_depth_2d;
+@group(0) @binding(7) var shadow_compare: sampler_comparison;
+@group(0) @binding(8) var shadow_mask: texture_2d<f32>;
 @group(1) @binding(0) var<uniform> material: Material;
 @group(1) @binding(2) var tex_sampler: sampler;
 // Texture layers 0..8 (seed G6); absent layers are bound to a white texture and not used.
@@ -130,11 +168,7 @@ fn light_scale(light: Light, d: f32, l: vec3<f32>) -> f32 {
 // Phong lighting (seed G9): emissive + ambient + sum over lights of (Lambert diffuse + Blinn-Phong
 // specular) times the light's attenuation and spot factor. Two-sided: back faces light with the
 // flipped normal.
-fn illuminate(rel_pos: vec3<f32>, normal_in: vec3<f32>, front: bool, lights: u32, ambients: u32) -> vec3<f32> {
-    var n = normalize(normal_in);
-    if !front {
-        n = -n;
-    }
+fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shadow: array<f32, MAX_LIGHTS>) -> vec3<f32> {
     let v = normalize(-rel_pos);
     var ambient = vec3<f32>(0.0);
     for (var i = 0u; i < min(frame.counts.y, MAX_LIGHTS); i = i + 1u) {
@@ -164,7 +198,7 @@ fn illuminate(rel_pos: vec3<f32>, normal_in: vec3<f32>, front: bool, lights: u32
             let spec = pow(max(dot(n, h), 0.0), material.specular.w);
             lit += material.specular.rgb * spec;
         }
-        rgb += lit * light.color.rgb * scale;
+        rgb += lit * light.color.rgb * (scale * shadow[i]);
     }
     return rgb;
 }
@@ -224,6 +258,149 @@ fn fog_factor(mode: u32, params: vec4<f32>, z: f32) -> f32 {
     }
 }
 
+// Shadower i's depth map: texel `t` (nearest), or the hardware comparison `z <= map` bilinearly
+// blended at `uv` (level 0, so it may sit in non-uniform control flow).
+fn shadow_load(i: u32, t: vec2<i32>) -> f32 {
+    switch i {
+        case 0u: { return textureLoad(shadow_map0, t, 0); }
+        case 1u: { return textureLoad(shadow_map1, t, 0); }
+        case 2u: { return textureLoad(shadow_map2, t, 0); }
+        default: { return textureLoad(shadow_map3, t, 0); }
+    }
+}
+
+fn shadow_compare_at(i: u32, uv: vec2<f32>, z: f32) -> f32 {
+    switch i {
+        case 0u: { return textureSampleCompareLevel(shadow_map0, shadow_compare, uv, z); }
+        case 1u: { return textureSampleCompareLevel(shadow_map1, shadow_compare, uv, z); }
+        case 2u: { return textureSampleCompareLevel(shadow_map2, shadow_compare, uv, z); }
+        default: { return textureSampleCompareLevel(shadow_map3, shadow_compare, uv, z); }
+    }
+}
+
+// A map depth (0..1) in metres from the light along its axis.
+fn shadow_metres(s: Shadower, d: f32) -> f32 {
+    let near = s.gradient.w;
+    let far = s.range.x;
+    if s.light.w == 0.0 {
+        return near + d * (far - near);
+    }
+    return near * far / (far - d * (far - near));
+}
+
+// Texel `t` of shadower i's map, clamped to the map.
+fn shadow_texel(i: u32, t: vec2<i32>, size: i32) -> f32 {
+    return shadow_load(i, clamp(t, vec2<i32>(0), vec2<i32>(size - 1)));
+}
+
+// The visibility (0 shadowed .. 1 lit) of shadower i's light at camera-relative point `p` with unit
+// normal `n`: the point is offset by the biases, projected into the light's map and compared by the
+// shadower's filter. Outside the map, or in front of every caster, a point is lit.
+fn shadow_visibility(i: u32, p_in: vec3<f32>, n: vec3<f32>) -> f32 {
+    let s = frame.shadowers[i];
+    if s.mode.y == SHADOW_NONE {
+        return 1.0;
+    }
+    var l = -s.light.xyz;
+    var texel = s.bias.w;
+    if s.light.w != 0.0 {
+        let to_light = s.position.xyz - p_in;
+        let d = length(to_light);
+        l = to_light / max(d, 1e-30);
+        texel = s.bias.w * max(dot(-to_light, s.light.xyz), 1e-3);
+    }
+    let kind = s.mode.y;
+    // A PCF kernel reaches `radius` texels from the centre: its biases scale with it.
+    if kind == SHADOW_PCF {
+        texel = texel * f32(1u + s.mode.z);
+    }
+    let c = clamp(abs(dot(n, l)), 1e-3, 1.0);
+    let tan_t = min(sqrt(1.0 - c * c) / c, 10.0);
+    var p = p_in + n * (s.bias.z * texel);
+    if kind != SHADOW_GRADIENT {
+        p += l * (s.bias.x + s.bias.y * texel * tan_t);
+    }
+    let clip = s.clip * vec4<f32>(p, 1.0);
+    if clip.w <= 0.0 {
+        return 1.0;
+    }
+    let ndc = clip.xyz / clip.w;
+    let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
+    if uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0 || ndc.z < 0.0 {
+        return 1.0;
+    }
+    // Beyond the far plane (behind every caster) the point still compares against the map.
+    let z = min(ndc.z, 1.0);
+    let size = i32(s.mode.w);
+    let tc = vec2<i32>(floor(uv * f32(size)));
+    switch kind {
+        case SHADOW_SIMPLE: {
+            // Seed D3: shadowed where point depth - map depth >= 0 (the bias is in the offset).
+            return select(0.0, 1.0, z - shadow_texel(i, tc, size) < 0.0);
+        }
+        case SHADOW_PCF: {
+            let r = i32(s.mode.z);
+            let step = 1.0 / f32(size);
+            var sum = 0.0;
+            for (var dy = -r; dy <= r; dy = dy + 1) {
+                for (var dx = -r; dx <= r; dx = dx + 1) {
+                    sum += shadow_compare_at(i, uv + vec2<f32>(f32(dx), f32(dy)) * step, z);
+                }
+            }
+            let k = f32(2 * r + 1);
+            return sum / (k * k);
+        }
+        default: {
+            // Gradient Shadow Mapping (seed D6, appendix B.2), in metres along the light.
+            let center = shadow_metres(s, shadow_texel(i, tc, size));
+            let left = shadow_metres(s, shadow_texel(i, tc - vec2<i32>(1, 0), size));
+            let right = shadow_metres(s, shadow_texel(i, tc + vec2<i32>(1, 0), size));
+            let up = shadow_metres(s, shadow_texel(i, tc - vec2<i32>(0, 1), size));
+            let down = shadow_metres(s, shadow_texel(i, tc + vec2<i32>(0, 1), size));
+            let gradient = min(s.gradient.x, max(abs(right - left), abs(down - up)));
+            let depth = shadow_metres(s, z);
+            let delta = center + gradient * s.gradient.y - (depth - s.bias.x);
+            return saturate(1.0 + delta / max(gradient * s.gradient.z, 1e-9));
+        }
+    }
+}
+
+// The visibility of every light slot at a fragment: the product over the shadowers of its subtree
+// that shadow that light. With `use_mask`, gradient shadowers read the blurred shadow mask at pixel
+// `pix` instead of the map.
+fn light_visibility(inst: Instance, p: vec3<f32>, n: vec3<f32>, pix: vec2<f32>, use_mask: bool) -> array<f32, MAX_LIGHTS> {
+    var vis: array<f32, MAX_LIGHTS>;
+    for (var k = 0u; k < MAX_LIGHTS; k = k + 1u) {
+        vis[k] = 1.0;
+    }
+    let mine = (inst.flags.y >> 16u) & 0xfu;
+    if mine == 0u {
+        return vis;
+    }
+    let mask = textureLoad(shadow_mask, vec2<i32>(pix), 0);
+    for (var i = 0u; i < min(frame.shadow.x, MAX_SHADOWERS); i = i + 1u) {
+        if ((mine >> i) & 1u) == 0u {
+            continue;
+        }
+        let s = frame.shadowers[i];
+        var v: f32;
+        if use_mask && s.mode.y == SHADOW_GRADIENT {
+            v = mask[i];
+        } else {
+            v = shadow_visibility(i, p, n);
+        }
+        let slot = min(s.mode.x, MAX_LIGHTS - 1u);
+        vis[slot] = vis[slot] * v;
+    }
+    return vis;
+}
+
+// The shading normal: the interpolated one, flipped on back faces (two-sided lighting).
+fn shading_normal(normal_in: vec3<f32>, front: bool) -> vec3<f32> {
+    let n = normalize(normal_in);
+    return select(-n, n, front);
+}
+
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     // Sampled unconditionally (uniform control flow); a 1x1 white texture stands in for absent
@@ -234,8 +411,10 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     if inst.flags.x != 0u {
         ill = in.color;
     } else {
+        let n = shading_normal(in.normal, front);
+        let vis = light_visibility(inst, in.rel_pos, n, in.clip.xy, frame.shadow.y != 0u);
         ill = vec4<f32>(
-            illuminate(in.rel_pos, in.normal, front, inst.flags.z, inst.flags.w),
+            illuminate(in.rel_pos, n, inst.flags.z, inst.flags.w, vis),
             material.diffuse.a,
         );
     }
@@ -275,4 +454,57 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
         alpha = c.a;
     }
     return vec4<f32>(rgb, alpha);
+}
+
+// The alpha a fragment gets in the main pass (texture, material or vertex alpha through the apply
+// modes), for the passes that only need coverage.
+fn coverage_alpha(in: VertexOut) -> f32 {
+    let t = combined_texture(in.uv, material.flags.y);
+    var ill = vec4<f32>(1.0, 1.0, 1.0, material.diffuse.a);
+    if instances[in.instance].flags.x != 0u {
+        ill = in.color;
+    }
+    ill = saturate(ill);
+    var c = ill;
+    if material.flags.y >= 3u {
+        c = t * ill;
+    } else if material.flags.y != 0u {
+        c = apply_texture(material.flags.x, t, ill);
+    }
+    return c.a;
+}
+
+// The shadow depth pass of alpha-masked casters: only coverage, cut out as in the main pass.
+@fragment
+fn fs_depth_masked(in: VertexOut) {
+    if coverage_alpha(in) < material.emissive.w {
+        discard;
+    }
+}
+
+struct MaskOut {
+    // Channel s: shadower s's gradient visibility (1 where it does not apply).
+    @location(0) visibility: vec4<f32>,
+    // The eye distance, for the depth-aware blur.
+    @location(1) depth: f32,
+};
+
+// The shadow mask pass (seed D7, pass 2): the viewer's pixels, each gradient shadower's visibility.
+@fragment
+fn fs_shadow_mask(in: VertexOut, @builtin(front_facing) front: bool) -> MaskOut {
+    if material.flags.z != 0u && coverage_alpha(in) < material.emissive.w {
+        discard;
+    }
+    var out: MaskOut;
+    out.visibility = vec4<f32>(1.0);
+    out.depth = length(in.rel_pos);
+    let inst = instances[in.instance];
+    let mine = (inst.flags.y >> 16u) & 0xfu;
+    let n = shading_normal(in.normal, front);
+    for (var i = 0u; i < min(frame.shadow.x, MAX_SHADOWERS); i = i + 1u) {
+        if ((mine >> i) & 1u) != 0u && frame.shadowers[i].mode.y == SHADOW_GRADIENT {
+            out.visibility[i] = shadow_visibility(i, in.rel_pos, n);
+        }
+    }
+    return out;
 }

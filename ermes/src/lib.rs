@@ -24,9 +24,9 @@ pub use address::{Address, InstanceId, Subsystem};
 pub use bus::{Bus, BusError};
 pub use message::{Envelope, FrameStats, Message, SessionMark, Tick, TunnelInput};
 pub use scene::{
-    AlphaMode, ApplyMode, CameraDesc, FogDesc, FogMode, LightDesc, MAX_TEXTURE_LAYERS,
-    MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc, SamplerDesc, SgMessage, SgNodeDesc,
-    SgNodeKind, TextureCombine, TextureDesc, TextureFilter, TextureWrap, Transform,
-    ViewTextureDesc,
+    AlphaMode, ApplyMode, BlurParams, CameraDesc, FogDesc, FogMode, GradientParams, LightDesc,
+    MAX_SHADOWERS, MAX_TEXTURE_LAYERS, MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc,
+    SamplerDesc, SgMessage, SgNodeDesc, SgNodeKind, ShadowBias, ShadowFilter, ShadowerDesc,
+    TextureCombine, TextureDesc, TextureFilter, TextureWrap, Transform, ViewTextureDesc,
 };
 pub use wire::{LogReader, LogWriter, WireError};

@@ -104,6 +104,10 @@ fn desc(d: &SgNodeDesc) -> String {
             p.view.fov_y_deg,
             p.apply_mode
         ),
+        SgNodeDesc::Shadower(s) => format!(
+            "Shadower of {} map {} filter {:?} bias depth {} slope {} normal {}",
+            s.light, s.map_size, s.filter, s.bias.depth, s.bias.slope, s.bias.normal
+        ),
         SgNodeDesc::Camera(c) => format!(
             "Camera eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {}",
             c.eye[0], c.eye[1], c.eye[2], c.target[0], c.target[1], c.target[2], c.fov_y_deg

@@ -42,6 +42,9 @@ pub enum SgNodeKind {
     /// A texture projector (a slide projector), attached to a group: projects its texture onto the
     /// group's subtree.
     Projector,
+    /// Shadows (seed D8), attached to a group: the group's subtree is the shadowed subtree, both
+    /// casting and receiving the shadows of the shadower's light.
+    Shadower,
 }
 
 /// A rigid transform with scale. Translation is in f64 metres so that large worlds keep their precision
@@ -389,6 +392,117 @@ impl Default for ProjectorDesc {
     }
 }
 
+/// How a shadower turns its depth map into visibility at a receiver point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum ShadowFilter {
+    /// The seed's simple shadow map (D3): the nearest texel, shadowed where
+    /// `point depth - map depth - bias >= 0`; a hard edge.
+    Simple,
+    /// Percentage-closer filtering (Reeves 1987, seed D5): hardware depth-compare taps (each a
+    /// bilinear blend of four compares) over a `(2 radius + 1)²` kernel of texels, averaged.
+    Pcf { radius: u32 },
+    /// The seed's advanced shadow map (D6, D7): Gradient Shadow Mapping into a window-sized shadow
+    /// mask seen from the viewer, then a separable Gaussian blur of the mask.
+    Gradient {
+        params: GradientParams,
+        blur: BlurParams,
+    },
+}
+
+/// The Gradient Shadow Mapping parameters (seed D6, appendix B.2), with the seed's shader semantics:
+/// `gradient = min(clamp, max(|d_right - d_left|, |d_down - d_up|))`,
+/// `delta = center + gradient * scale_bias - (depth - depth_bias)`,
+/// `visibility = saturate(1 + delta / (gradient * fuzzy_width))`. Depths are in metres along the
+/// light's axis (the seed's `z` of the light's orthographic frustum, scaled by its depth range); the
+/// constant `DepthBias` is the shadower's [`ShadowBias::depth`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GradientParams {
+    pub clamp: f32,
+    pub scale_bias: f32,
+    pub fuzzy_width: f32,
+}
+
+/// The separable Gaussian blur of the shadow mask (seed D7): `taps` weights (odd, 1..=31; the seed
+/// used 15) from a Gaussian of standard deviation `sigma` pixels, normalised to sum 1, applied
+/// horizontally into a scratch target and vertically back. `depth_aware` weights each tap also by
+/// how close its depth is to the centre's, so shadow does not bleed across depth edges.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BlurParams {
+    pub sigma: f32,
+    pub taps: u32,
+    pub depth_aware: bool,
+}
+
+/// Biases against acne (false self-shadowing), as world-space offsets of the receiver point before
+/// it is compared with the map: `depth` metres towards the light, `slope` shadow texels times the
+/// tangent of the light's incidence angle towards the light (slope-scaled, clamped at 10), and
+/// `normal` shadow texels along the surface normal (normal offset). With PCF the texel terms are
+/// scaled by `radius + 1`, the reach of the kernel.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ShadowBias {
+    pub depth: f32,
+    pub slope: f32,
+    pub normal: f32,
+}
+
+/// A shadower (seed D8): attached to a group, it makes the group's subtree cast and receive the
+/// shadows of light node `light` (directional: an orthographic map; spot: a perspective one). Specus
+/// fits the light's frustum to the bounds of the subtree's casters each frame, draws only the casters
+/// inside it (a light-side culler), and dims that light's direct term at receivers by the visibility
+/// the filter computes; ambient light and other lights are unaffected. Several shadowers may
+/// coexist (up to [`MAX_SHADOWERS`] in a frame); attaching and detaching nodes under the group
+/// changes what is shadowed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ShadowerDesc {
+    pub light: NodeId,
+    /// The depth map's side in texels (16..=8192).
+    pub map_size: u32,
+    pub filter: ShadowFilter,
+    pub bias: ShadowBias,
+}
+
+/// How many shadowers a frame draws (those beyond, in traversal order, shadow nothing).
+pub const MAX_SHADOWERS: usize = 4;
+
+impl ShadowerDesc {
+    /// The defaults chosen by `ultraport bench shadows` (see the README): a 2048² map with 3x3-texel
+    /// PCF, and small depth, slope and normal biases.
+    pub fn new(light: NodeId) -> ShadowerDesc {
+        ShadowerDesc {
+            light,
+            map_size: 2048,
+            filter: ShadowFilter::Pcf { radius: 1 },
+            bias: ShadowBias {
+                depth: 0.0,
+                slope: 1.0,
+                normal: 1.0,
+            },
+        }
+    }
+}
+
+impl Default for GradientParams {
+    /// Mid-range values of the seed's ranges (clamp 0..0.2, scale bias 0..2, fuzzy width 0..2).
+    fn default() -> Self {
+        GradientParams {
+            clamp: 0.1,
+            scale_bias: 1.0,
+            fuzzy_width: 1.0,
+        }
+    }
+}
+
+impl Default for BlurParams {
+    /// The seed's 15 taps.
+    fn default() -> Self {
+        BlurParams {
+            sigma: 2.5,
+            taps: 15,
+            depth_aware: false,
+        }
+    }
+}
+
 /// The description a `SetSgNode` gives; its variant must match the node's kind.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum SgNodeDesc {
@@ -407,6 +521,7 @@ pub enum SgNodeDesc {
     Projector(ProjectorDesc),
     /// A texture node showing a camera's live view (render to texture).
     ViewTexture(ViewTextureDesc),
+    Shadower(ShadowerDesc),
 }
 
 impl SgNodeDesc {
@@ -422,6 +537,7 @@ impl SgNodeDesc {
             SgNodeDesc::Fog(_) => SgNodeKind::Fog,
             SgNodeDesc::Projector(_) => SgNodeKind::Projector,
             SgNodeDesc::ViewTexture(_) => SgNodeKind::Texture,
+            SgNodeDesc::Shadower(_) => SgNodeKind::Shadower,
         }
     }
 }

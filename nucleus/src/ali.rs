@@ -313,9 +313,10 @@ impl AliCall<'_> {
                     6 => SgNodeKind::Camera,
                     7 => SgNodeKind::Fog,
                     8 => SgNodeKind::Projector,
+                    9 => SgNodeKind::Shadower,
                     k => {
                         return Err(format!(
-                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_PROJECTOR"
+                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_SHADOWER"
                         ));
                     }
                 };
@@ -533,6 +534,9 @@ impl AliCall<'_> {
             AliFn::SgFog => self.fog(a)?,
             AliFn::SgMaterialCombine => self.material_combine(a)?,
             AliFn::SgCameraClip => self.camera_clip(a)?,
+            AliFn::SgShadower => self.shadower(a)?,
+            AliFn::SgShadowerBias => self.shadower_bias(a)?,
+            AliFn::SgShadowerGradient => self.shadower_gradient(a)?,
             AliFn::SgAttach => {
                 let owner = self.owner();
                 let (child, parent) = (self.node(u(a, 0)), self.node(u(a, 1)));

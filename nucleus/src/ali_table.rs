@@ -58,6 +58,9 @@ pub enum AliFn {
     SgPrimitivesFromData,
     SgMaterialAlpha,
     SgCameraClip,
+    SgShadower,
+    SgShadowerBias,
+    SgShadowerGradient,
 }
 
 /// One entry of the ALI table.
@@ -543,6 +546,46 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         doc: "Makes a fog node: UM_SG_FOG_LINEAR (from `start` to `end` metres from the eye), _EXP or _EXP2 (with `density` per metre), of colour (r, g, b); attached to a group, it fogs that group's subtree (the nearest fog wins).",
     },
     AliSignature {
+        function: AliFn::SgShadower,
+        name: "ALI_SgShadower",
+        params: &[
+            (U32, "node"),
+            (U32, "light"),
+            (U32, "map_size"),
+            (U32, "filter"),
+            (U32, "radius"),
+        ],
+        ret: Void,
+        doc: "Makes a shadower (a UM_SG_SHADOWER node, seed D8): attached to a group, that group's subtree casts and receives the shadows of light node `light` (directional or spot) through a map_size x map_size depth map (16..8192) fitted each frame to what the camera sees; filter UM_SG_SHADOW_SIMPLE (the seed's hard compare), UM_SG_SHADOW_PCF (hardware-compare PCF over (2 radius + 1)^2 texels, radius 0..8) or UM_SG_SHADOW_GRADIENT (the seed's gradient shadow mask with a Gaussian blur; see ALI_SgShadowerGradient).",
+    },
+    AliSignature {
+        function: AliFn::SgShadowerBias,
+        name: "ALI_SgShadowerBias",
+        params: &[
+            (U32, "node"),
+            (F32, "depth"),
+            (F32, "slope"),
+            (F32, "normal"),
+        ],
+        ret: Void,
+        doc: "Sets a shadower's biases against acne (all >= 0): `depth` metres towards the light, `slope` shadow texels times the tangent of the light's incidence angle, `normal` shadow texels along the surface normal.",
+    },
+    AliSignature {
+        function: AliFn::SgShadowerGradient,
+        name: "ALI_SgShadowerGradient",
+        params: &[
+            (U32, "node"),
+            (F32, "clamp"),
+            (F32, "scale_bias"),
+            (F32, "fuzzy_width"),
+            (F32, "sigma"),
+            (U32, "taps"),
+            (U32, "depth_aware"),
+        ],
+        ret: Void,
+        doc: "Makes a shadower use the seed's Gradient Shadow Mapping (D6) with GradientClamp `clamp` (m), GradientScaleBias `scale_bias` and FuzzyWidth `fuzzy_width` (> 0), its depth bias being the shadower's; its window-sized mask is blurred by `taps` (odd, 1..31) Gaussian taps of `sigma` pixels, across depth edges unless `depth_aware` is 1.",
+    },
+    AliSignature {
         function: AliFn::SgMaterialCombine,
         name: "ALI_SgMaterialCombine",
         params: &[(U32, "node"), (U32, "combine")],
@@ -685,6 +728,26 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
         "UM_SG_PROJECTOR",
         "8",
         "node kind: texture projector, attached to a group (projects onto its subtree)",
+    ),
+    (
+        "UM_SG_SHADOWER",
+        "9",
+        "node kind: shadower, attached to a group (shadows its subtree)",
+    ),
+    (
+        "UM_SG_SHADOW_SIMPLE",
+        "0",
+        "shadow filter: the seed's hard compare",
+    ),
+    (
+        "UM_SG_SHADOW_PCF",
+        "1",
+        "shadow filter: percentage-closer filtering",
+    ),
+    (
+        "UM_SG_SHADOW_GRADIENT",
+        "2",
+        "shadow filter: gradient shadow mask, blurred",
     ),
     (
         "UM_SG_FOG_LINEAR",

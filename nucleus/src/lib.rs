@@ -17,6 +17,7 @@ mod ali_canvas;
 mod ali_cellula;
 mod ali_effects;
 mod ali_lights;
+mod ali_shadows;
 mod ali_table;
 pub mod canvas;
 pub mod cellula;

@@ -48,6 +48,8 @@ fn empty_desc(kind: SgNodeKind) -> SgNodeDesc {
         SgNodeKind::Camera => SgNodeDesc::Camera(CameraDesc::default()),
         SgNodeKind::Fog => SgNodeDesc::Fog(FogDesc::default()),
         SgNodeKind::Projector => SgNodeDesc::Projector(ermes::ProjectorDesc::default()),
+        // No light until ALI_SgShadower names one (Specus refuses to render it so).
+        SgNodeKind::Shadower => SgNodeDesc::Shadower(ermes::ShadowerDesc::new(NodeId::ROOT)),
     }
 }
 

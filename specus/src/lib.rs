@@ -7,6 +7,7 @@
 //! - [`render`]: [`Renderer`], which renders a [`SceneGraph`] into an RGBA8 [`Frame`].
 
 pub mod gpu;
+pub mod raycast;
 pub mod render;
 pub mod scene;
 

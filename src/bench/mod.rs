@@ -7,6 +7,7 @@
 
 pub mod ermes_bench;
 pub mod generation;
+pub mod raycast;
 pub mod render;
 pub mod tabularium_bench;
 pub mod vm;
@@ -107,9 +108,10 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         "tabularium" => tabularium_bench::run(args.quick)?,
         "generation" => generation::run(args.quick)?,
         "render" => render::run(args.quick)?,
+        "raycast" => raycast::run(args.quick)?,
         other => {
             anyhow::bail!(
-                "unknown benchmark `{other}`; known: ermes, vm, tabularium, generation, render"
+                "unknown benchmark `{other}`; known: ermes, vm, tabularium, generation, render, raycast"
             )
         }
     };

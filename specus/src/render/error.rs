@@ -20,10 +20,30 @@ pub enum RenderError {
         height: u32,
         max: u32,
     },
+    #[error("shadower {shadower}: {reason}")]
+    Shadower {
+        shadower: NodeId,
+        reason: ShadowerFault,
+    },
     #[error(transparent)]
     Cull(#[from] crate::scene::CullError),
     #[error("GPU error: {0}")]
     Gpu(String),
     #[error("reading the frame back failed: {0}")]
     Readback(String),
+}
+
+/// Why a shadower cannot shadow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum ShadowerFault {
+    #[error("its light {0} is not a light reachable from the root")]
+    MissingLight(NodeId),
+    #[error("its light {0} is an ambient light, which casts no shadows")]
+    AmbientLight(NodeId),
+    #[error("its light {0} is a point light; point-light shadows need cube maps, not supported")]
+    PointLight(NodeId),
+    #[error("its light {0} is beyond the frame's first 8 lights, so it is not drawn")]
+    LightNotDrawn(NodeId),
+    #[error("its map of {size}x{size} texels exceeds this GPU's limit of {max}")]
+    MapTooLarge { size: u32, max: u32 },
 }

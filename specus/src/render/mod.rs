@@ -1,20 +1,26 @@
 //! The headless renderer: draws a [`SceneGraph`] off-screen and reads the image back.
 //!
-//! A frame runs in stages: extraction (drawables, camera, lights, fog), frustum culling to the visible
-//! set, `prepare_*` (mirror changed nodes into GPU buffers and textures, free the resources of deleted
-//! nodes, write the frame uniforms and the per-instance data), the draw plan (`batch`: opaque first,
-//! state-sorted and instanced, then blended far to near), then `draw_*` (one render pass: reversed-Z
+//! A frame runs in stages: extraction (drawables, camera, lights, fog, shadowers), frustum culling to
+//! the visible set, `prepare_*` (mirror changed nodes into GPU buffers and textures, free the
+//! resources of deleted nodes, fit each shadower's light to what is seen and cull its casters
+//! ([`shadow`]), write the frame uniforms and the per-instance data), the draw plans (`batch`:
+//! opaque first, state-sorted and instanced, then blended far to near; one per shadow map), then
+//! the passes in [`passes`] (shadow depth, view textures, shadow mask, blur, main: reversed-Z
 //! Depth32Float, 4x MSAA resolved into Rgba8UnormSrgb) and the read-back.
 
 mod batch;
 mod draws;
 mod error;
 mod frame;
+#[cfg(test)]
+mod layout_tests;
 mod mipmap;
+mod passes;
 mod pipeline;
 mod prepare;
 mod resources;
 mod settings;
+pub(crate) mod shadow;
 mod targets;
 mod uniforms;
 mod vertex;
@@ -23,7 +29,7 @@ pub use batch::{
     Batch, DrawKey, DrawPlan, far_to_near, opaque_state_order, plan_draws, plan_in_order,
     transparent_order,
 };
-pub use error::RenderError;
+pub use error::{RenderError, ShadowerFault};
 pub use frame::Frame;
 pub use settings::RenderSettings;
 
@@ -37,38 +43,30 @@ use std::time::Instant;
 use crate::gpu::Gpu;
 use crate::scene::{ExtractCache, Frustum, SceneGraph};
 use draws::InstanceBuffer;
+use passes::blur::MaskBlur;
+use passes::main_pass::{self, PassBindings};
+use passes::mesh::{FrameTextures, frame_bind_group};
+use passes::shadow_depth::ShadowMaps;
+use passes::shadow_mask::ShadowMask;
+use passes::views::ViewPass;
 use pipeline::MeshPipeline;
 use prepare::Prepared;
 use resources::Resources;
+use shadow::{ShadowerGpu, plan_shadows};
 use targets::Targets;
-use uniforms::{FrameUniforms, frame_uniforms};
+use uniforms::{FrameUniforms, InstanceGpu, frame_uniforms};
 
-/// The frame bind group: the uniforms and the projector's texture.
-fn frame_bind_group(
-    device: &wgpu::Device,
-    layout: &wgpu::BindGroupLayout,
-    buffer: &wgpu::Buffer,
-    view: &wgpu::TextureView,
-    sampler: &wgpu::Sampler,
-) -> wgpu::BindGroup {
-    device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("specus frame"),
-        layout,
-        entries: &[
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: buffer.as_entire_binding(),
-            },
-            wgpu::BindGroupEntry {
-                binding: 1,
-                resource: wgpu::BindingResource::TextureView(view),
-            },
-            wgpu::BindGroupEntry {
-                binding: 2,
-                resource: wgpu::BindingResource::Sampler(sampler),
-            },
-        ],
-    })
+/// What the frame bind groups hold besides the uniforms: the projector texture, and the
+/// generations of the shadow maps and of the mask targets. They are rebuilt when it changes.
+pub(crate) type BindKey = (Option<crate::scene::ContentKey>, u64, u64);
+
+/// The main frame's group-0 bind groups: with the shadow mask (main pass), and with its stand-in
+/// (the passes that write the mask).
+#[derive(Debug)]
+struct FrameGroups {
+    main: wgpu::BindGroup,
+    unmasked: wgpu::BindGroup,
+    key: BindKey,
 }
 
 /// The off-screen renderer. Holds GPU mirrors of scene nodes between frames.
@@ -79,10 +77,18 @@ pub struct Renderer {
     pipeline: MeshPipeline,
     targets: Targets,
     frame_buffer: wgpu::Buffer,
-    frame_bind_group: wgpu::BindGroup,
-    /// The projector texture the frame bind group holds (`None`: the white stand-in).
+    frame_groups: Option<FrameGroups>,
+    /// The projector texture of this frame (`None`: the white stand-in).
     frame_texture: Option<crate::scene::ContentKey>,
     instances: InstanceBuffer,
+    /// This frame's instance data (main plan, then each shadow map's casters), memory reused.
+    frame_instances: Vec<InstanceGpu>,
+    shadow_maps: ShadowMaps,
+    shadow_mask: ShadowMask,
+    blur: MaskBlur,
+    views: ViewPass,
+    /// This frame's shadowers as the shader sees them (the view textures re-derive theirs).
+    frame_shadowers: [ShadowerGpu; ermes::MAX_SHADOWERS],
     resources: Resources,
     /// The extraction reused while the scene's revision is unchanged.
     cache: ExtractCache,
@@ -122,11 +128,16 @@ impl Renderer {
             mapped_at_creation: false,
         });
         let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64);
-        let mut resources = Resources::new(device, &gpu.queue, sample_count);
-        let scene = SceneGraph::new();
-        let (view, sampler) = resources.projector_texture(device, &gpu.queue, &scene, None)?;
-        let frame_bind_group =
-            frame_bind_group(device, &pipeline.frame_layout, &frame_buffer, view, sampler);
+        let resources = Resources::new(device, &gpu.queue, sample_count);
+        let shadow_mask = ShadowMask::new(device, &pipeline);
+        let shadow_maps = ShadowMaps::new(
+            device,
+            &pipeline,
+            resources.projector_view(None),
+            &shadow_mask.dummy,
+        );
+        let blur = MaskBlur::new(device);
+        let views = ViewPass::new(device, &pipeline.instance_layout);
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(RenderError::Gpu(e.to_string()));
         }
@@ -139,9 +150,15 @@ impl Renderer {
             pipeline,
             targets,
             frame_buffer,
-            frame_bind_group,
+            frame_groups: None,
             frame_texture: None,
             instances,
+            frame_instances: Vec::new(),
+            shadow_maps,
+            shadow_mask,
+            blur,
+            views,
+            frame_shadowers: [ShadowerGpu::default(); ermes::MAX_SHADOWERS],
             resources,
             cache: ExtractCache::default(),
             view_camera: None,
@@ -266,6 +283,64 @@ impl Renderer {
         }
     }
 
+    /// The frame bind groups' textures: the projector's, the shadow maps, and the mask (`masked`)
+    /// or its stand-in.
+    fn frame_textures(&self, masked: bool) -> FrameTextures<'_> {
+        let mask = match (&self.shadow_mask.targets, masked) {
+            (Some(t), true) => &t.mask,
+            _ => &self.shadow_mask.dummy,
+        };
+        FrameTextures {
+            projector: self.resources.projector_view(self.frame_texture),
+            shadow_maps: self.shadow_maps.views(),
+            shadow_compare: &self.shadow_maps.compare,
+            shadow_mask: mask,
+        }
+    }
+
+    fn bind_key(&self) -> BindKey {
+        (
+            self.frame_texture,
+            self.shadow_maps.generation,
+            self.shadow_mask.generation,
+        )
+    }
+
+    /// Makes the frame's projector texture resident and records it.
+    fn prepare_projector(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<(), RenderError> {
+        let texture = self.cache.extracted().projector.and_then(|p| p.texture);
+        self.resources
+            .projector_texture(&gpu.device, &gpu.queue, scene, texture)?;
+        self.frame_texture = texture.map(|t| t.1);
+        Ok(())
+    }
+
+    /// Re-creates the main frame's bind groups if what they hold changed.
+    fn prepare_frame_groups(&mut self, gpu: &Gpu) {
+        let key = self.bind_key();
+        if self.frame_groups.as_ref().is_some_and(|g| g.key == key) {
+            return;
+        }
+        let layout = &self.pipeline.frame_layout;
+        let main = frame_bind_group(
+            &gpu.device,
+            layout,
+            &self.frame_buffer,
+            &self.frame_textures(true),
+        );
+        let unmasked = frame_bind_group(
+            &gpu.device,
+            layout,
+            &self.frame_buffer,
+            &self.frame_textures(false),
+        );
+        self.frame_groups = Some(FrameGroups {
+            main,
+            unmasked,
+            key,
+        });
+    }
+
     fn encode_and_submit(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<(), RenderError> {
         let start = Instant::now();
         if self.cache.refresh(scene) {
@@ -292,30 +367,56 @@ impl Renderer {
             .view_camera
             .or(ex.camera)
             .ok_or(RenderError::NoCamera)?;
-        let aspect = self.targets.width as f32 / self.targets.height as f32;
+        let (width, height) = (self.targets.width, self.targets.height);
+        let aspect = width as f32 / height as f32;
         let frustum = Frustum::new(&cam, f64::from(aspect));
         let (mask, visible) = self.prepared.cull(&frustum)?;
-        let fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
-        let projector_texture = ex.projector.and_then(|p| p.texture);
-        if projector_texture.map(|t| t.1) != self.frame_texture {
-            let (view, sampler) = self.resources.projector_texture(
-                &gpu.device,
-                &gpu.queue,
-                scene,
-                projector_texture,
-            )?;
-            self.frame_bind_group = frame_bind_group(
-                &gpu.device,
-                &self.pipeline.frame_layout,
-                &self.frame_buffer,
-                view,
-                sampler,
-            );
-            self.frame_texture = projector_texture.map(|t| t.1);
+        let mut fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
+        // Shadows: each shadower's light fitted to what is seen, its casters culled.
+        let max_map = gpu.device.limits().max_texture_dimension_2d;
+        let (layers, shadowers) = plan_shadows(ex, &mask, cam.eye, max_map)?;
+        fu.shadowers = shadowers;
+        let mut blur = [None; ermes::MAX_SHADOWERS];
+        for l in &layers {
+            if let ermes::ShadowFilter::Gradient { blur: b, .. } = ex.shadowers[l.index].desc.filter
+            {
+                blur[l.index] = Some(b);
+            }
         }
-        // The live view textures first (their own submissions), then this frame's plan.
-        self.draw_views(gpu, scene)?;
-        let (plan, instances) = self.prepared.frame(&mask, cam.eye);
+        let masked = blur.iter().any(Option::is_some);
+        fu.shadow = [
+            ex.shadowers.len().min(ermes::MAX_SHADOWERS) as u32,
+            u32::from(masked),
+            0,
+            0,
+        ];
+        self.frame_shadowers = shadowers;
+        for l in &layers {
+            self.shadow_maps.ensure(&gpu.device, l.index, l.map_size);
+            let clip = l.frustum.clip_from_relative(cam.eye).as_mat4();
+            self.shadow_maps.write_camera(&gpu.queue, l.index, clip);
+        }
+        if masked {
+            self.shadow_mask.ensure(&gpu.device, width, height);
+            self.blur.write(&gpu.queue, &blur);
+        }
+        self.prepare_projector(gpu, scene)?;
+        self.prepare_frame_groups(gpu);
+        // The instances: the viewer's plan first, then each map's casters (opaque only).
+        let mut instances = std::mem::take(&mut self.frame_instances);
+        instances.clear();
+        let plan = self
+            .prepared
+            .frame_into(&mask, cam.eye, false, &mut instances);
+        let shadow_plans: Vec<(usize, DrawPlan)> = layers
+            .iter()
+            .map(|l| {
+                let p = self
+                    .prepared
+                    .frame_into(&l.casters, cam.eye, true, &mut instances);
+                (l.index, p)
+            })
+            .collect();
         gpu.queue
             .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
         if instances.len() > self.instances.capacity {
@@ -324,31 +425,61 @@ impl Renderer {
         }
         if !instances.is_empty() {
             gpu.queue
-                .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(instances));
+                .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(&instances));
         }
-        let triangles = plan
-            .batches
-            .iter()
-            .map(|b| {
-                let tris = self
-                    .resources
-                    .primitives(&b.primitives)
-                    .map_or(0, |p| u64::from(p.index_count / 3));
-                tris * u64::from(b.count)
-            })
-            .sum();
-        let total = self.prepared.drawables();
-        let stats = &mut self.resources.stats;
-        stats.visible_objects = visible;
-        stats.culled_objects = total - visible;
-        stats.draws = plan.batches.len();
-        stats.triangles = triangles;
+        self.frame_instances = instances;
+        // Pass 1: the shadow maps, submitted first so that the view textures can sample them.
+        if !shadow_plans.is_empty() {
+            let mut encoder = gpu
+                .device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                    label: Some("specus shadow maps"),
+                });
+            self.shadow_maps.encode(
+                &mut encoder,
+                &self.resources,
+                &self.instances.bind_group,
+                &shadow_plans,
+            );
+            gpu.queue.submit([encoder.finish()]);
+        }
+        // Pass 2: the live view textures (their own submissions, uniforms and instances).
+        self.draw_views(gpu, scene, &layers)?;
+        self.count_frame(&plan, &shadow_plans, visible);
         let mut encoder = gpu
             .device
             .create_command_encoder(&wgpu::CommandEncoderDescriptor {
                 label: Some("specus frame"),
             });
-        self.draw_meshes(&mut encoder, &plan, &self.targets);
+        let Some(groups) = &self.frame_groups else {
+            return Err(RenderError::Gpu("frame bind groups missing".into()));
+        };
+        // Passes 3 and 4: the shadow mask and its blur.
+        if masked && let Some(t) = &self.shadow_mask.targets {
+            self.shadow_mask.encode(
+                &mut encoder,
+                &self.resources,
+                &groups.unmasked,
+                &self.instances.bind_group,
+                &plan,
+            );
+            self.blur
+                .encode(&gpu.device, &mut encoder, t, self.shadow_mask.generation);
+        }
+        // Pass 5: the frame.
+        let bindings = PassBindings {
+            frame: &groups.main,
+            instances: &self.instances.bind_group,
+        };
+        main_pass::encode(
+            &mut encoder,
+            &self.resources,
+            &self.pipeline,
+            bindings,
+            &plan,
+            &self.targets,
+            self.settings.clear_color,
+        );
         self.targets.encode_copy(&mut encoder);
         let commands = encoder.finish();
         let submit = Instant::now();
@@ -359,116 +490,35 @@ impl Renderer {
         Ok(())
     }
 
-    /// Renders every view texture's camera into its target, each in its own submission (before the
-    /// main pass's uniforms and instances are written), leaving out the drawables that sample it.
-    fn draw_views(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<(), RenderError> {
-        let ex = self.cache.extracted();
-        let views = ex.view_textures.clone();
-        for (texture, key, v) in views {
-            let ex = self.cache.extracted();
-            let (Some(ermes::SgNodeDesc::Camera(c)), Some(world)) = (
-                scene.node(v.camera).and_then(|n| n.desc()),
-                scene.world_transform(v.camera),
-            ) else {
-                return Err(RenderError::ViewCamera {
-                    texture,
-                    camera: v.camera,
-                });
-            };
-            let cam = crate::scene::world_camera(v.camera, c, &world);
-            let aspect = v.width as f32 / v.height as f32;
-            let frustum = Frustum::new(&cam, f64::from(aspect));
-            let (mut mask, _) = self.prepared.cull(&frustum)?;
-            for (i, d) in ex.drawables.iter().enumerate() {
-                if d.texture_keys.contains(&key) {
-                    mask[i] = false;
-                }
-            }
-            let fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
-            let (plan, instances) = self.prepared.frame(&mask, cam.eye);
-            let instances = instances.to_vec();
-            gpu.queue
-                .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
-            if instances.len() > self.instances.capacity {
-                let cap = instances.len().next_power_of_two();
-                self.instances =
-                    InstanceBuffer::new(&gpu.device, &self.pipeline.instance_layout, cap);
-            }
-            if !instances.is_empty() {
-                gpu.queue
-                    .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(&instances));
-            }
-            let Some(target) = self.resources.view_targets.get(&key) else {
-                continue;
-            };
-            let mut encoder = gpu
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                    label: Some("specus view"),
-                });
-            self.draw_meshes(&mut encoder, &plan, target);
-            gpu.queue.submit([encoder.finish()]);
-        }
-        Ok(())
-    }
-
-    /// A pass into `targets`: clear, then one instanced indexed draw per batch of the plan, binding
-    /// only what changes between batches.
-    fn draw_meshes(&self, encoder: &mut wgpu::CommandEncoder, plan: &DrawPlan, targets: &Targets) {
-        let c = self.settings.clear_color;
-        let clear = wgpu::Color {
-            r: f64::from(srgb_to_linear(c[0])),
-            g: f64::from(srgb_to_linear(c[1])),
-            b: f64::from(srgb_to_linear(c[2])),
-            a: f64::from(c[3]) / 255.0,
+    /// The frame's counters: objects seen and culled, draws and triangles of the main plan and of
+    /// the shadow maps.
+    fn count_frame(&mut self, plan: &DrawPlan, shadows: &[(usize, DrawPlan)], visible: usize) {
+        let triangles = |p: &DrawPlan| -> u64 {
+            p.batches
+                .iter()
+                .map(|b| {
+                    let tris = self
+                        .resources
+                        .primitives(&b.primitives)
+                        .map_or(0, |p| u64::from(p.index_count / 3));
+                    tris * u64::from(b.count)
+                })
+                .sum()
         };
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("specus main"),
-            color_attachments: &[Some(targets.color_attachment(clear))],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &targets.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(0.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        pass.set_bind_group(0, &self.frame_bind_group, &[]);
-        pass.set_bind_group(2, &self.instances.bind_group, &[]);
-        let mut bound_pipeline = None;
-        let mut bound_material = None;
-        let mut bound_primitives = None;
-        for b in &plan.batches {
-            let (Some(prims), Some(mat)) = (
-                self.resources.primitives(&b.primitives),
-                self.resources.material(&b.material),
-            ) else {
-                continue;
-            };
-            if bound_pipeline != Some(b.transparent) {
-                let p = if b.transparent {
-                    &self.pipeline.blend
-                } else {
-                    &self.pipeline.opaque
-                };
-                pass.set_pipeline(p);
-                bound_pipeline = Some(b.transparent);
-            }
-            if bound_material != Some(b.material) {
-                pass.set_bind_group(1, &mat.bind_group, &[]);
-                bound_material = Some(b.material);
-            }
-            if bound_primitives != Some(b.primitives) {
-                pass.set_vertex_buffer(0, prims.vertices.slice(..));
-                pass.set_index_buffer(prims.indices.slice(..), wgpu::IndexFormat::Uint32);
-                bound_primitives = Some(b.primitives);
-            }
-            pass.draw_indexed(0..prims.index_count, 0, b.first..b.first + b.count);
-        }
+        let main = triangles(plan);
+        let casters: usize = shadows.iter().map(|(_, p)| p.order.len()).sum();
+        let shadow_draws: usize = shadows.iter().map(|(_, p)| p.batches.len()).sum();
+        let shadow_tris: u64 = shadows.iter().map(|(_, p)| triangles(p)).sum();
+        let total = self.prepared.drawables();
+        let stats = &mut self.resources.stats;
+        stats.visible_objects = visible;
+        stats.culled_objects = total - visible;
+        stats.draws = plan.batches.len();
+        stats.triangles = main;
+        stats.shadow_maps = shadows.len();
+        stats.shadow_casters = casters;
+        stats.shadow_draws = shadow_draws;
+        stats.shadow_triangles = shadow_tris;
     }
 }
 

@@ -20,11 +20,34 @@ pub(crate) const TEXTURE_BINDINGS: [u32; ermes::MAX_TEXTURE_LAYERS] = [1, 3, 4, 
 /// Layouts and the pipeline for one sample count.
 #[derive(Debug)]
 pub(crate) struct MeshPipeline {
+    /// `shaders/mesh.wgsl`, whose other entry points the shadow passes use.
+    pub shader: wgpu::ShaderModule,
+    /// Frame, material and instance bind groups (0, 1, 2).
+    pub layout: wgpu::PipelineLayout,
     pub frame_layout: wgpu::BindGroupLayout,
     pub material_layout: wgpu::BindGroupLayout,
     pub instance_layout: wgpu::BindGroupLayout,
     pub opaque: wgpu::RenderPipeline,
     pub blend: wgpu::RenderPipeline,
+}
+
+/// The frame bind group's bindings of the shadowers' depth maps (`shadow_map0..3`).
+pub(crate) const SHADOW_MAP_BINDINGS: [u32; ermes::MAX_SHADOWERS] = [3, 4, 5, 6];
+/// The frame bind group's comparison sampler and shadow mask bindings.
+pub(crate) const SHADOW_COMPARE_BINDING: u32 = 7;
+pub(crate) const SHADOW_MASK_BINDING: u32 = 8;
+
+fn depth_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::FRAGMENT,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Depth,
+            view_dimension: wgpu::TextureViewDimension::D2,
+            multisampled: false,
+        },
+        count: None,
+    }
 }
 
 fn uniform_entry(binding: u32, size: usize) -> wgpu::BindGroupLayoutEntry {
@@ -65,6 +88,27 @@ impl MeshPipeline {
                     binding: 2,
                     visibility: wgpu::ShaderStages::FRAGMENT,
                     ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+                // The shadowers' depth maps, their comparison sampler, the shadow mask.
+                depth_entry(SHADOW_MAP_BINDINGS[0]),
+                depth_entry(SHADOW_MAP_BINDINGS[1]),
+                depth_entry(SHADOW_MAP_BINDINGS[2]),
+                depth_entry(SHADOW_MAP_BINDINGS[3]),
+                wgpu::BindGroupLayoutEntry {
+                    binding: SHADOW_COMPARE_BINDING,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: SHADOW_MASK_BINDING,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
                     count: None,
                 },
             ],
@@ -164,6 +208,8 @@ impl MeshPipeline {
         MeshPipeline {
             opaque: make(false),
             blend: make(true),
+            shader,
+            layout,
             frame_layout,
             material_layout,
             instance_layout,

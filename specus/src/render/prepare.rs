@@ -32,8 +32,6 @@ pub(crate) struct Prepared {
     translations: Vec<DVec3>,
     /// Every drawable's mesh node and world bounds, packed for the per-frame culling pass.
     spheres: Vec<(NodeId, Option<BoundingSphere>)>,
-    /// This frame's instance data, kept between frames so that its memory is reused.
-    frame_instances: Vec<InstanceGpu>,
 }
 
 impl Prepared {
@@ -77,6 +75,7 @@ impl Prepared {
                 d.fog.as_ref(),
                 slot_masks(d.light_mask, &slots),
                 d.projector.is_some() && d.projector == projector,
+                d.shadowers,
             ));
             p.translations.push(t);
         }
@@ -98,8 +97,17 @@ impl Prepared {
         self.spheres.len()
     }
 
-    /// The plan and instance data of a frame: `visible[i]` tells whether drawable `i` passed culling.
-    pub fn frame(&mut self, visible: &[bool], eye: DVec3) -> (DrawPlan, &[InstanceGpu]) {
+    /// The plan of the drawables marked in `visible` (`visible[i]`: drawable `i` passed culling),
+    /// their instance data appended to `out`: opaque objects in state order, then (unless
+    /// `opaque_only`, as for shadow casters) the transparent ones far to near from `eye`. The
+    /// batches index `out` from where it ended before.
+    pub fn frame_into(
+        &mut self,
+        visible: &[bool],
+        eye: DVec3,
+        opaque_only: bool,
+        out: &mut Vec<InstanceGpu>,
+    ) -> DrawPlan {
         let seen = |k: usize| visible.get(self.drawable[k]).copied().unwrap_or(false);
         let mut order: Vec<usize> = self
             .opaque_order
@@ -107,21 +115,25 @@ impl Prepared {
             .copied()
             .filter(|&k| seen(k))
             .collect();
-        let transparent: Vec<usize> = (0..self.keys.len())
-            .filter(|&k| self.keys[k].transparent && seen(k))
-            .collect();
-        for &k in &transparent {
-            let bounds = self.spheres[self.drawable[k]].1;
-            self.keys[k].distance = bounds.map_or(0.0, |b| (b.center - eye).length());
+        if !opaque_only {
+            let transparent: Vec<usize> = (0..self.keys.len())
+                .filter(|&k| self.keys[k].transparent && seen(k))
+                .collect();
+            for &k in &transparent {
+                let bounds = self.spheres[self.drawable[k]].1;
+                self.keys[k].distance = bounds.map_or(0.0, |b| (b.center - eye).length());
+            }
+            order.extend(transparent_order(&self.keys, transparent));
         }
-        order.extend(transparent_order(&self.keys, transparent));
-        self.frame_instances.clear();
-        self.frame_instances.extend(order.iter().map(|&k| {
+        let base = out.len() as u32;
+        out.extend(order.iter().map(|&k| {
             let mut inst = self.instances[k];
             let rel = (self.translations[k] - eye).as_vec3();
             inst.model[3] = [rel.x, rel.y, rel.z, 1.0];
             inst
         }));
-        (plan_in_order(&self.keys, order), &self.frame_instances)
+        let mut plan = plan_in_order(&self.keys, order);
+        plan.batches.iter_mut().for_each(|b| b.first += base);
+        plan
     }
 }

@@ -35,6 +35,12 @@ pub struct RenderStats {
     pub culled_objects: usize,
     /// Triangles submitted in the last frame (over all instances).
     pub triangles: u64,
+    /// Last frame's shadow maps drawn, casters drawn into them (after the light-side culler), their
+    /// draw calls and triangles.
+    pub shadow_maps: usize,
+    pub shadow_casters: usize,
+    pub shadow_draws: usize,
+    pub shadow_triangles: u64,
     /// Wall time of the last frame's CPU build, in ns: extraction, culling, uploads, the draw plan,
     /// per-instance data and command encoding.
     pub build_ns: u64,
@@ -75,6 +81,8 @@ impl MaterialKey {
 #[derive(Debug)]
 pub(crate) struct GpuMaterial {
     pub bind_group: wgpu::BindGroup,
+    /// Alpha-masked: coverage-only passes (shadow depth, shadow mask) must cut it out too.
+    pub masked: bool,
 }
 
 /// All node-derived GPU resources of a renderer.
@@ -157,6 +165,18 @@ impl Resources {
             .and_then(|(_, k)| self.textures.get(&k))
             .unwrap_or(&self.white);
         Ok((view, &self.projector_sampler))
+    }
+
+    /// The view and sampler of a resident projector texture (the white texture when `None` or not
+    /// resident).
+    pub fn projector_view(
+        &self,
+        texture: Option<ContentKey>,
+    ) -> (&wgpu::TextureView, &wgpu::Sampler) {
+        let view = texture
+            .and_then(|k| self.textures.get(&k))
+            .unwrap_or(&self.white);
+        (view, &self.projector_sampler)
     }
 
     pub fn primitives(&self, key: &ContentKey) -> Option<&GpuPrimitives> {
@@ -298,7 +318,9 @@ impl Resources {
             layout: &p.material_layout,
             entries: &entries,
         });
-        self.materials.insert(key, GpuMaterial { bind_group });
+        let masked = matches!(desc.alpha, ermes::AlphaMode::Mask { .. });
+        self.materials
+            .insert(key, GpuMaterial { bind_group, masked });
         self.stats.material_uploads += 1;
     }
 

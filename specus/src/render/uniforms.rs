@@ -46,6 +46,9 @@ pub(crate) struct FrameUniforms {
     pub projector: [[f32; 4]; 4],
     /// x: the projector's apply mode; y: 1 when there is a projector with a texture.
     pub projector_mode: [u32; 4],
+    pub shadowers: [super::shadow::ShadowerGpu; ermes::MAX_SHADOWERS],
+    /// x: shadowers in use; y: 1 when the shadow mask holds this view's gradient visibility.
+    pub shadow: [u32; 4],
 }
 
 /// Where a frame's light goes in the uniforms: an ambient slot or a light slot (each at most
@@ -110,7 +113,8 @@ pub(crate) struct InstanceGpu {
     pub model: [[f32; 4]; 4],
     pub normal: [[f32; 4]; 4],
     /// x: vertex colours (lighting off); y: fog mode (0 none, 1 linear, 2 exp, 3 exp2) in bits 0..8,
-    /// bit 8 set when the frame's projector projects onto it; z: the light
+    /// bit 8 set when the frame's projector projects onto it, bits 16..20 the shadowers whose
+    /// subtree it is in; z: the light
     /// slots that light it (bit mask); w: the ambient slots.
     pub flags: [u32; 4],
     /// x: start (linear) or density (exp, exp2); y: end (linear).
@@ -270,6 +274,7 @@ pub(crate) fn instance_gpu(
     fog: Option<&FogDesc>,
     (light_slots, ambient_slots): (u32, u32),
     projected: bool,
+    shadowers: u8,
 ) -> InstanceGpu {
     let rel = DMat4::from_translation(-eye) * *world;
     let linear = DMat3::from_mat4(*world);
@@ -284,7 +289,7 @@ pub(crate) fn instance_gpu(
         normal: normal.as_mat4().to_cols_array_2d(),
         flags: [
             u32::from(vertex_colors),
-            fog_mode | (u32::from(projected) << 8),
+            fog_mode | (u32::from(projected) << 8) | (u32::from(shadowers & 0xf) << 16),
             light_slots,
             ambient_slots,
         ],

@@ -73,6 +73,33 @@ impl Frustum {
         }
     }
 
+    /// The box of an orthographic view (a directional light's): from `eye` along unit `forward`,
+    /// `near..far` deep, `half_width` x `half_height` across, `up` giving the vertical (not parallel
+    /// to `forward`).
+    pub fn orthographic(
+        eye: DVec3,
+        forward: DVec3,
+        up: DVec3,
+        (half_width, half_height): (f64, f64),
+        (near, far): (f64, f64),
+    ) -> Frustum {
+        let f = forward.normalize();
+        let s = f.cross(up).normalize();
+        let u = s.cross(f);
+        let plane = |n: DVec3, d: f64| Plane { n, d };
+        Frustum {
+            eye,
+            planes: [
+                plane(f, -near),
+                plane(-f, far),
+                plane(s, half_width),
+                plane(-s, half_width),
+                plane(u, half_height),
+                plane(-u, half_height),
+            ],
+        }
+    }
+
     /// Classifies a world-space sphere; `node` names it in the error when it is not finite.
     pub fn classify(
         &self,

@@ -49,6 +49,9 @@ pub struct Drawable {
     /// Bit `i` set: `Extracted::lights[i]` lights this drawable (lights beyond the 64th light
     /// everything).
     pub light_mask: u64,
+    /// Bit `s` set: the drawable is in the subtree of `Extracted::shadowers[s]` (it casts and
+    /// receives that shadower's shadows).
+    pub shadowers: u8,
 }
 
 /// The active camera, in world space (its parents' transforms applied).
@@ -86,11 +89,21 @@ pub struct Extracted {
     /// The first projector met by the DFS (one projector per frame; drawables in the scope of
     /// another get none).
     pub projector: Option<ExtractedProjector>,
+    /// The shadowers met, in DFS order, at most [`ermes::MAX_SHADOWERS`].
+    pub shadowers: Vec<ExtractedShadower>,
     /// The camera, light and projector nodes met, in DFS order: what [`ExtractCache`] re-reads every
     /// frame.
     ///
     /// [`ExtractCache`]: super::ExtractCache
     pub view_nodes: Vec<NodeId>,
+}
+
+/// A shadower (seed D8) and the group whose subtree it shadows.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtractedShadower {
+    pub node: NodeId,
+    pub desc: ermes::ShadowerDesc,
+    pub scope: NodeId,
 }
 
 /// A texture projector in world space.
@@ -150,9 +163,9 @@ impl SceneGraph {
     /// Walks the tree from the root and collects drawables, the active camera and the lights.
     pub fn extract_frame(&self) -> Extracted {
         let mut out = Extracted::default();
-        let mut stack: Vec<(NodeId, DMat4, Option<FogDesc>, Option<NodeId>)> =
-            vec![(NodeId::ROOT, DMat4::IDENTITY, None, None)];
-        while let Some((id, parent_world, parent_fog, parent_projector)) = stack.pop() {
+        let mut stack: Vec<(NodeId, DMat4, Option<FogDesc>, Option<NodeId>, u8)> =
+            vec![(NodeId::ROOT, DMat4::IDENTITY, None, None, 0)];
+        while let Some((id, parent_world, parent_fog, parent_projector, shadowers)) = stack.pop() {
             let Some(node) = self.nodes.get(&id) else {
                 continue;
             };
@@ -162,7 +175,8 @@ impl SceneGraph {
             let world = parent_world * local_matrix(node.desc.as_ref());
             match node.desc.as_ref() {
                 Some(SgNodeDesc::Mesh { .. }) => {
-                    self.extract_mesh(id, world, parent_fog, parent_projector, &mut out)
+                    let state = (parent_fog, parent_projector, shadowers);
+                    self.extract_mesh(id, world, state, &mut out)
                 }
                 Some(SgNodeDesc::Projector(p)) => {
                     out.view_nodes.push(id);
@@ -202,17 +216,41 @@ impl SceneGraph {
                     .child_of_kind(id, SgNodeKind::Projector)
                     .filter(|p| self.nodes.get(p).is_some_and(|n| n.visible))
                     .or(parent_projector);
+                let shadowers = shadowers | self.extract_shadower(id, &mut out);
                 // Reverse so that the first-attached child is visited first.
                 stack.extend(
                     node.children
                         .iter()
                         .rev()
-                        .map(|&c| (c, world, fog, projector)),
+                        .map(|&c| (c, world, fog, projector, shadowers)),
                 );
             }
         }
         self.scope_lights(&mut out);
         out
+    }
+
+    /// The visible, described shadower attached to group `group`, added to the frame's shadowers:
+    /// its bit (0 when there is none, or when the frame already has [`ermes::MAX_SHADOWERS`]).
+    fn extract_shadower(&self, group: NodeId, out: &mut Extracted) -> u8 {
+        let Some(id) = self.child_of_kind(group, SgNodeKind::Shadower) else {
+            return 0;
+        };
+        let Some(node) = self.nodes.get(&id).filter(|n| n.visible) else {
+            return 0;
+        };
+        let Some(SgNodeDesc::Shadower(desc)) = node.desc.as_ref() else {
+            return 0;
+        };
+        if out.shadowers.len() >= ermes::MAX_SHADOWERS {
+            return 0;
+        }
+        out.shadowers.push(ExtractedShadower {
+            node: id,
+            desc: *desc,
+            scope: group,
+        });
+        1 << (out.shadowers.len() - 1)
     }
 
     /// Sets each drawable's light mask: the lights attached to one of its mesh's ancestors.
@@ -257,8 +295,7 @@ impl SceneGraph {
         &self,
         mesh: NodeId,
         world: DMat4,
-        fog: Option<FogDesc>,
-        projector: Option<NodeId>,
+        (fog, projector, shadowers): (Option<FogDesc>, Option<NodeId>, u8),
         out: &mut Extracted,
     ) {
         let Some(primitives) = self.child_of_kind(mesh, SgNodeKind::Primitives) else {
@@ -325,6 +362,7 @@ impl SceneGraph {
             light_mask: u64::MAX,
             projector,
             sampler,
+            shadowers,
         });
     }
 

@@ -188,6 +188,30 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.f32s(&[p.view.fov_y_deg, p.view.near, p.view.far]);
             h.u32(p.apply_mode.index());
         }
+        SgNodeDesc::Shadower(s) => {
+            h.u32(14);
+            h.u32(s.light.0);
+            h.u32(s.map_size);
+            h.f32s(&[s.bias.depth, s.bias.slope, s.bias.normal]);
+            match s.filter {
+                ermes::ShadowFilter::Simple => h.u32(0),
+                ermes::ShadowFilter::Pcf { radius } => {
+                    h.u32(1);
+                    h.u32(radius);
+                }
+                ermes::ShadowFilter::Gradient { params, blur } => {
+                    h.u32(2);
+                    h.f32s(&[
+                        params.clamp,
+                        params.scale_bias,
+                        params.fuzzy_width,
+                        blur.sigma,
+                    ]);
+                    h.u32(blur.taps);
+                    h.u32(u32::from(blur.depth_aware));
+                }
+            }
+        }
         SgNodeDesc::Fog(f) => {
             h.u32(11);
             match f.mode {

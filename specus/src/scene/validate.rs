@@ -28,6 +28,7 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
         SgNodeDesc::Camera(c) => validate_camera(c).map_err(DescFault::Other),
         SgNodeDesc::Fog(f) => validate_fog(f).map_err(DescFault::Other),
         SgNodeDesc::Projector(p) => validate_camera(&p.view).map_err(DescFault::Other),
+        SgNodeDesc::Shadower(s) => validate_shadower(s).map_err(DescFault::Other),
         SgNodeDesc::ViewTexture(v) => {
             if v.width == 0 || v.height == 0 || v.width > 4096 || v.height > 4096 {
                 Err(DescFault::Other(
@@ -36,6 +37,38 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
             } else {
                 Ok(())
             }
+        }
+    }
+}
+
+/// A shadower's map size, biases and filter parameters: finite and within range.
+pub(crate) fn validate_shadower(s: &ermes::ShadowerDesc) -> Result<(), &'static str> {
+    if !(16..=8192).contains(&s.map_size) {
+        return Err("shadower map size must be 16..=8192 texels");
+    }
+    let b = s.bias;
+    if !finite(&[b.depth, b.slope, b.normal]) {
+        return Err("shadower bias is not finite");
+    }
+    if b.depth < 0.0 || b.slope < 0.0 || b.normal < 0.0 {
+        return Err("shadower biases must not be negative");
+    }
+    match s.filter {
+        ermes::ShadowFilter::Simple => Ok(()),
+        ermes::ShadowFilter::Pcf { radius } if radius <= 8 => Ok(()),
+        ermes::ShadowFilter::Pcf { .. } => Err("shadower PCF radius must be 0..=8 texels"),
+        ermes::ShadowFilter::Gradient { params, blur } => {
+            let p = params;
+            if !finite(&[p.clamp, p.scale_bias, p.fuzzy_width, blur.sigma]) {
+                return Err("shadower gradient or blur parameter is not finite");
+            }
+            if p.clamp < 0.0 || p.scale_bias < 0.0 || p.fuzzy_width <= 0.0 {
+                return Err("shadower gradient needs clamp >= 0, scale bias >= 0, fuzzy width > 0");
+            }
+            if blur.taps % 2 == 0 || blur.taps > 31 || blur.sigma <= 0.0 {
+                return Err("shadower blur needs an odd tap count 1..=31 and sigma > 0");
+            }
+            Ok(())
         }
     }
 }

@@ -1,0 +1,104 @@
+//! The ALI calls of shadowers (seed D8): `ALI_SgShadower`, `ALI_SgShadowerBias` and
+//! `ALI_SgShadowerGradient`, which fill a UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]. Their
+//! signatures are in [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
+
+use ermes::{BlurParams, GradientParams, SgNodeDesc, ShadowBias, ShadowFilter, ShadowerDesc};
+use psaltria::Value;
+
+use crate::ali::{AliCall, f, finite, u};
+
+impl AliCall<'_> {
+    fn shadower_desc(&mut self, handle: u32) -> Result<&mut ShadowerDesc, String> {
+        match self.desc(handle)? {
+            SgNodeDesc::Shadower(s) => Ok(s),
+            other => Err(format!(
+                "expected a shadower node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
+    /// `ALI_SgShadower(node, light, map_size, filter, radius)`.
+    pub(crate) fn shadower(&mut self, a: &[Value]) -> Result<(), String> {
+        let light = self.node(u(a, 1));
+        if self.state.scene.owner(light).is_none() {
+            return Err(format!("light {light} does not exist"));
+        }
+        let size = u(a, 2);
+        if !(16..=8192).contains(&size) {
+            return Err(format!("shadow map size {size} is not within 16..8192"));
+        }
+        let radius = u(a, 4);
+        let filter = match u(a, 3) {
+            0 => ShadowFilter::Simple,
+            1 if radius <= 8 => ShadowFilter::Pcf { radius },
+            1 => return Err(format!("PCF radius {radius} is not within 0..8")),
+            2 => ShadowFilter::Gradient {
+                params: GradientParams::default(),
+                blur: BlurParams::default(),
+            },
+            k => {
+                return Err(format!(
+                    "shadow filter {k} is not one of UM_SG_SHADOW_SIMPLE..UM_SG_SHADOW_GRADIENT"
+                ));
+            }
+        };
+        let s = self.shadower_desc(u(a, 0))?;
+        s.light = light;
+        s.map_size = size;
+        s.filter = filter;
+        Ok(())
+    }
+
+    /// `ALI_SgShadowerBias(node, depth, slope, normal)`.
+    pub(crate) fn shadower_bias(&mut self, a: &[Value]) -> Result<(), String> {
+        let v = [f(a, 1), f(a, 2), f(a, 3)];
+        finite(&v, "the shadow bias")?;
+        if v.iter().any(|&x| x < 0.0) {
+            return Err(format!("shadow biases {v:?} must not be negative"));
+        }
+        self.shadower_desc(u(a, 0))?.bias = ShadowBias {
+            depth: v[0] as f32,
+            slope: v[1] as f32,
+            normal: v[2] as f32,
+        };
+        Ok(())
+    }
+
+    /// `ALI_SgShadowerGradient(node, clamp, scale_bias, fuzzy_width, sigma, taps, depth_aware)`.
+    pub(crate) fn shadower_gradient(&mut self, a: &[Value]) -> Result<(), String> {
+        let v = [f(a, 1), f(a, 2), f(a, 3), f(a, 4)];
+        finite(&v, "the gradient parameters")?;
+        let (clamp, scale_bias, fuzzy_width, sigma) =
+            (v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32);
+        if clamp < 0.0 || scale_bias < 0.0 || fuzzy_width <= 0.0 {
+            return Err(format!(
+                "gradient clamp {clamp} and scale bias {scale_bias} must be >= 0 and fuzzy width {fuzzy_width} > 0"
+            ));
+        }
+        let taps = u(a, 5);
+        if taps % 2 == 0 || taps > 31 || sigma <= 0.0 {
+            return Err(format!(
+                "blur of {taps} taps and sigma {sigma}: taps must be odd, 1..31, and sigma > 0"
+            ));
+        }
+        let depth_aware = match u(a, 6) {
+            0 => false,
+            1 => true,
+            d => return Err(format!("depth_aware must be 0 or 1, got {d}")),
+        };
+        self.shadower_desc(u(a, 0))?.filter = ShadowFilter::Gradient {
+            params: GradientParams {
+                clamp,
+                scale_bias,
+                fuzzy_width,
+            },
+            blur: BlurParams {
+                sigma,
+                taps,
+                depth_aware,
+            },
+        };
+        Ok(())
+    }
+}

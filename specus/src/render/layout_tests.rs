@@ -1,0 +1,141 @@
+//! The WGSL struct layouts, reflected by naga, against the Rust structs that fill them: every
+//! member at the same offset and every struct of the same size, so a field added on one side only
+//! fails here instead of corrupting a frame.
+
+use std::mem::{offset_of, size_of};
+
+use super::passes::blur::BlurUniforms;
+use super::shadow::ShadowerGpu;
+use super::uniforms::{FrameUniforms, InstanceGpu, LightGpu, MaterialUniforms};
+
+/// `(name, offset)` of each member of WGSL struct `name`, and the struct's size.
+fn reflect(source: &str, name: &str) -> (Vec<(String, u32)>, u32) {
+    let module = naga::front::wgsl::parse_str(source).unwrap_or_else(|e| {
+        panic!("{}", e.emit_to_string(source));
+    });
+    let mut layouter = naga::proc::Layouter::default();
+    layouter
+        .update(module.to_ctx())
+        .expect("the shader's types lay out");
+    for (handle, ty) in module.types.iter() {
+        if ty.name.as_deref() == Some(name)
+            && let naga::TypeInner::Struct { members, .. } = &ty.inner
+        {
+            let fields = members
+                .iter()
+                .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+                .collect();
+            return (fields, layouter[handle].size);
+        }
+    }
+    panic!("struct {name} not found");
+}
+
+fn check(source: &str, name: &str, size: usize, offsets: &[(&str, usize)]) {
+    let (fields, wgsl_size) = reflect(source, name);
+    assert_eq!(wgsl_size as usize, size, "{name}: WGSL size vs Rust size");
+    let wgsl: Vec<(&str, u32)> = fields.iter().map(|(n, o)| (n.as_str(), *o)).collect();
+    let rust: Vec<(&str, u32)> = offsets.iter().map(|&(n, o)| (n, o as u32)).collect();
+    assert_eq!(wgsl, rust, "{name}: member names and offsets");
+}
+
+const MESH: &str = include_str!("../../../shaders/mesh.wgsl");
+const BLUR: &str = include_str!("../../../shaders/shadow_blur.wgsl");
+
+#[test]
+fn mesh_shader_structs_match_the_rust_layouts() {
+    check(
+        MESH,
+        "FrameUniforms",
+        size_of::<FrameUniforms>(),
+        &[
+            ("view_proj", offset_of!(FrameUniforms, view_proj)),
+            ("ambients", offset_of!(FrameUniforms, ambients)),
+            ("counts", offset_of!(FrameUniforms, counts)),
+            ("lights", offset_of!(FrameUniforms, lights)),
+            ("projector", offset_of!(FrameUniforms, projector)),
+            ("projector_mode", offset_of!(FrameUniforms, projector_mode)),
+            ("shadowers", offset_of!(FrameUniforms, shadowers)),
+            ("shadow", offset_of!(FrameUniforms, shadow)),
+        ],
+    );
+    check(
+        MESH,
+        "Light",
+        size_of::<LightGpu>(),
+        &[
+            ("position", offset_of!(LightGpu, position)),
+            ("direction", offset_of!(LightGpu, direction)),
+            ("color", offset_of!(LightGpu, color)),
+            ("attenuation", offset_of!(LightGpu, attenuation)),
+        ],
+    );
+    check(
+        MESH,
+        "Shadower",
+        size_of::<ShadowerGpu>(),
+        &[
+            ("clip", offset_of!(ShadowerGpu, clip)),
+            ("mode", offset_of!(ShadowerGpu, mode)),
+            ("bias", offset_of!(ShadowerGpu, bias)),
+            ("light", offset_of!(ShadowerGpu, light)),
+            ("position", offset_of!(ShadowerGpu, position)),
+            ("gradient", offset_of!(ShadowerGpu, gradient)),
+            ("range", offset_of!(ShadowerGpu, range)),
+        ],
+    );
+    check(
+        MESH,
+        "Material",
+        size_of::<MaterialUniforms>(),
+        &[
+            ("ambient", offset_of!(MaterialUniforms, ambient)),
+            ("diffuse", offset_of!(MaterialUniforms, diffuse)),
+            ("specular", offset_of!(MaterialUniforms, specular)),
+            ("emissive", offset_of!(MaterialUniforms, emissive)),
+            ("flags", offset_of!(MaterialUniforms, flags)),
+            ("combine", offset_of!(MaterialUniforms, combine)),
+        ],
+    );
+    check(
+        MESH,
+        "Instance",
+        size_of::<InstanceGpu>(),
+        &[
+            ("model", offset_of!(InstanceGpu, model)),
+            ("normal", offset_of!(InstanceGpu, normal)),
+            ("flags", offset_of!(InstanceGpu, flags)),
+            ("fog", offset_of!(InstanceGpu, fog)),
+            ("fog_color", offset_of!(InstanceGpu, fog_color)),
+        ],
+    );
+}
+
+#[test]
+fn blur_shader_struct_matches_the_rust_layout() {
+    check(
+        BLUR,
+        "BlurUniforms",
+        size_of::<BlurUniforms>(),
+        &[
+            ("weights", offset_of!(BlurUniforms, weights)),
+            ("direction", offset_of!(BlurUniforms, direction)),
+            ("depth_aware", offset_of!(BlurUniforms, depth_aware)),
+            ("range", offset_of!(BlurUniforms, range)),
+        ],
+    );
+}
+
+#[test]
+fn every_shader_validates() {
+    for (name, source) in [("mesh.wgsl", MESH), ("shadow_blur.wgsl", BLUR)] {
+        let module = naga::front::wgsl::parse_str(source)
+            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::default(),
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+    }
+}

@@ -1,0 +1,369 @@
+//! Shadows (seed ch. 6) against ray-cast truth: a ground plane and a square occluder under a sun,
+//! seen from above without MSAA; each ground pixel's shadow state read from the frame is compared
+//! with the visibility of its surface point, ray cast towards the light through the CPU BVH
+//! (`specus::raycast`).
+
+mod support;
+
+use ermes::{
+    BlurParams, CameraDesc, GradientParams, LightDesc, MaterialDesc, NodeId, SgMessage, SgNodeDesc,
+    ShadowBias, ShadowFilter, ShadowerDesc, Transform,
+};
+use glam::{DVec3, Vec3};
+use specus::raycast::{Bvh, Ray};
+use specus::{Frame, RenderError, SceneGraph};
+use support::{H, W, element, gpu, node, pixel_ray, quad, render_single_sample};
+
+const GROUND: u32 = 100;
+const OCCLUDER: u32 = 200;
+const GROUP: u32 = 10;
+const SUN: u32 = 3;
+const SHADOWER: u32 = 11;
+const OCCLUDER_HEIGHT: f64 = 2.0;
+const OCCLUDER_HALF: f32 = 2.0;
+const EYE_HEIGHT: f64 = 8.0;
+const AMBIENT: f64 = 0.25;
+const DIFFUSE: f64 = 0.8;
+
+fn camera() -> CameraDesc {
+    CameraDesc {
+        eye: [0.0, 0.0, EYE_HEIGHT],
+        target: [0.0; 3],
+        up: [0.0, 1.0, 0.0],
+        fov_y_deg: 60.0,
+        near: 0.5,
+        far: 100.0,
+    }
+}
+
+fn grey() -> MaterialDesc {
+    MaterialDesc {
+        ambient: [AMBIENT as f32; 3],
+        diffuse: [DIFFUSE as f32, DIFFUSE as f32, DIFFUSE as f32, 1.0],
+        specular: [0.0; 3],
+        ..MaterialDesc::default()
+    }
+}
+
+/// The scene: ground (half-size 8) and, if `occluder`, a 4 m square 2 m above it, both under group
+/// `GROUP`; a white ambient light and a sun travelling along `sun`; a shadower on the group if
+/// given.
+fn scene(sun: [f32; 3], occluder: bool, shadower: Option<ShadowerDesc>) -> SceneGraph {
+    let mut sg = SceneGraph::new();
+    node(&mut sg, 1, SgNodeDesc::Camera(camera()), 0);
+    node(
+        &mut sg,
+        2,
+        SgNodeDesc::Light(LightDesc::Ambient { color: [1.0; 3] }),
+        0,
+    );
+    node(
+        &mut sg,
+        SUN,
+        SgNodeDesc::Light(LightDesc::Directional {
+            direction: sun,
+            color: [1.0; 3],
+        }),
+        0,
+    );
+    node(
+        &mut sg,
+        GROUP,
+        SgNodeDesc::Group {
+            transform: Transform::IDENTITY,
+        },
+        0,
+    );
+    element(&mut sg, GROUND, GROUP, [0.0; 3], grey(), quad(8.0));
+    if occluder {
+        let at = [0.0, 0.0, OCCLUDER_HEIGHT];
+        element(&mut sg, OCCLUDER, GROUP, at, grey(), quad(OCCLUDER_HALF));
+    }
+    if let Some(s) = shadower {
+        node(&mut sg, SHADOWER, SgNodeDesc::Shadower(s), GROUP);
+    }
+    sg
+}
+
+/// The same geometry as triangles, for the ray caster.
+fn triangles(occluder: bool) -> Vec<[Vec3; 3]> {
+    let mut out = Vec::new();
+    let mut square = |half: f32, z: f32| {
+        let c = [
+            Vec3::new(-half, -half, z),
+            Vec3::new(half, -half, z),
+            Vec3::new(half, half, z),
+            Vec3::new(-half, half, z),
+        ];
+        out.push([c[0], c[1], c[2]]);
+        out.push([c[0], c[2], c[3]]);
+    };
+    square(8.0, 0.0);
+    if occluder {
+        square(OCCLUDER_HALF, OCCLUDER_HEIGHT as f32);
+    }
+    out
+}
+
+/// Per pixel: `None` where the camera does not see the ground, else whether the ground point is
+/// truly lit by the sun (an any-hit shadow ray towards it).
+fn truth(sun: [f32; 3], occluder: bool) -> Vec<Option<bool>> {
+    let bvh = match Bvh::build(&triangles(occluder)) {
+        Ok(b) => b,
+        Err(e) => panic!("{e}"),
+    };
+    let cam = camera();
+    let eye = DVec3::from(cam.eye).as_vec3();
+    let to_light = -Vec3::from(sun).normalize();
+    let mut out = Vec::with_capacity((W * H) as usize);
+    for y in 0..H {
+        for x in 0..W {
+            let d = pixel_ray(&cam, x, y).as_vec3();
+            let hit = bvh.closest_hit(&Ray::new(eye, d), 0.0, f32::INFINITY);
+            out.push(hit.filter(|h| h.triangle < 2).map(|h| {
+                let p = eye + d * h.t;
+                !bvh.any_hit(&Ray::new(p, to_light), 1e-3, f32::INFINITY)
+            }));
+        }
+    }
+    out
+}
+
+/// Per pixel, whether the frame shows it lit: its linear value above the midpoint of the lit and
+/// the shadowed ground colours.
+fn lit_in_frame(f: &Frame, sun: [f32; 3]) -> Vec<bool> {
+    let cos = f64::from(-Vec3::from(sun).normalize().z).max(0.0);
+    let lit = AMBIENT + DIFFUSE * cos;
+    let mid = 0.5 * (lit + AMBIENT);
+    f.rgba8
+        .chunks_exact(4)
+        .map(|p| f64::from(specus::render::srgb_to_linear(p[1])) > mid)
+        .collect()
+}
+
+/// (misclassified, acne, leaks, ground pixels): acne = shown shadowed but truly lit, leaks = shown
+/// lit but truly shadowed.
+fn compare(f: &Frame, sun: [f32; 3], occluder: bool) -> (usize, usize, usize, usize) {
+    let (mut acne, mut leaks, mut ground) = (0, 0, 0);
+    for (t, shown) in truth(sun, occluder).iter().zip(lit_in_frame(f, sun)) {
+        let Some(t) = t else { continue };
+        ground += 1;
+        match (t, shown) {
+            (true, false) => acne += 1,
+            (false, true) => leaks += 1,
+            _ => {}
+        }
+    }
+    (acne + leaks, acne, leaks, ground)
+}
+
+fn with_filter(filter: ShadowFilter) -> ShadowerDesc {
+    ShadowerDesc {
+        filter,
+        ..ShadowerDesc::new(NodeId(SUN))
+    }
+}
+
+fn filters() -> [(&'static str, ShadowerDesc); 4] {
+    let gradient = ShadowFilter::Gradient {
+        params: GradientParams::default(),
+        blur: BlurParams::default(),
+    };
+    let seed_simple = ShadowerDesc {
+        bias: ShadowBias {
+            depth: 0.02,
+            slope: 0.0,
+            normal: 0.0,
+        },
+        ..with_filter(ShadowFilter::Simple)
+    };
+    let seed_gradient = ShadowerDesc {
+        bias: ShadowBias {
+            depth: 0.02,
+            slope: 0.0,
+            normal: 0.0,
+        },
+        ..with_filter(gradient)
+    };
+    [
+        ("default", ShadowerDesc::new(NodeId(SUN))),
+        ("simple", seed_simple),
+        ("pcf", with_filter(ShadowFilter::Pcf { radius: 2 })),
+        ("gradient", seed_gradient),
+    ]
+}
+
+const SUN_45: [f32; 3] = [1.0, 0.0, -1.0];
+
+#[test]
+fn every_filter_matches_the_ray_cast_truth_and_no_shadower_does_not() {
+    let gpu = gpu();
+    let frame = render_single_sample(&gpu, &scene(SUN_45, true, None));
+    let (wrong, _, leaks, ground) = compare(&frame, SUN_45, true);
+    let shadowed = truth(SUN_45, true)
+        .iter()
+        .filter(|t| **t == Some(false))
+        .count();
+    assert!(
+        shadowed * 50 > ground,
+        "the truth has a shadow to find: {shadowed} of {ground}"
+    );
+    assert_eq!(leaks, shadowed, "without a shadower every shadow leaks");
+    assert_eq!(wrong, shadowed);
+    for (name, s) in filters() {
+        let frame = render_single_sample(&gpu, &scene(SUN_45, true, Some(s)));
+        let (wrong, acne, leaks, ground) = compare(&frame, SUN_45, true);
+        let pct = 100.0 * wrong as f64 / ground as f64;
+        eprintln!(
+            "{name}: {wrong} of {ground} ground pixels wrong ({pct:.3} %), acne {acne}, leaks {leaks}"
+        );
+        // Only the outline of the shadow may differ (measured: 0 px for the map filters, 20 px of
+        // blur for the gradient mask, of 14300).
+        assert!(pct < 0.5, "{name}: {pct:.3} % of the ground misclassified");
+    }
+}
+
+/// The centroids, in pixels, of the ground pixels shown shadowed and of those truly shadowed.
+fn shadow_centroids(f: &Frame, sun: [f32; 3]) -> ((f64, f64), (f64, f64)) {
+    let truth = truth(sun, true);
+    let shown = lit_in_frame(f, sun);
+    let centroid = |pick: &dyn Fn(usize) -> bool| {
+        let (mut sx, mut sy, mut n) = (0.0, 0.0, 0.0);
+        for i in (0..truth.len()).filter(|&i| truth[i].is_some() && pick(i)) {
+            sx += f64::from(i as u32 % W);
+            sy += f64::from(i as u32 / W);
+            n += 1.0;
+        }
+        assert!(n > 0.0, "a shadow is there");
+        (sx / n, sy / n)
+    };
+    (
+        centroid(&|i| !shown[i]),
+        centroid(&|i| truth[i] == Some(false)),
+    )
+}
+
+#[test]
+fn moving_the_light_moves_the_shadow_the_way_it_should() {
+    let gpu = gpu();
+    let (cx, cy) = (f64::from(W) / 2.0, f64::from(H) / 2.0);
+    for (sun, dx, dy) in [
+        ([1.0, 0.0, -1.0], 1.0, 0.0),
+        ([-1.0, 0.0, -1.0], -1.0, 0.0),
+        // +y in the world is up in the image.
+        ([0.0, 1.0, -1.0], 0.0, -1.0),
+        ([0.5, -0.5, -1.0], 1.0, 1.0),
+    ] {
+        let s = ShadowerDesc::new(NodeId(SUN));
+        let frame = render_single_sample(&gpu, &scene(sun, true, Some(s)));
+        let (shown, truth) = shadow_centroids(&frame, sun);
+        eprintln!("sun {sun:?}: shadow at {shown:?}, truth {truth:?}");
+        // Away from the sun, by the ray-cast amount within half a pixel.
+        assert!((shown.0 - truth.0).abs() < 0.5 && (shown.1 - truth.1).abs() < 0.5);
+        assert!(
+            (shown.0 - cx) * dx + (shown.1 - cy) * dy > 10.0,
+            "moved away from the sun"
+        );
+    }
+}
+
+#[test]
+fn a_scene_without_casters_has_no_shadow() {
+    let gpu = gpu();
+    let plain = render_single_sample(&gpu, &scene(SUN_45, false, None));
+    for (name, s) in filters() {
+        let shadowed = render_single_sample(&gpu, &scene(SUN_45, false, Some(s)));
+        let (wrong, ..) = compare(&shadowed, SUN_45, false);
+        assert_eq!(wrong, 0, "{name}: the lone ground plane shadows itself");
+        let diff = plain
+            .rgba8
+            .iter()
+            .zip(&shadowed.rgba8)
+            .filter(|(a, b)| a.abs_diff(**b) > 1)
+            .count();
+        assert_eq!(diff, 0, "{name}: the frame changed");
+    }
+}
+
+/// The seed's acne case (D4): the light 85° from the plane's normal.
+#[test]
+fn the_grazing_plane_has_no_acne_at_the_default_settings() {
+    let gpu = gpu();
+    let a = 85f32.to_radians();
+    let sun = [a.sin(), 0.0, -a.cos()];
+    let s = ShadowerDesc::new(NodeId(SUN));
+    let frame = render_single_sample(&gpu, &scene(sun, false, Some(s)));
+    let (_, acne, _, ground) = compare(&frame, sun, false);
+    let pct = 100.0 * acne as f64 / ground as f64;
+    eprintln!("default: acne on {acne} of {ground} lit pixels ({pct:.4} %)");
+    assert!(pct <= 0.05, "acne on {pct:.4} % of the grazing plane");
+    // Without biases, the seed's base version: acne over much of the plane.
+    let bare = ShadowerDesc {
+        bias: ShadowBias {
+            depth: 0.0,
+            slope: 0.0,
+            normal: 0.0,
+        },
+        ..with_filter(ShadowFilter::Simple)
+    };
+    let frame = render_single_sample(&gpu, &scene(sun, false, Some(bare)));
+    let (_, acne, _, ground) = compare(&frame, sun, false);
+    let pct = 100.0 * acne as f64 / ground as f64;
+    eprintln!("unbiased simple: acne on {pct:.2} %");
+    assert!(
+        pct > 5.0,
+        "the unbiased map shows the seed's acne ({pct:.2} %)"
+    );
+}
+
+#[test]
+fn bad_shadowers_are_refused_with_the_node_named() {
+    let gpu = gpu();
+    // A shadower whose light is not a light.
+    let mut sg = scene(SUN_45, true, Some(ShadowerDesc::new(NodeId(GROUND))));
+    let mut r = specus::Renderer::new(&gpu, 64, 48).expect("renderer");
+    match r.render(&gpu, &sg) {
+        Err(e @ RenderError::Shadower { .. }) => {
+            let text = e.to_string();
+            assert!(
+                text.contains("node#11") && text.contains("node#100"),
+                "{text}"
+            );
+        }
+        other => panic!("expected a shadower error, got {other:?}"),
+    }
+    // NaN and out-of-range parameters never reach the scene.
+    let mut bad = ShadowerDesc::new(NodeId(SUN));
+    bad.bias.normal = f32::NAN;
+    let err = sg
+        .apply(&SgMessage::SetSgNode {
+            id: NodeId(SHADOWER),
+            desc: Box::new(SgNodeDesc::Shadower(bad)),
+        })
+        .expect_err("NaN bias");
+    assert!(err.to_string().contains("node#11"), "{err}");
+    for map_size in [0, 8, 100_000] {
+        let bad = ShadowerDesc {
+            map_size,
+            ..ShadowerDesc::new(NodeId(SUN))
+        };
+        assert!(
+            sg.apply(&SgMessage::SetSgNode {
+                id: NodeId(SHADOWER),
+                desc: Box::new(SgNodeDesc::Shadower(bad)),
+            })
+            .is_err()
+        );
+    }
+    // A zero light direction is refused at the light.
+    let err = sg
+        .apply(&SgMessage::SetSgNode {
+            id: NodeId(SUN),
+            desc: Box::new(SgNodeDesc::Light(LightDesc::Directional {
+                direction: [0.0; 3],
+                color: [1.0; 3],
+            })),
+        })
+        .expect_err("zero direction");
+    assert!(err.to_string().contains("node#3"), "{err}");
+}
