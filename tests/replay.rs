@@ -113,8 +113,8 @@ fn a_changed_message_is_reported_as_the_first_divergence() {
         )),
         "{err}"
     );
-    assert!(err.contains("expected: SetSgNode node#4 Camera"), "{err}");
-    assert!(err.contains("got:      SetSgNode node#4 Camera"), "{err}");
+    assert!(err.contains("expected: SetSgNode node#5 Camera"), "{err}");
+    assert!(err.contains("got:      SetSgNode node#5 Camera"), "{err}");
 }
 
 #[test]

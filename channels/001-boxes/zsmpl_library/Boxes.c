@@ -44,7 +44,7 @@ void place_camera(f64 t)
 void _new_()
 {
     u16 i, j;
-    u32 sky, sun;
+    u32 sky, sun, shadow;
 
     sky = ALI_SgCreateNode(UM_SG_LIGHT);
     ALI_SgLightAmbient(sky, 0.22, 0.22, 0.26);
@@ -56,6 +56,13 @@ void _new_()
     ALI_SgInitialize(sun);
     ALI_SgAttach(sun, UM_SG_ROOT);
 
+    /* The sun casts shadows over the whole scene (seed D8): a 2048^2 map with 3x3-texel PCF. */
+    shadow = ALI_SgCreateNode(UM_SG_SHADOWER);
+    ALI_SgShadower(shadow, sun, 2048, UM_SG_SHADOW_PCF, 1);
+    ALI_SgShadowerBias(shadow, 0.0, 1.0, 1.0);
+    ALI_SgInitialize(shadow);
+    ALI_SgAttach(shadow, UM_SG_ROOT);
+
     camera = ALI_SgCreateNode(UM_SG_CAMERA);
     place_camera(0.0);
     ALI_SgInitialize(camera);
@@ -65,9 +72,9 @@ void _new_()
     ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, UM_UNIT_M(18));
     ALI_SetTabulaParamFloat(UM_VB_MESS_Y_DIMENSION, UM_UNIT_M(20));
     ALI_SetTabulaParamFloat(UM_VB_MESS_Z_DIMENSION, UM_UNIT_CM(20));
-    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_R, 0.07);
-    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_G, 0.11);
-    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_B, 0.05);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_R, 0.30);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_G, 0.36);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_B, 0.26);
     ALI_InstanceTranslatedCellula(UM_TAB_zsmpl_library_Box, true, 0, 0, -0.1);
 
     // Loop on 4 textures (rows along x)

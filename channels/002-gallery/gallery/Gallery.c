@@ -58,7 +58,7 @@ void _new_()
 {
     int i, j, block;
     f64 x0;
-    u32 sky, sun;
+    u32 sky, sun, shadow;
 
     sky = ALI_SgCreateNode(UM_SG_LIGHT);
     ALI_SgLightAmbient(sky, 0.22, 0.22, 0.26);
@@ -68,6 +68,13 @@ void _new_()
     ALI_SgLightDirectional(sun, -0.35, 0.55, -0.76, 0.80, 0.76, 0.68);
     ALI_SgInitialize(sun);
     ALI_SgAttach(sun, UM_SG_ROOT);
+
+    /* The sun casts shadows over the whole scene (seed D8): a 2048^2 map with 3x3-texel PCF. */
+    shadow = ALI_SgCreateNode(UM_SG_SHADOWER);
+    ALI_SgShadower(shadow, sun, 2048, UM_SG_SHADOW_PCF, 1);
+    ALI_SgShadowerBias(shadow, 0.0, 1.0, 1.0);
+    ALI_SgInitialize(shadow);
+    ALI_SgAttach(shadow, UM_SG_ROOT);
     camera = ALI_SgCreateNode(UM_SG_CAMERA);
     place_camera(0.0);
     ALI_SgInitialize(camera);
