@@ -77,7 +77,7 @@ impl AliCall<'_> {
             ));
         }
         let taps = u(a, 5);
-        if taps % 2 == 0 || taps > 31 || sigma <= 0.0 {
+        if taps.is_multiple_of(2) || taps > 31 || sigma <= 0.0 {
             return Err(format!(
                 "blur of {taps} taps and sigma {sigma}: taps must be odd, 1..31, and sigma > 0"
             ));

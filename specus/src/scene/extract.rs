@@ -117,6 +117,9 @@ pub struct ExtractedProjector {
     pub texture: Option<(NodeId, ContentKey)>,
 }
 
+/// The render state a subtree inherits: the nearest fog, projector, and the enclosing shadowers' bits.
+type SubtreeState = (Option<FogDesc>, Option<NodeId>, u8);
+
 /// The local matrix of a transform (scale, then rotation, then translation), in f64.
 pub fn transform_matrix(t: &Transform) -> DMat4 {
     let [x, y, z, w] = t.rotation.map(f64::from);
@@ -163,9 +166,10 @@ impl SceneGraph {
     /// Walks the tree from the root and collects drawables, the active camera and the lights.
     pub fn extract_frame(&self) -> Extracted {
         let mut out = Extracted::default();
-        let mut stack: Vec<(NodeId, DMat4, Option<FogDesc>, Option<NodeId>, u8)> =
-            vec![(NodeId::ROOT, DMat4::IDENTITY, None, None, 0)];
-        while let Some((id, parent_world, parent_fog, parent_projector, shadowers)) = stack.pop() {
+        let mut stack: Vec<(NodeId, DMat4, SubtreeState)> =
+            vec![(NodeId::ROOT, DMat4::IDENTITY, (None, None, 0))];
+        while let Some((id, parent_world, (parent_fog, parent_projector, shadowers))) = stack.pop()
+        {
             let Some(node) = self.nodes.get(&id) else {
                 continue;
             };
@@ -222,7 +226,7 @@ impl SceneGraph {
                     node.children
                         .iter()
                         .rev()
-                        .map(|&c| (c, world, fog, projector, shadowers)),
+                        .map(|&c| (c, world, (fog, projector, shadowers))),
                 );
             }
         }
@@ -295,7 +299,7 @@ impl SceneGraph {
         &self,
         mesh: NodeId,
         world: DMat4,
-        (fog, projector, shadowers): (Option<FogDesc>, Option<NodeId>, u8),
+        (fog, projector, shadowers): SubtreeState,
         out: &mut Extracted,
     ) {
         let Some(primitives) = self.child_of_kind(mesh, SgNodeKind::Primitives) else {

@@ -65,7 +65,7 @@ pub(crate) fn validate_shadower(s: &ermes::ShadowerDesc) -> Result<(), &'static 
             if p.clamp < 0.0 || p.scale_bias < 0.0 || p.fuzzy_width <= 0.0 {
                 return Err("shadower gradient needs clamp >= 0, scale bias >= 0, fuzzy width > 0");
             }
-            if blur.taps % 2 == 0 || blur.taps > 31 || blur.sigma <= 0.0 {
+            if blur.taps.is_multiple_of(2) || blur.taps > 31 || blur.sigma <= 0.0 {
                 return Err("shadower blur needs an odd tap count 1..=31 and sigma > 0");
             }
             Ok(())
