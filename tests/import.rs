@@ -21,6 +21,8 @@ use support::{root, scratch, text, ultraport};
 const THRESHOLDS: Thresholds = Thresholds {
     mean: 0.01,
     p99: 0.25,
+    window_mean: 0.1,
+    strong_pixels: 64,
 };
 
 const CLEAR: [u8; 3] = [0x1e, 0x23, 0x2b];

@@ -8,9 +8,14 @@ use support::{root, scratch, text, ultraport};
 
 /// lavapipe renders the same bytes run to run; the thresholds leave room for other drivers and
 /// versions, and are far below what a moved box or a wrong texture mode costs (FLIP mean > 0.05).
+/// The local limits fail one wrong object of the frame, which the global ones let through (see
+/// [`Thresholds`] for the measurements: renderer differences ≤ 0.011 in a 16x16 window and no pixel
+/// over 0.5; one wrong gallery box 0.31 to 0.74 in its window).
 const FRAME_THRESHOLDS: Thresholds = Thresholds {
     mean: 0.01,
     p99: 0.25,
+    window_mean: 0.1,
+    strong_pixels: 64,
 };
 
 #[test]
@@ -198,4 +203,79 @@ fn no_gpu_adapter_is_a_clear_error() {
     let err = text(&run.stderr);
     assert!(err.contains("no GPU adapter"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
+}
+
+/// The gallery frame with one box changed: its front (21x17 pixels) swapped red for blue, moved
+/// 3 pixels right, or painted flat grey. Each one passes the global limits (mean, p99) and must fail
+/// the frame check on the local ones; the unchanged reference passes against itself.
+#[test]
+fn one_wrong_object_fails_the_frame_check() {
+    use support::image_compare::compare_or_update;
+
+    // The box with red, blue and yellow squares on its front, right of the middle, fourth row.
+    const BOX: (u32, u32, u32, u32) = (222, 98, 243, 115);
+    let (x0, y0, x1, y1) = BOX;
+    let source = root().join("tests/reference/002-gallery/frame-0000.png");
+    let reference = image::open(&source).expect("gallery reference").to_rgba8();
+    assert_eq!(reference.dimensions(), (480, 270));
+
+    let mut swapped = reference.clone();
+    let mut moved = reference.clone();
+    let mut flat = reference.clone();
+    let wall = *reference.get_pixel(x0 - 2, (y0 + y1) / 2);
+    for y in y0..y1 {
+        for x in x0..x1 {
+            let p = *reference.get_pixel(x, y);
+            swapped.put_pixel(x, y, image::Rgba([p[2], p[1], p[0], p[3]]));
+            moved.put_pixel(x + 3, y, p);
+            flat.put_pixel(x, y, image::Rgba([128, 128, 128, 255]));
+        }
+        for x in x0..x0 + 3 {
+            moved.put_pixel(x, y, wall);
+        }
+    }
+
+    // A scratch copy of the reference, so that the -actual and -diff images land beside it.
+    let dir = scratch("one-wrong-object");
+    let copy = dir.join("frame-0000.png");
+    std::fs::copy(&source, &copy).expect("copy the reference");
+    let same = compare_or_update(&reference, &copy, FRAME_THRESHOLDS, false)
+        .unwrap_or_else(|e| panic!("the reference against itself: {e}"));
+    assert_eq!(
+        (same.mean, same.window_mean, same.strong_pixels),
+        (0.0, 0.0, 0)
+    );
+
+    for (name, broken) in [("swapped", &swapped), ("moved", &moved), ("flat", &flat)] {
+        assert!(broken != &reference, "{name}: nothing changed");
+        let (stats, _) = flip_stats(&reference, broken);
+        assert!(
+            stats.mean <= FRAME_THRESHOLDS.mean && stats.p99 <= FRAME_THRESHOLDS.p99,
+            "{name}: the global limits alone should miss one box: {stats:?}"
+        );
+        let (wx, wy) = stats.window_at;
+        assert!(
+            wx + 16 > x0 && wx < x1 + 3 && wy + 16 > y0 && wy < y1,
+            "{name}: the worst window {:?} is not on the box",
+            stats.window_at
+        );
+        let _ = std::fs::remove_file(dir.join("frame-0000-actual.png"));
+        let _ = std::fs::remove_file(dir.join("frame-0000-diff.png"));
+        match compare_or_update(broken, &copy, FRAME_THRESHOLDS, false) {
+            Ok(stats) => panic!("{name}: one wrong box passed the frame check: {stats:?}"),
+            Err(e) => {
+                eprintln!("{name}: {e}");
+                assert!(
+                    e.contains("window mean") && e.contains("pixels over"),
+                    "{e}"
+                );
+            }
+        }
+        assert!(
+            dir.join("frame-0000-actual.png").is_file()
+                && dir.join("frame-0000-diff.png").is_file(),
+            "{name}: no -actual and -diff images in {}",
+            dir.display()
+        );
+    }
 }

@@ -457,7 +457,11 @@ impl Bvh {
                         let split_cost = COST_TRAVERSE + COST_PACKET * s.cost / area;
                         let leaf_cost = COST_PACKET * packets_for(n);
                         // A flat or zero-area box (area 0) gives NaN or inf: split when forced.
-                        let leaf = n <= MAX_LEAF && !(split_cost < leaf_cost);
+                        let leaf = n <= MAX_LEAF
+                            && !matches!(
+                                split_cost.partial_cmp(&leaf_cost),
+                                Some(std::cmp::Ordering::Less)
+                            );
                         (!leaf).then(|| partition(range, &g, s, bins))
                     }
                     None => (n > MAX_LEAF).then(|| median_split(range, &task.centroids)),

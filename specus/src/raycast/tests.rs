@@ -189,7 +189,7 @@ fn structure_is_consistent() {
         assert!(depth <= bvh.depth());
         if n.count() == 0 {
             let c = n.first();
-            assert!(c % 2 == 0 && c >= 2, "sibling pairs are 64-byte aligned");
+            assert!(c.is_multiple_of(2) && c >= 2, "sibling pairs are 64-byte aligned");
             for child in [c, c + 1] {
                 let m = &bvh.nodes[child];
                 assert!((0..3).all(|k| n.f[k] <= m.f[k] && m.f[k + 4] <= n.f[k + 4]));

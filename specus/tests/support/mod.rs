@@ -126,6 +126,8 @@ pub fn encode(l: f64) -> u8 {
 pub const THRESHOLDS: image_compare::Thresholds = image_compare::Thresholds {
     mean: 0.01,
     p99: 0.25,
+    window_mean: 0.1,
+    strong_pixels: 64,
 };
 
 /// Compares `frame` with `specus/tests/reference/<name>.png` under FLIP; on failure the harness writes
