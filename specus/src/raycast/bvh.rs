@@ -1,12 +1,19 @@
-//! The BVH and its build: binned SAH on centroid bounds, one thread, O(n log n).
+//! The BVH and its build: binned SAH on centroid bounds, one thread, O(n log n), straight into a
+//! four-wide tree.
 //!
-//! The build works on 32-byte primitive references (bounds, with the triangle index in the fourth
-//! lane of the minimum) that are partitioned in place, so every level is a sequential pass:
-//! binning (each reference grows one bin per axis) and partition (which also accumulates the
-//! children's bounds and centroid bounds, so no other pass is needed). The split cost counts packets
-//! of four triangles (`ceil(n / 4)`), the unit a leaf is tested in. Below the depth
-//! `STACK_SIZE - 2 - ceil(log2 n)` splits are at the object median, which bounds the depth (and the
-//! traversal stack) whatever the input.
+//! The build splits top-down with binary binned-SAH splits and gathers them four at a time: a node's
+//! children are the two halves of its range, then the child of largest surface area is split again
+//! until there are four (or no child wants a split). Work happens on 32-byte primitive references
+//! (bounds, the triangle index in the fourth lane of the minimum), two sequential passes per level:
+//! binning along the widest centroid axis (each bin keeps the bounds and the centroid bounds of its
+//! references; interleaved sets of bins for large ranges, so that consecutive references do not wait
+//! on the same bin), and a branch-free partition in place (blocks of offsets of the references on
+//! the wrong side, as in Edelkamp and Weiß's BlockQuicksort). The bins give the children's bounds,
+//! their centroid bounds and the partition's threshold, so there is no other pass. The split cost
+//! counts packets of four triangles (`ceil(n / 4)`), the unit a leaf is tested in, so ranges of at
+//! most [`MAX_LEAF`] triangles are always leaves. From a level of `41 - ceil(log2(n) / 2)` on,
+//! splits are at the object median (which divides a range by four per level), which bounds the depth
+//! below 41 levels, three stack entries each, whatever the input.
 
 use glam::Vec3;
 
@@ -15,68 +22,76 @@ use super::triangle::Packet;
 
 /// The most triangles in a leaf (one packet).
 pub const MAX_LEAF: usize = 4;
-/// The traversal stack's size; the build keeps the tree shallower than this.
-pub const STACK_SIZE: usize = 64;
+/// The traversal stack's size; the build keeps the tree shallow enough for it.
+pub const STACK_SIZE: usize = 128;
+/// The deepest level a node may have (the root is level 0).
+const MAX_DEPTH: usize = 41;
 
-/// Bins per axis for large and small nodes.
+/// Bins per axis for large and small ranges.
 const BINS: usize = 16;
 const BINS_SMALL: usize = 8;
-const SMALL_NODE: usize = 64;
-/// SAH costs: a traversal step (two box tests) and a packet test, relative.
-const COST_TRAVERSE: f32 = 1.0;
-const COST_PACKET: f32 = 1.0;
-/// Every node box is grown by this fraction of the scene's largest extent (and one ulp).
+const SMALL_RANGE: usize = 64;
+/// Every box is grown by this fraction of the scene's largest extent (and one ulp).
 const BOX_MARGIN: f32 = 1.0 / (1 << 20) as f32;
 
-/// A node: `f = [min.x, min.y, min.z, a, max.x, max.y, max.z, n]` with `a` and `n` stored as bits.
-/// `n == 0`: an interior node whose children are the pair `a`, `a + 1`. `n > 0`: a leaf of `n`
-/// triangles in the packets from `a` on.
+/// The bit of a child reference that marks a leaf (a packet index); without it, a node index.
+pub(crate) const LEAF: u32 = 1 << 31;
+
+/// A node of four children in structure-of-arrays form: rows 0..3 the minima x, y, z; rows 3..6
+/// the maxima; row 6 the child references (bits); row 7 the triangle count of leaf children (bits).
+/// An unused lane has the empty box (`+inf` minima, `-inf` maxima), which no ray enters.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C, align(32))]
+#[repr(C, align(64))]
 pub(crate) struct Node {
-    pub(crate) f: [f32; 8],
+    pub(crate) r: [[f32; 4]; 8],
 }
 
 impl Node {
-    const EMPTY: Node = Node { f: [0.0; 8] };
-
-    fn new(lo: [f32; 4], hi: [f32; 4], margin: f32, a: u32, n: u32) -> Node {
-        let down = |x: f32| (x - margin).next_down();
-        let up = |x: f32| (x + margin).next_up();
+    /// Four unused lanes: empty boxes, and (should one be entered all the same) a leaf reference
+    /// to no packet.
+    const EMPTY: Node = {
+        let (i, n) = (f32::INFINITY, f32::NEG_INFINITY);
+        let (none, z) = (f32::from_bits(u32::MAX), f32::from_bits(0));
         Node {
-            f: [
-                down(lo[0]),
-                down(lo[1]),
-                down(lo[2]),
-                f32::from_bits(a),
-                up(hi[0]),
-                up(hi[1]),
-                up(hi[2]),
-                f32::from_bits(n),
+            r: [
+                [i; 4], [i; 4], [i; 4], [n; 4], [n; 4], [n; 4], [none; 4], [z; 4],
             ],
         }
+    };
+
+    fn set(&mut self, lane: usize, b: &Aabb, margin: f32, child: u32, count: u32) {
+        for k in 0..3 {
+            self.r[k][lane] = (b.lo[k] - margin).next_down();
+            self.r[k + 3][lane] = (b.hi[k] + margin).next_up();
+        }
+        self.r[6][lane] = f32::from_bits(child);
+        self.r[7][lane] = f32::from_bits(count);
     }
 
     #[inline(always)]
-    pub(crate) fn first(&self) -> usize {
-        self.f[3].to_bits() as usize
+    pub(crate) fn child(&self, lane: usize) -> u32 {
+        self.r[6][lane].to_bits()
     }
 
-    /// Triangles in a leaf; 0 for an interior node.
-    #[inline(always)]
-    pub(crate) fn count(&self) -> usize {
-        self.f[7].to_bits() as usize
+    /// Triangles of a leaf child (0 for a node child or an unused lane).
+    #[cfg(test)]
+    pub(crate) fn leaf_count(&self, lane: usize) -> usize {
+        self.r[7][lane].to_bits() as usize
     }
 }
 
-/// A bounding-volume hierarchy over triangles (see the [module doc](super)).
-#[derive(Debug, Clone)]
+/// A bounding-volume hierarchy over triangles (see the [module doc](super)). The default is the
+/// empty one.
+#[derive(Debug, Clone, Default)]
 pub struct Bvh {
-    /// Root at 0; index 1 is padding so that sibling pairs share a 64-byte line.
     pub(crate) nodes: Vec<Node>,
     pub(crate) packets: Vec<Packet>,
-    /// Original triangle index per packet lane.
+    /// Original triangle index per packet lane (`u32::MAX` for an unused lane).
     pub(crate) ids: Vec<[u32; 4]>,
+    /// The root reference (a node, or a leaf for at most [`MAX_LEAF`] triangles); `None` when
+    /// there is nothing to hit.
+    pub(crate) root: Option<u32>,
+    bounds: Option<(Vec3, Vec3)>,
     triangles: usize,
     degenerate: usize,
     depth: usize,
@@ -101,16 +116,6 @@ impl PrimRef {
     }
 }
 
-#[inline(always)]
-fn min4(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
-    std::array::from_fn(|k| if a[k] < b[k] { a[k] } else { b[k] })
-}
-
-#[inline(always)]
-fn max4(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
-    std::array::from_fn(|k| if a[k] > b[k] { a[k] } else { b[k] })
-}
-
 /// An axis-aligned box (lanes 0..3 used), empty when `lo > hi`.
 #[derive(Debug, Clone, Copy)]
 struct Aabb {
@@ -126,13 +131,20 @@ impl Aabb {
 
     #[inline(always)]
     fn grow(&mut self, lo: [f32; 4], hi: [f32; 4]) {
-        self.lo = min4(self.lo, lo);
-        self.hi = max4(self.hi, hi);
-    }
-
-    #[inline(always)]
-    fn grow_point(&mut self, p: [f32; 4]) {
-        self.grow(p, p);
+        self.lo = std::array::from_fn(|k| {
+            if lo[k] < self.lo[k] {
+                lo[k]
+            } else {
+                self.lo[k]
+            }
+        });
+        self.hi = std::array::from_fn(|k| {
+            if hi[k] > self.hi[k] {
+                hi[k]
+            } else {
+                self.hi[k]
+            }
+        });
     }
 
     /// Half the surface area.
@@ -146,29 +158,99 @@ impl Aabb {
     }
 }
 
+/// A range of references, with its bounds and centroid bounds.
 #[derive(Debug, Clone, Copy)]
-struct Bin {
-    b: Aabb,
-    n: u32,
-}
-
-/// A node still to be built: its slot, its range of references, bounds and centroid bounds.
-#[derive(Debug, Clone, Copy)]
-struct Task {
-    node: usize,
+struct Span {
     start: usize,
     end: usize,
     bounds: Aabb,
     centroids: Aabb,
+}
+
+impl Span {
+    fn len(&self) -> usize {
+        self.end - self.start
+    }
+}
+
+/// A node still to be built: its slot, the two halves of its range, its level.
+#[derive(Debug, Clone, Copy)]
+struct Task {
+    slot: usize,
+    halves: [Span; 2],
     depth: usize,
 }
 
-/// A chosen split: references whose bin on `axis` is `<= bin` go left.
+/// Bin geometry of one range: per axis the centroid minimum and `(bins - 1) / extent` (0 for a
+/// flat axis).
+#[derive(Debug, Clone, Copy)]
+struct Binning {
+    lo: [f32; 3],
+    scale: [f32; 3],
+}
+
+impl Binning {
+    fn new(c: &Aabb, bins: usize) -> Binning {
+        let scale = std::array::from_fn(|k| {
+            let e = c.extent(k);
+            if e > 0.0 {
+                (bins - 1) as f32 * (1.0 - 1.0 / 4096.0) / e
+            } else {
+                0.0
+            }
+        });
+        Binning {
+            lo: [c.lo[0], c.lo[1], c.lo[2]],
+            scale,
+        }
+    }
+
+    /// The bin of centroid coordinate `c` on axis `k`, of `bins` (a power of two): the nearest
+    /// integer to `(c - lo) · scale`, in `0..bins`, read from the mantissa after adding 2^23. The
+    /// mapping does not decrease with `c`, and is in range whatever the input (the mask).
+    #[inline(always)]
+    fn bin(&self, c: f32, k: usize, bins: usize) -> usize {
+        let x = (c - self.lo[k]) * self.scale[k];
+        ((x + 8_388_608.0).to_bits() as usize) & (bins - 1)
+    }
+}
+
+/// A chosen split: references whose centroid on `axis` is `<= threshold` go left. (The bin of a
+/// centroid does not decrease with it, so the largest centroid of the left bins is below every
+/// centroid of the right ones: the threshold reproduces the binning exactly.)
 #[derive(Debug, Clone, Copy)]
 struct Split {
     axis: usize,
-    bin: usize,
-    cost: f32,
+    threshold: f32,
+    /// References that go left.
+    left: usize,
+    bounds: [Aabb; 2],
+    centroids: [Aabb; 2],
+}
+
+/// A bin: the bounds and the centroid bounds of its references.
+#[derive(Debug, Clone, Copy)]
+struct Bin {
+    b: Aabb,
+    c: Aabb,
+}
+
+impl Bin {
+    const EMPTY: Bin = Bin {
+        b: Aabb::EMPTY,
+        c: Aabb::EMPTY,
+    };
+
+    #[inline(always)]
+    fn grow(&mut self, r: &PrimRef, c: [f32; 4]) {
+        self.b.grow(r.lo, r.hi);
+        self.c.grow(c, c);
+    }
+
+    fn merge(&mut self, o: &Bin) {
+        self.b.grow(o.b.lo, o.b.hi);
+        self.c.grow(o.c.lo, o.c.hi);
+    }
 }
 
 /// Packets a leaf of `n` triangles takes.
@@ -187,6 +269,18 @@ fn ceil_log2(n: usize) -> usize {
 /// practically always); otherwise it also catches triangles whose area is below the `f64` rounding of
 /// the cross product.
 pub fn is_degenerate(t: &[Vec3; 3]) -> bool {
+    // First in `f32`: a component of the cross product far above its rounding error (and above
+    // the subnormals) proves the area non-zero, and the `f64` one non-zero too.
+    let (e1, e2) = (t[1] - t[0], t[2] - t[0]);
+    let p = [e1.y * e2.z, e1.z * e2.x, e1.x * e2.y];
+    let q = [e1.z * e2.y, e1.x * e2.z, e1.y * e2.x];
+    let clear = (0..3).any(|k| {
+        let n = (p[k] - q[k]).abs();
+        n > 8.0 * f32::EPSILON * (p[k].abs() + q[k].abs()) && n > 1e-30
+    });
+    if clear {
+        return false;
+    }
     let [a, b, c] = t.map(|p| p.to_array().map(f64::from));
     let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
     let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
@@ -198,54 +292,46 @@ pub fn is_degenerate(t: &[Vec3; 3]) -> bool {
     n == [0.0; 3]
 }
 
-/// The bin of centroid coordinate `c` (see [`Binning`]).
-#[inline(always)]
-fn bin_of(c: f32, lo: f32, scale: f32, bins: usize) -> usize {
-    // `as` saturates (and maps NaN to 0).
-    (((c - lo) * scale) as usize).min(bins - 1)
-}
-
-/// Bin geometry of one node: per axis the centroid minimum and `bins / extent` (0 for a flat axis).
-#[derive(Debug, Clone, Copy)]
-struct Binning {
-    lo: [f32; 3],
-    scale: [f32; 3],
-}
-
-impl Binning {
-    fn new(c: &Aabb, bins: usize) -> Binning {
-        let scale = std::array::from_fn(|k| {
-            let e = c.extent(k);
-            if e > 0.0 {
-                bins as f32 * (1.0 - 1.0 / 4096.0) / e
-            } else {
-                0.0
+/// The best SAH split of `refs` into `B` bins along each of `axes` (`SETS` interleaved sets of
+/// bins), if one of them has a centroid extent.
+fn sah<const B: usize, const SETS: usize, const A: usize>(
+    refs: &[PrimRef],
+    g: &Binning,
+    axes: [usize; A],
+) -> Option<Split> {
+    let mut bins = [[[Bin::EMPTY; B]; A]; SETS];
+    let mut counts = [[[0u32; B]; A]; SETS];
+    let mut chunks = refs.chunks_exact(SETS);
+    for chunk in &mut chunks {
+        for (set, r) in chunk.iter().enumerate() {
+            let c = r.centroid();
+            for (a, &k) in axes.iter().enumerate() {
+                let i = g.bin(r.lo[k & 3] + r.hi[k & 3], k, B);
+                bins[set][a][i].grow(r, c);
+                counts[set][a][i] += 1;
             }
-        });
-        Binning {
-            lo: [c.lo[0], c.lo[1], c.lo[2]],
-            scale,
         }
     }
-}
-
-/// The best SAH split of `refs` into `B` bins per axis, if any axis has a centroid extent.
-#[inline(never)]
-fn sah_split<const B: usize>(refs: &[PrimRef], g: &Binning) -> Option<Split> {
-    let mut bins = [[Bin {
-        b: Aabb::EMPTY,
-        n: 0,
-    }; B]; 3];
-    for r in refs {
+    for r in chunks.remainder() {
         let c = r.centroid();
-        for k in 0..3 {
-            let bin = &mut bins[k][bin_of(c[k], g.lo[k], g.scale[k], B)];
-            bin.b.grow(r.lo, r.hi);
-            bin.n += 1;
+        for (a, &k) in axes.iter().enumerate() {
+            let i = g.bin(r.lo[k & 3] + r.hi[k & 3], k, B);
+            bins[0][a][i].grow(r, c);
+            counts[0][a][i] += 1;
         }
     }
-    let mut best: Option<Split> = None;
-    for (axis, bins) in bins.iter().enumerate() {
+    for set in 1..SETS {
+        for a in 0..A {
+            for i in 0..B {
+                let b = bins[set][a][i];
+                bins[0][a][i].merge(&b);
+                counts[0][a][i] += counts[set][a][i];
+            }
+        }
+    }
+    let (bins, counts) = (&bins[0], &counts[0]);
+    let mut best: Option<(usize, usize, f32)> = None;
+    for (a, &axis) in axes.iter().enumerate() {
         if g.scale[axis] == 0.0 {
             continue;
         }
@@ -253,96 +339,255 @@ fn sah_split<const B: usize>(refs: &[PrimRef], g: &Binning) -> Option<Split> {
         let mut left_n = [0u32; B];
         let (mut acc, mut n) = (Aabb::EMPTY, 0);
         for i in 0..B - 1 {
-            acc.grow(bins[i].b.lo, bins[i].b.hi);
-            n += bins[i].n;
+            acc.grow(bins[a][i].b.lo, bins[a][i].b.hi);
+            n += counts[a][i];
             left_n[i] = n;
-            left_cost[i] = if n > 0 {
-                acc.half_area() * packets_for(n as usize)
-            } else {
-                0.0
-            };
+            left_cost[i] = acc.half_area() * packets_for(n as usize);
         }
         let (mut acc, mut n) = (Aabb::EMPTY, 0);
         for i in (1..B).rev() {
-            acc.grow(bins[i].b.lo, bins[i].b.hi);
-            n += bins[i].n;
+            acc.grow(bins[a][i].b.lo, bins[a][i].b.hi);
+            n += counts[a][i];
             if n == 0 || left_n[i - 1] == 0 {
                 continue;
             }
             let cost = left_cost[i - 1] + acc.half_area() * packets_for(n as usize);
-            if best.is_none_or(|b| cost < b.cost) {
-                best = Some(Split {
-                    axis,
-                    bin: i - 1,
-                    cost,
-                });
+            if best.is_none_or(|b| cost < b.2) {
+                best = Some((a, i - 1, cost));
             }
         }
     }
-    best
+    let (a, bin, _) = best?;
+    let mut halves = [Bin::EMPTY; 2];
+    for (i, b) in bins[a].iter().enumerate() {
+        halves[usize::from(i > bin)].merge(b);
+    }
+    let axis = axes[a];
+    Some(Split {
+        axis,
+        threshold: halves[0].c.hi[axis & 3],
+        left: counts[a][..=bin].iter().sum::<u32>() as usize,
+        bounds: [halves[0].b, halves[1].b],
+        centroids: [halves[0].c, halves[1].c],
+    })
 }
 
-/// The two children of a split: their bounds and centroid bounds.
-#[derive(Debug, Clone, Copy)]
-struct Halves {
-    mid: usize,
-    bounds: [Aabb; 2],
-    centroids: [Aabb; 2],
+/// The state of a build.
+struct Builder<'a> {
+    triangles: &'a [[Vec3; 3]],
+    /// References, partitioned in place.
+    refs: Vec<PrimRef>,
+    margin: f32,
+    median_depth: usize,
+    nodes: Vec<Node>,
+    packets: Vec<Packet>,
+    ids: Vec<[u32; 4]>,
+    depth: usize,
 }
 
-/// Partitions `refs` by `split` (in place), accumulating the halves' bounds.
-#[inline(never)]
-fn partition(refs: &mut [PrimRef], g: &Binning, split: Split, bins: usize) -> Halves {
-    let k = split.axis;
-    let (lo, scale) = (g.lo[k], g.scale[k]);
-    let mut bounds = [Aabb::EMPTY; 2];
-    let mut centroids = [Aabb::EMPTY; 2];
-    let (mut i, mut j) = (0, refs.len());
-    while i < j {
-        let r = refs[i];
-        let c = r.centroid();
-        if bin_of(c[k], lo, scale, bins) <= split.bin {
-            bounds[0].grow(r.lo, r.hi);
-            centroids[0].grow_point(c);
-            i += 1;
-        } else {
-            bounds[1].grow(r.lo, r.hi);
-            centroids[1].grow_point(c);
-            j -= 1;
-            refs.swap(i, j);
+impl Builder<'_> {
+    /// Whether `s` is split, and into which halves (`None`: a leaf).
+    fn decide(&mut self, s: &Span, median: bool) -> Option<[Span; 2]> {
+        let n = s.len();
+        if n <= MAX_LEAF {
+            // A split costs a step and at least two packets instead of one.
+            return None;
         }
+        let refs = &self.refs[s.start..s.end];
+        let c = &s.centroids;
+        let widest = (0..3)
+            .max_by(|&a, &b| c.extent(a).total_cmp(&c.extent(b)))
+            .unwrap_or(0);
+        let split = if median {
+            None
+        } else if n >= SMALL_RANGE {
+            sah::<BINS, 4, 1>(refs, &Binning::new(c, BINS), [widest])
+        } else {
+            sah::<BINS_SMALL, 1, 1>(refs, &Binning::new(c, BINS_SMALL), [widest])
+        };
+        Some(match split {
+            Some(sp) => self.partition(s, &sp).unwrap_or_else(|| self.median(s)),
+            None => self.median(s),
+        })
     }
-    Halves {
-        mid: i,
-        bounds,
-        centroids,
-    }
-}
 
-/// Splits `refs` at the object median of the centroids' widest axis (any order when all centroids
-/// coincide).
-#[inline(never)]
-fn median_split(refs: &mut [PrimRef], centroids: &Aabb) -> Halves {
-    let axis = (0..3)
-        .max_by(|&a, &b| centroids.extent(a).total_cmp(&centroids.extent(b)))
-        .unwrap_or(0);
-    let mid = refs.len() / 2;
-    if centroids.extent(axis) > 0.0 {
-        refs.select_nth_unstable_by(mid, |a, b| {
-            a.centroid()[axis].total_cmp(&b.centroid()[axis])
-        });
+    /// Partitions `s` by `sp` in place, branch-free: a block of references on each side of the
+    /// boundary `sp.left` is scanned into a list of offsets of those on the wrong side, and the two
+    /// lists are swapped pairwise. `None` if the counts do not match (which the threshold rules out;
+    /// the references are then still a permutation of the range).
+    fn partition(&mut self, s: &Span, sp: &Split) -> Option<[Span; 2]> {
+        const BLOCK: usize = 128;
+        let refs = &mut self.refs[s.start..s.end];
+        let (n, split) = (refs.len(), sp.left);
+        if split == 0 || split >= n {
+            return None;
+        }
+        let k = sp.axis & 3;
+        let left = |p: &PrimRef| p.lo[k] + p.hi[k] <= sp.threshold;
+        // Wrong-side offsets of the current block on the left (right) of the boundary.
+        let (mut lo, mut lo_base, mut lo_n, mut lo_next) = ([0u8; BLOCK], 0, 0, 0);
+        let (mut hi, mut hi_base, mut hi_n, mut hi_next) = ([0u8; BLOCK], 0, 0, 0);
+        let (mut i, mut j) = (0, split);
+        let (mut wrong_lo, mut wrong_hi) = (0, 0);
+        loop {
+            if lo_next == lo_n {
+                if i == split {
+                    break;
+                }
+                let len = BLOCK.min(split - i);
+                (lo_base, lo_n, lo_next) = (i, 0, 0);
+                for (t, p) in refs[i..i + len].iter().enumerate() {
+                    lo[lo_n] = t as u8;
+                    lo_n += usize::from(!left(p));
+                }
+                i += len;
+                wrong_lo += lo_n;
+                continue;
+            }
+            if hi_next == hi_n {
+                if j == n {
+                    break;
+                }
+                let len = BLOCK.min(n - j);
+                (hi_base, hi_n, hi_next) = (j, 0, 0);
+                for (t, p) in refs[j..j + len].iter().enumerate() {
+                    hi[hi_n] = t as u8;
+                    hi_n += usize::from(left(p));
+                }
+                j += len;
+                wrong_hi += hi_n;
+                continue;
+            }
+            let m = (lo_n - lo_next).min(hi_n - hi_next);
+            for q in 0..m {
+                let a = lo_base + usize::from(lo[lo_next + q]);
+                let b = hi_base + usize::from(hi[hi_next + q]);
+                refs.swap(a, b);
+            }
+            lo_next += m;
+            hi_next += m;
+        }
+        // Every wrong-side reference was found and swapped: the rest of both sides is in place.
+        if wrong_lo != wrong_hi || lo_next != lo_n || hi_next != hi_n || i != split {
+            return None;
+        }
+        debug_assert!(refs.iter().enumerate().all(|(i, p)| left(p) == (i < split)));
+        let mid = s.start + split;
+        let half = |start, end, side: usize| Span {
+            start,
+            end,
+            bounds: sp.bounds[side],
+            centroids: sp.centroids[side],
+        };
+        Some([half(s.start, mid, 0), half(mid, s.end, 1)])
     }
-    let mut bounds = [Aabb::EMPTY; 2];
-    let mut cbounds = [Aabb::EMPTY; 2];
-    for (i, r) in refs.iter().enumerate() {
-        let side = usize::from(i >= mid);
-        bounds[side].grow(r.lo, r.hi);
-        cbounds[side].grow_point(r.centroid());
+
+    /// Splits `s` at the object median of the centroids' widest axis (in place; any order when all
+    /// centroids coincide).
+    fn median(&mut self, s: &Span) -> [Span; 2] {
+        let c = &s.centroids;
+        let axis = (0..3)
+            .max_by(|&a, &b| c.extent(a).total_cmp(&c.extent(b)))
+            .unwrap_or(0);
+        let refs = &mut self.refs[s.start..s.end];
+        let mid = refs.len() / 2;
+        if c.extent(axis) > 0.0 {
+            refs.select_nth_unstable_by(mid, |a, b| {
+                a.centroid()[axis].total_cmp(&b.centroid()[axis])
+            });
+        }
+        let mut halves = [Bin::EMPTY; 2];
+        for (i, r) in refs.iter().enumerate() {
+            halves[usize::from(i >= mid)].grow(r, r.centroid());
+        }
+        let half = |start, end, h: &Bin| Span {
+            start,
+            end,
+            bounds: h.b,
+            centroids: h.c,
+        };
+        [
+            half(s.start, s.start + mid, &halves[0]),
+            half(s.start + mid, s.end, &halves[1]),
+        ]
     }
-    Halves {
-        mid,
-        bounds,
-        centroids: cbounds,
+
+    /// Makes the packet of a leaf; returns its reference.
+    fn leaf(&mut self, s: &Span) -> u32 {
+        let index = self.packets.len() as u32;
+        let mut packet = Packet::EMPTY;
+        let mut ids = [u32::MAX; 4];
+        for (lane, r) in self.refs[s.start..s.end].iter().take(4).enumerate() {
+            let i = r.index();
+            if let Some(t) = self.triangles.get(i) {
+                packet.set(lane, t);
+                ids[lane] = i as u32;
+            }
+        }
+        self.packets.push(packet);
+        self.ids.push(ids);
+        LEAF | index
+    }
+
+    /// Builds the node in `task.slot` and queues its node children.
+    fn node(&mut self, task: Task, stack: &mut Vec<Task>) {
+        self.depth = self.depth.max(task.depth);
+        let median = task.depth >= self.median_depth;
+        // Children: a span, and whether it is known to be a leaf.
+        let mut kids = [(task.halves[0], false); 4];
+        kids[1].0 = task.halves[1];
+        let mut len = 2;
+        let key = |s: &Span| {
+            if median {
+                s.len() as f32
+            } else {
+                s.bounds.half_area()
+            }
+        };
+        while len < 4 {
+            // Open the largest child not known to be a leaf (by area, or by count for medians).
+            let pick = (0..len)
+                .filter(|&i| !kids[i].1)
+                .max_by(|&a, &b| key(&kids[a].0).total_cmp(&key(&kids[b].0)));
+            let Some(i) = pick else { break };
+            match self.decide(&kids[i].0, median) {
+                Some([l, r]) => {
+                    kids[i] = (l, false);
+                    kids[len] = (r, false);
+                    len += 1;
+                }
+                None => kids[i].1 = true,
+            }
+        }
+        let first_child = self.nodes.len();
+        let mut node = Node::EMPTY;
+        let mut queued = [None; 4];
+        let mut count = 0;
+        for (lane, &(span, leaf)) in kids[..len].iter().enumerate() {
+            let halves = if leaf {
+                None
+            } else {
+                self.decide(&span, median)
+            };
+            let (child, n) = match halves {
+                Some(halves) => {
+                    let slot = first_child + count;
+                    queued[count] = Some(Task {
+                        slot,
+                        halves,
+                        depth: task.depth + 1,
+                    });
+                    count += 1;
+                    (slot as u32, 0)
+                }
+                None => (self.leaf(&span), span.len() as u32),
+            };
+            node.set(lane, &span.bounds, self.margin, child, n);
+        }
+        self.nodes[task.slot] = node;
+        self.nodes.resize(first_child + count, Node::EMPTY);
+        // The first child is built next, so that its own children follow it in memory.
+        stack.extend(queued[..count].iter().rev().flatten());
     }
 }
 
@@ -350,7 +595,7 @@ impl Bvh {
     /// Builds the BVH of `triangles` (see the [module doc](super)). Degenerate triangles are
     /// accepted and never hit; a non-finite coordinate is an error naming the triangle.
     pub fn build(triangles: &[[Vec3; 3]]) -> Result<Bvh, RaycastError> {
-        let max = u32::MAX as usize;
+        let max = (LEAF - 1) as usize;
         if triangles.len() > max {
             return Err(RaycastError::TooManyTriangles {
                 count: triangles.len(),
@@ -358,32 +603,75 @@ impl Bvh {
             });
         }
         let mut refs = Vec::with_capacity(triangles.len());
-        let mut degenerates = 0;
+        let mut degenerate = 0;
+        let mut all = Bin::EMPTY;
         for (i, t) in triangles.iter().enumerate() {
-            if !t.iter().all(|p| p.is_finite()) {
+            if !(t[0].is_finite() & t[1].is_finite() & t[2].is_finite()) {
                 return Err(RaycastError::NonFiniteVertex { triangle: i });
             }
             if is_degenerate(t) {
-                degenerates += 1;
+                degenerate += 1;
                 continue;
             }
             let lo = t[0].min(t[1]).min(t[2]);
             let hi = t[0].max(t[1]).max(t[2]);
-            refs.push(PrimRef {
+            let r = PrimRef {
                 lo: [lo.x, lo.y, lo.z, f32::from_bits(i as u32)],
                 hi: [hi.x, hi.y, hi.z, 0.0],
-            });
+            };
+            all.grow(&r, r.centroid());
+            refs.push(r);
         }
-        let mut bvh = Bvh {
-            nodes: Vec::new(),
-            packets: Vec::new(),
-            ids: Vec::new(),
-            triangles: triangles.len(),
-            degenerate: degenerates,
+        let n = refs.len();
+        let bounds = all.b;
+        let margin = (0..3).map(|k| bounds.extent(k)).fold(0.0, f32::max) * BOX_MARGIN;
+        let mut b = Builder {
+            triangles,
+            refs,
+            margin,
+            median_depth: MAX_DEPTH.saturating_sub(ceil_log2(n).div_ceil(2)),
+            nodes: Vec::with_capacity(n / 6 + 1),
+            packets: Vec::with_capacity(n / 2 + 1),
+            ids: Vec::with_capacity(n / 2 + 1),
             depth: 0,
         };
-        bvh.build_refs(&mut refs, triangles);
-        Ok(bvh)
+        let all = Span {
+            start: 0,
+            end: n,
+            bounds,
+            centroids: all.c,
+        };
+        let root = if n == 0 {
+            None
+        } else if let Some(halves) = b.decide(&all, b.median_depth == 0) {
+            b.nodes.push(Node::EMPTY);
+            let mut stack = vec![Task {
+                slot: 0,
+                halves,
+                depth: 0,
+            }];
+            while let Some(task) = stack.pop() {
+                b.node(task, &mut stack);
+            }
+            Some(0)
+        } else {
+            Some(b.leaf(&all))
+        };
+        let grow = |x: f32, s: f32| x + s * margin;
+        Ok(Bvh {
+            nodes: b.nodes,
+            packets: b.packets,
+            ids: b.ids,
+            root,
+            bounds: root.map(|_| {
+                let lo = Vec3::from_slice(&bounds.lo[..3]).map(|x| grow(x, -1.0).next_down());
+                let hi = Vec3::from_slice(&bounds.hi[..3]).map(|x| grow(x, 1.0).next_up());
+                (lo, hi)
+            }),
+            triangles: triangles.len(),
+            degenerate,
+            depth: b.depth,
+        })
     }
 
     /// Builds the BVH of an indexed triangle list: triangle `i` is `positions[indices[3i..3i+3]]`.
@@ -411,107 +699,6 @@ impl Bvh {
         Bvh::build(&tris)
     }
 
-    fn build_refs(&mut self, refs: &mut [PrimRef], triangles: &[[Vec3; 3]]) {
-        if refs.is_empty() {
-            return;
-        }
-        let mut bounds = Aabb::EMPTY;
-        let mut centroids = Aabb::EMPTY;
-        for r in refs.iter() {
-            bounds.grow(r.lo, r.hi);
-            centroids.grow_point(r.centroid());
-        }
-        let margin = (0..3).map(|k| bounds.extent(k)).fold(0.0, f32::max) * BOX_MARGIN;
-        let median_depth = (STACK_SIZE - 2).saturating_sub(ceil_log2(refs.len()));
-        let leaves_estimate = refs.len().div_ceil(2);
-        self.nodes.reserve(2 * leaves_estimate + 2);
-        self.packets.reserve(leaves_estimate);
-        self.ids.reserve(leaves_estimate);
-        self.nodes.push(Node::EMPTY);
-        self.nodes.push(Node::EMPTY);
-        let mut stack = vec![Task {
-            node: 0,
-            start: 0,
-            end: refs.len(),
-            bounds,
-            centroids,
-            depth: 0,
-        }];
-        while let Some(task) = stack.pop() {
-            self.depth = self.depth.max(task.depth);
-            let range = &mut refs[task.start..task.end];
-            let n = range.len();
-            let halves = if task.depth >= median_depth {
-                (n > MAX_LEAF).then(|| median_split(range, &task.centroids))
-            } else {
-                let bins = if n >= SMALL_NODE { BINS } else { BINS_SMALL };
-                let g = Binning::new(&task.centroids, bins);
-                let split = if n >= SMALL_NODE {
-                    sah_split::<BINS>(range, &g)
-                } else {
-                    sah_split::<BINS_SMALL>(range, &g)
-                };
-                match split {
-                    Some(s) => {
-                        let area = task.bounds.half_area();
-                        let split_cost = COST_TRAVERSE + COST_PACKET * s.cost / area;
-                        let leaf_cost = COST_PACKET * packets_for(n);
-                        // A flat or zero-area box (area 0) gives NaN or inf: split when forced.
-                        let leaf = n <= MAX_LEAF
-                            && !matches!(
-                                split_cost.partial_cmp(&leaf_cost),
-                                Some(std::cmp::Ordering::Less)
-                            );
-                        (!leaf).then(|| partition(range, &g, s, bins))
-                    }
-                    None => (n > MAX_LEAF).then(|| median_split(range, &task.centroids)),
-                }
-            };
-            let Some(h) = halves else {
-                self.leaf(task, refs, triangles, margin);
-                continue;
-            };
-            let child = self.nodes.len();
-            let b = &task.bounds;
-            self.nodes[task.node] = Node::new(b.lo, b.hi, margin, child as u32, 0);
-            self.nodes.push(Node::EMPTY);
-            self.nodes.push(Node::EMPTY);
-            let mid = task.start + h.mid;
-            // Right first, so that the left child is built (and laid out) next.
-            for (side, start, end) in [(1, mid, task.end), (0, task.start, mid)] {
-                stack.push(Task {
-                    node: child + side,
-                    start,
-                    end,
-                    bounds: h.bounds[side],
-                    centroids: h.centroids[side],
-                    depth: task.depth + 1,
-                });
-            }
-        }
-    }
-
-    #[inline(never)]
-    fn leaf(&mut self, task: Task, refs: &[PrimRef], triangles: &[[Vec3; 3]], margin: f32) {
-        let first = self.packets.len();
-        let range = &refs[task.start..task.end];
-        for chunk in range.chunks(4) {
-            let mut packet = Packet::EMPTY;
-            let mut ids = [u32::MAX; 4];
-            for (lane, r) in chunk.iter().enumerate() {
-                let i = r.index();
-                if let Some(t) = triangles.get(i) {
-                    packet.set(lane, t);
-                    ids[lane] = i as u32;
-                }
-            }
-            self.packets.push(packet);
-            self.ids.push(ids);
-        }
-        let b = &task.bounds;
-        self.nodes[task.node] = Node::new(b.lo, b.hi, margin, first as u32, range.len() as u32);
-    }
-
     /// Triangles given to the build (degenerate ones included).
     pub fn triangle_count(&self) -> usize {
         self.triangles
@@ -522,28 +709,27 @@ impl Bvh {
         self.degenerate
     }
 
-    /// Nodes, the padding slot included.
+    /// Nodes (of four children each).
     pub fn node_count(&self) -> usize {
         self.nodes.len()
     }
 
-    /// Leaf packets of four triangle slots.
-    pub fn packet_count(&self) -> usize {
+    /// Leaves, one packet of up to four triangles each.
+    pub fn leaf_count(&self) -> usize {
         self.packets.len()
     }
 
-    /// The depth of the deepest leaf (the root's depth is 0); always below [`STACK_SIZE`].
+    /// The level of the deepest node (the root's is 0).
     pub fn depth(&self) -> usize {
         self.depth
     }
 
     /// The scene's bounds (grown by the robustness margin), `None` when nothing can be hit.
     pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
-        let f = &self.nodes.first()?.f;
-        Some((Vec3::new(f[0], f[1], f[2]), Vec3::new(f[4], f[5], f[6])))
+        self.bounds
     }
 
-    /// Bytes of the tree, packets and ids.
+    /// Bytes of the nodes, packets and ids.
     pub fn memory_bytes(&self) -> usize {
         self.nodes.len() * size_of::<Node>()
             + self.packets.len() * size_of::<Packet>()

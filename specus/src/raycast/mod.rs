@@ -53,17 +53,23 @@
 //! - Coordinates up to about `1e18` in magnitude; beyond, products of coordinates overflow `f32` and
 //!   such triangles are missed rather than hit wrongly.
 //!
-//! # Layout
+//! # Layout and speed
 //!
-//! - [`bvh`](self::Bvh): the build. Binned SAH (16 bins per axis on the centroid bounds, 8 below 64
-//!   triangles), leaves of at most [`MAX_LEAF`] triangles, one thread, O(n log n). Nodes are 32
-//!   bytes in one flat array with sibling pairs adjacent (one 64-byte cache line); the tree depth is
-//!   bounded (object-median splits below a depth limit) so traversal uses a fixed stack of
-//!   [`STACK_SIZE`] entries. Triangles are reordered in leaf order into SIMD-friendly packets of four
-//!   (structure of arrays).
-//! - `traverse`: the queries: near-child-first traversal, early exit for any-hit.
+//! - `bvh`: the build, one thread, O(n log n). Binary binned-SAH splits (16 bins along the widest
+//!   axis of the centroid bounds, 8 below 64 triangles; the cost counts packets of four triangles)
+//!   gathered four at a time into a four-wide tree: 128-byte nodes holding their four children's
+//!   boxes as structure of arrays, so one node is one SIMD box test. Leaves hold at most [`MAX_LEAF`]
+//!   triangles, copied in leaf order into a packet of four (structure of arrays) for one SIMD
+//!   triangle test. The depth is bounded (object-median splits below a depth limit) so traversal
+//!   uses a fixed stack of [`STACK_SIZE`] entries. (A first version used the classic binary tree of
+//!   32-byte nodes: a shadow ray of the benchmark visited 28 nodes there, and visits 13 here.)
+//! - `traverse`: the queries: closest hit nearest child first, any hit with early exit, and
+//!   [`Bvh::any_hit_batch`], which traces [`BATCH_LANES`] rays in turn to overlap their memory
+//!   latency.
 //! - `triangle`: the rays (precomputed permutation, shear and inverse direction), the watertight test
 //!   for one triangle ([`intersect_triangle`], also the brute-force reference) and for a packet.
+//!
+//! Measured by `ultraport bench raycast` (see `src/bench/raycast.rs`).
 
 mod bvh;
 mod traverse;
@@ -74,6 +80,7 @@ mod tests;
 
 pub use bvh::{Bvh, MAX_LEAF, STACK_SIZE, is_degenerate};
 pub use glam::Vec3;
+pub use traverse::BATCH_LANES;
 pub use triangle::{Ray, intersect_triangle};
 
 /// A ray-triangle intersection.

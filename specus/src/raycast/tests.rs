@@ -2,7 +2,7 @@
 
 use std::collections::HashMap;
 
-use super::bvh::Node;
+use super::bvh::{LEAF, Node};
 use super::*;
 
 /// xorshift64*, seeded.
@@ -176,40 +176,63 @@ fn structure_is_consistent() {
     let tris = random_scene(&mut rng, 5000, 3.0);
     let bvh = Bvh::build(&tris).expect("finite");
     let mut seen = vec![0u32; tris.len()];
-    // Walk the tree: every triangle once, in a leaf whose box (and every ancestor's) contains it.
-    let mut todo = vec![(0usize, 0usize)];
-    let contains = |n: &Node, t: &[Vec3; 3]| {
-        t.iter().all(|p| {
-            let p = p.to_array();
-            (0..3).all(|k| n.f[k] <= p[k] && p[k] <= n.f[k + 4])
-        })
+    let lane_box = |n: &Node, l: usize| -> [[f32; 3]; 2] {
+        [
+            [n.r[0][l], n.r[1][l], n.r[2][l]],
+            [n.r[3][l], n.r[4][l], n.r[5][l]],
+        ]
     };
-    while let Some((i, depth)) = todo.pop() {
+    let contains =
+        |b: &[[f32; 3]; 2], p: [f32; 3]| (0..3).all(|k| b[0][k] <= p[k] && p[k] <= b[1][k]);
+    // Walk the tree: every triangle once, in a leaf whose box (and every ancestor's) contains it.
+    let mut todo = vec![(0usize, 0usize, None::<[[f32; 3]; 2]>)];
+    let mut nodes = 0;
+    while let Some((i, depth, parent)) = todo.pop() {
+        nodes += 1;
         let n = &bvh.nodes[i];
         assert!(depth <= bvh.depth());
-        if n.count() == 0 {
-            let c = n.first();
-            assert!(c.is_multiple_of(2) && c >= 2, "sibling pairs are 64-byte aligned");
-            for child in [c, c + 1] {
-                let m = &bvh.nodes[child];
-                assert!((0..3).all(|k| n.f[k] <= m.f[k] && m.f[k + 4] <= n.f[k + 4]));
-                todo.push((child, depth + 1));
+        let mut used = 0;
+        for l in 0..4 {
+            let b = lane_box(n, l);
+            if b[0][0] > b[1][0] {
+                let empty = [[f32::INFINITY; 3], [f32::NEG_INFINITY; 3]];
+                assert_eq!(b, empty, "an unused lane");
+                continue;
             }
-        } else {
-            assert!(n.count() <= MAX_LEAF);
-            for lane in 0..n.count() {
-                let id = bvh.ids[n.first()][lane] as usize;
-                seen[id] += 1;
-                let stored = bvh.packets[n.first()].get(lane);
-                assert_eq!(stored, tris[id].map(|p| p.to_array()));
-                assert!(contains(n, &tris[id]));
+            used += 1;
+            if let Some(p) = parent {
+                assert!(contains(&p, b[0]) && contains(&p, b[1]));
+            }
+            let child = n.child(l);
+            if child & LEAF == 0 {
+                assert_eq!(n.leaf_count(l), 0);
+                assert!(child as usize > i, "children follow their parent");
+                todo.push((child as usize, depth + 1, Some(b)));
+                continue;
+            }
+            let p = (child & !LEAF) as usize;
+            let count = n.leaf_count(l);
+            assert!((1..=MAX_LEAF).contains(&count));
+            for lane in 0..4 {
+                let id = bvh.ids[p][lane];
+                let stored = bvh.packets[p].get(lane);
+                if lane >= count {
+                    assert_eq!(id, u32::MAX);
+                    assert!(stored.iter().flatten().all(|c| c.is_nan()));
+                    continue;
+                }
+                seen[id as usize] += 1;
+                assert_eq!(stored, tris[id as usize].map(|p| p.to_array()));
+                assert!(stored.iter().all(|&v| contains(&b, v)));
             }
         }
+        assert!(used >= 2, "a node has at least two children");
     }
     assert!(seen.iter().all(|&s| s == 1));
-    assert!(bvh.depth() < STACK_SIZE);
-    assert_eq!(bvh.node_count(), 2 * bvh.packet_count());
-    assert_eq!(size_of::<Node>(), 32);
+    assert_eq!(nodes, bvh.node_count());
+    assert!(3 * (bvh.depth() + 1) < STACK_SIZE);
+    assert_eq!(size_of::<Node>(), 128);
+    assert!(bvh.leaf_count() >= tris.len() / 4);
 }
 
 /// A closed, tessellated box `[-1, 1]³` with `n` x `n` quads per face, as an indexed mesh (shared
@@ -647,7 +670,7 @@ fn empty_scene_hits_nothing() {
     let bvh = Bvh::build(&[]).expect("empty");
     assert_eq!(bvh.bounds(), None);
     assert_eq!(
-        (bvh.triangle_count(), bvh.node_count(), bvh.depth()),
+        (bvh.triangle_count(), bvh.node_count(), bvh.leaf_count()),
         (0, 0, 0)
     );
     let r = Ray::new(Vec3::ZERO, Vec3::X);
@@ -758,7 +781,7 @@ fn pathological_inputs_keep_the_depth_bounded() {
         .collect();
     tris.extend(std::iter::repeat_n([Vec3::ZERO, Vec3::X, Vec3::Z], 1000));
     let bvh = Bvh::build(&tris).expect("finite");
-    assert!(bvh.depth() < STACK_SIZE, "depth {}", bvh.depth());
+    assert!(3 * (bvh.depth() + 1) < STACK_SIZE, "depth {}", bvh.depth());
     let mut rng = Rng::new(81);
     let rays = random_rays(&mut rng, 500, 30.0, &tris);
     check_all(&tris, &bvh, &rays);

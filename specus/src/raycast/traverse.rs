@@ -1,11 +1,15 @@
-//! The queries: closest hit and any hit, near child first, with a fixed stack of
-//! [`STACK_SIZE`] entries (the build bounds the depth below it) and no allocation.
+//! The queries: closest hit and any hit, with a fixed stack of [`STACK_SIZE`] entries (the build
+//! bounds the depth for it) and no allocation; and a batch of any-hit queries traced together.
 //!
-//! Each query is monomorphised on the ray's dominant axis `kz` (three copies), so that the
-//! triangle test's permutation is known at compile time.
+//! A node's four boxes are tested at once (four lanes). The entered children are found through a
+//! table indexed by the four-bit mask (so that the compiler keeps the box test in vector registers
+//! instead of splitting it into lanes): the closest-hit query sorts them and visits the nearest
+//! first; the any-hit query takes them in lane order, branch-free. Each query is monomorphised on
+//! the ray's dominant axis `kz` (three copies), so that the triangle test's permutation is known at
+//! compile time.
 
-use super::bvh::{Bvh, Node, STACK_SIZE};
-use super::triangle::{Ray, packet_any, packet_closest};
+use super::bvh::{Bvh, LEAF, Node, STACK_SIZE};
+use super::triangle::{F4, Ray, packet_any, packet_closest};
 use super::{Hit, Vec3};
 
 /// `2γ₃` (Pharr, Jakob, Humphreys, PBRT 3 §3.9): the relative error bound of `(b - o) · inv` in the
@@ -18,24 +22,89 @@ fn slack(t: f32) -> f32 {
     t + t.abs() * SLAB_SLACK
 }
 
-/// The entry distance of `ray` into `node` within `[t_min, t_max]`, or `+inf` for a miss.
+/// The mask of the four children entered within `[t_min, t_max]`, and their entry distances.
 ///
 /// Per axis, the near and far planes are chosen by the sign of the direction. A `±0` component has
 /// an infinite inverse: a plane on the wrong side gives `±inf` (a miss or no bound), and an origin on
 /// the plane gives `0 · inf = NaN`, which the comparisons ignore (the ray lies in the plane: no
-/// bound), which is the closed box's answer.
+/// bound), which is the closed box's answer. An unused lane has the empty box and is never entered.
 #[inline(always)]
-fn enter(node: &Node, r: &Ray, t_min: f32, t_max: f32) -> f32 {
-    let f = &node.f;
-    let mut tn = t_min;
-    let mut tf = t_max;
+fn enter(node: &Node, r: &Ray, t_min: f32, t_max: f32) -> (u32, F4) {
+    let mut tn = F4::splat(t_min);
+    let mut tf = F4::splat(t_max);
     for k in 0..3 {
-        let a = (f[usize::from(r.near[k] & 7)] - r.o[k]) * r.inv[k];
-        let b = (f[usize::from(r.far[k] & 7)] - r.o[k]) * r.inv[k];
-        tn = if a > tn { a } else { tn };
-        tf = if b < tf { b } else { tf };
+        let o = F4::splat(r.o[k]);
+        let inv = F4::splat(r.inv[k]);
+        let a = (F4(node.r[usize::from(r.near[k] & 7)]) - o) * inv;
+        let b = (F4(node.r[usize::from(r.far[k] & 7)]) - o) * inv;
+        tn = tn.max_ignoring_nan(a);
+        tf = tf.min_ignoring_nan(b);
     }
-    if tn <= slack(tf) { tn } else { f32::INFINITY }
+    let exit = tf + tf.abs() * F4::splat(SLAB_SLACK);
+    (tn.le_mask(exit), tn)
+}
+
+/// For each four-bit mask: the number of set lanes, and the set lanes in order (padded with 0).
+const COMPRESS: [(u8, [u8; 4]); 16] = {
+    let mut t = [(0u8, [0u8; 4]); 16];
+    let mut m = 0;
+    while m < 16 {
+        let mut n = 0;
+        let mut l = 0;
+        while l < 4 {
+            if m & (1 << l) != 0 {
+                t[m].1[n] = l as u8;
+                n += 1;
+            }
+            l += 1;
+        }
+        t[m].0 = n as u8;
+        m += 1;
+    }
+    t
+};
+
+/// The entered children of a node, farthest first: `(count, [(t, child)])`.
+#[inline(always)]
+fn sorted(node: &Node, mask: u32, tn: &F4) -> (usize, [(f32, u32); 4]) {
+    let (n, lanes) = COMPRESS[(mask & 15) as usize];
+    let n = usize::from(n);
+    let mut c: [(f32, u32); 4] = std::array::from_fn(|i| {
+        let l = usize::from(lanes[i] & 3);
+        (tn.0[l], node.child(l))
+    });
+    for i in 1..n {
+        let mut j = i;
+        while j > 0 && c[j - 1].0 < c[j].0 {
+            c.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    (n, c)
+}
+
+/// Rays traced together by [`Bvh::any_hit_batch`].
+pub const BATCH_LANES: usize = 8;
+
+/// The state of one any-hit traversal: the ray (`usize::MAX`: none), its range, the next child
+/// and the stack.
+#[derive(Debug, Clone, Copy)]
+struct Walk {
+    ray: usize,
+    t_max: f32,
+    cur: u32,
+    sp: usize,
+    stack: [u32; STACK_SIZE],
+}
+
+impl Walk {
+    const IDLE: Walk = Walk {
+        ray: usize::MAX,
+        t_max: 0.0,
+        cur: 0,
+        sp: 0,
+        stack: [0; STACK_SIZE],
+    };
 }
 
 /// Whether `[t_min, t_max]` can contain a hit (finite, not NaN, not empty).
@@ -46,7 +115,7 @@ fn usable(ray: &Ray, t_min: f32, t_max: f32) -> bool {
 impl Bvh {
     /// The nearest hit with `t_min <= t <= t_max`, `None` if there is none.
     pub fn closest_hit(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
-        if !usable(ray, t_min, t_max) || self.nodes.is_empty() {
+        if !usable(ray, t_min, t_max) {
             return None;
         }
         match ray.kz {
@@ -58,81 +127,153 @@ impl Bvh {
 
     /// Whether anything is hit with `t_min <= t <= t_max` (stops at the first hit found).
     pub fn any_hit(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
-        if !usable(ray, t_min, t_max) || self.nodes.is_empty() {
+        if !usable(ray, t_min, t_max) {
             return false;
         }
+        let mut w = Walk::IDLE;
+        match self.root {
+            Some(root) => w.cur = root,
+            None => return false,
+        }
+        w.t_max = t_max;
         match ray.kz {
-            0 => self.any::<0>(ray, t_min, t_max),
-            1 => self.any::<1>(ray, t_min, t_max),
-            _ => self.any::<2>(ray, t_min, t_max),
+            0 => self.walk::<0>(&mut w, ray, t_min),
+            1 => self.walk::<1>(&mut w, ray, t_min),
+            _ => self.walk::<2>(&mut w, ray, t_min),
         }
     }
 
-    /// [`any_hit`](Self::any_hit) for each ray `i` with `t_min = 0` and `t_max[i]`, into `out[i]`.
-    /// Processes as many rays as the shortest of the three slices has entries.
+    /// [`any_hit`](Self::any_hit) for each ray `i` with `t_min = 0` and `t_max[i]`, into `out[i]`;
+    /// as many rays as the shortest of the three slices has entries.
+    ///
+    /// The rays are traced [`BATCH_LANES`] at a time, one traversal step of each in turn, so that
+    /// the processor overlaps their memory accesses and dependency chains (one thread). Rays in a
+    /// coherent order (neighbouring pixels, nearby origins) share cached nodes and go faster.
     pub fn any_hit_batch(&self, rays: &[Ray], t_max: &[f32], out: &mut [bool]) {
-        for ((ray, &t_max), out) in rays.iter().zip(t_max).zip(out) {
-            *out = self.any_hit(ray, 0.0, t_max);
+        let n = rays.len().min(t_max.len()).min(out.len());
+        let Some(root) = self.root else {
+            out[..n].fill(false);
+            return;
+        };
+        let mut walks = [Walk::IDLE; BATCH_LANES];
+        let mut next = 0;
+        loop {
+            let mut busy = false;
+            for w in &mut walks {
+                if w.ray == usize::MAX {
+                    // Start the next ray that needs a traversal.
+                    while next < n && w.ray == usize::MAX {
+                        if usable(&rays[next], 0.0, t_max[next]) {
+                            (w.ray, w.t_max, w.cur, w.sp) = (next, t_max[next], root, 0);
+                        } else {
+                            out[next] = false;
+                        }
+                        next += 1;
+                    }
+                    if w.ray == usize::MAX {
+                        continue;
+                    }
+                }
+                busy = true;
+                let r = &rays[w.ray];
+                let done = match r.kz {
+                    0 => self.step::<0>(w, r, 0.0),
+                    1 => self.step::<1>(w, r, 0.0),
+                    _ => self.step::<2>(w, r, 0.0),
+                };
+                if let Some(hit) = done {
+                    out[w.ray] = hit;
+                    w.ray = usize::MAX;
+                }
+            }
+            if !busy {
+                return;
+            }
         }
     }
 
     /// Shadow-ray visibility: whether the segment from `from` to `to` is unobstructed, ignoring hits
-    /// closer than `eps` (a fraction of the segment) at either end.
+    /// closer than `eps` (a fraction of the segment) to either end.
     pub fn visible(&self, from: Vec3, to: Vec3, eps: f32) -> bool {
         let ray = Ray::new(from, to - from);
         !self.any_hit(&ray, eps, 1.0 - eps)
     }
 
-    fn closest<const KZ: usize>(&self, r: &Ray, t_min: f32, mut t_max: f32) -> Option<Hit> {
-        let nodes = &self.nodes[..];
-        let root = nodes.first()?;
-        if enter(root, r, t_min, t_max) == f32::INFINITY {
-            return None;
+    /// An any-hit traversal to its end.
+    fn walk<const KZ: usize>(&self, w: &mut Walk, r: &Ray, t_min: f32) -> bool {
+        loop {
+            if let Some(hit) = self.step::<KZ>(w, r, t_min) {
+                return hit;
+            }
         }
+    }
+
+    /// One step of an any-hit traversal (a node or a leaf): `Some(hit)` when it is over.
+    #[inline(always)]
+    fn step<const KZ: usize>(&self, w: &mut Walk, r: &Ray, t_min: f32) -> Option<bool> {
+        let cur = w.cur;
+        if cur & LEAF != 0 {
+            if let Some(packet) = self.packets.get((cur & !LEAF) as usize)
+                && packet_any::<KZ>(packet, r, t_min, w.t_max)
+            {
+                return Some(true);
+            }
+        } else if let Some(node) = self.nodes.get(cur as usize) {
+            let (mask, _) = enter(node, r, t_min, w.t_max);
+            // Continue with the last entered child and push the others, branch-free (the order
+            // matters little for an any-hit query).
+            let (n, lanes) = COMPRESS[(mask & 15) as usize];
+            if n > 0 {
+                if let Some(top) = w.stack.get_mut(w.sp..w.sp + 4) {
+                    for (slot, &l) in top.iter_mut().zip(&lanes) {
+                        *slot = node.child(usize::from(l & 3));
+                    }
+                }
+                let n = usize::from(n);
+                w.sp += n - 1;
+                w.cur = node.child(usize::from(lanes[(n - 1) & 3] & 3));
+                return None;
+            }
+        }
+        if w.sp == 0 {
+            return Some(false);
+        }
+        w.sp -= 1;
+        w.cur = w.stack[w.sp];
+        None
+    }
+
+    fn closest<const KZ: usize>(&self, r: &Ray, t_min: f32, mut t_max: f32) -> Option<Hit> {
+        let mut cur = self.root?;
         // (packet, lane, [t, u, v])
         let mut best: Option<(usize, usize, [f32; 3])> = None;
         let mut stack = [(0u32, 0.0f32); STACK_SIZE];
         let mut sp = 0;
-        let mut node = root;
         loop {
-            let count = node.count();
-            if count == 0 {
-                let c = node.first();
-                if let Some([left, right]) = nodes.get(c..c + 2) {
-                    let tl = enter(left, r, t_min, t_max);
-                    let tr = enter(right, r, t_min, t_max);
-                    if tl < f32::INFINITY {
-                        if tr < f32::INFINITY {
-                            let (near, far, t_far) = if tl <= tr {
-                                (left, c + 1, tr)
-                            } else {
-                                (right, c, tl)
-                            };
-                            stack[sp] = (far as u32, t_far);
-                            sp += 1;
-                            node = near;
-                        } else {
-                            node = left;
-                        }
-                        continue;
-                    } else if tr < f32::INFINITY {
-                        node = right;
-                        continue;
-                    }
+            if cur & LEAF != 0 {
+                let p = (cur & !LEAF) as usize;
+                if let Some(packet) = self.packets.get(p)
+                    && let Some((lane, h)) = packet_closest::<KZ>(packet, r, t_min, t_max)
+                    && (best.is_none() || h[0] < t_max)
+                {
+                    t_max = h[0];
+                    best = Some((p, lane, h));
                 }
-            } else {
-                let first = node.first();
-                let packets = first..first + count.div_ceil(4);
-                for (p, packet) in self.packets[packets.clone()].iter().enumerate() {
-                    if let Some((lane, h)) = packet_closest::<KZ>(packet, r, t_min, t_max)
-                        && (best.is_none() || h[0] < t_max)
-                    {
-                        t_max = h[0];
-                        best = Some((packets.start + p, lane, h));
+            } else if let Some(node) = self.nodes.get(cur as usize) {
+                let (mask, tn) = enter(node, r, t_min, t_max);
+                let (n, c) = sorted(node, mask, &tn);
+                if n > 0 {
+                    if let Some(top) = stack.get_mut(sp..sp + 4) {
+                        for (slot, &(t, child)) in top.iter_mut().zip(&c) {
+                            *slot = (child, t);
+                        }
                     }
+                    sp += n - 1;
+                    cur = c[(n - 1) & 3].1;
+                    continue;
                 }
             }
-            // Pop the next node that may still hold a nearer hit.
+            // Pop the next child that may still hold a nearer hit.
             loop {
                 if sp == 0 {
                     return best.map(|(p, lane, [t, u, v])| Hit {
@@ -143,117 +284,12 @@ impl Bvh {
                     });
                 }
                 sp -= 1;
-                let (n, t) = stack[sp];
+                let (child, t) = stack[sp];
                 if t <= slack(t_max) {
-                    node = &nodes[n as usize];
+                    cur = child;
                     break;
                 }
             }
         }
-    }
-
-    fn any<const KZ: usize>(&self, r: &Ray, t_min: f32, t_max: f32) -> bool {
-        let nodes = &self.nodes[..];
-        let Some(root) = nodes.first() else {
-            return false;
-        };
-        if enter(root, r, t_min, t_max) == f32::INFINITY {
-            return false;
-        }
-        let mut stack = [0u32; STACK_SIZE];
-        let mut sp = 0;
-        let mut node = root;
-        loop {
-            let count = node.count();
-            if count == 0 {
-                let c = node.first();
-                if let Some([left, right]) = nodes.get(c..c + 2) {
-                    let tl = enter(left, r, t_min, t_max);
-                    let tr = enter(right, r, t_min, t_max);
-                    if tl < f32::INFINITY {
-                        if tr < f32::INFINITY {
-                            let (near, far) = if tl <= tr { (left, c + 1) } else { (right, c) };
-                            stack[sp] = far as u32;
-                            sp += 1;
-                            node = near;
-                        } else {
-                            node = left;
-                        }
-                        continue;
-                    } else if tr < f32::INFINITY {
-                        node = right;
-                        continue;
-                    }
-                }
-            } else {
-                let first = node.first();
-                for packet in &self.packets[first..first + count.div_ceil(4)] {
-                    if packet_any::<KZ>(packet, r, t_min, t_max) {
-                        return true;
-                    }
-                }
-            }
-            if sp == 0 {
-                return false;
-            }
-            sp -= 1;
-            node = &nodes[stack[sp] as usize];
-        }
-    }
-}
-
-// TEMP-STATS
-impl Bvh {
-    #[doc(hidden)]
-    pub fn temp_stats(&self, r: &Ray, t_min: f32, t_max: f32) -> (usize, usize, bool) {
-        let nodes = &self.nodes[..];
-        let mut visited = 0;
-        let mut packets = 0;
-        let Some(root) = nodes.first() else {
-            return (0, 0, false);
-        };
-        if enter(root, r, t_min, t_max) == f32::INFINITY {
-            return (1, 0, false);
-        }
-        let mut stack = vec![root];
-        while let Some(node) = stack.pop() {
-            visited += 1;
-            if node.count() == 0 {
-                let c = node.first();
-                let (l, rr) = (&nodes[c], &nodes[c + 1]);
-                let tl = enter(l, r, t_min, t_max);
-                let tr = enter(rr, r, t_min, t_max);
-                if tl < f32::INFINITY && tr < f32::INFINITY {
-                    if tl <= tr {
-                        stack.push(rr);
-                        stack.push(l);
-                    } else {
-                        stack.push(l);
-                        stack.push(rr);
-                    }
-                } else if tl < f32::INFINITY {
-                    stack.push(l);
-                } else if tr < f32::INFINITY {
-                    stack.push(rr);
-                }
-            } else {
-                let first = node.first();
-                for p in &self.packets[first..first + node.count().div_ceil(4)] {
-                    packets += 1;
-                    if packet_any::<2>(p, r, t_min, t_max) && r.kz == 2 {
-                        return (visited, packets, true);
-                    }
-                    if r.kz != 2
-                        && match r.kz {
-                            0 => packet_any::<0>(p, r, t_min, t_max),
-                            _ => packet_any::<1>(p, r, t_min, t_max),
-                        }
-                    {
-                        return (visited, packets, true);
-                    }
-                }
-            }
-        }
-        (visited, packets, false)
     }
 }

@@ -26,8 +26,8 @@ pub struct Ray {
     pub(crate) inv: [f32; 3],
     /// Shear `[sx, sy, sz]`.
     pub(crate) s: [f32; 3],
-    /// Index into a node's bounds `[min.x, min.y, min.z, _, max.x, max.y, max.z, _]` of the plane the
-    /// ray enters (exits) through, per axis.
+    /// The row of a node (rows 0..3 the minima x, y, z, rows 3..6 the maxima) of the plane the ray
+    /// enters (exits) a box through, per axis.
     pub(crate) near: [u8; 3],
     pub(crate) far: [u8; 3],
     /// The axis of the largest direction component.
@@ -58,8 +58,8 @@ impl Ray {
         };
         // The sign bit, so that -0.0 (inverse -inf) enters through the max plane.
         let neg = d.map(|c| c.is_sign_negative());
-        let near = std::array::from_fn(|k| k as u8 + if neg[k] { 4 } else { 0 });
-        let far = std::array::from_fn(|k| k as u8 + if neg[k] { 0 } else { 4 });
+        let near = std::array::from_fn(|k| k as u8 + if neg[k] { 3 } else { 0 });
+        let far = std::array::from_fn(|k| k as u8 + if neg[k] { 0 } else { 3 });
         Ray {
             o: origin.to_array(),
             d,
@@ -186,13 +186,54 @@ pub fn intersect_triangle(
 
 /// Four lanes of `f32`, written so that the compiler emits SIMD.
 #[derive(Debug, Clone, Copy)]
-struct F4([f32; 4]);
+pub(crate) struct F4(pub(crate) [f32; 4]);
 
 impl F4 {
     #[inline(always)]
-    fn splat(x: f32) -> F4 {
+    pub(crate) fn splat(x: f32) -> F4 {
         F4([x; 4])
     }
+
+    /// Lane-wise `if o > self { o } else { self }`: a NaN in `o` is ignored (SSE `maxps`).
+    #[inline(always)]
+    pub(crate) fn max_ignoring_nan(self, o: F4) -> F4 {
+        F4(std::array::from_fn(|l| {
+            if o.0[l] > self.0[l] {
+                o.0[l]
+            } else {
+                self.0[l]
+            }
+        }))
+    }
+
+    /// Lane-wise `if o < self { o } else { self }`: a NaN in `o` is ignored (SSE `minps`).
+    #[inline(always)]
+    pub(crate) fn min_ignoring_nan(self, o: F4) -> F4 {
+        F4(std::array::from_fn(|l| {
+            if o.0[l] < self.0[l] {
+                o.0[l]
+            } else {
+                self.0[l]
+            }
+        }))
+    }
+
+    /// The mask of lanes where `self <= o`.
+    #[inline(always)]
+    pub(crate) fn le_mask(self, o: F4) -> u32 {
+        bits(std::array::from_fn(|l| self.0[l] <= o.0[l]))
+    }
+
+    #[inline(always)]
+    pub(crate) fn abs(self) -> F4 {
+        F4(self.0.map(f32::abs))
+    }
+}
+
+/// The lanes set in `b`, as bits.
+#[inline(always)]
+fn bits(b: [bool; 4]) -> u32 {
+    (0..4).fold(0, |m, l| m | (u32::from(b[l]) << l))
 }
 
 impl Add for F4 {
@@ -291,7 +332,24 @@ impl PacketSetup {
     #[inline(always)]
     fn any_zero(&self) -> bool {
         let [u, v, w] = self.e;
-        (0..4).any(|l| (u.0[l] == 0.0) | (v.0[l] == 0.0) | (w.0[l] == 0.0))
+        bits(std::array::from_fn(|l| {
+            (u.0[l] == 0.0) | (v.0[l] == 0.0) | (w.0[l] == 0.0)
+        })) != 0
+    }
+
+    /// The nearest hit lane by the scalar path (when some edge function is 0).
+    #[cold]
+    #[inline(never)]
+    fn slow(&self, t_min: f32, t_max: f32) -> Option<(usize, [f32; 3])> {
+        let mut best: Option<(usize, [f32; 3])> = None;
+        for l in 0..4 {
+            if let Some(h) = self.lane(l, t_min, t_max)
+                && best.is_none_or(|(_, b)| h[0] < b[0])
+            {
+                best = Some((l, h));
+            }
+        }
+        best
     }
 
     /// Lane `l` by the scalar path (`f32`, or `f64` when an edge function is 0): `(t, u, v)`.
@@ -305,14 +363,15 @@ impl PacketSetup {
         Some([t, e[1] / det, e[2] / det])
     }
 
-    /// Per lane, `t` of a hit in `[t_min, t_max]` or NaN, and the determinant (the `f32` path only).
+    /// Per lane `t` (of the `f32` path), the mask of lanes hit in `[t_min, t_max]`, and the
+    /// determinants.
     #[inline(always)]
-    fn distances(&self, t_min: f32, t_max: f32) -> ([f32; 4], F4) {
+    fn distances(&self, t_min: f32, t_max: f32) -> ([f32; 4], u32, F4) {
         let [u, v, w] = self.e;
         let det = u + v + w;
         let num = u * self.z[0] + v * self.z[1] + w * self.z[2];
         let t: [f32; 4] = std::array::from_fn(|l| num.0[l] / det.0[l]);
-        let ok: [bool; 4] = std::array::from_fn(|l| {
+        let ok = bits(std::array::from_fn(|l| {
             let (u, v, w) = (u.0[l], v.0[l], w.0[l]);
             let neg = (u < 0.0) | (v < 0.0) | (w < 0.0);
             let pos = (u > 0.0) | (v > 0.0) | (w > 0.0);
@@ -322,11 +381,8 @@ impl PacketSetup {
                 & (tl >= t_min)
                 & (tl <= t_max)
                 & (tl.abs() < f32::INFINITY)
-        });
-        (
-            std::array::from_fn(|l| if ok[l] { t[l] } else { f32::NAN }),
-            det,
-        )
+        }));
+        (t, ok, det)
     }
 }
 
@@ -335,10 +391,9 @@ impl PacketSetup {
 pub(crate) fn packet_any<const KZ: usize>(p: &Packet, r: &Ray, t_min: f32, t_max: f32) -> bool {
     let s = setup::<KZ>(p, r);
     if s.any_zero() {
-        return (0..4).any(|l| s.lane(l, t_min, t_max).is_some());
+        return s.slow(t_min, t_max).is_some();
     }
-    let (t, _) = s.distances(t_min, t_max);
-    t.iter().any(|t| !t.is_nan())
+    s.distances(t_min, t_max).1 != 0
 }
 
 /// The nearest hit of the packet in `[t_min, t_max]`: `(lane, t, u, v)`; the lowest lane among
@@ -352,23 +407,16 @@ pub(crate) fn packet_closest<const KZ: usize>(
 ) -> Option<(usize, [f32; 3])> {
     let s = setup::<KZ>(p, r);
     if s.any_zero() {
-        let mut best: Option<(usize, [f32; 3])> = None;
-        for l in 0..4 {
-            if let Some(h) = s.lane(l, t_min, t_max)
-                && best.is_none_or(|(_, b)| h[0] < b[0])
-            {
-                best = Some((l, h));
-            }
-        }
-        return best;
+        return s.slow(t_min, t_max);
     }
-    let (t, det) = s.distances(t_min, t_max);
+    let (t, mut hits, det) = s.distances(t_min, t_max);
     let mut best = None;
     let mut best_t = f32::INFINITY;
-    for (l, &tl) in t.iter().enumerate() {
-        // NaN (a miss) fails the comparison; hits are finite.
-        if tl < best_t {
-            best_t = tl;
+    while hits != 0 {
+        let l = hits.trailing_zeros() as usize;
+        hits &= hits - 1;
+        if t[l] < best_t {
+            best_t = t[l];
             best = Some(l);
         }
     }
