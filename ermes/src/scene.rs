@@ -466,7 +466,8 @@ pub const MAX_SHADOWERS: usize = 4;
 
 impl ShadowerDesc {
     /// The defaults chosen by `ultraport bench shadows` (see the README): a 2048² map with 3x3-texel
-    /// PCF, and small depth, slope and normal biases.
+    /// PCF and a slope-scaled bias of one texel, no constant or normal-offset bias (the normal offset
+    /// leaked the terrain's long shadows in the benchmark).
     pub fn new(light: NodeId) -> ShadowerDesc {
         ShadowerDesc {
             light,
@@ -475,7 +476,7 @@ impl ShadowerDesc {
             bias: ShadowBias {
                 depth: 0.0,
                 slope: 1.0,
-                normal: 1.0,
+                normal: 0.0,
             },
         }
     }

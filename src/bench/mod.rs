@@ -9,6 +9,9 @@ pub mod ermes_bench;
 pub mod generation;
 pub mod raycast;
 pub mod render;
+pub mod shadow_plot;
+pub mod shadow_scenes;
+pub mod shadows;
 pub mod tabularium_bench;
 pub mod vm;
 
@@ -21,7 +24,7 @@ use serde::Serialize;
 
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
-    /// Which benchmark: ermes, vm, tabularium, generation, render.
+    /// Which benchmark: ermes, vm, tabularium, generation, render, raycast, shadows.
     pub name: String,
     /// Fewer and smaller repetitions.
     #[arg(long)]
@@ -42,6 +45,12 @@ pub struct Report {
     /// Free-form rows (e.g. one per variant), for tables and plots.
     pub table: Vec<BTreeMap<String, serde_json::Value>>,
     pub notes: Vec<String>,
+    /// A markdown table of the rows, written beside the JSON as `FILE.md`.
+    #[serde(skip)]
+    pub markdown: Option<String>,
+    /// A PNG plot of the trade-off, written beside the JSON as `FILE.png`.
+    #[serde(skip)]
+    pub plot: Option<Vec<u8>>,
 }
 
 impl Report {
@@ -108,10 +117,11 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         "tabularium" => tabularium_bench::run(args.quick)?,
         "generation" => generation::run(args.quick)?,
         "render" => render::run(args.quick)?,
+        "shadows" => shadows::run(args.quick)?,
         "raycast" => raycast::run(args.quick)?,
         other => {
             anyhow::bail!(
-                "unknown benchmark `{other}`; known: ermes, vm, tabularium, generation, render, raycast"
+                "unknown benchmark `{other}`; known: ermes, vm, tabularium, generation, render, raycast, shadows"
             )
         }
     };
@@ -122,6 +132,16 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         let text = serde_json::to_string_pretty(&report)?;
         std::fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))?;
         println!("report written to {}", path.display());
+        if let Some(md) = &report.markdown {
+            let p = path.with_extension("md");
+            std::fs::write(&p, md).with_context(|| format!("writing {}", p.display()))?;
+            println!("table written to {}", p.display());
+        }
+        if let Some(png) = &report.plot {
+            let p = path.with_extension("png");
+            std::fs::write(&p, png).with_context(|| format!("writing {}", p.display()))?;
+            println!("plot written to {}", p.display());
+        }
     }
     Ok(())
 }

@@ -59,7 +59,7 @@ void _new_()
     /* The sun casts shadows over the whole scene (seed D8): a 2048^2 map with 3x3-texel PCF. */
     shadow = ALI_SgCreateNode(UM_SG_SHADOWER);
     ALI_SgShadower(shadow, sun, 2048, UM_SG_SHADOW_PCF, 1);
-    ALI_SgShadowerBias(shadow, 0.0, 1.0, 1.0);
+    ALI_SgShadowerBias(shadow, 0.0, 1.0, 0.0);
     ALI_SgInitialize(shadow);
     ALI_SgAttach(shadow, UM_SG_ROOT);
 

@@ -1,0 +1,507 @@
+//! `ultraport bench shadows`: every shadow technique against ray-cast truth, with its frame time.
+//!
+//! Scenes ([`super::shadow_scenes`]): a city block under a low sun, a Cornell box under a spot
+//! light, the seed's grazing plane (light 85° from its normal), thin poles, a 2 km terrain. Every
+//! surface is one grey material lit by a white ambient light and the scene's light, so a pixel's
+//! linear value tells whether the renderer shows it lit: above the midpoint of its lit and its
+//! shadowed values, computed from the ray-cast surface normal. The truth at each pixel is an any-hit
+//! shadow ray (`specus::raycast`) from the surface point the pixel's centre ray hits, towards the
+//! light; pixels whose surface faces the light at less than 1.7° (n·l < 0.03), or lies outside a spot's
+//! cone, are left out (lit and shadowed look alike there).
+//!
+//! Per scene and technique (map size, filter, biases):
+//! - `misclassified_pct`: receiver pixels shown in the wrong state; `acne_pct`: shown shadowed but
+//!   truly lit, of the truly lit pixels; `leaks_pct`: shown lit but truly shadowed, of the truly
+//!   shadowed pixels;
+//! - `flicker_pct`: pixels whose shown state changes between consecutive frames of the camera path
+//!   while their true state does not, per frame, over a static scene;
+//! - `frame_ms`: median wall time of a frame (submit to idle, 4x MSAA, the camera moving along the
+//!   path so nothing is cached), and `cost_ratio` against the unshadowed frame of the same run.
+//!
+//! The peers' defaults are rows set up with our techniques: Bevy (PCF 3x3 on a 2048² map, depth
+//! bias 0.02 m, normal bias 1.8 texels; Bevy draws 4 cascades, we draw one fitted map), Filament (one
+//! 1024² map; its LiSPSM is not built here, so the row is PCF 3x3 with slope bias 1), three.js (one
+//! 512² map, PCF 3x3, no bias — three.js's defaults). `--quick` renders 480x270 and 3 path frames.
+//! With `ULTRAPORT_BENCH_FRAMES=DIR` the first frame of every row is written there as PNG;
+//! `ULTRAPORT_BENCH_SCENES=a,b` measures only those scenes.
+
+use std::time::Instant;
+
+use anyhow::{Context, Result, anyhow};
+use ermes::{
+    AlphaMode, BlurParams, CameraDesc, GradientParams, LightDesc, MaterialDesc, NodeId,
+    PrimitivesDesc, SgMessage, SgNodeDesc, ShadowBias, ShadowFilter, ShadowerDesc, Transform,
+};
+use glam::DVec3;
+use specus::raycast::{Bvh, Ray, Vec3};
+use specus::{Gpu, RenderSettings, Renderer, SceneGraph};
+
+use super::Report;
+use super::shadow_scenes::{ShadowScene, scenes};
+
+const CAMERA: u32 = 1;
+const LIGHT: u32 = 3;
+const GROUP: u32 = 10;
+const SHADOWER: u32 = 11;
+const AMBIENT: f64 = 0.3;
+const DIFFUSE: f64 = 0.8;
+/// Triangles per mesh node: the scenes are cut into nodes so that culling and the fit to the
+/// visible receivers work at a useful grain.
+const CHUNK: usize = 384;
+
+/// One technique (a row of the table).
+#[derive(Debug, Clone, Copy)]
+pub struct Technique {
+    pub name: &'static str,
+    /// `None`: no shadows (the cost baseline).
+    pub shadower: Option<ShadowerDesc>,
+}
+
+fn bias(depth: f32, slope: f32, normal: f32) -> ShadowBias {
+    ShadowBias {
+        depth,
+        slope,
+        normal,
+    }
+}
+
+fn desc(map_size: u32, filter: ShadowFilter, bias: ShadowBias) -> Option<ShadowerDesc> {
+    Some(ShadowerDesc {
+        light: NodeId(LIGHT),
+        map_size,
+        filter,
+        bias,
+    })
+}
+
+/// The techniques measured: ours at several sizes and settings, the seed's, the peers' defaults.
+pub fn techniques() -> Vec<Technique> {
+    let ours = ShadowerDesc::new(NodeId(LIGHT));
+    let pcf = |r| ShadowFilter::Pcf { radius: r };
+    let gradient = |depth_aware| ShadowFilter::Gradient {
+        params: GradientParams::default(),
+        blur: BlurParams {
+            depth_aware,
+            ..BlurParams::default()
+        },
+    };
+    let t = |name, shadower| Technique { name, shadower };
+    vec![
+        t("none", None),
+        t("default", Some(ours)),
+        t(
+            "seed_simple_2048",
+            desc(2048, ShadowFilter::Simple, bias(0.02, 0.0, 0.0)),
+        ),
+        t(
+            "seed_gradient_2048",
+            desc(2048, gradient(false), bias(0.02, 0.0, 0.0)),
+        ),
+        t(
+            "gradient_depth_aware_2048",
+            desc(2048, gradient(true), bias(0.02, 0.0, 1.0)),
+        ),
+        t("simple_2048", desc(2048, ShadowFilter::Simple, ours.bias)),
+        t("pcf3_512", desc(512, pcf(1), ours.bias)),
+        t("pcf3_1024", desc(1024, pcf(1), ours.bias)),
+        t("pcf3_4096", desc(4096, pcf(1), ours.bias)),
+        t("pcf5_2048", desc(2048, pcf(2), ours.bias)),
+        t("pcf3_1024_slope1", desc(1024, pcf(1), bias(0.0, 1.0, 0.0))),
+        t(
+            "pcf3_2048_slope1_normal1",
+            desc(2048, pcf(1), bias(0.0, 1.0, 1.0)),
+        ),
+        t(
+            "pcf3_2048_slope05_normal05",
+            desc(2048, pcf(1), bias(0.0, 0.5, 0.5)),
+        ),
+        t("pcf3_2048_slope05", desc(2048, pcf(1), bias(0.0, 0.5, 0.0))),
+        t("pcf3_2048_normal1", desc(2048, pcf(1), bias(0.0, 0.0, 1.0))),
+        t("bevy_default", desc(2048, pcf(1), bias(0.02, 0.0, 1.8))),
+        t("filament_default", desc(1024, pcf(1), bias(0.0, 1.0, 0.0))),
+        t("threejs_default", desc(512, pcf(1), bias(0.0, 0.0, 0.0))),
+    ]
+}
+
+/// What the truth says of a pixel: the linear value halfway between lit and shadowed, and whether
+/// the surface point truly sees the light.
+#[derive(Debug, Clone, Copy)]
+struct PixelTruth {
+    mid: f32,
+    lit: bool,
+}
+
+/// The world-space unit ray through the centre of pixel (x, y) (the renderer's view).
+fn pixel_ray(cam: &CameraDesc, (w, h): (u32, u32), x: u32, y: u32) -> DVec3 {
+    let eye = DVec3::from(cam.eye);
+    let f = (DVec3::from(cam.target) - eye).normalize();
+    let s = f.cross(DVec3::from(cam.up.map(f64::from))).normalize();
+    let u = s.cross(f);
+    let t = (0.5 * f64::from(cam.fov_y_deg).to_radians()).tan();
+    let aspect = f64::from(w) / f64::from(h);
+    let nx = (f64::from(x) + 0.5) / f64::from(w) * 2.0 - 1.0;
+    let ny = 1.0 - (f64::from(y) + 0.5) / f64::from(h) * 2.0;
+    (f + s * (nx * t * aspect) + u * (ny * t)).normalize()
+}
+
+/// The unit vector towards the light and the distance to it (infinite for the sun), or `None`
+/// outside a spot's cone.
+fn towards_light(light: &LightDesc, p: Vec3) -> Option<(Vec3, f32)> {
+    match *light {
+        LightDesc::Directional { direction, .. } => {
+            Some((-Vec3::from(direction).normalize(), f32::INFINITY))
+        }
+        LightDesc::Spot {
+            position,
+            direction,
+            cutoff_deg,
+            ..
+        } => {
+            let to = DVec3::from(position).as_vec3() - p;
+            let d = to.length();
+            let l = to / d;
+            let inside =
+                (-l).dot(Vec3::from(direction).normalize()) >= cutoff_deg.to_radians().cos();
+            inside.then_some((l, d))
+        }
+        _ => None,
+    }
+}
+
+/// The truth of every pixel for camera `cam`, ray cast on all cores.
+fn truth(
+    s: &ShadowScene,
+    bvh: &Bvh,
+    cam: &CameraDesc,
+    size: (u32, u32),
+) -> Vec<Option<PixelTruth>> {
+    let (w, h) = size;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let rows_per = (h as usize).div_ceil(threads);
+    let eye = DVec3::from(cam.eye).as_vec3();
+    let mut out = vec![None; (w * h) as usize];
+    std::thread::scope(|scope| {
+        for (k, chunk) in out.chunks_mut(rows_per * w as usize).enumerate() {
+            scope.spawn(move || {
+                for (i, px) in chunk.iter_mut().enumerate() {
+                    let idx = k * rows_per * w as usize + i;
+                    let (x, y) = ((idx % w as usize) as u32, (idx / w as usize) as u32);
+                    let d = pixel_ray(cam, size, x, y).as_vec3();
+                    let Some(hit) = bvh.closest_hit(&Ray::new(eye, d), 0.0, f32::INFINITY) else {
+                        continue;
+                    };
+                    let tri = &s.triangles[hit.triangle];
+                    let mut n = (tri[1] - tri[0]).cross(tri[2] - tri[0]).normalize();
+                    if n.dot(d) > 0.0 {
+                        n = -n;
+                    }
+                    let p = eye + d * hit.t;
+                    let Some((l, dist)) = towards_light(&s.light, p) else {
+                        continue;
+                    };
+                    let ndl = f64::from(n.dot(l));
+                    if ndl < 0.03 {
+                        continue;
+                    }
+                    let eps = 2e-4 * p.length().max(1.0);
+                    let origin = p + n * eps;
+                    let lit = !bvh.any_hit(&Ray::new(origin, l), eps, dist - eps);
+                    let mid = AMBIENT + 0.5 * DIFFUSE * ndl;
+                    *px = Some(PixelTruth {
+                        mid: mid as f32,
+                        lit,
+                    });
+                }
+            });
+        }
+    });
+    out
+}
+
+fn grey() -> MaterialDesc {
+    MaterialDesc {
+        ambient: [1.0; 3],
+        diffuse: [DIFFUSE as f32, DIFFUSE as f32, DIFFUSE as f32, 1.0],
+        specular: [0.0; 3],
+        emissive: [0.0; 3],
+        alpha: AlphaMode::Opaque,
+        ..MaterialDesc::default()
+    }
+}
+
+/// The scene graph of `s` with its first camera and, if given, a shadower on the group.
+fn scene_graph(s: &ShadowScene, shadower: Option<ShadowerDesc>) -> Result<SceneGraph> {
+    let mut sg = SceneGraph::new();
+    let mut add = |id: u32, desc: SgNodeDesc, parent: u32| {
+        sg.add_node(NodeId(id), desc, NodeId(parent))
+            .map_err(|e| anyhow!("building {}: {e}", s.name))
+    };
+    add(CAMERA, SgNodeDesc::Camera(s.path[0]), 0)?;
+    let ambient = [AMBIENT as f32; 3];
+    add(
+        2,
+        SgNodeDesc::Light(LightDesc::Ambient { color: ambient }),
+        0,
+    )?;
+    add(LIGHT, SgNodeDesc::Light(s.light), 0)?;
+    let group = SgNodeDesc::Group {
+        transform: Transform::IDENTITY,
+    };
+    add(GROUP, group, 0)?;
+    let mut id = 100;
+    for chunk in s.triangles.chunks(CHUNK) {
+        let mut p = PrimitivesDesc::default();
+        for t in chunk {
+            let n = (t[1] - t[0]).cross(t[2] - t[0]).normalize_or_zero();
+            for v in t {
+                p.indices.push(p.positions.len() as u32);
+                p.positions.push(v.to_array());
+                p.normals.push(n.to_array());
+            }
+        }
+        let mesh = SgNodeDesc::Mesh {
+            transform: Transform::IDENTITY,
+        };
+        add(id, mesh, GROUP)?;
+        add(id + 1, SgNodeDesc::Material(grey()), id)?;
+        add(id + 2, SgNodeDesc::Primitives(p), id)?;
+        id += 3;
+    }
+    if let Some(d) = shadower {
+        add(SHADOWER, SgNodeDesc::Shadower(d), GROUP)?;
+    }
+    Ok(sg)
+}
+
+fn set_camera(sg: &mut SceneGraph, cam: CameraDesc) -> Result<()> {
+    sg.apply(&SgMessage::SetSgNode {
+        id: NodeId(CAMERA),
+        desc: Box::new(SgNodeDesc::Camera(cam)),
+    })
+    .map_err(|e| anyhow!("moving the camera: {e}"))
+}
+
+/// The counts of one technique on one scene.
+#[derive(Debug, Default, Clone, Copy)]
+struct Counts {
+    receivers: u64,
+    truly_lit: u64,
+    truly_shadowed: u64,
+    acne: u64,
+    leaks: u64,
+    flicker: u64,
+    flicker_pixels: u64,
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+/// Renders the technique along the path (1 sample per pixel) and compares with the truths.
+fn measure_errors(
+    gpu: &Gpu,
+    s: &ShadowScene,
+    t: &Technique,
+    truths: &[Vec<Option<PixelTruth>>],
+    size: (u32, u32),
+) -> Result<Counts> {
+    let mut sg = scene_graph(s, t.shadower)?;
+    let settings = RenderSettings {
+        msaa: 1,
+        ..RenderSettings::new(size.0, size.1)
+    };
+    let mut r = Renderer::with_settings(gpu, settings).map_err(|e| anyhow!("{e}"))?;
+    let mut c = Counts::default();
+    let mut previous: Option<Vec<Option<bool>>> = None;
+    for (k, cam) in s.path.iter().enumerate() {
+        set_camera(&mut sg, *cam)?;
+        let frame = r
+            .render(gpu, &sg)
+            .map_err(|e| anyhow!("{} / {}: {e}", s.name, t.name))?;
+        if k == 0
+            && let Some(dir) = std::env::var_os("ULTRAPORT_BENCH_FRAMES")
+        {
+            let path = std::path::Path::new(&dir).join(format!("{}-{}.png", s.name, t.name));
+            image::save_buffer(
+                &path,
+                &frame.rgba8,
+                frame.width,
+                frame.height,
+                image::ExtendedColorType::Rgba8,
+            )
+            .with_context(|| format!("writing {}", path.display()))?;
+        }
+        let truth = &truths[k];
+        let mut shown = vec![None; truth.len()];
+        for (i, px) in truth.iter().enumerate() {
+            let Some(px) = px else { continue };
+            let g = specus::render::srgb_to_linear(frame.rgba8[i * 4 + 1]);
+            let lit = g > px.mid;
+            shown[i] = Some(lit);
+            c.receivers += 1;
+            if px.lit {
+                c.truly_lit += 1;
+                c.acne += u64::from(!lit);
+            } else {
+                c.truly_shadowed += 1;
+                c.leaks += u64::from(lit);
+            }
+        }
+        if let (Some(prev), Some(prev_truth)) = (&previous, k.checked_sub(1).map(|j| &truths[j])) {
+            for i in 0..shown.len() {
+                if let (Some(a), Some(b), Some(ta), Some(tb)) =
+                    (prev[i], shown[i], prev_truth[i], truth[i])
+                {
+                    c.flicker_pixels += 1;
+                    c.flicker += u64::from(a != b && ta.lit == tb.lit);
+                }
+            }
+        }
+        previous = Some(shown);
+    }
+    Ok(c)
+}
+
+/// The median frame time (submit to idle, the renderer's default 4x MSAA) along the path.
+fn measure_time(
+    gpu: &Gpu,
+    s: &ShadowScene,
+    t: &Technique,
+    size: (u32, u32),
+    reps: usize,
+) -> Result<f64> {
+    let mut sg = scene_graph(s, t.shadower)?;
+    let mut r = Renderer::new(gpu, size.0, size.1).map_err(|e| anyhow!("{e}"))?;
+    r.render(gpu, &sg).map_err(|e| anyhow!("{e}"))?;
+    let mut times = Vec::with_capacity(reps);
+    for k in 0..reps {
+        set_camera(&mut sg, s.path[k % s.path.len()])?;
+        let start = Instant::now();
+        r.submit(gpu, &sg).map_err(|e| anyhow!("{e}"))?;
+        r.wait_idle(gpu).map_err(|e| anyhow!("{e}"))?;
+        times.push(start.elapsed().as_secs_f64() * 1e3);
+    }
+    Ok(median(times))
+}
+
+fn pct(a: u64, b: u64) -> f64 {
+    if b == 0 {
+        0.0
+    } else {
+        100.0 * a as f64 / b as f64
+    }
+}
+
+pub fn run(quick: bool) -> Result<Report> {
+    let mut report = Report::new("shadows", quick);
+    let gpu = Gpu::headless().map_err(|e| anyhow!("{e}"))?;
+    report
+        .machine
+        .insert("adapter".into(), gpu.adapter_info().to_string());
+    let size = if quick { (480, 270) } else { (1920, 1080) };
+    let (frames, reps) = if quick { (3, 3) } else { (8, 15) };
+    report
+        .machine
+        .insert("resolution".into(), format!("{}x{}", size.0, size.1));
+    super::raycast::measure(quick, &mut report);
+    let techniques = techniques();
+    let only = std::env::var("ULTRAPORT_BENCH_SCENES").ok();
+    for s in scenes(frames) {
+        if only
+            .as_ref()
+            .is_some_and(|o| !o.split(',').any(|n| n == s.name))
+        {
+            continue;
+        }
+        let t0 = Instant::now();
+        let bvh = Bvh::build(&s.triangles).with_context(|| format!("the BVH of {}", s.name))?;
+        let truths: Vec<_> = s.path.iter().map(|c| truth(&s, &bvh, c, size)).collect();
+        println!(
+            "{}: {} triangles, truth of {} frames in {:.1} s",
+            s.name,
+            s.triangles.len(),
+            frames,
+            t0.elapsed().as_secs_f64()
+        );
+        let mut baseline = f64::NAN;
+        for t in &techniques {
+            let c = measure_errors(&gpu, &s, t, &truths, size)?;
+            let ms = measure_time(&gpu, &s, t, size, reps)?;
+            if t.shadower.is_none() {
+                baseline = ms;
+            }
+            let row = [
+                ("misclassified_pct", pct(c.acne + c.leaks, c.receivers)),
+                ("acne_pct", pct(c.acne, c.truly_lit)),
+                ("leaks_pct", pct(c.leaks, c.truly_shadowed)),
+                ("flicker_pct", pct(c.flicker, c.flicker_pixels)),
+                ("frame_ms", ms),
+                ("cost_ratio", ms / baseline),
+                ("receiver_pixels", c.receivers as f64 / frames as f64),
+                ("shadowed_pct", pct(c.truly_shadowed, c.receivers)),
+            ];
+            let mut entry = std::collections::BTreeMap::new();
+            entry.insert("scene".to_string(), serde_json::json!(s.name));
+            entry.insert("technique".to_string(), serde_json::json!(t.name));
+            if let Some(d) = t.shadower {
+                entry.insert("map".to_string(), serde_json::json!(d.map_size));
+                entry.insert(
+                    "filter".to_string(),
+                    serde_json::json!(format!("{:?}", d.filter)),
+                );
+                entry.insert(
+                    "bias".to_string(),
+                    serde_json::json!([d.bias.depth, d.bias.slope, d.bias.normal]),
+                );
+            }
+            for (k, v) in row {
+                entry.insert(k.to_string(), serde_json::json!(v));
+                if matches!(
+                    k,
+                    "misclassified_pct" | "acne_pct" | "flicker_pct" | "cost_ratio" | "frame_ms"
+                ) {
+                    report.metric(&format!("{}.{}.{k}", s.name, t.name), v);
+                }
+            }
+            report.table.push(entry);
+        }
+    }
+    report.markdown = Some(markdown_table(&report));
+    report.plot = Some(super::shadow_plot::plot(&report)?);
+    Ok(report)
+}
+
+/// The table of every row, one line per scene and technique.
+fn markdown_table(r: &Report) -> String {
+    let mut s = String::from(
+        "| scene | technique | map | misclassified % | acne % | leaks % | flicker % | frame ms | cost ratio |\n|---|---|---|---|---|---|---|---|---|\n",
+    );
+    let num = |row: &std::collections::BTreeMap<String, serde_json::Value>, k: &str| {
+        row.get(k)
+            .and_then(serde_json::Value::as_f64)
+            .unwrap_or(f64::NAN)
+    };
+    for row in &r.table {
+        let text = |k: &str| {
+            row.get(k)
+                .and_then(|v| v.as_str())
+                .unwrap_or("")
+                .to_string()
+        };
+        let map = row.get("map").map_or("—".into(), |v| v.to_string());
+        s += &format!(
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.4} | {:.2} | {:.2} |\n",
+            text("scene"),
+            text("technique"),
+            map,
+            num(row, "misclassified_pct"),
+            num(row, "acne_pct"),
+            num(row, "leaks_pct"),
+            num(row, "flicker_pct"),
+            num(row, "frame_ms"),
+            num(row, "cost_ratio"),
+        );
+    }
+    s
+}
