@@ -27,7 +27,7 @@ struct Shadower {
     position: vec4<f32>,
     // x: gradient clamp, y: gradient scale bias, z: fuzzy width (seed D6); w: near (m).
     gradient: vec4<f32>,
-    // x: far (m).
+    // x: far (m); y, z: the camera-axis distances between which it applies (a cascade's slice).
     range: vec4<f32>,
 };
 
@@ -57,6 +57,8 @@ struct FrameUniforms {
     shadowers: array<Shadower, MAX_SHADOWERS>,
     // x: shadowers in use; y: 1 when the shadow mask holds this view's gradient visibility.
     shadow: vec4<u32>,
+    // xyz: the camera's unit view direction.
+    view_dir: vec4<f32>,
 };
 
 struct Material {
@@ -365,6 +367,13 @@ fn shadow_visibility(i: u32, p_in: vec3<f32>, n: vec3<f32>) -> f32 {
     }
 }
 
+// Whether shadower i applies at camera-relative point p: for a cascade, p lies in its slice.
+fn in_cascade(i: u32, p: vec3<f32>) -> bool {
+    let z = dot(p, frame.view_dir.xyz);
+    let r = frame.shadowers[i].range;
+    return z >= r.y && z < r.z;
+}
+
 // The visibility of every light slot at a fragment: the product over the shadowers of its subtree
 // that shadow that light. With `use_mask`, gradient shadowers read the blurred shadow mask at pixel
 // `pix` instead of the map.
@@ -379,7 +388,7 @@ fn light_visibility(inst: Instance, p: vec3<f32>, n: vec3<f32>, pix: vec2<f32>, 
     }
     let mask = textureLoad(shadow_mask, vec2<i32>(pix), 0);
     for (var i = 0u; i < min(frame.shadow.x, MAX_SHADOWERS); i = i + 1u) {
-        if ((mine >> i) & 1u) == 0u {
+        if ((mine >> i) & 1u) == 0u || !in_cascade(i, p) {
             continue;
         }
         let s = frame.shadowers[i];
@@ -502,7 +511,7 @@ fn fs_shadow_mask(in: VertexOut, @builtin(front_facing) front: bool) -> MaskOut 
     let mine = (inst.flags.y >> 16u) & 0xfu;
     let n = shading_normal(in.normal, front);
     for (var i = 0u; i < min(frame.shadow.x, MAX_SHADOWERS); i = i + 1u) {
-        if ((mine >> i) & 1u) != 0u && frame.shadowers[i].mode.y == SHADOW_GRADIENT {
+        if ((mine >> i) & 1u) != 0u && frame.shadowers[i].mode.y == SHADOW_GRADIENT && in_cascade(i, in.rel_pos) {
             out.visibility[i] = shadow_visibility(i, in.rel_pos, n);
         }
     }

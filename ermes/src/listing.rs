@@ -105,8 +105,18 @@ fn desc(d: &SgNodeDesc) -> String {
             p.apply_mode
         ),
         SgNodeDesc::Shadower(s) => format!(
-            "Shadower of {} map {} filter {:?} bias depth {} slope {} normal {}",
-            s.light, s.map_size, s.filter, s.bias.depth, s.bias.slope, s.bias.normal
+            "Shadower of {} map {} filter {:?} bias depth {} slope {} normal {}{}",
+            s.light,
+            s.map_size,
+            s.filter,
+            s.bias.depth,
+            s.bias.slope,
+            s.bias.normal,
+            if s.cascades > 1 {
+                format!(" cascades {}", s.cascades)
+            } else {
+                String::new()
+            }
         ),
         SgNodeDesc::Camera(c) => format!(
             "Camera eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {}",

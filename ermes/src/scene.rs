@@ -459,9 +459,16 @@ pub struct ShadowerDesc {
     pub map_size: u32,
     pub filter: ShadowFilter,
     pub bias: ShadowBias,
+    /// 1: one map fitted to the visible receivers; 2..=4: cascaded shadow maps, the view frustum cut
+    /// into that many slices along the camera's axis (practical split scheme, lambda 0.75), each
+    /// slice with its own `map_size`² map fitted to the slice's bounding sphere and snapped to whole
+    /// texels. Each cascade takes one of the frame's [`MAX_SHADOWERS`] slots (directional lights
+    /// only; a spot light's shadower has one map).
+    pub cascades: u32,
 }
 
-/// How many shadowers a frame draws (those beyond, in traversal order, shadow nothing).
+/// How many shadow maps a frame draws: shadowers, or cascades of one (those beyond, in traversal
+/// order, shadow nothing).
 pub const MAX_SHADOWERS: usize = 4;
 
 impl ShadowerDesc {
@@ -478,6 +485,7 @@ impl ShadowerDesc {
                 slope: 1.0,
                 normal: 0.0,
             },
+            cascades: 1,
         }
     }
 }

@@ -537,6 +537,7 @@ impl AliCall<'_> {
             AliFn::SgShadower => self.shadower(a)?,
             AliFn::SgShadowerBias => self.shadower_bias(a)?,
             AliFn::SgShadowerGradient => self.shadower_gradient(a)?,
+            AliFn::SgShadowerCascades => self.shadower_cascades(a)?,
             AliFn::SgAttach => {
                 let owner = self.owner();
                 let (child, parent) = (self.node(u(a, 0)), self.node(u(a, 1)));

@@ -1,5 +1,5 @@
-//! The ALI calls of shadowers (seed D8): `ALI_SgShadower`, `ALI_SgShadowerBias` and
-//! `ALI_SgShadowerGradient`, which fill a UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]. Their
+//! The ALI calls of shadowers (seed D8): `ALI_SgShadower`, `ALI_SgShadowerBias`,
+//! `ALI_SgShadowerGradient` and `ALI_SgShadowerCascades`, which fill a UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]. Their
 //! signatures are in [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
 
 use ermes::{BlurParams, GradientParams, SgNodeDesc, ShadowBias, ShadowFilter, ShadowerDesc};
@@ -99,6 +99,16 @@ impl AliCall<'_> {
                 depth_aware,
             },
         };
+        Ok(())
+    }
+
+    /// `ALI_SgShadowerCascades(node, count)`.
+    pub(crate) fn shadower_cascades(&mut self, a: &[Value]) -> Result<(), String> {
+        let count = u(a, 1);
+        if !(1..=ermes::MAX_SHADOWERS as u32).contains(&count) {
+            return Err(format!("cascade count {count} is not within 1..4"));
+        }
+        self.shadower_desc(u(a, 0))?.cascades = count;
         Ok(())
     }
 }

@@ -61,6 +61,7 @@ pub enum AliFn {
     SgShadower,
     SgShadowerBias,
     SgShadowerGradient,
+    SgShadowerCascades,
 }
 
 /// One entry of the ALI table.
@@ -584,6 +585,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: Void,
         doc: "Makes a shadower use the seed's Gradient Shadow Mapping (D6) with GradientClamp `clamp` (m), GradientScaleBias `scale_bias` and FuzzyWidth `fuzzy_width` (> 0), its depth bias being the shadower's; its window-sized mask is blurred by `taps` (odd, 1..31) Gaussian taps of `sigma` pixels, across depth edges unless `depth_aware` is 1.",
+    },
+    AliSignature {
+        function: AliFn::SgShadowerCascades,
+        name: "ALI_SgShadowerCascades",
+        params: &[(U32, "node"), (U32, "count")],
+        ret: Void,
+        doc: "Makes a sun's shadower draw `count` (1..4) cascaded shadow maps: the camera's view cut into that many slices along its axis, each with its own map fitted to the slice and snapped to whole texels. Each cascade takes one of the frame's 4 shadow-map slots.",
     },
     AliSignature {
         function: AliFn::SgMaterialCombine,

@@ -164,7 +164,7 @@ fn with_filter(filter: ShadowFilter) -> ShadowerDesc {
     }
 }
 
-fn filters() -> [(&'static str, ShadowerDesc); 4] {
+fn filters() -> [(&'static str, ShadowerDesc); 5] {
     let gradient = ShadowFilter::Gradient {
         params: GradientParams::default(),
         blur: BlurParams::default(),
@@ -190,6 +190,13 @@ fn filters() -> [(&'static str, ShadowerDesc); 4] {
         ("simple", seed_simple),
         ("pcf", with_filter(ShadowFilter::Pcf { radius: 2 })),
         ("gradient", seed_gradient),
+        (
+            "cascades",
+            ShadowerDesc {
+                cascades: 3,
+                ..ShadowerDesc::new(NodeId(SUN))
+            },
+        ),
     ]
 }
 

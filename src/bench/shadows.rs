@@ -18,8 +18,8 @@
 //! - `frame_ms`: median wall time of a frame (submit to idle, 4x MSAA, the camera moving along the
 //!   path so nothing is cached), and `cost_ratio` against the unshadowed frame of the same run.
 //!
-//! The peers' defaults are rows set up with our techniques: Bevy (PCF 3x3 on a 2048² map, depth
-//! bias 0.02 m, normal bias 1.8 texels; Bevy draws 4 cascades, we draw one fitted map), Filament (one
+//! The peers' defaults are rows set up with our techniques: Bevy (4 cascades of 2048², PCF 3x3,
+//! depth bias 0.02 m, normal bias 1.8 texels; Bevy's 9-tap filter is a Gaussian PCF), Filament (one
 //! 1024² map; its LiSPSM is not built here, so the row is PCF 3x3 with slope bias 1), three.js (one
 //! 512² map, PCF 3x3, no bias — three.js's defaults). `--quick` renders 480x270 and 3 path frames.
 //! With `ULTRAPORT_BENCH_FRAMES=DIR` the first frame of every row is written there as PNG;
@@ -66,11 +66,21 @@ fn bias(depth: f32, slope: f32, normal: f32) -> ShadowBias {
 }
 
 fn desc(map_size: u32, filter: ShadowFilter, bias: ShadowBias) -> Option<ShadowerDesc> {
+    cascaded(map_size, filter, bias, 1)
+}
+
+fn cascaded(
+    map_size: u32,
+    filter: ShadowFilter,
+    bias: ShadowBias,
+    cascades: u32,
+) -> Option<ShadowerDesc> {
     Some(ShadowerDesc {
         light: NodeId(LIGHT),
         map_size,
         filter,
         bias,
+        cascades,
     })
 }
 
@@ -117,7 +127,13 @@ pub fn techniques() -> Vec<Technique> {
         ),
         t("pcf3_2048_slope05", desc(2048, pcf(1), bias(0.0, 0.5, 0.0))),
         t("pcf3_2048_normal1", desc(2048, pcf(1), bias(0.0, 0.0, 1.0))),
-        t("bevy_default", desc(2048, pcf(1), bias(0.02, 0.0, 1.8))),
+        t("csm2_2048", cascaded(2048, pcf(1), ours.bias, 2)),
+        t("csm4_1024", cascaded(1024, pcf(1), ours.bias, 4)),
+        t("csm4_2048", cascaded(2048, pcf(1), ours.bias, 4)),
+        t(
+            "bevy_default",
+            cascaded(2048, pcf(1), bias(0.02, 0.0, 1.8), 4),
+        ),
         t("filament_default", desc(1024, pcf(1), bias(0.0, 1.0, 0.0))),
         t("threejs_default", desc(512, pcf(1), bias(0.0, 0.0, 0.0))),
     ]

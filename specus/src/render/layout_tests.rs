@@ -57,6 +57,7 @@ fn mesh_shader_structs_match_the_rust_layouts() {
             ("projector_mode", offset_of!(FrameUniforms, projector_mode)),
             ("shadowers", offset_of!(FrameUniforms, shadowers)),
             ("shadow", offset_of!(FrameUniforms, shadow)),
+            ("view_dir", offset_of!(FrameUniforms, view_dir)),
         ],
     );
     check(

@@ -374,7 +374,7 @@ impl Renderer {
         let mut fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
         // Shadows: each shadower's light fitted to what is seen, its casters culled.
         let max_map = gpu.device.limits().max_texture_dimension_2d;
-        let (layers, shadowers) = plan_shadows(ex, &mask, cam.eye, max_map)?;
+        let (layers, shadowers) = plan_shadows(ex, &mask, (&cam, f64::from(aspect)), max_map)?;
         fu.shadowers = shadowers;
         let mut blur = [None; ermes::MAX_SHADOWERS];
         for l in &layers {

@@ -49,6 +49,8 @@ pub(crate) struct FrameUniforms {
     pub shadowers: [super::shadow::ShadowerGpu; ermes::MAX_SHADOWERS],
     /// x: shadowers in use; y: 1 when the shadow mask holds this view's gradient visibility.
     pub shadow: [u32; 4],
+    /// xyz: the camera's unit view direction (cascades are chosen by the distance along it).
+    pub view_dir: [f32; 4],
 }
 
 /// Where a frame's light goes in the uniforms: an ambient slot or a light slot (each at most
@@ -183,6 +185,8 @@ pub(crate) fn frame_uniforms(
     let proj = perspective_reversed_z(cam.fov_y_deg.to_radians(), aspect, cam.near, cam.far);
     let mut u = FrameUniforms::zeroed();
     u.view_proj = (proj * view).to_cols_array_2d();
+    let forward = (cam.target - cam.eye).normalize_or_zero().as_vec3();
+    u.view_dir = [forward.x, forward.y, forward.z, 0.0];
     let (mut n, mut a) = (0u32, 0u32);
     for (l, slot) in lights.iter().zip(light_slots(lights)) {
         match (slot, l.light) {

@@ -104,6 +104,8 @@ pub struct ExtractedShadower {
     pub node: NodeId,
     pub desc: ermes::ShadowerDesc,
     pub scope: NodeId,
+    /// Which of the shadower's cascades this map is (0 when it has one).
+    pub cascade: u32,
 }
 
 /// A texture projector in world space.
@@ -235,7 +237,8 @@ impl SceneGraph {
     }
 
     /// The visible, described shadower attached to group `group`, added to the frame's shadowers:
-    /// its bit (0 when there is none, or when the frame already has [`ermes::MAX_SHADOWERS`]).
+    /// its bits, one per cascade (0 when there is none, or when the frame already has
+    /// [`ermes::MAX_SHADOWERS`]).
     fn extract_shadower(&self, group: NodeId, out: &mut Extracted) -> u8 {
         let Some(id) = self.child_of_kind(group, SgNodeKind::Shadower) else {
             return 0;
@@ -246,15 +249,21 @@ impl SceneGraph {
         let Some(SgNodeDesc::Shadower(desc)) = node.desc.as_ref() else {
             return 0;
         };
-        if out.shadowers.len() >= ermes::MAX_SHADOWERS {
-            return 0;
+        // One map per cascade, as many as the frame's slots still allow.
+        let mut bits = 0;
+        for cascade in 0..desc.cascades.max(1) {
+            if out.shadowers.len() >= ermes::MAX_SHADOWERS {
+                break;
+            }
+            out.shadowers.push(ExtractedShadower {
+                node: id,
+                desc: *desc,
+                scope: group,
+                cascade,
+            });
+            bits |= 1 << (out.shadowers.len() - 1);
         }
-        out.shadowers.push(ExtractedShadower {
-            node: id,
-            desc: *desc,
-            scope: group,
-        });
-        1 << (out.shadowers.len() - 1)
+        bits
     }
 
     /// Sets each drawable's light mask: the lights attached to one of its mesh's ancestors.

@@ -193,6 +193,9 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.u32(s.light.0);
             h.u32(s.map_size);
             h.f32s(&[s.bias.depth, s.bias.slope, s.bias.normal]);
+            if s.cascades != 1 {
+                h.u32(0x6373_6d00 | s.cascades);
+            }
             match s.filter {
                 ermes::ShadowFilter::Simple => h.u32(0),
                 ermes::ShadowFilter::Pcf { radius } => {

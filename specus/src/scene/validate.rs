@@ -46,6 +46,9 @@ pub(crate) fn validate_shadower(s: &ermes::ShadowerDesc) -> Result<(), &'static 
     if !(16..=8192).contains(&s.map_size) {
         return Err("shadower map size must be 16..=8192 texels");
     }
+    if !(1..=ermes::MAX_SHADOWERS as u32).contains(&s.cascades) {
+        return Err("shadower cascades must be 1..=4");
+    }
     let b = s.bias;
     if !finite(&[b.depth, b.slope, b.normal]) {
         return Err("shadower bias is not finite");

@@ -18,7 +18,7 @@
 use ermes::LightDesc;
 use glam::{DMat4, DVec3, DVec4};
 
-use crate::scene::{BoundingSphere, Frustum};
+use crate::scene::{BoundingSphere, ExtractedCamera, Frustum};
 
 /// How the light projects.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -205,6 +205,84 @@ fn fit_orthographic(
     })
 }
 
+/// The bounding sphere of the slice `near..far` (along the camera's axis) of camera `cam`'s
+/// frustum, for an output of aspect `aspect`: its radius depends only on the slice, not on where the
+/// camera looks, so a cascade fitted to it keeps its texel size while the camera turns.
+pub(crate) fn slice_sphere(
+    cam: &ExtractedCamera,
+    aspect: f64,
+    near: f64,
+    far: f64,
+) -> BoundingSphere {
+    let ty = (0.5 * f64::from(cam.fov_y_deg).to_radians()).tan();
+    let k2 = ty * ty * (1.0 + aspect * aspect);
+    let forward = (cam.target - cam.eye).normalize();
+    let z0 = (0.5 * (near + far) * (1.0 + k2)).min(far);
+    let radius = ((z0 - near).powi(2) + near * near * k2)
+        .max((far - z0).powi(2) + far * far * k2)
+        .sqrt();
+    BoundingSphere {
+        center: cam.eye + forward * z0,
+        radius,
+    }
+}
+
+/// The camera-axis distances that cut `near..far` into `count` cascades (the practical split
+/// scheme: 0.75 logarithmic, 0.25 uniform); `count + 1` values from `near` to `far`.
+pub(crate) fn cascade_splits(near: f64, far: f64, count: u32) -> Vec<f64> {
+    let lambda = 0.75;
+    (0..=count)
+        .map(|i| {
+            let t = f64::from(i) / f64::from(count);
+            lambda * near * (far / near).powf(t) + (1.0 - lambda) * (near + (far - near) * t)
+        })
+        .collect()
+}
+
+/// The orthographic frustum of one cascade: a square of the slice sphere's diameter across the
+/// light, its centre snapped to whole texels of the light's fixed basis, reaching from the nearest
+/// caster that can shade the square to the far side of the sphere.
+pub(crate) fn fit_cascade(
+    dir: DVec3,
+    slice: BoundingSphere,
+    casters: &[BoundingSphere],
+    map_size: u32,
+) -> Option<LightFrustum> {
+    let dir = dir.try_normalize()?;
+    let up = stable_up(dir);
+    let s = dir.cross(up).normalize();
+    let u = s.cross(dir);
+    let half = slice.radius.max(1e-6);
+    let texel = 2.0 * half / f64::from(map_size);
+    let snap = |v: f64| (v / texel).round() * texel;
+    let (cx, cy) = (snap(slice.center.dot(s)), snap(slice.center.dot(u)));
+    let d_min = casters
+        .iter()
+        .filter(|b| {
+            (b.center.dot(s) - cx).abs() <= half + b.radius
+                && (b.center.dot(u) - cy).abs() <= half + b.radius
+        })
+        .map(|b| b.center.dot(dir) - b.radius)
+        .fold(f64::INFINITY, f64::min);
+    let d_max = slice.center.dot(dir) + slice.radius;
+    if !d_min.is_finite() || d_min >= d_max {
+        return None;
+    }
+    let margin = 1e-3 * (d_max - d_min) + texel;
+    let (start, depth) = (d_min - margin, d_max - d_min + 2.0 * margin);
+    let origin = s * cx + u * cy + dir * start;
+    Some(LightFrustum {
+        origin,
+        forward: dir,
+        up,
+        projection: LightProjection::Orthographic { half },
+        near: 0.0,
+        far: depth,
+        texel,
+        culler: Frustum::orthographic(origin, dir, up, (half, half), (0.0, depth)),
+    })
+}
+
 fn fit_perspective(
     position: DVec3,
     dir: DVec3,
@@ -336,6 +414,44 @@ mod tests {
         assert!(LightFrustum::fit(&sun([0.0, 0.0, -1.0]), &s, &far, 512).is_none());
         let ambient = LightDesc::Ambient { color: [1.0; 3] };
         assert!(LightFrustum::fit(&ambient, &s, &s, 512).is_none());
+    }
+
+    #[test]
+    fn slice_spheres_enclose_their_slice_and_cascades_tile_the_range() {
+        let cam = crate::scene::ExtractedCamera {
+            node: ermes::NodeId(1),
+            eye: DVec3::new(5.0, -3.0, 2.0),
+            target: DVec3::new(6.0, 1.0, 1.0),
+            up: DVec3::Z,
+            fov_y_deg: 50.0,
+            near: 0.5,
+            far: 800.0,
+        };
+        let splits = cascade_splits(0.5, 400.0, 4);
+        assert_eq!(splits.len(), 5);
+        assert!((splits[0] - 0.5).abs() < 1e-12 && (splits[4] - 400.0).abs() < 1e-9);
+        assert!(splits.windows(2).all(|w| w[0] < w[1]));
+        let f = (cam.target - cam.eye).normalize();
+        let side = f.cross(cam.up).normalize();
+        let up = side.cross(f);
+        let ty = (25f64).to_radians().tan();
+        for w in splits.windows(2) {
+            let b = slice_sphere(&cam, 16.0 / 9.0, w[0], w[1]);
+            for z in [w[0], w[1]] {
+                for (sx, sy) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                    let corner =
+                        cam.eye + f * z + side * (sx * z * ty * 16.0 / 9.0) + up * (sy * z * ty);
+                    assert!(corner.distance(b.center) <= b.radius * (1.0 + 1e-12));
+                }
+            }
+            // Turning the camera does not change the radius.
+            let turned = crate::scene::ExtractedCamera {
+                target: cam.eye - (cam.target - cam.eye),
+                ..cam
+            };
+            let r = slice_sphere(&turned, 16.0 / 9.0, w[0], w[1]).radius;
+            assert!((r - b.radius).abs() < 1e-9 * b.radius);
+        }
     }
 
     #[test]

@@ -22,7 +22,8 @@ pub(crate) struct ShadowerGpu {
     pub position: [f32; 4],
     /// x: gradient clamp, y: scale bias, z: fuzzy width; w: near (m).
     pub gradient: [f32; 4],
-    /// x: far (m).
+    /// x: far (m); y, z: the camera-axis distances between which this map applies (a cascade's
+    /// slice; 0 and f32::MAX otherwise).
     pub range: [f32; 4],
 }
 
@@ -51,7 +52,7 @@ impl ShadowerGpu {
             light: [d.x, d.y, d.z, f32::from(u8::from(perspective))],
             position: [p.x, p.y, p.z, 0.0],
             gradient: [g[0], g[1], g[2], frustum.near as f32],
-            range: [frustum.far as f32, 0.0, 0.0, 0.0],
+            range: [frustum.far as f32, 0.0, f32::MAX, 0.0],
         }
     }
 }
