@@ -1,5 +1,6 @@
 //! Small glTF models made by the tests: a `.glb` with one binary buffer, built from meshes, materials,
-//! embedded images and nodes, for import tests that need a known model (or a broken one).
+//! embedded images, nodes and `KHR_lights_punctual` lights, for import tests that need a known model
+//! (or a broken one).
 
 use serde_json::{Value, json};
 
@@ -14,6 +15,8 @@ pub struct Model {
     pub images: Vec<Value>,
     pub textures: Vec<Value>,
     pub nodes: Vec<Value>,
+    /// `KHR_lights_punctual` lights (`extensions.KHR_lights_punctual.lights`).
+    pub lights: Vec<Value>,
 }
 
 fn f32s(v: &[f32]) -> Vec<u8> {
@@ -120,6 +123,48 @@ impl Model {
         self.mesh(&positions, &uvs, &indices, None)
     }
 
+    /// An axis-aligned box from `lo` to `hi`, four vertices per face (flat normals), faces
+    /// counter-clockwise seen from outside. Its index.
+    pub fn cuboid(&mut self, lo: [f32; 3], hi: [f32; 3], material: Option<usize>) -> usize {
+        let mut positions = Vec::new();
+        let mut indices = Vec::new();
+        // Each face: the axis it faces along, the sign, and two in-plane axes with u x v = outward.
+        for (axis, sign) in [
+            (0, 1.0f32),
+            (0, -1.0),
+            (1, 1.0),
+            (1, -1.0),
+            (2, 1.0),
+            (2, -1.0),
+        ] {
+            let (u, v) = match (axis, sign > 0.0) {
+                (0, true) => (1, 2),
+                (0, false) => (2, 1),
+                (1, true) => (2, 0),
+                (1, false) => (0, 2),
+                (_, true) => (0, 1),
+                (_, false) => (1, 0),
+            };
+            let base = positions.len() as u32;
+            for (a, b) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+                let mut p = [0.0f32; 3];
+                p[axis] = if sign > 0.0 { hi[axis] } else { lo[axis] };
+                p[u] = if a == 0 { lo[u] } else { hi[u] };
+                p[v] = if b == 0 { lo[v] } else { hi[v] };
+                positions.push(p);
+            }
+            indices.extend([base, base + 1, base + 2, base, base + 2, base + 3]);
+        }
+        self.mesh(&positions, &[], &indices, material)
+    }
+
+    /// A `KHR_lights_punctual` light; its index (for a node's
+    /// `"extensions": { "KHR_lights_punctual": { "light": i } }`).
+    pub fn light(&mut self, l: Value) -> usize {
+        self.lights.push(l);
+        self.lights.len() - 1
+    }
+
     /// An image embedded in a buffer view and a texture using it; the texture's index.
     pub fn texture(&mut self, bytes: &[u8], mime: &str) -> usize {
         let v = self.view(bytes);
@@ -160,6 +205,10 @@ impl Model {
             if !list.is_empty() {
                 j[key] = json!(list);
             }
+        }
+        if !self.lights.is_empty() {
+            j["extensionsUsed"] = json!(["KHR_lights_punctual"]);
+            j["extensions"] = json!({ "KHR_lights_punctual": { "lights": self.lights } });
         }
         j
     }

@@ -16,10 +16,13 @@
 //! - one **image tabula** per distinct image a material uses, in the catalogue legion `images`,
 //!   named by content hash and referenced by serial from every material using it ([`images`]);
 //! - the **root tabula** `<legion>/Scene`, the model as a whole: it instances the scene's root nodes,
-//!   turned from glTF's Y-up to Ultraport's Z-up ([`scene`]); its Interface records the source file
-//!   and the Z-up bounding box;
-//! - a **view tabula** `<legion>/View` that plays the model: ambient and sun lights and a camera
-//!   framing the bounding box (orbiting slowly with time), and the root tabula instanced at the origin.
+//!   turned from glTF's Y-up to Ultraport's Z-up ([`scene`]); it creates the model's
+//!   `KHR_lights_punctual` lights in its cellula, so that they light the whole model, and a shadower
+//!   for the first directional light, the sun ([`lights`]); its Interface records the source file,
+//!   the Z-up bounding box and, with lights, their count and the sun's direction;
+//! - a **view tabula** `<legion>/View` that plays the model: an ambient light, a sun (unless the
+//!   model has its own) and a camera framing the bounding box (orbiting slowly with time), and the
+//!   root tabula instanced at the origin.
 //!
 //! Every record references the tabulae its code names, so loading the view (or the root) from the
 //! store with everything it references gives all the Nucleus needs. [`Import::store`] writes all
@@ -27,13 +30,14 @@
 //! or interrupted import leaves the store as it was. Nothing is written before the whole model has
 //! been read and checked; every failure is an [`ImportError`] naming the file and the JSON path.
 //!
-//! Not imported (noted in [`ImportStats::notes`]): cameras, lights, animations, skins and morph
-//! targets; points and lines; material features the scene graph lacks (see [`material`]).
+//! Not imported (noted in [`ImportStats::notes`]): cameras, animations, skins and morph targets;
+//! points and lines; material features the scene graph lacks (see [`material`]).
 
 pub mod accessor;
 pub mod carmina;
 pub mod error;
 pub mod images;
+pub mod lights;
 pub mod material;
 pub mod mesh;
 pub mod primitives;
@@ -99,6 +103,10 @@ pub struct ImportStats {
     pub images_shared: usize,
     /// Cellulae playing the view instances.
     pub instances: u64,
+    /// KHR_lights_punctual lights the root tabula creates (one per node path to a light node).
+    pub lights: usize,
+    /// Whether one of them is a directional light, the sun, which casts the model's shadows.
+    pub sun: bool,
     /// What was skipped or approximated, one line each.
     pub notes: Vec<String>,
 }

@@ -158,9 +158,24 @@ pub(crate) fn parse<'a>(ctx: &Ctx, bytes: &'a [u8]) -> Result<Model<'a>, ImportE
             1 => String::new(),
             n => format!(" (and {} more problem(s))", n - 1),
         };
-        return Err(ctx.invalid(path.to_string(), format!("{error}{more}")));
+        return Err(ctx.invalid(json_path(&path.to_string()), format!("{error}{more}")));
     }
     Ok(Model { root, blob })
+}
+
+/// A gltf-json validation path with the extension names as the JSON spells them (gltf-json names
+/// the fields of its extension structs in camelCase: `extensions.khrLightsPunctual.lights[0]`).
+fn json_path(path: &str) -> String {
+    [
+        ("khrLightsPunctual", "KHR_lights_punctual"),
+        (
+            "khrMaterialsEmissiveStrength",
+            "KHR_materials_emissive_strength",
+        ),
+        ("khrMaterialsUnlit", "KHR_materials_unlit"),
+    ]
+    .iter()
+    .fold(path.to_string(), |p, (camel, json)| p.replace(camel, json))
 }
 
 /// Decodes `%XX` escapes of a URI; `None` for a malformed escape or a result that is not UTF-8.

@@ -11,6 +11,7 @@ use super::accessor::Reader;
 use super::carmina::{identifier, is_identifier, legion_name, text_comment};
 use super::error::{Ctx, ImportError};
 use super::images::{Catalogue, IMAGE_LEGION};
+use super::lights::{self, LightKind};
 use super::material::{self, MaterialSpec};
 use super::mesh::MeshData;
 use super::primitives::{self, Converted};
@@ -182,6 +183,8 @@ pub(super) fn build(
         max_elements: limits.max_accessor_elements,
     };
     let tree = scene::tree(&ctx, root, limits.max_instances)?;
+    let light_specs = lights::read(&ctx, root)?;
+    let scene_lights = lights::place(root, &tree, &light_specs);
     let mut notes = Vec::new();
     for (what, n) in [
         ("animation(s)", root.animations.len()),
@@ -318,6 +321,7 @@ pub(super) fn build(
         .collect();
     let bounds = scene::bounds(root, &tree, &|m| mesh_bounds.get(&m).copied());
     let header_name = format!("{legion}.h");
+    let scene_qualified = format!("{legion}/Scene");
     let mut records = Vec::new();
 
     for (&m, elements) in &meshes {
@@ -379,6 +383,9 @@ pub(super) fn build(
             .get(n)
             .and_then(|x| x.name.clone())
             .unwrap_or_default();
+        let light = lights::light_of_node(root, n)
+            .and_then(|l| light_specs.get(l))
+            .map(lights::describe);
         let source = scene::node_source(
             &header_name,
             &file_name,
@@ -387,6 +394,7 @@ pub(super) fn build(
             &gltf_name,
             mesh.map(|m| constant(&mesh_name(m))).as_deref(),
             &children,
+            light.as_deref().map(|l| (l, scene_qualified.as_str())),
         );
         let refs = mesh
             .map(|m| serial(&mesh_name(m)))
@@ -405,7 +413,12 @@ pub(super) fn build(
         .iter()
         .filter_map(|&r| Some((constant(&node_name(r)), tree.nodes.get(&r)?.0)))
         .collect();
-    let scene_qualified = format!("{legion}/Scene");
+    let light_code = lights::scene_code(&scene_lights, &light_specs, &|n| {
+        root.nodes
+            .get(n)
+            .and_then(|x| x.name.clone())
+            .unwrap_or_default()
+    });
     let mut scene_record = record(
         &legion,
         "Scene",
@@ -415,6 +428,7 @@ pub(super) fn build(
             &scene_qualified,
             tree.scene,
             &roots,
+            &light_code,
         ),
         tree.roots.iter().map(|&r| serial(&node_name(r))),
     );
@@ -439,6 +453,21 @@ pub(super) fn build(
             description: "bounding box, Z-up, metres".into(),
         },
     ];
+    if !scene_lights.placed.is_empty() {
+        scene_record.interface.push(int(
+            "lights",
+            scene_lights.placed.len() as u64,
+            "KHR_lights_punctual lights it creates (the sun first)",
+        ));
+    }
+    if let Some(sun) = scene_lights.placed.first().filter(|_| scene_lights.sun) {
+        scene_record.interface.push(Param {
+            name: "sun_direction".into(),
+            default: ParamValue::Vec3(sun.direction.to_array()),
+            range: None,
+            description: "the direction the sun shines along, Z-up; it casts the shadows".into(),
+        });
+    }
     let root_serial = scene_record.serial;
     records.push(scene_record);
     let view = record(
@@ -449,6 +478,7 @@ pub(super) fn build(
             &format!("{legion}/View"),
             &constant("Scene"),
             (lo, hi),
+            scene_lights.sun,
         ),
         [root_serial],
     );
@@ -473,6 +503,28 @@ pub(super) fn build(
         IMAGE_LEGION,
         &records[model_count..].iter().collect::<Vec<_>>(),
     );
+    if !scene_lights.placed.is_empty() {
+        let count = |k: fn(&LightKind) -> bool| {
+            scene_lights
+                .placed
+                .iter()
+                .filter(|p| light_specs.get(p.light).is_some_and(|s| k(&s.kind)))
+                .count()
+        };
+        notes.push(format!(
+            "KHR_lights_punctual: {} light(s) created by {scene_qualified} ({} directional, {} point, {} spot), intensities mapped to colours with 1 lx as 1{}",
+            scene_lights.placed.len(),
+            count(|k| matches!(k, LightKind::Directional)),
+            count(|k| matches!(k, LightKind::Point)),
+            count(|k| matches!(k, LightKind::Spot { .. })),
+            if scene_lights.sun {
+                "; the first directional light is the sun and casts the shadows"
+            } else {
+                ""
+            }
+        ));
+    }
+    notes.extend(scene_lights.notes.iter().cloned());
     let stats = ImportStats {
         nodes: tree.nodes.len(),
         meshes: meshes.len(),
@@ -486,6 +538,8 @@ pub(super) fn build(
         images: catalogue.images.len(),
         images_shared,
         instances: tree.instances,
+        lights: scene_lights.placed.len(),
+        sun: scene_lights.sun,
         notes,
     };
     Ok(Import {

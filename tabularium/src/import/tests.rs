@@ -491,3 +491,272 @@ fn storing_is_one_transaction_and_refuses_serial_collisions() {
     assert!(t.by_name("tri/M0_TriMesh").is_ok());
     assert!(t.header("tri.h").is_some());
 }
+
+fn json(text: &str) -> Value {
+    gltf::json::deserialize::from_str(text).expect("json")
+}
+
+fn source_of<'a>(imp: &'a super::Import, name: &str) -> &'a str {
+    let r = imp
+        .records
+        .iter()
+        .find(|r| r.qualified_name() == name)
+        .unwrap_or_else(|| panic!("no {name}"));
+    &r.procedural.as_ref().expect("code").source
+}
+
+/// The numbers passed to the first call in `src` that starts with `call` (its handle argument is
+/// not a number, so it is left out), and where the call is.
+fn call_args(src: &str, call: &str) -> (usize, Vec<f64>) {
+    let at = src
+        .find(call)
+        .unwrap_or_else(|| panic!("`{call}` not in:\n{src}"));
+    let rest = &src[at + call.len()..];
+    let args = rest[..rest.find(')').expect("call")]
+        .split(',')
+        .filter_map(|a| a.trim().parse::<f64>().ok())
+        .collect();
+    (at, args)
+}
+
+fn close_to(got: &[f64], want: &[f64]) -> bool {
+    got.len() == want.len() && got.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-6)
+}
+
+/// The triangle (node 0) with KHR_lights_punctual: a point light (node 1, a child of node 0, itself
+/// at glTF (1, 2, 3)), a sun shining straight down (node 2) and a spot (node 3) shining along glTF
+/// -X. The point light comes first depth-first; the sun is still created first.
+fn lit_triangle() -> Value {
+    let mut v = triangle();
+    v["extensionsUsed"] = json(r#"["KHR_lights_punctual"]"#);
+    v["extensions"] = json(
+        r#"{ "KHR_lights_punctual": { "lights": [
+            { "name": "Bulb", "type": "point", "color": [1, 0.5, 0.25], "intensity": 40, "range": 10 },
+            { "name": "Sun", "type": "directional", "intensity": 0.8 },
+            { "name": "Spot", "type": "spot", "intensity": 15,
+              "spot": { "innerConeAngle": 0.2, "outerConeAngle": 0.6 } }
+        ] } }"#,
+    );
+    v["nodes"][0]["children"] = json("[1]");
+    v["nodes"][0]["translation"] = json("[1, 2, 3]");
+    let half = std::f64::consts::FRAC_1_SQRT_2;
+    let nodes = [
+        r#"{ "name": "BulbNode", "translation": [0, 1, 0],
+             "extensions": { "KHR_lights_punctual": { "light": 0 } } }"#
+            .to_string(),
+        format!(
+            r#"{{ "name": "SunNode", "rotation": [{}, 0, 0, {half}],
+                 "extensions": {{ "KHR_lights_punctual": {{ "light": 1 }} }} }}"#,
+            -half
+        ),
+        format!(
+            r#"{{ "name": "SpotNode", "translation": [0, 5, 0], "rotation": [0, {half}, 0, {half}],
+                 "extensions": {{ "KHR_lights_punctual": {{ "light": 2 }} }} }}"#
+        ),
+    ];
+    for n in nodes {
+        if let Some(list) = v["nodes"].as_array_mut() {
+            list.push(json(&n));
+        }
+    }
+    v["scenes"][0]["nodes"] = json("[0, 2, 3]");
+    v
+}
+
+#[test]
+fn lights_are_created_by_the_scene_tabula_and_the_sun_casts_shadows() {
+    let imp = import(&lit_triangle()).expect("import");
+    assert_eq!((imp.stats.lights, imp.stats.sun), (3, true));
+    let scene = source_of(&imp, "tri/Scene");
+    let at = |s: &str| {
+        scene
+            .find(s)
+            .unwrap_or_else(|| panic!("`{s}` not in:\n{scene}"))
+    };
+    // glTF -Y (straight down) is Z-up -Z; the sun's colour is white x 0.8 lx / 1 lx.
+    let (sun, args) = call_args(scene, "ALI_SgLightDirectional(sun, ");
+    assert!(
+        close_to(&args, &[0.0, 0.0, -1.0, 0.8, 0.8, 0.8]),
+        "{args:?}"
+    );
+    let shadower = at("ALI_SgShadower(shadower, sun, 2048, UM_SG_SHADOW_PCF, 1);");
+    at("ALI_SgShadowerBias(shadower, 0.0, 1.0, 0.0);");
+    at("ALI_SgAttach(shadower, UM_SG_CELLULA);");
+    at("ALI_SgAttach(sun, UM_SG_CELLULA);");
+    // The point light at glTF (1, 3, 3) (its parent's translation plus its own) is Z-up (1, -3, 3);
+    // 40 cd with range 10 m: kq = max(1 / 40, 15 / 100).
+    let (point, args) = call_args(scene, "ALI_SgLightPoint(light, ");
+    let want = [1.0, -3.0, 3.0, 1.0, 0.5, 0.25, 1.0, 0.0, 0.15];
+    assert!(close_to(&args, &want), "{args:?}");
+    // The spot turned +90 degrees about glTF Y shines along glTF -X, which stays -X Z-up; 15 cd
+    // (kq 1 / 15), cutoff 0.6 rad, half as bright at 0.4 rad.
+    let (spot, args) = call_args(scene, "ALI_SgLightSpot(light, ");
+    let exponent = 0.5f64.ln() / 0.4f64.cos().ln();
+    let want = [
+        0.0,
+        0.0,
+        5.0,
+        -1.0,
+        0.0,
+        0.0,
+        1.0,
+        1.0,
+        1.0,
+        0.6f64.to_degrees(),
+        exponent,
+        1.0,
+        0.0,
+        1.0 / 15.0,
+    ];
+    assert!(
+        args.len() == want.len() && args.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-4),
+        "{args:?} vs {want:?}"
+    );
+    assert!(
+        sun < shadower && shadower < point && point < spot,
+        "{scene}"
+    );
+    assert!(
+        scene.contains(
+            "glTF light 2 \"Spot\" (spot, 15 cd, cone 0.2..0.6 rad) of nodes[3] \"SpotNode\""
+        ),
+        "{scene}"
+    );
+    // The view keeps its ambient sky but not its default sun.
+    let view = source_of(&imp, "tri/View");
+    assert!(view.contains("ALI_SgLightAmbient(sky"), "{view}");
+    assert!(!view.contains("ALI_SgLightDirectional"), "{view}");
+    // The light's node tabula says where its light is.
+    let bulb = source_of(&imp, "tri/N1_BulbNode");
+    assert!(
+        bulb.contains("glTF light 0 \"Bulb\" (point, 40 cd, range 10 m)")
+            && bulb.contains("is created by tri/Scene"),
+        "{bulb}"
+    );
+    let scene_record = imp
+        .records
+        .iter()
+        .find(|r| r.name == "Scene")
+        .expect("scene");
+    let lights = scene_record.interface.iter().find(|p| p.name == "lights");
+    assert_eq!(
+        lights.map(|p| &p.default),
+        Some(&crate::record::ParamValue::Int(3))
+    );
+    assert!(
+        imp.stats
+            .notes
+            .iter()
+            .any(|n| n.contains("3 light(s) created by tri/Scene (1 directional, 1 point, 1 spot)")),
+        "{:?}",
+        imp.stats.notes
+    );
+}
+
+#[test]
+fn without_a_directional_light_the_view_keeps_its_sun_and_there_is_no_shadower() {
+    let mut v = lit_triangle();
+    v["extensions"]["KHR_lights_punctual"]["lights"][1]["type"] = Value::from("point");
+    let imp = import(&v).expect("import");
+    assert_eq!((imp.stats.lights, imp.stats.sun), (3, false));
+    let scene = source_of(&imp, "tri/Scene");
+    assert!(
+        !scene.contains("ALI_SgShadower") && !scene.contains("(sun"),
+        "{scene}"
+    );
+    assert_eq!(
+        scene.matches("ALI_SgLightPoint(light, ").count(),
+        2,
+        "{scene}"
+    );
+    let view = source_of(&imp, "tri/View");
+    assert!(view.contains("ALI_SgLightDirectional(sun, "), "{view}");
+
+    // No lights at all: the scene and view are what they always were.
+    let plain = import(&triangle()).expect("import");
+    assert_eq!((plain.stats.lights, plain.stats.sun), (0, false));
+    assert!(!source_of(&plain, "tri/Scene").contains("Light"));
+    assert!(source_of(&plain, "tri/View").contains("ALI_SgLightDirectional(sun, "));
+}
+
+#[test]
+fn a_light_node_under_two_parents_gives_two_lights() {
+    let mut v = lit_triangle();
+    // Node 3 (the spot) also under node 2 (the sun, turned -90 degrees about glTF X).
+    v["nodes"][2]["children"] = json("[3]");
+    let imp = import(&v).expect("import");
+    assert_eq!(imp.stats.lights, 4);
+    let scene = source_of(&imp, "tri/Scene");
+    assert_eq!(scene.matches("ALI_SgLightSpot(").count(), 2, "{scene}");
+}
+
+#[test]
+fn a_model_requiring_the_extension_is_accepted() {
+    let mut v = lit_triangle();
+    v["extensionsRequired"] = json(r#"["KHR_lights_punctual"]"#);
+    import(&v).expect("KHR_lights_punctual is supported");
+    // An extension the importer does not know still is refused.
+    v["extensionsRequired"] = json(r#"["KHR_lights_punctual", "EXT_unknown"]"#);
+    let e = err(&v);
+    assert!(e.contains("extensionsRequired[1]"), "{e}");
+}
+
+#[test]
+fn bad_light_values_name_their_json_path() {
+    let light = |i: usize, key: &str, value: &str| {
+        let mut v = lit_triangle();
+        v["extensions"]["KHR_lights_punctual"]["lights"][i][key] = json(value);
+        err(&v)
+    };
+    let path = "extensions.KHR_lights_punctual.lights";
+    // JSON has no NaN: 1e39 overflows f32 to infinity.
+    let e = light(1, "intensity", "1e39");
+    assert!(
+        e.contains(&format!(
+            "{path}[1].intensity: must be finite and >= 0, got inf"
+        )),
+        "{e}"
+    );
+    let e = light(1, "intensity", "-2");
+    assert!(e.contains(&format!("{path}[1].intensity")), "{e}");
+    let e = light(0, "range", "-1");
+    assert!(
+        e.contains(&format!("{path}[0].range: must be finite and > 0, got -1")),
+        "{e}"
+    );
+    let e = light(0, "range", "0");
+    assert!(e.contains(&format!("{path}[0].range")), "{e}");
+    let e = light(0, "color", "[1, -0.5, 0]");
+    assert!(e.contains(&format!("{path}[0].color")), "{e}");
+    let e = light(
+        2,
+        "spot",
+        r#"{ "innerConeAngle": 0.7, "outerConeAngle": 0.5 }"#,
+    );
+    assert!(
+        e.contains(&format!(
+            "{path}[2].spot.outerConeAngle: 0.5 is less than innerConeAngle 0.7"
+        )),
+        "{e}"
+    );
+    let e = light(2, "spot", r#"{ "outerConeAngle": 2.0 }"#);
+    assert!(e.contains(&format!("{path}[2].spot.outerConeAngle")), "{e}");
+    let e = light(2, "spot", r#"{ "innerConeAngle": -0.1 }"#);
+    assert!(e.contains(&format!("{path}[2].spot.innerConeAngle")), "{e}");
+    // gltf-json's own checks, with the extension's JSON name in the path.
+    let e = light(0, "type", r#""area""#);
+    assert!(e.contains(&format!("{path}[0].type")), "{e}");
+    let mut v = lit_triangle();
+    v["extensions"]["KHR_lights_punctual"]["lights"][2]
+        .as_object_mut()
+        .map(|o| o.remove("spot"));
+    let e = err(&v);
+    assert!(e.contains(&format!("{path}[2].spot")), "{e}");
+    let mut v = lit_triangle();
+    v["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = Value::from(9);
+    let e = err(&v);
+    assert!(
+        e.contains("nodes[1].extensions.KHR_lights_punctual.light"),
+        "{e}"
+    );
+}
