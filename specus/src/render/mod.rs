@@ -118,6 +118,9 @@ impl Renderer {
             });
         }
         let sample_count = supported_samples(gpu, settings.msaa);
+        // Internal errors too: a backend that cannot translate a shader (wgpu's GL backend) reports
+        // one, and it must be an error, not a panic.
+        let internal = device.push_error_scope(wgpu::ErrorFilter::Internal);
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let pipeline = MeshPipeline::new(device, sample_count);
         let targets = Targets::new(device, w, h, sample_count);
@@ -138,7 +141,8 @@ impl Renderer {
         );
         let blur = MaskBlur::new(device);
         let views = ViewPass::new(device, &pipeline.instance_layout);
-        if let Some(e) = pollster::block_on(scope.pop()) {
+        let validation = pollster::block_on(scope.pop());
+        if let Some(e) = validation.or(pollster::block_on(internal.pop())) {
             return Err(RenderError::Gpu(e.to_string()));
         }
         Ok(Renderer {
