@@ -38,7 +38,8 @@ pub(crate) struct ShadowMask {
     pub generation: u64,
 }
 
-fn target(
+/// A one-sample 2D texture that passes render into and later ones sample, and its view.
+pub(crate) fn target(
     device: &wgpu::Device,
     label: &str,
     (width, height): (u32, u32),
