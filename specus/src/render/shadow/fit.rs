@@ -139,6 +139,36 @@ impl LightFrustum {
     }
 }
 
+/// The orthographic frustum along unit `dir` (basis from `up`) over the square of half-size `half`
+/// centred at light-space `(cx, cy)`, reaching from depth `d_min` to `d_max` along the light with a
+/// small margin; `None` when that range is empty or not finite.
+fn orthographic_box(
+    dir: DVec3,
+    up: DVec3,
+    (cx, cy, half): (f64, f64, f64),
+    texel: f64,
+    (d_min, d_max): (f64, f64),
+) -> Option<LightFrustum> {
+    if !(d_min.is_finite() && d_max.is_finite() && d_min <= d_max && half.is_finite()) {
+        return None;
+    }
+    let s = dir.cross(up).normalize();
+    let u = s.cross(dir);
+    let margin = 1e-3 * (d_max - d_min) + texel;
+    let (start, depth) = (d_min - margin, d_max - d_min + 2.0 * margin);
+    let origin = s * cx + u * cy + dir * start;
+    Some(LightFrustum {
+        origin,
+        forward: dir,
+        up,
+        projection: LightProjection::Orthographic { half },
+        near: 0.0,
+        far: depth,
+        texel,
+        culler: Frustum::orthographic(origin, dir, up, (half, half), (0.0, depth)),
+    })
+}
+
 fn fit_orthographic(
     dir: DVec3,
     receivers: &[BoundingSphere],
@@ -187,22 +217,7 @@ fn fit_orthographic(
         .chain(casters)
         .map(|b| b.center.dot(dir) + b.radius)
         .fold(f64::NEG_INFINITY, f64::max);
-    let margin = 1e-3 * (d_max - d_min) + texel;
-    let (start, depth) = (d_min - margin, d_max - d_min + 2.0 * margin);
-    if !(depth > 0.0 && depth.is_finite() && half.is_finite()) {
-        return None;
-    }
-    let origin = s * cx + u * cy + dir * start;
-    Some(LightFrustum {
-        origin,
-        forward: dir,
-        up,
-        projection: LightProjection::Orthographic { half },
-        near: 0.0,
-        far: depth,
-        texel,
-        culler: Frustum::orthographic(origin, dir, up, (half, half), (0.0, depth)),
-    })
+    orthographic_box(dir, up, (cx, cy, half), texel, (d_min, d_max))
 }
 
 /// The bounding sphere of the slice `near..far` (along the camera's axis) of camera `cam`'s
@@ -265,22 +280,7 @@ pub(crate) fn fit_cascade(
         .map(|b| b.center.dot(dir) - b.radius)
         .fold(f64::INFINITY, f64::min);
     let d_max = slice.center.dot(dir) + slice.radius;
-    if !d_min.is_finite() || d_min >= d_max {
-        return None;
-    }
-    let margin = 1e-3 * (d_max - d_min) + texel;
-    let (start, depth) = (d_min - margin, d_max - d_min + 2.0 * margin);
-    let origin = s * cx + u * cy + dir * start;
-    Some(LightFrustum {
-        origin,
-        forward: dir,
-        up,
-        projection: LightProjection::Orthographic { half },
-        near: 0.0,
-        far: depth,
-        texel,
-        culler: Frustum::orthographic(origin, dir, up, (half, half), (0.0, depth)),
-    })
+    orthographic_box(dir, up, (cx, cy, half), texel, (d_min, d_max))
 }
 
 fn fit_perspective(
