@@ -280,19 +280,108 @@ fn shadow_compare_at(i: u32, uv: vec2<f32>, z: f32) -> f32 {
     }
 }
 
-// A map depth (0..1) in metres from the light along its axis.
-fn shadow_metres(s: Shadower, d: f32) -> f32 {
+// Shadower.light.w: how the map projects (specus/src/render/shadow/gpu.rs: PROJECTION_*).
+const PROJECTION_ORTHOGRAPHIC: f32 = 0.0;
+const PROJECTION_PERSPECTIVE: f32 = 1.0;
+const PROJECTION_WARPED: f32 = 2.0;
+const PROJECTION_CUBE: f32 = 3.0;
+
+// A map depth (0..1) in metres from the light along its axis (`w`: the point's clip w).
+fn shadow_metres(s: Shadower, d: f32, w: f32) -> f32 {
     let near = s.gradient.w;
     let far = s.range.x;
-    if s.light.w == 0.0 {
+    if s.light.w == PROJECTION_ORTHOGRAPHIC {
         return near + d * (far - near);
+    }
+    if s.light.w == PROJECTION_WARPED {
+        return d * w * near;
     }
     return near * far / (far - d * (far - near));
 }
 
-// Texel `t` of shadower i's map, clamped to the map.
-fn shadow_texel(i: u32, t: vec2<i32>, size: i32) -> f32 {
-    return shadow_load(i, clamp(t, vec2<i32>(0), vec2<i32>(size - 1)));
+// Where a camera-relative point falls in a shadower's map: `uv` in the whole map, the depth `z`
+// to compare, the clip `w`, the texel rectangle of its face (`lo`, `size`², the whole map but for a
+// point light's cube face) and the uv step of one texel. `inside` is false outside the map.
+struct MapPoint {
+    uv: vec2<f32>,
+    z: f32,
+    w: f32,
+    lo: vec2<i32>,
+    size: i32,
+    step: vec2<f32>,
+    inside: bool,
+};
+
+// A point light's cube face k (0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z) for light-to-point vector v, with
+// its axis and up vector (specus/src/render/shadow/cube.rs: FACES).
+fn cube_face(v: vec3<f32>) -> u32 {
+    let a = abs(v);
+    if a.x >= a.y && a.x >= a.z {
+        return select(1u, 0u, v.x >= 0.0);
+    }
+    if a.y >= a.z {
+        return select(3u, 2u, v.y >= 0.0);
+    }
+    return select(5u, 4u, v.z >= 0.0);
+}
+
+fn cube_axis(k: u32) -> vec3<f32> {
+    let sgn = select(-1.0, 1.0, (k & 1u) == 0u);
+    switch k / 2u {
+        case 0u: { return vec3<f32>(sgn, 0.0, 0.0); }
+        case 1u: { return vec3<f32>(0.0, sgn, 0.0); }
+        default: { return vec3<f32>(0.0, 0.0, sgn); }
+    }
+}
+
+fn cube_up(k: u32) -> vec3<f32> {
+    return select(vec3<f32>(0.0, 0.0, 1.0), vec3<f32>(0.0, 1.0, 0.0), k >= 4u);
+}
+
+fn map_point(s: Shadower, p: vec3<f32>) -> MapPoint {
+    var m: MapPoint;
+    let size = i32(s.mode.w);
+    m.size = size;
+    m.lo = vec2<i32>(0);
+    m.step = vec2<f32>(1.0 / f32(size));
+    var ndc: vec3<f32>;
+    if s.light.w == PROJECTION_CUBE {
+        // A perspective face of 2 atan(1 / c) (90 degrees and a guard band), in a 3x2 atlas.
+        let v = p - s.position.xyz;
+        let k = cube_face(v);
+        let f = cube_axis(k);
+        let side = normalize(cross(f, cube_up(k)));
+        let up = cross(side, f);
+        let ma = max(dot(v, f), 1e-30);
+        let c = s.range.w;
+        let near = s.gradient.w;
+        let far = s.range.x;
+        ndc = vec3<f32>(c * dot(v, side) / ma, c * dot(v, up) / ma, far * (ma - near) / ((far - near) * ma));
+        m.w = ma;
+        let face = vec2<f32>(f32(k % 3u), f32(k / 3u));
+        let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
+        m.uv = (face + uv) / vec2<f32>(3.0, 2.0);
+        m.lo = vec2<i32>(face) * size;
+        m.step = vec2<f32>(1.0 / (3.0 * f32(size)), 1.0 / (2.0 * f32(size)));
+    } else {
+        let clip = s.clip * vec4<f32>(p, 1.0);
+        if clip.w <= 0.0 {
+            m.inside = false;
+            return m;
+        }
+        ndc = clip.xyz / clip.w;
+        m.w = clip.w;
+        m.uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
+    }
+    m.inside = abs(ndc.x) <= 1.0 && abs(ndc.y) <= 1.0 && ndc.z >= 0.0;
+    // Beyond the far plane (behind every caster) the point still compares against the map.
+    m.z = min(ndc.z, 1.0);
+    return m;
+}
+
+// Texel `t` of shadower i's map, clamped to the face at `lo` of `size`² texels.
+fn shadow_texel(i: u32, t: vec2<i32>, lo: vec2<i32>, size: i32) -> f32 {
+    return shadow_load(i, clamp(t, lo, lo + vec2<i32>(size - 1)));
 }
 
 // The visibility (0 shadowed .. 1 lit) of shadower i's light at camera-relative point `p` with unit
@@ -305,48 +394,66 @@ fn shadow_visibility(i: u32, p_in: vec3<f32>, n: vec3<f32>) -> f32 {
     }
     var l = -s.light.xyz;
     var texel = s.bias.w;
-    if s.light.w != 0.0 {
+    var resolution = 0.0;
+    if s.light.w == PROJECTION_PERSPECTIVE || s.light.w == PROJECTION_CUBE {
         let to_light = s.position.xyz - p_in;
         let d = length(to_light);
         l = to_light / max(d, 1e-30);
-        texel = s.bias.w * max(dot(-to_light, s.light.xyz), 1e-3);
+        var along = dot(-to_light, s.light.xyz);
+        if s.light.w == PROJECTION_CUBE {
+            let a = abs(to_light);
+            along = max(a.x, max(a.y, a.z));
+        }
+        texel = s.bias.w * max(along, 1e-3);
+        // The map's own resolution: a perspective depth near 1 resolves 2^-24 (f - n) along² /
+        // (f n) metres; eight of those keep a surface from shadowing itself by rounding.
+        let near = s.gradient.w;
+        let far = s.range.x;
+        resolution = 8.0 * 5.9604645e-8 * along * along * (far - near) / (far * near);
+    }
+    // A warped map's depth is (metres along the light) / w, and w changes along its axis: across
+    // one texel there, the depth of even a surface facing the light changes by texel_y metres
+    // times (metres / w), which the slope bias covers too.
+    var warp_slope = 0.0;
+    if s.light.w == PROJECTION_WARPED {
+        // Texels grow with w across the light and with w² along the warp's axis.
+        let c0 = s.clip * vec4<f32>(p_in, 1.0);
+        let w = max(c0.w, 1e-30);
+        let texel_y = s.position.w * w * w;
+        texel = max(s.bias.w * w, texel_y);
+        warp_slope = texel_y * max(c0.z, 0.0) * s.gradient.w / w;
     }
     let kind = s.mode.y;
     // A PCF kernel reaches `radius` texels from the centre: its biases scale with it.
     if kind == SHADOW_PCF {
         texel = texel * f32(1u + s.mode.z);
+        warp_slope = warp_slope * f32(1u + s.mode.z);
     }
     let c = clamp(abs(dot(n, l)), 1e-3, 1.0);
     let tan_t = min(sqrt(1.0 - c * c) / c, 10.0);
-    var p = p_in + n * (s.bias.z * texel);
+    var p = p_in + n * (s.bias.z * texel) + l * resolution;
     if kind != SHADOW_GRADIENT {
-        p += l * (s.bias.x + s.bias.y * texel * tan_t);
+        p += l * (s.bias.x + s.bias.y * (texel * tan_t + warp_slope));
     }
-    let clip = s.clip * vec4<f32>(p, 1.0);
-    if clip.w <= 0.0 {
+    let m = map_point(s, p);
+    if !m.inside {
         return 1.0;
     }
-    let ndc = clip.xyz / clip.w;
-    let uv = vec2<f32>(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
-    if uv.x < 0.0 || uv.y < 0.0 || uv.x > 1.0 || uv.y > 1.0 || ndc.z < 0.0 {
-        return 1.0;
-    }
-    // Beyond the far plane (behind every caster) the point still compares against the map.
-    let z = min(ndc.z, 1.0);
-    let size = i32(s.mode.w);
-    let tc = vec2<i32>(floor(uv * f32(size)));
+    let z = m.z;
+    let size = m.size;
+    let lo = m.lo;
+    let tc = lo + vec2<i32>(floor((m.uv - vec2<f32>(lo) * m.step) / m.step));
     switch kind {
         case SHADOW_SIMPLE: {
             // Seed D3: shadowed where point depth - map depth >= 0 (the bias is in the offset).
-            return select(0.0, 1.0, z - shadow_texel(i, tc, size) < 0.0);
+            return select(0.0, 1.0, z - shadow_texel(i, tc, lo, size) < 0.0);
         }
         case SHADOW_PCF: {
             let r = i32(s.mode.z);
-            let step = 1.0 / f32(size);
             var sum = 0.0;
             for (var dy = -r; dy <= r; dy = dy + 1) {
                 for (var dx = -r; dx <= r; dx = dx + 1) {
-                    sum += shadow_compare_at(i, uv + vec2<f32>(f32(dx), f32(dy)) * step, z);
+                    sum += shadow_compare_at(i, m.uv + vec2<f32>(f32(dx), f32(dy)) * m.step, z);
                 }
             }
             let k = f32(2 * r + 1);
@@ -354,13 +461,14 @@ fn shadow_visibility(i: u32, p_in: vec3<f32>, n: vec3<f32>) -> f32 {
         }
         default: {
             // Gradient Shadow Mapping (seed D6, appendix B.2), in metres along the light.
-            let center = shadow_metres(s, shadow_texel(i, tc, size));
-            let left = shadow_metres(s, shadow_texel(i, tc - vec2<i32>(1, 0), size));
-            let right = shadow_metres(s, shadow_texel(i, tc + vec2<i32>(1, 0), size));
-            let up = shadow_metres(s, shadow_texel(i, tc - vec2<i32>(0, 1), size));
-            let down = shadow_metres(s, shadow_texel(i, tc + vec2<i32>(0, 1), size));
+            let w = m.w;
+            let center = shadow_metres(s, shadow_texel(i, tc, lo, size), w);
+            let left = shadow_metres(s, shadow_texel(i, tc - vec2<i32>(1, 0), lo, size), w);
+            let right = shadow_metres(s, shadow_texel(i, tc + vec2<i32>(1, 0), lo, size), w);
+            let up = shadow_metres(s, shadow_texel(i, tc - vec2<i32>(0, 1), lo, size), w);
+            let down = shadow_metres(s, shadow_texel(i, tc + vec2<i32>(0, 1), lo, size), w);
             let gradient = min(s.gradient.x, max(abs(right - left), abs(down - up)));
-            let depth = shadow_metres(s, z);
+            let depth = shadow_metres(s, z, w);
             let delta = center + gradient * s.gradient.y - (depth - s.bias.x);
             return saturate(1.0 + delta / max(gradient * s.gradient.z, 1e-9));
         }

@@ -26,7 +26,8 @@ pub use message::{Envelope, FrameStats, Message, SessionMark, Tick, TunnelInput}
 pub use scene::{
     AlphaMode, ApplyMode, BlurParams, CameraDesc, FogDesc, FogMode, GradientParams, LightDesc,
     MAX_SHADOWERS, MAX_TEXTURE_LAYERS, MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc,
-    SamplerDesc, SgMessage, SgNodeDesc, SgNodeKind, ShadowBias, ShadowFilter, ShadowerDesc,
-    TextureCombine, TextureDesc, TextureFilter, TextureWrap, Transform, ViewTextureDesc,
+    SamplerDesc, SgMessage, SgNodeDesc, SgNodeKind, ShadowBias, ShadowFilter, ShadowWarp,
+    ShadowerDesc, TextureCombine, TextureDesc, TextureFilter, TextureWrap, Transform,
+    ViewTextureDesc,
 };
 pub use wire::{LogReader, LogWriter, WireError};

@@ -105,7 +105,7 @@ fn desc(d: &SgNodeDesc) -> String {
             p.apply_mode
         ),
         SgNodeDesc::Shadower(s) => format!(
-            "Shadower of {} map {} filter {:?} bias depth {} slope {} normal {}{}",
+            "Shadower of {} map {} filter {:?} bias depth {} slope {} normal {}{}{}",
             s.light,
             s.map_size,
             s.filter,
@@ -116,6 +116,10 @@ fn desc(d: &SgNodeDesc) -> String {
                 format!(" cascades {}", s.cascades)
             } else {
                 String::new()
+            },
+            match s.warp {
+                crate::ShadowWarp::Uniform => "",
+                crate::ShadowWarp::Lispsm => " LiSPSM",
             }
         ),
         SgNodeDesc::Camera(c) => format!(

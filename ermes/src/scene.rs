@@ -465,6 +465,19 @@ pub struct ShadowerDesc {
     /// texels. Each cascade takes one of the frame's [`MAX_SHADOWERS`] slots (directional lights
     /// only; a spot light's shadower has one map).
     pub cascades: u32,
+    /// How the single map of a directional light is parameterised over the visible receivers.
+    pub warp: ShadowWarp,
+}
+
+/// The parameterisation of a directional light's map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ShadowWarp {
+    /// Orthographic: every texel covers the same area across the light (stable, texel-snapped).
+    Uniform,
+    /// Light-space perspective shadow maps (Wimmer, Scherzer, Purgathofer 2004): a perspective warp
+    /// across the light, along the view direction, with the paper's optimal `n`, so that texels near
+    /// the viewer are smaller; view-dependent (not snapped), for one map (cascades 1) of a sun.
+    Lispsm,
 }
 
 /// How many shadow maps a frame draws: shadowers, or cascades of one (those beyond, in traversal
@@ -486,6 +499,7 @@ impl ShadowerDesc {
                 normal: 0.0,
             },
             cascades: 1,
+            warp: ShadowWarp::Uniform,
         }
     }
 }

@@ -538,6 +538,7 @@ impl AliCall<'_> {
             AliFn::SgShadowerBias => self.shadower_bias(a)?,
             AliFn::SgShadowerGradient => self.shadower_gradient(a)?,
             AliFn::SgShadowerCascades => self.shadower_cascades(a)?,
+            AliFn::SgShadowerWarp => self.shadower_warp(a)?,
             AliFn::SgAttach => {
                 let owner = self.owner();
                 let (child, parent) = (self.node(u(a, 0)), self.node(u(a, 1)));

@@ -1,8 +1,10 @@
 //! The ALI calls of shadowers (seed D8): `ALI_SgShadower`, `ALI_SgShadowerBias`,
-//! `ALI_SgShadowerGradient` and `ALI_SgShadowerCascades`, which fill a UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]. Their
+//! `ALI_SgShadowerGradient`, `ALI_SgShadowerCascades` and `ALI_SgShadowerWarp`, which fill a UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]. Their
 //! signatures are in [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
 
-use ermes::{BlurParams, GradientParams, SgNodeDesc, ShadowBias, ShadowFilter, ShadowerDesc};
+use ermes::{
+    BlurParams, GradientParams, SgNodeDesc, ShadowBias, ShadowFilter, ShadowWarp, ShadowerDesc,
+};
 use psaltria::Value;
 
 use crate::ali::{AliCall, f, finite, u};
@@ -109,6 +111,21 @@ impl AliCall<'_> {
             return Err(format!("cascade count {count} is not within 1..4"));
         }
         self.shadower_desc(u(a, 0))?.cascades = count;
+        Ok(())
+    }
+
+    /// `ALI_SgShadowerWarp(node, warp)`.
+    pub(crate) fn shadower_warp(&mut self, a: &[Value]) -> Result<(), String> {
+        let warp = match u(a, 1) {
+            0 => ShadowWarp::Uniform,
+            1 => ShadowWarp::Lispsm,
+            k => {
+                return Err(format!(
+                    "shadow warp {k} is not UM_SG_SHADOW_UNIFORM (0) or UM_SG_SHADOW_LISPSM (1)"
+                ));
+            }
+        };
+        self.shadower_desc(u(a, 0))?.warp = warp;
         Ok(())
     }
 }

@@ -62,6 +62,7 @@ pub enum AliFn {
     SgShadowerBias,
     SgShadowerGradient,
     SgShadowerCascades,
+    SgShadowerWarp,
 }
 
 /// One entry of the ALI table.
@@ -594,6 +595,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         doc: "Makes a sun's shadower draw `count` (1..4) cascaded shadow maps: the camera's view cut into that many slices along its axis, each with its own map fitted to the slice and snapped to whole texels. Each cascade takes one of the frame's 4 shadow-map slots.",
     },
     AliSignature {
+        function: AliFn::SgShadowerWarp,
+        name: "ALI_SgShadowerWarp",
+        params: &[(U32, "node"), (U32, "warp")],
+        ret: Void,
+        doc: "Sets how a sun's single shadow map is parameterised: UM_SG_SHADOW_UNIFORM (orthographic, texel-snapped; the default) or UM_SG_SHADOW_LISPSM (light-space perspective shadow maps: texels shrink towards the viewer; view-dependent, cascades must be 1).",
+    },
+    AliSignature {
         function: AliFn::SgMaterialCombine,
         name: "ALI_SgMaterialCombine",
         params: &[(U32, "node"), (U32, "combine")],
@@ -756,6 +764,16 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
         "UM_SG_SHADOW_GRADIENT",
         "2",
         "shadow filter: gradient shadow mask, blurred",
+    ),
+    (
+        "UM_SG_SHADOW_UNIFORM",
+        "0",
+        "shadow warp: orthographic, texel-snapped",
+    ),
+    (
+        "UM_SG_SHADOW_LISPSM",
+        "1",
+        "shadow warp: light-space perspective shadow map",
     ),
     (
         "UM_SG_FOG_LINEAR",

@@ -1,4 +1,5 @@
-//! Shadows (seed ch. 6) against ray-cast truth: a ground plane and a square occluder under a sun,
+//! Shadows (seed ch. 6) against ray-cast truth: a ground plane and a square occluder under a sun
+//! (or a point light),
 //! seen from above without MSAA; each ground pixel's shadow state read from the frame is compared
 //! with the visibility of its surface point, ray cast towards the light through the CPU BVH
 //! (`specus::raycast`).
@@ -7,7 +8,7 @@ mod support;
 
 use ermes::{
     BlurParams, CameraDesc, GradientParams, LightDesc, MaterialDesc, NodeId, SgMessage, SgNodeDesc,
-    ShadowBias, ShadowFilter, ShadowerDesc, Transform,
+    ShadowBias, ShadowFilter, ShadowWarp, ShadowerDesc, Transform,
 };
 use glam::{DVec3, Vec3};
 use specus::raycast::{Bvh, Ray};
@@ -46,9 +47,9 @@ fn grey() -> MaterialDesc {
 }
 
 /// The scene: ground (half-size 8) and, if `occluder`, a 4 m square 2 m above it, both under group
-/// `GROUP`; a white ambient light and a sun travelling along `sun`; a shadower on the group if
-/// given.
-fn scene(sun: [f32; 3], occluder: bool, shadower: Option<ShadowerDesc>) -> SceneGraph {
+/// `GROUP`; a white ambient light and the lamp; a shadower on the group if given.
+fn scene(lamp: impl Into<Lamp>, occluder: bool, shadower: Option<ShadowerDesc>) -> SceneGraph {
+    let lamp = lamp.into();
     let mut sg = SceneGraph::new();
     node(&mut sg, 1, SgNodeDesc::Camera(camera()), 0);
     node(
@@ -57,15 +58,7 @@ fn scene(sun: [f32; 3], occluder: bool, shadower: Option<ShadowerDesc>) -> Scene
         SgNodeDesc::Light(LightDesc::Ambient { color: [1.0; 3] }),
         0,
     );
-    node(
-        &mut sg,
-        SUN,
-        SgNodeDesc::Light(LightDesc::Directional {
-            direction: sun,
-            color: [1.0; 3],
-        }),
-        0,
-    );
+    node(&mut sg, SUN, SgNodeDesc::Light(lamp.desc()), 0);
     node(
         &mut sg,
         GROUP,
@@ -105,16 +98,54 @@ fn triangles(occluder: bool) -> Vec<[Vec3; 3]> {
     out
 }
 
+/// The light of the scene: a sun travelling along a direction, or a point light at a position
+/// (no attenuation).
+#[derive(Debug, Clone, Copy)]
+enum Lamp {
+    Sun([f32; 3]),
+    Point([f32; 3]),
+}
+
+impl From<[f32; 3]> for Lamp {
+    fn from(sun: [f32; 3]) -> Lamp {
+        Lamp::Sun(sun)
+    }
+}
+
+impl Lamp {
+    fn desc(self) -> LightDesc {
+        match self {
+            Lamp::Sun(direction) => LightDesc::Directional {
+                direction,
+                color: [1.0; 3],
+            },
+            Lamp::Point(position) => LightDesc::Point {
+                position: position.map(f64::from),
+                color: [1.0; 3],
+                attenuation: [1.0, 0.0, 0.0],
+            },
+        }
+    }
+
+    /// From ground point `p`: the ray towards the light and its extent (`t` of the light).
+    fn towards(self, p: Vec3) -> (Vec3, f32) {
+        match self {
+            Lamp::Sun(d) => (-Vec3::from(d).normalize(), f32::INFINITY),
+            Lamp::Point(at) => (Vec3::from(at) - p, 1.0),
+        }
+    }
+}
+
 /// Per pixel: `None` where the camera does not see the ground, else whether the ground point is
-/// truly lit by the sun (an any-hit shadow ray towards it).
-fn truth(sun: [f32; 3], occluder: bool) -> Vec<Option<bool>> {
+/// truly lit by the lamp (an any-hit shadow ray towards it) and the cosine of its incidence.
+fn truth(lamp: impl Into<Lamp>, occluder: bool) -> Vec<Option<(bool, f64)>> {
+    let lamp = lamp.into();
     let bvh = match Bvh::build(&triangles(occluder)) {
         Ok(b) => b,
         Err(e) => panic!("{e}"),
     };
     let cam = camera();
     let eye = DVec3::from(cam.eye).as_vec3();
-    let to_light = -Vec3::from(sun).normalize();
     let mut out = Vec::with_capacity((W * H) as usize);
     for y in 0..H {
         for x in 0..W {
@@ -122,7 +153,10 @@ fn truth(sun: [f32; 3], occluder: bool) -> Vec<Option<bool>> {
             let hit = bvh.closest_hit(&Ray::new(eye, d), 0.0, f32::INFINITY);
             out.push(hit.filter(|h| h.triangle < 2).map(|h| {
                 let p = eye + d * h.t;
-                !bvh.any_hit(&Ray::new(p, to_light), 1e-3, f32::INFINITY)
+                let (to, t_max) = lamp.towards(p);
+                let eps = 1e-3 / to.length();
+                let lit = !bvh.any_hit(&Ray::new(p, to), eps, t_max - eps);
+                (lit, f64::from(to.normalize().z).max(0.0))
             }));
         }
     }
@@ -130,23 +164,26 @@ fn truth(sun: [f32; 3], occluder: bool) -> Vec<Option<bool>> {
 }
 
 /// Per pixel, whether the frame shows it lit: its linear value above the midpoint of the lit and
-/// the shadowed ground colours.
-fn lit_in_frame(f: &Frame, sun: [f32; 3]) -> Vec<bool> {
-    let cos = f64::from(-Vec3::from(sun).normalize().z).max(0.0);
-    let lit = AMBIENT + DIFFUSE * cos;
-    let mid = 0.5 * (lit + AMBIENT);
+/// the shadowed ground colours there.
+fn lit_in_frame(f: &Frame, truth: &[Option<(bool, f64)>]) -> Vec<bool> {
     f.rgba8
         .chunks_exact(4)
-        .map(|p| f64::from(specus::render::srgb_to_linear(p[1])) > mid)
+        .zip(truth)
+        .map(|(p, t)| {
+            let cos = t.map_or(0.0, |t| t.1);
+            let mid = AMBIENT + 0.5 * DIFFUSE * cos;
+            f64::from(specus::render::srgb_to_linear(p[1])) > mid
+        })
         .collect()
 }
 
 /// (misclassified, acne, leaks, ground pixels): acne = shown shadowed but truly lit, leaks = shown
 /// lit but truly shadowed.
-fn compare(f: &Frame, sun: [f32; 3], occluder: bool) -> (usize, usize, usize, usize) {
+fn compare(f: &Frame, lamp: impl Into<Lamp>, occluder: bool) -> (usize, usize, usize, usize) {
+    let truth = truth(lamp, occluder);
     let (mut acne, mut leaks, mut ground) = (0, 0, 0);
-    for (t, shown) in truth(sun, occluder).iter().zip(lit_in_frame(f, sun)) {
-        let Some(t) = t else { continue };
+    for (t, shown) in truth.iter().zip(lit_in_frame(f, &truth)) {
+        let Some((t, _)) = t else { continue };
         ground += 1;
         match (t, shown) {
             (true, false) => acne += 1,
@@ -164,7 +201,7 @@ fn with_filter(filter: ShadowFilter) -> ShadowerDesc {
     }
 }
 
-fn filters() -> [(&'static str, ShadowerDesc); 5] {
+fn filters() -> [(&'static str, ShadowerDesc); 6] {
     let gradient = ShadowFilter::Gradient {
         params: GradientParams::default(),
         blur: BlurParams::default(),
@@ -197,6 +234,13 @@ fn filters() -> [(&'static str, ShadowerDesc); 5] {
                 ..ShadowerDesc::new(NodeId(SUN))
             },
         ),
+        (
+            "lispsm",
+            ShadowerDesc {
+                warp: ShadowWarp::Lispsm,
+                ..ShadowerDesc::new(NodeId(SUN))
+            },
+        ),
     ]
 }
 
@@ -209,7 +253,7 @@ fn every_filter_matches_the_ray_cast_truth_and_no_shadower_does_not() {
     let (wrong, _, leaks, ground) = compare(&frame, SUN_45, true);
     let shadowed = truth(SUN_45, true)
         .iter()
-        .filter(|t| **t == Some(false))
+        .filter(|t| matches!(t, Some((false, _))))
         .count();
     assert!(
         shadowed * 50 > ground,
@@ -230,10 +274,80 @@ fn every_filter_matches_the_ray_cast_truth_and_no_shadower_does_not() {
     }
 }
 
+/// The ground pixels shown wrong farther than `band` pixels from every pixel of the other truth
+/// (away from the shadow's outline, where filtering and blur may not blur).
+fn away_from_outline(truth: &[Option<(bool, f64)>], shown: &[bool], band: i32) -> usize {
+    let at = |x: i32, y: i32| {
+        (x >= 0 && y >= 0 && x < W as i32 && y < H as i32)
+            .then(|| truth[(y * W as i32 + x) as usize])
+            .flatten()
+    };
+    (0..truth.len())
+        .filter(|&i| {
+            let Some((lit, _)) = truth[i] else {
+                return false;
+            };
+            let (x, y) = ((i as u32 % W) as i32, (i as u32 / W) as i32);
+            let near = (-band..=band)
+                .any(|dy| (-band..=band).any(|dx| at(x + dx, y + dy).is_some_and(|t| t.0 != lit)));
+            shown[i] != lit && !near
+        })
+        .count()
+}
+
+/// A point light above the occluder: its shadow on the ground falls across two faces of the
+/// light's cube (below and to the side), both matched against the ray cast from the light's
+/// position, and the seams between faces show no acne.
+#[test]
+fn a_point_light_shadows_through_its_cube_faces_as_the_ray_cast_truth() {
+    let gpu = gpu();
+    let lamp = Lamp::Point([1.0, 0.5, 4.5]);
+    let shadowed = truth(lamp, true)
+        .iter()
+        .filter(|t| matches!(t, Some((false, _))))
+        .count();
+    assert!(shadowed > 2000, "a shadow to find: {shadowed} px");
+    // The cube draws every face whose frustum meets a receiver's bounding sphere (the ground's
+    // reaches above the lamp, so all six here; the unit tests check that unseen faces are not).
+    let settings = specus::RenderSettings {
+        msaa: 1,
+        ..specus::RenderSettings::new(W, H)
+    };
+    let mut r = specus::Renderer::with_settings(&gpu, settings).expect("renderer");
+    let sg = scene(lamp, true, Some(ShadowerDesc::new(NodeId(SUN))));
+    r.render(&gpu, &sg).expect("render");
+    assert_eq!(r.stats().shadow_maps, 6, "faces drawn");
+    for (name, s) in filters() {
+        if s.cascades > 1 || s.warp != ShadowWarp::Uniform {
+            continue;
+        }
+        let frame = render_single_sample(&gpu, &scene(lamp, true, Some(s)));
+        let (wrong, acne, leaks, ground) = compare(&frame, lamp, true);
+        let pct = 100.0 * wrong as f64 / ground as f64;
+        eprintln!(
+            "point, {name}: {wrong} of {ground} wrong ({pct:.3} %), acne {acne}, leaks {leaks}"
+        );
+        let t = truth(lamp, true);
+        let stray = away_from_outline(&t, &lit_in_frame(&frame, &t), 3);
+        assert_eq!(
+            stray, 0,
+            "point, {name}: wrong pixels away from the shadow's outline"
+        );
+        // Measured: 0 px for the map filters, 97 px of blur along the gradient mask's outline.
+        assert!(
+            pct < 1.0,
+            "point, {name}: {pct:.3} % of the ground misclassified"
+        );
+        let plain = render_single_sample(&gpu, &scene(lamp, false, Some(s)));
+        let (wrong, ..) = compare(&plain, lamp, false);
+        assert_eq!(wrong, 0, "point, {name}: the lone ground shadows itself");
+    }
+}
+
 /// The centroids, in pixels, of the ground pixels shown shadowed and of those truly shadowed.
 fn shadow_centroids(f: &Frame, sun: [f32; 3]) -> ((f64, f64), (f64, f64)) {
     let truth = truth(sun, true);
-    let shown = lit_in_frame(f, sun);
+    let shown = lit_in_frame(f, &truth);
     let centroid = |pick: &dyn Fn(usize) -> bool| {
         let (mut sx, mut sy, mut n) = (0.0, 0.0, 0.0);
         for i in (0..truth.len()).filter(|&i| truth[i].is_some() && pick(i)) {
@@ -246,7 +360,7 @@ fn shadow_centroids(f: &Frame, sun: [f32; 3]) -> ((f64, f64), (f64, f64)) {
     };
     (
         centroid(&|i| !shown[i]),
-        centroid(&|i| truth[i] == Some(false)),
+        centroid(&|i| matches!(truth[i], Some((false, _)))),
     )
 }
 
@@ -339,6 +453,33 @@ fn bad_shadowers_are_refused_with_the_node_named() {
         }
         other => panic!("expected a shadower error, got {other:?}"),
     }
+    // LiSPSM warps a sun's map only: a point light's shadower that asks for it is refused.
+    let warped = ShadowerDesc {
+        warp: ShadowWarp::Lispsm,
+        ..ShadowerDesc::new(NodeId(SUN))
+    };
+    let point = scene(Lamp::Point([0.0, 0.0, 5.0]), true, Some(warped));
+    match r.render(&gpu, &point) {
+        Err(e @ RenderError::Shadower { .. }) => {
+            let text = e.to_string();
+            assert!(
+                text.contains("node#11") && text.contains("LiSPSM"),
+                "{text}"
+            );
+        }
+        other => panic!("expected a shadower error, got {other:?}"),
+    }
+    // Nor may it be cascaded.
+    let err = sg
+        .apply(&SgMessage::SetSgNode {
+            id: NodeId(SHADOWER),
+            desc: Box::new(SgNodeDesc::Shadower(ShadowerDesc {
+                cascades: 2,
+                ..warped
+            })),
+        })
+        .expect_err("LiSPSM cascades");
+    assert!(err.to_string().contains("LiSPSM"), "{err}");
     // NaN and out-of-range parameters never reach the scene.
     let mut bad = ShadowerDesc::new(NodeId(SUN));
     bad.bias.normal = f32::NAN;

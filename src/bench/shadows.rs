@@ -20,7 +20,7 @@
 //!
 //! The peers' defaults are rows set up with our techniques: Bevy (4 cascades of 2048², PCF 3x3,
 //! depth bias 0.02 m, normal bias 1.8 texels; Bevy's 9-tap filter is a Gaussian PCF), Filament (one
-//! 1024² map; its LiSPSM is not built here, so the row is PCF 3x3 with slope bias 1), three.js (one
+//! 1024² map warped by LiSPSM, PCF 3x3, slope bias 1), three.js (one
 //! 512² map, PCF 3x3, no bias — three.js's defaults). `--quick` renders 480x270 and 3 path frames.
 //! With `ULTRAPORT_BENCH_FRAMES=DIR` the first frame of every row is written there as PNG;
 //! `ULTRAPORT_BENCH_SCENES=a,b` measures only those scenes.
@@ -30,7 +30,8 @@ use std::time::Instant;
 use anyhow::{Context, Result, anyhow};
 use ermes::{
     AlphaMode, BlurParams, CameraDesc, GradientParams, LightDesc, MaterialDesc, NodeId,
-    PrimitivesDesc, SgMessage, SgNodeDesc, ShadowBias, ShadowFilter, ShadowerDesc, Transform,
+    PrimitivesDesc, SgMessage, SgNodeDesc, ShadowBias, ShadowFilter, ShadowWarp, ShadowerDesc,
+    Transform,
 };
 use glam::DVec3;
 use specus::raycast::{Bvh, Ray, Vec3};
@@ -81,6 +82,14 @@ fn cascaded(
         filter,
         bias,
         cascades,
+        warp: ShadowWarp::Uniform,
+    })
+}
+
+fn lispsm(map_size: u32, filter: ShadowFilter, bias: ShadowBias) -> Option<ShadowerDesc> {
+    desc(map_size, filter, bias).map(|d| ShadowerDesc {
+        warp: ShadowWarp::Lispsm,
+        ..d
     })
 }
 
@@ -134,7 +143,12 @@ pub fn techniques() -> Vec<Technique> {
             "bevy_default",
             cascaded(2048, pcf(1), bias(0.02, 0.0, 1.8), 4),
         ),
-        t("filament_default", desc(1024, pcf(1), bias(0.0, 1.0, 0.0))),
+        t("lispsm_pcf3_1024", lispsm(1024, pcf(1), ours.bias)),
+        t("lispsm_pcf3_2048", lispsm(2048, pcf(1), ours.bias)),
+        t(
+            "filament_default",
+            lispsm(1024, pcf(1), bias(0.0, 1.0, 0.0)),
+        ),
         t("threejs_default", desc(512, pcf(1), bias(0.0, 0.0, 0.0))),
     ]
 }

@@ -40,10 +40,16 @@ pub enum ShadowerFault {
     MissingLight(NodeId),
     #[error("its light {0} is an ambient light, which casts no shadows")]
     AmbientLight(NodeId),
-    #[error("its light {0} is a point light; point-light shadows need cube maps, not supported")]
-    PointLight(NodeId),
+    #[error("its light {0} is not a directional light: only a sun's map can be LiSPSM-warped")]
+    WarpNeedsSun(NodeId),
     #[error("its light {0} is beyond the frame's first 8 lights, so it is not drawn")]
     LightNotDrawn(NodeId),
     #[error("its map of {size}x{size} texels exceeds this GPU's limit of {max}")]
     MapTooLarge { size: u32, max: u32 },
+    #[error(
+        "its point light's six {size}x{size} faces (a {w}x{h} atlas) exceed this GPU's limit of {max}",
+        w = 3 * size,
+        h = 2 * size
+    )]
+    CubeTooLarge { size: u32, max: u32 },
 }

@@ -395,10 +395,10 @@ impl Renderer {
             0,
         ];
         self.frame_shadowers = shadowers;
-        for l in &layers {
-            self.shadow_maps.ensure(&gpu.device, l.index, l.map_size);
+        for (j, l) in layers.iter().enumerate() {
+            self.shadow_maps.ensure(&gpu.device, l.index, l.extent());
             let clip = l.frustum.clip_from_relative(cam.eye).as_mat4();
-            self.shadow_maps.write_camera(&gpu.queue, l.index, clip);
+            self.shadow_maps.write_camera(&gpu.queue, j, clip);
         }
         if masked {
             self.shadow_mask.ensure(&gpu.device, width, height);
@@ -414,11 +414,12 @@ impl Renderer {
             .frame_into(&mask, cam.eye, false, &mut instances);
         let shadow_plans: Vec<(usize, DrawPlan)> = layers
             .iter()
-            .map(|l| {
+            .enumerate()
+            .map(|(j, l)| {
                 let p = self
                     .prepared
                     .frame_into(&l.casters, cam.eye, true, &mut instances);
-                (l.index, p)
+                (j, p)
             })
             .collect();
         gpu.queue
@@ -443,7 +444,7 @@ impl Renderer {
                 &mut encoder,
                 &self.resources,
                 &self.instances.bind_group,
-                &shadow_plans,
+                (&layers, &shadow_plans),
             );
             gpu.queue.submit([encoder.finish()]);
         }

@@ -196,6 +196,9 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             if s.cascades != 1 {
                 h.u32(0x6373_6d00 | s.cascades);
             }
+            if s.warp == ermes::ShadowWarp::Lispsm {
+                h.u32(0x6c69_7370);
+            }
             match s.filter {
                 ermes::ShadowFilter::Simple => h.u32(0),
                 ermes::ShadowFilter::Pcf { radius } => {

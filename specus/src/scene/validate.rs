@@ -49,6 +49,9 @@ pub(crate) fn validate_shadower(s: &ermes::ShadowerDesc) -> Result<(), &'static 
     if !(1..=ermes::MAX_SHADOWERS as u32).contains(&s.cascades) {
         return Err("shadower cascades must be 1..=4");
     }
+    if s.warp == ermes::ShadowWarp::Lispsm && s.cascades != 1 {
+        return Err("a LiSPSM shadower warps one map: cascades must be 1");
+    }
     let b = s.bias;
     if !finite(&[b.depth, b.slope, b.normal]) {
         return Err("shadower bias is not finite");

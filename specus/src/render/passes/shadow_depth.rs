@@ -1,12 +1,14 @@
 //! The shadow depth pass (seed D3 pass 1, D7 pass 1): each shadower's casters drawn from its light
 //! into its own 32-bit float depth map (`Depth32Float`, depth 0 at the light's near plane, cleared to
 //! 1, `Less` passes). Opaque casters run the vertex stage only; alpha-masked ones are cut out as in
-//! the main pass; blended materials cast no shadow. Each map is re-created only when its size
+//! the main pass; blended materials cast no shadow. A point light's six cube faces are drawn into
+//! the cells of its map's 3x2 atlas through viewports. Each map is re-created only when its size
 //! changes ([`ShadowMaps::generation`] tells the frame bind groups to follow).
 
 use super::super::batch::DrawPlan;
 use super::super::pipeline::MeshPipeline;
 use super::super::resources::Resources;
+use super::super::shadow::ShadowLayer;
 use super::super::uniforms::FrameUniforms;
 use super::super::vertex::vertex_layout;
 use super::mesh::{FrameTextures, draw_batches, frame_bind_group};
@@ -17,9 +19,12 @@ pub(crate) const SHADOW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth
 
 #[derive(Debug)]
 struct ShadowMap {
-    size: u32,
+    size: (u32, u32),
     view: wgpu::TextureView,
 }
+
+/// The most layers a frame draws: every slot a point light's six faces.
+const MAX_LAYERS: usize = 6 * ermes::MAX_SHADOWERS;
 
 /// The shadowers' depth maps, the uniforms that put each light's camera in the frame slot of the
 /// mesh shader, and the depth-only pipelines.
@@ -38,8 +43,8 @@ pub(crate) struct ShadowMaps {
     pub generation: u64,
 }
 
-fn depth_texture(device: &wgpu::Device, size: u32) -> wgpu::TextureView {
-    super::shadow_mask::target(device, "specus shadow map", (size, size), SHADOW_FORMAT)
+fn depth_texture(device: &wgpu::Device, size: (u32, u32)) -> wgpu::TextureView {
+    super::shadow_mask::target(device, "specus shadow map", size, SHADOW_FORMAT)
 }
 
 fn depth_pipeline(
@@ -89,7 +94,7 @@ impl ShadowMaps {
         projector: (&wgpu::TextureView, &wgpu::Sampler),
         mask: &wgpu::TextureView,
     ) -> ShadowMaps {
-        let dummy = depth_texture(device, 1);
+        let dummy = depth_texture(device, (1, 1));
         let compare = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("specus shadow compare"),
             mag_filter: wgpu::FilterMode::Linear,
@@ -97,7 +102,7 @@ impl ShadowMaps {
             compare: Some(wgpu::CompareFunction::LessEqual),
             ..Default::default()
         });
-        let layer_buffers: Vec<wgpu::Buffer> = (0..ermes::MAX_SHADOWERS)
+        let layer_buffers: Vec<wgpu::Buffer> = (0..MAX_LAYERS)
             .map(|_| {
                 device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some("specus shadow layer uniforms"),
@@ -134,8 +139,8 @@ impl ShadowMaps {
         std::array::from_fn(|i| self.maps[i].as_ref().map_or(&self.dummy, |m| &m.view))
     }
 
-    /// Makes slot `index`'s map `size`² texels.
-    pub fn ensure(&mut self, device: &wgpu::Device, index: usize, size: u32) {
+    /// Makes slot `index`'s map `size` (width, height) texels.
+    pub fn ensure(&mut self, device: &wgpu::Device, index: usize, size: (u32, u32)) {
         if self.maps[index].as_ref().is_some_and(|m| m.size == size) {
             return;
         }
@@ -146,24 +151,39 @@ impl ShadowMaps {
         self.generation += 1;
     }
 
-    /// Writes slot `index`'s light camera (camera-relative → light clip) into its uniforms.
-    pub fn write_camera(&self, queue: &wgpu::Queue, index: usize, clip: glam::Mat4) {
+    /// Writes layer `layer`'s light camera (camera-relative → light clip) into its uniforms.
+    pub fn write_camera(&self, queue: &wgpu::Queue, layer: usize, clip: glam::Mat4) {
+        let Some(buffer) = self.layer_buffers.get(layer) else {
+            return;
+        };
         let mut u = FrameUniforms::zeroed();
         u.view_proj = clip.to_cols_array_2d();
-        queue.write_buffer(&self.layer_buffers[index], 0, bytemuck::bytes_of(&u));
+        queue.write_buffer(buffer, 0, bytemuck::bytes_of(&u));
     }
 
-    /// Draws each `(slot, plan)` into its map (see [`ensure`](Self::ensure)).
+    /// Draws each `(layer, plan)` into its slot's map (see [`ensure`](Self::ensure)): `layers[j]`
+    /// with the camera written for `j`; a map is cleared by the first of its layers.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
         resources: &Resources,
         instances: &wgpu::BindGroup,
-        layers: &[(usize, DrawPlan)],
+        (layers, plans): (&[ShadowLayer], &[(usize, DrawPlan)]),
     ) {
-        for (index, plan) in layers {
-            let Some(map) = &self.maps[*index] else {
+        let mut cleared = [false; ermes::MAX_SHADOWERS];
+        for (j, plan) in plans {
+            let (Some(layer), Some(group)) = (layers.get(*j), self.layer_bind_groups.get(*j))
+            else {
                 continue;
+            };
+            let index = layer.index;
+            let Some(map) = &self.maps[index] else {
+                continue;
+            };
+            let load = if std::mem::replace(&mut cleared[index], true) {
+                wgpu::LoadOp::Load
+            } else {
+                wgpu::LoadOp::Clear(1.0)
             };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("specus shadow depth"),
@@ -171,7 +191,7 @@ impl ShadowMaps {
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &map.view,
                     depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
+                        load,
                         store: wgpu::StoreOp::Store,
                     }),
                     stencil_ops: None,
@@ -180,7 +200,10 @@ impl ShadowMaps {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            pass.set_bind_group(0, &self.layer_bind_groups[*index], &[]);
+            let (x, y, side) = layer.viewport();
+            let (x, y, side) = (x as f32, y as f32, side as f32);
+            pass.set_viewport(x, y, side, side, 0.0, 1.0);
+            pass.set_bind_group(0, group, &[]);
             pass.set_bind_group(2, instances, &[]);
             draw_batches(&mut pass, resources, plan, |b, m| {
                 if b.transparent {

@@ -27,6 +27,18 @@ pub(crate) enum LightProjection {
     Orthographic { half: f64 },
     /// A square cone of half-angle `half_angle` radians.
     Perspective { half_angle: f64 },
+    /// One face of a point light's cube ([`super::cube`]): a perspective square cone like
+    /// `Perspective`, looked up by the shader through the face's axis rather than a matrix.
+    CubeFace { half_angle: f64 },
+    /// A sun's light-space perspective map ([`super::lispsm`]): `clip` maps positions relative to
+    /// the frustum's origin to clip space (`w` metres along the warp's axis); a texel covers
+    /// `texel · w` metres across and `texel_y · w²` along the axis; map depth times `w` times
+    /// `metres_per_depth` is metres along the light from the reference depth.
+    Warped {
+        clip: DMat4,
+        texel_y: f64,
+        metres_per_depth: f64,
+    },
 }
 
 /// A fitted light frustum in world space (f64).
@@ -104,6 +116,9 @@ impl LightFrustum {
     /// Camera-relative position (the eye at the origin) → the light's clip space, depth 0 (near) to
     /// 1 (far); composed in f64.
     pub fn clip_from_relative(&self, eye: DVec3) -> DMat4 {
+        if let LightProjection::Warped { clip, .. } = self.projection {
+            return clip * DMat4::from_translation(eye - self.origin);
+        }
         let f = self.forward;
         let s = f.cross(self.up).normalize();
         let u = s.cross(f);
@@ -125,7 +140,8 @@ impl LightFrustum {
                 DVec4::new(0.0, 0.0, -n / (fa - n), 1.0),
             ),
             // z_ndc = f (-z - n) / ((f - n) (-z)).
-            LightProjection::Perspective { half_angle } => {
+            LightProjection::Perspective { half_angle }
+            | LightProjection::CubeFace { half_angle } => {
                 let c = 1.0 / half_angle.tan();
                 DMat4::from_cols(
                     DVec4::new(c, 0.0, 0.0, 0.0),
@@ -134,6 +150,7 @@ impl LightFrustum {
                     DVec4::new(0.0, 0.0, -fa * n / (fa - n), 0.0),
                 )
             }
+            LightProjection::Warped { clip, .. } => clip,
         };
         proj * view
     }
@@ -169,7 +186,7 @@ fn orthographic_box(
     })
 }
 
-fn fit_orthographic(
+pub(crate) fn fit_orthographic(
     dir: DVec3,
     receivers: &[BoundingSphere],
     casters: &[BoundingSphere],

@@ -16,16 +16,28 @@ pub(crate) struct ShadowerGpu {
     pub mode: [u32; 4],
     /// x: depth bias (m), y: slope bias (texels), z: normal bias (texels), w: texel size.
     pub bias: [f32; 4],
-    /// xyz: unit direction the light travels; w: 0 orthographic, 1 perspective.
+    /// xyz: unit direction the light travels; w: the projection ([`PROJECTION_ORTHOGRAPHIC`],
+    /// [`PROJECTION_PERSPECTIVE`], [`PROJECTION_WARPED`]).
     pub light: [f32; 4],
-    /// xyz: camera-relative light position (perspective).
+    /// xyz: camera-relative light position (perspective); w: warped, the texel size along the
+    /// warp's axis per metre² of `w`.
     pub position: [f32; 4],
-    /// x: gradient clamp, y: scale bias, z: fuzzy width; w: near (m).
+    /// x: gradient clamp, y: scale bias, z: fuzzy width; w: near (m), or for a warped map the
+    /// metres along the light per unit of depth and of `w`.
     pub gradient: [f32; 4],
     /// x: far (m); y, z: the camera-axis distances between which this map applies (a cascade's
-    /// slice; 0 and f32::MAX otherwise).
+    /// slice; 0 and f32::MAX otherwise); w: a cube's `1 / tan(half angle)` of its faces.
     pub range: [f32; 4],
 }
+
+/// `ShadowerGpu::light[3]`: an orthographic map (a sun's uniform map or cascade).
+pub(crate) const PROJECTION_ORTHOGRAPHIC: f32 = 0.0;
+/// A perspective map (a spot light's).
+pub(crate) const PROJECTION_PERSPECTIVE: f32 = 1.0;
+/// A sun's LiSPSM map (`shaders/mesh.wgsl`: texel size and metres scale with the clip `w`).
+pub(crate) const PROJECTION_WARPED: f32 = 2.0;
+/// A point light's cube of six faces in a 3x2 atlas (`range[3]`: the faces' `1 / tan(half angle)`).
+pub(crate) const PROJECTION_CUBE: f32 = 3.0;
 
 impl ShadowerGpu {
     /// The shadower `desc` lighting slot `slot` through `frustum`, seen from `eye`.
@@ -37,7 +49,20 @@ impl ShadowerGpu {
                 (2, 0, [params.clamp, params.scale_bias, params.fuzzy_width])
             }
         };
-        let perspective = matches!(frustum.projection, LightProjection::Perspective { .. });
+        let mut cube = 0.0;
+        let (projection, texel_y, near) = match frustum.projection {
+            LightProjection::Orthographic { .. } => (PROJECTION_ORTHOGRAPHIC, 0.0, frustum.near),
+            LightProjection::Perspective { .. } => (PROJECTION_PERSPECTIVE, 0.0, frustum.near),
+            LightProjection::CubeFace { half_angle } => {
+                cube = 1.0 / half_angle.tan();
+                (PROJECTION_CUBE, 0.0, frustum.near)
+            }
+            LightProjection::Warped {
+                texel_y,
+                metres_per_depth,
+                ..
+            } => (PROJECTION_WARPED, texel_y, metres_per_depth),
+        };
         let d = frustum.forward.as_vec3();
         let p = (frustum.origin - eye).as_vec3();
         ShadowerGpu {
@@ -49,10 +74,10 @@ impl ShadowerGpu {
                 desc.bias.normal,
                 frustum.texel as f32,
             ],
-            light: [d.x, d.y, d.z, f32::from(u8::from(perspective))],
-            position: [p.x, p.y, p.z, 0.0],
-            gradient: [g[0], g[1], g[2], frustum.near as f32],
-            range: [frustum.far as f32, 0.0, f32::MAX, 0.0],
+            light: [d.x, d.y, d.z, projection],
+            position: [p.x, p.y, p.z, texel_y as f32],
+            gradient: [g[0], g[1], g[2], near as f32],
+            range: [frustum.far as f32, 0.0, f32::MAX, cube as f32],
         }
     }
 }
