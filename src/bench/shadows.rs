@@ -297,7 +297,12 @@ fn scene_graph(s: &ShadowScene, shadower: Option<ShadowerDesc>) -> Result<SceneG
         add(id + 2, SgNodeDesc::Primitives(p), id)?;
         id += 3;
     }
-    if let Some(d) = shadower {
+    if let Some(mut d) = shadower {
+        // LiSPSM warps a sun's map; under a spot light (the Cornell box) a LiSPSM row is the
+        // light's perspective map, as in Filament.
+        if !matches!(s.light, LightDesc::Directional { .. }) {
+            d.warp = ShadowWarp::Uniform;
+        }
         add(SHADOWER, SgNodeDesc::Shadower(d), GROUP)?;
     }
     Ok(sg)
