@@ -446,7 +446,8 @@ pub struct ShadowBias {
 }
 
 /// A shadower (seed D8): attached to a group, it makes the group's subtree cast and receive the
-/// shadows of light node `light` (directional: an orthographic map; spot: a perspective one). Specus
+/// shadows of light node `light` (directional: an orthographic map, or a LiSPSM-warped one; spot: a
+/// perspective one; point: a cube of six perspective faces in a 3x2 atlas of `map_size`² faces). Specus
 /// fits the light's frustum to the bounds of the subtree's casters each frame, draws only the casters
 /// inside it (a light-side culler), and dims that light's direct term at receivers by the visibility
 /// the filter computes; ambient light and other lights are unaffected. Several shadowers may

@@ -558,7 +558,7 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
             (U32, "radius"),
         ],
         ret: Void,
-        doc: "Makes a shadower (a UM_SG_SHADOWER node, seed D8): attached to a group, that group's subtree casts and receives the shadows of light node `light` (directional or spot) through a map_size x map_size depth map (16..8192) fitted each frame to what the camera sees; filter UM_SG_SHADOW_SIMPLE (the seed's hard compare), UM_SG_SHADOW_PCF (hardware-compare PCF over (2 radius + 1)^2 texels, radius 0..8) or UM_SG_SHADOW_GRADIENT (the seed's gradient shadow mask with a Gaussian blur; see ALI_SgShadowerGradient).",
+        doc: "Makes a shadower (a UM_SG_SHADOWER node, seed D8): attached to a group, that group's subtree casts and receives the shadows of light node `light` (directional or spot: a map_size x map_size depth map, 16..8192; point: a cube of six such faces in one 3 map_size x 2 map_size atlas) fitted each frame to what the camera sees; filter UM_SG_SHADOW_SIMPLE (the seed's hard compare), UM_SG_SHADOW_PCF (hardware-compare PCF over (2 radius + 1)^2 texels, radius 0..8) or UM_SG_SHADOW_GRADIENT (the seed's gradient shadow mask with a Gaussian blur; see ALI_SgShadowerGradient).",
     },
     AliSignature {
         function: AliFn::SgShadowerBias,

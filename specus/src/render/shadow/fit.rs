@@ -4,13 +4,14 @@
 //! space. The fit starts from the **receivers** (the shadowed subtree's drawables that the viewer's
 //! frustum keeps) and is limited to the **casters** (the subtree's opaque and masked drawables):
 //!
-//! - across the light, the square covering the receivers' bounding spheres, clipped to the casters'
+//! - across the light, the rectangle covering the receivers' bounding spheres, clipped to the casters'
 //!   (no map area is spent where nothing can cast or nothing is seen; D9's "bounding spheres larger
 //!   than the scene waste shadow-map area");
 //! - along the light, from the nearest caster to the farthest receiver.
 //!
-//! Orthographic fits are made stable under camera motion: the square's half-size is rounded up to a
-//! power of 2^(1/4) and its centre snapped to whole texels of the light's fixed basis, so a moving
+//! Orthographic fits are made stable under camera motion: each half-side of the rectangle (at most 4:1)
+//! is rounded up to a power of 2^(1/4) and its centre snapped to whole texels of the light's fixed
+//! basis, so a moving
 //! viewer moves the map by whole texels and shadow edges do not shimmer. The light's up vector is
 //! the world axis least aligned with its direction, so no direction (straight down included) is
 //! degenerate. The casters kept are those inside the fitted frustum (the light-side culler).
@@ -23,8 +24,8 @@ use crate::scene::{BoundingSphere, ExtractedCamera, Frustum};
 /// How the light projects.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum LightProjection {
-    /// A square `2 half` metres across.
-    Orthographic { half: f64 },
+    /// A rectangle `2 half[0]` by `2 half[1]` metres across (along the light's side and up axes).
+    Orthographic { half: [f64; 2] },
     /// A square cone of half-angle `half_angle` radians.
     Perspective { half_angle: f64 },
     /// One face of a point light's cube ([`super::cube`]): a perspective square cone like
@@ -134,8 +135,8 @@ impl LightFrustum {
         let proj = match self.projection {
             // x, y in [-half, half] to [-1, 1]; view depth -z in [n, f] to [0, 1].
             LightProjection::Orthographic { half } => DMat4::from_cols(
-                DVec4::new(1.0 / half, 0.0, 0.0, 0.0),
-                DVec4::new(0.0, 1.0 / half, 0.0, 0.0),
+                DVec4::new(1.0 / half[0], 0.0, 0.0, 0.0),
+                DVec4::new(0.0, 1.0 / half[1], 0.0, 0.0),
                 DVec4::new(0.0, 0.0, -1.0 / (fa - n), 0.0),
                 DVec4::new(0.0, 0.0, -n / (fa - n), 1.0),
             ),
@@ -156,17 +157,21 @@ impl LightFrustum {
     }
 }
 
-/// The orthographic frustum along unit `dir` (basis from `up`) over the square of half-size `half`
-/// centred at light-space `(cx, cy)`, reaching from depth `d_min` to `d_max` along the light with a
-/// small margin; `None` when that range is empty or not finite.
+/// The orthographic frustum along unit `dir` (basis from `up`) over the rectangle of half-sizes
+/// `half` centred at light-space `(cx, cy)`, reaching from depth `d_min` to `d_max` along the light
+/// with a small margin; `texel` is the larger side of a texel (the biases' unit). `None` when that
+/// range is empty or not finite.
 fn orthographic_box(
     dir: DVec3,
     up: DVec3,
-    (cx, cy, half): (f64, f64, f64),
+    (cx, cy, half): (f64, f64, [f64; 2]),
     texel: f64,
     (d_min, d_max): (f64, f64),
 ) -> Option<LightFrustum> {
-    if !(d_min.is_finite() && d_max.is_finite() && d_min <= d_max && half.is_finite()) {
+    if !(d_min.is_finite() && d_max.is_finite() && d_min <= d_max && half[0].is_finite()) {
+        return None;
+    }
+    if !half[1].is_finite() {
         return None;
     }
     let s = dir.cross(up).normalize();
@@ -182,7 +187,7 @@ fn orthographic_box(
         near: 0.0,
         far: depth,
         texel,
-        culler: Frustum::orthographic(origin, dir, up, (half, half), (0.0, depth)),
+        culler: Frustum::orthographic(origin, dir, up, (half[0], half[1]), (0.0, depth)),
     })
 }
 
@@ -221,10 +226,19 @@ pub(crate) fn fit_orthographic(
     if !(x0 <= x1 && y0 <= y1) {
         return None;
     }
-    let half = quantize_up((0.5 * (x1 - x0).max(y1 - y0)).max(1e-6));
-    let texel = 2.0 * half / f64::from(map_size);
-    let snap = |v: f64| (v / texel).round() * texel;
-    let (cx, cy) = (snap(0.5 * (x0 + x1)), snap(0.5 * (y0 + y1)));
+    // Each side quantised on its own (a low sun's receivers are long across the light and short
+    // along it: the map's texels follow), at most 4:1.
+    let long = quantize_up((0.5 * (x1 - x0).max(y1 - y0)).max(1e-6));
+    let side = |extent: f64| quantize_up((0.5 * extent).max(1e-6)).max(0.25 * long);
+    let half = [side(x1 - x0), side(y1 - y0)];
+    let size = f64::from(map_size);
+    let texel = [2.0 * half[0] / size, 2.0 * half[1] / size];
+    let snap = |v: f64, t: f64| (v / t).round() * t;
+    let (cx, cy) = (
+        snap(0.5 * (x0 + x1), texel[0]),
+        snap(0.5 * (y0 + y1), texel[1]),
+    );
+    let texel = texel[0].max(texel[1]);
     let d_min = casters
         .iter()
         .map(|b| b.center.dot(dir) - b.radius)
@@ -288,11 +302,12 @@ pub(crate) fn fit_cascade(
     let texel = 2.0 * half / f64::from(map_size);
     let snap = |v: f64| (v / texel).round() * texel;
     let (cx, cy) = (snap(slice.center.dot(s)), snap(slice.center.dot(u)));
+    let half = [half, half];
     let d_min = casters
         .iter()
         .filter(|b| {
-            (b.center.dot(s) - cx).abs() <= half + b.radius
-                && (b.center.dot(u) - cy).abs() <= half + b.radius
+            (b.center.dot(s) - cx).abs() <= half[0] + b.radius
+                && (b.center.dot(u) - cy).abs() <= half[1] + b.radius
         })
         .map(|b| b.center.dot(dir) - b.radius)
         .fold(f64::INFINITY, f64::min);
@@ -419,7 +434,35 @@ mod tests {
         let LightProjection::Orthographic { half } = f.projection else {
             panic!("a sun is orthographic");
         };
-        assert!((5.0..=7.0).contains(&half), "half {half}");
+        assert!(
+            half.iter().all(|h| (5.0..=7.0).contains(h)),
+            "half {half:?}"
+        );
+    }
+
+    #[test]
+    fn a_long_receiver_set_gets_finer_texels_along_its_short_side() {
+        // A row of receivers 400 m long and 20 m wide under a sun from straight above.
+        let row: Vec<BoundingSphere> = (0..40)
+            .map(|i| sphere(-200.0 + 10.0 * f64::from(i), 0.0, 0.0, 5.0))
+            .collect();
+        let f = LightFrustum::fit(&sun([0.0, 0.0, -1.0]), &row, &row, 1024).expect("fits");
+        let LightProjection::Orthographic { half } = f.projection else {
+            panic!("a sun is orthographic");
+        };
+        let (long, short) = (half[0].max(half[1]), half[0].min(half[1]));
+        assert!((205.0..=205.0 * 1.19).contains(&long), "{half:?}");
+        // The short side is at most 4:1 below the long one, never below what it must cover.
+        assert!(
+            short >= 10.0 && (short - 0.25 * long).abs() < 1e-9,
+            "{half:?}"
+        );
+        // Every receiver still projects inside.
+        let m = f.clip_from_relative(DVec3::ZERO);
+        for b in &row {
+            let p = m.project_point3(b.center);
+            assert!(p.x.abs() <= 1.0 && p.y.abs() <= 1.0, "{p}");
+        }
     }
 
     #[test]
