@@ -1,11 +1,12 @@
 //! Whole-system tests of `ultraport import` and `ultraport play --tabula`, through the built binary on
-//! real store files: every model in the shared glTF assets imports and renders its reference image;
+//! real store files: every model in the vendored glTF models imports and renders its reference image;
 //! a re-import writes nothing and images are stored once; bad models fail with errors naming the file
 //! and the JSON path and leave the store as it was; SIGKILL during an import never leaves half of it;
 //! `KHR_lights_punctual` lights light the model and its sun casts the model's shadows.
 //!
-//! The shared models are read from `../shared/assets/gltf` beside the repository (or from
-//! `ULTRAPORT_GLTF_ASSETS`).
+//! The models are the vendored copies in `tests/assets/gltf` (their sources and licences in its
+//! README), or those of `ULTRAPORT_GLTF_ASSETS`; no test reads a file outside the repository (checked
+//! below).
 
 mod support;
 
@@ -31,10 +32,10 @@ const CLEAR: [u8; 3] = [0x1e, 0x23, 0x2b];
 fn assets() -> PathBuf {
     let dir = std::env::var_os("ULTRAPORT_GLTF_ASSETS")
         .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("../shared/assets/gltf"));
+        .unwrap_or_else(|| root().join("tests/assets/gltf"));
     assert!(
         dir.join("FlightHelmet/FlightHelmet.gltf").is_file(),
-        "the shared glTF models are not at {} (set ULTRAPORT_GLTF_ASSETS)",
+        "the glTF test models are not at {} (set ULTRAPORT_GLTF_ASSETS)",
         dir.display()
     );
     dir
@@ -808,4 +809,61 @@ fn point_and_spot_lights_light_the_whole_model() {
         "the spot's cone is narrower than the point light's reach: {p} vs {s}"
     );
     verify_clean(&db);
+}
+
+/// Every Rust and shell source of the tests, the benchmarks and the CI scripts names paths inside
+/// the repository only: no `../shared` (the sibling folder of the development machines) and no
+/// absolute path into `/work`, so that a fresh clone tests alone.
+#[test]
+fn no_test_reads_a_file_outside_the_repository() {
+    // The needles are built so that this file does not name them itself.
+    let (sibling, absolute) = (["..", "shared"].join("/"), format!("\"/{}/", "work"));
+    let mut offenders = Vec::new();
+    let mut stack: Vec<PathBuf> = [
+        "tests",
+        "src",
+        "scripts",
+        ".ci",
+        "ermes",
+        "nucleus",
+        "psaltria",
+        "specus",
+        "tabularium",
+    ]
+    .iter()
+    .map(|d| root().join(d))
+    .collect();
+    while let Some(dir) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let path = e.path();
+            if path.is_dir() {
+                if !path.ends_with("assets") && !path.ends_with("target") {
+                    stack.push(path);
+                }
+                continue;
+            }
+            let code = path.extension().is_some_and(|x| x == "rs" || x == "sh")
+                || path.file_name().is_some_and(|n| n == "run");
+            let Ok(body) = std::fs::read_to_string(&path)
+                .map_err(|_| ())
+                .and_then(|b| if code { Ok(b) } else { Err(()) })
+            else {
+                continue;
+            };
+            for (i, line) in body.lines().enumerate() {
+                let doc = line.trim_start().starts_with("//");
+                if !doc && (line.contains(&sibling) || line.contains(&absolute)) {
+                    offenders.push(format!("{}:{}: {}", path.display(), i + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert!(
+        offenders.is_empty(),
+        "paths outside the repository:\n{}",
+        offenders.join("\n")
+    );
 }

@@ -4,7 +4,7 @@
 //!   validate, convert, decode the images, compile the 14 generated Carmina sources, and store the 19
 //!   records in one durable transaction. Median of 3 (`--quick`) or 5 runs, after one warm-up.
 //!
-//! The model is read from `ULTRAPORT_GLTF_ASSETS` or `../shared/assets/gltf` beside the repository;
+//! The model is read from `ULTRAPORT_GLTF_ASSETS` or `tests/assets/gltf` (the vendored test models);
 //! without it the metric is left out, with a note.
 
 use std::path::{Path, PathBuf};
@@ -17,7 +17,7 @@ use super::Report;
 fn model() -> PathBuf {
     std::env::var_os("ULTRAPORT_GLTF_ASSETS")
         .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/assets/gltf"))
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/assets/gltf"))
         .join("FlightHelmet/FlightHelmet.gltf")
 }
 
