@@ -8,8 +8,11 @@
 
 use serde::{Deserialize, Serialize};
 
-/// A scene-graph node id, chosen by the sender and unique while the node lives.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+/// A scene-graph node id, chosen by the sender and unique while the node lives. The default is
+/// [`NodeId::ROOT`].
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default, Serialize, Deserialize,
+)]
 pub struct NodeId(pub u32);
 
 impl NodeId {

@@ -104,6 +104,9 @@ pub struct Spawn {
 #[derive(Debug)]
 pub struct HostState {
     pub scene: SceneOut,
+    /// Each camera's last `ALI_SgCamera` in its tabula's cellula frame: (eye, target, that frame),
+    /// so that attaching it elsewhere re-expresses it in the new parent's frame.
+    pub cameras: BTreeMap<NodeId, ([f64; 3], [f64; 3], Frame)>,
     pub pending_params: Params,
     pub spawns: Vec<Spawn>,
     pub next_instance: u32,
@@ -131,6 +134,7 @@ impl HostState {
     pub fn new() -> Self {
         HostState {
             scene: SceneOut::new(),
+            cameras: BTreeMap::new(),
             pending_params: Params::new(),
             spawns: Vec::new(),
             next_instance: 0,
@@ -441,36 +445,16 @@ impl AliCall<'_> {
                         "camera field of view {fov} is not within 1..179 degrees"
                     ));
                 }
-                let frame = self.cellula_frame;
+                let node = self.node(u(a, 0));
                 self.state.ultranaut = Some((self.caller, [v[0], v[1], v[2]]));
-                let eye = frame.point([v[0], v[1], v[2]]);
-                let target = frame.point([v[3], v[4], v[5]]);
-                if eye == target {
-                    return Err("the camera eye and target coincide".into());
-                }
-                let d = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
-                let up = frame.vector([0.0, 0.0, 1.0]);
-                let along_up = match frame.linear {
-                    None => d[0].hypot(d[1]) <= 1e-9 * d[2].abs(),
-                    Some(_) => {
-                        let c = [
-                            d[1] * up[2] - d[2] * up[1],
-                            d[2] * up[0] - d[0] * up[2],
-                            d[0] * up[1] - d[1] * up[0],
-                        ];
-                        let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-                        len(c) <= 1e-9 * len(d) * len(up)
-                    }
-                };
-                if along_up {
-                    return Err(
-                        "the camera looks straight up or down, along its up axis (Z)".into(),
-                    );
-                }
-                let up = match frame.linear {
-                    None => CameraDesc::default().up,
-                    Some(_) => up.map(|x| x as f32),
-                };
+                let local = ([v[0], v[1], v[2]], [v[3], v[4], v[5]]);
+                let cellula = self.cellula_frame;
+                // Attached to the caller's cellula, the camera stays in its frame (path-relative:
+                // Specus composes from there); anywhere else its eye is composed into the root's.
+                let in_cellula = self.state.scene.parent(node) == Some(self.cellula_group);
+                let frame = if in_cellula { Frame::ROOT } else { cellula };
+                let (eye, target, up) = camera_in(frame, local)?;
+                self.state.cameras.insert(node, (local.0, local.1, cellula));
                 match self.desc(u(a, 0))? {
                     SgNodeDesc::Camera(c) => {
                         *c = CameraDesc {
@@ -548,6 +532,19 @@ impl AliCall<'_> {
                 } else {
                     self.state.scene.attach(owner, child, parent)?;
                 }
+                // A placed camera is re-expressed in its new parent's frame.
+                if let Some(&(eye, target, cellula)) = self.state.cameras.get(&child) {
+                    let frame = if parent == self.cellula_group {
+                        Frame::ROOT
+                    } else {
+                        cellula
+                    };
+                    let (eye, target, up) = camera_in(frame, (eye, target))?;
+                    if let SgNodeDesc::Camera(c) = self.state.scene.desc_mut(owner, child)? {
+                        (c.eye, c.target, c.up) = (eye, target, up);
+                    }
+                    self.state.scene.resend(owner, child)?;
+                }
             }
         }
         Ok(Value::Void)
@@ -568,4 +565,39 @@ impl psaltria::Host for AliCall<'_> {
         self.dispatch(function, args)
             .map_err(|e| psaltria::HostError(format!("{name}: {e}")))
     }
+}
+
+/// A camera's eye and target given in a cellula's frame, expressed through `frame` (the identity
+/// for a camera attached to that cellula), with its up vector (the cellula's Z); refused when eye
+/// and target coincide or the view runs along the up axis.
+fn camera_in(
+    frame: Frame,
+    (eye, target): ([f64; 3], [f64; 3]),
+) -> Result<([f64; 3], [f64; 3], [f32; 3]), String> {
+    let (eye, target) = (frame.point(eye), frame.point(target));
+    if eye == target {
+        return Err("the camera eye and target coincide".into());
+    }
+    let d = [target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]];
+    let up = frame.vector([0.0, 0.0, 1.0]);
+    let along_up = match frame.linear {
+        None => d[0].hypot(d[1]) <= 1e-9 * d[2].abs(),
+        Some(_) => {
+            let c = [
+                d[1] * up[2] - d[2] * up[1],
+                d[2] * up[0] - d[0] * up[2],
+                d[0] * up[1] - d[1] * up[0],
+            ];
+            let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            len(c) <= 1e-9 * len(d) * len(up)
+        }
+    };
+    if along_up {
+        return Err("the camera looks straight up or down, along its up axis (Z)".into());
+    }
+    let up = match frame.linear {
+        None => CameraDesc::default().up,
+        Some(_) => up.map(|x| x as f32),
+    };
+    Ok((eye, target, up))
 }

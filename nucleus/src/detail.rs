@@ -75,11 +75,13 @@ impl Detail {
     }
 
     /// Adds the cellula of instance `instance` (the next index), child of instance `parent` (`None`
-    /// for the root), with `frame` its world frame.
+    /// for the root), with `frame` its world frame and `offset` its origin relative to its parent's
+    /// in the root's axes (the instancing translation through the parent frame's linear part: never
+    /// a difference of root coordinates, which far from the root would lose the offset).
     pub fn add(
         &mut self,
         parent: Option<usize>,
-        frame: Frame,
+        (frame, offset): (Frame, [f64; 3]),
         name: &str,
     ) -> Result<(), CellulaError> {
         let id = match (
@@ -87,9 +89,7 @@ impl Detail {
             parent.and_then(|p| self.cellula.get(p).copied()),
         ) {
             (Some(tree), Some(pc)) => {
-                let po = self.frames[pc.index()].point([0.0; 3]);
-                let o = frame.point([0.0; 3]);
-                let at = DVec3::new(o[0] - po[0], o[1] - po[1], o[2] - po[2]);
+                let at = DVec3::from_array(offset);
                 tree.add_child(pc, CellulaSpec::fixed(name, at, 0.0))?
             }
             (tree, _) => {

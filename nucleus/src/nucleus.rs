@@ -328,8 +328,9 @@ impl Nucleus {
         self.state.scene.attach_any(group, parent_group);
         let cellula_frame = parent_frame.child(&spawn.transform);
         let parent = (spawn.parent < self.instances.len()).then_some(spawn.parent);
+        let offset = parent_frame.vector(spawn.transform.translation);
         self.detail
-            .add(parent, cellula_frame, &name)
+            .add(parent, (cellula_frame, offset), &name)
             .map_err(|e| NucleusError::Generation {
                 serial: spawn.serial,
                 name: name.clone(),

@@ -30,6 +30,8 @@ struct PendingNode {
 pub struct SceneOut {
     next_id: u32,
     nodes: BTreeMap<NodeId, PendingNode>,
+    /// The node each node was last attached to.
+    parents: BTreeMap<NodeId, NodeId>,
     out: Vec<SgMessage>,
 }
 
@@ -100,6 +102,16 @@ impl SceneOut {
         Ok(())
     }
 
+    /// Sends `SetSgNode` with the pending description again (after the Nucleus re-expressed it).
+    pub fn resend(&mut self, owner: Owner, id: NodeId) -> Result<(), String> {
+        let desc = self.desc_mut(owner, id)?.clone();
+        self.out.push(SgMessage::SetSgNode {
+            id,
+            desc: Box::new(desc),
+        });
+        Ok(())
+    }
+
     /// Sends `AttachSgNodeToSgNode`. The child must be the caller's; the parent the caller's, or ROOT.
     pub fn attach(&mut self, owner: Owner, child: NodeId, parent: NodeId) -> Result<(), String> {
         self.desc_mut(owner, child)?;
@@ -108,9 +120,15 @@ impl SceneOut {
                 "cannot attach {child} to {parent}: the parent is not the tabula's own node"
             ));
         }
+        self.parents.insert(child, parent);
         self.out
             .push(SgMessage::AttachSgNodeToSgNode { child, parent });
         Ok(())
+    }
+
+    /// The node `id` was last attached to.
+    pub fn parent(&self, id: NodeId) -> Option<NodeId> {
+        self.parents.get(&id).copied()
     }
 
     /// Sends `SetSgNodeVisible` for one of the caller's nodes.
@@ -122,6 +140,7 @@ impl SceneOut {
 
     /// Attaches on behalf of the Nucleus, to any parent (used for cellula groups).
     pub fn attach_any(&mut self, child: NodeId, parent: NodeId) {
+        self.parents.insert(child, parent);
         self.out
             .push(SgMessage::AttachSgNodeToSgNode { child, parent });
     }

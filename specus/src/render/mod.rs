@@ -233,9 +233,11 @@ impl Renderer {
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::InvalidSize { width, height, max });
         }
+        // In the frame the scene is extracted in (the active camera's group).
+        let anchor = scene.anchor(self.settings.anchoring);
         let (Some(ermes::SgNodeDesc::Camera(c)), Some(world)) = (
             scene.node(camera).and_then(|n| n.desc()),
-            scene.world_transform(camera),
+            scene.anchored_transform(anchor, camera),
         ) else {
             return Err(RenderError::NotACamera(camera));
         };
@@ -347,7 +349,7 @@ impl Renderer {
 
     fn encode_and_submit(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<(), RenderError> {
         let start = Instant::now();
-        if self.cache.refresh(scene) {
+        if self.cache.refresh(scene, self.settings.anchoring) {
             let built = Prepared::build(
                 &mut self.resources,
                 gpu,

@@ -1,4 +1,4 @@
-//! Render settings: output size, background colour, anti-aliasing.
+//! Render settings: output size, background colour, anti-aliasing, the frame transforms compose in.
 
 /// Output size, background and anti-aliasing.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -9,6 +9,9 @@ pub struct RenderSettings {
     pub clear_color: [u8; 4],
     /// Requested samples per pixel (1 or 4); falls back to 1 if the adapter cannot do it.
     pub msaa: u32,
+    /// The frame transforms are composed in: the camera's group (path-relative, the default) or
+    /// the root (naive, for comparison).
+    pub anchoring: crate::scene::Anchoring,
 }
 
 impl RenderSettings {
@@ -21,6 +24,7 @@ impl RenderSettings {
             height,
             clear_color: Self::DEFAULT_CLEAR,
             msaa: 4,
+            anchoring: crate::scene::Anchoring::Camera,
         }
     }
 }

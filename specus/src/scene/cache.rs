@@ -5,7 +5,7 @@
 
 use ermes::{NodeId, SgNodeDesc};
 
-use super::extract::{Extracted, ExtractedLight, world_camera, world_light};
+use super::extract::{Anchoring, Extracted, ExtractedLight, world_camera, world_light};
 use super::graph::SceneGraph;
 
 /// A frame's extraction, reused while the scene's structure and meshes do not change.
@@ -13,20 +13,26 @@ use super::graph::SceneGraph;
 pub struct ExtractCache {
     /// The (identity, revision) of the graph extracted.
     revision: Option<(u64, u64)>,
+    anchoring: Anchoring,
     extracted: Extracted,
 }
 
 impl ExtractCache {
     /// Brings the cache up to date with `scene`; returns true when the drawables were re-extracted
     /// (so anything derived from them must be rebuilt).
-    pub fn refresh(&mut self, scene: &SceneGraph) -> bool {
+    /// A camera re-parented into another group moves the anchor, and re-extracts everything.
+    pub fn refresh(&mut self, scene: &SceneGraph, anchoring: Anchoring) -> bool {
         let now = (scene.identity(), scene.revision());
-        if self.revision == Some(now) {
-            self.refresh_views(scene);
-            return false;
+        if self.revision == Some(now) && self.anchoring == anchoring {
+            let anchor = self.current_anchor(scene, anchoring);
+            if anchor == self.extracted.anchor {
+                self.refresh_views(scene);
+                return false;
+            }
         }
-        self.extracted = scene.extract_frame();
+        self.extracted = scene.extract_frame(anchoring);
         self.revision = Some(now);
+        self.anchoring = anchoring;
         true
     }
 
@@ -40,12 +46,28 @@ impl ExtractCache {
         self.revision = None;
     }
 
+    /// The parent of the first camera among the extracted view nodes (the anchor, unless the
+    /// structure changed, which changes the revision).
+    fn current_anchor(&self, scene: &SceneGraph, anchoring: Anchoring) -> NodeId {
+        if anchoring == Anchoring::Root {
+            return NodeId::ROOT;
+        }
+        self.extracted
+            .view_nodes
+            .iter()
+            .filter_map(|&id| scene.node(id))
+            .find(|n| matches!(n.desc(), Some(SgNodeDesc::Camera(_))))
+            .map_or(NodeId::ROOT, |n| n.parent().unwrap_or(NodeId::ROOT))
+    }
+
     fn refresh_views(&mut self, scene: &SceneGraph) {
         let ex = &mut self.extracted;
         ex.camera = None;
         ex.lights.clear();
         for &id in &ex.view_nodes {
-            let (Some(node), Some(world)) = (scene.node(id), scene.world_transform(id)) else {
+            let (Some(node), Some(world)) =
+                (scene.node(id), scene.anchored_transform(ex.anchor, id))
+            else {
                 continue;
             };
             match node.desc() {
@@ -101,8 +123,8 @@ mod tests {
         let sun = |c: f32| SgNodeDesc::Light(LightDesc::Ambient { color: [c; 3] });
         add(&mut sg, 3, sun(0.5), 1);
         let mut cache = ExtractCache::default();
-        assert!(cache.refresh(&sg));
-        assert!(!cache.refresh(&sg));
+        assert!(cache.refresh(&sg, Anchoring::Camera));
+        assert!(!cache.refresh(&sg, Anchoring::Camera));
         let moved = CameraDesc {
             eye: [0.0, -20.0, 5.0],
             ..CameraDesc::default()
@@ -119,24 +141,31 @@ mod tests {
         ])
         .expect("set");
         assert!(
-            !cache.refresh(&sg),
+            !cache.refresh(&sg, Anchoring::Camera),
             "camera and light edits do not re-extract"
         );
-        let fresh = sg.extract_frame();
+        let fresh = sg.extract_frame(Anchoring::Camera);
         assert_eq!(cache.extracted().camera, fresh.camera);
         assert_eq!(cache.extracted().lights, fresh.lights);
-        assert_eq!(fresh.camera.map(|c| c.eye.x), Some(1e11));
+        // In the frame of the camera's group; through the root, 1e11 m out.
+        assert_eq!(fresh.anchor, NodeId(1));
+        assert_eq!(fresh.camera.map(|c| c.eye.x), Some(0.0));
+        let naive = sg.extract_frame(Anchoring::Root);
+        assert_eq!(naive.camera.map(|c| c.eye.x), Some(1e11));
         // Hiding the light is structural: re-extracted, and the light is gone.
         sg.apply(&SgMessage::SetSgNodeVisible {
             id: NodeId(3),
             visible: false,
         })
         .expect("hide");
-        assert!(cache.refresh(&sg));
+        assert!(cache.refresh(&sg, Anchoring::Camera));
         assert!(cache.extracted().lights.is_empty());
         // Another graph (here a clone, then changed) at the same revision is not taken for this one.
         let mut other = sg.clone();
-        assert!(cache.refresh(&other), "a clone is another graph");
+        assert!(
+            cache.refresh(&other, Anchoring::Camera),
+            "a clone is another graph"
+        );
         other
             .apply(&SgMessage::DeleteSgNode { id: NodeId(3) })
             .expect("delete");
@@ -144,7 +173,7 @@ mod tests {
         sg2.apply(&SgMessage::DetachSgNode { id: NodeId(3) })
             .expect("detach");
         assert_eq!(other.revision(), sg2.revision());
-        assert!(cache.refresh(&other));
-        assert!(cache.refresh(&sg2));
+        assert!(cache.refresh(&other, Anchoring::Camera));
+        assert!(cache.refresh(&sg2, Anchoring::Camera));
     }
 }

@@ -4,6 +4,16 @@
 //! deterministic. Only nodes reachable from the root are extracted. Transforms stay in f64 here; the
 //! renderer makes them camera-relative before casting to f32.
 //!
+//! **Path-relative (seed C5).** The frame's "world" is the frame of its **anchor**: the group the
+//! active camera is attached to ([`SceneGraph::anchor`]), not the root. Every transform is composed
+//! along the tree path between the anchor and the node, through their lowest common ancestor
+//! ([`SceneGraph::anchored_transform`]): the anchor's ancestors get the inverse of the chain from them
+//! down to the anchor, and everything else is composed down from the nearest of those. So the numbers
+//! involved are at the scale of the distance between the camera and the object: a 1 cm brick beside
+//! the camera on a planet 1.5e11 m from its star, 2.5e20 m from the galaxy's centre, is composed in
+//! the planet's frame, and the root's coordinates never enter (in them an f64 step is ~5e4 m).
+//! [`Anchoring::Root`] composes from the root instead, as naive engines do (for comparison only).
+//!
 //! Render state propagates down the tree: a fog node attached to a group applies to every mesh of that
 //! group's subtree, the nearest enclosing fog winning. A light lights the subtree of the group it is
 //! attached to (one attached to the root lights everything): each drawable carries the mask of the
@@ -76,9 +86,21 @@ pub struct ExtractedLight {
     pub scope: NodeId,
 }
 
+/// Which frame a frame's transforms are composed in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Anchoring {
+    /// The frame of the group the active camera is attached to (path-relative, seed C5).
+    #[default]
+    Camera,
+    /// The root's frame: every transform composed from the root (loses precision far from it).
+    Root,
+}
+
 /// Everything a frame needs from the scene.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Extracted {
+    /// The node whose frame every position and matrix here is in (see the module doc).
+    pub anchor: NodeId,
     pub drawables: Vec<Drawable>,
     /// The first camera met by the DFS from the root.
     pub camera: Option<ExtractedCamera>,
@@ -122,6 +144,11 @@ pub struct ExtractedProjector {
 /// The render state a subtree inherits: the nearest fog, projector, and the enclosing shadowers' bits.
 type SubtreeState = (Option<FogDesc>, Option<NodeId>, u8);
 
+/// The inverse of an affine matrix (linear part inverted, translation carried through it), in f64.
+fn inverse_affine(m: &DMat4) -> DMat4 {
+    DMat4::from(glam::DAffine3::from_mat4(*m).inverse())
+}
+
 /// The local matrix of a transform (scale, then rotation, then translation), in f64.
 pub fn transform_matrix(t: &Transform) -> DMat4 {
     let [x, y, z, w] = t.rotation.map(f64::from);
@@ -156,6 +183,63 @@ impl SceneGraph {
         Some(m)
     }
 
+    /// The ancestors of `id` from the top down, `id` last.
+    fn lineage(&self, id: NodeId) -> Option<Vec<NodeId>> {
+        let mut out = vec![id];
+        let mut cur = self.nodes.get(&id)?.parent;
+        while let Some(p) = cur {
+            out.push(p);
+            cur = self.nodes.get(&p)?.parent;
+            if out.len() > self.nodes.len() {
+                return None;
+            }
+        }
+        out.reverse();
+        Some(out)
+    }
+
+    /// The local transforms of `path[from + 1..]`, composed parent→child.
+    fn chain(&self, path: &[NodeId], from: usize) -> DMat4 {
+        path.iter().skip(from + 1).fold(DMat4::IDENTITY, |m, id| {
+            m * local_matrix(self.nodes.get(id).and_then(|n| n.desc.as_ref()))
+        })
+    }
+
+    /// The matrix from node `id`'s frame to node `anchor`'s, composed along the tree path through
+    /// their lowest common ancestor (never through the root's coordinates unless the root is that
+    /// ancestor). `None` if either is unknown or they are in different trees.
+    pub fn anchored_transform(&self, anchor: NodeId, id: NodeId) -> Option<DMat4> {
+        let (a, b) = (self.lineage(anchor)?, self.lineage(id)?);
+        if a.first() != b.first() {
+            return None;
+        }
+        let common = a.iter().zip(&b).take_while(|(x, y)| x == y).count() - 1;
+        let up = self.chain(&a, common);
+        let down = self.chain(&b, common);
+        Some(inverse_affine(&up) * down)
+    }
+
+    /// The frame the next extraction composes in: the parent of the first visible camera met by
+    /// the DFS from the root (the root when there is none), or the root for [`Anchoring::Root`].
+    pub fn anchor(&self, anchoring: Anchoring) -> NodeId {
+        if anchoring == Anchoring::Root {
+            return NodeId::ROOT;
+        }
+        let mut stack = vec![NodeId::ROOT];
+        while let Some(id) = stack.pop() {
+            let Some(node) = self.nodes.get(&id).filter(|n| n.visible) else {
+                continue;
+            };
+            if matches!(node.desc, Some(SgNodeDesc::Camera(_))) {
+                return node.parent.unwrap_or(NodeId::ROOT);
+            }
+            if matches!(node.kind, SgNodeKind::Group) {
+                stack.extend(node.children.iter().rev().copied());
+            }
+        }
+        NodeId::ROOT
+    }
+
     /// The child of `id` of the given kind, if any (mesh slots, material texture).
     fn child_of_kind(&self, id: NodeId, kind: SgNodeKind) -> Option<NodeId> {
         let node = self.nodes.get(&id)?;
@@ -165,9 +249,25 @@ impl SceneGraph {
             .find(|c| self.nodes.get(c).is_some_and(|n| n.kind == kind))
     }
 
-    /// Walks the tree from the root and collects drawables, the active camera and the lights.
-    pub fn extract_frame(&self) -> Extracted {
-        let mut out = Extracted::default();
+    /// Walks the tree from the root and collects drawables, the active camera and the lights, in
+    /// the frame of the anchor chosen by `anchoring` (see the module doc).
+    pub fn extract_frame(&self, anchoring: Anchoring) -> Extracted {
+        let anchor = self.anchor(anchoring);
+        // The anchor's ancestors (and itself), each with its matrix into the anchor's frame.
+        let mut rebased: Vec<(NodeId, DMat4)> = Vec::new();
+        if let Some(path) = self.lineage(anchor) {
+            let mut up = DMat4::IDENTITY;
+            for (k, &id) in path.iter().enumerate().rev() {
+                rebased.push((id, inverse_affine(&up)));
+                if k > 0 {
+                    up = local_matrix(self.nodes.get(&id).and_then(|n| n.desc.as_ref())) * up;
+                }
+            }
+        }
+        let mut out = Extracted {
+            anchor,
+            ..Extracted::default()
+        };
         let mut stack: Vec<(NodeId, DMat4, SubtreeState)> =
             vec![(NodeId::ROOT, DMat4::IDENTITY, (None, None, 0))];
         while let Some((id, parent_world, (parent_fog, parent_projector, shadowers))) = stack.pop()
@@ -178,7 +278,10 @@ impl SceneGraph {
             if !node.visible {
                 continue;
             }
-            let world = parent_world * local_matrix(node.desc.as_ref());
+            let world = match rebased.iter().find(|(a, _)| *a == id) {
+                Some((_, m)) => *m,
+                None => parent_world * local_matrix(node.desc.as_ref()),
+            };
             match node.desc.as_ref() {
                 Some(SgNodeDesc::Mesh { .. }) => {
                     let state = (parent_fog, parent_projector, shadowers);
@@ -381,7 +484,7 @@ impl SceneGraph {
 
     /// The drawables of [`extract_frame`](Self::extract_frame), in DFS order.
     pub fn extract_drawables(&self) -> Vec<Drawable> {
-        self.extract_frame().drawables
+        self.extract_frame(Anchoring::Camera).drawables
     }
 }
 

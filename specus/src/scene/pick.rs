@@ -12,6 +12,7 @@
 use ermes::{NodeId, SgNodeDesc};
 use glam::{DMat4, DVec3};
 
+use super::extract::Anchoring;
 use super::extract::ExtractedCamera;
 use super::graph::SceneGraph;
 
@@ -24,7 +25,7 @@ pub struct Pick {
     pub triangle: u32,
     /// Distance from the eye along the ray, metres.
     pub distance: f64,
-    /// The hit point in world coordinates.
+    /// The hit point in the frame of the camera's group (the extraction's anchor: path-relative).
     pub point: DVec3,
 }
 
@@ -99,7 +100,7 @@ impl SceneGraph {
         if !(x >= 0.0 && y >= 0.0 && x <= f64::from(width) && y <= f64::from(height)) {
             return Err(outside);
         }
-        let frame = self.extract_frame();
+        let frame = self.extract_frame(Anchoring::Camera);
         let cam = frame.camera.ok_or(PickError::NoCamera)?;
         let dir = pixel_ray(&cam, x, y, width, height);
         let forward = (cam.target - cam.eye).normalize();

@@ -74,7 +74,7 @@ fn point_and_spot_lights_are_carried_to_world_space_in_f64() {
     };
     add(&mut sg, 2, SgNodeDesc::Light(point), 1);
     add(&mut sg, 3, SgNodeDesc::Light(spot()), 1);
-    let lights = sg.extract_frame().lights;
+    let lights = sg.extract_frame(super::Anchoring::Camera).lights;
     let LightDesc::Point { position, .. } = lights[0].light else {
         panic!("{:?}", lights[0]);
     };

@@ -549,6 +549,87 @@ fn world_transforms_compose_parent_to_child_in_f64() {
     );
 }
 
+/// The seed's precision case (C5): a galaxy root, a star 2.5e20 m from its centre, a planet
+/// 1.5e11 m from the star (turned 30° about z), a brick 6.4e6 m up on the planet and the camera's
+/// group 1 m from the brick. Composed through the camera's group, the brick lands where the exact
+/// sum says to a nanometre; composed through the root (whose f64 step there is ~5e4 m) the brick and
+/// the eye round to the same point and the metre between them is lost.
+#[test]
+fn transforms_compose_through_the_camera_group_not_the_root() {
+    let mut sg = SceneGraph::new();
+    let turn = glam::Quat::from_rotation_z(std::f32::consts::FRAC_PI_6).to_array();
+    group(
+        &mut sg,
+        1,
+        Transform::from_translation([2.5e20, 1.0e19, 0.0]),
+        0,
+    );
+    group(
+        &mut sg,
+        2,
+        Transform {
+            translation: [1.5e11, -3.0e10, 0.0],
+            rotation: turn,
+            scale: [1.0; 3],
+        },
+        1,
+    );
+    group(
+        &mut sg,
+        3,
+        Transform::from_translation([0.0, 0.0, 6.4e6]),
+        2,
+    );
+    element(
+        &mut sg,
+        10,
+        Transform::from_translation([0.013, 0.0, 0.0]),
+        3,
+    );
+    group(
+        &mut sg,
+        4,
+        Transform::from_translation([1.0, 0.5, 6.4e6]),
+        2,
+    );
+    sg.apply_all(&[
+        create(40, SgNodeKind::Camera),
+        set(
+            40,
+            SgNodeDesc::Camera(CameraDesc {
+                eye: [0.0; 3],
+                target: [-1.0, -0.5, 0.0],
+                up: [0.0, 0.0, 1.0],
+                fov_y_deg: 40.0,
+                near: 0.01,
+                far: 100.0,
+            }),
+        ),
+        init(40),
+        attach(40, 4),
+    ])
+    .expect("camera");
+    // The truth, in the planet's frame: brick (0.013, 0, 6.4e6), camera group (1, 0.5, 6.4e6).
+    let want = DVec3::new(0.013 - 1.0, -0.5, 0.0);
+    assert_eq!(sg.anchor(Anchoring::Camera), id(4));
+    let ex = sg.extract_frame(Anchoring::Camera);
+    assert_eq!(ex.anchor, id(4));
+    let brick = ex.drawables[0].world.transform_point3(DVec3::ZERO);
+    let eye = ex.camera.expect("camera").eye;
+    assert!(((brick - eye) - want).length() < 1e-9, "{brick} - {eye}");
+    let m = sg.anchored_transform(id(4), id(10)).expect("path");
+    assert!((m.transform_point3(DVec3::ZERO) - want).length() < 1e-9);
+    // Through the root: the same scene, the error of galactic coordinates.
+    let ex = sg.extract_frame(Anchoring::Root);
+    assert_eq!(ex.anchor, ROOT);
+    let brick = ex.drawables[0].world.transform_point3(DVec3::ZERO);
+    let eye = ex.camera.expect("camera").eye;
+    let err = ((brick - eye) - want).length();
+    assert!(err > 0.5, "root composition should lose the brick: {err} m");
+    // Unknown or detached nodes have no path.
+    assert!(sg.anchored_transform(id(4), id(999)).is_none());
+}
+
 #[test]
 fn extraction_is_dfs_ordered_with_first_camera_and_all_lights() {
     let mut sg = SceneGraph::new();
@@ -587,7 +668,7 @@ fn extraction_is_dfs_ordered_with_first_camera_and_all_lights() {
             transform: Transform::IDENTITY,
         },
     );
-    let ex = sg.extract_frame();
+    let ex = sg.extract_frame(super::Anchoring::Camera);
     let meshes: Vec<_> = ex.drawables.iter().map(|d| d.mesh).collect();
     assert_eq!(meshes, vec![id(10), id(20)]);
     let cam = ex.camera.expect("camera");

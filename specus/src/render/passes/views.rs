@@ -68,7 +68,7 @@ impl Renderer {
             let ex = self.cache.extracted();
             let (Some(ermes::SgNodeDesc::Camera(c)), Some(world)) = (
                 scene.node(v.camera).and_then(|n| n.desc()),
-                scene.world_transform(v.camera),
+                scene.anchored_transform(ex.anchor, v.camera),
             ) else {
                 return Err(RenderError::ViewCamera {
                     texture,
