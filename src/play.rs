@@ -56,6 +56,27 @@ pub struct PlayArgs {
     /// PickReply and runs `_pick_(u32 node, u32 x, u32 y)`; recorded, so replay repeats it.
     #[arg(long = "pick", value_name = "FRAME:X:Y")]
     pub picks: Vec<crate::session::PickAt>,
+    /// Where transforms are composed: `camera` (the default: along the tree path from the camera's
+    /// group, seed C5) or `root` (through the root's coordinates, as naive engines do; only to show
+    /// the precision that loses, e.g. on channels/003-orrery).
+    #[arg(long, value_enum, default_value_t = Compose::Camera)]
+    pub compose: Compose,
+}
+
+/// `play --compose`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Compose {
+    Camera,
+    Root,
+}
+
+impl Compose {
+    fn anchoring(self) -> specus::scene::Anchoring {
+        match self {
+            Compose::Camera => specus::scene::Anchoring::Camera,
+            Compose::Root => specus::scene::Anchoring::Root,
+        }
+    }
 }
 
 pub fn play(args: &PlayArgs) -> Result<()> {
@@ -126,7 +147,7 @@ fn frame_writer(args: &PlayArgs, width: u32, height: u32) -> Result<Option<Outpu
     match &args.out {
         Some(dir) => {
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-            Ok(Some(Output::new(width, height)?))
+            Ok(Some(Output::new(width, height, args.compose.anchoring())?))
         }
         None => Ok(None),
     }

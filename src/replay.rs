@@ -231,7 +231,11 @@ pub fn replay(args: &ReplayArgs) -> Result<()> {
             (Some(dir), Some(SessionMark::Start { width, height, .. })) => {
                 std::fs::create_dir_all(dir)
                     .with_context(|| format!("creating {}", dir.display()))?;
-                Some(Output::new(*width, *height)?)
+                Some(Output::new(
+                    *width,
+                    *height,
+                    specus::scene::Anchoring::Camera,
+                )?)
             }
             _ => None,
         };

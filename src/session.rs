@@ -94,9 +94,15 @@ impl Output {
         }
     }
 
-    pub fn new(width: u32, height: u32) -> Result<Output> {
+    /// A headless output of `width` x `height`, composing transforms as `anchoring` says (the
+    /// camera's group: path-relative, seed C5; the root only to show what that costs).
+    pub fn new(width: u32, height: u32, anchoring: specus::scene::Anchoring) -> Result<Output> {
         let gpu = Gpu::headless()?;
-        let renderer = Renderer::with_settings(&gpu, RenderSettings::new(width, height))?;
+        let settings = RenderSettings {
+            anchoring,
+            ..RenderSettings::new(width, height)
+        };
+        let renderer = Renderer::with_settings(&gpu, settings)?;
         Ok(Output { gpu, renderer })
     }
 

@@ -279,3 +279,122 @@ fn one_wrong_object_fails_the_frame_check() {
         );
     }
 }
+
+/// Channel 3's camera and brick, in the site cellula's frame (`channels/003-orrery/orrery/Site.c`).
+const ORRERY_EYE: [f64; 3] = [0.8, -0.6, 0.12];
+const ORRERY_TARGET: [f64; 3] = [0.0, 0.0, 0.005];
+const ORRERY_FOV: f64 = 12.0;
+const BRICK: f64 = 0.01;
+
+/// The centroid (pixels, centres at +0.5) of the brick's pixels: those clearly red.
+fn brick_centroid(img: &image::RgbaImage) -> Option<(f64, f64, usize)> {
+    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0usize);
+    for (x, y, p) in img.enumerate_pixels() {
+        let (r, g, b) = (i32::from(p[0]), i32::from(p[1]), i32::from(p[2]));
+        if r > g + 40 && r > b + 40 {
+            sx += f64::from(x) + 0.5;
+            sy += f64::from(y) + 0.5;
+            n += 1;
+        }
+    }
+    (n > 0).then(|| (sx / n as f64, sy / n as f64, n))
+}
+
+/// The f64 truth: the centroid of the pixel centres whose ray from the eye meets the brick (a
+/// slab test against the 1 cm box standing on the site's origin).
+fn brick_truth(w: u32, h: u32) -> (f64, f64, usize) {
+    use glam::DVec3;
+    let eye = DVec3::from(ORRERY_EYE);
+    let f = (DVec3::from(ORRERY_TARGET) - eye).normalize();
+    let s = f.cross(DVec3::Z).normalize();
+    let u = s.cross(f);
+    let t = (0.5 * ORRERY_FOV).to_radians().tan();
+    let aspect = f64::from(w) / f64::from(h);
+    let (lo, hi) = (
+        DVec3::new(-BRICK / 2.0, -BRICK / 2.0, 0.0),
+        DVec3::new(BRICK / 2.0, BRICK / 2.0, BRICK),
+    );
+    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0usize);
+    for y in 0..h {
+        for x in 0..w {
+            let px = (2.0 * (f64::from(x) + 0.5) / f64::from(w) - 1.0) * t * aspect;
+            let py = (1.0 - 2.0 * (f64::from(y) + 0.5) / f64::from(h)) * t;
+            let d = (f + s * px + u * py).normalize();
+            let (mut t0, mut t1) = (0.0f64, f64::INFINITY);
+            for k in 0..3 {
+                let (a, b) = ((lo[k] - eye[k]) / d[k], (hi[k] - eye[k]) / d[k]);
+                t0 = t0.max(a.min(b));
+                t1 = t1.min(a.max(b));
+            }
+            if t0 <= t1 {
+                sx += f64::from(x) + 0.5;
+                sy += f64::from(y) + 0.5;
+                n += 1;
+            }
+        }
+    }
+    (sx / n as f64, sy / n as f64, n)
+}
+
+/// Seed C5 on the path users run: channel 3 plays a day of a planet's orbit (25 frames, an hour
+/// each) with a 1 cm brick seen from 1 m on it, 2.47e20 m from the galaxy's centre. The brick's
+/// on-screen centroid in every played frame is within 0.25 px of the f64 truth (the pixels whose
+/// ray meets the box; the margin is the anti-aliased rim's classification), and moves by less than
+/// 0.1 px over the day. Composed through the root (`--compose root`), the brick is gone.
+#[test]
+fn channel_003_holds_a_centimetre_brick_steady_through_a_day_of_orbit() {
+    let (w, h) = (480, 360);
+    let truth = brick_truth(w, h);
+    assert!(truth.2 > 100, "the brick covers {} px", truth.2);
+    let mut centroids = Vec::new();
+    for (compose, dir) in [("camera", "orrery-camera"), ("root", "orrery-root")] {
+        let out = scratch(dir);
+        let d = out.to_string_lossy().into_owned();
+        let run = ultraport(
+            &[
+                "play",
+                "channels/003-orrery",
+                "--frames",
+                "25",
+                "--out",
+                &d,
+                "--compose",
+                compose,
+            ],
+            &[],
+        );
+        assert!(run.status.success(), "{}", text(&run.stderr));
+        for i in 0..25 {
+            let img = image::open(out.join(format!("frame-{i:04}.png")))
+                .expect("frame")
+                .to_rgba8();
+            assert_eq!((img.width(), img.height()), (w, h));
+            let c = brick_centroid(&img);
+            if compose == "root" {
+                assert!(
+                    c.is_none_or(|c| (c.0 - truth.0).hypot(c.1 - truth.1) > 5.0),
+                    "frame {i}: composed through the root the brick should be lost, found {c:?}"
+                );
+                continue;
+            }
+            let c = c.unwrap_or_else(|| panic!("frame {i}: no brick"));
+            let off = (c.0 - truth.0).hypot(c.1 - truth.1);
+            assert!(
+                off < 0.25,
+                "frame {i}: brick at {c:?}, truth {truth:?} ({off:.4} px)"
+            );
+            centroids.push(c);
+        }
+    }
+    let spread = |k: usize| {
+        let v: Vec<f64> = centroids
+            .iter()
+            .map(|c| if k == 0 { c.0 } else { c.1 })
+            .collect();
+        v.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            - v.iter().copied().fold(f64::INFINITY, f64::min)
+    };
+    let jitter = spread(0).hypot(spread(1));
+    eprintln!("brick centroid jitter over the day: {jitter:.5} px (truth {truth:?})");
+    assert!(jitter < 0.1, "jitter {jitter} px");
+}

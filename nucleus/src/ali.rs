@@ -449,10 +449,15 @@ impl AliCall<'_> {
                 self.state.ultranaut = Some((self.caller, [v[0], v[1], v[2]]));
                 let local = ([v[0], v[1], v[2]], [v[3], v[4], v[5]]);
                 let cellula = self.cellula_frame;
-                // Attached to the caller's cellula, the camera stays in its frame (path-relative:
-                // Specus composes from there); anywhere else its eye is composed into the root's.
-                let in_cellula = self.state.scene.parent(node) == Some(self.cellula_group);
-                let frame = if in_cellula { Frame::ROOT } else { cellula };
+                // Attached to the caller's cellula (or not yet attached), the camera stays in its
+                // frame (path-relative: Specus composes from there); attached anywhere else its eye
+                // is composed into the root's.
+                let local_frame = self
+                    .state
+                    .scene
+                    .parent(node)
+                    .is_none_or(|p| p == self.cellula_group);
+                let frame = if local_frame { Frame::ROOT } else { cellula };
                 let (eye, target, up) = camera_in(frame, local)?;
                 self.state.cameras.insert(node, (local.0, local.1, cellula));
                 match self.desc(u(a, 0))? {
@@ -540,10 +545,14 @@ impl AliCall<'_> {
                         cellula
                     };
                     let (eye, target, up) = camera_in(frame, (eye, target))?;
+                    let mut changed = false;
                     if let SgNodeDesc::Camera(c) = self.state.scene.desc_mut(owner, child)? {
+                        changed = (c.eye, c.target, c.up) != (eye, target, up);
                         (c.eye, c.target, c.up) = (eye, target, up);
                     }
-                    self.state.scene.resend(owner, child)?;
+                    if changed {
+                        self.state.scene.resend(owner, child)?;
+                    }
                 }
             }
         }

@@ -1,0 +1,68 @@
+/*
+ * Site: a 3 m grey plate on the planet's surface, a 1 cm red brick on it, and the camera 1 m from the
+ * brick, attached to this cellula, so that Specus composes everything here in this frame.
+ */
+#include "ali.h"
+#include "orrery.h"
+
+#define BRICK 0.01
+
+u32 camera;
+
+/* Box faces as corner indices (outward, counter-clockwise; corner bit 0: x, 1: y, 2: z) and normals. */
+int nFace[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+f32 fNormal[6][3] = { { 0, 0, -1 }, { 0, 0, 1 }, { 0, -1, 0 }, { 0, 1, 0 }, { -1, 0, 0 }, { 1, 0, 0 } };
+
+/* An axis-aligned box from (x0, y0, z0) to (x1, y1, z1) of diffuse colour (r, g, b). */
+void box(f32 x0, f32 y0, f32 z0, f32 x1, f32 y1, f32 z1, f32 r, f32 g, f32 b)
+{
+    u32 mesh, material, prims;
+    f32 c[8][3];
+    int i, f, k, base;
+
+    for (i = 0; i < 8; i++)
+    {
+        c[i][0] = (i & 1) ? x1 : x0;
+        c[i][1] = (i & 2) ? y1 : y0;
+        c[i][2] = (i & 4) ? z1 : z0;
+    }
+    prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    base = 0;
+    for (f = 0; f < 6; f++)
+    {
+        for (k = 0; k < 4; k++)
+        {
+            i = nFace[f][k];
+            ALI_SgAddVertex(prims, c[i][0], c[i][1], c[i][2], fNormal[f][0], fNormal[f][1], fNormal[f][2], 0.0, 0.0);
+        }
+        ALI_SgAddTriangle(prims, base, base + 1, base + 2);
+        ALI_SgAddTriangle(prims, base, base + 2, base + 3);
+        base += 4;
+    }
+    ALI_SgInitialize(prims);
+
+    material = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgMaterialColor(material, UM_SG_AMBIENT, r, g, b, 1.0);
+    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, r, g, b, 1.0);
+    ALI_SgInitialize(material);
+
+    mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(material, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+}
+
+void _new_()
+{
+    box(-1.5, -1.5, -0.02, 1.5, 1.5, 0.0, 0.45, 0.46, 0.48);
+    box(-BRICK / 2, -BRICK / 2, 0.0, BRICK / 2, BRICK / 2, BRICK, 0.85, 0.12, 0.10);
+
+    /* In this cellula's frame; attached here, it stays there (attached to the root, the Nucleus would
+       compose it into the root's coordinates, where eye and brick are the same f64 point). */
+    camera = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(camera, 0.8, -0.6, 0.12, 0.0, 0.0, BRICK / 2, 12.0);
+    ALI_SgCameraClip(camera, 0.05, 100.0);
+    ALI_SgInitialize(camera);
+    ALI_SgAttach(camera, UM_SG_CELLULA);
+}
