@@ -117,6 +117,8 @@ pub fn run(
     let (mut session, _, startup) =
         Session::start_budgeted(channel, nucleus::generation::CostVector(*budget))?;
     let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();
+    // The tabula messages the re-run delivered, to compare with the recorded ones.
+    let mut mail: VecDeque<Envelope> = user_messages(&startup).collect();
     session.apply(None, &startup)?;
     let size = (*width, *height);
     let mut pending_reply: Option<Message> = None;
@@ -146,7 +148,11 @@ pub fn run(
                 }
                 frame = Some(tick.frame);
                 index = 0;
+                if let Some(extra) = mail.front() {
+                    bail!("{}", mail_divergence(frame, None, Some(extra)));
+                }
                 let produced = session.tick(*tick)?;
+                mail.extend(user_messages(&produced));
                 pending.extend(nucleus::sg_messages(&produced).cloned());
                 session.apply(Some(tick.frame), &produced)?;
                 if let Some((output, dir)) = out.as_mut() {
@@ -163,6 +169,7 @@ pub fn run(
                 let (width, height) = size;
                 let (reply, produced) = session.pick(*x, *y, width, height)?;
                 pending_reply = Some(reply);
+                mail.extend(user_messages(&produced));
                 pending.extend(nucleus::sg_messages(&produced).cloned());
                 session.apply(frame, &produced)?;
             }
@@ -179,11 +186,24 @@ pub fn run(
             }
             Message::Input(input) => {
                 session.nucleus.input((**input).clone())?;
-                let produced = session.nucleus.drain_specus();
+                let produced = session.nucleus.drain_outputs();
+                mail.extend(user_messages(&produced));
                 pending.extend(nucleus::sg_messages(&produced).cloned());
                 session.apply(frame, &produced)?;
             }
+            Message::User { .. } => {
+                let got = mail.pop_front();
+                let same = got.as_ref().is_some_and(|g| {
+                    (g.from, g.to, &g.body) == (record.from, record.to, &record.body)
+                });
+                if !same {
+                    bail!("{}", mail_divergence(frame, Some(record), got.as_ref()));
+                }
+            }
             Message::Session(mark) => {
+                if let Some(extra) = mail.front() {
+                    bail!("{}", mail_divergence(frame, None, Some(extra)));
+                }
                 let SessionMark::End { frames, scene_hash } = **mark else {
                     bail!(
                         "record {}: a second SessionStart inside a session",
@@ -205,11 +225,6 @@ pub fn run(
                     scene_hash: got,
                 });
             }
-            other => bail!(
-                "record {}: {} is not expected in a recorded session",
-                record.seq,
-                other.kind_name()
-            ),
         }
     }
     bail!("the log ends without a SessionEnd record: the recording was cut short")
@@ -252,4 +267,36 @@ pub fn replay(args: &ReplayArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The tabula messages among what the Nucleus produced.
+fn user_messages(produced: &[Envelope]) -> impl Iterator<Item = Envelope> + '_ {
+    produced
+        .iter()
+        .filter(|e| matches!(e.body, Message::User { .. }))
+        .cloned()
+}
+
+/// A divergence of the tabula messages: the recorded one and the re-run's.
+fn mail_divergence(
+    frame: Option<u64>,
+    expected: Option<&Envelope>,
+    got: Option<&Envelope>,
+) -> String {
+    let show = |e: Option<&Envelope>| {
+        e.map_or("nothing".into(), |e| {
+            format!(
+                "{} from {} to {}",
+                ermes::listing::describe(&e.body),
+                e.from,
+                e.to
+            )
+        })
+    };
+    format!(
+        "replay diverges at frame {}: the tabula message recorded is {}, the re-run delivered {}",
+        frame.map_or("start-up".into(), |f| f.to_string()),
+        show(expected),
+        show(got)
+    )
 }

@@ -212,7 +212,7 @@ impl Session {
         nucleus
             .start(root)
             .with_context(|| format!("starting channel {} ({})", config.number, config.title))?;
-        let produced = nucleus.drain_specus();
+        let produced = nucleus.drain_outputs();
         let session = Session {
             nucleus,
             scene: SceneGraph::new(),
@@ -241,7 +241,7 @@ impl Session {
         nucleus
             .start(root)
             .with_context(|| format!("starting tabula {what}"))?;
-        let produced = nucleus.drain_specus();
+        let produced = nucleus.drain_outputs();
         let session = Session {
             nucleus,
             scene: SceneGraph::new(),
@@ -265,7 +265,7 @@ impl Session {
         self.nucleus
             .tick(tick)
             .with_context(|| format!("frame {}", tick.frame))?;
-        Ok(self.nucleus.drain_specus())
+        Ok(self.nucleus.drain_outputs())
     }
 
     /// Picks pixel `(x, y)` of a `width x height` image of the current scene (its centre) and delivers
@@ -283,7 +283,7 @@ impl Session {
             .pick(f64::from(x) + 0.5, f64::from(y) + 0.5, width, height)
             .with_context(|| format!("picking ({x}, {y})"))?;
         let reply = self.nucleus.pick_reply(x, y, hit.map(|h| h.mesh))?;
-        Ok((reply, self.nucleus.drain_specus()))
+        Ok((reply, self.nucleus.drain_outputs()))
     }
 
     /// Applies scene-graph messages to the scene graph.
@@ -304,6 +304,23 @@ impl Session {
         }
         Ok(())
     }
+}
+
+/// Records what the Nucleus produced: the tabula messages delivered, from and to their tabulae,
+/// then the scene-graph messages for Specus.
+fn record_outputs(
+    emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>,
+    produced: &[Envelope],
+) -> Result<()> {
+    for e in produced {
+        if matches!(e.body, Message::User { .. }) {
+            emit(e.from, e.to, e.body.clone())?;
+        }
+    }
+    for m in sg_messages(produced) {
+        emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
+    }
+    Ok(())
 }
 
 /// Plays `frames` frames of `channel`, loaded from `channel_dir`: every record of the session goes to `record`
@@ -378,25 +395,19 @@ pub fn play_started(
             )?;
             let (reply, produced) = session.pick(p.x, p.y, size.0, size.1)?;
             emit(SPECUS, NUCLEUS, reply)?;
-            for m in sg_messages(&produced) {
-                emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
-            }
+            record_outputs(emit, &produced)?;
             session.apply(Some(frame), &produced)?;
         }
         Ok(())
     };
-    for m in sg_messages(&startup) {
-        emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
-    }
+    record_outputs(&mut emit, &startup)?;
     session.apply(None, &startup)?;
     let mut time_base = TimeBase::new(TimeBaseConfig::default());
     if frames > 0 {
         let tick = session.tick_for(0);
         let produced = session.tick(tick)?;
         emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
-        for m in sg_messages(&produced) {
-            emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
-        }
+        record_outputs(&mut emit, &produced)?;
         session.apply(Some(0), &produced)?;
         pick_at(&mut session, 0, &mut emit)?;
     }
@@ -411,7 +422,7 @@ pub fn play_started(
                         nucleus
                             .tick(tick)
                             .with_context(|| format!("frame {}", tick.frame))?;
-                        Ok(Some(nucleus.drain_specus()))
+                        Ok(Some(nucleus.drain_outputs()))
                     }
                     None => Ok(None),
                 }
@@ -421,9 +432,7 @@ pub fn play_started(
         rendered?;
         if let (Some(tick), Some(produced)) = (next, created?) {
             emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
-            for m in sg_messages(&produced) {
-                emit(NUCLEUS, SPECUS, Message::Sg(m.clone()))?;
-            }
+            record_outputs(&mut emit, &produced)?;
             session.apply(Some(tick.frame), &produced)?;
             pick_at(&mut session, tick.frame, &mut emit)?;
         }

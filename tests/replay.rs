@@ -504,3 +504,179 @@ fn replay_distributes_the_recorded_budget() {
     write(&log, &records);
     expect_divergence(&log);
 }
+
+fn mail_channel(dir: &Path, name: &str, target: &str) -> std::path::PathBuf {
+    let root = format!(
+        r#"
+#include "ali.h"
+#include "lib.h"
+u32 square;
+u32 replies;
+void _new_() {{
+    u32 cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, -6, 0, 0, 0, 0, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    square = ALI_InstanceTranslatedCellula(UM_TAB_lib_Square, true, 0, 0, 0);
+}}
+void _tick_(f64 t) {{
+    u32 i;
+    u32 accepted = 0;
+    if (t == 0.0) {{
+        /* More than the receiver's queue holds: the rest are refused. */
+        for (i = 0; i < 70; i++) {{
+            accepted += ALI_SendMessage({target}, 1, (f64)i);
+        }}
+        if (accepted != 64) {{
+            ALI_SendMessage(square, 99, (f64)accepted);
+        }}
+    }} else {{
+        ALI_SendMessage({target}, 7, t);
+    }}
+}}
+void _message_(u32 from, u32 kind, f64 value) {{
+    replies += 1;
+}}
+"#
+    );
+    let square = r#"
+#include "ali.h"
+u32 material;
+void _new_() {
+    u32 prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    u32 mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgAddVertex(prims, -1, 0, -1, 0, -1, 0, 0, 1);
+    ALI_SgAddVertex(prims, 1, 0, -1, 0, -1, 0, 1, 1);
+    ALI_SgAddVertex(prims, 1, 0, 1, 0, -1, 0, 1, 0);
+    ALI_SgAddVertex(prims, -1, 0, 1, 0, -1, 0, 0, 0);
+    ALI_SgAddTriangle(prims, 0, 1, 2);
+    ALI_SgAddTriangle(prims, 0, 2, 3);
+    ALI_SgInitialize(prims);
+    material = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgMaterialColor(material, UM_SG_AMBIENT, 0, 0, 0, 1);
+    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, 0, 0, 0, 1);
+    ALI_SgMaterialColor(material, UM_SG_EMISSIVE, 1, 0, 0, 1);
+    ALI_SgInitialize(material);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(material, mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+}
+void _message_(u32 from, u32 kind, f64 value) {
+    if (kind == 7) {
+        ALI_SgMaterialColor(material, UM_SG_EMISSIVE, 0, 1, 0, 1);
+        ALI_SgInitialize(material);
+        ALI_SendMessage(from, 8, value);
+    }
+    if (kind == 99) {
+        ALI_SgMaterialColor(material, UM_SG_EMISSIVE, 0, 0, 1, 1);
+        ALI_SgInitialize(material);
+    }
+}
+"#;
+    write_channel(
+        dir,
+        name,
+        "number = 92\ntitle = \"mail\"\nroot = \"lib/Root\"\nwidth = 64\nheight = 48\nfps = 10.0\n",
+        &[("Root.c", &root), ("Square.c", square)],
+    )
+}
+
+/// Seed E2 on the path users run: the root tabula sends to the square's instance; the square's
+/// `_message_` runs (it turns green in the frame of the tick that sent) and answers; a queue holds
+/// 64 undelivered messages and refuses the rest; every delivered message is in the recording, from
+/// and to its tabulae, and replay checks them; a changed one diverges; a message to an instance that
+/// does not exist stops the sender with a trap naming it.
+#[test]
+fn tabulae_message_each_other_through_ermes_and_replay_checks_it() {
+    let dir = scratch("replay-mail");
+    let ch = mail_channel(&dir, "mail", "square");
+    let log = dir.join("mail.ermes");
+    let out = dir.join("frames");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "3",
+            "--record",
+            &log.to_string_lossy(),
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let centre = |f: &str| {
+        let img = image::open(out.join(f)).expect("frame").to_rgba8();
+        img.get_pixel(32, 24).0
+    };
+    let (a, b) = (centre("frame-0000.png"), centre("frame-0001.png"));
+    assert!(a[0] > 200 && a[1] < 30 && a[2] < 30, "frame 0 centre {a:?}");
+    assert!(b[1] > 200 && b[0] < 30, "frame 1 centre {b:?}");
+    let records = read(&log);
+    let mail: Vec<&Envelope> = records
+        .iter()
+        .filter(|e| matches!(e.body, Message::User { .. }))
+        .collect();
+    let kind = |e: &Envelope| match e.body {
+        Message::User { kind, .. } => kind,
+        _ => u32::MAX,
+    };
+    let ones: Vec<_> = mail.iter().filter(|e| kind(e) == 1).collect();
+    assert_eq!(
+        ones.len(),
+        64,
+        "the queue holds 64; the other 6 were refused"
+    );
+    assert!(
+        mail.iter().all(|e| kind(e) != 99),
+        "the sender saw 64 accepted"
+    );
+    let (to_square, to_root) = (ones[0].to, ones[0].from);
+    assert_ne!(to_square, to_root);
+    let answers: Vec<_> = mail.iter().filter(|e| kind(e) == 8).collect();
+    assert_eq!(answers.len(), 2, "ticks 1 and 2 were answered");
+    assert!(
+        answers
+            .iter()
+            .all(|e| e.from == to_square && e.to == to_root)
+    );
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    // A recorded message changed: replay reports the divergence.
+    let mut changed = records.clone();
+    let k = changed
+        .iter()
+        .position(|e| matches!(e.body, Message::User { kind: 8, .. }))
+        .expect("an answer");
+    changed[k].body = Message::User {
+        kind: 8,
+        payload: 1234.5f64.to_le_bytes().to_vec(),
+    };
+    let bad = dir.join("changed.ermes");
+    write(&bad, &changed);
+    let run = ultraport(&["replay", &bad.to_string_lossy(), "--check"], &[]);
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(err.contains("tabula message"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // To an instance that does not exist: a trap of the sender, with its place.
+    let ch = mail_channel(&dir, "lost", "41");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "1",
+            "--record",
+            &dir.join("lost.ermes").to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(err.contains("no tabula instance 41"), "{err}");
+    assert!(err.contains("Root.c:"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}

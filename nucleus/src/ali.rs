@@ -107,6 +107,10 @@ pub struct HostState {
     /// Each camera's last `ALI_SgCamera` in its tabula's cellula frame: (eye, target, that frame),
     /// so that attaching it elsewhere re-expresses it in the new parent's frame.
     pub cameras: BTreeMap<NodeId, ([f64; 3], [f64; 3], Frame)>,
+    /// Tabula messages sent and not yet delivered, in order ([`crate::ali_messages`]).
+    pub mail: Vec<crate::ali_messages::Mail>,
+    /// The instance id of each instance, by index.
+    pub instance_ids: Vec<u32>,
     pub pending_params: Params,
     pub spawns: Vec<Spawn>,
     pub next_instance: u32,
@@ -135,6 +139,8 @@ impl HostState {
         HostState {
             scene: SceneOut::new(),
             cameras: BTreeMap::new(),
+            mail: Vec::new(),
+            instance_ids: Vec::new(),
             pending_params: Params::new(),
             spawns: Vec::new(),
             next_instance: 0,
@@ -503,6 +509,7 @@ impl AliCall<'_> {
             AliFn::SgTextureSampler => self.texture_sampler(a)?,
             AliFn::SgViewTexture => self.view_texture(a)?,
             AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),
+            AliFn::SendMessage => return self.send_message(a),
             AliFn::CanvasCreate
             | AliFn::CanvasDelete
             | AliFn::CanvasFill

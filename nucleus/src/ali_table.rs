@@ -63,6 +63,7 @@ pub enum AliFn {
     SgShadowerGradient,
     SgShadowerCascades,
     SgShadowerWarp,
+    SendMessage,
 }
 
 /// One entry of the ALI table.
@@ -593,6 +594,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(U32, "node"), (U32, "count")],
         ret: Void,
         doc: "Makes a sun's shadower draw `count` (1..4) cascaded shadow maps: the camera's view cut into that many slices along its axis, each with its own map fitted to the slice and snapped to whole texels. Each cascade takes one of the frame's 4 shadow-map slots.",
+    },
+    AliSignature {
+        function: AliFn::SendMessage,
+        name: "ALI_SendMessage",
+        params: &[(U32, "instance"), (U32, "kind"), (F64, "value")],
+        ret: U32,
+        doc: "Sends message (kind, value) to tabula instance `instance` (an id ALI_InstanceCellula returned, or 0 for the channel's root): its `_message_(u32 from, u32 kind, f64 value)` runs after the caller's handler returns, through Ermes. Returns 1 when queued, 0 when the receiver already holds 64 undelivered messages (nothing is queued then); an instance that does not exist is a trap.",
     },
     AliSignature {
         function: AliFn::SgShadowerWarp,

@@ -17,6 +17,7 @@ mod ali_canvas;
 mod ali_cellula;
 mod ali_effects;
 mod ali_lights;
+pub mod ali_messages;
 mod ali_shadows;
 mod ali_table;
 pub mod canvas;

@@ -110,6 +110,8 @@ pub struct Nucleus {
     last_time: Option<f64>,
     /// Some cellula has an orbit (otherwise ticks skip moving cellulae).
     orbiting: bool,
+    /// The tabula messages delivered since the last [`Nucleus::drain_messages`], as delivered.
+    delivered: Vec<Envelope>,
 }
 
 const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
@@ -128,6 +130,7 @@ impl Nucleus {
             detail,
             last_time: None,
             orbiting: false,
+            delivered: Vec::new(),
             tabularium,
             limits,
             ali_header: ali::ali_header(),
@@ -336,6 +339,7 @@ impl Nucleus {
                 name: name.clone(),
                 message: e.to_string(),
             })?;
+        self.state.instance_ids.push(spawn.instance);
         self.instances.push(TabulaInstance {
             id: InstanceId(spawn.instance),
             serial: spawn.serial,
@@ -361,8 +365,9 @@ impl Nucleus {
             || program.has_function("_pick_")
             || program.has_function("_network_")
             || program.has_function("_file_")
+            || program.has_function("_message_")
         {
-            // Subscribed to the time base: ticks reach it through its Ermes queue.
+            // Subscribed to the time base (or to messages): they reach it through its Ermes queue.
             self.bus
                 .register(Address::Tabula(InstanceId(spawn.instance)));
         }
@@ -373,17 +378,61 @@ impl Nucleus {
     }
 
     /// Constructs queued children, generation by generation, until none are left.
+    /// Runs the constructors of the instances made so far and delivers the tabula messages sent
+    /// (in rounds, [`crate::ali_messages`]), then posts the scene-graph messages to Specus.
     fn settle(&mut self) -> Result<(), NucleusError> {
-        loop {
-            let batch: Vec<ali::Spawn> = std::mem::take(&mut self.state.spawns);
-            if batch.is_empty() {
+        for _ in 0..crate::ali_messages::MAX_ROUNDS {
+            loop {
+                let batch: Vec<ali::Spawn> = std::mem::take(&mut self.state.spawns);
+                if batch.is_empty() {
+                    break;
+                }
+                for s in batch {
+                    self.spawn(s)?;
+                }
+            }
+            if self.state.mail.is_empty() {
                 break;
             }
-            for s in batch {
-                self.spawn(s)?;
-            }
+            self.deliver_mail()?;
         }
         self.flush()
+    }
+
+    /// One round of tabula messages: each queued one through Ermes to its receiver, whose
+    /// `_message_(from, kind, value)` runs if it has one.
+    fn deliver_mail(&mut self) -> Result<(), NucleusError> {
+        for (from, to, kind, value) in std::mem::take(&mut self.state.mail) {
+            let Some(index) = self.instances.iter().position(|i| i.id.0 == to) else {
+                continue;
+            };
+            let address = Address::Tabula(InstanceId(to));
+            let body = Message::User {
+                kind,
+                payload: value.to_le_bytes().to_vec(),
+            };
+            self.bus
+                .post(Address::Tabula(InstanceId(from)), address, body)?;
+            while let Some(env) = self.bus.recv(address) {
+                if let (Message::User { kind, payload }, Address::Tabula(sender)) =
+                    (&env.body, env.from)
+                {
+                    let value =
+                        <[u8; 8]>::try_from(payload.as_slice()).map_or(0.0, f64::from_le_bytes);
+                    if self.instances[index].vm.program().has_function("_message_") {
+                        let args = [Value::U32(sender.0), Value::U32(*kind), Value::F64(value)];
+                        self.run(index, "_message_", &args)?;
+                    }
+                }
+                self.delivered.push(env);
+            }
+        }
+        Ok(())
+    }
+
+    /// Takes the tabula messages delivered since the last call, in delivery order (for recordings).
+    pub fn drain_messages(&mut self) -> Vec<Envelope> {
+        std::mem::take(&mut self.delivered)
     }
 
     fn run(&mut self, index: usize, function: &str, args: &[Value]) -> Result<Value, NucleusError> {
@@ -676,6 +725,14 @@ impl Nucleus {
     /// Takes the messages waiting for Specus, in order.
     pub fn drain_specus(&mut self) -> Vec<Envelope> {
         std::iter::from_fn(|| self.bus.recv(SPECUS)).collect()
+    }
+
+    /// What the Nucleus produced since the last call, as a session records it: the tabula messages
+    /// delivered (in delivery order), then the messages for Specus.
+    pub fn drain_outputs(&mut self) -> Vec<Envelope> {
+        let mut out = self.drain_messages();
+        out.extend(self.drain_specus());
+        out
     }
 
     /// Total Carmina instructions executed by every instance so far.

@@ -129,13 +129,17 @@ fn full_transforms_data_primitives_alpha_and_clip_reach_the_scene_graph() {
         })
         .expect("material");
     assert_eq!(m.alpha, AlphaMode::Mask { cutoff: 0.5 });
-    let c = descs
+    // The camera is sent first in its cellula's frame (made, not yet attached), then, attached to
+    // the root, again in the root's: the last description counts.
+    let cameras: Vec<_> = descs
         .iter()
-        .find_map(|d| match d {
+        .filter_map(|d| match d {
             SgNodeDesc::Camera(c) => Some(c),
             _ => None,
         })
-        .expect("camera");
+        .collect();
+    assert_eq!(cameras[0].eye, [5.0, 0.0, 1.0]);
+    let c = cameras.last().expect("camera");
     assert_eq!((c.near, c.far), (0.5, 50.0));
     // The camera is placed in the quad's frame: 5 m along its +X (root +Y, scaled 2) from (10, 0, 0).
     let close = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-9);

@@ -1,0 +1,53 @@
+//! Tabula-to-tabula messages (seed E2): `ALI_SendMessage(instance, kind, value)` queues a message
+//! for another tabula instance; the Nucleus delivers it through Ermes (a `User` message from the
+//! sender's address to the receiver's) and the receiver's `_message_(u32 from, u32 kind, f64 value)`
+//! runs — event–action: a tabula without `_message_` ignores what it is sent.
+//!
+//! **Queues.** Each receiver holds at most [`MESSAGE_QUEUE`] undelivered messages. A send to a full
+//! queue is refused: `ALI_SendMessage` returns 0 and nothing is queued (nothing already queued is
+//! dropped; the sender decides whether to retry). It returns 1 when the message is queued.
+//!
+//! **Delivery.** After each handler the Nucleus delivers the queued messages in the order they were
+//! sent, in rounds: the messages sent by the handlers of one round are delivered in the next, at most
+//! [`MAX_ROUNDS`] rounds per tick, input or pick; what is left waits for the next one. So a
+//! ping-pong between two tabulae cannot hold up the time base.
+//!
+//! **Errors.** A send to an instance that does not exist is a trap of the sender, naming the
+//! instance; it never reaches another tabula.
+
+use psaltria::Value;
+
+use crate::ali::{AliCall, f, u};
+
+/// Undelivered messages a receiver may hold.
+pub const MESSAGE_QUEUE: usize = 64;
+/// Delivery rounds per tick, input or pick.
+pub const MAX_ROUNDS: usize = 16;
+
+/// A queued message: (sender's instance id, receiver's instance id, kind, value).
+pub type Mail = (u32, u32, u32, f64);
+
+impl AliCall<'_> {
+    /// `ALI_SendMessage(instance, kind, value)`.
+    pub(crate) fn send_message(&mut self, a: &[Value]) -> Result<Value, String> {
+        let (to, kind, value) = (u(a, 0), u(a, 1), f(a, 2));
+        if to >= self.state.next_instance {
+            return Err(format!(
+                "no tabula instance {to} to send message kind {kind} to (instances are 0..{})",
+                self.state.next_instance
+            ));
+        }
+        let queued = self.state.mail.iter().filter(|m| m.1 == to).count();
+        if queued >= MESSAGE_QUEUE {
+            return Ok(Value::U32(0));
+        }
+        let from = self
+            .state
+            .instance_ids
+            .get(self.caller)
+            .copied()
+            .unwrap_or(0);
+        self.state.mail.push((from, to, kind, value));
+        Ok(Value::U32(1))
+    }
+}
