@@ -7,6 +7,7 @@
 mod bench;
 mod carmina;
 mod import_cmd;
+mod input_script;
 mod legion_cmd;
 mod play;
 mod replay;

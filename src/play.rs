@@ -56,6 +56,11 @@ pub struct PlayArgs {
     /// PickReply and runs `_pick_(u32 node, u32 x, u32 y)`; recorded, so replay repeats it.
     #[arg(long = "pick", value_name = "FRAME:X:Y")]
     pub picks: Vec<crate::session::PickAt>,
+    /// Feed the timed key and pointer events of this script (one per line: `FRAME key CODE
+    /// down|up` or `FRAME pointer X Y BUTTONS`; see `src/input_script.rs`); recorded, so replay
+    /// repeats them.
+    #[arg(long, value_name = "FILE")]
+    pub input: Option<PathBuf>,
     /// Where transforms are composed: `camera` (the default: along the tree path from the camera's
     /// group, seed C5) or `root` (through the root's coordinates, as naive engines do; only to show
     /// the precision that loses, e.g. on channels/003-orrery).
@@ -122,6 +127,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         session::PlayOptions {
             adaptive: args.adaptive,
             picks: args.picks.clone(),
+            inputs: inputs(args)?,
             machine,
         },
         &mut record,
@@ -131,6 +137,14 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         r.finish()?;
     }
     Ok(())
+}
+
+/// The events of `--input`, if given (a bad script fails before anything is played).
+fn inputs(args: &PlayArgs) -> Result<Vec<crate::input_script::InputAt>> {
+    match &args.input {
+        Some(path) => Ok(crate::input_script::load(path)?),
+        None => Ok(Vec::new()),
+    }
 }
 
 /// The machine the generation budget is probed from: this host, and the GPU when rendering.
@@ -183,6 +197,7 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
         Session::start_tabula(tabularium, serial, qualified, TABULA_FPS, machine.budget())?;
     session.adaptive = args.adaptive;
     session.picks = args.picks.clone();
+    session.inputs = inputs(args)?;
     let start = SessionMark::Start {
         channel: format!("tabularium:{}", path.display()),
         root: qualified.to_string(),

@@ -135,6 +135,8 @@ pub struct Session {
     pub adaptive: bool,
     /// Picks to make during playback.
     pub picks: Vec<PickAt>,
+    /// Scripted input to deliver during playback (`play --input`).
+    pub inputs: Vec<crate::input_script::InputAt>,
     /// The generation budget the Nucleus distributes (recorded in the start mark).
     pub budget: CostVector,
 }
@@ -144,6 +146,7 @@ pub struct Session {
 pub struct PlayOptions {
     pub adaptive: bool,
     pub picks: Vec<PickAt>,
+    pub inputs: Vec<crate::input_script::InputAt>,
     /// The machine the budget is probed from (the renderer's GPU included when there is one).
     pub machine: MachineProbe,
 }
@@ -153,6 +156,7 @@ impl Default for PlayOptions {
         PlayOptions {
             adaptive: false,
             picks: Vec::new(),
+            inputs: Vec::new(),
             machine: MachineProbe::host(),
         }
     }
@@ -219,6 +223,7 @@ impl Session {
             fps: config.fps,
             adaptive: false,
             picks: Vec::new(),
+            inputs: Vec::new(),
             budget,
         };
         Ok((session, config, produced))
@@ -248,6 +253,7 @@ impl Session {
             fps,
             adaptive: false,
             picks: Vec::new(),
+            inputs: Vec::new(),
             budget,
         };
         Ok((session, produced))
@@ -339,6 +345,7 @@ pub fn play_session(
     let (mut session, config, startup) = Session::start(channel, &options.machine)?;
     session.adaptive = options.adaptive;
     session.picks = options.picks;
+    session.inputs = options.inputs;
     let start = SessionMark::Start {
         channel: channel_dir.display().to_string(),
         root: config.root.clone(),
@@ -377,12 +384,23 @@ pub fn play_started(
         SessionMark::End { .. } => (0, 0),
     };
     emit(NUCLEUS, NUCLEUS, Message::Session(Box::new(start)))?;
-    // The picks of a frame, once its messages are applied.
+    // The picks and the scripted input of a frame, once its messages are applied.
     let picks = std::mem::take(&mut session.picks);
+    let inputs = std::mem::take(&mut session.inputs);
     let pick_at = |session: &mut Session,
                    frame: u64,
                    emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>|
      -> Result<()> {
+        for i in inputs.iter().filter(|i| i.frame == frame) {
+            emit(NUCLEUS, NUCLEUS, Message::Input(Box::new(i.input.clone())))?;
+            session
+                .nucleus
+                .input(i.input.clone())
+                .with_context(|| format!("frame {frame}: scripted input"))?;
+            let produced = session.nucleus.drain_outputs();
+            record_outputs(emit, &produced)?;
+            session.apply(Some(frame), &produced)?;
+        }
         for p in picks.iter().filter(|p| p.frame == frame) {
             emit(
                 SPECUS,

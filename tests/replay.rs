@@ -680,3 +680,107 @@ fn tabulae_message_each_other_through_ermes_and_replay_checks_it() {
     assert!(err.contains("Root.c:"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
 }
+
+/// The red pixels of a frame (channel 3's brick).
+fn red_pixels(path: &Path) -> usize {
+    let img = image::open(path).expect("frame").to_rgba8();
+    img.pixels()
+        .filter(|p| {
+            i32::from(p[0]) > i32::from(p[1]) + 40 && i32::from(p[0]) > i32::from(p[2]) + 40
+        })
+        .count()
+}
+
+/// The Avatar (seed N-1, E2) driven by `play --input`: channel 3's ultranaut is a tabula with its
+/// own cellula holding the camera; scripted W presses move that cellula 5 cm towards the brick each
+/// (the camera follows: the brick grows from the next frame), the script's events are recorded as
+/// inputs, `replay --check` repeats them, and `replay --out` draws the same frames. A bad line of a
+/// script is an error naming the file and the line, and nothing is played.
+#[test]
+fn scripted_input_walks_the_ultranaut_and_replays() {
+    let dir = scratch("replay-input");
+    let script = dir.join("walk.input");
+    std::fs::write(
+        &script,
+        "# walk towards the brick\n2 key 87 down\n2 key 87 up\n4 key 87 down\n5 pointer 240 180 1\n",
+    )
+    .expect("script");
+    let (log, out) = (dir.join("walk.ermes"), dir.join("played"));
+    let run = ultraport(
+        &[
+            "play",
+            "channels/003-orrery",
+            "--frames",
+            "7",
+            "--input",
+            &script.to_string_lossy(),
+            "--record",
+            &log.to_string_lossy(),
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let n: Vec<usize> = (0..7)
+        .map(|i| red_pixels(&out.join(format!("frame-{i:04}.png"))))
+        .collect();
+    eprintln!("brick pixels per frame: {n:?}");
+    assert!(
+        n[0] > 100 && n[0] == n[1] && n[1] == n[2],
+        "standing still: {n:?}"
+    );
+    assert!(
+        n[3] > n[2] + 5,
+        "the first step brings the brick closer: {n:?}"
+    );
+    assert!(n[4] == n[3], "the key-up moves nothing: {n:?}");
+    assert!(n[5] > n[4] + 5, "the second step: {n:?}");
+    let inputs = read(&log)
+        .iter()
+        .filter(|e| matches!(e.body, Message::Input(_)))
+        .count();
+    assert_eq!(inputs, 4, "every scripted event is recorded");
+    let replayed = dir.join("replayed");
+    let run = ultraport(
+        &[
+            "replay",
+            &log.to_string_lossy(),
+            "--check",
+            "--out",
+            &replayed.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    for i in 0..7 {
+        let name = format!("frame-{i:04}.png");
+        let a = image::open(out.join(&name)).expect("played").to_rgba8();
+        let b = image::open(replayed.join(&name))
+            .expect("replayed")
+            .to_rgba8();
+        assert!(a == b, "{name}: replayed differs from played");
+    }
+    // A bad line: the file and the line named, nothing played.
+    std::fs::write(&script, "0 key 87 down\n3 key 87 sideways\n").expect("script");
+    let bad_out = dir.join("bad");
+    let run = ultraport(
+        &[
+            "play",
+            "channels/003-orrery",
+            "--input",
+            &script.to_string_lossy(),
+            "--out",
+            &bad_out.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(
+        err.contains("walk.input:2: a key is `down` or `up`, not `sideways`"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(!bad_out.join("frame-0000.png").exists());
+}

@@ -504,6 +504,7 @@ impl AliCall<'_> {
             AliFn::CellulaLevel => return self.cellula_level(a),
             AliFn::SgVertexColor => self.vertex_color(a)?,
             AliFn::CellulaOrbit => self.cellula_orbit(a)?,
+            AliFn::CellulaMoveTo => self.cellula_move_to(a)?,
             AliFn::CellulaPeriod => self.cellula_period(a)?,
             AliFn::SgProjector => self.projector(a)?,
             AliFn::SgTextureSampler => self.texture_sampler(a)?,

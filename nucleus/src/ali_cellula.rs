@@ -106,4 +106,16 @@ impl AliCall<'_> {
         self.state.content_changed = true;
         Ok(Value::U32(n as u32))
     }
+
+    /// `ALI_CellulaMoveTo(x, y, z)`: the caller's cellula at rest there in its parent's frame,
+    /// from the next tick on (as an orbit, which it replaces).
+    pub(crate) fn cellula_move_to(&mut self, a: &[Value]) -> Result<(), String> {
+        let v = [f(a, 0), f(a, 1), f(a, 2)];
+        finite(&v, "the cellula's position")?;
+        let motion = crate::cellula::Motion::Fixed {
+            position: glam::DVec3::from_array(v),
+        };
+        self.state.orbits.push((self.caller, motion));
+        Ok(())
+    }
 }

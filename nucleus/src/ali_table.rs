@@ -64,6 +64,7 @@ pub enum AliFn {
     SgShadowerCascades,
     SgShadowerWarp,
     SendMessage,
+    CellulaMoveTo,
 }
 
 /// One entry of the ALI table.
@@ -594,6 +595,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(U32, "node"), (U32, "count")],
         ret: Void,
         doc: "Makes a sun's shadower draw `count` (1..4) cascaded shadow maps: the camera's view cut into that many slices along its axis, each with its own map fitted to the slice and snapped to whole texels. Each cascade takes one of the frame's 4 shadow-map slots.",
+    },
+    AliSignature {
+        function: AliFn::CellulaMoveTo,
+        name: "ALI_CellulaMoveTo",
+        params: &[(F64, "x"), (F64, "y"), (F64, "z")],
+        ret: Void,
+        doc: "Moves the caller's cellula to (x, y, z) metres in its parent's frame from the next tick on (replacing any orbit); its children, and a camera attached to it, move with it. How an ultranaut tabula walks: its `_key_` or `_pointer_` handler moves its own cellula.",
     },
     AliSignature {
         function: AliFn::SendMessage,

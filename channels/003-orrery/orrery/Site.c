@@ -1,13 +1,11 @@
 /*
- * Site: a 3 m grey plate on the planet's surface, a 1 cm red brick on it, and the camera 1 m from the
- * brick, attached to this cellula, so that Specus composes everything here in this frame.
+ * Site: a 3 m grey plate on the planet's surface, a 1 cm red brick on it, and the ultranaut 1 m from
+ * the brick in a cellula of its own (Ultranaut.c), whose camera Specus composes everything from.
  */
 #include "ali.h"
 #include "orrery.h"
 
 #define BRICK 0.01
-
-u32 camera;
 
 /* Box faces as corner indices (outward, counter-clockwise; corner bit 0: x, 1: y, 2: z) and normals. */
 int nFace[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
@@ -58,11 +56,6 @@ void _new_()
     box(-1.5, -1.5, -0.02, 1.5, 1.5, 0.0, 0.45, 0.46, 0.48);
     box(-BRICK / 2, -BRICK / 2, 0.0, BRICK / 2, BRICK / 2, BRICK, 0.85, 0.12, 0.10);
 
-    /* In this cellula's frame; attached here, it stays there (attached to the root, the Nucleus would
-       compose it into the root's coordinates, where eye and brick are the same f64 point). */
-    camera = ALI_SgCreateNode(UM_SG_CAMERA);
-    ALI_SgCamera(camera, 0.8, -0.6, 0.12, 0.0, 0.0, BRICK / 2, 12.0);
-    ALI_SgCameraClip(camera, 0.05, 100.0);
-    ALI_SgInitialize(camera);
-    ALI_SgAttach(camera, UM_SG_CELLULA);
+    /* The ultranaut: its own cellula on the site, holding the camera. */
+    ALI_InstanceTranslatedCellula(UM_TAB_orrery_Ultranaut, true, 0.0, 0.0, 0.0);
 }
