@@ -332,3 +332,152 @@ fn serve_and_fetch_a_legion_closure_then_work_offline() {
         text(&out.stderr)
     );
 }
+
+/// A channel whose `lib/Block` declares an Interface (`Block.interface`): `size` (float 0.5 in
+/// [0.1, 2]) and `shade` (int 1). Root instances one Block with the defaults and one with `size`
+/// set to `size` (the `UM_PARAM_lib_Block_size` id of the legion header).
+fn interface_channel(dir: &Path, size: &str) -> std::path::PathBuf {
+    let ch = dir.join("iface");
+    let lib = ch.join("lib");
+    std::fs::create_dir_all(&lib).expect("mkdir");
+    std::fs::write(
+        ch.join("channel.toml"),
+        "number = 93\ntitle = \"interface\"\nroot = \"lib/Root\"\nwidth = 160\nheight = 80\nfps = 10.0\n",
+    )
+    .expect("toml");
+    std::fs::write(
+        lib.join("Block.interface"),
+        "[[param]]\nname = \"size\"\ndefault = 0.5\nrange = [0.1, 2.0]\ndescription = \"half the side (m)\"\n\n[[param]]\nname = \"shade\"\ndefault = 1\ndescription = \"1: red, 0: blue\"\n",
+    )
+    .expect("interface");
+    std::fs::write(
+        lib.join("Root.c"),
+        format!(
+            r#"
+#include "ali.h"
+#include "lib.h"
+void _new_() {{
+    u32 cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, -10, 0, 0, 0, 0, 40.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Block, true, -2, 0, 0);
+    ALI_SetTabulaParamFloat(UM_PARAM_lib_Block_size, {size});
+    ALI_InstanceTranslatedCellula(UM_TAB_lib_Block, true, 2, 0, 0);
+}}
+"#
+        ),
+    )
+    .expect("root");
+    std::fs::write(
+        lib.join("Block.c"),
+        r#"
+#include "ali.h"
+#include "lib.h"
+void _new_() {
+    f64 h = ALI_GetTabulaParamFloat(UM_PARAM_lib_Block_size);
+    f32 red = (f32)ALI_GetTabulaParamInt(UM_PARAM_lib_Block_shade);
+    u32 prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    u32 mesh = ALI_SgCreateNode(UM_SG_MESH);
+    u32 material = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgAddVertex(prims, -h, 0, -h, 0, -1, 0, 0, 1);
+    ALI_SgAddVertex(prims, h, 0, -h, 0, -1, 0, 1, 1);
+    ALI_SgAddVertex(prims, h, 0, h, 0, -1, 0, 1, 0);
+    ALI_SgAddVertex(prims, -h, 0, h, 0, -1, 0, 0, 0);
+    ALI_SgAddTriangle(prims, 0, 1, 2);
+    ALI_SgAddTriangle(prims, 0, 2, 3);
+    ALI_SgInitialize(prims);
+    ALI_SgMaterialColor(material, UM_SG_AMBIENT, 0, 0, 0, 1);
+    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, 0, 0, 0, 1);
+    ALI_SgMaterialColor(material, UM_SG_EMISSIVE, red, 0, 1 - red, 1);
+    ALI_SgInitialize(material);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(material, mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+}
+"#,
+    )
+    .expect("block");
+    ch
+}
+
+/// Seed T2 on the command line: a legion folder's `Name.interface` is stored with the tabula
+/// (`tabularium show` lists it) and defines `UM_PARAM_*` ids in the legion header; a played tabula
+/// reads its declared defaults, the instancing tabula overrides them, and a value out of range stops
+/// the instancing tabula with the parameter's name and the source line.
+#[test]
+fn declared_parameters_have_defaults_overrides_and_ranges() {
+    let dir = scratch("interface");
+    let ch = interface_channel(&dir, "1.5");
+    let out = dir.join("frames");
+    run_ok(&["play", &s(&ch), "--frames", "1", "--out", &s(&out)], &[]);
+    let img = image::open(out.join("frame-0000.png"))
+        .expect("frame")
+        .to_rgba8();
+    let (w, h) = (img.width(), img.height());
+    let red = |x0: u32, x1: u32| {
+        (x0..x1)
+            .flat_map(|x| (0..h).map(move |y| (x, y)))
+            .filter(|&(x, y)| img.get_pixel(x, y)[0] > 200)
+            .count()
+    };
+    let (left, right) = (red(0, w / 2), red(w / 2, w));
+    eprintln!("red pixels: default block {left}, overridden block {right}");
+    // Both red (shade's default 1); the overridden one three times as wide: nine times the area.
+    assert!(left > 20, "the default block: {left} px");
+    let ratio = right as f64 / left as f64;
+    assert!((7.0..=11.0).contains(&ratio), "area ratio {ratio}");
+    // Stored with the legion, listed by show, named in the header.
+    let db = dir.join("store.redb");
+    run_ok(
+        &["legion", "build", &s(&ch.join("lib")), "--db", &s(&db)],
+        &[],
+    );
+    let show = run_ok(&["tabularium", "show", "lib/Block", "--db", &s(&db)], &[]);
+    assert!(show.contains("interface: 2 parameter(s)"), "{show}");
+    assert!(
+        show.contains("size: float = 0.5 in [0.1, 2]  half the side (m)"),
+        "{show}"
+    );
+    assert!(show.contains("shade: int = 1"), "{show}");
+    let header = run_ok(&["legion", "header", "lib", "--db", &s(&db)], &[]);
+    assert!(
+        header.contains("#define UM_PARAM_lib_Block_size 1000u"),
+        "{header}"
+    );
+    // Out of range: refused with the parameter's name, at the instancing call.
+    let bad = interface_channel(&dir.join("bad"), "5.0");
+    let run = ultraport(
+        &[
+            "play",
+            &s(&bad),
+            "--frames",
+            "1",
+            "--out",
+            &s(&dir.join("bad-out")),
+        ],
+        &[],
+    );
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(
+        err.contains("parameter `size` of lib/Block = 5 is outside its range [0.1, 2]"),
+        "{err}"
+    );
+    assert!(err.contains("Root.c:"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // A malformed Interface names its file and line.
+    std::fs::write(
+        ch.join("lib/Block.interface"),
+        "[[param]]\nname = \"size\"\ndefault = 9.0\nrange = [0.1, 2.0]\n",
+    )
+    .expect("write");
+    let run = ultraport(&["play", &s(&ch), "--frames", "1", "--out", &s(&out)], &[]);
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(
+        err.contains("Block.interface:1: `size`: the default 9 is outside its range [0.1, 2]"),
+        "{err}"
+    );
+}

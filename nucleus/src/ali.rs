@@ -294,14 +294,15 @@ impl AliCall<'_> {
             }
             AliFn::InstanceTranslatedCellula => {
                 let serial = Serial(u64::from(u(a, 0)));
-                if self.tabularium.get(serial).is_none() {
+                let Some(target) = self.tabularium.get(serial) else {
                     return Err(format!("no tabula with serial {serial}"));
-                }
+                };
                 let translation = [f(a, 2), f(a, 3), f(a, 4)];
                 finite(&translation, "the translation")?;
+                let params = std::mem::take(&mut self.state.pending_params);
+                let params = crate::ali_interface::interface_params(target, params)?;
                 let instance = self.state.next_instance;
                 self.state.next_instance += 1;
-                let params = std::mem::take(&mut self.state.pending_params);
                 self.state.spawns.push(Spawn {
                     serial,
                     parent: self.caller,

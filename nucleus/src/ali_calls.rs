@@ -89,9 +89,13 @@ impl AliCall<'_> {
             rotation: if norm == 1.0 { q } else { q.map(|x| x / norm) },
             scale: [v[7], v[8], v[9]],
         };
+        let params = std::mem::take(&mut self.state.pending_params);
+        let params = match self.tabularium.get(serial) {
+            Some(target) => crate::ali_interface::interface_params(target, params)?,
+            None => params,
+        };
         let instance = self.state.next_instance;
         self.state.next_instance += 1;
-        let params = std::mem::take(&mut self.state.pending_params);
         self.state.spawns.push(Spawn {
             serial,
             parent: self.caller,

@@ -16,6 +16,7 @@ mod ali_calls;
 mod ali_canvas;
 mod ali_cellula;
 mod ali_effects;
+mod ali_interface;
 mod ali_lights;
 pub mod ali_messages;
 mod ali_shadows;

@@ -277,12 +277,25 @@ impl Nucleus {
     /// Instances the root tabula in the root cellula and runs every constructor this causes.
     pub fn start(&mut self, root: Serial) -> Result<(), NucleusError> {
         self.paint_textures()?;
+        // The root tabula takes its declared defaults.
+        let params = match self.tabularium.get(root) {
+            Some(t) => {
+                crate::ali_interface::interface_params(t, Params::new()).map_err(|message| {
+                    NucleusError::Generation {
+                        serial: root,
+                        name: t.qualified_name(),
+                        message,
+                    }
+                })?
+            }
+            None => Params::new(),
+        };
         let instance = self.state.next_instance;
         self.state.next_instance += 1;
         self.spawn(ali::Spawn {
             serial: root,
             parent: usize::MAX,
-            params: Params::new(),
+            params,
             transform: CellulaTransform::translated([0.0; 3]),
             fixed: true,
             instance,

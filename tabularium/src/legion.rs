@@ -37,6 +37,12 @@ pub enum LegionError {
         b: String,
         serial: Serial,
     },
+    #[error("{path}:{line}: {what}")]
+    BadInterface {
+        path: PathBuf,
+        line: usize,
+        what: String,
+    },
     #[error("legion `{0}` is loaded twice")]
     DuplicateLegion(String),
     #[error("no tabula `{0}` in the Tabularium")]
@@ -122,6 +128,7 @@ impl Legion {
                 name: stem.clone(),
                 procedural: None,
                 data: BTreeMap::new(),
+                interface: Vec::new(),
             });
             let bytes = std::fs::read(&path).map_err(io(&path))?;
             if ext.as_deref() == Some("c") {
@@ -137,6 +144,8 @@ impl Legion {
                     source: std::io::Error::new(std::io::ErrorKind::InvalidData, e),
                 })?;
                 tabula.procedural = Some((path.display().to_string(), source));
+            } else if ext.as_deref() == Some("interface") {
+                tabula.interface = crate::interface::parse(&path, &bytes)?;
             } else {
                 tabula.data.insert(
                     file_name.clone(),
@@ -162,6 +171,10 @@ impl Legion {
         );
         for t in &self.tabulae {
             out.push_str(&format!("#define {} {}u\n", t.constant_name(), t.serial.0));
+            for (k, p) in t.interface.iter().enumerate() {
+                let id = crate::tabula::PARAM_ID_BASE + k as u32;
+                out.push_str(&format!("#define {} {id}u\n", t.param_constant(&p.name)));
+            }
         }
         out.push_str("#endif\n");
         out
@@ -169,8 +182,8 @@ impl Legion {
 }
 
 impl Legion {
-    /// The legion's tabulae as store records (version 1, Interface empty: legion folders do not declare
-    /// parameters yet, Procedural not yet tagged as compiled). The source path is kept relative,
+    /// The legion's tabulae as store records (version 1, the Interface from `Name.interface`,
+    /// Procedural not yet tagged as compiled). The source path is kept relative,
     /// `<legion>/<file>`, so the record does not depend on where the folder lies. References are the
     /// `UM_TAB_<legion>_<name>` constants of this legion that the source mentions, unpinned.
     pub fn records(&self) -> Vec<Record> {
@@ -184,6 +197,7 @@ impl Legion {
             .iter()
             .map(|t| {
                 let mut record = Record::new(t.serial, &t.legion, &t.name);
+                record.interface = t.interface.clone();
                 if let Some((path, source)) = &t.procedural {
                     let file = Path::new(path)
                         .file_name()

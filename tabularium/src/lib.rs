@@ -11,6 +11,7 @@
 //! Tabularium server and the client that fetches missing tabulae into the local store ([`remote`]).
 
 pub mod import;
+pub mod interface;
 pub mod legion;
 pub mod record;
 #[cfg(feature = "remote")]

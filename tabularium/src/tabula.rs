@@ -12,7 +12,7 @@ pub struct DataItem {
 }
 
 /// A tabula as loaded from a legion.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Tabula {
     pub serial: Serial,
     pub legion: String,
@@ -21,7 +21,14 @@ pub struct Tabula {
     pub procedural: Option<(String, String)>,
     /// The Data portion, by item name.
     pub data: BTreeMap<String, DataItem>,
+    /// The Interface portion: the parameters an instancing tabula may set, with defaults and ranges
+    /// (parameter `k` is read and set as id [`PARAM_ID_BASE`]` + k`, the header's `UM_PARAM_*`).
+    pub interface: Vec<crate::record::Param>,
 }
+
+/// The id of a tabula's first Interface parameter (ids below it are the seed's shared ones, such as
+/// `UM_VB_MESS_X_DIMENSION`, which no Interface declares).
+pub const PARAM_ID_BASE: u32 = 1000;
 
 impl Tabula {
     /// `legion/name`, the tabula's human-readable identity.
@@ -30,6 +37,11 @@ impl Tabula {
     }
 
     /// The constant Carmina code uses for this tabula's serial, `UM_TAB_<legion>_<name>`.
+    /// `UM_PARAM_<legion>_<name>_<param>`, the constant naming Interface parameter `param`.
+    pub fn param_constant(&self, param: &str) -> String {
+        format!("UM_PARAM_{}_{}_{param}", self.legion, self.name)
+    }
+
     pub fn constant_name(&self) -> String {
         format!("UM_TAB_{}_{}", self.legion, self.name)
     }

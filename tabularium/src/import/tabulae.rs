@@ -132,6 +132,7 @@ fn header_of(legion: &str, records: &[&Record]) -> String {
         tabulae: records
             .iter()
             .map(|r| Tabula {
+                interface: r.interface.clone(),
                 serial: r.serial,
                 legion: r.legion.clone(),
                 name: r.name.clone(),

@@ -28,9 +28,10 @@ pub enum LoadError {
     Legion(#[from] LegionError),
 }
 
-/// The in-memory form of a stored record (the Interface and references stay in the store).
+/// The in-memory form of a stored record (the references stay in the store).
 pub fn to_tabula(r: &Record) -> Tabula {
     Tabula {
+        interface: r.interface.clone(),
         serial: r.serial,
         legion: r.legion.clone(),
         name: r.name.clone(),
