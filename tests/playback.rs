@@ -398,3 +398,93 @@ fn channel_003_holds_a_centimetre_brick_steady_through_a_day_of_orbit() {
     eprintln!("brick centroid jitter over the day: {jitter:.5} px (truth {truth:?})");
     assert!(jitter < 0.1, "jitter {jitter} px");
 }
+
+/// A channel copied with its `[budget]` cut to `triangles` and `texture_bytes`; its first frame.
+fn under_budget(channel: &str, name: &str, triangles: u64, texture_bytes: u64) -> image::RgbaImage {
+    let dir = scratch(name);
+    support::copy_tree(&root().join(channel), &dir);
+    let toml = std::fs::read_to_string(dir.join("channel.toml")).expect("toml");
+    let toml = toml
+        .replace("triangles = 300000", &format!("triangles = {triangles}"))
+        .replace(
+            "texture_bytes = 268435456",
+            &format!("texture_bytes = {texture_bytes}"),
+        );
+    std::fs::write(dir.join("channel.toml"), toml).expect("toml");
+    let out = dir.join("frames");
+    let run = ultraport(
+        &[
+            "play",
+            &dir.to_string_lossy(),
+            "--frames",
+            "1",
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    image::open(out.join("frame-0000.png"))
+        .expect("frame")
+        .to_rgba8()
+}
+
+/// Seed 4.1.7 in the shipped channels: channel 1's boxes declare their content and two detail levels
+/// (plain, textured). Under the channel's budget every box is textured (the reference frame); with
+/// room for only a few textures the others are drawn plain, and with room for a few boxes' triangles
+/// the rest are not drawn at all. Over the tour at the full budget no level changes, so `_detail_`
+/// never runs again: no visibility message after the start-up. Channel 2's boxes, one level each,
+/// are dropped under a small triangle budget.
+#[test]
+fn a_smaller_budget_removes_detail_from_the_shipped_channels() {
+    let boxes = "channels/001-boxes";
+    let full = under_budget(boxes, "budget-full", 300_000, 268_435_456);
+    let few_textures = under_budget(boxes, "budget-textures", 300_000, 600_000);
+    let few_triangles = under_budget(boxes, "budget-triangles", 60, 268_435_456);
+    let changed = |a: &image::RgbaImage, b: &image::RgbaImage| {
+        a.pixels()
+            .zip(b.pixels())
+            .filter(|(p, q)| (0..3).any(|k| p[k].abs_diff(q[k]) > 24))
+            .count()
+    };
+    let (t, g) = (
+        changed(&full, &few_textures),
+        changed(&full, &few_triangles),
+    );
+    eprintln!("pixels changed: fewer textures {t}, fewer triangles {g}");
+    assert!(t > 2000, "textures dropped should change the boxes: {t} px");
+    assert!(g > t, "boxes dropped should change more: {g} px vs {t}");
+    // The full budget's frame is the reference one.
+    let reference = image::open(root().join("tests/reference/001-boxes/frame-0000.png"))
+        .expect("reference")
+        .to_rgba8();
+    assert!(
+        changed(&full, &reference) < 50,
+        "the full budget draws the reference frame"
+    );
+    // _detail_ runs only when a level changes: none after the start-up at the full budget.
+    let dir = scratch("budget-detail");
+    let log = dir.join("tour.ermes");
+    let run = ultraport(
+        &[
+            "play",
+            "channels/001-boxes",
+            "--frames",
+            "6",
+            "--record",
+            &log.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let dump = ultraport(&["replay", &log.to_string_lossy(), "--dump"], &[]);
+    let listing = text(&dump.stdout);
+    let first_tick = listing.find("Tick frame 0").expect("a tick");
+    let shown = listing[..first_tick].matches("SetSgNodeVisible").count();
+    let later = listing[first_tick..].matches("SetSgNodeVisible").count();
+    assert!(shown > 20, "the start-up shows each box's level: {shown}");
+    assert_eq!(
+        later, 0,
+        "no level changed during the tour, so no _detail_ ran"
+    );
+}

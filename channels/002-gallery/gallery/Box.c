@@ -7,8 +7,12 @@
  *   GALLERY_ALPHA_MODE      UM_SG_ALPHA_OPAQUE, _MASK (cut-out below 0.5) or _BLEND;
  *   GALLERY_TEXTURE_2, _3   second and third texture layers (multitexture, seed G6);
  *   GALLERY_COMBINE         how the second layer combines with the first (UM_TEXT_F_AM_*).
+ * For two-pass generation (seed 4.1.7) it declares its content (half-diagonal, importance 1) and one
+ * detail level (12 triangles and 256 KiB per texture layer); `_detail_` shows the box while the
+ * budget affords it and hides it when it does not.
  * Its diffuse colour is UM_VB_MESS_COLOR_R/G/B when any is set, else a light grey.
  */
+#include <math.h>
 #include "ali.h"
 
 #define GALLERY_VERTEX_COLOURS 20
@@ -40,6 +44,9 @@ f32 fTexV[4] = { 1, 1, 0, 0 };
 
 /* Vertex colours of the four corners of every face: a warm-to-cool ramp. */
 f32 fCornerColour[4][3] = { { 0.95, 0.35, 0.2 }, { 0.95, 0.85, 0.25 }, { 0.3, 0.8, 0.45 }, { 0.25, 0.45, 0.95 } };
+
+u32 box;        /* the box's mesh */
+u32 layers;     /* its texture layers */
 
 void _new_()
 {
@@ -104,10 +111,23 @@ void _new_()
     add_layer(material, ALI_GetTabulaParamInt(UM_VB_MESS_TEXTURE));
     add_layer(material, ALI_GetTabulaParamInt(GALLERY_TEXTURE_2));
     add_layer(material, ALI_GetTabulaParamInt(GALLERY_TEXTURE_3));
+    layers = (ALI_GetTabulaParamInt(UM_VB_MESS_TEXTURE) != 0) + (ALI_GetTabulaParamInt(GALLERY_TEXTURE_2) != 0)
+             + (ALI_GetTabulaParamInt(GALLERY_TEXTURE_3) != 0);
 
     mesh = ALI_SgCreateNode(UM_SG_MESH);
     ALI_SgInitialize(mesh);
     ALI_SgAttach(material, mesh);
     ALI_SgAttach(prims, mesh);
     ALI_SgAttach(mesh, UM_SG_CELLULA);
+    ALI_SgSetVisible(mesh, false);
+    box = mesh;
+
+    ALI_CellulaContent(sqrt(half[0] * half[0] + half[1] * half[1] + 4 * half[2] * half[2]), 1.0, 0.0002);
+    ALI_CellulaLevel(0.0002, 12, 262144 * layers, 0);
+}
+
+/* The budget affords the box (level 0) or not (-1). */
+void _detail_(s32 level)
+{
+    ALI_SgSetVisible(box, level >= 0);
 }
