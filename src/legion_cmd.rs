@@ -27,7 +27,8 @@ pub struct LegionArgs {
 
 #[derive(Debug, clap::Subcommand)]
 enum LegionCommand {
-    /// Compiles a legion folder into the store.
+    /// Compiles a legion folder into the store; given a channel folder (with `channel.toml`),
+    /// builds each of its legions and stores the channel itself, so `play N` plays it from there.
     Build {
         dir: PathBuf,
         /// Also write the generated `<legion>.h` to this file.
@@ -83,90 +84,34 @@ impl IncludeResolver for Resolver<'_> {
 pub fn legion(args: &LegionArgs) -> Result<()> {
     let path = db_path(args.db.as_ref())?;
     match &args.command {
-        LegionCommand::Build { dir, header_out } => {
-            let legion = Legion::load_dir(dir)?;
-            // Compile and check against a read-only open: an unchanged rebuild must leave the file
-            // byte for byte as it was, and redb rewrites a file opened read-write when it closes.
-            let mut store = if path.exists() {
-                Store::open_read_only(&path)?
-            } else {
-                Store::open(&path)?
-            };
-            let ali = nucleus::ali::ali_header();
-            let mut records = legion.records();
-            let mut failures = Vec::new();
-            for record in &mut records {
-                let Some(procedural) = record.procedural.as_mut() else {
-                    continue;
-                };
-                let resolver = Resolver {
-                    ali: &ali,
-                    legion: &legion,
-                    store: &store,
-                    seen: RefCell::new(Vec::new()),
-                };
-                let options = CompileOptions {
-                    limits: Limits::default(),
-                    resolver: &resolver,
-                    defines: Vec::new(),
-                };
-                match psaltria::compile(&procedural.source_path, &procedural.source, &options) {
-                    Ok(_program) => {
-                        let seen = resolver.seen.borrow();
-                        let parts = std::iter::once(procedural.source.as_bytes())
-                            .chain(seen.iter().map(String::as_bytes));
-                        procedural.compiled = Some(Compiled::of_parts(&compiler_tag(), parts));
-                    }
-                    Err(errors) => failures.push(format!("{}:\n{errors}", record.qualified_name())),
-                }
-            }
-            if !failures.is_empty() {
+        LegionCommand::Build { dir, header_out } if dir.join("channel.toml").is_file() => {
+            if header_out.is_some() {
                 bail!(
-                    "legion `{}`: {} tabula(e) do not compile; nothing was stored\n{}",
-                    legion.name,
-                    failures.len(),
-                    failures.join("\n")
+                    "--header-out names one legion's header; {} is a channel folder",
+                    dir.display()
                 );
             }
-            let header = legion.header();
-            let outcome = if store.legion_unchanged(&legion.name, &header, &records)? {
-                tabularium::store::LegionOutcome {
-                    unchanged: records.len(),
-                    ..Default::default()
-                }
-            } else {
-                drop(store);
-                store = Store::open(&path)?;
-                store.put_legion(&legion.name, &header, &records)?
-            };
+            let mut legions: Vec<PathBuf> = std::fs::read_dir(dir)
+                .with_context(|| format!("listing {}", dir.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.is_dir())
+                .collect();
+            legions.sort();
+            for legion in &legions {
+                build_legion(legion, &path, None)?;
+            }
+            let (record, unchanged) = crate::stored_channel::store_channel(dir, &path)?;
             println!(
-                "legion {}: {} tabulae, {} new version(s), {} unchanged{} ({})",
-                legion.name,
-                records.len(),
-                outcome.created.len(),
-                outcome.unchanged,
-                if outcome.is_noop() {
-                    ", nothing written"
-                } else {
-                    ""
-                },
-                path.display()
+                "channel {}: {} legion(s), stored as {} {}{}",
+                dir.display(),
+                legions.len(),
+                record.serial,
+                record.qualified_name(),
+                if unchanged { ", unchanged" } else { "" }
             );
-            for (serial, version) in &outcome.created {
-                let name = records
-                    .iter()
-                    .find(|r| r.serial == *serial)
-                    .map(|r| r.qualified_name())
-                    .unwrap_or_default();
-                println!("  new {serial} v{version} {name}");
-            }
-            if let Some(out) = header_out {
-                std::fs::write(out, &header)
-                    .with_context(|| format!("writing {}", out.display()))?;
-                println!("header written to {}", out.display());
-            }
             Ok(())
         }
+        LegionCommand::Build { dir, header_out } => build_legion(dir, &path, header_out.as_ref()),
         LegionCommand::Header { name } => {
             let store = Store::open_read_only(&path)?;
             match store.legion_header(name)? {
@@ -178,4 +123,94 @@ pub fn legion(args: &LegionArgs) -> Result<()> {
             }
         }
     }
+}
+
+/// Compiles legion folder `dir` into the store at `path` (see the module doc).
+fn build_legion(
+    dir: &std::path::Path,
+    path: &std::path::Path,
+    header_out: Option<&PathBuf>,
+) -> Result<()> {
+    let path = path.to_path_buf();
+    let legion = Legion::load_dir(dir)?;
+    // Compile and check against a read-only open: an unchanged rebuild must leave the file
+    // byte for byte as it was, and redb rewrites a file opened read-write when it closes.
+    let mut store = if path.exists() {
+        Store::open_read_only(&path)?
+    } else {
+        Store::open(&path)?
+    };
+    let ali = nucleus::ali::ali_header();
+    let mut records = legion.records();
+    let mut failures = Vec::new();
+    for record in &mut records {
+        let Some(procedural) = record.procedural.as_mut() else {
+            continue;
+        };
+        let resolver = Resolver {
+            ali: &ali,
+            legion: &legion,
+            store: &store,
+            seen: RefCell::new(Vec::new()),
+        };
+        let options = CompileOptions {
+            limits: Limits::default(),
+            resolver: &resolver,
+            defines: Vec::new(),
+        };
+        match psaltria::compile(&procedural.source_path, &procedural.source, &options) {
+            Ok(_program) => {
+                let seen = resolver.seen.borrow();
+                let parts = std::iter::once(procedural.source.as_bytes())
+                    .chain(seen.iter().map(String::as_bytes));
+                procedural.compiled = Some(Compiled::of_parts(&compiler_tag(), parts));
+            }
+            Err(errors) => failures.push(format!("{}:\n{errors}", record.qualified_name())),
+        }
+    }
+    if !failures.is_empty() {
+        bail!(
+            "legion `{}`: {} tabula(e) do not compile; nothing was stored\n{}",
+            legion.name,
+            failures.len(),
+            failures.join("\n")
+        );
+    }
+    let header = legion.header();
+    let outcome = if store.legion_unchanged(&legion.name, &header, &records)? {
+        tabularium::store::LegionOutcome {
+            unchanged: records.len(),
+            ..Default::default()
+        }
+    } else {
+        drop(store);
+        store = Store::open(&path)?;
+        store.put_legion(&legion.name, &header, &records)?
+    };
+    println!(
+        "legion {}: {} tabulae, {} new version(s), {} unchanged{} ({})",
+        legion.name,
+        records.len(),
+        outcome.created.len(),
+        outcome.unchanged,
+        if outcome.is_noop() {
+            ", nothing written"
+        } else {
+            ""
+        },
+        path.display()
+    );
+    for (serial, version) in &outcome.created {
+        let name = records
+            .iter()
+            .find(|r| r.serial == *serial)
+            .map(|r| r.qualified_name())
+            .unwrap_or_default();
+        println!("  new {serial} v{version} {name}");
+    }
+    if let Some(out) = header_out {
+        std::fs::write(out, &header).with_context(|| format!("writing {}", out.display()))?;
+        println!("header written to {}", out.display());
+    }
+    Ok(())
 }

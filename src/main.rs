@@ -12,9 +12,9 @@ mod legion_cmd;
 mod play;
 mod replay;
 mod session;
+mod stored_channel;
 mod tabularium_cmd;
 
-use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -69,15 +69,5 @@ fn main() -> ExitCode {
             }
             ExitCode::FAILURE
         }
-    }
-}
-
-/// A path argument that must exist.
-fn existing_dir(s: &str) -> Result<PathBuf, String> {
-    let p = PathBuf::from(s);
-    if p.is_dir() {
-        Ok(p)
-    } else {
-        Err(format!("no such channel folder: {s}"))
     }
 }

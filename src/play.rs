@@ -23,15 +23,21 @@ const TABULA_FPS: f64 = 2.0;
 
 #[derive(Debug, clap::Args)]
 pub struct PlayArgs {
-    /// The channel folder (holding channel.toml), e.g. channels/001-boxes.
-    #[arg(value_parser = crate::existing_dir, required_unless_present = "tabula", conflicts_with = "tabula")]
-    pub channel: Option<PathBuf>,
+    /// The channel: its folder (holding channel.toml), e.g. channels/001-boxes, or its number, e.g.
+    /// 2, to play it from the store (see `legion build`).
+    #[arg(required_unless_present = "tabula", conflicts_with = "tabula")]
+    pub channel: Option<String>,
     /// Play this tabula (`legion/name`) from the store instead of a channel.
     #[arg(long, conflicts_with = "record")]
     pub tabula: Option<String>,
-    /// The store file for --tabula (default: $XDG_DATA_HOME/ultraport/tabularium.redb).
-    #[arg(long, requires = "tabula")]
+    /// The store file for --tabula or a channel number (default:
+    /// $XDG_DATA_HOME/ultraport/tabularium.redb).
+    #[arg(long)]
     pub db: Option<PathBuf>,
+    /// With a channel number: first fetch what the store lacks of the channel from this Primum
+    /// Tabularium (`tabularium serve`); it then plays offline too.
+    #[arg(long, value_name = "URL")]
+    pub remote: Option<String>,
     /// How many frames to play.
     #[arg(long, default_value_t = 3)]
     pub frames: u64,
@@ -93,11 +99,28 @@ pub fn play(args: &PlayArgs) -> Result<()> {
     if let Some(tabula) = &args.tabula {
         return play_tabula(args, tabula);
     }
-    let Some(channel_dir) = &args.channel else {
+    let Some(channel_arg) = &args.channel else {
         bail!("give a channel folder or --tabula legion/name");
     };
     // Load first, so a bad channel fails before any GPU or file work.
-    let channel = Channel::load(channel_dir)?;
+    let folder = PathBuf::from(channel_arg);
+    let channel = match channel_arg.parse::<u32>() {
+        Ok(number) if !folder.is_dir() => {
+            let db = crate::legion_cmd::db_path(args.db.as_ref())?;
+            crate::stored_channel::load(&db, number, args.remote.as_deref())?
+        }
+        _ => {
+            if !folder.is_dir() {
+                bail!("no such channel folder: {channel_arg}");
+            }
+            if args.remote.is_some() {
+                bail!("--remote fetches a channel by number; {channel_arg} is a folder");
+            }
+            Channel::load(&folder)?
+        }
+    };
+    let channel_dir = channel.dir.clone();
+    let channel_dir = &channel_dir;
     let config = channel.config.clone();
     let (width, height) = (
         args.width.unwrap_or(config.width),

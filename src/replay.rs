@@ -113,7 +113,10 @@ pub fn run(
     else {
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
-    let channel = nucleus::Channel::load(std::path::Path::new(channel))?;
+    let channel = match crate::stored_channel::parse_recording_name(channel) {
+        Some((db, number)) => crate::stored_channel::load(&db, number, None)?,
+        None => nucleus::Channel::load(std::path::Path::new(channel))?,
+    };
     let (mut session, _, startup) =
         Session::start_budgeted(channel, nucleus::generation::CostVector(*budget))?;
     let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();

@@ -7,7 +7,7 @@
 //! URL` and `show SERIAL --remote URL` fetch a tabula and what it references when they are missing
 //! (`remote.rs`).
 
-mod remote;
+pub(crate) mod remote;
 
 use std::path::PathBuf;
 

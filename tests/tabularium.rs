@@ -481,3 +481,137 @@ fn declared_parameters_have_defaults_overrides_and_ranges() {
         "{err}"
     );
 }
+
+/// Seed T4 on the command line: `legion build` of a channel folder stores the channel; `play 2`
+/// plays it from the store (the same frames as from the folder) and replays; `play 2 --remote URL`
+/// into an empty store fetches the channel's closure from a real Primum Tabularium on loopback and
+/// plays, and plays again once the server is gone. A number not in the store, and a server that is
+/// gone before anything was fetched, are clear errors that leave the store as it was.
+#[test]
+fn channels_play_from_the_store_and_from_a_primum_tabularium() {
+    let dir = scratch("stored-channel");
+    let server_db = dir.join("server.redb");
+    let built = run_ok(
+        &[
+            "legion",
+            "build",
+            "channels/002-gallery",
+            "--db",
+            &s(&server_db),
+        ],
+        &[],
+    );
+    assert!(
+        built.contains("stored as") && built.contains("channel_2/Channel"),
+        "{built}"
+    );
+    let again = run_ok(
+        &[
+            "legion",
+            "build",
+            "channels/002-gallery",
+            "--db",
+            &s(&server_db),
+        ],
+        &[],
+    );
+    assert!(
+        again.contains("nothing written") && again.contains(", unchanged"),
+        "{again}"
+    );
+    let frames = |args: &[&str], out: &Path| {
+        let mut all = args.to_vec();
+        let o = s(out);
+        all.extend([
+            "--frames", "2", "--width", "240", "--height", "135", "--out", &o,
+        ]);
+        run_ok(&all, &[]);
+        (0..2)
+            .map(|i| {
+                image::open(out.join(format!("frame-{i:04}.png")))
+                    .expect("frame")
+                    .to_rgba8()
+            })
+            .collect::<Vec<_>>()
+    };
+    let from_folder = frames(&["play", "channels/002-gallery"], &dir.join("folder"));
+    let from_store = frames(&["play", "2", "--db", &s(&server_db)], &dir.join("store"));
+    assert!(
+        from_folder == from_store,
+        "the stored channel plays the folder's frames"
+    );
+    // Recorded from the store, replayed from it.
+    let log = dir.join("stored.ermes");
+    run_ok(
+        &[
+            "play",
+            "2",
+            "--db",
+            &s(&server_db),
+            "--frames",
+            "2",
+            "--record",
+            &s(&log),
+        ],
+        &[],
+    );
+    let check = run_ok(&["replay", &s(&log), "--check"], &[]);
+    assert!(check.contains("replay matches"), "{check}");
+    // Not in the store.
+    let run = ultraport(
+        &[
+            "play",
+            "9",
+            "--db",
+            &s(&server_db),
+            "--out",
+            &s(&dir.join("x")),
+        ],
+        &[],
+    );
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(err.contains("channel 9 is not in the store"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // From a Primum Tabularium into an empty store, then offline.
+    let local_db = dir.join("local.redb");
+    let server = serve(&s(&server_db));
+    let url = server.url.clone();
+    let fetched = frames(
+        &["play", "2", "--db", &s(&local_db), "--remote", &url],
+        &dir.join("fetched"),
+    );
+    assert!(
+        fetched == from_folder,
+        "the fetched channel plays the same frames"
+    );
+    drop(server);
+    let offline = frames(&["play", "2", "--db", &s(&local_db)], &dir.join("offline"));
+    assert!(offline == from_folder, "offline, from what was fetched");
+    let verify = run_ok(&["tabularium", "verify", "--db", &s(&local_db)], &[]);
+    assert!(verify.contains(": 0 problem(s)"), "{verify}");
+    // The server is gone: a clear error naming it, and the store keeps nothing half-fetched.
+    let empty_db = dir.join("empty.redb");
+    let run = ultraport(
+        &[
+            "play",
+            "2",
+            "--db",
+            &s(&empty_db),
+            "--remote",
+            &url,
+            "--out",
+            &s(&dir.join("y")),
+        ],
+        &[],
+    );
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(
+        err.contains("fetching channel 2 from") && err.contains(&url),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    let ls = run_ok(&["tabularium", "ls", "--db", &s(&empty_db)], &[]);
+    assert!(!ls.contains("channel_2/Channel"), "{ls}");
+}

@@ -66,6 +66,28 @@ impl BudgetConfig {
     }
 }
 
+impl ChannelConfig {
+    /// Parses and checks the text of a `channel.toml`; the error says what is wrong.
+    pub fn parse(text: &str) -> Result<ChannelConfig, String> {
+        let config: ChannelConfig =
+            toml::from_str(text).map_err(|e| format!("channel.toml: {e}"))?;
+        if !(config.fps.is_finite() && config.fps > 0.0) {
+            return Err(format!(
+                "channel.toml: fps must be a positive number, not {}",
+                config.fps
+            ));
+        }
+        if config.width == 0 || config.height == 0 || config.width > 16384 || config.height > 16384
+        {
+            return Err(format!(
+                "channel.toml: image size {}x{} is out of range",
+                config.width, config.height
+            ));
+        }
+        Ok(config)
+    }
+}
+
 fn default_width() -> u32 {
     640
 }
@@ -96,21 +118,7 @@ impl Channel {
         let toml_path = dir.join("channel.toml");
         let text = std::fs::read_to_string(&toml_path)
             .map_err(|e| err(format!("cannot read channel.toml: {e}")))?;
-        let config: ChannelConfig =
-            toml::from_str(&text).map_err(|e| err(format!("channel.toml: {e}")))?;
-        if !(config.fps.is_finite() && config.fps > 0.0) {
-            return Err(err(format!(
-                "channel.toml: fps must be a positive number, not {}",
-                config.fps
-            )));
-        }
-        if config.width == 0 || config.height == 0 || config.width > 16384 || config.height > 16384
-        {
-            return Err(err(format!(
-                "channel.toml: image size {}x{} is out of range",
-                config.width, config.height
-            )));
-        }
+        let config = ChannelConfig::parse(&text).map_err(err)?;
         let mut dirs: Vec<PathBuf> = std::fs::read_dir(dir)
             .map_err(|e| err(format!("cannot list: {e}")))?
             .filter_map(|e| e.ok().map(|e| e.path()))
