@@ -25,7 +25,7 @@ use nucleus::channel::ChannelConfig;
 use nucleus::generation::{CostVector, GpuLimits, MachineProbe};
 use nucleus::timebase::{TimeBase, TimeBaseConfig};
 use nucleus::{Channel, Nucleus, NucleusLimits, sg_messages};
-use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
+use specus::{FrameImage, Gpu, RenderSettings, Renderer, SceneGraph};
 
 pub const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
 pub const SPECUS: Address = Address::Subsystem(Subsystem::Specus);
@@ -106,13 +106,13 @@ impl Output {
         Ok(Output { gpu, renderer })
     }
 
-    pub fn render(&mut self, scene: &SceneGraph) -> Result<Frame> {
+    pub fn render(&mut self, scene: &SceneGraph) -> Result<FrameImage> {
         Ok(self.renderer.render(&self.gpu, scene)?)
     }
 }
 
 /// Writes a frame as `DIR/frame-NNNN.png`; returns the path.
-pub fn write_frame(dir: &Path, frame: u64, image: &Frame) -> Result<PathBuf> {
+pub fn write_frame(dir: &Path, frame: u64, image: &FrameImage) -> Result<PathBuf> {
     let path = dir.join(format!("frame-{frame:04}.png"));
     image::save_buffer(
         &path,

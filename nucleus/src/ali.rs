@@ -12,7 +12,7 @@ use ermes::{CameraDesc, LightDesc, NodeId, SgNodeDesc, SgNodeKind, TextureDesc};
 use psaltria::{ValType, Value};
 use tabularium::{Serial, Tabularium};
 
-use crate::frame::{CellulaTransform, Frame};
+use crate::cellula_frame::{CellulaFrame, CellulaTransform};
 use crate::scene_out::{self, Owner, SceneOut};
 
 /// A tabula parameter value (seed T2, Interface portion).
@@ -106,7 +106,7 @@ pub struct HostState {
     pub scene: SceneOut,
     /// Each camera's last `ALI_SgCamera` in its tabula's cellula frame: (eye, target, that frame),
     /// so that attaching it elsewhere re-expresses it in the new parent's frame.
-    pub cameras: BTreeMap<NodeId, ([f64; 3], [f64; 3], Frame)>,
+    pub cameras: BTreeMap<NodeId, ([f64; 3], [f64; 3], CellulaFrame)>,
     /// Tabula messages sent and not yet delivered, in order ([`crate::ali_messages`]).
     pub mail: Vec<crate::ali_messages::Mail>,
     /// The instance id of each instance, by index.
@@ -171,7 +171,7 @@ pub struct AliCall<'a> {
     pub serial: Serial,
     pub cellula_group: NodeId,
     /// The caller's cellula frame relative to the root cellula, in metres.
-    pub cellula_frame: Frame,
+    pub cellula_frame: CellulaFrame,
     pub own_params: &'a Params,
     pub bindings: &'a [AliFn],
     pub state: &'a mut HostState,
@@ -464,7 +464,11 @@ impl AliCall<'_> {
                     .scene
                     .parent(node)
                     .is_none_or(|p| p == self.cellula_group);
-                let frame = if local_frame { Frame::ROOT } else { cellula };
+                let frame = if local_frame {
+                    CellulaFrame::ROOT
+                } else {
+                    cellula
+                };
                 let (eye, target, up) = camera_in(frame, local)?;
                 self.state.cameras.insert(node, (local.0, local.1, cellula));
                 match self.desc(u(a, 0))? {
@@ -549,7 +553,7 @@ impl AliCall<'_> {
                 // A placed camera is re-expressed in its new parent's frame.
                 if let Some(&(eye, target, cellula)) = self.state.cameras.get(&child) {
                     let frame = if parent == self.cellula_group {
-                        Frame::ROOT
+                        CellulaFrame::ROOT
                     } else {
                         cellula
                     };
@@ -589,7 +593,7 @@ impl psaltria::Host for AliCall<'_> {
 /// for a camera attached to that cellula), with its up vector (the cellula's Z); refused when eye
 /// and target coincide or the view runs along the up axis.
 fn camera_in(
-    frame: Frame,
+    frame: CellulaFrame,
     (eye, target): ([f64; 3], [f64; 3]),
 ) -> Result<([f64; 3], [f64; 3], [f32; 3]), String> {
     let (eye, target) = (frame.point(eye), frame.point(target));

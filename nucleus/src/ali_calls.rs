@@ -8,7 +8,7 @@ use tabularium::Serial;
 use tabularium::import::mesh;
 
 use crate::ali::{AliCall, Spawn, f, finite, u};
-use crate::frame::CellulaTransform;
+use crate::cellula_frame::CellulaTransform;
 use crate::scene_out;
 
 /// `ALI_SgPrimitivesFromData` flag: send the vertex colours.

@@ -25,7 +25,7 @@ use glam::DVec3;
 
 use crate::ali::HostState;
 use crate::cellula::{CellulaError, CellulaId, CellulaSpec, CellulaTree, UltranautPath};
-use crate::frame::Frame;
+use crate::cellula_frame::CellulaFrame;
 use crate::generation::{Content, CostVector, GenerationError, Generator, Hysteresis};
 use crate::timebase::BudgetController;
 
@@ -36,7 +36,7 @@ pub struct Detail {
     /// The cellula of each instance, by instance index.
     cellula: Vec<CellulaId>,
     /// The world frame of each instance's cellula (for placing its children).
-    frames: Vec<Frame>,
+    frames: Vec<CellulaFrame>,
     content: Vec<Content>,
     generator: Option<Generator>,
     base_budget: CostVector,
@@ -81,7 +81,7 @@ impl Detail {
     pub fn add(
         &mut self,
         parent: Option<usize>,
-        (frame, offset): (Frame, [f64; 3]),
+        (frame, offset): (CellulaFrame, [f64; 3]),
         name: &str,
     ) -> Result<(), CellulaError> {
         let id = match (
@@ -174,7 +174,7 @@ impl Detail {
     }
 
     /// Records instance `i`'s current world frame (after its cellula moved).
-    pub fn set_frame(&mut self, i: usize, frame: Frame) {
+    pub fn set_frame(&mut self, i: usize, frame: CellulaFrame) {
         if let Some(f) = self.frames.get_mut(i) {
             *f = frame;
         }

@@ -18,9 +18,9 @@ use tabularium::{Serial, Tabularium};
 
 use crate::ali::{self, AliCall, AliFn, HostState, Params};
 use crate::cellula::Motion;
+use crate::cellula_frame::{CellulaFrame, CellulaTransform};
 use crate::detail::Detail;
 use crate::error::NucleusError;
-use crate::frame::{CellulaTransform, Frame};
 use crate::generation::{CostVector, MachineProbe};
 use crate::scene_out::Owner;
 
@@ -60,7 +60,7 @@ struct TabulaInstance {
     bindings: Arc<Vec<AliFn>>,
     params: Params,
     cellula_group: NodeId,
-    cellula_frame: Frame,
+    cellula_frame: CellulaFrame,
     /// The instancing transform relative to the parent instance's cellula, and that parent.
     transform: CellulaTransform,
     parent: Option<usize>,
@@ -246,7 +246,7 @@ impl Nucleus {
                 caller: usize::MAX,
                 serial,
                 cellula_group: NodeId::ROOT,
-                cellula_frame: Frame::ROOT,
+                cellula_frame: CellulaFrame::ROOT,
                 own_params: &params,
                 bindings: &bindings,
                 state: &mut scratch,
@@ -327,7 +327,7 @@ impl Nucleus {
             })?;
         let (parent_group, parent_frame) = match self.instances.get(spawn.parent) {
             Some(p) => (p.cellula_group, p.cellula_frame),
-            None => (NodeId::ROOT, Frame::ROOT),
+            None => (NodeId::ROOT, CellulaFrame::ROOT),
         };
         // The cellula is a group node, placed relative to its parent cellula.
         let group = self.state.scene.create(Owner::Nucleus, SgNodeKind::Group);
@@ -551,7 +551,7 @@ impl Nucleus {
                 let inst = &self.instances[index];
                 let parent_frame = inst
                     .parent
-                    .map_or(Frame::ROOT, |p| self.instances[p].cellula_frame);
+                    .map_or(CellulaFrame::ROOT, |p| self.instances[p].cellula_frame);
                 (parent_frame, inst.orbit.map(|m| m.position(t).to_array()))
             };
             let inst = &mut self.instances[index];

@@ -4,7 +4,7 @@
 //! - [`scene`]: the scene graph (pure data): [`SceneGraph::apply`] runs the message lifecycle
 //!   Create → Set → Initialize → Attach with validation; extraction of drawables, camera and lights.
 //! - [`gpu`]: [`Gpu::headless`], a device without a surface.
-//! - [`render`]: [`Renderer`], which renders a [`SceneGraph`] into an RGBA8 [`Frame`].
+//! - [`render`]: [`Renderer`], which renders a [`SceneGraph`] into an RGBA8 [`FrameImage`].
 
 pub mod gpu;
 pub mod raycast;
@@ -12,5 +12,5 @@ pub mod render;
 pub mod scene;
 
 pub use gpu::{AdapterSummary, Gpu, GpuError};
-pub use render::{Frame, RenderError, RenderSettings, Renderer};
+pub use render::{FrameImage, RenderError, RenderSettings, Renderer};
 pub use scene::{SceneError, SceneGraph};

@@ -12,7 +12,7 @@ use ermes::{
 };
 use glam::{DVec3, Vec3};
 use specus::raycast::{Bvh, Ray};
-use specus::{Frame, RenderError, SceneGraph};
+use specus::{FrameImage, RenderError, SceneGraph};
 use support::{H, W, element, gpu, node, pixel_ray, quad, render_single_sample};
 
 const GROUND: u32 = 100;
@@ -165,7 +165,7 @@ fn truth(lamp: impl Into<Lamp>, occluder: bool) -> Vec<Option<(bool, f64)>> {
 
 /// Per pixel, whether the frame shows it lit: its linear value above the midpoint of the lit and
 /// the shadowed ground colours there.
-fn lit_in_frame(f: &Frame, truth: &[Option<(bool, f64)>]) -> Vec<bool> {
+fn lit_in_frame(f: &FrameImage, truth: &[Option<(bool, f64)>]) -> Vec<bool> {
     f.rgba8
         .chunks_exact(4)
         .zip(truth)
@@ -179,7 +179,7 @@ fn lit_in_frame(f: &Frame, truth: &[Option<(bool, f64)>]) -> Vec<bool> {
 
 /// (misclassified, acne, leaks, ground pixels): acne = shown shadowed but truly lit, leaks = shown
 /// lit but truly shadowed.
-fn compare(f: &Frame, lamp: impl Into<Lamp>, occluder: bool) -> (usize, usize, usize, usize) {
+fn compare(f: &FrameImage, lamp: impl Into<Lamp>, occluder: bool) -> (usize, usize, usize, usize) {
     let truth = truth(lamp, occluder);
     let (mut acne, mut leaks, mut ground) = (0, 0, 0);
     for (t, shown) in truth.iter().zip(lit_in_frame(f, &truth)) {
@@ -345,7 +345,7 @@ fn a_point_light_shadows_through_its_cube_faces_as_the_ray_cast_truth() {
 }
 
 /// The centroids, in pixels, of the ground pixels shown shadowed and of those truly shadowed.
-fn shadow_centroids(f: &Frame, sun: [f32; 3]) -> ((f64, f64), (f64, f64)) {
+fn shadow_centroids(f: &FrameImage, sun: [f32; 3]) -> ((f64, f64), (f64, f64)) {
     let truth = truth(sun, true);
     let shown = lit_in_frame(f, &truth);
     let centroid = |pick: &dyn Fn(usize) -> bool| {

@@ -13,7 +13,7 @@ use ermes::{
     SgNodeDesc, TextureCombine, TextureDesc, Transform,
 };
 use specus::render::{linear_to_srgb, srgb_to_linear};
-use specus::{Frame, Gpu, RenderError, RenderSettings, Renderer, SceneGraph};
+use specus::{FrameImage, Gpu, RenderError, RenderSettings, Renderer, SceneGraph};
 
 const W: u32 = 160;
 const H: u32 = 120;
@@ -128,7 +128,7 @@ const LIGHT: SgNodeDesc = SgNodeDesc::Light(LightDesc::Directional {
     color: [0.6; 3],
 });
 
-fn render(gpu: &Gpu, sg: &SceneGraph) -> Frame {
+fn render(gpu: &Gpu, sg: &SceneGraph) -> FrameImage {
     let mut r = Renderer::new(gpu, W, H).expect("renderer");
     r.render(gpu, sg).expect("render")
 }

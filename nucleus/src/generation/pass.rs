@@ -120,7 +120,7 @@ pub struct Generator {
     pub(super) gives: Vec<(CostVector, bool)>,
     pub(super) scratch: Vec<Scored>,
     pub(super) ids: Vec<u32>,
-    stack: Vec<Frame>,
+    stack: Vec<Step>,
 }
 
 /// What scoring a cellula as a child reads, packed so that one cache line holds it: its centre and
@@ -149,8 +149,10 @@ pub(super) struct Scored {
     pub id: u32,
 }
 
+/// One step of the depth-first walk: entering cellula `id` at its position with its depth, or
+/// leaving it.
 #[derive(Debug, Clone, Copy)]
-enum Frame {
+enum Step {
     Enter(u32, DVec3, u32),
     Exit(u32),
 }
@@ -458,7 +460,7 @@ impl Generator {
         } else {
             let mut stack = std::mem::take(&mut self.stack);
             stack.clear();
-            stack.push(Frame::Enter(root as u32, path_pos[0], 0));
+            stack.push(Step::Enter(root as u32, path_pos[0], 0));
             let r = self.walk(tree, t, &path_pos, t_changed, &mut stack, stats);
             self.stack = stack;
             r
@@ -514,12 +516,12 @@ impl Generator {
         t: f64,
         path_pos: &[DVec3],
         t_changed: bool,
-        stack: &mut Vec<Frame>,
+        stack: &mut Vec<Step>,
         stats: &mut PassStats,
     ) -> Result<(), GenerationError> {
         while let Some(frame) = stack.pop() {
             match frame {
-                Frame::Enter(c, v, depth) => {
+                Step::Enter(c, v, depth) => {
                     let ci = c as usize;
                     let eval_moved = (v - self.eval_pos[ci]).length();
                     let visit_moved = (v - self.visit_pos[ci]).length();
@@ -545,7 +547,7 @@ impl Generator {
                         self.valid[ci] = true;
                         self.evaluate(tree, t, ci, v)?;
                     }
-                    stack.push(Frame::Exit(c));
+                    stack.push(Step::Exit(c));
                     let next = depth as usize + 1;
                     let on_path = self.path.get(next).map(|p| p.0);
                     let s = self.child_start[ci] as usize;
@@ -556,10 +558,10 @@ impl Generator {
                         } else {
                             self.geo.to_child(tree, t, k as usize, v)
                         };
-                        stack.push(Frame::Enter(k, vk, depth + 1));
+                        stack.push(Step::Enter(k, vk, depth + 1));
                     }
                 }
-                Frame::Exit(c) => self.exit(c as usize),
+                Step::Exit(c) => self.exit(c as usize),
             }
         }
         Ok(())

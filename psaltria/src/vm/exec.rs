@@ -18,7 +18,7 @@ use crate::{Host, Value};
 
 /// One suspended caller.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Frame {
+pub(crate) struct CallFrame {
     ret_pc: u32,
     base: u32,
     fp: u32,
@@ -29,7 +29,7 @@ pub(crate) struct Frame {
 pub(crate) struct Machine {
     pub mem: Vec<u8>,
     pub regs: Vec<u64>,
-    pub frames: Vec<Frame>,
+    pub frames: Vec<CallFrame>,
     pub stack_base: u32,
     pub heap: Heap,
     pub output: String,
@@ -128,13 +128,13 @@ fn fault_at(prog: &Program, kind: TrapKind, pc: u32) -> Fault {
 #[allow(clippy::too_many_arguments)]
 fn enter_call(
     prog: &Program,
-    frames: &mut Vec<Frame>,
+    frames: &mut Vec<CallFrame>,
     regs: &mut Vec<u64>,
     heap_low: u32,
     max_depth: u32,
     target: u32,
     nb: usize,
-    frame: Frame,
+    frame: CallFrame,
     sp: u32,
 ) -> Result<(u32, u32), TrapKind> {
     let Some(fi) = prog.funcs.get(target as usize) else {
@@ -813,7 +813,7 @@ impl Machine {
                         0
                     };
                     let nb = base + b as usize;
-                    let frame = Frame {
+                    let frame = CallFrame {
                         ret_pc: pc as u32,
                         base: base as u32,
                         fp,

@@ -11,7 +11,7 @@
 mod batch;
 mod draws;
 mod error;
-mod frame;
+mod frame_image;
 #[cfg(test)]
 mod layout_tests;
 mod mipmap;
@@ -30,7 +30,7 @@ pub use batch::{
     transparent_order,
 };
 pub use error::{RenderError, ShadowerFault};
-pub use frame::Frame;
+pub use frame_image::FrameImage;
 pub use settings::RenderSettings;
 
 pub use mipmap::{linear_to_srgb, srgb_to_linear};
@@ -205,11 +205,11 @@ impl Renderer {
     }
 
     /// Renders the scene from its active camera and reads the image back.
-    pub fn render(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<Frame, RenderError> {
+    pub fn render(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<FrameImage, RenderError> {
         self.scoped(gpu, |r| {
             r.encode_and_submit(gpu, scene)?;
             let rgba8 = r.targets.read(&gpu.device)?;
-            Ok(Frame {
+            Ok(FrameImage {
                 width: r.targets.width,
                 height: r.targets.height,
                 rgba8,
@@ -228,7 +228,7 @@ impl Renderer {
         camera: ermes::NodeId,
         width: u32,
         height: u32,
-    ) -> Result<Frame, RenderError> {
+    ) -> Result<FrameImage, RenderError> {
         let max = gpu.device.limits().max_texture_dimension_2d;
         if width == 0 || height == 0 || width > max || height > max {
             return Err(RenderError::InvalidSize { width, height, max });

@@ -22,7 +22,7 @@ pub(crate) const TEXTURE_BINDINGS: [u32; ermes::MAX_TEXTURE_LAYERS] = [1, 3, 4, 
 pub(crate) struct MeshPipeline {
     /// `shaders/mesh.wgsl`, whose other entry points the shadow passes use.
     pub shader: wgpu::ShaderModule,
-    /// Frame, material and instance bind groups (0, 1, 2).
+    /// FrameImage, material and instance bind groups (0, 1, 2).
     pub layout: wgpu::PipelineLayout,
     pub frame_layout: wgpu::BindGroupLayout,
     pub material_layout: wgpu::BindGroupLayout,

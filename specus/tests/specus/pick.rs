@@ -111,7 +111,7 @@ fn the_picked_mesh_is_the_mesh_drawn_at_that_pixel() {
 }
 
 /// Whether the pixel and its 8 neighbours all show the clear colour (so it is not an edge).
-fn is_background(frame: &specus::Frame, x: u32, y: u32) -> bool {
+fn is_background(frame: &specus::FrameImage, x: u32, y: u32) -> bool {
     let bg = frame.pixel(0, 0);
     (x.saturating_sub(1)..=(x + 1).min(W - 1))
         .all(|i| (y.saturating_sub(1)..=(y + 1).min(H - 1)).all(|j| frame.pixel(i, j) == bg))

@@ -5,7 +5,7 @@ use ermes::{
     ApplyMode, CameraDesc, MaterialDesc, PrimitivesDesc, SamplerDesc, SgNodeDesc, TextureDesc,
     TextureFilter, TextureWrap, Transform,
 };
-use specus::{Frame, RenderSettings, Renderer, SceneGraph};
+use specus::{FrameImage, RenderSettings, Renderer, SceneGraph};
 
 use super::{gpu, node, white};
 
@@ -21,7 +21,7 @@ fn checker(sampler: SamplerDesc) -> TextureDesc {
 }
 
 /// A quad filling the view with UVs 0..2 on both axes, textured (Replace: C = T) with `sampler`.
-fn render(sampler: SamplerDesc) -> Frame {
+fn render(sampler: SamplerDesc) -> FrameImage {
     let g = gpu();
     let mut sg = SceneGraph::new();
     node(
@@ -69,7 +69,7 @@ fn render(sampler: SamplerDesc) -> Frame {
 }
 
 /// The view spans x, y in [-2, 2] on the quad, i.e. UVs 0.5..1.5.
-fn at(f: &Frame, u: f64, v: f64) -> u8 {
+fn at(f: &FrameImage, u: f64, v: f64) -> u8 {
     let px = ((u - 0.5) * 64.0) as u32;
     let py = ((v - 0.5) * 64.0) as u32;
     f.pixel(px.min(63), py.min(63))[0]

@@ -14,7 +14,7 @@ use ermes::{
     TextureCombine, Transform,
 };
 use glam::DVec3;
-use specus::{Frame, Gpu, RenderSettings, Renderer, SceneGraph};
+use specus::{FrameImage, Gpu, RenderSettings, Renderer, SceneGraph};
 
 pub const W: u32 = 160;
 pub const H: u32 = 120;
@@ -85,7 +85,7 @@ pub fn element(
 }
 
 /// Renders one frame without MSAA (each pixel is shaded exactly at its centre).
-pub fn render_single_sample(gpu: &Gpu, sg: &SceneGraph) -> Frame {
+pub fn render_single_sample(gpu: &Gpu, sg: &SceneGraph) -> FrameImage {
     let settings = RenderSettings {
         msaa: 1,
         ..RenderSettings::new(W, H)
@@ -133,7 +133,7 @@ pub const THRESHOLDS: image_compare::Thresholds = image_compare::Thresholds {
 /// Compares `frame` with `specus/tests/reference/<name>.png` under FLIP; on failure the harness writes
 /// `<name>-actual.png` and `<name>-diff.png` beside it. `ULTRAPORT_UPDATE_REFERENCES=1` adopts the
 /// frame as the reference.
-pub fn check_reference(frame: &Frame, name: &str) {
+pub fn check_reference(frame: &FrameImage, name: &str) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/reference")
         .join(format!("{name}.png"));

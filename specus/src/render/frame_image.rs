@@ -2,13 +2,13 @@
 
 /// A rendered image: tightly packed rows, top row first, sRGB-encoded RGBA8.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Frame {
+pub struct FrameImage {
     pub width: u32,
     pub height: u32,
     pub rgba8: Vec<u8>,
 }
 
-impl Frame {
+impl FrameImage {
     /// The pixel at (x, y), (0, 0) top-left. Panics if outside the frame.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         let i = ((y * self.width + x) * 4) as usize;

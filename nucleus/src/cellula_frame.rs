@@ -5,7 +5,7 @@
 
 /// An affine frame: `point(v) = origin + linear · v`; `linear` is `None` for the identity.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Frame {
+pub struct CellulaFrame {
     pub origin: [f64; 3],
     /// Row-major 3×3 matrix (rotation times scale), `None` when it is the identity.
     pub linear: Option<[[f64; 3]; 3]>,
@@ -76,15 +76,15 @@ fn apply(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
     m.map(|row| row[0] * v[0] + row[1] * v[1] + row[2] * v[2])
 }
 
-impl Frame {
+impl CellulaFrame {
     /// The root cellula's frame.
-    pub const ROOT: Frame = Frame {
+    pub const ROOT: CellulaFrame = CellulaFrame {
         origin: [0.0; 3],
         linear: None,
     };
 
     /// The frame of a child cellula placed by `t` in this one.
-    pub fn child(&self, t: &CellulaTransform) -> Frame {
+    pub fn child(&self, t: &CellulaTransform) -> CellulaFrame {
         let offset = self.vector(t.translation);
         let origin = [
             self.origin[0] + offset[0],
@@ -96,7 +96,7 @@ impl Frame {
             (Some(p), None) => Some(*p),
             (Some(p), Some(l)) => Some(mul(p, &l)),
         };
-        Frame { origin, linear }
+        CellulaFrame { origin, linear }
     }
 
     /// A direction (or offset) of this frame in root coordinates.
@@ -124,13 +124,13 @@ mod tests {
 
     #[test]
     fn translations_stay_exact_sums_and_rotations_compose() {
-        let a = Frame::ROOT.child(&CellulaTransform::translated([0.1, 0.2, 0.3]));
+        let a = CellulaFrame::ROOT.child(&CellulaTransform::translated([0.1, 0.2, 0.3]));
         let b = a.child(&CellulaTransform::translated([0.7, 0.0, -0.3]));
         assert_eq!(b.linear, None);
         assert_eq!(b.origin, [0.1 + 0.7, 0.2 + 0.0, 0.3 + -0.3]);
         // +90° about Z, scale 2: a child at (1, 0, 0) of it lands at (0, 2, 0).
         let h = std::f64::consts::FRAC_1_SQRT_2;
-        let turned = Frame::ROOT.child(&CellulaTransform {
+        let turned = CellulaFrame::ROOT.child(&CellulaTransform {
             translation: [10.0, 0.0, 0.0],
             rotation: [0.0, 0.0, h, h],
             scale: [2.0; 3],
