@@ -589,13 +589,16 @@ impl psaltria::Host for AliCall<'_> {
     }
 }
 
+/// A camera's eye, target and up vector, as its description holds them.
+type CameraPlacement = ([f64; 3], [f64; 3], [f32; 3]);
+
 /// A camera's eye and target given in a cellula's frame, expressed through `frame` (the identity
 /// for a camera attached to that cellula), with its up vector (the cellula's Z); refused when eye
 /// and target coincide or the view runs along the up axis.
 fn camera_in(
     frame: CellulaFrame,
     (eye, target): ([f64; 3], [f64; 3]),
-) -> Result<([f64; 3], [f64; 3], [f32; 3]), String> {
+) -> Result<CameraPlacement, String> {
     let (eye, target) = (frame.point(eye), frame.point(target));
     if eye == target {
         return Err("the camera eye and target coincide".into());

@@ -152,7 +152,10 @@ pub fn parse(path: &Path, bytes: &[u8]) -> Result<Vec<Param>, LegionError> {
 mod tests {
     use super::*;
 
-    fn check(text: &str, expected: Result<Vec<(&str, ParamValue, Option<(f64, f64)>)>, &str>) {
+    /// A parameter as the tests compare it: name, default, range.
+    type Expected<'a> = (&'a str, ParamValue, Option<(f64, f64)>);
+
+    fn check(text: &str, expected: Result<Vec<Expected<'_>>, &str>) {
         let got = parse(Path::new("Box.interface"), text.as_bytes());
         match (got, expected) {
             (Ok(got), Ok(want)) => {

@@ -148,7 +148,8 @@ pub(crate) fn fit_lispsm(
         return Ok(None);
     };
     let sin_gamma = forward.cross(dir).length();
-    if !(sin_gamma >= MIN_SIN_GAMMA) {
+    // NaN (a degenerate direction) falls back too.
+    if sin_gamma.is_nan() || sin_gamma < MIN_SIN_GAMMA {
         return Err(());
     }
     if receivers.is_empty() || casters.is_empty() {

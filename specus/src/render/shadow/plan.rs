@@ -50,9 +50,8 @@ pub(crate) fn plan_shadows(
         let Some(li) = ex.lights.iter().position(|l| l.node == light) else {
             return Err(fault(ShadowerFault::MissingLight(light)));
         };
-        match ex.lights[li].light {
-            LightDesc::Ambient { .. } => return Err(fault(ShadowerFault::AmbientLight(light))),
-            _ => {}
+        if let LightDesc::Ambient { .. } = ex.lights[li].light {
+            return Err(fault(ShadowerFault::AmbientLight(light)));
         }
         let point = matches!(ex.lights[li].light, LightDesc::Point { .. });
         let Some(LightSlot::Light(slot)) = slots[li] else {
