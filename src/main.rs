@@ -7,11 +7,9 @@
 mod bench;
 mod carmina;
 mod import_cmd;
-mod input_script;
 mod legion_cmd;
 mod play;
 mod replay;
-mod session;
 mod stored_channel;
 mod tabularium_cmd;
 

@@ -16,7 +16,7 @@ use nucleus::Channel;
 use nucleus::generation::MachineProbe;
 use tabularium::Store;
 
-use crate::session::{self, Output, Recorder, Session};
+use ultraport::session::{self, Output, Recorder, Session};
 
 /// Simulation time per played frame of a tabula from the store (as channel 1's).
 const TABULA_FPS: f64 = 2.0;
@@ -61,7 +61,7 @@ pub struct PlayArgs {
     /// Pick pixel X,Y of frame FRAME (FRAME:X:Y, repeatable): the tabula under it gets a
     /// PickReply and runs `_pick_(u32 node, u32 x, u32 y)`; recorded, so replay repeats it.
     #[arg(long = "pick", value_name = "FRAME:X:Y")]
-    pub picks: Vec<crate::session::PickAt>,
+    pub picks: Vec<ultraport::session::PickAt>,
     /// Feed the timed key and pointer events of this script (one per line: `FRAME key CODE
     /// down|up` or `FRAME pointer X Y BUTTONS`; see `src/input_script.rs`); recorded, so replay
     /// repeats them.
@@ -163,9 +163,9 @@ pub fn play(args: &PlayArgs) -> Result<()> {
 }
 
 /// The events of `--input`, if given (a bad script fails before anything is played).
-fn inputs(args: &PlayArgs) -> Result<Vec<crate::input_script::InputAt>> {
+fn inputs(args: &PlayArgs) -> Result<Vec<ultraport::input_script::InputAt>> {
     match &args.input {
-        Some(path) => Ok(crate::input_script::load(path)?),
+        Some(path) => Ok(ultraport::input_script::load(path)?),
         None => Ok(Vec::new()),
     }
 }

@@ -6,15 +6,14 @@
 //! `--dump` prints a listing of the log. `--out DIR` renders the replayed frames to PNG.
 
 use std::collections::VecDeque;
-use std::fs::File;
-use std::io::BufReader;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use ermes::listing::describe;
-use ermes::{Envelope, LogReader, Message, SessionMark, SgMessage};
+use ermes::{Envelope, Message, SessionMark, SgMessage};
 
-use crate::session::{self, Output, Session};
+use ultraport::session::{self, Output, Session};
+use ultraport::session_log::{SessionEvent, SessionLog};
 
 #[derive(Debug, clap::Args)]
 pub struct ReplayArgs {
@@ -33,12 +32,7 @@ pub struct ReplayArgs {
 
 /// Reads every record of a log; a bad log is an error naming the byte offset and record index.
 pub fn read_log(path: &std::path::Path) -> Result<Vec<Envelope>> {
-    let file = File::open(path).with_context(|| format!("opening {}", path.display()))?;
-    let reader = LogReader::new(BufReader::new(file))
-        .with_context(|| format!("reading {}", path.display()))?;
-    reader
-        .collect::<Result<Vec<_>, _>>()
-        .with_context(|| format!("reading {}", path.display()))
+    SessionLog::records(path)
 }
 
 /// The listing `--dump` prints: one line per record.
@@ -103,13 +97,14 @@ pub fn run(
     records: &[Envelope],
     mut out: Option<(&mut Output, &std::path::Path)>,
 ) -> Result<ReplayReport> {
-    let Some(SessionMark::Start {
+    let log = SessionLog::decode(records)?;
+    let SessionMark::Start {
         channel,
         width,
         height,
         budget,
         ..
-    }) = records.first().and_then(|e| e.body.session_mark())
+    } = &log.start
     else {
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
@@ -135,9 +130,19 @@ pub fn run(
             expected: expected.map(ermes::listing::describe_sg),
             got: got.map(ermes::listing::describe_sg),
         };
-    for record in &records[1..] {
-        match &record.body {
-            Message::Sg(expected) => {
+    let produced_by = |session: &mut Session,
+                       produced: Vec<Envelope>,
+                       pending: &mut VecDeque<SgMessage>,
+                       mail: &mut VecDeque<Envelope>,
+                       frame: Option<u64>|
+     -> Result<()> {
+        mail.extend(user_messages(&produced));
+        pending.extend(nucleus::sg_messages(&produced).cloned());
+        session.apply(frame, &produced)
+    };
+    for (_, event) in &log.events {
+        match event {
+            SessionEvent::Sg(expected) => {
                 let got = pending.pop_front();
                 if got.as_ref() != Some(expected) {
                     bail!("{}", diverge(frame, index, Some(expected), got.as_ref()));
@@ -145,19 +150,26 @@ pub fn run(
                 index += 1;
                 messages += 1;
             }
-            Message::Tick(tick) => {
+            SessionEvent::Mail(record) => {
+                let got = mail.pop_front();
+                let same = got.as_ref().is_some_and(|g| {
+                    (g.from, g.to, &g.body) == (record.from, record.to, &record.body)
+                });
+                if !same {
+                    bail!("{}", mail_divergence(frame, Some(record), got.as_ref()));
+                }
+            }
+            SessionEvent::Tick(tick) => {
                 if let Some(extra) = pending.front() {
                     bail!("{}", diverge(frame, index, None, Some(extra)));
                 }
-                frame = Some(tick.frame);
-                index = 0;
                 if let Some(extra) = mail.front() {
                     bail!("{}", mail_divergence(frame, None, Some(extra)));
                 }
+                frame = Some(tick.frame);
+                index = 0;
                 let produced = session.tick(*tick)?;
-                mail.extend(user_messages(&produced));
-                pending.extend(nucleus::sg_messages(&produced).cloned());
-                session.apply(Some(tick.frame), &produced)?;
+                produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
                 if let Some((output, dir)) = out.as_mut() {
                     let image = output.render(&session.scene)?;
                     println!(
@@ -167,16 +179,14 @@ pub fn run(
                 }
             }
             // Recorded timings of an adaptive session are inputs: fed back where they were read.
-            Message::Stats(stats) => session.nucleus.post_stats(**stats)?,
-            Message::PickRequest { x, y, .. } => {
+            SessionEvent::Stats(stats) => session.nucleus.post_stats(*stats)?,
+            SessionEvent::PickRequest { x, y } => {
                 let (width, height) = size;
                 let (reply, produced) = session.pick(*x, *y, width, height)?;
                 pending_reply = Some(reply);
-                mail.extend(user_messages(&produced));
-                pending.extend(nucleus::sg_messages(&produced).cloned());
-                session.apply(frame, &produced)?;
+                produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
             }
-            reply @ Message::PickReply { .. } => {
+            SessionEvent::PickReply(reply) => {
                 let got = pending_reply.take();
                 if got.as_ref() != Some(reply) {
                     bail!(
@@ -187,50 +197,31 @@ pub fn run(
                     );
                 }
             }
-            Message::Input(input) => {
-                session.nucleus.input((**input).clone())?;
+            SessionEvent::Input(input) => {
+                session.nucleus.input(input.clone())?;
                 let produced = session.nucleus.drain_outputs();
-                mail.extend(user_messages(&produced));
-                pending.extend(nucleus::sg_messages(&produced).cloned());
-                session.apply(frame, &produced)?;
-            }
-            Message::User { .. } => {
-                let got = mail.pop_front();
-                let same = got.as_ref().is_some_and(|g| {
-                    (g.from, g.to, &g.body) == (record.from, record.to, &record.body)
-                });
-                if !same {
-                    bail!("{}", mail_divergence(frame, Some(record), got.as_ref()));
-                }
-            }
-            Message::Session(mark) => {
-                if let Some(extra) = mail.front() {
-                    bail!("{}", mail_divergence(frame, None, Some(extra)));
-                }
-                let SessionMark::End { frames, scene_hash } = **mark else {
-                    bail!(
-                        "record {}: a second SessionStart inside a session",
-                        record.seq
-                    );
-                };
-                if let Some(extra) = pending.front() {
-                    bail!("{}", diverge(frame, index, None, Some(extra)));
-                }
-                let got = session.scene.scene_hash();
-                if got != scene_hash {
-                    bail!(
-                        "replay diverges at the end: scene hash {got:016x}, recorded {scene_hash:016x}"
-                    );
-                }
-                return Ok(ReplayReport {
-                    frames,
-                    messages,
-                    scene_hash: got,
-                });
+                produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
             }
         }
     }
-    bail!("the log ends without a SessionEnd record: the recording was cut short")
+    if let Some(extra) = pending.front() {
+        bail!("{}", diverge(frame, index, None, Some(extra)));
+    }
+    if let Some(extra) = mail.front() {
+        bail!("{}", mail_divergence(frame, None, Some(extra)));
+    }
+    let got = session.scene.scene_hash();
+    if got != log.scene_hash {
+        bail!(
+            "replay diverges at the end: scene hash {got:016x}, recorded {:016x}",
+            log.scene_hash
+        );
+    }
+    Ok(ReplayReport {
+        frames: log.frames,
+        messages,
+        scene_hash: got,
+    })
 }
 
 pub fn replay(args: &ReplayArgs) -> Result<()> {

@@ -15,12 +15,10 @@
 //! replay feeds them back at the same place. Without it (the default for scripted playback) the
 //! budget stays the machine's, and output does not depend on how fast the machine is.
 
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use ermes::{Address, Envelope, FrameStats, LogWriter, Message, SessionMark, Subsystem, Tick};
+use ermes::{Address, Envelope, FrameStats, Message, SessionMark, Subsystem, Tick};
 use nucleus::channel::ChannelConfig;
 use nucleus::generation::{CostVector, GpuLimits, MachineProbe};
 use nucleus::timebase::{TimeBase, TimeBaseConfig};
@@ -30,43 +28,8 @@ use specus::{FrameImage, Gpu, RenderSettings, Renderer, SceneGraph};
 pub const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
 pub const SPECUS: Address = Address::Subsystem(Subsystem::Specus);
 
-/// Writes the records of a session to a file.
-pub struct Recorder {
-    path: PathBuf,
-    log: LogWriter<BufWriter<File>>,
-}
-
-impl std::fmt::Debug for Recorder {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Recorder({})", self.path.display())
-    }
-}
-
-impl Recorder {
-    pub fn create(path: &Path) -> Result<Recorder> {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        }
-        let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
-        Ok(Recorder {
-            path: path.to_path_buf(),
-            log: LogWriter::new(BufWriter::new(file))?,
-        })
-    }
-
-    pub fn write(&mut self, envelope: &Envelope) -> Result<()> {
-        self.log
-            .write(envelope)
-            .with_context(|| format!("writing {}", self.path.display()))
-    }
-
-    pub fn finish(self) -> Result<()> {
-        self.log
-            .finish()
-            .with_context(|| format!("writing {}", self.path.display()))?;
-        Ok(())
-    }
-}
+/// Writes the records of a session: [`SessionLog`](crate::session_log::SessionLog).
+pub type Recorder = crate::session_log::SessionLog;
 
 /// A rendering back end for a session.
 #[derive(Debug)]

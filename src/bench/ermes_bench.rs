@@ -87,12 +87,12 @@ fn latency(n: usize, batch: usize) -> (f64, f64) {
 fn record_channel(frames: u64) -> Result<Vec<Envelope>> {
     let mut records = Vec::new();
     let dir = Path::new("channels/001-boxes");
-    crate::session::play_session(
+    ultraport::session::play_session(
         dir,
         nucleus::Channel::load(dir)?,
         frames,
         (None, None),
-        crate::session::PlayOptions::default(),
+        ultraport::session::PlayOptions::default(),
         &mut |e| {
             records.push(e);
             Ok(())

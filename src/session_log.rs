@@ -1,0 +1,157 @@
+//! The session log: one type, [`SessionLog`], that writes a recorded session (`play --record`) and
+//! reads one back as the events of its grammar, so that nothing else decodes the grammar by hand.
+//!
+//! The grammar, in record order (see [`crate::session`]):
+//!
+//! ```text
+//! log      : Start startup* frame* End
+//! startup  : output
+//! frame    : Tick output* (pick | input | stats)*
+//! pick     : PickRequest PickReply output*
+//! input    : Input output*
+//! output   : Mail | Sg          (the tabula messages delivered, then the scene-graph messages)
+//! ```
+//!
+//! Reading checks the framing (a `SessionStart` first, one `SessionEnd` last, no record of a kind
+//! a session does not hold) and names the record at fault.
+
+use std::fs::File;
+use std::io::{BufReader, BufWriter};
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use ermes::{
+    Envelope, FrameStats, LogReader, LogWriter, Message, SessionMark, SgMessage, Tick, TunnelInput,
+};
+
+/// One event of a recorded session.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SessionEvent {
+    /// A scene-graph message the Nucleus produced (an output).
+    Sg(SgMessage),
+    /// A tabula message delivered (an output), with its sender and receiver.
+    Mail(Envelope),
+    /// The time base's tick of a frame (an input).
+    Tick(Tick),
+    /// A period's timings fed to the Nucleus (an input of an adaptive session).
+    Stats(FrameStats),
+    /// A pick of pixel (x, y) (an input) and the reply recorded for it (an output).
+    PickRequest {
+        x: u32,
+        y: u32,
+    },
+    PickReply(Message),
+    /// Tunnel input (an input).
+    Input(TunnelInput),
+}
+
+/// A recorded session: its start mark, its events, and the end mark's frame count and scene hash.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordedSession {
+    pub start: SessionMark,
+    pub events: Vec<(u64, SessionEvent)>,
+    pub frames: u64,
+    pub scene_hash: u64,
+}
+
+/// Writes a session log ([`SessionLog::create`]) or reads one ([`SessionLog::read`]).
+pub struct SessionLog {
+    path: PathBuf,
+    log: LogWriter<BufWriter<File>>,
+}
+
+impl std::fmt::Debug for SessionLog {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "SessionLog({})", self.path.display())
+    }
+}
+
+impl SessionLog {
+    /// A new log at `path` (its folder made if needed).
+    pub fn create(path: &Path) -> Result<SessionLog> {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        }
+        let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
+        Ok(SessionLog {
+            path: path.to_path_buf(),
+            log: LogWriter::new(BufWriter::new(file))?,
+        })
+    }
+
+    /// Appends one record.
+    pub fn write(&mut self, envelope: &Envelope) -> Result<()> {
+        self.log
+            .write(envelope)
+            .with_context(|| format!("writing {}", self.path.display()))
+    }
+
+    /// Flushes the log to its file.
+    pub fn finish(self) -> Result<()> {
+        self.log
+            .finish()
+            .with_context(|| format!("writing {}", self.path.display()))?;
+        Ok(())
+    }
+
+    /// Every record of the log at `path`; a bad log is an error naming the byte offset and record.
+    pub fn records(path: &Path) -> Result<Vec<Envelope>> {
+        let file = File::open(path).with_context(|| format!("opening {}", path.display()))?;
+        let reader = LogReader::new(BufReader::new(file))
+            .with_context(|| format!("reading {}", path.display()))?;
+        reader
+            .collect::<Result<Vec<_>, _>>()
+            .with_context(|| format!("reading {}", path.display()))
+    }
+
+    /// The session the log at `path` records.
+    pub fn read(path: &Path) -> Result<RecordedSession> {
+        Self::decode(&Self::records(path)?)
+    }
+
+    /// The session `records` hold, in the grammar above.
+    pub fn decode(records: &[Envelope]) -> Result<RecordedSession> {
+        let Some(SessionMark::Start { .. }) = records.first().and_then(|e| e.body.session_mark())
+        else {
+            bail!("record 0 is not a SessionStart: this log is not a recorded session");
+        };
+        let start = records[0]
+            .body
+            .session_mark()
+            .cloned()
+            .unwrap_or(SessionMark::End {
+                frames: 0,
+                scene_hash: 0,
+            });
+        let mut events = Vec::with_capacity(records.len());
+        for record in &records[1..] {
+            let event = match &record.body {
+                Message::Sg(m) => SessionEvent::Sg(m.clone()),
+                Message::User { .. } => SessionEvent::Mail(record.clone()),
+                Message::Tick(t) => SessionEvent::Tick(*t),
+                Message::Stats(s) => SessionEvent::Stats(**s),
+                Message::PickRequest { x, y, .. } => SessionEvent::PickRequest { x: *x, y: *y },
+                reply @ Message::PickReply { .. } => SessionEvent::PickReply(reply.clone()),
+                Message::Input(i) => SessionEvent::Input((**i).clone()),
+                Message::Session(mark) => match **mark {
+                    SessionMark::End { frames, scene_hash } => {
+                        return Ok(RecordedSession {
+                            start,
+                            events,
+                            frames,
+                            scene_hash,
+                        });
+                    }
+                    SessionMark::Start { .. } => {
+                        bail!(
+                            "record {}: a second SessionStart inside a session",
+                            record.seq
+                        )
+                    }
+                },
+            };
+            events.push((record.seq, event));
+        }
+        bail!("the log ends without a SessionEnd record: the recording was cut short")
+    }
+}
