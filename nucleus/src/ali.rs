@@ -584,6 +584,9 @@ impl psaltria::Host for AliCall<'_> {
             .find(|s| s.function == function)
             .map(|s| s.name)
             .unwrap_or("ALI");
+        // The arguments are checked against the table before any body reads them.
+        crate::ali_args::AliArgs::decode(function, args)
+            .map_err(|e| psaltria::HostError(e.to_string()))?;
         self.dispatch(function, args)
             .map_err(|e| psaltria::HostError(format!("{name}: {e}")))
     }

@@ -17,7 +17,9 @@
 
 use psaltria::Value;
 
-use crate::ali::{AliCall, f, u};
+use crate::ali::AliCall;
+use crate::ali_args::AliArgs;
+use crate::ali_table::AliFn;
 
 /// Undelivered messages a receiver may hold.
 pub const MESSAGE_QUEUE: usize = 64;
@@ -30,7 +32,8 @@ pub type Mail = (u32, u32, u32, f64);
 impl AliCall<'_> {
     /// `ALI_SendMessage(instance, kind, value)`.
     pub(crate) fn send_message(&mut self, a: &[Value]) -> Result<Value, String> {
-        let (to, kind, value) = (u(a, 0), u(a, 1), f(a, 2));
+        let args = AliArgs::decode(AliFn::SendMessage, a).map_err(|e| e.to_string())?;
+        let (to, kind, value) = (args.u32("instance"), args.u32("kind"), args.f64("value"));
         if to >= self.state.next_instance {
             return Err(format!(
                 "no tabula instance {to} to send message kind {kind} to (instances are 0..{})",

@@ -12,6 +12,7 @@
 //! each period and adapts the resource budget from their timings.
 
 pub mod ali;
+pub mod ali_args;
 mod ali_calls;
 mod ali_canvas;
 mod ali_cellula;
