@@ -72,7 +72,7 @@ impl<'a> AliArgs<'a> {
                     function: signature.name,
                     param,
                     expected: t,
-                    got: v.clone(),
+                    got: *v,
                 });
             }
         }
@@ -119,14 +119,14 @@ mod tests {
         );
         assert_eq!(
             AliArgs::decode(AliFn::SendMessage, &ok[..2])
-                .unwrap_err()
+                .expect_err("refused")
                 .to_string(),
             "ALI_SendMessage takes 3 argument(s), got 2"
         );
         let wrong = [Value::U32(3), Value::F32(1.0), Value::F64(2.5)];
         assert_eq!(
             AliArgs::decode(AliFn::SendMessage, &wrong)
-                .unwrap_err()
+                .expect_err("refused")
                 .to_string(),
             "ALI_SendMessage: argument `kind` must be U32, got F32(1.0)"
         );
