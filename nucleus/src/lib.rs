@@ -20,6 +20,7 @@ mod ali_effects;
 mod ali_interface;
 mod ali_lights;
 pub mod ali_messages;
+mod ali_scene;
 mod ali_shadows;
 mod ali_table;
 pub mod canvas;
