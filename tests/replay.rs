@@ -784,3 +784,144 @@ fn scripted_input_walks_the_ultranaut_and_replays() {
     assert!(!err.contains("panicked"), "{err}");
     assert!(!bad_out.join("frame-0000.png").exists());
 }
+
+fn deleting_channel(dir: &Path, name: &str, tick_body: &str) -> std::path::PathBuf {
+    let root = format!(
+        r#"
+#include "ali.h"
+#include "lib.h"
+u32 square;
+void _new_() {{
+    u32 cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, -6, 0, 0, 0, 0, 60.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    square = ALI_InstanceTranslatedCellula(UM_TAB_lib_Square, true, 0, 0, 0);
+}}
+void _tick_(f64 t) {{
+{tick_body}
+}}
+"#
+    );
+    // The square: red, and a light of its own attached to the root (deleted with it).
+    let square = r#"
+#include "ali.h"
+void _new_() {
+    u32 prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    u32 mesh = ALI_SgCreateNode(UM_SG_MESH);
+    u32 material = ALI_SgCreateNode(UM_SG_MATERIAL);
+    u32 sky = ALI_SgCreateNode(UM_SG_LIGHT);
+    ALI_SgLightAmbient(sky, 0.1, 0.1, 0.1);
+    ALI_SgInitialize(sky);
+    ALI_SgAttach(sky, UM_SG_ROOT);
+    ALI_SgAddVertex(prims, -1, 0, -1, 0, -1, 0, 0, 1);
+    ALI_SgAddVertex(prims, 1, 0, -1, 0, -1, 0, 1, 1);
+    ALI_SgAddVertex(prims, 1, 0, 1, 0, -1, 0, 1, 0);
+    ALI_SgAddVertex(prims, -1, 0, 1, 0, -1, 0, 0, 0);
+    ALI_SgAddTriangle(prims, 0, 1, 2);
+    ALI_SgAddTriangle(prims, 0, 2, 3);
+    ALI_SgInitialize(prims);
+    ALI_SgMaterialColor(material, UM_SG_EMISSIVE, 1, 0, 0, 1);
+    ALI_SgInitialize(material);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(material, mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+}
+void _message_(u32 from, u32 kind, f64 value) {
+}
+"#;
+    write_channel(
+        dir,
+        name,
+        "number = 94\ntitle = \"delete\"\nroot = \"lib/Root\"\nwidth = 64\nheight = 48\nfps = 10.0\n",
+        &[("Root.c", &root), ("Square.c", square)],
+    )
+}
+
+/// Deleting an instance (`ALI_DeleteCellula`): at tick 1 the root deletes the square's instance —
+/// its mesh and the light it attached to the root leave the scene before frame 1 is drawn, and
+/// replay repeats it; a message to the deleted instance is a trap of the sender naming it; and a
+/// tabula may delete only what it instanced.
+#[test]
+fn a_deleted_instance_leaves_the_scene_and_cannot_be_sent_to() {
+    let dir = scratch("replay-delete");
+    let ch = deleting_channel(
+        &dir,
+        "delete",
+        "    if (t > 0.05 && t < 0.15) ALI_DeleteCellula(square);",
+    );
+    let (log, out) = (dir.join("delete.ermes"), dir.join("frames"));
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "3",
+            "--record",
+            &log.to_string_lossy(),
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let centre = |f: &str| {
+        image::open(out.join(f))
+            .expect("frame")
+            .to_rgba8()
+            .get_pixel(32, 24)
+            .0
+    };
+    let (a, b) = (centre("frame-0000.png"), centre("frame-0001.png"));
+    assert!(a[0] > 200 && a[1] < 80, "frame 0: the square {a:?}");
+    assert!(b[0] < 60, "frame 1: the square is gone {b:?}");
+    let deletes = read(&log)
+        .iter()
+        .filter(|e| matches!(&e.body, Message::Sg(ermes::SgMessage::DeleteSgNode { .. })))
+        .count();
+    assert_eq!(
+        deletes, 2,
+        "the cellula group and the light attached to the root"
+    );
+    let run = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    // A message to it afterwards: a trap naming the instance, at the sender's line.
+    let ch = deleting_channel(
+        &dir,
+        "send-after",
+        "    if (t > 0.05 && t < 0.15) ALI_DeleteCellula(square);\n    if (t > 0.15) ALI_SendMessage(square, 1, 0.0);",
+    );
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "3",
+            "--record",
+            &dir.join("x.ermes").to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(err.contains("tabula instance 1 was deleted"), "{err}");
+    assert!(err.contains("Root.c:"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // Only what it instanced: not itself (the root has no instancing parent).
+    let ch = deleting_channel(&dir, "self", "    ALI_DeleteCellula(0);");
+    let run = ultraport(
+        &[
+            "play",
+            &ch.to_string_lossy(),
+            "--frames",
+            "1",
+            "--record",
+            &dir.join("y.ermes").to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(err.contains("is not below the caller"), "{err}");
+}

@@ -111,6 +111,11 @@ pub struct HostState {
     pub mail: Vec<crate::ali_messages::Mail>,
     /// The instance id of each instance, by index.
     pub instance_ids: Vec<u32>,
+    /// The parent instance (index) of each instance, by index.
+    pub instance_parents: Vec<Option<usize>>,
+    /// Instances deleted (`ALI_DeleteCellula`), by id, and those to delete when the handler returns.
+    pub deleted: std::collections::BTreeSet<u32>,
+    pub deletions: Vec<u32>,
     pub pending_params: Params,
     pub spawns: Vec<Spawn>,
     pub next_instance: u32,
@@ -141,6 +146,9 @@ impl HostState {
             cameras: BTreeMap::new(),
             mail: Vec::new(),
             instance_ids: Vec::new(),
+            instance_parents: Vec::new(),
+            deleted: std::collections::BTreeSet::new(),
+            deletions: Vec::new(),
             pending_params: Params::new(),
             spawns: Vec::new(),
             next_instance: 0,
@@ -341,6 +349,7 @@ impl AliCall<'_> {
             AliFn::SgViewTexture => self.view_texture(a)?,
             AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),
             AliFn::SendMessage => return self.send_message(a),
+            AliFn::DeleteCellula => self.delete_cellula(a)?,
             AliFn::CanvasCreate
             | AliFn::CanvasDelete
             | AliFn::CanvasFill

@@ -34,6 +34,11 @@ impl AliCall<'_> {
     pub(crate) fn send_message(&mut self, a: &[Value]) -> Result<Value, String> {
         let args = AliArgs::decode(AliFn::SendMessage, a).map_err(|e| e.to_string())?;
         let (to, kind, value) = (args.u32("instance"), args.u32("kind"), args.f64("value"));
+        if self.state.deleted.contains(&to) {
+            return Err(format!(
+                "tabula instance {to} was deleted (ALI_DeleteCellula); message kind {kind} not sent"
+            ));
+        }
         if to >= self.state.next_instance {
             return Err(format!(
                 "no tabula instance {to} to send message kind {kind} to (instances are 0..{})",
@@ -52,5 +57,41 @@ impl AliCall<'_> {
             .unwrap_or(0);
         self.state.mail.push((from, to, kind, value));
         Ok(Value::U32(1))
+    }
+
+    /// `ALI_DeleteCellula(instance)`.
+    pub(crate) fn delete_cellula(&mut self, a: &[Value]) -> Result<(), String> {
+        let id = AliArgs::decode(AliFn::DeleteCellula, a)
+            .map_err(|e| e.to_string())?
+            .u32("instance");
+        if id >= self.state.next_instance {
+            return Err(format!("no tabula instance {id} to delete"));
+        }
+        if self.state.deleted.contains(&id) || self.state.deletions.contains(&id) {
+            return Err(format!("tabula instance {id} is already deleted"));
+        }
+        // Its parent: an instance made already, or one instanced in this very handler.
+        let parent_of = |id: u32| -> Option<usize> {
+            match self.state.instance_ids.iter().position(|&i| i == id) {
+                Some(k) => self.state.instance_parents.get(k).copied().flatten(),
+                None => self
+                    .state
+                    .spawns
+                    .iter()
+                    .find(|s| s.instance == id)
+                    .map(|s| s.parent),
+            }
+        };
+        let mut at = parent_of(id);
+        while let Some(k) = at {
+            if k == self.caller {
+                self.state.deletions.push(id);
+                return Ok(());
+            }
+            at = self.state.instance_parents.get(k).copied().flatten();
+        }
+        Err(format!(
+            "tabula instance {id} is not below the caller: a tabula deletes only what it instanced"
+        ))
     }
 }

@@ -65,6 +65,7 @@ pub enum AliFn {
     SgShadowerWarp,
     SendMessage,
     CellulaMoveTo,
+    DeleteCellula,
 }
 
 /// One entry of the ALI table.
@@ -602,6 +603,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(F64, "x"), (F64, "y"), (F64, "z")],
         ret: Void,
         doc: "Moves the caller's cellula to (x, y, z) metres in its parent's frame from the next tick on (replacing any orbit); its children, and a camera attached to it, move with it. How an ultranaut tabula walks: its `_key_` or `_pointer_` handler moves its own cellula.",
+    },
+    AliSignature {
+        function: AliFn::DeleteCellula,
+        name: "ALI_DeleteCellula",
+        params: &[(U32, "instance")],
+        ret: Void,
+        doc: "Deletes tabula instance `instance` — one the caller instanced, directly or further down — when the caller's handler returns: its cellula with everything attached to it, every node it made, and every instance below it; they never run again, and a message sent to one is a trap.",
     },
     AliSignature {
         function: AliFn::SendMessage,

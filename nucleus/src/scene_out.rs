@@ -145,6 +145,44 @@ impl SceneOut {
             .push(SgMessage::AttachSgNodeToSgNode { child, parent });
     }
 
+    /// The nodes `owner` made, in id order.
+    pub fn owned_by(&self, owner: Owner) -> Vec<NodeId> {
+        self.nodes
+            .iter()
+            .filter(|(_, n)| n.owner == owner)
+            .map(|(&id, _)| id)
+            .collect()
+    }
+
+    /// Deletes the nodes `ids` (and, in Specus, everything attached below them): one
+    /// `DeleteSgNode` for each that is not below another of them.
+    pub fn delete_all(&mut self, ids: &[NodeId]) {
+        let set: std::collections::BTreeSet<NodeId> = ids.iter().copied().collect();
+        for &id in ids {
+            let mut covered = false;
+            let mut at = self.parents.get(&id).copied();
+            let mut steps = 0;
+            while let Some(p) = at {
+                if set.contains(&p) {
+                    covered = true;
+                    break;
+                }
+                at = self.parents.get(&p).copied();
+                steps += 1;
+                if steps > self.parents.len() {
+                    break;
+                }
+            }
+            if !covered && self.nodes.contains_key(&id) {
+                self.out.push(SgMessage::DeleteSgNode { id });
+            }
+        }
+        for id in ids {
+            self.nodes.remove(id);
+            self.parents.remove(id);
+        }
+    }
+
     /// Takes the messages produced since the last call.
     pub fn drain(&mut self) -> Vec<SgMessage> {
         std::mem::take(&mut self.out)

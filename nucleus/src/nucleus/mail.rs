@@ -10,6 +10,9 @@ impl Nucleus {
             let Some(index) = self.instances.iter().position(|i| i.id.0 == to) else {
                 continue;
             };
+            if self.state.deleted.contains(&to) {
+                continue;
+            }
             let address = Address::Tabula(InstanceId(to));
             let body = Message::User {
                 kind,

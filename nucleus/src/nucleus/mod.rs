@@ -25,6 +25,7 @@ use crate::generation::{CostVector, MachineProbe};
 use crate::scene_out::Owner;
 
 mod compile;
+mod delete;
 mod input;
 mod mail;
 mod motion;
@@ -213,6 +214,7 @@ impl Nucleus {
                 message: e.to_string(),
             })?;
         self.state.instance_ids.push(spawn.instance);
+        self.state.instance_parents.push(parent);
         self.instances.push(TabulaInstance {
             id: InstanceId(spawn.instance),
             serial: spawn.serial,
@@ -264,6 +266,7 @@ impl Nucleus {
                     self.spawn(s)?;
                 }
             }
+            self.delete_instances();
             if self.state.mail.is_empty() {
                 break;
             }
@@ -319,7 +322,8 @@ impl Nucleus {
         self.take_periods()?;
         let before = self.last_time.replace(tick.time_s).unwrap_or(0.0);
         for (index, tag) in self.detail.period_changes(before, tick.time_s) {
-            if self.instances[index].vm.program().has_function("_period_") {
+            let live = !self.state.deleted.contains(&self.instances[index].id.0);
+            if live && self.instances[index].vm.program().has_function("_period_") {
                 self.run(index, "_period_", &[Value::U32(tag)])?;
             }
         }
