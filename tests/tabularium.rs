@@ -615,3 +615,67 @@ fn channels_play_from_the_store_and_from_a_primum_tabularium() {
     let ls = run_ok(&["tabularium", "ls", "--db", &s(&empty_db)], &[]);
     assert!(!ls.contains("channel_2/Channel"), "{ls}");
 }
+
+/// A server that goes away mid-fetch: a loopback listener that answers every request with the start
+/// of a record answer (the protocol's headers, a body of 4096 bytes promised, 100 sent) and hangs up. `play 2 --remote`
+/// retries a bounded number of times, then fails with a clear error naming the server, and the
+/// local store keeps nothing of the channel.
+#[test]
+fn a_server_that_goes_away_mid_fetch_is_a_clear_error() {
+    use std::io::{Read, Write};
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").expect("bind");
+    let url = format!("http://{}", listener.local_addr().expect("addr"));
+    let served = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
+    let count = served.clone();
+    std::thread::spawn(move || {
+        for stream in listener.incoming() {
+            let Ok(mut s) = stream else { continue };
+            let mut buf = [0u8; 4096];
+            let _ = s.read(&mut buf);
+            let serial = String::from_utf8_lossy(&buf)
+                .split('/')
+                .nth(3)
+                .unwrap_or("0")
+                .to_string();
+            let head = format!(
+                "HTTP/1.1 200 OK\r\ncontent-type: application/octet-stream\r\ncontent-length: 4096\r\nx-tabula-serial: {serial}\r\nx-tabula-version: 1\r\nx-tabula-sha256: {}\r\n\r\n",
+                "ab".repeat(32)
+            );
+            let _ = s.write_all(head.as_bytes());
+            let _ = s.write_all(&[0x55; 100]);
+            let _ = s.flush();
+            count.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+            // Dropped here: the connection closes with 3996 bytes still owed.
+        }
+    });
+    let dir = scratch("mid-fetch");
+    let db = dir.join("local.redb");
+    let run = ultraport(
+        &[
+            "play",
+            "2",
+            "--db",
+            &s(&db),
+            "--remote",
+            &url,
+            "--out",
+            &s(&dir.join("f")),
+        ],
+        &[],
+    );
+    assert!(!run.status.success());
+    let err = text(&run.stderr);
+    assert!(
+        err.contains("fetching channel 2 from") && err.contains(&url),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    let attempts = served.load(std::sync::atomic::Ordering::SeqCst);
+    assert!(
+        (2..=10).contains(&attempts),
+        "retried a bounded number of times: {attempts}"
+    );
+    let ls = run_ok(&["tabularium", "ls", "--db", &s(&db)], &[]);
+    assert!(!ls.contains("channel_2"), "{ls}");
+    assert!(!dir.join("f/frame-0000.png").exists());
+}
