@@ -111,18 +111,10 @@ impl SessionLog {
 
     /// The session `records` hold, in the grammar above.
     pub fn decode(records: &[Envelope]) -> Result<RecordedSession> {
-        let Some(SessionMark::Start { .. }) = records.first().and_then(|e| e.body.session_mark())
-        else {
-            bail!("record 0 is not a SessionStart: this log is not a recorded session");
+        let start = match records.first().and_then(|e| e.body.session_mark()) {
+            Some(start @ SessionMark::Start { .. }) => start.clone(),
+            _ => bail!("record 0 is not a SessionStart: this log is not a recorded session"),
         };
-        let start = records[0]
-            .body
-            .session_mark()
-            .cloned()
-            .unwrap_or(SessionMark::End {
-                frames: 0,
-                scene_hash: 0,
-            });
         let mut events = Vec::with_capacity(records.len());
         for record in &records[1..] {
             let event = match &record.body {
