@@ -450,7 +450,8 @@ pub struct ShadowBias {
 
 /// A shadower (seed D8): attached to a group, it makes the group's subtree cast and receive the
 /// shadows of light node `light` (directional: an orthographic map, or a LiSPSM-warped one; spot: a
-/// perspective one; point: a cube of six perspective faces in a 3x2 atlas of `map_size`² faces). Specus
+/// perspective one; point: a cube of six perspective faces in a 3x2 atlas of `map_size`² faces, or one
+/// perspective map aimed at what it lights when that lies within 60° of one direction). Specus
 /// fits the light's frustum to the bounds of the subtree's casters each frame, draws only the casters
 /// inside it (a light-side culler), and dims that light's direct term at receivers by the visibility
 /// the filter computes; ambient light and other lights are unaffected. Several shadowers may

@@ -344,6 +344,36 @@ fn a_point_light_shadows_through_its_cube_faces_as_the_ray_cast_truth() {
     }
 }
 
+/// A point light far off to the side and above (42 m away): what it lights lies within 60 degrees of one direction, so it
+/// draws one perspective map aimed there instead of the cube, and matches the ray-cast truth.
+#[test]
+fn a_distant_point_light_uses_one_aimed_map() {
+    let gpu = gpu();
+    let lamp = Lamp::Point([30.0, 0.0, 30.0]);
+    let settings = specus::RenderSettings {
+        msaa: 1,
+        ..specus::RenderSettings::new(W, H)
+    };
+    let mut r = specus::Renderer::with_settings(&gpu, settings).expect("renderer");
+    let frame = r
+        .render(
+            &gpu,
+            &scene(lamp, true, Some(ShadowerDesc::new(NodeId(SUN)))),
+        )
+        .expect("render");
+    assert_eq!(r.stats().shadow_maps, 1, "one aimed map, not six faces");
+    let (wrong, acne, leaks, ground) = compare(&frame, lamp, true);
+    let pct = 100.0 * wrong as f64 / ground as f64;
+    eprintln!("distant point: {wrong} of {ground} wrong ({pct:.3} %), acne {acne}, leaks {leaks}");
+    assert!(pct < 0.5, "distant point: {pct:.3} %");
+    let t = truth(lamp, true);
+    assert!(
+        t.iter().filter(|p| matches!(p, Some((false, _)))).count() > 1000,
+        "a shadow to find"
+    );
+    assert_eq!(away_from_outline(&t, &lit_in_frame(&frame, &t), 3), 0);
+}
+
 /// The centroids, in pixels, of the ground pixels shown shadowed and of those truly shadowed.
 fn shadow_centroids(f: &FrameImage, sun: [f32; 3]) -> ((f64, f64), (f64, f64)) {
     let truth = truth(sun, true);

@@ -7,7 +7,9 @@
 //! [`guard_texels`] on each side, so that a filter's taps around a point near a face's edge still
 //! read that face's own depths. A receiver point picks its face by the largest component of the
 //! light-to-point vector, and compares its depth along that face's axis. Faces whose frustum holds
-//! no visible receiver are not drawn.
+//! no visible receiver are not drawn. When every receiver lies within [`SINGLE_MAP_HALF_ANGLE`] of one
+//! direction from the light (a lamp far from what it lights), the plan uses one perspective map
+//! aimed there instead ([`receivers_axis`]): six faces of 90° would spend their texels on nothing.
 
 use ermes::ShadowFilter;
 use glam::DVec3;
@@ -39,6 +41,28 @@ pub(crate) fn guard_texels(filter: &ShadowFilter, size: u32) -> u32 {
 /// The atlas's size in texels for faces of `size`.
 pub(crate) fn atlas_extent(size: u32) -> (u32, u32) {
     (3 * size, 2 * size)
+}
+
+/// Receivers all within this half-angle of one axis from a point light get one perspective map
+/// aimed at them instead of the cube: far better texels for a light far from what it lights.
+pub(crate) const SINGLE_MAP_HALF_ANGLE: f64 = 60.0 * std::f64::consts::PI / 180.0;
+
+/// The axis from `position` through the receivers, if a cone of [`SINGLE_MAP_HALF_ANGLE`] about it
+/// holds them all (the light outside every one of them).
+pub(crate) fn receivers_axis(position: DVec3, receivers: &[BoundingSphere]) -> Option<DVec3> {
+    let centre = receivers.iter().map(|b| b.center).sum::<DVec3>() / receivers.len().max(1) as f64;
+    let axis = (centre - position).try_normalize()?;
+    receivers
+        .iter()
+        .all(|b| {
+            let v = b.center - position;
+            let d = v.length();
+            d > b.radius && {
+                let off = (v.dot(axis) / d).clamp(-1.0, 1.0).acos();
+                off + (b.radius / d).asin() < SINGLE_MAP_HALF_ANGLE
+            }
+        })
+        .then_some(axis)
 }
 
 /// The faces to draw for a point light at `position` over the receivers and casters, each with

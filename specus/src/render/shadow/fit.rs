@@ -315,7 +315,7 @@ pub(crate) fn fit_cascade(
     orthographic_box(dir, up, (cx, cy, half), texel, (d_min, d_max))
 }
 
-fn fit_perspective(
+pub(crate) fn fit_perspective(
     position: DVec3,
     dir: DVec3,
     cutoff: f64,

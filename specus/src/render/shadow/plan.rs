@@ -3,8 +3,10 @@
 use ermes::{AlphaMode, LightDesc, MAX_SHADOWERS, ShadowWarp};
 use glam::DVec3;
 
-use super::cube::{atlas_extent, fit_cube, guard_texels};
-use super::fit::{LightFrustum, cascade_splits, fit_cascade, fit_orthographic, slice_sphere};
+use super::cube::{SINGLE_MAP_HALF_ANGLE, atlas_extent, fit_cube, guard_texels, receivers_axis};
+use super::fit::{
+    LightFrustum, cascade_splits, fit_cascade, fit_orthographic, fit_perspective, slice_sphere,
+};
 use super::gpu::ShadowerGpu;
 use super::lispsm::fit_lispsm;
 use crate::render::error::{RenderError, ShadowerFault};
@@ -123,9 +125,26 @@ pub(crate) fn plan_shadows(
             // rest.
             _ if sh.cascade > 0 => (Vec::new(), None),
             LightDesc::Point { position, .. } => {
-                let guard = guard_texels(&sh.desc.filter, size);
-                let faces = fit_cube(DVec3::from(position), &receivers, &spheres, (size, guard));
-                (faces.into_iter().map(|(k, f)| (Some(k), f)).collect(), None)
+                let position = DVec3::from(position);
+                match receivers_axis(position, &receivers) {
+                    // What it lights lies in one direction: one perspective map aimed there.
+                    Some(axis) if !spheres.is_empty() => {
+                        let f = fit_perspective(
+                            position,
+                            axis,
+                            SINGLE_MAP_HALF_ANGLE,
+                            &receivers,
+                            &spheres,
+                            size,
+                        );
+                        (unfaced(f), None)
+                    }
+                    _ => {
+                        let guard = guard_texels(&sh.desc.filter, size);
+                        let faces = fit_cube(position, &receivers, &spheres, (size, guard));
+                        (faces.into_iter().map(|(k, f)| (Some(k), f)).collect(), None)
+                    }
+                }
             }
             _ => (
                 unfaced(LightFrustum::fit(&light_desc, &receivers, &spheres, size)),
