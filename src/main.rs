@@ -12,6 +12,7 @@ mod play;
 mod replay;
 mod stored_channel;
 mod tabularium_cmd;
+mod view;
 
 use std::process::ExitCode;
 
@@ -32,6 +33,8 @@ struct Cli {
 enum Command {
     /// Plays a channel headless, rendering each frame off-screen to DIR/frame-NNNN.png.
     Play(play::PlayArgs),
+    /// Opens the desktop ultranaut viewer on a channel.
+    View(view::ViewArgs),
     /// Re-runs a recorded session: checks it, lists it, or renders it.
     Replay(replay::ReplayArgs),
     /// Runs a benchmark and writes its JSON report.
@@ -50,6 +53,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Play(args) => play::play(&args).map(|()| ExitCode::SUCCESS),
+        Command::View(args) => view::view(args).map(|()| ExitCode::SUCCESS),
         Command::Replay(args) => replay::replay(&args).map(|()| ExitCode::SUCCESS),
         Command::Bench(args) => bench::bench(&args).map(|()| ExitCode::SUCCESS),
         // `carmina run` exits with the program's own status.

@@ -69,6 +69,11 @@ impl Output {
         Ok(Output { gpu, renderer })
     }
 
+    /// The renderer's counters for the last frame.
+    pub fn stats(&self) -> specus::render::RenderStats {
+        self.renderer.stats()
+    }
+
     pub fn render(&mut self, scene: &SceneGraph) -> Result<FrameImage> {
         Ok(self.renderer.render(&self.gpu, scene)?)
     }
@@ -277,7 +282,7 @@ impl Session {
 
 /// Records what the Nucleus produced: the tabula messages delivered, from and to their tabulae,
 /// then the scene-graph messages for Specus.
-fn record_outputs(
+pub fn record_outputs(
     emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>,
     produced: &[Envelope],
 ) -> Result<()> {
