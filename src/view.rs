@@ -274,65 +274,71 @@ impl Viewer {
                 }
             });
         });
+        let mut output = output;
         d.egui
-            .handle_platform_output(&d.window, output.platform_output);
+            .handle_platform_output(&d.window, std::mem::take(&mut output.platform_output));
+        // The texture deltas are applied (and cleared) whatever happens to this frame.
+        let mut textures = std::mem::take(&mut output.textures_delta);
+        for (id, deltas) in &textures.set {
+            for delta in deltas {
+                d.painter.update_texture(&d.device, &d.queue, *id, delta);
+            }
+        }
         let jobs = ctx.tessellate(output.shapes, output.pixels_per_point);
         let screen = egui_wgpu::ScreenDescriptor {
             size_in_pixels: [d.config.width, d.config.height],
             pixels_per_point: output.pixels_per_point,
         };
-        for (id, deltas) in &output.textures_delta.set {
-            for delta in deltas {
-                d.painter.update_texture(&d.device, &d.queue, *id, delta);
+        match d.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(frame)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => {
+                let view = frame.texture.create_view(&Default::default());
+                let mut encoder =
+                    d.device
+                        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                            label: Some("viewer"),
+                        });
+                let commands =
+                    d.painter
+                        .update_buffers(&d.device, &d.queue, &mut encoder, &jobs, &screen);
+                {
+                    let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                        label: Some("viewer egui"),
+                        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                            view: &view,
+                            depth_slice: None,
+                            resolve_target: None,
+                            ops: wgpu::Operations {
+                                load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                                store: wgpu::StoreOp::Store,
+                            },
+                        })],
+                        depth_stencil_attachment: None,
+                        timestamp_writes: None,
+                        occlusion_query_set: None,
+                        multiview_mask: None,
+                    });
+                    let mut pass = pass.forget_lifetime();
+                    d.painter.render(&mut pass, &jobs, &screen);
+                }
+                d.queue.submit(
+                    commands
+                        .into_iter()
+                        .chain(std::iter::once(encoder.finish())),
+                );
+                d.queue.present(frame);
             }
-        }
-        let frame = match d.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(f)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(f) => f,
+            // Resized or lost under us: configure again and draw the next frame.
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
                 d.surface.configure(&d.device, &d.config);
-                return Ok(());
             }
-            _ => return Ok(()),
-        };
-        let view = frame.texture.create_view(&Default::default());
-        let mut encoder = d
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("viewer"),
-            });
-        let commands = d
-            .painter
-            .update_buffers(&d.device, &d.queue, &mut encoder, &jobs, &screen);
-        {
-            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("viewer egui"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            let mut pass = pass.forget_lifetime();
-            d.painter.render(&mut pass, &jobs, &screen);
+            // Minimised, occluded or timed out: skip this frame.
+            _ => {}
         }
-        d.queue.submit(
-            commands
-                .into_iter()
-                .chain(std::iter::once(encoder.finish())),
-        );
-        d.queue.present(frame);
-        for id in &output.textures_delta.free {
+        for id in &textures.free {
             d.painter.free_texture(id);
         }
+        textures.clear();
         Ok(())
     }
 
