@@ -386,13 +386,14 @@ impl psaltria::Host for AliCall<'_> {
             .bindings
             .get(import)
             .ok_or_else(|| psaltria::HostError(format!("import {import} is not bound")))?;
-        let name = ALI_FUNCTIONS
+        // One lookup of the signature: its name for errors, its parameters to check the arguments
+        // against before any body reads them.
+        let signature = ALI_FUNCTIONS
             .iter()
             .find(|s| s.function == function)
-            .map(|s| s.name)
-            .unwrap_or("ALI");
-        // The arguments are checked against the table before any body reads them.
-        crate::ali_args::AliArgs::decode(function, args)
+            .ok_or_else(|| psaltria::HostError(format!("{function:?} has no ALI signature")))?;
+        let name = signature.name;
+        crate::ali_args::AliArgs::check(signature, args)
             .map_err(|e| psaltria::HostError(e.to_string()))?;
         self.dispatch(function, args)
             .map_err(|e| psaltria::HostError(format!("{name}: {e}")))

@@ -59,6 +59,14 @@ impl<'a> AliArgs<'a> {
             .iter()
             .find(|s| s.function == function)
             .ok_or(AliArgError::Unknown(function))?;
+        Self::check(signature, values)
+    }
+
+    /// Checks `values` against `signature` (already looked up).
+    pub fn check(
+        signature: &'static AliSignature,
+        values: &'a [Value],
+    ) -> Result<AliArgs<'a>, AliArgError> {
         if values.len() != signature.params.len() {
             return Err(AliArgError::Arity {
                 function: signature.name,
