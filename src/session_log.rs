@@ -125,6 +125,11 @@ impl SessionLog {
                 Message::PickRequest { x, y, .. } => SessionEvent::PickRequest { x: *x, y: *y },
                 reply @ Message::PickReply { .. } => SessionEvent::PickReply(reply.clone()),
                 Message::Input(i) => SessionEvent::Input((**i).clone()),
+                Message::DescribeTabula { .. } | Message::TabulaDescription(_) => bail!(
+                    "record {}: a {} is a query of the viewer's inspector, not part of a session",
+                    record.seq,
+                    record.body.kind_name()
+                ),
                 Message::Session(mark) => match **mark {
                     SessionMark::End { frames, scene_hash } => {
                         return Ok(RecordedSession {

@@ -22,7 +22,10 @@ pub mod wire;
 
 pub use address::{Address, InstanceId, Subsystem};
 pub use bus::{Bus, BusError};
-pub use message::{Envelope, FrameStats, Message, SessionMark, Tick, TunnelInput};
+pub use message::{
+    Envelope, FrameStats, Message, ParamReading, ParamScalar, SessionMark, TabulaDescription, Tick,
+    TunnelInput,
+};
 pub use scene::{
     AlphaMode, ApplyMode, BlurParams, CameraDesc, FogDesc, FogMode, GradientParams, LightDesc,
     MAX_SHADOWERS, MAX_TEXTURE_LAYERS, MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc,

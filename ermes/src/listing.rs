@@ -141,6 +141,11 @@ pub fn describe_sg(m: &SgMessage) -> String {
         SgMessage::DetachSgNode { id } => format!("DetachSgNode {id}"),
         SgMessage::SetSgNodeVisible { id, visible } => format!("SetSgNodeVisible {id} {visible}"),
         SgMessage::DeleteSgNode { id } => format!("DeleteSgNode {id}"),
+        SgMessage::SetUltranautView { view: None } => "SetUltranautView none".into(),
+        SgMessage::SetUltranautView { view: Some(c) } => format!(
+            "SetUltranautView eye ({:.3}, {:.3}, {:.3}) target ({:.3}, {:.3}, {:.3}) fov {:.1}",
+            c.eye[0], c.eye[1], c.eye[2], c.target[0], c.target[1], c.target[2], c.fov_y_deg
+        ),
     }
 }
 
@@ -176,6 +181,17 @@ pub fn describe(m: &Message) -> String {
         Message::PickReply { x, y, node, tabula } => {
             format!("PickReply ({x}, {y}) node {node:?} tabula {tabula:?}")
         }
+        Message::DescribeTabula { tabula, reply_to } => {
+            format!("DescribeTabula {tabula:?} reply to {reply_to}")
+        }
+        Message::TabulaDescription(d) => format!(
+            "TabulaDescription {:?}: {}/{} serial {:#x}, {} parameter(s)",
+            d.tabula,
+            d.legion,
+            d.name,
+            d.serial,
+            d.params.len()
+        ),
         Message::Stats(s) => format!(
             "Stats frame {} create {:.6} s render {:.6} s, {} draws, {} triangles",
             s.frame, s.create_s, s.render_s, s.draw_calls, s.triangles

@@ -48,6 +48,53 @@ pub struct FrameStats {
     pub triangles: u64,
 }
 
+/// What the Nucleus says of a running tabula instance: its record's identity, the description its
+/// source opens with, where it lives, and the values its parameters took when it was instanced.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TabulaDescription {
+    pub tabula: InstanceId,
+    pub serial: u64,
+    /// The stored record's version (`None`: the tabula was read from a legion folder).
+    pub version: Option<u64>,
+    pub legion: String,
+    pub name: String,
+    /// The comment its Carmina source opens with (empty when it has none).
+    pub description: String,
+    /// The group node of its cellula, and the instance that instanced it (`None`: the root).
+    pub cellula: NodeId,
+    pub parent: Option<InstanceId>,
+    pub params: Vec<ParamReading>,
+}
+
+/// One parameter of a running tabula: its id, name (the Interface's, or the shared `UM_VB_MESS_*`
+/// constant's), the value it holds and what it means.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ParamReading {
+    pub id: u32,
+    pub name: String,
+    pub value: ParamScalar,
+    pub description: String,
+}
+
+/// A parameter's value as the inspector shows it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum ParamScalar {
+    Float(f64),
+    Int(i64),
+    /// A text or vec3 parameter's declared default (Carmina cannot set those).
+    Declared(String),
+}
+
+impl std::fmt::Display for ParamScalar {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParamScalar::Float(v) => write!(f, "{v}"),
+            ParamScalar::Int(v) => write!(f, "{v}"),
+            ParamScalar::Declared(v) => write!(f, "{v}"),
+        }
+    }
+}
+
 /// Bookends of a recorded session (`ultraport play --record`), so a log says what it is a log of.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum SessionMark {
@@ -75,17 +122,31 @@ pub enum Message {
     /// A time-base tick, for the Avatar and every tabula subscribed to time.
     Tick(Tick),
     /// A message between tabulae: an author-defined type and payload.
-    User { kind: u32, payload: Vec<u8> },
+    User {
+        kind: u32,
+        payload: Vec<u8>,
+    },
     /// Input from a tunnel.
     Input(Box<TunnelInput>),
     /// Which node (and tabula) is under a pixel; answered with `PickReply` to `reply_to`.
-    PickRequest { x: u32, y: u32, reply_to: Address },
+    PickRequest {
+        x: u32,
+        y: u32,
+        reply_to: Address,
+    },
     PickReply {
         x: u32,
         y: u32,
         node: Option<NodeId>,
         tabula: Option<InstanceId>,
     },
+    /// Asks the Nucleus what a running tabula is (the viewer's inspector, after a pick); answered
+    /// with `TabulaDescription` to `reply_to`.
+    DescribeTabula {
+        tabula: InstanceId,
+        reply_to: Address,
+    },
+    TabulaDescription(Box<TabulaDescription>),
     /// Statistics from Specus and the time base.
     Stats(Box<FrameStats>),
     /// Session bookends in recordings.
@@ -110,6 +171,8 @@ impl Message {
             Message::Input(_) => "Input",
             Message::PickRequest { .. } => "PickRequest",
             Message::PickReply { .. } => "PickReply",
+            Message::DescribeTabula { .. } => "DescribeTabula",
+            Message::TabulaDescription(_) => "TabulaDescription",
             Message::Stats(_) => "Stats",
             Message::Session(mark) => match **mark {
                 SessionMark::Start { .. } => "SessionStart",

@@ -600,6 +600,13 @@ pub enum SgMessage {
     DeleteSgNode {
         id: NodeId,
     },
+    /// The ultranaut takes the view (the desktop viewer's free camera): from now on the active
+    /// camera's eye, target, up and lens are `view`, in the frame of the group that camera is
+    /// attached to (so the ultranaut rides along with that cellula); `None` gives the view back to
+    /// the camera node. The camera node itself is untouched, so its owner keeps moving it.
+    SetUltranautView {
+        view: Option<Box<CameraDesc>>,
+    },
 }
 
 impl SgMessage {
@@ -627,6 +634,7 @@ impl SgMessage {
             SgMessage::DetachSgNode { .. } => "DetachSgNode",
             SgMessage::SetSgNodeVisible { .. } => "SetSgNodeVisible",
             SgMessage::DeleteSgNode { .. } => "DeleteSgNode",
+            SgMessage::SetUltranautView { .. } => "SetUltranautView",
         }
     }
 }

@@ -23,7 +23,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 6;
+pub const VERSION: u16 = 7;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

@@ -38,6 +38,8 @@ pub enum NucleusError {
     },
     #[error("no tabula with serial {0} in the Tabularium")]
     UnknownSerial(Serial),
+    #[error("no running tabula instance {0:?} (never started, or deleted)")]
+    UnknownInstance(ermes::InstanceId),
     #[error("too many tabula instances (limit {limit})")]
     TooManyInstances { limit: usize },
     #[error("generation, under tabula {name} ({serial}): {message}")]

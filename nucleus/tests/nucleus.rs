@@ -589,3 +589,76 @@ void _tick_(f64 t) { ALI_TunnelByte(0); }
         .to_string();
     assert!(err.contains("no tunnel data"), "{err}");
 }
+
+/// The inspector's question: a picked mesh's tabula, described by the Nucleus with its record's
+/// identity, the comment its source opens with and the values its parameters took.
+#[test]
+fn describe_names_a_running_tabula_and_its_parameter_values() {
+    let ch = channel(
+        "describe",
+        &[
+            (
+                "Block.interface",
+                "[[param]]\nname = \"size\"\ndefault = 0.5\nrange = [0.1, 2.0]\ndescription = \"half the side (m)\"\n\n[[param]]\nname = \"shade\"\ndefault = 1\ndescription = \"1: red\"\n\n[[param]]\nname = \"motto\"\ndefault = \"stay\"\ndescription = \"text\"\n",
+            ),
+            (
+                "Root.c",
+                "#include \"ali.h\"\n#include \"lib.h\"\nvoid _new_() {\n    ALI_SetTabulaParamFloat(UM_PARAM_lib_Block_size, 1.5);\n    ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, 2.0);\n    ALI_InstanceTranslatedCellula(UM_TAB_lib_Block, true, 2, 0, 0);\n}\n",
+            ),
+            (
+                "Block.c",
+                "/*\n * Block: one mesh node.\n * Sized by `size`.\n */\n#include \"ali.h\"\n#include \"lib.h\"\nvoid _new_() {\n    u32 m = ALI_SgCreateNode(UM_SG_MESH);\n    ALI_SgInitialize(m);\n    ALI_SgAttach(m, UM_SG_CELLULA);\n}\n",
+            ),
+        ],
+    );
+    let mut n = start(ch).expect("start");
+    let mesh = sg(&mut n)
+        .into_iter()
+        .find_map(|m| match m {
+            SgMessage::CreateSgNode {
+                id,
+                kind: SgNodeKind::Mesh,
+            } => Some(id),
+            _ => None,
+        })
+        .expect("the block's mesh");
+    let tabula = n.tabula_of(mesh).expect("its tabula");
+    let Message::TabulaDescription(d) = n.describe(tabula).expect("describe") else {
+        panic!("not a description");
+    };
+    assert_eq!((d.legion.as_str(), d.name.as_str()), ("lib", "Block"));
+    assert_eq!(d.tabula, tabula);
+    assert_eq!(d.version, None, "read from a folder, not a store");
+    assert_eq!(d.description, "Block: one mesh node.\nSized by `size`.");
+    assert!(d.parent.is_some(), "instanced by the root");
+    let shown: Vec<(u32, String, String, String)> = d
+        .params
+        .iter()
+        .map(|p| {
+            (
+                p.id,
+                p.name.clone(),
+                p.value.to_string(),
+                p.description.clone(),
+            )
+        })
+        .collect();
+    let row = |id: u32, name: &str, value: &str, doc: &str| {
+        (id, name.to_string(), value.to_string(), doc.to_string())
+    };
+    assert_eq!(
+        shown,
+        vec![
+            row(1, "UM_VB_MESS_X_DIMENSION", "2", "box width (m)"),
+            row(1000, "size", "1.5", "half the side (m)"),
+            row(1001, "shade", "1", "1: red"),
+            row(1002, "motto", "\"stay\"", "text"),
+        ]
+    );
+    let nobody = ermes::InstanceId(9999);
+    let err = n.describe(nobody).expect_err("no such instance");
+    assert!(
+        matches!(err, NucleusError::UnknownInstance(i) if i == nobody),
+        "{err}"
+    );
+}

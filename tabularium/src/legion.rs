@@ -129,6 +129,7 @@ impl Legion {
                 procedural: None,
                 data: BTreeMap::new(),
                 interface: Vec::new(),
+                version: None,
             });
             let bytes = std::fs::read(&path).map_err(io(&path))?;
             if ext.as_deref() == Some("c") {

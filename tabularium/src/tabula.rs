@@ -24,6 +24,8 @@ pub struct Tabula {
     /// The Interface portion: the parameters an instancing tabula may set, with defaults and ranges
     /// (parameter `k` is read and set as id [`PARAM_ID_BASE`]` + k`, the header's `UM_PARAM_*`).
     pub interface: Vec<crate::record::Param>,
+    /// The version of the stored record it was loaded from (`None`: read from a legion folder).
+    pub version: Option<u64>,
 }
 
 /// The id of a tabula's first Interface parameter (ids below it are the seed's shared ones, such as

@@ -26,6 +26,7 @@ use crate::scene_out::Owner;
 
 mod compile;
 mod delete;
+mod describe;
 mod input;
 mod mail;
 mod motion;

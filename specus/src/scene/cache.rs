@@ -72,7 +72,7 @@ impl ExtractCache {
             };
             match node.desc() {
                 Some(SgNodeDesc::Camera(c)) if ex.camera.is_none() => {
-                    ex.camera = Some(world_camera(id, c, &world));
+                    ex.camera = Some(world_camera(id, scene.active_view(c), &world));
                 }
                 Some(SgNodeDesc::Projector(p)) if ex.projector.is_some_and(|q| q.node == id) => {
                     ex.projector = Some(scene.world_projector(id, p, &world));

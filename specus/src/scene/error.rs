@@ -104,6 +104,12 @@ pub enum SceneError {
         id: NodeId,
         reason: &'static str,
     },
+
+    #[error("{msg}: invalid ultranaut view: {reason}")]
+    InvalidView {
+        msg: &'static str,
+        reason: &'static str,
+    },
 }
 
 impl SceneError {
@@ -124,11 +130,13 @@ impl SceneError {
             | SceneError::RootImmutable { msg, .. }
             | SceneError::InvalidPrimitives { msg, .. }
             | SceneError::InvalidTexture { msg, .. }
-            | SceneError::InvalidDesc { msg, .. } => msg,
+            | SceneError::InvalidDesc { msg, .. }
+            | SceneError::InvalidView { msg, .. } => msg,
         }
     }
 
-    /// The node the error is about (for attach errors, the child).
+    /// The node the error is about (for attach errors, the child; the root for the ultranaut's
+    /// view, which belongs to no node).
     pub fn node(&self) -> NodeId {
         match *self {
             SceneError::UnknownNode { id, .. }
@@ -141,6 +149,7 @@ impl SceneError {
             | SceneError::InvalidPrimitives { id, .. }
             | SceneError::InvalidTexture { id, .. }
             | SceneError::InvalidDesc { id, .. } => id,
+            SceneError::InvalidView { .. } => NodeId::ROOT,
             SceneError::Cycle { child, .. }
             | SceneError::InvalidParent { child, .. }
             | SceneError::SlotTaken { child, .. }

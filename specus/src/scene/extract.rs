@@ -296,7 +296,7 @@ impl SceneGraph {
                 Some(SgNodeDesc::Camera(c)) => {
                     out.view_nodes.push(id);
                     if out.camera.is_none() {
-                        out.camera = Some(world_camera(id, c, &world));
+                        out.camera = Some(world_camera(id, self.active_view(c), &world));
                     }
                 }
                 Some(SgNodeDesc::Light(l)) => {

@@ -6,7 +6,7 @@
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use ermes::{NodeId, SgMessage, SgNodeDesc, SgNodeKind, Transform};
+use ermes::{CameraDesc, NodeId, SgMessage, SgNodeDesc, SgNodeKind, Transform};
 
 use super::bounds::BoundingSphere;
 use super::error::SceneError;
@@ -29,6 +29,8 @@ pub struct SceneGraph {
     revision: u64,
     /// Unique per graph and per clone: a revision means something only together with it.
     identity: u64,
+    /// The ultranaut's view, when it has taken the active camera (`SetUltranautView`).
+    ultranaut: Option<CameraDesc>,
 }
 
 impl Clone for SceneGraph {
@@ -39,6 +41,7 @@ impl Clone for SceneGraph {
             generation: self.generation,
             revision: self.revision,
             identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
+            ultranaut: self.ultranaut,
         }
     }
 }
@@ -64,6 +67,7 @@ impl SceneGraph {
             generation: 0,
             revision: 0,
             identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
+            ultranaut: None,
         }
     }
 
@@ -113,9 +117,10 @@ impl SceneGraph {
     /// Applies one message, or rejects it and leaves the scene unchanged.
     pub fn apply(&mut self, msg: &SgMessage) -> Result<(), SceneError> {
         self.apply_inner(msg)?;
-        let view_only = msg
-            .set_desc()
-            .is_some_and(|d| matches!(d, SgNodeDesc::Camera(_) | SgNodeDesc::Light(_)));
+        let view_only = matches!(msg, SgMessage::SetUltranautView { .. })
+            || msg
+                .set_desc()
+                .is_some_and(|d| matches!(d, SgNodeDesc::Camera(_) | SgNodeDesc::Light(_)));
         if !view_only {
             self.revision += 1;
         }
@@ -132,7 +137,25 @@ impl SceneGraph {
             SgMessage::DetachSgNode { id } => self.detach(m, *id),
             SgMessage::DeleteSgNode { id } => self.delete(m, *id),
             SgMessage::SetSgNodeVisible { id, visible } => self.set_visible(m, *id, *visible),
+            SgMessage::SetUltranautView { view } => {
+                if let Some(c) = view {
+                    super::validate::validate_camera(c)
+                        .map_err(|reason| SceneError::InvalidView { msg: m, reason })?;
+                }
+                self.ultranaut = view.as_deref().copied();
+                Ok(())
+            }
         }
+    }
+
+    /// The ultranaut's view, if it has taken the active camera (see `SetUltranautView`).
+    pub fn ultranaut_view(&self) -> Option<&CameraDesc> {
+        self.ultranaut.as_ref()
+    }
+
+    /// What the active camera node `c` shows: the ultranaut's view while it holds one.
+    pub(crate) fn active_view<'a>(&'a self, c: &'a CameraDesc) -> &'a CameraDesc {
+        self.ultranaut.as_ref().unwrap_or(c)
     }
 
     /// Applies messages in order, stopping at the first rejected one (earlier ones stay applied).

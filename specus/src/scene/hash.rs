@@ -270,6 +270,10 @@ impl SceneGraph {
                 None => h.u32(0),
             }
         }
+        if let Some(c) = self.ultranaut_view() {
+            h.u32(0x5517);
+            hash_desc(&mut h, &SgNodeDesc::Camera(*c));
+        }
         h.finish()
     }
 }

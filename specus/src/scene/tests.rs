@@ -807,3 +807,72 @@ fn hidden_nodes_hide_their_subtree_and_change_the_hash() {
         Err(SceneError::UnknownNode { .. })
     ));
 }
+
+#[test]
+fn the_ultranaut_view_replaces_the_active_camera_in_its_group_frame() {
+    let mut sg = SceneGraph::new();
+    // A cellula 1e6 m out along x holds the camera: the ultranaut's view is in its frame.
+    let far = Transform {
+        translation: [1.0e6, 0.0, 0.0],
+        ..Transform::IDENTITY
+    };
+    group(&mut sg, 1, far, 0);
+    node(&mut sg, 2, SgNodeDesc::Camera(CameraDesc::default()));
+    sg.apply(&attach(2, 1)).expect("attach camera");
+    let scripted = sg.extract_frame(Anchoring::Camera).camera.expect("camera");
+    let hash = sg.scene_hash();
+    let view = CameraDesc {
+        eye: [3.0, 4.0, 5.0],
+        target: [3.0, 5.0, 5.0],
+        ..CameraDesc::default()
+    };
+    let revision = sg.revision();
+    sg.apply(&SgMessage::SetUltranautView {
+        view: Some(Box::new(view)),
+    })
+    .expect("a valid view");
+    assert_eq!(sg.revision(), revision, "a view change re-extracts nothing");
+    assert_ne!(
+        sg.scene_hash(),
+        hash,
+        "the hash covers the ultranaut's view"
+    );
+    let frame = sg.extract_frame(Anchoring::Camera);
+    let cam = frame.camera.expect("camera");
+    assert_eq!(frame.anchor, id(1));
+    assert_eq!(cam.node, id(2));
+    assert_eq!(cam.eye, DVec3::new(3.0, 4.0, 5.0));
+    let root = sg.extract_frame(Anchoring::Root).camera.expect("camera");
+    assert_eq!(root.eye, DVec3::new(1.0e6 + 3.0, 4.0, 5.0));
+    // The cache sees it without re-extracting, and sees the camera node move under it not at all.
+    let mut cache = ExtractCache::default();
+    cache.refresh(&sg, Anchoring::Camera);
+    let moved = CameraDesc {
+        eye: [9.0, 9.0, 9.0],
+        ..CameraDesc::default()
+    };
+    sg.apply(&set(2, SgNodeDesc::Camera(moved))).expect("move");
+    assert!(!cache.refresh(&sg, Anchoring::Camera));
+    assert_eq!(cache.extracted().camera.map(|c| c.eye), Some(cam.eye));
+    // A bad view is refused, naming the message, and changes nothing.
+    let bad = CameraDesc {
+        eye: [f64::NAN, 0.0, 0.0],
+        ..view
+    };
+    let err = rejected(
+        &mut sg,
+        SgMessage::SetUltranautView {
+            view: Some(Box::new(bad)),
+        },
+    );
+    assert_eq!(err.message_kind(), "SetUltranautView");
+    assert!(err.to_string().contains("not finite"), "{err}");
+    assert_eq!(sg.ultranaut_view(), Some(&view));
+    // None gives the view back to the camera node, wherever it has moved meanwhile.
+    sg.apply(&SgMessage::SetUltranautView { view: None })
+        .expect("give back");
+    assert!(!cache.refresh(&sg, Anchoring::Camera));
+    let back = cache.extracted().camera.expect("camera");
+    assert_eq!(back.eye, DVec3::new(9.0, 9.0, 9.0));
+    assert_ne!(back.eye, scripted.eye);
+}

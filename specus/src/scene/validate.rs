@@ -262,7 +262,7 @@ fn validate_fog(f: &FogDesc) -> Result<(), &'static str> {
     Ok(())
 }
 
-fn validate_camera(c: &CameraDesc) -> Result<(), &'static str> {
+pub(crate) fn validate_camera(c: &CameraDesc) -> Result<(), &'static str> {
     if !c.eye.iter().chain(c.target.iter()).all(|x| x.is_finite()) || !finite(&c.up) {
         return Err("camera eye, target or up is not finite");
     }

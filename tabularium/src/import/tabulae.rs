@@ -133,6 +133,7 @@ fn header_of(legion: &str, records: &[&Record]) -> String {
             .iter()
             .map(|r| Tabula {
                 interface: r.interface.clone(),
+                version: Some(r.version),
                 serial: r.serial,
                 legion: r.legion.clone(),
                 name: r.name.clone(),

@@ -32,6 +32,7 @@ pub enum LoadError {
 pub fn to_tabula(r: &Record) -> Tabula {
     Tabula {
         interface: r.interface.clone(),
+        version: Some(r.version),
         serial: r.serial,
         legion: r.legion.clone(),
         name: r.name.clone(),
