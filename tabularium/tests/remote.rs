@@ -382,3 +382,27 @@ fn bad_urls_are_refused() {
         assert!(matches!(err, RemoteError::BadUrl { .. }), "{url}: {err:?}");
     }
 }
+
+#[test]
+fn the_legion_list_names_every_legion_and_its_serials() {
+    let world = World::build();
+    {
+        let store = Store::open(&world.path).expect("open");
+        let channel = tabularium::Record::new(Serial(77), "channel_7", "Channel");
+        store
+            .put_legion("channel_7", "", &[channel])
+            .expect("a legion");
+    }
+    let expected = world.open().legions().expect("local legions");
+    assert_eq!(expected.get("channel_7"), Some(&vec![Serial(77)]));
+    let server = serve(&world);
+    let (_dir, local) = temp_store();
+    let client = Client::new(&server.url(), &local).expect("client");
+    assert_eq!(client.legions().expect("legions"), expected);
+    // A server without the route answers 404: a clear listing error naming the URL.
+    let url = world_url_after_stop();
+    let client = Client::with_options(&url, &local, quick()).expect("client");
+    let err = client.legions().expect_err("nothing listens");
+    assert!(matches!(err, RemoteError::Listing { .. }), "{err}");
+    assert!(err.to_string().contains("/v1/legions"), "{err}");
+}

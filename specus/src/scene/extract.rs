@@ -225,19 +225,28 @@ impl SceneGraph {
         if anchoring == Anchoring::Root {
             return NodeId::ROOT;
         }
+        self.active_camera()
+            .and_then(|(id, _)| self.nodes.get(&id))
+            .and_then(|n| n.parent)
+            .unwrap_or(NodeId::ROOT)
+    }
+
+    /// The active camera: the first visible camera node met by the DFS from the root, with its own
+    /// description (what its owner set, whether or not the ultranaut holds the view).
+    pub fn active_camera(&self) -> Option<(NodeId, &CameraDesc)> {
         let mut stack = vec![NodeId::ROOT];
         while let Some(id) = stack.pop() {
             let Some(node) = self.nodes.get(&id).filter(|n| n.visible) else {
                 continue;
             };
-            if matches!(node.desc, Some(SgNodeDesc::Camera(_))) {
-                return node.parent.unwrap_or(NodeId::ROOT);
+            if let Some(SgNodeDesc::Camera(c)) = &node.desc {
+                return Some((id, c));
             }
             if matches!(node.kind, SgNodeKind::Group) {
                 stack.extend(node.children.iter().rev().copied());
             }
         }
-        NodeId::ROOT
+        None
     }
 
     /// The child of `id` of the given kind, if any (mesh slots, material texture).

@@ -88,67 +88,92 @@ impl SceneGraph {
     /// The nearest mesh under pixel `(x, y)` of a `width x height` image of the active camera
     /// (see the module doc); `Ok(None)` when the ray meets nothing.
     pub fn pick(&self, x: f64, y: f64, width: u32, height: u32) -> Result<Option<Pick>, PickError> {
-        let outside = PickError::OutsideImage {
-            x,
-            y,
-            width,
-            height,
-        };
-        if width == 0 || height == 0 {
-            return Err(outside);
-        }
-        if !(x >= 0.0 && y >= 0.0 && x <= f64::from(width) && y <= f64::from(height)) {
-            return Err(outside);
+        Ok(self.pick_many(&[(x, y)], width, height)?[0])
+    }
+
+    /// [`pick`](Self::pick) for several pixels of the same image at once: the scene is extracted
+    /// and each mesh moved into eye-relative space once for all of them (the viewer's ultranaut
+    /// probes a few directions every frame to know how near the nearest surface is).
+    pub fn pick_many(
+        &self,
+        pixels: &[(f64, f64)],
+        width: u32,
+        height: u32,
+    ) -> Result<Vec<Option<Pick>>, PickError> {
+        for &(x, y) in pixels {
+            let inside = width > 0
+                && height > 0
+                && x >= 0.0
+                && y >= 0.0
+                && x <= f64::from(width)
+                && y <= f64::from(height);
+            if !inside {
+                return Err(PickError::OutsideImage {
+                    x,
+                    y,
+                    width,
+                    height,
+                });
+            }
         }
         let frame = self.extract_frame(Anchoring::Camera);
         let cam = frame.camera.ok_or(PickError::NoCamera)?;
-        let dir = pixel_ray(&cam, x, y, width, height);
+        let dirs: Vec<DVec3> = pixels
+            .iter()
+            .map(|&(x, y)| pixel_ray(&cam, x, y, width, height))
+            .collect();
         let forward = (cam.target - cam.eye).normalize();
         let (near, far) = (f64::from(cam.near), f64::from(cam.far));
-        let mut best: Option<Pick> = None;
+        let mut best: Vec<Option<Pick>> = vec![None; pixels.len()];
+        let mut verts: Vec<DVec3> = Vec::new();
         for d in &frame.drawables {
             let Some(SgNodeDesc::Primitives(p)) = self.node(d.primitives).and_then(|n| n.desc())
             else {
                 continue;
             };
             let rel = DMat4::from_translation(-cam.eye) * d.world;
-            let verts: Vec<DVec3> = p
-                .positions
-                .iter()
-                .map(|v| rel.transform_point3(DVec3::from(v.map(f64::from))))
-                .collect();
+            verts.clear();
+            verts.extend(
+                p.positions
+                    .iter()
+                    .map(|v| rel.transform_point3(DVec3::from(v.map(f64::from)))),
+            );
             if verts.is_empty() {
                 continue;
             }
             // Bounding sphere about the vertices' mean: reject the mesh when the ray misses it.
             let centre = verts.iter().copied().sum::<DVec3>() / verts.len() as f64;
             let radius = verts.iter().map(|v| v.distance(centre)).fold(0.0, f64::max);
-            let along = centre.dot(dir);
-            let miss2 = centre.length_squared() - along * along;
-            let meets = miss2 <= radius * radius * (1.0 + 1e-9) + 1e-18;
-            if !meets || along + radius < 0.0 {
-                continue;
-            }
-            for (t, tri) in p.indices.chunks_exact(3).enumerate() {
-                let get = |i: u32| verts.get(i as usize).copied();
-                let (Some(a), Some(b), Some(c)) = (get(tri[0]), get(tri[1]), get(tri[2])) else {
-                    continue;
-                };
-                let Some(dist) = hit_triangle(dir, a, b, c) else {
-                    continue;
-                };
-                let depth = dist * dir.dot(forward);
-                if depth < near || depth > far {
+            for (dir, best) in dirs.iter().zip(best.iter_mut()) {
+                let dir = *dir;
+                let along = centre.dot(dir);
+                let miss2 = centre.length_squared() - along * along;
+                let meets = miss2 <= radius * radius * (1.0 + 1e-9) + 1e-18;
+                if !meets || along + radius < 0.0 {
                     continue;
                 }
-                if best.is_none_or(|b| dist < b.distance) {
-                    best = Some(Pick {
-                        mesh: d.mesh,
-                        primitives: d.primitives,
-                        triangle: t as u32,
-                        distance: dist,
-                        point: cam.eye + dir * dist,
-                    });
+                for (t, tri) in p.indices.chunks_exact(3).enumerate() {
+                    let get = |i: u32| verts.get(i as usize).copied();
+                    let (Some(a), Some(b), Some(c)) = (get(tri[0]), get(tri[1]), get(tri[2]))
+                    else {
+                        continue;
+                    };
+                    let Some(dist) = hit_triangle(dir, a, b, c) else {
+                        continue;
+                    };
+                    let depth = dist * dir.dot(forward);
+                    if depth < near || depth > far {
+                        continue;
+                    }
+                    if best.is_none_or(|b| dist < b.distance) {
+                        *best = Some(Pick {
+                            mesh: d.mesh,
+                            primitives: d.primitives,
+                            triangle: t as u32,
+                            distance: dist,
+                            point: cam.eye + dir * dist,
+                        });
+                    }
                 }
             }
         }

@@ -133,6 +133,42 @@ impl<'s> Client<'s> {
         &self.base
     }
 
+    /// Every legion the server holds, with the serials of its tabulae (`/v1/legions`).
+    pub fn legions(&self) -> Result<BTreeMap<String, Vec<Serial>>, RemoteError> {
+        let url = format!("{}/v1/legions", self.base);
+        let fail = |reason: String| RemoteError::Listing {
+            url: url.clone(),
+            reason,
+        };
+        let body: serde_json::Value = self.runtime.block_on(async {
+            let answer = self
+                .http
+                .get(&url)
+                .send()
+                .await
+                .map_err(|e| fail(e.to_string()))?;
+            let status = answer.status();
+            if !status.is_success() {
+                let text = answer.text().await.unwrap_or_default();
+                return Err(fail(format!("HTTP status {status}: {text}")));
+            }
+            let bytes = answer.bytes().await.map_err(|e| fail(e.to_string()))?;
+            serde_json::from_slice(&bytes).map_err(|e| fail(e.to_string()))
+        })?;
+        let Some(map) = body.get("legions").and_then(|l| l.as_object()) else {
+            return Err(fail("the answer has no `legions` object".into()));
+        };
+        map.iter()
+            .map(|(name, serials)| {
+                let serials = serials
+                    .as_array()
+                    .and_then(|a| a.iter().map(|s| s.as_u64().map(Serial)).collect())
+                    .ok_or_else(|| fail(format!("legion `{name}`: serials are not numbers")))?;
+                Ok((name.clone(), serials))
+            })
+            .collect()
+    }
+
     /// Makes `serial` at `version` and its whole reference closure present in the local store,
     /// fetching what is missing (see the module doc). Blocking: from async code, call it on a blocking
     /// thread (`spawn_blocking`), not on a runtime's worker.

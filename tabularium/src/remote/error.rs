@@ -16,6 +16,8 @@ pub enum RemoteError {
     BadUrl { url: String, reason: String },
     #[error("cannot set up the HTTP client: {0}")]
     Setup(String),
+    #[error("the legion list of {url}: {reason}")]
+    Listing { url: String, reason: String },
     #[error("tabula {serial} ({version}) does not exist on {url}")]
     NotFound {
         serial: Serial,

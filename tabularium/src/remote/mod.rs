@@ -10,6 +10,7 @@
 //! | `/v1/records/{serial}/latest` | the latest version's record |
 //! | `/v1/records/{serial}/{version}` | that version's record |
 //! | `/v1/records/{serial}/versions` | JSON `{"serial": n, "latest": n, "versions": [n, ...]}` |
+//! | `/v1/legions` | JSON `{"legions": {"name": [serial, ...], ...}}`: every legion and its tabulae |
 //!
 //! A record answer is `200` with the record's bytes exactly as stored (format in [`crate::record`]),
 //! `content-type: application/octet-stream` and the headers `x-tabula-serial`, `x-tabula-version`

@@ -27,6 +27,7 @@ pub fn router(store: Arc<Store>) -> Router {
         .route("/v1/records/{serial}/latest", get(latest))
         .route("/v1/records/{serial}/versions", get(versions))
         .route("/v1/records/{serial}/{version}", get(exact))
+        .route("/v1/legions", get(legions))
         .with_state(store)
 }
 
@@ -74,6 +75,25 @@ async fn versions(State(store): State<Arc<Store>>, Path(serial): Path<String>) -
             "versions": list,
         }))
         .into_response(),
+    }
+}
+
+/// Every legion of the store with the serials of its tabulae (e.g. for a viewer's channel list:
+/// channel `N` is legion `channel_N`).
+async fn legions(State(store): State<Arc<Store>>) -> Response {
+    match tokio::task::spawn_blocking(move || store.legions()).await {
+        Err(e) => text(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()),
+        Ok(Err(e)) => text(StatusCode::INTERNAL_SERVER_ERROR, e.to_string()),
+        Ok(Ok(map)) => {
+            let legions: serde_json::Map<String, serde_json::Value> = map
+                .into_iter()
+                .map(|(name, serials)| {
+                    let serials: Vec<u64> = serials.iter().map(|s| s.0).collect();
+                    (name, serde_json::json!(serials))
+                })
+                .collect();
+            axum::Json(serde_json::json!({ "legions": legions })).into_response()
+        }
     }
 }
 
