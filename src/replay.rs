@@ -166,17 +166,25 @@ pub fn run(
                 if let Some(extra) = mail.front() {
                     bail!("{}", mail_divergence(frame, None, Some(extra)));
                 }
+                // The frame before is complete: everything recorded for it is applied.
+                if let (Some(f), Some((output, dir))) = (frame, out.as_mut()) {
+                    render_frame(output, dir, &session, f)?;
+                }
                 frame = Some(tick.frame);
                 index = 0;
                 let produced = session.tick(*tick)?;
                 produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
-                if let Some((output, dir)) = out.as_mut() {
-                    let image = output.render(&session.scene)?;
-                    println!(
-                        "{}",
-                        session::write_frame(dir, tick.frame, &image)?.display()
-                    );
-                }
+            }
+            SessionEvent::View(view) => {
+                let msg = SgMessage::SetUltranautView {
+                    view: view.map(Box::new),
+                };
+                session.scene.apply(&msg).with_context(|| {
+                    format!(
+                        "frame {}: the ultranaut's view",
+                        frame.map_or("start-up".into(), |f| f.to_string())
+                    )
+                })?;
             }
             // Recorded timings of an adaptive session are inputs: fed back where they were read.
             SessionEvent::Stats(stats) => session.nucleus.post_stats(*stats)?,
@@ -209,6 +217,9 @@ pub fn run(
     }
     if let Some(extra) = mail.front() {
         bail!("{}", mail_divergence(frame, None, Some(extra)));
+    }
+    if let (Some(f), Some((output, dir))) = (frame, out.as_mut()) {
+        render_frame(output, dir, &session, f)?;
     }
     let got = session.scene.scene_hash();
     if got != log.scene_hash {
@@ -260,6 +271,18 @@ pub fn replay(args: &ReplayArgs) -> Result<()> {
             );
         }
     }
+    Ok(())
+}
+
+/// Renders the replayed frame `frame` to `DIR/frame-NNNN.png` and prints the path.
+fn render_frame(
+    output: &mut Output,
+    dir: &std::path::Path,
+    session: &Session,
+    frame: u64,
+) -> Result<()> {
+    let image = output.render(&session.scene)?;
+    println!("{}", session::write_frame(dir, frame, &image)?.display());
     Ok(())
 }
 

@@ -69,6 +69,22 @@ impl Output {
         Ok(Output { gpu, renderer })
     }
 
+    /// The device it renders with.
+    pub fn gpu(&self) -> &Gpu {
+        &self.gpu
+    }
+
+    /// The size it renders at.
+    pub fn size(&self) -> (u32, u32) {
+        let s = self.renderer.settings();
+        (s.width, s.height)
+    }
+
+    /// Renders at `width` x `height` from the next frame on (node resources are kept).
+    pub fn resize(&mut self, width: u32, height: u32) -> Result<()> {
+        Ok(self.renderer.resize(&self.gpu, width, height)?)
+    }
+
     /// The renderer's counters for the last frame.
     pub fn stats(&self) -> specus::render::RenderStats {
         self.renderer.stats()

@@ -6,11 +6,15 @@
 //! ```text
 //! log      : Start startup* frame* End
 //! startup  : output
-//! frame    : Tick output* (pick | input | stats)*
+//! frame    : Tick output* (pick | input | view | stats)*
 //! pick     : PickRequest PickReply output*
 //! input    : Input output*
+//! view     : SetUltranautView   (the viewer's ultranaut: an input, applied to the scene)
 //! output   : Mail | Sg          (the tabula messages delivered, then the scene-graph messages)
 //! ```
+//!
+//! A frame is rendered once all of its records are applied (its tick's messages, then its picks,
+//! input and views).
 //!
 //! Reading checks the framing (a `SessionStart` first, one `SessionEnd` last, no record of a kind
 //! a session does not hold) and names the record at fault.
@@ -43,6 +47,9 @@ pub enum SessionEvent {
     PickReply(Message),
     /// Tunnel input (an input).
     Input(TunnelInput),
+    /// The ultranaut's view in the viewer (`SetUltranautView`, an input): `None` gives the view back
+    /// to the scene's camera.
+    View(Option<ermes::CameraDesc>),
 }
 
 /// A recorded session: its start mark, its events, and the end mark's frame count and scene hash.
@@ -118,6 +125,9 @@ impl SessionLog {
         let mut events = Vec::with_capacity(records.len());
         for record in &records[1..] {
             let event = match &record.body {
+                Message::Sg(SgMessage::SetUltranautView { view }) => {
+                    SessionEvent::View(view.as_deref().copied())
+                }
                 Message::Sg(m) => SessionEvent::Sg(m.clone()),
                 Message::User { .. } => SessionEvent::Mail(record.clone()),
                 Message::Tick(t) => SessionEvent::Tick(*t),

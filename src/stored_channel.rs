@@ -82,6 +82,23 @@ pub fn store_channel(dir: &Path, store_path: &Path) -> Result<(Record, bool)> {
     Ok((record, false))
 }
 
+/// The configuration of channel `number` in `store` (its record's `channel.toml`).
+pub fn load_config(store: &Store, number: u32) -> Result<ChannelConfig> {
+    let Some(record) = store.get(channel_serial(number), Version::Latest)? else {
+        bail!(
+            "channel {number} is not in the store (build its folder with `ultraport legion build DIR`, or give --remote URL)"
+        );
+    };
+    let toml = record
+        .data
+        .iter()
+        .find(|d| d.name == "channel.toml")
+        .with_context(|| format!("channel {number}'s record has no channel.toml"))?;
+    let text = std::str::from_utf8(&toml.bytes)
+        .map_err(|e| anyhow!("channel {number}: channel.toml is not UTF-8: {e}"))?;
+    ChannelConfig::parse(text).map_err(|e| anyhow!("channel {number}: {e}"))
+}
+
 /// Channel `number` loaded from the store at `db` (fetching its closure from `remote` first when
 /// given): its configuration and the Tabularium of its closure.
 pub fn load(db: &Path, number: u32, remote: Option<&str>) -> Result<Channel> {
@@ -98,20 +115,7 @@ pub fn load(db: &Path, number: u32, remote: Option<&str>) -> Result<Channel> {
         );
     }
     let (store, _repaired) = Store::open_read_only_repairing(db)?;
-    let Some(record) = store.get(serial, Version::Latest)? else {
-        bail!(
-            "channel {number} is not in the store at {} (build its folder with `ultraport legion build DIR`, or give --remote URL)",
-            db.display()
-        );
-    };
-    let toml = record
-        .data
-        .iter()
-        .find(|d| d.name == "channel.toml")
-        .with_context(|| format!("channel {number}'s record has no channel.toml"))?;
-    let text = std::str::from_utf8(&toml.bytes)
-        .map_err(|e| anyhow!("channel {number}: channel.toml is not UTF-8: {e}"))?;
-    let config = ChannelConfig::parse(text).map_err(|e| anyhow!("channel {number}: {e}"))?;
+    let config = load_config(&store, number).map_err(|e| anyhow!("{e:#} (at {})", db.display()))?;
     let tabularium = store
         .tabularium_for(serial)
         .with_context(|| format!("loading channel {number} from {}", db.display()))?;

@@ -1,8 +1,9 @@
 //! Whole-system test of the desktop viewer (`ultraport view`) under Xvfb with the software Vulkan
-//! driver: it opens on channel 3, real X key events from `xdotool` walk the ultranaut towards the
-//! brick, the last frame is written to a PNG and shows the brick larger than the channel's first
-//! frame, the session is recorded and `replay --check` repeats it, and the viewer exits cleanly.
-//! With no display it says so and points to `play`.
+//! driver: it opens on channel 3; real X events from `xdotool` walk the channel's ultranaut tabula
+//! towards the brick, take the camera and fly it closer, click the brick (its tabula is inspected),
+//! resize, minimise and restore the window (GPU memory stays flat), and give the camera back; the
+//! screenshots show the world moved with the input, the session is recorded and `replay --check`
+//! repeats it, and the viewer exits cleanly. With no display it says so and points to `play`.
 
 mod support;
 
@@ -49,29 +50,46 @@ fn xvfb() -> Xvfb {
     Xvfb { child, display }
 }
 
-fn red_pixels(path: &std::path::Path) -> usize {
+/// The share of an image's pixels that are the brick's red.
+fn red_share(path: &std::path::Path) -> f64 {
     let img = image::open(path).expect("png").to_rgba8();
-    img.pixels()
+    let red = img
+        .pixels()
         .filter(|p| {
             i32::from(p[0]) > i32::from(p[1]) + 40 && i32::from(p[0]) > i32::from(p[2]) + 40
         })
-        .count()
+        .count();
+    red as f64 / f64::from(img.width() * img.height())
+}
+
+/// The "world WxH: GPU memory N bytes" lines the viewer prints after each resize of the world.
+fn memory_by_size(stdout: &str) -> Vec<(String, u64)> {
+    stdout
+        .lines()
+        .filter_map(|l| {
+            let rest = l.strip_prefix("world ")?;
+            let (size, rest) = rest.split_once(": GPU memory ")?;
+            let bytes = rest.split_whitespace().next()?.parse().ok()?;
+            Some((size.to_string(), bytes))
+        })
+        .collect()
 }
 
 #[test]
-fn the_viewer_opens_moves_with_keys_records_and_exits() {
+fn the_viewer_flies_inspects_resizes_records_and_exits() {
     let x = xvfb();
     let dir = scratch("view");
     let (log, shot) = (dir.join("view.ermes"), dir.join("last.png"));
+    let channel = root().join("channels/003-orrery");
+    // Run in the scratch folder: F12 screenshots land there.
     let mut viewer = Command::new(env!("CARGO_BIN_EXE_ultraport"))
-        .current_dir(root())
+        .current_dir(&dir)
         .env("DISPLAY", &x.display)
         .env_remove("WAYLAND_DISPLAY")
+        .env("XDG_DATA_HOME", dir.join("data"))
         .args([
             "view",
-            "channels/003-orrery",
-            "--frames",
-            "90",
+            &channel.to_string_lossy(),
             "--record",
             &log.to_string_lossy(),
             "--screenshot",
@@ -81,13 +99,18 @@ fn the_viewer_opens_moves_with_keys_records_and_exits() {
         .stderr(Stdio::piped())
         .spawn()
         .expect("spawn the viewer");
-    // Wait for its window, focus it, and press W three times (real X events through XTEST).
     let xdotool = |args: &[&str]| {
-        Command::new("xdotool")
+        let out = Command::new("xdotool")
             .env("DISPLAY", &x.display)
             .args(args)
             .output()
-            .expect("xdotool (Debian `xdotool`, installed by scripts/setup.sh)")
+            .expect("xdotool (Debian `xdotool`, installed by scripts/setup.sh)");
+        assert!(
+            out.status.success(),
+            "xdotool {args:?}: {}",
+            text(&out.stderr)
+        );
+        out
     };
     let found = xdotool(&["search", "--sync", "--name", "Ultraport"]);
     let window = text(&found.stdout)
@@ -95,28 +118,58 @@ fn the_viewer_opens_moves_with_keys_records_and_exits() {
         .next()
         .unwrap_or_default()
         .to_string();
-    assert!(
-        !window.is_empty(),
-        "no viewer window: {}",
-        text(&found.stderr)
-    );
-    let keys = xdotool(&[
-        "windowfocus",
-        "--sync",
-        &window,
-        "key",
-        "w",
-        "sleep",
-        "0.3",
-        "key",
-        "w",
-        "sleep",
-        "0.3",
-        "key",
-        "w",
+    assert!(!window.is_empty(), "no viewer window");
+    let w = window.as_str();
+    // Real X events through XTEST: three W taps go to the channel's ultranaut tabula; then Tab takes
+    // the camera, W held flies it towards the brick, F12 writes what it sees, a click on the brick
+    // inspects its tabula.
+    xdotool(&["windowfocus", "--sync", w, "sleep", "2"]);
+    xdotool(&[
+        "key", "w", "sleep", "0.4", "key", "w", "sleep", "0.4", "key", "w",
     ]);
-    assert!(keys.status.success(), "{}", text(&keys.stderr));
-    let deadline = Instant::now() + Duration::from_secs(240);
+    xdotool(&["sleep", "1", "key", "Tab", "sleep", "0.5", "keydown", "w"]);
+    xdotool(&[
+        "sleep", "1.2", "keyup", "w", "sleep", "0.5", "key", "F12", "sleep", "0.5",
+    ]);
+    xdotool(&[
+        "mousemove",
+        "--window",
+        w,
+        "240",
+        "190",
+        "click",
+        "1",
+        "sleep",
+        "0.5",
+    ]);
+    // Resizes (three times each of two sizes), a minimise and a restore.
+    for _ in 0..3 {
+        for size in [["900", "600"], ["700", "500"]] {
+            xdotool(&["windowsize", w, size[0], size[1], "sleep", "0.8"]);
+        }
+    }
+    xdotool(&[
+        "windowunmap",
+        w,
+        "sleep",
+        "0.5",
+        "windowmap",
+        w,
+        "sleep",
+        "0.5",
+    ]);
+    // Back to the path (1 s), then quit.
+    xdotool(&[
+        "windowfocus",
+        w,
+        "key",
+        "Tab",
+        "sleep",
+        "3",
+        "key",
+        "Escape",
+    ]);
+    let deadline = Instant::now() + Duration::from_secs(120);
     let status = loop {
         if let Some(s) = viewer.try_wait().expect("wait") {
             break s;
@@ -125,23 +178,36 @@ fn the_viewer_opens_moves_with_keys_records_and_exits() {
         std::thread::sleep(Duration::from_millis(100));
     };
     let out = viewer.wait_with_output().expect("output");
-    assert!(
-        status.success(),
-        "{}\n{}",
-        text(&out.stdout),
-        text(&out.stderr)
-    );
-    assert!(
-        text(&out.stdout).contains("viewed 90 frame(s)"),
-        "{}",
-        text(&out.stdout)
-    );
-    // The world, moved by the keys: the brick larger than in the channel's first played frame.
+    let stdout = text(&out.stdout);
+    assert!(status.success(), "{stdout}\n{}", text(&out.stderr));
+    for line in [
+        "ultranaut takes the view",
+        "inspect (",
+        "ultranaut gives the view back",
+        "viewed ",
+    ] {
+        assert!(stdout.contains(line), "`{line}` missing:\n{stdout}");
+    }
+    // The brick's tabula, described by the Nucleus.
+    assert!(stdout.contains("): orrery/Site serial 0x"), "{stdout}");
+    // GPU memory: the same at each size once it has been seen (nothing leaks per resize).
+    let memory = memory_by_size(&stdout);
+    for size in ["587x440", "387x290"] {
+        let at: Vec<u64> = memory
+            .iter()
+            .filter(|(s, _)| s == size)
+            .map(|m| m.1)
+            .collect();
+        assert!(at.len() >= 3, "{size}: {memory:?}");
+        assert!(at[1..].iter().all(|&b| b == at[1]), "{size} grows: {at:?}");
+    }
+    // The world moved with the input: the channel's first frame, the tabula's three steps, the
+    // ultranaut's flight (much closer), and back on the path at the end.
     let first = dir.join("played");
     let run = ultraport(
         &[
             "play",
-            "channels/003-orrery",
+            &channel.to_string_lossy(),
             "--frames",
             "1",
             "--out",
@@ -150,20 +216,37 @@ fn the_viewer_opens_moves_with_keys_records_and_exits() {
         &[],
     );
     assert!(run.status.success(), "{}", text(&run.stderr));
-    let (before, after) = (red_pixels(&first.join("frame-0000.png")), red_pixels(&shot));
-    eprintln!("brick pixels: first frame {before}, after three steps {after}");
-    assert!(before > 100, "the first frame shows the brick: {before}");
+    let flown = stdout
+        .lines()
+        .find(|l| l.starts_with("ultraport-") && l.ends_with(".png"))
+        .map(|l| dir.join(l))
+        .expect("the F12 screenshot");
+    let (before, flying, after) = (
+        red_share(&first.join("frame-0000.png")),
+        red_share(&flown),
+        red_share(&shot),
+    );
+    eprintln!("brick share: first frame {before:.4}, flying {flying:.4}, back {after:.4}");
+    assert!(before > 0.001, "the first frame shows the brick: {before}");
     assert!(
-        after > before + 60,
+        after > before * 1.15,
         "three 5 cm steps bring the brick closer: {before} -> {after}"
     );
-    // Recorded with its key events, and replayed headless.
-    let dump = ultraport(&["replay", &log.to_string_lossy(), "--dump"], &[]);
-    let presses = text(&dump.stdout)
-        .matches("Input key 87 pressed true")
-        .count();
+    assert!(
+        flying > after * 1.5,
+        "the flight goes closer still: {flying} vs {after}"
+    );
+    // Recorded with its keys, pick and views, and replayed headless.
+    let dump = text(&ultraport(&["replay", &log.to_string_lossy(), "--dump"], &[]).stdout);
+    let presses = dump.matches("Input key 87 pressed true").count();
     // Three taps, each recorded (an X server may add an auto-repeat under load).
     assert!((3..=6).contains(&presses), "W presses recorded: {presses}");
+    assert!(dump.contains("PickRequest"), "{dump}");
+    assert!(
+        dump.contains("SetUltranautView eye"),
+        "the flight is recorded"
+    );
+    assert!(dump.contains("SetUltranautView none"), "and the return");
     let check = ultraport(&["replay", &log.to_string_lossy(), "--check"], &[]);
     assert!(check.status.success(), "{}", text(&check.stderr));
 }

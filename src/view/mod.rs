@@ -1,37 +1,64 @@
-//! `ultraport view CHANNEL`: the desktop ultranaut viewer (seed ch. 1, *Ultravisione*).
+//! `ultraport view [CHANNEL]`: the desktop ultranaut viewer (seed ch. 1, *Ultravisione*).
 //!
 //! A window (winit 0.30) over the same playback session as `play`: each displayed frame is a tick of
-//! the live Nucleus at the wall-clock time since the channel started, its messages applied to the
-//! Specus scene graph, rendered off-screen by the Specus renderer exactly as `play` renders and shown
-//! in the window through egui (egui-wgpu 0.38 on wgpu 30), beside a panel of what a performance-minded
-//! user watches: frame and tick times, the time-base processes, triangles, draw calls, visible and
-//! culled objects, and a plot of the last frame times.
+//! the live Nucleus at the wall-clock time since the channel started, then the input that arrived
+//! since the last frame (keys for the tabulae, clicks, the ultranaut's view), then the frame rendered
+//! off-screen by the Specus renderer exactly as `play` renders it — at the window's resolution, in the
+//! channel's aspect — and shown through egui (egui-wgpu 0.38 on wgpu 30) beside the panels of
+//! [`panels`].
 //!
-//! Keys go to the tabulae as tunnel input (the channel's ultranaut moves through its `_key_`: in
-//! channel 3, W A S D); F12 writes the current frame to a PNG; Escape quits. `--record FILE` records
-//! the session in the grammar of [`ultraport::session_log`], so `replay --check` repeats a viewer
-//! session headless. `--frames N` quits after N frames and `--screenshot FILE` writes the last frame
-//! there (for scripted runs, e.g. under Xvfb). With no display, or no adapter, it says so and points
-//! to `play`.
+//! Channels are listed as on a television ([`catalogue`]) and switch without restarting. Tab takes
+//! the camera: the [`ultranaut`] flies (W A S D, E, Q, Shift) and looks (drag) at a speed set by the
+//! distance to the nearest surface, and Tab again eases back to the scripted camera. A click picks
+//! through Specus; the tabula under it is described by the Nucleus (`DescribeTabula`) in the
+//! inspector. F12 writes the current frame to a PNG; Escape quits.
+//!
+//! `--record FILE` records the session in the grammar of [`ultraport::session_log`] — ticks, keys,
+//! picks and the ultranaut's views are its inputs — so `replay --check` repeats a viewer session
+//! headless. `--frames N` quits after N frames and `--screenshot FILE` writes the last frame there (for
+//! scripted runs, e.g. under Xvfb). With no display, or no adapter, it says so and points to `play`.
+
+mod catalogue;
+mod display;
+mod panels;
+mod ultranaut;
 
 use std::path::PathBuf;
-use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
-use ermes::{Message, SessionMark, Tick, TunnelInput};
-use ultraport::session::{NUCLEUS, Output, Session, record_outputs};
+use ermes::{Message, SessionMark, SgMessage, TabulaDescription, Tick, TunnelInput};
+use ultraport::session::{NUCLEUS, Output, SPECUS, Session, record_outputs};
 use ultraport::session_log::SessionLog;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::keyboard::{KeyCode, PhysicalKey};
-use winit::window::{Window, WindowId};
+use winit::window::WindowId;
+
+use catalogue::{ChannelEntry, ChannelSource};
+use display::{Display, GpuMemory};
+use ultranaut::{Controls, Ultranaut};
+
+/// The width of the side panel, physical pixels, when sizing the first window.
+const PANEL_PX: u32 = 310;
+/// Radians of look per point dragged.
+const LOOK_PER_POINT: f64 = 0.004;
 
 #[derive(Debug, clap::Args)]
 pub struct ViewArgs {
-    /// The channel folder, e.g. channels/003-orrery.
-    pub channel: PathBuf,
+    /// The channel to open: its folder (e.g. channels/003-orrery) or its number in the store
+    /// (default: the first channel listed).
+    pub channel: Option<String>,
+    /// The folder of channel folders to list (default: the opened folder's parent, else ./channels).
+    #[arg(long)]
+    pub channels: Option<PathBuf>,
+    /// The local store whose channels are listed (default: $XDG_DATA_HOME/ultraport/tabularium.redb).
+    #[arg(long)]
+    pub db: Option<PathBuf>,
+    /// Also list the channels of this Primum Tabularium (`tabularium serve`), fetched when chosen.
+    #[arg(long, value_name = "URL")]
+    pub remote: Option<String>,
     /// Record the session (inputs and messages) to this Ermes log; `replay --check` repeats it.
     #[arg(long)]
     pub record: Option<PathBuf>,
@@ -44,7 +71,7 @@ pub struct ViewArgs {
 }
 
 /// The key code a tabula's `_key_` receives: ASCII capitals for letters and digits, 32 for space,
-/// 27 for Escape, the arrows 37..40 as on the web; other keys are not sent.
+/// the arrows 37..40 as on the web; other keys are not sent.
 fn key_code(key: KeyCode) -> Option<u32> {
     use KeyCode::*;
     let letters = [
@@ -70,34 +97,127 @@ fn key_code(key: KeyCode) -> Option<u32> {
     }
 }
 
-/// The window and its GPU.
-struct Display {
-    window: Arc<Window>,
-    surface: wgpu::Surface<'static>,
-    config: wgpu::SurfaceConfiguration,
-    device: wgpu::Device,
-    queue: wgpu::Queue,
-    egui: egui_winit::State,
-    painter: egui_wgpu::Renderer,
-    world: Option<egui::TextureHandle>,
+/// Input that arrived between two frames, delivered after the next frame's tick (as `play`
+/// delivers scripted input), so a replay renders the same frame.
+#[derive(Debug, Clone, Copy)]
+enum Pending {
+    Key { code: u32, pressed: bool },
+    Pick { x: u32, y: u32 },
 }
 
-/// The viewer: the session, its recording, and the window once it exists.
-struct Viewer {
-    args: ViewArgs,
+/// The movement keys held while flying.
+#[derive(Debug, Default, Clone, Copy)]
+struct Held {
+    forward: bool,
+    back: bool,
+    left: bool,
+    right: bool,
+    up: bool,
+    down: bool,
+    fast: bool,
+}
+
+impl Held {
+    /// Sets the key's state; false when it is not a flying key.
+    fn set(&mut self, key: KeyCode, down: bool) -> bool {
+        let slot = match key {
+            KeyCode::KeyW | KeyCode::ArrowUp => &mut self.forward,
+            KeyCode::KeyS | KeyCode::ArrowDown => &mut self.back,
+            KeyCode::KeyA | KeyCode::ArrowLeft => &mut self.left,
+            KeyCode::KeyD | KeyCode::ArrowRight => &mut self.right,
+            KeyCode::KeyE | KeyCode::PageUp => &mut self.up,
+            KeyCode::KeyQ | KeyCode::PageDown => &mut self.down,
+            KeyCode::ShiftLeft | KeyCode::ShiftRight => &mut self.fast,
+            _ => return false,
+        };
+        *slot = down;
+        true
+    }
+
+    fn controls(&self, look: (f64, f64)) -> Controls {
+        let axis = |p: bool, n: bool| f64::from(u8::from(p)) - f64::from(u8::from(n));
+        Controls {
+            forward: axis(self.forward, self.back),
+            right: axis(self.right, self.left),
+            up: axis(self.up, self.down),
+            fast: self.fast,
+            yaw: look.0,
+            pitch: look.1,
+        }
+    }
+}
+
+/// The channel playing: its session and renderer, and what the panels show of it.
+struct Live {
+    entry: ChannelEntry,
     session: Session,
     output: Output,
     title: String,
-    size: (u32, u32),
-    log: Option<SessionLog>,
-    seq: u64,
-    display: Option<Display>,
+    /// The channel's image size: picks are recorded in its pixels.
+    channel_size: (u32, u32),
     started: Instant,
     frame: u64,
     last: Option<specus::FrameImage>,
     frame_ms: Vec<f32>,
     tick_ms: f32,
     render_ms: f32,
+}
+
+impl Live {
+    /// Starts `entry`; returns it with its start mark and start-up messages.
+    fn start(entry: ChannelEntry) -> Result<(Live, SessionMark, Vec<ermes::Envelope>)> {
+        let channel = entry.load()?;
+        let (width, height) = (channel.config.width, channel.config.height);
+        let output = Output::new(width, height, specus::scene::Anchoring::Camera)?;
+        let machine = nucleus::generation::MachineProbe::host().with_gpu(output.gpu_limits());
+        let (session, config, startup) = Session::start(channel, &machine)?;
+        let start = SessionMark::Start {
+            channel: entry.recording_name(),
+            root: config.root.clone(),
+            width,
+            height,
+            fps: config.fps,
+            budget: session.budget.0,
+        };
+        let live = Live {
+            entry,
+            session,
+            output,
+            title: format!("channel {}: {}", config.number, config.title),
+            channel_size: (width, height),
+            started: Instant::now(),
+            frame: 0,
+            last: None,
+            frame_ms: Vec::new(),
+            tick_ms: 0.0,
+            render_ms: 0.0,
+        };
+        Ok((live, start, startup))
+    }
+}
+
+/// The viewer: the channel list, the live channel, its recording, the ultranaut and the window.
+struct Viewer {
+    args: ViewArgs,
+    channels: Vec<ChannelEntry>,
+    problems: Vec<String>,
+    live: Live,
+    log: Option<SessionLog>,
+    seq: u64,
+    display: Option<Display>,
+    pending: Vec<Pending>,
+    ultranaut: Option<Ultranaut>,
+    held: Held,
+    look: (f64, f64),
+    speed: Option<f64>,
+    inspected: Option<Result<TabulaDescription, String>>,
+    status: String,
+    last_step: Instant,
+    /// The world's area in the window, physical pixels (the renderer follows it).
+    world_area: (u32, u32),
+    frames_shown: u64,
+    /// Print the GPU memory after this many more frames (the world was resized).
+    report_memory: Option<u32>,
     failure: Option<anyhow::Error>,
 }
 
@@ -116,7 +236,8 @@ impl Viewer {
         Ok(())
     }
 
-    fn record(&mut self, produced: &[ermes::Envelope]) -> Result<()> {
+    /// Records what the Nucleus produced and applies it to the scene.
+    fn take_outputs(&mut self, produced: &[ermes::Envelope]) -> Result<()> {
         let mut out = Vec::new();
         record_outputs(
             &mut |from, to, body| {
@@ -128,54 +249,204 @@ impl Viewer {
         for (from, to, body) in out {
             self.emit(from, to, body)?;
         }
-        Ok(())
+        let frame = self.live.frame;
+        self.live.session.apply(Some(frame), produced)
     }
 
-    /// One displayed frame: the tick at the wall-clock time, its messages applied, the world
-    /// rendered off-screen.
+    /// One displayed frame: the tick at the wall-clock time, the input since the last frame, the
+    /// ultranaut's view, the world rendered off-screen.
     fn step(&mut self) -> Result<()> {
         let t0 = Instant::now();
+        let dt = (t0 - self.last_step).as_secs_f64().min(0.25);
+        self.last_step = t0;
+        let live = &mut self.live;
         let tick = Tick {
-            frame: self.frame,
-            time_s: if self.frame == 0 {
+            frame: live.frame,
+            time_s: if live.frame == 0 {
                 0.0
             } else {
-                self.started.elapsed().as_secs_f64()
+                live.started.elapsed().as_secs_f64()
             },
         };
-        let produced = self.session.tick(tick)?;
+        let produced = live.session.tick(tick)?;
         self.emit(NUCLEUS, NUCLEUS, Message::Tick(tick))?;
-        self.record(&produced)?;
-        self.session.apply(Some(tick.frame), &produced)?;
-        let t1 = Instant::now();
-        let image = self
-            .output
-            .render(&self.session.scene)
-            .with_context(|| format!("rendering frame {}", self.frame))?;
-        let t2 = Instant::now();
-        self.tick_ms = (t1 - t0).as_secs_f32() * 1e3;
-        self.render_ms = (t2 - t1).as_secs_f32() * 1e3;
-        self.frame_ms.push((t2 - t0).as_secs_f32() * 1e3);
-        if self.frame_ms.len() > 240 {
-            self.frame_ms.remove(0);
+        self.take_outputs(&produced)?;
+        for p in std::mem::take(&mut self.pending) {
+            self.deliver(p)?;
         }
-        self.last = Some(image);
-        self.frame += 1;
+        self.move_ultranaut(dt)?;
+        let t1 = Instant::now();
+        let live = &mut self.live;
+        let image = live
+            .output
+            .render(&live.session.scene)
+            .with_context(|| format!("rendering frame {}", live.frame))?;
+        let t2 = Instant::now();
+        live.tick_ms = (t1 - t0).as_secs_f32() * 1e3;
+        live.render_ms = (t2 - t1).as_secs_f32() * 1e3;
+        live.frame_ms.push((t2 - t0).as_secs_f32() * 1e3);
+        if live.frame_ms.len() > panels::HISTORY {
+            live.frame_ms.remove(0);
+        }
+        live.last = Some(image);
+        live.frame += 1;
+        self.frames_shown += 1;
+        self.report_memory = self.report_memory.map(|n| n.saturating_sub(1));
+        if self.report_memory == Some(0) {
+            self.report_memory = None;
+            let (w, h) = self.live.output.size();
+            let m = self.memory();
+            println!("world {w}x{h}: GPU memory {} bytes ({m})", m.bytes);
+        }
         Ok(())
     }
 
-    fn key(&mut self, code: u32, pressed: bool) -> Result<()> {
-        let input = TunnelInput::Key { code, pressed };
-        self.emit(NUCLEUS, NUCLEUS, Message::Input(Box::new(input.clone())))?;
-        self.session.nucleus.input(input)?;
-        let produced = self.session.nucleus.drain_outputs();
-        self.record(&produced)?;
-        self.session
-            .apply(Some(self.frame.saturating_sub(1)), &produced)
+    /// Delivers one queued input, recorded as `play` records its scripted input and picks.
+    fn deliver(&mut self, p: Pending) -> Result<()> {
+        match p {
+            Pending::Key { code, pressed } => {
+                let input = TunnelInput::Key { code, pressed };
+                self.emit(NUCLEUS, NUCLEUS, Message::Input(Box::new(input.clone())))?;
+                self.live.session.nucleus.input(input)?;
+                let produced = self.live.session.nucleus.drain_outputs();
+                self.take_outputs(&produced)
+            }
+            Pending::Pick { x, y } => {
+                let request = Message::PickRequest {
+                    x,
+                    y,
+                    reply_to: NUCLEUS,
+                };
+                self.emit(SPECUS, SPECUS, request)?;
+                let (w, h) = self.live.channel_size;
+                let (reply, produced) = self.live.session.pick(x, y, w, h)?;
+                self.emit(SPECUS, NUCLEUS, reply.clone())?;
+                self.take_outputs(&produced)?;
+                self.inspect(&reply);
+                Ok(())
+            }
+        }
+    }
+
+    /// The inspector's answer to a pick: the Nucleus describes the tabula under it.
+    fn inspect(&mut self, reply: &Message) {
+        let Message::PickReply { x, y, node, tabula } = reply else {
+            return;
+        };
+        let answer = match (node, tabula) {
+            (None, _) => Err(format!("nothing under ({x}, {y})")),
+            (Some(n), None) => Err(format!("{n} at ({x}, {y}) belongs to the Nucleus")),
+            (Some(_), Some(id)) => match self.live.session.nucleus.describe(*id) {
+                Ok(Message::TabulaDescription(d)) => Ok(*d),
+                Ok(other) => Err(format!("unexpected answer {}", other.kind_name())),
+                Err(e) => Err(e.to_string()),
+            },
+        };
+        match &answer {
+            Ok(d) => println!(
+                "inspect ({x}, {y}): {}/{} serial {:#x}, {} parameter(s)",
+                d.legion,
+                d.name,
+                d.serial,
+                d.params.len()
+            ),
+            Err(e) => println!("inspect: {e}"),
+        }
+        self.inspected = Some(answer);
+    }
+
+    /// Sends the ultranaut's view to Specus (recorded as an input).
+    fn send_view(&mut self, view: Option<ermes::CameraDesc>) -> Result<()> {
+        let msg = SgMessage::SetUltranautView {
+            view: view.map(Box::new),
+        };
+        self.live
+            .session
+            .scene
+            .apply(&msg)
+            .context("the ultranaut's view")?;
+        self.emit(NUCLEUS, SPECUS, Message::Sg(msg))
+    }
+
+    /// Tab: takes the camera from the scripted path, or starts the way back to it.
+    fn toggle_camera(&mut self) -> Result<()> {
+        match &mut self.ultranaut {
+            Some(u) => {
+                u.start_return();
+                Ok(())
+            }
+            None => {
+                let Some((_, scripted)) = self.live.session.scene.active_camera() else {
+                    self.status = "this channel has no camera to take".into();
+                    return Ok(());
+                };
+                let u = Ultranaut::take(scripted);
+                let view = u.view();
+                self.ultranaut = Some(u);
+                println!("ultranaut takes the view");
+                self.send_view(Some(view))
+            }
+        }
+    }
+
+    /// A frame of the ultranaut: flying with the keys held and the mouse dragged, or a step of the
+    /// way back. The speed follows the distance to the nearest surface picked in five directions.
+    fn move_ultranaut(&mut self, dt: f64) -> Result<()> {
+        let Some(mut u) = self.ultranaut.take() else {
+            self.speed = None;
+            return Ok(());
+        };
+        let controls = self.held.controls(std::mem::take(&mut self.look));
+        let view = if u.is_returning() && controls.is_idle() {
+            let scripted = self.live.session.scene.active_camera().map(|(_, c)| *c);
+            match scripted.and_then(|c| u.step_return(&c, dt)) {
+                Some(v) => Some(v),
+                None => {
+                    println!("ultranaut gives the view back");
+                    self.speed = None;
+                    return self.send_view(None);
+                }
+            }
+        } else if controls.is_idle() {
+            None
+        } else {
+            let (w, h) = self.live.channel_size;
+            let (fw, fh) = (f64::from(w), f64::from(h));
+            let probes = [
+                (fw * 0.5, fh * 0.5),
+                (fw * 0.2, fh * 0.5),
+                (fw * 0.8, fh * 0.5),
+                (fw * 0.5, fh * 0.2),
+                (fw * 0.5, fh * 0.8),
+            ];
+            let surface = self
+                .live
+                .session
+                .scene
+                .pick_many(&probes, w, h)?
+                .iter()
+                .flatten()
+                .map(|p| p.distance)
+                .reduce(f64::min);
+            let v = u.fly(&controls, dt, surface);
+            self.speed = Some(Ultranaut::speed(
+                surface.unwrap_or_else(|| {
+                    let eye = glam::DVec3::from(v.eye);
+                    eye.distance(glam::DVec3::from(v.target))
+                }),
+                controls.fast,
+            ));
+            Some(v)
+        };
+        self.ultranaut = Some(u);
+        match view {
+            Some(v) => self.send_view(Some(v)),
+            None => Ok(()),
+        }
     }
 
     fn screenshot(&self, path: &std::path::Path) -> Result<()> {
-        let Some(img) = &self.last else {
+        let Some(img) = &self.live.last else {
             bail!("no frame to write yet");
         };
         image::save_buffer(
@@ -188,216 +459,130 @@ impl Viewer {
         .with_context(|| format!("writing {}", path.display()))
     }
 
-    /// Draws the panels and the world into the window.
-    fn paint(&mut self) -> Result<()> {
-        let stats = self.output.stats();
-        let Some(d) = self.display.as_mut() else {
+    /// The GPU memory of both devices, the renderer's and the window's.
+    fn memory(&self) -> GpuMemory {
+        let world = GpuMemory::of(&self.live.output.gpu().device);
+        match &self.display {
+            Some(d) => world.plus(GpuMemory::of(&d.device)),
+            None => world,
+        }
+    }
+
+    /// Switches to channel `i` of the list (the current one ends; nothing restarts).
+    fn switch(&mut self, i: usize) -> Result<()> {
+        if self.log.is_some() {
+            self.status = "recording: the channel stays until the viewer quits".into();
             return Ok(());
-        };
-        let input = d.egui.take_egui_input(&d.window);
-        let ctx = d.egui.egui_ctx().clone();
-        if let Some(img) = &self.last {
-            let color = egui::ColorImage::from_rgba_unmultiplied(
-                [img.width as usize, img.height as usize],
-                &img.rgba8,
-            );
-            match &mut d.world {
-                Some(t) => t.set(color, egui::TextureOptions::LINEAR),
-                None => {
-                    d.world = Some(ctx.load_texture("world", color, egui::TextureOptions::LINEAR));
+        }
+        let entry = self.channels[i].clone();
+        match Live::start(entry) {
+            Ok((mut live, _start, startup)) => {
+                live.session.apply(None, &startup)?;
+                println!("switched to {}", live.title);
+                self.live = live;
+                self.ultranaut = None;
+                self.inspected = None;
+                self.status.clear();
+                if let Some(d) = &self.display {
+                    d.window
+                        .set_title(&format!("Ultraport — {}", self.live.title));
                 }
+                self.fit_world()
+            }
+            Err(e) => {
+                self.status = format!("{e:#}");
+                Ok(())
             }
         }
-        let (title, frame, size) = (self.title.clone(), self.frame, self.size);
-        let (tick_ms, render_ms, history) = (self.tick_ms, self.render_ms, self.frame_ms.clone());
-        let world = d.world.clone();
-        let period_ms = 1000.0 / 50.0;
-        let output = ctx.run_ui(input, |ui| {
-            egui::Panel::right("stats").show(ui, |ui| {
-                ui.heading(&title);
-                ui.label(format!("frame {frame}"));
-                ui.separator();
-                ui.label(format!("state creation (tick) {tick_ms:.1} ms"));
-                ui.label(format!("rendering {render_ms:.1} ms"));
-                let overruns = history.iter().filter(|&&m| m > period_ms).count();
-                ui.label(format!(
-                    "overruns of the 20 ms period: {overruns} of {}",
-                    history.len()
-                ));
-                ui.separator();
-                ui.label(format!("triangles {}", stats.triangles));
-                ui.label(format!("draw calls {}", stats.draws));
-                ui.label(format!(
-                    "objects {} visible, {} culled",
-                    stats.visible_objects, stats.culled_objects
-                ));
-                ui.label(format!("shadow maps {}", stats.shadow_maps));
-                ui.separator();
-                ui.label("frame time, last frames (ms)");
-                let (rect, _) =
-                    ui.allocate_exact_size(egui::vec2(220.0, 80.0), egui::Sense::hover());
-                let top = history.iter().copied().fold(period_ms * 1.5, f32::max);
-                let points: Vec<egui::Pos2> = history
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &m)| {
-                        let x = rect.left() + rect.width() * i as f32 / 240.0;
-                        egui::pos2(x, rect.bottom() - rect.height() * (m / top).min(1.0))
-                    })
-                    .collect();
-                ui.painter().rect_stroke(
-                    rect,
-                    0.0,
-                    egui::Stroke::new(1.0, egui::Color32::GRAY),
-                    egui::StrokeKind::Inside,
-                );
-                let budget = rect.bottom() - rect.height() * period_ms / top;
-                ui.painter().hline(
-                    rect.x_range(),
-                    budget,
-                    egui::Stroke::new(1.0, egui::Color32::DARK_RED),
-                );
-                ui.painter().add(egui::Shape::line(
-                    points,
-                    egui::Stroke::new(1.5, egui::Color32::LIGHT_GREEN),
-                ));
-                ui.separator();
-                ui.label("keys go to the tabulae (channel 3: W A S D)");
-                ui.label("F12: screenshot   Esc: quit");
-            });
-            egui::CentralPanel::default().show(ui, |ui| {
-                if let Some(t) = &world {
-                    let avail = ui.available_size();
-                    let aspect = size.0 as f32 / size.1 as f32;
-                    let w = avail.x.min(avail.y * aspect);
-                    ui.image((t.id(), egui::vec2(w, w / aspect)));
-                }
-            });
-        });
-        let mut output = output;
-        d.egui
-            .handle_platform_output(&d.window, std::mem::take(&mut output.platform_output));
-        // The texture deltas are applied (and cleared) whatever happens to this frame.
-        let mut textures = std::mem::take(&mut output.textures_delta);
-        for (id, deltas) in &textures.set {
-            for delta in deltas {
-                d.painter.update_texture(&d.device, &d.queue, *id, delta);
-            }
+    }
+
+    /// Renders the world at the largest size of the channel's aspect that fits its area.
+    fn fit_world(&mut self) -> Result<()> {
+        let (aw, ah) = self.world_area;
+        let (cw, ch) = self.live.channel_size;
+        if aw < 16 || ah < 16 {
+            return Ok(());
         }
-        let jobs = ctx.tessellate(output.shapes, output.pixels_per_point);
-        let screen = egui_wgpu::ScreenDescriptor {
-            size_in_pixels: [d.config.width, d.config.height],
-            pixels_per_point: output.pixels_per_point,
-        };
-        match d.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(frame)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => {
-                let view = frame.texture.create_view(&Default::default());
-                let mut encoder =
-                    d.device
-                        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                            label: Some("viewer"),
-                        });
-                let commands =
-                    d.painter
-                        .update_buffers(&d.device, &d.queue, &mut encoder, &jobs, &screen);
-                {
-                    let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                        label: Some("viewer egui"),
-                        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                            view: &view,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: wgpu::Operations {
-                                load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                                store: wgpu::StoreOp::Store,
-                            },
-                        })],
-                        depth_stencil_attachment: None,
-                        timestamp_writes: None,
-                        occlusion_query_set: None,
-                        multiview_mask: None,
-                    });
-                    let mut pass = pass.forget_lifetime();
-                    d.painter.render(&mut pass, &jobs, &screen);
-                }
-                d.queue.submit(
-                    commands
-                        .into_iter()
-                        .chain(std::iter::once(encoder.finish())),
-                );
-                d.queue.present(frame);
-            }
-            // Resized or lost under us: configure again and draw the next frame.
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                d.surface.configure(&d.device, &d.config);
-            }
-            // Minimised, occluded or timed out: skip this frame.
-            _ => {}
+        let aspect = f64::from(cw) / f64::from(ch);
+        let w = f64::from(aw).min(f64::from(ah) * aspect).floor().max(16.0);
+        let size = (w as u32, (w / aspect).round().max(16.0) as u32);
+        if size != self.live.output.size() {
+            self.live.output.resize(size.0, size.1)?;
+            // A few frames on, once every target of that size exists and the window's texture of
+            // the old size is freed.
+            self.report_memory = Some(3);
         }
-        for id in &textures.free {
-            d.painter.free_texture(id);
-        }
-        textures.clear();
         Ok(())
     }
 
-    fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
-        let attrs = Window::default_attributes()
-            .with_title(format!("Ultraport — {}", self.title))
-            .with_inner_size(winit::dpi::PhysicalSize::new(
-                self.size.0 + 260,
-                self.size.1 + 20,
-            ));
-        let window = Arc::new(
-            event_loop
-                .create_window(attrs)
-                .context("opening the window")?,
-        );
-        let instance =
-            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
-        let surface = instance
-            .create_surface(window.clone())
-            .context("creating the window's surface")?;
-        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
-            compatible_surface: Some(&surface),
-            ..Default::default()
-        }))
-        .map_err(|e| {
-            anyhow!("no GPU adapter can draw into the window ({e}); use `ultraport play`")
-        })?;
-        let (device, queue) =
-            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
-                .context("opening the window's GPU device")?;
-        let size = window.inner_size();
-        let config = surface
-            .get_default_config(&adapter, size.width.max(1), size.height.max(1))
-            .context("the window's surface has no format this adapter can draw")?;
-        surface.configure(&device, &config);
-        let ctx = egui::Context::default();
-        let egui = egui_winit::State::new(
-            ctx,
-            egui::ViewportId::ROOT,
-            &window,
-            Some(window.scale_factor() as f32),
-            None,
-            Some(device.limits().max_texture_dimension_2d as usize),
-        );
-        let painter = egui_wgpu::Renderer::new(
-            &device,
-            config.format,
-            egui_wgpu::RendererOptions::default(),
-        );
-        self.display = Some(Display {
-            window,
-            surface,
-            config,
-            device,
-            queue,
-            egui,
-            painter,
-            world: None,
+    /// Draws the panels and the world into the window; carries out what was asked there.
+    fn paint(&mut self) -> Result<()> {
+        let memory = self.memory();
+        let Some(d) = self.display.as_mut() else {
+            return Ok(());
+        };
+        if let Some(img) = &self.live.last {
+            d.set_world(img);
+        }
+        let live = &self.live;
+        let (budget, spent) = live.session.nucleus.detail().spent();
+        let view = panels::PanelView {
+            title: &live.title,
+            frame: live.frame,
+            channels: &self.channels,
+            current: self.channels.iter().position(|c| *c == live.entry),
+            problems: &self.problems,
+            recording: self.log.is_some(),
+            frame_ms: &live.frame_ms,
+            tick_ms: live.tick_ms,
+            render_ms: live.render_ms,
+            stats: live.output.stats(),
+            cellulae: live.session.nucleus.instance_count(),
+            budget: (budget.0, spent.0),
+            memory,
+            flying: self.ultranaut.is_some(),
+            returning: self.ultranaut.as_ref().is_some_and(Ultranaut::is_returning),
+            speed: self.speed,
+            inspected: self.inspected.as_ref(),
+            status: &self.status,
+            world_size: live.output.size(),
+        };
+        let input = d.egui.take_egui_input(&d.window);
+        let ctx = d.egui.egui_ctx().clone();
+        let world = d.world.clone();
+        let mut actions = panels::Actions::default();
+        let output = ctx.run_ui(input, |ui| {
+            actions = panels::draw(ui, &view, world.as_ref());
         });
+        d.present(output);
+        // Clicks are in the shown image's pixels; picks are recorded in the channel's.
+        if let Some((x, y)) = actions.click {
+            let (sw, sh) = self.live.output.size();
+            let (cw, ch) = self.live.channel_size;
+            let x = (u64::from(x) * u64::from(cw) / u64::from(sw.max(1))) as u32;
+            let y = (u64::from(y) * u64::from(ch) / u64::from(sh.max(1))) as u32;
+            self.pending.push(Pending::Pick {
+                x: x.min(cw - 1),
+                y: y.min(ch - 1),
+            });
+        }
+        if actions.drag != (0.0, 0.0) && self.ultranaut.is_some() {
+            self.look.0 += f64::from(actions.drag.0) * LOOK_PER_POINT;
+            self.look.1 -= f64::from(actions.drag.1) * LOOK_PER_POINT;
+        }
+        if actions.close_inspector {
+            self.inspected = None;
+        }
+        if actions.toggle_camera {
+            self.toggle_camera()?;
+        }
+        if actions.world_area != self.world_area {
+            self.world_area = actions.world_area;
+            self.fit_world()?;
+        }
+        if let Some(i) = actions.switch_to {
+            self.switch(i)?;
+        }
         Ok(())
     }
 
@@ -405,18 +590,50 @@ impl Viewer {
         self.failure = Some(e);
         event_loop.exit();
     }
+
+    fn key(&mut self, event_loop: &ActiveEventLoop, key: KeyCode, event: &winit::event::KeyEvent) {
+        let pressed = event.state == ElementState::Pressed;
+        let result = match key {
+            KeyCode::Escape if pressed => {
+                event_loop.exit();
+                Ok(())
+            }
+            KeyCode::F12 if pressed => {
+                let path = PathBuf::from(format!("ultraport-{:04}.png", self.live.frame));
+                self.screenshot(&path)
+                    .map(|()| println!("{}", path.display()))
+            }
+            KeyCode::Tab if pressed && !event.repeat => self.toggle_camera(),
+            _ if self.ultranaut.is_some() && self.held.set(key, pressed) => Ok(()),
+            _ if !event.repeat => {
+                if let Some(code) = key_code(key) {
+                    self.pending.push(Pending::Key { code, pressed });
+                }
+                Ok(())
+            }
+            _ => Ok(()),
+        };
+        if let Err(e) = result {
+            self.fail(event_loop, e);
+        }
+    }
 }
 
 impl ApplicationHandler for Viewer {
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
-        if self.display.is_none()
-            && let Err(e) = self.open(event_loop)
-        {
-            self.fail(event_loop, e);
+        if self.display.is_some() {
+            return;
+        }
+        let (w, h) = self.live.channel_size;
+        let title = format!("Ultraport — {}", self.live.title);
+        match Display::open(event_loop, &title, (w + PANEL_PX, h.max(560))) {
+            Ok(d) => self.display = Some(d),
+            Err(e) => self.fail(event_loop, e),
         }
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        // The panels have no text fields: every key is the viewer's, whatever egui has focused.
         if let Some(d) = self.display.as_mut() {
             let response = d.egui.on_window_event(&d.window, &event);
             if response.repaint {
@@ -429,34 +646,19 @@ impl ApplicationHandler for Viewer {
                 Ok(())
             }
             WindowEvent::Resized(size) => {
-                if let Some(d) = self.display.as_mut()
-                    && size.width > 0
-                    && size.height > 0
-                {
-                    d.config.width = size.width;
-                    d.config.height = size.height;
-                    d.surface.configure(&d.device, &d.config);
+                if let Some(d) = self.display.as_mut() {
+                    d.resize(size.width, size.height);
                 }
                 Ok(())
             }
-            WindowEvent::KeyboardInput { event, .. } => match event.physical_key {
-                PhysicalKey::Code(KeyCode::Escape) if event.state == ElementState::Pressed => {
-                    event_loop.exit();
-                    Ok(())
+            WindowEvent::KeyboardInput { event, .. } => {
+                if let PhysicalKey::Code(k) = event.physical_key {
+                    self.key(event_loop, k, &event);
                 }
-                PhysicalKey::Code(KeyCode::F12) if event.state == ElementState::Pressed => {
-                    let path = PathBuf::from(format!("ultraport-{:04}.png", self.frame));
-                    self.screenshot(&path)
-                        .map(|()| println!("{}", path.display()))
-                }
-                PhysicalKey::Code(k) if !event.repeat => match key_code(k) {
-                    Some(code) => self.key(code, event.state == ElementState::Pressed),
-                    None => Ok(()),
-                },
-                _ => Ok(()),
-            },
+                Ok(())
+            }
             WindowEvent::RedrawRequested => self.step().and_then(|()| self.paint()).map(|()| {
-                if self.args.frames.is_some_and(|n| self.frame >= n) {
+                if self.args.frames.is_some_and(|n| self.frames_shown >= n) {
                     event_loop.exit();
                 }
             }),
@@ -474,47 +676,112 @@ impl ApplicationHandler for Viewer {
     }
 }
 
+/// The channel `view` opens, and the folder whose channels it lists.
+fn opening(args: &ViewArgs) -> Result<(Option<ChannelEntry>, Option<PathBuf>, Option<PathBuf>)> {
+    let db = crate::legion_cmd::db_path(args.db.as_ref()).ok();
+    let folders = args.channels.clone();
+    let Some(given) = &args.channel else {
+        return Ok((None, folders.or_else(|| Some("channels".into())), db));
+    };
+    if let Ok(number) = given.parse::<u32>() {
+        let db = db.context("no home folder for the default store; pass --db PATH")?;
+        let entry = ChannelEntry {
+            number,
+            title: format!("channel {number}"),
+            source: ChannelSource::Stored {
+                db: db.clone(),
+                number,
+                remote: args.remote.clone(),
+            },
+        };
+        return Ok((
+            Some(entry),
+            folders.or_else(|| Some("channels".into())),
+            Some(db),
+        ));
+    }
+    let dir = PathBuf::from(given);
+    let config = nucleus::Channel::load(&dir)?.config;
+    let parent = dir.parent().map(std::path::Path::to_path_buf);
+    let entry = ChannelEntry {
+        number: config.number,
+        title: config.title,
+        source: ChannelSource::Folder(dir),
+    };
+    Ok((Some(entry), folders.or(parent), db))
+}
+
 pub fn view(args: ViewArgs) -> Result<()> {
-    let channel = nucleus::Channel::load(&args.channel)?;
-    let config = channel.config.clone();
-    let (width, height) = (config.width, config.height);
+    let (given, folders, db) = opening(&args)?;
+    let (mut channels, problems) =
+        catalogue::catalogue(folders.as_deref(), db.as_deref(), args.remote.as_deref());
+    let entry = match given {
+        Some(e) => {
+            // The list shows the opened channel as listed (same folder), or adds it.
+            let same = |c: &ChannelEntry| match (&c.source, &e.source) {
+                (ChannelSource::Folder(a), ChannelSource::Folder(b)) => {
+                    a.canonicalize().ok() == b.canonicalize().ok()
+                }
+                (a, b) => a == b,
+            };
+            match channels.iter().position(same) {
+                Some(i) => channels[i].clone(),
+                None => {
+                    channels.push(e.clone());
+                    e
+                }
+            }
+        }
+        None => channels.first().cloned().with_context(|| {
+            format!(
+                "no channel to open: none under {} nor in the store; give a channel folder",
+                folders
+                    .as_deref()
+                    .unwrap_or(std::path::Path::new("channels"))
+                    .display()
+            )
+        })?,
+    };
     let event_loop = EventLoop::new().map_err(|e| {
         anyhow!("no display to open a window on ({e}); `ultraport play` renders headless")
     })?;
     event_loop.set_control_flow(ControlFlow::Poll);
-    let output = Output::new(width, height, specus::scene::Anchoring::Camera)?;
-    let machine = nucleus::generation::MachineProbe::host().with_gpu(output.gpu_limits());
-    let channel_dir = args.channel.display().to_string();
-    let (mut session, config, startup) = Session::start(channel, &machine)?;
+    let (mut live, start, startup) = Live::start(entry)?;
     let log = args.record.as_deref().map(SessionLog::create).transpose()?;
-    let start = SessionMark::Start {
-        channel: channel_dir,
-        root: config.root.clone(),
-        width,
-        height,
-        fps: config.fps,
-        budget: session.budget.0,
-    };
-    session.apply(None, &startup)?;
+    live.session.apply(None, &startup)?;
     let mut viewer = Viewer {
         args,
-        session,
-        output,
-        title: format!("channel {}: {}", config.number, config.title),
-        size: (width, height),
+        channels,
+        problems,
+        live,
         log,
         seq: 0,
         display: None,
-        started: Instant::now(),
-        frame: 0,
-        last: None,
-        frame_ms: Vec::new(),
-        tick_ms: 0.0,
-        render_ms: 0.0,
+        pending: Vec::new(),
+        ultranaut: None,
+        held: Held::default(),
+        look: (0.0, 0.0),
+        speed: None,
+        inspected: None,
+        status: String::new(),
+        last_step: Instant::now(),
+        world_area: (0, 0),
+        frames_shown: 0,
+        report_memory: None,
         failure: None,
     };
     viewer.emit(NUCLEUS, NUCLEUS, Message::Session(Box::new(start)))?;
-    viewer.record(&startup)?;
+    let mut out = Vec::new();
+    record_outputs(
+        &mut |from, to, body| {
+            out.push((from, to, body));
+            Ok(())
+        },
+        &startup,
+    )?;
+    for (from, to, body) in out {
+        viewer.emit(from, to, body)?;
+    }
     event_loop
         .run_app(&mut viewer)
         .map_err(|e| anyhow!("the window's event loop failed: {e}"))?;
@@ -524,8 +791,8 @@ pub fn view(args: ViewArgs) -> Result<()> {
     if let Some(path) = viewer.args.screenshot.clone() {
         viewer.screenshot(&path)?;
     }
-    let frames = viewer.frame;
-    let scene_hash = viewer.session.scene.scene_hash();
+    let frames = viewer.live.frame;
+    let scene_hash = viewer.live.session.scene.scene_hash();
     viewer.emit(
         NUCLEUS,
         NUCLEUS,
@@ -534,6 +801,6 @@ pub fn view(args: ViewArgs) -> Result<()> {
     if let Some(log) = viewer.log.take() {
         log.finish()?;
     }
-    println!("viewed {frames} frame(s) of {}", viewer.title);
+    println!("viewed {frames} frame(s) of {}", viewer.live.title);
     Ok(())
 }

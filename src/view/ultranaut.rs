@@ -36,10 +36,11 @@ pub struct Controls {
 
 impl Controls {
     pub fn is_idle(&self) -> bool {
-        *self == Controls {
-            fast: self.fast,
-            ..Controls::default()
-        }
+        *self
+            == Controls {
+                fast: self.fast,
+                ..Controls::default()
+            }
     }
 }
 
@@ -77,6 +78,7 @@ impl Ultranaut {
         }
     }
 
+    #[cfg(test)]
     pub fn eye(&self) -> DVec3 {
         self.eye
     }
@@ -104,7 +106,8 @@ impl Ultranaut {
         self.look(controls.yaw, controls.pitch);
         let right = self.forward.cross(self.up).normalize();
         let step = Self::speed(self.distance, controls.fast) * dt;
-        let motion = self.forward * controls.forward + right * controls.right + self.up * controls.up;
+        let motion =
+            self.forward * controls.forward + right * controls.right + self.up * controls.up;
         if motion.length_squared() > 0.0 {
             self.eye += motion.normalize() * step * motion.length().min(1.0);
         }
@@ -223,7 +226,10 @@ mod tests {
                 u.fly(&go, 0.1, Some(distance));
             }
             let moved = u.eye().distance(DVec3::from(scripted().eye));
-            assert!((moved - distance).abs() <= 1e-9 * distance, "{distance}: {moved}");
+            assert!(
+                (moved - distance).abs() <= 1e-9 * distance,
+                "{distance}: {moved}"
+            );
             assert!(u.view().near <= (distance * 0.01).max(1e-5) as f32 * 1.0001);
         }
     }
@@ -275,6 +281,9 @@ mod tests {
         assert!(close(last.eye, scripted().eye, 0.05), "{:?}", last.eye);
         // Smooth: slow at both ends, fastest midway.
         let mid = steps[steps.len() / 2];
-        assert!(steps[0] < mid && *steps.last().expect("steps") < mid, "{steps:?}");
+        assert!(
+            steps[0] < mid && *steps.last().expect("steps") < mid,
+            "{steps:?}"
+        );
     }
 }

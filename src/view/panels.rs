@@ -1,0 +1,287 @@
+//! The viewer's egui panels: the channel list, the camera, the performance overlay (frame time and
+//! the two time-base processes with overruns, the generation budget spent against the budget,
+//! cellulae, triangles, draw calls, GPU memory, a plot of the last frame times), the inspector of the
+//! last tabula clicked, and the world itself, which takes clicks (inspect) and drags (look).
+
+use ermes::TabulaDescription;
+
+use super::catalogue::ChannelEntry;
+use super::display::GpuMemory;
+
+/// The period the time base aims at (50 Hz), ms.
+pub const PERIOD_MS: f32 = 20.0;
+/// Frame times kept for the plot.
+pub const HISTORY: usize = 240;
+
+/// What the panels show this frame.
+pub struct PanelView<'a> {
+    pub title: &'a str,
+    pub frame: u64,
+    pub channels: &'a [ChannelEntry],
+    pub current: Option<usize>,
+    pub problems: &'a [String],
+    pub recording: bool,
+    pub frame_ms: &'a [f32],
+    pub tick_ms: f32,
+    pub render_ms: f32,
+    pub stats: specus::render::RenderStats,
+    pub cellulae: usize,
+    /// The generation budget of the last pass and what it spent (triangles, texture bytes,
+    /// instructions, audio channels).
+    pub budget: ([u64; 4], [u64; 4]),
+    pub memory: GpuMemory,
+    pub flying: bool,
+    pub returning: bool,
+    pub speed: Option<f64>,
+    pub inspected: Option<&'a Result<TabulaDescription, String>>,
+    pub status: &'a str,
+    /// The world's image size (for mapping clicks to its pixels).
+    pub world_size: (u32, u32),
+}
+
+/// What the user asked for this frame.
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct Actions {
+    pub switch_to: Option<usize>,
+    pub toggle_camera: bool,
+    /// A click on the world, in the world image's pixels.
+    pub click: Option<(u32, u32)>,
+    /// A drag on the world, in points (x right, y down).
+    pub drag: (f32, f32),
+    /// The world's area in physical pixels (the renderer follows it).
+    pub world_area: (u32, u32),
+    pub close_inspector: bool,
+}
+
+/// Lays out every panel; returns what was asked.
+pub fn draw(ui: &mut egui::Ui, v: &PanelView<'_>, world: Option<&egui::TextureHandle>) -> Actions {
+    let mut actions = Actions::default();
+    egui::Panel::right("ultraport")
+        .resizable(false)
+        .exact_size(300.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                ui.heading(v.title);
+                ui.label(format!("frame {}", v.frame));
+                if !v.status.is_empty() {
+                    ui.colored_label(egui::Color32::YELLOW, v.status);
+                }
+                channels(ui, v, &mut actions);
+                camera(ui, v, &mut actions);
+                performance(ui, v);
+                inspector(ui, v, &mut actions);
+                ui.separator();
+                ui.label("Tab: take the camera / back to the path");
+                ui.label("flying: W A S D, E up, Q down, Shift faster, drag to look");
+                ui.label("other keys go to the tabulae (channel 3: W A S D)");
+                ui.label("click: inspect   F12: screenshot   Esc: quit");
+            });
+        });
+    egui::CentralPanel::default().show(ui, |ui| {
+        let avail = ui.available_size();
+        let ppp = ui.ctx().pixels_per_point();
+        actions.world_area = (
+            (avail.x * ppp).max(1.0) as u32,
+            (avail.y * ppp).max(1.0) as u32,
+        );
+        let Some(t) = world else {
+            return;
+        };
+        let (w, h) = v.world_size;
+        let aspect = w as f32 / h as f32;
+        let width = avail.x.min(avail.y * aspect);
+        let image = egui::Image::new((t.id(), egui::vec2(width, width / aspect)))
+            .sense(egui::Sense::click_and_drag());
+        let response = ui.add(image);
+        if response.dragged() {
+            let d = response.drag_delta();
+            actions.drag = (d.x, d.y);
+        }
+        if response.clicked()
+            && let Some(p) = response.interact_pointer_pos()
+        {
+            let r = response.rect;
+            let fx = ((p.x - r.left()) / r.width()).clamp(0.0, 0.9999);
+            let fy = ((p.y - r.top()) / r.height()).clamp(0.0, 0.9999);
+            actions.click = Some(((fx * w as f32) as u32, (fy * h as f32) as u32));
+        }
+    });
+    actions
+}
+
+fn channels(ui: &mut egui::Ui, v: &PanelView<'_>, actions: &mut Actions) {
+    egui::CollapsingHeader::new("Channels")
+        .default_open(true)
+        .show(ui, |ui| {
+            for (i, c) in v.channels.iter().enumerate() {
+                let text = format!("{:>3}  {}  ({})", c.number, c.title, c.origin());
+                let chosen = v.current == Some(i);
+                let button = ui.add_enabled(
+                    !v.recording || chosen,
+                    egui::Button::selectable(chosen, text).truncate(),
+                );
+                if button.clicked() && !chosen {
+                    actions.switch_to = Some(i);
+                }
+            }
+            if v.recording {
+                ui.label("(recording: the channel stays until the viewer quits)");
+            }
+            for p in v.problems {
+                ui.colored_label(egui::Color32::LIGHT_RED, p);
+            }
+        });
+}
+
+fn camera(ui: &mut egui::Ui, v: &PanelView<'_>, actions: &mut Actions) {
+    egui::CollapsingHeader::new("Camera")
+        .default_open(true)
+        .show(ui, |ui| {
+            let label = match (v.flying, v.returning) {
+                (false, _) => "Take the camera (Tab)",
+                (true, false) => "Back to the path (Tab)",
+                (true, true) => "Returning…",
+            };
+            if ui
+                .add_enabled(!v.returning, egui::Button::new(label))
+                .clicked()
+            {
+                actions.toggle_camera = true;
+            }
+            if let Some(s) = v.speed {
+                ui.label(format!(
+                    "speed {} /s (the distance to the nearest surface)",
+                    metres(s)
+                ));
+            }
+        });
+}
+
+fn performance(ui: &mut egui::Ui, v: &PanelView<'_>) {
+    egui::CollapsingHeader::new("Performance")
+        .default_open(true)
+        .show(ui, |ui| {
+            let last = v.frame_ms.last().copied().unwrap_or(0.0);
+            let overruns = v.frame_ms.iter().filter(|&&m| m > PERIOD_MS).count();
+            ui.label(format!("frame {last:.1} ms"));
+            ui.label(format!(
+                "state creation {:.1} ms, rendering {:.1} ms",
+                v.tick_ms, v.render_ms
+            ));
+            ui.label(format!(
+                "overruns of the {PERIOD_MS:.0} ms period: {overruns} of the last {}",
+                v.frame_ms.len()
+            ));
+            let (budget, spent) = v.budget;
+            let names = [
+                "triangles",
+                "texture bytes",
+                "instructions",
+                "audio channels",
+            ];
+            egui::Grid::new("budget").striped(true).show(ui, |ui| {
+                ui.label("budget");
+                ui.label("spent");
+                ui.label("of");
+                ui.end_row();
+                for k in 0..4 {
+                    ui.label(names[k]);
+                    ui.label(spent[k].to_string());
+                    ui.label(budget[k].to_string());
+                    ui.end_row();
+                }
+            });
+            let s = &v.stats;
+            ui.label(format!(
+                "{} cellulae; {} triangles in {} draw calls",
+                v.cellulae, s.triangles, s.draws
+            ));
+            ui.label(format!(
+                "objects {} visible, {} culled; {} shadow maps ({} casters)",
+                s.visible_objects, s.culled_objects, s.shadow_maps, s.shadow_casters
+            ));
+            ui.label(format!("GPU: {}", v.memory));
+            let points: Vec<[f64; 2]> = v
+                .frame_ms
+                .iter()
+                .enumerate()
+                .map(|(i, &m)| [i as f64, f64::from(m)])
+                .collect();
+            egui_plot::Plot::new("frame times")
+                .height(110.0)
+                .include_y(0.0)
+                .include_y(f64::from(PERIOD_MS) * 1.5)
+                .include_x(HISTORY as f64)
+                .allow_drag(false)
+                .allow_zoom(false)
+                .allow_scroll(false)
+                .y_axis_label("ms")
+                .show(ui, |plot| {
+                    plot.line(egui_plot::Line::new("frame", points));
+                    plot.hline(
+                        egui_plot::HLine::new("period", f64::from(PERIOD_MS))
+                            .color(egui::Color32::DARK_RED),
+                    );
+                });
+        });
+}
+
+fn inspector(ui: &mut egui::Ui, v: &PanelView<'_>, actions: &mut Actions) {
+    let Some(inspected) = v.inspected else {
+        return;
+    };
+    egui::CollapsingHeader::new("Tabula")
+        .default_open(true)
+        .show(ui, |ui| match inspected {
+            Err(nothing) => {
+                ui.label(nothing);
+            }
+            Ok(d) => {
+                ui.strong(format!("{}/{}", d.legion, d.name));
+                ui.label(format!(
+                    "serial {:#018x}, version {}",
+                    d.serial,
+                    d.version
+                        .map_or("(from a folder)".into(), |v| v.to_string())
+                ));
+                ui.label(format!(
+                    "instance {}, cellula {}{}",
+                    d.tabula.0,
+                    d.cellula,
+                    d.parent
+                        .map_or(String::new(), |p| format!(", instanced by {}", p.0))
+                ));
+                if !d.params.is_empty() {
+                    egui::Grid::new("params").striped(true).show(ui, |ui| {
+                        for p in &d.params {
+                            ui.label(&p.name).on_hover_text(&p.description);
+                            ui.label(p.value.to_string());
+                            ui.end_row();
+                        }
+                    });
+                }
+                if !d.description.is_empty() {
+                    ui.label(egui::RichText::new(&d.description).small());
+                }
+            }
+        });
+    if ui.button("Close").clicked() {
+        actions.close_inspector = true;
+    }
+}
+
+/// A distance (or speed) with a unit that suits its size.
+pub fn metres(m: f64) -> String {
+    let a = m.abs();
+    if a >= 1.0e9 {
+        format!("{:.3e} m", m)
+    } else if a >= 1.0e3 {
+        format!("{:.2} km", m / 1.0e3)
+    } else if a >= 1.0 {
+        format!("{m:.2} m")
+    } else if a >= 1.0e-2 {
+        format!("{:.1} cm", m * 1.0e2)
+    } else {
+        format!("{:.2} mm", m * 1.0e3)
+    }
+}
