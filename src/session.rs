@@ -85,6 +85,15 @@ impl Output {
         Ok(self.renderer.resize(&self.gpu, width, height)?)
     }
 
+    /// A viewer's overrides of the scene's shadowers and fog, from the next frame on.
+    pub fn set_overrides(&mut self, overrides: specus::ViewOverrides) {
+        self.renderer.set_overrides(overrides);
+    }
+
+    pub fn overrides(&self) -> specus::ViewOverrides {
+        self.renderer.overrides()
+    }
+
     /// The renderer's counters for the last frame.
     pub fn stats(&self) -> specus::render::RenderStats {
         self.renderer.stats()

@@ -12,5 +12,8 @@ pub mod render;
 pub mod scene;
 
 pub use gpu::{AdapterSummary, Gpu, GpuError};
-pub use render::{FrameImage, RenderError, RenderSettings, Renderer};
+pub use render::{
+    FrameImage, RenderError, RenderSettings, Renderer, ShadowOverride, ShadowTechnique,
+    ViewOverrides,
+};
 pub use scene::{SceneError, SceneGraph};

@@ -545,3 +545,50 @@ fn bad_shadowers_are_refused_with_the_node_named() {
         .expect_err("zero direction");
     assert!(err.to_string().contains("node#3"), "{err}");
 }
+
+/// The viewer's live toggles: overriding the technique gives exactly the frame of a scene whose
+/// shadower says so, turning shadows off gives the frame of a scene without a shadower, and
+/// `Scene` gives the scene's own frame back.
+#[test]
+fn view_overrides_equal_the_scenes_they_stand_for() {
+    use specus::{RenderSettings, Renderer, ShadowOverride, ShadowTechnique, ViewOverrides};
+    let gpu = gpu();
+    let frame = |r: &mut Renderer, sg: &SceneGraph| r.render(&gpu, sg).expect("render").rgba8;
+    let settings = RenderSettings {
+        msaa: 1,
+        ..RenderSettings::new(W, H)
+    };
+    let mut r = Renderer::with_settings(&gpu, settings).expect("renderer");
+    let pcf = scene(SUN_45, true, Some(ShadowerDesc::new(NodeId(SUN))));
+    let simple_desc = ShadowerDesc {
+        map_size: 64,
+        ..with_filter(ShadowFilter::Simple)
+    };
+    let simple = scene(SUN_45, true, Some(simple_desc));
+    let none = scene(SUN_45, true, None);
+    let own = frame(&mut r, &pcf);
+    let want_simple = frame(&mut r, &simple);
+    let want_none = frame(&mut r, &none);
+    assert!(
+        own != want_simple,
+        "a coarse map's outline differs from the default's"
+    );
+    assert!(own != want_none, "the default shadows");
+    r.set_overrides(ViewOverrides {
+        shadows: ShadowOverride::Technique(ShadowTechnique {
+            map_size: simple_desc.map_size,
+            filter: simple_desc.filter,
+            bias: simple_desc.bias,
+            warp: simple_desc.warp,
+        }),
+        no_fog: false,
+    });
+    assert!(frame(&mut r, &pcf) == want_simple, "technique override");
+    r.set_overrides(ViewOverrides {
+        shadows: ShadowOverride::Off,
+        no_fog: false,
+    });
+    assert!(frame(&mut r, &pcf) == want_none, "shadows off");
+    r.set_overrides(ViewOverrides::default());
+    assert!(frame(&mut r, &pcf) == own, "back to the scene's own");
+}

@@ -277,10 +277,19 @@ impl Viewer {
         self.move_ultranaut(dt)?;
         let t1 = Instant::now();
         let live = &mut self.live;
-        let image = live
-            .output
-            .render(&live.session.scene)
-            .with_context(|| format!("rendering frame {}", live.frame))?;
+        let image = match live.output.render(&live.session.scene) {
+            Ok(image) => image,
+            // A toggle the scene cannot take (e.g. LiSPSM under a spot light): back to the
+            // scene's own settings, and say why.
+            Err(e) if live.output.overrides() != specus::ViewOverrides::default() => {
+                self.status = format!("{e:#}; the scene's own settings are back");
+                live.output.set_overrides(specus::ViewOverrides::default());
+                live.output
+                    .render(&live.session.scene)
+                    .with_context(|| format!("rendering frame {}", live.frame))?
+            }
+            Err(e) => return Err(e.context(format!("rendering frame {}", live.frame))),
+        };
         let t2 = Instant::now();
         live.tick_ms = (t1 - t0).as_secs_f32() * 1e3;
         live.render_ms = (t2 - t1).as_secs_f32() * 1e3;
@@ -478,6 +487,7 @@ impl Viewer {
         match Live::start(entry) {
             Ok((mut live, _start, startup)) => {
                 live.session.apply(None, &startup)?;
+                live.output.set_overrides(self.live.output.overrides());
                 println!("switched to {}", live.title);
                 self.live = live;
                 self.ultranaut = None;
@@ -546,6 +556,7 @@ impl Viewer {
             inspected: self.inspected.as_ref(),
             status: &self.status,
             world_size: live.output.size(),
+            overrides: live.output.overrides(),
         };
         let input = d.egui.take_egui_input(&d.window);
         let ctx = d.egui.egui_ctx().clone();
@@ -569,6 +580,10 @@ impl Viewer {
         if actions.drag != (0.0, 0.0) && self.ultranaut.is_some() {
             self.look.0 += f64::from(actions.drag.0) * LOOK_PER_POINT;
             self.look.1 -= f64::from(actions.drag.1) * LOOK_PER_POINT;
+        }
+        if let Some(o) = actions.overrides {
+            self.live.output.set_overrides(o);
+            self.status.clear();
         }
         if actions.close_inspector {
             self.inspected = None;

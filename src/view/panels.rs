@@ -37,6 +37,7 @@ pub struct PanelView<'a> {
     pub status: &'a str,
     /// The world's image size (for mapping clicks to its pixels).
     pub world_size: (u32, u32),
+    pub overrides: specus::ViewOverrides,
 }
 
 /// What the user asked for this frame.
@@ -51,6 +52,8 @@ pub struct Actions {
     /// The world's area in physical pixels (the renderer follows it).
     pub world_area: (u32, u32),
     pub close_inspector: bool,
+    /// New render overrides (the toggles changed).
+    pub overrides: Option<specus::ViewOverrides>,
 }
 
 /// Lays out every panel; returns what was asked.
@@ -68,6 +71,7 @@ pub fn draw(ui: &mut egui::Ui, v: &PanelView<'_>, world: Option<&egui::TextureHa
                 }
                 channels(ui, v, &mut actions);
                 camera(ui, v, &mut actions);
+                toggles(ui, v, &mut actions);
                 performance(ui, v);
                 inspector(ui, v, &mut actions);
                 ui.separator();
@@ -153,6 +157,100 @@ fn camera(ui: &mut egui::Ui, v: &PanelView<'_>, actions: &mut Actions) {
                     "speed {} /s (the distance to the nearest surface)",
                     metres(s)
                 ));
+            }
+        });
+}
+
+/// The shadow techniques the toggles offer, with their filters.
+fn techniques() -> [(&'static str, Option<ermes::ShadowFilter>); 5] {
+    use ermes::{BlurParams, GradientParams, ShadowFilter};
+    [
+        ("simple (seed D3)", Some(ShadowFilter::Simple)),
+        ("PCF 3x3", Some(ShadowFilter::Pcf { radius: 1 })),
+        ("PCF 5x5", Some(ShadowFilter::Pcf { radius: 2 })),
+        (
+            "gradient + blur (seed D6–D8)",
+            Some(ShadowFilter::Gradient {
+                params: GradientParams::default(),
+                blur: BlurParams::default(),
+            }),
+        ),
+        ("LiSPSM + PCF 3x3 (sun)", None),
+    ]
+}
+
+fn toggles(ui: &mut egui::Ui, v: &PanelView<'_>, actions: &mut Actions) {
+    use specus::{ShadowOverride, ShadowTechnique};
+    egui::CollapsingHeader::new("Rendering")
+        .default_open(false)
+        .show(ui, |ui| {
+            let mut o = v.overrides;
+            let before = o;
+            let current = match o.shadows {
+                ShadowOverride::Scene => "as the scene says".to_string(),
+                ShadowOverride::Off => "off".to_string(),
+                ShadowOverride::Technique(t) => techniques()
+                    .iter()
+                    .find(|(_, f)| match f {
+                        Some(f) => *f == t.filter && t.warp == ermes::ShadowWarp::Uniform,
+                        None => t.warp == ermes::ShadowWarp::Lispsm,
+                    })
+                    .map_or("custom".into(), |(n, _)| n.to_string()),
+            };
+            let base = match o.shadows {
+                ShadowOverride::Technique(t) => t,
+                _ => {
+                    let d = ermes::ShadowerDesc::new(ermes::NodeId::ROOT);
+                    ShadowTechnique {
+                        map_size: d.map_size,
+                        filter: d.filter,
+                        bias: d.bias,
+                        warp: ermes::ShadowWarp::Uniform,
+                    }
+                }
+            };
+            egui::ComboBox::from_label("shadows")
+                .selected_text(current)
+                .show_ui(ui, |ui| {
+                    if ui.selectable_label(false, "as the scene says").clicked() {
+                        o.shadows = ShadowOverride::Scene;
+                    }
+                    if ui.selectable_label(false, "off").clicked() {
+                        o.shadows = ShadowOverride::Off;
+                    }
+                    for (name, filter) in techniques() {
+                        if ui.selectable_label(false, name).clicked() {
+                            o.shadows = ShadowOverride::Technique(match filter {
+                                Some(f) => ShadowTechnique {
+                                    filter: f,
+                                    warp: ermes::ShadowWarp::Uniform,
+                                    ..base
+                                },
+                                None => ShadowTechnique {
+                                    filter: ermes::ShadowFilter::Pcf { radius: 1 },
+                                    warp: ermes::ShadowWarp::Lispsm,
+                                    ..base
+                                },
+                            });
+                        }
+                    }
+                });
+            if let ShadowOverride::Technique(mut t) = o.shadows {
+                let mut log2 = (t.map_size as f32).log2().round() as u32;
+                ui.add(egui::Slider::new(&mut log2, 8..=12).text("map size (log2)"));
+                t.map_size = 1 << log2;
+                ui.add(egui::Slider::new(&mut t.bias.depth, 0.0..=0.2).text("depth bias (m)"));
+                ui.add(egui::Slider::new(&mut t.bias.slope, 0.0..=4.0).text("slope bias (texels)"));
+                ui.add(
+                    egui::Slider::new(&mut t.bias.normal, 0.0..=4.0).text("normal offset (texels)"),
+                );
+                o.shadows = ShadowOverride::Technique(t);
+            }
+            let mut fog = !o.no_fog;
+            ui.checkbox(&mut fog, "fog");
+            o.no_fog = !fog;
+            if o != before {
+                actions.overrides = Some(o);
             }
         });
 }

@@ -15,6 +15,7 @@ mod frame_image;
 #[cfg(test)]
 mod layout_tests;
 mod mipmap;
+mod overrides;
 mod passes;
 mod pipeline;
 mod prepare;
@@ -31,6 +32,7 @@ pub use batch::{
 };
 pub use error::{RenderError, ShadowerFault};
 pub use frame_image::FrameImage;
+pub use overrides::{ShadowOverride, ShadowTechnique, ViewOverrides};
 pub use settings::RenderSettings;
 
 pub use mipmap::{linear_to_srgb, srgb_to_linear};
@@ -98,6 +100,8 @@ pub struct Renderer {
     view_camera: Option<crate::scene::ExtractedCamera>,
     /// The off-screen view's own colour and depth targets, kept for the next view of that size.
     view_targets: Option<Targets>,
+    /// A viewer's overrides of the scene's shadowers and fog.
+    overrides: ViewOverrides,
 }
 
 impl Renderer {
@@ -168,6 +172,7 @@ impl Renderer {
             view_camera: None,
             view_targets: None,
             prepared: Prepared::default(),
+            overrides: ViewOverrides::default(),
         })
     }
 
@@ -197,6 +202,18 @@ impl Renderer {
             self.settings.height = height;
         }
         Ok(())
+    }
+
+    /// A viewer's overrides of the scene's shadowers and fog, from the next frame on.
+    pub fn set_overrides(&mut self, overrides: ViewOverrides) {
+        if overrides != self.overrides {
+            self.overrides = overrides;
+            self.cache.invalidate();
+        }
+    }
+
+    pub fn overrides(&self) -> ViewOverrides {
+        self.overrides
     }
 
     /// GPU work counters (uploads, resident resources, last frame's draws).
@@ -350,6 +367,7 @@ impl Renderer {
     fn encode_and_submit(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<(), RenderError> {
         let start = Instant::now();
         if self.cache.refresh(scene, self.settings.anchoring) {
+            self.overrides.apply(self.cache.extracted_mut());
             let built = Prepared::build(
                 &mut self.resources,
                 gpu,

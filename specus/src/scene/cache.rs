@@ -41,6 +41,12 @@ impl ExtractCache {
         &self.extracted
     }
 
+    /// The extraction, to rewrite after a refresh that re-extracted (render overrides); camera and
+    /// lights are re-read from the scene on later refreshes.
+    pub fn extracted_mut(&mut self) -> &mut Extracted {
+        &mut self.extracted
+    }
+
     /// Forgets everything: the next refresh re-extracts.
     pub fn invalidate(&mut self) {
         self.revision = None;
