@@ -130,11 +130,11 @@ impl Ultranaut {
     }
 
     /// The view as Specus takes it: looking `distance` ahead, the near plane a hundredth of the
-    /// distance to the nearest surface (never beyond the scripted camera's), the far plane at least
-    /// a thousand such distances.
+    /// distance to the nearest surface (never beyond the scripted camera's), the far plane the
+    /// scripted camera's or, flown far out, ten such distances.
     pub fn view(&self) -> CameraDesc {
         let near = ((self.distance * 0.01) as f32).clamp(1.0e-5, self.near);
-        let far = self.far.max((self.distance * 1.0e3) as f32).max(near * 2.0);
+        let far = self.far.max((self.distance * 10.0) as f32).max(near * 2.0);
         CameraDesc {
             eye: self.eye.into(),
             target: (self.eye + self.forward * self.distance.max(MIN_DISTANCE)).into(),
