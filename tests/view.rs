@@ -190,17 +190,25 @@ fn the_viewer_flies_inspects_resizes_records_and_exits() {
     }
     // The brick's tabula, described by the Nucleus.
     assert!(stdout.contains("): orrery/Site serial 0x"), "{stdout}");
-    // GPU memory: the same at each size once it has been seen (nothing leaks per resize).
+    // GPU memory: the same at each size once it has been seen (nothing leaks per resize). The world
+    // sizes of the two window sizes depend on the panel's layout, so they are read, not assumed.
     let memory = memory_by_size(&stdout);
-    for size in ["587x440", "387x290"] {
+    let mut revisited = 0;
+    for (size, _) in &memory {
         let at: Vec<u64> = memory
             .iter()
             .filter(|(s, _)| s == size)
             .map(|m| m.1)
             .collect();
-        assert!(at.len() >= 3, "{size}: {memory:?}");
-        assert!(at[1..].iter().all(|&b| b == at[1]), "{size} grows: {at:?}");
+        if at.len() >= 3 {
+            assert!(at[1..].iter().all(|&b| b == at[1]), "{size} grows: {at:?}");
+            revisited += 1;
+        }
     }
+    assert!(
+        revisited >= 2,
+        "two sizes visited three times each: {memory:?}"
+    );
     // The world moved with the input: the channel's first frame, the tabula's three steps, the
     // ultranaut's flight (much closer), and back on the path at the end.
     let first = dir.join("played");
