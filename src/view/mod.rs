@@ -238,6 +238,13 @@ impl Viewer {
 
     /// Records what the Nucleus produced and applies it to the scene.
     fn take_outputs(&mut self, produced: &[ermes::Envelope]) -> Result<()> {
+        self.record(produced)?;
+        let frame = self.live.frame;
+        self.live.session.apply(Some(frame), produced)
+    }
+
+    /// Records what the Nucleus produced (the tabula messages, then the scene-graph messages).
+    fn record(&mut self, produced: &[ermes::Envelope]) -> Result<()> {
         let mut out = Vec::new();
         record_outputs(
             &mut |from, to, body| {
@@ -249,8 +256,7 @@ impl Viewer {
         for (from, to, body) in out {
             self.emit(from, to, body)?;
         }
-        let frame = self.live.frame;
-        self.live.session.apply(Some(frame), produced)
+        Ok(())
     }
 
     /// One displayed frame: the tick at the wall-clock time, the input since the last frame, the
@@ -786,17 +792,7 @@ pub fn view(args: ViewArgs) -> Result<()> {
         failure: None,
     };
     viewer.emit(NUCLEUS, NUCLEUS, Message::Session(Box::new(start)))?;
-    let mut out = Vec::new();
-    record_outputs(
-        &mut |from, to, body| {
-            out.push((from, to, body));
-            Ok(())
-        },
-        &startup,
-    )?;
-    for (from, to, body) in out {
-        viewer.emit(from, to, body)?;
-    }
+    viewer.record(&startup)?;
     event_loop
         .run_app(&mut viewer)
         .map_err(|e| anyhow!("the window's event loop failed: {e}"))?;

@@ -156,19 +156,17 @@ impl Ultranaut {
     pub fn step_return(&mut self, scripted: &CameraDesc, dt: f64) -> Option<CameraDesc> {
         let t = self.returning.as_mut()?;
         *t += dt;
-        let done = *t >= RETURN_S;
-        let s = (*t / RETURN_S).clamp(0.0, 1.0);
-        // Each frame covers the same share of what is left, so that the whole way takes RETURN_S.
+        if *t >= RETURN_S {
+            return None;
+        }
+        // Each frame covers the share of what is left that keeps the whole way on the smoothstep.
         let left_before = 1.0 - smoothstep(((*t - dt) / RETURN_S).clamp(0.0, 1.0));
-        let left_after = 1.0 - smoothstep(s);
+        let left_after = 1.0 - smoothstep(*t / RETURN_S);
         let k = if left_before > 0.0 {
             1.0 - left_after / left_before
         } else {
             1.0
         };
-        if done {
-            return None;
-        }
         let goal = Ultranaut::take(scripted);
         self.eye += (goal.eye - self.eye) * k;
         let f = self.forward + (goal.forward - self.forward) * k;
