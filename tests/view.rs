@@ -62,15 +62,18 @@ fn red_share(path: &std::path::Path) -> f64 {
     red as f64 / f64::from(img.width() * img.height())
 }
 
-/// The "world WxH: GPU memory N bytes" lines the viewer prints after each resize of the world.
-fn memory_by_size(stdout: &str) -> Vec<(String, u64)> {
+/// The "world WxH: GPU memory N bytes (…) for the world, M bytes for the window" lines the viewer
+/// prints after each resize of the world: (size, N, M).
+fn memory_by_size(stdout: &str) -> Vec<(String, u64, u64)> {
     stdout
         .lines()
         .filter_map(|l| {
             let rest = l.strip_prefix("world ")?;
             let (size, rest) = rest.split_once(": GPU memory ")?;
-            let bytes = rest.split_whitespace().next()?.parse().ok()?;
-            Some((size.to_string(), bytes))
+            let world = rest.split_whitespace().next()?.parse().ok()?;
+            let (_, window) = rest.split_once("for the world, ")?;
+            let window = window.split_whitespace().next()?.parse().ok()?;
+            Some((size.to_string(), world, window))
         })
         .collect()
 }
@@ -194,14 +197,22 @@ fn the_viewer_flies_inspects_resizes_records_and_exits() {
     // sizes of the two window sizes depend on the panel's layout, so they are read, not assumed.
     let memory = memory_by_size(&stdout);
     let mut revisited = 0;
-    for (size, _) in &memory {
-        let at: Vec<u64> = memory
+    for (size, ..) in &memory {
+        let at: Vec<(u64, u64)> = memory
             .iter()
-            .filter(|(s, _)| s == size)
-            .map(|m| m.1)
+            .filter(|(s, ..)| s == size)
+            .map(|m| (m.1, m.2))
             .collect();
         if at.len() >= 3 {
-            assert!(at[1..].iter().all(|&b| b == at[1]), "{size} grows: {at:?}");
+            // The renderer's targets: exactly the same bytes at each visit.
+            assert!(
+                at[1..].iter().all(|m| m.0 == at[1].0),
+                "{size} grows: {at:?}"
+            );
+            // The window's: egui's vertex buffers may grow once to fit the panels' content (a few
+            // hundred bytes), never by a target's worth per resize.
+            let grown = at.last().map_or(0, |m| m.1).saturating_sub(at[1].1);
+            assert!(grown < 4096, "{size}: the window's memory grows: {at:?}");
             revisited += 1;
         }
     }

@@ -310,8 +310,15 @@ impl Viewer {
         if self.report_memory == Some(0) {
             self.report_memory = None;
             let (w, h) = self.live.output.size();
-            let m = self.memory();
-            println!("world {w}x{h}: GPU memory {} bytes ({m})", m.bytes);
+            let world = GpuMemory::of(&self.live.output.gpu().device);
+            let window = self
+                .display
+                .as_ref()
+                .map_or(0, |d| GpuMemory::of(&d.device).bytes);
+            println!(
+                "world {w}x{h}: GPU memory {} bytes ({world}) for the world, {window} bytes for the window",
+                world.bytes
+            );
         }
         Ok(())
     }
