@@ -591,6 +591,13 @@ fn coverage_alpha(in: VertexOut) -> f32 {
     return c.a;
 }
 
+// The wireframe overlay (`specus/src/render/passes/overlays.rs`): every triangle edge in one
+// colour, drawn over the shaded frame.
+@fragment
+fn fs_wire() -> @location(0) vec4<f32> {
+    return vec4<f32>(0.1, 1.0, 0.3, 1.0);
+}
+
 // The shadow depth pass of alpha-masked casters: only coverage, cut out as in the main pass.
 @fragment
 fn fs_depth_masked(in: VertexOut) {

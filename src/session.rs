@@ -85,13 +85,19 @@ impl Output {
         Ok(self.renderer.resize(&self.gpu, width, height)?)
     }
 
-    /// A viewer's overrides of the scene's shadowers and fog, from the next frame on.
+    /// A viewer's overrides of the scene's shadowers and fog and its debug views, from the next
+    /// frame on.
     pub fn set_overrides(&mut self, overrides: specus::ViewOverrides) {
         self.renderer.set_overrides(overrides);
     }
 
     pub fn overrides(&self) -> specus::ViewOverrides {
         self.renderer.overrides()
+    }
+
+    /// Whether the wireframe debug view can be drawn on this GPU.
+    pub fn has_wireframe(&self) -> bool {
+        self.renderer.has_wireframe()
     }
 
     /// The renderer's counters for the last frame.

@@ -74,7 +74,8 @@ impl Gpu {
         };
         let desc = wgpu::DeviceDescriptor {
             label: Some("specus"),
-            required_features: wgpu::Features::empty(),
+            // Line rasterisation of polygons, for the wireframe overlay, where the adapter has it.
+            required_features: adapter.features() & wgpu::Features::POLYGON_MODE_LINE,
             required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,

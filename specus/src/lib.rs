@@ -13,7 +13,7 @@ pub mod scene;
 
 pub use gpu::{AdapterSummary, Gpu, GpuError};
 pub use render::{
-    FrameImage, RenderError, RenderSettings, Renderer, ShadowOverride, ShadowTechnique,
-    ViewOverrides,
+    DebugInset, DebugViews, FrameImage, RenderError, RenderSettings, Renderer, ShadowOverride,
+    ShadowTechnique, ViewOverrides,
 };
 pub use scene::{SceneError, SceneGraph};

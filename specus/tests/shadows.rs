@@ -6,6 +6,9 @@
 
 mod support;
 
+#[path = "shadows/overlays.rs"]
+mod overlays;
+
 use ermes::{
     BlurParams, CameraDesc, GradientParams, LightDesc, MaterialDesc, NodeId, SgMessage, SgNodeDesc,
     ShadowBias, ShadowFilter, ShadowWarp, ShadowerDesc, Transform,
@@ -581,12 +584,12 @@ fn view_overrides_equal_the_scenes_they_stand_for() {
             bias: simple_desc.bias,
             warp: simple_desc.warp,
         }),
-        no_fog: false,
+        ..ViewOverrides::default()
     });
     assert!(frame(&mut r, &pcf) == want_simple, "technique override");
     r.set_overrides(ViewOverrides {
         shadows: ShadowOverride::Off,
-        no_fog: false,
+        ..ViewOverrides::default()
     });
     assert!(frame(&mut r, &pcf) == want_none, "shadows off");
     r.set_overrides(ViewOverrides::default());

@@ -570,6 +570,7 @@ impl Viewer {
             status: &self.status,
             world_size: live.output.size(),
             overrides: live.output.overrides(),
+            has_wireframe: live.output.has_wireframe(),
         };
         let input = d.egui.take_egui_input(&d.window);
         let ctx = d.egui.egui_ctx().clone();

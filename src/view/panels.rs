@@ -38,6 +38,8 @@ pub struct PanelView<'a> {
     /// The world's image size (for mapping clicks to its pixels).
     pub world_size: (u32, u32),
     pub overrides: specus::ViewOverrides,
+    /// Whether the GPU can draw the wireframe view.
+    pub has_wireframe: bool,
 }
 
 /// What the user asked for this frame.
@@ -249,10 +251,31 @@ fn toggles(ui: &mut egui::Ui, v: &PanelView<'_>, actions: &mut Actions) {
             let mut fog = !o.no_fog;
             ui.checkbox(&mut fog, "fog");
             o.no_fog = !fog;
+            debug_views(ui, v.has_wireframe, &mut o.debug);
             if o != before {
                 actions.overrides = Some(o);
             }
         });
+}
+
+/// The debug views: wireframe, bounding spheres, and the shadow map or mask inset.
+fn debug_views(ui: &mut egui::Ui, has_wireframe: bool, d: &mut specus::DebugViews) {
+    use specus::DebugInset;
+    ui.separator();
+    ui.label("debug views");
+    ui.add_enabled(
+        has_wireframe,
+        egui::Checkbox::new(&mut d.wireframe, "wireframe"),
+    )
+    .on_disabled_hover_text("this GPU cannot rasterise polygons as lines");
+    ui.checkbox(&mut d.bounds, "bounding spheres (what culling kept)");
+    ui.horizontal(|ui| {
+        ui.label("inset");
+        ui.radio_value(&mut d.inset, DebugInset::None, "none");
+        ui.radio_value(&mut d.inset, DebugInset::ShadowMap, "shadow map");
+        ui.radio_value(&mut d.inset, DebugInset::ShadowMask, "shadow mask")
+            .on_hover_text("gradient shadowers only: the others have no mask");
+    });
 }
 
 fn performance(ui: &mut egui::Ui, v: &PanelView<'_>) {

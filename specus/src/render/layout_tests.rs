@@ -41,6 +41,7 @@ fn check(source: &str, name: &str, size: usize, offsets: &[(&str, usize)]) {
 
 const MESH: &str = include_str!("../../../shaders/mesh.wgsl");
 const BLUR: &str = include_str!("../../../shaders/shadow_blur.wgsl");
+const OVERLAYS: &str = include_str!("../../../shaders/overlays.wgsl");
 
 #[test]
 fn mesh_shader_structs_match_the_rust_layouts() {
@@ -128,8 +129,23 @@ fn blur_shader_struct_matches_the_rust_layout() {
 }
 
 #[test]
+fn overlay_uniforms_are_the_frames_matrix() {
+    // `Overlays::prepare` writes the frame's `view_proj` ([[f32; 4]; 4]) as the whole buffer.
+    check(
+        OVERLAYS,
+        "LineUniforms",
+        size_of::<[[f32; 4]; 4]>(),
+        &[("view_proj", 0)],
+    );
+}
+
+#[test]
 fn every_shader_validates() {
-    for (name, source) in [("mesh.wgsl", MESH), ("shadow_blur.wgsl", BLUR)] {
+    for (name, source) in [
+        ("mesh.wgsl", MESH),
+        ("shadow_blur.wgsl", BLUR),
+        ("overlays.wgsl", OVERLAYS),
+    ] {
         let module = naga::front::wgsl::parse_str(source)
             .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(source)));
         naga::valid::Validator::new(

@@ -32,7 +32,7 @@ pub use batch::{
 };
 pub use error::{RenderError, ShadowerFault};
 pub use frame_image::FrameImage;
-pub use overrides::{ShadowOverride, ShadowTechnique, ViewOverrides};
+pub use overrides::{DebugInset, DebugViews, ShadowOverride, ShadowTechnique, ViewOverrides};
 pub use settings::RenderSettings;
 
 pub use mipmap::{linear_to_srgb, srgb_to_linear};
@@ -48,6 +48,7 @@ use draws::InstanceBuffer;
 use passes::blur::MaskBlur;
 use passes::main_pass::{self, PassBindings};
 use passes::mesh::{FrameTextures, frame_bind_group};
+use passes::overlays::{InsetSource, Overlays};
 use passes::shadow_depth::ShadowMaps;
 use passes::shadow_mask::ShadowMask;
 use passes::views::ViewPass;
@@ -100,8 +101,9 @@ pub struct Renderer {
     view_camera: Option<crate::scene::ExtractedCamera>,
     /// The off-screen view's own colour and depth targets, kept for the next view of that size.
     view_targets: Option<Targets>,
-    /// A viewer's overrides of the scene's shadowers and fog.
+    /// A viewer's overrides of the scene's shadowers and fog, and its debug views.
     overrides: ViewOverrides,
+    overlays: Overlays,
 }
 
 impl Renderer {
@@ -145,6 +147,7 @@ impl Renderer {
         );
         let blur = MaskBlur::new(device);
         let views = ViewPass::new(device, &pipeline.instance_layout);
+        let overlays = Overlays::new(device, &pipeline, sample_count);
         let validation = pollster::block_on(scope.pop());
         if let Some(e) = validation.or(pollster::block_on(internal.pop())) {
             return Err(RenderError::Gpu(e.to_string()));
@@ -173,6 +176,7 @@ impl Renderer {
             view_targets: None,
             prepared: Prepared::default(),
             overrides: ViewOverrides::default(),
+            overlays,
         })
     }
 
@@ -204,12 +208,18 @@ impl Renderer {
         Ok(())
     }
 
-    /// A viewer's overrides of the scene's shadowers and fog, from the next frame on.
+    /// A viewer's overrides of the scene's shadowers and fog and its debug views, from the next
+    /// frame on.
     pub fn set_overrides(&mut self, overrides: ViewOverrides) {
-        if overrides != self.overrides {
-            self.overrides = overrides;
+        if overrides.changes_extraction(&self.overrides) {
             self.cache.invalidate();
         }
+        self.overrides = overrides;
+    }
+
+    /// Whether [`DebugViews::wireframe`] can be drawn (the device rasterises polygons as lines).
+    pub fn has_wireframe(&self) -> bool {
+        self.overlays.has_wireframe()
     }
 
     pub fn overrides(&self) -> ViewOverrides {
@@ -396,6 +406,13 @@ impl Renderer {
         let frustum = Frustum::new(&cam, f64::from(aspect));
         let (mask, visible) = self.prepared.cull(&frustum)?;
         let mut fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
+        let debug = self.overrides.debug;
+        let spheres = self
+            .prepared
+            .visible_spheres(&mask)
+            .map(|s| ((s.center - cam.eye).as_vec3(), s.radius as f32));
+        self.overlays
+            .prepare(&gpu.device, &gpu.queue, &debug, fu.view_proj, spheres);
         // Shadows: each shadower's light fitted to what is seen, its casters culled.
         let max_map = gpu.device.limits().max_texture_dimension_2d;
         let (layers, shadowers) = plan_shadows(ex, &mask, (&cam, f64::from(aspect)), max_map)?;
@@ -504,7 +521,26 @@ impl Renderer {
             &plan,
             &self.targets,
             self.settings.clear_color,
+            Some((&self.overlays, &debug)),
         );
+        // Pass 6: the debug inset.
+        let inset = match debug.inset {
+            DebugInset::None => None,
+            DebugInset::ShadowMap => layers
+                .first()
+                .and_then(|l| self.shadow_maps.map(l.index))
+                .map(|(v, size)| InsetSource::Map(v, size)),
+            DebugInset::ShadowMask => self
+                .shadow_mask
+                .targets
+                .as_ref()
+                .filter(|_| masked)
+                .map(|t| InsetSource::Mask(&t.mask, (t.width, t.height))),
+        };
+        if let Some(source) = inset {
+            self.overlays
+                .encode_inset(&gpu.device, &mut encoder, &self.targets, source);
+        }
         self.targets.encode_copy(&mut encoder);
         let commands = encoder.finish();
         let submit = Instant::now();

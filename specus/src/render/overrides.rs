@@ -13,6 +13,33 @@ pub struct ViewOverrides {
     pub shadows: ShadowOverride,
     /// Ignore every fog node.
     pub no_fog: bool,
+    /// Debug overlays drawn over the frame.
+    pub debug: DebugViews,
+}
+
+/// The debug views of a frame ([`super::passes::overlays`]): they draw over the frame the scene
+/// makes and change nothing else of it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DebugViews {
+    /// Every drawn triangle's edges (where the device rasterises polygons as lines:
+    /// [`super::Renderer::has_wireframe`]).
+    pub wireframe: bool,
+    /// The bounding sphere of every drawable that culling kept.
+    pub bounds: bool,
+    pub inset: DebugInset,
+}
+
+/// What the bottom-right inset shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DebugInset {
+    #[default]
+    None,
+    /// The depth map of the first shadower that has one this frame: white near the light, dark
+    /// grey at the far plane, dark blue where nothing was drawn.
+    ShadowMap,
+    /// The blurred gradient shadow mask of the first shadower (only gradient shadowers have one;
+    /// otherwise nothing is drawn).
+    ShadowMask,
 }
 
 /// The shadows a viewer asks for.
@@ -37,6 +64,12 @@ pub struct ShadowTechnique {
 }
 
 impl ViewOverrides {
+    /// Whether going from `self` to `other` changes what is extracted (not only what is drawn
+    /// over it).
+    pub(crate) fn changes_extraction(&self, other: &ViewOverrides) -> bool {
+        self.shadows != other.shadows || self.no_fog != other.no_fog
+    }
+
     /// Rewrites an extraction as the overrides say.
     pub(crate) fn apply(&self, ex: &mut Extracted) {
         if self.no_fog {

@@ -92,6 +92,17 @@ impl Prepared {
         Ok((mask, visible.len()))
     }
 
+    /// The bounding spheres of the drawables marked in `visible` (those culling kept).
+    pub fn visible_spheres<'a>(
+        &'a self,
+        visible: &'a [bool],
+    ) -> impl Iterator<Item = BoundingSphere> + 'a {
+        self.spheres
+            .iter()
+            .zip(visible)
+            .filter_map(|(&(_, s), &v)| s.filter(|_| v))
+    }
+
     /// The number of drawables (visible or not).
     pub fn drawables(&self) -> usize {
         self.spheres.len()

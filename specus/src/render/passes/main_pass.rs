@@ -10,6 +10,8 @@ use super::super::pipeline::MeshPipeline;
 use super::super::resources::Resources;
 use super::super::targets::Targets;
 use super::mesh::draw_batches;
+use super::overlays::Overlays;
+use crate::render::DebugViews;
 
 /// The bind groups a mesh pass draws with.
 #[derive(Debug, Clone, Copy)]
@@ -18,7 +20,9 @@ pub(crate) struct PassBindings<'a> {
     pub instances: &'a wgpu::BindGroup,
 }
 
-/// Clears `targets` to `clear` (sRGB RGBA8) and draws `plan` into them.
+/// Clears `targets` to `clear` (sRGB RGBA8) and draws `plan` into them, then the in-pass debug
+/// overlays if given.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn encode(
     encoder: &mut wgpu::CommandEncoder,
     resources: &Resources,
@@ -27,6 +31,7 @@ pub(crate) fn encode(
     plan: &DrawPlan,
     targets: &Targets,
     clear: [u8; 4],
+    overlays: Option<(&Overlays, &DebugViews)>,
 ) {
     let clear = wgpu::Color {
         r: f64::from(srgb_to_linear(clear[0])),
@@ -58,4 +63,7 @@ pub(crate) fn encode(
             &pipeline.opaque
         })
     });
+    if let Some((o, debug)) = overlays {
+        o.draw_in_main(&mut pass, resources, plan, debug);
+    }
 }

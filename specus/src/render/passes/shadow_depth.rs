@@ -135,6 +135,12 @@ impl ShadowMaps {
     }
 
     /// The map of each slot (the 1x1 stand-in where there is none).
+    /// Slot `slot`'s map and its size, if it has one.
+    pub fn map(&self, slot: usize) -> Option<(&wgpu::TextureView, (u32, u32))> {
+        let m = self.maps.get(slot)?.as_ref()?;
+        Some((&m.view, m.size))
+    }
+
     pub fn views(&self) -> [&wgpu::TextureView; ermes::MAX_SHADOWERS] {
         std::array::from_fn(|i| self.maps[i].as_ref().map_or(&self.dummy, |m| &m.view))
     }

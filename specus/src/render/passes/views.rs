@@ -137,6 +137,7 @@ impl Renderer {
                 &plan,
                 target,
                 self.settings.clear_color,
+                None,
             );
             gpu.queue.submit([encoder.finish()]);
         }
