@@ -5,18 +5,7 @@ mod support;
 
 use std::path::Path;
 
-use support::{copy_tree, root, scratch, text, ultraport};
-
-fn run_ok(args: &[&str], envs: &[(&str, &str)]) -> String {
-    let out = ultraport(args, envs);
-    assert!(
-        out.status.success(),
-        "ultraport {args:?} failed:\n{}\n{}",
-        text(&out.stdout),
-        text(&out.stderr)
-    );
-    text(&out.stdout)
-}
+use support::{copy_tree, root, run_ok, scratch, serve, text, ultraport};
 
 fn s(p: &Path) -> String {
     p.to_string_lossy().into_owned()
@@ -153,57 +142,6 @@ fn a_legion_that_does_not_compile_stores_nothing() {
     );
     let ls = run_ok(&["tabularium", "ls", "--db", &db], &[]);
     assert!(ls.contains("0 tabulae"), "{ls}");
-}
-
-/// `ultraport tabularium serve` on a free port (`--addr 127.0.0.1:0`, the URL read from its first
-/// line), killed when dropped.
-struct Served {
-    child: std::process::Child,
-    url: String,
-    // Kept open: the server's stdout must not become a broken pipe.
-    _stdout: std::io::BufReader<std::process::ChildStdout>,
-}
-
-impl Drop for Served {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn serve(db: &str) -> Served {
-    use std::io::BufRead;
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_ultraport"))
-        .current_dir(root())
-        .args(["tabularium", "serve", "--db", db, "--addr", "127.0.0.1:0"])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .expect("spawn ultraport tabularium serve");
-    let mut stdout = std::io::BufReader::new(child.stdout.take().expect("stdout"));
-    let mut line = String::new();
-    stdout.read_line(&mut line).expect("read the first line");
-    let url = line
-        .trim()
-        .strip_prefix("listening on ")
-        .unwrap_or_else(|| panic!("serve printed {line:?}"))
-        .to_string();
-    let served = Served {
-        child,
-        url,
-        _stdout: stdout,
-    };
-    // Wait until it accepts (bounded).
-    let addr = served.url.trim_start_matches("http://").to_string();
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
-    while std::net::TcpStream::connect(&addr).is_err() {
-        assert!(
-            std::time::Instant::now() < deadline,
-            "{addr} never accepted"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    served
 }
 
 #[test]

@@ -25,22 +25,37 @@ impl Drop for Xvfb {
     }
 }
 
+/// The viewer tests run one at a time: each drives a software-rendered window against timed input,
+/// and two at once on a small machine coalesce its resize events.
+static ONE_VIEWER: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 fn xvfb() -> Xvfb {
-    let n = 90 + std::process::id() % 400;
-    let display = format!(":{n}");
-    let child = Command::new("Xvfb")
+    use std::io::BufRead;
+    // `-displayfd 1`: Xvfb picks a free display and writes its number, so tests run side by side.
+    let mut child = Command::new("Xvfb")
         .args([
-            display.as_str(),
+            "-displayfd",
+            "1",
             "-screen",
             "0",
             "1280x800x24",
             "-nolisten",
             "tcp",
         ])
-        .stdout(Stdio::null())
+        .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
         .expect("Xvfb (Debian `xvfb`, installed by scripts/setup.sh)");
+    let mut line = String::new();
+    let stdout = child.stdout.take().expect("Xvfb's stdout");
+    std::io::BufReader::new(stdout)
+        .read_line(&mut line)
+        .expect("Xvfb writes its display number");
+    let n: u32 = line
+        .trim()
+        .parse()
+        .unwrap_or_else(|_| panic!("Xvfb wrote {line:?}"));
+    let display = format!(":{n}");
     let socket = format!("/tmp/.X11-unix/X{n}");
     let deadline = Instant::now() + Duration::from_secs(10);
     while !std::path::Path::new(&socket).exists() {
@@ -80,6 +95,9 @@ fn memory_by_size(stdout: &str) -> Vec<(String, u64, u64)> {
 
 #[test]
 fn the_viewer_flies_inspects_resizes_records_and_exits() {
+    let _one = ONE_VIEWER
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     let x = xvfb();
     let dir = scratch("view");
     let (log, shot) = (dir.join("view.ermes"), dir.join("last.png"));
@@ -286,4 +304,76 @@ fn no_display_is_a_clear_error_pointing_to_play() {
         "{err}"
     );
     assert!(!err.contains("panicked"), "{err}");
+}
+
+/// `--remote`: with no channel folders and an empty local store, the list holds the Primum
+/// Tabularium's channel (from its `/v1/legions`), the viewer opens it, fetches its closure into the
+/// local store and plays it; the store keeps it.
+#[test]
+fn the_viewer_lists_fetches_and_plays_a_primum_tabularium_channel() {
+    use support::{run_ok, serve};
+    let _one = ONE_VIEWER
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let x = xvfb();
+    let dir = scratch("view-remote");
+    let s = |p: &std::path::Path| p.to_string_lossy().into_owned();
+    let (server_db, local_db) = (dir.join("server.redb"), dir.join("local.redb"));
+    let (folders, shot) = (dir.join("no-folders"), dir.join("remote.png"));
+    std::fs::create_dir_all(&folders).expect("mkdir");
+    run_ok(
+        &[
+            "legion",
+            "build",
+            "channels/002-gallery",
+            "--db",
+            &s(&server_db),
+        ],
+        &[],
+    );
+    let server = serve(&s(&server_db));
+    let out = Command::new(env!("CARGO_BIN_EXE_ultraport"))
+        .current_dir(&dir)
+        .env("DISPLAY", &x.display)
+        .env_remove("WAYLAND_DISPLAY")
+        .args([
+            "view",
+            "--db",
+            &s(&local_db),
+            "--remote",
+            &server.url,
+            "--channels",
+            &s(&folders),
+            "--frames",
+            "30",
+            "--screenshot",
+            &s(&shot),
+        ])
+        .output()
+        .expect("spawn the viewer");
+    let stdout = text(&out.stdout);
+    assert!(out.status.success(), "{stdout}\n{}", text(&out.stderr));
+    assert!(
+        stdout.contains("channel 002 ") && stdout.contains("(Primum Tabularium)"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("viewed 30 frame(s)"), "{stdout}");
+    // A rendered world, not a blank frame: many pixels away from the most common colour.
+    let img = image::open(&shot).expect("the screenshot").to_rgba8();
+    let mut counts = std::collections::HashMap::new();
+    img.pixels()
+        .for_each(|p| *counts.entry(p.0).or_insert(0usize) += 1);
+    let common = counts.values().copied().max().unwrap_or(0);
+    let total = (img.width() * img.height()) as usize;
+    assert!(
+        total - common > total / 5,
+        "{} of {total} pixels differ from the background",
+        total - common
+    );
+    drop(server);
+    let ls = run_ok(&["tabularium", "ls", "--db", &s(&local_db)], &[]);
+    assert!(
+        ls.contains("channel_2/Channel"),
+        "fetched into the store: {ls}"
+    );
 }

@@ -21,6 +21,10 @@
 //!   synchronous GL driver it is already done, and the time is in `submit_ms`).
 //! - `draw_calls`, `visible_objects`, `culled_objects`, `triangles`: the renderer's counters of a frame;
 //!   `draw_call_ratio` = visible objects / draw calls (target >= 20).
+//! - `speed_probe_ms`: median thread CPU time of the viewer's ultranaut speed probe on this city,
+//!   `SceneGraph::pick_many` of five pixels (the centre and four points at 20% and 80% across): an
+//!   extraction of the scene each time (nothing cached), the meshes no ray meets rejected by their
+//!   bounding spheres, the others ray cast exactly in f64; `speed_probe_hits` how many rays hit.
 
 use std::time::Instant;
 
@@ -258,6 +262,23 @@ pub fn run(quick: bool) -> Result<Report> {
         "draw_call_ratio",
         stats.visible_objects as f64 / stats.draws.max(1) as f64,
     );
+    let (fw, fh) = (1920.0, 1080.0);
+    let probes = [
+        (fw * 0.5, fh * 0.5),
+        (fw * 0.2, fh * 0.5),
+        (fw * 0.8, fh * 0.5),
+        (fw * 0.5, fh * 0.2),
+        (fw * 0.5, fh * 0.8),
+    ];
+    let (mut probe_ms, mut hits) = (Vec::new(), 0);
+    for _ in 0..reps {
+        let clock = cpu_time::ThreadTime::now();
+        let picks = scene.pick_many(&probes, 1920, 1080)?;
+        probe_ms.push(clock.elapsed().as_secs_f64() * 1e3);
+        hits = picks.iter().flatten().count();
+    }
+    report.metric("speed_probe_ms", median(probe_ms));
+    report.metric("speed_probe_hits", hits as f64);
     report.notes.push(format!(
         "{reps} frames at 1920x1080 after one warm-up frame; resident meshes {}",
         stats.resident_primitives

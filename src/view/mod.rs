@@ -744,6 +744,12 @@ pub fn view(args: ViewArgs) -> Result<()> {
     let (given, folders, db) = opening(&args)?;
     let (mut channels, problems) =
         catalogue::catalogue(folders.as_deref(), db.as_deref(), args.remote.as_deref());
+    for c in &channels {
+        println!("channel {:03} {} ({})", c.number, c.title, c.origin());
+    }
+    for p in &problems {
+        eprintln!("channel list: {p}");
+    }
     let entry = match given {
         Some(e) => {
             // The list shows the opened channel as listed (same folder), or adds it.

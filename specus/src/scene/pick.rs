@@ -126,7 +126,22 @@ impl SceneGraph {
         let (near, far) = (f64::from(cam.near), f64::from(cam.far));
         let mut best: Vec<Option<Pick>> = vec![None; pixels.len()];
         let mut verts: Vec<DVec3> = Vec::new();
+        // A ray meets a sphere about `centre` (eye-relative) of `radius`, in front of the eye.
+        let meets = |dir: DVec3, centre: DVec3, radius: f64| {
+            let along = centre.dot(dir);
+            let miss2 = centre.length_squared() - along * along;
+            miss2 <= radius * radius * (1.0 + 1e-9) + 1e-18 && along + radius >= 0.0
+        };
         for d in &frame.drawables {
+            // The extraction's bounds first: most meshes are missed by every ray, and are not
+            // transformed at all.
+            if let Some(b) = d.bounds {
+                let centre = b.center - cam.eye;
+                let slack = b.radius * (1.0 + 1e-6) + 1e-9 * centre.length();
+                if !dirs.iter().any(|&dir| meets(dir, centre, slack)) {
+                    continue;
+                }
+            }
             let Some(SgNodeDesc::Primitives(p)) = self.node(d.primitives).and_then(|n| n.desc())
             else {
                 continue;
@@ -146,10 +161,7 @@ impl SceneGraph {
             let radius = verts.iter().map(|v| v.distance(centre)).fold(0.0, f64::max);
             for (dir, best) in dirs.iter().zip(best.iter_mut()) {
                 let dir = *dir;
-                let along = centre.dot(dir);
-                let miss2 = centre.length_squared() - along * along;
-                let meets = miss2 <= radius * radius * (1.0 + 1e-9) + 1e-18;
-                if !meets || along + radius < 0.0 {
+                if !meets(dir, centre, radius) {
                     continue;
                 }
                 for (t, tri) in p.indices.chunks_exact(3).enumerate() {
