@@ -377,3 +377,32 @@ fn the_viewer_lists_fetches_and_plays_a_primum_tabularium_channel() {
         "fetched into the store: {ls}"
     );
 }
+
+/// No adapter (the Vulkan loader pointed at no driver): a clear error naming the fix and `play`,
+/// no window left behind, no panic.
+#[test]
+fn no_adapter_is_a_clear_error_pointing_to_play() {
+    let _one = ONE_VIEWER
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let x = xvfb();
+    let out = Command::new(env!("CARGO_BIN_EXE_ultraport"))
+        .current_dir(root())
+        .env("DISPLAY", &x.display)
+        .env_remove("WAYLAND_DISPLAY")
+        .env("WGPU_BACKEND", "vulkan")
+        .env("VK_DRIVER_FILES", "/nonexistent/icd.json")
+        .env("VK_ICD_FILENAMES", "/nonexistent/icd.json")
+        .args(["view", "channels/003-orrery", "--frames", "1"])
+        .output()
+        .expect("spawn");
+    assert!(!out.status.success());
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("no GPU")
+            && err.contains("mesa-vulkan-drivers")
+            && err.contains("ultraport play"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+}
