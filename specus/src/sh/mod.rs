@@ -1,0 +1,51 @@
+//! Real spherical harmonics (seed ch. 5, spec H1–H4): the basis of any order, Monte Carlo
+//! projection with jittered or low-discrepancy samples, the clamped cosine's analytic zonal
+//! coefficients, and rotation matrices for the coefficients of each band. Everything here is `f64`
+//! (the precompute's precision); the GPU takes `f32` coefficients.
+//!
+//! # Conventions
+//!
+//! - An *order* `n` holds bands `l = 0..n`, `n²` coefficients; coefficient `i = l(l+1) + m` for
+//!   `-l <= m <= l` ([`index`]). The default order is 4 (16 coefficients).
+//! - Directions are unit vectors `(x, y, z)` with `z = cos θ` and `φ = atan2(y, x)`.
+//! - Real harmonics without the Condon–Shortley phase: `Y_l^0 = K_l^0 P_l^0(z)`,
+//!   `Y_l^m = √2 K_l^m P_l^m(z) cos(mφ)` and `Y_l^-m = √2 K_l^m P_l^m(z) sin(mφ)` for `m > 0`, so
+//!   band 1 is `√(3/4π) (y, z, x)`. They are orthonormal over the sphere.
+//! - `K_l^m P_l^m` is computed directly by the normalised recurrences (below), never from
+//!   factorials, so the basis is finite and accurate to high order (tested to `l = 40`).
+//!
+//! # Modules
+//!
+//! - `basis`: evaluation ([`eval`], [`eval_into`]).
+//! - `sampling`: sample directions ([`Sampling`]: jittered strata as in the seed, or a Hammersley set
+//!   with a random (Cranley–Patterson) shift).
+//! - `project`: projection of a function ([`project`]) and the clamped cosine's zonal
+//!   coefficients ([`clamped_cosine_zonal`]).
+//! - `rotation`: [`Rotation`], the block-diagonal matrix that rotates coefficients, band by band, by
+//!   the recurrence of Ivanic and Ruedenberg (J. Phys. Chem. 1996, with the 1998 errata).
+
+mod basis;
+mod project;
+mod rotation;
+mod sampling;
+
+#[cfg(test)]
+mod tests;
+
+pub use basis::{eval, eval_into};
+pub use project::{clamped_cosine_zonal, project};
+pub use rotation::Rotation;
+pub use sampling::{Sample, Sampling, samples};
+
+/// The default order: four bands, 16 coefficients (the seed's).
+pub const DEFAULT_ORDER: usize = 4;
+
+/// The coefficient of band `l`, index `m` (`-l <= m <= l`).
+pub const fn index(l: usize, m: isize) -> usize {
+    ((l * (l + 1)) as isize + m) as usize
+}
+
+/// The number of coefficients of an order (`order` bands).
+pub const fn coefficient_count(order: usize) -> usize {
+    order * order
+}

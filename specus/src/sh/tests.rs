@@ -1,0 +1,266 @@
+//! The SH core against references: closed forms of the low bands, orthonormality by exact
+//! quadrature, the clamped cosine's analytic zonal coefficients, and rotations (orthogonality,
+//! composition, agreement with rotated evaluation and with projection of the rotated function).
+
+use glam::{DMat3, DVec3};
+
+use super::*;
+
+/// Gauss–Legendre nodes and weights on [-1, 1] (Newton on P_n, from the Chebyshev guesses).
+fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p0, mut p1) = (1.0, x);
+            for k in 2..=n {
+                let kf = k as f64;
+                (p0, p1) = (p1, ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf);
+            }
+            dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+            let dx = p1 / dp;
+            x -= dx;
+            if dx.abs() < 1e-16 {
+                break;
+            }
+        }
+        out.push((x, 2.0 / ((1.0 - x * x) * dp * dp)));
+    }
+    out
+}
+
+/// `∫ f dω` exactly for polynomials in z of degree < 2·nz and trigonometric degree in φ < nphi.
+fn integrate(nz: usize, nphi: usize, mut f: impl FnMut(DVec3) -> f64) -> f64 {
+    let mut sum = 0.0;
+    for (z, w) in gauss_legendre(nz) {
+        let r = (1.0 - z * z).sqrt();
+        for k in 0..nphi {
+            let phi = std::f64::consts::TAU * (k as f64 + 0.5) / nphi as f64;
+            sum += w * f(DVec3::new(r * phi.cos(), r * phi.sin(), z));
+        }
+    }
+    sum * std::f64::consts::TAU / nphi as f64
+}
+
+fn random_dirs(n: usize, seed: u64) -> Vec<DVec3> {
+    samples(Sampling::Uniform, n, seed)
+        .into_iter()
+        .map(|s| s.dir)
+        .collect()
+}
+
+#[test]
+fn the_low_bands_are_their_closed_forms() {
+    let pi = std::f64::consts::PI;
+    for d in random_dirs(50, 1) {
+        let (x, y, z) = (d.x, d.y, d.z);
+        let y_ = eval(3, d);
+        let want = [
+            0.5 / pi.sqrt(),
+            (3.0 / (4.0 * pi)).sqrt() * y,
+            (3.0 / (4.0 * pi)).sqrt() * z,
+            (3.0 / (4.0 * pi)).sqrt() * x,
+            0.5 * (15.0 / pi).sqrt() * x * y,
+            0.5 * (15.0 / pi).sqrt() * y * z,
+            0.25 * (5.0 / pi).sqrt() * (3.0 * z * z - 1.0),
+            0.5 * (15.0 / pi).sqrt() * x * z,
+            0.25 * (15.0 / pi).sqrt() * (x * x - y * y),
+        ];
+        for (i, (a, b)) in y_.iter().zip(want).enumerate() {
+            assert!((a - b).abs() < 1e-14, "Y[{i}] at {d}: {a} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn the_basis_is_orthonormal_to_band_20_and_finite_to_band_40() {
+    let order = 21;
+    let n = coefficient_count(order);
+    // Products of two band-20 harmonics: degree 40 in z, 40 in φ.
+    let nodes = gauss_legendre(24);
+    let nphi = 44;
+    let mut gram = vec![0.0; n * n];
+    let mut y = vec![0.0; n];
+    for (z, w) in &nodes {
+        let r = (1.0 - z * z).sqrt();
+        for k in 0..nphi {
+            let phi = std::f64::consts::TAU * (k as f64 + 0.5) / nphi as f64;
+            eval_into(order, DVec3::new(r * phi.cos(), r * phi.sin(), *z), &mut y);
+            let wk = w * std::f64::consts::TAU / nphi as f64;
+            for i in 0..n {
+                for j in 0..=i {
+                    gram[i * n + j] += wk * y[i] * y[j];
+                }
+            }
+        }
+    }
+    let mut worst = 0.0f64;
+    for i in 0..n {
+        for j in 0..=i {
+            let want = if i == j { 1.0 } else { 0.0 };
+            worst = worst.max((gram[i * n + j] - want).abs());
+        }
+    }
+    assert!(worst < 1e-12, "orthonormality error {worst:e}");
+    // Band 40 and beyond: finite everywhere, poles and equator included.
+    for d in [DVec3::Z, -DVec3::Z, DVec3::X, DVec3::new(1e-9, 0.0, 1.0)]
+        .into_iter()
+        .chain(random_dirs(20, 2))
+    {
+        assert!(eval(61, d).iter().all(|v| v.is_finite()), "{d}");
+    }
+}
+
+#[test]
+fn the_clamped_cosine_projects_to_its_analytic_zonal_coefficients() {
+    let order = 21;
+    // Exact quadrature cannot take the kink at z = 0: integrate each hemisphere on its own.
+    for l in 0..order {
+        let numeric = {
+            let nodes = gauss_legendre(40);
+            nodes
+                .iter()
+                .map(|(t, w)| {
+                    let z = 0.5 * (t + 1.0); // [0, 1]
+                    let y = eval(order, DVec3::new((1.0 - z * z).sqrt(), 0.0, z));
+                    0.5 * w * z * y[index(l, 0)] * std::f64::consts::TAU
+                })
+                .sum::<f64>()
+        };
+        let analytic = clamped_cosine_zonal(l);
+        assert!(
+            (numeric - analytic).abs() < 1e-13,
+            "l = {l}: {numeric} vs {analytic}"
+        );
+    }
+    // Monte Carlo at 4096 samples: jittered and shifted Hammersley within 1% of the L2 norm.
+    let cosine = |d: DVec3| d.z.max(0.0);
+    let truth: Vec<f64> = (0..coefficient_count(4))
+        .map(|i| {
+            let l = (i as f64).sqrt() as usize;
+            if i == index(l, 0) {
+                clamped_cosine_zonal(l)
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let norm = truth.iter().map(|v| v * v).sum::<f64>().sqrt();
+    for sampling in [Sampling::Jittered, Sampling::Hammersley] {
+        let c = project(4, &samples(sampling, 4096, 7), cosine);
+        let err = c
+            .iter()
+            .zip(&truth)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            .sqrt();
+        assert!(
+            err < 0.01 * norm,
+            "{sampling:?}: relative error {}",
+            err / norm
+        );
+    }
+    // The same seed gives the same samples.
+    assert_eq!(
+        samples(Sampling::Jittered, 256, 3),
+        samples(Sampling::Jittered, 256, 3)
+    );
+    assert_ne!(
+        samples(Sampling::Hammersley, 256, 3),
+        samples(Sampling::Hammersley, 256, 4)
+    );
+}
+
+fn rotations() -> Vec<DMat3> {
+    vec![
+        DMat3::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), 0.7),
+        DMat3::from_axis_angle(DVec3::Z, 2.1),
+        DMat3::from_axis_angle(DVec3::X, std::f64::consts::PI),
+        DMat3::from_euler(glam::EulerRot::ZYZ, 0.3, 1.9, -2.4),
+        DMat3::from_axis_angle(DVec3::Y, 1e-7),
+    ]
+}
+
+fn max_abs(a: impl Iterator<Item = f64>) -> f64 {
+    a.fold(0.0, |m, v| m.max(v.abs()))
+}
+
+#[test]
+fn rotation_matrices_are_orthogonal_and_compose_to_band_20() {
+    let order = 21;
+    let rs = rotations();
+    for r in &rs {
+        let m = Rotation::new(*r, order);
+        for l in 0..order {
+            let b = m.band(l);
+            let n = 2 * l + 1;
+            let err = max_abs((0..n * n).map(|k| {
+                let (i, j) = (k / n, k % n);
+                let dot: f64 = (0..n).map(|t| b[i * n + t] * b[j * n + t]).sum();
+                dot - if i == j { 1.0 } else { 0.0 }
+            }));
+            assert!(err < 1e-12, "band {l}: M Mᵀ - I = {err:e}");
+        }
+    }
+    for a in &rs {
+        for b in &rs {
+            let (ma, mb, mab) = (
+                Rotation::new(*a, order),
+                Rotation::new(*b, order),
+                Rotation::new(*a * *b, order),
+            );
+            for l in 0..order {
+                let n = 2 * l + 1;
+                let (x, y, z) = (ma.band(l), mb.band(l), mab.band(l));
+                let err = max_abs((0..n * n).map(|k| {
+                    let (i, j) = (k / n, k % n);
+                    let prod: f64 = (0..n).map(|t| x[i * n + t] * y[t * n + j]).sum();
+                    prod - z[k]
+                }));
+                assert!(err < 1e-12, "band {l}: M(a) M(b) - M(ab) = {err:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn rotated_coefficients_are_the_rotated_function() {
+    let order = 21;
+    let n = coefficient_count(order);
+    for r in rotations() {
+        let m = Rotation::new(r, order);
+        // Pointwise: Y(R ω) = M Y(ω).
+        for d in random_dirs(10, 5) {
+            let mut y = eval(order, d);
+            m.apply(&mut y);
+            let want = eval(order, r * d);
+            let err = max_abs(y.iter().zip(&want).map(|(a, b)| a - b));
+            assert!(err < 1e-11, "Y(Rω) vs M Y(ω): {err:e}");
+        }
+    }
+    // Rotate then project equals project then rotate (order 6, exact quadrature).
+    let order = 6;
+    let f = |d: DVec3| (d.x + 0.3 * d.y * d.z - 0.2).powi(2) + d.z.powi(3);
+    let coefficients = |g: &dyn Fn(DVec3) -> f64| -> Vec<f64> {
+        let mut y = vec![0.0; coefficient_count(order)];
+        (0..coefficient_count(order))
+            .map(|i| {
+                integrate(12, 16, |d| {
+                    eval_into(order, d, &mut y);
+                    g(d) * y[i]
+                })
+            })
+            .collect()
+    };
+    let r = rotations()[0];
+    let mut c = coefficients(&f);
+    Rotation::new(r, order).apply(&mut c);
+    let rotated = coefficients(&|d: DVec3| f(r.transpose() * d));
+    let err = max_abs(c.iter().zip(&rotated).map(|(a, b)| a - b));
+    assert!(
+        err < 1e-12,
+        "project-then-rotate vs rotate-then-project: {err:e}"
+    );
+    let _ = n;
+}
