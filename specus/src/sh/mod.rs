@@ -21,6 +21,8 @@
 //!   with a random (Cranley–Patterson) shift).
 //! - `project`: projection of a function ([`project`]) and the clamped cosine's zonal
 //!   coefficients ([`clamped_cosine_zonal`]).
+//! - `transfer`: diffuse transfer vectors, [`unshadowed`] (exact, by the addition theorem) and
+//!   [`shadowed`] (visibility traced with [`crate::raycast`]).
 //! - `rotation`: [`Rotation`], the block-diagonal matrix that rotates coefficients, band by band, by
 //!   the recurrence of Ivanic and Ruedenberg (J. Phys. Chem. 1996, with the 1998 errata).
 
@@ -28,6 +30,7 @@ mod basis;
 mod project;
 mod rotation;
 mod sampling;
+mod transfer;
 
 #[cfg(test)]
 mod tests;
@@ -36,6 +39,7 @@ pub use basis::{eval, eval_into};
 pub use project::{clamped_cosine_zonal, project};
 pub use rotation::Rotation;
 pub use sampling::{Sample, Sampling, samples};
+pub use transfer::{shadowed, unshadowed};
 
 /// The default order: four bands, 16 coefficients (the seed's).
 pub const DEFAULT_ORDER: usize = 4;

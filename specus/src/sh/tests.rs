@@ -264,3 +264,121 @@ fn rotated_coefficients_are_the_rotated_function() {
     );
     let _ = n;
 }
+
+#[test]
+fn unshadowed_transfer_is_the_rotated_clamped_cosine() {
+    let order = 8;
+    for n in random_dirs(6, 11) {
+        let exact = unshadowed(order, n);
+        // The same by rotating the zonal coefficients from +z to n.
+        let axis = DVec3::Z.cross(n);
+        let r = if axis.length() < 1e-12 {
+            DMat3::IDENTITY
+        } else {
+            DMat3::from_axis_angle(axis.normalize(), DVec3::Z.dot(n).clamp(-1.0, 1.0).acos())
+        };
+        let mut zonal = vec![0.0; coefficient_count(order)];
+        for l in 0..order {
+            zonal[index(l, 0)] = clamped_cosine_zonal(l);
+        }
+        Rotation::new(r, order).apply(&mut zonal);
+        let err = max_abs(exact.iter().zip(&zonal).map(|(a, b)| a - b));
+        assert!(err < 1e-12, "addition theorem vs rotation: {err:e}");
+        // And by the Monte Carlo estimator with nothing in the way: within 1% (L2) at 4096
+        // jittered samples.
+        let empty = crate::raycast::Bvh::build(&[]).expect("empty");
+        let s = samples(Sampling::Jittered, 4096, 5);
+        let mc = shadowed(order, DVec3::ZERO, n, &empty, &s, 0.0);
+        let norm = exact.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let err = exact
+            .iter()
+            .zip(&mc)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            .sqrt();
+        eprintln!(
+            "unshadowed transfer by Monte Carlo, normal {n}: {:.3e}",
+            err / norm
+        );
+        assert!(err < 0.01 * norm, "Monte Carlo: {}", err / norm);
+    }
+}
+
+/// A point at the origin under a square roof of half-size 1 at height 1: the shadowed transfer
+/// traced through the BVH against a brute-force reference (a fine midpoint grid over the square of
+/// sample space with the visibility computed analytically).
+#[test]
+fn shadowed_transfer_of_a_square_roof_matches_brute_force() {
+    use crate::raycast::Bvh;
+    let order = 4;
+    let roof = [
+        [
+            glam::Vec3::new(-1.0, -1.0, 1.0),
+            glam::Vec3::new(1.0, -1.0, 1.0),
+            glam::Vec3::new(1.0, 1.0, 1.0),
+        ],
+        [
+            glam::Vec3::new(-1.0, -1.0, 1.0),
+            glam::Vec3::new(1.0, 1.0, 1.0),
+            glam::Vec3::new(-1.0, 1.0, 1.0),
+        ],
+    ];
+    let bvh = Bvh::build(&roof).expect("finite");
+    let visible = |d: DVec3| !(d.z > 0.0 && d.x.abs() < d.z && d.y.abs() < d.z);
+    for normal in [DVec3::Z, DVec3::new(0.6, 0.0, 0.8)] {
+        let k = 1200;
+        let cells: Vec<Sample> = (0..k * k)
+            .map(|i| {
+                let (u, v) = (
+                    ((i / k) as f64 + 0.5) / k as f64,
+                    ((i % k) as f64 + 0.5) / k as f64,
+                );
+                let z = 1.0 - 2.0 * u;
+                let r = (1.0 - z * z).max(0.0).sqrt();
+                let phi = std::f64::consts::TAU * v;
+                Sample {
+                    dir: DVec3::new(r * phi.cos(), r * phi.sin(), z),
+                    uv: [u, v],
+                }
+            })
+            .collect();
+        let reference = project(order, &cells, |d| {
+            if visible(d) {
+                normal.dot(d).max(0.0)
+            } else {
+                0.0
+            }
+        });
+        let norm = reference.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let unshadowed_norm = unshadowed(order, normal)
+            .iter()
+            .map(|v| v * v)
+            .sum::<f64>()
+            .sqrt();
+        assert!(
+            norm < 0.9 * unshadowed_norm,
+            "the roof shadows: {norm} vs {unshadowed_norm}"
+        );
+        for sampling in [Sampling::Jittered, Sampling::Hammersley] {
+            let s = samples(sampling, 4096, 9);
+            let traced = shadowed(order, DVec3::ZERO, normal, &bvh, &s, 1e-6);
+            let err = traced
+                .iter()
+                .zip(&reference)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt();
+            eprintln!(
+                "shadowed transfer, {sampling:?}, normal {normal}: {:.3e}",
+                err / norm
+            );
+            assert!(
+                err < 0.01 * norm,
+                "{sampling:?} {normal}: relative error {}",
+                err / norm
+            );
+            // The same seed, the same result.
+            assert_eq!(traced, shadowed(order, DVec3::ZERO, normal, &bvh, &s, 1e-6));
+        }
+    }
+}

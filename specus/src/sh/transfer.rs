@@ -1,0 +1,74 @@
+//! Diffuse transfer vectors (seed H4): the SH coefficients of what a surface point with normal `n`
+//! receives per unit of incident radiance, `T(ω) = max(n·ω, 0)`, unshadowed, or times its
+//! visibility `V(ω)` traced with the ray caster (shadowed). Shading is then the dot product of a
+//! point's transfer vector with the light's coefficients.
+
+use glam::DVec3;
+
+use super::{Sample, clamped_cosine_zonal, coefficient_count, eval, eval_into};
+use crate::raycast::{Bvh, Ray};
+
+/// The unshadowed transfer of normal `n`, exactly: the clamped cosine's zonal coefficients turned to
+/// `n` by the addition theorem, `c_lm = √(4π/(2l+1)) z_l Y_lm(n)`.
+pub fn unshadowed(order: usize, normal: DVec3) -> Vec<f64> {
+    let y = eval(order, normal);
+    let mut out = vec![0.0; coefficient_count(order)];
+    for l in 0..order {
+        let scale =
+            (4.0 * std::f64::consts::PI / (2 * l + 1) as f64).sqrt() * clamped_cosine_zonal(l);
+        for i in l * l..(l + 1) * (l + 1) {
+            out[i] = scale * y[i];
+        }
+    }
+    out
+}
+
+/// An orthonormal basis `(t, b)` completing unit `n` (Duff et al., "Building an Orthonormal Basis,
+/// Revisited", JCGT 2017: no branch on a threshold, exact at both poles).
+fn frame(n: DVec3) -> (DVec3, DVec3) {
+    let sign = 1.0f64.copysign(n.z);
+    let a = -1.0 / (sign + n.z);
+    let b = n.x * n.y * a;
+    (
+        DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x),
+        DVec3::new(b, sign + n.y * n.y * a, -n.y),
+    )
+}
+
+/// The shadowed transfer at `point` with `normal` by Monte Carlo: each sample's point `(u, v)` of
+/// the unit square is mapped to the hemisphere about the normal with density `cos θ / π`
+/// (`sin θ = √u`, `φ = 2πv`, Malley's method), so the estimate is `π/N Σ V(ω) Y(ω)` and strata or
+/// low-discrepancy structure of the square carry over to the hemisphere. The visibility is an
+/// any-hit ray from the point lifted by `lift` along the normal (against self-intersection).
+pub fn shadowed(
+    order: usize,
+    point: DVec3,
+    normal: DVec3,
+    bvh: &Bvh,
+    samples: &[Sample],
+    lift: f64,
+) -> Vec<f64> {
+    let n = normal.normalize_or_zero();
+    let mut out = vec![0.0; coefficient_count(order)];
+    if samples.is_empty() || n == DVec3::ZERO || !n.is_finite() {
+        return out;
+    }
+    let (t, b) = frame(n);
+    let origin = (point + n * lift).as_vec3();
+    let mut y = vec![0.0; out.len()];
+    for s in samples {
+        let [u, v] = s.uv;
+        let r = u.clamp(0.0, 1.0).sqrt();
+        let phi = std::f64::consts::TAU * v;
+        let dir = t * (r * phi.cos()) + b * (r * phi.sin()) + n * (1.0 - r * r).max(0.0).sqrt();
+        let ray = Ray::new(origin, dir.as_vec3());
+        if bvh.any_hit(&ray, 0.0, f32::INFINITY) {
+            continue;
+        }
+        eval_into(order, dir, &mut y);
+        out.iter_mut().zip(&y).for_each(|(o, y)| *o += y);
+    }
+    let w = std::f64::consts::PI / samples.len() as f64;
+    out.iter_mut().for_each(|o| *o *= w);
+    out
+}
