@@ -6,7 +6,9 @@
 //! Direct determination by recursion", J. Phys. Chem. 100, 1996; the errata of J. Phys. Chem. A 102,
 //! 1998 fix the `P` terms at `|n| = l`). Each entry is a sum of at most six products of entries of
 //! the two smaller bands, so a band costs O(l²) and the error grows slowly with `l` (tested: `M Mᵀ`
-//! within 1e-12 of the identity in f64 to `l = 20`).
+//! within 1e-12 of the identity in f64 to `l = 20`). Built in f64 and applied in f32, as the GPU
+//! would, a unit coefficient vector's entries are off by at most 2.4e-8 to `l = 20` (measured; the
+//! test allows 1e-7).
 
 use glam::{DMat3, DVec3};
 

@@ -382,3 +382,33 @@ fn shadowed_transfer_of_a_square_roof_matches_brute_force() {
         }
     }
 }
+
+/// The precision the GPU sees: band-20 rotations built in f64 and applied in f32 (matrix, input and
+/// sums in f32) against the f64 result, for unit-norm coefficient vectors.
+#[test]
+fn rotation_applied_in_f32_stays_within_its_stated_error() {
+    let order = 21;
+    let m = Rotation::new(rotations()[3], order);
+    let c: Vec<f64> = random_dirs(1, 21)
+        .into_iter()
+        .flat_map(|d| eval(order, d))
+        .collect();
+    let norm = c.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let c: Vec<f64> = c.iter().map(|v| v / norm).collect();
+    let mut want = c.clone();
+    m.apply(&mut want);
+    let mut worst = [0.0f64; 21];
+    for (l, w) in worst.iter_mut().enumerate() {
+        let (start, n) = (l * l, 2 * l + 1);
+        let b = m.band(l);
+        for i in 0..n {
+            let got: f32 = (0..n)
+                .map(|j| b[i * n + j] as f32 * c[start + j] as f32)
+                .sum();
+            *w = w.max((f64::from(got) - want[start + i]).abs());
+        }
+    }
+    let shown: Vec<String> = worst.iter().map(|e| format!("{e:.1e}")).collect();
+    eprintln!("f32 rotation error per band: {}", shown.join(" "));
+    assert!(worst.iter().all(|e| *e < 1e-7), "{worst:?}");
+}
