@@ -9,6 +9,7 @@ pub mod ermes_bench;
 pub mod generation;
 pub mod raycast;
 pub mod render;
+pub mod sh;
 pub mod shadow_plot;
 pub mod shadow_scenes;
 pub mod shadows;
@@ -119,9 +120,10 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         "render" => render::run(args.quick)?,
         "shadows" => shadows::run(args.quick)?,
         "raycast" => raycast::run(args.quick)?,
+        "sh" => sh::run(args.quick)?,
         other => {
             anyhow::bail!(
-                "unknown benchmark `{other}`; known: ermes, vm, tabularium, generation, render, raycast, shadows"
+                "unknown benchmark `{other}`; known: ermes, vm, tabularium, generation, render, raycast, sh, shadows"
             )
         }
     };
