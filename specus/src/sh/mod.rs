@@ -23,10 +23,12 @@
 //!   coefficients ([`clamped_cosine_zonal`]).
 //! - `transfer`: diffuse transfer vectors, [`unshadowed`] (exact, by the addition theorem) and
 //!   [`shadowed`] (visibility traced with [`crate::raycast`]).
+//! - `light`: a directional light's coefficients ([`directional`]) and relighting ([`shade`]).
 //! - `rotation`: [`Rotation`], the block-diagonal matrix that rotates coefficients, band by band, by
 //!   the recurrence of Ivanic and Ruedenberg (J. Phys. Chem. 1996, with the 1998 errata).
 
 mod basis;
+mod light;
 mod project;
 mod rotation;
 mod sampling;
@@ -36,6 +38,7 @@ mod transfer;
 mod tests;
 
 pub use basis::{eval, eval_into};
+pub use light::{directional, shade};
 pub use project::{clamped_cosine_zonal, project};
 pub use rotation::Rotation;
 pub use sampling::{Sample, Sampling, samples};

@@ -412,3 +412,60 @@ fn rotation_applied_in_f32_stays_within_its_stated_error() {
     eprintln!("f32 rotation error per band: {}", shown.join(" "));
     assert!(worst.iter().all(|e| *e < 1e-7), "{worst:?}");
 }
+
+/// Legendre polynomial P_l(x) by its three-term recurrence.
+fn legendre(l: usize, x: f64) -> f64 {
+    let (mut p0, mut p1) = (1.0, x);
+    if l == 0 {
+        return 1.0;
+    }
+    for k in 2..=l {
+        let kf = k as f64;
+        (p0, p1) = (p1, ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf);
+    }
+    p1
+}
+
+/// A sun on an unshadowed surface: transfer · light is the clamped cosine's Legendre series cut at
+/// the order (Funk–Hecke), which tends to max(n·d, 0); and moving the sun by a rotation of its
+/// coefficients gives the coefficients of the moved sun.
+#[test]
+fn a_sun_relights_an_unshadowed_surface_as_the_clamped_cosine_series() {
+    let pi = std::f64::consts::PI;
+    let dirs = random_dirs(12, 31);
+    for order in [4, 12, 24] {
+        let mut worst_truth = 0.0f64;
+        for w in dirs.windows(2) {
+            let (n, d) = (w[0], w[1]);
+            let got = shade(&unshadowed(order, n), &directional(order, d, 2.0));
+            let series: f64 = (0..order)
+                .map(|l| {
+                    clamped_cosine_zonal(l)
+                        * ((2 * l + 1) as f64 / (4.0 * pi)).sqrt()
+                        * legendre(l, n.dot(d))
+                })
+                .sum::<f64>()
+                * 2.0;
+            assert!(
+                (got - series).abs() < 1e-12,
+                "order {order}: {got} vs {series}"
+            );
+            worst_truth = worst_truth.max((got - 2.0 * n.dot(d).max(0.0)).abs());
+        }
+        // The truncation error falls with the order (the kink at n·d = 0 limits it).
+        let bound = match order {
+            4 => 0.25,
+            12 => 0.06,
+            _ => 0.03,
+        };
+        assert!(worst_truth < bound, "order {order}: {worst_truth}");
+    }
+    let order = 8;
+    let r = rotations()[0];
+    let d = DVec3::new(0.3, -0.5, 0.8).normalize();
+    let mut moved = directional(order, d, 1.0);
+    Rotation::new(r, order).apply(&mut moved);
+    let want = directional(order, r * d, 1.0);
+    let err = max_abs(moved.iter().zip(&want).map(|(a, b)| a - b));
+    assert!(err < 1e-12, "rotating the sun's coefficients: {err:e}");
+}
