@@ -120,6 +120,33 @@ fn the_viewer_flies_inspects_resizes_records_and_exits() {
         .stderr(Stdio::piped())
         .spawn()
         .expect("spawn the viewer");
+    // Its output line by line as it comes, so the test can wait for what it asked.
+    let (lines_tx, lines) = std::sync::mpsc::channel::<String>();
+    let reader = {
+        use std::io::BufRead;
+        let out = viewer.stdout.take().expect("the viewer's stdout");
+        std::thread::spawn(move || {
+            let mut all = String::new();
+            for line in std::io::BufReader::new(out).lines().map_while(Result::ok) {
+                all.push_str(&line);
+                all.push('\n');
+                let _ = lines_tx.send(line);
+            }
+            all
+        })
+    };
+    // Waits (bounded) for a line of the viewer's starting with `prefix`.
+    let wait_for = |prefix: &str| {
+        let deadline = Instant::now() + Duration::from_secs(60);
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            match lines.recv_timeout(left) {
+                Ok(l) if l.starts_with(prefix) => return,
+                Ok(_) => {}
+                Err(e) => panic!("waiting for `{prefix}` from the viewer: {e}"),
+            }
+        }
+    };
     let xdotool = |args: &[&str]| {
         let out = Command::new("xdotool")
             .env("DISPLAY", &x.display)
@@ -164,9 +191,13 @@ fn the_viewer_flies_inspects_resizes_records_and_exits() {
         "0.5",
     ]);
     // Resizes (three times each of two sizes), a minimise and a restore.
+    // Each resize waits for the viewer to report the new size's memory (a slow software renderer
+    // would otherwise coalesce them).
+    while lines.try_recv().is_ok() {}
     for _ in 0..3 {
         for size in [["900", "600"], ["700", "500"]] {
-            xdotool(&["windowsize", w, size[0], size[1], "sleep", "0.8"]);
+            xdotool(&["windowsize", w, size[0], size[1]]);
+            wait_for("world ");
         }
     }
     xdotool(&[
@@ -199,7 +230,7 @@ fn the_viewer_flies_inspects_resizes_records_and_exits() {
         std::thread::sleep(Duration::from_millis(100));
     };
     let out = viewer.wait_with_output().expect("output");
-    let stdout = text(&out.stdout);
+    let stdout = reader.join().expect("the reader thread");
     assert!(status.success(), "{stdout}\n{}", text(&out.stderr));
     for line in [
         "ultranaut takes the view",
