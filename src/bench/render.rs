@@ -262,14 +262,7 @@ pub fn run(quick: bool) -> Result<Report> {
         "draw_call_ratio",
         stats.visible_objects as f64 / stats.draws.max(1) as f64,
     );
-    let (fw, fh) = (1920.0, 1080.0);
-    let probes = [
-        (fw * 0.5, fh * 0.5),
-        (fw * 0.2, fh * 0.5),
-        (fw * 0.8, fh * 0.5),
-        (fw * 0.5, fh * 0.2),
-        (fw * 0.5, fh * 0.8),
-    ];
+    let probes = crate::view::ultranaut::speed_probes(1920, 1080);
     let (mut probe_ms, mut hits) = (Vec::new(), 0);
     for _ in 0..reps {
         let clock = cpu_time::ThreadTime::now();

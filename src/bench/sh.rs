@@ -37,7 +37,6 @@ const SAMPLINGS: [(Sampling, &str); 3] = [
     (Sampling::Hammersley, "hammersley"),
     (Sampling::Uniform, "uniform"),
 ];
-const FONT: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
 
 /// A seeded generator (xorshift64*).
 struct Rng(u64);
@@ -196,8 +195,7 @@ fn markdown(r: &Report) -> String {
 /// Error against time per point, one panel per scene, one line per sampling.
 fn plot(r: &Report) -> Result<Vec<u8>> {
     const SIZE: (u32, u32) = (1400, 600);
-    plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
-        .map_err(|_| anyhow!("the plot font does not load"))?;
+    super::shadow_plot::register_font()?;
     let e = |e| anyhow!("plotting: {e:?}");
     let mut buf = vec![255u8; (SIZE.0 * SIZE.1 * 3) as usize];
     {
@@ -268,11 +266,5 @@ fn plot(r: &Report) -> Result<Vec<u8>> {
         }
         root.present().map_err(e)?;
     }
-    let img = image::RgbImage::from_raw(SIZE.0, SIZE.1, buf)
-        .ok_or_else(|| anyhow!("the plot buffer does not match its size"))?;
-    let mut png = Vec::new();
-    image::DynamicImage::ImageRgb8(img)
-        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-        .map_err(|e| anyhow!("encoding the plot: {e}"))?;
-    Ok(png)
+    super::shadow_plot::encode_png(buf, SIZE)
 }

@@ -1,6 +1,7 @@
 //! The plot of `bench shadows`: per scene, each technique's misclassified receiver pixels against
-//! its frame cost (frame time over the unshadowed frame's), drawn with plotters into a PNG. The font
-//! is DejaVu Sans (`src/bench/fonts/`, with its licence).
+//! its frame cost (frame time over the unshadowed frame's), drawn with plotters into a PNG; and what
+//! every benchmark plot shares ([`register_font`], [`encode_png`]). The font is DejaVu Sans
+//! (`src/bench/fonts/`, with its licence).
 
 use std::collections::BTreeMap;
 
@@ -24,10 +25,26 @@ fn text<'a>(row: &'a BTreeMap<String, serde_json::Value>, k: &str) -> &'a str {
     row.get(k).and_then(|v| v.as_str()).unwrap_or("")
 }
 
+/// Registers the plots' font as plotters' "sans-serif".
+pub fn register_font() -> Result<()> {
+    plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
+        .map_err(|_| anyhow!("the plot font does not load"))
+}
+
+/// A plotters RGB buffer of `size` as PNG bytes.
+pub fn encode_png(buf: Vec<u8>, size: (u32, u32)) -> Result<Vec<u8>> {
+    let img = image::RgbImage::from_raw(size.0, size.1, buf)
+        .ok_or_else(|| anyhow!("the plot buffer does not match its size"))?;
+    let mut png = Vec::new();
+    image::DynamicImage::ImageRgb8(img)
+        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .map_err(|e| anyhow!("encoding the plot: {e}"))?;
+    Ok(png)
+}
+
 /// The PNG of the report's table.
 pub fn plot(r: &Report) -> Result<Vec<u8>> {
-    plotters::style::register_font("sans-serif", FontStyle::Normal, FONT)
-        .map_err(|_| anyhow!("the plot font does not load"))?;
+    register_font()?;
     let mut scenes: Vec<&str> = Vec::new();
     for row in &r.table {
         let s = text(row, "scene");
@@ -102,11 +119,5 @@ pub fn plot(r: &Report) -> Result<Vec<u8>> {
         }
         root.present().map_err(e)?;
     }
-    let img = image::RgbImage::from_raw(SIZE.0, SIZE.1, buf)
-        .ok_or_else(|| anyhow!("the plot buffer does not match its size"))?;
-    let mut png = Vec::new();
-    image::DynamicImage::ImageRgb8(img)
-        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
-        .map_err(|e| anyhow!("encoding the plot: {e}"))?;
-    Ok(png)
+    encode_png(buf, SIZE)
 }

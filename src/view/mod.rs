@@ -21,7 +21,7 @@
 mod catalogue;
 mod display;
 mod panels;
-mod ultranaut;
+pub(crate) mod ultranaut;
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -439,14 +439,7 @@ impl Viewer {
             None
         } else {
             let (w, h) = self.live.channel_size;
-            let (fw, fh) = (f64::from(w), f64::from(h));
-            let probes = [
-                (fw * 0.5, fh * 0.5),
-                (fw * 0.2, fh * 0.5),
-                (fw * 0.8, fh * 0.5),
-                (fw * 0.5, fh * 0.2),
-                (fw * 0.5, fh * 0.8),
-            ];
+            let probes = ultranaut::speed_probes(w, h);
             let surface = self
                 .live
                 .session

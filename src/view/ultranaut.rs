@@ -10,6 +10,19 @@
 use ermes::CameraDesc;
 use glam::DVec3;
 
+/// The pixels of a `width` x `height` image whose nearest hit sets the flying speed: the centre and
+/// four points at 20% and 80% across and down (one `SceneGraph::pick_many` per frame).
+pub fn speed_probes(width: u32, height: u32) -> [(f64, f64); 5] {
+    let (w, h) = (f64::from(width), f64::from(height));
+    [
+        (w * 0.5, h * 0.5),
+        (w * 0.2, h * 0.5),
+        (w * 0.8, h * 0.5),
+        (w * 0.5, h * 0.2),
+        (w * 0.5, h * 0.8),
+    ]
+}
+
 /// How long the way back to the scripted camera takes, seconds.
 pub const RETURN_S: f64 = 1.0;
 /// Speed per metre of distance to the nearest surface, 1/s.

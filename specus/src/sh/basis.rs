@@ -38,7 +38,8 @@ pub fn eval_into(order: usize, dir: DVec3, out: &mut [f64]) {
     } else {
         (1.0, 0.0)
     };
-    let s = (1.0 - z * z).max(0.0).sqrt().max(rho.min(1.0));
+    // sin θ from x and y, exact near the poles where √(1 - z²) would cancel.
+    let s = rho.min(1.0);
     let order = order.min(((out.len() as f64).sqrt()) as usize);
     let (mut cm, mut sm) = (1.0, 0.0); // cos(mφ), sin(mφ)
     let mut pmm = 0.5 / std::f64::consts::PI.sqrt(); // P̄_0^0

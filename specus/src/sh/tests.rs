@@ -227,7 +227,6 @@ fn rotation_matrices_are_orthogonal_and_compose_to_band_20() {
 #[test]
 fn rotated_coefficients_are_the_rotated_function() {
     let order = 21;
-    let n = coefficient_count(order);
     for r in rotations() {
         let m = Rotation::new(r, order);
         // Pointwise: Y(R ω) = M Y(ω).
@@ -262,7 +261,6 @@ fn rotated_coefficients_are_the_rotated_function() {
         err < 1e-12,
         "project-then-rotate vs rotate-then-project: {err:e}"
     );
-    let _ = n;
 }
 
 #[test]
