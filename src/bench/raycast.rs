@@ -23,6 +23,14 @@
 //!   eight at a time), in chunks of 4096 built into one reused buffer (origins moved 1 mm towards
 //!   the sun instead of `t_min`). `raycast_any_hit_coherent_batch_mrays_per_s`: the same, the rays
 //!   sorted by their origins' Morton code first (as neighbouring pixels' shadow rays come).
+//!   `raycast_any_hit_packets_mrays_per_s` and `raycast_any_hit_coherent_packets_mrays_per_s`: the
+//!   same two orders through `Bvh::any_hit_packets` (packets of eight consecutive rays, one
+//!   traversal each).
+//! - `raycast_any_hit_pixel_mrays_per_s`, `raycast_any_hit_pixel_packets_mrays_per_s`: the shadow
+//!   rays of the closest-hit camera's pixels (from each primary hit towards the sun, in tiles of
+//!   4 x 2 pixels), as the shadow-map truth traces them, one at a time and as packets;
+//!   `raycast_any_hit_pixel_lit` the fraction that reaches the sun, `raycast_packet_mismatch` 1
+//!   if the two ways disagree on any ray.
 //! - `raycast_closest_hit_mrays_per_s`: primary rays of a 60° pinhole camera looking over the city
 //!   (512 x 512, `--quick` 256 x 256). `raycast_closest_hit_hit`: the fraction that hits.
 //! - `raycast_bruteforce_mismatches`: on a sample of both ray sets (256 each, `--quick` 64), queries
@@ -274,7 +282,7 @@ pub fn measure(quick: bool, report: &mut Report) {
         "raycast_any_hit_occluded",
         occluded as f64 / shadow.len() as f64,
     );
-    let batch = |rays: &[(Vec3, Vec3)]| {
+    let batch = |rays: &[(Vec3, Vec3)], packets: bool| {
         median_cpu_time(reps, || {
             let mut buf = Vec::with_capacity(BATCH);
             let t_max = [f32::INFINITY; BATCH];
@@ -286,23 +294,34 @@ pub fn measure(quick: bool, report: &mut Report) {
                         .iter()
                         .map(|&(o, d)| Ray::new(black_box(o) + SHADOW_T_MIN * d, d)),
                 );
-                bvh.any_hit_batch(&buf, &t_max, &mut out);
+                if packets {
+                    bvh.any_hit_packets(&buf, &t_max, &mut out);
+                } else {
+                    bvh.any_hit_batch(&buf, &t_max, &mut out);
+                }
                 black_box(&out);
             }
         })
     };
-    let t = batch(&shadow);
-    report.metric(
-        "raycast_any_hit_batch_mrays_per_s",
-        shadow.len() as f64 / t / 1e6,
-    );
     let mut coherent = shadow.clone();
     coherent.sort_by_key(|(o, _)| morton(*o));
-    let t = batch(&coherent);
-    report.metric(
-        "raycast_any_hit_coherent_batch_mrays_per_s",
-        shadow.len() as f64 / t / 1e6,
-    );
+    for (name, rays, packets) in [
+        ("raycast_any_hit_batch_mrays_per_s", &shadow, false),
+        (
+            "raycast_any_hit_coherent_batch_mrays_per_s",
+            &coherent,
+            false,
+        ),
+        ("raycast_any_hit_packets_mrays_per_s", &shadow, true),
+        (
+            "raycast_any_hit_coherent_packets_mrays_per_s",
+            &coherent,
+            true,
+        ),
+    ] {
+        let t = batch(rays, packets);
+        report.metric(name, shadow.len() as f64 / t / 1e6);
+    }
 
     let primary = camera_rays(if quick { 256 } else { 512 });
     let mut hits = 0;
@@ -323,6 +342,47 @@ pub fn measure(quick: bool, report: &mut Report) {
         "raycast_closest_hit_hit",
         hits as f64 / primary.len() as f64,
     );
+
+    // The shadow rays of the camera's pixels (what shadow-map truth traces), in tiles of 4 x 2
+    // pixels: from each primary hit towards the sun.
+    let res = if quick { 256 } else { 512 };
+    let sun = shadow.first().map_or(Vec3::Y, |s| s.1);
+    let mut pixel = Vec::with_capacity(primary.len());
+    for tile in 0..primary.len() / 8 {
+        let (tx, ty) = (tile % (res / 4), tile / (res / 4));
+        for k in 0..8 {
+            let (i, j) = (4 * tx + k % 4, 2 * ty + k / 4);
+            let (o, d) = primary[j * res + i];
+            if let Some(h) = bvh.closest_hit(&Ray::new(o, d), 0.0, f32::INFINITY) {
+                pixel.push(Ray::new(o + h.t * d + SHADOW_T_MIN * sun, sun));
+            }
+        }
+    }
+    let t_max = vec![f32::INFINITY; pixel.len()];
+    let mut out = vec![false; pixel.len()];
+    let single = median_cpu_time(reps, || {
+        for (o, r) in out.iter_mut().zip(&pixel) {
+            *o = bvh.any_hit(black_box(r), 0.0, f32::INFINITY);
+        }
+    });
+    let lit = out.iter().filter(|&&o| !o).count();
+    let packets = median_cpu_time(reps, || {
+        bvh.any_hit_packets(black_box(&pixel), &t_max, &mut out);
+    });
+    let agree = out.iter().filter(|&&o| !o).count() == lit;
+    report.metric(
+        "raycast_any_hit_pixel_mrays_per_s",
+        pixel.len() as f64 / single / 1e6,
+    );
+    report.metric(
+        "raycast_any_hit_pixel_packets_mrays_per_s",
+        pixel.len() as f64 / packets / 1e6,
+    );
+    report.metric(
+        "raycast_any_hit_pixel_lit",
+        lit as f64 / pixel.len().max(1) as f64,
+    );
+    report.metric("raycast_packet_mismatch", f64::from(u8::from(!agree)));
 
     let sample = if quick { 64 } else { 256 };
     let mismatches = brute_force_mismatches(&bvh, &tris, &shadow, &primary, sample);

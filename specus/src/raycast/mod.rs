@@ -65,7 +65,8 @@
 //!   32-byte nodes: a shadow ray of the benchmark visited 28 nodes there, and visits 13 here.)
 //! - `traverse`: the queries: closest hit nearest child first, any hit with early exit, and
 //!   [`Bvh::any_hit_batch`], which traces [`BATCH_LANES`] rays in turn to overlap their memory
-//!   latency.
+//!   latency, and [`Bvh::any_hit_packets`], which traces [`PACKET_RAYS`] coherent rays as one
+//!   packet (each node fetched once for all of them; SH transfer uses it for a point's hemisphere).
 //! - `triangle`: the rays (precomputed permutation, shear and inverse direction), the watertight test
 //!   for one triangle ([`intersect_triangle`], also the brute-force reference) and for a packet.
 //!
@@ -80,7 +81,7 @@ mod tests;
 
 pub use bvh::{Bvh, MAX_LEAF, STACK_SIZE, is_degenerate};
 pub use glam::Vec3;
-pub use traverse::BATCH_LANES;
+pub use traverse::{BATCH_LANES, PACKET_RAYS};
 pub use triangle::{Ray, intersect_triangle};
 
 /// A ray-triangle intersection.

@@ -806,3 +806,79 @@ fn any_hit_batch_matches_any_hit() {
     }
     assert!(out.iter().any(|&o| o) && out.iter().any(|&o| !o));
 }
+
+#[test]
+fn any_hit_packets_match_any_hit() {
+    let mut rng = Rng::new(92);
+    let tris = random_scene(&mut rng, 2000, 5.0);
+    let bvh = Bvh::build(&tris).expect("finite");
+    // Incoherent rays, 1001 of them (the last packet partial), with invalid rays and empty ranges
+    // among them.
+    let mut rays: Vec<Ray> = random_rays(&mut rng, 1001, 5.0, &tris)
+        .into_iter()
+        .map(|r| r.0)
+        .collect();
+    rays[3] = Ray::new(Vec3::new(f32::NAN, 0.0, 0.0), Vec3::X);
+    rays[17] = Ray::new(Vec3::ZERO, Vec3::ZERO);
+    let mut t_max: Vec<f32> = (0..rays.len()).map(|_| rng.range(0.0, 2.0)).collect();
+    t_max[40] = f32::NAN;
+    t_max[41] = -1.0;
+    // Coherent packets: one direction from a grid of origins, and one origin in a fan of nearby
+    // directions (a shadow ray per pixel, the hemisphere rays of one point).
+    let d = Vec3::new(0.3, -1.0, 0.2);
+    for i in 0..256 {
+        let o = Vec3::new(
+            (i % 16) as f32 * 0.3 - 2.4,
+            6.0,
+            (i / 16) as f32 * 0.3 - 2.4,
+        );
+        rays.push(Ray::new(o, d));
+        t_max.push(f32::INFINITY);
+    }
+    for i in 0..256 {
+        let a = i as f32 * 0.01;
+        rays.push(Ray::new(
+            Vec3::new(0.1, 0.2, 0.3),
+            Vec3::new(a.cos(), a.sin() - 0.5, 0.4),
+        ));
+        t_max.push(if i % 3 == 0 { 1.5 } else { f32::INFINITY });
+    }
+    let mut out = vec![true; rays.len()];
+    bvh.any_hit_packets(&rays, &t_max, &mut out);
+    for (i, ((r, &t), &o)) in rays.iter().zip(&t_max).zip(&out).enumerate() {
+        assert_eq!(o, bvh.any_hit(r, 0.0, t), "ray {i}");
+    }
+    assert!(!out[3] && !out[17] && !out[40] && !out[41]);
+    let coherent = &out[1001..];
+    assert!(coherent.iter().any(|&o| o) && coherent.iter().any(|&o| !o));
+    // A deep tree, and the empty scene.
+    let deep: Vec<[Vec3; 3]> = (0..3000)
+        .map(|i| {
+            let x = 1.01f32.powi(i) - 1.0;
+            [
+                Vec3::new(x, 0.0, 0.0),
+                Vec3::new(x, 1.0, 0.0),
+                Vec3::new(x, 0.0, 1.0),
+            ]
+        })
+        .collect();
+    let bvh = Bvh::build(&deep).expect("finite");
+    let rays: Vec<Ray> = (0..64)
+        .map(|i| {
+            Ray::new(
+                Vec3::new(25.0 - i as f32 * 0.7, 0.3, 0.3),
+                Vec3::new(-1.0, 0.01, 0.01),
+            )
+        })
+        .collect();
+    let t_max = vec![0.5; rays.len()];
+    let mut out = vec![false; rays.len()];
+    bvh.any_hit_packets(&rays, &t_max, &mut out);
+    for (r, &o) in rays.iter().zip(&out) {
+        assert_eq!(o, bvh.any_hit(r, 0.0, 0.5));
+    }
+    assert!(out.iter().any(|&o| o) && out.iter().any(|&o| !o));
+    let mut out = [true; 3];
+    Bvh::default().any_hit_packets(&rays[..3], &t_max[..3], &mut out);
+    assert_eq!(out, [false; 3]);
+}

@@ -86,6 +86,27 @@ fn sorted(node: &Node, mask: u32, tn: &F4) -> (usize, [(f32, u32); 4]) {
 /// Rays traced together by [`Bvh::any_hit_batch`].
 pub const BATCH_LANES: usize = 8;
 
+/// Rays traced together by [`Bvh::any_hit_packets`]: one traversal per packet of this many.
+pub const PACKET_RAYS: usize = 8;
+
+/// For each four-bit mask of entered children, one byte per child lane set to 1 where the lane
+/// is entered: shifted by a ray's index in its packet, it adds the ray to the rays of each child.
+const SPREAD: [u32; 16] = {
+    let mut t = [0u32; 16];
+    let mut m = 0;
+    while m < 16 {
+        let mut l = 0;
+        while l < 4 {
+            if m & (1 << l) != 0 {
+                t[m] |= 1 << (8 * l);
+            }
+            l += 1;
+        }
+        m += 1;
+    }
+    t
+};
+
 /// The state of one any-hit traversal: the ray (`usize::MAX`: none), its range, the next child
 /// and the stack.
 #[derive(Debug, Clone, Copy)]
@@ -188,6 +209,106 @@ impl Bvh {
             }
             if !busy {
                 return;
+            }
+        }
+    }
+
+    /// [`any_hit`](Self::any_hit) for each ray `i` with `t_min = 0` and `t_max[i]`, into `out[i]`;
+    /// as many rays as the shortest of the three slices has entries. The same answers as
+    /// [`any_hit_batch`](Self::any_hit_batch), for rays given in a coherent order.
+    ///
+    /// Consecutive rays are traced as packets of [`PACKET_RAYS`] (Wald et al., "Interactive
+    /// Rendering with Coherent Ray Tracing", 2001, with a mask of active rays per stacked node): a
+    /// node is fetched once and tested against each of the packet's rays that entered it, a child is
+    /// entered by the rays that hit its box, and a ray that hits something leaves the packet. Rays
+    /// that travel together (shadow rays of neighbouring pixels towards one light, the hemisphere
+    /// rays of one surface point in neighbouring directions) share most nodes, so memory traffic
+    /// per ray falls by up to the packet size; incoherent rays gain nothing and lose a little.
+    pub fn any_hit_packets(&self, rays: &[Ray], t_max: &[f32], out: &mut [bool]) {
+        let n = rays.len().min(t_max.len()).min(out.len());
+        let (rays, t_max, out) = (&rays[..n], &t_max[..n], &mut out[..n]);
+        for ((r, t), o) in rays
+            .chunks(PACKET_RAYS)
+            .zip(t_max.chunks(PACKET_RAYS))
+            .zip(out.chunks_mut(PACKET_RAYS))
+        {
+            let hits = self.packet_any_hit(r, t);
+            for (i, o) in o.iter_mut().enumerate() {
+                *o = hits & (1 << i) != 0;
+            }
+        }
+    }
+
+    /// One packet of at most [`PACKET_RAYS`] rays: the mask of those that hit something.
+    fn packet_any_hit(&self, rays: &[Ray], t_max: &[f32]) -> u32 {
+        let Some(root) = self.root else {
+            return 0;
+        };
+        let mut alive = 0u32;
+        for (i, (r, &t)) in rays.iter().zip(t_max).take(PACKET_RAYS).enumerate() {
+            alive |= u32::from(usable(r, 0.0, t)) << i;
+        }
+        let mut hit = 0u32;
+        // (child reference, rays that entered it)
+        let mut stack = [(0u32, 0u32); STACK_SIZE];
+        let mut sp = 0;
+        let (mut cur, mut mask) = (root, alive);
+        loop {
+            if cur & LEAF != 0 {
+                if let Some(packet) = self.packets.get((cur & !LEAF) as usize) {
+                    let mut m = mask;
+                    while m != 0 {
+                        let i = m.trailing_zeros() as usize;
+                        m &= m - 1;
+                        let (r, t) = (&rays[i], t_max[i]);
+                        let h = match r.kz {
+                            0 => packet_any::<0>(packet, r, 0.0, t),
+                            1 => packet_any::<1>(packet, r, 0.0, t),
+                            _ => packet_any::<2>(packet, r, 0.0, t),
+                        };
+                        hit |= u32::from(h) << i;
+                    }
+                    if hit == alive {
+                        return hit;
+                    }
+                }
+            } else if let Some(node) = self.nodes.get(cur as usize) {
+                // Per child lane, a byte of the rays that enter it.
+                let mut lanes = 0u32;
+                let mut m = mask;
+                while m != 0 {
+                    let i = m.trailing_zeros() as usize;
+                    m &= m - 1;
+                    let (entered, _) = enter(node, &rays[i], 0.0, t_max[i]);
+                    lanes |= SPREAD[(entered & 15) as usize] << i;
+                }
+                let mut next = None;
+                for l in 0..4 {
+                    let m = (lanes >> (8 * l)) & 0xff;
+                    if m != 0
+                        && let Some(prev) = next.replace((node.child(l), m))
+                        && let Some(slot) = stack.get_mut(sp)
+                    {
+                        *slot = prev;
+                        sp += 1;
+                    }
+                }
+                if let Some((child, m)) = next {
+                    (cur, mask) = (child, m);
+                    continue;
+                }
+            }
+            // Pop the next node that a ray still without a hit entered.
+            loop {
+                if sp == 0 {
+                    return hit;
+                }
+                sp -= 1;
+                let (child, m) = stack[sp];
+                if m & !hit != 0 {
+                    (cur, mask) = (child, m & !hit);
+                    break;
+                }
             }
         }
     }

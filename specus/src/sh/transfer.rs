@@ -6,7 +6,7 @@
 use glam::DVec3;
 
 use super::{Sample, clamped_cosine_zonal, coefficient_count, eval, eval_into};
-use crate::raycast::{Bvh, Ray};
+use crate::raycast::{Bvh, PACKET_RAYS, Ray};
 
 /// The unshadowed transfer of normal `n`, exactly: the clamped cosine's zonal coefficients turned to
 /// `n` by the addition theorem, `c_lm = √(4π/(2l+1)) z_l Y_lm(n)`.
@@ -56,17 +56,27 @@ pub fn shadowed(
     let (t, b) = frame(n);
     let origin = (point + n * lift).as_vec3();
     let mut y = vec![0.0; out.len()];
-    for s in samples {
-        let [u, v] = s.uv;
-        let r = u.clamp(0.0, 1.0).sqrt();
-        let phi = std::f64::consts::TAU * v;
-        let dir = t * (r * phi.cos()) + b * (r * phi.sin()) + n * (1.0 - r * r).max(0.0).sqrt();
-        let ray = Ray::new(origin, dir.as_vec3());
-        if bvh.any_hit(&ray, 0.0, f32::INFINITY) {
-            continue;
+    // The rays of neighbouring samples leave in neighbouring directions: traced as packets.
+    let mut dirs = [DVec3::ZERO; PACKET_RAYS];
+    let mut rays = [Ray::new(origin, glam::Vec3::Z); PACKET_RAYS];
+    let mut hit = [false; PACKET_RAYS];
+    let t_max = [f32::INFINITY; PACKET_RAYS];
+    for chunk in samples.chunks(PACKET_RAYS) {
+        for ((s, d), r) in chunk.iter().zip(&mut dirs).zip(&mut rays) {
+            let [u, v] = s.uv;
+            let radius = u.clamp(0.0, 1.0).sqrt();
+            let phi = std::f64::consts::TAU * v;
+            *d = t * (radius * phi.cos())
+                + b * (radius * phi.sin())
+                + n * (1.0 - radius * radius).max(0.0).sqrt();
+            *r = Ray::new(origin, d.as_vec3());
         }
-        eval_into(order, dir, &mut y);
-        out.iter_mut().zip(&y).for_each(|(o, y)| *o += y);
+        let k = chunk.len();
+        bvh.any_hit_packets(&rays[..k], &t_max[..k], &mut hit[..k]);
+        for (d, _) in dirs.iter().zip(&hit).take(k).filter(|(_, h)| !**h) {
+            eval_into(order, *d, &mut y);
+            out.iter_mut().zip(&y).for_each(|(o, y)| *o += y);
+        }
     }
     let w = std::f64::consts::PI / samples.len() as f64;
     out.iter_mut().for_each(|o| *o *= w);
