@@ -28,9 +28,9 @@ pub use message::{
 };
 pub use scene::{
     AlphaMode, ApplyMode, BlurParams, CameraDesc, FogDesc, FogMode, GradientParams, LightDesc,
-    MAX_SHADOWERS, MAX_TEXTURE_LAYERS, MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc,
-    SamplerDesc, SgMessage, SgNodeDesc, SgNodeKind, ShadowBias, ShadowFilter, ShadowWarp,
-    ShadowerDesc, TextureCombine, TextureDesc, TextureFilter, TextureWrap, Transform,
-    ViewTextureDesc,
+    LighterDesc, MAX_LIGHTERS, MAX_SH_ORDER, MAX_SHADOWERS, MAX_TEXTURE_LAYERS, MaterialDesc,
+    NodeId, PrimitivesDesc, ProjectorDesc, SamplerDesc, SgMessage, SgNodeDesc, SgNodeKind,
+    ShSampling, ShTransfer, ShadowBias, ShadowFilter, ShadowWarp, ShadowerDesc, TextureCombine,
+    TextureDesc, TextureFilter, TextureWrap, Transform, ViewTextureDesc,
 };
 pub use wire::{LogReader, LogWriter, WireError};

@@ -122,6 +122,10 @@ fn desc(d: &SgNodeDesc) -> String {
                 crate::ShadowWarp::Lispsm => " LiSPSM",
             }
         ),
+        SgNodeDesc::Lighter(l) => format!(
+            "Lighter order {} samples {} {:?} {:?} sky ({}, {}, {}) seed {}",
+            l.order, l.samples, l.sampling, l.transfer, l.sky[0], l.sky[1], l.sky[2], l.seed
+        ),
         SgNodeDesc::Camera(c) => format!(
             "Camera eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {}",
             c.eye[0], c.eye[1], c.eye[2], c.target[0], c.target[1], c.target[2], c.fov_y_deg

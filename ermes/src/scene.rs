@@ -48,6 +48,9 @@ pub enum SgNodeKind {
     /// Shadows (seed D8), attached to a group: the group's subtree is the shadowed subtree, both
     /// casting and receiving the shadows of the shadower's light.
     Shadower,
+    /// Spherical-harmonic lighting (seed H6), attached to a group: the group's subtree is lit by
+    /// precomputed SH transfer instead of per-pixel directional lighting.
+    Lighter,
 }
 
 /// A rigid transform with scale. Translation is in f64 metres so that large worlds keep their precision
@@ -531,6 +534,68 @@ impl Default for BlurParams {
     }
 }
 
+/// How a lighter places the sample directions of its transfer integrals.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ShSampling {
+    /// Jittered strata of a square grid of the unit square (the seed's method; the count is rounded
+    /// down to a square).
+    Jittered,
+    /// A Hammersley set with a random (Cranley–Patterson) shift.
+    Hammersley,
+}
+
+/// What a lighter's transfer accounts for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ShTransfer {
+    /// The clamped cosine alone (exact, no rays).
+    Unshadowed,
+    /// The clamped cosine times the visibility of the subtree's own geometry, traced.
+    Shadowed,
+}
+
+/// The most SH bands a lighter may use on the GPU (64 coefficients).
+pub const MAX_SH_ORDER: u32 = 8;
+
+/// How many lighters a frame lights with SH (those beyond, in traversal order, light nothing by SH).
+pub const MAX_LIGHTERS: usize = 2;
+
+/// A lighter (seed H6): attached to a group, it lights the group's subtree (static geometry) with
+/// spherical harmonics. Specus precomputes each vertex's diffuse transfer vector of `order²`
+/// coefficients in the group's frame, on worker threads beside rendering (a first pass from the
+/// current sun direction alone, then the full integral), and each frame shades a vertex by the dot
+/// product of its transfer with the light's coefficients: the directional lights that light the
+/// group (colour times the basis at the direction towards each) plus a uniform sky of radiance
+/// `sky`. Those lights' per-pixel direct terms are replaced by the SH term on the subtree; point,
+/// spot and ambient lights are unaffected. Hiding the lighter node (`SetSgNodeVisible`) switches SH
+/// off at once and keeps its coefficients.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LighterDesc {
+    /// Bands `1..=MAX_SH_ORDER` (`order²` coefficients per vertex); the seed used 4.
+    pub order: u32,
+    /// Sample directions per vertex, `16..=65536`.
+    pub samples: u32,
+    pub sampling: ShSampling,
+    pub transfer: ShTransfer,
+    /// Linear rgb radiance of a uniform sky (0: none).
+    pub sky: [f32; 3],
+    /// Seeds the sample sets (the same seed gives the same coefficients, whatever the threads).
+    pub seed: u64,
+}
+
+impl Default for LighterDesc {
+    /// Order 4 (the seed's), 1024 jittered samples, shadowed, no sky.
+    fn default() -> Self {
+        LighterDesc {
+            order: 4,
+            samples: 1024,
+            sampling: ShSampling::Jittered,
+            transfer: ShTransfer::Shadowed,
+            sky: [0.0; 3],
+            seed: 1,
+        }
+    }
+}
+
 /// The description a `SetSgNode` gives; its variant must match the node's kind.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum SgNodeDesc {
@@ -550,6 +615,7 @@ pub enum SgNodeDesc {
     /// A texture node showing a camera's live view (render to texture).
     ViewTexture(ViewTextureDesc),
     Shadower(ShadowerDesc),
+    Lighter(LighterDesc),
 }
 
 impl SgNodeDesc {
@@ -566,6 +632,7 @@ impl SgNodeDesc {
             SgNodeDesc::Projector(_) => SgNodeKind::Projector,
             SgNodeDesc::ViewTexture(_) => SgNodeKind::Texture,
             SgNodeDesc::Shadower(_) => SgNodeKind::Shadower,
+            SgNodeDesc::Lighter(_) => SgNodeKind::Lighter,
         }
     }
 }

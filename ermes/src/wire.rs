@@ -15,7 +15,8 @@
 //! Version 4 added the generation budget to the session's start mark, and texture projectors
 //! (`SgNodeKind::Projector`, `SgNodeDesc::Projector`). Version 5 added shadowers
 //! (`SgNodeKind::Shadower`, `SgNodeDesc::Shadower`). Version 6 added the shadow map's warp
-//! (`ShadowerDesc::warp`). An older log is refused with a
+//! (`ShadowerDesc::warp`). Version 8 added lighters (`SgNodeKind::Lighter`, `SgNodeDesc::Lighter`).
+//! An older log is refused with a
 //! version error rather than misread.
 
 use std::io::{Read, Write};
@@ -23,7 +24,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 7;
+pub const VERSION: u16 = 8;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

@@ -375,6 +375,8 @@ impl AliCall<'_> {
             AliFn::SgShadowerGradient => self.shadower_gradient(a)?,
             AliFn::SgShadowerCascades => self.shadower_cascades(a)?,
             AliFn::SgShadowerWarp => self.shadower_warp(a)?,
+            AliFn::SgLighter => self.lighter(a)?,
+            AliFn::SgLighterSky => self.lighter_sky(a)?,
         }
         Ok(Value::Void)
     }

@@ -27,9 +27,10 @@ impl AliCall<'_> {
                     7 => SgNodeKind::Fog,
                     8 => SgNodeKind::Projector,
                     9 => SgNodeKind::Shadower,
+                    10 => SgNodeKind::Lighter,
                     k => {
                         return Err(format!(
-                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_SHADOWER"
+                            "node kind {k} is not one of UM_SG_GROUP..UM_SG_LIGHTER"
                         ));
                     }
                 };

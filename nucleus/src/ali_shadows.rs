@@ -1,9 +1,12 @@
 //! The ALI calls of shadowers (seed D8): `ALI_SgShadower`, `ALI_SgShadowerBias`,
-//! `ALI_SgShadowerGradient`, `ALI_SgShadowerCascades` and `ALI_SgShadowerWarp`, which fill a UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]. Their
-//! signatures are in [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
+//! `ALI_SgShadowerGradient`, `ALI_SgShadowerCascades` and `ALI_SgShadowerWarp`, which fill a
+//! UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]; and of lighters (seed H6): `ALI_SgLighter` and
+//! `ALI_SgLighterSky`, which fill a UM_SG_LIGHTER node's [`ermes::LighterDesc`]. Their signatures
+//! are in [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
 
 use ermes::{
-    BlurParams, GradientParams, SgNodeDesc, ShadowBias, ShadowFilter, ShadowWarp, ShadowerDesc,
+    BlurParams, GradientParams, LighterDesc, SgNodeDesc, ShSampling, ShTransfer, ShadowBias,
+    ShadowFilter, ShadowWarp, ShadowerDesc,
 };
 use psaltria::Value;
 
@@ -126,6 +129,59 @@ impl AliCall<'_> {
             }
         };
         self.shadower_desc(u(a, 0))?.warp = warp;
+        Ok(())
+    }
+
+    fn lighter_desc(&mut self, handle: u32) -> Result<&mut LighterDesc, String> {
+        match self.desc(handle)? {
+            SgNodeDesc::Lighter(l) => Ok(l),
+            other => Err(format!(
+                "expected a lighter node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
+    /// `ALI_SgLighter(node, order, samples, sampling, transfer)`.
+    pub(crate) fn lighter(&mut self, a: &[Value]) -> Result<(), String> {
+        let (order, samples) = (u(a, 1), u(a, 2));
+        if !(1..=ermes::MAX_SH_ORDER).contains(&order) {
+            return Err(format!("SH order {order} is not within 1..8"));
+        }
+        if !(16..=65536).contains(&samples) {
+            return Err(format!("SH sample count {samples} is not within 16..65536"));
+        }
+        let sampling = match u(a, 3) {
+            0 => ShSampling::Jittered,
+            1 => ShSampling::Hammersley,
+            k => {
+                return Err(format!(
+                    "SH sampling {k} is not UM_SG_SH_JITTERED (0) or UM_SG_SH_HAMMERSLEY (1)"
+                ));
+            }
+        };
+        let transfer = match u(a, 4) {
+            0 => ShTransfer::Unshadowed,
+            1 => ShTransfer::Shadowed,
+            k => {
+                return Err(format!(
+                    "SH transfer {k} is not UM_SG_SH_UNSHADOWED (0) or UM_SG_SH_SHADOWED (1)"
+                ));
+            }
+        };
+        let l = self.lighter_desc(u(a, 0))?;
+        (l.order, l.samples, l.sampling, l.transfer) = (order, samples, sampling, transfer);
+        Ok(())
+    }
+
+    /// `ALI_SgLighterSky(node, r, g, b)`.
+    pub(crate) fn lighter_sky(&mut self, a: &[Value]) -> Result<(), String> {
+        let v = [f(a, 1), f(a, 2), f(a, 3)];
+        finite(&v, "the sky radiance")?;
+        if v.iter().any(|&x| x < 0.0) {
+            return Err(format!("sky radiance {v:?} must not be negative"));
+        }
+        self.lighter_desc(u(a, 0))?.sky = v.map(|x| x as f32);
         Ok(())
     }
 }

@@ -63,6 +63,8 @@ pub enum AliFn {
     SgShadowerGradient,
     SgShadowerCascades,
     SgShadowerWarp,
+    SgLighter,
+    SgLighterSky,
     SendMessage,
     CellulaMoveTo,
     DeleteCellula,
@@ -619,6 +621,26 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         doc: "Sends message (kind, value) to tabula instance `instance` (an id ALI_InstanceCellula returned, or 0 for the channel's root): its `_message_(u32 from, u32 kind, f64 value)` runs after the caller's handler returns, through Ermes. Returns 1 when queued, 0 when the receiver already holds 64 undelivered messages (nothing is queued then); an instance that does not exist is a trap.",
     },
     AliSignature {
+        function: AliFn::SgLighter,
+        name: "ALI_SgLighter",
+        params: &[
+            (U32, "node"),
+            (U32, "order"),
+            (U32, "samples"),
+            (U32, "sampling"),
+            (U32, "transfer"),
+        ],
+        ret: Void,
+        doc: "Makes a lighter (a UM_SG_LIGHTER node, seed H6): attached to a group, that group's static subtree is lit by spherical harmonics of `order` bands (1..8; order^2 coefficients per vertex, the seed used 4) computed from `samples` directions per vertex (16..65536) placed by UM_SG_SH_JITTERED (the seed's strata) or UM_SG_SH_HAMMERSLEY, with transfer UM_SG_SH_UNSHADOWED or UM_SG_SH_SHADOWED (the subtree's own shadows, traced). The directional lights that light the group shade it through SH instead of per pixel; precomputation runs beside rendering, roughly at once and refined after. Hide the node to switch SH off.",
+    },
+    AliSignature {
+        function: AliFn::SgLighterSky,
+        name: "ALI_SgLighterSky",
+        params: &[(U32, "node"), (F64, "r"), (F64, "g"), (F64, "b")],
+        ret: Void,
+        doc: "Sets a lighter's sky: a uniform environment of linear radiance (r, g, b) (>= 0) around its subtree, shadowed by it like the sun.",
+    },
+    AliSignature {
         function: AliFn::SgShadowerWarp,
         name: "ALI_SgShadowerWarp",
         params: &[(U32, "node"), (U32, "warp")],
@@ -773,6 +795,31 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
         "UM_SG_SHADOWER",
         "9",
         "node kind: shadower, attached to a group (shadows its subtree)",
+    ),
+    (
+        "UM_SG_LIGHTER",
+        "10",
+        "node kind: lighter, attached to a group (lights its subtree by spherical harmonics)",
+    ),
+    (
+        "UM_SG_SH_JITTERED",
+        "0",
+        "SH sampling: jittered strata (the seed's)",
+    ),
+    (
+        "UM_SG_SH_HAMMERSLEY",
+        "1",
+        "SH sampling: a randomly shifted Hammersley set",
+    ),
+    (
+        "UM_SG_SH_UNSHADOWED",
+        "0",
+        "SH transfer: the clamped cosine alone",
+    ),
+    (
+        "UM_SG_SH_SHADOWED",
+        "1",
+        "SH transfer: times the subtree's own visibility, traced",
     ),
     (
         "UM_SG_SHADOW_SIMPLE",

@@ -52,6 +52,7 @@ fn empty_desc(kind: SgNodeKind) -> SgNodeDesc {
         SgNodeKind::Projector => SgNodeDesc::Projector(ermes::ProjectorDesc::default()),
         // No light until ALI_SgShadower names one (Specus refuses to render it so).
         SgNodeKind::Shadower => SgNodeDesc::Shadower(ermes::ShadowerDesc::new(NodeId::ROOT)),
+        SgNodeKind::Lighter => SgNodeDesc::Lighter(ermes::LighterDesc::default()),
     }
 }
 

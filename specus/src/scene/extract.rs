@@ -62,6 +62,9 @@ pub struct Drawable {
     /// Bit `s` set: the drawable is in the subtree of `Extracted::shadowers[s]` (it casts and
     /// receives that shadower's shadows).
     pub shadowers: u8,
+    /// The index in `Extracted::lighters` of the lighter whose subtree it is in (the nearest
+    /// enclosing one), if any.
+    pub lighter: Option<usize>,
 }
 
 /// The active camera, in world space (its parents' transforms applied).
@@ -113,6 +116,8 @@ pub struct Extracted {
     pub projector: Option<ExtractedProjector>,
     /// The shadowers met, in DFS order, at most [`ermes::MAX_SHADOWERS`].
     pub shadowers: Vec<ExtractedShadower>,
+    /// The lighters met, in DFS order, at most [`ermes::MAX_LIGHTERS`].
+    pub lighters: Vec<ExtractedLighter>,
     /// The camera, light and projector nodes met, in DFS order: what [`ExtractCache`] re-reads every
     /// frame.
     ///
@@ -130,6 +135,16 @@ pub struct ExtractedShadower {
     pub cascade: u32,
 }
 
+/// A lighter (seed H6), the group whose subtree it lights, and that group's frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtractedLighter {
+    pub node: NodeId,
+    pub desc: ermes::LighterDesc,
+    pub scope: NodeId,
+    /// The group's frame → the frame's world (the anchor's).
+    pub world: DMat4,
+}
+
 /// A texture projector in world space.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExtractedProjector {
@@ -142,7 +157,7 @@ pub struct ExtractedProjector {
 }
 
 /// The render state a subtree inherits: the nearest fog, projector, and the enclosing shadowers' bits.
-type SubtreeState = (Option<FogDesc>, Option<NodeId>, u8);
+type SubtreeState = (Option<FogDesc>, Option<NodeId>, u8, Option<usize>);
 
 /// The inverse of an affine matrix (linear part inverted, translation carried through it), in f64.
 fn inverse_affine(m: &DMat4) -> DMat4 {
@@ -278,8 +293,9 @@ impl SceneGraph {
             ..Extracted::default()
         };
         let mut stack: Vec<(NodeId, DMat4, SubtreeState)> =
-            vec![(NodeId::ROOT, DMat4::IDENTITY, (None, None, 0))];
-        while let Some((id, parent_world, (parent_fog, parent_projector, shadowers))) = stack.pop()
+            vec![(NodeId::ROOT, DMat4::IDENTITY, (None, None, 0, None))];
+        while let Some((id, parent_world, (parent_fog, parent_projector, shadowers, lighter))) =
+            stack.pop()
         {
             let Some(node) = self.nodes.get(&id) else {
                 continue;
@@ -293,7 +309,7 @@ impl SceneGraph {
             };
             match node.desc.as_ref() {
                 Some(SgNodeDesc::Mesh { .. }) => {
-                    let state = (parent_fog, parent_projector, shadowers);
+                    let state = (parent_fog, parent_projector, shadowers, lighter);
                     self.extract_mesh(id, world, state, &mut out)
                 }
                 Some(SgNodeDesc::Projector(p)) => {
@@ -335,12 +351,13 @@ impl SceneGraph {
                     .filter(|p| self.nodes.get(p).is_some_and(|n| n.visible))
                     .or(parent_projector);
                 let shadowers = shadowers | self.extract_shadower(id, &mut out);
+                let lighter = self.extract_lighter(id, &world, &mut out).or(lighter);
                 // Reverse so that the first-attached child is visited first.
                 stack.extend(
                     node.children
                         .iter()
                         .rev()
-                        .map(|&c| (c, world, (fog, projector, shadowers))),
+                        .map(|&c| (c, world, (fog, projector, shadowers, lighter))),
                 );
             }
         }
@@ -379,6 +396,25 @@ impl SceneGraph {
     }
 
     /// Sets each drawable's light mask: the lights attached to one of its mesh's ancestors.
+    /// The lighter attached to `group` (visible, and within [`ermes::MAX_LIGHTERS`]): its index.
+    fn extract_lighter(&self, group: NodeId, world: &DMat4, out: &mut Extracted) -> Option<usize> {
+        let id = self.child_of_kind(group, SgNodeKind::Lighter)?;
+        let node = self.nodes.get(&id).filter(|n| n.visible)?;
+        let Some(SgNodeDesc::Lighter(desc)) = node.desc.as_ref() else {
+            return None;
+        };
+        if out.lighters.len() >= ermes::MAX_LIGHTERS {
+            return None;
+        }
+        out.lighters.push(ExtractedLighter {
+            node: id,
+            desc: *desc,
+            scope: group,
+            world: *world,
+        });
+        Some(out.lighters.len() - 1)
+    }
+
     fn scope_lights(&self, out: &mut Extracted) {
         let mut ancestors = Vec::new();
         for d in &mut out.drawables {
@@ -420,7 +456,7 @@ impl SceneGraph {
         &self,
         mesh: NodeId,
         world: DMat4,
-        (fog, projector, shadowers): SubtreeState,
+        (fog, projector, shadowers, lighter): SubtreeState,
         out: &mut Extracted,
     ) {
         let Some(primitives) = self.child_of_kind(mesh, SgNodeKind::Primitives) else {
@@ -488,6 +524,7 @@ impl SceneGraph {
             projector,
             sampler,
             shadowers,
+            lighter,
         });
     }
 

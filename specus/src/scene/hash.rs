@@ -188,6 +188,22 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.f32s(&[p.view.fov_y_deg, p.view.near, p.view.far]);
             h.u32(p.apply_mode.index());
         }
+        SgNodeDesc::Lighter(l) => {
+            h.u32(15);
+            h.u32(l.order);
+            h.u32(l.samples);
+            h.u32(match l.sampling {
+                ermes::ShSampling::Jittered => 0,
+                ermes::ShSampling::Hammersley => 1,
+            });
+            h.u32(match l.transfer {
+                ermes::ShTransfer::Unshadowed => 0,
+                ermes::ShTransfer::Shadowed => 1,
+            });
+            h.f32s(&l.sky);
+            h.u32(l.seed as u32);
+            h.u32((l.seed >> 32) as u32);
+        }
         SgNodeDesc::Shadower(s) => {
             h.u32(14);
             h.u32(s.light.0);

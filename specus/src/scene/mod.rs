@@ -24,8 +24,8 @@ pub use cull::{Containment, CullError, Frustum, visible_set};
 pub use error::{PrimitivesFault, SceneError, TextureFault};
 pub(crate) use extract::world_camera;
 pub use extract::{
-    Anchoring, Drawable, Extracted, ExtractedCamera, ExtractedLight, ExtractedProjector,
-    ExtractedShadower, transform_matrix,
+    Anchoring, Drawable, Extracted, ExtractedCamera, ExtractedLight, ExtractedLighter,
+    ExtractedProjector, ExtractedShadower, transform_matrix,
 };
 pub use graph::SceneGraph;
 pub use hash::{ContentKey, Fnv1a, content_key, keys_digest};

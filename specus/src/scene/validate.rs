@@ -29,6 +29,7 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
         SgNodeDesc::Fog(f) => validate_fog(f).map_err(DescFault::Other),
         SgNodeDesc::Projector(p) => validate_camera(&p.view).map_err(DescFault::Other),
         SgNodeDesc::Shadower(s) => validate_shadower(s).map_err(DescFault::Other),
+        SgNodeDesc::Lighter(l) => validate_lighter(l).map_err(DescFault::Other),
         SgNodeDesc::ViewTexture(v) => {
             if v.width == 0 || v.height == 0 || v.width > 4096 || v.height > 4096 {
                 Err(DescFault::Other(
@@ -39,6 +40,20 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
             }
         }
     }
+}
+
+/// A lighter's order, sample count and sky: within range and finite.
+pub(crate) fn validate_lighter(l: &ermes::LighterDesc) -> Result<(), &'static str> {
+    if !(1..=ermes::MAX_SH_ORDER).contains(&l.order) {
+        return Err("lighter order must be 1..=8 bands");
+    }
+    if !(16..=65536).contains(&l.samples) {
+        return Err("lighter samples must be 16..=65536 per vertex");
+    }
+    if !finite(&l.sky) || l.sky.iter().any(|&c| c < 0.0) {
+        return Err("lighter sky radiance must be finite and not negative");
+    }
+    Ok(())
 }
 
 /// A shadower's map size, biases and filter parameters: finite and within range.

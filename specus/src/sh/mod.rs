@@ -23,10 +23,13 @@
 //!   coefficients ([`clamped_cosine_zonal`]).
 //! - `transfer`: diffuse transfer vectors, [`unshadowed`] (exact, by the addition theorem) and
 //!   [`shadowed`] (visibility traced with [`crate::raycast`]).
+//! - `bake`: [`Baker`], the progressive precompute of a lighter's per-vertex transfer on worker
+//!   threads (a rough pass towards the sun, then the full integral).
 //! - `light`: a directional light's coefficients ([`directional`]) and relighting ([`shade`]).
 //! - `rotation`: [`Rotation`], the block-diagonal matrix that rotates coefficients, band by band, by
 //!   the recurrence of Ivanic and Ruedenberg (J. Phys. Chem. 1996, with the 1998 errata).
 
+mod bake;
 mod basis;
 mod light;
 mod project;
@@ -37,6 +40,7 @@ mod transfer;
 #[cfg(test)]
 mod tests;
 
+pub use bake::{BakeChunk, BakeJob, BakeMesh, BakePass, Baker, CHUNK};
 pub use basis::{eval, eval_into};
 pub use light::{directional, shade};
 pub use project::{clamped_cosine_zonal, project};

@@ -467,3 +467,140 @@ fn a_sun_relights_an_unshadowed_surface_as_the_clamped_cosine_series() {
     let err = max_abs(moved.iter().zip(&want).map(|(a, b)| a - b));
     assert!(err < 1e-12, "rotating the sun's coefficients: {err:e}");
 }
+
+/// A 6x6-vertex ground square of side 2 at z = 0 with a 0.5-wide roof square at z = 0.5 over its
+/// centre (facing down and up), as bake meshes.
+fn roofed_ground() -> Vec<BakeMesh> {
+    let grid = |z: f64, half: f64, k: usize, up: f64| {
+        let mut m = BakeMesh::default();
+        for j in 0..k {
+            for i in 0..k {
+                let s = |a: usize| -half + 2.0 * half * a as f64 / (k - 1) as f64;
+                m.positions.push(DVec3::new(s(i), s(j), z));
+                m.normals.push(DVec3::new(0.0, 0.0, up));
+            }
+        }
+        for j in 0..k - 1 {
+            for i in 0..k - 1 {
+                let v = (j * k + i) as u32;
+                let k = k as u32;
+                m.indices.extend([v, v + 1, v + k + 1, v, v + k + 1, v + k]);
+            }
+        }
+        m
+    };
+    vec![grid(0.0, 1.0, 6, 1.0), grid(0.5, 0.25, 2, -1.0)]
+}
+
+#[test]
+fn a_bake_is_the_same_for_any_number_of_threads_and_refines_a_rough_pass() {
+    let job = BakeJob {
+        order: 4,
+        samples: 256,
+        sampling: Sampling::Jittered,
+        shadowed: true,
+        seed: 7,
+        sun: Some(DVec3::Z),
+        meshes: roofed_ground(),
+    };
+    let collect = |threads: usize| {
+        let chunks = Baker::start(job.clone(), threads).finish();
+        let mut full: Vec<_> = chunks
+            .iter()
+            .filter(|c| c.pass == BakePass::Full)
+            .map(|c| (c.mesh, c.first, c.coefficients.clone()))
+            .collect();
+        full.sort_by_key(|c| (c.0, c.1));
+        let mut rough: Vec<_> = chunks
+            .into_iter()
+            .filter(|c| c.pass == BakePass::Rough)
+            .map(|c| (c.mesh, c.first, c.coefficients))
+            .collect();
+        rough.sort_by_key(|c| (c.0, c.1));
+        (rough, full)
+    };
+    let (rough1, full1) = collect(1);
+    let (rough3, full3) = collect(3);
+    assert_eq!(full1, full3, "full pass differs between 1 and 3 threads");
+    assert_eq!(rough1, rough3);
+    assert_eq!(full1.len(), 2);
+    let ground = &full1[0].2;
+    let n = 16;
+    assert_eq!(ground.len(), 36 * n);
+    // Each ground vertex's full transfer: against the brute-force integral of the same samples.
+    let bvh_tris: Vec<[glam::Vec3; 3]> = job
+        .meshes
+        .iter()
+        .flat_map(|m| {
+            m.indices
+                .chunks_exact(3)
+                .map(|t| [t[0], t[1], t[2]].map(|i| m.positions[i as usize].as_vec3()))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let bvh = crate::raycast::Bvh::build(&bvh_tris).expect("finite");
+    let m = &job.meshes[0];
+    for v in [0, 14, 21, 35] {
+        let set = samples(Sampling::Jittered, 256, super::bake::vertex_seed(7, 0, v));
+        let want = shadowed(
+            4,
+            m.positions[v],
+            m.normals[v],
+            &bvh,
+            &set,
+            1e-4 * 8f64.sqrt(),
+        );
+        for (i, (&g, w)) in ground[v * n..(v + 1) * n].iter().zip(&want).enumerate() {
+            assert!(
+                (f64::from(g) - w).abs() < 1e-6,
+                "vertex {v} coefficient {i}"
+            );
+        }
+    }
+    // Under the roof (vertex 14 is at (-0.2, 0.2)), the rough pass is dark towards the sun and the
+    // full one lit from the side; in the open (vertex 0) the rough pass is the unshadowed transfer.
+    let sun = directional(4, DVec3::Z, 1.0);
+    let shade_of = |c: &[f32]| shade(&c.iter().map(|&x| f64::from(x)).collect::<Vec<_>>(), &sun);
+    let rough = &rough1[0].2;
+    assert_eq!(shade_of(&rough[14 * n..15 * n]), 0.0);
+    let (under, open_sky) = (shade_of(&ground[14 * n..15 * n]), shade_of(&ground[0..n]));
+    assert!(under < 0.8 * open_sky, "{under} vs {open_sky}");
+    let open = unshadowed(4, DVec3::Z);
+    for (a, b) in rough[0..n].iter().zip(&open) {
+        assert_eq!(f64::from(*a), *b as f32 as f64);
+    }
+}
+
+#[test]
+fn a_dropped_bake_stops_and_an_empty_one_is_done() {
+    let mut meshes = roofed_ground();
+    meshes[0].normals.clear(); // normals from the triangles
+    let job = BakeJob {
+        order: 8,
+        samples: 65536,
+        sampling: Sampling::Hammersley,
+        shadowed: true,
+        seed: 1,
+        sun: None,
+        meshes,
+    };
+    let start = std::time::Instant::now();
+    let b = Baker::start(job, 2);
+    assert_eq!(b.vertex_count(), 40);
+    drop(b);
+    // 40 vertices x 65536 rays would take seconds; a cancelled job stops at its next chunk.
+    assert!(start.elapsed().as_secs_f64() < 30.0);
+    let empty = BakeJob {
+        order: 4,
+        samples: 16,
+        sampling: Sampling::Jittered,
+        shadowed: false,
+        seed: 1,
+        sun: None,
+        meshes: Vec::new(),
+    };
+    let b = Baker::start(empty, 1);
+    assert_eq!(b.progress(), 1.0);
+    assert!(b.shaded());
+    assert!(b.finish().is_empty());
+}

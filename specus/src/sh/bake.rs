@@ -1,0 +1,311 @@
+//! Progressive precomputation of a lighter's per-vertex transfer (seed H6, H8), on worker threads
+//! beside rendering.
+//!
+//! A [`Baker`] owns one job: the meshes of a lighter's subtree in the lighter's frame. A coordinator
+//! thread builds the BVH of all their triangles (the occluders are the subtree itself), then runs two
+//! passes over the vertices, each split into chunks of [`CHUNK`] vertices that `threads` workers
+//! claim in turn:
+//!
+//! 1. **Rough** (the seed's "first a few samples near the light"): the exact unshadowed transfer
+//!    times the visibility of the one direction towards the sun given at the start — a single ray
+//!    per vertex, so the first shaded frame comes within a fraction of a second, with the sun's
+//!    shadows already in place (hard, for that sun).
+//! 2. **Full**: the Monte Carlo shadowed transfer from `samples` directions ([`super::shadowed`]),
+//!    which replaces the rough chunks as they finish.
+//!
+//! An unshadowed job has one pass (exact, no rays). Each finished chunk is sent to the owner, which
+//! drains them with [`Baker::poll`] between frames. Every vertex's sample set is seeded by the job's
+//! seed, its mesh and its index, so the result is the same for any number of threads and any order
+//! of completion. Dropping the baker cancels it (workers stop at their next chunk) and joins.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, mpsc};
+use std::thread::JoinHandle;
+
+use glam::DVec3;
+
+use super::{Sampling, coefficient_count, samples, shadowed, unshadowed};
+use crate::raycast::{Bvh, Ray};
+
+/// Vertices per unit of work.
+pub const CHUNK: usize = 64;
+
+/// One mesh of a job, in the lighter's frame.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BakeMesh {
+    pub positions: Vec<DVec3>,
+    /// Unit vertex normals, one per position (missing or degenerate ones are replaced by the
+    /// area-weighted normal of the vertex's triangles).
+    pub normals: Vec<DVec3>,
+    pub indices: Vec<u32>,
+}
+
+/// What to precompute.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BakeJob {
+    pub order: usize,
+    pub samples: usize,
+    pub sampling: Sampling,
+    /// Trace visibility (shadowed transfer) or not.
+    pub shadowed: bool,
+    pub seed: u64,
+    /// The unit direction towards the sun for the rough pass (`None`: the rough pass is the
+    /// unshadowed transfer).
+    pub sun: Option<DVec3>,
+    pub meshes: Vec<BakeMesh>,
+}
+
+/// Which pass a chunk comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum BakePass {
+    Rough,
+    Full,
+}
+
+/// Finished transfer vectors of `count` consecutive vertices of one mesh: `order²` coefficients
+/// per vertex, vertex after vertex.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BakeChunk {
+    pub pass: BakePass,
+    pub mesh: usize,
+    pub first: usize,
+    pub coefficients: Vec<f32>,
+}
+
+#[derive(Debug, Default)]
+struct Progress {
+    cancel: AtomicBool,
+    /// Vertices of the final pass finished.
+    done: AtomicUsize,
+    /// Vertices of the rough pass finished.
+    rough: AtomicUsize,
+}
+
+/// A running precomputation (see the module doc).
+#[derive(Debug)]
+pub struct Baker {
+    progress: Arc<Progress>,
+    total: usize,
+    /// Whether the job has a rough pass before the full one.
+    two_pass: bool,
+    results: mpsc::Receiver<BakeChunk>,
+    coordinator: Option<JoinHandle<()>>,
+}
+
+impl Baker {
+    /// Starts `job` on `threads` workers (at least one).
+    pub fn start(job: BakeJob, threads: usize) -> Baker {
+        let total = job.meshes.iter().map(|m| m.positions.len()).sum();
+        let two_pass = job.shadowed;
+        let progress = Arc::new(Progress::default());
+        let (send, results) = mpsc::channel();
+        let p = progress.clone();
+        let coordinator = std::thread::Builder::new()
+            .name("specus sh bake".into())
+            .spawn(move || run(job, threads.max(1), &p, &send))
+            .ok();
+        Baker {
+            progress,
+            total,
+            two_pass,
+            results,
+            coordinator,
+        }
+    }
+
+    /// The chunks finished since the last call, in no particular order.
+    pub fn poll(&self) -> Vec<BakeChunk> {
+        self.results.try_iter().collect()
+    }
+
+    /// Vertices of all meshes.
+    pub fn vertex_count(&self) -> usize {
+        self.total
+    }
+
+    /// The fraction of the final pass done, 0..=1 (1 for a job without vertices).
+    pub fn progress(&self) -> f32 {
+        if self.total == 0 {
+            return 1.0;
+        }
+        self.progress.done.load(Ordering::Relaxed) as f32 / self.total as f32
+    }
+
+    /// Whether every vertex has at least its rough transfer.
+    pub fn shaded(&self) -> bool {
+        let n = if self.two_pass {
+            self.progress.rough.load(Ordering::Relaxed)
+        } else {
+            self.progress.done.load(Ordering::Relaxed)
+        };
+        n >= self.total
+    }
+
+    /// Blocks until the job is over and returns every chunk not yet polled.
+    pub fn finish(mut self) -> Vec<BakeChunk> {
+        if let Some(c) = self.coordinator.take() {
+            // A worker that panicked has sent what it finished; the rest is missing.
+            let _ = c.join();
+        }
+        self.poll()
+    }
+}
+
+impl Drop for Baker {
+    fn drop(&mut self) {
+        self.progress.cancel.store(true, Ordering::Relaxed);
+        if let Some(c) = self.coordinator.take() {
+            let _ = c.join();
+        }
+    }
+}
+
+/// The vertex normals of `m`, each the given one if it is finite and not zero, else the
+/// area-weighted normal of the vertex's triangles (else zero).
+fn vertex_normals(m: &BakeMesh) -> Vec<DVec3> {
+    let mut face = vec![DVec3::ZERO; m.positions.len()];
+    for t in m.indices.chunks_exact(3) {
+        let [a, b, c] = [t[0], t[1], t[2]].map(|i| i as usize);
+        if let (Some(pa), Some(pb), Some(pc)) =
+            (m.positions.get(a), m.positions.get(b), m.positions.get(c))
+        {
+            let n = (*pb - *pa).cross(*pc - *pa);
+            for i in [a, b, c] {
+                face[i] += n;
+            }
+        }
+    }
+    (0..m.positions.len())
+        .map(|i| {
+            let given = m.normals.get(i).copied().unwrap_or(DVec3::ZERO);
+            let n = given.normalize_or_zero();
+            if n != DVec3::ZERO && n.is_finite() {
+                n
+            } else {
+                face[i].normalize_or_zero()
+            }
+        })
+        .collect()
+}
+
+/// The seed of vertex `v` of mesh `m` (SplitMix64 of the three).
+pub(super) fn vertex_seed(seed: u64, m: usize, v: usize) -> u64 {
+    let mut z = seed ^ (m as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ ((v as u64) << 20);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// The coordinator: BVH, then the passes.
+fn run(job: BakeJob, threads: usize, progress: &Progress, send: &mpsc::Sender<BakeChunk>) {
+    let normals: Vec<Vec<DVec3>> = job.meshes.iter().map(vertex_normals).collect();
+    let mut lo = DVec3::splat(f64::INFINITY);
+    let mut hi = DVec3::splat(f64::NEG_INFINITY);
+    let mut tris = Vec::new();
+    for m in &job.meshes {
+        for p in &m.positions {
+            lo = lo.min(*p);
+            hi = hi.max(*p);
+        }
+        for t in m.indices.chunks_exact(3) {
+            let v = [t[0], t[1], t[2]].map(|i| m.positions.get(i as usize).copied());
+            if let [Some(a), Some(b), Some(c)] = v {
+                tris.push([a.as_vec3(), b.as_vec3(), c.as_vec3()]);
+            }
+        }
+    }
+    // Positions are finite (the scene validates them); a build error leaves nothing occluded.
+    let bvh = if job.shadowed {
+        Bvh::build(&tris).unwrap_or_default()
+    } else {
+        Bvh::default()
+    };
+    let extent = if lo.x <= hi.x {
+        (hi - lo).length()
+    } else {
+        1.0
+    };
+    // Lifts the ray origins off their surface: far above the f32 rounding of coordinates of the
+    // scene's size, far below any feature.
+    let lift = 1e-4 * extent.max(1e-3);
+    let units: Vec<(usize, usize)> = job
+        .meshes
+        .iter()
+        .enumerate()
+        .flat_map(|(m, mesh)| {
+            (0..mesh.positions.len())
+                .step_by(CHUNK)
+                .map(move |v| (m, v))
+        })
+        .collect();
+    let passes: &[BakePass] = if job.shadowed {
+        &[BakePass::Rough, BakePass::Full]
+    } else {
+        &[BakePass::Full]
+    };
+    let n = coefficient_count(job.order);
+    for &pass in passes {
+        let next = AtomicUsize::new(0);
+        std::thread::scope(|s| {
+            for _ in 0..threads {
+                s.spawn(|| {
+                    loop {
+                        if progress.cancel.load(Ordering::Relaxed) {
+                            return;
+                        }
+                        let Some(&(m, first)) = units.get(next.fetch_add(1, Ordering::Relaxed))
+                        else {
+                            return;
+                        };
+                        let mesh = &job.meshes[m];
+                        let end = (first + CHUNK).min(mesh.positions.len());
+                        let mut coefficients = Vec::with_capacity((end - first) * n);
+                        for v in first..end {
+                            let (p, nrm) = (mesh.positions[v], normals[m][v]);
+                            let t = match pass {
+                                BakePass::Rough => rough(&job, &bvh, p, nrm, lift),
+                                BakePass::Full if job.shadowed => {
+                                    let set = samples(
+                                        job.sampling,
+                                        job.samples,
+                                        vertex_seed(job.seed, m, v),
+                                    );
+                                    shadowed(job.order, p, nrm, &bvh, &set, lift)
+                                }
+                                BakePass::Full => unshadowed(job.order, nrm),
+                            };
+                            coefficients.extend(t.iter().map(|&c| c as f32));
+                        }
+                        let counter = match pass {
+                            BakePass::Rough => &progress.rough,
+                            BakePass::Full => &progress.done,
+                        };
+                        counter.fetch_add(end - first, Ordering::Relaxed);
+                        let chunk = BakeChunk {
+                            pass,
+                            mesh: m,
+                            first,
+                            coefficients,
+                        };
+                        if send.send(chunk).is_err() {
+                            return;
+                        }
+                    }
+                });
+            }
+        });
+    }
+}
+
+/// The rough transfer: unshadowed, times the visibility towards the sun (see the module doc).
+fn rough(job: &BakeJob, bvh: &Bvh, p: DVec3, n: DVec3, lift: f64) -> Vec<f64> {
+    let mut t = unshadowed(job.order, n);
+    if let Some(sun) = job.sun {
+        let origin = (p + n * lift).as_vec3();
+        let ray = Ray::new(origin, sun.as_vec3());
+        if n != DVec3::ZERO && bvh.any_hit(&ray, 0.0, f32::INFINITY) {
+            t.iter_mut().for_each(|c| *c = 0.0);
+        }
+    }
+    t
+}
