@@ -59,7 +59,14 @@ struct FrameUniforms {
     shadow: vec4<u32>,
     // xyz: the camera's unit view direction.
     view_dir: vec4<f32>,
+    // x: the lighters whose SH transfer is ready (bit per slot); y, z: the light slots whose direct
+    // term lighter 0, 1 replaces by SH (specus/src/render/sh_lighting.rs).
+    sh: vec4<u32>,
+    // Each lighter's light vector: rgb per coefficient, MAX_SH_COEFFS per lighter.
+    sh_light: array<vec4<f32>, 128>,
 };
+
+const MAX_SH_COEFFS: u32 = 64u;
 
 struct Material {
     ambient: vec4<f32>,
@@ -90,6 +97,9 @@ struct Instance {
     fog: vec4<f32>,
     // rgb: fog colour.
     fog_color: vec4<f32>,
+    // x: the first float of its SH coefficients; y: floats per vertex (0: not lit by SH); z: its
+    // lighter's slot.
+    sh: vec4<u32>,
 };
 
 @group(0) @binding(0) var<uniform> frame: FrameUniforms;
@@ -115,6 +125,8 @@ struct Instance {
 @group(1) @binding(8) var tex6: texture_2d<f32>;
 @group(1) @binding(9) var tex7: texture_2d<f32>;
 @group(2) @binding(0) var<storage, read> instances: array<Instance>;
+// The lighters' per-vertex transfer vectors (seed H6).
+@group(2) @binding(1) var<storage, read> sh_coefficients: array<f32>;
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -131,10 +143,34 @@ struct VertexOut {
     @location(2) uv: vec2<f32>,
     @location(3) color: vec4<f32>,
     @location(4) @interpolate(flat) instance: u32,
+    // rgb: the SH-lit irradiance of the lighter's lights (transfer . light vector, clamped at 0);
+    // w: 1 when lit by SH.
+    @location(5) sh: vec4<f32>,
 };
 
+// The SH relighting of vertex `v` of an instance (seed H1): the dot product of its transfer vector
+// with its lighter's light vector, per colour channel; w 0 when the instance is not SH-lit or its
+// lighter's transfer is not ready.
+fn sh_irradiance(inst: Instance, v: u32) -> vec4<f32> {
+    let count = min(inst.sh.y, MAX_SH_COEFFS);
+    let slot = min(inst.sh.z, 1u);
+    if count == 0u || ((frame.sh.x >> slot) & 1u) == 0u {
+        return vec4<f32>(0.0);
+    }
+    let base = inst.sh.x + v * count;
+    var acc = vec3<f32>(0.0);
+    for (var i = 0u; i < count; i = i + 1u) {
+        acc += sh_coefficients[base + i] * frame.sh_light[slot * MAX_SH_COEFFS + i].rgb;
+    }
+    return vec4<f32>(max(acc, vec3<f32>(0.0)), 1.0);
+}
+
 @vertex
-fn vs_main(in: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
+fn vs_main(
+    in: VertexIn,
+    @builtin(instance_index) instance: u32,
+    @builtin(vertex_index) vertex: u32,
+) -> VertexOut {
     let inst = instances[instance];
     let rel = inst.model * vec4<f32>(in.position, 1.0);
     var out: VertexOut;
@@ -144,6 +180,7 @@ fn vs_main(in: VertexIn, @builtin(instance_index) instance: u32) -> VertexOut {
     out.uv = in.uv;
     out.color = in.color;
     out.instance = instance;
+    out.sh = sh_irradiance(inst, vertex);
     return out;
 }
 
@@ -170,7 +207,7 @@ fn light_scale(light: Light, d: f32, l: vec3<f32>) -> f32 {
 // Phong lighting (seed G9): emissive + ambient + sum over lights of (Lambert diffuse + Blinn-Phong
 // specular) times the light's attenuation and spot factor. Two-sided: back faces light with the
 // flipped normal.
-fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shadow: array<f32, MAX_LIGHTS>) -> vec3<f32> {
+fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shadow: array<f32, MAX_LIGHTS>, sh: vec4<f32>, sh_lights: u32) -> vec3<f32> {
     let v = normalize(-rel_pos);
     var ambient = vec3<f32>(0.0);
     for (var i = 0u; i < min(frame.counts.y, MAX_LIGHTS); i = i + 1u) {
@@ -181,7 +218,7 @@ fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shad
     var rgb = material.emissive.rgb + material.ambient.rgb * ambient;
     let count = min(frame.counts.x, MAX_LIGHTS);
     for (var i = 0u; i < count; i = i + 1u) {
-        if ((lights >> i) & 1u) == 0u {
+        if ((lights >> i) & 1u) == 0u || ((sh_lights >> i) & 1u) != 0u {
             continue;
         }
         let light = frame.lights[i];
@@ -202,7 +239,17 @@ fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shad
         }
         rgb += lit * light.color.rgb * (scale * shadow[i]);
     }
+    // The lights a lighter replaces: diffuse times the SH irradiance (which holds their shadows).
+    rgb += material.diffuse.rgb * sh.rgb;
     return rgb;
+}
+
+// The light slots whose direct term the SH irradiance replaces at this fragment.
+fn sh_replaced(inst: Instance, sh: vec4<f32>) -> u32 {
+    if sh.w < 0.5 {
+        return 0u;
+    }
+    return select(frame.sh.y, frame.sh.z, inst.sh.z == 1u);
 }
 
 // The seed's apply modes (G5), on all four channels as the seed's pixel shaders compute them on
@@ -531,7 +578,7 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
         let n = shading_normal(in.normal, front);
         let vis = light_visibility(inst, in.rel_pos, n, in.clip.xy, frame.shadow.y != 0u);
         ill = vec4<f32>(
-            illuminate(in.rel_pos, n, inst.flags.z, inst.flags.w, vis),
+            illuminate(in.rel_pos, n, inst.flags.z, inst.flags.w, vis, in.sh, sh_replaced(inst, in.sh)),
             material.diffuse.a,
         );
     }

@@ -1,6 +1,8 @@
 //! The per-instance storage buffer: one [`InstanceGpu`] per drawn object, in batch order, read by the
-//! vertex shader at `instance_index` (batches draw `first..first + count`).
+//! vertex shader at `instance_index` (batches draw `first..first + count`), bound beside the SH
+//! coefficients.
 
+use super::sh_lighting::ShLighting;
 use super::uniforms::InstanceGpu;
 
 /// Per-instance data of a frame, grown to the next power of two when a frame needs more.
@@ -9,6 +11,8 @@ pub(crate) struct InstanceBuffer {
     pub buffer: wgpu::Buffer,
     pub bind_group: wgpu::BindGroup,
     pub capacity: usize,
+    /// The [`ShLighting::generation`] of the SH buffer in `bind_group`.
+    pub sh_generation: u64,
 }
 
 impl InstanceBuffer {
@@ -16,6 +20,7 @@ impl InstanceBuffer {
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
         capacity: usize,
+        sh: &ShLighting,
     ) -> InstanceBuffer {
         let capacity = capacity.max(1);
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
@@ -27,15 +32,37 @@ impl InstanceBuffer {
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("specus instances"),
             layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: buffer.as_entire_binding(),
-            }],
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: buffer.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: sh.buffer.as_entire_binding(),
+                },
+            ],
         });
         InstanceBuffer {
             buffer,
             bind_group,
             capacity,
+            sh_generation: sh.generation,
+        }
+    }
+
+    /// Re-creates the buffer if it holds fewer than `needed` instances, or its bind group an old SH
+    /// buffer.
+    pub fn ensure(
+        &mut self,
+        device: &wgpu::Device,
+        layout: &wgpu::BindGroupLayout,
+        needed: usize,
+        sh: &ShLighting,
+    ) {
+        if needed > self.capacity || self.sh_generation != sh.generation {
+            let cap = needed.max(self.capacity).next_power_of_two();
+            *self = InstanceBuffer::new(device, layout, cap, sh);
         }
     }
 }

@@ -59,6 +59,8 @@ fn mesh_shader_structs_match_the_rust_layouts() {
             ("shadowers", offset_of!(FrameUniforms, shadowers)),
             ("shadow", offset_of!(FrameUniforms, shadow)),
             ("view_dir", offset_of!(FrameUniforms, view_dir)),
+            ("sh", offset_of!(FrameUniforms, sh)),
+            ("sh_light", offset_of!(FrameUniforms, sh_light)),
         ],
     );
     check(
@@ -109,6 +111,7 @@ fn mesh_shader_structs_match_the_rust_layouts() {
             ("flags", offset_of!(InstanceGpu, flags)),
             ("fog", offset_of!(InstanceGpu, fog)),
             ("fog_color", offset_of!(InstanceGpu, fog_color)),
+            ("sh", offset_of!(InstanceGpu, sh)),
         ],
     );
 }

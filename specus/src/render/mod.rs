@@ -22,6 +22,7 @@ mod prepare;
 mod resources;
 mod settings;
 pub(crate) mod shadow;
+mod sh_lighting;
 mod targets;
 mod uniforms;
 mod vertex;
@@ -57,7 +58,8 @@ use prepare::Prepared;
 use resources::Resources;
 use shadow::{ShadowerGpu, plan_shadows};
 use targets::Targets;
-use uniforms::{FrameUniforms, InstanceGpu, frame_uniforms};
+use sh_lighting::{MAX_SH_COEFFS, ShLighting};
+use uniforms::{FrameUniforms, InstanceGpu, frame_uniforms, light_slot_mask, light_slots};
 
 /// What the frame bind groups hold besides the uniforms: the projector texture, and the
 /// generations of the shadow maps and of the mask targets. They are rebuilt when it changes.
@@ -104,6 +106,10 @@ pub struct Renderer {
     /// A viewer's overrides of the scene's shadowers and fog, and its debug views.
     overrides: ViewOverrides,
     overlays: Overlays,
+    /// The lighters' precompute and coefficient buffer.
+    sh_lighting: ShLighting,
+    /// This frame's SH uniforms (`FrameUniforms::sh`, `sh_light`), for the view textures too.
+    frame_sh: ([u32; 4], Vec<[f32; 4]>),
 }
 
 impl Renderer {
@@ -136,7 +142,8 @@ impl Renderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64);
+        let sh_lighting = ShLighting::new(device);
+        let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64, &sh_lighting);
         let resources = Resources::new(device, &gpu.queue, sample_count);
         let shadow_mask = ShadowMask::new(device, &pipeline);
         let shadow_maps = ShadowMaps::new(
@@ -146,7 +153,7 @@ impl Renderer {
             &shadow_mask.dummy,
         );
         let blur = MaskBlur::new(device);
-        let views = ViewPass::new(device, &pipeline.instance_layout);
+        let views = ViewPass::new(device, &pipeline.instance_layout, &sh_lighting);
         let overlays = Overlays::new(device, &pipeline, sample_count);
         let validation = pollster::block_on(scope.pop());
         if let Some(e) = validation.or(pollster::block_on(internal.pop())) {
@@ -177,6 +184,11 @@ impl Renderer {
             prepared: Prepared::default(),
             overrides: ViewOverrides::default(),
             overlays,
+            sh_lighting,
+            frame_sh: (
+                [0; 4],
+                vec![[0.0; 4]; ermes::MAX_LIGHTERS * MAX_SH_COEFFS],
+            ),
         })
     }
 
@@ -378,6 +390,8 @@ impl Renderer {
         let start = Instant::now();
         if self.cache.refresh(scene, self.settings.anchoring) {
             self.overrides.apply(self.cache.extracted_mut());
+            self.sh_lighting
+                .prepare_extraction(&gpu.device, scene, self.cache.extracted());
             let built = Prepared::build(
                 &mut self.resources,
                 gpu,
@@ -386,6 +400,7 @@ impl Renderer {
                 &self.cache.extracted().drawables,
                 &self.cache.extracted().lights,
                 self.cache.extracted().projector.map(|p| p.node),
+                &self.sh_lighting,
             );
             match built {
                 Ok(p) => self.prepared = p,
@@ -406,6 +421,17 @@ impl Renderer {
         let frustum = Frustum::new(&cam, f64::from(aspect));
         let (mask, visible) = self.prepared.cull(&frustum)?;
         let mut fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
+        // SH: finished transfer uploaded, each lighter's light vector.
+        let (vectors, replaced, ready) = self.sh_lighting.prepare_frame(&gpu.queue, scene, ex);
+        let slots = light_slots(&ex.lights);
+        fu.sh = [
+            ready,
+            light_slot_mask(replaced[0], &slots),
+            light_slot_mask(replaced[1], &slots),
+            0,
+        ];
+        fu.sh_light.copy_from_slice(&vectors);
+        self.frame_sh = (fu.sh, vectors);
         let debug = self.overrides.debug;
         let spheres = self
             .prepared
@@ -461,10 +487,12 @@ impl Renderer {
             .collect();
         gpu.queue
             .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
-        if instances.len() > self.instances.capacity {
-            let cap = instances.len().next_power_of_two();
-            self.instances = InstanceBuffer::new(&gpu.device, &self.pipeline.instance_layout, cap);
-        }
+        self.instances.ensure(
+            &gpu.device,
+            &self.pipeline.instance_layout,
+            instances.len(),
+            &self.sh_lighting,
+        );
         if !instances.is_empty() {
             gpu.queue
                 .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(&instances));
@@ -580,6 +608,8 @@ impl Renderer {
         stats.shadow_casters = casters;
         stats.shadow_draws = shadow_draws;
         stats.shadow_triangles = shadow_tris;
+        stats.sh_vertices = self.sh_lighting.vertices();
+        stats.sh_refined = self.sh_lighting.refined();
     }
 }
 

@@ -13,6 +13,7 @@ use super::RenderError;
 use super::batch::{DrawKey, DrawPlan, opaque_state_order, plan_in_order, transparent_order};
 use super::pipeline::MeshPipeline;
 use super::resources::{MaterialKey, Resources};
+use super::sh_lighting::ShLighting;
 use super::uniforms::{InstanceGpu, instance_gpu, light_slots, slot_masks};
 use crate::gpu::Gpu;
 use crate::scene::{
@@ -45,6 +46,7 @@ impl Prepared {
         drawables: &[Drawable],
         lights: &[ExtractedLight],
         projector: Option<NodeId>,
+        sh: &ShLighting,
     ) -> Result<Prepared, RenderError> {
         let slots = light_slots(lights);
         res.sweep(scene);
@@ -76,6 +78,7 @@ impl Prepared {
                 slot_masks(d.light_mask, &slots),
                 d.projector.is_some() && d.projector == projector,
                 d.shadowers,
+                sh.slot(d.mesh),
             ));
             p.translations.push(t);
         }

@@ -41,12 +41,26 @@ pub struct RenderStats {
     pub shadow_casters: usize,
     pub shadow_draws: usize,
     pub shadow_triangles: u64,
+    /// Vertices lit by the frame's lighters, and those whose full SH transfer is done.
+    pub sh_vertices: usize,
+    pub sh_refined: usize,
     /// Wall time of the last frame's CPU build, in ns: extraction, culling, uploads, the draw plan,
     /// per-instance data and command encoding.
     pub build_ns: u64,
     /// Wall time of the last frame's `queue.submit`, in ns (on a GL backend it includes the driver's
     /// processing of the commands).
     pub submit_ns: u64,
+}
+
+impl RenderStats {
+    /// The fraction of the lighters' full SH precompute done (1 without lighters).
+    pub fn sh_progress(&self) -> f32 {
+        if self.sh_vertices == 0 {
+            1.0
+        } else {
+            self.sh_refined as f32 / self.sh_vertices as f32
+        }
+    }
 }
 
 #[derive(Debug)]

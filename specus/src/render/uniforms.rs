@@ -8,6 +8,7 @@ use bytemuck::{Pod, Zeroable};
 use ermes::{AlphaMode, ApplyMode, FogDesc, FogMode, LightDesc, MaterialDesc};
 use glam::{DMat3, DMat4, DVec3, DVec4, Mat4, Vec4};
 
+use super::sh_lighting::{MAX_SH_COEFFS, ShSlot};
 use crate::scene::{ExtractedCamera, ExtractedLight, ExtractedProjector};
 
 /// Directional, point and spot lights beyond this many (in traversal order) are ignored; ambient
@@ -51,6 +52,11 @@ pub(crate) struct FrameUniforms {
     pub shadow: [u32; 4],
     /// xyz: the camera's unit view direction (cascades are chosen by the distance along it).
     pub view_dir: [f32; 4],
+    /// x: the lighters whose transfer is ready (bit per lighter slot); y, z: the light slots whose
+    /// direct term lighter 0, 1 replaces by SH.
+    pub sh: [u32; 4],
+    /// Each lighter's light vector (rgb per coefficient), [`MAX_SH_COEFFS`] per lighter.
+    pub sh_light: [[f32; 4]; ermes::MAX_LIGHTERS * MAX_SH_COEFFS],
 }
 
 /// Where a frame's light goes in the uniforms: an ambient slot or a light slot (each at most
@@ -123,6 +129,9 @@ pub(crate) struct InstanceGpu {
     pub fog: [f32; 4],
     /// rgb: fog colour.
     pub fog_color: [f32; 4],
+    /// x: the first float of its SH coefficients; y: floats per vertex (0: not lit by SH); z: its
+    /// lighter's slot.
+    pub sh: [u32; 4],
 }
 
 impl MaterialUniforms {
@@ -279,6 +288,7 @@ pub(crate) fn instance_gpu(
     (light_slots, ambient_slots): (u32, u32),
     projected: bool,
     shadowers: u8,
+    sh: Option<ShSlot>,
 ) -> InstanceGpu {
     let rel = DMat4::from_translation(-eye) * *world;
     let linear = DMat3::from_mat4(*world);
@@ -299,5 +309,17 @@ pub(crate) fn instance_gpu(
         ],
         fog,
         fog_color,
+        sh: sh.map_or([0; 4], |s| [s.base, s.count, s.lighter, 0]),
     }
+}
+
+/// The light-slot mask of the lights (by index in the frame's list) that `mask` names.
+pub(crate) fn light_slot_mask(mask: u64, slots: &[Option<LightSlot>]) -> u32 {
+    let mut out = 0;
+    for (i, s) in slots.iter().enumerate().take(64) {
+        if let (true, Some(LightSlot::Light(k))) = ((mask >> i) & 1 == 1, s) {
+            out |= 1 << k;
+        }
+    }
+    out
 }

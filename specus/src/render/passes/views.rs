@@ -6,6 +6,7 @@
 //! unblurred, per pixel, since the mask belongs to the main view.
 
 use super::super::draws::InstanceBuffer;
+use super::super::sh_lighting::ShLighting;
 use super::super::uniforms::{FrameUniforms, InstanceGpu, frame_uniforms};
 use super::super::{RenderError, Renderer, shadow::ShadowerGpu};
 use super::main_pass::{self, PassBindings};
@@ -24,7 +25,11 @@ pub(crate) struct ViewPass {
 }
 
 impl ViewPass {
-    pub fn new(device: &wgpu::Device, instance_layout: &wgpu::BindGroupLayout) -> ViewPass {
+    pub fn new(
+        device: &wgpu::Device,
+        instance_layout: &wgpu::BindGroupLayout,
+        sh: &ShLighting,
+    ) -> ViewPass {
         ViewPass {
             uniforms: device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("specus view uniforms"),
@@ -33,7 +38,7 @@ impl ViewPass {
                 mapped_at_creation: false,
             }),
             bind_group: None,
-            instances: InstanceBuffer::new(device, instance_layout, 64),
+            instances: InstanceBuffer::new(device, instance_layout, 64, sh),
             scratch: Vec::new(),
         }
     }
@@ -93,6 +98,8 @@ impl Renderer {
                     ShadowerGpu::new(&sh.desc, slot, &layer.frustum, cam.eye);
             }
             fu.shadow = [ex.shadowers.len().min(ermes::MAX_SHADOWERS) as u32, 0, 0, 0];
+            fu.sh = self.frame_sh.0;
+            fu.sh_light.copy_from_slice(&self.frame_sh.1);
             self.views.scratch.clear();
             let plan = self
                 .prepared
@@ -100,13 +107,12 @@ impl Renderer {
             gpu.queue
                 .write_buffer(&self.views.uniforms, 0, bytemuck::bytes_of(&fu));
             let n = self.views.scratch.len();
-            if n > self.views.instances.capacity {
-                self.views.instances = InstanceBuffer::new(
-                    &gpu.device,
-                    &self.pipeline.instance_layout,
-                    n.next_power_of_two(),
-                );
-            }
+            self.views.instances.ensure(
+                &gpu.device,
+                &self.pipeline.instance_layout,
+                n,
+                &self.sh_lighting,
+            );
             if n > 0 {
                 gpu.queue.write_buffer(
                     &self.views.instances.buffer,

@@ -1,0 +1,337 @@
+//! Spherical-harmonic relighting on the GPU (seed H1, H6): each lighter's per-vertex transfer
+//! vectors in one storage buffer, its light vector in the frame uniforms, the dot product in the
+//! vertex shader.
+//!
+//! On each extraction ([`ShLighting::prepare_extraction`]) every lighter's job is derived from its
+//! drawables (positions and normals in the lighter group's frame, so moving the camera or the whole
+//! group re-bakes nothing); a job whose key (the lighter's parameters, each drawable's primitives and
+//! its transform relative to the group) is unchanged keeps its baker and coefficients, a new one
+//! starts a [`Baker`]. Each frame ([`ShLighting::prepare_frame`]) the finished chunks are copied into
+//! the buffer, and each lighter's light vector is computed: for every directional light that lights
+//! the lighter's group, its colour times the basis at the direction towards it turned into the
+//! group's frame (`E · Y(R⁻¹ s)`, which equals rotating the light's coefficients by `R⁻¹`), plus
+//! the sky's `L₀₀`. Nothing is re-projected per vertex when the sun moves. Until a lighter's rough
+//! pass is complete its subtree is lit per pixel as without it.
+
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+
+use ermes::{LightDesc, LighterDesc, NodeId, SgNodeDesc, ShSampling, ShTransfer};
+use glam::{DMat3, DMat4, DVec3};
+
+use crate::scene::{Drawable, Extracted, SceneGraph};
+use crate::sh::{BakeJob, BakeMesh, BakePass, Baker, Sampling, eval};
+
+/// Coefficients per lighter in the frame uniforms (order 8).
+pub(crate) const MAX_SH_COEFFS: usize = (ermes::MAX_SH_ORDER * ermes::MAX_SH_ORDER) as usize;
+
+/// Where a drawable's coefficients are: first float, floats per vertex, lighter slot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub(crate) struct ShSlot {
+    pub base: u32,
+    pub count: u32,
+    pub lighter: u32,
+}
+
+/// One lighter's precompute.
+#[derive(Debug)]
+struct LighterJob {
+    key: u64,
+    node: NodeId,
+    order: usize,
+    /// The meshes' drawables, in job order, and their vertex counts.
+    meshes: Vec<(NodeId, usize)>,
+    /// All coefficients, mesh after mesh (what the GPU buffer holds for this lighter).
+    coefficients: Vec<f32>,
+    /// Per vertex: the best pass written so far (`None`: nothing yet).
+    vertex_pass: Vec<Option<BakePass>>,
+    /// First vertex of each mesh in `coefficients` / `order²`.
+    mesh_start: Vec<usize>,
+    baker: Option<Baker>,
+    shaded: bool,
+    /// Vertices with their full pass, and with any.
+    refined: usize,
+    written: usize,
+}
+
+/// The GPU side of SH lighting (see the module doc).
+#[derive(Debug)]
+pub(crate) struct ShLighting {
+    jobs: Vec<LighterJob>,
+    /// Each SH-lit drawable's slot, by mesh node.
+    slots: HashMap<NodeId, ShSlot>,
+    pub buffer: wgpu::Buffer,
+    /// Bumped when `buffer` is re-created (bind groups holding it are rebuilt).
+    pub generation: u64,
+    /// Float offset of each job's coefficients in `buffer`.
+    offsets: Vec<usize>,
+    /// Chunks to upload: (job, first float, count).
+    dirty: Vec<(usize, usize, usize)>,
+    threads: usize,
+}
+
+fn storage(device: &wgpu::Device, floats: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("specus sh coefficients"),
+        size: (floats.max(4) * 4) as u64,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// The key of a lighter's job: its parameters and its drawables' content and placement.
+fn job_key(desc: &LighterDesc, meshes: &[(&Drawable, DMat4)]) -> u64 {
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (desc.order, desc.samples, desc.seed).hash(&mut h);
+    (desc.sampling as u8, desc.transfer as u8).hash(&mut h);
+    for (d, m) in meshes {
+        d.mesh.hash(&mut h);
+        d.primitives_key.hash(&mut h);
+        m.to_cols_array().map(f64::to_bits).hash(&mut h);
+    }
+    h.finish()
+}
+
+/// The unit directions towards the directional lights that light `group` (lights attached to it or
+/// to an ancestor), with their colours, in the frame's world.
+fn lights_of(scene: &SceneGraph, ex: &Extracted, group: NodeId) -> Vec<(usize, DVec3, [f32; 3])> {
+    let mut ancestors = vec![group];
+    let mut cur = scene.node(group).and_then(|n| n.parent());
+    while let Some(p) = cur {
+        ancestors.push(p);
+        cur = scene.node(p).and_then(|n| n.parent());
+    }
+    ex.lights
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| ancestors.contains(&l.scope))
+        .filter_map(|(i, l)| match l.light {
+            LightDesc::Directional { direction, color } => {
+                let s = -DVec3::from(direction.map(f64::from)).normalize_or_zero();
+                (s != DVec3::ZERO).then_some((i, s, color))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+impl ShLighting {
+    pub fn new(device: &wgpu::Device) -> ShLighting {
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        ShLighting {
+            jobs: Vec::new(),
+            slots: HashMap::new(),
+            buffer: storage(device, 0),
+            generation: 0,
+            offsets: Vec::new(),
+            dirty: Vec::new(),
+            // One core stays with the renderer.
+            threads: threads.saturating_sub(1).max(1),
+        }
+    }
+
+    /// The slot of a drawable's coefficients, if a lighter lights it.
+    pub fn slot(&self, mesh: NodeId) -> Option<ShSlot> {
+        self.slots.get(&mesh).copied()
+    }
+
+    /// Sets up the jobs of a new extraction (see the module doc).
+    pub fn prepare_extraction(&mut self, device: &wgpu::Device, scene: &SceneGraph, ex: &Extracted) {
+        let mut old: Vec<LighterJob> = std::mem::take(&mut self.jobs);
+        for (k, lighter) in ex.lighters.iter().enumerate() {
+            let inverse = lighter.world.inverse();
+            let drawables: Vec<(&Drawable, DMat4)> = ex
+                .drawables
+                .iter()
+                .filter(|d| d.lighter == Some(k))
+                .map(|d| (d, inverse * d.world))
+                .collect();
+            let key = job_key(&lighter.desc, &drawables);
+            if let Some(i) = old.iter().position(|j| j.key == key && j.node == lighter.node) {
+                self.jobs.push(old.swap_remove(i));
+                continue;
+            }
+            let mut meshes = Vec::new();
+            let mut bake = Vec::new();
+            for (d, m) in &drawables {
+                let Some(SgNodeDesc::Primitives(p)) = scene.node(d.primitives).and_then(|n| n.desc())
+                else {
+                    continue;
+                };
+                let normal = DMat3::from_mat4(*m).inverse().transpose();
+                bake.push(BakeMesh {
+                    positions: p
+                        .positions
+                        .iter()
+                        .map(|v| m.transform_point3(DVec3::from(v.map(f64::from))))
+                        .collect(),
+                    normals: p
+                        .normals
+                        .iter()
+                        .map(|n| (normal * DVec3::from(n.map(f64::from))).normalize_or_zero())
+                        .collect(),
+                    indices: p.indices.clone(),
+                });
+                meshes.push((d.mesh, p.positions.len()));
+            }
+            let order = lighter.desc.order as usize;
+            let vertices: usize = meshes.iter().map(|m| m.1).sum();
+            let rotation = DMat3::from_mat4(inverse);
+            let sun = lights_of(scene, ex, lighter.scope)
+                .first()
+                .map(|(_, s, _)| (rotation * *s).normalize_or_zero())
+                .filter(|s| *s != DVec3::ZERO);
+            let job = BakeJob {
+                order,
+                samples: lighter.desc.samples as usize,
+                sampling: match lighter.desc.sampling {
+                    ShSampling::Jittered => Sampling::Jittered,
+                    ShSampling::Hammersley => Sampling::Hammersley,
+                },
+                shadowed: lighter.desc.transfer == ShTransfer::Shadowed,
+                seed: lighter.desc.seed,
+                sun,
+                meshes: bake,
+            };
+            let mut mesh_start = Vec::with_capacity(meshes.len());
+            let mut acc = 0;
+            for m in &meshes {
+                mesh_start.push(acc);
+                acc += m.1;
+            }
+            self.jobs.push(LighterJob {
+                key,
+                node: lighter.node,
+                order,
+                meshes,
+                coefficients: vec![0.0; vertices * order * order],
+                vertex_pass: vec![None; vertices],
+                mesh_start,
+                baker: Some(Baker::start(job, self.threads)),
+                shaded: false,
+                refined: 0,
+                written: 0,
+            });
+        }
+        // The buffer: every job's coefficients, in job order.
+        self.offsets.clear();
+        self.slots.clear();
+        let mut total = 0;
+        for (k, j) in self.jobs.iter().enumerate() {
+            self.offsets.push(total);
+            let n = j.order * j.order;
+            for (&(mesh, _), &start) in j.meshes.iter().zip(&j.mesh_start) {
+                self.slots.insert(
+                    mesh,
+                    ShSlot {
+                        base: (total + start * n) as u32,
+                        count: n as u32,
+                        lighter: k as u32,
+                    },
+                );
+            }
+            total += j.coefficients.len();
+        }
+        if (total.max(4) * 4) as u64 != self.buffer.size() {
+            self.buffer = storage(device, total);
+            self.generation += 1;
+        }
+        self.dirty = (0..self.jobs.len())
+            .map(|k| (k, 0, self.jobs[k].coefficients.len()))
+            .collect();
+    }
+
+    /// Copies finished chunks into the buffer and returns the frame's SH uniforms:
+    /// `(light vectors, [ready lighters, lights replaced in lighter 0, in lighter 1, 0])` (the
+    /// light masks by index in `ex.lights`, which the caller maps to slots).
+    pub fn prepare_frame(
+        &mut self,
+        queue: &wgpu::Queue,
+        scene: &SceneGraph,
+        ex: &Extracted,
+    ) -> (Vec<[f32; 4]>, [u64; ermes::MAX_LIGHTERS], u32) {
+        let mut vectors = vec![[0.0f32; 4]; ermes::MAX_LIGHTERS * MAX_SH_COEFFS];
+        let mut replaced = [0u64; ermes::MAX_LIGHTERS];
+        let mut ready = 0u32;
+        for (k, job) in self.jobs.iter_mut().enumerate() {
+            let n = job.order * job.order;
+            if let Some(b) = &job.baker {
+                for chunk in b.poll() {
+                    let Some(&start) = job.mesh_start.get(chunk.mesh) else {
+                        continue;
+                    };
+                    let first_vertex = start + chunk.first;
+                    let count = chunk.coefficients.len() / n.max(1);
+                    // A rough chunk never replaces a full one.
+                    if job.vertex_pass[first_vertex..first_vertex + count]
+                        .iter()
+                        .any(|p| p.is_some_and(|p| p > chunk.pass))
+                    {
+                        continue;
+                    }
+                    let slice = &job.vertex_pass[first_vertex..first_vertex + count];
+                    job.written += slice.iter().filter(|p| p.is_none()).count();
+                    if chunk.pass == BakePass::Full {
+                        job.refined += count;
+                    }
+                    job.vertex_pass[first_vertex..first_vertex + count].fill(Some(chunk.pass));
+                    let at = first_vertex * n;
+                    job.coefficients[at..at + chunk.coefficients.len()]
+                        .copy_from_slice(&chunk.coefficients);
+                    self.dirty.push((k, at, chunk.coefficients.len()));
+                }
+                job.shaded = job.written >= job.vertex_pass.len();
+                if job.refined >= job.vertex_pass.len() {
+                    job.baker = None;
+                }
+            }
+            let Some(lighter) = ex.lighters.get(k) else {
+                continue;
+            };
+            if job.shaded {
+                ready |= 1 << k;
+            }
+            let rotation = DMat3::from_mat4(lighter.world.inverse());
+            for (i, s, color) in lights_of(scene, ex, lighter.scope) {
+                if i < 64 {
+                    replaced[k] |= 1 << i;
+                }
+                let y = eval(job.order, (rotation * s).normalize_or_zero());
+                for (c, y) in vectors[k * MAX_SH_COEFFS..].iter_mut().zip(&y) {
+                    for ch in 0..3 {
+                        c[ch] += color[ch] * *y as f32;
+                    }
+                }
+            }
+            // A uniform sky of radiance L has L₀₀ = √(4π) L, and gives an open upward face
+            // π L: `sky` is that irradiance, so L = sky / π.
+            let l00 = (4.0 * std::f32::consts::PI).sqrt() / std::f32::consts::PI;
+            for ch in 0..3 {
+                vectors[k * MAX_SH_COEFFS][ch] += l00 * lighter.desc.sky[ch];
+            }
+        }
+        for (k, at, len) in self.dirty.drain(..) {
+            let (Some(job), Some(&offset)) = (self.jobs.get(k), self.offsets.get(k)) else {
+                continue;
+            };
+            if len > 0 {
+                queue.write_buffer(
+                    &self.buffer,
+                    ((offset + at) * 4) as u64,
+                    bytemuck::cast_slice(&job.coefficients[at..at + len]),
+                );
+            }
+        }
+        (vectors, replaced, ready)
+    }
+
+    /// Vertices whose full transfer is in the buffer.
+    pub fn refined(&self) -> usize {
+        self.jobs.iter().map(|j| j.refined).sum()
+    }
+
+    /// Vertices lit by SH.
+    pub fn vertices(&self) -> usize {
+        self.jobs.iter().map(|j| j.vertex_pass.len()).sum()
+    }
+}
