@@ -21,8 +21,8 @@ mod pipeline;
 mod prepare;
 mod resources;
 mod settings;
-pub(crate) mod shadow;
 mod sh_lighting;
+pub(crate) mod shadow;
 mod targets;
 mod uniforms;
 mod vertex;
@@ -56,9 +56,9 @@ use passes::views::ViewPass;
 use pipeline::MeshPipeline;
 use prepare::Prepared;
 use resources::Resources;
+use sh_lighting::{MAX_SH_COEFFS, ShLighting};
 use shadow::{ShadowerGpu, plan_shadows};
 use targets::Targets;
-use sh_lighting::{MAX_SH_COEFFS, ShLighting};
 use uniforms::{FrameUniforms, InstanceGpu, frame_uniforms, light_slot_mask, light_slots};
 
 /// What the frame bind groups hold besides the uniforms: the projector texture, and the
@@ -185,10 +185,7 @@ impl Renderer {
             overrides: ViewOverrides::default(),
             overlays,
             sh_lighting,
-            frame_sh: (
-                [0; 4],
-                vec![[0.0; 4]; ermes::MAX_LIGHTERS * MAX_SH_COEFFS],
-            ),
+            frame_sh: ([0; 4], vec![[0.0; 4]; ermes::MAX_LIGHTERS * MAX_SH_COEFFS]),
         })
     }
 
@@ -397,9 +394,7 @@ impl Renderer {
                 gpu,
                 &self.pipeline,
                 scene,
-                &self.cache.extracted().drawables,
-                &self.cache.extracted().lights,
-                self.cache.extracted().projector.map(|p| p.node),
+                self.cache.extracted(),
                 &self.sh_lighting,
             );
             match built {

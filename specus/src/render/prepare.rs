@@ -14,11 +14,9 @@ use super::batch::{DrawKey, DrawPlan, opaque_state_order, plan_in_order, transpa
 use super::pipeline::MeshPipeline;
 use super::resources::{MaterialKey, Resources};
 use super::sh_lighting::ShLighting;
-use super::uniforms::{InstanceGpu, instance_gpu, light_slots, slot_masks};
+use super::uniforms::{InstanceGpu, InstanceState, instance_gpu, light_slots, slot_masks};
 use crate::gpu::Gpu;
-use crate::scene::{
-    BoundingSphere, CullError, Drawable, ExtractedLight, Frustum, SceneGraph, visible_set,
-};
+use crate::scene::{BoundingSphere, CullError, Extracted, Frustum, SceneGraph, visible_set};
 use ermes::NodeId;
 
 /// Per-object data of one extraction, indexed by key.
@@ -43,11 +41,11 @@ impl Prepared {
         gpu: &Gpu,
         pipeline: &MeshPipeline,
         scene: &SceneGraph,
-        drawables: &[Drawable],
-        lights: &[ExtractedLight],
-        projector: Option<NodeId>,
+        ex: &Extracted,
         sh: &ShLighting,
     ) -> Result<Prepared, RenderError> {
+        let (drawables, lights) = (&ex.drawables, &ex.lights);
+        let projector = ex.projector.map(|p| p.node);
         let slots = light_slots(lights);
         res.sweep(scene);
         let mut p = Prepared {
@@ -70,16 +68,15 @@ impl Prepared {
                 distance: 0.0,
             });
             p.drawable.push(i);
-            p.instances.push(instance_gpu(
-                &d.world,
-                t,
-                prims.has_colors,
-                d.fog.as_ref(),
-                slot_masks(d.light_mask, &slots),
-                d.projector.is_some() && d.projector == projector,
-                d.shadowers,
-                sh.slot(d.mesh),
-            ));
+            let state = InstanceState {
+                vertex_colors: prims.has_colors,
+                fog: d.fog.as_ref(),
+                slots: slot_masks(d.light_mask, &slots),
+                projected: d.projector.is_some() && d.projector == projector,
+                shadowers: d.shadowers,
+                sh: sh.slot(d.mesh),
+            };
+            p.instances.push(instance_gpu(&d.world, t, state));
             p.translations.push(t);
         }
         res.count_resident();

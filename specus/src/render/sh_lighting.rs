@@ -136,7 +136,12 @@ impl ShLighting {
     }
 
     /// Sets up the jobs of a new extraction (see the module doc).
-    pub fn prepare_extraction(&mut self, device: &wgpu::Device, scene: &SceneGraph, ex: &Extracted) {
+    pub fn prepare_extraction(
+        &mut self,
+        device: &wgpu::Device,
+        scene: &SceneGraph,
+        ex: &Extracted,
+    ) {
         let mut old: Vec<LighterJob> = std::mem::take(&mut self.jobs);
         for (k, lighter) in ex.lighters.iter().enumerate() {
             let inverse = lighter.world.inverse();
@@ -147,14 +152,18 @@ impl ShLighting {
                 .map(|d| (d, inverse * d.world))
                 .collect();
             let key = job_key(&lighter.desc, &drawables);
-            if let Some(i) = old.iter().position(|j| j.key == key && j.node == lighter.node) {
+            if let Some(i) = old
+                .iter()
+                .position(|j| j.key == key && j.node == lighter.node)
+            {
                 self.jobs.push(old.swap_remove(i));
                 continue;
             }
             let mut meshes = Vec::new();
             let mut bake = Vec::new();
             for (d, m) in &drawables {
-                let Some(SgNodeDesc::Primitives(p)) = scene.node(d.primitives).and_then(|n| n.desc())
+                let Some(SgNodeDesc::Primitives(p)) =
+                    scene.node(d.primitives).and_then(|n| n.desc())
                 else {
                     continue;
                 };
@@ -306,8 +315,8 @@ impl ShLighting {
             // A uniform sky of radiance L has L₀₀ = √(4π) L, and gives an open upward face
             // π L: `sky` is that irradiance, so L = sky / π.
             let l00 = (4.0 * std::f32::consts::PI).sqrt() / std::f32::consts::PI;
-            for ch in 0..3 {
-                vectors[k * MAX_SH_COEFFS][ch] += l00 * lighter.desc.sky[ch];
+            for (c, sky) in vectors[k * MAX_SH_COEFFS].iter_mut().zip(lighter.desc.sky) {
+                *c += l00 * sky;
             }
         }
         for (k, at, len) in self.dirty.drain(..) {

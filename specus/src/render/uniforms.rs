@@ -279,17 +279,28 @@ fn fog_gpu(fog: Option<&FogDesc>) -> (u32, [f32; 4], [f32; 4]) {
     )
 }
 
+/// What an instance's flags say besides its matrices.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct InstanceState<'a> {
+    pub vertex_colors: bool,
+    pub fog: Option<&'a FogDesc>,
+    /// (light slots, ambient slots) that light it.
+    pub slots: (u32, u32),
+    pub projected: bool,
+    pub shadowers: u8,
+    pub sh: Option<ShSlot>,
+}
+
 /// One instance: the model matrix made relative to the eye in f64, then cast to f32, and its fog.
-pub(crate) fn instance_gpu(
-    world: &DMat4,
-    eye: DVec3,
-    vertex_colors: bool,
-    fog: Option<&FogDesc>,
-    (light_slots, ambient_slots): (u32, u32),
-    projected: bool,
-    shadowers: u8,
-    sh: Option<ShSlot>,
-) -> InstanceGpu {
+pub(crate) fn instance_gpu(world: &DMat4, eye: DVec3, state: InstanceState<'_>) -> InstanceGpu {
+    let InstanceState {
+        vertex_colors,
+        fog,
+        slots: (light_slots, ambient_slots),
+        projected,
+        shadowers,
+        sh,
+    } = state;
     let rel = DMat4::from_translation(-eye) * *world;
     let linear = DMat3::from_mat4(*world);
     let normal = if linear.determinant().abs() > 1e-300 {

@@ -260,8 +260,10 @@ fn run(job: BakeJob, threads: usize, progress: &Progress, send: &mpsc::Sender<Ba
                         let mesh = &job.meshes[m];
                         let end = (first + CHUNK).min(mesh.positions.len());
                         let mut coefficients = Vec::with_capacity((end - first) * n);
-                        for v in first..end {
-                            let (p, nrm) = (mesh.positions[v], normals[m][v]);
+                        let vertices = mesh.positions[first..end]
+                            .iter()
+                            .zip(&normals[m][first..end]);
+                        for (v, (&p, &nrm)) in (first..end).zip(vertices) {
                             let t = match pass {
                                 BakePass::Rough => rough(&job, &bvh, p, nrm, lift),
                                 BakePass::Full if job.shadowed => {

@@ -1,0 +1,261 @@
+//! SH lighting (seed H1, H6) through the renderer: a lighter over a ground grid with a roof above
+//! it, lit by a slanted sun. Every ground pixel is compared with the CPU truth: the transfer of
+//! each vertex by a high-sample reference (`specus::sh::shadowed`, 16 384 Hammersley samples
+//! against a BVH of the same triangles), dotted with the sun's coefficients, clamped, and
+//! interpolated over the grid's triangles as the rasteriser does. Then the sun moves (nothing is
+//! re-baked, the shadow follows), and hiding the lighter switches SH off.
+
+mod support;
+
+use ermes::{CameraDesc, LightDesc, LighterDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc};
+use glam::DVec3;
+use specus::raycast::Bvh;
+use specus::render::{RenderSettings, srgb_to_linear};
+use specus::sh::{Sampling, directional, samples, shade, shadowed};
+use specus::{FrameImage, Renderer, SceneGraph};
+use support::{H, W, element, gpu, matte, node, pixel_on_plane};
+
+/// Vertices per side of the ground grid, its half side (m), the roof's centre, half side and height.
+const K: usize = 11;
+const HALF: f64 = 2.0;
+const ROOF: [f64; 2] = [0.9, 0.0];
+const ROOF_HALF: f64 = 0.35;
+const ROOF_Z: f64 = 0.6;
+const ORDER: usize = 4;
+
+fn grid() -> PrimitivesDesc {
+    let mut p = PrimitivesDesc::default();
+    for j in 0..K {
+        for i in 0..K {
+            let s = |a: usize| (-HALF + 2.0 * HALF * a as f64 / (K - 1) as f64) as f32;
+            p.positions.push([s(i), s(j), 0.0]);
+            p.normals.push([0.0, 0.0, 1.0]);
+            p.uvs.push([0.0, 0.0]);
+        }
+    }
+    let k = K as u32;
+    for j in 0..k - 1 {
+        for i in 0..k - 1 {
+            let v = j * k + i;
+            p.indices.extend([v, v + 1, v + k + 1, v, v + k + 1, v + k]);
+        }
+    }
+    p
+}
+
+fn roof() -> PrimitivesDesc {
+    let h = ROOF_HALF as f32;
+    let (x, y, z) = (ROOF[0] as f32, ROOF[1] as f32, ROOF_Z as f32);
+    PrimitivesDesc {
+        positions: vec![
+            [x - h, y - h, z],
+            [x + h, y - h, z],
+            [x + h, y + h, z],
+            [x - h, y + h, z],
+        ],
+        normals: vec![[0.0, 0.0, 1.0]; 4],
+        uvs: vec![[0.0; 2]; 4],
+        colors: Vec::new(),
+        indices: vec![0, 1, 2, 0, 2, 3],
+    }
+}
+
+fn camera() -> CameraDesc {
+    CameraDesc {
+        eye: [0.0, -0.01, 6.0],
+        target: [0.0, 0.0, 0.0],
+        up: [0.0, 1.0, 0.0],
+        fov_y_deg: 60.0,
+        near: 0.1,
+        far: 50.0,
+    }
+}
+
+fn sun(direction: [f32; 3]) -> SgNodeDesc {
+    SgNodeDesc::Light(LightDesc::Directional {
+        direction,
+        color: [1.0, 1.0, 1.0],
+    })
+}
+
+/// Root: camera 1, sun 2; group 10 with lighter 11, ground 20 and roof 30.
+fn scene(direction: [f32; 3]) -> SceneGraph {
+    let mut sg = SceneGraph::new();
+    node(&mut sg, 1, SgNodeDesc::Camera(camera()), 0);
+    node(&mut sg, 2, sun(direction), 0);
+    node(
+        &mut sg,
+        10,
+        SgNodeDesc::Group {
+            transform: ermes::Transform::IDENTITY,
+        },
+        0,
+    );
+    let lighter = LighterDesc {
+        samples: 4096,
+        ..LighterDesc::default()
+    };
+    node(&mut sg, 11, SgNodeDesc::Lighter(lighter), 10);
+    element(
+        &mut sg,
+        20,
+        10,
+        [0.0; 3],
+        matte([0.8, 0.8, 0.8, 1.0]),
+        grid(),
+    );
+    element(
+        &mut sg,
+        30,
+        10,
+        [0.0; 3],
+        matte([0.8, 0.8, 0.8, 1.0]),
+        roof(),
+    );
+    sg
+}
+
+/// Renders until the lighters' precompute is complete (at most a minute).
+fn render_refined(gpu: &specus::Gpu, r: &mut Renderer, sg: &SceneGraph) -> FrameImage {
+    let start = std::time::Instant::now();
+    loop {
+        let frame = r.render(gpu, sg).expect("render");
+        let stats = r.stats();
+        assert_eq!(stats.sh_vertices, K * K + 4);
+        if stats.sh_progress() >= 1.0 {
+            return frame;
+        }
+        assert!(
+            start.elapsed().as_secs() < 60,
+            "SH precompute did not finish"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
+/// The CPU truth of each ground vertex's shade under a sun travelling along `direction`.
+fn vertex_shades(direction: [f32; 3]) -> Vec<f64> {
+    let g = grid();
+    let r = roof();
+    let tri = |p: &PrimitivesDesc| -> Vec<[glam::Vec3; 3]> {
+        p.indices
+            .chunks_exact(3)
+            .map(|t| [t[0], t[1], t[2]].map(|i| glam::Vec3::from(p.positions[i as usize])))
+            .collect()
+    };
+    let bvh = Bvh::build(&[tri(&g), tri(&r)].concat()).expect("finite");
+    let set = samples(Sampling::Hammersley, 16_384, 3);
+    let towards = -DVec3::from(direction.map(f64::from)).normalize();
+    let light = directional(ORDER, towards, 1.0);
+    g.positions
+        .iter()
+        .map(|p| {
+            let p = DVec3::from(p.map(f64::from));
+            let t = shadowed(ORDER, p, DVec3::Z, &bvh, &set, 1e-4 * 32f64.sqrt());
+            shade(&t, &light).max(0.0)
+        })
+        .collect()
+}
+
+/// Compares every ground pixel (not hidden by the roof) with the truth interpolated over the grid;
+/// returns the pixels compared and the worst linear difference.
+fn compare(frame: &FrameImage, shades: &[f64], label: &str) -> (usize, f64) {
+    let cam = camera();
+    let eye = DVec3::from(cam.eye);
+    let cell = 2.0 * HALF / (K - 1) as f64;
+    let (mut n, mut worst) = (0, 0.0f64);
+    for y in 0..H {
+        for x in 0..W {
+            let Some(p) = pixel_on_plane(&cam, x, y, 0.0) else {
+                continue;
+            };
+            // Hidden by the roof: the view ray crosses its square.
+            let q = eye + (p - eye) * ((eye.z - ROOF_Z) / eye.z);
+            if (q.x - ROOF[0]).abs() <= ROOF_HALF + 0.05
+                && (q.y - ROOF[1]).abs() <= ROOF_HALF + 0.05
+            {
+                continue;
+            }
+            let (u, v) = ((p.x + HALF) / cell, (p.y + HALF) / cell);
+            let (i, j) = (u.floor(), v.floor());
+            if i < 0.0 || j < 0.0 || i >= (K - 1) as f64 || j >= (K - 1) as f64 {
+                continue;
+            }
+            let (fu, fv) = (u - i, v - j);
+            let at = |a: usize, b: usize| shades[(j as usize + b) * K + i as usize + a];
+            // Triangles (v, v+1, v+K+1) below the diagonal and (v, v+K+1, v+K) above.
+            let s = if fu >= fv {
+                (1.0 - fu) * at(0, 0) + (fu - fv) * at(1, 0) + fv * at(1, 1)
+            } else {
+                (1.0 - fv) * at(0, 0) + fu * at(1, 1) + (fv - fu) * at(0, 1)
+            };
+            let want = (0.8 * s).min(1.0);
+            let px = frame.rgba8[((y * W + x) * 4) as usize];
+            let got = f64::from(srgb_to_linear(px));
+            let err = (got - want).abs();
+            assert!(
+                err <= 0.015,
+                "{label}: pixel ({x}, {y}) at ({:.2}, {:.2}): {got:.3}, want {want:.3}",
+                p.x,
+                p.y
+            );
+            worst = worst.max(err);
+            n += 1;
+        }
+    }
+    (n, worst)
+}
+
+#[test]
+fn a_lighter_shades_its_subtree_as_the_cpu_transfer_and_relights_without_rebaking() {
+    let g = gpu();
+    let slanted = [-0.6, 0.0, -0.8];
+    let mut sg = scene(slanted);
+    let settings = RenderSettings {
+        msaa: 1,
+        ..RenderSettings::new(W, H)
+    };
+    let mut r = Renderer::with_settings(&g, settings).expect("renderer");
+    let frame = render_refined(&g, &mut r, &sg);
+    let shades = vertex_shades(slanted);
+    // The roof's shadow falls on the ground (vertex (0.4, 0) is in it, the corner in the open).
+    let vertex = |x: f64, y: f64| {
+        let cell = 2.0 * HALF / (K - 1) as f64;
+        (((y + HALF) / cell).round() as usize) * K + ((x + HALF) / cell).round() as usize
+    };
+    assert!(
+        shades[vertex(0.4, 0.0)] < 0.3,
+        "{}",
+        shades[vertex(0.4, 0.0)]
+    );
+    assert!(shades[vertex(-2.0, -2.0)] > 0.7);
+    let (n, worst) = compare(&frame, &shades, "slanted sun");
+    assert!(n > 4000, "{n} pixels compared");
+    eprintln!("slanted sun: {n} pixels, worst {worst:.4}");
+
+    // The sun moves: the coefficients stay (nothing re-baked), the shadow moves with it.
+    let moved = [0.6, 0.3, -0.74];
+    sg.apply(&SgMessage::SetSgNode {
+        id: NodeId(2),
+        desc: Box::new(sun(moved)),
+    })
+    .expect("set sun");
+    let frame = r.render(&g, &sg).expect("render");
+    assert_eq!(r.stats().sh_refined, K * K + 4, "moving the sun re-baked");
+    let shades = vertex_shades(moved);
+    assert!(shades[vertex(0.4, 0.0)] > 0.6);
+    let (n, worst) = compare(&frame, &shades, "moved sun");
+    eprintln!("moved sun: {n} pixels, worst {worst:.4}");
+
+    // Hidden, the lighter lights nothing: the sun lights the ground per pixel, unshadowed.
+    sg.apply(&SgMessage::SetSgNodeVisible {
+        id: NodeId(11),
+        visible: false,
+    })
+    .expect("hide");
+    let frame = r.render(&g, &sg).expect("render");
+    assert_eq!(r.stats().sh_vertices, 0);
+    let towards = -DVec3::from(moved.map(f64::from)).normalize();
+    let flat = vec![towards.z; K * K];
+    compare(&frame, &flat, "lighter hidden");
+}
