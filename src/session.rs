@@ -69,6 +69,12 @@ impl Output {
         Ok(Output { gpu, renderer })
     }
 
+    /// Shows SH precomputation as it progresses (the viewer), or makes each frame wait for it (the
+    /// default: playback frames do not depend on the machine's speed).
+    pub fn set_sh_progressive(&mut self, on: bool) {
+        self.renderer.set_sh_progressive(on);
+    }
+
     /// The device it renders with.
     pub fn gpu(&self) -> &Gpu {
         &self.gpu

@@ -488,3 +488,41 @@ fn a_smaller_budget_removes_detail_from_the_shipped_channels() {
         "no level changed during the tour, so no _detail_ ran"
     );
 }
+
+#[test]
+fn channel_004_cornell_is_lit_by_sh_and_plays_the_same_every_time() {
+    let a = scratch("play-sh-a");
+    let b = scratch("play-sh-b");
+    for dir in [&a, &b] {
+        let d = dir.to_string_lossy().into_owned();
+        let args = [
+            "play",
+            "channels/004-cornell",
+            "--frames",
+            "2",
+            "--out",
+            &d,
+            "--width",
+            "160",
+            "--height",
+            "120",
+        ];
+        let run = ultraport(&args, &[]);
+        assert!(run.status.success(), "{}", text(&run.stderr));
+    }
+    let x = image::open(a.join("frame-0001.png")).expect("a").to_rgba8();
+    let y = image::open(b.join("frame-0001.png")).expect("b").to_rgba8();
+    // Playback waits for the SH precompute, so the frames do not depend on the machine's speed.
+    assert!(x == y, "frame 1 differs between two identical runs");
+    // The channel has no ambient light and its sun cannot reach the ceiling (facing down, the sun
+    // travels downwards): only the lighter's shadowed sky lights it, brighter towards the opening.
+    let p = |px: u32, py: u32| x.get_pixel(px, py).0;
+    let (ceiling_front, ceiling_back, floor, bg) = (p(80, 11), p(80, 26), p(80, 100), p(3, 3));
+    let lum = |c: [u8; 4]| u32::from(c[0]) + u32::from(c[1]) + u32::from(c[2]);
+    let msg = format!(
+        "ceiling front {ceiling_front:?} back {ceiling_back:?}, floor {floor:?}, background {bg:?}"
+    );
+    assert!(lum(ceiling_back) > lum(bg) + 6, "{msg}");
+    assert!(lum(ceiling_front) > lum(ceiling_back) + 60, "{msg}");
+    assert!(lum(floor) > lum(ceiling_front), "{msg}");
+}

@@ -168,13 +168,15 @@ impl Live {
     fn start(entry: ChannelEntry) -> Result<(Live, SessionMark, Vec<ermes::Envelope>)> {
         let channel = entry.load()?;
         let (width, height) = (channel.config.width, channel.config.height);
-        let output = Output::new(width, height, specus::scene::Anchoring::Camera).map_err(|e| {
+        let mut output = Output::new(width, height, specus::scene::Anchoring::Camera).map_err(|e| {
             anyhow!(
                 "the viewer has no GPU to render on: {e:#}\n(`ultraport play` renders the same channel \
                  headless to images once a driver is there; the software one is Debian's \
                  mesa-vulkan-drivers)"
             )
         })?;
+        // The viewer shows SH precomputation as it goes (playback waits for it).
+        output.set_sh_progressive(true);
         let machine = nucleus::generation::MachineProbe::host().with_gpu(output.gpu_limits());
         let (session, config, startup) = Session::start(channel, &machine)?;
         let start = SessionMark::Start {

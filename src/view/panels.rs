@@ -321,6 +321,13 @@ fn performance(ui: &mut egui::Ui, v: &PanelView<'_>) {
                 "objects {} visible, {} culled; {} shadow maps ({} casters)",
                 s.visible_objects, s.culled_objects, s.shadow_maps, s.shadow_casters
             ));
+            if s.sh_vertices > 0 {
+                ui.add(
+                    egui::ProgressBar::new(s.sh_progress())
+                        .text(format!("SH lighting: {} vertices", s.sh_vertices))
+                        .show_percentage(),
+                );
+            }
             ui.label(format!("GPU: {}", v.memory));
             let points: Vec<[f64; 2]> = v
                 .frame_ms

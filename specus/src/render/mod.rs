@@ -142,7 +142,8 @@ impl Renderer {
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let sh_lighting = ShLighting::new(device);
+        let mut sh_lighting = ShLighting::new(device);
+        sh_lighting.progressive = settings.sh_progressive;
         let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64, &sh_lighting);
         let resources = Resources::new(device, &gpu.queue, sample_count);
         let shadow_mask = ShadowMask::new(device, &pipeline);
@@ -224,6 +225,13 @@ impl Renderer {
             self.cache.invalidate();
         }
         self.overrides = overrides;
+    }
+
+    /// Shows SH precomputation as it progresses from the next frame on, or makes frames wait for
+    /// it ([`RenderSettings::sh_progressive`]).
+    pub fn set_sh_progressive(&mut self, on: bool) {
+        self.settings.sh_progressive = on;
+        self.sh_lighting.progressive = on;
     }
 
     /// Whether [`DebugViews::wireframe`] can be drawn (the device rasterises polygons as lines).

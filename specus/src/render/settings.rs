@@ -12,6 +12,10 @@ pub struct RenderSettings {
     /// The frame transforms are composed in: the camera's group (path-relative, the default) or
     /// the root (naive, for comparison).
     pub anchoring: crate::scene::Anchoring,
+    /// Show SH precomputation as it progresses (the interactive viewer); when false (the default),
+    /// a frame whose lighters are still being precomputed waits for them, so that frames do not
+    /// depend on the machine's speed.
+    pub sh_progressive: bool,
 }
 
 impl RenderSettings {
@@ -25,6 +29,7 @@ impl RenderSettings {
             clear_color: Self::DEFAULT_CLEAR,
             msaa: 4,
             anchoring: crate::scene::Anchoring::Camera,
+            sh_progressive: false,
         }
     }
 }

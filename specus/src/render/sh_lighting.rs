@@ -10,8 +10,12 @@
 //! the buffer, and each lighter's light vector is computed: for every directional light that lights
 //! the lighter's group, its colour times the basis at the direction towards it turned into the
 //! group's frame (`E · Y(R⁻¹ s)`, which equals rotating the light's coefficients by `R⁻¹`), plus
-//! the sky's `L₀₀`. Nothing is re-projected per vertex when the sun moves. Until a lighter's rough
-//! pass is complete its subtree is lit per pixel as without it.
+//! the sky's `L₀₀`. Nothing is re-projected per vertex when the sun moves.
+//!
+//! With [`RenderSettings::sh_progressive`](super::RenderSettings) (the viewer) frames show the
+//! precompute as it goes: until a lighter's rough pass is complete its subtree is lit per pixel as
+//! without it, then the rough result, refined chunk by chunk. Without (playback, replay, tests),
+//! a frame waits for the precompute, so every frame is the same on every machine.
 
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
@@ -68,6 +72,8 @@ pub(crate) struct ShLighting {
     /// Chunks to upload: (job, first float, count).
     dirty: Vec<(usize, usize, usize)>,
     threads: usize,
+    /// Frames show the precompute as it goes (else each frame waits for it to finish).
+    pub progressive: bool,
 }
 
 fn storage(device: &wgpu::Device, floats: usize) -> wgpu::Buffer {
@@ -127,6 +133,7 @@ impl ShLighting {
             dirty: Vec::new(),
             // One core stays with the renderer.
             threads: threads.saturating_sub(1).max(1),
+            progressive: false,
         }
     }
 
@@ -264,8 +271,15 @@ impl ShLighting {
         let mut ready = 0u32;
         for (k, job) in self.jobs.iter_mut().enumerate() {
             let n = job.order * job.order;
-            if let Some(b) = &job.baker {
-                for chunk in b.poll() {
+            if let Some(b) = job.baker.take() {
+                let chunks = if self.progressive {
+                    let c = b.poll();
+                    job.baker = Some(b);
+                    c
+                } else {
+                    b.finish()
+                };
+                for chunk in chunks {
                     let Some(&start) = job.mesh_start.get(chunk.mesh) else {
                         continue;
                     };
