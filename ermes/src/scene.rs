@@ -564,8 +564,8 @@ pub const MAX_LIGHTERS: usize = 2;
 /// coefficients in the group's frame, on worker threads beside rendering (a first pass from the
 /// current sun direction alone, then the full integral), and each frame shades a vertex by the dot
 /// product of its transfer with the light's coefficients: the directional lights that light the
-/// group (colour times the basis at the direction towards each) plus a uniform sky of radiance
-/// `sky`. Those lights' per-pixel direct terms are replaced by the SH term on the subtree; point,
+/// group (colour times the basis at the direction towards each) plus a uniform sky that gives an
+/// unoccluded face looking up the light `sky` (a radiance of `sky / π`). Those lights' per-pixel direct terms are replaced by the SH term on the subtree; point,
 /// spot and ambient lights are unaffected. Hiding the lighter node (`SetSgNodeVisible`) switches SH
 /// off at once and keeps its coefficients.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -576,7 +576,7 @@ pub struct LighterDesc {
     pub samples: u32,
     pub sampling: ShSampling,
     pub transfer: ShTransfer,
-    /// Linear rgb radiance of a uniform sky (0: none).
+    /// A uniform sky: the linear rgb light it gives an open face looking up (0: none).
     pub sky: [f32; 3],
     /// Seeds the sample sets (the same seed gives the same coefficients, whatever the threads).
     pub seed: u64,

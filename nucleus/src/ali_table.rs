@@ -638,7 +638,7 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         name: "ALI_SgLighterSky",
         params: &[(U32, "node"), (F64, "r"), (F64, "g"), (F64, "b")],
         ret: Void,
-        doc: "Sets a lighter's sky: a uniform environment of linear radiance (r, g, b) (>= 0) around its subtree, shadowed by it like the sun.",
+        doc: "Sets a lighter's sky: a uniform environment around its subtree that gives an open face looking up the linear light (r, g, b) (each >= 0), shadowed by the subtree like the sun.",
     },
     AliSignature {
         function: AliFn::SgShadowerWarp,
