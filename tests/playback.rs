@@ -102,29 +102,24 @@ fn channel_002_gallery_renders_its_reference_frames() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-#[test]
-fn playback_is_deterministic() {
-    let a = scratch("play-det-a");
-    let b = scratch("play-det-b");
-    for dir in [&a, &b] {
+/// Plays `frames` frames of `channel` at 160x120 twice, into scratch folders `{name}-a` and
+/// `{name}-b`.
+fn play_twice(channel: &str, frames: &str, name: &str) -> [std::path::PathBuf; 2] {
+    let dirs = [scratch(&format!("{name}-a")), scratch(&format!("{name}-b"))];
+    for dir in &dirs {
         let d = dir.to_string_lossy().into_owned();
-        let run = ultraport(
-            &[
-                "play",
-                "channels/001-boxes",
-                "--frames",
-                "2",
-                "--out",
-                &d,
-                "--width",
-                "160",
-                "--height",
-                "120",
-            ],
-            &[],
-        );
+        let args = [
+            "play", channel, "--frames", frames, "--out", &d, "--width", "160", "--height", "120",
+        ];
+        let run = ultraport(&args, &[]);
         assert!(run.status.success(), "{}", text(&run.stderr));
     }
+    dirs
+}
+
+#[test]
+fn playback_is_deterministic() {
+    let [a, b] = play_twice("channels/001-boxes", "2", "play-det");
     for i in 0..2 {
         let name = format!("frame-{i:04}.png");
         let x = image::open(a.join(&name)).expect("a").to_rgba8();
@@ -491,25 +486,7 @@ fn a_smaller_budget_removes_detail_from_the_shipped_channels() {
 
 #[test]
 fn channel_004_cornell_is_lit_by_sh_and_plays_the_same_every_time() {
-    let a = scratch("play-sh-a");
-    let b = scratch("play-sh-b");
-    for dir in [&a, &b] {
-        let d = dir.to_string_lossy().into_owned();
-        let args = [
-            "play",
-            "channels/004-cornell",
-            "--frames",
-            "2",
-            "--out",
-            &d,
-            "--width",
-            "160",
-            "--height",
-            "120",
-        ];
-        let run = ultraport(&args, &[]);
-        assert!(run.status.success(), "{}", text(&run.stderr));
-    }
+    let [a, b] = play_twice("channels/004-cornell", "2", "play-sh");
     let x = image::open(a.join("frame-0001.png")).expect("a").to_rgba8();
     let y = image::open(b.join("frame-0001.png")).expect("b").to_rgba8();
     // Playback waits for the SH precompute, so the frames do not depend on the machine's speed.

@@ -556,6 +556,9 @@ pub enum ShTransfer {
 /// The most SH bands a lighter may use on the GPU (64 coefficients).
 pub const MAX_SH_ORDER: u32 = 8;
 
+/// The sample counts per vertex a lighter may ask for.
+pub const SH_SAMPLES: std::ops::RangeInclusive<u32> = 16..=65536;
+
 /// How many lighters a frame lights with SH (those beyond, in traversal order, light nothing by SH).
 pub const MAX_LIGHTERS: usize = 2;
 
@@ -572,7 +575,7 @@ pub const MAX_LIGHTERS: usize = 2;
 pub struct LighterDesc {
     /// Bands `1..=MAX_SH_ORDER` (`order²` coefficients per vertex); the seed used 4.
     pub order: u32,
-    /// Sample directions per vertex, `16..=65536`.
+    /// Sample directions per vertex, within [`SH_SAMPLES`].
     pub samples: u32,
     pub sampling: ShSampling,
     pub transfer: ShTransfer,

@@ -148,7 +148,7 @@ impl AliCall<'_> {
         if !(1..=ermes::MAX_SH_ORDER).contains(&order) {
             return Err(format!("SH order {order} is not within 1..8"));
         }
-        if !(16..=65536).contains(&samples) {
+        if !ermes::SH_SAMPLES.contains(&samples) {
             return Err(format!("SH sample count {samples} is not within 16..65536"));
         }
         let sampling = match u(a, 3) {

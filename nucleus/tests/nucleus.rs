@@ -385,6 +385,76 @@ fn bad_point_and_spot_lights_stop_the_tabula_with_a_clear_error() {
 }
 
 #[test]
+fn lighters_are_sent_and_bad_ones_stop_the_tabula_with_a_clear_error() {
+    let root = r#"
+#include "ali.h"
+void _new_() {
+    u32 l = ALI_SgCreateNode(UM_SG_LIGHTER);
+    ALI_SgLighter(l, 6, 2048, UM_SG_SH_HAMMERSLEY, UM_SG_SH_UNSHADOWED);
+    ALI_SgLighterSky(l, 0.25, 0.5, 1.0);
+    ALI_SgInitialize(l);
+    ALI_SgAttach(l, UM_SG_CELLULA);
+}
+"#;
+    let mut n = start(channel("lighter", &[("Root.c", root)])).expect("start");
+    let sent = sg(&mut n).into_iter().find_map(|m| match m {
+        SgMessage::SetSgNode { desc, .. } => match *desc {
+            SgNodeDesc::Lighter(l) => Some(l),
+            _ => None,
+        },
+        _ => None,
+    });
+    assert_eq!(
+        sent,
+        Some(ermes::LighterDesc {
+            order: 6,
+            samples: 2048,
+            sampling: ermes::ShSampling::Hammersley,
+            transfer: ermes::ShTransfer::Unshadowed,
+            sky: [0.25, 0.5, 1.0],
+            ..ermes::LighterDesc::default()
+        })
+    );
+    let cases = [
+        (
+            "ALI_SgLighter(ALI_SgCreateNode(UM_SG_LIGHTER), 9, 1024, 0, 1);",
+            "SH order 9",
+        ),
+        (
+            "ALI_SgLighter(ALI_SgCreateNode(UM_SG_LIGHTER), 4, 8, 0, 1);",
+            "SH sample count 8",
+        ),
+        (
+            "ALI_SgLighter(ALI_SgCreateNode(UM_SG_LIGHTER), 4, 1024, 2, 1);",
+            "SH sampling 2",
+        ),
+        (
+            "ALI_SgLighter(ALI_SgCreateNode(UM_SG_LIGHTER), 4, 1024, 0, 5);",
+            "SH transfer 5",
+        ),
+        (
+            "ALI_SgLighter(ALI_SgCreateNode(UM_SG_GROUP), 4, 1024, 0, 1);",
+            "expected a lighter node",
+        ),
+        (
+            "ALI_SgLighterSky(ALI_SgCreateNode(UM_SG_LIGHTER), 0, -1, 0);",
+            "must not be negative",
+        ),
+        (
+            "ALI_SgLighterSky(ALI_SgCreateNode(UM_SG_LIGHTER), 0, 0.0 / 0.0, 0);",
+            "sky radiance",
+        ),
+    ];
+    for (i, (body, expect)) in cases.iter().enumerate() {
+        let src = format!("#include \"ali.h\"\nvoid _new_() {{\n    {body}\n}}\n");
+        let err = start(channel(&format!("badlighter{i}"), &[("Root.c", &src)])).expect_err(body);
+        let msg = err.to_string();
+        assert!(msg.contains(expect), "{body}: {msg}");
+        assert!(msg.contains("lib/Root"), "the tabula is not named: {msg}");
+    }
+}
+
+#[test]
 fn fog_nodes_and_texture_combinations_are_sent() {
     let root = r#"
 #include "ali.h"

@@ -259,3 +259,69 @@ fn a_lighter_shades_its_subtree_as_the_cpu_transfer_and_relights_without_rebakin
     let flat = vec![towards.z; K * K];
     compare(&frame, &flat, "lighter hidden");
 }
+
+/// Group 10 rotated and moved, so that its frame's composition rounds differently from every
+/// camera frame.
+fn turned_group() -> SgNodeDesc {
+    SgNodeDesc::Group {
+        transform: ermes::Transform {
+            translation: [0.3, -0.7, 0.1],
+            rotation: [0.0, 0.0, 0.198_669_33, 0.980_066_6],
+            scale: [1.0; 3],
+        },
+    }
+}
+
+#[test]
+fn a_moving_viewer_and_a_hidden_lighter_rebake_nothing() {
+    let g = gpu();
+    let mut sg = scene([-0.6, 0.0, -0.8]);
+    sg.apply(&SgMessage::SetSgNode {
+        id: NodeId(10),
+        desc: Box::new(turned_group()),
+    })
+    .expect("turn group");
+    // The camera rides in a group of its own (an ultranaut cellula): the frame is composed from it.
+    sg.apply(&SgMessage::DeleteSgNode { id: NodeId(1) })
+        .expect("delete camera");
+    let rider = |x: f64| SgNodeDesc::Group {
+        transform: ermes::Transform::from_translation([x, 0.013 * x, 0.0]),
+    };
+    node(&mut sg, 5, rider(0.0), 0);
+    node(&mut sg, 1, SgNodeDesc::Camera(camera()), 5);
+    let settings = RenderSettings {
+        msaa: 1,
+        sh_progressive: true,
+        ..RenderSettings::new(W, H)
+    };
+    let mut r = Renderer::with_settings(&g, settings).expect("renderer");
+    render_refined(&g, &mut r, &sg);
+    let all = K * K + 4;
+    for step in 1..6 {
+        sg.apply(&SgMessage::SetSgNode {
+            id: NodeId(5),
+            desc: Box::new(rider(0.137 * f64::from(step))),
+        })
+        .expect("move rider");
+        r.render(&g, &sg).expect("render");
+        assert_eq!(
+            r.stats().sh_refined,
+            all,
+            "step {step}: the viewer's motion re-baked"
+        );
+    }
+    // Hidden and shown again, the lighter keeps its coefficients.
+    for visible in [false, true] {
+        sg.apply(&SgMessage::SetSgNodeVisible {
+            id: NodeId(11),
+            visible,
+        })
+        .expect("visibility");
+        r.render(&g, &sg).expect("render");
+    }
+    assert_eq!(
+        r.stats().sh_refined,
+        all,
+        "showing the lighter again re-baked"
+    );
+}

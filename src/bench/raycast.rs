@@ -366,10 +366,11 @@ pub fn measure(quick: bool, report: &mut Report) {
         }
     });
     let lit = out.iter().filter(|&&o| !o).count();
+    let single_out = out.clone();
     let packets = median_cpu_time(reps, || {
         bvh.any_hit_packets(black_box(&pixel), &t_max, &mut out);
     });
-    let agree = out.iter().filter(|&&o| !o).count() == lit;
+    let agree = out == single_out;
     report.metric(
         "raycast_any_hit_pixel_mrays_per_s",
         pixel.len() as f64 / single / 1e6,

@@ -59,7 +59,7 @@ use resources::Resources;
 use sh_lighting::{MAX_SH_COEFFS, ShLighting};
 use shadow::{ShadowerGpu, plan_shadows};
 use targets::Targets;
-use uniforms::{FrameUniforms, InstanceGpu, frame_uniforms, light_slot_mask, light_slots};
+use uniforms::{FrameUniforms, InstanceGpu, frame_uniforms, light_slots, slot_masks};
 
 /// What the frame bind groups hold besides the uniforms: the projector texture, and the
 /// generations of the shadow maps and of the mask targets. They are rebuilt when it changes.
@@ -427,10 +427,11 @@ impl Renderer {
         // SH: finished transfer uploaded, each lighter's light vector.
         let (vectors, replaced, ready) = self.sh_lighting.prepare_frame(&gpu.queue, scene, ex);
         let slots = light_slots(&ex.lights);
+        // Masks by light index as for drawables (lights beyond the 64th in every mask), to slots.
         fu.sh = [
             ready,
-            light_slot_mask(replaced[0], &slots),
-            light_slot_mask(replaced[1], &slots),
+            slot_masks(replaced[0], &slots).0,
+            slot_masks(replaced[1], &slots).0,
             0,
         ];
         fu.sh_light.copy_from_slice(&vectors);

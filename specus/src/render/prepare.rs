@@ -111,7 +111,8 @@ impl Prepared {
     /// The plan of the drawables marked in `visible` (`visible[i]`: drawable `i` passed culling),
     /// their instance data appended to `out`: opaque objects in state order, then (unless
     /// `opaque_only`, as for shadow casters) the transparent ones far to near from `eye`. The
-    /// batches index `out` from where it ended before.
+    /// batches index `out` from where it ended before. Shadow casters (`opaque_only`) draw depth
+    /// only, so their instances leave out the SH relighting the vertex shader would do.
     pub fn frame_into(
         &mut self,
         visible: &[bool],
@@ -141,6 +142,9 @@ impl Prepared {
             let mut inst = self.instances[k];
             let rel = (self.translations[k] - eye).as_vec3();
             inst.model[3] = [rel.x, rel.y, rel.z, 1.0];
+            if opaque_only {
+                inst.sh = [0; 4];
+            }
             inst
         }));
         let mut plan = plan_in_order(&self.keys, order);

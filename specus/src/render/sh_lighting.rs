@@ -6,7 +6,8 @@
 //! drawables (positions and normals in the lighter group's frame, so moving the camera or the whole
 //! group re-bakes nothing); a job whose key (the lighter's parameters, each drawable's primitives and
 //! its transform relative to the group) is unchanged keeps its baker and coefficients, a new one
-//! starts a [`Baker`]. Each frame ([`ShLighting::prepare_frame`]) the finished chunks are copied into
+//! starts a [`Baker`]; the last few jobs that left the extraction (a hidden lighter) are kept, so
+//! that showing the lighter again re-bakes nothing. Each frame ([`ShLighting::prepare_frame`]) the finished chunks are copied into
 //! the buffer, and each lighter's light vector is computed: for every directional light that lights
 //! the lighter's group, its colour times the basis at the direction towards it turned into the
 //! group's frame (`E · Y(R⁻¹ s)`, which equals rotating the light's coefficients by `R⁻¹`), plus
@@ -28,6 +29,9 @@ use crate::sh::{BakeJob, BakeMesh, BakePass, Baker, Sampling, eval};
 
 /// Coefficients per lighter in the frame uniforms (order 8).
 pub(crate) const MAX_SH_COEFFS: usize = (ermes::MAX_SH_ORDER * ermes::MAX_SH_ORDER) as usize;
+
+/// Jobs kept for lighters that left the extraction.
+const IDLE_JOBS: usize = 4;
 
 /// Where a drawable's coefficients are: first float, floats per vertex, lighter slot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -52,7 +56,6 @@ struct LighterJob {
     /// First vertex of each mesh in `coefficients` / `order²`.
     mesh_start: Vec<usize>,
     baker: Option<Baker>,
-    shaded: bool,
     /// Vertices with their full pass, and with any.
     refined: usize,
     written: usize,
@@ -62,6 +65,8 @@ struct LighterJob {
 #[derive(Debug)]
 pub(crate) struct ShLighting {
     jobs: Vec<LighterJob>,
+    /// Jobs of lighters not in the last extraction, most recent first, at most [`IDLE_JOBS`].
+    idle: Vec<LighterJob>,
     /// Each SH-lit drawable's slot, by mesh node.
     slots: HashMap<NodeId, ShSlot>,
     pub buffer: wgpu::Buffer,
@@ -107,10 +112,11 @@ fn lights_of(scene: &SceneGraph, ex: &Extracted, group: NodeId) -> Vec<(usize, D
         ancestors.push(p);
         cur = scene.node(p).and_then(|n| n.parent());
     }
+    // As for drawables (`SceneGraph::scope_lights`): lights beyond the 64th light everything.
     ex.lights
         .iter()
         .enumerate()
-        .filter(|(_, l)| ancestors.contains(&l.scope))
+        .filter(|(i, l)| *i >= 64 || ancestors.contains(&l.scope))
         .filter_map(|(i, l)| match l.light {
             LightDesc::Directional { direction, color } => {
                 let s = -DVec3::from(direction.map(f64::from)).normalize_or_zero();
@@ -126,6 +132,7 @@ impl ShLighting {
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
         ShLighting {
             jobs: Vec::new(),
+            idle: Vec::new(),
             slots: HashMap::new(),
             buffer: storage(device, 0),
             generation: 0,
@@ -149,21 +156,24 @@ impl ShLighting {
         scene: &SceneGraph,
         ex: &Extracted,
     ) {
+        // The jobs of the last extraction first, then the idle ones (most recent first).
         let mut old: Vec<LighterJob> = std::mem::take(&mut self.jobs);
+        old.append(&mut self.idle);
         for (k, lighter) in ex.lighters.iter().enumerate() {
-            let inverse = lighter.world.inverse();
+            // Composed along the tree path from the lighter's group, not through the frame's
+            // anchor, so that the key does not change (by rounding) when the viewer moves.
             let drawables: Vec<(&Drawable, DMat4)> = ex
                 .drawables
                 .iter()
                 .filter(|d| d.lighter == Some(k))
-                .map(|d| (d, inverse * d.world))
+                .filter_map(|d| Some((d, scene.anchored_transform(lighter.scope, d.mesh)?)))
                 .collect();
             let key = job_key(&lighter.desc, &drawables);
             if let Some(i) = old
                 .iter()
                 .position(|j| j.key == key && j.node == lighter.node)
             {
-                self.jobs.push(old.swap_remove(i));
+                self.jobs.push(old.remove(i));
                 continue;
             }
             let mut meshes = Vec::new();
@@ -192,7 +202,7 @@ impl ShLighting {
             }
             let order = lighter.desc.order as usize;
             let vertices: usize = meshes.iter().map(|m| m.1).sum();
-            let rotation = DMat3::from_mat4(inverse);
+            let rotation = DMat3::from_mat4(lighter.world.inverse());
             let sun = lights_of(scene, ex, lighter.scope)
                 .first()
                 .map(|(_, s, _)| (rotation * *s).normalize_or_zero())
@@ -224,11 +234,14 @@ impl ShLighting {
                 vertex_pass: vec![None; vertices],
                 mesh_start,
                 baker: Some(Baker::start(job, self.threads)),
-                shaded: false,
                 refined: 0,
                 written: 0,
             });
         }
+        // Jobs no longer extracted (a hidden lighter, a changed subtree) stay a while, so that
+        // showing or restoring it again re-bakes nothing.
+        old.truncate(IDLE_JOBS);
+        self.idle = old;
         // The buffer: every job's coefficients, in job order.
         self.offsets.clear();
         self.slots.clear();
@@ -257,9 +270,9 @@ impl ShLighting {
             .collect();
     }
 
-    /// Copies finished chunks into the buffer and returns the frame's SH uniforms:
-    /// `(light vectors, [ready lighters, lights replaced in lighter 0, in lighter 1, 0])` (the
-    /// light masks by index in `ex.lights`, which the caller maps to slots).
+    /// Copies finished chunks into the buffer and returns what the frame's SH uniforms are made
+    /// of: the light vectors, per lighter the mask (by index in `ex.lights`, which the caller maps
+    /// to slots) of the lights its SH term replaces, and the bits of the lighters that are ready.
     pub fn prepare_frame(
         &mut self,
         queue: &wgpu::Queue,
@@ -303,7 +316,6 @@ impl ShLighting {
                         .copy_from_slice(&chunk.coefficients);
                     self.dirty.push((k, at, chunk.coefficients.len()));
                 }
-                job.shaded = job.written >= job.vertex_pass.len();
                 if job.refined >= job.vertex_pass.len() {
                     job.baker = None;
                 }
@@ -311,14 +323,12 @@ impl ShLighting {
             let Some(lighter) = ex.lighters.get(k) else {
                 continue;
             };
-            if job.shaded {
+            if job.written >= job.vertex_pass.len() {
                 ready |= 1 << k;
             }
             let rotation = DMat3::from_mat4(lighter.world.inverse());
             for (i, s, color) in lights_of(scene, ex, lighter.scope) {
-                if i < 64 {
-                    replaced[k] |= 1 << i;
-                }
+                replaced[k] |= 1u64.checked_shl(i as u32).unwrap_or(0);
                 let y = eval(job.order, (rotation * s).normalize_or_zero());
                 for (c, y) in vectors[k * MAX_SH_COEFFS..].iter_mut().zip(&y) {
                     for ch in 0..3 {

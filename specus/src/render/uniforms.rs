@@ -323,14 +323,3 @@ pub(crate) fn instance_gpu(world: &DMat4, eye: DVec3, state: InstanceState<'_>) 
         sh: sh.map_or([0; 4], |s| [s.base, s.count, s.lighter, 0]),
     }
 }
-
-/// The light-slot mask of the lights (by index in the frame's list) that `mask` names.
-pub(crate) fn light_slot_mask(mask: u64, slots: &[Option<LightSlot>]) -> u32 {
-    let mut out = 0;
-    for (i, s) in slots.iter().enumerate().take(64) {
-        if let (true, Some(LightSlot::Light(k))) = ((mask >> i) & 1 == 1, s) {
-            out |= 1 << k;
-        }
-    }
-    out
-}

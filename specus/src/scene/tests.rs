@@ -876,3 +876,38 @@ fn the_ultranaut_view_replaces_the_active_camera_in_its_group_frame() {
     assert_eq!(back.eye, DVec3::new(9.0, 9.0, 9.0));
     assert_ne!(back.eye, scripted.eye);
 }
+
+#[test]
+fn invalid_lighters_are_rejected_with_the_node() {
+    let mut sg = SceneGraph::new();
+    sg.apply_all(&[create(3, SgNodeKind::Lighter)])
+        .expect("create");
+    let good = ermes::LighterDesc::default();
+    for bad in [
+        ermes::LighterDesc { order: 0, ..good },
+        ermes::LighterDesc { order: 9, ..good },
+        ermes::LighterDesc {
+            samples: 15,
+            ..good
+        },
+        ermes::LighterDesc {
+            samples: 65537,
+            ..good
+        },
+        ermes::LighterDesc {
+            sky: [f32::NAN, 0.0, 0.0],
+            ..good
+        },
+        ermes::LighterDesc {
+            sky: [0.0, -1.0, 0.0],
+            ..good
+        },
+    ] {
+        let e = rejected(&mut sg, set(3, SgNodeDesc::Lighter(bad)));
+        assert!(
+            matches!(e, SceneError::InvalidDesc { id: NodeId(3), .. }),
+            "{bad:?}: {e}"
+        );
+    }
+    sg.apply(&set(3, SgNodeDesc::Lighter(good))).expect("valid");
+}

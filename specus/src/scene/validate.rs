@@ -47,7 +47,7 @@ pub(crate) fn validate_lighter(l: &ermes::LighterDesc) -> Result<(), &'static st
     if !(1..=ermes::MAX_SH_ORDER).contains(&l.order) {
         return Err("lighter order must be 1..=8 bands");
     }
-    if !(16..=65536).contains(&l.samples) {
+    if !ermes::SH_SAMPLES.contains(&l.samples) {
         return Err("lighter samples must be 16..=65536 per vertex");
     }
     if !finite(&l.sky) || l.sky.iter().any(|&c| c < 0.0) {

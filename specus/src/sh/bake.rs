@@ -16,7 +16,7 @@
 //! An unshadowed job has one pass (exact, no rays). Each finished chunk is sent to the owner, which
 //! drains them with [`Baker::poll`] between frames. Every vertex's sample set is seeded by the job's
 //! seed, its mesh and its index, so the result is the same for any number of threads and any order
-//! of completion. Dropping the baker cancels it (workers stop at their next chunk) and joins.
+//! of completion. Dropping the baker cancels it (workers stop at their next vertex) and joins.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, mpsc};
@@ -72,22 +72,11 @@ pub struct BakeChunk {
     pub coefficients: Vec<f32>,
 }
 
-#[derive(Debug, Default)]
-struct Progress {
-    cancel: AtomicBool,
-    /// Vertices of the final pass finished.
-    done: AtomicUsize,
-    /// Vertices of the rough pass finished.
-    rough: AtomicUsize,
-}
-
 /// A running precomputation (see the module doc).
 #[derive(Debug)]
 pub struct Baker {
-    progress: Arc<Progress>,
-    total: usize,
-    /// Whether the job has a rough pass before the full one.
-    two_pass: bool,
+    /// Set to stop the workers (at their next vertex).
+    cancel: Arc<AtomicBool>,
     results: mpsc::Receiver<BakeChunk>,
     coordinator: Option<JoinHandle<()>>,
 }
@@ -95,19 +84,15 @@ pub struct Baker {
 impl Baker {
     /// Starts `job` on `threads` workers (at least one).
     pub fn start(job: BakeJob, threads: usize) -> Baker {
-        let total = job.meshes.iter().map(|m| m.positions.len()).sum();
-        let two_pass = job.shadowed;
-        let progress = Arc::new(Progress::default());
+        let cancel = Arc::new(AtomicBool::new(false));
         let (send, results) = mpsc::channel();
-        let p = progress.clone();
+        let c = cancel.clone();
         let coordinator = std::thread::Builder::new()
             .name("specus sh bake".into())
-            .spawn(move || run(job, threads.max(1), &p, &send))
+            .spawn(move || run(job, threads.max(1), &c, &send))
             .ok();
         Baker {
-            progress,
-            total,
-            two_pass,
+            cancel,
             results,
             coordinator,
         }
@@ -118,27 +103,9 @@ impl Baker {
         self.results.try_iter().collect()
     }
 
-    /// Vertices of all meshes.
-    pub fn vertex_count(&self) -> usize {
-        self.total
-    }
-
-    /// The fraction of the final pass done, 0..=1 (1 for a job without vertices).
-    pub fn progress(&self) -> f32 {
-        if self.total == 0 {
-            return 1.0;
-        }
-        self.progress.done.load(Ordering::Relaxed) as f32 / self.total as f32
-    }
-
-    /// Whether every vertex has at least its rough transfer.
-    pub fn shaded(&self) -> bool {
-        let n = if self.two_pass {
-            self.progress.rough.load(Ordering::Relaxed)
-        } else {
-            self.progress.done.load(Ordering::Relaxed)
-        };
-        n >= self.total
+    /// Stops the workers at their next vertex (what they finish is not sent).
+    pub fn cancel(&self) {
+        self.cancel.store(true, Ordering::Relaxed);
     }
 
     /// Blocks until the job is over and returns every chunk not yet polled.
@@ -153,7 +120,7 @@ impl Baker {
 
 impl Drop for Baker {
     fn drop(&mut self) {
-        self.progress.cancel.store(true, Ordering::Relaxed);
+        self.cancel();
         if let Some(c) = self.coordinator.take() {
             let _ = c.join();
         }
@@ -197,7 +164,7 @@ pub(super) fn vertex_seed(seed: u64, m: usize, v: usize) -> u64 {
 }
 
 /// The coordinator: BVH, then the passes.
-fn run(job: BakeJob, threads: usize, progress: &Progress, send: &mpsc::Sender<BakeChunk>) {
+fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<BakeChunk>) {
     let normals: Vec<Vec<DVec3>> = job.meshes.iter().map(vertex_normals).collect();
     let mut lo = DVec3::splat(f64::INFINITY);
     let mut hi = DVec3::splat(f64::NEG_INFINITY);
@@ -250,9 +217,6 @@ fn run(job: BakeJob, threads: usize, progress: &Progress, send: &mpsc::Sender<Ba
             for _ in 0..threads {
                 s.spawn(|| {
                     loop {
-                        if progress.cancel.load(Ordering::Relaxed) {
-                            return;
-                        }
                         let Some(&(m, first)) = units.get(next.fetch_add(1, Ordering::Relaxed))
                         else {
                             return;
@@ -264,6 +228,11 @@ fn run(job: BakeJob, threads: usize, progress: &Progress, send: &mpsc::Sender<Ba
                             .iter()
                             .zip(&normals[m][first..end]);
                         for (v, (&p, &nrm)) in (first..end).zip(vertices) {
+                            // Checked per vertex: a dropped baker (on the render thread) waits for
+                            // one vertex's rays at most, not a chunk's.
+                            if cancel.load(Ordering::Relaxed) {
+                                return;
+                            }
                             let t = match pass {
                                 BakePass::Rough => rough(&job, &bvh, p, nrm, lift),
                                 BakePass::Full if job.shadowed => {
@@ -278,11 +247,6 @@ fn run(job: BakeJob, threads: usize, progress: &Progress, send: &mpsc::Sender<Ba
                             };
                             coefficients.extend(t.iter().map(|&c| c as f32));
                         }
-                        let counter = match pass {
-                            BakePass::Rough => &progress.rough,
-                            BakePass::Full => &progress.done,
-                        };
-                        counter.fetch_add(end - first, Ordering::Relaxed);
                         let chunk = BakeChunk {
                             pass,
                             mesh: m,

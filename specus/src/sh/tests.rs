@@ -584,12 +584,23 @@ fn a_dropped_bake_stops_and_an_empty_one_is_done() {
         sun: None,
         meshes,
     };
-    let start = std::time::Instant::now();
-    let b = Baker::start(job, 2);
-    assert_eq!(b.vertex_count(), 40);
-    drop(b);
-    // 40 vertices x 65536 rays would take seconds; a cancelled job stops at its next chunk.
-    assert!(start.elapsed().as_secs_f64() < 30.0);
+    // The ground's 36 vertices x 65536 rays at order 8 take seconds: cancelled once the full pass
+    // has begun, its chunk is never finished, since the workers stop at their next vertex.
+    let b = Baker::start(job.clone(), 2);
+    let mut rough = 0;
+    while rough < 2 {
+        rough += b
+            .poll()
+            .iter()
+            .filter(|c| c.pass == BakePass::Rough)
+            .count();
+        std::thread::yield_now();
+    }
+    std::thread::sleep(std::time::Duration::from_millis(50));
+    b.cancel();
+    let rest = b.finish();
+    assert!(!rest.iter().any(|c| c.pass == BakePass::Full && c.mesh == 0));
+    drop(Baker::start(job, 2)); // and dropping cancels and joins
     let empty = BakeJob {
         order: 4,
         samples: 16,
@@ -599,8 +610,5 @@ fn a_dropped_bake_stops_and_an_empty_one_is_done() {
         sun: None,
         meshes: Vec::new(),
     };
-    let b = Baker::start(empty, 1);
-    assert_eq!(b.progress(), 1.0);
-    assert!(b.shaded());
-    assert!(b.finish().is_empty());
+    assert!(Baker::start(empty, 1).finish().is_empty());
 }
