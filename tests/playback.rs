@@ -491,8 +491,13 @@ fn channel_004_cornell_is_lit_by_sh_and_plays_the_same_every_time() {
     let y = image::open(b.join("frame-0001.png")).expect("b").to_rgba8();
     // Playback waits for the SH precompute, so the frames do not depend on the machine's speed.
     assert!(x == y, "frame 1 differs between two identical runs");
+    let reference = root().join("tests/reference/004-cornell/frame-0001.png");
+    if let Err(e) = check_image(&x, &reference, FRAME_THRESHOLDS) {
+        panic!("{e}");
+    }
     // The channel has no ambient light and its sun cannot reach the ceiling (facing down, the sun
-    // travels downwards): only the lighter's shadowed sky lights it, brighter towards the opening.
+    // travels downwards): only the lighter's sky and the light bounced off the floor and walls
+    // light it, no darker towards the opening.
     let p = |px: u32, py: u32| x.get_pixel(px, py).0;
     let (ceiling_front, ceiling_back, floor, bg) = (p(80, 11), p(80, 26), p(80, 100), p(3, 3));
     let lum = |c: [u8; 4]| u32::from(c[0]) + u32::from(c[1]) + u32::from(c[2]);
@@ -500,6 +505,6 @@ fn channel_004_cornell_is_lit_by_sh_and_plays_the_same_every_time() {
         "ceiling front {ceiling_front:?} back {ceiling_back:?}, floor {floor:?}, background {bg:?}"
     );
     assert!(lum(ceiling_back) > lum(bg) + 6, "{msg}");
-    assert!(lum(ceiling_front) > lum(ceiling_back) + 60, "{msg}");
+    assert!(lum(ceiling_front) >= lum(ceiling_back), "{msg}");
     assert!(lum(floor) > lum(ceiling_front), "{msg}");
 }

@@ -123,8 +123,22 @@ fn desc(d: &SgNodeDesc) -> String {
             }
         ),
         SgNodeDesc::Lighter(l) => format!(
-            "Lighter order {} samples {} {:?} {:?} sky ({}, {}, {}) seed {}",
-            l.order, l.samples, l.sampling, l.transfer, l.sky[0], l.sky[1], l.sky[2], l.seed
+            "Lighter order {} samples {} {:?} {:?} bounces {} sky ({}, {}, {}) horizon ({}, {}, {}) ground ({}, {}, {}) seed {}",
+            l.order,
+            l.samples,
+            l.sampling,
+            l.transfer,
+            l.bounces,
+            l.sky[0],
+            l.sky[1],
+            l.sky[2],
+            l.horizon[0],
+            l.horizon[1],
+            l.horizon[2],
+            l.ground[0],
+            l.ground[1],
+            l.ground[2],
+            l.seed
         ),
         SgNodeDesc::Camera(c) => format!(
             "Camera eye ({:.6}, {:.6}, {:.6}) target ({:.6}, {:.6}, {:.6}) fov {}",

@@ -562,15 +562,24 @@ pub const SH_SAMPLES: std::ops::RangeInclusive<u32> = 16..=65536;
 /// How many lighters a frame lights with SH (those beyond, in traversal order, light nothing by SH).
 pub const MAX_LIGHTERS: usize = 2;
 
+/// The most interreflection bounces a lighter may ask for.
+pub const MAX_SH_BOUNCES: u32 = 4;
+
 /// A lighter (seed H6): attached to a group, it lights the group's subtree (static geometry) with
 /// spherical harmonics. Specus precomputes each vertex's diffuse transfer vector of `order²`
 /// coefficients in the group's frame, on worker threads beside rendering (a first pass from the
-/// current sun direction alone, then the full integral), and each frame shades a vertex by the dot
-/// product of its transfer with the light's coefficients: the directional lights that light the
-/// group (colour times the basis at the direction towards each) plus a uniform sky that gives an
-/// unoccluded face looking up the light `sky` (a radiance of `sky / π`). Those lights' per-pixel direct terms are replaced by the SH term on the subtree; point,
-/// spot and ambient lights are unaffected. Hiding the lighter node (`SetSgNodeVisible`) switches SH
-/// off at once and keeps its coefficients.
+/// current sun direction alone, then the full integral, then `bounces` passes of interreflection),
+/// and each frame shades a vertex by the dot product of its transfer with the light's coefficients:
+/// the directional lights that light the group (colour times the basis at the direction towards
+/// each) plus the sky, an environment around the subtree whose radiance depends on the elevation
+/// in the world (`+z` up). Those lights' per-pixel direct terms are replaced by the SH term on the
+/// subtree; point, spot and ambient lights are unaffected. Hiding the lighter node
+/// (`SetSgNodeVisible`) switches SH off at once and keeps its coefficients.
+///
+/// The sky's three colours are given as the light an open face looking up would receive if the
+/// whole sky had that colour (a radiance of `colour / π`): the radiance is
+/// `(horizon + (sky - horizon) z) / π` above the horizon (`z` the elevation's sine) and
+/// `ground / π` below. Equal colours make a uniform sky that gives an open upward face `sky`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LighterDesc {
     /// Bands `1..=MAX_SH_ORDER` (`order²` coefficients per vertex); the seed used 4.
@@ -579,21 +588,31 @@ pub struct LighterDesc {
     pub samples: u32,
     pub sampling: ShSampling,
     pub transfer: ShTransfer,
-    /// A uniform sky: the linear rgb light it gives an open face looking up (0: none).
+    /// Interreflection bounces, `0..=MAX_SH_BOUNCES` (seed H5): light bounced off the subtree's
+    /// own surfaces, with the albedo of each mesh's diffuse colour (its luminance).
+    pub bounces: u32,
+    /// The sky at the zenith, linear rgb (see above; 0: none).
     pub sky: [f32; 3],
+    /// The sky at the horizon.
+    pub horizon: [f32; 3],
+    /// Below the horizon.
+    pub ground: [f32; 3],
     /// Seeds the sample sets (the same seed gives the same coefficients, whatever the threads).
     pub seed: u64,
 }
 
 impl Default for LighterDesc {
-    /// Order 4 (the seed's), 1024 jittered samples, shadowed, no sky.
+    /// Order 4 (the seed's), 1024 jittered samples, shadowed, no bounce, no sky.
     fn default() -> Self {
         LighterDesc {
             order: 4,
             samples: 1024,
             sampling: ShSampling::Jittered,
             transfer: ShTransfer::Shadowed,
+            bounces: 0,
             sky: [0.0; 3],
+            horizon: [0.0; 3],
+            ground: [0.0; 3],
             seed: 1,
         }
     }

@@ -15,7 +15,8 @@
 //! Version 4 added the generation budget to the session's start mark, and texture projectors
 //! (`SgNodeKind::Projector`, `SgNodeDesc::Projector`). Version 5 added shadowers
 //! (`SgNodeKind::Shadower`, `SgNodeDesc::Shadower`). Version 6 added the shadow map's warp
-//! (`ShadowerDesc::warp`). Version 8 added lighters (`SgNodeKind::Lighter`, `SgNodeDesc::Lighter`).
+//! (`ShadowerDesc::warp`). Version 8 added lighters (`SgNodeKind::Lighter`, `SgNodeDesc::Lighter`). Version 9 added a
+//! lighter's bounces and its sky's horizon and ground colours.
 //! An older log is refused with a
 //! version error rather than misread.
 
@@ -24,7 +25,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 8;
+pub const VERSION: u16 = 9;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;
@@ -351,10 +352,11 @@ mod tests {
     #[test]
     fn wrong_version_and_magic() {
         let mut bytes = write_all(&sample());
-        bytes[4] = 9;
+        let older = (VERSION - 1).to_le_bytes();
+        bytes[4..6].copy_from_slice(&older);
         assert!(matches!(
             LogReader::new(&bytes[..]),
-            Err(WireError::Version { found: 9 })
+            Err(WireError::Version { found }) if found == VERSION - 1
         ));
         bytes[0] = b'X';
         assert!(matches!(

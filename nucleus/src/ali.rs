@@ -377,6 +377,8 @@ impl AliCall<'_> {
             AliFn::SgShadowerWarp => self.shadower_warp(a)?,
             AliFn::SgLighter => self.lighter(a)?,
             AliFn::SgLighterSky => self.lighter_sky(a)?,
+            AliFn::SgLighterEnvironment => self.lighter_environment(a)?,
+            AliFn::SgLighterBounces => self.lighter_bounces(a)?,
         }
         Ok(Value::Void)
     }

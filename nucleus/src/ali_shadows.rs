@@ -1,8 +1,9 @@
 //! The ALI calls of shadowers (seed D8): `ALI_SgShadower`, `ALI_SgShadowerBias`,
 //! `ALI_SgShadowerGradient`, `ALI_SgShadowerCascades` and `ALI_SgShadowerWarp`, which fill a
-//! UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]; and of lighters (seed H6): `ALI_SgLighter` and
-//! `ALI_SgLighterSky`, which fill a UM_SG_LIGHTER node's [`ermes::LighterDesc`]. Their signatures
-//! are in [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
+//! UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]; and of lighters (seed H6, H5): `ALI_SgLighter`,
+//! `ALI_SgLighterSky`, `ALI_SgLighterEnvironment` and `ALI_SgLighterBounces`, which fill a
+//! UM_SG_LIGHTER node's [`ermes::LighterDesc`]. Their signatures are in
+//! [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
 
 use ermes::{
     BlurParams, GradientParams, LighterDesc, SgNodeDesc, ShSampling, ShTransfer, ShadowBias,
@@ -181,7 +182,32 @@ impl AliCall<'_> {
         if v.iter().any(|&x| x < 0.0) {
             return Err(format!("sky radiance {v:?} must not be negative"));
         }
-        self.lighter_desc(u(a, 0))?.sky = v.map(|x| x as f32);
+        let l = self.lighter_desc(u(a, 0))?;
+        let c = v.map(|x| x as f32);
+        (l.sky, l.horizon, l.ground) = (c, c, c);
+        Ok(())
+    }
+
+    /// `ALI_SgLighterEnvironment(node, zenith rgb, horizon rgb, ground rgb)`.
+    pub(crate) fn lighter_environment(&mut self, a: &[Value]) -> Result<(), String> {
+        let v: [f64; 9] = std::array::from_fn(|i| f(a, i + 1));
+        finite(&v, "the sky radiance")?;
+        if v.iter().any(|&x| x < 0.0) {
+            return Err(format!("sky radiance {v:?} must not be negative"));
+        }
+        let l = self.lighter_desc(u(a, 0))?;
+        let c = |k: usize| [v[k], v[k + 1], v[k + 2]].map(|x| x as f32);
+        (l.sky, l.horizon, l.ground) = (c(0), c(3), c(6));
+        Ok(())
+    }
+
+    /// `ALI_SgLighterBounces(node, bounces)`.
+    pub(crate) fn lighter_bounces(&mut self, a: &[Value]) -> Result<(), String> {
+        let b = u(a, 1);
+        if b > ermes::MAX_SH_BOUNCES {
+            return Err(format!("SH bounces {b} is not within 0..4"));
+        }
+        self.lighter_desc(u(a, 0))?.bounces = b;
         Ok(())
     }
 }

@@ -392,28 +392,48 @@ void _new_() {
     u32 l = ALI_SgCreateNode(UM_SG_LIGHTER);
     ALI_SgLighter(l, 6, 2048, UM_SG_SH_HAMMERSLEY, UM_SG_SH_UNSHADOWED);
     ALI_SgLighterSky(l, 0.25, 0.5, 1.0);
+    ALI_SgLighterBounces(l, 3);
+    ALI_SgInitialize(l);
+    ALI_SgAttach(l, UM_SG_CELLULA);
+    l = ALI_SgCreateNode(UM_SG_LIGHTER);
+    ALI_SgLighterEnvironment(l, 1, 2, 3, 4, 5, 6, 0, 0.5, 0);
     ALI_SgInitialize(l);
     ALI_SgAttach(l, UM_SG_CELLULA);
 }
 "#;
     let mut n = start(channel("lighter", &[("Root.c", root)])).expect("start");
-    let sent = sg(&mut n).into_iter().find_map(|m| match m {
-        SgMessage::SetSgNode { desc, .. } => match *desc {
-            SgNodeDesc::Lighter(l) => Some(l),
+    let sent: Vec<_> = sg(&mut n)
+        .into_iter()
+        .filter_map(|m| match m {
+            SgMessage::SetSgNode { desc, .. } => match *desc {
+                SgNodeDesc::Lighter(l) => Some(l),
+                _ => None,
+            },
             _ => None,
-        },
-        _ => None,
-    });
+        })
+        .collect();
+    let sky = [0.25, 0.5, 1.0];
     assert_eq!(
         sent,
-        Some(ermes::LighterDesc {
-            order: 6,
-            samples: 2048,
-            sampling: ermes::ShSampling::Hammersley,
-            transfer: ermes::ShTransfer::Unshadowed,
-            sky: [0.25, 0.5, 1.0],
-            ..ermes::LighterDesc::default()
-        })
+        [
+            ermes::LighterDesc {
+                order: 6,
+                samples: 2048,
+                sampling: ermes::ShSampling::Hammersley,
+                transfer: ermes::ShTransfer::Unshadowed,
+                bounces: 3,
+                sky,
+                horizon: sky,
+                ground: sky,
+                ..ermes::LighterDesc::default()
+            },
+            ermes::LighterDesc {
+                sky: [1.0, 2.0, 3.0],
+                horizon: [4.0, 5.0, 6.0],
+                ground: [0.0, 0.5, 0.0],
+                ..ermes::LighterDesc::default()
+            }
+        ]
     );
     let cases = [
         (
@@ -443,6 +463,14 @@ void _new_() {
         (
             "ALI_SgLighterSky(ALI_SgCreateNode(UM_SG_LIGHTER), 0, 0.0 / 0.0, 0);",
             "sky radiance",
+        ),
+        (
+            "ALI_SgLighterEnvironment(ALI_SgCreateNode(UM_SG_LIGHTER), 1, 1, 1, 1, 1, 1, 0, 0, -2);",
+            "must not be negative",
+        ),
+        (
+            "ALI_SgLighterBounces(ALI_SgCreateNode(UM_SG_LIGHTER), 5);",
+            "SH bounces 5",
         ),
     ];
     for (i, (body, expect)) in cases.iter().enumerate() {

@@ -3,8 +3,8 @@
  * red left and green right walls) open towards the viewer, with a short and a tall white block,
  * lit by spherical harmonics (seed H6): a lighter on this cellula gives every vertex a shadowed
  * transfer vector of 16 coefficients from 1024 jittered directions, and the sun and the sky shade
- * it through them. Walls are subdivided so that per-vertex shading resolves the shadows (H9).
- * Each tick the sun swings across the opening; nothing is precomputed again.
+ * it through them, with two bounces of light between the walls (H5). Walls are subdivided so that
+ * per-vertex shading resolves the shadows (H9). Each tick the sun swings across the opening; nothing is precomputed again.
  */
 #include <math.h>
 #include "ali.h"
@@ -131,11 +131,13 @@ void _new_()
     place_sun(0.0);
     ALI_SgAttach(sun, UM_SG_ROOT);
 
-    /* The lighter: this cellula's subtree is lit by SH (order 4, 1024 jittered samples, shadowed)
-     * with a pale sky around it. */
+    /* The lighter: this cellula's subtree is lit by SH (order 4, 1024 jittered samples, shadowed,
+     * two bounces of interreflection) under a sky graded from a blue zenith to a pale horizon
+     * over a dark ground. */
     lighter = ALI_SgCreateNode(UM_SG_LIGHTER);
     ALI_SgLighter(lighter, 4, 1024, UM_SG_SH_JITTERED, UM_SG_SH_SHADOWED);
-    ALI_SgLighterSky(lighter, 0.45, 0.5, 0.58);
+    ALI_SgLighterEnvironment(lighter, 0.32, 0.42, 0.62, 0.62, 0.62, 0.6, 0.12, 0.1, 0.08);
+    ALI_SgLighterBounces(lighter, 2);
     ALI_SgInitialize(lighter);
     ALI_SgAttach(lighter, UM_SG_CELLULA);
 

@@ -11,7 +11,7 @@
 //! the buffer, and each lighter's light vector is computed: for every directional light that lights
 //! the lighter's group, its colour times the basis at the direction towards it turned into the
 //! group's frame (`E · Y(R⁻¹ s)`, which equals rotating the light's coefficients by `R⁻¹`), plus
-//! the sky's `L₀₀`. Nothing is re-projected per vertex when the sun moves.
+//! the sky's coefficients about the world's up in that frame ([`crate::sh::sky`]). Nothing is re-projected per vertex when the sun moves.
 //!
 //! With [`RenderSettings::sh_progressive`](super::RenderSettings) (the viewer) frames show the
 //! precompute as it goes: until a lighter's rough pass is complete its subtree is lit per pixel as
@@ -25,7 +25,7 @@ use ermes::{LightDesc, LighterDesc, NodeId, SgNodeDesc, ShSampling, ShTransfer};
 use glam::{DMat3, DMat4, DVec3};
 
 use crate::scene::{Drawable, Extracted, SceneGraph};
-use crate::sh::{BakeJob, BakeMesh, BakePass, Baker, Sampling, eval};
+use crate::sh::{BakeJob, BakeMesh, BakePass, Baker, Sampling, eval, sky};
 
 /// Coefficients per lighter in the frame uniforms (order 8).
 pub(crate) const MAX_SH_COEFFS: usize = (ermes::MAX_SH_ORDER * ermes::MAX_SH_ORDER) as usize;
@@ -55,8 +55,10 @@ struct LighterJob {
     vertex_pass: Vec<Option<BakePass>>,
     /// First vertex of each mesh in `coefficients` / `order²`.
     mesh_start: Vec<usize>,
+    /// The pass that finishes a vertex.
+    final_pass: BakePass,
     baker: Option<Baker>,
-    /// Vertices with their full pass, and with any.
+    /// Vertices with their final pass, and with any.
     refined: usize,
     written: usize,
 }
@@ -94,13 +96,23 @@ fn storage(device: &wgpu::Device, floats: usize) -> wgpu::Buffer {
 fn job_key(desc: &LighterDesc, meshes: &[(&Drawable, DMat4)]) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (desc.order, desc.samples, desc.seed).hash(&mut h);
-    (desc.sampling as u8, desc.transfer as u8).hash(&mut h);
+    (desc.sampling as u8, desc.transfer as u8, desc.bounces).hash(&mut h);
     for (d, m) in meshes {
         d.mesh.hash(&mut h);
         d.primitives_key.hash(&mut h);
         m.to_cols_array().map(f64::to_bits).hash(&mut h);
+        // The albedo matters to bounces only.
+        if desc.bounces > 0 {
+            albedo(d).to_bits().hash(&mut h);
+        }
     }
     h.finish()
+}
+
+/// A drawable's albedo for interreflection: the luminance (Rec. 709) of its diffuse colour.
+fn albedo(d: &Drawable) -> f64 {
+    let [r, g, b, _] = d.material_desc.diffuse.map(f64::from);
+    (0.2126 * r + 0.7152 * g + 0.0722 * b).clamp(0.0, 1.0)
 }
 
 /// The unit directions towards the directional lights that light `group` (lights attached to it or
@@ -197,6 +209,7 @@ impl ShLighting {
                         .map(|n| (normal * DVec3::from(n.map(f64::from))).normalize_or_zero())
                         .collect(),
                     indices: p.indices.clone(),
+                    albedo: albedo(d),
                 });
                 meshes.push((d.mesh, p.positions.len()));
             }
@@ -217,8 +230,10 @@ impl ShLighting {
                 shadowed: lighter.desc.transfer == ShTransfer::Shadowed,
                 seed: lighter.desc.seed,
                 sun,
+                bounces: lighter.desc.bounces.min(ermes::MAX_SH_BOUNCES) as usize,
                 meshes: bake,
             };
+            let final_pass = job.final_pass();
             let mut mesh_start = Vec::with_capacity(meshes.len());
             let mut acc = 0;
             for m in &meshes {
@@ -233,6 +248,7 @@ impl ShLighting {
                 coefficients: vec![0.0; vertices * order * order],
                 vertex_pass: vec![None; vertices],
                 mesh_start,
+                final_pass,
                 baker: Some(Baker::start(job, self.threads)),
                 refined: 0,
                 written: 0,
@@ -307,7 +323,7 @@ impl ShLighting {
                     }
                     let slice = &job.vertex_pass[first_vertex..first_vertex + count];
                     job.written += slice.iter().filter(|p| p.is_none()).count();
-                    if chunk.pass == BakePass::Full {
+                    if chunk.pass == job.final_pass {
                         job.refined += count;
                     }
                     job.vertex_pass[first_vertex..first_vertex + count].fill(Some(chunk.pass));
@@ -336,11 +352,18 @@ impl ShLighting {
                     }
                 }
             }
-            // A uniform sky of radiance L has L₀₀ = √(4π) L, and gives an open upward face
-            // π L: `sky` is that irradiance, so L = sky / π.
-            let l00 = (4.0 * std::f32::consts::PI).sqrt() / std::f32::consts::PI;
-            for (c, sky) in vectors[k * MAX_SH_COEFFS].iter_mut().zip(lighter.desc.sky) {
-                *c += l00 * sky;
+            // The sky, graded about the world's up turned into the group's frame.
+            let up = (rotation * DVec3::Z).normalize_or(DVec3::Z);
+            let d = &lighter.desc;
+            for ch in 0..3 {
+                let [z, h, g] = [d.sky[ch], d.horizon[ch], d.ground[ch]].map(f64::from);
+                if z == 0.0 && h == 0.0 && g == 0.0 {
+                    continue;
+                }
+                let c = sky(job.order, up, z, h, g);
+                for (v, c) in vectors[k * MAX_SH_COEFFS..].iter_mut().zip(&c) {
+                    v[ch] += *c as f32;
+                }
             }
         }
         for (k, at, len) in self.dirty.drain(..) {

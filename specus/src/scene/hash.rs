@@ -200,7 +200,10 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
                 ermes::ShTransfer::Unshadowed => 0,
                 ermes::ShTransfer::Shadowed => 1,
             });
+            h.u32(l.bounces);
             h.f32s(&l.sky);
+            h.f32s(&l.horizon);
+            h.f32s(&l.ground);
             h.u32(l.seed as u32);
             h.u32((l.seed >> 32) as u32);
         }

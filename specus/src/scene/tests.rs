@@ -902,6 +902,15 @@ fn invalid_lighters_are_rejected_with_the_node() {
             sky: [0.0, -1.0, 0.0],
             ..good
         },
+        ermes::LighterDesc {
+            horizon: [0.0, 0.0, f32::INFINITY],
+            ..good
+        },
+        ermes::LighterDesc {
+            ground: [-0.1, 0.0, 0.0],
+            ..good
+        },
+        ermes::LighterDesc { bounces: 5, ..good },
     ] {
         let e = rejected(&mut sg, set(3, SgNodeDesc::Lighter(bad)));
         assert!(

@@ -42,7 +42,7 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
     }
 }
 
-/// A lighter's order, sample count and sky: within range and finite.
+/// A lighter's order, sample count, bounces and sky: within range and finite.
 pub(crate) fn validate_lighter(l: &ermes::LighterDesc) -> Result<(), &'static str> {
     if !(1..=ermes::MAX_SH_ORDER).contains(&l.order) {
         return Err("lighter order must be 1..=8 bands");
@@ -50,7 +50,11 @@ pub(crate) fn validate_lighter(l: &ermes::LighterDesc) -> Result<(), &'static st
     if !ermes::SH_SAMPLES.contains(&l.samples) {
         return Err("lighter samples must be 16..=65536 per vertex");
     }
-    if !finite(&l.sky) || l.sky.iter().any(|&c| c < 0.0) {
+    if l.bounces > ermes::MAX_SH_BOUNCES {
+        return Err("lighter bounces must be 0..=4");
+    }
+    let sky = [l.sky, l.horizon, l.ground];
+    if sky.iter().any(|c| !finite(c) || c.iter().any(|&c| c < 0.0)) {
         return Err("lighter sky radiance must be finite and not negative");
     }
     Ok(())

@@ -12,8 +12,11 @@
 //!    shadows already in place (hard, for that sun).
 //! 2. **Full**: the Monte Carlo shadowed transfer from `samples` directions ([`super::shadowed`]),
 //!    which replaces the rough chunks as they finish.
+//! 3. **Bounces** (with [`BakeJob::bounces`] > 0): the direct transfer plus the light bounced off
+//!    the subtree's own surfaces once, twice, … ([`super::interreflect`]), each bounce a pass over
+//!    every vertex that reads the previous one's result (kept here in `f64`) and replaces it.
 //!
-//! An unshadowed job has one pass (exact, no rays). Each finished chunk is sent to the owner, which
+//! An unshadowed job has no rough pass (its direct pass is exact, no rays). Each finished chunk is sent to the owner, which
 //! drains them with [`Baker::poll`] between frames. Every vertex's sample set is seeded by the job's
 //! seed, its mesh and its index, so the result is the same for any number of threads and any order
 //! of completion. Dropping the baker cancels it (workers stop at their next vertex) and joins.
@@ -24,6 +27,7 @@ use std::thread::JoinHandle;
 
 use glam::DVec3;
 
+use super::interreflect::{BounceSurfaces, bounced};
 use super::{Sampling, coefficient_count, samples, shadowed, unshadowed};
 use crate::raycast::{Bvh, Ray};
 
@@ -38,6 +42,8 @@ pub struct BakeMesh {
     /// area-weighted normal of the vertex's triangles).
     pub normals: Vec<DVec3>,
     pub indices: Vec<u32>,
+    /// Diffuse albedo in `[0, 1]` (what a bounce off this mesh keeps).
+    pub albedo: f64,
 }
 
 /// What to precompute.
@@ -52,14 +58,29 @@ pub struct BakeJob {
     /// The unit direction towards the sun for the rough pass (`None`: the rough pass is the
     /// unshadowed transfer).
     pub sun: Option<DVec3>,
+    /// Interreflection bounces after the direct pass (0: none).
+    pub bounces: usize,
     pub meshes: Vec<BakeMesh>,
+}
+
+impl BakeJob {
+    /// The pass whose chunks are the finished result.
+    pub fn final_pass(&self) -> BakePass {
+        match self.bounces {
+            0 => BakePass::Full,
+            b => BakePass::Bounce(b as u32),
+        }
+    }
 }
 
 /// Which pass a chunk comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum BakePass {
     Rough,
+    /// The direct transfer (shadowed by Monte Carlo, or the exact unshadowed one).
     Full,
+    /// The direct transfer plus `b` bounces of interreflection ([`super::interreflect`]).
+    Bounce(u32),
 }
 
 /// Finished transfer vectors of `count` consecutive vertices of one mesh: `order²` coefficients
@@ -155,6 +176,46 @@ fn vertex_normals(m: &BakeMesh) -> Vec<DVec3> {
         .collect()
 }
 
+/// Where the rays of each vertex of `m` start from, before the lift along the normal: the vertex
+/// moved by `lift` towards the centroid of its triangles, in its tangent plane. A vertex on a
+/// mesh's border (the edge of a wall where it meets another wall) lies in the other surface's
+/// plane, and a ray from it into that surface would start on it and slip through; moved into its
+/// own surface's interior, it starts beside the other one. Inner vertices of a flat grid do not
+/// move (their triangles' centroid is the vertex).
+pub(super) fn ray_points(m: &BakeMesh, normals: &[DVec3], lift: f64) -> Vec<DVec3> {
+    let mut centroid = vec![(DVec3::ZERO, 0u32); m.positions.len()];
+    for t in m.indices.chunks_exact(3) {
+        let [a, b, c] = [t[0], t[1], t[2]].map(|i| i as usize);
+        if let (Some(pa), Some(pb), Some(pc)) =
+            (m.positions.get(a), m.positions.get(b), m.positions.get(c))
+        {
+            let mid = (*pa + *pb + *pc) / 3.0;
+            for i in [a, b, c] {
+                centroid[i].0 += mid;
+                centroid[i].1 += 1;
+            }
+        }
+    }
+    m.positions
+        .iter()
+        .zip(normals)
+        .zip(&centroid)
+        .map(|((&p, &n), &(sum, count))| {
+            if count == 0 {
+                return p;
+            }
+            let mut t = sum / f64::from(count) - p;
+            t -= n * n.dot(t);
+            let len = t.length();
+            if len > 1e-9 * lift.max(f64::MIN_POSITIVE) && len.is_finite() {
+                p + t * (lift / len).min(0.5)
+            } else {
+                p
+            }
+        })
+        .collect()
+}
+
 /// The seed of vertex `v` of mesh `m` (SplitMix64 of the three).
 pub(super) fn vertex_seed(seed: u64, m: usize, v: usize) -> u64 {
     let mut z = seed ^ (m as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ ((v as u64) << 20);
@@ -163,26 +224,36 @@ pub(super) fn vertex_seed(seed: u64, m: usize, v: usize) -> u64 {
     z ^ (z >> 31)
 }
 
+/// The triangles of a job and, per triangle, its mesh and vertex indices.
+type Triangles = (Vec<[glam::Vec3; 3]>, Vec<(u32, [u32; 3])>);
+
+fn triangles(job: &BakeJob) -> Triangles {
+    let mut tris = Vec::new();
+    let mut owners = Vec::new();
+    for (k, m) in job.meshes.iter().enumerate() {
+        for t in m.indices.chunks_exact(3) {
+            let v = [t[0], t[1], t[2]].map(|i| m.positions.get(i as usize).copied());
+            if let [Some(a), Some(b), Some(c)] = v {
+                tris.push([a.as_vec3(), b.as_vec3(), c.as_vec3()]);
+                owners.push((k as u32, [t[0], t[1], t[2]]));
+            }
+        }
+    }
+    (tris, owners)
+}
+
 /// The coordinator: BVH, then the passes.
 fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<BakeChunk>) {
     let normals: Vec<Vec<DVec3>> = job.meshes.iter().map(vertex_normals).collect();
     let mut lo = DVec3::splat(f64::INFINITY);
     let mut hi = DVec3::splat(f64::NEG_INFINITY);
-    let mut tris = Vec::new();
-    for m in &job.meshes {
-        for p in &m.positions {
-            lo = lo.min(*p);
-            hi = hi.max(*p);
-        }
-        for t in m.indices.chunks_exact(3) {
-            let v = [t[0], t[1], t[2]].map(|i| m.positions.get(i as usize).copied());
-            if let [Some(a), Some(b), Some(c)] = v {
-                tris.push([a.as_vec3(), b.as_vec3(), c.as_vec3()]);
-            }
-        }
+    for p in job.meshes.iter().flat_map(|m| &m.positions) {
+        lo = lo.min(*p);
+        hi = hi.max(*p);
     }
+    let (tris, owners) = triangles(&job);
     // Positions are finite (the scene validates them); a build error leaves nothing occluded.
-    let bvh = if job.shadowed {
+    let bvh = if job.shadowed || job.bounces > 0 {
         Bvh::build(&tris).unwrap_or_default()
     } else {
         Bvh::default()
@@ -195,6 +266,12 @@ fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<Ba
     // Lifts the ray origins off their surface: far above the f32 rounding of coordinates of the
     // scene's size, far below any feature.
     let lift = 1e-4 * extent.max(1e-3);
+    let points: Vec<Vec<DVec3>> = job
+        .meshes
+        .iter()
+        .zip(&normals)
+        .map(|(m, n)| ray_points(m, n, lift))
+        .collect();
     let units: Vec<(usize, usize)> = job
         .meshes
         .iter()
@@ -205,70 +282,152 @@ fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<Ba
                 .map(move |v| (m, v))
         })
         .collect();
-    let passes: &[BakePass] = if job.shadowed {
-        &[BakePass::Rough, BakePass::Full]
-    } else {
-        &[BakePass::Full]
-    };
+    let mut passes = Vec::new();
+    if job.shadowed {
+        passes.push(BakePass::Rough);
+    }
+    passes.push(BakePass::Full);
+    passes.extend((1..=job.bounces as u32).map(BakePass::Bounce));
     let n = coefficient_count(job.order);
-    for &pass in passes {
-        let next = AtomicUsize::new(0);
-        std::thread::scope(|s| {
-            for _ in 0..threads {
+    let albedo: Vec<f64> = job
+        .meshes
+        .iter()
+        .map(|m| m.albedo.clamp(0.0, 1.0))
+        .collect();
+    // The direct transfer and the last bounce's, per mesh (kept only when a bounce follows).
+    let mut direct: Vec<Vec<f64>> = Vec::new();
+    let mut previous: Vec<Vec<f64>> = Vec::new();
+    for &pass in &passes {
+        let keep = job.bounces > 0 && pass != BakePass::Rough;
+        let surfaces = BounceSurfaces {
+            triangles: &owners,
+            transfer: &previous,
+            normals: &normals,
+            albedo: &albedo,
+        };
+        let transfer = |m: usize, v: usize, p: DVec3, nrm: DVec3| match pass {
+            BakePass::Rough => rough(&job, &bvh, p, nrm, lift),
+            BakePass::Full if job.shadowed => {
+                let set = samples(job.sampling, job.samples, vertex_seed(job.seed, m, v));
+                shadowed(job.order, p, nrm, &bvh, &set, lift)
+            }
+            BakePass::Full => unshadowed(job.order, nrm),
+            BakePass::Bounce(b) => {
+                let seed = job
+                    .seed
+                    .wrapping_add(u64::from(b).wrapping_mul(BOUNCE_SEED));
+                let set = samples(
+                    job.sampling,
+                    bounce_samples(job.samples),
+                    vertex_seed(seed, m, v),
+                );
+                let mut t = direct[m][v * n..(v + 1) * n].to_vec();
+                bounced(p, nrm, &bvh, &set, lift, surfaces, &mut t);
+                t
+            }
+        };
+        let Some(results) = run_pass(
+            &job, &points, &normals, &units, threads, cancel, send, pass, keep, &transfer,
+        ) else {
+            return;
+        };
+        if keep {
+            let mut out: Vec<Vec<f64>> = job
+                .meshes
+                .iter()
+                .map(|m| vec![0.0; m.positions.len() * n])
+                .collect();
+            for (m, first, c) in results {
+                out[m][first * n..first * n + c.len()].copy_from_slice(&c);
+            }
+            if pass == BakePass::Full {
+                direct = out.clone();
+            }
+            previous = out;
+        }
+    }
+}
+
+/// Spreads the seeds of successive bounces (the golden ratio of 2⁶⁴).
+const BOUNCE_SEED: u64 = 0x9e37_79b9_7f4a_7c15;
+
+/// Rays per vertex and bounce: the bounced light is smooth, so a quarter of the direct samples
+/// (at least 16).
+pub fn bounce_samples(samples: usize) -> usize {
+    (samples / 4).max(16)
+}
+
+/// One pass over every vertex on `threads` workers: each chunk is sent to the owner as it is
+/// done; with `keep`, the `f64` results come back too, as (mesh, first vertex, coefficients).
+/// `None`: cancelled, or the owner is gone.
+#[allow(clippy::too_many_arguments)]
+fn run_pass(
+    job: &BakeJob,
+    points: &[Vec<DVec3>],
+    normals: &[Vec<DVec3>],
+    units: &[(usize, usize)],
+    threads: usize,
+    cancel: &AtomicBool,
+    send: &mpsc::Sender<BakeChunk>,
+    pass: BakePass,
+    keep: bool,
+    transfer: &(dyn Fn(usize, usize, DVec3, DVec3) -> Vec<f64> + Sync),
+) -> Option<Vec<(usize, usize, Vec<f64>)>> {
+    let n = coefficient_count(job.order);
+    let next = AtomicUsize::new(0);
+    let stopped = AtomicBool::new(false);
+    let results = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
                 s.spawn(|| {
+                    let mut kept = Vec::new();
                     loop {
                         let Some(&(m, first)) = units.get(next.fetch_add(1, Ordering::Relaxed))
                         else {
-                            return;
+                            return kept;
                         };
-                        let mesh = &job.meshes[m];
-                        let end = (first + CHUNK).min(mesh.positions.len());
-                        let mut coefficients = Vec::with_capacity((end - first) * n);
-                        let vertices = mesh.positions[first..end]
-                            .iter()
-                            .zip(&normals[m][first..end]);
+                        let end = (first + CHUNK).min(points[m].len());
+                        let mut chunk = Vec::with_capacity((end - first) * n);
+                        let vertices = points[m][first..end].iter().zip(&normals[m][first..end]);
                         for (v, (&p, &nrm)) in (first..end).zip(vertices) {
                             // Checked per vertex: a dropped baker (on the render thread) waits for
                             // one vertex's rays at most, not a chunk's.
                             if cancel.load(Ordering::Relaxed) {
-                                return;
+                                stopped.store(true, Ordering::Relaxed);
+                                return kept;
                             }
-                            let t = match pass {
-                                BakePass::Rough => rough(&job, &bvh, p, nrm, lift),
-                                BakePass::Full if job.shadowed => {
-                                    let set = samples(
-                                        job.sampling,
-                                        job.samples,
-                                        vertex_seed(job.seed, m, v),
-                                    );
-                                    shadowed(job.order, p, nrm, &bvh, &set, lift)
-                                }
-                                BakePass::Full => unshadowed(job.order, nrm),
-                            };
-                            coefficients.extend(t.iter().map(|&c| c as f32));
+                            chunk.extend(transfer(m, v, p, nrm));
                         }
-                        let chunk = BakeChunk {
+                        let sent = BakeChunk {
                             pass,
                             mesh: m,
                             first,
-                            coefficients,
+                            coefficients: chunk.iter().map(|&c| c as f32).collect(),
                         };
-                        if send.send(chunk).is_err() {
-                            return;
+                        if send.send(sent).is_err() {
+                            stopped.store(true, Ordering::Relaxed);
+                            return kept;
+                        }
+                        if keep {
+                            kept.push((m, first, chunk));
                         }
                     }
-                });
-            }
-        });
-    }
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|w| w.join().unwrap_or_default())
+            .collect::<Vec<_>>()
+    });
+    (!stopped.load(Ordering::Relaxed)).then_some(results)
 }
 
 /// The rough transfer: unshadowed, times the visibility towards the sun (see the module doc).
 fn rough(job: &BakeJob, bvh: &Bvh, p: DVec3, n: DVec3, lift: f64) -> Vec<f64> {
     let mut t = unshadowed(job.order, n);
     if let Some(sun) = job.sun {
-        let origin = (p + n * lift).as_vec3();
-        let ray = Ray::new(origin, sun.as_vec3());
+        let ray = Ray::new((p + n * lift).as_vec3(), sun.as_vec3());
         if n != DVec3::ZERO && bvh.any_hit(&ray, 0.0, f32::INFINITY) {
             t.iter_mut().for_each(|c| *c = 0.0);
         }

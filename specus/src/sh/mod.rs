@@ -25,12 +25,14 @@
 //!   [`shadowed`] (visibility traced with [`crate::raycast`]).
 //! - `bake`: [`Baker`], the progressive precompute of a lighter's per-vertex transfer on worker
 //!   threads (a rough pass towards the sun, then the full integral).
+//! - `interreflect`: one bounce of interreflected transfer ([`bounced`]), the seed's H5.
 //! - `light`: a directional light's coefficients ([`directional`]) and relighting ([`shade`]).
 //! - `rotation`: [`Rotation`], the block-diagonal matrix that rotates coefficients, band by band, by
 //!   the recurrence of Ivanic and Ruedenberg (J. Phys. Chem. 1996, with the 1998 errata).
 
 mod bake;
 mod basis;
+mod interreflect;
 mod light;
 mod project;
 mod rotation;
@@ -38,11 +40,15 @@ mod sampling;
 mod transfer;
 
 #[cfg(test)]
+mod interreflect_tests;
+#[cfg(test)]
 mod tests;
 
-pub use bake::{BakeChunk, BakeJob, BakeMesh, BakePass, Baker, CHUNK};
+pub use bake::{BakeChunk, BakeJob, BakeMesh, BakePass, Baker, CHUNK, bounce_samples};
 pub use basis::{eval, eval_into};
-pub use light::{directional, shade};
+pub use interreflect::{BounceSurfaces, bounced};
+pub use light::{directional, shade, sky};
+pub(crate) use project::gauss_legendre;
 pub use project::{clamped_cosine_zonal, project};
 pub use rotation::Rotation;
 pub use sampling::{Sample, Sampling, samples};

@@ -6,30 +6,6 @@ use glam::{DMat3, DVec3};
 
 use super::*;
 
-/// Gauss–Legendre nodes and weights on [-1, 1] (Newton on P_n, from the Chebyshev guesses).
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-        let mut dp = 1.0;
-        for _ in 0..100 {
-            let (mut p0, mut p1) = (1.0, x);
-            for k in 2..=n {
-                let kf = k as f64;
-                (p0, p1) = (p1, ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf);
-            }
-            dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-            let dx = p1 / dp;
-            x -= dx;
-            if dx.abs() < 1e-16 {
-                break;
-            }
-        }
-        out.push((x, 2.0 / ((1.0 - x * x) * dp * dp)));
-    }
-    out
-}
-
 /// `∫ f dω` exactly for polynomials in z of degree < 2·nz and trigonometric degree in φ < nphi.
 fn integrate(nz: usize, nphi: usize, mut f: impl FnMut(DVec3) -> f64) -> f64 {
     let mut sum = 0.0;
@@ -470,7 +446,7 @@ fn a_sun_relights_an_unshadowed_surface_as_the_clamped_cosine_series() {
 
 /// A 6x6-vertex ground square of side 2 at z = 0 with a 0.5-wide roof square at z = 0.5 over its
 /// centre (facing down and up), as bake meshes.
-fn roofed_ground() -> Vec<BakeMesh> {
+pub(super) fn roofed_ground() -> Vec<BakeMesh> {
     let grid = |z: f64, half: f64, k: usize, up: f64| {
         let mut m = BakeMesh::default();
         for j in 0..k {
@@ -501,6 +477,7 @@ fn a_bake_is_the_same_for_any_number_of_threads_and_refines_a_rough_pass() {
         shadowed: true,
         seed: 7,
         sun: Some(DVec3::Z),
+        bounces: 0,
         meshes: roofed_ground(),
     };
     let collect = |threads: usize| {
@@ -540,16 +517,16 @@ fn a_bake_is_the_same_for_any_number_of_threads_and_refines_a_rough_pass() {
         .collect();
     let bvh = crate::raycast::Bvh::build(&bvh_tris).expect("finite");
     let m = &job.meshes[0];
+    let lift = 1e-4 * 8f64.sqrt();
+    let points = super::bake::ray_points(m, &m.normals, lift);
+    assert_eq!(
+        points[14], m.positions[14],
+        "an inner vertex of a grid does not move"
+    );
+    assert!((points[0] - m.positions[0]).length() <= lift * 1.000001);
     for v in [0, 14, 21, 35] {
         let set = samples(Sampling::Jittered, 256, super::bake::vertex_seed(7, 0, v));
-        let want = shadowed(
-            4,
-            m.positions[v],
-            m.normals[v],
-            &bvh,
-            &set,
-            1e-4 * 8f64.sqrt(),
-        );
+        let want = shadowed(4, points[v], m.normals[v], &bvh, &set, lift);
         for (i, (&g, w)) in ground[v * n..(v + 1) * n].iter().zip(&want).enumerate() {
             assert!(
                 (f64::from(g) - w).abs() < 1e-6,
@@ -582,6 +559,7 @@ fn a_dropped_bake_stops_and_an_empty_one_is_done() {
         shadowed: true,
         seed: 1,
         sun: None,
+        bounces: 0,
         meshes,
     };
     // The ground's 36 vertices x 65536 rays at order 8 take seconds: cancelled once the full pass
@@ -608,7 +586,35 @@ fn a_dropped_bake_stops_and_an_empty_one_is_done() {
         shadowed: false,
         seed: 1,
         sun: None,
+        bounces: 0,
         meshes: Vec::new(),
     };
     assert!(Baker::start(empty, 1).finish().is_empty());
+}
+
+#[test]
+fn a_graded_sky_projects_exactly_and_lights_an_open_face_as_its_integral() {
+    let pi = std::f64::consts::PI;
+    // Uniform: only L₀₀ = √(4π) S/π, and an open upward face gets S.
+    let uniform = sky(6, DVec3::Z, 0.7, 0.7, 0.7);
+    assert!((uniform[0] - (4.0 * pi).sqrt() * 0.7 / pi).abs() < 1e-14);
+    assert!(max_abs(uniform[1..].iter().copied()) < 1e-14);
+    assert!((shade(&unshadowed(6, DVec3::Z), &uniform) - 0.7).abs() < 1e-13);
+    // A gradient about a tilted up: against brute-force quadrature of the same radiance.
+    let up = DVec3::new(0.3, -0.2, 0.9).normalize();
+    let (z, h, g) = (1.5, 0.4, 0.1);
+    let radiance = |d: DVec3| {
+        let e = d.dot(up);
+        (if e >= 0.0 { h + (z - h) * e } else { g }) / pi
+    };
+    let got = sky(6, up, z, h, g);
+    for (i, c) in got.iter().enumerate() {
+        let want = integrate(400, 800, |d| radiance(d) * eval(6, d)[i]);
+        assert!((c - want).abs() < 2e-4, "coefficient {i}: {c} vs {want}");
+    }
+    // An open face looking up gets h + 2(z - h)/3 (the ground is behind it); at order 8 the band
+    // limit leaves under 0.5%.
+    let face = shade(&unshadowed(8, up), &sky(8, up, z, h, g));
+    let exact = h + 2.0 * (z - h) / 3.0;
+    assert!((face / exact - 1.0).abs() < 5e-3, "{face} vs {exact}");
 }

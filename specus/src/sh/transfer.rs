@@ -25,7 +25,7 @@ pub fn unshadowed(order: usize, normal: DVec3) -> Vec<f64> {
 
 /// An orthonormal basis `(t, b)` completing unit `n` (Duff et al., "Building an Orthonormal Basis,
 /// Revisited", JCGT 2017: no branch on a threshold, exact at both poles).
-fn frame(n: DVec3) -> (DVec3, DVec3) {
+pub(super) fn frame(n: DVec3) -> (DVec3, DVec3) {
     let sign = 1.0f64.copysign(n.z);
     let a = -1.0 / (sign + n.z);
     let b = n.x * n.y * a;
@@ -33,6 +33,16 @@ fn frame(n: DVec3) -> (DVec3, DVec3) {
         DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x),
         DVec3::new(b, sign + n.y * n.y * a, -n.y),
     )
+}
+
+/// The direction of the unit square's point `(u, v)` in the hemisphere of the frame `(t, b, n)`,
+/// with density `cos θ / π` (`sin θ = √u`, `φ = 2πv`: Malley's method).
+pub(super) fn cosine_direction((t, b, n): (DVec3, DVec3, DVec3), [u, v]: [f64; 2]) -> DVec3 {
+    let radius = u.clamp(0.0, 1.0).sqrt();
+    let phi = std::f64::consts::TAU * v;
+    t * (radius * phi.cos())
+        + b * (radius * phi.sin())
+        + n * (1.0 - radius * radius).max(0.0).sqrt()
 }
 
 /// The shadowed transfer at `point` with `normal` by Monte Carlo: each sample's point `(u, v)` of
@@ -63,12 +73,7 @@ pub fn shadowed(
     let t_max = [f32::INFINITY; PACKET_RAYS];
     for chunk in samples.chunks(PACKET_RAYS) {
         for ((s, d), r) in chunk.iter().zip(&mut dirs).zip(&mut rays) {
-            let [u, v] = s.uv;
-            let radius = u.clamp(0.0, 1.0).sqrt();
-            let phi = std::f64::consts::TAU * v;
-            *d = t * (radius * phi.cos())
-                + b * (radius * phi.sin())
-                + n * (1.0 - radius * radius).max(0.0).sqrt();
+            *d = cosine_direction((t, b, n), s.uv);
             *r = Ray::new(origin, d.as_vec3());
         }
         let k = chunk.len();
