@@ -72,6 +72,13 @@ pub struct PlayArgs {
     /// the precision that loses, e.g. on channels/003-orrery).
     #[arg(long, value_enum, default_value_t = Compose::Camera)]
     pub compose: Compose,
+    /// Where finished SH precomputation is kept between runs, so that a second run of the same
+    /// world starts refined (default: $XDG_CACHE_HOME/ultraport/sh).
+    #[arg(long, value_name = "DIR", conflicts_with = "no_sh_store")]
+    pub sh_store: Option<PathBuf>,
+    /// Neither read nor write the SH store (always precompute).
+    #[arg(long)]
+    pub no_sh_store: bool,
 }
 
 /// `play --compose`.
@@ -138,6 +145,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             let image = out
                 .render(scene)
                 .with_context(|| format!("rendering frame {frame}"))?;
+            out.report_sh_store_errors();
             println!("{}", session::write_frame(dir, frame, &image)?.display());
         }
         Ok(())
@@ -159,7 +167,21 @@ pub fn play(args: &PlayArgs) -> Result<()> {
     if let Some(r) = recorder {
         r.finish()?;
     }
+    if let Some(out) = &output {
+        report_sh(out);
+    }
     Ok(())
+}
+
+/// One line on the SH lighting of the run, if it had any.
+fn report_sh(output: &Output) {
+    let s = output.stats();
+    if s.sh_vertices > 0 {
+        eprintln!(
+            "SH lighting: {} vertices, {} read from the store",
+            s.sh_vertices, s.sh_stored
+        );
+    }
 }
 
 /// The events of `--input`, if given (a bad script fails before anything is played).
@@ -184,7 +206,12 @@ fn frame_writer(args: &PlayArgs, width: u32, height: u32) -> Result<Option<Outpu
     match &args.out {
         Some(dir) => {
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-            Ok(Some(Output::new(width, height, args.compose.anchoring())?))
+            let mut output = Output::new(width, height, args.compose.anchoring())?;
+            output.set_sh_store(ultraport::sh_store::store_dir(
+                args.sh_store.as_deref(),
+                args.no_sh_store,
+            ));
+            Ok(Some(output))
         }
         None => Ok(None),
     }
@@ -234,6 +261,7 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
             let image = out
                 .render(scene)
                 .with_context(|| format!("rendering frame {frame}"))?;
+            out.report_sh_store_errors();
             println!("{}", session::write_frame(dir, frame, &image)?.display());
         }
         Ok(())
@@ -246,5 +274,8 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
         &mut |_| Ok(()),
         &mut on_frame,
     )?;
+    if let Some(out) = &output {
+        report_sh(out);
+    }
     Ok(())
 }

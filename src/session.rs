@@ -75,6 +75,22 @@ impl Output {
         self.renderer.set_sh_progressive(on);
     }
 
+    /// Keeps finished SH precomputation in `dir` between runs and reads it back (see
+    /// [`crate::sh_store::store_dir`]; `None`: nothing stored), and shows a progress bar while a
+    /// frame waits for the precompute.
+    pub fn set_sh_store(&mut self, dir: Option<PathBuf>) {
+        self.renderer.set_sh_store(dir);
+        self.renderer
+            .set_sh_observer(Some(crate::sh_store::progress_observer()));
+    }
+
+    /// Reports on stderr the SH store files that could not be read (computed again) or written.
+    pub fn report_sh_store_errors(&mut self) {
+        for e in self.renderer.take_sh_store_errors() {
+            eprintln!("warning: SH store: {e}");
+        }
+    }
+
     /// The device it renders with.
     pub fn gpu(&self) -> &Gpu {
         &self.gpu

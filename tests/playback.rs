@@ -108,8 +108,19 @@ fn play_twice(channel: &str, frames: &str, name: &str) -> [std::path::PathBuf; 2
     let dirs = [scratch(&format!("{name}-a")), scratch(&format!("{name}-b"))];
     for dir in &dirs {
         let d = dir.to_string_lossy().into_owned();
+        // Computed each time (the SH store would serve the second run its first's result).
         let args = [
-            "play", channel, "--frames", frames, "--out", &d, "--width", "160", "--height", "120",
+            "play",
+            channel,
+            "--frames",
+            frames,
+            "--out",
+            &d,
+            "--width",
+            "160",
+            "--height",
+            "120",
+            "--no-sh-store",
         ];
         let run = ultraport(&args, &[]);
         assert!(run.status.success(), "{}", text(&run.stderr));
@@ -507,4 +518,65 @@ fn channel_004_cornell_is_lit_by_sh_and_plays_the_same_every_time() {
     assert!(lum(ceiling_back) > lum(bg) + 6, "{msg}");
     assert!(lum(ceiling_front) >= lum(ceiling_back), "{msg}");
     assert!(lum(floor) > lum(ceiling_front), "{msg}");
+}
+
+#[test]
+fn a_second_run_reads_the_sh_precompute_from_the_store_and_a_damaged_store_is_recomputed() {
+    let store = scratch("sh-store");
+    let store_s = store.to_string_lossy().into_owned();
+    let play = |name: &str| {
+        let out = scratch(name);
+        let out_s = out.to_string_lossy().into_owned();
+        let args = [
+            "play",
+            "channels/004-cornell",
+            "--frames",
+            "2",
+            "--out",
+            &out_s,
+            "--width",
+            "160",
+            "--height",
+            "120",
+            "--sh-store",
+            &store_s,
+        ];
+        let run = ultraport(&args, &[]);
+        let err = text(&run.stderr);
+        assert!(run.status.success(), "{err}");
+        let frame = image::open(out.join("frame-0001.png"))
+            .expect("frame")
+            .to_rgba8();
+        (err, frame)
+    };
+    let files = || -> Vec<std::path::PathBuf> {
+        std::fs::read_dir(&store)
+            .expect("store")
+            .map(|e| e.expect("entry").path())
+            .collect()
+    };
+    let (first, computed) = play("sh-store-1");
+    assert!(first.contains("read from the store"), "{first}");
+    assert!(first.contains(", 0 read from the store"), "{first}");
+    let stored = files();
+    assert_eq!(stored.len(), 1, "{stored:?}");
+    let (second, from_store) = play("sh-store-2");
+    assert!(!second.contains(", 0 read from the store"), "{second}");
+    assert!(
+        computed == from_store,
+        "the stored result renders differently"
+    );
+    // A damaged file: a clear warning naming it, the job computed again, the file rewritten.
+    let mut bytes = std::fs::read(&stored[0]).expect("read");
+    let middle = bytes.len() / 2;
+    bytes[middle] ^= 0x10;
+    std::fs::write(&stored[0], &bytes).expect("write");
+    let (third, recomputed) = play("sh-store-3");
+    assert!(third.contains("checksum mismatch"), "{third}");
+    assert!(third.contains(&*stored[0].to_string_lossy()), "{third}");
+    assert!(third.contains(", 0 read from the store"), "{third}");
+    assert!(computed == recomputed);
+    let (fourth, _) = play("sh-store-4");
+    assert!(!fourth.contains(", 0 read from the store"), "{fourth}");
+    assert!(!fourth.contains("warning"), "{fourth}");
 }

@@ -175,8 +175,10 @@ impl Live {
                  mesa-vulkan-drivers)"
             )
         })?;
-        // The viewer shows SH precomputation as it goes (playback waits for it).
+        // The viewer shows SH precomputation as it goes (playback waits for it), and keeps the
+        // finished result for the next run.
         output.set_sh_progressive(true);
+        output.set_sh_store(ultraport::sh_store::store_dir(None, false));
         let machine = nucleus::generation::MachineProbe::host().with_gpu(output.gpu_limits());
         let (session, config, startup) = Session::start(channel, &machine)?;
         let start = SessionMark::Start {
@@ -304,6 +306,7 @@ impl Viewer {
             }
             Err(e) => return Err(e.context(format!("rendering frame {}", live.frame))),
         };
+        live.output.report_sh_store_errors();
         let t2 = Instant::now();
         live.tick_ms = (t1 - t0).as_secs_f32() * 1e3;
         live.render_ms = (t2 - t1).as_secs_f32() * 1e3;

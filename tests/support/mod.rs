@@ -23,10 +23,15 @@ pub fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-/// Runs the `ultraport` binary with `args` from the repository root.
+/// Runs the `ultraport` binary with `args` from the repository root. Its caches (the SH store)
+/// go under the target directory, never the user's home (`envs` may say otherwise).
 pub fn ultraport(args: &[&str], envs: &[(&str, &str)]) -> Output {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_ultraport"));
     cmd.current_dir(root()).args(args);
+    cmd.env(
+        "XDG_CACHE_HOME",
+        PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
+    );
     for (k, v) in envs {
         cmd.env(k, v);
     }

@@ -57,6 +57,7 @@ use pipeline::MeshPipeline;
 use prepare::Prepared;
 use resources::Resources;
 use sh_lighting::{MAX_SH_COEFFS, ShLighting};
+pub use sh_lighting::{ShObserver, ShProgress};
 use shadow::{ShadowerGpu, plan_shadows};
 use targets::Targets;
 use uniforms::{FrameUniforms, InstanceGpu, frame_uniforms, light_slots, slot_masks};
@@ -232,6 +233,24 @@ impl Renderer {
     pub fn set_sh_progressive(&mut self, on: bool) {
         self.settings.sh_progressive = on;
         self.sh_lighting.progressive = on;
+    }
+
+    /// Keeps finished SH precomputation in `dir` and reads it back for the same job, from the
+    /// next new job on ([`crate::sh::save`]; `None`: nothing stored).
+    pub fn set_sh_store(&mut self, dir: Option<std::path::PathBuf>) {
+        self.sh_lighting.store = dir;
+    }
+
+    /// Calls `observer` about every 100 ms while a frame waits for the SH precompute (not with
+    /// [`RenderSettings::sh_progressive`], where frames do not wait).
+    pub fn set_sh_observer(&mut self, observer: Option<ShObserver>) {
+        self.sh_lighting.observer.0 = observer;
+    }
+
+    /// SH store files that could not be read (their jobs were computed again) or written since
+    /// the last call.
+    pub fn take_sh_store_errors(&mut self) -> Vec<crate::sh::ShStoreError> {
+        self.sh_lighting.take_store_errors()
     }
 
     /// Whether [`DebugViews::wireframe`] can be drawn (the device rasterises polygons as lines).
@@ -614,6 +633,7 @@ impl Renderer {
         stats.shadow_triangles = shadow_tris;
         stats.sh_vertices = self.sh_lighting.vertices();
         stats.sh_refined = self.sh_lighting.refined();
+        stats.sh_stored = self.sh_lighting.stored;
     }
 }
 

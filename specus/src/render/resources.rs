@@ -44,6 +44,9 @@ pub struct RenderStats {
     /// Vertices lit by the frame's lighters, and those whose full SH transfer is done.
     pub sh_vertices: usize,
     pub sh_refined: usize,
+    /// Vertices whose SH transfer was read from the store instead of computed, over the
+    /// renderer's life.
+    pub sh_stored: usize,
     /// Wall time of the last frame's CPU build, in ns: extraction, culling, uploads, the draw plan,
     /// per-instance data and command encoding.
     pub build_ns: u64,

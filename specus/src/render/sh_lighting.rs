@@ -25,7 +25,10 @@ use ermes::{LightDesc, LighterDesc, NodeId, SgNodeDesc, ShSampling, ShTransfer};
 use glam::{DMat3, DMat4, DVec3};
 
 use crate::scene::{Drawable, Extracted, SceneGraph};
-use crate::sh::{BakeJob, BakeMesh, BakePass, Baker, Sampling, eval, sky};
+use crate::sh::{
+    BakeChunk, BakeJob, BakeMesh, BakePass, Baker, Sampling, ShStoreError, eval, job_digest, load,
+    save, sky,
+};
 
 /// Coefficients per lighter in the frame uniforms (order 8).
 pub(crate) const MAX_SH_COEFFS: usize = (ermes::MAX_SH_ORDER * ermes::MAX_SH_ORDER) as usize;
@@ -45,6 +48,8 @@ pub(crate) struct ShSlot {
 #[derive(Debug)]
 struct LighterJob {
     key: u64,
+    /// The store's digest of the job ([`job_digest`]).
+    digest: [u64; 2],
     node: NodeId,
     order: usize,
     /// The meshes' drawables, in job order, and their vertex counts.
@@ -62,6 +67,48 @@ struct LighterJob {
     refined: usize,
     written: usize,
 }
+
+impl LighterJob {
+    /// Writes a finished chunk of job `k` (unless it would replace a better pass) and queues its
+    /// upload.
+    fn apply(&mut self, k: usize, chunk: BakeChunk, dirty: &mut Vec<(usize, usize, usize)>) {
+        let n = self.order * self.order;
+        let Some(&start) = self.mesh_start.get(chunk.mesh) else {
+            return;
+        };
+        let first_vertex = start + chunk.first;
+        let count = chunk.coefficients.len() / n.max(1);
+        let Some(passes) = self.vertex_pass.get_mut(first_vertex..first_vertex + count) else {
+            return;
+        };
+        // A rough chunk never replaces a full one.
+        if passes.iter().any(|p| p.is_some_and(|p| p > chunk.pass)) {
+            return;
+        }
+        self.written += passes.iter().filter(|p| p.is_none()).count();
+        if chunk.pass == self.final_pass {
+            self.refined += count;
+        }
+        passes.fill(Some(chunk.pass));
+        let at = first_vertex * n;
+        self.coefficients[at..at + chunk.coefficients.len()].copy_from_slice(&chunk.coefficients);
+        dirty.push((k, at, chunk.coefficients.len()));
+    }
+}
+
+/// How far the precompute a frame waits for has come: vertices with their final transfer, of all
+/// the frame's SH-lit vertices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ShProgress {
+    pub refined: usize,
+    pub vertices: usize,
+    /// The frame still waits (false: the last call of a wait, which is over).
+    pub waiting: bool,
+}
+
+/// Called about every 100 ms while a frame waits for the SH precompute, and once when the wait
+/// is over (playback's progress bar).
+pub type ShObserver = Box<dyn FnMut(ShProgress) + Send>;
 
 /// The GPU side of SH lighting (see the module doc).
 #[derive(Debug)]
@@ -81,6 +128,29 @@ pub(crate) struct ShLighting {
     threads: usize,
     /// Frames show the precompute as it goes (else each frame waits for it to finish).
     pub progressive: bool,
+    /// Told how a wait for the precompute goes.
+    pub observer: ObserverSlot,
+    /// The folder of stored results ([`crate::sh::save`]; `None`: nothing is stored).
+    pub store: Option<std::path::PathBuf>,
+    /// Store files that could not be read (the job was computed again) or written, since the
+    /// last [`ShLighting::take_store_errors`].
+    store_errors: Vec<ShStoreError>,
+    /// Vertices whose transfer came from the store, over the renderer's life.
+    pub stored: usize,
+}
+
+/// An [`ShObserver`] or none, in a `Debug` struct.
+#[derive(Default)]
+pub(crate) struct ObserverSlot(pub Option<ShObserver>);
+
+impl std::fmt::Debug for ObserverSlot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.is_some() {
+            "Some(observer)"
+        } else {
+            "None"
+        })
+    }
 }
 
 fn storage(device: &wgpu::Device, floats: usize) -> wgpu::Buffer {
@@ -153,6 +223,10 @@ impl ShLighting {
             // One core stays with the renderer.
             threads: threads.saturating_sub(1).max(1),
             progressive: false,
+            observer: ObserverSlot::default(),
+            store: None,
+            store_errors: Vec::new(),
+            stored: 0,
         }
     }
 
@@ -234,24 +308,38 @@ impl ShLighting {
                 meshes: bake,
             };
             let final_pass = job.final_pass();
+            let digest = job_digest(&job);
+            let stored = match &self.store {
+                Some(dir) => match load(dir, digest, order, vertices) {
+                    Ok(c) => c,
+                    Err(e) => {
+                        self.store_errors.push(e);
+                        None
+                    }
+                },
+                None => None,
+            };
             let mut mesh_start = Vec::with_capacity(meshes.len());
             let mut acc = 0;
             for m in &meshes {
                 mesh_start.push(acc);
                 acc += m.1;
             }
+            let from_store = stored.is_some();
+            self.stored += if from_store { vertices } else { 0 };
             self.jobs.push(LighterJob {
                 key,
+                digest,
                 node: lighter.node,
                 order,
                 meshes,
-                coefficients: vec![0.0; vertices * order * order],
-                vertex_pass: vec![None; vertices],
+                coefficients: stored.unwrap_or_else(|| vec![0.0; vertices * order * order]),
+                vertex_pass: vec![from_store.then_some(final_pass); vertices],
                 mesh_start,
                 final_pass,
-                baker: Some(Baker::start(job, self.threads)),
-                refined: 0,
-                written: 0,
+                baker: (!from_store).then(|| Baker::start(job, self.threads)),
+                refined: if from_store { vertices } else { 0 },
+                written: if from_store { vertices } else { 0 },
             });
         }
         // Jobs no longer extracted (a hidden lighter, a changed subtree) stay a while, so that
@@ -298,44 +386,52 @@ impl ShLighting {
         let mut vectors = vec![[0.0f32; 4]; ermes::MAX_LIGHTERS * MAX_SH_COEFFS];
         let mut replaced = [0u64; ermes::MAX_LIGHTERS];
         let mut ready = 0u32;
+        let total_vertices = self.vertices();
+        let mut refined_before = 0;
         for (k, job) in self.jobs.iter_mut().enumerate() {
-            let n = job.order * job.order;
             if let Some(b) = job.baker.take() {
-                let chunks = if self.progressive {
-                    let c = b.poll();
+                if self.progressive {
+                    for chunk in b.poll() {
+                        job.apply(k, chunk, &mut self.dirty);
+                    }
                     job.baker = Some(b);
-                    c
                 } else {
-                    b.finish()
-                };
-                for chunk in chunks {
-                    let Some(&start) = job.mesh_start.get(chunk.mesh) else {
-                        continue;
-                    };
-                    let first_vertex = start + chunk.first;
-                    let count = chunk.coefficients.len() / n.max(1);
-                    // A rough chunk never replaces a full one.
-                    if job.vertex_pass[first_vertex..first_vertex + count]
-                        .iter()
-                        .any(|p| p.is_some_and(|p| p > chunk.pass))
-                    {
-                        continue;
+                    // The frame waits for the precompute, telling the observer how it goes.
+                    loop {
+                        let (chunks, over) = b.wait(std::time::Duration::from_millis(100));
+                        for chunk in chunks {
+                            job.apply(k, chunk, &mut self.dirty);
+                        }
+                        if over || job.refined >= job.vertex_pass.len() {
+                            break;
+                        }
+                        if let Some(observe) = &mut self.observer.0 {
+                            observe(ShProgress {
+                                refined: refined_before + job.refined,
+                                vertices: total_vertices,
+                                waiting: true,
+                            });
+                        }
                     }
-                    let slice = &job.vertex_pass[first_vertex..first_vertex + count];
-                    job.written += slice.iter().filter(|p| p.is_none()).count();
-                    if chunk.pass == job.final_pass {
-                        job.refined += count;
+                    if let Some(observe) = &mut self.observer.0 {
+                        observe(ShProgress {
+                            refined: refined_before + job.refined,
+                            vertices: total_vertices,
+                            waiting: false,
+                        });
                     }
-                    job.vertex_pass[first_vertex..first_vertex + count].fill(Some(chunk.pass));
-                    let at = first_vertex * n;
-                    job.coefficients[at..at + chunk.coefficients.len()]
-                        .copy_from_slice(&chunk.coefficients);
-                    self.dirty.push((k, at, chunk.coefficients.len()));
                 }
                 if job.refined >= job.vertex_pass.len() {
                     job.baker = None;
+                    if let Some(dir) = &self.store {
+                        match save(dir, job.digest, job.order, &job.coefficients) {
+                            Ok(_) => {}
+                            Err(e) => self.store_errors.push(e),
+                        }
+                    }
                 }
             }
+            refined_before += job.refined;
             let Some(lighter) = ex.lighters.get(k) else {
                 continue;
             };
@@ -379,6 +475,12 @@ impl ShLighting {
             }
         }
         (vectors, replaced, ready)
+    }
+
+    /// The store errors since the last call (each a file that was computed again, or not
+    /// written).
+    pub fn take_store_errors(&mut self) -> Vec<ShStoreError> {
+        std::mem::take(&mut self.store_errors)
     }
 
     /// Vertices whose full transfer is in the buffer.

@@ -20,6 +20,10 @@ impl Default for Fnv1a {
 }
 
 impl Fnv1a {
+    /// A hasher from another offset basis (a second, independent pass over the same stream).
+    pub fn with_basis(basis: u64) -> Fnv1a {
+        Fnv1a(basis)
+    }
     pub fn bytes(&mut self, bytes: &[u8]) {
         for &b in bytes {
             self.0 ^= u64::from(b);
@@ -55,7 +59,7 @@ pub type ContentKey = [u64; 2];
 /// The [`ContentKey`] of a description.
 pub fn content_key(desc: &SgNodeDesc) -> ContentKey {
     let mut a = Fnv1a::default();
-    let mut b = Fnv1a(0x6c62_272e_07bb_0142);
+    let mut b = Fnv1a::with_basis(0x6c62_272e_07bb_0142);
     hash_desc(&mut a, desc);
     hash_desc(&mut b, desc);
     [a.finish(), b.finish()]
@@ -64,7 +68,7 @@ pub fn content_key(desc: &SgNodeDesc) -> ContentKey {
 /// One [`ContentKey`] for an ordered list of keys (a material's texture layers).
 pub fn keys_digest(keys: &[ContentKey]) -> ContentKey {
     let mut a = Fnv1a::default();
-    let mut b = Fnv1a(0x6c62_272e_07bb_0142);
+    let mut b = Fnv1a::with_basis(0x6c62_272e_07bb_0142);
     for h in [&mut a, &mut b] {
         h.u64(keys.len() as u64);
         keys.iter().for_each(|k| h.u64s(k));

@@ -124,6 +124,20 @@ impl Baker {
         self.results.try_iter().collect()
     }
 
+    /// Waits up to `timeout` for chunks: those finished by then, and whether the job is over
+    /// (every chunk has been sent, or the coordinator is gone).
+    pub fn wait(&self, timeout: std::time::Duration) -> (Vec<BakeChunk>, bool) {
+        match self.results.recv_timeout(timeout) {
+            Ok(first) => {
+                let mut out = vec![first];
+                out.extend(self.results.try_iter());
+                (out, false)
+            }
+            Err(mpsc::RecvTimeoutError::Timeout) => (Vec::new(), false),
+            Err(mpsc::RecvTimeoutError::Disconnected) => (Vec::new(), true),
+        }
+    }
+
     /// Stops the workers at their next vertex (what they finish is not sent).
     pub fn cancel(&self) {
         self.cancel.store(true, Ordering::Relaxed);

@@ -27,6 +27,7 @@
 //!   threads (a rough pass towards the sun, then the full integral).
 //! - `interreflect`: one bounce of interreflected transfer ([`bounced`]), the seed's H5.
 //! - `light`: a directional light's coefficients ([`directional`]) and relighting ([`shade`]).
+//! - `store`: finished results on disk between runs ([`save`], [`load`], keyed by [`job_digest`]).
 //! - `rotation`: [`Rotation`], the block-diagonal matrix that rotates coefficients, band by band, by
 //!   the recurrence of Ivanic and Ruedenberg (J. Phys. Chem. 1996, with the 1998 errata).
 
@@ -37,6 +38,7 @@ mod light;
 mod project;
 mod rotation;
 mod sampling;
+mod store;
 mod transfer;
 
 #[cfg(test)]
@@ -52,6 +54,7 @@ pub(crate) use project::gauss_legendre;
 pub use project::{clamped_cosine_zonal, project};
 pub use rotation::Rotation;
 pub use sampling::{Sample, Sampling, samples};
+pub use store::{ShStoreError, job_digest, load, save, store_path};
 pub use transfer::{shadowed, unshadowed};
 
 /// The default order: four bands, 16 coefficients (the seed's).
