@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use psaltria::{CompileOptions, IncludeResolver, Limits};
-use tabularium::import::{Import, ImportOptions, StoreOutcome};
+use tabularium::import::{Import, ImportOptions, ShImport, StoreOutcome};
 use tabularium::{Compiled, Store};
 
 use crate::legion_cmd::{compiler_tag, db_path};
@@ -27,6 +27,26 @@ pub struct ImportArgs {
     /// The store file (default: $XDG_DATA_HOME/ultraport/tabularium.redb).
     #[arg(long)]
     pub db: Option<PathBuf>,
+    /// Light the view (`<legion>/View`) by spherical harmonics: a lighter (order 4, shadowed,
+    /// a graded sky) instead of the ambient light.
+    #[arg(long)]
+    pub sh: bool,
+    /// With --sh: samples per vertex.
+    #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(16..=65536))]
+    pub sh_samples: u32,
+    /// With --sh: bounces of interreflection.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(0..=4))]
+    pub sh_bounces: u32,
+}
+
+impl ImportArgs {
+    /// The SH lighting of the view, if asked for.
+    fn sh(&self) -> Option<ShImport> {
+        self.sh.then_some(ShImport {
+            samples: self.sh_samples,
+            bounces: self.sh_bounces,
+        })
+    }
 }
 
 /// Resolves `ali.h` and the import's own headers, recording what was included for the content hash.
@@ -101,9 +121,10 @@ fn compile_all(import: &mut Import) -> Result<()> {
 }
 
 /// Reads, checks and compiles `model`: the records, not yet stored.
-pub fn prepare(model: &Path, legion: Option<&str>) -> Result<Import> {
+pub fn prepare(model: &Path, legion: Option<&str>, sh: Option<ShImport>) -> Result<Import> {
     let options = ImportOptions {
         legion: legion.map(str::to_string),
+        sh,
         ..ImportOptions::default()
     };
     let mut import = tabularium::import::import_file(model, &options)?;
@@ -133,7 +154,7 @@ pub fn import_into(
     legion: Option<&str>,
     db: &Path,
 ) -> Result<(Import, StoreOutcome)> {
-    let import = prepare(model, legion)?;
+    let import = prepare(model, legion, None)?;
     let outcome = store(&import, db)?;
     Ok((import, outcome))
 }
@@ -141,7 +162,7 @@ pub fn import_into(
 pub fn import(args: &ImportArgs) -> Result<()> {
     let db = db_path(args.db.as_ref())?;
     let started = std::time::Instant::now();
-    let import = prepare(&args.model, args.legion.as_deref())?;
+    let import = prepare(&args.model, args.legion.as_deref(), args.sh())?;
     // Said before the transaction starts (and flushed), so a caller can tell the phases apart.
     let bytes: usize = import
         .records

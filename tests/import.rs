@@ -867,3 +867,65 @@ fn no_test_reads_a_file_outside_the_repository() {
         offenders.join("\n")
     );
 }
+
+#[test]
+fn an_import_with_sh_lights_its_view_by_spherical_harmonics() {
+    let dir = scratch("import-sh");
+    let (plain, lit) = (dir.join("plain.redb"), dir.join("sh.redb"));
+    let model = root().join("tests/assets/gltf/CornellBox/CornellBox.glb");
+    run_ok(&["import", &s(&model), "--db", &s(&plain)]);
+    run_ok(&[
+        "import",
+        &s(&model),
+        "--db",
+        &s(&lit),
+        "--sh",
+        "--sh-samples",
+        "64",
+    ]);
+    let play = |db: &Path, name: &str| {
+        let out = dir.join(name);
+        let run = ultraport(
+            &[
+                "play",
+                "--db",
+                &s(db),
+                "--tabula",
+                "CornellBox/View",
+                "--frames",
+                "1",
+                "--out",
+                &s(&out),
+                "--width",
+                "160",
+                "--height",
+                "120",
+                "--no-sh-store",
+            ],
+            &[],
+        );
+        let err = text(&run.stderr);
+        assert!(run.status.success(), "{err}");
+        let img = image::open(out.join("frame-0000.png"))
+            .expect("frame")
+            .to_rgba8();
+        (err, img)
+    };
+    let (plain_err, plain_img) = play(&plain, "plain");
+    let (sh_err, sh_img) = play(&lit, "sh");
+    assert!(!plain_err.contains("SH lighting"), "{plain_err}");
+    // Every vertex of the model is lit by the lighter.
+    let vertices: u64 = sh_err
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("SH lighting: ")?
+                .split(' ')
+                .next()?
+                .parse()
+                .ok()
+        })
+        .unwrap_or_else(|| panic!("no SH line: {sh_err}"));
+    assert!(vertices > 0, "{sh_err}");
+    assert!(coverage(&sh_img) > 0.2, "the SH-lit model is not drawn");
+    assert!(plain_img != sh_img, "--sh changed nothing");
+}

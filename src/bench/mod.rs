@@ -10,6 +10,7 @@ pub mod generation;
 pub mod raycast;
 pub mod render;
 pub mod sh;
+pub mod sh_bake;
 pub mod shadow_plot;
 pub mod shadow_scenes;
 pub mod shadows;

@@ -16,8 +16,9 @@
 //!   alone); `<scene>.closest_hit_mrays_per_s`: as many rays through `closest_hit`, the sample set's
 //!   directions turned into the hemisphere of the normal.
 //!
-//! The table and a PNG plot of error against seconds per point go beside the JSON. FlightHelmet is
-//! not measured yet (the glTF scene is not in this benchmark).
+//! The table and a PNG plot of error against seconds per point go beside the JSON. Then the
+//! progressive precompute of a 100 000-vertex city, on one and on all cores (`sh_bake.rs`).
+//! FlightHelmet is not measured yet (the glTF scene is not in this benchmark).
 
 use std::collections::BTreeMap;
 
@@ -166,6 +167,7 @@ pub fn run(quick: bool) -> Result<Report> {
             reference_samples
         ));
     }
+    super::sh_bake::run(&mut report, quick)?;
     report.markdown = Some(markdown(&report));
     report.plot = Some(plot(&report)?);
     Ok(report)
@@ -188,6 +190,10 @@ fn markdown(r: &Report) -> String {
             field(row, "ms_per_point").as_f64().unwrap_or(f64::NAN),
             field(row, "rms_rel_error_pct").as_f64().unwrap_or(f64::NAN),
         );
+    }
+    md += "\n| precompute (city, `bake.*`) | value |\n|---|---|\n";
+    for (k, v) in r.metrics.iter().filter(|(k, _)| k.starts_with("bake.")) {
+        md += &format!("| {k} | {v:.3} |\n");
     }
     md
 }

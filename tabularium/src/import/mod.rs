@@ -22,7 +22,8 @@
 //!   the Z-up bounding box and, with lights, their count and the sun's direction;
 //! - a **view tabula** `<legion>/View` that plays the model: an ambient light, a sun (unless the
 //!   model has its own) and a camera framing the bounding box (orbiting slowly with time), and the
-//!   root tabula instanced at the origin.
+//!   root tabula instanced at the origin; with [`ImportOptions::sh`], a lighter on its cellula
+//!   lights the model by spherical harmonics (shadowed sky and sun) instead of the ambient light.
 //!
 //! Every record references the tabulae its code names, so loading the view (or the root) from the
 //! store with everything it references gives all the Nucleus needs. [`Import::store`] writes all
@@ -86,6 +87,19 @@ pub struct ImportOptions {
     /// The legion of the model's tabulae (default: the file's stem as a C identifier).
     pub legion: Option<String>,
     pub limits: ImportLimits,
+    /// Light the view's model by spherical harmonics (a lighter on the view's cellula) instead
+    /// of the ambient sky.
+    pub sh: Option<ShImport>,
+}
+
+/// The lighter of an SH-lit view (`ultraport import --sh`): order 4, shadowed, jittered samples,
+/// under a sky graded from a blue zenith to a pale horizon over a dark ground.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ShImport {
+    /// Samples per vertex (16..=65536).
+    pub samples: u32,
+    /// Interreflection bounces (0..=4).
+    pub bounces: u32,
 }
 
 /// What an import found.

@@ -388,8 +388,25 @@ pub(crate) fn view_source(
     scene_constant: &str,
     bounds: (DVec3, DVec3),
     own_sun: bool,
+    sh: Option<super::ShImport>,
 ) -> String {
     let (lo, hi) = bounds;
+    // With SH, a lighter's graded sky lights the model (shadowed) instead of the ambient light.
+    let (sky_light, lighter_var, lighter) = match sh {
+        None => (
+            "    sky = ALI_SgCreateNode(UM_SG_LIGHT);\n    ALI_SgLightAmbient(sky, 0.30, 0.30, 0.33);\n    ALI_SgInitialize(sky);\n    ALI_SgAttach(sky, UM_SG_ROOT);\n\n".to_string(),
+            "sky",
+            String::new(),
+        ),
+        Some(s) => (
+            String::new(),
+            "lighter",
+            format!(
+                "    /* Spherical-harmonic lighting of the model (order 4, {} samples, shadowed, {} bounces). */\n    lighter = ALI_SgCreateNode(UM_SG_LIGHTER);\n    ALI_SgLighter(lighter, 4, {}, UM_SG_SH_JITTERED, UM_SG_SH_SHADOWED);\n    ALI_SgLighterEnvironment(lighter, 0.30, 0.38, 0.55, 0.55, 0.55, 0.55, 0.12, 0.10, 0.08);\n    ALI_SgLighterBounces(lighter, {});\n    ALI_SgInitialize(lighter);\n    ALI_SgAttach(lighter, UM_SG_CELLULA);\n\n",
+                s.samples, s.bounces, s.samples, s.bounces
+            ),
+        ),
+    };
     let l = |v: f64| f64_lit(v);
     let (lights, sun_var, sun) = if own_sun {
         (
@@ -447,14 +464,9 @@ void place_camera(f64 t)
 
 void _new_()
 {{
-    u32 sky{sun_var};
+    u32 {lighter_var}{sun_var};
 
-    sky = ALI_SgCreateNode(UM_SG_LIGHT);
-    ALI_SgLightAmbient(sky, 0.30, 0.30, 0.33);
-    ALI_SgInitialize(sky);
-    ALI_SgAttach(sky, UM_SG_ROOT);
-
-{sun}    camera = ALI_SgCreateNode(UM_SG_CAMERA);
+{sky_light}{lighter}{sun}    camera = ALI_SgCreateNode(UM_SG_CAMERA);
     place_camera(0.0);
     ALI_SgInitialize(camera);
     ALI_SgAttach(camera, UM_SG_ROOT);

@@ -481,6 +481,7 @@ pub(super) fn build(
             &constant("Scene"),
             (lo, hi),
             scene_lights.sun,
+            options.sh,
         ),
         [root_serial],
     );
