@@ -439,6 +439,7 @@ fn strips_sparse_accessors_and_limits() {
         &ImportOptions {
             legion: Some("t".into()),
             limits: ImportLimits::default(),
+            sh: None,
         },
     )
     .expect_err("limit")
@@ -452,6 +453,7 @@ fn strips_sparse_accessors_and_limits() {
         &ImportOptions {
             legion: Some("not a name".into()),
             limits: ImportLimits::default(),
+            sh: None,
         },
     )
     .expect_err("legion")
