@@ -3,7 +3,7 @@
 //!
 //! A job's result is one file, `sh-<digest>.bin`, in a folder the caller chooses (the command line
 //! uses `$XDG_CACHE_HOME/ultraport/sh`). The digest ([`job_digest`]) covers everything the result
-//! depends on — order, sample count and placement, transfer, bounces, seed, and every mesh's
+//! depends on — the bake's revision, order, sample count and placement, transfer, bounces, seed, and every mesh's
 //! positions, normals, indices and albedo, by bit pattern — and nothing it does not (the sun of
 //! the rough pass), so a changed world never reads a stale result. The file:
 //!
@@ -24,6 +24,10 @@ use crate::scene::Fnv1a;
 const MAGIC: [u8; 4] = *b"USH1";
 const VERSION: u32 = 1;
 const HEADER: usize = 4 + 4 + 16 + 4 + 8;
+/// The revision of the bake's algorithm, in the digest: bumped whenever the same job would give
+/// other coefficients (where rays start, how bounces are estimated), so that files written by an
+/// older build are not read as this one's.
+const BAKE_REVISION: u64 = 1;
 
 /// Why a stored result could not be read or written.
 #[derive(Debug, thiserror::Error)]
@@ -59,6 +63,7 @@ pub fn job_digest(job: &BakeJob) -> [u64; 2] {
     {
         let mut h = Fnv1a::with_basis(basis);
         h.u64s(&[
+            BAKE_REVISION,
             job.order as u64,
             job.samples as u64,
             job.sampling as u64,
