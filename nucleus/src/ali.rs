@@ -24,7 +24,8 @@ pub enum ParamValue {
 
 pub type Params = BTreeMap<u32, ParamValue>;
 
-pub use crate::ali_table::{ALI_CONSTANTS, ALI_FUNCTIONS, AliFn, AliSignature};
+pub use crate::ali_constants::ALI_CONSTANTS;
+pub use crate::ali_table::{ALI_FUNCTIONS, AliFn, AliSignature};
 
 /// Handle Carmina code uses for "my cellula's group node".
 pub const CELLULA_HANDLE: u32 = 0xFFFF_FFFF;

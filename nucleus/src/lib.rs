@@ -16,6 +16,7 @@ pub mod ali_args;
 mod ali_calls;
 mod ali_canvas;
 mod ali_cellula;
+mod ali_constants;
 mod ali_effects;
 mod ali_interface;
 mod ali_lights;

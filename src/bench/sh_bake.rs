@@ -97,6 +97,7 @@ pub fn city(ground: usize, face: usize) -> Vec<BakeMesh> {
 fn timed(job: BakeJob, threads: usize) -> (f64, f64) {
     let vertices: usize = job.meshes.iter().map(|m| m.positions.len()).sum();
     let last = job.final_pass();
+    let per_vertex = (job.order * job.order).max(1);
     let start = Instant::now();
     let baker = Baker::start(job, threads);
     let (mut rough, mut done) = (0usize, 0usize);
@@ -104,7 +105,7 @@ fn timed(job: BakeJob, threads: usize) -> (f64, f64) {
     loop {
         let (chunks, over) = baker.wait(Duration::from_millis(2));
         for c in &chunks {
-            let n = c.coefficients.len() / 16;
+            let n = c.coefficients.len() / per_vertex;
             match c.pass {
                 BakePass::Rough => rough += n,
                 p if p == last => done += n,

@@ -14,6 +14,8 @@ mod pick;
 mod validate;
 
 #[cfg(test)]
+mod desc_tests;
+#[cfg(test)]
 mod render_state_tests;
 #[cfg(test)]
 mod tests;

@@ -1,4 +1,5 @@
-//! Unit tests of the scene graph: lifecycle validation, transforms, extraction, hashing.
+//! Unit tests of the scene graph: lifecycle validation, transforms, extraction, hashing (the
+//! validation of each kind's description is in `desc_tests.rs`), and the helpers both use.
 
 use ermes::{
     CameraDesc, LightDesc, MaterialDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc, SgNodeKind,
@@ -8,32 +9,32 @@ use glam::DVec3;
 
 use super::*;
 
-const ROOT: NodeId = NodeId::ROOT;
+pub(super) const ROOT: NodeId = NodeId::ROOT;
 
-fn id(n: u32) -> NodeId {
+pub(super) fn id(n: u32) -> NodeId {
     NodeId(n)
 }
 
-fn create(n: u32, kind: SgNodeKind) -> SgMessage {
+pub(super) fn create(n: u32, kind: SgNodeKind) -> SgMessage {
     SgMessage::CreateSgNode { id: id(n), kind }
 }
-fn set(n: u32, desc: SgNodeDesc) -> SgMessage {
+pub(super) fn set(n: u32, desc: SgNodeDesc) -> SgMessage {
     SgMessage::SetSgNode {
         id: id(n),
         desc: Box::new(desc),
     }
 }
-fn init(n: u32) -> SgMessage {
+pub(super) fn init(n: u32) -> SgMessage {
     SgMessage::InitializeSgNode { id: id(n) }
 }
-fn attach(child: u32, parent: u32) -> SgMessage {
+pub(super) fn attach(child: u32, parent: u32) -> SgMessage {
     SgMessage::AttachSgNodeToSgNode {
         child: id(child),
         parent: id(parent),
     }
 }
 
-fn tri() -> PrimitivesDesc {
+pub(super) fn tri() -> PrimitivesDesc {
     PrimitivesDesc {
         positions: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
         indices: vec![0, 1, 2],
@@ -42,18 +43,18 @@ fn tri() -> PrimitivesDesc {
 }
 
 /// Create + Set + Initialize.
-fn node(sg: &mut SceneGraph, n: u32, desc: SgNodeDesc) {
+pub(super) fn node(sg: &mut SceneGraph, n: u32, desc: SgNodeDesc) {
     let msgs = [create(n, desc.kind()), set(n, desc), init(n)];
     sg.apply_all(&msgs).expect("valid node");
 }
 
-fn group(sg: &mut SceneGraph, n: u32, t: Transform, parent: u32) {
+pub(super) fn group(sg: &mut SceneGraph, n: u32, t: Transform, parent: u32) {
     node(sg, n, SgNodeDesc::Group { transform: t });
     sg.apply(&attach(n, parent)).expect("attach group");
 }
 
 /// Mesh `n` with material `n+1`, primitives `n+2`, attached under `parent`.
-fn element(sg: &mut SceneGraph, n: u32, t: Transform, parent: u32) {
+pub(super) fn element(sg: &mut SceneGraph, n: u32, t: Transform, parent: u32) {
     node(sg, n, SgNodeDesc::Mesh { transform: t });
     node(sg, n + 1, SgNodeDesc::Material(MaterialDesc::default()));
     node(sg, n + 2, SgNodeDesc::Primitives(tri()));
@@ -62,7 +63,7 @@ fn element(sg: &mut SceneGraph, n: u32, t: Transform, parent: u32) {
 }
 
 /// Applies `msg`, expects rejection, and checks the scene did not change.
-fn rejected(sg: &mut SceneGraph, msg: SgMessage) -> SceneError {
+pub(super) fn rejected(sg: &mut SceneGraph, msg: SgMessage) -> SceneError {
     let before = sg.clone();
     let (hash, generation) = (sg.scene_hash(), sg.generation());
     let err = sg.apply(&msg).expect_err("message should be rejected");
@@ -293,204 +294,6 @@ fn cycles_are_rejected() {
     );
     let e = rejected(&mut sg, attach(1, 1));
     assert!(matches!(e, SceneError::Cycle { .. }));
-}
-
-#[test]
-fn invalid_primitives_are_rejected() {
-    let mut sg = SceneGraph::new();
-    sg.apply(&create(1, SgNodeKind::Primitives))
-        .expect("create");
-    type Check = fn(&PrimitivesFault) -> bool;
-    let cases: Vec<(PrimitivesDesc, Check)> = vec![
-        (
-            PrimitivesDesc {
-                indices: vec![0, 1, 3],
-                ..tri()
-            },
-            |f| {
-                matches!(
-                    f,
-                    PrimitivesFault::IndexOutOfRange {
-                        at: 2,
-                        index: 3,
-                        vertex_count: 3
-                    }
-                )
-            },
-        ),
-        (
-            PrimitivesDesc {
-                normals: vec![[0.0, 0.0, 1.0]],
-                ..tri()
-            },
-            |f| {
-                matches!(
-                    f,
-                    PrimitivesFault::LengthMismatch {
-                        attribute: "normals",
-                        ..
-                    }
-                )
-            },
-        ),
-        (
-            PrimitivesDesc {
-                uvs: vec![[0.0; 2]; 4],
-                ..tri()
-            },
-            |f| {
-                matches!(
-                    f,
-                    PrimitivesFault::LengthMismatch {
-                        attribute: "uvs",
-                        ..
-                    }
-                )
-            },
-        ),
-        (
-            PrimitivesDesc {
-                colors: vec![[1.0; 4]; 2],
-                ..tri()
-            },
-            |f| {
-                matches!(
-                    f,
-                    PrimitivesFault::LengthMismatch {
-                        attribute: "colors",
-                        ..
-                    }
-                )
-            },
-        ),
-        (
-            PrimitivesDesc {
-                positions: vec![[0.0; 3], [f32::NAN, 0.0, 0.0], [0.0; 3]],
-                ..tri()
-            },
-            |f| {
-                matches!(
-                    f,
-                    PrimitivesFault::NonFinite {
-                        attribute: "positions",
-                        vertex: 1
-                    }
-                )
-            },
-        ),
-        (
-            PrimitivesDesc {
-                positions: vec![[0.0; 3], [0.0; 3], [0.0, f32::INFINITY, 0.0]],
-                ..tri()
-            },
-            |f| {
-                matches!(
-                    f,
-                    PrimitivesFault::NonFinite {
-                        attribute: "positions",
-                        vertex: 2
-                    }
-                )
-            },
-        ),
-        (
-            PrimitivesDesc {
-                indices: vec![0, 1, 2, 0],
-                ..tri()
-            },
-            |f| matches!(f, PrimitivesFault::IndexCountNotTriangles { count: 4 }),
-        ),
-    ];
-    for (desc, check) in cases {
-        let e = rejected(&mut sg, set(1, SgNodeDesc::Primitives(desc)));
-        match &e {
-            SceneError::InvalidPrimitives {
-                id: NodeId(1),
-                fault,
-                ..
-            } => assert!(check(fault), "{e}"),
-            other => panic!("unexpected {other}"),
-        }
-    }
-    sg.apply(&set(1, SgNodeDesc::Primitives(tri())))
-        .expect("valid primitives");
-}
-
-#[test]
-fn invalid_textures_are_rejected() {
-    let mut sg = SceneGraph::new();
-    sg.apply(&create(1, SgNodeKind::Texture)).expect("create");
-    let e = rejected(
-        &mut sg,
-        set(
-            1,
-            SgNodeDesc::Texture(TextureDesc {
-                width: 2,
-                height: 2,
-                rgba8: vec![0; 15],
-                sampler: Default::default(),
-            }),
-        ),
-    );
-    assert!(matches!(
-        e,
-        SceneError::InvalidTexture {
-            fault: TextureFault::ByteLength {
-                len: 15,
-                expected: 16,
-                ..
-            },
-            ..
-        }
-    ));
-    let e = rejected(
-        &mut sg,
-        set(
-            1,
-            SgNodeDesc::Texture(TextureDesc {
-                width: 0,
-                height: 4,
-                rgba8: vec![],
-                sampler: Default::default(),
-            }),
-        ),
-    );
-    assert!(matches!(
-        e,
-        SceneError::InvalidTexture {
-            fault: TextureFault::ZeroSize { .. },
-            ..
-        }
-    ));
-}
-
-#[test]
-fn invalid_camera_and_transform_are_rejected() {
-    let mut sg = SceneGraph::new();
-    sg.apply_all(&[create(1, SgNodeKind::Camera), create(2, SgNodeKind::Group)])
-        .expect("create");
-    let bad = CameraDesc {
-        up: [0.0, 1.0, 0.0],
-        eye: [0.0, -5.0, 0.0],
-        ..Default::default()
-    };
-    rejected(&mut sg, set(1, SgNodeDesc::Camera(bad)));
-    rejected(
-        &mut sg,
-        set(
-            1,
-            SgNodeDesc::Camera(CameraDesc {
-                near: 0.0,
-                ..Default::default()
-            }),
-        ),
-    );
-    let t = Transform {
-        translation: [f64::NAN, 0.0, 0.0],
-        ..Transform::IDENTITY
-    };
-    let e = rejected(&mut sg, set(2, SgNodeDesc::Group { transform: t }));
-    assert!(matches!(e, SceneError::InvalidDesc { id: NodeId(2), .. }));
 }
 
 #[test]
@@ -875,48 +678,4 @@ fn the_ultranaut_view_replaces_the_active_camera_in_its_group_frame() {
     let back = cache.extracted().camera.expect("camera");
     assert_eq!(back.eye, DVec3::new(9.0, 9.0, 9.0));
     assert_ne!(back.eye, scripted.eye);
-}
-
-#[test]
-fn invalid_lighters_are_rejected_with_the_node() {
-    let mut sg = SceneGraph::new();
-    sg.apply_all(&[create(3, SgNodeKind::Lighter)])
-        .expect("create");
-    let good = ermes::LighterDesc::default();
-    for bad in [
-        ermes::LighterDesc { order: 0, ..good },
-        ermes::LighterDesc { order: 9, ..good },
-        ermes::LighterDesc {
-            samples: 15,
-            ..good
-        },
-        ermes::LighterDesc {
-            samples: 65537,
-            ..good
-        },
-        ermes::LighterDesc {
-            sky: [f32::NAN, 0.0, 0.0],
-            ..good
-        },
-        ermes::LighterDesc {
-            sky: [0.0, -1.0, 0.0],
-            ..good
-        },
-        ermes::LighterDesc {
-            horizon: [0.0, 0.0, f32::INFINITY],
-            ..good
-        },
-        ermes::LighterDesc {
-            ground: [-0.1, 0.0, 0.0],
-            ..good
-        },
-        ermes::LighterDesc { bounces: 5, ..good },
-    ] {
-        let e = rejected(&mut sg, set(3, SgNodeDesc::Lighter(bad)));
-        assert!(
-            matches!(e, SceneError::InvalidDesc { id: NodeId(3), .. }),
-            "{bad:?}: {e}"
-        );
-    }
-    sg.apply(&set(3, SgNodeDesc::Lighter(good))).expect("valid");
 }

@@ -312,7 +312,8 @@ fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<Ba
     let mut direct: Vec<Vec<f64>> = Vec::new();
     let mut previous: Vec<Vec<f64>> = Vec::new();
     for &pass in &passes {
-        let keep = job.bounces > 0 && pass != BakePass::Rough;
+        // Kept for the bounce after it (the final pass feeds nothing).
+        let keep = pass != BakePass::Rough && pass != job.final_pass();
         let surfaces = BounceSurfaces {
             triangles: &owners,
             transfer: &previous,
