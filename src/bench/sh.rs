@@ -10,7 +10,8 @@
 //! - `<scene>.<sampling>.<n>.rms_rel_error_pct`: `100 · √(Σ|T - T_ref|²) / √(Σ|T_ref|²)` over the
 //!   points (the reference's own error, about a quarter of the 4096-sample jittered figure, is not
 //!   subtracted); target under 1% at 4096 samples;
-//! - `<scene>.<sampling>.<n>.ms_per_point`;
+//! - `<scene>.<sampling>.<n>.ms_per_point` (the sample set prepared beforehand, as the precompute
+//!   prepares a few sets for all its vertices: `specus::sh::HemisphereSet`);
 //! - `<scene>.any_hit_mrays_per_s`: the shadow rays of the jittered 4096-sample run per second, one
 //!   core (each ray's SH evaluation included: this is the transfer's throughput, not the BVH's
 //!   alone); `<scene>.closest_hit_mrays_per_s`: as many rays through `closest_hit`, the sample set's
@@ -26,7 +27,7 @@ use anyhow::{Result, anyhow};
 use glam::{DVec3, Vec3};
 use plotters::prelude::*;
 use specus::raycast::{Bvh, Ray};
-use specus::sh::{Sampling, samples, shadowed};
+use specus::sh::{HemisphereSet, Sampling, samples, shadowed, shadowed_in};
 
 use super::Report;
 use super::shadow_scenes::scenes;
@@ -104,11 +105,14 @@ pub fn run(quick: bool) -> Result<Report> {
                 let sets: Vec<_> = (0..pts.len())
                     .map(|i| samples(sampling, n, i as u64))
                     .collect();
+                // Prepared as the precompute prepares them (once per set, not per point).
+                let prepared: Vec<HemisphereSet> =
+                    sets.iter().map(|s| HemisphereSet::new(ORDER, s)).collect();
                 let clock = cpu_time::ThreadTime::now();
                 let got: Vec<Vec<f64>> = pts
                     .iter()
-                    .zip(&sets)
-                    .map(|(&(p, nrm), set)| shadowed(ORDER, p, nrm, &bvh, set, lift))
+                    .zip(&prepared)
+                    .map(|(&(p, nrm), set)| shadowed_in(set, p, nrm, &bvh, lift))
                     .collect();
                 let secs = clock.elapsed().as_secs_f64();
                 let err: f64 = got

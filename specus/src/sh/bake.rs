@@ -16,10 +16,11 @@
 //!    the subtree's own surfaces once, twice, … ([`super::interreflect`]), each bounce a pass over
 //!    every vertex that reads the previous one's result (kept here in `f64`) and replaces it.
 //!
-//! An unshadowed job has no rough pass (its direct pass is exact, no rays). Each finished chunk is sent to the owner, which
-//! drains them with [`Baker::poll`] between frames. Every vertex's sample set is seeded by the job's
-//! seed, its mesh and its index, so the result is the same for any number of threads and any order
-//! of completion. Dropping the baker cancels it (workers stop at their next vertex) and joins.
+//! An unshadowed job has no rough pass (its direct pass is exact, no rays). Each finished chunk is
+//! sent to the owner, which drains them with [`Baker::poll`] between frames. Each traced pass
+//! prepares [`SAMPLE_SETS`] sample sets in the frame of `+z` with their basis values
+//! ([`super::HemisphereSet`]); a vertex traces the one its seed (the job's seed, its mesh and its
+//! index) picks, so the result is the same for any number of threads and any order of completion. Dropping the baker cancels it (workers stop at their next vertex) and joins.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, mpsc};
@@ -28,7 +29,8 @@ use std::thread::JoinHandle;
 use glam::DVec3;
 
 use super::interreflect::{BounceSurfaces, bounced};
-use super::{Sampling, coefficient_count, samples, shadowed, unshadowed};
+use super::transfer::{HemisphereSet, shadowed_in};
+use super::{Sampling, coefficient_count, samples, unshadowed};
 use crate::raycast::{Bvh, Ray};
 
 /// Vertices per unit of work.
@@ -320,24 +322,35 @@ fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<Ba
             normals: &normals,
             albedo: &albedo,
         };
+        let (count, seed) = match pass {
+            // The same sets for every bounce: each bounce applies the same estimate of the
+            // transport to the last, so each one only adds light.
+            BakePass::Bounce(_) => (bounce_samples(job.samples), job.seed ^ BOUNCE_SEED),
+            _ => (job.samples, job.seed),
+        };
+        let traced = pass != BakePass::Rough && (job.shadowed || pass != BakePass::Full);
+        let sets = if traced {
+            sample_pool(job.order, job.sampling, count, seed)
+        } else {
+            Vec::new()
+        };
         let transfer = |m: usize, v: usize, p: DVec3, nrm: DVec3| match pass {
             BakePass::Rough => rough(&job, &bvh, p, nrm, lift),
             BakePass::Full if job.shadowed => {
-                let set = samples(job.sampling, job.samples, vertex_seed(job.seed, m, v));
-                shadowed(job.order, p, nrm, &bvh, &set, lift)
+                shadowed_in(pool_set(&sets, seed, m, v), p, nrm, &bvh, lift)
             }
             BakePass::Full => unshadowed(job.order, nrm),
-            BakePass::Bounce(b) => {
-                let seed = job
-                    .seed
-                    .wrapping_add(u64::from(b).wrapping_mul(BOUNCE_SEED));
-                let set = samples(
-                    job.sampling,
-                    bounce_samples(job.samples),
-                    vertex_seed(seed, m, v),
-                );
+            BakePass::Bounce(_) => {
                 let mut t = direct[m][v * n..(v + 1) * n].to_vec();
-                bounced(p, nrm, &bvh, &set, lift, surfaces, &mut t);
+                bounced(
+                    p,
+                    nrm,
+                    &bvh,
+                    pool_set(&sets, seed, m, v),
+                    lift,
+                    surfaces,
+                    &mut t,
+                );
                 t
             }
         };
@@ -363,7 +376,32 @@ fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<Ba
     }
 }
 
-/// Spreads the seeds of successive bounces (the golden ratio of 2⁶⁴).
+/// Sample sets per pass: each vertex traces one of them (chosen by its seed), so that the basis is
+/// evaluated once per set rather than once per ray, while neighbouring vertices still draw
+/// different sets.
+pub const SAMPLE_SETS: usize = 16;
+
+/// The [`SAMPLE_SETS`] sets of a pass.
+pub(super) fn sample_pool(
+    order: usize,
+    sampling: Sampling,
+    count: usize,
+    seed: u64,
+) -> Vec<HemisphereSet> {
+    (0..SAMPLE_SETS)
+        .map(|k| {
+            let set = samples(sampling, count, vertex_seed(seed, usize::MAX, k));
+            HemisphereSet::new(order, &set)
+        })
+        .collect()
+}
+
+/// The set of vertex `v` of mesh `m`.
+pub(super) fn pool_set(sets: &[HemisphereSet], seed: u64, m: usize, v: usize) -> &HemisphereSet {
+    &sets[(vertex_seed(seed, m, v) % sets.len() as u64) as usize]
+}
+
+/// Sets the bounces' sample sets apart from the direct pass's (the golden ratio of 2⁶⁴).
 const BOUNCE_SEED: u64 = 0x9e37_79b9_7f4a_7c15;
 
 /// Rays per vertex and bounce: the bounced light is smooth, so a quarter of the direct samples

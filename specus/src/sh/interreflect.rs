@@ -16,8 +16,7 @@
 
 use glam::DVec3;
 
-use super::Sample;
-use super::transfer::{cosine_direction, frame};
+use super::transfer::{HemisphereSet, frame_matrix};
 use crate::raycast::{Bvh, Ray};
 
 /// What the rays of a bounce can land on: every triangle of the BVH's input, with the transfer
@@ -35,26 +34,26 @@ pub struct BounceSurfaces<'a> {
 }
 
 /// The bounced part of the transfer at `point` with `normal`: `1/N Σ ρ_q T_b(q)` over the rays
-/// of `samples` that hit a front face (see the module doc). Adds `order²` coefficients to `out`.
+/// of `set` that hit a front face (see the module doc). Adds `order²` coefficients to `out`.
 pub fn bounced(
     point: DVec3,
     normal: DVec3,
     bvh: &Bvh,
-    samples: &[Sample],
+    set: &HemisphereSet,
     lift: f64,
     surfaces: BounceSurfaces<'_>,
     out: &mut [f64],
 ) {
     let n = normal.normalize_or_zero();
-    if samples.is_empty() || n == DVec3::ZERO || !n.is_finite() {
+    if set.is_empty() || n == DVec3::ZERO || !n.is_finite() {
         return;
     }
-    let (t, b) = frame(n);
+    let f = frame_matrix(n);
     let origin = (point + n * lift).as_vec3();
     let count = out.len();
-    let w = 1.0 / samples.len() as f64;
-    for s in samples {
-        let d = cosine_direction((t, b, n), s.uv);
+    let w = 1.0 / set.len() as f64;
+    for local in set.dirs() {
+        let d = f * *local;
         let Some(hit) = bvh.closest_hit(&Ray::new(origin, d.as_vec3()), 0.0, f32::INFINITY) else {
             continue;
         };

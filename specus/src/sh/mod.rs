@@ -55,7 +55,7 @@ pub use project::{clamped_cosine_zonal, project};
 pub use rotation::Rotation;
 pub use sampling::{Sample, Sampling, samples};
 pub use store::{ShStoreError, job_digest, load, save, store_path};
-pub use transfer::{shadowed, unshadowed};
+pub use transfer::{HemisphereSet, shadowed, shadowed_in, unshadowed};
 
 /// The default order: four bands, 16 coefficients (the seed's).
 pub const DEFAULT_ORDER: usize = 4;

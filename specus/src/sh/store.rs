@@ -27,7 +27,7 @@ const HEADER: usize = 4 + 4 + 16 + 4 + 8;
 /// The revision of the bake's algorithm, in the digest: bumped whenever the same job would give
 /// other coefficients (where rays start, how bounces are estimated), so that files written by an
 /// older build are not read as this one's.
-const BAKE_REVISION: u64 = 1;
+const BAKE_REVISION: u64 = 2;
 
 /// Why a stored result could not be read or written.
 #[derive(Debug, thiserror::Error)]

@@ -525,8 +525,9 @@ fn a_bake_is_the_same_for_any_number_of_threads_and_refines_a_rough_pass() {
     );
     assert!((points[0] - m.positions[0]).length() <= lift * 1.000001);
     for v in [0, 14, 21, 35] {
-        let set = samples(Sampling::Jittered, 256, super::bake::vertex_seed(7, 0, v));
-        let want = shadowed(4, points[v], m.normals[v], &bvh, &set, lift);
+        let pool = super::bake::sample_pool(4, Sampling::Jittered, 256, 7);
+        let set = super::bake::pool_set(&pool, 7, 0, v);
+        let want = shadowed_in(set, points[v], m.normals[v], &bvh, lift);
         for (i, (&g, w)) in ground[v * n..(v + 1) * n].iter().zip(&want).enumerate() {
             assert!(
                 (f64::from(g) - w).abs() < 1e-6,
@@ -617,4 +618,45 @@ fn a_graded_sky_projects_exactly_and_lights_an_open_face_as_its_integral() {
     let face = shade(&unshadowed(8, up), &sky(8, up, z, h, g));
     let exact = h + 2.0 * (z - h) / 3.0;
     assert!((face / exact - 1.0).abs() < 5e-3, "{face} vs {exact}");
+}
+
+#[test]
+fn a_prepared_hemisphere_set_rotated_once_equals_the_basis_evaluated_per_ray() {
+    // The roof of the brute-force test over a tilted point: the per-ray sum of the basis at each
+    // unblocked world direction against `shadowed` (the set in the frame of +z, one rotation).
+    let roof = [
+        [
+            glam::Vec3::new(-1.0, -1.0, 1.0),
+            glam::Vec3::new(1.0, -1.0, 1.0),
+            glam::Vec3::new(1.0, 1.0, 1.0),
+        ],
+        [
+            glam::Vec3::new(-1.0, -1.0, 1.0),
+            glam::Vec3::new(1.0, 1.0, 1.0),
+            glam::Vec3::new(-1.0, 1.0, 1.0),
+        ],
+    ];
+    let bvh = crate::raycast::Bvh::build(&roof).expect("finite");
+    let order = 6;
+    let set = samples(Sampling::Hammersley, 1024, 9);
+    for normal in random_dirs(12, 4).into_iter().chain([DVec3::Z, -DVec3::Z]) {
+        let p = DVec3::new(0.2, -0.3, 0.0);
+        let got = shadowed(order, p, normal, &bvh, &set, 1e-4);
+        let f = super::transfer::frame_matrix(normal);
+        assert!((f.determinant() - 1.0).abs() < 1e-12, "not a rotation");
+        let mut want = vec![0.0; order * order];
+        for s in &set {
+            let d = f * super::transfer::cosine_direction((DVec3::X, DVec3::Y, DVec3::Z), s.uv);
+            let ray = crate::raycast::Ray::new((p + normal * 1e-4).as_vec3(), d.as_vec3());
+            if !bvh.any_hit(&ray, 0.0, f32::INFINITY) {
+                want.iter_mut()
+                    .zip(eval(order, d))
+                    .for_each(|(w, y)| *w += y);
+            }
+        }
+        want.iter_mut()
+            .for_each(|w| *w *= std::f64::consts::PI / set.len() as f64);
+        let err = max_abs(got.iter().zip(&want).map(|(a, b)| a - b));
+        assert!(err < 1e-9, "normal {normal}: {err:e}");
+    }
 }
