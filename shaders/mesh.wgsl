@@ -97,8 +97,8 @@ struct Instance {
     fog: vec4<f32>,
     // rgb: fog colour.
     fog_color: vec4<f32>,
-    // x: the first float of its SH coefficients; y: floats per vertex (0: not lit by SH); z: its
-    // lighter's slot.
+    // x: the first float of its SH coefficients; y: coefficients per transfer vector (0: not lit
+    // by SH); z: its lighter's slot; w: transfer vectors per vertex (1, or 3: red, green, blue).
     sh: vec4<u32>,
 };
 
@@ -157,10 +157,25 @@ fn sh_irradiance(inst: Instance, v: u32) -> vec4<f32> {
     if count == 0u || ((frame.sh.x >> slot) & 1u) == 0u {
         return vec4<f32>(0.0);
     }
-    let base = inst.sh.x + v * count;
+    let light = slot * MAX_SH_COEFFS;
     var acc = vec3<f32>(0.0);
-    for (var i = 0u; i < count; i = i + 1u) {
-        acc += sh_coefficients[base + i] * frame.sh_light[slot * MAX_SH_COEFFS + i].rgb;
+    if inst.sh.w == 3u {
+        // A transfer vector per colour channel (interreflection: bounced light takes the colour
+        // of the surfaces it comes off).
+        let base = inst.sh.x + v * 3u * count;
+        for (var i = 0u; i < count; i = i + 1u) {
+            let l = frame.sh_light[light + i].rgb;
+            acc += vec3<f32>(
+                sh_coefficients[base + i] * l.r,
+                sh_coefficients[base + count + i] * l.g,
+                sh_coefficients[base + 2u * count + i] * l.b,
+            );
+        }
+    } else {
+        let base = inst.sh.x + v * count;
+        for (var i = 0u; i < count; i = i + 1u) {
+            acc += sh_coefficients[base + i] * frame.sh_light[light + i].rgb;
+        }
     }
     return vec4<f32>(max(acc, vec3<f32>(0.0)), 1.0);
 }

@@ -589,7 +589,8 @@ pub struct LighterDesc {
     pub sampling: ShSampling,
     pub transfer: ShTransfer,
     /// Interreflection bounces, `0..=MAX_SH_BOUNCES` (seed H5): light bounced off the subtree's
-    /// own surfaces, with the albedo of each mesh's diffuse colour (its luminance).
+    /// own surfaces, with each mesh's diffuse colour as its albedo per colour channel (light off a
+    /// red wall arrives red; the transfer is then three vectors per vertex).
     pub bounces: u32,
     /// The sky at the zenith, linear rgb (see above; 0: none).
     pub sky: [f32; 3],

@@ -665,7 +665,7 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         name: "ALI_SgLighterBounces",
         params: &[(U32, "node"), (U32, "bounces")],
         ret: Void,
-        doc: "Sets how many times light bounces between a lighter's own surfaces (0..4, seed H5; 0 by default), each bounce keeping the luminance of the diffuse colour of the surface it leaves. Each bounce is a further pass of the precompute.",
+        doc: "Sets how many times light bounces between a lighter's own surfaces (0..4, seed H5; 0 by default), each bounce keeping, per colour channel, the diffuse colour of the surface it leaves (light off a red wall arrives red). Each bounce is a further pass of the precompute; with bounces, each vertex holds three transfer vectors.",
     },
     AliSignature {
         function: AliFn::SgShadowerWarp,

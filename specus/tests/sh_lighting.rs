@@ -325,3 +325,99 @@ fn a_moving_viewer_and_a_hidden_lighter_rebake_nothing() {
         "showing the lighter again re-baked"
     );
 }
+
+/// A red wall standing on the ground at x = 1, facing -x (4 vertices).
+fn wall() -> PrimitivesDesc {
+    PrimitivesDesc {
+        positions: vec![
+            [1.0, -1.5, 0.0],
+            [1.0, 1.5, 0.0],
+            [1.0, 1.5, 1.5],
+            [1.0, -1.5, 1.5],
+        ],
+        normals: vec![[-1.0, 0.0, 0.0]; 4],
+        uvs: vec![[0.0; 2]; 4],
+        colors: Vec::new(),
+        indices: vec![0, 1, 2, 0, 2, 3],
+    }
+}
+
+/// The linear rgb of the ground pixel nearest to `(x, y)`.
+fn ground_rgb(frame: &FrameImage, x: f64, y: f64) -> [f64; 3] {
+    let cam = camera();
+    let mut best = (f64::INFINITY, [0.0; 3]);
+    for py in 0..H {
+        for px in 0..W {
+            let Some(p) = pixel_on_plane(&cam, px, py, 0.0) else {
+                continue;
+            };
+            let d = (p.x - x).hypot(p.y - y);
+            if d < best.0 {
+                let at = ((py * W + px) * 4) as usize;
+                let c = [0, 1, 2].map(|k| f64::from(srgb_to_linear(frame.rgba8[at + k])));
+                best = (d, c);
+            }
+        }
+    }
+    best.1
+}
+
+#[test]
+fn a_bounce_off_a_red_wall_tints_the_ground_red() {
+    // The sun lights the front of a red wall (albedo 0.9, 0.1, 0.1) and a grey ground; with one
+    // bounce the ground beside the wall gets red light off it (one transfer vector per colour
+    // channel through the shader), the far ground and a run without bounces stay grey.
+    let g = gpu();
+    let render = |bounces: u32| {
+        let mut sg = scene([0.6, 0.0, -0.8]);
+        sg.apply(&SgMessage::DeleteSgNode { id: NodeId(30) })
+            .expect("no roof");
+        let lighter = LighterDesc {
+            samples: 1024,
+            bounces,
+            ..LighterDesc::default()
+        };
+        sg.apply(&SgMessage::SetSgNode {
+            id: NodeId(11),
+            desc: Box::new(SgNodeDesc::Lighter(lighter)),
+        })
+        .expect("lighter");
+        element(
+            &mut sg,
+            40,
+            10,
+            [0.0; 3],
+            matte([0.9, 0.1, 0.1, 1.0]),
+            wall(),
+        );
+        let settings = RenderSettings {
+            msaa: 1,
+            ..RenderSettings::new(W, H)
+        };
+        let mut r = Renderer::with_settings(&g, settings).expect("renderer");
+        render_refined(&g, &mut r, &sg)
+    };
+    let redness = |c: [f64; 3]| c[0] / c[1].max(1e-6);
+    let plain = render(0);
+    let bounced = render(1);
+    let (near, far) = ((0.6, 0.0), (-1.6, 0.0));
+    for (x, y) in [near, far] {
+        let c = ground_rgb(&plain, x, y);
+        assert!(
+            (redness(c) - 1.0).abs() < 0.01,
+            "no bounce at ({x}, {y}): {c:?}"
+        );
+    }
+    // The wall fills more of the near ground's sky than of the far ground's.
+    let (n, f) = (
+        ground_rgb(&bounced, near.0, near.1),
+        ground_rgb(&bounced, far.0, far.1),
+    );
+    eprintln!("one bounce: by the wall {n:?}, far {f:?}");
+    assert!(redness(n) > 1.05, "by the wall: {n:?}");
+    assert!(
+        redness(n) > redness(f) + 0.03,
+        "by the wall {n:?}, far {f:?}"
+    );
+    assert!(redness(f) > 1.0, "far: {f:?}");
+}

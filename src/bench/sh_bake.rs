@@ -30,7 +30,7 @@ use super::Report;
 fn panel(o: DVec3, u: DVec3, v: DVec3, k: usize) -> BakeMesh {
     let n = u.cross(v).normalize();
     let mut m = BakeMesh {
-        albedo: 0.6,
+        albedo: [0.6; 3],
         ..BakeMesh::default()
     };
     for j in 0..k {
@@ -97,7 +97,7 @@ pub fn city(ground: usize, face: usize) -> Vec<BakeMesh> {
 fn timed(job: BakeJob, threads: usize) -> (f64, f64) {
     let vertices: usize = job.meshes.iter().map(|m| m.positions.len()).sum();
     let last = job.final_pass();
-    let per_vertex = (job.order * job.order).max(1);
+    let per_vertex = job.floats_per_vertex().max(1);
     let start = Instant::now();
     let baker = Baker::start(job, threads);
     let (mut rough, mut done) = (0usize, 0usize);

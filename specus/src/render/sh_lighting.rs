@@ -36,12 +36,14 @@ pub(crate) const MAX_SH_COEFFS: usize = (ermes::MAX_SH_ORDER * ermes::MAX_SH_ORD
 /// Jobs kept for lighters that left the extraction.
 const IDLE_JOBS: usize = 4;
 
-/// Where a drawable's coefficients are: first float, floats per vertex, lighter slot.
+/// Where a drawable's coefficients are: first float, coefficients per transfer vector, lighter
+/// slot, transfer vectors per vertex (1, or 3 for red, green and blue).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub(crate) struct ShSlot {
     pub base: u32,
     pub count: u32,
     pub lighter: u32,
+    pub channels: u32,
 }
 
 /// One lighter's precompute.
@@ -52,13 +54,15 @@ struct LighterJob {
     digest: [u64; 2],
     node: NodeId,
     order: usize,
+    /// Transfer vectors per vertex ([`BakeJob::channels`]).
+    channels: usize,
     /// The meshes' drawables, in job order, and their vertex counts.
     meshes: Vec<(NodeId, usize)>,
     /// All coefficients, mesh after mesh (what the GPU buffer holds for this lighter).
     coefficients: Vec<f32>,
     /// Per vertex: the best pass written so far (`None`: nothing yet).
     vertex_pass: Vec<Option<BakePass>>,
-    /// First vertex of each mesh in `coefficients` / `order²`.
+    /// First vertex of each mesh in `coefficients` / (`channels · order²`).
     mesh_start: Vec<usize>,
     /// The pass that finishes a vertex.
     final_pass: BakePass,
@@ -72,7 +76,7 @@ impl LighterJob {
     /// Writes a finished chunk of job `k` (unless it would replace a better pass) and queues its
     /// upload.
     fn apply(&mut self, k: usize, chunk: BakeChunk, dirty: &mut Vec<(usize, usize, usize)>) {
-        let n = self.order * self.order;
+        let n = self.channels * self.order * self.order;
         let Some(&start) = self.mesh_start.get(chunk.mesh) else {
             return;
         };
@@ -173,16 +177,16 @@ fn job_key(desc: &LighterDesc, meshes: &[(&Drawable, DMat4)]) -> u64 {
         m.to_cols_array().map(f64::to_bits).hash(&mut h);
         // The albedo matters to bounces only.
         if desc.bounces > 0 {
-            albedo(d).to_bits().hash(&mut h);
+            albedo(d).map(f64::to_bits).hash(&mut h);
         }
     }
     h.finish()
 }
 
-/// A drawable's albedo for interreflection: the luminance (Rec. 709) of its diffuse colour.
-fn albedo(d: &Drawable) -> f64 {
+/// A drawable's albedo for interreflection: its diffuse colour (linear rgb, without its textures).
+fn albedo(d: &Drawable) -> [f64; 3] {
     let [r, g, b, _] = d.material_desc.diffuse.map(f64::from);
-    (0.2126 * r + 0.7152 * g + 0.0722 * b).clamp(0.0, 1.0)
+    [r, g, b].map(|c| c.clamp(0.0, 1.0))
 }
 
 /// The unit directions towards the directional lights that light `group` (lights attached to it or
@@ -310,7 +314,7 @@ impl ShLighting {
             let final_pass = job.final_pass();
             let digest = job_digest(&job);
             let stored = match &self.store {
-                Some(dir) => match load(dir, digest, order, vertices) {
+                Some(dir) => match load(dir, digest, order, job.channels(), vertices) {
                     Ok(c) => c,
                     Err(e) => {
                         self.store_errors.push(e);
@@ -327,13 +331,15 @@ impl ShLighting {
             }
             let from_store = stored.is_some();
             self.stored += if from_store { vertices } else { 0 };
+            let (channels, per_vertex) = (job.channels(), job.floats_per_vertex());
             self.jobs.push(LighterJob {
                 key,
                 digest,
                 node: lighter.node,
                 order,
+                channels,
                 meshes,
-                coefficients: stored.unwrap_or_else(|| vec![0.0; vertices * order * order]),
+                coefficients: stored.unwrap_or_else(|| vec![0.0; vertices * per_vertex]),
                 vertex_pass: vec![from_store.then_some(final_pass); vertices],
                 mesh_start,
                 final_pass,
@@ -357,9 +363,10 @@ impl ShLighting {
                 self.slots.insert(
                     mesh,
                     ShSlot {
-                        base: (total + start * n) as u32,
+                        base: (total + start * n * j.channels) as u32,
                         count: n as u32,
                         lighter: k as u32,
+                        channels: j.channels as u32,
                     },
                 );
             }
@@ -424,7 +431,8 @@ impl ShLighting {
                 if job.refined >= job.vertex_pass.len() {
                     job.baker = None;
                     if let Some(dir) = &self.store {
-                        match save(dir, job.digest, job.order, &job.coefficients) {
+                        let (order, channels) = (job.order, job.channels);
+                        match save(dir, job.digest, order, channels, &job.coefficients) {
                             Ok(_) => {}
                             Err(e) => self.store_errors.push(e),
                         }

@@ -129,8 +129,8 @@ pub(crate) struct InstanceGpu {
     pub fog: [f32; 4],
     /// rgb: fog colour.
     pub fog_color: [f32; 4],
-    /// x: the first float of its SH coefficients; y: floats per vertex (0: not lit by SH); z: its
-    /// lighter's slot.
+    /// x: the first float of its SH coefficients; y: coefficients per transfer vector (0: not lit
+    /// by SH); z: its lighter's slot; w: transfer vectors per vertex (1, or 3: red, green, blue).
     pub sh: [u32; 4],
 }
 
@@ -320,6 +320,6 @@ pub(crate) fn instance_gpu(world: &DMat4, eye: DVec3, state: InstanceState<'_>) 
         ],
         fog,
         fog_color,
-        sh: sh.map_or([0; 4], |s| [s.base, s.count, s.lighter, 0]),
+        sh: sh.map_or([0; 4], |s| [s.base, s.count, s.lighter, s.channels]),
     }
 }

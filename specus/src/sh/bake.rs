@@ -44,8 +44,8 @@ pub struct BakeMesh {
     /// area-weighted normal of the vertex's triangles).
     pub normals: Vec<DVec3>,
     pub indices: Vec<u32>,
-    /// Diffuse albedo in `[0, 1]` (what a bounce off this mesh keeps).
-    pub albedo: f64,
+    /// Diffuse albedo per channel (linear rgb) in `[0, 1]` (what a bounce off this mesh keeps).
+    pub albedo: [f64; 3],
 }
 
 /// What to precompute.
@@ -66,6 +66,18 @@ pub struct BakeJob {
 }
 
 impl BakeJob {
+    /// Transfer vectors per vertex: one, or with bounces three (red, green, blue: the bounced
+    /// light takes the colour of the surfaces it comes off).
+    pub fn channels(&self) -> usize {
+        if self.bounces > 0 { 3 } else { 1 }
+    }
+
+    /// Floats per vertex in every chunk of the job: `channels() · order²` (with three channels the
+    /// rough and direct passes repeat their vector).
+    pub fn floats_per_vertex(&self) -> usize {
+        self.channels() * coefficient_count(self.order)
+    }
+
     /// The pass whose chunks are the finished result.
     pub fn final_pass(&self) -> BakePass {
         match self.bounces {
@@ -85,8 +97,8 @@ pub enum BakePass {
     Bounce(u32),
 }
 
-/// Finished transfer vectors of `count` consecutive vertices of one mesh: `order²` coefficients
-/// per vertex, vertex after vertex.
+/// Finished transfer vectors of `count` consecutive vertices of one mesh:
+/// [`BakeJob::floats_per_vertex`] floats per vertex, vertex after vertex.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BakeChunk {
     pub pass: BakePass,
@@ -304,11 +316,13 @@ fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<Ba
     }
     passes.push(BakePass::Full);
     passes.extend((1..=job.bounces as u32).map(BakePass::Bounce));
-    let n = coefficient_count(job.order);
-    let albedo: Vec<f64> = job
+    // Floats per vertex: the transfer's coefficients, once per channel.
+    let n = job.floats_per_vertex();
+    let channels = job.channels();
+    let albedo: Vec<[f64; 3]> = job
         .meshes
         .iter()
-        .map(|m| m.albedo.clamp(0.0, 1.0))
+        .map(|m| m.albedo.map(|a| a.clamp(0.0, 1.0)))
         .collect();
     // The direct transfer and the last bounce's, per mesh (kept only when a bounce follows).
     let mut direct: Vec<Vec<f64>> = Vec::new();
@@ -334,12 +348,14 @@ fn run(job: BakeJob, threads: usize, cancel: &AtomicBool, send: &mpsc::Sender<Ba
         } else {
             Vec::new()
         };
+        // The rough and direct transfer are the same for every channel.
+        let repeat = |t: Vec<f64>| t.repeat(channels);
         let transfer = |m: usize, v: usize, p: DVec3, nrm: DVec3| match pass {
-            BakePass::Rough => rough(&job, &bvh, p, nrm, lift),
+            BakePass::Rough => repeat(rough(&job, &bvh, p, nrm, lift)),
             BakePass::Full if job.shadowed => {
-                shadowed_in(pool_set(&sets, seed, m, v), p, nrm, &bvh, lift)
+                repeat(shadowed_in(pool_set(&sets, seed, m, v), p, nrm, &bvh, lift))
             }
-            BakePass::Full => unshadowed(job.order, nrm),
+            BakePass::Full => repeat(unshadowed(job.order, nrm)),
             BakePass::Bounce(_) => {
                 let mut t = direct[m][v * n..(v + 1) * n].to_vec();
                 bounced(
@@ -426,7 +442,7 @@ fn run_pass(
     keep: bool,
     transfer: &(dyn Fn(usize, usize, DVec3, DVec3) -> Vec<f64> + Sync),
 ) -> Option<Vec<(usize, usize, Vec<f64>)>> {
-    let n = coefficient_count(job.order);
+    let n = job.floats_per_vertex();
     let next = AtomicUsize::new(0);
     let stopped = AtomicBool::new(false);
     let results = std::thread::scope(|s| {

@@ -10,9 +10,9 @@
 //! from the hit triangle's vertices by the hit's barycentric weights (the seed's method). Rays that
 //! hit a back face (`n_q · ω > 0`) bring nothing.
 //!
-//! The albedo is one number per mesh (the luminance of its diffuse colour): the bounced light has
-//! the colour of the lights, not of the walls it came from (one transfer vector per vertex, not
-//! three).
+//! The albedo is a colour per mesh, so the transfer with bounces is a colour too: three vectors
+//! per vertex (red, green, blue), each bounced with its channel's albedo. Light off a red wall
+//! reaches its neighbours red (colour bleeding).
 
 use glam::DVec3;
 
@@ -25,16 +25,18 @@ use crate::raycast::{Bvh, Ray};
 pub struct BounceSurfaces<'a> {
     /// Per BVH triangle: its mesh and its three vertex indices in that mesh.
     pub triangles: &'a [(u32, [u32; 3])],
-    /// Per mesh: the previous bounce's transfer, `order²` coefficients per vertex.
+    /// Per mesh: the previous bounce's transfer, per vertex three blocks (red, green, blue) of
+    /// `order²` coefficients.
     pub transfer: &'a [Vec<f64>],
     /// Per mesh: unit vertex normals.
     pub normals: &'a [Vec<DVec3>],
-    /// Per mesh: diffuse albedo in `[0, 1]`.
-    pub albedo: &'a [f64],
+    /// Per mesh: diffuse albedo per channel, in `[0, 1]`.
+    pub albedo: &'a [[f64; 3]],
 }
 
 /// The bounced part of the transfer at `point` with `normal`: `1/N Σ ρ_q T_b(q)` over the rays
-/// of `set` that hit a front face (see the module doc). Adds `order²` coefficients to `out`.
+/// of `set` that hit a front face (see the module doc). Adds to `out`, three blocks (red, green,
+/// blue) of `order²` coefficients.
 pub fn bounced(
     point: DVec3,
     normal: DVec3,
@@ -50,7 +52,8 @@ pub fn bounced(
     }
     let f = frame_matrix(n);
     let origin = (point + n * lift).as_vec3();
-    let count = out.len();
+    let stride = out.len();
+    let block = stride / 3;
     let w = 1.0 / set.len() as f64;
     for local in set.dirs() {
         let d = f * *local;
@@ -76,15 +79,21 @@ pub fn bounced(
             .zip(weights)
             .map(|(&i, w)| normals.get(i).copied().unwrap_or(DVec3::ZERO) * w)
             .sum();
-        if albedo <= 0.0 || nq.dot(d) >= 0.0 {
+        if albedo.iter().all(|&a| a <= 0.0) || nq.dot(d) >= 0.0 {
             continue;
         }
         for (&i, wv) in corners.iter().zip(weights) {
-            let Some(tq) = transfer.get(i * count..(i + 1) * count) else {
+            let Some(tq) = transfer.get(i * stride..(i + 1) * stride) else {
                 continue;
             };
-            let k = w * albedo * wv;
-            out.iter_mut().zip(tq).for_each(|(o, t)| *o += k * t);
+            for ((o, t), a) in out
+                .chunks_exact_mut(block.max(1))
+                .zip(tq.chunks_exact(block.max(1)))
+                .zip(albedo)
+            {
+                let k = w * a * wv;
+                o.iter_mut().zip(t).for_each(|(o, t)| *o += k * t);
+            }
         }
     }
 }

@@ -8,8 +8,8 @@ use super::tests::roofed_ground;
 use super::*;
 
 /// The inside of a closed cube of side 2 centred on the origin: six faces of `k x k` vertices,
-/// normals pointing in, albedo `rho`.
-fn closed_box(k: usize, rho: f64) -> Vec<BakeMesh> {
+/// normals pointing in, albedo `rho` (linear rgb).
+fn closed_box(k: usize, rho: [f64; 3]) -> Vec<BakeMesh> {
     let mut out = Vec::new();
     for axis in 0..3 {
         for sign in [-1.0, 1.0] {
@@ -69,12 +69,13 @@ fn coefficients(chunks: &[BakeChunk], pass: BakePass, meshes: usize) -> Vec<Vec<
 }
 
 #[test]
-fn a_closed_box_reaches_the_geometric_series_of_its_albedo() {
+fn a_closed_box_reaches_the_geometric_series_of_its_albedo_in_each_colour() {
     // Furnace test: every wall lets in the outside's uniform light (the unshadowed direct
     // transfer) and every ray from inside lands on a wall, so with albedo ρ each bounce adds ρ
     // times the last: after b bounces the DC coefficient is c₀₀ (1 + ρ + … + ρᵇ), whose limit
-    // is c₀₀ / (1 - ρ). Exact whatever the samples, since the DC is the same at every vertex.
-    let rho = 0.6;
+    // is c₀₀ / (1 - ρ), in each colour channel with its own ρ. Exact whatever the samples, since
+    // the DC is the same at every vertex.
+    let rho = [0.6, 0.3, 0.1];
     let bounces = 4;
     let meshes = closed_box(5, rho);
     let chunks = Baker::start(job(meshes, false, bounces), 2).finish();
@@ -85,13 +86,16 @@ fn a_closed_box_reaches_the_geometric_series_of_its_albedo() {
         } else {
             BakePass::Bounce(b as u32)
         };
-        let want = c00 * (1.0 - rho.powi(b as i32 + 1)) / (1.0 - rho);
         let all = coefficients(&chunks, pass, 6);
         let mut worst: f64 = 0.0;
         for mesh in &all {
-            assert_eq!(mesh.len(), 25 * 16);
-            for v in mesh.chunks_exact(16) {
-                worst = worst.max((f64::from(v[0]) / want - 1.0).abs());
+            assert_eq!(mesh.len(), 25 * 3 * 16);
+            for v in mesh.chunks_exact(3 * 16) {
+                for (channel, &r) in rho.iter().enumerate() {
+                    let want = c00 * (1.0 - r.powi(b as i32 + 1)) / (1.0 - r);
+                    let got = f64::from(v[channel * 16]);
+                    worst = worst.max((got / want - 1.0).abs());
+                }
             }
         }
         assert!(
@@ -101,20 +105,20 @@ fn a_closed_box_reaches_the_geometric_series_of_its_albedo() {
     }
     // Four bounces of ρ = 0.6 hold 1 - ρ⁵ = 92% of the limit.
     let last = coefficients(&chunks, BakePass::Bounce(4), 6);
-    let limit = c00 / (1.0 - rho);
-    assert!((f64::from(last[0][0]) / limit - (1.0 - rho.powi(5))).abs() < 1e-5);
+    let limit = c00 / (1.0 - rho[0]);
+    assert!((f64::from(last[0][0]) / limit - (1.0 - rho[0].powi(5))).abs() < 1e-5);
 }
 
 #[test]
 fn black_surfaces_reflect_nothing_and_bounces_only_add_light() {
     let mut black = roofed_ground();
-    black.iter_mut().for_each(|m| m.albedo = 0.0);
+    black.iter_mut().for_each(|m| m.albedo = [0.0; 3]);
     let chunks = Baker::start(job(black, true, 1), 1).finish();
     let direct = coefficients(&chunks, BakePass::Full, 2);
     assert_eq!(direct, coefficients(&chunks, BakePass::Bounce(1), 2));
 
     let mut white = roofed_ground();
-    white.iter_mut().for_each(|m| m.albedo = 0.9);
+    white.iter_mut().for_each(|m| m.albedo = [0.9; 3]);
     let run = |threads| Baker::start(job(white.clone(), true, 2), threads).finish();
     let chunks = run(1);
     let mut again = run(3);
@@ -134,10 +138,12 @@ fn black_surfaces_reflect_nothing_and_bounces_only_add_light() {
         .map(|&p| coefficients(&chunks, p, 2)[0].clone())
         .collect();
     for v in [0, 14, 21] {
-        let e: Vec<f64> = ground
-            .iter()
-            .map(|g| lit(&g[v * 16..(v + 1) * 16]))
-            .collect();
+        // Three channels of one grey albedo: three equal vectors.
+        let at = v * 48;
+        for g in &ground {
+            assert!(g[at..at + 16] == g[at + 16..at + 32] && g[at..at + 16] == g[at + 32..at + 48]);
+        }
+        let e: Vec<f64> = ground.iter().map(|g| lit(&g[at..at + 16])).collect();
         assert!(e[1] >= e[0] && e[2] >= e[1] - 1e-6, "vertex {v}: {e:?}");
         // Under the roof, the first bounce brings light down off the roof's underside.
         assert!(v != 14 || e[1] > e[0] * 1.01, "vertex {v}: {e:?}");

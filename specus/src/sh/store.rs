@@ -8,7 +8,7 @@
 //! the rough pass), so a changed world never reads a stale result. The file:
 //!
 //! ```text
-//! b"USH1" | version u32 | digest 2 x u64 | order u32 | vertices u64 | coefficients f32 x (order² x vertices) | checksum u64
+//! b"USH1" | version u32 | digest 2 x u64 | order u32 | vertices u64 | coefficients f32 x (channels x order² x vertices) | checksum u64
 //! ```
 //!
 //! all little-endian, the checksum FNV-1a 64 of everything before it. A file that is short, of
@@ -27,7 +27,7 @@ const HEADER: usize = 4 + 4 + 16 + 4 + 8;
 /// The revision of the bake's algorithm, in the digest: bumped whenever the same job would give
 /// other coefficients (where rays start, how bounces are estimated), so that files written by an
 /// older build are not read as this one's.
-const BAKE_REVISION: u64 = 2;
+const BAKE_REVISION: u64 = 3;
 
 /// Why a stored result could not be read or written.
 #[derive(Debug, thiserror::Error)]
@@ -82,7 +82,7 @@ pub fn job_digest(job: &BakeJob) -> [u64; 2] {
                 h.f64s(&p.to_array());
             }
             m.indices.iter().for_each(|&i| h.u32(i));
-            h.f64s(&[m.albedo]);
+            h.f64s(&m.albedo);
         }
         *o = h.finish();
     }
@@ -100,12 +100,13 @@ fn checksum(bytes: &[u8]) -> u64 {
     h.finish()
 }
 
-/// The stored result of a job with `digest`, `order` and `vertices`, if `dir` has one
-/// (`Ok(None)`: no file).
+/// The stored result of a job with `digest`, `order`, `channels` transfer vectors per vertex
+/// ([`super::BakeJob::channels`]) and `vertices`, if `dir` has one (`Ok(None)`: no file).
 pub fn load(
     dir: &Path,
     digest: [u64; 2],
     order: usize,
+    channels: usize,
     vertices: usize,
 ) -> Result<Option<Vec<f32>>, ShStoreError> {
     let path = store_path(dir, digest);
@@ -114,7 +115,7 @@ pub fn load(
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
         Err(source) => return Err(ShStoreError::Io { path, source }),
     };
-    let floats = order * order * vertices;
+    let floats = order * order * channels * vertices;
     let expected = HEADER + floats * 4 + 8;
     if bytes.len() < 8 || bytes[..4] != MAGIC {
         return Err(ShStoreError::BadMagic { path });
@@ -151,11 +152,13 @@ pub fn load(
     ))
 }
 
-/// Stores a job's result (`order²` coefficients per vertex) in `dir`, creating it if needed.
+/// Stores a job's result (`channels · order²` coefficients per vertex) in `dir`, creating it if
+/// needed.
 pub fn save(
     dir: &Path,
     digest: [u64; 2],
     order: usize,
+    channels: usize,
     coefficients: &[f32],
 ) -> Result<PathBuf, ShStoreError> {
     let path = store_path(dir, digest);
@@ -164,7 +167,7 @@ pub fn save(
         source,
     };
     std::fs::create_dir_all(dir).map_err(io)?;
-    let vertices = coefficients.len() / (order * order).max(1);
+    let vertices = coefficients.len() / (order * order * channels).max(1);
     let mut bytes = Vec::with_capacity(HEADER + coefficients.len() * 4 + 8);
     bytes.extend(MAGIC);
     bytes.extend(VERSION.to_le_bytes());
