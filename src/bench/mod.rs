@@ -11,6 +11,7 @@ pub mod raycast;
 pub mod render;
 pub mod sh;
 pub mod sh_bake;
+pub mod sh_model;
 pub mod shadow_plot;
 pub mod shadow_scenes;
 pub mod shadows;
@@ -147,4 +148,24 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// A scratch folder of a benchmark under the system's temporary folder, removed when dropped.
+pub struct TempDir(pub std::path::PathBuf);
+
+impl TempDir {
+    /// `ultraport-<label>-bench-<pid>`, created.
+    pub fn new(label: &str) -> anyhow::Result<TempDir> {
+        let dir =
+            std::env::temp_dir().join(format!("ultraport-{label}-bench-{}", std::process::id()));
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| anyhow::anyhow!("creating {}: {e}", dir.display()))?;
+        Ok(TempDir(dir))
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
 }

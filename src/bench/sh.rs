@@ -2,7 +2,7 @@
 //! the Cornell box and the city block of `bench shadows`, error against time for each way of placing
 //! samples.
 //!
-//! Per scene, receiver points are drawn by a seeded generator (a triangle uniformly, a point
+//! Per scene (the Cornell box and the city block of `bench shadows`, and FlightHelmet), receiver points are drawn by a seeded generator (a triangle uniformly, a point
 //! uniformly in it, its face normal; 64 points, `--quick` 16). The reference transfer of each point
 //! uses 65 536 jittered samples (`--quick` 16 384). Then for each sampling (jittered strata,
 //! Hammersley with a random shift, independent uniform points) and sample count (64 to 4096) the
@@ -19,7 +19,8 @@
 //!
 //! The table and a PNG plot of error against seconds per point go beside the JSON. Then the
 //! progressive precompute of a 100 000-vertex city, on one and on all cores (`sh_bake.rs`).
-//! FlightHelmet is not measured yet (the glTF scene is not in this benchmark).
+//! The imported FlightHelmet (`sh_model.rs`: imported, its view started by the Nucleus) is a third
+//! scene of both parts: `flight_helmet.<sampling>.<n>.*` and `flight_helmet.bake.*`.
 
 use std::collections::BTreeMap;
 
@@ -33,6 +34,15 @@ use super::Report;
 use super::shadow_scenes::scenes;
 
 const ORDER: usize = 4;
+
+/// The imported model's name in the metrics.
+const HELMET: &str = "flight_helmet";
+
+/// A measured scene: its name and world triangles.
+struct Scene<'a> {
+    name: &'a str,
+    triangles: &'a [[Vec3; 3]],
+}
 const COUNTS: [usize; 4] = [64, 256, 1024, 4096];
 const SAMPLINGS: [(Sampling, &str); 3] = [
     (Sampling::Jittered, "jittered"),
@@ -81,12 +91,24 @@ pub fn run(quick: bool) -> Result<Report> {
     let (points, reference_samples) = if quick { (16, 16_384) } else { (64, 65_536) };
     // Lifted off the surface by a millimetre against self-intersection.
     let lift = 1e-3;
-    for s in scenes(1)
+    let dir = super::TempDir::new("sh")?;
+    let helmet = super::sh_model::flight_helmet(&dir.0)?;
+    let mut list: Vec<(&str, Vec<[Vec3; 3]>)> = scenes(1)
         .into_iter()
         .filter(|s| matches!(s.name, "cornell_box" | "city_block"))
-    {
-        let bvh = Bvh::build(&s.triangles).map_err(|e| anyhow!("{}: {e}", s.name))?;
-        let pts = receivers(&s.triangles, points, 0x5348_0000 + s.triangles.len() as u64);
+        .map(|s| (s.name, s.triangles))
+        .collect();
+    match &helmet {
+        Some(h) => list.push((HELMET, h.triangles.clone())),
+        None => report.notes.push(format!(
+            "{HELMET} left out: no model at {}",
+            super::sh_model::model().display()
+        )),
+    }
+    for (name, triangles) in &list {
+        let s = Scene { name, triangles };
+        let bvh = Bvh::build(s.triangles).map_err(|e| anyhow!("{}: {e}", s.name))?;
+        let pts = receivers(s.triangles, points, 0x5348_0000 + s.triangles.len() as u64);
         let reference: Vec<Vec<f64>> = pts
             .iter()
             .enumerate()
@@ -172,6 +194,9 @@ pub fn run(quick: bool) -> Result<Report> {
         ));
     }
     super::sh_bake::run(&mut report, quick)?;
+    if let Some(h) = helmet {
+        super::sh_bake::run_model(&mut report, HELMET, h.meshes, quick);
+    }
     report.markdown = Some(markdown(&report));
     report.plot = Some(plot(&report)?);
     Ok(report)
@@ -195,8 +220,12 @@ fn markdown(r: &Report) -> String {
             field(row, "rms_rel_error_pct").as_f64().unwrap_or(f64::NAN),
         );
     }
-    md += "\n| precompute (city, `bake.*`) | value |\n|---|---|\n";
-    for (k, v) in r.metrics.iter().filter(|(k, _)| k.starts_with("bake.")) {
+    md += "\n| precompute (city `bake.*`, imported model `flight_helmet.bake.*`) | value |\n|---|---|\n";
+    for (k, v) in r
+        .metrics
+        .iter()
+        .filter(|(k, _)| k.starts_with("bake.") || k.contains(".bake."))
+    {
         md += &format!("| {k} | {v:.3} |\n");
     }
     md
@@ -204,15 +233,23 @@ fn markdown(r: &Report) -> String {
 
 /// Error against time per point, one panel per scene, one line per sampling.
 fn plot(r: &Report) -> Result<Vec<u8>> {
-    const SIZE: (u32, u32) = (1400, 600);
+    const SIZE: (u32, u32) = (1800, 600);
     super::shadow_plot::register_font()?;
     let e = |e| anyhow!("plotting: {e:?}");
     let mut buf = vec![255u8; (SIZE.0 * SIZE.1 * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut buf, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(e)?;
-        let panels = root.split_evenly((1, 2));
-        for (panel, scene) in panels.iter().zip(["cornell_box", "city_block"]) {
+        let names: Vec<&str> = ["cornell_box", "city_block", HELMET]
+            .into_iter()
+            .filter(|n| {
+                r.table
+                    .iter()
+                    .any(|row| field(row, "scene").as_str() == Some(n))
+            })
+            .collect();
+        let panels = root.split_evenly((1, names.len().max(1)));
+        for (panel, scene) in panels.iter().zip(names) {
             let rows: Vec<_> = r
                 .table
                 .iter()

@@ -123,12 +123,9 @@ fn timed(job: BakeJob, threads: usize) -> (f64, f64) {
     (first.unwrap_or(refined), refined)
 }
 
-pub fn run(report: &mut Report, quick: bool) -> Result<()> {
-    let (ground, face, samples) = if quick { (64, 6, 256) } else { (256, 14, 1024) };
-    let meshes = city(ground, face);
-    let vertices: usize = meshes.iter().map(|m| m.positions.len()).sum();
-    let triangles: usize = meshes.iter().map(|m| m.indices.len() / 3).sum();
-    let job = |bounces| BakeJob {
+/// The shadowed job of `meshes` (order 4, jittered, the sun low in the south-west).
+fn job(meshes: &[BakeMesh], samples: usize, bounces: usize) -> BakeJob {
+    BakeJob {
         order: 4,
         samples,
         sampling: Sampling::Jittered,
@@ -136,32 +133,46 @@ pub fn run(report: &mut Report, quick: bool) -> Result<()> {
         seed: 1,
         sun: Some(DVec3::new(-0.6, -0.45, 0.66).normalize()),
         bounces,
-        meshes: meshes.clone(),
-    };
+        meshes: meshes.to_vec(),
+    }
+}
+
+/// Times the bake of `meshes` on one and on all cores into `<prefix>.threads_<n>.*`,
+/// `<prefix>.scaling` and `<prefix>.refined_mrays_per_s_per_core`; returns the all-core refined
+/// time and the core count.
+fn measure(report: &mut Report, prefix: &str, meshes: &[BakeMesh], samples: usize) -> (f64, usize) {
+    let vertices: usize = meshes.iter().map(|m| m.positions.len()).sum();
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut refined_by = Vec::new();
-    for threads in [1, cores] {
-        if threads == 1 && cores == 1 && !refined_by.is_empty() {
-            break;
-        }
-        let (first, refined) = timed(job(0), threads);
-        report.metric(&format!("bake.threads_{threads}.first_shaded_s"), first);
-        report.metric(&format!("bake.threads_{threads}.refined_s"), refined);
+    let counts: &[usize] = if cores == 1 { &[1] } else { &[1, cores] };
+    for &threads in counts {
+        let (first, refined) = timed(job(meshes, samples, 0), threads);
+        report.metric(&format!("{prefix}.threads_{threads}.first_shaded_s"), first);
+        report.metric(&format!("{prefix}.threads_{threads}.refined_s"), refined);
         refined_by.push((threads, refined, first));
     }
     let (one, one_s, one_first) = refined_by[0];
-    let (all, all_s, _) = *refined_by.last().unwrap_or(&refined_by[0]);
+    let (all, all_s, _) = refined_by[refined_by.len() - 1];
     // Jittered sets hold ⌊√n⌋² samples.
     let per_vertex = (samples as f64).sqrt().floor().powi(2);
     report.metric(
-        "bake.refined_mrays_per_s_per_core",
+        &format!("{prefix}.refined_mrays_per_s_per_core"),
         vertices as f64 * per_vertex / (one_s - one_first).max(1e-9) / one as f64 / 1e6,
     );
-    report.metric("bake.scaling", one_s / all_s);
-    report.metric("bake.vertices", vertices as f64);
-    report.metric("bake.cores", cores as f64);
+    report.metric(&format!("{prefix}.scaling"), one_s / all_s);
+    report.metric(&format!("{prefix}.vertices"), vertices as f64);
+    report.metric(&format!("{prefix}.cores"), cores as f64);
+    (all_s, all)
+}
+
+pub fn run(report: &mut Report, quick: bool) -> Result<()> {
+    let (ground, face, samples) = if quick { (64, 6, 256) } else { (256, 14, 1024) };
+    let meshes = city(ground, face);
+    let vertices: usize = meshes.iter().map(|m| m.positions.len()).sum();
+    let triangles: usize = meshes.iter().map(|m| m.indices.len() / 3).sum();
+    let (all_s, cores) = measure(report, "bake", &meshes, samples);
     if !quick {
-        let (_, with_bounce) = timed(job(1), all);
+        let (_, with_bounce) = timed(job(&meshes, samples, 1), cores);
         report.metric("bake.bounce_s", with_bounce - all_s);
     }
     report.notes.push(format!(
@@ -170,4 +181,17 @@ pub fn run(report: &mut Report, quick: bool) -> Result<()> {
         bounce_samples(samples)
     ));
     Ok(())
+}
+
+/// The bake of an imported model's meshes (`<name>.bake.*`), as [`run`] for the city without the
+/// bounce.
+pub fn run_model(report: &mut Report, name: &str, meshes: Vec<BakeMesh>, quick: bool) {
+    let samples = if quick { 256 } else { 1024 };
+    let vertices: usize = meshes.iter().map(|m| m.positions.len()).sum();
+    let (_, cores) = measure(report, &format!("{name}.bake"), &meshes, samples);
+    report.notes.push(format!(
+        "{name}.bake: {} meshes, {vertices} vertices, order 4, {samples} jittered samples, \
+         shadowed; 1 and {cores} worker threads",
+        meshes.len()
+    ));
 }

@@ -19,10 +19,9 @@
 //! reference). `--quick` does fewer reads and repetitions, and fewer single puts; the store is the same
 //! size, so `cold_open_100k_ms` means the same in both modes.
 
-use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use tabularium::{DataEntry, DataKind, Procedural, Record, Reference, Serial, Store, Version};
 
 use super::{Report, median_time};
@@ -60,20 +59,9 @@ fn next(state: &mut u64) -> u64 {
     state.wrapping_mul(0x2545_f491_4f6c_dd1d)
 }
 
-struct TempDir(PathBuf);
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
 pub fn run(quick: bool) -> Result<Report> {
     let mut report = Report::new("tabularium", quick);
-    let dir = TempDir(
-        std::env::temp_dir().join(format!("ultraport-tabularium-bench-{}", std::process::id())),
-    );
-    std::fs::create_dir_all(&dir.0).with_context(|| format!("creating {}", dir.0.display()))?;
+    let dir = super::TempDir::new("tabularium")?;
     let path = dir.0.join("bench.redb");
     let reps = if quick { 3 } else { 7 };
     let reads: u64 = if quick { 50_000 } else { 500_000 };

@@ -7,22 +7,15 @@
 //! The model is read from `ULTRAPORT_GLTF_ASSETS` or `tests/assets/gltf` (the vendored test models);
 //! without it the metric is left out, with a note.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Result, ensure};
 
 use super::Report;
 
-fn model() -> PathBuf {
-    std::env::var_os("ULTRAPORT_GLTF_ASSETS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/assets/gltf"))
-        .join("FlightHelmet/FlightHelmet.gltf")
-}
-
 pub fn run(report: &mut Report, dir: &Path, quick: bool) -> Result<()> {
-    let model = model();
+    let model = crate::bench::sh_model::model();
     if !model.is_file() {
         report.notes.push(format!(
             "flighthelmet_import_ms left out: no model at {}",
