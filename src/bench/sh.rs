@@ -20,7 +20,8 @@
 //! The table and a PNG plot of error against seconds per point go beside the JSON. Then the
 //! progressive precompute of a 100 000-vertex city, on one and on all cores (`sh_bake.rs`).
 //! The imported FlightHelmet (`sh_model.rs`: imported, its view started by the Nucleus) is a third
-//! scene of both parts: `flight_helmet.<sampling>.<n>.*` and `flight_helmet.bake.*`.
+//! scene of both parts: `flight_helmet.<sampling>.<n>.*` and `flight_helmet.bake.*`, with
+//! `flight_helmet.world_to_first_shaded_s` (from loading its view to every vertex shaded).
 
 use std::collections::BTreeMap;
 
@@ -195,7 +196,7 @@ pub fn run(quick: bool) -> Result<Report> {
     }
     super::sh_bake::run(&mut report, quick)?;
     if let Some(h) = helmet {
-        super::sh_bake::run_model(&mut report, HELMET, h.meshes, quick);
+        super::sh_bake::run_model(&mut report, HELMET, h.meshes, h.startup_s, quick);
     }
     report.markdown = Some(markdown(&report));
     report.plot = Some(plot(&report)?);
@@ -221,11 +222,12 @@ fn markdown(r: &Report) -> String {
         );
     }
     md += "\n| precompute (city `bake.*`, imported model `flight_helmet.bake.*`) | value |\n|---|---|\n";
-    for (k, v) in r
-        .metrics
-        .iter()
-        .filter(|(k, _)| k.starts_with("bake.") || k.contains(".bake."))
-    {
+    for (k, v) in r.metrics.iter().filter(|(k, _)| {
+        k.starts_with("bake.")
+            || k.contains(".bake.")
+            || k.ends_with(".world_to_first_shaded_s")
+            || k.ends_with(".startup_s")
+    }) {
         md += &format!("| {k} | {v:.3} |\n");
     }
     md

@@ -184,11 +184,30 @@ pub fn run(report: &mut Report, quick: bool) -> Result<()> {
 }
 
 /// The bake of an imported model's meshes (`<name>.bake.*`), as [`run`] for the city without the
-/// bounce.
-pub fn run_model(report: &mut Report, name: &str, meshes: Vec<BakeMesh>, quick: bool) {
+/// bounce; and `<name>.world_to_first_shaded_s`: `startup_s` (the world loaded from the store and
+/// started, its meshes extracted) plus the all-core time to every vertex's rough transfer — the
+/// first frame shaded everywhere, less the GPU upload.
+pub fn run_model(
+    report: &mut Report,
+    name: &str,
+    meshes: Vec<BakeMesh>,
+    startup_s: f64,
+    quick: bool,
+) {
     let samples = if quick { 256 } else { 1024 };
     let vertices: usize = meshes.iter().map(|m| m.positions.len()).sum();
-    let (_, cores) = measure(report, &format!("{name}.bake"), &meshes, samples);
+    let prefix = format!("{name}.bake");
+    let (_, cores) = measure(report, &prefix, &meshes, samples);
+    let first = report
+        .metrics
+        .get(&format!("{prefix}.threads_{cores}.first_shaded_s"))
+        .copied()
+        .unwrap_or(f64::NAN);
+    report.metric(
+        &format!("{name}.world_to_first_shaded_s"),
+        startup_s + first,
+    );
+    report.metric(&format!("{name}.startup_s"), startup_s);
     report.notes.push(format!(
         "{name}.bake: {} meshes, {vertices} vertices, order 4, {samples} jittered samples, \
          shadowed; 1 and {cores} worker threads",

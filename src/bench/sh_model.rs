@@ -23,6 +23,9 @@ pub fn model() -> PathBuf {
 pub struct ImportedModel {
     pub triangles: Vec<[Vec3; 3]>,
     pub meshes: Vec<BakeMesh>,
+    /// Seconds from loading the view from the store to its bake meshes: the Nucleus' start, the
+    /// start-up messages applied, the drawables extracted.
+    pub startup_s: f64,
 }
 
 /// Imports the model into a store in `dir` and plays its view's start-up (see the module doc).
@@ -35,6 +38,7 @@ pub fn flight_helmet(dir: &Path) -> Result<Option<ImportedModel>> {
     std::fs::remove_file(&db).ok();
     crate::import_cmd::import_into(&model, None, &db)?;
     let serial = tabularium::legion::serial_for("FlightHelmet", "View");
+    let started = std::time::Instant::now();
     let (store, _) = tabularium::Store::open_read_only_repairing(&db)?;
     let tabularium = store
         .tabularium_for(serial)
@@ -52,6 +56,7 @@ pub fn flight_helmet(dir: &Path) -> Result<Option<ImportedModel>> {
     let mut out = ImportedModel {
         triangles: Vec::new(),
         meshes: Vec::new(),
+        startup_s: 0.0,
     };
     for d in session.scene.extract_drawables() {
         let Some(ermes::SgNodeDesc::Primitives(p)) =
@@ -83,5 +88,6 @@ pub fn flight_helmet(dir: &Path) -> Result<Option<ImportedModel>> {
             albedo: [r, g, b].map(|c| c.clamp(0.0, 1.0)),
         });
     }
+    out.startup_s = started.elapsed().as_secs_f64();
     Ok(Some(out))
 }
