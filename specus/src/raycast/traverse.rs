@@ -44,6 +44,24 @@ fn enter(node: &Node, r: &Ray, t_min: f32, t_max: f32) -> (u32, F4) {
     (tn.le_mask(exit), tn)
 }
 
+/// [`enter`] for a ray whose origin is that of `rel`: the node's six bound rows less that origin,
+/// computed once for all the rays of a packet that share it (the hemisphere of a surface point).
+/// The same operations in the same order as [`enter`], so the same answer to the bit.
+#[inline(always)]
+fn enter_relative(rel: &[F4; 6], r: &Ray, t_min: f32, t_max: f32) -> (u32, F4) {
+    let mut tn = F4::splat(t_min);
+    let mut tf = F4::splat(t_max);
+    for k in 0..3 {
+        let inv = F4::splat(r.inv[k]);
+        let a = rel[usize::from(r.near[k] % 6)] * inv;
+        let b = rel[usize::from(r.far[k] % 6)] * inv;
+        tn = tn.max_ignoring_nan(a);
+        tf = tf.min_ignoring_nan(b);
+    }
+    let exit = tf + tf.abs() * F4::splat(SLAB_SLACK);
+    (tn.le_mask(exit), tn)
+}
+
 /// For each four-bit mask: the number of set lanes, and the set lanes in order (padded with 0).
 const COMPRESS: [(u8, [u8; 4]); 16] = {
     let mut t = [(0u8, [0u8; 4]); 16];
@@ -248,6 +266,9 @@ impl Bvh {
         for (i, (r, &t)) in rays.iter().zip(t_max).take(PACKET_RAYS).enumerate() {
             alive |= u32::from(usable(r, 0.0, t)) << i;
         }
+        // Rays from one point (a hemisphere of shadow rays) share each node's bounds less it.
+        let origin = rays.first().map(|r| r.o);
+        let shared = origin.filter(|o| rays.iter().all(|r| r.o == *o));
         let mut hit = 0u32;
         // (child reference, rays that entered it)
         let mut stack = [(0u32, 0u32); STACK_SIZE];
@@ -276,11 +297,22 @@ impl Bvh {
                 // Per child lane, a byte of the rays that enter it.
                 let mut lanes = 0u32;
                 let mut m = mask;
-                while m != 0 {
-                    let i = m.trailing_zeros() as usize;
-                    m &= m - 1;
-                    let (entered, _) = enter(node, &rays[i], 0.0, t_max[i]);
-                    lanes |= SPREAD[(entered & 15) as usize] << i;
+                if let Some(o) = shared {
+                    let rel: [F4; 6] =
+                        std::array::from_fn(|row| F4(node.r[row]) - F4::splat(o[row % 3]));
+                    while m != 0 {
+                        let i = m.trailing_zeros() as usize;
+                        m &= m - 1;
+                        let (entered, _) = enter_relative(&rel, &rays[i], 0.0, t_max[i]);
+                        lanes |= SPREAD[(entered & 15) as usize] << i;
+                    }
+                } else {
+                    while m != 0 {
+                        let i = m.trailing_zeros() as usize;
+                        m &= m - 1;
+                        let (entered, _) = enter(node, &rays[i], 0.0, t_max[i]);
+                        lanes |= SPREAD[(entered & 15) as usize] << i;
+                    }
                 }
                 let mut next = None;
                 for l in 0..4 {
