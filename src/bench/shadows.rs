@@ -23,7 +23,11 @@
 //! 1024² map warped by LiSPSM, PCF 3x3, slope bias 1), three.js (one
 //! 512² map, PCF 3x3, no bias — three.js's defaults). `--quick` renders 480x270 and 3 path frames.
 //! With `ULTRAPORT_BENCH_FRAMES=DIR` the first frame of every row is written there as PNG;
-//! `ULTRAPORT_BENCH_SCENES=a,b` measures only those scenes.
+//! `ULTRAPORT_BENCH_SCENES=a,b` measures only those scenes, `ULTRAPORT_BENCH_TECHNIQUES=a,b` only
+//! those techniques (and the unshadowed baseline). With `ULTRAPORT_BENCH_FLICKER=DIR`, each frame
+//! after the first writes there a map of its receivers (grey by n·l, dark where truly shadowed) with
+//! the flickering pixels red (truly lit) or blue (truly shadowed), and prints their count per tenth
+//! of n·l.
 
 use std::time::Instant;
 
@@ -384,13 +388,47 @@ fn measure_errors(
             }
         }
         if let (Some(prev), Some(prev_truth)) = (&previous, k.checked_sub(1).map(|j| &truths[j])) {
+            let mut diag = vec![0u8; shown.len() * 4];
+            let mut hist = [0u64; 10];
             for i in 0..shown.len() {
                 if let (Some(a), Some(b), Some(ta), Some(tb)) =
                     (prev[i], shown[i], prev_truth[i], truth[i])
                 {
                     c.flicker_pixels += 1;
-                    c.flicker += u64::from(a != b && ta.lit == tb.lit);
+                    let f = a != b && ta.lit == tb.lit;
+                    c.flicker += u64::from(f);
+                    let ndl = (f64::from(tb.mid) - AMBIENT) / (0.5 * DIFFUSE);
+                    let g = (60.0 + 120.0 * ndl) as u8;
+                    let px = if f {
+                        hist[((ndl * 10.0) as usize).min(9)] += 1;
+                        if tb.lit {
+                            [255, 0, 0, 255]
+                        } else {
+                            [0, 128, 255, 255]
+                        }
+                    } else if tb.lit {
+                        [g, g, g, 255]
+                    } else {
+                        [g / 3, g / 3, g / 3, 255]
+                    };
+                    diag[i * 4..i * 4 + 4].copy_from_slice(&px);
                 }
+            }
+            if let Some(dir) = std::env::var_os("ULTRAPORT_BENCH_FLICKER") {
+                let path =
+                    std::path::Path::new(&dir).join(format!("{}-{}-{k}.png", s.name, t.name));
+                image::save_buffer(
+                    &path,
+                    &diag,
+                    frame.width,
+                    frame.height,
+                    image::ExtendedColorType::Rgba8,
+                )
+                .with_context(|| format!("writing {}", path.display()))?;
+                println!(
+                    "{} {} frame {k}: flicker by n.l decile {hist:?}",
+                    s.name, t.name
+                );
             }
         }
         previous = Some(shown);
@@ -440,7 +478,10 @@ pub fn run(quick: bool) -> Result<Report> {
         .machine
         .insert("resolution".into(), format!("{}x{}", size.0, size.1));
     super::raycast::measure(quick, &mut report);
-    let techniques = techniques();
+    let mut techniques = techniques();
+    if let Ok(only) = std::env::var("ULTRAPORT_BENCH_TECHNIQUES") {
+        techniques.retain(|t| t.shadower.is_none() || only.split(',').any(|n| n == t.name));
+    }
     let only = std::env::var("ULTRAPORT_BENCH_SCENES").ok();
     for s in scenes(frames) {
         if only
