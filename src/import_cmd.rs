@@ -37,6 +37,10 @@ pub struct ImportArgs {
     /// With --sh: bounces of interreflection.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(0..=4))]
     pub sh_bounces: u32,
+    /// With --sh: triangles longer than the model's bounds diagonal over this are subdivided for
+    /// the precompute and drawing (0: as given), so large flat faces get their shadows.
+    #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(0..=4096))]
+    pub sh_subdivide: u32,
 }
 
 impl ImportArgs {
@@ -45,6 +49,7 @@ impl ImportArgs {
         self.sh.then_some(ShImport {
             samples: self.sh_samples,
             bounces: self.sh_bounces,
+            divisions: self.sh_subdivide,
         })
     }
 }

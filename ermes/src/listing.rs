@@ -123,12 +123,13 @@ fn desc(d: &SgNodeDesc) -> String {
             }
         ),
         SgNodeDesc::Lighter(l) => format!(
-            "Lighter order {} samples {} {:?} {:?} bounces {} sky ({}, {}, {}) horizon ({}, {}, {}) ground ({}, {}, {}) seed {}",
+            "Lighter order {} samples {} {:?} {:?} bounces {} max edge {} sky ({}, {}, {}) horizon ({}, {}, {}) ground ({}, {}, {}) seed {}",
             l.order,
             l.samples,
             l.sampling,
             l.transfer,
             l.bounces,
+            l.max_edge,
             l.sky[0],
             l.sky[1],
             l.sky[2],

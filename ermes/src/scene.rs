@@ -592,6 +592,11 @@ pub struct LighterDesc {
     /// own surfaces, with each mesh's diffuse colour as its albedo per colour channel (light off a
     /// red wall arrives red; the transfer is then three vectors per vertex).
     pub bounces: u32,
+    /// The longest edge a lit triangle keeps, metres in the lighter's frame (0: triangles as
+    /// given). Larger ones are split (conforming longest-edge bisection) before the precompute,
+    /// and the refined mesh is what is drawn, so that large flat geometry (a street plane, a wall)
+    /// has vertices where shadows fall (seed H9). Finite and `>= 0`.
+    pub max_edge: f32,
     /// The sky at the zenith, linear rgb (see above; 0: none).
     pub sky: [f32; 3],
     /// The sky at the horizon.
@@ -603,7 +608,7 @@ pub struct LighterDesc {
 }
 
 impl Default for LighterDesc {
-    /// Order 4 (the seed's), 1024 jittered samples, shadowed, no bounce, no sky.
+    /// Order 4 (the seed's), 1024 jittered samples, shadowed, no bounce, no subdivision, no sky.
     fn default() -> Self {
         LighterDesc {
             order: 4,
@@ -611,6 +616,7 @@ impl Default for LighterDesc {
             sampling: ShSampling::Jittered,
             transfer: ShTransfer::Shadowed,
             bounces: 0,
+            max_edge: 0.0,
             sky: [0.0; 3],
             horizon: [0.0; 3],
             ground: [0.0; 3],

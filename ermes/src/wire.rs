@@ -16,7 +16,8 @@
 //! (`SgNodeKind::Projector`, `SgNodeDesc::Projector`). Version 5 added shadowers
 //! (`SgNodeKind::Shadower`, `SgNodeDesc::Shadower`). Version 6 added the shadow map's warp
 //! (`ShadowerDesc::warp`). Version 8 added lighters (`SgNodeKind::Lighter`, `SgNodeDesc::Lighter`). Version 9 added a
-//! lighter's bounces and its sky's horizon and ground colours.
+//! lighter's bounces and its sky's horizon and ground colours. Version 10 added a lighter's longest
+//! edge (`LighterDesc::max_edge`).
 //! An older log is refused with a
 //! version error rather than misread.
 
@@ -25,7 +26,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 9;
+pub const VERSION: u16 = 10;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

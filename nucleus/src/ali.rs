@@ -380,6 +380,7 @@ impl AliCall<'_> {
             AliFn::SgLighterSky => self.lighter_sky(a)?,
             AliFn::SgLighterEnvironment => self.lighter_environment(a)?,
             AliFn::SgLighterBounces => self.lighter_bounces(a)?,
+            AliFn::SgLighterSubdivide => self.lighter_subdivide(a)?,
         }
         Ok(Value::Void)
     }

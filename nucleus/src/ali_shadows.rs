@@ -1,7 +1,7 @@
 //! The ALI calls of shadowers (seed D8): `ALI_SgShadower`, `ALI_SgShadowerBias`,
 //! `ALI_SgShadowerGradient`, `ALI_SgShadowerCascades` and `ALI_SgShadowerWarp`, which fill a
 //! UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]; and of lighters (seed H6, H5): `ALI_SgLighter`,
-//! `ALI_SgLighterSky`, `ALI_SgLighterEnvironment` and `ALI_SgLighterBounces`, which fill a
+//! `ALI_SgLighterSky`, `ALI_SgLighterEnvironment`, `ALI_SgLighterBounces` and `ALI_SgLighterSubdivide`, which fill a
 //! UM_SG_LIGHTER node's [`ermes::LighterDesc`]. Their signatures are in
 //! [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
 
@@ -208,6 +208,17 @@ impl AliCall<'_> {
             return Err(format!("SH bounces {b} is not within 0..4"));
         }
         self.lighter_desc(u(a, 0))?.bounces = b;
+        Ok(())
+    }
+
+    /// `ALI_SgLighterSubdivide(node, max_edge)`.
+    pub(crate) fn lighter_subdivide(&mut self, a: &[Value]) -> Result<(), String> {
+        let e = f(a, 1);
+        finite(&[e], "the longest edge")?;
+        if e < 0.0 || e > f64::from(f32::MAX) {
+            return Err(format!("longest edge {e} m must be >= 0"));
+        }
+        self.lighter_desc(u(a, 0))?.max_edge = e as f32;
         Ok(())
     }
 }

@@ -67,6 +67,7 @@ pub enum AliFn {
     SgLighterSky,
     SgLighterEnvironment,
     SgLighterBounces,
+    SgLighterSubdivide,
     SendMessage,
     CellulaMoveTo,
     DeleteCellula,
@@ -666,6 +667,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(U32, "node"), (U32, "bounces")],
         ret: Void,
         doc: "Sets how many times light bounces between a lighter's own surfaces (0..4, seed H5; 0 by default), each bounce keeping, per colour channel, the diffuse colour of the surface it leaves (light off a red wall arrives red). Each bounce is a further pass of the precompute; with bounces, each vertex holds three transfer vectors.",
+    },
+    AliSignature {
+        function: AliFn::SgLighterSubdivide,
+        name: "ALI_SgLighterSubdivide",
+        params: &[(U32, "node"), (F64, "max_edge")],
+        ret: Void,
+        doc: "Sets the longest edge (metres in the lighter group's frame, >= 0; 0, the default, keeps triangles as given) a triangle of the lighter's subtree keeps: larger ones are split (conforming longest-edge bisection) before the precompute, and the refined mesh is what is drawn, so that large flat geometry such as street planes and walls gets vertices where shadows fall (seed H9). The density is uniform, for any sun; the cost of the lighter grows with its vertex count. Past 2^21 triangles per mesh the edge is doubled until the mesh fits.",
     },
     AliSignature {
         function: AliFn::SgShadowerWarp,

@@ -421,3 +421,131 @@ fn a_bounce_off_a_red_wall_tints_the_ground_red() {
     );
     assert!(redness(f) > 1.0, "far: {f:?}");
 }
+
+/// The ground as two triangles (four vertices), as a street plane comes.
+fn plane() -> PrimitivesDesc {
+    let h = HALF as f32;
+    PrimitivesDesc {
+        positions: vec![[-h, -h, 0.0], [h, -h, 0.0], [h, h, 0.0], [-h, h, 0.0]],
+        normals: vec![[0.0, 0.0, 1.0]; 4],
+        uvs: vec![[0.0; 2]; 4],
+        colors: Vec::new(),
+        indices: vec![0, 1, 2, 0, 2, 3],
+    }
+}
+
+#[test]
+fn a_lighter_that_subdivides_puts_the_roofs_shadow_on_a_two_triangle_ground() {
+    // Seed H9: per-vertex transfer on a ground of four vertices cannot show the roof's shadow;
+    // with a longest edge of 0.1 m the lighter bakes and draws the subdivided ground, and every
+    // sampled ground pixel matches the transfer computed at its own point.
+    let g = gpu();
+    let slanted = [-0.6, 0.0, -0.8];
+    let render = |max_edge: f32| {
+        let mut sg = scene(slanted);
+        sg.apply(&SgMessage::DeleteSgNode { id: NodeId(20) })
+            .expect("no grid");
+        element(
+            &mut sg,
+            21,
+            10,
+            [0.0; 3],
+            matte([0.8, 0.8, 0.8, 1.0]),
+            plane(),
+        );
+        let lighter = LighterDesc {
+            samples: 1024,
+            max_edge,
+            ..LighterDesc::default()
+        };
+        sg.apply(&SgMessage::SetSgNode {
+            id: NodeId(11),
+            desc: Box::new(SgNodeDesc::Lighter(lighter)),
+        })
+        .expect("lighter");
+        let settings = RenderSettings {
+            msaa: 1,
+            ..RenderSettings::new(W, H)
+        };
+        let mut r = Renderer::with_settings(&g, settings).expect("renderer");
+        let start = std::time::Instant::now();
+        loop {
+            let frame = r.render(&g, &sg).expect("render");
+            if r.stats().sh_progress() >= 1.0 {
+                return (frame, r.stats().sh_vertices);
+            }
+            assert!(start.elapsed().as_secs() < 60, "precompute did not finish");
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+    };
+    // The truth at a ground point: its own transfer (2048 Hammersley samples) against the plane
+    // and the roof, dotted with the sun.
+    let tri = |p: &PrimitivesDesc| -> Vec<[glam::Vec3; 3]> {
+        p.indices
+            .chunks_exact(3)
+            .map(|t| [t[0], t[1], t[2]].map(|i| glam::Vec3::from(p.positions[i as usize])))
+            .collect()
+    };
+    let bvh = Bvh::build(&[tri(&plane()), tri(&roof())].concat()).expect("finite");
+    let set = samples(Sampling::Hammersley, 2048, 3);
+    let light = directional(ORDER, -DVec3::from(slanted.map(f64::from)).normalize(), 1.0);
+    let truth = |p: DVec3| {
+        let t = shadowed(ORDER, p, DVec3::Z, &bvh, &set, 1e-4);
+        (0.8 * shade(&t, &light).max(0.0)).min(1.0)
+    };
+    let cam = camera();
+    let eye = DVec3::from(cam.eye);
+    // Every other pixel in each direction on the ground's inner part, not behind the roof.
+    let worst = |frame: &FrameImage| {
+        let (mut n, mut worst, mut sum) = (0, 0.0f64, 0.0);
+        for y in (0..H).step_by(2) {
+            for x in (0..W).step_by(2) {
+                let Some(p) = pixel_on_plane(&cam, x, y, 0.0) else {
+                    continue;
+                };
+                let q = eye + (p - eye) * ((eye.z - ROOF_Z) / eye.z);
+                let behind_roof = (q.x - ROOF[0]).abs() <= ROOF_HALF + 0.05
+                    && (q.y - ROOF[1]).abs() <= ROOF_HALF + 0.05;
+                if behind_roof || p.x.abs() > HALF - 0.1 || p.y.abs() > HALF - 0.1 {
+                    continue;
+                }
+                let got = f64::from(srgb_to_linear(frame.rgba8[((y * W + x) * 4) as usize]));
+                let err = (got - truth(p)).abs();
+                worst = worst.max(err);
+                sum += err;
+                n += 1;
+            }
+        }
+        (n, worst, sum / f64::from(n.max(1)))
+    };
+    let (coarse, coarse_vertices) = render(0.0);
+    assert_eq!(coarse_vertices, 8, "the plane and the roof as given");
+    let (n, coarse_worst, coarse_mean) = worst(&coarse);
+    let (fine, fine_vertices) = render(0.1);
+    let (_, fine_worst, fine_mean) = worst(&fine);
+    eprintln!(
+        "{n} ground pixels: as given ({coarse_vertices} vertices) worst {coarse_worst:.3} mean \
+         {coarse_mean:.4}; subdivided to 0.1 m ({fine_vertices} vertices) worst {fine_worst:.3} \
+         mean {fine_mean:.4}"
+    );
+    assert!(n > 900, "{n} pixels compared");
+    // 4 m / 0.1 m: at least 40 x 40 cells of vertices on the ground.
+    assert!(fine_vertices > 1600, "{fine_vertices}");
+    assert!(
+        coarse_worst > 0.3,
+        "the shadow is missing without subdivision"
+    );
+    assert!(fine_worst < 0.05, "worst {fine_worst}");
+    assert!(fine_mean < 0.01, "mean {fine_mean}");
+    // The shadow is where it should be: under the roof's sun side, the ground is dark.
+    // (Order 4 blurs it: the darkest of it keeps a third of the open ground's light.) As given,
+    // the same point is as bright as the open ground.
+    let c = ground_rgb(&fine, 0.45, 0.0);
+    let open = ground_rgb(&fine, -1.5, -1.5);
+    assert!(c[1] < 0.5 * open[1], "in the shadow {c:?}, open {open:?}");
+    let c = ground_rgb(&coarse, 0.45, 0.0);
+    assert!(
+        c[1] > 0.8 * open[1],
+        "as given, in the shadow {c:?}, open {open:?}"
+    );
+}

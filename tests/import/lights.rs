@@ -247,17 +247,22 @@ fn point_and_spot_lights_light_the_whole_model() {
 fn an_import_with_sh_lights_its_view_by_spherical_harmonics() {
     let dir = scratch("import-sh");
     let (plain, lit) = (dir.join("plain.redb"), dir.join("sh.redb"));
+    let coarse = dir.join("sh-as-given.redb");
     let model = root().join("tests/assets/gltf/CornellBox/CornellBox.glb");
     run_ok(&["import", &s(&model), "--db", &s(&plain)]);
-    run_ok(&[
-        "import",
-        &s(&model),
-        "--db",
-        &s(&lit),
-        "--sh",
-        "--sh-samples",
-        "64",
-    ]);
+    for (db, divisions) in [(&lit, "64"), (&coarse, "0")] {
+        run_ok(&[
+            "import",
+            &s(&model),
+            "--db",
+            &s(db),
+            "--sh",
+            "--sh-samples",
+            "64",
+            "--sh-subdivide",
+            divisions,
+        ]);
+    }
     let play = |db: &Path, name: &str| {
         let out = dir.join(name);
         let run = ultraport(
@@ -290,17 +295,26 @@ fn an_import_with_sh_lights_its_view_by_spherical_harmonics() {
     let (sh_err, sh_img) = play(&lit, "sh");
     assert!(!plain_err.contains("SH lighting"), "{plain_err}");
     // Every vertex of the model is lit by the lighter.
-    let vertices: u64 = sh_err
-        .lines()
-        .find_map(|l| {
-            l.strip_prefix("SH lighting: ")?
-                .split(' ')
-                .next()?
-                .parse()
-                .ok()
-        })
-        .unwrap_or_else(|| panic!("no SH line: {sh_err}"));
-    assert!(vertices > 0, "{sh_err}");
+    let vertices = |err: &str| -> u64 {
+        err.lines()
+            .find_map(|l| {
+                l.strip_prefix("SH lighting: ")?
+                    .split(' ')
+                    .next()?
+                    .parse()
+                    .ok()
+            })
+            .unwrap_or_else(|| panic!("no SH line: {err}"))
+    };
+    let (coarse_err, _) = play(&coarse, "sh-as-given");
+    let (fine, given) = (vertices(&sh_err), vertices(&coarse_err));
+    assert!(given > 0, "{coarse_err}");
+    // The box's walls are a few large triangles: subdivided to 1/64 of the diagonal, the lighter
+    // has many more vertices to put their shadows on.
+    assert!(
+        fine > 20 * given,
+        "{fine} vertices subdivided, {given} as given"
+    );
     assert!(coverage(&sh_img) > 0.2, "the SH-lit model is not drawn");
     assert!(plain_img != sh_img, "--sh changed nothing");
 }

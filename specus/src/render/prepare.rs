@@ -47,22 +47,32 @@ impl Prepared {
         let (drawables, lights) = (&ex.drawables, &ex.lights);
         let projector = ex.projector.map(|p| p.node);
         let slots = light_slots(lights);
-        res.sweep(scene);
+        res.sweep(scene, sh.subdivided_keys());
         let mut p = Prepared {
             spheres: drawables.iter().map(|d| (d.mesh, d.bounds)).collect(),
             ..Prepared::default()
         };
         for (i, d) in drawables.iter().enumerate() {
-            res.prepare_primitives(&gpu.device, scene, d);
+            // A lighter's subdivided mesh is drawn instead of the node's primitives.
+            let primitives = match sh.subdivided(d.mesh) {
+                Some((key, desc)) => {
+                    res.prepare_primitives_desc(&gpu.device, key, desc);
+                    key
+                }
+                None => {
+                    res.prepare_primitives(&gpu.device, scene, d);
+                    d.primitives_key
+                }
+            };
             res.prepare_textures(&gpu.device, &gpu.queue, scene, d)?;
             res.prepare_material(&gpu.device, pipeline, d);
-            let Some(prims) = res.primitives(&d.primitives_key) else {
+            let Some(prims) = res.primitives(&primitives) else {
                 continue;
             };
             let t = d.world.w_axis.truncate();
             p.keys.push(DrawKey {
                 mesh: d.mesh,
-                primitives: d.primitives_key,
+                primitives,
                 material: MaterialKey::of(d),
                 transparent: matches!(d.material_desc.alpha, ermes::AlphaMode::Blend),
                 distance: 0.0,

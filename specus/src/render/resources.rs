@@ -214,7 +214,18 @@ impl Resources {
         else {
             return;
         };
-        if desc.indices.is_empty() {
+        self.prepare_primitives_desc(device, d.primitives_key, desc);
+    }
+
+    /// Uploads `desc` under `key` unless it is resident: primitives that no node holds as such (a
+    /// lighter's subdivided meshes, [`super::sh_lighting`]).
+    pub fn prepare_primitives_desc(
+        &mut self,
+        device: &wgpu::Device,
+        key: ContentKey,
+        desc: &ermes::PrimitivesDesc,
+    ) {
+        if self.primitives.contains_key(&key) || desc.indices.is_empty() {
             return;
         }
         let (vertices, has_colors) = build_vertices(desc);
@@ -234,7 +245,7 @@ impl Resources {
             index_count: desc.indices.len() as u32,
             has_colors,
         };
-        self.primitives.insert(d.primitives_key, gp);
+        self.primitives.insert(key, gp);
         self.stats.primitives_uploads += 1;
     }
 
@@ -342,14 +353,15 @@ impl Resources {
     }
 
     /// Frees the resources whose content no live node describes any more (deleted or changed
-    /// nodes). The default material is kept only while some mesh lacks a material. Skipped when the
+    /// nodes), but for the primitives in `derived` (what the renderer made of nodes' primitives).
+    /// The default material is kept only while some mesh lacks a material. Skipped when the
     /// scene has not changed since the last sweep.
-    pub fn sweep(&mut self, scene: &SceneGraph) {
+    pub fn sweep(&mut self, scene: &SceneGraph, derived: impl IntoIterator<Item = ContentKey>) {
         if self.swept_at == Some(scene.generation()) {
             return;
         }
         self.swept_at = Some(scene.generation());
-        let mut prims = HashSet::new();
+        let mut prims: HashSet<ContentKey> = derived.into_iter().collect();
         let mut textures = HashSet::new();
         let mut materials = HashSet::new();
         for id in scene.node_ids() {

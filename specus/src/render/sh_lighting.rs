@@ -21,13 +21,15 @@
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
 
-use ermes::{LightDesc, LighterDesc, NodeId, SgNodeDesc, ShSampling, ShTransfer};
+use std::sync::Arc;
+
+use ermes::{LightDesc, LighterDesc, NodeId, PrimitivesDesc, SgNodeDesc, ShSampling, ShTransfer};
 use glam::{DMat3, DMat4, DVec3};
 
-use crate::scene::{Drawable, Extracted, SceneGraph};
+use crate::scene::{ContentKey, Drawable, Extracted, SceneGraph};
 use crate::sh::{
-    BakeChunk, BakeJob, BakeMesh, BakePass, Baker, Sampling, ShStoreError, eval, job_digest, load,
-    save, sky,
+    BakeChunk, BakeJob, BakeMesh, BakePass, Baker, Sampling, ShStoreError, SubdivideError, eval,
+    job_digest, load, save, sky, subdivide,
 };
 
 /// Coefficients per lighter in the frame uniforms (order 8).
@@ -58,6 +60,9 @@ struct LighterJob {
     channels: usize,
     /// The meshes' drawables, in job order, and their vertex counts.
     meshes: Vec<(NodeId, usize)>,
+    /// Per mesh, the subdivided primitives baked and drawn instead of the node's, and their key
+    /// (`None`: the node's own; [`LighterDesc::max_edge`]).
+    subdivided: Vec<Option<(ContentKey, Arc<PrimitivesDesc>)>>,
     /// All coefficients, mesh after mesh (what the GPU buffer holds for this lighter).
     coefficients: Vec<f32>,
     /// Per vertex: the best pass written so far (`None`: nothing yet).
@@ -122,6 +127,8 @@ pub(crate) struct ShLighting {
     idle: Vec<LighterJob>,
     /// Each SH-lit drawable's slot, by mesh node.
     slots: HashMap<NodeId, ShSlot>,
+    /// The subdivided primitives of the drawables whose lighter subdivides, by mesh node.
+    subdivided: HashMap<NodeId, (ContentKey, Arc<PrimitivesDesc>)>,
     pub buffer: wgpu::Buffer,
     /// Bumped when `buffer` is re-created (bind groups holding it are rebuilt).
     pub generation: u64,
@@ -171,6 +178,7 @@ fn job_key(desc: &LighterDesc, meshes: &[(&Drawable, DMat4)]) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
     (desc.order, desc.samples, desc.seed).hash(&mut h);
     (desc.sampling as u8, desc.transfer as u8, desc.bounces).hash(&mut h);
+    desc.max_edge.to_bits().hash(&mut h);
     for (d, m) in meshes {
         d.mesh.hash(&mut h);
         d.primitives_key.hash(&mut h);
@@ -181,6 +189,40 @@ fn job_key(desc: &LighterDesc, meshes: &[(&Drawable, DMat4)]) -> u64 {
         }
     }
     h.finish()
+}
+
+/// Triangles a mesh may have once subdivided; past it, the lighter's edge is doubled for that mesh
+/// until it fits.
+const SUBDIVIDE_BUDGET: usize = 1 << 21;
+
+/// `p` subdivided to edges of at most `max_edge` metres through `linear` (the mesh's frame to the
+/// lighter's), the edge doubled until it fits [`SUBDIVIDE_BUDGET`], and its key: derived from the
+/// primitives' key, the edge and `linear` (instances placed alike share it, and are drawn
+/// instanced). `None`: nothing to split.
+fn subdivided(
+    p: &PrimitivesDesc,
+    key: ContentKey,
+    linear: DMat3,
+    max_edge: f32,
+) -> Option<(ContentKey, Arc<PrimitivesDesc>)> {
+    let mut edge = f64::from(max_edge);
+    let desc = loop {
+        match subdivide(p, linear, edge, SUBDIVIDE_BUDGET) {
+            Ok(d) => break d,
+            Err(SubdivideError::OverBudget { .. }) if edge < f64::MAX / 2.0 => edge *= 2.0,
+            Err(_) => return None,
+        }
+    };
+    if desc.indices.len() == p.indices.len() {
+        return None;
+    }
+    let derived = |salt: u64| {
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        (salt, key, max_edge.to_bits()).hash(&mut h);
+        linear.to_cols_array().map(f64::to_bits).hash(&mut h);
+        h.finish()
+    };
+    Some(([derived(1), derived(2)], Arc::new(desc)))
 }
 
 /// A drawable's albedo for interreflection: its diffuse colour (linear rgb, without its textures).
@@ -220,6 +262,7 @@ impl ShLighting {
             jobs: Vec::new(),
             idle: Vec::new(),
             slots: HashMap::new(),
+            subdivided: HashMap::new(),
             buffer: storage(device, 0),
             generation: 0,
             offsets: Vec::new(),
@@ -237,6 +280,19 @@ impl ShLighting {
     /// The slot of a drawable's coefficients, if a lighter lights it.
     pub fn slot(&self, mesh: NodeId) -> Option<ShSlot> {
         self.slots.get(&mesh).copied()
+    }
+
+    /// The primitives drawn for a mesh whose lighter subdivides it, with their key.
+    pub fn subdivided(&self, mesh: NodeId) -> Option<(ContentKey, &PrimitivesDesc)> {
+        self.subdivided.get(&mesh).map(|(k, p)| (*k, &**p))
+    }
+
+    /// The keys of every subdivided mesh the jobs hold (idle ones too), which stay resident.
+    pub fn subdivided_keys(&self) -> impl Iterator<Item = ContentKey> + '_ {
+        self.jobs
+            .iter()
+            .chain(&self.idle)
+            .flat_map(|j| j.subdivided.iter().flatten().map(|(k, _)| *k))
     }
 
     /// Sets up the jobs of a new extraction (see the module doc).
@@ -268,12 +324,21 @@ impl ShLighting {
             }
             let mut meshes = Vec::new();
             let mut bake = Vec::new();
+            let mut subdivisions = Vec::new();
             for (d, m) in &drawables {
                 let Some(SgNodeDesc::Primitives(p)) =
                     scene.node(d.primitives).and_then(|n| n.desc())
                 else {
                     continue;
                 };
+                let sub = (lighter.desc.max_edge > 0.0)
+                    .then(|| {
+                        let linear = DMat3::from_mat4(*m);
+                        subdivided(p, d.primitives_key, linear, lighter.desc.max_edge)
+                    })
+                    .flatten();
+                let p = sub.as_ref().map_or(p, |(_, s)| &**s);
+                subdivisions.push(sub.clone());
                 let normal = DMat3::from_mat4(*m).inverse().transpose();
                 bake.push(BakeMesh {
                     positions: p
@@ -339,6 +404,7 @@ impl ShLighting {
                 order,
                 channels,
                 meshes,
+                subdivided: subdivisions,
                 coefficients: stored.unwrap_or_else(|| vec![0.0; vertices * per_vertex]),
                 vertex_pass: vec![from_store.then_some(final_pass); vertices],
                 mesh_start,
@@ -355,10 +421,16 @@ impl ShLighting {
         // The buffer: every job's coefficients, in job order.
         self.offsets.clear();
         self.slots.clear();
+        self.subdivided.clear();
         let mut total = 0;
         for (k, j) in self.jobs.iter().enumerate() {
             self.offsets.push(total);
             let n = j.order * j.order;
+            for (&(mesh, _), sub) in j.meshes.iter().zip(&j.subdivided) {
+                if let Some(sub) = sub {
+                    self.subdivided.insert(mesh, sub.clone());
+                }
+            }
             for (&(mesh, _), &start) in j.meshes.iter().zip(&j.mesh_start) {
                 self.slots.insert(
                     mesh,

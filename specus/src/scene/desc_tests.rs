@@ -238,6 +238,18 @@ fn invalid_lighters_are_rejected_with_the_node() {
             ..good
         },
         ermes::LighterDesc { bounces: 5, ..good },
+        ermes::LighterDesc {
+            max_edge: f32::NAN,
+            ..good
+        },
+        ermes::LighterDesc {
+            max_edge: -1.0,
+            ..good
+        },
+        ermes::LighterDesc {
+            max_edge: f32::INFINITY,
+            ..good
+        },
     ] {
         let e = rejected(&mut sg, set(3, SgNodeDesc::Lighter(bad)));
         assert!(

@@ -205,6 +205,7 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
                 ermes::ShTransfer::Shadowed => 1,
             });
             h.u32(l.bounces);
+            h.f32s(&[l.max_edge]);
             h.f32s(&l.sky);
             h.f32s(&l.horizon);
             h.f32s(&l.ground);

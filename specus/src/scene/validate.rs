@@ -42,7 +42,7 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
     }
 }
 
-/// A lighter's order, sample count, bounces and sky: within range and finite.
+/// A lighter's order, sample count, bounces, longest edge and sky: within range and finite.
 pub(crate) fn validate_lighter(l: &ermes::LighterDesc) -> Result<(), &'static str> {
     if !(1..=ermes::MAX_SH_ORDER).contains(&l.order) {
         return Err("lighter order must be 1..=8 bands");
@@ -52,6 +52,9 @@ pub(crate) fn validate_lighter(l: &ermes::LighterDesc) -> Result<(), &'static st
     }
     if l.bounces > ermes::MAX_SH_BOUNCES {
         return Err("lighter bounces must be 0..=4");
+    }
+    if !l.max_edge.is_finite() || l.max_edge < 0.0 {
+        return Err("lighter max edge must be finite and not negative");
     }
     let sky = [l.sky, l.horizon, l.ground];
     if sky.iter().any(|c| !finite(c) || c.iter().any(|&c| c < 0.0)) {

@@ -27,6 +27,8 @@
 //!   threads (a rough pass towards the sun, then the full integral).
 //! - `interreflect`: one bounce of interreflected transfer ([`bounced`]), the seed's H5.
 //! - `light`: a directional light's coefficients ([`directional`]) and relighting ([`shade`]).
+//! - `subdivide`: [`subdivide`], the conforming refinement of a lighter's large triangles (H9), so
+//!   that per-vertex transfer has vertices where shadows fall.
 //! - `store`: finished results on disk between runs ([`save`], [`load`], keyed by [`job_digest`]).
 //! - `rotation`: [`Rotation`], the block-diagonal matrix that rotates coefficients, band by band, by
 //!   the recurrence of Ivanic and Ruedenberg (J. Phys. Chem. 1996, with the 1998 errata).
@@ -39,6 +41,7 @@ mod project;
 mod rotation;
 mod sampling;
 mod store;
+mod subdivide;
 mod transfer;
 
 #[cfg(test)]
@@ -55,6 +58,7 @@ pub use project::{clamped_cosine_zonal, project};
 pub use rotation::Rotation;
 pub use sampling::{Sample, Sampling, samples};
 pub use store::{ShStoreError, job_digest, load, save, store_path};
+pub use subdivide::{SubdivideError, subdivide};
 pub use transfer::{HemisphereSet, shadowed, shadowed_in, unshadowed};
 
 /// The default order: four bands, 16 coefficients (the seed's).

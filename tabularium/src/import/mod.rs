@@ -100,6 +100,9 @@ pub struct ShImport {
     pub samples: u32,
     /// Interreflection bounces (0..=4).
     pub bounces: u32,
+    /// The longest edge the lighter lets a triangle keep, as a fraction of the model's bounds:
+    /// their diagonal over `divisions` (0: triangles as given; `ALI_SgLighterSubdivide`, seed H9).
+    pub divisions: u32,
 }
 
 /// What an import found.

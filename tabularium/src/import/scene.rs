@@ -391,6 +391,17 @@ pub(crate) fn view_source(
     sh: Option<super::ShImport>,
 ) -> String {
     let (lo, hi) = bounds;
+    let subdivide = |s: &super::ShImport| {
+        let diagonal = (hi - lo).length();
+        if s.divisions == 0 || !diagonal.is_finite() || diagonal <= 0.0 {
+            return String::new();
+        }
+        format!(
+            "    ALI_SgLighterSubdivide(lighter, {}); /* 1/{} of the bounds' diagonal */\n",
+            f64_lit(diagonal / f64::from(s.divisions)),
+            s.divisions
+        )
+    };
     // With SH, a lighter's graded sky lights the model (shadowed) instead of the ambient light.
     let (sky_light, lighter_var, lighter) = match sh {
         None => (
@@ -402,8 +413,12 @@ pub(crate) fn view_source(
             String::new(),
             "lighter",
             format!(
-                "    /* Spherical-harmonic lighting of the model (order 4, {} samples, shadowed, {} bounces). */\n    lighter = ALI_SgCreateNode(UM_SG_LIGHTER);\n    ALI_SgLighter(lighter, 4, {}, UM_SG_SH_JITTERED, UM_SG_SH_SHADOWED);\n    ALI_SgLighterEnvironment(lighter, 0.30, 0.38, 0.55, 0.55, 0.55, 0.55, 0.12, 0.10, 0.08);\n    ALI_SgLighterBounces(lighter, {});\n    ALI_SgInitialize(lighter);\n    ALI_SgAttach(lighter, UM_SG_CELLULA);\n\n",
-                s.samples, s.bounces, s.samples, s.bounces
+                "    /* Spherical-harmonic lighting of the model (order 4, {} samples, shadowed, {} bounces). */\n    lighter = ALI_SgCreateNode(UM_SG_LIGHTER);\n    ALI_SgLighter(lighter, 4, {}, UM_SG_SH_JITTERED, UM_SG_SH_SHADOWED);\n    ALI_SgLighterEnvironment(lighter, 0.30, 0.38, 0.55, 0.55, 0.55, 0.55, 0.12, 0.10, 0.08);\n    ALI_SgLighterBounces(lighter, {});\n{}    ALI_SgInitialize(lighter);\n    ALI_SgAttach(lighter, UM_SG_CELLULA);\n\n",
+                s.samples,
+                s.bounces,
+                s.samples,
+                s.bounces,
+                subdivide(&s)
             ),
         ),
     };
