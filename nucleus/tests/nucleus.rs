@@ -393,6 +393,7 @@ void _new_() {
     ALI_SgLighter(l, 6, 2048, UM_SG_SH_HAMMERSLEY, UM_SG_SH_UNSHADOWED);
     ALI_SgLighterSky(l, 0.25, 0.5, 1.0);
     ALI_SgLighterBounces(l, 3);
+    ALI_SgLighterSubdivide(l, 0.25);
     ALI_SgInitialize(l);
     ALI_SgAttach(l, UM_SG_CELLULA);
     l = ALI_SgCreateNode(UM_SG_LIGHTER);
@@ -422,6 +423,7 @@ void _new_() {
                 sampling: ermes::ShSampling::Hammersley,
                 transfer: ermes::ShTransfer::Unshadowed,
                 bounces: 3,
+                max_edge: 0.25,
                 sky,
                 horizon: sky,
                 ground: sky,
@@ -471,6 +473,14 @@ void _new_() {
         (
             "ALI_SgLighterBounces(ALI_SgCreateNode(UM_SG_LIGHTER), 5);",
             "SH bounces 5",
+        ),
+        (
+            "ALI_SgLighterSubdivide(ALI_SgCreateNode(UM_SG_LIGHTER), -0.5);",
+            "longest edge -0.5 m must be >= 0",
+        ),
+        (
+            "ALI_SgLighterSubdivide(ALI_SgCreateNode(UM_SG_LIGHTER), 0.0 / 0.0);",
+            "the longest edge",
         ),
     ];
     for (i, (body, expect)) in cases.iter().enumerate() {
