@@ -12,6 +12,44 @@ pub enum GpuError {
     NoAdapter(String),
     #[error("the GPU adapter {adapter} refused to create a device: {reason}")]
     RequestDevice { adapter: String, reason: String },
+    /// The adapter lacks a capability the renderer needs (wgpu's GL backend on some drivers cannot
+    /// render to 32-bit float targets).
+    #[error(
+        "the GPU adapter {adapter} cannot {missing}; use a Vulkan, Metal or DX12 adapter (on Debian \
+         without a GPU: install mesa-vulkan-drivers for lavapipe)"
+    )]
+    Unsupported { adapter: String, missing: String },
+}
+
+/// The texture formats the renderer draws into, with what it needs of each.
+const TARGET_FORMATS: [(wgpu::TextureFormat, wgpu::TextureUsages, &str); 3] = [
+    (
+        wgpu::TextureFormat::R32Float,
+        wgpu::TextureUsages::RENDER_ATTACHMENT,
+        "render to R32Float (the shadow mask's depth)",
+    ),
+    (
+        wgpu::TextureFormat::Depth32Float,
+        wgpu::TextureUsages::RENDER_ATTACHMENT,
+        "render to Depth32Float (depth and shadow maps)",
+    ),
+    (
+        wgpu::TextureFormat::Rgba8UnormSrgb,
+        wgpu::TextureUsages::RENDER_ATTACHMENT,
+        "render to Rgba8UnormSrgb (frames)",
+    ),
+];
+
+/// What of [`TARGET_FORMATS`] an adapter with these format features lacks, in words (empty: all
+/// there).
+fn missing_capabilities(
+    features: impl Fn(wgpu::TextureFormat) -> wgpu::TextureFormatFeatures,
+) -> Vec<&'static str> {
+    TARGET_FORMATS
+        .iter()
+        .filter(|(format, usage, _)| !features(*format).allowed_usages.contains(*usage))
+        .map(|(_, _, what)| *what)
+        .collect()
 }
 
 /// What adapter a [`Gpu`] runs on.
@@ -72,6 +110,13 @@ impl Gpu {
                     .map_err(|e| GpuError::NoAdapter(format!("{first}; fallback: {e}")))?
             }
         };
+        let missing = missing_capabilities(|f| adapter.get_texture_format_features(f));
+        if !missing.is_empty() {
+            return Err(GpuError::Unsupported {
+                adapter: AdapterSummary::of(adapter.get_info()).to_string(),
+                missing: missing.join(", "),
+            });
+        }
         let desc = wgpu::DeviceDescriptor {
             label: Some("specus"),
             // Line rasterisation of polygons, for the wireframe overlay, where the adapter has it.
@@ -99,7 +144,12 @@ impl Gpu {
 
     /// The adapter's name, backend and device type.
     pub fn adapter_info(&self) -> AdapterSummary {
-        let info = self.adapter.get_info();
+        AdapterSummary::of(self.adapter.get_info())
+    }
+}
+
+impl AdapterSummary {
+    fn of(info: wgpu::AdapterInfo) -> AdapterSummary {
         AdapterSummary {
             name: info.name,
             backend: format!("{:?}", info.backend),
@@ -120,6 +170,36 @@ mod tests {
         let msg = GpuError::NoAdapter("none".into()).to_string();
         assert!(
             msg.starts_with("no GPU adapter found; on Debian install mesa-vulkan-drivers"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn an_adapter_that_cannot_render_to_r32float_is_refused_with_what_it_lacks() {
+        let all = |_| wgpu::TextureFormatFeatures {
+            allowed_usages: wgpu::TextureUsages::all(),
+            flags: wgpu::TextureFormatFeatureFlags::empty(),
+        };
+        assert!(missing_capabilities(all).is_empty());
+        // As wgpu's GL backend reports R32Float on drivers without float render targets.
+        let no_float = |f| wgpu::TextureFormatFeatures {
+            allowed_usages: if f == wgpu::TextureFormat::R32Float {
+                wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST
+            } else {
+                wgpu::TextureUsages::all()
+            },
+            flags: wgpu::TextureFormatFeatureFlags::empty(),
+        };
+        let missing = missing_capabilities(no_float);
+        assert_eq!(missing, ["render to R32Float (the shadow mask's depth)"]);
+        let msg = GpuError::Unsupported {
+            adapter: "llvmpipe (Gl, Cpu, )".into(),
+            missing: missing.join(", "),
+        }
+        .to_string();
+        assert!(
+            msg.starts_with("the GPU adapter llvmpipe (Gl, Cpu, ) cannot render to R32Float")
+                && msg.contains("mesa-vulkan-drivers"),
             "{msg}"
         );
     }
