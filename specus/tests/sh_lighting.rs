@@ -122,6 +122,11 @@ fn render_refined(gpu: &specus::Gpu, r: &mut Renderer, sg: &SceneGraph) -> Frame
         let frame = r.render(gpu, sg).expect("render");
         let stats = r.stats();
         assert_eq!(stats.sh_vertices, K * K + 4);
+        // Shaded (rough or better) counts every refined vertex and no more than all.
+        assert!(
+            stats.sh_refined <= stats.sh_shaded && stats.sh_shaded <= stats.sh_vertices,
+            "{stats:?}"
+        );
         if stats.sh_progress() >= 1.0 {
             return frame;
         }
@@ -471,8 +476,11 @@ fn a_lighter_that_subdivides_puts_the_roofs_shadow_on_a_two_triangle_ground() {
         let start = std::time::Instant::now();
         loop {
             let frame = r.render(&g, &sg).expect("render");
-            if r.stats().sh_progress() >= 1.0 {
-                return (frame, r.stats().sh_vertices);
+            let stats = r.stats();
+            assert!(stats.sh_shaded <= stats.sh_vertices);
+            if stats.sh_progress() >= 1.0 {
+                assert_eq!(stats.sh_shaded, stats.sh_vertices, "refined but not shaded");
+                return (frame, stats.sh_vertices);
             }
             assert!(start.elapsed().as_secs() < 60, "precompute did not finish");
             std::thread::sleep(std::time::Duration::from_millis(20));

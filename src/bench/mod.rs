@@ -12,6 +12,7 @@ pub mod render;
 pub mod sh;
 pub mod sh_bake;
 pub mod sh_model;
+pub mod sh_start;
 pub mod shadow_plot;
 pub mod shadow_scenes;
 pub mod shadows;

@@ -18,7 +18,8 @@
 //!   directions turned into the hemisphere of the normal.
 //!
 //! The table and a PNG plot of error against seconds per point go beside the JSON. Then the
-//! progressive precompute of a 100 000-vertex city, on one and on all cores (`sh_bake.rs`).
+//! progressive precompute of a 100 000-vertex city, on one and on all cores (`sh_bake.rs`), and the
+//! same city started through a fresh renderer in the viewer's progressive mode (`sh_start.rs`).
 //! The imported FlightHelmet (`sh_model.rs`: imported, its view started by the Nucleus) is a third
 //! scene of both parts: `flight_helmet.<sampling>.<n>.*` and `flight_helmet.bake.*`, with
 //! `flight_helmet.world_to_first_shaded_s` (from loading its view to every vertex shaded).
@@ -195,6 +196,7 @@ pub fn run(quick: bool) -> Result<Report> {
         ));
     }
     super::sh_bake::run(&mut report, quick)?;
+    super::sh_start::run(&mut report, quick)?;
     if let Some(h) = helmet {
         super::sh_bake::run_model(&mut report, HELMET, h.meshes, h.startup_s, quick);
     }

@@ -633,6 +633,7 @@ impl Renderer {
         stats.shadow_triangles = shadow_tris;
         stats.sh_vertices = self.sh_lighting.vertices();
         stats.sh_refined = self.sh_lighting.refined();
+        stats.sh_shaded = self.sh_lighting.shaded();
         stats.sh_stored = self.sh_lighting.stored;
     }
 }

@@ -44,6 +44,9 @@ pub struct RenderStats {
     /// Vertices lit by the frame's lighters, and those whose full SH transfer is done.
     pub sh_vertices: usize,
     pub sh_refined: usize,
+    /// Those with a transfer yet (rough or refined): all of them from the first frame that is SH
+    /// shaded everywhere.
+    pub sh_shaded: usize,
     /// Vertices whose SH transfer was read from the store instead of computed, over the
     /// renderer's life.
     pub sh_stored: usize,

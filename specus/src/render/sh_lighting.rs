@@ -568,6 +568,11 @@ impl ShLighting {
         self.jobs.iter().map(|j| j.refined).sum()
     }
 
+    /// Vertices with a transfer in the buffer (rough or refined).
+    pub fn shaded(&self) -> usize {
+        self.jobs.iter().map(|j| j.written).sum()
+    }
+
     /// Vertices lit by SH.
     pub fn vertices(&self) -> usize {
         self.jobs.iter().map(|j| j.vertex_pass.len()).sum()
