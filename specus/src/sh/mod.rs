@@ -26,6 +26,8 @@
 //! - `bake`: [`Baker`], the progressive precompute of a lighter's per-vertex transfer on worker
 //!   threads (a rough pass towards the sun, then the full integral).
 //! - `interreflect`: one bounce of interreflected transfer ([`bounced`]), the seed's H5.
+//! - `environment`: an equirectangular radiance map projected to SH ([`project_equirect`], exact
+//!   solid angles per texel; not yet reachable from a lighter).
 //! - `light`: a directional light's coefficients ([`directional`]) and relighting ([`shade`]).
 //! - `subdivide`: [`subdivide`], the conforming refinement of a lighter's large triangles (H9), so
 //!   that per-vertex transfer has vertices where shadows fall.
@@ -35,6 +37,7 @@
 
 mod bake;
 mod basis;
+mod environment;
 mod interreflect;
 mod light;
 mod project;
@@ -51,6 +54,7 @@ mod tests;
 
 pub use bake::{BakeChunk, BakeJob, BakeMesh, BakePass, Baker, CHUNK, bounce_samples};
 pub use basis::{eval, eval_into};
+pub use environment::{EnvironmentError, project_equirect};
 pub use interreflect::{BounceSurfaces, bounced};
 pub use light::{directional, shade, sky};
 pub(crate) use project::gauss_legendre;
