@@ -115,20 +115,25 @@ fn scene(direction: [f32; 3]) -> SceneGraph {
     sg
 }
 
-/// Renders until the lighters' precompute is complete (at most a minute).
-fn render_refined(gpu: &specus::Gpu, r: &mut Renderer, sg: &SceneGraph) -> FrameImage {
+/// Renders until the lighters' precompute is complete (at most a minute): the frame and the SH-lit
+/// vertex count.
+fn render_until_refined(
+    gpu: &specus::Gpu,
+    r: &mut Renderer,
+    sg: &SceneGraph,
+) -> (FrameImage, usize) {
     let start = std::time::Instant::now();
     loop {
         let frame = r.render(gpu, sg).expect("render");
         let stats = r.stats();
-        assert_eq!(stats.sh_vertices, K * K + 4);
         // Shaded (rough or better) counts every refined vertex and no more than all.
         assert!(
             stats.sh_refined <= stats.sh_shaded && stats.sh_shaded <= stats.sh_vertices,
             "{stats:?}"
         );
         if stats.sh_progress() >= 1.0 {
-            return frame;
+            assert_eq!(stats.sh_shaded, stats.sh_vertices, "refined but not shaded");
+            return (frame, stats.sh_vertices);
         }
         assert!(
             start.elapsed().as_secs() < 60,
@@ -138,17 +143,34 @@ fn render_refined(gpu: &specus::Gpu, r: &mut Renderer, sg: &SceneGraph) -> Frame
     }
 }
 
+/// [`render_until_refined`] for the scene of [`scene`]: the grid and the roof are lit.
+fn render_refined(gpu: &specus::Gpu, r: &mut Renderer, sg: &SceneGraph) -> FrameImage {
+    let (frame, vertices) = render_until_refined(gpu, r, sg);
+    assert_eq!(vertices, K * K + 4);
+    frame
+}
+
+/// Replaces the lighter of [`scene`] (node 11).
+fn set_lighter(sg: &mut SceneGraph, lighter: LighterDesc) {
+    sg.apply(&SgMessage::SetSgNode {
+        id: NodeId(11),
+        desc: Box::new(SgNodeDesc::Lighter(lighter)),
+    })
+    .expect("lighter");
+}
+
+/// The triangles of `p`, for a BVH.
+fn triangles(p: &PrimitivesDesc) -> Vec<[glam::Vec3; 3]> {
+    p.indices
+        .chunks_exact(3)
+        .map(|t| [t[0], t[1], t[2]].map(|i| glam::Vec3::from(p.positions[i as usize])))
+        .collect()
+}
+
 /// The CPU truth of each ground vertex's shade under a sun travelling along `direction`.
 fn vertex_shades(direction: [f32; 3]) -> Vec<f64> {
     let g = grid();
-    let r = roof();
-    let tri = |p: &PrimitivesDesc| -> Vec<[glam::Vec3; 3]> {
-        p.indices
-            .chunks_exact(3)
-            .map(|t| [t[0], t[1], t[2]].map(|i| glam::Vec3::from(p.positions[i as usize])))
-            .collect()
-    };
-    let bvh = Bvh::build(&[tri(&g), tri(&r)].concat()).expect("finite");
+    let bvh = Bvh::build(&[triangles(&g), triangles(&roof())].concat()).expect("finite");
     let set = samples(Sampling::Hammersley, 16_384, 3);
     let towards = -DVec3::from(direction.map(f64::from)).normalize();
     let light = directional(ORDER, towards, 1.0);
@@ -377,16 +399,14 @@ fn a_bounce_off_a_red_wall_tints_the_ground_red() {
         let mut sg = scene([0.6, 0.0, -0.8]);
         sg.apply(&SgMessage::DeleteSgNode { id: NodeId(30) })
             .expect("no roof");
-        let lighter = LighterDesc {
-            samples: 1024,
-            bounces,
-            ..LighterDesc::default()
-        };
-        sg.apply(&SgMessage::SetSgNode {
-            id: NodeId(11),
-            desc: Box::new(SgNodeDesc::Lighter(lighter)),
-        })
-        .expect("lighter");
+        set_lighter(
+            &mut sg,
+            LighterDesc {
+                samples: 1024,
+                bounces,
+                ..LighterDesc::default()
+            },
+        );
         element(
             &mut sg,
             40,
@@ -458,43 +478,24 @@ fn a_lighter_that_subdivides_puts_the_roofs_shadow_on_a_two_triangle_ground() {
             matte([0.8, 0.8, 0.8, 1.0]),
             plane(),
         );
-        let lighter = LighterDesc {
-            samples: 1024,
-            max_edge,
-            ..LighterDesc::default()
-        };
-        sg.apply(&SgMessage::SetSgNode {
-            id: NodeId(11),
-            desc: Box::new(SgNodeDesc::Lighter(lighter)),
-        })
-        .expect("lighter");
+        set_lighter(
+            &mut sg,
+            LighterDesc {
+                samples: 1024,
+                max_edge,
+                ..LighterDesc::default()
+            },
+        );
         let settings = RenderSettings {
             msaa: 1,
             ..RenderSettings::new(W, H)
         };
         let mut r = Renderer::with_settings(&g, settings).expect("renderer");
-        let start = std::time::Instant::now();
-        loop {
-            let frame = r.render(&g, &sg).expect("render");
-            let stats = r.stats();
-            assert!(stats.sh_shaded <= stats.sh_vertices);
-            if stats.sh_progress() >= 1.0 {
-                assert_eq!(stats.sh_shaded, stats.sh_vertices, "refined but not shaded");
-                return (frame, stats.sh_vertices);
-            }
-            assert!(start.elapsed().as_secs() < 60, "precompute did not finish");
-            std::thread::sleep(std::time::Duration::from_millis(20));
-        }
+        render_until_refined(&g, &mut r, &sg)
     };
     // The truth at a ground point: its own transfer (2048 Hammersley samples) against the plane
     // and the roof, dotted with the sun.
-    let tri = |p: &PrimitivesDesc| -> Vec<[glam::Vec3; 3]> {
-        p.indices
-            .chunks_exact(3)
-            .map(|t| [t[0], t[1], t[2]].map(|i| glam::Vec3::from(p.positions[i as usize])))
-            .collect()
-    };
-    let bvh = Bvh::build(&[tri(&plane()), tri(&roof())].concat()).expect("finite");
+    let bvh = Bvh::build(&[triangles(&plane()), triangles(&roof())].concat()).expect("finite");
     let set = samples(Sampling::Hammersley, 2048, 3);
     let light = directional(ORDER, -DVec3::from(slanted.map(f64::from)).normalize(), 1.0);
     let truth = |p: DVec3| {

@@ -353,6 +353,7 @@ fn measure_errors(
     let mut r = Renderer::with_settings(gpu, settings).map_err(|e| anyhow!("{e}"))?;
     let mut c = Counts::default();
     let mut previous: Option<Vec<Option<bool>>> = None;
+    let flicker_dir = std::env::var_os("ULTRAPORT_BENCH_FLICKER");
     for (k, cam) in s.path.iter().enumerate() {
         set_camera(&mut sg, *cam)?;
         let frame = r
@@ -388,7 +389,8 @@ fn measure_errors(
             }
         }
         if let (Some(prev), Some(prev_truth)) = (&previous, k.checked_sub(1).map(|j| &truths[j])) {
-            let mut diag = vec![0u8; shown.len() * 4];
+            // The flicker map (`ULTRAPORT_BENCH_FLICKER`), made only when asked for.
+            let mut diag = flicker_dir.as_ref().map(|_| vec![0u8; shown.len() * 4]);
             let mut hist = [0u64; 10];
             for i in 0..shown.len() {
                 if let (Some(a), Some(b), Some(ta), Some(tb)) =
@@ -397,6 +399,9 @@ fn measure_errors(
                     c.flicker_pixels += 1;
                     let f = a != b && ta.lit == tb.lit;
                     c.flicker += u64::from(f);
+                    let Some(diag) = diag.as_mut() else {
+                        continue;
+                    };
                     let ndl = (f64::from(tb.mid) - AMBIENT) / (0.5 * DIFFUSE);
                     let g = (60.0 + 120.0 * ndl) as u8;
                     let px = if f {
@@ -414,12 +419,11 @@ fn measure_errors(
                     diag[i * 4..i * 4 + 4].copy_from_slice(&px);
                 }
             }
-            if let Some(dir) = std::env::var_os("ULTRAPORT_BENCH_FLICKER") {
-                let path =
-                    std::path::Path::new(&dir).join(format!("{}-{}-{k}.png", s.name, t.name));
+            if let (Some(dir), Some(diag)) = (&flicker_dir, &diag) {
+                let path = std::path::Path::new(dir).join(format!("{}-{}-{k}.png", s.name, t.name));
                 image::save_buffer(
                     &path,
-                    &diag,
+                    diag,
                     frame.width,
                     frame.height,
                     image::ExtendedColorType::Rgba8,

@@ -26,12 +26,9 @@ const SKY: [f64; 3] = [0.30, 0.30, 0.33];
 const SUN: [f32; 3] = [0.6, -1.0, 0.3];
 const SUN_LUX: f64 = 0.8;
 
-/// An 8 m white ground (glTF y = 0, default material) and a red 1 m box floating 1 m above it at
-/// glTF (x, z) = `box_at`; a sun, a point light under the ground and a spot above everything
-/// shining up (neither of those reaches the ground's top: only the sun and the sky light it).
-fn sunlit(box_at: [f32; 2]) -> Model {
-    let mut m = Model::default();
-    let ground = m.mesh(
+/// An 8 m square ground at glTF y = 0 (facing up), with `material` (`None`: the default).
+fn ground(m: &mut Model, material: Option<usize>) -> usize {
+    m.mesh(
         &[
             [-4.0, 0.0, 4.0],
             [4.0, 0.0, 4.0],
@@ -40,8 +37,16 @@ fn sunlit(box_at: [f32; 2]) -> Model {
         ],
         &[],
         &[0, 1, 2, 0, 2, 3],
-        None,
-    );
+        material,
+    )
+}
+
+/// An 8 m white ground (glTF y = 0, default material) and a red 1 m box floating 1 m above it at
+/// glTF (x, z) = `box_at`; a sun, a point light under the ground and a spot above everything
+/// shining up (neither of those reaches the ground's top: only the sun and the sky light it).
+fn sunlit(box_at: [f32; 2]) -> Model {
+    let mut m = Model::default();
+    let ground = ground(&mut m, None);
     let red = m.material(json!({ "pbrMetallicRoughness": {
         "baseColorFactor": [0.8, 0.1, 0.1, 1.0], "metallicFactor": 0.0 } }));
     let [x, z] = box_at;
@@ -185,17 +190,7 @@ fn point_and_spot_lights_light_the_whole_model() {
         let mut m = Model::default();
         let grey = m.material(json!({ "pbrMetallicRoughness": {
             "baseColorFactor": [0.3, 0.3, 0.3, 1.0], "metallicFactor": 0.0 } }));
-        let ground = m.mesh(
-            &[
-                [-4.0, 0.0, 4.0],
-                [4.0, 0.0, 4.0],
-                [4.0, 0.0, -4.0],
-                [-4.0, 0.0, -4.0],
-            ],
-            &[],
-            &[0, 1, 2, 0, 2, 3],
-            Some(grey),
-        );
+        let ground = ground(&mut m, Some(grey));
         let mut roots = vec![m.node(json!({ "mesh": ground }))];
         if let Some((l, mut node)) = light {
             let i = m.light(l);

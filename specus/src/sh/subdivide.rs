@@ -53,8 +53,7 @@ pub enum SubdivideError {
 type PositionKey = [u32; 3];
 
 /// The mesh being refined.
-struct Refining<'a> {
-    src: &'a PrimitivesDesc,
+struct Refining {
     out: PrimitivesDesc,
     /// Each vertex in the lighter's frame (edge lengths are measured there).
     framed: Vec<DVec3>,
@@ -63,7 +62,7 @@ struct Refining<'a> {
     mids: HashMap<(u32, u32), u32>,
 }
 
-impl Refining<'_> {
+impl Refining {
     fn position_key(&self, v: u32) -> PositionKey {
         self.out
             .positions
@@ -87,15 +86,20 @@ impl Refining<'_> {
     /// ties go to the edge whose end positions compare smallest, so that every triangle sharing
     /// the edge, on either side of a seam, decides alike.
     fn longest(&self, t: [u32; 3]) -> (usize, f64) {
-        let mut best = (0, f64::NEG_INFINITY, self.edge_key(t[0], t[1]));
-        for k in 0..3 {
-            let (a, b) = (t[k], t[(k + 1) % 3]);
-            let (l, key) = (self.length2(a, b), self.edge_key(a, b));
-            if l > best.1 || (l == best.1 && key < best.2) {
-                best = (k, l, key);
+        let edge = |k: usize| (t[k], t[(k + 1) % 3]);
+        let mut best = (0, self.length2(t[0], t[1]));
+        for k in 1..3 {
+            let (a, b) = edge(k);
+            let l = self.length2(a, b);
+            let tie = || {
+                let (c, d) = edge(best.0);
+                l == best.1 && self.edge_key(a, b) < self.edge_key(c, d)
+            };
+            if l > best.1 || tie() {
+                best = (k, l);
             }
         }
-        (best.0, best.1)
+        best
     }
 
     /// The vertex at the midpoint of `a` and `b`, made once per pair.
@@ -186,7 +190,6 @@ pub fn subdivide(
         .collect();
     out.positions.reserve(p.indices.len());
     let mut m = Refining {
-        src: p,
         out,
         framed,
         linear,
@@ -194,8 +197,7 @@ pub fn subdivide(
     };
     let max2 = max_edge * max_edge;
     let over = || SubdivideError::OverBudget { max_edge, budget };
-    let mut stack: Vec<[u32; 3]> = m
-        .src
+    let mut stack: Vec<[u32; 3]> = p
         .indices
         .chunks_exact(3)
         .rev()

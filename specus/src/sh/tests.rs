@@ -281,22 +281,20 @@ fn unshadowed_transfer_is_the_rotated_clamped_cosine() {
 /// A point at the origin under a square roof of half-size 1 at height 1: the shadowed transfer
 /// traced through the BVH against a brute-force reference (a fine midpoint grid over the square of
 /// sample space with the visibility computed analytically).
+/// A 2 m square roof at z = 1 over the origin, two triangles.
+fn square_roof() -> [[glam::Vec3; 3]; 2] {
+    let p = |x: f32, y: f32| glam::Vec3::new(x, y, 1.0);
+    [
+        [p(-1.0, -1.0), p(1.0, -1.0), p(1.0, 1.0)],
+        [p(-1.0, -1.0), p(1.0, 1.0), p(-1.0, 1.0)],
+    ]
+}
+
 #[test]
 fn shadowed_transfer_of_a_square_roof_matches_brute_force() {
     use crate::raycast::Bvh;
     let order = 4;
-    let roof = [
-        [
-            glam::Vec3::new(-1.0, -1.0, 1.0),
-            glam::Vec3::new(1.0, -1.0, 1.0),
-            glam::Vec3::new(1.0, 1.0, 1.0),
-        ],
-        [
-            glam::Vec3::new(-1.0, -1.0, 1.0),
-            glam::Vec3::new(1.0, 1.0, 1.0),
-            glam::Vec3::new(-1.0, 1.0, 1.0),
-        ],
-    ];
+    let roof = square_roof();
     let bvh = Bvh::build(&roof).expect("finite");
     let visible = |d: DVec3| !(d.z > 0.0 && d.x.abs() < d.z && d.y.abs() < d.z);
     for normal in [DVec3::Z, DVec3::new(0.6, 0.0, 0.8)] {
@@ -624,18 +622,7 @@ fn a_graded_sky_projects_exactly_and_lights_an_open_face_as_its_integral() {
 fn a_prepared_hemisphere_set_rotated_once_equals_the_basis_evaluated_per_ray() {
     // The roof of the brute-force test over a tilted point: the per-ray sum of the basis at each
     // unblocked world direction against `shadowed` (the set in the frame of +z, one rotation).
-    let roof = [
-        [
-            glam::Vec3::new(-1.0, -1.0, 1.0),
-            glam::Vec3::new(1.0, -1.0, 1.0),
-            glam::Vec3::new(1.0, 1.0, 1.0),
-        ],
-        [
-            glam::Vec3::new(-1.0, -1.0, 1.0),
-            glam::Vec3::new(1.0, 1.0, 1.0),
-            glam::Vec3::new(-1.0, 1.0, 1.0),
-        ],
-    ];
+    let roof = square_roof();
     let bvh = crate::raycast::Bvh::build(&roof).expect("finite");
     let order = 6;
     let set = samples(Sampling::Hammersley, 1024, 9);
