@@ -123,7 +123,7 @@ fn desc(d: &SgNodeDesc) -> String {
             }
         ),
         SgNodeDesc::Lighter(l) => format!(
-            "Lighter order {} samples {} {:?} {:?} bounces {} max edge {} sky ({}, {}, {}) horizon ({}, {}, {}) ground ({}, {}, {}) seed {}",
+            "Lighter order {} samples {} {:?} {:?} bounces {} max edge {} sky ({}, {}, {}) horizon ({}, {}, {}) ground ({}, {}, {}) environment scale {} seed {}",
             l.order,
             l.samples,
             l.sampling,
@@ -139,6 +139,7 @@ fn desc(d: &SgNodeDesc) -> String {
             l.ground[0],
             l.ground[1],
             l.ground[2],
+            l.environment_scale,
             l.seed
         ),
         SgNodeDesc::Camera(c) => format!(

@@ -580,6 +580,14 @@ pub const MAX_SH_BOUNCES: u32 = 4;
 /// whole sky had that colour (a radiance of `colour / π`): the radiance is
 /// `(horizon + (sky - horizon) z) / π` above the horizon (`z` the elevation's sine) and
 /// `ground / π` below. Equal colours make a uniform sky that gives an open upward face `sky`.
+///
+/// A texture node attached to the lighter is its environment map (seed H2), added to the sky: an
+/// equirectangular (latitude-longitude) image of the world's surroundings, `+z` up, row 0 at the
+/// zenith and the last row at the nadir, the azimuth going from `+x` towards `+y` across the
+/// columns from the left edge. Each texel's linear rgb times [`LighterDesc::environment_scale`] is,
+/// as for the sky's colours, the light an open face would receive from a whole sky of that value.
+/// Specus projects it to SH once per image and order, in the world, and turns the coefficients
+/// into the group's frame by an SH rotation each frame (turning the group re-projects nothing).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LighterDesc {
     /// Bands `1..=MAX_SH_ORDER` (`order²` coefficients per vertex); the seed used 4.
@@ -603,12 +611,15 @@ pub struct LighterDesc {
     pub horizon: [f32; 3],
     /// Below the horizon.
     pub ground: [f32; 3],
+    /// The factor of the environment map's linear values (see above); finite and `>= 0`.
+    pub environment_scale: f32,
     /// Seeds the sample sets (the same seed gives the same coefficients, whatever the threads).
     pub seed: u64,
 }
 
 impl Default for LighterDesc {
-    /// Order 4 (the seed's), 1024 jittered samples, shadowed, no bounce, no subdivision, no sky.
+    /// Order 4 (the seed's), 1024 jittered samples, shadowed, no bounce, no subdivision, no sky; an
+    /// attached environment map at its values (scale 1).
     fn default() -> Self {
         LighterDesc {
             order: 4,
@@ -620,6 +631,7 @@ impl Default for LighterDesc {
             sky: [0.0; 3],
             horizon: [0.0; 3],
             ground: [0.0; 3],
+            environment_scale: 1.0,
             seed: 1,
         }
     }

@@ -17,7 +17,8 @@
 //! (`SgNodeKind::Shadower`, `SgNodeDesc::Shadower`). Version 6 added the shadow map's warp
 //! (`ShadowerDesc::warp`). Version 8 added lighters (`SgNodeKind::Lighter`, `SgNodeDesc::Lighter`). Version 9 added a
 //! lighter's bounces and its sky's horizon and ground colours. Version 10 added a lighter's longest
-//! edge (`LighterDesc::max_edge`).
+//! edge (`LighterDesc::max_edge`). Version 11 added the scale of a lighter's environment map
+//! (`LighterDesc::environment_scale`).
 //! An older log is refused with a
 //! version error rather than misread.
 
@@ -26,7 +27,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 10;
+pub const VERSION: u16 = 11;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

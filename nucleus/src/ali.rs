@@ -381,6 +381,7 @@ impl AliCall<'_> {
             AliFn::SgLighterEnvironment => self.lighter_environment(a)?,
             AliFn::SgLighterBounces => self.lighter_bounces(a)?,
             AliFn::SgLighterSubdivide => self.lighter_subdivide(a)?,
+            AliFn::SgLighterEnvironmentMap => self.lighter_environment_map(a)?,
         }
         Ok(Value::Void)
     }

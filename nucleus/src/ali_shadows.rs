@@ -1,8 +1,9 @@
 //! The ALI calls of shadowers (seed D8): `ALI_SgShadower`, `ALI_SgShadowerBias`,
 //! `ALI_SgShadowerGradient`, `ALI_SgShadowerCascades` and `ALI_SgShadowerWarp`, which fill a
 //! UM_SG_SHADOWER node's [`ermes::ShadowerDesc`]; and of lighters (seed H6, H5): `ALI_SgLighter`,
-//! `ALI_SgLighterSky`, `ALI_SgLighterEnvironment`, `ALI_SgLighterBounces` and `ALI_SgLighterSubdivide`, which fill a
-//! UM_SG_LIGHTER node's [`ermes::LighterDesc`]. Their signatures are in
+//! `ALI_SgLighterSky`, `ALI_SgLighterEnvironment`, `ALI_SgLighterEnvironmentMap`,
+//! `ALI_SgLighterBounces` and `ALI_SgLighterSubdivide`, which fill a UM_SG_LIGHTER node's
+//! [`ermes::LighterDesc`]. Their signatures are in
 //! [`crate::ali::ALI_FUNCTIONS`]; the ranges are those Specus validates.
 
 use ermes::{
@@ -219,6 +220,19 @@ impl AliCall<'_> {
             return Err(format!("longest edge {e} m must be >= 0"));
         }
         self.lighter_desc(u(a, 0))?.max_edge = e as f32;
+        Ok(())
+    }
+
+    /// `ALI_SgLighterEnvironmentMap(node, scale)`.
+    pub(crate) fn lighter_environment_map(&mut self, a: &[Value]) -> Result<(), String> {
+        let scale = f(a, 1);
+        finite(&[scale], "the environment map's scale")?;
+        if scale < 0.0 || scale > f64::from(f32::MAX) {
+            return Err(format!(
+                "environment map scale {scale} must be >= 0 and within f32"
+            ));
+        }
+        self.lighter_desc(u(a, 0))?.environment_scale = scale as f32;
         Ok(())
     }
 }

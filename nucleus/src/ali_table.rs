@@ -68,6 +68,7 @@ pub enum AliFn {
     SgLighterEnvironment,
     SgLighterBounces,
     SgLighterSubdivide,
+    SgLighterEnvironmentMap,
     SendMessage,
     CellulaMoveTo,
     DeleteCellula,
@@ -674,6 +675,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(U32, "node"), (F64, "max_edge")],
         ret: Void,
         doc: "Sets the longest edge (metres in the lighter group's frame, >= 0; 0, the default, keeps triangles as given) a triangle of the lighter's subtree keeps: larger ones are split (conforming longest-edge bisection) before the precompute, and the refined mesh is what is drawn, so that large flat geometry such as street planes and walls gets vertices where shadows fall (seed H9). The density is uniform, for any sun; the cost of the lighter grows with its vertex count. Past 2^21 triangles per mesh the edge is doubled until the mesh fits.",
+    },
+    AliSignature {
+        function: AliFn::SgLighterEnvironmentMap,
+        name: "ALI_SgLighterEnvironmentMap",
+        params: &[(U32, "node"), (F64, "scale")],
+        ret: Void,
+        doc: "Sets the scale (>= 0; 1 by default) of a lighter's environment map: the texture attached to the lighter (ALI_SgAttach(texture, lighter)), read as an equirectangular image of the world's surroundings (+z up, the top row at the zenith, the azimuth from +x towards +y across the columns from the left), lights the subtree by SH, added to the sky. Each texel's linear colour times `scale` is the light an open face would receive from a whole sky of that colour. It is projected once per image and turned into the lighter group's frame by SH rotation, so turning the group re-projects nothing.",
     },
     AliSignature {
         function: AliFn::SgShadowerWarp,

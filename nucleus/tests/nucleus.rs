@@ -1,6 +1,8 @@
 //! Integration tests of the Nucleus: legions in scratch folders, run through Psaltria, checked by the
 //! Ermes scene-graph messages they produce.
 
+#[path = "nucleus/ali_models.rs"]
+mod ali_models;
 #[path = "nucleus/canvas.rs"]
 mod canvas;
 #[path = "nucleus/cellula.rs"]
@@ -398,6 +400,7 @@ void _new_() {
     ALI_SgAttach(l, UM_SG_CELLULA);
     l = ALI_SgCreateNode(UM_SG_LIGHTER);
     ALI_SgLighterEnvironment(l, 1, 2, 3, 4, 5, 6, 0, 0.5, 0);
+    ALI_SgLighterEnvironmentMap(l, 2.5);
     ALI_SgInitialize(l);
     ALI_SgAttach(l, UM_SG_CELLULA);
 }
@@ -433,6 +436,7 @@ void _new_() {
                 sky: [1.0, 2.0, 3.0],
                 horizon: [4.0, 5.0, 6.0],
                 ground: [0.0, 0.5, 0.0],
+                environment_scale: 2.5,
                 ..ermes::LighterDesc::default()
             }
         ]
@@ -481,6 +485,14 @@ void _new_() {
         (
             "ALI_SgLighterSubdivide(ALI_SgCreateNode(UM_SG_LIGHTER), 0.0 / 0.0);",
             "the longest edge",
+        ),
+        (
+            "ALI_SgLighterEnvironmentMap(ALI_SgCreateNode(UM_SG_LIGHTER), -1);",
+            "environment map scale -1 must be >= 0",
+        ),
+        (
+            "ALI_SgLighterEnvironmentMap(ALI_SgCreateNode(UM_SG_LIGHTER), 1.0 / 0.0);",
+            "the environment map's scale",
         ),
     ];
     for (i, (body, expect)) in cases.iter().enumerate() {

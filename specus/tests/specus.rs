@@ -1,10 +1,28 @@
 //! Integration tests of Specus: messages in, pixels out, on the real (software) GPU driver.
-//! These fail, not skip, when no adapter is available.
+//! These fail, not skip, when no adapter is available. One test binary for the crate: the modules
+//! below are its topics (draw order, fog, lights, multitexture, picking, projectors, sampling, SH
+//! lighting, shadows, view textures).
 
+mod support;
+
+#[path = "specus/draw_order.rs"]
+mod draw_order;
+#[path = "specus/fog.rs"]
+mod fog;
+#[path = "specus/lights.rs"]
+mod lights;
+#[path = "specus/multitexture.rs"]
+mod multitexture;
 #[path = "specus/pick.rs"]
 mod pick;
+#[path = "specus/projector.rs"]
+mod projector;
 #[path = "specus/sampling.rs"]
 mod sampling;
+#[path = "specus/sh_lighting.rs"]
+mod sh_lighting;
+#[path = "specus/shadows.rs"]
+mod shadows;
 #[path = "specus/views.rs"]
 mod views;
 

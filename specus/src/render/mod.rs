@@ -21,6 +21,7 @@ mod pipeline;
 mod prepare;
 mod resources;
 mod settings;
+mod sh_environment;
 mod sh_lighting;
 pub(crate) mod shadow;
 mod targets;

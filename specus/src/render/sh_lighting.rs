@@ -11,7 +11,10 @@
 //! the buffer, and each lighter's light vector is computed: for every directional light that lights
 //! the lighter's group, its colour times the basis at the direction towards it turned into the
 //! group's frame (`E · Y(R⁻¹ s)`, which equals rotating the light's coefficients by `R⁻¹`), plus
-//! the sky's coefficients about the world's up in that frame ([`crate::sh::sky`]). Nothing is re-projected per vertex when the sun moves.
+//! the sky's coefficients about the world's (the root's) up in that frame ([`crate::sh::sky`]),
+//! plus the environment map's, projected once and rotated into that frame
+//! ([`super::sh_environment`]).
+//! Nothing is re-projected per vertex when the sun moves.
 //!
 //! With [`RenderSettings::sh_progressive`](super::RenderSettings) (the viewer) frames show the
 //! precompute as it goes: until a lighter's rough pass is complete its subtree is lit per pixel as
@@ -26,6 +29,7 @@ use std::sync::Arc;
 use ermes::{LightDesc, LighterDesc, NodeId, PrimitivesDesc, SgNodeDesc, ShSampling, ShTransfer};
 use glam::{DMat3, DMat4, DVec3};
 
+use super::sh_environment::{EnvironmentCache, in_group_frame, world_to_group_rotation};
 use crate::scene::{ContentKey, Drawable, Extracted, SceneGraph};
 use crate::sh::{
     BakeChunk, BakeJob, BakeMesh, BakePass, Baker, Sampling, ShStoreError, SubdivideError, eval,
@@ -146,6 +150,8 @@ pub(crate) struct ShLighting {
     /// Store files that could not be read (the job was computed again) or written, since the
     /// last [`ShLighting::take_store_errors`].
     store_errors: Vec<ShStoreError>,
+    /// The lighters' environment maps, projected in the world.
+    environments: EnvironmentCache,
     /// Vertices whose transfer came from the store, over the renderer's life.
     pub stored: usize,
 }
@@ -273,6 +279,7 @@ impl ShLighting {
             observer: ObserverSlot::default(),
             store: None,
             store_errors: Vec::new(),
+            environments: EnvironmentCache::default(),
             stored: 0,
         }
     }
@@ -528,8 +535,8 @@ impl ShLighting {
                     }
                 }
             }
-            // The sky, graded about the world's up turned into the group's frame.
-            let up = (rotation * DVec3::Z).normalize_or(DVec3::Z);
+            // The sky, graded about the world's (the root's) up turned into the group's frame.
+            let up = (lighter.to_root.inverse() * DVec3::Z).normalize_or(DVec3::Z);
             let d = &lighter.desc;
             for ch in 0..3 {
                 let [z, h, g] = [d.sky[ch], d.horizon[ch], d.ground[ch]].map(f64::from);
@@ -541,7 +548,21 @@ impl ShLighting {
                     v[ch] += *c as f32;
                 }
             }
+            // The environment map, projected in the world once, turned into the group's frame.
+            if let Some((texture, key)) = lighter.environment
+                && let Some(world) = self.environments.world(scene, texture, key, job.order)
+            {
+                let to_group = world_to_group_rotation(lighter.to_root);
+                let scale = f64::from(d.environment_scale);
+                let c = in_group_frame(&world, to_group, job.order, scale);
+                for (ch, c) in c.iter().enumerate() {
+                    for (v, c) in vectors[k * MAX_SH_COEFFS..].iter_mut().zip(c) {
+                        v[ch] += *c as f32;
+                    }
+                }
+            }
         }
+        self.environments.sweep();
         for (k, at, len) in self.dirty.drain(..) {
             let (Some(job), Some(&offset)) = (self.jobs.get(k), self.offsets.get(k)) else {
                 continue;

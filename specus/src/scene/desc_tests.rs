@@ -250,6 +250,14 @@ fn invalid_lighters_are_rejected_with_the_node() {
             max_edge: f32::INFINITY,
             ..good
         },
+        ermes::LighterDesc {
+            environment_scale: f32::NAN,
+            ..good
+        },
+        ermes::LighterDesc {
+            environment_scale: -0.5,
+            ..good
+        },
     ] {
         let e = rejected(&mut sg, set(3, SgNodeDesc::Lighter(bad)));
         assert!(

@@ -23,7 +23,7 @@ use ermes::{
     ApplyMode, CameraDesc, FogDesc, LightDesc, MaterialDesc, NodeId, ProjectorDesc, SgNodeDesc,
     SgNodeKind, Transform,
 };
-use glam::{DMat4, DQuat, DVec3};
+use glam::{DMat3, DMat4, DQuat, DVec3};
 
 use super::bounds::BoundingSphere;
 use super::graph::SceneGraph;
@@ -143,6 +143,11 @@ pub struct ExtractedLighter {
     pub scope: NodeId,
     /// The group's frame → the frame's world (the anchor's).
     pub world: DMat4,
+    /// The group's directions in the root's frame ([`SceneGraph::root_linear`]): the world of the
+    /// sky's up and of the environment map, wherever the camera is anchored.
+    pub to_root: DMat3,
+    /// The texture node attached to the lighter (its environment map) and its content, if any.
+    pub environment: Option<(NodeId, ContentKey)>,
 }
 
 /// A texture projector in world space.
@@ -193,6 +198,21 @@ impl SceneGraph {
         while let Some(p) = cur {
             let node = self.nodes.get(&p)?;
             m = local_matrix(node.desc.as_ref()) * m;
+            cur = node.parent;
+        }
+        Some(m)
+    }
+
+    /// How `id`'s frame turns (and scales) directions into the root's: the linear parts of the
+    /// local transforms of it and its ancestors, composed. No translation enters, so this holds
+    /// at any distance from the root. `None` if unknown.
+    pub fn root_linear(&self, id: NodeId) -> Option<DMat3> {
+        let linear = |n: &super::node::Node| DMat3::from_mat4(local_matrix(n.desc.as_ref()));
+        let mut m = linear(self.nodes.get(&id)?);
+        let mut cur = self.nodes.get(&id)?.parent;
+        while let Some(p) = cur {
+            let node = self.nodes.get(&p)?;
+            m = linear(node) * m;
             cur = node.parent;
         }
         Some(m)
@@ -406,11 +426,17 @@ impl SceneGraph {
         if out.lighters.len() >= ermes::MAX_LIGHTERS {
             return None;
         }
+        let environment = self.child_of_kind(id, SgNodeKind::Texture).and_then(|t| {
+            let n = self.nodes.get(&t)?;
+            Some((t, n.content?))
+        });
         out.lighters.push(ExtractedLighter {
             node: id,
             desc: *desc,
             scope: group,
             world: *world,
+            to_root: self.root_linear(group).unwrap_or(DMat3::IDENTITY),
+            environment,
         });
         Some(out.lighters.len() - 1)
     }

@@ -209,6 +209,7 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             h.f32s(&l.sky);
             h.f32s(&l.horizon);
             h.f32s(&l.ground);
+            h.f32s(&[l.environment_scale]);
             h.u32(l.seed as u32);
             h.u32((l.seed >> 32) as u32);
         }

@@ -98,6 +98,7 @@ pub(crate) enum Slot {
 /// - Group: Group, Mesh, Light, Camera (any number), one Fog, one Projector, one Shadower and one
 ///   Lighter (its subtree's render state)
 /// - Projector: one Texture (the projected image)
+/// - Lighter: one Texture (its environment map)
 /// - Mesh: one Material, one Primitives
 /// - Material: up to [`MAX_TEXTURE_LAYERS`](ermes::MAX_TEXTURE_LAYERS) Textures (layers in attach
 ///   order)
@@ -108,7 +109,7 @@ pub(crate) fn slot_for(parent: SgNodeKind, child: SgNodeKind) -> Option<Slot> {
         (K::Group, K::Group | K::Mesh | K::Light | K::Camera) => Some(Slot::Many),
         (K::Mesh, K::Material | K::Primitives) => Some(Slot::One),
         (K::Group, K::Fog | K::Projector | K::Shadower | K::Lighter) => Some(Slot::One),
-        (K::Projector, K::Texture) => Some(Slot::One),
+        (K::Projector | K::Lighter, K::Texture) => Some(Slot::One),
         (K::Material, K::Texture) => Some(Slot::UpTo(ermes::MAX_TEXTURE_LAYERS)),
         _ => None,
     }

@@ -42,7 +42,8 @@ pub(crate) fn validate_desc(desc: &SgNodeDesc) -> Result<(), DescFault> {
     }
 }
 
-/// A lighter's order, sample count, bounces, longest edge and sky: within range and finite.
+/// A lighter's order, sample count, bounces, longest edge, sky and environment scale: within range
+/// and finite.
 pub(crate) fn validate_lighter(l: &ermes::LighterDesc) -> Result<(), &'static str> {
     if !(1..=ermes::MAX_SH_ORDER).contains(&l.order) {
         return Err("lighter order must be 1..=8 bands");
@@ -59,6 +60,9 @@ pub(crate) fn validate_lighter(l: &ermes::LighterDesc) -> Result<(), &'static st
     let sky = [l.sky, l.horizon, l.ground];
     if sky.iter().any(|c| !finite(c) || c.iter().any(|&c| c < 0.0)) {
         return Err("lighter sky radiance must be finite and not negative");
+    }
+    if !l.environment_scale.is_finite() || l.environment_scale < 0.0 {
+        return Err("lighter environment scale must be finite and not negative");
     }
     Ok(())
 }

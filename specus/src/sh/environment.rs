@@ -9,7 +9,8 @@
 //! The values are radiances, linear, one channel per call: the convention of [`super::sky`] (a
 //! uniform map of `c / π` is a sky that gives an open upward face `c`).
 //!
-//! This is the library part: no ALI call feeds an image to a lighter yet.
+//! A lighter's environment map (a texture node attached to it, [`ermes::LighterDesc`]) comes here
+//! through [`crate::render`]'s SH lighting, once per image and order.
 
 use glam::DVec3;
 
@@ -38,6 +39,19 @@ pub fn project_equirect(
     height: u32,
     radiance: &[f32],
 ) -> Result<Vec<f64>, EnvironmentError> {
+    let texels: Vec<[f32; 1]> = radiance.iter().map(|&v| [v]).collect();
+    let [out] = project_equirect_channels(order, width, height, &texels)?;
+    Ok(out)
+}
+
+/// [`project_equirect`] of `N` channels at once (the basis evaluated once per texel): the
+/// coefficients of each channel.
+pub fn project_equirect_channels<const N: usize>(
+    order: usize,
+    width: u32,
+    height: u32,
+    radiance: &[[f32; N]],
+) -> Result<[Vec<f64>; N], EnvironmentError> {
     let (w, h) = (width as usize, height as usize);
     if w == 0 || h == 0 || radiance.len() != w * h {
         return Err(EnvironmentError::SizeMismatch {
@@ -46,24 +60,27 @@ pub fn project_equirect(
             values: radiance.len(),
         });
     }
-    if let Some(k) = radiance.iter().position(|v| !v.is_finite() || *v < 0.0) {
-        return Err(EnvironmentError::BadRadiance {
-            x: (k % w) as u32,
-            y: (k / w) as u32,
-            value: radiance[k],
-        });
+    for (k, t) in radiance.iter().enumerate() {
+        if let Some(&value) = t.iter().find(|v| !v.is_finite() || **v < 0.0) {
+            return Err(EnvironmentError::BadRadiance {
+                x: (k % w) as u32,
+                y: (k / w) as u32,
+                value,
+            });
+        }
     }
     let pi = std::f64::consts::PI;
     let d_phi = 2.0 * pi / w as f64;
-    let mut out = vec![0.0; coefficient_count(order)];
-    let mut y = vec![0.0; out.len()];
+    let n = coefficient_count(order);
+    let mut out: [Vec<f64>; N] = std::array::from_fn(|_| vec![0.0; n]);
+    let mut y = vec![0.0; n];
     for j in 0..h {
         let (t0, t1) = (pi * j as f64 / h as f64, pi * (j + 1) as f64 / h as f64);
         let weight = d_phi * (t0.cos() - t1.cos());
         let theta = 0.5 * (t0 + t1);
         for i in 0..w {
-            let l = f64::from(radiance[j * w + i]);
-            if l == 0.0 {
+            let l = radiance[j * w + i];
+            if l.iter().all(|&v| v == 0.0) {
                 continue;
             }
             let phi = d_phi * (i as f64 + 0.5);
@@ -73,8 +90,11 @@ pub fn project_equirect(
                 theta.cos(),
             );
             eval_into(order, d, &mut y);
-            for (o, y) in out.iter_mut().zip(&y) {
-                *o += weight * l * y;
+            for (o, &l) in out.iter_mut().zip(&l) {
+                let wl = weight * f64::from(l);
+                for (o, y) in o.iter_mut().zip(&y) {
+                    *o += wl * y;
+                }
             }
         }
     }

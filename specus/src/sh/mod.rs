@@ -54,7 +54,7 @@ mod tests;
 
 pub use bake::{BakeChunk, BakeJob, BakeMesh, BakePass, Baker, CHUNK, bounce_samples};
 pub use basis::{eval, eval_into};
-pub use environment::{EnvironmentError, project_equirect};
+pub use environment::{EnvironmentError, project_equirect, project_equirect_channels};
 pub use interreflect::{BounceSurfaces, bounced};
 pub use light::{directional, shade, sky};
 pub(crate) use project::gauss_legendre;

@@ -3,7 +3,7 @@
 //! pixel compared with the seed's equations evaluated on the CPU for the same inputs, within 1/255 per
 //! channel.
 
-mod support;
+use crate::support;
 
 use ermes::{
     ApplyMode, CameraDesc, MaterialDesc, NodeId, SgMessage, SgNodeDesc, TextureCombine,

@@ -11,7 +11,7 @@
 
 #[path = "import/lights.rs"]
 mod lights;
-mod support;
+use crate::support;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

@@ -3,14 +3,18 @@
 //! each vertex by a high-sample reference (`specus::sh::shadowed`, 16 384 Hammersley samples
 //! against a BVH of the same triangles), dotted with the sun's coefficients, clamped, and
 //! interpolated over the grid's triangles as the rasteriser does. Then the sun moves (nothing is
-//! re-baked, the shadow follows), and hiding the lighter switches SH off.
+//! re-baked, the shadow follows), and hiding the lighter switches SH off. An environment map
+//! attached to the lighter lights the ground as its exact coefficients would, turned into the
+//! group's frame.
 
-mod support;
+use crate::support;
 
-use ermes::{CameraDesc, LightDesc, LighterDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc};
+use ermes::{
+    CameraDesc, LightDesc, LighterDesc, NodeId, PrimitivesDesc, SgMessage, SgNodeDesc, TextureDesc,
+};
 use glam::DVec3;
 use specus::raycast::Bvh;
-use specus::render::{RenderSettings, srgb_to_linear};
+use specus::render::{RenderSettings, linear_to_srgb, srgb_to_linear};
 use specus::sh::{Sampling, directional, samples, shade, shadowed};
 use specus::{FrameImage, Renderer, SceneGraph};
 use support::{H, W, element, gpu, matte, node, pixel_on_plane};
@@ -169,17 +173,22 @@ fn triangles(p: &PrimitivesDesc) -> Vec<[glam::Vec3; 3]> {
 
 /// The CPU truth of each ground vertex's shade under a sun travelling along `direction`.
 fn vertex_shades(direction: [f32; 3]) -> Vec<f64> {
+    let towards = -DVec3::from(direction.map(f64::from)).normalize();
+    vertex_shades_under(&directional(ORDER, towards, 1.0))
+}
+
+/// The CPU truth of each ground vertex's shade under the light of coefficients `light` (in the
+/// group's frame).
+fn vertex_shades_under(light: &[f64]) -> Vec<f64> {
     let g = grid();
     let bvh = Bvh::build(&[triangles(&g), triangles(&roof())].concat()).expect("finite");
     let set = samples(Sampling::Hammersley, 16_384, 3);
-    let towards = -DVec3::from(direction.map(f64::from)).normalize();
-    let light = directional(ORDER, towards, 1.0);
     g.positions
         .iter()
         .map(|p| {
             let p = DVec3::from(p.map(f64::from));
             let t = shadowed(ORDER, p, DVec3::Z, &bvh, &set, 1e-4 * 32f64.sqrt());
-            shade(&t, &light).max(0.0)
+            shade(&t, light).max(0.0)
         })
         .collect()
 }
@@ -557,4 +566,103 @@ fn a_lighter_that_subdivides_puts_the_roofs_shadow_on_a_two_triangle_ground() {
         c[1] > 0.8 * open[1],
         "as given, in the shadow {c:?}, open {open:?}"
     );
+}
+
+/// An equirectangular map (64 x 32, the layout of [`ermes::LighterDesc`]) of the world's sky
+/// `value(direction)`, each texel the sRGB of `value` at its centre direction.
+fn equirect(value: impl Fn(DVec3) -> f64) -> TextureDesc {
+    let (w, h) = (64u32, 32u32);
+    let pi = std::f64::consts::PI;
+    let mut rgba8 = Vec::new();
+    for j in 0..h {
+        let theta = pi * (f64::from(j) + 0.5) / f64::from(h);
+        for i in 0..w {
+            let phi = 2.0 * pi * (f64::from(i) + 0.5) / f64::from(w);
+            let d = DVec3::new(
+                theta.sin() * phi.cos(),
+                theta.sin() * phi.sin(),
+                theta.cos(),
+            );
+            let c = linear_to_srgb(value(d) as f32);
+            rgba8.extend([c, c, c, 255]);
+        }
+    }
+    TextureDesc {
+        width: w,
+        height: h,
+        rgba8,
+        ..TextureDesc::default()
+    }
+}
+
+#[test]
+fn an_environment_map_lights_the_subtree_turned_into_the_groups_frame() {
+    // No sun: the lighter's only light is an environment map of the world's sky brighter towards
+    // the world's +x, `(a + b ω·x)` as the light an open face would receive from a whole sky of
+    // that value (stored halved, scale 2). Its SH coefficients are exact in bands 0 and 1
+    // (radiance `(a + b ω·x) / π`) and zero above, so each ground vertex's truth is the CPU
+    // reference transfer (the roof's shadow included) dotted with them, the bright direction
+    // expressed in the group's frame. The group is turned 50° about y, the camera inside it, so the
+    // pixels are where `compare` expects them whatever the turn, and only the light depends on it:
+    // a turn applied the wrong way round would light the ground as if the bright side were on
+    // the other side of the zenith.
+    let (a, b) = (0.6, 0.4);
+    let map = equirect(|d| 0.5 * (a + b * d.x));
+    let g = gpu();
+    let settings = RenderSettings {
+        msaa: 1,
+        ..RenderSettings::new(W, H)
+    };
+    let pi = std::f64::consts::PI;
+    for turn_deg in [0.0f64, 50.0] {
+        let mut sg = scene([0.0, 0.0, -1.0]);
+        sg.apply(&SgMessage::DeleteSgNode { id: NodeId(2) })
+            .expect("no sun");
+        let q = glam::DQuat::from_rotation_y(turn_deg.to_radians());
+        sg.apply(&SgMessage::SetSgNode {
+            id: NodeId(10),
+            desc: Box::new(SgNodeDesc::Group {
+                transform: ermes::Transform {
+                    translation: [0.0; 3],
+                    rotation: q.to_array().map(|v| v as f32),
+                    scale: [1.0; 3],
+                },
+            }),
+        })
+        .expect("turn");
+        sg.apply(&SgMessage::DetachSgNode { id: NodeId(1) })
+            .expect("detach camera");
+        sg.apply(&SgMessage::AttachSgNodeToSgNode {
+            child: NodeId(1),
+            parent: NodeId(10),
+        })
+        .expect("camera in the group");
+        set_lighter(
+            &mut sg,
+            LighterDesc {
+                samples: 4096,
+                environment_scale: 2.0,
+                ..LighterDesc::default()
+            },
+        );
+        node(&mut sg, 12, SgNodeDesc::Texture(map.clone()), 11);
+        let mut r = Renderer::with_settings(&g, settings).expect("renderer");
+        let frame = render_refined(&g, &mut r, &sg);
+        // The world's +x in the group's frame.
+        let v = q.inverse() * DVec3::X;
+        let mut light = vec![0.0; ORDER * ORDER];
+        light[0] = a / pi * 2.0 * pi.sqrt();
+        let band1 = b / pi * (3.0 / (4.0 * pi)).sqrt() * (4.0 * pi / 3.0);
+        (light[1], light[2], light[3]) = (band1 * v.y, band1 * v.z, band1 * v.x);
+        let shades = vertex_shades_under(&light);
+        let label = format!("environment map, group turned {turn_deg}°");
+        let (n, worst) = compare(&frame, &shades, &label);
+        assert!(n > 4000, "{n} pixels compared");
+        eprintln!("{label}: {n} pixels, worst {worst:.4}");
+        // The open corner's shade is the open face's irradiance, `a + (2/3) b (n·x)` (about
+        // the world's x: 0.6 flat, 0.80 turned).
+        let open = shades[0];
+        let want = a + 2.0 / 3.0 * b * v.z;
+        assert!((open - want).abs() < 0.03, "{open} vs {want}");
+    }
 }

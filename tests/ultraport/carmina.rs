@@ -1,7 +1,7 @@
 //! Whole-system tests of `ultraport carmina run|check`: output, exit status, diagnostics, traps and
 //! includes, through the built binary.
 
-mod support;
+use crate::support;
 
 use std::path::Path;
 

@@ -1,7 +1,7 @@
 //! Fog as render state of a group's subtree: linear, exp and exp2 against the formulas evaluated on
 //! the CPU at each pixel's surface point (eye distance), the nearest enclosing fog winning.
 
-mod support;
+use crate::support;
 
 use ermes::{CameraDesc, FogDesc, FogMode, MaterialDesc, SgNodeDesc, Transform};
 use glam::DVec3;

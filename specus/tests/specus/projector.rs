@@ -3,7 +3,7 @@
 //! frustum, through the apply-mode equations; checked pixel by pixel against the projection computed
 //! on the CPU.
 
-mod support;
+use crate::support;
 
 use ermes::{ApplyMode, CameraDesc, MaterialDesc, ProjectorDesc, SgNodeDesc, TextureDesc};
 use specus::SceneGraph;

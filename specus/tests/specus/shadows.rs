@@ -4,9 +4,9 @@
 //! with the visibility of its surface point, ray cast towards the light through the CPU BVH
 //! (`specus::raycast`).
 
-mod support;
+use crate::support;
 
-#[path = "shadows/overlays.rs"]
+#[path = "overlays.rs"]
 mod overlays;
 
 use ermes::{

@@ -1,7 +1,7 @@
 //! Whole-system tests of `ultraport legion build` and `ultraport tabularium ls|show|verify|gc`, through
 //! the built binary, on a real store file in a scratch folder.
 
-mod support;
+use crate::support;
 
 use std::path::Path;
 

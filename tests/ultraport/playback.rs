@@ -1,7 +1,7 @@
 //! Whole-system tests of scripted channel playback: Carmina C tabulae → Psaltria → Nucleus → Ermes →
 //! Specus → wgpu (Mesa's software Vulkan driver when there is no GPU) → PNG, compared with references.
 
-mod support;
+use crate::support;
 
 use support::image_compare::{Thresholds, check_image, flip_stats};
 use support::{root, scratch, text, ultraport};

@@ -2,7 +2,7 @@
 //! order against the blend equation (seed G3), frustum culling and instancing counted by the
 //! renderer's per-frame stats.
 
-mod support;
+use crate::support;
 
 use ermes::{AlphaMode, CameraDesc, MaterialDesc, SgNodeDesc, Transform};
 use specus::{Renderer, SceneGraph};

@@ -1,6 +1,6 @@
 //! Whole-system tests of recording and deterministic replay (`play --record`, `replay --check/--dump/--out`).
 
-mod support;
+use crate::support;
 
 #[path = "replay/tabulae.rs"]
 mod tabulae;
@@ -287,7 +287,7 @@ void _new_() {
     ALI_InstanceTranslatedCellula(UM_TAB_lib_Tower, true, 1000, 0, 0);
 }
 "#;
-    let tower = include_str!("fixtures/Tower.c");
+    let tower = include_str!("../fixtures/Tower.c");
     write_channel(
         dir,
         "towers",

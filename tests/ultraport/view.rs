@@ -5,7 +5,7 @@
 //! screenshots show the world moved with the input, the session is recorded and `replay --check`
 //! repeats it, and the viewer exits cleanly. With no display it says so and points to `play`.
 
-mod support;
+use crate::support;
 
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};

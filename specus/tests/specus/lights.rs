@@ -1,7 +1,7 @@
 //! Point and spot lights (seed G9) against the fixed-function formulas evaluated on the CPU, in f64,
 //! at each pixel's surface point: a large flat quad lit by one light, read back without MSAA.
 
-mod support;
+use crate::support;
 
 use ermes::{CameraDesc, LightDesc, MaterialDesc, SgNodeDesc};
 use glam::DVec3;
