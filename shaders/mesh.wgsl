@@ -260,11 +260,11 @@ fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shad
 }
 
 // The light slots whose direct term the SH irradiance replaces at this fragment.
-fn sh_replaced(inst: Instance, sh: vec4<f32>) -> u32 {
+fn sh_replaced(lighter: u32, sh: vec4<f32>) -> u32 {
     if sh.w < 0.5 {
         return 0u;
     }
-    return select(frame.sh.y, frame.sh.z, inst.sh.z == 1u);
+    return select(frame.sh.y, frame.sh.z, lighter == 1u);
 }
 
 // The seed's apply modes (G5), on all four channels as the seed's pixel shaders compute them on
@@ -284,26 +284,38 @@ fn apply_texture(mode: u32, t: vec4<f32>, ill: vec4<f32>) -> vec4<f32> {
 // combination (the apply-mode equations with T0 in the role of Ill and T1 of Tex: Modulate T0*T1,
 // Hard Add saturate(T0+T1), Soft Add (1-T0)*T1+T0, Decal (1-T1.a)*T0+T1.a*T1); three to eight as
 // the product T0*T1*...*Tn.
-// Every layer is sampled (uniform control flow); only the first `layers` count.
-fn combined_texture(uv: vec2<f32>, layers: u32) -> vec4<f32> {
-    var s: array<vec4<f32>, 8>;
-    s[0] = textureSample(tex0, tex_sampler, uv);
-    s[1] = textureSample(tex1, tex_sampler, uv);
-    s[2] = textureSample(tex2, tex_sampler, uv);
-    s[3] = textureSample(tex3, tex_sampler, uv);
-    s[4] = textureSample(tex4, tex_sampler, uv);
-    s[5] = textureSample(tex5, tex_sampler, uv);
-    s[6] = textureSample(tex6, tex_sampler, uv);
-    s[7] = textureSample(tex7, tex_sampler, uv);
-    var t = s[0];
-    if layers == 2u {
-        t = apply_texture(material.combine.x, s[1], t);
-    } else if layers > 2u {
-        // Three to eight layers modulate, whatever the combination says (seed listing A.1).
-        t = t * s[1];
+// Only the material's layers are sampled: the count is the material's uniform, so the branches
+// stay in uniform control flow (and an untextured surface samples nothing, which matters on a
+// software rasteriser, where each sample costs its derivatives and filtering).
+fn combined_texture(uv: vec2<f32>) -> vec4<f32> {
+    let layers = material.flags.y;
+    if layers == 0u {
+        return vec4<f32>(1.0);
     }
-    for (var k = 2u; k < min(layers, 8u); k = k + 1u) {
-        t = t * s[k];
+    var t = textureSample(tex0, tex_sampler, uv);
+    if layers == 1u {
+        return t;
+    }
+    let s1 = textureSample(tex1, tex_sampler, uv);
+    if layers == 2u {
+        return apply_texture(material.combine.x, s1, t);
+    }
+    // Three to eight layers modulate, whatever the combination says (seed listing A.1).
+    t = t * s1 * textureSample(tex2, tex_sampler, uv);
+    if layers > 3u {
+        t = t * textureSample(tex3, tex_sampler, uv);
+    }
+    if layers > 4u {
+        t = t * textureSample(tex4, tex_sampler, uv);
+    }
+    if layers > 5u {
+        t = t * textureSample(tex5, tex_sampler, uv);
+    }
+    if layers > 6u {
+        t = t * textureSample(tex6, tex_sampler, uv);
+    }
+    if layers > 7u {
+        t = t * textureSample(tex7, tex_sampler, uv);
     }
     return t;
 }
@@ -547,12 +559,12 @@ fn in_cascade(i: u32, p: vec3<f32>) -> bool {
 // The visibility of every light slot at a fragment: the product over the shadowers of its subtree
 // that shadow that light. With `use_mask`, gradient shadowers read the blurred shadow mask at pixel
 // `pix` instead of the map.
-fn light_visibility(inst: Instance, p: vec3<f32>, n: vec3<f32>, pix: vec2<f32>, use_mask: bool) -> array<f32, MAX_LIGHTS> {
+fn light_visibility(flags: vec4<u32>, p: vec3<f32>, n: vec3<f32>, pix: vec2<f32>, use_mask: bool) -> array<f32, MAX_LIGHTS> {
     var vis: array<f32, MAX_LIGHTS>;
     for (var k = 0u; k < MAX_LIGHTS; k = k + 1u) {
         vis[k] = 1.0;
     }
-    let mine = (inst.flags.y >> 16u) & 0xfu;
+    let mine = (flags.y >> 16u) & 0xfu;
     if mine == 0u {
         return vis;
     }
@@ -580,20 +592,23 @@ fn shading_normal(normal_in: vec3<f32>, front: bool) -> vec3<f32> {
     return select(-n, n, front);
 }
 
-@fragment
-fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    // Sampled unconditionally (uniform control flow); a 1x1 white texture stands in for absent
-    // layers. The textures are Rgba8UnormSrgb, so the samples are already linear.
-    let t = combined_texture(in.uv, material.flags.y);
+// The surface's lit and textured colour at a fragment, before the projector and fog; its alpha is
+// what an alpha mask tests.
+fn surface(in: VertexOut, front: bool) -> vec4<f32> {
+    // Sampled first (uniform control flow); only the material's layers are sampled.
+    let t = combined_texture(in.uv);
     var ill: vec4<f32>;
-    let inst = instances[in.instance];
-    if inst.flags.x != 0u {
+    // Single fields of the instance, not the whole struct (its matrices are the vertex shader's):
+    // a fragment loads what it uses.
+    let flags = instances[in.instance].flags;
+    if flags.x != 0u {
         ill = in.color;
     } else {
         let n = shading_normal(in.normal, front);
-        let vis = light_visibility(inst, in.rel_pos, n, in.clip.xy, frame.shadow.y != 0u);
+        let vis = light_visibility(flags, in.rel_pos, n, in.clip.xy, frame.shadow.y != 0u);
+        let lighter = instances[in.instance].sh.z;
         ill = vec4<f32>(
-            illuminate(in.rel_pos, n, inst.flags.z, inst.flags.w, vis, in.sh, sh_replaced(inst, in.sh)),
+            illuminate(in.rel_pos, n, flags.z, flags.w, vis, in.sh, sh_replaced(lighter, in.sh)),
             material.diffuse.a,
         );
     }
@@ -605,12 +620,17 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     } else if material.flags.y != 0u {
         c = apply_texture(material.flags.x, t, ill);
     }
-    if material.flags.z != 0u && c.a < material.emissive.w {
-        discard;
-    }
+    return c;
+}
+
+// The fragment's output from its surface colour `c`: the projected texture, fog, and the alpha the
+// blend pipeline uses.
+fn finish(in: VertexOut, c_in: vec4<f32>) -> vec4<f32> {
+    var c = c_in;
+    let flags = instances[in.instance].flags;
     // The projected texture (a slide projector): where the point is inside the projector's frustum,
     // C = apply(mode, T, C). Sampled at level 0 so that it may sit in non-uniform control flow.
-    if ((inst.flags.y >> 8u) & 1u) != 0u && frame.projector_mode.y != 0u {
+    if ((flags.y >> 8u) & 1u) != 0u && frame.projector_mode.y != 0u {
         let p = frame.projector * vec4<f32>(in.rel_pos, 1.0);
         if p.w > 0.0 {
             let ndc = p.xyz / p.w;
@@ -622,8 +642,12 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
         }
     }
     // Fog on the camera distance (the eye is the origin of rel_pos), in linear light.
-    let f = fog_factor(inst.flags.y & 0xffu, inst.fog, length(in.rel_pos));
-    let rgb = mix(inst.fog_color.rgb, c.rgb, f);
+    var rgb = c.rgb;
+    let fog_mode = flags.y & 0xffu;
+    if fog_mode != 0u {
+        let f = fog_factor(fog_mode, instances[in.instance].fog, length(in.rel_pos));
+        rgb = mix(instances[in.instance].fog_color.rgb, c.rgb, f);
+    }
     // The target is Rgba8UnormSrgb: the hardware encodes linear -> sRGB on store, and blends in
     // linear. Opaque and masked surfaces write alpha 1 (texture and material alpha act only through
     // the apply modes, as with blending disabled in the fixed-function pipeline); blended ones write
@@ -635,10 +659,28 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     return vec4<f32>(rgb, alpha);
 }
 
+// Opaque and blended surfaces. No `discard` here, so the depth test can run before the shader
+// (early Z: hidden fragments are never shaded, which a software rasteriser such as lavapipe only
+// does for shaders that cannot discard).
+@fragment
+fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    return finish(in, surface(in, front));
+}
+
+// Alpha-masked surfaces (`AlphaMode::Mask`): fragments below the cutoff are cut out.
+@fragment
+fn fs_masked(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    let c = surface(in, front);
+    if material.flags.z != 0u && c.a < material.emissive.w {
+        discard;
+    }
+    return finish(in, c);
+}
+
 // The alpha a fragment gets in the main pass (texture, material or vertex alpha through the apply
 // modes), for the passes that only need coverage.
 fn coverage_alpha(in: VertexOut) -> f32 {
-    let t = combined_texture(in.uv, material.flags.y);
+    let t = combined_texture(in.uv);
     var ill = vec4<f32>(1.0, 1.0, 1.0, material.diffuse.a);
     if instances[in.instance].flags.x != 0u {
         ill = in.color;
@@ -684,8 +726,7 @@ fn fs_shadow_mask(in: VertexOut, @builtin(front_facing) front: bool) -> MaskOut 
     var out: MaskOut;
     out.visibility = vec4<f32>(1.0);
     out.depth = length(in.rel_pos);
-    let inst = instances[in.instance];
-    let mine = (inst.flags.y >> 16u) & 0xfu;
+    let mine = (instances[in.instance].flags.y >> 16u) & 0xfu;
     let n = shading_normal(in.normal, front);
     for (var i = 0u; i < min(frame.shadow.x, MAX_SHADOWERS); i = i + 1u) {
         if ((mine >> i) & 1u) != 0u && frame.shadowers[i].mode.y == SHADOW_GRADIENT && in_cascade(i, in.rel_pos) {

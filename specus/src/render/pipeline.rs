@@ -27,7 +27,10 @@ pub(crate) struct MeshPipeline {
     pub frame_layout: wgpu::BindGroupLayout,
     pub material_layout: wgpu::BindGroupLayout,
     pub instance_layout: wgpu::BindGroupLayout,
+    /// Opaque surfaces: a fragment shader without `discard` (early depth test).
     pub opaque: wgpu::RenderPipeline,
+    /// Alpha-masked surfaces: the same shader cutting out below the material's cutoff.
+    pub masked: wgpu::RenderPipeline,
     pub blend: wgpu::RenderPipeline,
 }
 
@@ -171,12 +174,12 @@ impl MeshPipeline {
             ],
             immediate_size: 0,
         });
-        let make = |blend: bool| {
+        let make = |blend: bool, masked: bool| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(if blend {
-                    "specus mesh blend"
-                } else {
-                    "specus mesh opaque"
+                label: Some(match (blend, masked) {
+                    (true, _) => "specus mesh blend",
+                    (false, true) => "specus mesh masked",
+                    (false, false) => "specus mesh opaque",
                 }),
                 layout: Some(&layout),
                 vertex: wgpu::VertexState {
@@ -206,7 +209,7 @@ impl MeshPipeline {
                 },
                 fragment: Some(wgpu::FragmentState {
                     module: &shader,
-                    entry_point: Some("fs_main"),
+                    entry_point: Some(if masked { "fs_masked" } else { "fs_main" }),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format: COLOR_FORMAT,
@@ -219,8 +222,9 @@ impl MeshPipeline {
             })
         };
         MeshPipeline {
-            opaque: make(false),
-            blend: make(true),
+            opaque: make(false, false),
+            masked: make(false, true),
+            blend: make(true, false),
             shader,
             layout,
             frame_layout,

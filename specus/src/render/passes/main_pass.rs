@@ -56,9 +56,11 @@ pub(crate) fn encode(
     });
     pass.set_bind_group(0, bindings.frame, &[]);
     pass.set_bind_group(2, bindings.instances, &[]);
-    draw_batches(&mut pass, resources, plan, |b, _| {
+    draw_batches(&mut pass, resources, plan, |b, m| {
         Some(if b.transparent {
             &pipeline.blend
+        } else if m.masked {
+            &pipeline.masked
         } else {
             &pipeline.opaque
         })
