@@ -9,6 +9,7 @@ mod carmina;
 mod import_cmd;
 mod legion_cmd;
 mod play;
+mod play_output;
 mod replay;
 mod stored_channel;
 mod tabularium_cmd;

@@ -1,6 +1,9 @@
 //! Scripted channel playback: the Nucleus runs the channel's tabulae tick by tick, their scene-graph
 //! messages go through Ermes to the Specus scene graph, and each frame is rendered off-screen to a PNG.
-//! `--record` also writes the session to an Ermes log for `ultraport replay`.
+//! `--record` also writes the session to an Ermes log for `ultraport replay`; `--video` encodes the
+//! frames into an H.264 video, and a run ends with a summary (see [`crate::play_output`]).
+//! `--from`/`--to` (or `--frames`) choose the frames written; the ones before are played, their
+//! ticks run, but not rendered.
 //!
 //! `--tabula legion/name [--db PATH]` plays a tabula from the local store instead of a channel: the
 //! tabula and everything it references are loaded (`Store::tabularium_for`) and it is started as the
@@ -17,6 +20,8 @@ use nucleus::generation::MachineProbe;
 use tabularium::Store;
 
 use ultraport::session::{self, Output, Recorder, Session};
+
+use crate::play_output::{FrameSink, VideoWriter};
 
 /// Simulation time per played frame of a tabula from the store (as channel 1's).
 const TABULA_FPS: f64 = 2.0;
@@ -38,12 +43,27 @@ pub struct PlayArgs {
     /// Tabularium (`tabularium serve`); it then plays offline too.
     #[arg(long, value_name = "URL")]
     pub remote: Option<String>,
-    /// How many frames to play.
-    #[arg(long, default_value_t = 3)]
+    /// How many frames to write, from --from on (the frames before it are played, not rendered).
+    #[arg(long, default_value_t = 3, conflicts_with = "to")]
     pub frames: u64,
+    /// The first frame to write (frame numbers count from 0 at the channel's start).
+    #[arg(long, default_value_t = 0)]
+    pub from: u64,
+    /// The last frame to write (instead of --frames).
+    #[arg(long)]
+    pub to: Option<u64>,
+    /// Frames per second of simulation time (default: the channel's), also the video's rate.
+    #[arg(long)]
+    pub fps: Option<f64>,
     /// Where to write frame-NNNN.png.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Also encode the written frames into this H.264 video (needs `ffmpeg` on PATH).
+    #[arg(long, value_name = "FILE.mp4")]
+    pub video: Option<PathBuf>,
+    /// Image size, WIDTHxHEIGHT (default: the channel's).
+    #[arg(long, value_name = "WxH", value_parser = parse_size, conflicts_with_all = ["width", "height"])]
+    pub size: Option<(u32, u32)>,
     /// Image width (default: the channel's).
     #[arg(long)]
     pub width: Option<u32>,
@@ -81,6 +101,50 @@ pub struct PlayArgs {
     pub no_sh_store: bool,
 }
 
+/// `--size WxH`: two sizes within 1..=16384.
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("{s:?} is not WIDTHxHEIGHT, e.g. 1920x1080"))?;
+    let side = |v: &str| -> Result<u32, String> {
+        match v.trim().parse::<u32>() {
+            Ok(n) if (1..=16384).contains(&n) => Ok(n),
+            _ => Err(format!("{v:?} in {s:?} is not a size within 1..16384")),
+        }
+    };
+    Ok((side(w)?, side(h)?))
+}
+
+impl PlayArgs {
+    /// The image size asked for: `--size`, else `--width` / `--height`.
+    fn size(&self) -> (Option<u32>, Option<u32>) {
+        match self.size {
+            Some((w, h)) => (Some(w), Some(h)),
+            None => (self.width, self.height),
+        }
+    }
+
+    /// The frames written, first and last (inclusive).
+    fn range(&self) -> Result<(u64, u64)> {
+        let last = match self.to {
+            Some(to) if to < self.from => bail!("--to {to} is before --from {}", self.from),
+            Some(to) => to,
+            None if self.frames == 0 => bail!("--frames 0 writes nothing"),
+            None => self.from + self.frames - 1,
+        };
+        Ok((self.from, last))
+    }
+
+    fn fps(&self) -> Result<Option<f64>> {
+        match self.fps {
+            Some(f) if !(f.is_finite() && f > 0.0 && f <= 1000.0) => {
+                bail!("--fps {f} is not within (0, 1000]")
+            }
+            f => Ok(f),
+        }
+    }
+}
+
 /// `play --compose`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Compose {
@@ -98,13 +162,15 @@ impl Compose {
 }
 
 pub fn play(args: &PlayArgs) -> Result<()> {
-    if args.out.is_none() && args.record.is_none() {
+    if args.out.is_none() && args.video.is_none() && args.record.is_none() {
         anyhow::bail!(
-            "nothing to do: give --out DIR to write frames, --record FILE to record, or both"
+            "nothing to do: give --out DIR to write frames, --video FILE.mp4, --record FILE to record, or several"
         );
     }
+    let range = args.range()?;
+    let fps = args.fps()?;
     if let Some(tabula) = &args.tabula {
-        return play_tabula(args, tabula);
+        return play_tabula(args, tabula, range, fps);
     }
     let Some(channel_arg) = &args.channel else {
         bail!("give a channel folder or --tabula legion/name");
@@ -126,35 +192,31 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             Channel::load(&folder)?
         }
     };
+    let mut channel = channel;
+    if let Some(f) = fps {
+        channel.config.fps = f;
+    }
     let channel_dir = channel.dir.clone();
     let channel_dir = &channel_dir;
     let config = channel.config.clone();
+    let size = args.size();
     let (width, height) = (
-        args.width.unwrap_or(config.width),
-        args.height.unwrap_or(config.height),
+        size.0.unwrap_or(config.width),
+        size.1.unwrap_or(config.height),
     );
-    let mut output = frame_writer(args, width, height)?;
+    let mut sink = frame_sink(args, (width, height), config.fps, range)?;
     let mut recorder = args.record.as_deref().map(Recorder::create).transpose()?;
     let mut record = |e| match recorder.as_mut() {
         Some(r) => r.write(&e),
         None => Ok(()),
     };
-    let machine = machine(output.as_ref());
-    let mut on_frame = |frame, scene: &specus::SceneGraph| -> Result<()> {
-        if let (Some(out), Some(dir)) = (output.as_mut(), &args.out) {
-            let image = out
-                .render(scene)
-                .with_context(|| format!("rendering frame {frame}"))?;
-            out.report_sh_store_errors();
-            println!("{}", session::write_frame(dir, frame, &image)?.display());
-        }
-        Ok(())
-    };
+    let machine = machine(sink.output.as_ref());
+    let played = range.1 + 1;
     session::play_session(
         channel_dir,
         channel,
-        args.frames,
-        (args.width, args.height),
+        played,
+        size,
         session::PlayOptions {
             adaptive: args.adaptive,
             picks: args.picks.clone(),
@@ -162,26 +224,12 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             machine,
         },
         &mut record,
-        &mut on_frame,
+        &mut |frame, scene, budget| sink.frame(frame, scene, budget),
     )?;
     if let Some(r) = recorder {
         r.finish()?;
     }
-    if let Some(out) = &output {
-        report_sh(out);
-    }
-    Ok(())
-}
-
-/// One line on the SH lighting of the run, if it had any.
-fn report_sh(output: &Output) {
-    let s = output.stats();
-    if s.sh_vertices > 0 {
-        eprintln!(
-            "SH lighting: {} vertices, {} read from the store",
-            s.sh_vertices, s.sh_stored
-        );
-    }
+    sink.finish(played)
 }
 
 /// The events of `--input`, if given (a bad script fails before anything is played).
@@ -201,24 +249,43 @@ fn machine(output: Option<&Output>) -> MachineProbe {
     }
 }
 
-/// Renders the frames of `args` to `--out` as they are played.
-fn frame_writer(args: &PlayArgs, width: u32, height: u32) -> Result<Option<Output>> {
-    match &args.out {
-        Some(dir) => {
-            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-            let mut output = Output::new(width, height, args.compose.anchoring())?;
-            output.set_sh_store(ultraport::sh_store::store_dir(
-                args.sh_store.as_deref(),
-                args.no_sh_store,
-            ));
-            Ok(Some(output))
-        }
-        None => Ok(None),
+/// Where the frames of `args` go as they are played: rendered when there is `--out` or `--video`,
+/// written from the range's first frame on. The video (and so a missing `ffmpeg`) is started
+/// before anything is played.
+fn frame_sink(
+    args: &PlayArgs,
+    (width, height): (u32, u32),
+    fps: f64,
+    range: (u64, u64),
+) -> Result<FrameSink> {
+    if let Some(dir) = &args.out {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
+    let video = args
+        .video
+        .as_deref()
+        .map(|v| VideoWriter::start(v, width, height, fps))
+        .transpose()?;
+    let output = if args.out.is_some() || video.is_some() {
+        let mut output = Output::new(width, height, args.compose.anchoring())?;
+        output.set_sh_store(ultraport::sh_store::store_dir(
+            args.sh_store.as_deref(),
+            args.no_sh_store,
+        ));
+        Some(output)
+    } else {
+        None
+    };
+    Ok(FrameSink::new(output, args.out.clone(), video, range))
 }
 
 /// `play --tabula legion/name`: a tabula and its references from the store.
-fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
+fn play_tabula(
+    args: &PlayArgs,
+    qualified: &str,
+    range: (u64, u64),
+    fps: Option<f64>,
+) -> Result<()> {
     let path = crate::legion_cmd::db_path(args.db.as_ref())?;
     if !path.exists() {
         bail!(
@@ -240,11 +307,13 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
         .tabularium_for(serial)
         .with_context(|| format!("loading {qualified} from {}", path.display()))?;
     drop(store);
-    let (width, height) = (args.width.unwrap_or(640), args.height.unwrap_or(480));
-    let mut output = frame_writer(args, width, height)?;
-    let machine = machine(output.as_ref());
+    let size = args.size();
+    let (width, height) = (size.0.unwrap_or(640), size.1.unwrap_or(480));
+    let fps = fps.unwrap_or(TABULA_FPS);
+    let mut sink = frame_sink(args, (width, height), fps, range)?;
+    let machine = machine(sink.output.as_ref());
     let (mut session, startup) =
-        Session::start_tabula(tabularium, serial, qualified, TABULA_FPS, machine.budget())?;
+        Session::start_tabula(tabularium, serial, qualified, fps, machine.budget())?;
     session.adaptive = args.adaptive;
     session.picks = args.picks.clone();
     session.inputs = inputs(args)?;
@@ -253,29 +322,17 @@ fn play_tabula(args: &PlayArgs, qualified: &str) -> Result<()> {
         root: qualified.to_string(),
         width,
         height,
-        fps: TABULA_FPS,
+        fps,
         budget: session.budget.0,
     };
-    let mut on_frame = |frame, scene: &specus::SceneGraph| -> Result<()> {
-        if let (Some(out), Some(dir)) = (output.as_mut(), &args.out) {
-            let image = out
-                .render(scene)
-                .with_context(|| format!("rendering frame {frame}"))?;
-            out.report_sh_store_errors();
-            println!("{}", session::write_frame(dir, frame, &image)?.display());
-        }
-        Ok(())
-    };
+    let played = range.1 + 1;
     session::play_started(
         session,
         startup,
         start,
-        args.frames,
+        played,
         &mut |_| Ok(()),
-        &mut on_frame,
+        &mut |frame, scene, budget| sink.frame(frame, scene, budget),
     )?;
-    if let Some(out) = &output {
-        report_sh(out);
-    }
-    Ok(())
+    sink.finish(played)
 }

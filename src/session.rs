@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use ermes::{Address, Envelope, FrameStats, Message, SessionMark, Subsystem, Tick};
 use nucleus::channel::ChannelConfig;
-use nucleus::generation::{CostVector, GpuLimits, MachineProbe};
+use nucleus::generation::{CostVector, GpuLimits, MachineProbe, Resource};
 use nucleus::timebase::{TimeBase, TimeBaseConfig};
 use nucleus::{Channel, Nucleus, NucleusLimits, sg_messages};
 use specus::{FrameImage, Gpu, RenderSettings, Renderer, SceneGraph};
@@ -350,6 +350,30 @@ pub fn record_outputs(
     Ok(())
 }
 
+/// What the generation pass that produced a frame's scene had and spent (seed 4.1: two-pass
+/// generation within the machine's resources).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct BudgetUse {
+    pub budget: CostVector,
+    pub spent: CostVector,
+}
+
+impl BudgetUse {
+    /// The resource most used, as a fraction of its budget (resources with no budget left out);
+    /// `None` when nothing has a budget.
+    pub fn worst(&self) -> Option<(Resource, f64)> {
+        Resource::ALL
+            .iter()
+            .filter(|r| self.budget.get(**r) > 0)
+            .map(|r| (*r, self.spent.get(*r) as f64 / self.budget.get(*r) as f64))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+    }
+}
+
+/// Called after each frame's messages are applied: the frame, the scene, and the generation's
+/// budget use.
+pub type OnFrame<'a> = dyn FnMut(u64, &SceneGraph, BudgetUse) -> Result<()> + 'a;
+
 /// Plays `frames` frames of `channel`, loaded from `channel_dir`: every record of the session goes to `record`
 /// (in log order, numbered), and after each frame's messages are applied `on_frame` sees the scene.
 /// `size` overrides the channel's image size; `options` as [`PlayOptions`]. Returns the final
@@ -361,7 +385,7 @@ pub fn play_session(
     size: (Option<u32>, Option<u32>),
     options: PlayOptions,
     record: &mut dyn FnMut(Envelope) -> Result<()>,
-    on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
+    on_frame: &mut OnFrame<'_>,
 ) -> Result<u64> {
     let (mut session, config, startup) = Session::start(channel, &options.machine)?;
     session.adaptive = options.adaptive;
@@ -387,7 +411,7 @@ pub fn play_started(
     start: SessionMark,
     frames: u64,
     record: &mut dyn FnMut(Envelope) -> Result<()>,
-    on_frame: &mut dyn FnMut(u64, &SceneGraph) -> Result<()>,
+    on_frame: &mut OnFrame<'_>,
 ) -> Result<u64> {
     let mut seq = 0u64;
     let mut emit = |from, to, body| {
@@ -453,6 +477,8 @@ pub fn play_started(
     for frame in 0..frames {
         // Create frame + 1 while rendering frame.
         let next = (frame + 1 < frames).then(|| session.tick_for(frame + 1));
+        let (budget, spent) = session.nucleus.detail().spent();
+        let budget_use = BudgetUse { budget, spent };
         let Session { nucleus, scene, .. } = &mut session;
         let (created, rendered, stats) = time_base.run_period(
             || -> Result<Option<Vec<Envelope>>> {
@@ -466,7 +492,7 @@ pub fn play_started(
                     None => Ok(None),
                 }
             },
-            || on_frame(frame, scene),
+            || on_frame(frame, scene, budget_use),
         );
         rendered?;
         if let (Some(tick), Some(produced)) = (next, created?) {

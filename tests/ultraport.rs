@@ -10,6 +10,8 @@ mod architecture;
 mod carmina;
 #[path = "ultraport/import.rs"]
 mod import;
+#[path = "ultraport/play_output.rs"]
+mod play_output;
 #[path = "ultraport/playback.rs"]
 mod playback;
 #[path = "ultraport/replay.rs"]

@@ -97,7 +97,7 @@ fn record_channel(frames: u64) -> Result<Vec<Envelope>> {
             records.push(e);
             Ok(())
         },
-        &mut |_, _| Ok(()),
+        &mut |_, _, _| Ok(()),
     )?;
     Ok(records)
 }
