@@ -6,7 +6,9 @@
 //! fault or an exhausted instruction budget (the trap, with its position, on stderr). Standard output
 //! receives the program's `printf`/`puts`/`putchar` text, also when it traps. `check` only compiles
 //! (0 or 2). `#include "x"` is resolved relative to the including file's folder, `<x>` from
-//! Psaltria's shipped headers.
+//! Psaltria's shipped headers; a tabula in a legion folder also finds `"ali.h"` (the ALI's
+//! declarations) and `"<legion>.h"` (the folder's generated header of serials and parameter ids),
+//! so `check` checks a tabula as the Nucleus compiles it.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -64,8 +66,19 @@ impl IncludeResolver for FileResolver {
             .parent()
             .unwrap_or_else(|| Path::new(""));
         let path = dir.join(name);
-        let text = std::fs::read_to_string(&path).ok()?;
-        Some((path.to_string_lossy().into_owned(), text))
+        if let Ok(text) = std::fs::read_to_string(&path) {
+            return Some((path.to_string_lossy().into_owned(), text));
+        }
+        // A tabula of a legion folder: the ALI header, and its legion's generated header.
+        if name == "ali.h" {
+            return Some(("ali.h".into(), nucleus::ali::ali_header()));
+        }
+        let legion = dir.file_name()?.to_str()?;
+        if name.strip_suffix(".h") == Some(legion) {
+            let loaded = tabularium::legion::Legion::load_dir(dir).ok()?;
+            return Some((name.to_string(), loaded.header()));
+        }
+        None
     }
 }
 

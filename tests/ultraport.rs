@@ -8,6 +8,8 @@ mod support;
 mod architecture;
 #[path = "ultraport/carmina.rs"]
 mod carmina;
+#[path = "ultraport/city.rs"]
+mod city;
 #[path = "ultraport/import.rs"]
 mod import;
 #[path = "ultraport/play_output.rs"]

@@ -11,7 +11,7 @@ use support::{root, scratch, text, ultraport};
 /// The local limits fail one wrong object of the frame, which the global ones let through (see
 /// [`Thresholds`] for the measurements: renderer differences ≤ 0.011 in a 16x16 window and no pixel
 /// over 0.5; one wrong gallery box 0.31 to 0.74 in its window).
-const FRAME_THRESHOLDS: Thresholds = Thresholds {
+pub(crate) const FRAME_THRESHOLDS: Thresholds = Thresholds {
     mean: 0.01,
     p99: 0.25,
     window_mean: 0.1,

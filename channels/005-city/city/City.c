@@ -1,0 +1,198 @@
+/*
+ * City: the root tabula of channel 5. A district of BLOCKS x BLOCKS blocks between streets: each
+ * block holds four buildings of varying height, colour and style (one in three with a portico along
+ * its front), the centre block a tower; street lamps at the crossings light at night; cars of one
+ * archetype in different colours and wear drive the streets; the sun crosses the day (a day is DAY
+ * seconds), casting shadows over the district, with fog at dusk. The camera circles the district.
+ * Every building, portico, arch, lamp and car is a cellula of its tabula, instanced with its
+ * parameters; two-pass generation decides which windows exist.
+ */
+#include <math.h>
+#include "ali.h"
+#include "city.h"
+
+#define BLOCKS 3
+#define BLOCK 44.0
+#define STREET 14.0
+#define DAY 120.0
+#define MORNING 12.0 /* the play starts this many seconds after sunrise */
+#define PI 3.14159265358979
+
+u32 camera, sun, sky, fog;
+f64 half_city;
+
+/* A deterministic hash of two integers to [0, 1). */
+f64 hash2(int a, int b)
+{
+    u32 h;
+
+    h = (u32)(a * 73856093) ^ (u32)(b * 19349663);
+    h = h ^ (h >> 13);
+    h = h * 1274126177;
+    h = h ^ (h >> 16);
+    return (h % 10000) / 10000.0;
+}
+
+/* The sun, the sky and the fog at time t: the sun rises in the east (+x) MORNING seconds before the
+ * play starts, is highest DAY / 4 after sunrise and sets at DAY / 2; dimmer and redder near the
+ * horizon, gone at night, when a faint blue sky remains; fog thickens at dusk and dawn. */
+void place_sun(f64 t)
+{
+    f64 a, h, k, warm;
+
+    a = 2 * PI * (t + MORNING) / DAY;
+    h = sin(a);
+    k = h * 3;
+    if (k < 0)
+        k = 0;
+    if (k > 1)
+        k = 1;
+    warm = 1 - k;
+    ALI_SgLightDirectional(sun, -cos(a), 0.35, -h, 0.95 * k, (0.9 - 0.3 * warm) * k,
+                           (0.8 - 0.5 * warm) * k);
+    ALI_SgInitialize(sun);
+    ALI_SgLightAmbient(sky, 0.06 + 0.22 * k, 0.07 + 0.24 * k, 0.12 + 0.26 * k);
+    ALI_SgInitialize(sky);
+    ALI_SgFog(fog, UM_SG_FOG_EXP, 0, 0, 0.0008 + 0.003 * (1 - k) * (h > -0.3 ? 1 : 0.3),
+              0.12 + 0.5 * k, 0.12 + 0.48 * k, 0.16 + 0.5 * k);
+    ALI_SgInitialize(fog);
+}
+
+void place_camera(f64 t)
+{
+    f64 a, r;
+
+    a = 0.6 + 0.05 * t;
+    r = half_city * 1.9;
+    ALI_SgCamera(camera, r * cos(a), r * sin(a), 85 + 15 * sin(0.07 * t), 0, 0, 10, 55.0);
+}
+
+void slab(f64 x, f64 y, f64 w, f64 d, f64 h, f64 r, f64 g, f64 b)
+{
+    ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, w);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_Y_DIMENSION, d);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_Z_DIMENSION, h);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_R, r);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_G, g);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_B, b);
+    ALI_InstanceTranslatedCellula(UM_TAB_city_Solid, true, x, y, -h);
+}
+
+void building(int bx, int by, int lot, f64 cx, f64 cy, f64 w)
+{
+    f64 hgt, tone;
+    int style;
+
+    hgt = 10 + 28 * hash2(bx * 4 + lot, by);
+    tone = hash2(by * 4 + lot, bx + 7);
+    style = hash2(bx + 11 * lot, by + 3) < 0.34 ? 1 : 0;
+    if (bx == BLOCKS / 2 && by == BLOCKS / 2 && lot == 0)
+        hgt = 90; /* the tower */
+    ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, w);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_Y_DIMENSION, w);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_Z_DIMENSION, hgt);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_R, 0.55 + 0.35 * tone);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_G, 0.5 + 0.25 * tone);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_B, 0.42 + 0.1 * (1 - tone));
+    ALI_SetTabulaParamInt(UM_VB_MESS_TEST_0, style);
+    ALI_InstanceTranslatedCellula(UM_TAB_city_Building, true, cx, cy, 0);
+}
+
+/* A car on the street along `axis` at `lane` metres from the city's axis, heading + or - that way. */
+void car(int axis, f64 lane, f64 speed, f64 start, f64 r, f64 g, f64 b, int wear)
+{
+    f64 qz, qw, a;
+
+    a = (axis == 0 ? 0 : PI / 2) + (speed < 0 ? PI : 0);
+    qz = sin(a / 2);
+    qw = cos(a / 2);
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Car_speed, speed);
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Car_loop, 2 * half_city);
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Car_start, start);
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Car_red, r);
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Car_green, g);
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Car_blue, b);
+    ALI_SetTabulaParamInt(UM_PARAM_city_Car_wear, wear);
+    ALI_SetTabulaParamInt(UM_PARAM_city_Car_axis, axis);
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Car_lane, lane);
+    if (axis == 0)
+        ALI_InstanceCellula(UM_TAB_city_Car, false, start, lane, 0, 0, 0, qz, qw, 1, 1, 1);
+    else
+        ALI_InstanceCellula(UM_TAB_city_Car, false, lane, start, 0, 0, 0, qz, qw, 1, 1, 1);
+}
+
+void _new_()
+{
+    int bx, by, i, lot;
+    f64 pitch, x0, cx, cy, w, street;
+    u32 shadow;
+
+    pitch = BLOCK + STREET;
+    half_city = BLOCKS * pitch / 2 + STREET / 2;
+    x0 = -BLOCKS * pitch / 2 + pitch / 2;
+
+    sky = ALI_SgCreateNode(UM_SG_LIGHT);
+    ALI_SgLightAmbient(sky, 0.2, 0.2, 0.24);
+    ALI_SgInitialize(sky);
+    ALI_SgAttach(sky, UM_SG_ROOT);
+    sun = ALI_SgCreateNode(UM_SG_LIGHT);
+    fog = ALI_SgCreateNode(UM_SG_FOG);
+    place_sun(0.0);
+    ALI_SgAttach(sun, UM_SG_ROOT);
+    ALI_SgAttach(fog, UM_SG_ROOT);
+    shadow = ALI_SgCreateNode(UM_SG_SHADOWER);
+    ALI_SgShadower(shadow, sun, 2048, UM_SG_SHADOW_PCF, 1);
+    ALI_SgShadowerBias(shadow, 0.0, 1.0, 0.0);
+    ALI_SgInitialize(shadow);
+    ALI_SgAttach(shadow, UM_SG_ROOT);
+    camera = ALI_SgCreateNode(UM_SG_CAMERA);
+    place_camera(0.0);
+    ALI_SgInitialize(camera);
+    ALI_SgAttach(camera, UM_SG_ROOT);
+
+    /* The ground (asphalt) and a pavement slab under each block. */
+    slab(0, 0, 2 * half_city + 40, 2 * half_city + 40, 0.2, 0.2, 0.2, 0.22);
+    for (bx = 0; bx < BLOCKS; bx++)
+    {
+        for (by = 0; by < BLOCKS; by++)
+        {
+            cx = x0 + bx * pitch;
+            cy = x0 + by * pitch;
+            ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, BLOCK);
+            ALI_SetTabulaParamFloat(UM_VB_MESS_Y_DIMENSION, BLOCK);
+            ALI_SetTabulaParamFloat(UM_VB_MESS_Z_DIMENSION, 0.15);
+            ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_R, 0.55);
+            ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_G, 0.54);
+            ALI_SetTabulaParamFloat(UM_VB_MESS_COLOR_B, 0.5);
+            ALI_InstanceTranslatedCellula(UM_TAB_city_Solid, true, cx, cy, 0);
+            /* Four lots of w x w metres, with 4 m between them and to the kerb. */
+            w = (BLOCK - 12) / 2;
+            for (lot = 0; lot < 4; lot++)
+            {
+                building(bx, by, lot, cx + (lot % 2 == 0 ? -1 : 1) * (w / 2 + 2),
+                         cy + (lot < 2 ? -1 : 1) * (w / 2 + 2), w);
+            }
+        }
+    }
+    /* Lamps at the inner crossings (the renderer lights with eight lights at most: sun, sky and six). */
+    street = STREET / 2 - 1;
+    for (i = 0; i < 4 && i < (BLOCKS - 1) * (BLOCKS - 1) + 2; i++)
+    {
+        ALI_InstanceTranslatedCellula(UM_TAB_city_Lamp, true,
+                                      x0 + pitch / 2 + (i % 2) * pitch * (BLOCKS > 2 ? 1 : 0) - street,
+                                      x0 + pitch / 2 + (i / 2) * pitch * (BLOCKS > 2 ? 1 : 0) - street, 0);
+    }
+    /* Cars: one archetype, different colours and wear, both ways along two streets. */
+    car(0, x0 + pitch / 2 - 3, 9.0, -40, 0.8, 0.1, 0.1, 0);
+    car(0, x0 + pitch / 2 + 3, -8.0, 30, 0.1, 0.25, 0.8, 3);
+    car(1, x0 + pitch / 2 + 3, 10.0, 0, 0.95, 0.8, 0.1, 6);
+    car(1, x0 + pitch / 2 - 3, -7.0, -60, 0.9, 0.9, 0.92, 1);
+    car(0, -x0 - pitch / 2 + 3, 11.0, 10, 0.1, 0.55, 0.2, 9);
+}
+
+void _tick_(f64 t)
+{
+    place_sun(t);
+    place_camera(t);
+    ALI_SgInitialize(camera);
+}
