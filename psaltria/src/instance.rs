@@ -32,6 +32,41 @@ pub struct Instance {
 /// Maximum text kept by `printf`/`puts`/`putchar` between `take_output` calls.
 const MAX_OUTPUT: usize = 1 << 20;
 
+/// Register files kept for reuse (beyond them, a returned file is dropped).
+const POOLED_REGISTER_FILES: usize = 64;
+
+thread_local! {
+    /// The register files of calls that have returned on this thread, lent to the next call of
+    /// any instance. A call's registers live only while it runs, and each call needs a window of
+    /// 2^16 slots (512 KiB, so that register operands index it unchecked): one file per instance
+    /// made a Nucleus of 40 000 tabula instances hold 20 GiB of registers. Nested calls (a host
+    /// function calling into another instance) each take a file of their own.
+    static REGISTER_FILES: std::cell::RefCell<Vec<Vec<u64>>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Takes a register file from this thread's pool (or a new one) unless `regs` is one already.
+fn borrow_registers(regs: &mut Vec<u64>) {
+    if regs.capacity() == 0 {
+        *regs = REGISTER_FILES
+            .with(|p| p.borrow_mut().pop())
+            .unwrap_or_default();
+    }
+}
+
+/// Gives the register file in `regs` back to this thread's pool.
+fn return_registers(regs: &mut Vec<u64>) {
+    let regs = std::mem::take(regs);
+    if regs.capacity() > 0 {
+        REGISTER_FILES.with(|p| {
+            let mut pool = p.borrow_mut();
+            if pool.len() < POOLED_REGISTER_FILES {
+                pool.push(regs);
+            }
+        });
+    }
+}
+
 impl Instance {
     /// Creates an instance: allocates memory, copies the data image and runs
     /// global initialisers that did not fold to constants.
@@ -108,9 +143,12 @@ impl Instance {
             ));
         }
         let need = fi.nregs as usize + 1;
+        borrow_registers(&mut self.m.regs);
         if self.m.regs.len() < need {
             self.m.regs.resize(need, 0);
         }
+        // The entry function's registers start at zero, whoever used the file before.
+        self.m.regs[..need].fill(0);
         for (k, (p, v)) in fi.params.iter().zip(args).enumerate() {
             self.m.regs[k] = p.encode(v);
         }
@@ -123,6 +161,7 @@ impl Instance {
         let limit = self.limits.instructions_per_call;
         let mut fuel = limit;
         let prog = Arc::clone(&self.program);
+        borrow_registers(&mut self.m.regs);
         let r = self
             .m
             .run(&prog, host, fid, &mut fuel, self.limits.max_call_depth);
@@ -130,6 +169,7 @@ impl Instance {
         self.last = used;
         self.total = self.total.saturating_add(used);
         self.m.frames.clear();
+        return_registers(&mut self.m.regs);
         r.map_err(|f| self.trap(f, name, limit))
     }
 
@@ -183,5 +223,36 @@ impl Instance {
         (addr >= u64::from(crate::front::check::NULL_GUARD))
             .then(|| &tail[..n])
             .map(|b| String::from_utf8_lossy(b).into_owned())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{CompileOptions, compile};
+
+    #[test]
+    fn instances_hold_no_registers_between_calls_and_keep_their_own_state() {
+        // A counter per instance and a function with many locals: 2 000 instances called in turn
+        // share the thread's pooled register files, yet each keeps its globals and its arguments.
+        let src =
+            "int n; int step(int k) { int a = k + 1, b = a * 2, c = b - k; n = n + c; return n; }";
+        let p = Arc::new(compile("t.c", src, &CompileOptions::default()).expect("compiles"));
+        let mut all: Vec<Instance> = (0..2000)
+            .map(|_| Instance::new(Arc::clone(&p), Limits::default()).expect("instance"))
+            .collect();
+        for round in 1..=3i32 {
+            for (k, inst) in all.iter_mut().enumerate() {
+                let k = k as i32;
+                let got = inst
+                    .call(&mut NoHost, "step", &[Value::I32(k)])
+                    .expect("runs");
+                // c = 2(k + 1) - k = k + 2 per call.
+                assert_eq!(got, Value::I32(round * (k + 2)));
+                assert_eq!(inst.m.regs.capacity(), 0, "an instance kept its registers");
+            }
+        }
+        let pooled = REGISTER_FILES.with(|p| p.borrow().len());
+        assert!((1..=POOLED_REGISTER_FILES).contains(&pooled), "{pooled}");
     }
 }

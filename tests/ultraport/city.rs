@@ -164,3 +164,58 @@ fn one_car_archetype_renders_the_colours_and_wear_it_is_given() {
         "worn blue car should be nearly grey: {worn:?}"
     );
 }
+
+#[test]
+fn a_district_under_a_small_budget_stays_within_it_every_frame() {
+    // 20 x 20 blocks (1 600 buildings, about 6 500 cellulae) under 60 000 triangles: far fewer than
+    // all their windows need, so two-pass generation has to choose; the summary's worst frame must
+    // still be within the budget, and the budget must bind (it is not a test of an idle budget).
+    let dir = scratch("city-district");
+    copy_tree(&root().join("channels/005-city"), &dir);
+    let district = dir.join("city/District.c");
+    let src = std::fs::read_to_string(&district).expect("District.c");
+    std::fs::write(
+        &district,
+        src.replace(
+            "UM_PARAM_city_City_blocks, 50",
+            "UM_PARAM_city_City_blocks, 20",
+        ),
+    )
+    .expect("write");
+    let toml = std::fs::read_to_string(dir.join("channel.toml")).expect("toml");
+    let toml = toml
+        .replace("root = \"city/City\"", "root = \"city/District\"")
+        .replace("triangles = 400000", "triangles = 60000");
+    std::fs::write(dir.join("channel.toml"), toml).expect("write");
+    let out = ultraport(
+        &[
+            "play",
+            &dir.to_string_lossy(),
+            "--frames",
+            "3",
+            "--size",
+            "96x54",
+            "--out",
+            &dir.join("out").to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    // "generation budget use mean M%, worst W% (triangles, frame K)"
+    let line = err
+        .split("generation budget use")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no budget use in {err}"));
+    let use_of = |key: &str| -> f64 {
+        let at = line
+            .find(key)
+            .unwrap_or_else(|| panic!("no `{key}` in {line}"));
+        let rest = &line[at + key.len()..];
+        let end = rest.find('%').expect("a percentage");
+        rest[..end].trim().parse().expect("a number")
+    };
+    let (mean, worst) = (use_of("mean"), use_of("worst"));
+    assert!(worst <= 100.0, "over budget: {err}");
+    assert!(mean >= 90.0, "the budget did not bind: {err}");
+}

@@ -1,5 +1,6 @@
 /*
- * City: the root tabula of channel 5. A district of BLOCKS x BLOCKS blocks between streets: each
+ * City: the root tabula of channel 5. A district of `blocks` x `blocks` blocks (City.interface; 3
+ * as channel 5's root, 50 under District) between streets: each
  * block holds four buildings of varying height, colour and style (one in three with a portico along
  * its front), the centre block a tower; street lamps at the crossings light at night; cars of one
  * archetype in different colours and wear drive the streets; the sun crosses the day (a day is DAY
@@ -11,7 +12,6 @@
 #include "ali.h"
 #include "city.h"
 
-#define BLOCKS 3
 #define BLOCK 44.0
 #define STREET 14.0
 #define DAY 120.0
@@ -20,6 +20,7 @@
 
 u32 camera, sun, sky, fog;
 f64 half_city;
+int nBlocks; /* blocks per side */
 
 /* A deterministic hash of two integers to [0, 1). */
 f64 hash2(int a, int b)
@@ -63,8 +64,12 @@ void place_camera(f64 t)
     f64 a, r;
 
     a = 0.6 + 0.05 * t;
+    /* Round the district; over a large one, round its centre, within it. */
     r = half_city * 1.9;
+    if (r > 320)
+        r = 320;
     ALI_SgCamera(camera, r * cos(a), r * sin(a), 85 + 15 * sin(0.07 * t), 0, 0, 10, 55.0);
+    ALI_SgCameraClip(camera, 0.5, 4 * half_city + 600);
 }
 
 void slab(f64 x, f64 y, f64 w, f64 d, f64 h, f64 r, f64 g, f64 b)
@@ -86,7 +91,7 @@ void building(int bx, int by, int lot, f64 cx, f64 cy, f64 w)
     hgt = 10 + 28 * hash2(bx * 4 + lot, by);
     tone = hash2(by * 4 + lot, bx + 7);
     style = hash2(bx + 11 * lot, by + 3) < 0.34 ? 1 : 0;
-    if (bx == BLOCKS / 2 && by == BLOCKS / 2 && lot == 0)
+    if (bx == nBlocks / 2 && by == nBlocks / 2 && lot == 0)
         hgt = 90; /* the tower */
     ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, w);
     ALI_SetTabulaParamFloat(UM_VB_MESS_Y_DIMENSION, w);
@@ -127,9 +132,10 @@ void _new_()
     f64 pitch, x0, cx, cy, w, street;
     u32 shadow;
 
+    nBlocks = ALI_GetTabulaParamInt(UM_PARAM_city_City_blocks);
     pitch = BLOCK + STREET;
-    half_city = BLOCKS * pitch / 2 + STREET / 2;
-    x0 = -BLOCKS * pitch / 2 + pitch / 2;
+    half_city = nBlocks * pitch / 2 + STREET / 2;
+    x0 = -nBlocks * pitch / 2 + pitch / 2;
 
     sky = ALI_SgCreateNode(UM_SG_LIGHT);
     ALI_SgLightAmbient(sky, 0.2, 0.2, 0.24);
@@ -152,9 +158,9 @@ void _new_()
 
     /* The ground (asphalt) and a pavement slab under each block. */
     slab(0, 0, 2 * half_city + 40, 2 * half_city + 40, 0.2, 0.2, 0.2, 0.22);
-    for (bx = 0; bx < BLOCKS; bx++)
+    for (bx = 0; bx < nBlocks; bx++)
     {
-        for (by = 0; by < BLOCKS; by++)
+        for (by = 0; by < nBlocks; by++)
         {
             cx = x0 + bx * pitch;
             cy = x0 + by * pitch;
@@ -176,11 +182,11 @@ void _new_()
     }
     /* Lamps at the inner crossings (the renderer lights with eight lights at most: sun, sky and six). */
     street = STREET / 2 - 1;
-    for (i = 0; i < 4 && i < (BLOCKS - 1) * (BLOCKS - 1) + 2; i++)
+    for (i = 0; i < 4 && i < (nBlocks - 1) * (nBlocks - 1) + 2; i++)
     {
         ALI_InstanceTranslatedCellula(UM_TAB_city_Lamp, true,
-                                      x0 + pitch / 2 + (i % 2) * pitch * (BLOCKS > 2 ? 1 : 0) - street,
-                                      x0 + pitch / 2 + (i / 2) * pitch * (BLOCKS > 2 ? 1 : 0) - street, 0);
+                                      x0 + pitch / 2 + (i % 2) * pitch * (nBlocks > 2 ? 1 : 0) - street,
+                                      x0 + pitch / 2 + (i / 2) * pitch * (nBlocks > 2 ? 1 : 0) - street, 0);
     }
     /* Cars: one archetype, different colours and wear, both ways along two streets. */
     car(0, x0 + pitch / 2 - 3, 9.0, -40, 0.8, 0.1, 0.1, 0);
