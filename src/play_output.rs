@@ -199,8 +199,9 @@ impl Summary {
         self.frames.push((frame, seconds, budget));
     }
 
-    /// `played P frames, wrote W (frames F..L): frame time mean M ms, worst X ms (frame K);
-    /// budget use (the most used resource) mean U%, worst V% (R, frame K)`.
+    /// `played P frames, wrote W (frames F..L): frame time mean M ms, median D ms, p99 Q ms, worst
+    /// X ms (frame K); generation budget use (the most used resource) mean U%, worst V% (R, frame
+    /// K)`.
     pub fn line(&self) -> String {
         let mut out = format!("played {} frames, wrote {}", self.played, self.frames.len());
         let (Some(first), Some(last)) = (self.frames.first(), self.frames.last()) else {
@@ -214,9 +215,16 @@ impl Summary {
             .iter()
             .max_by(|a, b| a.1.total_cmp(&b.1))
             .unwrap_or(first);
+        let mut sorted: Vec<f64> = self.frames.iter().map(|f| f.1).collect();
+        sorted.sort_by(f64::total_cmp);
+        let rank = |q: f64| {
+            sorted[((q * (sorted.len() - 1) as f64).round() as usize).min(sorted.len() - 1)]
+        };
         out += &format!(
-            ": frame time mean {:.1} ms, worst {:.1} ms (frame {})",
+            ": frame time mean {:.1} ms, median {:.1} ms, p99 {:.1} ms, worst {:.1} ms (frame {})",
             mean * 1e3,
+            rank(0.5) * 1e3,
+            rank(0.99) * 1e3,
             worst.1 * 1e3,
             worst.0
         );

@@ -67,6 +67,10 @@ fn a_range_writes_the_frames_a_whole_run_writes() {
         err.contains("played 5 frames, wrote 3 (frames 2..4): frame time mean"),
         "{err}"
     );
+    assert!(
+        err.contains(" ms, median ") && err.contains(" ms, p99 "),
+        "{err}"
+    );
     assert!(err.contains("generation budget use mean"), "{err}");
     assert_eq!(
         pngs(&part),
