@@ -2,7 +2,8 @@
  * City: the root tabula of channel 5. A district of `blocks` x `blocks` blocks (City.interface; 3
  * as channel 5's root, 50 under District) between streets: each
  * block holds four buildings of varying height, colour and style (one in three with a portico along
- * its front), the centre block a tower; street lamps at the crossings light at night; cars of one
+ * its front), the centre block a tower; trees with alpha-masked leaves line the kerbs; street lamps
+ * at the crossings light at night; cars of one
  * archetype in different colours and wear drive the streets; the sun crosses the day (a day is DAY
  * seconds), casting shadows over the district, with fog at dusk. The camera circles the district.
  * Every building, portico, arch, lamp and car is a cellula of its tabula, instanced with its
@@ -177,6 +178,15 @@ void _new_()
             {
                 building(bx, by, lot, cx + (lot % 2 == 0 ? -1 : 1) * (w / 2 + 2),
                          cy + (lot < 2 ? -1 : 1) * (w / 2 + 2), w);
+            }
+            /* Trees along the block's south and north kerbs, one per 11 m (two a block in a large
+             * district, which would otherwise hold more trees than buildings' parts). */
+            for (lot = 0; lot < (nBlocks > 10 ? 2 : 8); lot++)
+            {
+                ALI_SetTabulaParamFloat(UM_VB_MESS_Z_DIMENSION, 5 + 2 * hash2(bx * 8 + lot, by));
+                ALI_InstanceTranslatedCellula(UM_TAB_city_Tree, true,
+                                              cx - BLOCK / 2 + 5.5 + (lot % 4) * 11,
+                                              cy + (lot < 4 ? -1 : 1) * (BLOCK / 2 - 1.2), 0.15);
             }
         }
     }
