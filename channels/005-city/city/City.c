@@ -5,7 +5,8 @@
  * its front), the centre block a tower; trees with alpha-masked leaves line the kerbs; street lamps
  * at the crossings light at night; cars of one
  * archetype in different colours and wear drive the streets; the sun crosses the day (a day is DAY
- * seconds), casting shadows over the district, with fog at dusk. The camera circles the district.
+ * seconds), casting shadows over the district, with fog at dusk. The camera tours it (seed 1.3):
+ * down from above the district to the streets, then round the central block.
  * Every building, portico, arch, lamp and car is a cellula of its tabula, instanced with its
  * parameters; two-pass generation decides which windows exist.
  */
@@ -17,6 +18,8 @@
 #define STREET 14.0
 #define DAY 120.0
 #define MORNING 12.0 /* the play starts this many seconds after sunrise */
+#define TOUR_IN 12.0 /* seconds of the tour's descent to the streets */
+#define TOUR_SPEED 6.0 /* metres per second along the streets */
 #define PI 3.14159265358979
 
 u32 camera, sun, sky, fog;
@@ -60,16 +63,48 @@ void place_sun(f64 t)
     ALI_SgInitialize(fog);
 }
 
+/* The street tour's point at distance s along the loop of streets round the central block (a
+ * square of side `side` centred on the origin, driven anticlockwise), at height z. */
+void tour_point(f64 s, f64 side, f64 z, f64 p[3])
+{
+    f64 u;
+    int leg;
+
+    s = fmod(s, 4 * side);
+    if (s < 0)
+        s = s + 4 * side;
+    leg = (int)(s / side);
+    u = s - leg * side - side / 2;
+    if (leg == 0) { p[0] = u; p[1] = -side / 2; }
+    else if (leg == 1) { p[0] = side / 2; p[1] = u; }
+    else if (leg == 2) { p[0] = -u; p[1] = side / 2; }
+    else { p[0] = -side / 2; p[1] = -u; }
+    p[2] = z;
+}
+
+/* The scripted tour (seed 1.3): TOUR_IN seconds of descent from a view over the whole district to
+ * the streets, then round the central block at 20 m, looking 40 m ahead along the streets. */
 void place_camera(f64 t)
 {
-    f64 a, r;
+    f64 a, r, k, s, side, eye[3], look[3], over[3];
 
+    side = BLOCK + STREET;
     a = 0.6 + 0.05 * t;
-    /* Round the district; over a large one, round its centre, within it. */
     r = half_city * 1.9;
     if (r > 320)
         r = 320;
-    ALI_SgCamera(camera, r * cos(a), r * sin(a), 85 + 15 * sin(0.07 * t), 0, 0, 10, 55.0);
+    over[0] = r * cos(a);
+    over[1] = r * sin(a);
+    over[2] = 85 + 15 * sin(0.07 * t);
+    s = TOUR_SPEED * (t - TOUR_IN);
+    tour_point(s, side, 20, eye);
+    tour_point(s + 40, side, 10, look);
+    k = 1;
+    if (t < TOUR_IN)
+        k = t / TOUR_IN;
+    k = k * k * (3 - 2 * k);
+    ALI_SgCamera(camera, over[0] + (eye[0] - over[0]) * k, over[1] + (eye[1] - over[1]) * k,
+                 over[2] + (eye[2] - over[2]) * k, look[0] * k, look[1] * k, 10, 55.0);
     ALI_SgCameraClip(camera, 0.5, 4 * half_city + 600);
 }
 
