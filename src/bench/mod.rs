@@ -9,6 +9,7 @@ pub mod ermes_bench;
 pub mod generation;
 pub mod raycast;
 pub mod render;
+pub mod render_city;
 pub mod sh;
 pub mod sh_bake;
 pub mod sh_model;

@@ -1,4 +1,6 @@
-//! `ultraport bench render`: Specus drawing a generated city at 1920x1080 (seed G2, G3).
+//! `ultraport bench render`: Specus drawing a generated city at 1920x1080 (seed G2, G3), a static
+//! scene; then the moving city of channel 5's tabulae through the whole frame
+//! ([`super::render_city`]).
 //!
 //! The city is built directly through the [`SceneGraph`] API: a 100 x 100 grid of buildings (10^4 mesh
 //! nodes, each with its own material and primitives nodes) made from 20 distinct building meshes (boxes
@@ -276,5 +278,7 @@ pub fn run(quick: bool) -> Result<Report> {
         "{reps} frames at 1920x1080 after one warm-up frame; resident meshes {}",
         stats.resident_primitives
     ));
+    drop(renderer);
+    super::render_city::run(&mut report, &gpu, quick)?;
     Ok(report)
 }

@@ -434,6 +434,7 @@ impl Renderer {
                 }
             }
         }
+        let extracted_at = Instant::now();
         let ex = self.cache.extracted();
         let cam = self
             .view_camera
@@ -443,6 +444,7 @@ impl Renderer {
         let aspect = width as f32 / height as f32;
         let frustum = Frustum::new(&cam, f64::from(aspect));
         let (mask, visible) = self.prepared.cull(&frustum)?;
+        let culled_at = Instant::now();
         let mut fu = frame_uniforms(&cam, &ex.lights, ex.projector.as_ref(), aspect);
         // SH: finished transfer uploaded, each lighter's light vector.
         let (vectors, replaced, ready) = self.sh_lighting.prepare_frame(&gpu.queue, scene, ex);
@@ -465,7 +467,9 @@ impl Renderer {
             .prepare(&gpu.device, &gpu.queue, &debug, fu.view_proj, spheres);
         // Shadows: each shadower's light fitted to what is seen, its casters culled.
         let max_map = gpu.device.limits().max_texture_dimension_2d;
+        let shadows_from = Instant::now();
         let (layers, shadowers) = plan_shadows(ex, &mask, (&cam, f64::from(aspect)), max_map)?;
+        let shadow_plan = shadows_from.elapsed();
         fu.shadowers = shadowers;
         let mut blur = [None; ermes::MAX_SHADOWERS];
         for l in &layers {
@@ -494,6 +498,7 @@ impl Renderer {
         self.prepare_projector(gpu, scene)?;
         self.prepare_frame_groups(gpu);
         // The instances: the viewer's plan first, then each map's casters (opaque only).
+        let plans_from = Instant::now();
         let mut instances = std::mem::take(&mut self.frame_instances);
         instances.clear();
         let plan = self
@@ -522,6 +527,7 @@ impl Renderer {
                 .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(&instances));
         }
         self.frame_instances = instances;
+        let planned_at = Instant::now();
         // Pass 1: the shadow maps, submitted first so that the view textures can sample them.
         if !shadow_plans.is_empty() {
             let mut encoder = gpu
@@ -598,6 +604,12 @@ impl Renderer {
         let submit = Instant::now();
         gpu.queue.submit([commands]);
         let stats = &mut self.resources.stats;
+        let ns = |d: std::time::Duration| d.as_nanos() as u64;
+        stats.extract_ns = ns(extracted_at - start);
+        stats.cull_ns = ns(culled_at - extracted_at);
+        stats.shadow_plan_ns = ns(shadow_plan);
+        stats.plan_ns = ns(planned_at - plans_from);
+        stats.encode_ns = ns(submit - planned_at);
         stats.build_ns = (submit - start).as_nanos() as u64;
         stats.submit_ns = submit.elapsed().as_nanos() as u64;
         Ok(())

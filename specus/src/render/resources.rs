@@ -53,6 +53,17 @@ pub struct RenderStats {
     /// Wall time of the last frame's CPU build, in ns: extraction, culling, uploads, the draw plan,
     /// per-instance data and command encoding.
     pub build_ns: u64,
+    /// The parts of `build_ns`: the extraction (with the uploads and the SH jobs it starts, when
+    /// the scene changed; else the re-read of cameras and lights), the frustum culling, the shadow
+    /// planning (each shadower's light fitted to what is seen and its casters culled), the draw
+    /// plans with their per-instance data, and the encoding of the passes (the shadow maps and the
+    /// view textures submitted on the way). The rest of `build_ns` is the SH frame work, uniforms,
+    /// projector and bind groups.
+    pub extract_ns: u64,
+    pub cull_ns: u64,
+    pub shadow_plan_ns: u64,
+    pub plan_ns: u64,
+    pub encode_ns: u64,
     /// Wall time of the last frame's `queue.submit`, in ns (on a GL backend it includes the driver's
     /// processing of the commands).
     pub submit_ns: u64,

@@ -1,0 +1,133 @@
+//! `ultraport bench render`, the moving city: channel 5's tabulae (`channels/005-city`) played
+//! frame by frame through the whole pipeline — the Nucleus' tick (the tabulae's `_tick_`, two-pass
+//! generation, the messages), their application to the scene graph, and the renderer's frame —
+//! with the camera on its scripted tour and the cars driving, so that every frame is new: the
+//! extraction's cache, the culling and the shadow fit see a moving scene (the static city of
+//! [`super::render`] is the cached counterpart). The full run plays `city/District` (50 x 50
+//! blocks, 10 000 buildings) at 1920x1080 with shadows on; `--quick` the channel's own 3 x 3 blocks.
+//!
+//! Metrics (`moving_city.` prefix), over the frames after the first `WARM` (which upload the
+//! meshes), each a median unless named otherwise:
+//! - `frame_ms` (and `frame_p99_ms`, `frame_worst_ms`): tick + apply + the renderer's frame to GPU
+//!   idle, wall time; `fps` = 1000 / median.
+//! - `tick_ms`, `apply_ms`: the Nucleus' tick with its generation, and the messages' application.
+//! - `extract_ms`, `cull_ms`, `shadow_plan_ms`, `plan_ms`, `encode_ms`: the renderer's CPU build by
+//!   stage (`specus::render::RenderStats`); `build_ms` their total with the rest, `submit_ms`,
+//!   `gpu_ms` (from the return of `submit` to idle).
+//! - `buildings`, `frames`, `draw_calls`, `triangles`, `shadow_triangles`: of the last frame.
+
+use std::time::Instant;
+
+use anyhow::{Context, Result, anyhow};
+use nucleus::Channel;
+use nucleus::generation::MachineProbe;
+use specus::{Gpu, RenderSettings, Renderer};
+use ultraport::session::Session;
+
+use super::Report;
+
+/// Frames played before measuring (uploads, the first generation passes).
+const WARM: u64 = 3;
+
+fn percentile(mut v: Vec<f64>, q: f64) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    v[((v.len() - 1) as f64 * q).round() as usize]
+}
+
+pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
+    let dir = std::path::Path::new("channels/005-city");
+    let mut channel = Channel::load(dir).context("loading channels/005-city")?;
+    let (root, blocks, size, frames) = if quick {
+        ("city/City", 3, (480, 270), 8)
+    } else {
+        ("city/District", 50, (1920, 1080), 60)
+    };
+    channel.config.root = root.to_string();
+    // The channel's budget, as playback gives it: the same generation on every machine.
+    let t = Instant::now();
+    let (mut session, _config, startup) = Session::start(channel, &MachineProbe::host())?;
+    session.apply(None, &startup)?;
+    report.metric("moving_city.start_s", t.elapsed().as_secs_f64());
+    let mut renderer = Renderer::with_settings(gpu, RenderSettings::new(size.0, size.1))
+        .map_err(|e| anyhow!("{e}"))?;
+    let mut samples: Vec<[f64; 11]> = Vec::new();
+    let mut stats = renderer.stats();
+    for frame in 0..WARM + frames {
+        let t0 = Instant::now();
+        let produced = session.tick(session.tick_for(frame))?;
+        let t1 = Instant::now();
+        session.apply(Some(frame), &produced)?;
+        let t2 = Instant::now();
+        stats = renderer
+            .submit(gpu, &session.scene)
+            .map_err(|e| anyhow!("frame {frame}: {e}"))?;
+        let t3 = Instant::now();
+        renderer
+            .wait_idle(gpu)
+            .map_err(|e| anyhow!("waiting for the GPU: {e}"))?;
+        let t4 = Instant::now();
+        if frame < WARM {
+            continue;
+        }
+        let ms = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e3;
+        let ns = |n: u64| n as f64 / 1e6;
+        samples.push([
+            ms(t0, t4),
+            ms(t0, t1),
+            ms(t1, t2),
+            ns(stats.extract_ns),
+            ns(stats.cull_ns),
+            ns(stats.shadow_plan_ns),
+            ns(stats.plan_ns),
+            ns(stats.encode_ns),
+            ns(stats.build_ns),
+            ns(stats.submit_ns),
+            ms(t3, t4),
+        ]);
+    }
+    let column = |k: usize| samples.iter().map(|s| s[k]).collect::<Vec<f64>>();
+    let frame = column(0);
+    let median = percentile(frame.clone(), 0.5);
+    report.metric("moving_city.frame_ms", median);
+    report.metric("moving_city.frame_p99_ms", percentile(frame.clone(), 0.99));
+    report.metric("moving_city.frame_worst_ms", percentile(frame, 1.0));
+    report.metric("moving_city.fps", 1e3 / median);
+    let names = [
+        "tick_ms",
+        "apply_ms",
+        "extract_ms",
+        "cull_ms",
+        "shadow_plan_ms",
+        "plan_ms",
+        "encode_ms",
+        "build_ms",
+        "submit_ms",
+        "gpu_ms",
+    ];
+    for (k, name) in names.iter().enumerate() {
+        report.metric(
+            &format!("moving_city.{name}"),
+            percentile(column(k + 1), 0.5),
+        );
+    }
+    report.metric("moving_city.buildings", f64::from(4 * blocks * blocks));
+    report.metric("moving_city.frames", frames as f64);
+    report.metric("moving_city.draw_calls", stats.draws as f64);
+    report.metric("moving_city.triangles", stats.triangles as f64);
+    report.metric(
+        "moving_city.shadow_triangles",
+        stats.shadow_triangles as f64,
+    );
+    report.notes.push(format!(
+        "moving city: {root} ({} buildings) at {}x{}, {frames} frames after {WARM} warm-up frames, \
+         camera touring and cars driving: median {median:.1} ms ({:.1} frames/s)",
+        4 * blocks * blocks,
+        size.0,
+        size.1,
+        1e3 / median
+    ));
+    Ok(())
+}
