@@ -2,7 +2,8 @@
  * City: the root tabula of channel 5. A district of `blocks` x `blocks` blocks (City.interface; 3
  * as channel 5's root, 50 under District) between streets: each
  * block holds four buildings of varying height, colour and style (one in three with a portico along
- * its front), the centre block a tower; trees with alpha-masked leaves line the kerbs; street lamps
+ * its front), the centre block a tower; trees with alpha-masked leaves line the kerbs; hills round
+ * the district (Terrain); street lamps
  * at the crossings light at night; cars of one
  * archetype in different colours and wear drive the streets; the sun crosses the day (a day is DAY
  * seconds), casting shadows over the district, with fog at dusk. The camera tours it (seed 1.3):
@@ -192,8 +193,12 @@ void _new_()
     ALI_SgInitialize(camera);
     ALI_SgAttach(camera, UM_SG_ROOT);
 
-    /* The ground (asphalt) and a pavement slab under each block. */
-    slab(0, 0, 2 * half_city + 40, 2 * half_city + 40, 0.2, 0.2, 0.2, 0.22);
+    /* The land round the district, flat under it; the streets' asphalt; a pavement slab under
+     * each block. */
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Terrain_flat, half_city + 20);
+    ALI_SetTabulaParamFloat(UM_PARAM_city_Terrain_extent, half_city * 3 + 400);
+    ALI_InstanceTranslatedCellula(UM_TAB_city_Terrain, true, 0, 0, 0);
+    slab(0, 0, 2 * half_city + 20, 2 * half_city + 20, 0.2, 0.2, 0.2, 0.22);
     for (bx = 0; bx < nBlocks; bx++)
     {
         for (by = 0; by < nBlocks; by++)
