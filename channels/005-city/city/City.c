@@ -219,9 +219,9 @@ void _new_()
                 building(bx, by, lot, cx + (lot % 2 == 0 ? -1 : 1) * (w / 2 + 2),
                          cy + (lot < 2 ? -1 : 1) * (w / 2 + 2), w);
             }
-            /* Trees along the block's south and north kerbs, one per 11 m (two a block in a large
-             * district, which would otherwise hold more trees than buildings' parts). */
-            for (lot = 0; lot < (nBlocks > 10 ? 2 : 8); lot++)
+            /* Trees along the block's south and north kerbs, one per 11 m (one a block in a large
+             * district: each tree holds its own copy of the leaves' picture). */
+            for (lot = 0; lot < (nBlocks > 10 ? 1 : 8); lot++)
             {
                 ALI_SetTabulaParamFloat(UM_VB_MESS_Z_DIMENSION, 5 + 2 * hash2(bx * 8 + lot, by));
                 ALI_InstanceTranslatedCellula(UM_TAB_city_Tree, true,

@@ -31,17 +31,18 @@ u32 _texture_()
     int i;
     f64 a, r, x, y, s;
 
-    c = ALI_CanvasCreate(128, 128);
+    /* 64 x 64: every tree's texture node holds its own copy of the picture. */
+    c = ALI_CanvasCreate(64, 64);
     ALI_CanvasFill(c, 0.2, 0.4, 0.15, 0.0);
     /* Leaves scattered in a disc, denser towards the centre (a deterministic spiral). */
-    for (i = 0; i < 220; i++)
+    for (i = 0; i < 110; i++)
     {
         a = i * 2.39996;
-        r = 58 * sqrt((i + 0.5) / 220.0);
-        x = 64 + r * cos(a);
-        y = 64 + r * sin(a);
+        r = 29 * sqrt((i + 0.5) / 110.0);
+        x = 32 + r * cos(a);
+        y = 32 + r * sin(a);
         s = fmod(i * 0.618034, 1.0);
-        leaf(c, x, y, a * 1.7 + s, 9 + 6 * s, s);
+        leaf(c, x, y, a * 1.7 + s, 4.5 + 3 * s, s);
     }
     return c;
 }

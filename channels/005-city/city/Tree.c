@@ -58,5 +58,5 @@ void _new_()
     ALI_SgAttach(prims, mesh);
     ALI_SgAttach(mesh, UM_SG_CELLULA);
     ALI_CellulaContent(h, 1.0, 0.002);
-    ALI_CellulaLevel(0.002, 6, 65536, 0);
+    ALI_CellulaLevel(0.002, 6, 16384, 0);
 }
