@@ -19,8 +19,8 @@ use std::path::PathBuf;
 use ermes::{Message, NodeId, SgMessage, SgNodeDesc, SgNodeKind, Tick};
 use nucleus::{Channel, Nucleus, NucleusError, NucleusLimits};
 
-/// Writes a channel with one legion `lib` holding `files`, and loads it.
-fn channel(name: &str, files: &[(&str, &str)]) -> Channel {
+/// Writes a channel with one legion `lib` holding `files` (name, contents), and loads it.
+fn channel<B: AsRef<[u8]>>(name: &str, files: &[(&str, B)]) -> Channel {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("nucleus-{name}"));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("lib")).expect("mkdir");
@@ -29,8 +29,8 @@ fn channel(name: &str, files: &[(&str, &str)]) -> Channel {
         "number = 9\ntitle = \"test\"\nroot = \"lib/Root\"\n",
     )
     .expect("write");
-    for (file, text) in files {
-        std::fs::write(dir.join("lib").join(file), text).expect("write");
+    for (file, contents) in files {
+        std::fs::write(dir.join("lib").join(file), contents).expect("write");
     }
     Channel::load(&dir).expect("load channel")
 }

@@ -2,39 +2,19 @@
 //! Tabularium mesh format, material alpha modes and camera clip ranges — their messages and their
 //! errors.
 
-use std::path::PathBuf;
-
-use ermes::{AlphaMode, Message, SgMessage, SgNodeDesc};
-use nucleus::{Channel, Nucleus, NucleusError, NucleusLimits};
+use ermes::{AlphaMode, SgMessage, SgNodeDesc};
+use nucleus::{Channel, NucleusError};
 use tabularium::import::mesh::MeshData;
 
-/// A channel with legion `lib` holding `files` (name, bytes), loaded.
+/// A channel with legion `lib` holding `files` (name, bytes), loaded (the crate's helper, in a
+/// folder of this module's own).
 fn channel(name: &str, files: &[(&str, Vec<u8>)]) -> Channel {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("ali-models-{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(dir.join("lib")).expect("mkdir");
-    std::fs::write(
-        dir.join("channel.toml"),
-        "number = 9\ntitle = \"test\"\nroot = \"lib/Root\"\n",
-    )
-    .expect("write");
-    for (file, bytes) in files {
-        std::fs::write(dir.join("lib").join(file), bytes).expect("write");
-    }
-    Channel::load(&dir).expect("load channel")
+    crate::channel(&format!("ali-models-{name}"), files)
 }
 
+/// The scene-graph messages of starting `ch`'s root.
 fn start(ch: Channel) -> Result<Vec<SgMessage>, NucleusError> {
-    let root = ch.tabularium.by_name(&ch.config.root).expect("root").serial;
-    let mut n = Nucleus::new(ch.tabularium, NucleusLimits::default());
-    n.start(root)?;
-    Ok(n.drain_specus()
-        .into_iter()
-        .filter_map(|e| match e.body {
-            Message::Sg(m) => Some(m),
-            _ => None,
-        })
-        .collect())
+    crate::start(ch).map(|mut n| crate::sg(&mut n))
 }
 
 fn quad() -> Vec<u8> {

@@ -40,7 +40,7 @@ void _new_() {{
 
 fn start_with(name: &str, flying: bool, limits: NucleusLimits) -> Nucleus {
     let root = root(flying);
-    let ch = channel(name, &[("Root.c", &root), ("Tower.c", TOWER)]);
+    let ch = channel(name, &[("Root.c", root.as_str()), ("Tower.c", TOWER)]);
     let serial = ch.tabularium.by_name(&ch.config.root).expect("root").serial;
     let mut n = Nucleus::new(ch.tabularium, limits);
     n.start(serial).expect("start");
