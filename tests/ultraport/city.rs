@@ -1,5 +1,5 @@
-//! Channel 5, the city of parametric tabulae (`channels/005-city`): every tabula of every channel
-//! passes `carmina check` (which now finds `ali.h` and the legion's header, as the Nucleus does) and a
+//! Channel 5, the city of parametric tabulae (`channels/005-city`): its legion builds, every tabula
+//! of every channel passes `carmina check` (which now finds `ali.h` and the legion's header, as the Nucleus does) and a
 //! broken one does not; the city plays its reference frames at morning and at night (lamps lit, cars
 //! moved); and one car archetype instanced with different paint and wear parameters renders
 //! different colours.
@@ -29,6 +29,27 @@ fn every_tabula_of_every_channel_passes_carmina_check_and_a_broken_one_fails() {
         }
     }
     assert!(checked >= 22, "only {checked} tabulae checked");
+    // The city's legion builds into a store, every tabula of it stored.
+    let store = scratch("city-legion").join("city.redb");
+    let built = run_ok(
+        &[
+            "legion",
+            "build",
+            "channels/005-city",
+            "--db",
+            &store.to_string_lossy(),
+        ],
+        &[],
+    );
+    for name in [
+        "Arch", "Building", "Car", "City", "District", "Lamp", "Leaves", "Portico", "Solid",
+        "Terrain", "Tree",
+    ] {
+        assert!(
+            built.contains(&format!("city/{name}")),
+            "{name} not built: {built}"
+        );
+    }
     // A city tabula with a misspelt ALI call: exit status 2, the file and line named.
     let dir = scratch("city-check");
     copy_tree(&root().join("channels/005-city"), &dir);
