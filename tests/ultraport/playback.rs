@@ -580,3 +580,101 @@ fn a_second_run_reads_the_sh_precompute_from_the_store_and_a_damaged_store_is_re
     assert!(!fourth.contains(", 0 read from the store"), "{fourth}");
     assert!(!fourth.contains("warning"), "{fourth}");
 }
+
+/// A root tabula whose cellula is lit only by a lighter's environment map: the procedural texture
+/// tabula `Sky` (its `_texture_` paints the top half `{top}` and the bottom half black, i.e. a sky
+/// over a black ground, as an equirectangular map), scaled by `{scale}`, over a grey ground quad
+/// seen from above.
+const ENV_ROOT: &str = r#"
+#include "ali.h"
+#include "lib.h"
+
+void _new_()
+{
+    u32 l, t, cam, prims, mat, mesh;
+    l = ALI_SgCreateNode(UM_SG_LIGHTER);
+    ALI_SgLighter(l, 3, 256, UM_SG_SH_HAMMERSLEY, UM_SG_SH_UNSHADOWED);
+    ALI_SgLighterEnvironmentMap(l, {scale});
+    ALI_SgInitialize(l);
+    t = ALI_SgCreateNode(UM_SG_TEXTURE);
+    ALI_SgTextureFromTabula(t, UM_TAB_lib_Sky);
+    ALI_SgInitialize(t);
+    ALI_SgAttach(t, l);
+    ALI_SgAttach(l, UM_SG_CELLULA);
+    prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    ALI_SgAddVertex(prims, -5, -5, 0, 0, 0, 1, 0, 0);
+    ALI_SgAddVertex(prims, 5, -5, 0, 0, 0, 1, 1, 0);
+    ALI_SgAddVertex(prims, 5, 5, 0, 0, 0, 1, 1, 1);
+    ALI_SgAddVertex(prims, -5, 5, 0, 0, 0, 1, 0, 1);
+    ALI_SgAddTriangle(prims, 0, 1, 2);
+    ALI_SgAddTriangle(prims, 0, 2, 3);
+    ALI_SgInitialize(prims);
+    mat = ALI_SgCreateNode(UM_SG_MATERIAL);
+    ALI_SgMaterialColor(mat, UM_SG_DIFFUSE, 0.5, 0.5, 0.5, 1.0);
+    ALI_SgInitialize(mat);
+    mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(mat, mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+    cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0.0, -0.1, 8.0, 0.0, 0.0, 0.0, 40.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+}
+"#;
+
+const ENV_SKY: &str = r#"
+#include "ali.h"
+u32 _texture_()
+{
+    u32 c = ALI_CanvasCreate(64, 32);
+    ALI_CanvasFill(c, 0.0, 0.0, 0.0, 1.0);
+    ALI_CanvasRect(c, 0, 0, 64, 16, {top}, {top}, {top}, 1.0);
+    return c;
+}
+"#;
+
+/// Plays the environment-lit channel for one frame; the ground's linear value at the centre.
+fn env_lit_ground(name: &str, top: &str, scale: &str) -> f64 {
+    let dir = scratch(name);
+    std::fs::create_dir_all(dir.join("lib")).expect("mkdir");
+    std::fs::write(
+        dir.join("channel.toml"),
+        "number = 9\ntitle = \"environment map\"\nroot = \"lib/Root\"\nwidth = 64\nheight = 48\nfps = 1.0\n",
+    )
+    .expect("write");
+    std::fs::write(dir.join("lib/Root.c"), ENV_ROOT.replace("{scale}", scale)).expect("write");
+    std::fs::write(dir.join("lib/Sky.c"), ENV_SKY.replace("{top}", top)).expect("write");
+    let out = dir.join("out");
+    let run = ultraport(
+        &[
+            "play",
+            &dir.to_string_lossy(),
+            "--frames",
+            "1",
+            "--no-sh-store",
+            "--out",
+            &out.to_string_lossy(),
+        ],
+        &[],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let img = image::open(out.join("frame-0000.png"))
+        .expect("png")
+        .to_rgba8();
+    f64::from(specus::render::srgb_to_linear(img.get_pixel(32, 24).0[1]))
+}
+
+#[test]
+fn an_environment_map_attached_to_a_lighter_lights_the_played_world() {
+    // A white sky over a black ground, scale 1: an open upward face gets 1 (the sky's value), so
+    // the grey ground (diffuse 0.5) shows 0.5; order 3 clamps the cosine lobe closely (within 5%).
+    let white = env_lit_ground("env-white", "1.0", "1.0");
+    assert!((white - 0.5).abs() < 0.05, "white sky: {white}");
+    // Half the scale halves it; a black map, or scale 0, lights nothing.
+    let half = env_lit_ground("env-half", "1.0", "0.5");
+    assert!((half - white / 2.0).abs() < 0.02, "{half} vs {white}");
+    let black = env_lit_ground("env-black", "0.0", "1.0");
+    assert!(black < 0.01, "black sky: {black}");
+}
