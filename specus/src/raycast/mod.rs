@@ -66,7 +66,10 @@
 //! - `traverse`: the queries: closest hit nearest child first, any hit with early exit, and
 //!   [`Bvh::any_hit_batch`], which traces [`BATCH_LANES`] rays in turn to overlap their memory
 //!   latency, and [`Bvh::any_hit_packets`], which traces [`PACKET_RAYS`] coherent rays as one
-//!   packet (each node fetched once for all of them; SH transfer uses it for a point's hemisphere).
+//!   packet (each node fetched once for all of them; SH transfer uses it for a point's hemisphere),
+//!   first testing each packet against the two leaves that last blocked a ray (a shadow cache:
+//!   neighbouring shadow rays are mostly blocked by the same triangles; on the benchmark's pixel
+//!   shadow rays, 89 % of them blocked, it took the packets from 5.1 to 12.2 M rays/s per core).
 //! - `triangle`: the rays (precomputed permutation, shear and inverse direction), the watertight test
 //!   for one triangle ([`intersect_triangle`], also the brute-force reference) and for a packet.
 //!

@@ -835,6 +835,13 @@ fn any_hit_packets_match_any_hit() {
         rays.push(Ray::new(o, d));
         t_max.push(f32::INFINITY);
     }
+    // The same grid again with ranges too short to reach what blocked it: the leaves that the
+    // packets before remember (their shadow cache) must not answer for these.
+    for i in 0..256 {
+        let o = rays[1001 + i].origin();
+        rays.push(Ray::new(o, d));
+        t_max.push(if i % 2 == 0 { 0.05 } else { 1.0 });
+    }
     for i in 0..256 {
         let a = i as f32 * 0.01;
         rays.push(Ray::new(

@@ -107,6 +107,11 @@ pub const BATCH_LANES: usize = 8;
 /// Rays traced together by [`Bvh::any_hit_packets`]: one traversal per packet of this many.
 pub const PACKET_RAYS: usize = 8;
 
+/// Leaves kept by the shadow cache of [`Bvh::any_hit_packets`].
+const RECENT_LEAVES: usize = 2;
+/// An empty entry of the shadow cache.
+const NO_LEAF: u32 = u32::MAX;
+
 /// For each four-bit mask of entered children, one byte per child lane set to 1 where the lane
 /// is entered: shifted by a ray's index in its packet, it adds the ray to the rays of each child.
 const SPREAD: [u32; 16] = {
@@ -245,20 +250,54 @@ impl Bvh {
     pub fn any_hit_packets(&self, rays: &[Ray], t_max: &[f32], out: &mut [bool]) {
         let n = rays.len().min(t_max.len()).min(out.len());
         let (rays, t_max, out) = (&rays[..n], &t_max[..n], &mut out[..n]);
+        let mut recent = [NO_LEAF; RECENT_LEAVES];
         for ((r, t), o) in rays
             .chunks(PACKET_RAYS)
             .zip(t_max.chunks(PACKET_RAYS))
             .zip(out.chunks_mut(PACKET_RAYS))
         {
-            let hits = self.packet_any_hit(r, t);
+            let hits = self.packet_any_hit(r, t, &mut recent);
             for (i, o) in o.iter_mut().enumerate() {
                 *o = hits & (1 << i) != 0;
             }
         }
     }
 
+    /// The mask of the rays in `mask` that hit a triangle of leaf packet `p`.
+    #[inline(always)]
+    fn leaf_hits(&self, p: u32, rays: &[Ray], t_max: &[f32], mask: u32) -> u32 {
+        let Some(packet) = self.packets.get(p as usize) else {
+            return 0;
+        };
+        let mut hit = 0;
+        let mut m = mask;
+        while m != 0 {
+            let i = m.trailing_zeros() as usize;
+            m &= m - 1;
+            let (r, t) = (&rays[i], t_max[i]);
+            let h = match r.kz {
+                0 => packet_any::<0>(packet, r, 0.0, t),
+                1 => packet_any::<1>(packet, r, 0.0, t),
+                _ => packet_any::<2>(packet, r, 0.0, t),
+            };
+            hit |= u32::from(h) << i;
+        }
+        hit
+    }
+
     /// One packet of at most [`PACKET_RAYS`] rays: the mask of those that hit something.
-    fn packet_any_hit(&self, rays: &[Ray], t_max: &[f32]) -> u32 {
+    ///
+    /// `recent` holds the leaves that blocked rays of the previous packets, most recent first (a
+    /// shadow cache, Haines and Greenberg 1986): coherent shadow rays are mostly blocked by the
+    /// same few triangles, so each ray is tested against those leaves before any traversal, and
+    /// only the rays they do not block walk the tree. The answer is the same (an any-hit query
+    /// does not depend on the order in which triangles are tested).
+    fn packet_any_hit(
+        &self,
+        rays: &[Ray],
+        t_max: &[f32],
+        recent: &mut [u32; RECENT_LEAVES],
+    ) -> u32 {
         let Some(root) = self.root else {
             return 0;
         };
@@ -266,28 +305,31 @@ impl Bvh {
         for (i, (r, &t)) in rays.iter().zip(t_max).take(PACKET_RAYS).enumerate() {
             alive |= u32::from(usable(r, 0.0, t)) << i;
         }
+        let mut hit = 0u32;
+        for &p in recent.iter() {
+            if p != NO_LEAF && hit != alive {
+                hit |= self.leaf_hits(p, rays, t_max, alive & !hit);
+            }
+        }
+        if hit == alive {
+            return hit;
+        }
         // Rays from one point (a hemisphere of shadow rays) share each node's bounds less it.
         let origin = rays.first().map(|r| r.o);
         let shared = origin.filter(|o| rays.iter().all(|r| r.o == *o));
-        let mut hit = 0u32;
         // (child reference, rays that entered it)
         let mut stack = [(0u32, 0u32); STACK_SIZE];
         let mut sp = 0;
-        let (mut cur, mut mask) = (root, alive);
+        let (mut cur, mut mask) = (root, alive & !hit);
         loop {
             if cur & LEAF != 0 {
-                if let Some(packet) = self.packets.get((cur & !LEAF) as usize) {
-                    let mut m = mask;
-                    while m != 0 {
-                        let i = m.trailing_zeros() as usize;
-                        m &= m - 1;
-                        let (r, t) = (&rays[i], t_max[i]);
-                        let h = match r.kz {
-                            0 => packet_any::<0>(packet, r, 0.0, t),
-                            1 => packet_any::<1>(packet, r, 0.0, t),
-                            _ => packet_any::<2>(packet, r, 0.0, t),
-                        };
-                        hit |= u32::from(h) << i;
+                let p = cur & !LEAF;
+                let h = self.leaf_hits(p, rays, t_max, mask);
+                if h != 0 {
+                    hit |= h;
+                    if !recent.contains(&p) {
+                        recent.rotate_right(1);
+                        recent[0] = p;
                     }
                     if hit == alive {
                         return hit;
