@@ -2,7 +2,8 @@
 # Installs what building and running Ultraport needs on Debian 12, only where it is missing:
 # a C/C++ toolchain (for the FLIP image metric used by the tests), the Vulkan loader and Mesa's software
 # Vulkan driver (lavapipe, so rendering works without a GPU), the X libraries of the viewer's window
-# with Xvfb and xdotool for its test, ffmpeg (playback's videos), and a Rust toolchain through rustup.
+# with Xvfb and xdotool for its test, ffmpeg (playback's videos), nginx (a cache in front of the Primum
+# Tabularium in its test), and a Rust toolchain through rustup.
 # Safe to run again: it checks before it installs.
 set -euo pipefail
 
@@ -17,6 +18,9 @@ dpkg -s mesa-vulkan-drivers >/dev/null 2>&1 || need+=(mesa-vulkan-drivers)
 # server with injected keys.
 # ffmpeg: `play --video` encodes through it, and its tests read the video back with ffprobe.
 command -v ffmpeg >/dev/null 2>&1 || need+=(ffmpeg)
+# nginx: the Primum Tabularium's cache test puts a real reverse cache in front of the server (the test
+# starts its own nginx on a free loopback port; the Debian service is not used).
+[ -x /usr/sbin/nginx ] || need+=(nginx-light)
 for p in libxkbcommon-x11-0 libxcursor1 libxrandr2 libxi6 xvfb xdotool; do
   dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
 done

@@ -105,8 +105,14 @@ pub fn load(db: &Path, number: u32, remote: Option<&str>) -> Result<Channel> {
     let serial = channel_serial(number);
     if let Some(url) = remote {
         let store = Store::open(db)?;
-        crate::tabularium_cmd::remote::ensure(&store, url, serial, Version::Latest, None)
-            .with_context(|| format!("fetching channel {number} from {url}"))?;
+        crate::tabularium_cmd::remote::ensure(
+            &store,
+            url,
+            serial,
+            Version::Latest,
+            Default::default(),
+        )
+        .with_context(|| format!("fetching channel {number} from {url}"))?;
     }
     if !db.exists() {
         bail!(

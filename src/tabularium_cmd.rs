@@ -128,7 +128,7 @@ pub fn tabularium(args: &TabulariumArgs) -> Result<()> {
             let serial = parse_serial(&store, serial)?;
             let want = version.map_or(Version::Latest, Version::Exact);
             if let Some(url) = remote {
-                remote::ensure(&store, url, serial, want, None)?;
+                remote::ensure(&store, url, serial, want, Default::default())?;
             }
             let Some(r) = store.get(serial, want)? else {
                 bail!("tabula {serial} ({want}) is not in {}", path.display());

@@ -14,7 +14,7 @@
 //! - `bake.refined_mrays_per_s_per_core`: the full pass's shadow rays per second and thread;
 //! - `bake.scaling`: the one-thread refined time over the all-core one;
 //! - `bake.bounce_s` (full runs, all cores): one more pass of interreflection (a quarter of the
-//!   samples, closest-hit rays) after the refined result.
+//!   samples, closest-hit rays), timed within one bake from the refined result to its end.
 //!
 //! The moving counterpart of nothing: a bake has no cache (the SH store is not used here).
 
@@ -93,34 +93,42 @@ pub fn city(ground: usize, face: usize) -> Vec<BakeMesh> {
     meshes
 }
 
-/// Seconds until every vertex has `pass` (or better), and until every vertex has the final pass.
-fn timed(job: BakeJob, threads: usize) -> (f64, f64) {
+/// Seconds until every vertex has its rough transfer, until every vertex has the full (unbounced)
+/// one, and until every vertex has the final pass.
+fn timed(job: BakeJob, threads: usize) -> (f64, f64, f64) {
     let vertices: usize = job.meshes.iter().map(|m| m.positions.len()).sum();
     let last = job.final_pass();
     let per_vertex = job.floats_per_vertex().max(1);
     let start = Instant::now();
     let baker = Baker::start(job, threads);
-    let (mut rough, mut done) = (0usize, 0usize);
-    let mut first = None;
+    let (mut rough, mut full, mut done) = (0usize, 0usize, 0usize);
+    let (mut first, mut refined) = (None, None);
     loop {
         let (chunks, over) = baker.wait(Duration::from_millis(2));
         for c in &chunks {
             let n = c.coefficients.len() / per_vertex;
             match c.pass {
                 BakePass::Rough => rough += n,
-                p if p == last => done += n,
+                BakePass::Full => full += n,
                 _ => {}
+            }
+            if c.pass == last {
+                done += n;
             }
         }
         if first.is_none() && rough >= vertices {
             first = Some(start.elapsed().as_secs_f64());
         }
+        if refined.is_none() && full >= vertices {
+            refined = Some(start.elapsed().as_secs_f64());
+        }
         if over || done >= vertices {
             break;
         }
     }
-    let refined = start.elapsed().as_secs_f64();
-    (first.unwrap_or(refined), refined)
+    let end = start.elapsed().as_secs_f64();
+    let refined = refined.unwrap_or(end);
+    (first.unwrap_or(refined), refined, end)
 }
 
 /// The shadowed job of `meshes` (order 4, jittered, the sun low in the south-west).
@@ -146,7 +154,7 @@ fn measure(report: &mut Report, prefix: &str, meshes: &[BakeMesh], samples: usiz
     let mut refined_by = Vec::new();
     let counts: &[usize] = if cores == 1 { &[1] } else { &[1, cores] };
     for &threads in counts {
-        let (first, refined) = timed(job(meshes, samples, 0), threads);
+        let (first, refined, _) = timed(job(meshes, samples, 0), threads);
         report.metric(&format!("{prefix}.threads_{threads}.first_shaded_s"), first);
         report.metric(&format!("{prefix}.threads_{threads}.refined_s"), refined);
         refined_by.push((threads, refined, first));
@@ -170,10 +178,11 @@ pub fn run(report: &mut Report, quick: bool) -> Result<()> {
     let meshes = city(ground, face);
     let vertices: usize = meshes.iter().map(|m| m.positions.len()).sum();
     let triangles: usize = meshes.iter().map(|m| m.indices.len() / 3).sum();
-    let (all_s, cores) = measure(report, "bake", &meshes, samples);
+    let (_, cores) = measure(report, "bake", &meshes, samples);
     if !quick {
-        let (_, with_bounce) = timed(job(&meshes, samples, 1), cores);
-        report.metric("bake.bounce_s", with_bounce - all_s);
+        // The bounce pass alone: from the moment every vertex is refined to the end of the run.
+        let (_, refined, with_bounce) = timed(job(&meshes, samples, 1), cores);
+        report.metric("bake.bounce_s", with_bounce - refined);
     }
     report.notes.push(format!(
         "bake: city of {vertices} vertices, {triangles} triangles, order 4, {samples} jittered \

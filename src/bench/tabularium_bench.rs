@@ -10,7 +10,7 @@
 //!   call.
 //! - `cold_open_100k_ms`: `Store::open` of an existing 100 000-record file plus the first `get`, in a
 //!   fresh `Store` (the OS page cache is not dropped); target < 100 ms.
-//! - `fetch_mb_per_s`, `fetch_records_per_s`: fetching 2 000 records of ~16 KiB from a Primum
+//! - `fetch_mb_per_s`, `fetch_records_per_s`, `fetch_walk_records_per_s`: fetching 2 000 records of ~16 KiB from a Primum
 //!   Tabularium on loopback into a cold local store (`fetch.rs`).
 //! - `flighthelmet_import_ms`: `ultraport import` of the FlightHelmet glTF model into a fresh store
 //!   (`gltf_import.rs`).

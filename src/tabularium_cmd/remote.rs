@@ -29,6 +29,10 @@ pub struct FetchArgs {
     /// Requests in flight at once.
     #[arg(long, default_value_t = 8)]
     concurrency: usize,
+    /// The most records asked for in one batch request; 0 fetches each record by its own GET,
+    /// which is what an HTTP cache between here and the server can serve.
+    #[arg(long, default_value_t = 256)]
+    batch: usize,
 }
 
 pub fn serve(store: Store, path: &Path, args: &ServeArgs) -> Result<()> {
@@ -57,7 +61,12 @@ pub fn fetch(store: &Store, args: &FetchArgs) -> Result<()> {
         }
     };
     let serial = super::parse_serial(store, serial)?;
-    ensure(store, &args.remote, serial, version, Some(args.concurrency))?;
+    let options = Options {
+        concurrency: args.concurrency,
+        batch: args.batch,
+        ..Options::default()
+    };
+    ensure(store, &args.remote, serial, version, options)?;
     Ok(())
 }
 
@@ -67,12 +76,8 @@ pub fn ensure(
     url: &str,
     serial: Serial,
     version: Version,
-    concurrency: Option<usize>,
+    options: Options,
 ) -> Result<FetchReport> {
-    let mut options = Options::default();
-    if let Some(c) = concurrency {
-        options.concurrency = c;
-    }
     let client = Client::with_options(url, store, options)?;
     let t = std::time::Instant::now();
     let report = client
@@ -82,12 +87,13 @@ pub fn ensure(
         println!("fetched {s} v{v}");
     }
     println!(
-        "fetched {} record(s), {} bytes, from {} in {:.2} s ({} already stored, {} retries); \
-         tabula {} v{} is ready",
+        "fetched {} record(s), {} bytes, from {} in {:.2} s ({} requests, {} already stored, {} \
+         retries); tabula {} v{} is ready",
         report.fetched.len(),
         report.bytes,
         client.url(),
         t.elapsed().as_secs_f64(),
+        report.requests,
         report.cached,
         report.retries,
         report.root.0,

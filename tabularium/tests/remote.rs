@@ -4,6 +4,8 @@
 //! servers of their own (`misbehaving`) that serve the same store's records but tamper with the bytes,
 //! send another record, fail with 5xx first, or answer slowly while counting requests in flight.
 
+#[path = "remote/cache.rs"]
+mod cache;
 mod support;
 
 use std::sync::atomic::Ordering;

@@ -4,7 +4,10 @@
 //! The records form a tree of fan-out 4 from one root, so the client discovers them as it goes, as it
 //! would a world; the time includes the one durable transaction that stores them.
 //! - `fetch_mb_per_s`: record bytes fetched, verified and stored per second (MB = 10^6 bytes).
-//! - `fetch_records_per_s`: records per second.
+//! - `fetch_records_per_s`: records per second; `fetch_walk_records_per_s` the same without the
+//!   store's transaction (the requests, the checks and the decoding: what the network path costs,
+//!   apart from the disk's `fsync`); `fetch_requests`: the HTTP requests made (batches, and single
+//!   `GET`s where one record was missing).
 
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -55,7 +58,8 @@ pub fn run(report: &mut Report, dir: &Path, quick: bool) -> Result<()> {
     let server = remote::spawn(server_store, "127.0.0.1:0")?;
 
     let mut times: Vec<Duration> = Vec::new();
-    let mut bytes = 0;
+    let mut walks: Vec<Duration> = Vec::new();
+    let (mut bytes, mut requests) = (0, 0);
     for rep in 0..reps {
         let path = dir.join(format!("fetch-local-{rep}.redb"));
         let local = Store::open(&path)?;
@@ -63,6 +67,8 @@ pub fn run(report: &mut Report, dir: &Path, quick: bool) -> Result<()> {
         let t = Instant::now();
         let got = client.ensure(Serial(1), Version::Latest)?;
         times.push(t.elapsed());
+        walks.push(t.elapsed().saturating_sub(got.store_time));
+        requests = got.requests;
         ensure!(
             got.fetched.len() as u64 == RECORDS && got.cached == 0,
             "fetched {} of {RECORDS} records",
@@ -75,12 +81,17 @@ pub fn run(report: &mut Report, dir: &Path, quick: bool) -> Result<()> {
     }
     server.stop()?;
     times.sort();
+    walks.sort();
     let t = times[times.len() / 2].as_secs_f64();
+    let walk = walks[walks.len() / 2].as_secs_f64();
     report.metric("fetch_mb_per_s", bytes as f64 / 1e6 / t);
     report.metric("fetch_records_per_s", RECORDS as f64 / t);
+    report.metric("fetch_walk_records_per_s", RECORDS as f64 / walk);
+    report.metric("fetch_requests", requests as f64);
     report.notes.push(format!(
         "fetch: {RECORDS} records ({:.1} MB) in a fan-out-{FAN} tree from a loopback server, \
-         8 requests in flight, cold local store, one durable transaction; median of {reps}",
+         8 requests in flight ({requests} requests: batches of up to 256), cold local store, one \
+         durable transaction; median of {reps}",
         bytes as f64 / 1e6
     ));
     Ok(())

@@ -3,8 +3,9 @@
 //! [`Client::ensure`] walks the reference graph from one tabula. Each wanted `(serial, version)` is
 //! looked up in the local store first (through one snapshot); what is there is used as it is and only
 //! its references are followed, so a closure that is already cached needs no network at all. What is
-//! missing is fetched, up to [`Options::concurrency`] requests at a time, and its references join the
-//! walk as soon as it arrives. A visited set of wanted `(serial, pin)` pairs makes every cycle end.
+//! missing is fetched, up to [`Options::concurrency`] requests at a time — in batches of up to
+//! [`Options::batch`] records when more than one is known to be missing, otherwise by the record's
+//! own `GET` — and its references join the walk as soon as it arrives. A visited set of wanted `(serial, pin)` pairs makes every cycle end.
 //! When the walk is complete, every fetched record is stored in one transaction
 //! ([`Store::put_exact`], keeping the server's versions); when any fetch fails, nothing is stored.
 
@@ -15,7 +16,7 @@ use std::time::Duration;
 use tokio::task::JoinSet;
 
 use super::error::RemoteError;
-use super::fetch::{Policy, Want, fetch};
+use super::fetch::{BatchOutcome, Fetched, Policy, Want, fetch, fetch_batch};
 use crate::record::Record;
 use crate::serial::Serial;
 use crate::store::{Snapshot, Store, Version};
@@ -37,6 +38,11 @@ pub struct Options {
     pub connect_timeout: Duration,
     /// The largest record accepted, in bytes.
     pub max_record_bytes: u64,
+    /// The most records asked for in one batch request (`POST /v1/batch`); 0 or 1 fetches every
+    /// record by its own `GET`, the requests a reverse cache can serve. When a batch cannot be had
+    /// (an older server, a cache that only passes `GET`s, a failing server), the walk goes on one
+    /// record at a time.
+    pub batch: usize,
 }
 
 impl Default for Options {
@@ -49,6 +55,7 @@ impl Default for Options {
             timeout: Duration::from_secs(60),
             connect_timeout: Duration::from_secs(10),
             max_record_bytes: 1 << 30,
+            batch: 256,
         }
     }
 }
@@ -66,6 +73,10 @@ pub struct FetchReport {
     pub bytes: u64,
     /// Requests that were tried again.
     pub retries: u32,
+    /// Requests made: batches and single records.
+    pub requests: u32,
+    /// The time spent storing what was fetched (the one durable transaction).
+    pub store_time: Duration,
 }
 
 /// A client of one Primum Tabularium, filling one local store.
@@ -180,9 +191,11 @@ impl<'s> Client<'s> {
                 Version::Exact(v) => Some(v),
             },
         };
-        let (report, records) = self.runtime.block_on(self.walk(root))?;
+        let (mut report, records) = self.runtime.block_on(self.walk(root))?;
         if !records.is_empty() {
+            let t = std::time::Instant::now();
             self.store.put_exact(&records)?;
+            report.store_time = t.elapsed();
         }
         Ok(report)
     }
@@ -202,6 +215,8 @@ impl<'s> Client<'s> {
             cached: 0,
             bytes: 0,
             retries: 0,
+            requests: 0,
+            store_time: Duration::ZERO,
         };
         let mut cached: HashSet<(u64, u64)> = HashSet::new();
         let mut seen: HashSet<Want> = HashSet::new();
@@ -209,7 +224,8 @@ impl<'s> Client<'s> {
         let mut pending: VecDeque<Want> = VecDeque::new();
         let mut fetched: BTreeMap<(u64, u64), Record> = BTreeMap::new();
         let mut root_version = None;
-        let mut tasks = JoinSet::new();
+        let mut tasks: JoinSet<Result<BatchOutcome, RemoteError>> = JoinSet::new();
+        let mut batch = self.options.batch;
         loop {
             while let Some(want) = queue.pop_front() {
                 if !seen.insert(want) {
@@ -233,27 +249,49 @@ impl<'s> Client<'s> {
                     None => pending.push_back(want),
                 }
             }
-            while tasks.len() < self.options.concurrency
-                && let Some(want) = pending.pop_front()
-            {
-                tasks.spawn(fetch(self.http.clone(), self.base.clone(), want, policy));
+            while tasks.len() < self.options.concurrency && !pending.is_empty() {
+                let (http, base) = (self.http.clone(), self.base.clone());
+                report.requests += 1;
+                if batch > 1 && pending.len() > 1 {
+                    // What is known now, in batches spread over the requests allowed in flight.
+                    let free = self.options.concurrency - tasks.len();
+                    let n = pending.len().div_ceil(free).clamp(2, batch);
+                    let wants: Vec<Want> = pending.drain(..n.min(pending.len())).collect();
+                    tasks.spawn(fetch_batch(http, base, wants, policy));
+                } else if let Some(want) = pending.pop_front() {
+                    tasks.spawn(async move {
+                        Ok(BatchOutcome::Records(vec![
+                            fetch(http, base, want, policy).await?,
+                        ]))
+                    });
+                }
             }
             let Some(joined) = tasks.join_next().await else {
                 break;
             };
-            let got = joined.map_err(|e| RemoteError::Task(e.to_string()))??;
-            report.retries += got.retries;
-            if got.want == root {
-                root_version = Some(got.record.version);
+            let records: Vec<Fetched> =
+                match joined.map_err(|e| RemoteError::Task(e.to_string()))?? {
+                    BatchOutcome::Records(records) => records,
+                    BatchOutcome::Fallback(wants) => {
+                        batch = 0;
+                        pending.extend(wants);
+                        continue;
+                    }
+                };
+            for got in records {
+                report.retries += got.retries;
+                if got.want == root {
+                    root_version = Some(got.record.version);
+                }
+                let key = (got.record.serial.0, got.record.version);
+                if fetched.contains_key(&key) {
+                    // The same record asked for twice (as latest and by its pin) before either came.
+                    continue;
+                }
+                report.bytes += got.len as u64;
+                queue.extend(wants(&got.record));
+                fetched.insert(key, got.record);
             }
-            let key = (got.record.serial.0, got.record.version);
-            if fetched.contains_key(&key) {
-                // The same record asked for twice (as latest and by its pin) before either came.
-                continue;
-            }
-            report.bytes += got.len as u64;
-            queue.extend(wants(&got.record));
-            fetched.insert(key, got.record);
         }
         let root_version = root_version
             .ok_or_else(|| RemoteError::Task("the walk ended without resolving its root".into()))?;

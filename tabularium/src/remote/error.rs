@@ -87,6 +87,12 @@ pub enum RemoteError {
         found_version: u64,
         header_version: u64,
     },
+    #[error("the batch of {records} record(s) from {url} is malformed: {reason}")]
+    BadBatch {
+        url: String,
+        records: usize,
+        reason: String,
+    },
     #[error("storing the fetched tabulae: {0}")]
     Store(#[from] StoreError),
     #[error("a fetch task failed: {0}")]

@@ -1,10 +1,12 @@
-//! One record over HTTP: the request with bounded retries and backoff, then the checks — the
-//! SHA-256 header against the bytes, the decoding, and that the record is the one asked for.
+//! Records over HTTP: one record by its `GET`, with bounded retries and backoff, or many by one
+//! batch `POST` ([`super::batch`]); then the checks of each — the SHA-256 the server sent against
+//! the bytes, the decoding, and that the record is the one asked for.
 
 use std::time::Duration;
 
 use sha2::{Digest, Sha256};
 
+use super::batch::{self, BatchItem};
 use super::error::RemoteError;
 use super::{HEADER_SHA256, HEADER_VERSION, hex};
 use crate::record::Record;
@@ -94,6 +96,109 @@ pub(super) async fn fetch(
             }
         }
     }
+}
+
+/// What a batch request gave.
+pub(super) enum BatchOutcome {
+    /// Every record asked for, verified.
+    Records(Vec<Fetched>),
+    /// The batch could not be had (the route is unknown — an older server, a cache in between that
+    /// only passes `GET`s — or the server or the way to it failed): fetch these one by one, which
+    /// has its own retries and is what a reverse cache can serve.
+    Fallback(Vec<Want>),
+}
+
+/// Fetches `wants` in one batch request and verifies every record as [`fetch`] does. A record the
+/// server does not have is [`RemoteError::NotFound`]; an answer that does not parse, or holds
+/// another record than the one asked for, is an error naming the batch URL.
+pub(super) async fn fetch_batch(
+    http: reqwest::Client,
+    base: std::sync::Arc<str>,
+    wants: Vec<Want>,
+    policy: Policy,
+) -> Result<BatchOutcome, RemoteError> {
+    let url = format!("{base}/v1/batch");
+    let items: Vec<BatchItem> = wants
+        .iter()
+        .map(|w| BatchItem {
+            serial: w.serial,
+            pin: w.pin,
+        })
+        .collect();
+    let answer = http
+        .post(&url)
+        .header(reqwest::header::CONTENT_TYPE, "application/json")
+        .body(batch::request_body(&items))
+        .send()
+        .await;
+    let Ok(mut resp) = answer else {
+        return Ok(BatchOutcome::Fallback(wants));
+    };
+    let is_batch = resp
+        .headers()
+        .get(reqwest::header::CONTENT_TYPE)
+        .is_some_and(|v| v.as_bytes() == batch::CONTENT_TYPE.as_bytes());
+    if !resp.status().is_success() || !is_batch {
+        return Ok(BatchOutcome::Fallback(wants));
+    }
+    // At most the record limit per item, plus the framing.
+    let limit = policy
+        .max_bytes
+        .saturating_add(64)
+        .saturating_mul(wants.len() as u64)
+        .saturating_add(16);
+    let bad = |reason: String| RemoteError::BadBatch {
+        url: url.clone(),
+        records: wants.len(),
+        reason,
+    };
+    if resp.content_length().is_some_and(|n| n > limit) {
+        return Err(bad(format!("it announces more than {limit} bytes")));
+    }
+    let mut body = Vec::new();
+    loop {
+        match resp.chunk().await {
+            Ok(Some(chunk)) => body.extend_from_slice(&chunk),
+            Ok(None) => break,
+            Err(_) => return Ok(BatchOutcome::Fallback(wants)),
+        }
+        if body.len() as u64 > limit {
+            return Err(bad(format!("it is longer than {limit} bytes")));
+        }
+    }
+    let entries = batch::read_answer(&body, wants.len()).map_err(bad)?;
+    let mut out = Vec::with_capacity(wants.len());
+    for (&want, entry) in wants.iter().zip(entries) {
+        if entry.serial != want.serial || entry.pin != want.pin {
+            return Err(bad(format!(
+                "an entry answers {} ({:?}) where {} ({:?}) was asked",
+                entry.serial, entry.pin, want.serial, want.pin
+            )));
+        }
+        let Some((version, sha, bytes)) = entry.found else {
+            return Err(RemoteError::NotFound {
+                serial: want.serial,
+                version: want.version(),
+                url: url.clone(),
+            });
+        };
+        if bytes.len() as u64 > policy.max_bytes {
+            return Err(RemoteError::TooLarge {
+                serial: want.serial,
+                version: want.version(),
+                url: url.clone(),
+                limit: policy.max_bytes,
+            });
+        }
+        let record = verify(&url, want, bytes, &hex(&sha), version)?;
+        out.push(Fetched {
+            want,
+            record,
+            len: bytes.len(),
+            retries: 0,
+        });
+    }
+    Ok(BatchOutcome::Records(out))
 }
 
 /// One GET: the body, the SHA-256 header and the version header.

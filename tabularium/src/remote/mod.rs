@@ -11,12 +11,21 @@
 //! | `/v1/records/{serial}/{version}` | that version's record |
 //! | `/v1/records/{serial}/versions` | JSON `{"serial": n, "latest": n, "versions": [n, ...]}` |
 //! | `/v1/legions` | JSON `{"legions": {"name": [serial, ...], ...}}`: every legion and its tabulae |
+//! | `POST /v1/batch` | many records in one answer (format in `batch.rs`; never cached) |
 //!
 //! A record answer is `200` with the record's bytes exactly as stored (format in [`crate::record`]),
 //! `content-type: application/octet-stream` and the headers `x-tabula-serial`, `x-tabula-version`
 //! (decimal) and `x-tabula-sha256` (lowercase hex SHA-256 of the body). A tabula or version that is not
 //! there is `404`; a malformed serial or version `400`; a store failure `500`. Error bodies are one
 //! line of text.
+//!
+//! **Caching.** Records are immutable per version, so any standard HTTP cache can serve them: a
+//! record answer carries a strong `ETag` (its SHA-256 in quotes) and, at an exact version,
+//! `cache-control: public, max-age=31536000, immutable`; the latest record of a serial changes when
+//! a new version is stored, so it gets `public, max-age=5, stale-if-error=604800` (a cache may serve
+//! it while this server is down). The listings carry an `ETag` of their body and `no-cache`. A
+//! request whose `If-None-Match` names the current tag is answered `304 Not Modified` without a
+//! body. `tabularium/tests/remote_cache.rs` puts a real nginx cache in front of the server.
 //!
 //! # The client
 //!
@@ -51,6 +60,7 @@
 //! runtime and returns a [`RunningServer`] (its address; it stops when dropped); [`server::router`] is
 //! the axum router, for embedding. `ultraport tabularium serve --db PATH --addr HOST:PORT` runs it.
 
+mod batch;
 pub mod client;
 pub mod error;
 mod fetch;
