@@ -3,7 +3,7 @@
 # a C/C++ toolchain (for the FLIP image metric used by the tests), the Vulkan loader and Mesa's software
 # Vulkan driver (lavapipe, so rendering works without a GPU), the X libraries of the viewer's window
 # with Xvfb and xdotool for its test, ffmpeg (playback's videos), nginx (a cache in front of the Primum
-# Tabularium in its test), and a Rust toolchain through rustup.
+# Tabularium in its test), nats-server (Ermes between processes), and a Rust toolchain through rustup.
 # Safe to run again: it checks before it installs.
 set -euo pipefail
 
@@ -21,6 +21,8 @@ command -v ffmpeg >/dev/null 2>&1 || need+=(ffmpeg)
 # nginx: the Primum Tabularium's cache test puts a real reverse cache in front of the server (the test
 # starts its own nginx on a free loopback port; the Debian service is not used).
 [ -x /usr/sbin/nginx ] || need+=(nginx-light)
+# nats-server: Ermes over NATS, tested against a real server the tests start on free loopback ports.
+command -v nats-server >/dev/null 2>&1 || [ -x /usr/sbin/nats-server ] || need+=(nats-server)
 for p in libxkbcommon-x11-0 libxcursor1 libxrandr2 libxi6 xvfb xdotool; do
   dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
 done

@@ -9,6 +9,7 @@
 //! - [`listing`]: readable one-line descriptions, for log listings.
 //! - [`texenv`]: the seed's exact texture-environment equations (apply modes, multitexture).
 //! - [`wire`]: the one versioned binary encoding, used for logs and transports.
+//! - `nats` (feature `nats`): Ermes between processes over a NATS server, in the same encoding.
 //!
 //! Invariant: this crate depends on no other crate of the workspace.
 
@@ -16,6 +17,8 @@ pub mod address;
 pub mod bus;
 pub mod listing;
 pub mod message;
+#[cfg(feature = "nats")]
+pub mod nats;
 pub mod scene;
 pub mod texenv;
 pub mod wire;

@@ -76,6 +76,32 @@ pub fn encode(envelope: &Envelope) -> Result<Vec<u8>, WireError> {
     postcard::to_stdvec(envelope).map_err(WireError::Encode)
 }
 
+/// One envelope as a stream of its own: the header (magic, version) and one record, so a transport
+/// message is versioned and checksummed exactly as a log is.
+pub fn encode_packet(envelope: &Envelope) -> Result<Vec<u8>, WireError> {
+    let mut w = LogWriter::new(Vec::new())?;
+    w.write(envelope)?;
+    w.finish()
+}
+
+/// Reads a packet of [`encode_packet`]: exactly one record, nothing after it.
+pub fn decode_packet(packet: &[u8]) -> Result<Envelope, WireError> {
+    let mut r = LogReader::new(packet)?;
+    let envelope = r.read()?.ok_or(WireError::Truncated {
+        offset: packet.len() as u64,
+        record: 0,
+        what: "record header",
+    })?;
+    if r.offset != packet.len() as u64 {
+        return Err(WireError::Truncated {
+            offset: r.offset,
+            record: 1,
+            what: "end of packet (bytes after its one record)",
+        });
+    }
+    Ok(envelope)
+}
+
 /// Writes a stream: the header once, then one record per envelope.
 #[derive(Debug)]
 pub struct LogWriter<W: Write> {

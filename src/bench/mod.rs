@@ -6,6 +6,7 @@
 //! runs), never different code.
 
 pub mod ermes_bench;
+mod ermes_nats;
 pub mod generation;
 pub mod raycast;
 pub mod render;
@@ -37,6 +38,10 @@ pub struct BenchArgs {
     /// Where to write the JSON report.
     #[arg(long)]
     pub json: Option<PathBuf>,
+    /// `bench ermes` only: also measure Ermes over this NATS server (`nats://HOST:PORT`;
+    /// credentials from `ULTRAPORT_NATS_TOKEN` or `ULTRAPORT_NATS_USER`/`_PASSWORD`).
+    #[arg(long, value_name = "URL")]
+    pub bus: Option<String>,
 }
 
 /// A benchmark report.
@@ -117,7 +122,13 @@ pub fn median_time(reps: usize, mut f: impl FnMut()) -> Duration {
 
 pub fn bench(args: &BenchArgs) -> Result<()> {
     let report = match args.name.as_str() {
-        "ermes" => ermes_bench::run(args.quick)?,
+        "ermes" => {
+            let mut report = ermes_bench::run(args.quick)?;
+            if let Some(url) = &args.bus {
+                ermes_nats::run(&mut report, url, args.quick)?;
+            }
+            report
+        }
         "vm" => vm::run(args.quick)?,
         "tabularium" => tabularium_bench::run(args.quick)?,
         "generation" => generation::run(args.quick)?,

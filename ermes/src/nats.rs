@@ -1,0 +1,323 @@
+//! Ermes over NATS (feature `nats`): envelopes between processes and machines through a NATS server
+//! (Debian `nats-server`), with the maintained `async-nats` client, in the one wire encoding of the
+//! logs ([`crate::wire::encode_packet`]: header, length, CRC-32, payload), so a message on the network
+//! is versioned and checked exactly as a recorded one.
+//!
+//! # Subjects
+//!
+//! Each destination address has one subject, under a prefix (default `ermes`) and the wire version,
+//! so processes of different wire versions never read each other's messages:
+//!
+//! | address | subject |
+//! | --- | --- |
+//! | `Tabula(InstanceId(7))` | `ermes.v11.tabula.7` |
+//! | `Subsystem(Nucleus)` | `ermes.v11.nucleus` |
+//! | `Subsystem(Specus)` | `ermes.v11.specus` |
+//! | `Group(3)` | `ermes.v11.group.3` |
+//!
+//! Request/reply (picking, queries) uses NATS's own: [`NatsBus::request`] publishes with a reply
+//! inbox and waits; the receiver answers with [`NatsBus::respond`] on [`Incoming::reply`].
+//!
+//! # Guarantees and policy
+//!
+//! - **Malformed or foreign messages are rejected and counted, never delivered**: a payload that is not
+//!   one well-formed record of this wire version, or whose envelope is not addressed to the inbox's
+//!   address, is dropped and counted in [`NatsInbox::rejected`].
+//! - **Credentials** come from the configuration ([`NatsAuth`], e.g. from the environment by
+//!   [`NatsAuth::from_env`]), never from the repository; a refused credential is
+//!   [`NatsError::Connect`] naming the URL. What a client may publish is the server's business
+//!   (its per-user `permissions`).
+//! - **Reconnection**: the client reconnects by itself when the server goes away and comes back;
+//!   messages published while it is away are buffered by the client up to its limit, and
+//!   subscriptions are restored. NATS core delivery is at most once: what the server never got is
+//!   lost, which [`NatsBus::disconnects`] makes visible.
+//! - **Slow consumers**: each inbox holds a bounded queue (the client's subscription capacity);
+//!   beyond it the client drops messages for that inbox (NATS's slow-consumer policy) rather than
+//!   grow without bound.
+//!
+//! The API is blocking (a tokio runtime of one worker thread inside), like the Tabularium's client.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::Duration;
+
+use futures_util::StreamExt;
+
+use crate::address::{Address, Subsystem};
+use crate::message::Envelope;
+use crate::wire::{self, VERSION, WireError};
+
+/// How a client proves who it is.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub enum NatsAuth {
+    /// No credential (a server without authorisation).
+    #[default]
+    None,
+    /// A token.
+    Token(String),
+    /// A user name and password.
+    UserPassword { user: String, password: String },
+}
+
+impl NatsAuth {
+    /// `ULTRAPORT_NATS_TOKEN`, else `ULTRAPORT_NATS_USER` with `ULTRAPORT_NATS_PASSWORD`, else none.
+    pub fn from_env() -> NatsAuth {
+        let var = |k| std::env::var(k).ok().filter(|v: &String| !v.is_empty());
+        if let Some(t) = var("ULTRAPORT_NATS_TOKEN") {
+            return NatsAuth::Token(t);
+        }
+        match (var("ULTRAPORT_NATS_USER"), var("ULTRAPORT_NATS_PASSWORD")) {
+            (Some(user), Some(password)) => NatsAuth::UserPassword { user, password },
+            _ => NatsAuth::None,
+        }
+    }
+}
+
+/// Why a NATS operation failed; each names the URL or subject.
+#[derive(Debug, thiserror::Error)]
+pub enum NatsError {
+    #[error("cannot start the NATS client's runtime: {0}")]
+    Runtime(std::io::Error),
+    #[error("cannot connect to the NATS server at {url}: {reason}")]
+    Connect { url: String, reason: String },
+    #[error("publishing on `{subject}`: {reason}")]
+    Publish { subject: String, reason: String },
+    #[error("subscribing to `{subject}`: {reason}")]
+    Subscribe { subject: String, reason: String },
+    #[error("request on `{subject}`: {reason}")]
+    Request { subject: String, reason: String },
+    #[error("the answer to the request on `{subject}` is not an Ermes packet: {source}")]
+    BadReply { subject: String, source: WireError },
+    #[error("the message does not encode: {0}")]
+    Encode(WireError),
+}
+
+/// A connection to a NATS server carrying Ermes envelopes.
+#[derive(Debug)]
+pub struct NatsBus {
+    runtime: tokio::runtime::Runtime,
+    client: async_nats::Client,
+    url: String,
+    prefix: String,
+    disconnects: Arc<AtomicU64>,
+}
+
+/// A message that arrived on an inbox.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Incoming {
+    pub envelope: Envelope,
+    /// Where to answer, for a request ([`NatsBus::respond`]).
+    pub reply: Option<String>,
+}
+
+/// The messages for one address.
+#[derive(Debug)]
+pub struct NatsInbox {
+    address: Address,
+    subscriber: async_nats::Subscriber,
+    rejected: u64,
+    last_rejection: Option<String>,
+}
+
+impl NatsBus {
+    /// Connects to `url` (`nats://host:port`) with `auth`, subjects under `prefix` (`ermes` unless
+    /// several worlds share a server).
+    pub fn connect(url: &str, auth: &NatsAuth, prefix: &str) -> Result<NatsBus, NatsError> {
+        // One worker thread of its own, so the connection lives (answers the server's pings,
+        // reconnects, sends what was published) between calls too.
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(1)
+            .thread_name("ermes-nats")
+            .enable_all()
+            .build()
+            .map_err(NatsError::Runtime)?;
+        let disconnects = Arc::new(AtomicU64::new(0));
+        let counter = disconnects.clone();
+        let mut options = async_nats::ConnectOptions::new()
+            .name("ultraport-ermes")
+            .connection_timeout(Duration::from_secs(5))
+            .event_callback(move |event| {
+                let counter = counter.clone();
+                async move {
+                    if matches!(event, async_nats::Event::Disconnected) {
+                        counter.fetch_add(1, Ordering::Relaxed);
+                    }
+                }
+            });
+        options = match auth {
+            NatsAuth::None => options,
+            NatsAuth::Token(t) => options.token(t.clone()),
+            NatsAuth::UserPassword { user, password } => {
+                options.user_and_password(user.clone(), password.clone())
+            }
+        };
+        let client = runtime
+            .block_on(options.connect(url))
+            .map_err(|e| NatsError::Connect {
+                url: url.to_string(),
+                reason: e.to_string(),
+            })?;
+        Ok(NatsBus {
+            runtime,
+            client,
+            url: url.to_string(),
+            prefix: prefix.to_string(),
+            disconnects,
+        })
+    }
+
+    /// The server's URL.
+    pub fn url(&self) -> &str {
+        &self.url
+    }
+
+    /// The subject of `to` (module doc).
+    pub fn subject(&self, to: Address) -> String {
+        let p = &self.prefix;
+        match to {
+            Address::Tabula(id) => format!("{p}.v{VERSION}.tabula.{}", id.0),
+            Address::Subsystem(Subsystem::Nucleus) => format!("{p}.v{VERSION}.nucleus"),
+            Address::Subsystem(Subsystem::Specus) => format!("{p}.v{VERSION}.specus"),
+            Address::Group(g) => format!("{p}.v{VERSION}.group.{g}"),
+        }
+    }
+
+    /// Publishes `envelope` on its destination's subject.
+    pub fn publish(&self, envelope: &Envelope) -> Result<(), NatsError> {
+        let subject = self.subject(envelope.to);
+        let packet = wire::encode_packet(envelope).map_err(NatsError::Encode)?;
+        self.runtime
+            .block_on(self.client.publish(subject.clone(), packet.into()))
+            .map_err(|e| NatsError::Publish {
+                subject,
+                reason: e.to_string(),
+            })
+    }
+
+    /// Waits until everything published so far has been handed to the server.
+    pub fn flush(&self) -> Result<(), NatsError> {
+        self.runtime
+            .block_on(self.client.flush())
+            .map_err(|e| NatsError::Publish {
+                subject: "(flush)".into(),
+                reason: e.to_string(),
+            })
+    }
+
+    /// The inbox of `address`: every envelope published for it from now on.
+    pub fn subscribe(&self, address: Address) -> Result<NatsInbox, NatsError> {
+        let subject = self.subject(address);
+        let subscriber = self
+            .runtime
+            .block_on(async {
+                let s = self.client.subscribe(subject.clone()).await?;
+                // The subscription is known to the server once the flush returns.
+                self.client.flush().await.map_err(std::io::Error::other)?;
+                Ok::<_, Box<dyn std::error::Error + Send + Sync>>(s)
+            })
+            .map_err(|e| NatsError::Subscribe {
+                subject,
+                reason: e.to_string(),
+            })?;
+        Ok(NatsInbox {
+            address,
+            subscriber,
+            rejected: 0,
+            last_rejection: None,
+        })
+    }
+
+    /// The next envelope for `inbox` within `timeout` (`None` when none came); malformed or
+    /// misaddressed packets are counted and skipped.
+    pub fn recv(
+        &self,
+        inbox: &mut NatsInbox,
+        timeout: Duration,
+    ) -> Result<Option<Incoming>, NatsError> {
+        let deadline = tokio::time::Instant::now() + timeout;
+        self.runtime.block_on(async {
+            loop {
+                let next = tokio::time::timeout_at(deadline, inbox.subscriber.next()).await;
+                let Ok(Some(message)) = next else {
+                    return Ok(None);
+                };
+                match wire::decode_packet(&message.payload) {
+                    Ok(envelope) if envelope.to == inbox.address => {
+                        return Ok(Some(Incoming {
+                            envelope,
+                            reply: message.reply.map(|r| r.to_string()),
+                        }));
+                    }
+                    Ok(envelope) => {
+                        inbox.reject(format!(
+                            "an envelope for {} on the subject of {}",
+                            envelope.to, inbox.address
+                        ));
+                    }
+                    Err(e) => inbox.reject(e.to_string()),
+                }
+            }
+        })
+    }
+
+    /// Publishes `envelope` as a request and waits up to `timeout` for the answer.
+    pub fn request(&self, envelope: &Envelope, timeout: Duration) -> Result<Envelope, NatsError> {
+        let subject = self.subject(envelope.to);
+        let packet = wire::encode_packet(envelope).map_err(NatsError::Encode)?;
+        let answer = self
+            .runtime
+            .block_on(async {
+                tokio::time::timeout(timeout, self.client.request(subject.clone(), packet.into()))
+                    .await
+            })
+            .map_err(|_| NatsError::Request {
+                subject: subject.clone(),
+                reason: format!("no answer within {timeout:?}"),
+            })?
+            .map_err(|e| NatsError::Request {
+                subject: subject.clone(),
+                reason: e.to_string(),
+            })?;
+        wire::decode_packet(&answer.payload)
+            .map_err(|source| NatsError::BadReply { subject, source })
+    }
+
+    /// Answers a request on its reply subject.
+    pub fn respond(&self, reply: &str, envelope: &Envelope) -> Result<(), NatsError> {
+        let packet = wire::encode_packet(envelope).map_err(NatsError::Encode)?;
+        self.runtime
+            .block_on(self.client.publish(reply.to_string(), packet.into()))
+            .map_err(|e| NatsError::Publish {
+                subject: reply.to_string(),
+                reason: e.to_string(),
+            })
+    }
+
+    /// Times the connection to the server was lost since connecting (each time, what was in
+    /// flight may be lost: NATS core delivery is at most once).
+    pub fn disconnects(&self) -> u64 {
+        self.disconnects.load(Ordering::Relaxed)
+    }
+}
+
+impl NatsInbox {
+    fn reject(&mut self, why: String) {
+        self.rejected += 1;
+        self.last_rejection = Some(why);
+    }
+
+    /// Packets dropped because they were not Ermes envelopes of this wire version for this address.
+    pub fn rejected(&self) -> u64 {
+        self.rejected
+    }
+
+    /// Why the last one was dropped.
+    pub fn last_rejection(&self) -> Option<&str> {
+        self.last_rejection.as_deref()
+    }
+
+    /// The address this inbox receives for.
+    pub fn address(&self) -> Address {
+        self.address
+    }
+}
