@@ -31,17 +31,23 @@
 //!   messages published while it is away are buffered by the client up to its limit, and
 //!   subscriptions are restored. NATS core delivery is at most once: what the server never got is
 //!   lost, which [`NatsBus::disconnects`] makes visible.
-//! - **Slow consumers**: each inbox holds a bounded queue (the client's subscription capacity);
-//!   beyond it the client drops messages for that inbox (NATS's slow-consumer policy) rather than
-//!   grow without bound.
+//! - **Duplicates and order**: a sender's envelopes carry increasing sequence numbers; an inbox drops
+//!   one whose number equals the last from the same sender ([`NatsInbox::duplicates`]) and counts
+//!   those that arrive below it ([`NatsInbox::out_of_order`]) — NATS keeps one publisher's order on a
+//!   subject, so either means a resend or a second path.
+//! - **Slow consumers**: each inbox holds at most [`INBOX_CAPACITY`] envelopes; beyond it the client
+//!   drops what comes for that inbox (NATS's slow-consumer policy: the publisher and the other inboxes
+//!   are not held up, memory stays bounded) and counts it ([`NatsBus::slow_consumer_events`]).
 //!
-//! The API is blocking (a tokio runtime of one worker thread inside), like the Tabularium's client.
+//! The API is blocking (on a tokio runtime of two worker threads shared by the process's connections),
+//! like the Tabularium's client.
 
+use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Duration;
 
-use futures_util::StreamExt;
+use futures_util::{FutureExt, StreamExt};
 
 use crate::address::{Address, Subsystem};
 use crate::message::Envelope;
@@ -95,12 +101,16 @@ pub enum NatsError {
 /// A connection to a NATS server carrying Ermes envelopes.
 #[derive(Debug)]
 pub struct NatsBus {
-    runtime: tokio::runtime::Runtime,
+    runtime: &'static tokio::runtime::Runtime,
     client: async_nats::Client,
     url: String,
     prefix: String,
     disconnects: Arc<AtomicU64>,
+    slow_consumer: Arc<AtomicU64>,
 }
+
+/// Envelopes an inbox holds before the client drops what comes for it (the slow-consumer policy).
+pub const INBOX_CAPACITY: usize = 8192;
 
 /// A message that arrived on an inbox.
 #[derive(Debug, Clone, PartialEq)]
@@ -117,30 +127,53 @@ pub struct NatsInbox {
     subscriber: async_nats::Subscriber,
     rejected: u64,
     last_rejection: Option<String>,
+    /// The sequence number of the last envelope delivered from each sender.
+    last_seq: HashMap<Address, u64>,
+    duplicates: u64,
+    out_of_order: u64,
+}
+
+/// The process's NATS runtime: two worker threads shared by every connection, so that connections
+/// live (answer the server's pings, reconnect, send what was published) between calls, and a
+/// process with many connections (a bench of a hundred ultranauts) does not run a thread pool each.
+fn shared_runtime() -> Result<&'static tokio::runtime::Runtime, NatsError> {
+    static RUNTIME: std::sync::OnceLock<std::io::Result<tokio::runtime::Runtime>> =
+        std::sync::OnceLock::new();
+    RUNTIME
+        .get_or_init(|| {
+            tokio::runtime::Builder::new_multi_thread()
+                .worker_threads(2)
+                .thread_name("ermes-nats")
+                .enable_all()
+                .build()
+        })
+        .as_ref()
+        .map_err(|e| NatsError::Runtime(std::io::Error::new(e.kind(), e.to_string())))
 }
 
 impl NatsBus {
     /// Connects to `url` (`nats://host:port`) with `auth`, subjects under `prefix` (`ermes` unless
     /// several worlds share a server).
     pub fn connect(url: &str, auth: &NatsAuth, prefix: &str) -> Result<NatsBus, NatsError> {
-        // One worker thread of its own, so the connection lives (answers the server's pings,
-        // reconnects, sends what was published) between calls too.
-        let runtime = tokio::runtime::Builder::new_multi_thread()
-            .worker_threads(1)
-            .thread_name("ermes-nats")
-            .enable_all()
-            .build()
-            .map_err(NatsError::Runtime)?;
+        let runtime = shared_runtime()?;
         let disconnects = Arc::new(AtomicU64::new(0));
-        let counter = disconnects.clone();
+        let slow_consumer = Arc::new(AtomicU64::new(0));
+        let (lost, slow) = (disconnects.clone(), slow_consumer.clone());
         let mut options = async_nats::ConnectOptions::new()
             .name("ultraport-ermes")
             .connection_timeout(Duration::from_secs(5))
+            .subscription_capacity(INBOX_CAPACITY)
             .event_callback(move |event| {
-                let counter = counter.clone();
+                let (lost, slow) = (lost.clone(), slow.clone());
                 async move {
-                    if matches!(event, async_nats::Event::Disconnected) {
-                        counter.fetch_add(1, Ordering::Relaxed);
+                    match event {
+                        async_nats::Event::Disconnected => {
+                            lost.fetch_add(1, Ordering::Relaxed);
+                        }
+                        async_nats::Event::SlowConsumer(_) => {
+                            slow.fetch_add(1, Ordering::Relaxed);
+                        }
+                        _ => {}
                     }
                 }
             });
@@ -163,6 +196,7 @@ impl NatsBus {
             url: url.to_string(),
             prefix: prefix.to_string(),
             disconnects,
+            slow_consumer,
         })
     }
 
@@ -224,6 +258,9 @@ impl NatsBus {
             subscriber,
             rejected: 0,
             last_rejection: None,
+            last_seq: HashMap::new(),
+            duplicates: 0,
+            out_of_order: 0,
         })
     }
 
@@ -235,26 +272,23 @@ impl NatsBus {
         timeout: Duration,
     ) -> Result<Option<Incoming>, NatsError> {
         let deadline = tokio::time::Instant::now() + timeout;
+        // What has already arrived is taken without entering the runtime (no wake-up, no park).
+        while let Some(ready) = inbox.subscriber.next().now_or_never() {
+            let Some(message) = ready else {
+                return Ok(None);
+            };
+            if let Some(incoming) = inbox.accept(message) {
+                return Ok(Some(incoming));
+            }
+        }
         self.runtime.block_on(async {
             loop {
                 let next = tokio::time::timeout_at(deadline, inbox.subscriber.next()).await;
                 let Ok(Some(message)) = next else {
                     return Ok(None);
                 };
-                match wire::decode_packet(&message.payload) {
-                    Ok(envelope) if envelope.to == inbox.address => {
-                        return Ok(Some(Incoming {
-                            envelope,
-                            reply: message.reply.map(|r| r.to_string()),
-                        }));
-                    }
-                    Ok(envelope) => {
-                        inbox.reject(format!(
-                            "an envelope for {} on the subject of {}",
-                            envelope.to, inbox.address
-                        ));
-                    }
-                    Err(e) => inbox.reject(e.to_string()),
+                if let Some(incoming) = inbox.accept(message) {
+                    return Ok(Some(incoming));
                 }
             }
         })
@@ -298,9 +332,68 @@ impl NatsBus {
     pub fn disconnects(&self) -> u64 {
         self.disconnects.load(Ordering::Relaxed)
     }
+
+    /// Times an inbox of this connection was full and the client dropped what came for it (a
+    /// lower bound on such events: the client reports them without waiting).
+    pub fn slow_consumer_events(&self) -> u64 {
+        self.slow_consumer.load(Ordering::Relaxed)
+    }
 }
 
 impl NatsInbox {
+    /// The envelope of a message for this inbox, or `None` (counted) when it is not one.
+    fn accept(&mut self, message: async_nats::Message) -> Option<Incoming> {
+        match wire::decode_packet(&message.payload) {
+            Ok(envelope) if envelope.to == self.address => {
+                self.admit(&envelope).then(|| Incoming {
+                    envelope,
+                    reply: message.reply.map(|r| r.to_string()),
+                })
+            }
+            Ok(envelope) => {
+                self.reject(format!(
+                    "an envelope for {} on the subject of {}",
+                    envelope.to, self.address
+                ));
+                None
+            }
+            Err(e) => {
+                self.reject(e.to_string());
+                None
+            }
+        }
+    }
+
+    /// Duplicate and order detection per sender (a sender's envelopes carry increasing sequence
+    /// numbers from its bus): the same sequence number again is a duplicate delivery, dropped (so
+    /// handling is idempotent) and counted; a lower one is out of order, delivered and counted.
+    fn admit(&mut self, envelope: &Envelope) -> bool {
+        match self.last_seq.get(&envelope.from).copied() {
+            Some(last) if envelope.seq == last => {
+                self.duplicates += 1;
+                false
+            }
+            Some(last) if envelope.seq < last => {
+                self.out_of_order += 1;
+                true
+            }
+            _ => {
+                self.last_seq.insert(envelope.from, envelope.seq);
+                true
+            }
+        }
+    }
+
+    /// Envelopes dropped as duplicates (a sender's sequence number seen twice in a row).
+    pub fn duplicates(&self) -> u64 {
+        self.duplicates
+    }
+
+    /// Envelopes delivered out of their sender's order (a sequence number below one seen before).
+    pub fn out_of_order(&self) -> u64 {
+        self.out_of_order
+    }
+
     fn reject(&mut self, why: String) {
         self.rejected += 1;
         self.last_rejection = Some(why);

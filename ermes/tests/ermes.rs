@@ -154,6 +154,21 @@ fn malformed_and_foreign_packets_are_rejected_and_counted() {
             .expect("recv")
             .is_none()
     );
+    // A duplicate delivery is dropped (idempotent) and counted; an older one is counted.
+    let p = |seq| ermes::wire::encode_packet(&tick(seq, SPECUS, SPECUS)).expect("encode");
+    let raw = async_nats_publish(&url(&server), &subject, vec![p(5), p(5), p(3), p(6)]);
+    assert!(raw.is_ok(), "{raw:?}");
+    let seqs: Vec<u64> = (0..3)
+        .map(|_| {
+            bus.recv(&mut inbox, WAIT)
+                .expect("recv")
+                .expect("delivered")
+                .envelope
+                .seq
+        })
+        .collect();
+    assert_eq!(seqs, [5, 3, 6]);
+    assert_eq!((inbox.duplicates(), inbox.out_of_order()), (1, 1));
 }
 
 /// Publishes raw payloads with a plain client, as a foreign or broken process would.
@@ -318,4 +333,38 @@ fn a_restarted_server_is_reconnected_and_the_loss_is_reported() {
         a.disconnects() >= 1 && b.disconnects() >= 1,
         "the loss is visible"
     );
+}
+
+#[test]
+fn a_slow_consumer_loses_messages_boundedly_and_it_is_counted() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let server = start(dir.path(), free_port(), "");
+    let a = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("a");
+    let b = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("b");
+    let mut inbox = b.subscribe(SPECUS).expect("subscribe");
+    let n = 4 * ermes::nats::INBOX_CAPACITY as u64;
+    for i in 0..n {
+        a.publish(&tick(i, SPECUS, SPECUS)).expect("publish");
+    }
+    a.flush().expect("flush");
+    // Nobody read while they came: the inbox kept at most its capacity (plus what was on its way
+    // into it), the rest was dropped and the client said so.
+    let t = Instant::now();
+    while b.slow_consumer_events() == 0 && t.elapsed() < WAIT {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let mut got = 0u64;
+    while b
+        .recv(&mut inbox, Duration::from_millis(300))
+        .expect("recv")
+        .is_some()
+    {
+        got += 1;
+    }
+    assert!(got > 0 && got < n, "{got} of {n}");
+    assert!(b.slow_consumer_events() >= 1);
+    // The connection still works.
+    a.publish(&tick(n, SPECUS, SPECUS)).expect("publish");
+    a.flush().expect("flush");
+    assert!(b.recv(&mut inbox, WAIT).expect("recv").is_some());
 }
