@@ -818,3 +818,18 @@ fn fuzz_regressions() {
 /// bit-field layout.
 #[path = "api/memory.rs"]
 mod memory;
+
+#[test]
+fn a_failed_assert_traps_naming_the_expression_and_its_place() {
+    let src = "#include <assert.h>\nint ok() { return 1; }\nvoid f() {\n  int x = 3;\n  assert(x == 3);\n  assert(x + 1 == 5);\n}";
+    let t = trap_of(src, "f", Limits::default());
+    assert_eq!(
+        t.kind,
+        TrapKind::Other("assertion `x + 1 == 5` failed at trap.c:6".into())
+    );
+    assert_eq!(t.line, 6);
+    // With NDEBUG the same assertion is no code at all.
+    let quiet = format!("#define NDEBUG\n{src}\nint g() {{ f(); return 7; }}");
+    let mut i = instance(&quiet);
+    assert_eq!(i.call(&mut NoHost, "g", &[]).ok(), Some(Value::I32(7)));
+}

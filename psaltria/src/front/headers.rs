@@ -12,6 +12,9 @@ pub fn builtin(name: &str) -> Option<&'static str> {
         "limits.h" => include_str!("../../include/limits.h"),
         "stdbool.h" => include_str!("../../include/stdbool.h"),
         "stdarg.h" => include_str!("../../include/stdarg.h"),
+        "ctype.h" => include_str!("../../include/ctype.h"),
+        "assert.h" => include_str!("../../include/assert.h"),
+        "float.h" => include_str!("../../include/float.h"),
         _ => return None,
     })
 }

@@ -61,7 +61,42 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     ("strchr", 'p', "pi", false),
     ("vprintf", 'i', "pp", false),
     ("vsprintf", 'i', "ppp", false),
+    // From here on, implemented by name in `vm/libc.rs`.
+    ("ldexp", 'd', "di", false),
+    ("frexp", 'd', "dp", false),
+    ("modf", 'd', "dp", false),
+    ("strrchr", 'p', "pi", false),
+    ("strpbrk", 'p', "pp", false),
+    ("strspn", 'L', "pp", false),
+    ("strcspn", 'L', "pp", false),
+    ("strstr", 'p', "pp", false),
+    ("strncat", 'p', "ppL", false),
+    ("memchr", 'p', "piL", false),
+    ("strcoll", 'i', "pp", false),
+    ("atoi", 'i', "p", false),
+    ("atol", 'l', "p", false),
+    ("atof", 'd', "p", false),
+    ("strtol", 'l', "ppi", false),
+    ("strtoul", 'L', "ppi", false),
+    ("strtod", 'd', "pp", false),
+    ("isalpha", 'i', "i", false),
+    ("isdigit", 'i', "i", false),
+    ("isalnum", 'i', "i", false),
+    ("isspace", 'i', "i", false),
+    ("isupper", 'i', "i", false),
+    ("islower", 'i', "i", false),
+    ("isprint", 'i', "i", false),
+    ("isgraph", 'i', "i", false),
+    ("ispunct", 'i', "i", false),
+    ("iscntrl", 'i', "i", false),
+    ("isxdigit", 'i', "i", false),
+    ("toupper", 'i', "i", false),
+    ("tolower", 'i', "i", false),
+    ("__psaltria_assert_fail", 'v', "ppi", false),
 ];
+
+/// The first id implemented by name (`vm/libc.rs`).
+pub const FIRST_NAMED: u16 = 54;
 
 fn ty(c: char) -> Type {
     match c {

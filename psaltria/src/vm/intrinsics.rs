@@ -43,17 +43,17 @@ pub(crate) fn emit(ctx: &mut IntrCtx<'_>, s: &str) {
 }
 
 impl IntrCtx<'_> {
-    fn space(&self) -> Space<'_> {
+    pub(super) fn space(&self) -> Space<'_> {
         Space {
             mem: self.mem,
             heap: self.heap,
             sp: self.sp,
         }
     }
-    fn range(&self, addr: u64, n: u64) -> Result<usize, TrapKind> {
+    pub(super) fn range(&self, addr: u64, n: u64) -> Result<usize, TrapKind> {
         self.heap.check_range(self.mem.len(), self.sp, addr, n)
     }
-    fn cstr(&self, addr: u64) -> Result<&[u8], TrapKind> {
+    pub(super) fn cstr(&self, addr: u64) -> Result<&[u8], TrapKind> {
         self.space().cstr(addr)
     }
     /// The variable-argument slots at `ap` (see `stdarg.h`) that format `fmt` can consume: at
@@ -251,6 +251,6 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
             }
             s.len() as u64 & 0xffff_ffff
         }
-        _ => return Err(TrapKind::Other(format!("unknown intrinsic {id}"))),
+        _ => return super::libc::call(id, a, ctx),
     })
 }

@@ -3,5 +3,6 @@
 pub mod exec;
 pub(crate) mod intrinsics;
 pub mod ir;
+mod libc;
 pub(crate) mod memory;
 mod printf;
