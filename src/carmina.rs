@@ -34,6 +34,10 @@ pub enum CarminaCommand {
         /// Instruction budget of the call of `main`.
         #[arg(long, default_value_t = Limits::default().instructions_per_call)]
         budget: u64,
+        /// The program's arguments (after `--`): `main(int argc, char **argv)` gets FILE as
+        /// `argv[0]` and these after it.
+        #[arg(last = true)]
+        args: Vec<String>,
     },
     /// Compiles FILE and prints its register IR (for compiler work; the format is not stable).
     Ir {
@@ -112,7 +116,7 @@ pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
                 Ok(ExitCode::from(COMPILE_ERROR))
             }
         },
-        CarminaCommand::Run { file, budget } => {
+        CarminaCommand::Run { file, budget, args } => {
             let limits = Limits {
                 instructions_per_call: *budget,
                 ..Limits::default()
@@ -135,7 +139,42 @@ pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
                     return Ok(ExitCode::from(TRAPPED));
                 }
             };
-            let result = inst.call(&mut NoHost, "main", &[]);
+            let params = inst
+                .program()
+                .signature("main")
+                .map_or(0, |(params, _)| params.len());
+            let call_args = match params {
+                0 => Vec::new(),
+                2 => {
+                    let name = file.display().to_string();
+                    let argv: Vec<&str> = std::iter::once(name.as_str())
+                        .chain(args.iter().map(String::as_str))
+                        .collect();
+                    let Some(table) = inst.alloc_argv(&argv) else {
+                        eprintln!(
+                            "{}: the arguments do not fit in the instance's memory",
+                            file.display()
+                        );
+                        return Ok(ExitCode::from(TRAPPED));
+                    };
+                    vec![Value::I32(argv.len() as i32), Value::U64(table)]
+                }
+                n => {
+                    eprintln!(
+                        "{}: error: `main` takes {n} parameters; C allows none or \
+                         (int argc, char **argv)",
+                        file.display()
+                    );
+                    return Ok(ExitCode::from(COMPILE_ERROR));
+                }
+            };
+            if params == 0 && !args.is_empty() {
+                eprintln!(
+                    "{}: note: `main` takes no parameters; the arguments are ignored",
+                    file.display()
+                );
+            }
+            let result = inst.call(&mut NoHost, "main", &call_args);
             let mut stdout = std::io::stdout().lock();
             stdout.write_all(inst.take_output().as_bytes())?;
             stdout.flush()?;

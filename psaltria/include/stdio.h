@@ -9,6 +9,8 @@ int printf(const char *format, ...);
 int sprintf(char *buf, const char *format, ...);
 int vprintf(const char *format, char *ap);
 int vsprintf(char *buf, const char *format, char *ap);
+int snprintf(char *buf, unsigned long size, const char *format, ...);
+int vsnprintf(char *buf, unsigned long size, const char *format, char *ap);
 int puts(const char *s);
 int putchar(int c);
 #endif

@@ -215,6 +215,38 @@ impl Instance {
         &self.m.mem
     }
 
+    /// Copies `bytes` into a new block of the instance's heap, as the program's own `malloc` would
+    /// give it (freeable by the program); its address, or `None` when the heap is full.
+    pub fn alloc_bytes(&mut self, bytes: &[u8]) -> Option<u64> {
+        let p = self
+            .m
+            .heap
+            .malloc(&mut self.m.mem, self.m.stack_base, bytes.len() as u64);
+        if p == 0 {
+            return None;
+        }
+        let i = usize::try_from(p).ok()?;
+        self.m
+            .mem
+            .get_mut(i..i + bytes.len())?
+            .copy_from_slice(bytes);
+        Some(p)
+    }
+
+    /// `argv` of C's `main(int argc, char **argv)` in the instance's heap: each string
+    /// NUL-terminated, then the array of their addresses ending with a null pointer; returns the
+    /// array's address, or `None` when the heap is full.
+    pub fn alloc_argv(&mut self, args: &[&str]) -> Option<u64> {
+        let mut table = Vec::with_capacity(8 * (args.len() + 1));
+        for a in args {
+            let mut z = a.as_bytes().to_vec();
+            z.push(0);
+            table.extend_from_slice(&self.alloc_bytes(&z)?.to_le_bytes());
+        }
+        table.extend_from_slice(&0u64.to_le_bytes());
+        self.alloc_bytes(&table)
+    }
+
     /// Reads a NUL-terminated string from instance memory (e.g. a `const char*` import argument).
     pub fn read_c_string(&self, addr: u64) -> Option<String> {
         // Hosts read anything inside the sandbox: no liveness rules, only the memory's bounds.

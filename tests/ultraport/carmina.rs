@@ -105,3 +105,35 @@ fn quoted_include_is_relative_to_the_including_file() {
     let out = ultraport(&["carmina", "run", &f], &[]);
     assert_eq!(out.status.code(), Some(42), "{}", text(&out.stderr));
 }
+
+#[test]
+fn main_gets_argc_and_argv_after_a_double_dash() {
+    let dir = scratch("carmina-argv");
+    let f = write(
+        &dir,
+        "args.c",
+        "#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n\
+         int main(int argc, char **argv) {\n  int i, total = 0;\n  \
+         for (i = 1; i < argc; i++) { total += atoi(argv[i]); printf(\"[%s]\", argv[i]); }\n  \
+         printf(\" %d %d %s\\n\", argc, argv[argc] == NULL, strstr(argv[0], \"args.c\") ? \"named\" : \"?\");\n  \
+         return total;\n}\n",
+    );
+    let out = ultraport(
+        &["carmina", "run", &f, "--", "3", "4", "35", "two words"],
+        &[],
+    );
+    assert_eq!(text(&out.stdout), "[3][4][35][two words] 5 1 named\n");
+    assert_eq!(out.status.code(), Some(42), "{}", text(&out.stderr));
+    // No arguments: argc is 1.
+    let out = ultraport(&["carmina", "run", &f], &[]);
+    assert_eq!(text(&out.stdout), " 1 1 named\n");
+    // A main of another shape is refused, naming it.
+    let odd = write(&dir, "odd.c", "int main(int a) { return a; }\n");
+    let out = ultraport(&["carmina", "run", &odd, "--", "x"], &[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("`main` takes 1 parameters"),
+        "{}",
+        text(&out.stderr)
+    );
+}

@@ -15,6 +15,7 @@ pub fn builtin(name: &str) -> Option<&'static str> {
         "ctype.h" => include_str!("../../include/ctype.h"),
         "assert.h" => include_str!("../../include/assert.h"),
         "float.h" => include_str!("../../include/float.h"),
+        "stdint.h" => include_str!("../../include/stdint.h"),
         _ => return None,
     })
 }

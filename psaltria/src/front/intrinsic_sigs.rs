@@ -93,6 +93,8 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     ("toupper", 'i', "i", false),
     ("tolower", 'i', "i", false),
     ("__psaltria_assert_fail", 'v', "ppi", false),
+    ("snprintf", 'i', "pLp", true),
+    ("vsnprintf", 'i', "pLpp", false),
 ];
 
 /// The first id implemented by name (`vm/libc.rs`).

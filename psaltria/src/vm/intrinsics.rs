@@ -58,7 +58,7 @@ impl IntrCtx<'_> {
     }
     /// The variable-argument slots at `ap` (see `stdarg.h`) that format `fmt` can consume: at
     /// most one per `%` or `*` in it, stopping at the first slot that is not addressable.
-    fn va_slots(&self, fmt: u64, ap: u64) -> Result<Vec<u64>, TrapKind> {
+    pub(super) fn va_slots(&self, fmt: u64, ap: u64) -> Result<Vec<u64>, TrapKind> {
         let wanted = self
             .cstr(fmt)?
             .iter()

@@ -328,6 +328,23 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
             ctx.set_end(arg(1), arg(0) + used as u64)?;
             rd(v)
         }
+        "snprintf" | "vsnprintf" => {
+            let (buf, size, fmt) = (arg(0), arg(1), arg(2));
+            let s = if name == "snprintf" {
+                super::printf::format(&ctx.space(), fmt, &a[3.min(a.len())..])?
+            } else {
+                let args = ctx.va_slots(fmt, arg(3))?;
+                super::printf::format(&ctx.space(), fmt, &args)?
+            };
+            // At most size - 1 characters and the terminator; the result is the full length.
+            if size > 0 {
+                let n = s.len().min(size as usize - 1);
+                let mut out = s[..n].to_vec();
+                out.push(0);
+                ctx.write(buf, &out)?;
+            }
+            s.len() as u64 & 0xffff_ffff
+        }
         "__psaltria_assert_fail" => {
             let expr = String::from_utf8_lossy(ctx.cstr(arg(0))?).into_owned();
             let file = String::from_utf8_lossy(ctx.cstr(arg(1))?).into_owned();

@@ -173,6 +173,30 @@ impl Checker<'_> {
         Ok(t)
     }
 
+    /// `__func__`: the enclosing function's name as one `char` array per function (C99 6.4.2.2).
+    fn func_name(&mut self, pos: Pos) -> CResult<TExpr> {
+        let (name, known) = match &self.f {
+            Some(f) => (f.name.clone(), f.func_name),
+            None => return Err(super::Fail),
+        };
+        let n = name.len() as u32 + 1;
+        let addr = match known {
+            Some(addr) => addr,
+            None => {
+                let addr = self.alloc_data(n, 1, pos)?;
+                if let Some(dst) = self.data.get_mut(addr as usize..addr as usize + name.len()) {
+                    dst.copy_from_slice(name.as_bytes());
+                }
+                if let Some(f) = self.f.as_mut() {
+                    f.func_name = Some(addr);
+                }
+                addr
+            }
+        };
+        let ty = Type::Array(Rc::new(Type::I8), Some(n));
+        Ok(self.global_lvalue(addr, ty, pos))
+    }
+
     pub(super) fn string_lit(&mut self, bytes: &[u8], pos: Pos) -> CResult<TExpr> {
         let n = bytes.len() as u32 + 1;
         let addr = self.alloc_data(n, 1, pos)?;
@@ -228,6 +252,7 @@ impl Checker<'_> {
                         let sig = self.funcs[id as usize].sig.clone();
                         mk(TK::FuncRef(id), Type::Func(sig), pos)
                     }
+                    None if &**name == "__func__" && self.f.is_some() => self.func_name(pos)?,
                     None => return self.err(pos, format!("use of undeclared identifier `{name}`")),
                 },
             },

@@ -57,6 +57,9 @@ struct FnCtx {
     va: Option<u32>,
     /// The name of the last named parameter (what `va_start` must be given).
     last_param: Option<Rc<str>>,
+    /// The function's name, and the address of its `__func__` array once used (C99 6.4.2.2).
+    name: Rc<str>,
+    func_name: Option<u32>,
 }
 
 /// Checker state for one translation unit.
@@ -334,6 +337,8 @@ impl<'a> Checker<'a> {
             sret: None,
             va: None,
             last_param: None,
+            name: fd.name.clone(),
+            func_name: None,
         };
         let mut bad = false;
         if let Type::Struct(_) = sig.ret {
