@@ -247,6 +247,30 @@ impl Checker<'_> {
         Ok(id)
     }
 
+    /// The address of a struct value used as a source: an lvalue's own address, or — for the value
+    /// of a struct assignment `(b = c)`, which is not an lvalue (C89 3.3.16) — the address of its
+    /// left operand, kept in a hidden local so it is evaluated once: `(t = &b, *t = c, t)`.
+    pub(super) fn struct_source(&mut self, v: TExpr) -> CResult<TExpr> {
+        let pos = v.pos;
+        let ty = v.ty.clone();
+        let pt = Type::ptr(ty.clone());
+        if matches!(v.kind, TK::Local(_) | TK::Deref(_)) {
+            return Ok(self.addr_of_lvalue(v, pt, pos));
+        }
+        let TK::Copy(d, s) = v.kind else {
+            return self.err(pos, "struct value must be an lvalue here");
+        };
+        let t = self.hidden_local(&pt, pos)?;
+        let local = || mk(TK::Local(t), pt.clone(), pos);
+        let keep = mk(TK::Assign(b(local()), d), pt.clone(), pos);
+        let copy = mk(TK::Copy(b(local()), s), ty, pos);
+        Ok(mk(
+            TK::Comma(b(keep), b(mk(TK::Comma(b(copy), b(local())), pt.clone(), pos))),
+            pt,
+            pos,
+        ))
+    }
+
     /// Lowers a struct-valued argument to a pointer to a private copy.
     pub(super) fn struct_arg(&mut self, a: TExpr) -> CResult<TExpr> {
         let pos = a.pos;
@@ -258,11 +282,8 @@ impl Checker<'_> {
             // Already a fresh temporary (the return slot of another call).
             return Ok(self.addr_of_lvalue(a, pt, pos));
         }
-        if !matches!(a.kind, TK::Local(_) | TK::Deref(_)) {
-            return self.err(pos, "struct value must be an lvalue here");
-        }
+        let src = self.struct_source(a)?;
         let tmp = self.hidden_local(&ty, pos)?;
-        let src = self.addr_of_lvalue(a, pt.clone(), pos);
         let dst = mk(
             TK::AddrOf(b(mk(TK::Local(tmp), ty.clone(), pos))),
             pt.clone(),
@@ -275,12 +296,9 @@ impl Checker<'_> {
     /// `return e;` in a struct-returning function: copy `e` into the caller's slot
     /// (local `sret` holds its address) and return that address.
     pub(super) fn struct_return(&mut self, e: TExpr, sret: u32, pos: Pos) -> CResult<TExpr> {
-        if !matches!(e.kind, TK::Local(_) | TK::Deref(_)) {
-            return self.err(pos, "struct value must be an lvalue here");
-        }
         let ty = e.ty.clone();
         let pt = Type::ptr(ty.clone());
-        let src = self.addr_of_lvalue(e, pt.clone(), pos);
+        let src = self.struct_source(e)?;
         let dst = mk(TK::Local(sret), pt, pos);
         Ok(mk(TK::Copy(b(dst), b(src)), ty, pos))
     }

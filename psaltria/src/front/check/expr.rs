@@ -313,13 +313,10 @@ impl Checker<'_> {
                             if rv.ty != lv.ty {
                                 return self.err(pos, format!("incompatible types in assignment: expected `{}`, found `{}`", self.tname(&lv.ty), self.tname(&rv.ty)));
                             }
-                            if !matches!(rv.kind, TK::Local(_) | TK::Deref(_)) {
-                                return self.err(pos, "struct value must be an lvalue here");
-                            }
                             let ty = lv.ty.clone();
                             let pt = Type::ptr(ty.clone());
-                            let d = self.addr_of_lvalue(lv, pt.clone(), pos);
-                            let s = self.addr_of_lvalue(rv, pt, pos);
+                            let s = self.struct_source(rv)?;
+                            let d = self.addr_of_lvalue(lv, pt, pos);
                             return Ok(mk(TK::Copy(b(d), b(s)), ty, pos));
                         }
                         let ty = lv.ty.clone();
