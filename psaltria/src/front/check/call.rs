@@ -265,7 +265,10 @@ impl Checker<'_> {
         let keep = mk(TK::Assign(b(local()), d), pt.clone(), pos);
         let copy = mk(TK::Copy(b(local()), s), ty, pos);
         Ok(mk(
-            TK::Comma(b(keep), b(mk(TK::Comma(b(copy), b(local())), pt.clone(), pos))),
+            TK::Comma(
+                b(keep),
+                b(mk(TK::Comma(b(copy), b(local())), pt.clone(), pos)),
+            ),
             pt,
             pos,
         ))

@@ -67,6 +67,9 @@ pub struct Checker<'a> {
     diags: &'a mut Diags,
     tt: TypeTable,
     globals: HashMap<Rc<str>, GSym>,
+    /// File-scope arrays declared without a size somewhere and with one elsewhere in the unit: the
+    /// size of their composite type (C89 6.1.2.6), known before the first declaration is met.
+    array_sizes: HashMap<Rc<str>, u32>,
     funcs: Vec<FuncEntry>,
     data: Vec<u8>,
     global_init: Vec<TExpr>,
@@ -90,6 +93,7 @@ impl<'a> Checker<'a> {
             diags,
             tt,
             globals: HashMap::new(),
+            array_sizes: HashMap::new(),
             funcs: Vec::new(),
             data: vec![0; NULL_GUARD as usize],
             global_init: Vec::new(),
@@ -114,6 +118,16 @@ impl<'a> Checker<'a> {
         for it in items {
             if let Item::Func(fd) = it {
                 let _ = self.declare_func(&fd.name, &fd.sig, fd.pos, true);
+            }
+        }
+        // Pre-pass: the sizes that complete file-scope arrays declared without one.
+        for it in items {
+            if let Item::Decl(ds) = it {
+                for d in ds {
+                    if let Some(n) = declared_size(d) {
+                        self.array_sizes.entry(d.name.clone()).or_insert(n);
+                    }
+                }
             }
         }
         for it in items {
@@ -228,6 +242,34 @@ impl<'a> Checker<'a> {
                 );
             }
             self.declare_func(&d.name, sig, d.pos, false)?;
+            return Ok(());
+        }
+        if let Type::Array(elem, None) = &d.ty
+            && d.init.is_none()
+        {
+            // `int a[];`: its size is the one declared elsewhere in the unit; a tentative
+            // definition never completed has one element (C89 6.7.2, as gcc does).
+            let n = match (self.array_sizes.get(&d.name), d.storage) {
+                (Some(&n), _) => n,
+                (None, Storage::Extern) => {
+                    // Reported once; the name stays declared so its uses add no errors.
+                    self.diags.error(
+                        d.pos,
+                        format!(
+                            "array `{}` is declared without a size and never defined",
+                            d.name
+                        ),
+                    );
+                    1
+                }
+                (None, _) => 1,
+            };
+            let completed = Decl {
+                ty: Type::Array(elem.clone(), Some(n)),
+                ..d.clone()
+            };
+            let (addr, ty) = self.define_static(&completed, None)?;
+            self.globals.insert(d.name.clone(), GSym::Var(addr, ty));
             return Ok(());
         }
         let (addr, ty) = self.define_static(d, None)?;
@@ -754,5 +796,24 @@ impl<'a> Checker<'a> {
             zero: in_mem,
             items,
         }))
+    }
+}
+
+/// The size a file-scope array declaration gives its array: an explicit one, or the count of a
+/// string literal or of a brace list of scalars initialising it.
+fn declared_size(d: &Decl) -> Option<u32> {
+    let Type::Array(elem, size) = &d.ty else {
+        return None;
+    };
+    if size.is_some() {
+        return *size;
+    }
+    match d.init.as_ref()? {
+        Init::Expr(e) => match &e.kind {
+            ExprKind::Str(b) if matches!(**elem, Type::I8 | Type::U8) => Some(b.len() as u32 + 1),
+            _ => None,
+        },
+        Init::List(items, _) if elem.is_scalar() => Some(items.len() as u32),
+        Init::List(..) => None,
     }
 }

@@ -79,6 +79,20 @@ impl Parser<'_> {
     }
 
     // ----- declarations -----
+    /// Whether the `(` at the cursor opens a parenthesised declarator rather than a parameter
+    /// list: `(*`, `((`, `([` (abstract, as in `int ([4])`), or `(name` where `name` is not a type
+    /// (`int (f)(int x)`; `int (T)` with `T` a typedef name is a function of a `T`).
+    fn nested_declarator_follows(&self) -> bool {
+        let next = self.peek_at(1);
+        if next.is("*") || next.is("(") || next.is("[") {
+            return true;
+        }
+        match next.ident() {
+            Some(s) if !is_keyword(s) => !matches!(self.lookup(s), Some(Sym::Typedef(_))),
+            _ => false,
+        }
+    }
+
     pub(super) fn is_type_start(&self) -> bool {
         let t = self.peek();
         match t.ident() {
@@ -391,7 +405,7 @@ impl Parser<'_> {
         // Nested declarator: parse it against a placeholder, then substitute.
         let mut nested: Option<Declarator> = None;
         let mut name = None;
-        if self.is("(") && (self.peek_at(1).is("*") || self.peek_at(1).is("(")) {
+        if self.is("(") && self.nested_declarator_follows() {
             self.i += 1;
             nested = Some(self.declarator(Type::Void)?);
             self.expect(")")?;
