@@ -89,6 +89,17 @@ pub enum Init {
     Expr(Expr),
     /// `= { ... }`
     List(Vec<Init>, Pos),
+    /// `.field = init` or `[index] = init` in a brace list (C99 6.7.8), designators outermost first.
+    Designated(Vec<Designator>, Box<Init>, Pos),
+}
+
+/// One step of a designation.
+#[derive(Debug, Clone)]
+pub enum Designator {
+    /// `.name`
+    Field(Rc<str>),
+    /// `[constant-expression]`, evaluated by the parser.
+    Index(i64),
 }
 
 /// A declaration of one name.

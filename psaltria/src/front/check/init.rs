@@ -5,7 +5,7 @@
 use super::expr::{b, konst, mk};
 use super::fold::norm;
 use super::{CResult, Checker};
-use crate::front::ast::{Expr, ExprKind, Init};
+use crate::front::ast::{Designator, Expr, ExprKind, Init};
 use crate::front::source::Pos;
 use crate::front::typed::{TBin, TExpr, TK};
 use crate::front::types::Type;
@@ -39,16 +39,33 @@ impl Checker<'_> {
                 Some(b) if is_char(elem) => b.len() as u32 + 1,
                 _ => return self.err(pos, "array initializer must be a brace-enclosed list"),
             },
+            Some(Init::Designated(_, _, dpos)) => {
+                return self.err(*dpos, "a designator outside a brace-enclosed list");
+            }
             Some(Init::List(items, _)) => {
                 if elem.size(&self.tt).is_none() {
                     return self.err(pos, "array has incomplete element type");
                 }
+                // The size is one past the highest element initialised, designated or not.
                 let mut idx = 0;
-                let mut n = 0u32;
+                let (mut i, mut n) = (0u32, 0u32);
                 let mut scratch = Vec::new();
                 while idx < items.len() {
-                    self.init_member(elem, 0, items, &mut idx, &mut scratch)?;
-                    n += 1;
+                    if let Init::Designated(ds, _, dpos) = &items[idx] {
+                        let Some(Designator::Index(k)) = ds.first() else {
+                            return self.err(*dpos, "a member designator in an array initializer");
+                        };
+                        i = self.designated_index(*k, u32::MAX - 1, *dpos)?;
+                        let (rest, init) = (&ds[1..], &items[idx]);
+                        if let Init::Designated(_, init, _) = init {
+                            self.init_designated(elem, 0, rest, init, *dpos, &mut scratch)?;
+                        }
+                        idx += 1;
+                    } else {
+                        self.init_member(elem, 0, items, &mut idx, &mut scratch)?;
+                    }
+                    i += 1;
+                    n = n.max(i);
                 }
                 n
             }
@@ -92,10 +109,17 @@ impl Checker<'_> {
             }
             Init::List(items, pos) => {
                 let mut idx = 0;
-                self.init_agg(ty, 0, items, &mut idx, &mut out)?;
+                if ty.is_scalar() {
+                    self.init_member(ty, 0, items, &mut idx, &mut out)?;
+                } else {
+                    self.init_agg(ty, 0, items, &mut idx, true, &mut out)?;
+                }
                 if idx < items.len() {
                     return self.err(*pos, "excess elements in initializer");
                 }
+            }
+            Init::Designated(_, _, pos) => {
+                return self.err(*pos, "a designator outside a brace-enclosed list");
             }
         }
         Ok(out)
@@ -129,12 +153,17 @@ impl Checker<'_> {
         Ok(())
     }
 
+    /// Initialises the aggregate `ty` at `off` from `items[*idx..]`: its own brace list when
+    /// `braced` (designators then move the position within it, C99 6.7.8), else the items that
+    /// brace elision gives it (a designator ends them: it belongs to the enclosing list).
+    #[allow(clippy::too_many_arguments)]
     fn init_agg(
         &mut self,
         ty: &Type,
         off: u32,
         items: &[Init],
         idx: &mut usize,
+        braced: bool,
         out: &mut Vec<(u32, TExpr)>,
     ) -> CResult<()> {
         match ty {
@@ -142,7 +171,24 @@ impl Checker<'_> {
                 let n = n.unwrap_or(u32::MAX);
                 let es = elem.size(&self.tt).unwrap_or(0);
                 let mut i = 0;
-                while i < n && *idx < items.len() {
+                while *idx < items.len() {
+                    if let Init::Designated(ds, init, dpos) = &items[*idx] {
+                        if !braced {
+                            break;
+                        }
+                        let Some((Designator::Index(k), rest)) = ds.split_first() else {
+                            return self.err(*dpos, "a member designator in an array initializer");
+                        };
+                        let k = self.designated_index(*k, n, *dpos)?;
+                        let at = off.wrapping_add(k.wrapping_mul(es));
+                        self.init_designated(elem, at, rest, init, *dpos, out)?;
+                        *idx += 1;
+                        i = k + 1;
+                        continue;
+                    }
+                    if i >= n {
+                        break;
+                    }
                     self.init_member(elem, off.wrapping_add(i.wrapping_mul(es)), items, idx, out)?;
                     i += 1;
                 }
@@ -160,10 +206,35 @@ impl Checker<'_> {
                 // Bit-fields sharing a storage unit become one item: their values masked,
                 // shifted into place and or-ed (a unit holds nothing but bit-fields).
                 let mut unit_at: Option<u32> = None;
-                for f in fields {
-                    if *idx >= items.len() {
-                        break;
+                let mut fi = 0;
+                while *idx < items.len() {
+                    if let Init::Designated(ds, init, dpos) = &items[*idx] {
+                        if !braced {
+                            break;
+                        }
+                        let Some((Designator::Field(name), rest)) = ds.split_first() else {
+                            return self.err(*dpos, "an index designator in a struct initializer");
+                        };
+                        let Some(k) = s.fields.iter().position(|f| f.name == *name) else {
+                            return self.err(
+                                *dpos,
+                                format!("`{}` has no member named `{name}`", self.tname(ty)),
+                            );
+                        };
+                        let f = &s.fields[k];
+                        if f.bits.is_some() {
+                            return self.err(*dpos, "a designated bit-field is not supported");
+                        }
+                        self.init_designated(&f.ty, off + f.offset, rest, init, *dpos, out)?;
+                        *idx += 1;
+                        fi = k + 1;
+                        unit_at = None;
+                        continue;
                     }
+                    let Some(f) = fields.get(fi) else {
+                        break;
+                    };
+                    fi += 1;
                     let start = out.len();
                     self.init_member(&f.ty, off + f.offset, items, idx, out)?;
                     let Some((shift, width)) = f.bits else {
@@ -192,6 +263,74 @@ impl Checker<'_> {
         }
     }
 
+    /// A designated element's index, within the array's `n` elements.
+    fn designated_index(&mut self, k: i64, n: u32, pos: Pos) -> CResult<u32> {
+        match u32::try_from(k) {
+            Ok(k) if k < n => Ok(k),
+            _ => self.err(
+                pos,
+                format!("array index {k} in initializer is out of bounds"),
+            ),
+        }
+    }
+
+    /// `designators = init` for the object of type `ty` at `off`: each designator steps into a
+    /// member or an element, the initialiser fills what it reaches.
+    fn init_designated(
+        &mut self,
+        ty: &Type,
+        off: u32,
+        designators: &[Designator],
+        init: &Init,
+        pos: Pos,
+        out: &mut Vec<(u32, TExpr)>,
+    ) -> CResult<()> {
+        match designators.split_first() {
+            None => {
+                let mut j = 0;
+                self.init_member(ty, off, std::slice::from_ref(init), &mut j, out)
+            }
+            Some((Designator::Index(k), rest)) => {
+                let Type::Array(elem, n) = ty else {
+                    return self.err(
+                        pos,
+                        format!("an index designator for `{}`, not an array", self.tname(ty)),
+                    );
+                };
+                let k = self.designated_index(*k, n.unwrap_or(u32::MAX), pos)?;
+                let es = elem.size(&self.tt).unwrap_or(0);
+                self.init_designated(
+                    elem,
+                    off.wrapping_add(k.wrapping_mul(es)),
+                    rest,
+                    init,
+                    pos,
+                    out,
+                )
+            }
+            Some((Designator::Field(name), rest)) => {
+                let field = match ty {
+                    Type::Struct(id) => self
+                        .tt
+                        .structs
+                        .get(*id as usize)
+                        .and_then(|s| s.fields.iter().find(|f| f.name == *name).cloned()),
+                    _ => None,
+                };
+                let Some(f) = field else {
+                    return self.err(
+                        pos,
+                        format!("`{}` has no member named `{name}`", self.tname(ty)),
+                    );
+                };
+                if f.bits.is_some() {
+                    return self.err(pos, "a designated bit-field is not supported");
+                }
+                self.init_designated(&f.ty, off + f.offset, rest, init, pos, out)
+            }
+        }
+    }
+
     fn init_member(
         &mut self,
         ty: &Type,
@@ -216,7 +355,7 @@ impl Checker<'_> {
                     {
                         return self.string_init(ty, off, b, e.pos, out);
                     }
-                    self.init_agg(ty, off, sub, &mut j, out)?;
+                    self.init_agg(ty, off, sub, &mut j, true, out)?;
                 } else {
                     self.init_member(ty, off, sub, &mut j, out)?;
                 }
@@ -225,6 +364,10 @@ impl Checker<'_> {
                 }
                 Ok(())
             }
+            Init::Designated(_, _, pos) => self.err(
+                *pos,
+                "a designator for a scalar (designators name members and elements)",
+            ),
             Init::Expr(e) => {
                 if let (Type::Array(el, _), Some(b)) = (ty, string_of(e))
                     && is_char(el)
@@ -233,7 +376,7 @@ impl Checker<'_> {
                     return self.string_init(ty, off, b, e.pos, out);
                 }
                 if aggregate {
-                    return self.init_agg(ty, off, items, idx, out);
+                    return self.init_agg(ty, off, items, idx, false, out);
                 }
                 *idx += 1;
                 let te = self.expr(e)?;

@@ -813,7 +813,11 @@ fn declared_size(d: &Decl) -> Option<u32> {
             ExprKind::Str(b) if matches!(**elem, Type::I8 | Type::U8) => Some(b.len() as u32 + 1),
             _ => None,
         },
-        Init::List(items, _) if elem.is_scalar() => Some(items.len() as u32),
-        Init::List(..) => None,
+        Init::List(items, _)
+            if elem.is_scalar() && !items.iter().any(|i| matches!(i, Init::Designated(..))) =>
+        {
+            Some(items.len() as u32)
+        }
+        Init::List(..) | Init::Designated(..) => None,
     }
 }

@@ -533,7 +533,31 @@ impl Parser<'_> {
             let mut items = Vec::new();
             while !self.is("}") {
                 if self.is(".") || self.is("[") {
-                    return self.error(self.pos(), "designated initializers are not supported");
+                    let dpos = self.pos();
+                    let mut designators = Vec::new();
+                    loop {
+                        if self.eat(".") {
+                            let Some(name) = self.peek().ident().cloned() else {
+                                return self.error(self.pos(), "expected a member name after `.`");
+                            };
+                            self.i += 1;
+                            designators.push(Designator::Field(name));
+                        } else if self.eat("[") {
+                            let e = self.cond_expr()?;
+                            let n = self.const_int(&e)?;
+                            self.expect("]")?;
+                            designators.push(Designator::Index(n));
+                        } else {
+                            break;
+                        }
+                    }
+                    self.expect("=")?;
+                    let init = self.initializer()?;
+                    items.push(Init::Designated(designators, Box::new(init), dpos));
+                    if !self.eat(",") {
+                        break;
+                    }
+                    continue;
                 }
                 items.push(self.initializer()?);
                 if !self.eat(",") {
