@@ -58,7 +58,11 @@ pub enum ExprKind {
     Str(Vec<u8>),
     Ident(Rc<str>),
     Unary(UnOp, Box<Expr>),
-    IncDec { pre: bool, inc: bool, e: Box<Expr> },
+    IncDec {
+        pre: bool,
+        inc: bool,
+        e: Box<Expr>,
+    },
     Binary(BinOp, Box<Expr>, Box<Expr>),
     Assign(Option<BinOp>, Box<Expr>, Box<Expr>),
     Cond(Box<Expr>, Box<Expr>, Box<Expr>),
@@ -67,6 +71,8 @@ pub enum ExprKind {
     Index(Box<Expr>, Box<Expr>),
     Member(Box<Expr>, Rc<str>, bool),
     Cast(Type, Box<Expr>),
+    /// `(type-name){ initializer-list }` (C99 6.5.2.5): an unnamed object, an lvalue.
+    CompoundLit(Type, Box<Init>),
     SizeofExpr(Box<Expr>),
     SizeofType(Type),
 }

@@ -173,6 +173,68 @@ impl Checker<'_> {
         Ok(t)
     }
 
+    /// `(T){...}` (C99 6.5.2.5): a hidden local of type `T` (an unsized array completed by the
+    /// list), zeroed and initialised where the literal is evaluated, as an lvalue:
+    /// `*(zero(&t), t.m = v, ..., &t)`.
+    fn compound_literal(
+        &mut self,
+        ty: &Type,
+        init: &crate::front::ast::Init,
+        pos: Pos,
+    ) -> CResult<TExpr> {
+        if self.f.is_none() {
+            return self.err(
+                pos,
+                "a compound literal outside a function is not supported",
+            );
+        }
+        let ty = self.complete_type(ty, Some(init), pos)?;
+        let Some(size) = ty.size(&self.tt) else {
+            return self.err(
+                pos,
+                format!("compound literal of incomplete type `{}`", self.tname(&ty)),
+            );
+        };
+        let items = self.flatten_init(&ty, init)?;
+        let tmp = self.hidden_local(&ty, pos)?;
+        let pt = Type::ptr(ty.clone());
+        let base = || {
+            mk(
+                TK::AddrOf(b(mk(TK::Local(tmp), ty.clone(), pos))),
+                pt.clone(),
+                pos,
+            )
+        };
+        // Zeroed from a zero object of the data image, then each item stored at its offset.
+        let zero = self.alloc_data(size.max(1), ty.align(&self.tt), pos)?;
+        let zero = mk(TK::Const(u64::from(zero)), pt.clone(), pos);
+        let mut seq = mk(TK::Copy(b(base()), b(zero)), ty.clone(), pos);
+        for (off, e) in items {
+            let ety = e.ty.clone();
+            let bytes = mk(TK::Cast(b(base())), Type::U64, pos);
+            let at = mk(
+                TK::Bin(
+                    TBin::Add,
+                    b(bytes),
+                    b(konst(u64::from(off), Type::U64, pos)),
+                ),
+                Type::U64,
+                pos,
+            );
+            let addr = mk(TK::Cast(b(at)), Type::ptr(ety.clone()), pos);
+            let store = if ety.is_scalar() {
+                let place = mk(TK::Deref(b(addr)), ety.clone(), pos);
+                mk(TK::Assign(b(place), b(e)), ety.clone(), pos)
+            } else {
+                let src = self.struct_source(e)?;
+                mk(TK::Copy(b(addr), b(src)), ety.clone(), pos)
+            };
+            seq = mk(TK::Comma(b(seq), b(store)), ety, pos);
+        }
+        let at = mk(TK::Comma(b(seq), b(base())), pt, pos);
+        Ok(mk(TK::Deref(b(at)), ty, pos))
+    }
+
     /// `__func__`: the enclosing function's name as one `char` array per function (C99 6.4.2.2).
     fn func_name(&mut self, pos: Pos) -> CResult<TExpr> {
         let (name, known) = match &self.f {
@@ -224,6 +286,7 @@ impl Checker<'_> {
                 konst(v.to_bits(), t.clone(), pos)
             }
             ExprKind::Str(bytes) => self.string_lit(bytes, pos)?,
+            ExprKind::CompoundLit(t, init) => self.compound_literal(t, init, pos)?,
             ExprKind::Ident(name) => match self.lookup_local(name) {
                 Some(LSym::Local(id)) => {
                     let ty = self

@@ -375,6 +375,26 @@ impl Checker<'_> {
                     *idx += 1;
                     return self.string_init(ty, off, b, e.pos, out);
                 }
+                // A struct member initialised by a struct value (`.hi = p`, `{(struct P){1, 2}}`)
+                // takes it whole; anything else starts brace elision. Only expressions that can
+                // have a struct type are looked at first (a literal or arithmetic never can).
+                if let Type::Struct(_) = ty
+                    && matches!(
+                        e.kind,
+                        ExprKind::CompoundLit(..)
+                            | ExprKind::Ident(_)
+                            | ExprKind::Call(..)
+                            | ExprKind::Member(..)
+                            | ExprKind::Index(..)
+                    )
+                {
+                    let te = self.expr(e)?;
+                    if te.ty == *ty {
+                        *idx += 1;
+                        out.push((off, te));
+                        return Ok(());
+                    }
+                }
                 if aggregate {
                     return self.init_agg(ty, off, items, idx, false, out);
                 }

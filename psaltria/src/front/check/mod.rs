@@ -320,6 +320,10 @@ impl<'a> Checker<'a> {
             let items = self.flatten_init(&ty, init)?;
             for (off, e) in items {
                 let a = addr + off;
+                if !e.ty.is_scalar() {
+                    // A struct value (another variable, a compound literal) is not a constant.
+                    return self.err(e.pos, "initializer of a static variable is not a constant");
+                }
                 if let TK::Const(v) = e.kind {
                     let size = e.ty.size(&self.tt).unwrap_or(0) as usize;
                     let bytes = if e.ty == Type::F32 {

@@ -180,7 +180,12 @@ impl Parser<'_> {
                     let t = self.type_name()?;
                     self.expect(")")?;
                     if self.is("{") {
-                        return self.error(pos, "compound literals are not supported");
+                        let init = self.initializer()?;
+                        let lit = Expr {
+                            kind: ExprKind::CompoundLit(t, Box::new(init)),
+                            pos,
+                        };
+                        return self.postfix_ops(lit);
                     }
                     let e = self.unary()?;
                     return Ok(Expr {
@@ -202,7 +207,12 @@ impl Parser<'_> {
     }
 
     pub(super) fn postfix(&mut self) -> PResult<Expr> {
-        let mut e = self.primary()?;
+        let e = self.primary()?;
+        self.postfix_ops(e)
+    }
+
+    /// The postfix operators (`[]`, `()`, `.`, `->`, `++`, `--`) applied to `e`.
+    fn postfix_ops(&mut self, mut e: Expr) -> PResult<Expr> {
         let d = self.depth;
         loop {
             let pos = self.pos();
