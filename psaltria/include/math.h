@@ -26,6 +26,31 @@ double fmod(double x, double y);
 double ldexp(double x, int e);
 double frexp(double x, int *e);
 double modf(double x, double *whole);
+/* C99 */
+float ldexpf(float x, int e);
+float expf(float x);
+float logf(float x);
+double round(double x);
+float roundf(float x);
+double trunc(double x);
+float truncf(float x);
+double rint(double x);
+double fmin(double x, double y);
+double fmax(double x, double y);
+float fminf(float x, float y);
+float fmaxf(float x, float y);
+double fdim(double x, double y);
+double hypot(double x, double y);
+float hypotf(float x, float y);
+double cbrt(double x);
+double log2(double x);
+double exp2(double x);
+double log1p(double x);
+double expm1(double x);
+double copysign(double x, double y);
+double fma(double x, double y, double z);
+#define INFINITY (1.0f/0.0f)
+#define NAN (0.0f/0.0f)
 float sinf(float x);
 float cosf(float x);
 float tanf(float x);

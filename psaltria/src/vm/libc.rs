@@ -16,6 +16,48 @@ fn rd(v: f64) -> u64 {
     v.to_bits()
 }
 
+fn f(v: u64) -> f32 {
+    f32::from_bits(v as u32)
+}
+
+fn rf(v: f32) -> u64 {
+    u64::from(v.to_bits())
+}
+
+/// C99's `<math.h>` functions of one or two doubles or floats (libm, as the rest of `<math.h>`).
+fn math(name: &str, a: &[u64]) -> Option<u64> {
+    let x = |k: usize| d(a.get(k).copied().unwrap_or(0));
+    let y = |k: usize| f(a.get(k).copied().unwrap_or(0));
+    Some(match name {
+        "ldexpf" => rf(libm::ldexpf(
+            y(0),
+            a.get(1).copied().unwrap_or(0) as u32 as i32,
+        )),
+        "expf" => rf(libm::expf(y(0))),
+        "logf" => rf(libm::logf(y(0))),
+        "round" => rd(libm::round(x(0))),
+        "roundf" => rf(libm::roundf(y(0))),
+        "trunc" => rd(libm::trunc(x(0))),
+        "truncf" => rf(libm::truncf(y(0))),
+        "rint" => rd(libm::rint(x(0))),
+        "fmin" => rd(libm::fmin(x(0), x(1))),
+        "fmax" => rd(libm::fmax(x(0), x(1))),
+        "fminf" => rf(libm::fminf(y(0), y(1))),
+        "fmaxf" => rf(libm::fmaxf(y(0), y(1))),
+        "fdim" => rd(libm::fdim(x(0), x(1))),
+        "hypot" => rd(libm::hypot(x(0), x(1))),
+        "hypotf" => rf(libm::hypotf(y(0), y(1))),
+        "cbrt" => rd(libm::cbrt(x(0))),
+        "log2" => rd(libm::log2(x(0))),
+        "exp2" => rd(libm::exp2(x(0))),
+        "log1p" => rd(libm::log1p(x(0))),
+        "expm1" => rd(libm::expm1(x(0))),
+        "copysign" => rd(libm::copysign(x(0), x(1))),
+        "fma" => rd(libm::fma(x(0), x(1), x(2))),
+        _ => return None,
+    })
+}
+
 /// `-1`, `0` or `1` as a C `int` in a register.
 fn sign(o: std::cmp::Ordering) -> u64 {
     match o {
@@ -353,9 +395,10 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
                 "assertion `{expr}` failed at {file}:{line}"
             )));
         }
-        other => match ctype(other, arg(0) as u32 as i32) {
-            Some(v) => int(v),
-            None => return Err(TrapKind::Other(format!("unknown intrinsic `{other}`"))),
+        other => match (ctype(other, arg(0) as u32 as i32), math(other, a)) {
+            (Some(v), _) => int(v),
+            (None, Some(v)) => v,
+            (None, None) => return Err(TrapKind::Other(format!("unknown intrinsic `{other}`"))),
         },
     })
 }

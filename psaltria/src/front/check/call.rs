@@ -257,8 +257,19 @@ impl Checker<'_> {
         if matches!(v.kind, TK::Local(_) | TK::Deref(_)) {
             return Ok(self.addr_of_lvalue(v, pt, pos));
         }
-        let TK::Copy(d, s) = v.kind else {
-            return self.err(pos, "struct value must be an lvalue here");
+        let (d, s) = match v.kind {
+            TK::Copy(d, s) => (d, s),
+            // `(e, s)`: e, then the address of s.
+            TK::Comma(first, second) => {
+                let addr = self.struct_source(*second)?;
+                return Ok(mk(TK::Comma(first, b(addr)), pt, pos));
+            }
+            // `c ? s1 : s2`: the address of the one chosen.
+            TK::Cond(c, x, y) => {
+                let (x, y) = (self.struct_source(*x)?, self.struct_source(*y)?);
+                return Ok(mk(TK::Cond(c, b(x), b(y)), pt, pos));
+            }
+            _ => return self.err(pos, "struct value must be an lvalue here"),
         };
         let t = self.hidden_local(&pt, pos)?;
         let local = || mk(TK::Local(t), pt.clone(), pos);
