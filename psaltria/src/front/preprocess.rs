@@ -36,6 +36,10 @@ pub struct Preprocessor<'a> {
     resolver: &'a dyn IncludeResolver,
     limits: &'a Limits,
     macros: HashMap<Rc<str>, Macro>,
+    /// `#pragma push_macro("name")`: the definitions saved per name (`None`: was undefined).
+    pushed: HashMap<Rc<str>, Vec<Option<Macro>>>,
+    /// Per source file, what `#line N` added to the physical line numbers `__LINE__` reports.
+    line_offset: HashMap<u32, i64>,
     out: Vec<Token>,
     produced: usize,
     overflow: bool,
@@ -71,6 +75,8 @@ impl<'a> Preprocessor<'a> {
             resolver,
             limits,
             macros: HashMap::new(),
+            pushed: HashMap::new(),
+            line_offset: HashMap::new(),
             out: Vec::new(),
             produced: 0,
             overflow: false,
@@ -78,6 +84,9 @@ impl<'a> Preprocessor<'a> {
         };
         pp.define_text("__PSALTRIA__", "1");
         pp.define_text("__CARMINA_C__", "1");
+        // The data model: long and pointers are 64-bit, as on the gcc targets Carmina matches.
+        pp.define_text("__LP64__", "1");
+        pp.define_text("_LP64", "1");
         for (k, v) in defines {
             pp.define_text(k, v);
         }
@@ -238,15 +247,73 @@ impl<'a> Preprocessor<'a> {
                     .error(first.pos, format!("#error {}", msg.join(" ")));
             }
             "pragma" => {
-                if args
-                    .first()
-                    .and_then(|t| t.ident())
-                    .is_some_and(|s| &**s == "once")
-                {
-                    self.once.insert(cur_file.to_string());
+                let what = args.first().and_then(|t| t.ident()).cloned();
+                match what.as_deref() {
+                    Some("once") => {
+                        self.once.insert(cur_file.to_string());
+                    }
+                    // `#pragma push_macro("name")` / `pop_macro("name")` (gcc, MSVC): save and
+                    // restore a macro's definition.
+                    Some(op @ ("push_macro" | "pop_macro")) => {
+                        let name = match args.get(1..4) {
+                            Some(
+                                [
+                                    l,
+                                    Token {
+                                        tok: Tok::Str(n), ..
+                                    },
+                                    r,
+                                ],
+                            ) if l.is("(") && r.is(")") => {
+                                Some(Rc::<str>::from(n.trim_matches('"')))
+                            }
+                            _ => None,
+                        };
+                        let Some(name) = name else {
+                            self.diags.error(
+                                first.pos,
+                                format!(
+                                    "#pragma {op} takes a macro name in quotes: {op}(\"NAME\")"
+                                ),
+                            );
+                            return;
+                        };
+                        if op == "push_macro" {
+                            let saved = self.macros.get(&name).cloned();
+                            self.pushed.entry(name).or_default().push(saved);
+                        } else if let Some(saved) = self.pushed.get_mut(&name).and_then(Vec::pop) {
+                            match saved {
+                                Some(m) => {
+                                    self.macros.insert(name, m);
+                                }
+                                None => {
+                                    self.macros.remove(&name);
+                                }
+                            }
+                        }
+                    }
+                    _ => {}
                 }
             }
-            "line" | "warning" | "ident" => {}
+            "line" => {
+                // `#line N ["file"]` (after macro expansion): the next line is line N for
+                // `__LINE__` (diagnostics keep naming physical lines).
+                let expanded = self.expand(line[1..].to_vec(), 0);
+                let n = expanded.first().and_then(|t| match &t.tok {
+                    Tok::Num(n) => n.parse::<i64>().ok(),
+                    _ => None,
+                });
+                match n {
+                    Some(n) if n > 0 => {
+                        let physical_next = i64::from(first.pos.line) + 1;
+                        self.line_offset.insert(first.pos.file, n - physical_next);
+                    }
+                    _ => self
+                        .diags
+                        .error(first.pos, "#line takes a positive line number"),
+                }
+            }
+            "warning" | "ident" => {}
             _ => self.diags.error(
                 first.pos,
                 format!("unknown preprocessing directive `#{name}`"),
@@ -490,7 +557,8 @@ impl<'a> Preprocessor<'a> {
             }
             if &*name == "__LINE__" || &*name == "__FILE__" {
                 let tok = if &*name == "__LINE__" {
-                    Tok::Num(t.pos.line.to_string().into())
+                    let offset = self.line_offset.get(&t.pos.file).copied().unwrap_or(0);
+                    Tok::Num((i64::from(t.pos.line) + offset).to_string().into())
                 } else {
                     Tok::Str(format!("{:?}", self.diags.sources.name(t.pos.file)).into())
                 };
@@ -501,6 +569,12 @@ impl<'a> Preprocessor<'a> {
                 out.push(t);
                 continue;
             };
+            // The hide set of the expansion (Prosser's algorithm): the name token's, for a
+            // function-like macro only what it shares with the closing parenthesis's (so a name
+            // produced by an expansion and called with arguments from the source, as in
+            // `CAT(A,B)(x)`, expands again), plus the macro itself.
+            let mut inherited: Vec<Rc<str>> =
+                t.hide.as_ref().map(|h| (**h).clone()).unwrap_or_default();
             let body = match &m.params {
                 None => self.subst(&m, &[], depth),
                 Some(params) => {
@@ -518,6 +592,8 @@ impl<'a> Preprocessor<'a> {
                         } else if a.is(")") {
                             if level == 0 {
                                 closed = true;
+                                let paren = a.hide.as_deref().map_or(&[][..], |h| &h[..]);
+                                inherited.retain(|n| paren.contains(n));
                                 break;
                             }
                             level -= 1;
@@ -564,7 +640,7 @@ impl<'a> Preprocessor<'a> {
             if !self.bump_produced(body.len(), t.pos) {
                 break;
             }
-            let mut hide: Vec<Rc<str>> = t.hide.as_ref().map(|h| (**h).clone()).unwrap_or_default();
+            let mut hide = inherited;
             hide.push(name.clone());
             let hide = Rc::new(hide);
             for (k, mut b) in body.into_iter().enumerate().rev() {

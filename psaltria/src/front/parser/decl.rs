@@ -422,6 +422,17 @@ impl Parser<'_> {
                 return self.error(self.pos(), "type is nested too deeply");
             }
             if self.eat("[") {
+                // C99 6.7.5.3: a parameter's array may carry qualifiers and `static` (the
+                // parameter is a pointer all the same).
+                while self.eat_kw("const")
+                    || self.eat_kw("volatile")
+                    || self.eat_kw("restrict")
+                    || self.eat_kw("static")
+                {}
+                // `[*]`: a variable length array of unspecified size, in a prototype.
+                if self.is("*") && self.peek_at(1).is("]") {
+                    self.i += 1;
+                }
                 if self.eat("]") {
                     suffixes.push(Suffix::Array(None));
                 } else {
