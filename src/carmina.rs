@@ -34,6 +34,9 @@ pub enum CarminaCommand {
         /// Instruction budget of the call of `main`.
         #[arg(long, default_value_t = Limits::default().instructions_per_call)]
         budget: u64,
+        /// The dialect: c99 (default) or c89, which refuses each C99 feature by name.
+        #[arg(long, value_enum, default_value_t = Dialect::C99)]
+        std: Dialect,
         /// The program's arguments (after `--`): `main(int argc, char **argv)` gets FILE as
         /// `argv[0]` and these after it.
         #[arg(last = true)]
@@ -48,7 +51,26 @@ pub enum CarminaCommand {
     Check {
         /// The Carmina C source file.
         file: PathBuf,
+        /// The dialect: c99 (default) or c89, which refuses each C99 feature by name.
+        #[arg(long, value_enum, default_value_t = Dialect::C99)]
+        std: Dialect,
     },
+}
+
+/// `--std`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Dialect {
+    C89,
+    C99,
+}
+
+impl Dialect {
+    fn std(self) -> psaltria::Std {
+        match self {
+            Dialect::C89 => psaltria::Std::C89,
+            Dialect::C99 => psaltria::Std::C99,
+        }
+    }
 }
 
 /// Exit status for compile errors.
@@ -86,27 +108,32 @@ impl IncludeResolver for FileResolver {
     }
 }
 
-fn compile(file: &Path, limits: &Limits) -> Result<std::result::Result<Program, String>> {
+fn compile(
+    file: &Path,
+    limits: &Limits,
+    std: Dialect,
+) -> Result<std::result::Result<Program, String>> {
     let src =
         std::fs::read_to_string(file).with_context(|| format!("reading {}", file.display()))?;
     let opts = CompileOptions {
         limits: limits.clone(),
         resolver: &FileResolver,
         defines: Vec::new(),
+        std: std.std(),
     };
     Ok(psaltria::compile(&file.to_string_lossy(), &src, &opts).map_err(|e| e.to_string()))
 }
 
 pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
     match &args.command {
-        CarminaCommand::Check { file } => match compile(file, &Limits::default())? {
+        CarminaCommand::Check { file, std } => match compile(file, &Limits::default(), *std)? {
             Ok(_) => Ok(ExitCode::SUCCESS),
             Err(diags) => {
                 eprint!("{diags}");
                 Ok(ExitCode::from(COMPILE_ERROR))
             }
         },
-        CarminaCommand::Ir { file } => match compile(file, &Limits::default())? {
+        CarminaCommand::Ir { file } => match compile(file, &Limits::default(), Dialect::C99)? {
             Ok(p) => {
                 print!("{}", p.disassemble());
                 Ok(ExitCode::SUCCESS)
@@ -116,12 +143,17 @@ pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
                 Ok(ExitCode::from(COMPILE_ERROR))
             }
         },
-        CarminaCommand::Run { file, budget, args } => {
+        CarminaCommand::Run {
+            file,
+            budget,
+            std,
+            args,
+        } => {
             let limits = Limits {
                 instructions_per_call: *budget,
                 ..Limits::default()
             };
-            let program = match compile(file, &limits)? {
+            let program = match compile(file, &limits, *std)? {
                 Ok(p) => p,
                 Err(diags) => {
                     eprint!("{diags}");

@@ -96,6 +96,7 @@ fn compile_all(import: &mut Import) -> Result<()> {
             limits: Limits::default(),
             resolver: &resolver,
             defines: Vec::new(),
+            std: Default::default(),
         };
         match psaltria::compile(&procedural.source_path, &procedural.source, &options) {
             Ok(_) => {

@@ -157,6 +157,7 @@ fn build_legion(
             limits: Limits::default(),
             resolver: &resolver,
             defines: Vec::new(),
+            std: Default::default(),
         };
         match psaltria::compile(&procedural.source_path, &procedural.source, &options) {
             Ok(_program) => {

@@ -48,6 +48,21 @@ pub struct CompileOptions<'a> {
     pub resolver: &'a dyn IncludeResolver,
     /// Predefined object-like macros (name, replacement text).
     pub defines: Vec<(String, String)>,
+    /// The dialect: C99 (the default) or strict C89, which refuses each C99 feature by name.
+    pub std: Std,
+}
+
+/// The C dialect a program is compiled in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Std {
+    /// C89 with the C99 features Carmina implements.
+    #[default]
+    C99,
+    /// ANSI C89: each of these C99 constructs is an error naming it — designated initialisers,
+    /// compound literals, `long long`, `_Bool`, `inline`, `restrict`, a declaration after a
+    /// statement or in `for`, qualified array parameters, `__func__`. (Not yet refused: `//`
+    /// comments, variadic macros, C99 library functions.)
+    C89,
 }
 
 impl std::fmt::Debug for CompileOptions<'_> {
@@ -65,6 +80,7 @@ impl Default for CompileOptions<'static> {
             limits: Limits::default(),
             resolver: &NoIncludes,
             defines: Vec::new(),
+            std: Default::default(),
         }
     }
 }
@@ -94,7 +110,9 @@ pub fn compile(
     if diags.full() {
         return Err(diags.into_errors());
     }
-    let unit = front::parser::Parser::new(toks, &mut diags, limits.max_nesting).unit();
+    let unit = front::parser::Parser::new(toks, &mut diags, limits.max_nesting)
+        .strict_c89(options.std == Std::C89)
+        .unit();
     let tunit = front::check::Checker::new(&mut diags, unit.types.clone(), limits.memory_bytes)
         .check(&unit.items);
     if diags.has_errors() {

@@ -76,6 +76,7 @@ fn compile(name: &str, src: &str, n: u32) -> Result<Program> {
         limits: limits(true),
         resolver: &NoIncludes,
         defines: vec![("N".to_string(), n.to_string())],
+        std: Default::default(),
     };
     psaltria::compile(&format!("bench/vm/{name}.c"), src, &opts).map_err(|e| anyhow::anyhow!("{e}"))
 }
@@ -235,6 +236,7 @@ pub fn run(quick: bool) -> Result<Report> {
         },
         resolver: &NoIncludes,
         defines: Vec::new(),
+        std: Default::default(),
     };
     let mut err = None;
     let t = median_time(if quick { 1 } else { 3 }, || {

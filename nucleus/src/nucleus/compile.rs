@@ -45,6 +45,7 @@ impl Nucleus {
                 limits: self.limits.vm.clone(),
                 resolver: &resolver,
                 defines: Vec::new(),
+                std: Default::default(),
             };
             let program = psaltria::compile(path, source, &options).map_err(|errors| {
                 NucleusError::Compile {

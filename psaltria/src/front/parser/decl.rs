@@ -139,7 +139,8 @@ impl Parser<'_> {
             let t = self.peek().clone();
             let Some(s) = t.ident().cloned() else { break };
             match &*s {
-                "const" | "volatile" | "auto" | "register" | "inline" | "restrict" => {}
+                "inline" | "restrict" => self.c99(t.pos, &format!("`{s}`"))?,
+                "const" | "volatile" | "auto" | "register" => {}
                 "typedef" | "extern" | "static" => {
                     if !allow_storage {
                         return self.error(t.pos, format!("storage class `{s}` not allowed here"));
@@ -150,13 +151,21 @@ impl Parser<'_> {
                         _ => Storage::Static,
                     };
                 }
-                "long" => n_long += 1,
+                "long" => {
+                    n_long += 1;
+                    if n_long == 2 {
+                        self.c99(t.pos, "`long long`")?;
+                    }
+                }
                 "short" => n_short += 1,
                 "int" => n_int += 1,
                 "char" => n_char += 1,
                 "signed" => signed = true,
                 "unsigned" => unsigned = true,
                 "void" | "float" | "double" | "bool" | "_Bool" => {
+                    if &*s == "_Bool" {
+                        self.c99(t.pos, "`_Bool`")?;
+                    }
                     if base.is_some() {
                         return self
                             .error(t.pos, "two or more data types in declaration specifiers");
@@ -424,11 +433,18 @@ impl Parser<'_> {
             if self.eat("[") {
                 // C99 6.7.5.3: a parameter's array may carry qualifiers and `static` (the
                 // parameter is a pointer all the same).
+                let qpos = self.pos();
+                let mut qualified = false;
                 while self.eat_kw("const")
                     || self.eat_kw("volatile")
                     || self.eat_kw("restrict")
                     || self.eat_kw("static")
-                {}
+                {
+                    qualified = true;
+                }
+                if qualified {
+                    self.c99(qpos, "a qualified array parameter")?;
+                }
                 // `[*]`: a variable length array of unspecified size, in a prototype.
                 if self.is("*") && self.peek_at(1).is("]") {
                     self.i += 1;
@@ -545,6 +561,7 @@ impl Parser<'_> {
             while !self.is("}") {
                 if self.is(".") || self.is("[") {
                     let dpos = self.pos();
+                    self.c99(dpos, "a designated initialiser")?;
                     let mut designators = Vec::new();
                     loop {
                         if self.eat(".") {

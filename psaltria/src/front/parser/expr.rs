@@ -180,6 +180,7 @@ impl Parser<'_> {
                     let t = self.type_name()?;
                     self.expect(")")?;
                     if self.is("{") {
+                        self.c99(pos, "a compound literal")?;
                         let init = self.initializer()?;
                         let lit = Expr {
                             kind: ExprKind::CompoundLit(t, Box::new(init)),
@@ -303,6 +304,10 @@ impl Parser<'_> {
                     return self.error(pos, format!("expected expression, found `{s}`"));
                 }
                 self.i += 1;
+                if &**s == "__func__" {
+                    let s = s.clone();
+                    self.c99(pos, &format!("`{s}`"))?;
+                }
                 match self.lookup(s) {
                     Some(Sym::Enum(v)) => ExprKind::Int(*v as u64, Type::I32),
                     Some(Sym::Typedef(_)) => {

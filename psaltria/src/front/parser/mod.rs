@@ -60,6 +60,8 @@ pub struct Parser<'a> {
     depth: u32,
     max_depth: u32,
     eof: Token,
+    /// `--std c89`: each C99 construct is an error naming it.
+    c89: bool,
 }
 
 impl std::fmt::Debug for Parser<'_> {
@@ -106,7 +108,24 @@ impl<'a> Parser<'a> {
                 space: true,
                 hide: None,
             },
+            c89: false,
         }
+    }
+
+    /// Refuses the C99 constructs (`--std c89`).
+    pub fn strict_c89(mut self, on: bool) -> Self {
+        self.c89 = on;
+        self
+    }
+
+    /// In strict C89, the error that `what` is C99 (reported, and parsing goes on as C99 so that
+    /// every such construct is named once); otherwise nothing.
+    pub(super) fn c99(&mut self, pos: Pos, what: &str) -> PResult<()> {
+        if self.c89 {
+            self.diags
+                .error(pos, format!("{what} is C99: `--std c89` refuses it"));
+        }
+        Ok(())
     }
 
     // ----- token helpers -----

@@ -22,6 +22,16 @@ impl Parser<'_> {
                 break;
             }
             let start = self.i;
+            let is_decl = self.is_type_start() && !self.peek_at(1).is(":");
+            if is_decl
+                && self.c89
+                && stmts
+                    .iter()
+                    .any(|s: &Stmt| !matches!(s.kind, StmtKind::Decl(..)))
+            {
+                let at = self.pos();
+                let _ = self.c99(at, "a declaration after a statement");
+            }
             match self.block_item() {
                 Ok(s) => stmts.push(s),
                 Err(Fail) => {
@@ -155,6 +165,8 @@ impl Parser<'_> {
                     let init = if self.eat(";") {
                         None
                     } else if self.is_type_start() {
+                        let at = self.pos();
+                        self.c99(at, "a declaration in `for`")?;
                         Some(Box::new(self.block_item()?))
                     } else {
                         let e = self.expr()?;
