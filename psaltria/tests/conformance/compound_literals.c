@@ -1,7 +1,13 @@
-// compound_literals: C99 (T){...} — struct and array literals as arguments, lvalues (address taken, members assigned), unsized arrays, designators inside, re-evaluated in a loop, nested in another literal; checked against gcc
-// expect: 925175
+// compound_literals: C99 (T){...} — struct and array literals as arguments, lvalues (address taken, members assigned), unsized arrays, designators inside, re-evaluated in a loop, nested in another literal, and at file scope (static storage, pointing at a global); checked against gcc
+// expect: 935145
 struct P { int x, y; };
 struct Box { struct P lo, hi; double w; };
+
+static struct P gpt = {9, 9};
+static struct P *gp = &(struct P){5, 6};
+static int *garr = (int[]){7, 8, 9};
+static struct Box *gb = &(struct Box){.hi = {3, 3}, .w = 1.5};
+static struct P **gpp = (struct P *[]){&gpt, 0};
 
 static int area(struct Box b) { return (b.hi.x - b.lo.x) * (b.hi.y - b.lo.y); }
 static int sum(const int *v, int n) { int s = 0; while (n-- > 0) s += v[n]; return s; }
@@ -27,5 +33,8 @@ int main(void)
         q->y = 100;
     }
     r += area((struct Box){.hi = (struct P){2, 3}});
+    r += gp->x * 10 + gp->y + garr[2] * 100 + area(*gb) * 1000 + (int)(gb->w * 2) + gpp[0]->y;
+    gp->x = 1;
+    r += gp->x + (gpp[1] == 0);
     return r;
 }

@@ -173,21 +173,15 @@ impl Checker<'_> {
         Ok(t)
     }
 
-    /// `(T){...}` (C99 6.5.2.5): a hidden local of type `T` (an unsized array completed by the
-    /// list), zeroed and initialised where the literal is evaluated, as an lvalue:
-    /// `*(zero(&t), t.m = v, ..., &t)`.
+    /// `(T){...}` (C99 6.5.2.5): in a function, a hidden local of type `T` (an unsized array
+    /// completed by the list), zeroed and initialised where the literal is evaluated, as an lvalue:
+    /// `*(zero(&t), t.m = v, ..., &t)`; at file scope, a static object of the data image.
     fn compound_literal(
         &mut self,
         ty: &Type,
         init: &crate::front::ast::Init,
         pos: Pos,
     ) -> CResult<TExpr> {
-        if self.f.is_none() {
-            return self.err(
-                pos,
-                "a compound literal outside a function is not supported",
-            );
-        }
         let ty = self.complete_type(ty, Some(init), pos)?;
         let Some(size) = ty.size(&self.tt) else {
             return self.err(
@@ -195,6 +189,13 @@ impl Checker<'_> {
                 format!("compound literal of incomplete type `{}`", self.tname(&ty)),
             );
         };
+        if self.f.is_none() {
+            // At file scope the literal has static storage: an object of the data image.
+            let addr = self.alloc_data(size.max(1), ty.align(&self.tt), pos)?;
+            let items = self.flatten_init(&ty, init)?;
+            self.store_static(addr, items)?;
+            return Ok(self.global_lvalue(addr, ty, pos));
+        }
         let items = self.flatten_init(&ty, init)?;
         let tmp = self.hidden_local(&ty, pos)?;
         let pt = Type::ptr(ty.clone());

@@ -212,7 +212,42 @@ impl<'a> Checker<'a> {
     }
 
     /// Allocates `size` bytes aligned to `align` in the data segment.
-    fn alloc_data(&mut self, size: u32, align: u32, pos: Pos) -> CResult<u32> {
+    /// Stores the flattened initialiser `items` of a static object at `addr`: constants into the
+    /// data image, other scalars (addresses the folding left symbolic) as initialisers run when
+    /// an instance starts; a struct value is not a constant.
+    pub(super) fn store_static(&mut self, addr: u32, items: Vec<(u32, TExpr)>) -> CResult<()> {
+        for (off, e) in items {
+            let a = addr + off;
+            if !e.ty.is_scalar() {
+                return self.err(e.pos, "initializer of a static variable is not a constant");
+            }
+            if let TK::Const(v) = e.kind {
+                let size = e.ty.size(&self.tt).unwrap_or(0) as usize;
+                let bytes = if e.ty == Type::F32 {
+                    u64::from((f64::from_bits(v) as f32).to_bits())
+                } else {
+                    v
+                };
+                let le = bytes.to_le_bytes();
+                if let Some(dst) = self.data.get_mut(a as usize..a as usize + size) {
+                    dst.copy_from_slice(&le[..size]);
+                }
+            } else if self.f.is_some() {
+                return self.err(e.pos, "initializer of a static variable is not a constant");
+            } else {
+                let pos = e.pos;
+                let lv = self.global_lvalue(a, e.ty.clone(), pos);
+                self.global_init.push(TExpr {
+                    kind: TK::Assign(Box::new(lv), Box::new(e.clone())),
+                    ty: e.ty,
+                    pos,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn alloc_data(&mut self, size: u32, align: u32, pos: Pos) -> CResult<u32> {
         let start = (self.data.len() as u32).checked_next_multiple_of(align.max(1));
         let end = start.and_then(|s| s.checked_add(size));
         match (start, end) {
@@ -318,40 +353,12 @@ impl<'a> Checker<'a> {
         };
         if let Some(init) = &d.init {
             let items = self.flatten_init(&ty, init)?;
-            for (off, e) in items {
-                let a = addr + off;
-                if !e.ty.is_scalar() {
-                    // A struct value (another variable, a compound literal) is not a constant.
-                    return self.err(e.pos, "initializer of a static variable is not a constant");
-                }
-                if let TK::Const(v) = e.kind {
-                    let size = e.ty.size(&self.tt).unwrap_or(0) as usize;
-                    let bytes = if e.ty == Type::F32 {
-                        u64::from((f64::from_bits(v) as f32).to_bits())
-                    } else {
-                        v
-                    };
-                    let le = bytes.to_le_bytes();
-                    if let Some(dst) = self.data.get_mut(a as usize..a as usize + size) {
-                        dst.copy_from_slice(&le[..size]);
-                    }
-                } else if self.f.is_some() {
-                    return self.err(e.pos, "initializer of a static variable is not a constant");
-                } else {
-                    let pos = e.pos;
-                    let lv = self.global_lvalue(a, e.ty.clone(), pos);
-                    self.global_init.push(TExpr {
-                        kind: TK::Assign(Box::new(lv), Box::new(e.clone())),
-                        ty: e.ty,
-                        pos,
-                    });
-                }
-            }
+            self.store_static(addr, items)?;
         }
         Ok((addr, ty))
     }
 
-    fn global_lvalue(&self, addr: u32, ty: Type, pos: Pos) -> TExpr {
+    pub(super) fn global_lvalue(&self, addr: u32, ty: Type, pos: Pos) -> TExpr {
         let p = TExpr {
             kind: TK::Const(u64::from(addr)),
             ty: Type::ptr(ty.clone()),
