@@ -52,7 +52,26 @@ fn start(dir: &Path, port: u16, conf: &str) -> Server {
         );
         std::thread::sleep(Duration::from_millis(20));
     }
-    Server { child, port }
+    let mut server = Server { child, port };
+    // A server of another test may hold the port (free ports are found by binding and
+    // releasing): then ours has exited and the port belongs to someone else.
+    std::thread::sleep(Duration::from_millis(100));
+    assert!(
+        matches!(server.child.try_wait(), Ok(None)),
+        "nats-server on port {port} exited (the port was taken)"
+    );
+    server
+}
+
+/// A server of its own on a free port (another port if one was taken meanwhile).
+fn start_fresh(dir: &Path, conf: &str) -> Server {
+    for _ in 0..5 {
+        let port = free_port();
+        if let Ok(s) = std::panic::catch_unwind(|| start(dir, port, conf)) {
+            return s;
+        }
+    }
+    panic!("no free port for nats-server after 5 tries");
 }
 
 fn url(s: &Server) -> String {
@@ -77,7 +96,7 @@ const WAIT: Duration = Duration::from_secs(5);
 #[test]
 fn envelopes_cross_the_server_intact_and_in_order() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let server = start(dir.path(), free_port(), "");
+    let server = start_fresh(dir.path(), "");
     let a = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("a");
     let b = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("b");
     assert_eq!(
@@ -119,7 +138,7 @@ fn envelopes_cross_the_server_intact_and_in_order() {
 #[test]
 fn malformed_and_foreign_packets_are_rejected_and_counted() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let server = start(dir.path(), free_port(), "");
+    let server = start_fresh(dir.path(), "");
     let bus = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("bus");
     let mut inbox = bus.subscribe(SPECUS).expect("subscribe");
     let subject = bus.subject(SPECUS);
@@ -191,7 +210,7 @@ fn async_nats_publish(url: &str, subject: &str, payloads: Vec<Vec<u8>>) -> Resul
 #[test]
 fn requests_are_answered_and_silence_is_a_timeout() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let server = start(dir.path(), free_port(), "");
+    let server = start_fresh(dir.path(), "");
     let u = url(&server);
     let specus = NatsBus::connect(&u, &NatsAuth::None, "ermes").expect("specus");
     let mut inbox = specus.subscribe(SPECUS).expect("subscribe");
@@ -252,7 +271,7 @@ fn credentials_are_checked_and_a_client_may_publish_only_on_its_subjects() {
   ]
 }}"#
     );
-    let server = start(dir.path(), free_port(), &conf);
+    let server = start_fresh(dir.path(), &conf);
     let u = url(&server);
     let creds = |user: &str, password: &str| NatsAuth::UserPassword {
         user: user.into(),
@@ -300,8 +319,8 @@ fn credentials_are_checked_and_a_client_may_publish_only_on_its_subjects() {
 #[test]
 fn a_restarted_server_is_reconnected_and_the_loss_is_reported() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let port = free_port();
-    let server = start(dir.path(), port, "");
+    let server = start_fresh(dir.path(), "");
+    let port = server.port;
     let u = url(&server);
     let a = NatsBus::connect(&u, &NatsAuth::None, "ermes").expect("a");
     let b = NatsBus::connect(&u, &NatsAuth::None, "ermes").expect("b");
@@ -338,7 +357,7 @@ fn a_restarted_server_is_reconnected_and_the_loss_is_reported() {
 #[test]
 fn a_slow_consumer_loses_messages_boundedly_and_it_is_counted() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let server = start(dir.path(), free_port(), "");
+    let server = start_fresh(dir.path(), "");
     let a = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("a");
     let b = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("b");
     let mut inbox = b.subscribe(SPECUS).expect("subscribe");
