@@ -26,7 +26,8 @@
 //! - **Credentials** come from the configuration ([`NatsAuth`], e.g. from the environment by
 //!   [`NatsAuth::from_env`]), never from the repository; a refused credential is
 //!   [`NatsError::Connect`] naming the URL. What a client may publish is the server's business
-//!   (its per-user `permissions`).
+//!   (its per-user `permissions`); every client needs `_INBOX.>` (replies, and the probe by which
+//!   [`NatsBus::subscribe`] waits until the server has the subscription).
 //! - **Reconnection**: the client reconnects by itself when the server goes away and comes back;
 //!   messages published while it is away are buffered by the client up to its limit, and
 //!   subscriptions are restored. NATS core delivery is at most once: what the server never got is
@@ -245,8 +246,17 @@ impl NatsBus {
             .runtime
             .block_on(async {
                 let s = self.client.subscribe(subject.clone()).await?;
-                // The subscription is known to the server once the flush returns.
-                self.client.flush().await.map_err(std::io::Error::other)?;
+                // The server handles one connection's commands in order: once a message sent
+                // after the subscription has come back through a probe subscription, the
+                // subscription is in place, and nothing published from now on misses it. (A
+                // flush only empties this side's buffer.)
+                let probe = self.client.new_inbox();
+                let mut echo = self.client.subscribe(probe.clone()).await?;
+                self.client.publish(probe, Vec::new().into()).await?;
+                let back = tokio::time::timeout(Duration::from_secs(10), echo.next()).await;
+                if !matches!(back, Ok(Some(_))) {
+                    return Err("the server did not confirm the subscription within 10 s".into());
+                }
                 Ok::<_, Box<dyn std::error::Error + Send + Sync>>(s)
             })
             .map_err(|e| NatsError::Subscribe {

@@ -10,6 +10,13 @@ use std::time::{Duration, Instant};
 use ermes::nats::{NatsAuth, NatsBus, NatsError};
 use ermes::{Address, Envelope, InstanceId, Message, Subsystem, Tick};
 
+/// One NATS test at a time: each starts servers and floods them, and on a two-core machine their
+/// running side by side starved one another's connections into timeouts.
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    static LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    LOCK.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// A `nats-server` child; killed when dropped.
 struct Server {
     child: Child,
@@ -95,6 +102,7 @@ const WAIT: Duration = Duration::from_secs(5);
 
 #[test]
 fn envelopes_cross_the_server_intact_and_in_order() {
+    let _serial = serial();
     let dir = tempfile::tempdir().expect("tempdir");
     let server = start_fresh(dir.path(), "");
     let a = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("a");
@@ -137,6 +145,7 @@ fn envelopes_cross_the_server_intact_and_in_order() {
 
 #[test]
 fn malformed_and_foreign_packets_are_rejected_and_counted() {
+    let _serial = serial();
     let dir = tempfile::tempdir().expect("tempdir");
     let server = start_fresh(dir.path(), "");
     let bus = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("bus");
@@ -209,6 +218,7 @@ fn async_nats_publish(url: &str, subject: &str, payloads: Vec<Vec<u8>>) -> Resul
 
 #[test]
 fn requests_are_answered_and_silence_is_a_timeout() {
+    let _serial = serial();
     let dir = tempfile::tempdir().expect("tempdir");
     let server = start_fresh(dir.path(), "");
     let u = url(&server);
@@ -259,6 +269,7 @@ fn requests_are_answered_and_silence_is_a_timeout() {
 
 #[test]
 fn credentials_are_checked_and_a_client_may_publish_only_on_its_subjects() {
+    let _serial = serial();
     let dir = tempfile::tempdir().expect("tempdir");
     let v = ermes::wire::VERSION;
     // Two ultranauts: each may publish only for its own avatar's tabula (and to Specus); both
@@ -266,8 +277,8 @@ fn credentials_are_checked_and_a_client_may_publish_only_on_its_subjects() {
     let conf = format!(
         r#"authorization {{
   users = [
-    {{ user: "ann", password: "ann-secret", permissions: {{ publish: ["ermes.v{v}.tabula.1", "ermes.v{v}.specus"], subscribe: ">" }} }}
-    {{ user: "bob", password: "bob-secret", permissions: {{ publish: ["ermes.v{v}.tabula.2"], subscribe: ">" }} }}
+    {{ user: "ann", password: "ann-secret", permissions: {{ publish: ["ermes.v{v}.tabula.1", "ermes.v{v}.specus", "_INBOX.>"], subscribe: ">" }} }}
+    {{ user: "bob", password: "bob-secret", permissions: {{ publish: ["ermes.v{v}.tabula.2", "_INBOX.>"], subscribe: ">" }} }}
   ]
 }}"#
     );
@@ -318,6 +329,7 @@ fn credentials_are_checked_and_a_client_may_publish_only_on_its_subjects() {
 
 #[test]
 fn a_restarted_server_is_reconnected_and_the_loss_is_reported() {
+    let _serial = serial();
     let dir = tempfile::tempdir().expect("tempdir");
     let server = start_fresh(dir.path(), "");
     let port = server.port;
@@ -356,6 +368,7 @@ fn a_restarted_server_is_reconnected_and_the_loss_is_reported() {
 
 #[test]
 fn a_slow_consumer_loses_messages_boundedly_and_it_is_counted() {
+    let _serial = serial();
     let dir = tempfile::tempdir().expect("tempdir");
     let server = start_fresh(dir.path(), "");
     let a = NatsBus::connect(&url(&server), &NatsAuth::None, "ermes").expect("a");
