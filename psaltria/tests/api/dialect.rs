@@ -1,0 +1,43 @@
+//! The dialects: `--std c89` refuses each C99 construct by name.
+
+use super::*;
+
+#[test]
+fn strict_c89_names_every_c99_construct_it_refuses() {
+    let src = "struct S { int a; };\n\
+               inline static int f(long long x) { return (int)x; }\n\
+               int g(int v[static 2]) { return v[0]; }\n\
+               int main(void)\n{\n    struct S s = { .a = 1 };\n    int n = 0;\n    n += f(2);\n\
+               \x20   int late = 3;\n    for (int i = 0; i < 2; i++) n += i;\n\
+               \x20   n += (struct S){4}.a;\n    _Bool b = 1;\n\
+               \x20   return n + late + s.a + b + __func__[0];\n}\n";
+    let c99 = CompileOptions {
+        std: psaltria::Std::C99,
+        ..opts()
+    };
+    assert!(compile("c99.c", src, &c99).is_ok(), "C99 accepts it all");
+    let c89 = CompileOptions {
+        std: psaltria::Std::C89,
+        ..opts()
+    };
+    let errs = compile("c99.c", src, &c89)
+        .expect_err("C89 refuses")
+        .to_string();
+    for (at, what) in [
+        ("2:1", "`inline`"),
+        ("2:26", "`long long`"),
+        ("3:13", "a qualified array parameter"),
+        ("6:20", "a designated initialiser"),
+        ("9:5", "a declaration after a statement"),
+        ("10:10", "a declaration in `for`"),
+        ("11:10", "a compound literal"),
+        ("12:5", "`_Bool`"),
+        ("13:33", "`__func__`"),
+    ] {
+        let line = format!("c99.c:{at}: error: {what} is C99: `--std c89` refuses it");
+        assert!(errs.contains(&line), "missing {line}:\n{errs}");
+    }
+    // A C89 program compiles the same in both.
+    let plain = "int main(void) { int i, t = 0; for (i = 0; i < 4; i++) t += i; return t; }";
+    assert!(compile("p.c", plain, &c89).is_ok());
+}
