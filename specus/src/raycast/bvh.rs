@@ -9,7 +9,10 @@
 //! references; interleaved sets of bins for large ranges, so that consecutive references do not wait
 //! on the same bin), and a branch-free partition in place (blocks of offsets of the references on
 //! the wrong side, as in Edelkamp and Weiß's BlockQuicksort). The bins give the children's bounds,
-//! their centroid bounds and the partition's threshold, so there is no other pass. The split cost
+//! their centroid bounds and the partition's threshold, so there is no other pass. Ranges of at
+//! most [`SWEEP_RANGE`] references (most of the calls, few of the references) are instead sorted
+//! along the axis and every boundary costed exactly: cheaper than setting up bins for them, and the
+//! exact SAH split. The split cost
 //! counts packets of four triangles (`ceil(n / 4)`), the unit a leaf is tested in, so ranges of at
 //! most [`MAX_LEAF`] triangles are always leaves. From a level of `41 - ceil(log2(n) / 2)` on,
 //! splits are at the object median (which divides a range by four per level), which bounds the depth
@@ -31,6 +34,8 @@ const MAX_DEPTH: usize = 41;
 const BINS: usize = 16;
 const BINS_SMALL: usize = 8;
 const SMALL_RANGE: usize = 64;
+/// Ranges of at most this many references are split by an exact sweep instead of bins.
+const SWEEP_RANGE: usize = 32;
 /// Every box is grown by this fraction of the scene's largest extent (and one ulp).
 const BOX_MARGIN: f32 = 1.0 / (1 << 20) as f32;
 
@@ -398,6 +403,9 @@ impl Builder<'_> {
         let widest = (0..3)
             .max_by(|&a, &b| c.extent(a).total_cmp(&c.extent(b)))
             .unwrap_or(0);
+        if !median && n <= SWEEP_RANGE {
+            return Some(self.sweep(s, widest).unwrap_or_else(|| self.median(s)));
+        }
         let split = if median {
             None
         } else if n >= SMALL_RANGE {
@@ -409,6 +417,60 @@ impl Builder<'_> {
             Some(sp) => self.partition(s, &sp).unwrap_or_else(|| self.median(s)),
             None => self.median(s),
         })
+    }
+
+    /// The exact SAH split of a small range along `axis`: the references sorted by centroid, every
+    /// boundary between two of them costed with prefix and suffix bounds. `None` when all centroids
+    /// coincide on the axis (no boundary separates them).
+    fn sweep(&mut self, s: &Span, axis: usize) -> Option<[Span; 2]> {
+        let refs = &mut self.refs[s.start..s.end];
+        let n = refs.len();
+        let k = axis & 3;
+        if s.centroids.extent(k) <= 0.0 {
+            return None;
+        }
+        let key = |r: &PrimRef| r.lo[k] + r.hi[k];
+        // Insertion sort: ranges here are at most `SWEEP_RANGE` long.
+        for i in 1..n {
+            let r = refs[i];
+            let mut j = i;
+            while j > 0 && key(&refs[j - 1]) > key(&r) {
+                refs[j] = refs[j - 1];
+                j -= 1;
+            }
+            refs[j] = r;
+        }
+        // Suffix bounds and centroid bounds: `right[i]` covers `refs[i..]`.
+        let mut right = [Bin::EMPTY; SWEEP_RANGE];
+        let mut acc = Bin::EMPTY;
+        for i in (1..n).rev() {
+            acc.grow(&refs[i], refs[i].centroid());
+            right[i] = acc;
+        }
+        let mut left = Bin::EMPTY;
+        let mut best: Option<(usize, f32, Bin)> = None;
+        for i in 1..n {
+            left.grow(&refs[i - 1], refs[i - 1].centroid());
+            // Equal centroids stay on one side, as the binned split keeps them.
+            if key(&refs[i - 1]) == key(&refs[i]) {
+                continue;
+            }
+            let cost =
+                left.b.half_area() * packets_for(i) + right[i].b.half_area() * packets_for(n - i);
+            if best.is_none_or(|b| cost < b.1) {
+                best = Some((i, cost, left));
+            }
+        }
+        let (split, _, l) = best?;
+        let mid = s.start + split;
+        let r = right[split];
+        let half = |start, end, h: &Bin| Span {
+            start,
+            end,
+            bounds: h.b,
+            centroids: h.c,
+        };
+        Some([half(s.start, mid, &l), half(mid, s.end, &r)])
     }
 
     /// Partitions `s` by `sp` in place, branch-free: a block of references on each side of the
