@@ -41,6 +41,10 @@ pub struct ImportArgs {
     /// the precompute and drawing (0: as given), so large flat faces get their shadows.
     #[arg(long, default_value_t = 64, value_parser = clap::value_parser!(u32).range(0..=4096))]
     pub sh_subdivide: u32,
+    /// Which of the model's scenes to import (`scenes[N]`; default: the model's `scene`, else the
+    /// first).
+    #[arg(long)]
+    pub scene: Option<usize>,
 }
 
 impl ImportArgs {
@@ -127,10 +131,16 @@ fn compile_all(import: &mut Import) -> Result<()> {
 }
 
 /// Reads, checks and compiles `model`: the records, not yet stored.
-pub fn prepare(model: &Path, legion: Option<&str>, sh: Option<ShImport>) -> Result<Import> {
+pub fn prepare(
+    model: &Path,
+    legion: Option<&str>,
+    sh: Option<ShImport>,
+    scene: Option<usize>,
+) -> Result<Import> {
     let options = ImportOptions {
         legion: legion.map(str::to_string),
         sh,
+        scene,
         ..ImportOptions::default()
     };
     let mut import = tabularium::import::import_file(model, &options)?;
@@ -168,7 +178,7 @@ pub fn import_into(
 pub fn import(args: &ImportArgs) -> Result<()> {
     let db = db_path(args.db.as_ref())?;
     let started = std::time::Instant::now();
-    let import = prepare(&args.model, args.legion.as_deref(), args.sh())?;
+    let import = prepare(&args.model, args.legion.as_deref(), args.sh(), args.scene)?;
     // Said before the transaction starts (and flushed), so a caller can tell the phases apart.
     let bytes: usize = import
         .records

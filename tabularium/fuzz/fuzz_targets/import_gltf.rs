@@ -17,6 +17,7 @@ fuzz_target!(|data: &[u8]| {
             max_image_pixels: 1 << 16,
             max_instances: 10_000,
         },
+        ..ImportOptions::default()
     };
     if let Ok(import) = import_slice(data, Path::new("fuzz.glb"), &NoResources, &options) {
         // Every mesh item it made decodes again.

@@ -11,33 +11,51 @@ use gltf::json::validation::Checked;
 
 use super::error::{Ctx, ImportError};
 
-/// What an attribute may be stored as (glTF 2.0 §3.7.2.1, without KHR_mesh_quantization).
+/// What an attribute may be stored as (glTF 2.0 §3.7.2.1; with `KHR_mesh_quantization`, the wider
+/// set of that extension).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Attr {
-    /// POSITION, NORMAL: VEC3 of FLOAT.
-    Vec3Float,
-    /// TEXCOORD_n: VEC2 of FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT.
+    /// POSITION: VEC3 of FLOAT; quantized, also of (normalized) BYTE, UNSIGNED_BYTE, SHORT,
+    /// UNSIGNED_SHORT.
+    Position,
+    /// NORMAL: VEC3 of FLOAT; quantized, also of normalized BYTE or SHORT.
+    Normal,
+    /// TEXCOORD_n: VEC2 of FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT; quantized, also of
+    /// (normalized) BYTE, UNSIGNED_BYTE, SHORT, UNSIGNED_SHORT.
     TexCoord,
     /// COLOR_n: VEC3 or VEC4 of FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT.
     Color,
 }
 
 impl Attr {
-    fn allows(self, ty: Type, ct: ComponentType, normalized: bool) -> bool {
+    fn allows(self, ty: Type, ct: ComponentType, normalized: bool, quantized: bool) -> bool {
         let float = ct == ComponentType::F32 && !normalized;
         let unorm = matches!(ct, ComponentType::U8 | ComponentType::U16) && normalized;
+        let small = matches!(
+            ct,
+            ComponentType::I8 | ComponentType::U8 | ComponentType::I16 | ComponentType::U16
+        );
+        let snorm = matches!(ct, ComponentType::I8 | ComponentType::I16) && normalized;
         match self {
-            Attr::Vec3Float => ty == Type::Vec3 && float,
-            Attr::TexCoord => ty == Type::Vec2 && (float || unorm),
+            Attr::Position => ty == Type::Vec3 && (float || quantized && small),
+            Attr::Normal => ty == Type::Vec3 && (float || quantized && snorm),
+            Attr::TexCoord => ty == Type::Vec2 && (float || unorm || quantized && small),
             Attr::Color => matches!(ty, Type::Vec3 | Type::Vec4) && (float || unorm),
         }
     }
 
-    fn expected(self) -> &'static str {
-        match self {
-            Attr::Vec3Float => "VEC3 of FLOAT",
-            Attr::TexCoord => "VEC2 of FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT",
-            Attr::Color => "VEC3/VEC4 of FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT",
+    fn expected(self, quantized: bool) -> &'static str {
+        match (self, quantized) {
+            (Attr::Position, false) | (Attr::Normal, false) => {
+                "VEC3 of FLOAT (other component types need KHR_mesh_quantization)"
+            }
+            (Attr::Position, true) => "VEC3 of FLOAT, BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT",
+            (Attr::Normal, true) => "VEC3 of FLOAT or normalized BYTE/SHORT",
+            (Attr::TexCoord, false) => {
+                "VEC2 of FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT (others need KHR_mesh_quantization)"
+            }
+            (Attr::TexCoord, true) => "VEC2 of FLOAT, BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT",
+            (Attr::Color, _) => "VEC3/VEC4 of FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT",
         }
     }
 }
@@ -119,6 +137,8 @@ pub(crate) struct Reader<'r> {
     pub buffers: &'r [Cow<'r, [u8]>],
     /// The most elements one accessor may have.
     pub max_elements: u64,
+    /// Whether the model uses `KHR_mesh_quantization` (wider attribute component types).
+    pub quantized: bool,
 }
 
 /// A checked window of a buffer: where elements start, their stride and size, how many.
@@ -231,7 +251,7 @@ impl<'r> Reader<'r> {
             return Err(self.ctx.accessor(&here, "invalid type or componentType"));
         };
         let (ty, ct) = (*ty, ct.0);
-        if !attr.allows(ty, ct, a.normalized) {
+        if !attr.allows(ty, ct, a.normalized, self.quantized) {
             return Err(self.ctx.accessor(
                 &here,
                 format!(
@@ -239,7 +259,7 @@ impl<'r> Reader<'r> {
                     type_name(ty),
                     if a.normalized { "normalized " } else { "" },
                     component_name(ct),
-                    attr.expected()
+                    attr.expected(self.quantized)
                 ),
             ));
         }

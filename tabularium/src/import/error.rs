@@ -44,6 +44,15 @@ pub enum ImportError {
         path: String,
         problem: String,
     },
+    #[error(
+        "{file}: {path}: the model requires extension {name}, which this importer does not support (it supports {})",
+        crate::import::source::SUPPORTED_EXTENSIONS.join(", ")
+    )]
+    UnsupportedExtension {
+        file: PathBuf,
+        path: String,
+        name: String,
+    },
     #[error("{file}: {path}: the node hierarchy has a cycle through nodes[{node}]")]
     Cycle {
         file: PathBuf,

@@ -5,7 +5,7 @@
 //! tabula, referenced by serial from every material that uses it; importing them again writes nothing.
 //!
 //! Each image is decoded once at import (with size limits), so a corrupt image fails the import, not
-//! playback. PNG images are stored as they are; JPEG images are stored re-encoded as PNG (lossless from
+//! playback. PNG images are stored as they are; JPEG and WebP (`EXT_texture_webp`) images are stored re-encoded as PNG (lossless from
 //! the decoded pixels), because the Nucleus' `ALI_SgTextureFromTabula` reads PNG. The record's
 //! Interface keeps the full hash, the size and the source format.
 
@@ -30,7 +30,7 @@ pub struct CatalogueImage {
     /// `img_<hex>`.
     pub name: String,
     pub sha256: [u8; 32],
-    /// `png` or `jpeg`: what the model held.
+    /// `png`, `jpeg` or `webp`: what the model held.
     pub source_format: &'static str,
     pub width: u32,
     pub height: u32,
@@ -64,7 +64,11 @@ impl CatalogueImage {
         };
         r.interface = vec![
             text("sha256", hex, "SHA-256 of the image as the model held it"),
-            text("source_format", self.source_format.into(), "png or jpeg"),
+            text(
+                "source_format",
+                self.source_format.into(),
+                "png, jpeg or webp",
+            ),
             int("width", self.width, "pixels"),
             int("height", self.height, "pixels"),
         ];
@@ -113,8 +117,15 @@ impl Catalogue {
             image::ImageFormat::Png
         } else if bytes.starts_with(&[0xff, 0xd8, 0xff]) {
             image::ImageFormat::Jpeg
+        } else if bytes.len() >= 12 && &bytes[..4] == b"RIFF" && &bytes[8..12] == b"WEBP" {
+            image::ImageFormat::WebP
+        } else if bytes.starts_with(b"\xabKTX 20\xbb") {
+            return Err(ctx.image(
+                path,
+                "is KTX2 (KHR_texture_basisu), which this importer cannot decode",
+            ));
         } else {
-            return Err(ctx.image(path, "neither PNG nor JPEG"));
+            return Err(ctx.image(path, "neither PNG, JPEG nor WebP"));
         };
         let mut reader = image::ImageReader::new(std::io::Cursor::new(&bytes));
         reader.set_format(format);
@@ -160,7 +171,12 @@ impl Catalogue {
                     image::ExtendedColorType::Rgba8,
                 )
                 .map_err(|e| ctx.image(path, format!("re-encoding as PNG: {e}")))?;
-                (out, "jpeg")
+                let source = if format == image::ImageFormat::WebP {
+                    "webp"
+                } else {
+                    "jpeg"
+                };
+                (out, source)
             }
         };
         let hex: String = sha256[..12].iter().map(|b| format!("{b:02x}")).collect();
@@ -232,7 +248,7 @@ mod tests {
             .expect_err("gif");
         assert!(
             err.to_string()
-                .contains("images[0]: image: neither PNG nor JPEG"),
+                .contains("images[0]: image: neither PNG, JPEG nor WebP"),
             "{err}"
         );
         let mut cut = png([1, 2, 3, 4], 64, 64);

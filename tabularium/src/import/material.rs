@@ -14,7 +14,10 @@
 //! - `alphaMode` OPAQUE / MASK (with `alphaCutoff`, default 0.5) / BLEND (drawn opaque by Specus for
 //!   now); KHR_materials_unlit: no diffuse or ambient, emissive = base colour, vertex colours on.
 //!
-//! Dropped: metallic-roughness, normal and occlusion textures, texture transforms and samplers (Specus
+//! The base colour texture's `KHR_texture_transform` (offset, rotation, scale, texCoord) is applied to
+//! the primitive's UVs at import ([`UvTransform`]): a material has one texture, so that is exact.
+//!
+//! Dropped: metallic-roughness, normal and occlusion textures, other textures' transforms, samplers (Specus
 //! samples with repeat and trilinear filtering). `doubleSided` needs nothing: Specus draws both sides.
 
 use gltf::json::Root;
@@ -46,7 +49,31 @@ pub struct MaterialSpec {
     pub alpha: Alpha,
     /// The base colour image (catalogue index) and the UV set it uses.
     pub texture: Option<(usize, u32)>,
+    /// The base colour texture's `KHR_texture_transform`, applied to the UV set at import.
+    pub uv_transform: Option<UvTransform>,
     pub unlit: bool,
+}
+
+/// A `KHR_texture_transform`: UVs scaled, then rotated `rotation` radians counter-clockwise (in
+/// UV space, whose v points down the image), then offset. The extension's example (`offset [0, 1]`,
+/// `rotation π/2`, `scale 0.5`: the lower-left quadrant, turned) fixes the rotation's sense.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UvTransform {
+    pub offset: [f32; 2],
+    pub rotation: f32,
+    pub scale: [f32; 2],
+}
+
+impl UvTransform {
+    /// The transformed UV of `uv`.
+    pub fn apply(&self, uv: [f32; 2]) -> [f32; 2] {
+        let (sin, cos) = self.rotation.sin_cos();
+        let (u, v) = (uv[0] * self.scale[0], uv[1] * self.scale[1]);
+        [
+            cos * u + sin * v + self.offset[0],
+            -sin * u + cos * v + self.offset[1],
+        ]
+    }
 }
 
 impl MaterialSpec {
@@ -62,6 +89,7 @@ impl MaterialSpec {
             emissive: [0.0; 3],
             alpha: Alpha::Opaque,
             texture: None,
+            uv_transform: None,
             unlit: false,
         }
     }
@@ -181,15 +209,38 @@ pub(crate) fn material(
     let alpha_r = (roughness * roughness).max(0.03);
     let shininess = (2.0 / (alpha_r * alpha_r) - 2.0).clamp(1.0, 512.0);
 
+    let mut uv_transform = None;
     let texture = match &pbr.base_color_texture {
-        Some(info) => Some((
-            load_texture(
-                info.index.value(),
-                &format!("{path}.pbrMetallicRoughness.baseColorTexture"),
-            )?
-            .0,
-            info.tex_coord,
-        )),
+        Some(info) => {
+            let tpath = format!("{path}.pbrMetallicRoughness.baseColorTexture");
+            let mut set = info.tex_coord;
+            if let Some(t) = info
+                .extensions
+                .as_ref()
+                .and_then(|e| e.texture_transform.as_ref())
+            {
+                let t = UvTransform {
+                    offset: t.offset.0,
+                    rotation: t.rotation.0,
+                    scale: t.scale.0,
+                };
+                let numbers = [t.offset[0], t.offset[1], t.rotation, t.scale[0], t.scale[1]];
+                if !numbers.iter().all(|x| x.is_finite()) {
+                    return Err(ctx.invalid(
+                        format!("{tpath}.extensions.KHR_texture_transform"),
+                        "has a value that is not finite",
+                    ));
+                }
+                uv_transform = Some(t);
+                set = info
+                    .extensions
+                    .as_ref()
+                    .and_then(|e| e.texture_transform.as_ref())
+                    .and_then(|t| t.tex_coord)
+                    .unwrap_or(set);
+            }
+            Some((load_texture(info.index.value(), &tpath)?.0, set))
+        }
         None => None,
     };
     let mut emissive = finite3(ctx, &format!("{path}.emissiveFactor"), m.emissive_factor.0)?;
@@ -240,6 +291,7 @@ pub(crate) fn material(
         emissive: if unlit { rgb } else { emissive },
         alpha,
         texture,
+        uv_transform,
         unlit,
     })
 }

@@ -31,6 +31,13 @@
 //! or interrupted import leaves the store as it was. Nothing is written before the whole model has
 //! been read and checked; every failure is an [`ImportError`] naming the file and the JSON path.
 //!
+//! Extensions ([`source::SUPPORTED_EXTENSIONS`]): `KHR_lights_punctual`, `KHR_materials_unlit`,
+//! `KHR_materials_emissive_strength`, `KHR_mesh_quantization` (integer and normalized positions,
+//! normals and UVs, [`accessor`]), `KHR_texture_transform` (applied to the UVs, [`material`]),
+//! `EXT_texture_webp` (decoded and stored as PNG, [`images`]). A model that *requires* any other is
+//! refused with [`ImportError::UnsupportedExtension`] naming it; one it merely uses is ignored with
+//! a note. With several scenes, [`ImportOptions::scene`] picks one (`ultraport import --scene N`).
+//!
 //! Not imported (noted in [`ImportStats::notes`]): cameras, animations, skins and morph targets;
 //! points and lines; material features the scene graph lacks (see [`material`]).
 
@@ -47,6 +54,8 @@ pub mod source;
 mod tabulae;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_extensions;
 
 use std::path::Path;
 
@@ -90,6 +99,9 @@ pub struct ImportOptions {
     /// Light the view's model by spherical harmonics (a lighter on the view's cellula) instead
     /// of the ambient sky.
     pub sh: Option<ShImport>,
+    /// The scene to import (`scenes[N]`); `None`: the model's `scene`, else the first, else every
+    /// node without a parent.
+    pub scene: Option<usize>,
 }
 
 /// The lighter of an SH-lit view (`ultraport import --sh`): order 4, shadowed, jittered samples,

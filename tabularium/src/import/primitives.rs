@@ -8,6 +8,7 @@ use gltf::json::validation::Checked;
 
 use super::accessor::{Attr, Reader};
 use super::error::ImportError;
+use super::material::UvTransform;
 use super::mesh::{MeshData, area_weighted_normals};
 
 /// What became of one primitive.
@@ -68,12 +69,15 @@ fn chunks<const N: usize>(flat: &[f32], width: usize) -> Vec<[f32; N]> {
         .collect()
 }
 
-/// Converts primitive `p` of mesh `m`; `tex_coord` is the UV set its material samples.
+/// Converts primitive `p` of mesh `m`; `tex_coord` is the UV set its material samples, transformed by
+/// `uv_transform` (`KHR_texture_transform`).
 pub(crate) fn convert(
     reader: &Reader<'_>,
     m: usize,
     p: usize,
     tex_coord: u32,
+    uv_transform: Option<&UvTransform>,
+    notes: &mut Vec<String>,
 ) -> Result<Converted, ImportError> {
     let path = format!("meshes[{m}].primitives[{p}]");
     let prim = reader
@@ -101,7 +105,7 @@ pub(crate) fn convert(
     })?;
     let (flat, _) = reader.floats(
         position,
-        Attr::Vec3Float,
+        Attr::Position,
         &format!("{path}.attributes.POSITION"),
     )?;
     let positions: Vec<[f32; 3]> = chunks(&flat, 3);
@@ -138,8 +142,7 @@ pub(crate) fn convert(
     }
     let normals = match attribute(prim, Semantic::Normals) {
         Some(i) => {
-            let (flat, _) =
-                reader.floats(i, Attr::Vec3Float, &format!("{path}.attributes.NORMAL"))?;
+            let (flat, _) = reader.floats(i, Attr::Normal, &format!("{path}.attributes.NORMAL"))?;
             let normals: Vec<[f32; 3]> = chunks(&flat, 3);
             same_count("NORMAL", normals.len())?;
             normals
@@ -161,11 +164,21 @@ pub(crate) fn convert(
             let name = format!("TEXCOORD_{tex_coord}");
             let (flat, _) =
                 reader.floats(i, Attr::TexCoord, &format!("{path}.attributes.{name}"))?;
-            let uvs: Vec<[f32; 2]> = chunks(&flat, 2);
+            let mut uvs: Vec<[f32; 2]> = chunks(&flat, 2);
             same_count(&name, uvs.len())?;
+            if let Some(t) = uv_transform {
+                uvs.iter_mut().for_each(|uv| *uv = t.apply(*uv));
+            }
             uvs
         }
-        None => Vec::new(),
+        None => {
+            if uv_transform.is_some() || tex_coord > 0 {
+                notes.push(format!(
+                    "{path}: its material samples TEXCOORD_{tex_coord}, which it lacks; drawn untextured"
+                ));
+            }
+            Vec::new()
+        }
     };
     let colors = match attribute(prim, Semantic::Colors(0)) {
         Some(i) => {

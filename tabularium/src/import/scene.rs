@@ -129,16 +129,29 @@ pub(crate) struct Tree {
 
 /// Walks the scene's node hierarchy: rejects cycles and hierarchies that would instance more than
 /// `max_instances` cellulae. Iterative, so deep hierarchies cannot overflow the stack.
-pub(crate) fn tree(ctx: &Ctx, root: &Root, max_instances: u64) -> Result<Tree, ImportError> {
+pub(crate) fn tree(
+    ctx: &Ctx,
+    root: &Root,
+    chosen: Option<usize>,
+    max_instances: u64,
+) -> Result<Tree, ImportError> {
     let children_of = |n: usize| -> &[gltf::json::Index<gltf::json::Node>] {
         root.nodes
             .get(n)
             .and_then(|node| node.children.as_deref())
             .unwrap_or(&[])
     };
-    let scene = root
-        .scene
-        .map(|s| s.value())
+    if let Some(s) = chosen.filter(|&s| s >= root.scenes.len()) {
+        return Err(ctx.invalid(
+            format!("scenes[{s}]"),
+            format!(
+                "does not exist (the model has {} scene(s)); choose another with --scene",
+                root.scenes.len()
+            ),
+        ));
+    }
+    let scene = chosen
+        .or(root.scene.map(|s| s.value()))
         .or((!root.scenes.is_empty()).then_some(0));
     let roots: Vec<usize> = match scene {
         Some(s) => {

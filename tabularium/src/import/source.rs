@@ -56,6 +56,49 @@ impl Resources for NoResources {
 pub(crate) struct Model<'a> {
     pub root: Root,
     pub blob: Option<&'a [u8]>,
+    /// Extensions the model uses that the importer ignores, one note each.
+    pub notes: Vec<String>,
+}
+
+/// The extensions the importer implements: a model may require these.
+pub const SUPPORTED_EXTENSIONS: &[&str] = &[
+    "KHR_lights_punctual",
+    "KHR_materials_emissive_strength",
+    "KHR_materials_unlit",
+    "KHR_mesh_quantization",
+    "KHR_texture_transform",
+    "EXT_texture_webp",
+];
+
+/// Whether the model lists `name` in `extensionsUsed`.
+pub(crate) fn uses(root: &Root, name: &str) -> bool {
+    root.extensions_used.iter().any(|e| e == name)
+}
+
+/// Refuses a model that requires an extension the importer lacks (naming it and its place in
+/// `extensionsRequired`); notes each used one it will ignore. gltf-json's own check knows only the
+/// extensions it parses, so it runs on what is left after this one.
+fn check_extensions(ctx: &Ctx, root: &Root) -> Result<Vec<String>, ImportError> {
+    for (i, name) in root.extensions_required.iter().enumerate() {
+        if !SUPPORTED_EXTENSIONS.contains(&name.as_str()) {
+            return Err(ImportError::UnsupportedExtension {
+                file: ctx.file.clone(),
+                path: format!("extensionsRequired[{i}]"),
+                name: name.clone(),
+            });
+        }
+    }
+    Ok(root
+        .extensions_used
+        .iter()
+        .enumerate()
+        .filter(|(_, name)| !SUPPORTED_EXTENSIONS.contains(&name.as_str()))
+        .map(|(i, name)| {
+            format!(
+                "extensionsUsed[{i}]: {name} is not supported; ignored (optional in this model)"
+            )
+        })
+        .collect())
 }
 
 fn u32_at(bytes: &[u8], at: usize) -> Option<u32> {
@@ -122,7 +165,7 @@ pub(crate) fn parse<'a>(ctx: &Ctx, bytes: &'a [u8]) -> Result<Model<'a>, ImportE
     } else {
         (bytes, None)
     };
-    let root: Root =
+    let mut root: Root =
         gltf::json::deserialize::from_slice(json).map_err(|source| ImportError::Json {
             file: ctx.file.clone(),
             source,
@@ -149,10 +192,14 @@ pub(crate) fn parse<'a>(ctx: &Ctx, bytes: &'a [u8]) -> Result<Model<'a>, ImportE
             }
         }
     }
+    let notes = check_extensions(ctx, &root)?;
+    // Checked above; gltf-json would refuse those it does not parse itself.
+    let required = std::mem::take(&mut root.extensions_required);
     let mut errors = Vec::new();
     root.validate(&root, gltf::json::Path::new, &mut |path, error| {
         errors.push((path(), error))
     });
+    root.extensions_required = required;
     if let Some((path, error)) = errors.first() {
         let more = match errors.len() {
             1 => String::new(),
@@ -160,7 +207,7 @@ pub(crate) fn parse<'a>(ctx: &Ctx, bytes: &'a [u8]) -> Result<Model<'a>, ImportE
         };
         return Err(ctx.invalid(json_path(&path.to_string()), format!("{error}{more}")));
     }
-    Ok(Model { root, blob })
+    Ok(Model { root, blob, notes })
 }
 
 /// A gltf-json validation path with the extension names as the JSON spells them (gltf-json names
@@ -173,6 +220,7 @@ fn json_path(path: &str) -> String {
             "KHR_materials_emissive_strength",
         ),
         ("khrMaterialsUnlit", "KHR_materials_unlit"),
+        ("khrTextureTransform", "KHR_texture_transform"),
     ]
     .iter()
     .fold(path.to_string(), |p, (camel, json)| p.replace(camel, json))

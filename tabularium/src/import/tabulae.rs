@@ -145,6 +145,41 @@ fn header_of(legion: &str, records: &[&Record]) -> String {
     .header()
 }
 
+/// The image texture `t` shows: its `EXT_texture_webp` source when it has one (a WebP the importer
+/// decodes), else its core `source`; a texture whose only image is a `KHR_texture_basisu` KTX2 (or
+/// that has none) is an error naming it.
+fn texture_image(ctx: &Ctx, tex: &gltf::json::Texture, t: usize) -> Result<usize, ImportError> {
+    let ext_source = |name: &str| -> Result<Option<usize>, ImportError> {
+        let Some(ext) = tex.extensions.as_ref().and_then(|e| e.others.get(name)) else {
+            return Ok(None);
+        };
+        ext.get("source")
+            .and_then(gltf::json::Value::as_u64)
+            .map(|v| Some(v as usize))
+            .ok_or_else(|| {
+                ctx.invalid(
+                    format!("textures[{t}].extensions.{name}.source"),
+                    "is missing or not an image index",
+                )
+            })
+    };
+    if let Some(webp) = ext_source("EXT_texture_webp")? {
+        return Ok(webp);
+    }
+    let core = tex.source.value();
+    if core != u32::MAX as usize {
+        return Ok(core);
+    }
+    if ext_source("KHR_texture_basisu")?.is_some() {
+        return Err(ImportError::UnsupportedExtension {
+            file: ctx.file.clone(),
+            path: format!("textures[{t}].extensions.KHR_texture_basisu"),
+            name: "KHR_texture_basisu".into(),
+        });
+    }
+    Err(ctx.invalid(format!("textures[{t}]"), "has no source image"))
+}
+
 pub(super) fn build(
     bytes: &[u8],
     file: &Path,
@@ -183,11 +218,19 @@ pub(super) fn build(
         root,
         buffers: &buffers,
         max_elements: limits.max_accessor_elements,
+        quantized: source::uses(root, "KHR_mesh_quantization"),
     };
-    let tree = scene::tree(&ctx, root, limits.max_instances)?;
+    let tree = scene::tree(&ctx, root, options.scene, limits.max_instances)?;
     let light_specs = lights::read(&ctx, root)?;
     let scene_lights = lights::place(root, &tree, &light_specs);
-    let mut notes = Vec::new();
+    let mut notes = model.notes.clone();
+    if root.scenes.len() > 1 {
+        notes.push(format!(
+            "the model has {} scenes; imported scenes[{}] (another with --scene N)",
+            root.scenes.len(),
+            tree.scene.unwrap_or(0)
+        ));
+    }
     for (what, n) in [
         ("animation(s)", root.animations.len()),
         ("skin(s)", root.skins.len()),
@@ -216,7 +259,7 @@ pub(super) fn build(
                 .textures
                 .get(t)
                 .ok_or_else(|| ctx.invalid(path, format!("texture {t} does not exist")))?;
-            let i = tex.source.value();
+            let i = texture_image(&ctx, tex, t)?;
             if let Some(&c) = image_of.get(&i) {
                 shared += 1;
                 let mean = catalogue
@@ -264,12 +307,20 @@ pub(super) fn build(
                     });
                 }
                 let tex_coord = materials.get(&key).map_or(0, MaterialSpec::tex_coord);
+                let uv_transform = materials.get(&key).and_then(|m| m.uv_transform);
                 if prim.targets.as_ref().is_some_and(|t| !t.is_empty()) {
                     notes.push(format!(
                         "meshes[{m}].primitives[{p}]: morph targets not imported"
                     ));
                 }
-                match primitives::convert(&reader, m, p, tex_coord)? {
+                match primitives::convert(
+                    &reader,
+                    m,
+                    p,
+                    tex_coord,
+                    uv_transform.as_ref(),
+                    &mut notes,
+                )? {
                     Converted::Mesh(data) => {
                         total_vertices = total_vertices.saturating_add(data.positions.len() as u64);
                         if total_vertices > limits.max_total_vertices {

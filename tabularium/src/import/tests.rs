@@ -9,7 +9,7 @@ use super::mesh;
 use super::{ImportError, ImportLimits, ImportOptions, NoResources, import_slice};
 use crate::record::DataKind;
 
-fn b64(bytes: &[u8]) -> String {
+pub(super) fn b64(bytes: &[u8]) -> String {
     const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut out = String::new();
     for c in bytes.chunks(3) {
@@ -45,7 +45,7 @@ fn triangle_bin() -> Vec<u8> {
     bin
 }
 
-fn png(rgba: [u8; 4]) -> Vec<u8> {
+pub(super) fn png(rgba: [u8; 4]) -> Vec<u8> {
     let img = image::RgbaImage::from_pixel(2, 2, image::Rgba(rgba));
     let mut out = std::io::Cursor::new(Vec::new());
     img.write_to(&mut out, image::ImageFormat::Png)
@@ -54,7 +54,7 @@ fn png(rgba: [u8; 4]) -> Vec<u8> {
 }
 
 /// A one-triangle model with its buffer in a data URI; tests edit the JSON.
-fn triangle() -> Value {
+pub(super) fn triangle() -> Value {
     let bin = triangle_bin();
     let text = format!(
         r#"{{
@@ -84,11 +84,11 @@ fn triangle() -> Value {
     gltf::json::deserialize::from_str(&text).expect("template")
 }
 
-fn bytes(v: &Value) -> Vec<u8> {
+pub(super) fn bytes(v: &Value) -> Vec<u8> {
     gltf::json::serialize::to_vec(v).expect("json")
 }
 
-fn import(v: &Value) -> Result<super::Import, ImportError> {
+pub(super) fn import(v: &Value) -> Result<super::Import, ImportError> {
     import_slice(
         &bytes(v),
         Path::new("models/tri.gltf"),
@@ -97,7 +97,7 @@ fn import(v: &Value) -> Result<super::Import, ImportError> {
     )
 }
 
-fn err(v: &Value) -> String {
+pub(super) fn err(v: &Value) -> String {
     let e = import(v).expect_err("must fail").to_string();
     assert!(e.starts_with("models/tri.gltf: "), "names the file: {e}");
     e
@@ -440,6 +440,7 @@ fn strips_sparse_accessors_and_limits() {
             legion: Some("t".into()),
             limits: ImportLimits::default(),
             sh: None,
+            scene: None,
         },
     )
     .expect_err("limit")
@@ -454,6 +455,7 @@ fn strips_sparse_accessors_and_limits() {
             legion: Some("not a name".into()),
             limits: ImportLimits::default(),
             sh: None,
+            scene: None,
         },
     )
     .expect_err("legion")
@@ -494,7 +496,7 @@ fn storing_is_one_transaction_and_refuses_serial_collisions() {
     assert!(t.header("tri.h").is_some());
 }
 
-fn json(text: &str) -> Value {
+pub(super) fn json(text: &str) -> Value {
     gltf::json::deserialize::from_str(text).expect("json")
 }
 

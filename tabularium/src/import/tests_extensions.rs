@@ -1,0 +1,261 @@
+//! Tests of what the glTF specification allows beyond the core path: the extension policy
+//! (required ones refused by name, optional ones noted), `KHR_mesh_quantization`,
+//! `KHR_texture_transform`, `EXT_texture_webp`, and the choice among several scenes.
+
+use std::path::Path;
+
+use gltf::json::Value;
+
+use super::mesh;
+use super::tests::{b64, bytes, err, import, json, png, triangle};
+use super::{ImportOptions, NoResources, import_slice};
+
+/// The decoded mesh item of the first (mesh) record.
+fn first_mesh(v: &Value) -> mesh::MeshData {
+    let imp = import(v).expect("import");
+    let item = imp
+        .records
+        .iter()
+        .flat_map(|r| &r.data)
+        .find(|d| d.kind == crate::record::DataKind::Mesh)
+        .expect("a mesh item");
+    mesh::decode(&item.bytes).expect("mesh")
+}
+
+#[test]
+fn required_extensions_are_refused_by_name_and_optional_ones_noted() {
+    let mut v = triangle();
+    v["extensionsUsed"] = json(r#"["KHR_draco_mesh_compression"]"#);
+    v["extensionsRequired"] = json(r#"["KHR_draco_mesh_compression"]"#);
+    let e = err(&v);
+    assert!(
+        e.contains("extensionsRequired[0]")
+            && e.contains("requires extension KHR_draco_mesh_compression")
+            && e.contains("KHR_mesh_quantization"),
+        "{e}"
+    );
+    // Optional: imported, with a note naming it.
+    v.as_object_mut()
+        .expect("root")
+        .remove("extensionsRequired");
+    let imp = import(&v).expect("optional extension");
+    assert!(
+        imp.stats
+            .notes
+            .iter()
+            .any(|n| n.contains("extensionsUsed[0]: KHR_draco_mesh_compression is not supported")),
+        "{:?}",
+        imp.stats.notes
+    );
+    // Supported ones may be required (gltf-json alone would refuse KHR_mesh_quantization).
+    v["extensionsUsed"] = json(r#"["KHR_mesh_quantization", "KHR_texture_transform"]"#);
+    v["extensionsRequired"] = json(r#"["KHR_mesh_quantization", "KHR_texture_transform"]"#);
+    let imp = import(&v).expect("supported extensions");
+    assert!(
+        imp.stats
+            .notes
+            .iter()
+            .all(|n| !n.contains("extensionsUsed"))
+    );
+}
+
+/// The triangle with its positions as `component_type` (normalized or not) at `scale`, and
+/// `extensionsUsed` as given.
+fn quantized_triangle(component_type: u32, normalized: bool, used: &str) -> Value {
+    let mut bin = Vec::new();
+    // Positions (0,0,0), (100,0,0), (0,100,0) as 16-bit or 8-bit integers, padded to 4 bytes.
+    for p in [[0u16, 0, 0], [100, 0, 0], [0, 100, 0]] {
+        for x in p {
+            match component_type {
+                5120 | 5121 => bin.push(x as u8),
+                _ => bin.extend_from_slice(&x.to_le_bytes()),
+            }
+        }
+        match component_type {
+            5120 | 5121 => bin.push(0),
+            _ => bin.extend_from_slice(&[0, 0]),
+        }
+    }
+    let stride = bin.len() / 3;
+    let mut v = triangle();
+    v["buffers"] = json(&format!(
+        r#"[{{ "byteLength": {}, "uri": "data:application/octet-stream;base64,{}" }}]"#,
+        bin.len(),
+        b64(&bin)
+    ));
+    v["bufferViews"] = json(&format!(
+        r#"[{{ "buffer": 0, "byteLength": {}, "byteStride": {stride} }}]"#,
+        bin.len()
+    ));
+    v["accessors"] = json(&format!(
+        r#"[{{ "bufferView": 0, "componentType": {component_type}, "normalized": {normalized},
+               "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [100, 100, 0] }}]"#
+    ));
+    let prim = &mut v["meshes"][0]["primitives"][0];
+    prim["attributes"] = json(r#"{ "POSITION": 0 }"#);
+    prim.as_object_mut().expect("prim").remove("indices");
+    if !used.is_empty() {
+        v["extensionsUsed"] = json(used);
+    }
+    v
+}
+
+#[test]
+fn quantized_positions_need_the_extension_and_are_dequantized() {
+    // Without KHR_mesh_quantization a SHORT position is invalid, and the error says why.
+    let e = err(&quantized_triangle(5123, false, ""));
+    assert!(
+        e.contains("attributes.POSITION") && e.contains("need KHR_mesh_quantization"),
+        "{e}"
+    );
+    let used = r#"["KHR_mesh_quantization"]"#;
+    let m = first_mesh(&quantized_triangle(5123, false, used));
+    assert_eq!(m.positions[1], [100.0, 0.0, 0.0]);
+    // Normalized unsigned bytes: 100 / 255.
+    let m = first_mesh(&quantized_triangle(5121, true, used));
+    assert_eq!(m.positions[2], [0.0, 100.0 / 255.0, 0.0]);
+    // Normalized signed shorts: 100 / 32767.
+    let m = first_mesh(&quantized_triangle(5122, true, used));
+    assert_eq!(m.positions[1][0], 100.0 / 32767.0);
+    // A normalized UNSIGNED_INT is not among the extension's types either.
+    let e = err(&quantized_triangle(5125, false, used));
+    assert!(e.contains("attributes.POSITION"), "{e}");
+}
+
+/// The triangle textured with a red image whose texture info carries `transform`.
+fn transformed_triangle(transform: &str) -> Value {
+    let mut v = triangle();
+    v["extensionsUsed"] = json(r#"["KHR_texture_transform"]"#);
+    v["images"] = json(&format!(
+        r#"[{{ "uri": "data:image/png;base64,{}" }}]"#,
+        b64(&png([255, 0, 0, 255]))
+    ));
+    v["textures"] = json(r#"[{ "source": 0 }]"#);
+    v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json(&format!(
+        r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
+    ));
+    v
+}
+
+#[test]
+fn texture_transforms_are_applied_to_the_uvs() {
+    // The extension's own example: the lower-left quadrant of the image, turned 90°. The
+    // triangle's UVs are (0,1), (1,1), (0,0).
+    let m = first_mesh(&transformed_triangle(
+        r#"{ "offset": [0, 1], "rotation": 1.57079632679, "scale": [0.5, 0.5] }"#,
+    ));
+    let close = |a: [f32; 2], b: [f32; 2]| (a[0] - b[0]).abs() < 1e-6 && (a[1] - b[1]).abs() < 1e-6;
+    // (0,1) -> scaled (0,0.5) -> turned (0.5,0) -> offset (0.5,1); (1,1) -> (0.5,0.5);
+    // (0,0) -> (0,1): all in u 0..0.5, v 0.5..1.
+    let want = [[0.5, 1.0], [0.5, 0.5], [0.0, 1.0]];
+    for (got, want) in m.uvs.iter().zip(want) {
+        assert!(close(*got, want), "{:?} != {want:?} ({:?})", got, m.uvs);
+    }
+    // Offset and scale alone.
+    let m = first_mesh(&transformed_triangle(
+        r#"{ "offset": [0.25, 0.5], "scale": [2, 3] }"#,
+    ));
+    assert!(close(m.uvs[1], [2.25, 3.5]), "{:?}", m.uvs);
+    // The transform's texCoord picks another UV set, which this primitive lacks: noted.
+    let imp = import(&transformed_triangle(r#"{ "texCoord": 1 }"#)).expect("import");
+    assert!(
+        imp.stats
+            .notes
+            .iter()
+            .any(|n| n.contains("samples TEXCOORD_1, which it lacks")),
+        "{:?}",
+        imp.stats.notes
+    );
+}
+
+#[test]
+fn webp_textures_are_decoded_and_basisu_ones_refused_by_name() {
+    let mut webp = Vec::new();
+    image::RgbaImage::from_pixel(2, 2, image::Rgba([0, 0, 255, 255]))
+        .write_with_encoder(image::codecs::webp::WebPEncoder::new_lossless(&mut webp))
+        .expect("webp");
+    let mut v = triangle();
+    v["extensionsUsed"] = json(r#"["EXT_texture_webp"]"#);
+    v["extensionsRequired"] = json(r#"["EXT_texture_webp"]"#);
+    v["images"] = json(&format!(
+        r#"[{{ "uri": "data:image/webp;base64,{}" }}]"#,
+        b64(&webp)
+    ));
+    v["textures"] = json(r#"[{ "extensions": { "EXT_texture_webp": { "source": 0 } } }]"#);
+    v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json(r#"{ "index": 0 }"#);
+    let imp = import(&v).expect("webp");
+    let image = imp
+        .records
+        .iter()
+        .find(|r| r.legion == super::IMAGE_LEGION)
+        .expect("catalogue image");
+    let stored = &image.data[0].bytes;
+    assert!(stored.starts_with(b"\x89PNG"), "stored as PNG");
+    let decoded = image::load_from_memory(stored).expect("png").to_rgba8();
+    assert_eq!(decoded.get_pixel(1, 1).0, [0, 0, 255, 255]);
+
+    // A texture whose only image is KTX2.
+    v["extensionsUsed"] = json(r#"["KHR_texture_basisu"]"#);
+    v.as_object_mut()
+        .expect("root")
+        .remove("extensionsRequired");
+    v["textures"] = json(r#"[{ "extensions": { "KHR_texture_basisu": { "source": 0 } } }]"#);
+    let e = err(&v);
+    assert!(
+        e.contains("textures[0].extensions.KHR_texture_basisu")
+            && e.contains("requires extension KHR_texture_basisu"),
+        "{e}"
+    );
+    // With a PNG fallback as its core source, the fallback is used.
+    v["images"] = json(&format!(
+        r#"[{{ "uri": "data:image/png;base64,{}" }}]"#,
+        b64(&png([0, 255, 0, 255]))
+    ));
+    v["textures"] =
+        json(r#"[{ "source": 0, "extensions": { "KHR_texture_basisu": { "source": 0 } } }]"#);
+    import(&v).expect("the PNG fallback");
+}
+
+#[test]
+fn a_scene_is_chosen_by_number() {
+    let mut v = triangle();
+    v["nodes"] = json(
+        r#"[ { "name": "A", "mesh": 0 }, { "name": "B", "mesh": 0, "translation": [5, 0, 0] } ]"#,
+    );
+    v["scenes"] = json(r#"[ { "nodes": [0] }, { "nodes": [1] } ]"#);
+    let with = |scene: Option<usize>| {
+        import_slice(
+            &bytes(&v),
+            Path::new("models/tri.gltf"),
+            &NoResources,
+            &ImportOptions {
+                scene,
+                ..ImportOptions::default()
+            },
+        )
+    };
+    let names = |imp: &super::Import| -> Vec<String> {
+        imp.records.iter().map(|r| r.name.clone()).collect()
+    };
+    let first = with(None).expect("default scene");
+    assert!(
+        names(&first).iter().any(|n| n == "N0_A"),
+        "{:?}",
+        names(&first)
+    );
+    assert!(
+        first
+            .stats
+            .notes
+            .iter()
+            .any(|n| n.contains("2 scenes; imported scenes[0]"))
+    );
+    let second = with(Some(1)).expect("scene 1");
+    let n = names(&second);
+    assert!(
+        n.iter().any(|n| n == "N1_B") && !n.iter().any(|n| n == "N0_A"),
+        "{n:?}"
+    );
+    let e = with(Some(2)).expect_err("no scene 2").to_string();
+    assert!(e.contains("scenes[2]") && e.contains("--scene"), "{e}");
+}
