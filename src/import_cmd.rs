@@ -170,7 +170,7 @@ pub fn import_into(
     legion: Option<&str>,
     db: &Path,
 ) -> Result<(Import, StoreOutcome)> {
-    let import = prepare(model, legion, None)?;
+    let import = prepare(model, legion, None, None)?;
     let outcome = store(&import, db)?;
     Ok((import, outcome))
 }
