@@ -134,6 +134,8 @@ pub struct HostState {
     pub periods: Vec<(usize, f64, u32)>,
     /// Orbits declared since the Nucleus last read them (`ALI_CellulaOrbit`), by instance index.
     pub orbits: Vec<(usize, crate::cellula::Motion)>,
+    /// Keyframed motions declared since the Nucleus last read them (`ALI_CellulaAnimate`).
+    pub animations: Vec<(usize, std::sync::Arc<crate::cellula::Keyframed>)>,
     /// The tunnel input being delivered (`_network_`, `_file_`), read by `ALI_TunnelByte`.
     pub tunnel: Option<ermes::TunnelInput>,
     /// Procedural-texture canvases (`ALI_Canvas*`).
@@ -159,6 +161,7 @@ impl HostState {
             radius: BTreeMap::new(),
             ultranaut: None,
             orbits: Vec::new(),
+            animations: Vec::new(),
             periods: Vec::new(),
             tunnel: None,
             canvases: crate::canvas::Canvases::default(),
@@ -344,6 +347,7 @@ impl AliCall<'_> {
             AliFn::SgVertexColor => self.vertex_color(a)?,
             AliFn::CellulaOrbit => self.cellula_orbit(a)?,
             AliFn::CellulaMoveTo => self.cellula_move_to(a)?,
+            AliFn::CellulaAnimate => return self.cellula_animate(a),
             AliFn::CellulaPeriod => self.cellula_period(a)?,
             AliFn::SgProjector => self.projector(a)?,
             AliFn::SgTextureSampler => self.texture_sampler(a)?,

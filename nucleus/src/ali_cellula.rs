@@ -107,6 +107,34 @@ impl AliCall<'_> {
         Ok(Value::U32(n as u32))
     }
 
+    /// `ALI_CellulaAnimate(item)`: the keyframed motion in the caller's Data item `item`.
+    pub(crate) fn cellula_animate(&mut self, a: &[Value]) -> Result<Value, String> {
+        let item = a.first().map(Value::as_i64).unwrap_or(0);
+        let tabula = self
+            .tabularium
+            .get(self.serial)
+            .ok_or_else(|| format!("the calling tabula {} is not loaded", self.serial))?;
+        let entry = usize::try_from(item)
+            .ok()
+            .and_then(|i| tabula.data.values().nth(i))
+            .ok_or_else(|| {
+                format!(
+                    "tabula {} has no Data item {item} (it has {})",
+                    tabula.qualified_name(),
+                    tabula.data.len()
+                )
+            })?;
+        let motion = tabularium::import::motion::decode(&entry.bytes)
+            .map_err(|e| format!("tabula {}: {}: {e}", tabula.qualified_name(), entry.name))?;
+        let keyframed = crate::cellula::Keyframed::new(motion)
+            .map_err(|e| format!("tabula {}: {}: {e}", tabula.qualified_name(), entry.name))?;
+        let channels = keyframed.channel_count() as u32;
+        self.state
+            .animations
+            .push((self.caller, std::sync::Arc::new(keyframed)));
+        Ok(Value::U32(channels))
+    }
+
     /// `ALI_CellulaMoveTo(x, y, z)`: the caller's cellula at rest there in its parent's frame,
     /// from the next tick on (as an orbit, which it replaces).
     pub(crate) fn cellula_move_to(&mut self, a: &[Value]) -> Result<(), String> {

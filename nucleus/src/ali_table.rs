@@ -71,6 +71,7 @@ pub enum AliFn {
     SgLighterEnvironmentMap,
     SendMessage,
     CellulaMoveTo,
+    CellulaAnimate,
     DeleteCellula,
 }
 
@@ -609,6 +610,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(F64, "x"), (F64, "y"), (F64, "z")],
         ret: Void,
         doc: "Moves the caller's cellula to (x, y, z) metres in its parent's frame from the next tick on (replacing any orbit); its children, and a camera attached to it, move with it. How an ultranaut tabula walks: its `_key_` or `_pointer_` handler moves its own cellula.",
+    },
+    AliSignature {
+        function: AliFn::CellulaAnimate,
+        name: "ALI_CellulaAnimate",
+        params: &[(U32, "item")],
+        ret: U32,
+        doc: "Gives the caller's cellula the keyframed motion in the calling tabula's Data item `item` (the Tabularium motion format: translation, rotation and scale keys with step, linear or cubic-spline interpolation, repeating with the clip's duration), from this tick on: each tick its transform relative to its parent is sampled at simulation time; what no channel animates keeps the instancing transform. Replaces an orbit. Returns the number of animated properties. How imported glTF animations play.",
     },
     AliSignature {
         function: AliFn::DeleteCellula,

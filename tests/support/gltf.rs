@@ -17,6 +17,8 @@ pub struct Model {
     pub nodes: Vec<Value>,
     /// `KHR_lights_punctual` lights (`extensions.KHR_lights_punctual.lights`).
     pub lights: Vec<Value>,
+    /// `animations`, each `{ "channels": [...], "samplers": [...] }`.
+    pub animations: Vec<Value>,
 }
 
 fn f32s(v: &[f32]) -> Vec<u8> {
@@ -180,6 +182,39 @@ impl Model {
         self.materials.len() - 1
     }
 
+    /// Adds to animation `anim` (created when it is the next index) a channel moving `path` of
+    /// `node` through `values` (3 or 4 floats per key, three times that for CUBICSPLINE) at `times`.
+    pub fn channel(
+        &mut self,
+        anim: usize,
+        node: usize,
+        path: &str,
+        interpolation: &str,
+        times: &[f32],
+        values: &[f32],
+    ) {
+        let tv = self.view(&f32s(times));
+        let (lo, hi) = (times[0], times[times.len() - 1]);
+        let ta = self.accessor(json!({ "bufferView": tv, "componentType": 5126,
+            "count": times.len(), "type": "SCALAR", "min": [lo], "max": [hi] }));
+        let width = if path == "rotation" { 4 } else { 3 };
+        let vv = self.view(&f32s(values));
+        let va = self.accessor(json!({ "bufferView": vv, "componentType": 5126,
+            "count": values.len() / width, "type": if width == 4 { "VEC4" } else { "VEC3" } }));
+        if anim == self.animations.len() {
+            self.animations
+                .push(json!({ "channels": [], "samplers": [] }));
+        }
+        let a = &mut self.animations[anim];
+        let samplers = a["samplers"].as_array_mut().expect("samplers");
+        samplers.push(json!({ "input": ta, "output": va, "interpolation": interpolation }));
+        let s = samplers.len() - 1;
+        a["channels"]
+            .as_array_mut()
+            .expect("channels")
+            .push(json!({ "sampler": s, "target": { "node": node, "path": path } }));
+    }
+
     pub fn node(&mut self, n: Value) -> usize {
         self.nodes.push(n);
         self.nodes.len() - 1
@@ -201,6 +236,7 @@ impl Model {
             ("materials", &self.materials),
             ("images", &self.images),
             ("textures", &self.textures),
+            ("animations", &self.animations),
         ] {
             if !list.is_empty() {
                 j[key] = json!(list);

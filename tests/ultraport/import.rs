@@ -9,6 +9,8 @@
 //! README), or those of `ULTRAPORT_GLTF_ASSETS`; no test reads a file outside the repository (checked
 //! below).
 
+#[path = "import/animation.rs"]
+mod animation;
 #[path = "import/lights.rs"]
 mod lights;
 use crate::support;

@@ -33,6 +33,7 @@
 //! Errors are [`CellulaError`]s naming the cellula involved; non-finite input (NaN or infinite
 //! positions, times, radii) is rejected, never propagated.
 
+pub mod keyframes;
 pub mod motion;
 pub mod path;
 pub mod tree;
@@ -40,6 +41,7 @@ pub mod tree;
 /// The vector and quaternion types of the API, for crates that do not depend on glam themselves.
 pub use glam;
 
+pub use keyframes::{Keyframed, Pose};
 pub use motion::{Motion, Spin, solve_kepler};
 pub use path::{UltranautPath, common_ancestor, relative_transform, to_f32, view_transform};
 pub use tree::{Cellula, CellulaId, CellulaSpec, CellulaTree, ContentTag, PeriodChange};

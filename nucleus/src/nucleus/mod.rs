@@ -74,6 +74,8 @@ struct TabulaInstance {
     parent: Option<usize>,
     /// An orbit about the parent cellula's centre (`ALI_CellulaOrbit`), in the parent's frame.
     orbit: Option<Motion>,
+    /// A keyframed motion relative to the parent cellula (`ALI_CellulaAnimate`).
+    animation: Option<Arc<crate::cellula::Keyframed>>,
     has_tick: bool,
     has_detail: bool,
     /// Defines `_key_` or `_pointer_`: a tunnel endpoint subscribed to input.
@@ -228,6 +230,7 @@ impl Nucleus {
             transform: spawn.transform,
             parent,
             orbit: None,
+            animation: None,
             has_tick: program.has_function("_tick_"),
             has_detail: program.has_function("_detail_"),
             has_input: ["_key_", "_pointer_", "_network_", "_file_"]

@@ -7,7 +7,7 @@ impl Nucleus {
     /// Runs two-pass generation at time `t` and `_detail_(level)` in every instance whose level
     /// changed (see [`crate::detail`]).
     pub(super) fn generate(&mut self, t: f64) -> Result<(), NucleusError> {
-        if !self.state.orbits.is_empty() {
+        if !self.state.orbits.is_empty() || !self.state.animations.is_empty() {
             // Orbits declared by constructors just run take effect at once.
             self.move_cellulae(t)?;
         }
@@ -57,6 +57,7 @@ impl Nucleus {
                 continue;
             };
             inst.orbit = Some(motion);
+            inst.animation = None;
             self.orbiting = true;
             self.detail
                 .set_motion(index, motion)
@@ -65,6 +66,13 @@ impl Nucleus {
                     name: inst.name.clone(),
                     message: e.to_string(),
                 })?;
+        }
+        for (index, keyframed) in std::mem::take(&mut self.state.animations) {
+            if let Some(inst) = self.instances.get_mut(index) {
+                inst.orbit = None;
+                inst.animation = Some(keyframed);
+                self.orbiting = true;
+            }
         }
         if !self.orbiting {
             return Ok(());
@@ -78,6 +86,27 @@ impl Nucleus {
                 (parent_frame, inst.orbit.map(|m| m.position(t).to_array()))
             };
             let inst = &mut self.instances[index];
+            if let Some(pose) = inst.animation.as_ref().map(|k| k.sample(t)) {
+                let tr = &mut inst.transform;
+                if let Some(p) = pose.translation {
+                    tr.translation = p.to_array();
+                }
+                if let Some(q) = pose.rotation {
+                    tr.rotation = q.to_array();
+                }
+                if let Some(s) = pose.scale {
+                    tr.scale = s.to_array();
+                }
+                let group = inst.cellula_group;
+                if let Ok(SgNodeDesc::Group { transform }) =
+                    self.state.scene.desc_mut(Owner::Nucleus, group)
+                {
+                    transform.translation = tr.translation;
+                    transform.rotation = tr.rotation.map(|x| x as f32);
+                    transform.scale = tr.scale.map(|x| x as f32);
+                }
+                let _ = self.state.scene.initialize(Owner::Nucleus, group);
+            }
             if let Some(at) = moved {
                 inst.transform.translation = at;
                 let group = inst.cellula_group;

@@ -38,16 +38,22 @@
 //! refused with [`ImportError::UnsupportedExtension`] naming it; one it merely uses is ignored with
 //! a note. With several scenes, [`ImportOptions::scene`] picks one (`ultraport import --scene N`).
 //!
-//! Not imported (noted in [`ImportStats::notes`]): cameras, animations, skins and morph targets;
+//! Node animations become cellula motion ([`animation`]): the node tabula of every node that one
+//! animation (the first, or [`ImportOptions::animation`]) moves carries the keys as a Data item in
+//! the [`motion`] format and calls `ALI_CellulaAnimate`, so `play` shows it moving.
+//!
+//! Not imported (noted in [`ImportStats::notes`]): cameras, skins and morph targets;
 //! points and lines; material features the scene graph lacks (see [`material`]).
 
 pub mod accessor;
+pub mod animation;
 pub mod carmina;
 pub mod error;
 pub mod images;
 pub mod lights;
 pub mod material;
 pub mod mesh;
+pub mod motion;
 pub mod primitives;
 pub mod scene;
 pub mod source;
@@ -102,6 +108,8 @@ pub struct ImportOptions {
     /// The scene to import (`scenes[N]`); `None`: the model's `scene`, else the first, else every
     /// node without a parent.
     pub scene: Option<usize>,
+    /// The animation the view plays (`animations[N]`); `None`: the first, if any.
+    pub animation: Option<usize>,
 }
 
 /// The lighter of an SH-lit view (`ultraport import --sh`): order 4, shadowed, jittered samples,

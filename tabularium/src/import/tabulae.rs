@@ -8,12 +8,14 @@ use std::path::Path;
 use glam::DVec3;
 
 use super::accessor::Reader;
+use super::animation;
 use super::carmina::{identifier, is_identifier, legion_name, text_comment};
 use super::error::{Ctx, ImportError};
 use super::images::{Catalogue, IMAGE_LEGION};
 use super::lights::{self, LightKind};
 use super::material::{self, MaterialSpec};
 use super::mesh::MeshData;
+use super::motion::{self, MOTION_ITEM};
 use super::primitives::{self, Converted};
 use super::scene::{self, Trs};
 use super::source::{self, Resources};
@@ -231,8 +233,9 @@ pub(super) fn build(
             tree.scene.unwrap_or(0)
         ));
     }
+    let animated = animation::read(&reader, root, options.animation, &tree.roots)?;
+    notes.extend(animated.notes.iter().cloned());
     for (what, n) in [
-        ("animation(s)", root.animations.len()),
         ("skin(s)", root.skins.len()),
         ("camera(s)", root.cameras.len()),
     ] {
@@ -423,6 +426,27 @@ pub(super) fn build(
             .collect();
         records.push(r);
     }
+    let motion_of = |n: usize| -> Option<String> {
+        let m = animated.motions.get(&n)?;
+        let paths: Vec<String> = m
+            .channels
+            .iter()
+            .map(|c| {
+                format!(
+                    "{:?} ({:?}, {} keys)",
+                    c.path,
+                    c.interpolation,
+                    c.times.len()
+                )
+            })
+            .collect();
+        Some(format!(
+            "its motion: animations[{}] moves {}, repeating every {} s",
+            animated.animation.unwrap_or(0),
+            paths.join(", "),
+            m.duration
+        ))
+    };
     for (&n, (_, kids)) in &tree.nodes {
         let name = node_name(n);
         let qualified = format!("{legion}/{name}");
@@ -448,6 +472,7 @@ pub(super) fn build(
             mesh.map(|m| constant(&mesh_name(m))).as_deref(),
             &children,
             light.as_deref().map(|l| (l, scene_qualified.as_str())),
+            motion_of(n).as_deref(),
         );
         let refs = mesh
             .map(|m| serial(&mesh_name(m)))
@@ -459,6 +484,13 @@ pub(super) fn build(
             n as u64,
             "index of the node in the glTF file",
         )];
+        if let Some(m) = animated.motions.get(&n) {
+            r.data.push(DataEntry {
+                name: MOTION_ITEM.into(),
+                kind: DataKind::Animation,
+                bytes: motion::encode(m),
+            });
+        }
         records.push(r);
     }
     let roots: Vec<(String, Trs)> = tree

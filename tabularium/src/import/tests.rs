@@ -29,7 +29,7 @@ pub(super) fn b64(bytes: &[u8]) -> String {
 
 /// The binary of a unit right triangle in the XY plane: positions (36 bytes), u16 indices (6 + 2
 /// padding), uvs (24 bytes).
-fn triangle_bin() -> Vec<u8> {
+pub(super) fn triangle_bin() -> Vec<u8> {
     let mut bin = Vec::new();
     for p in [[0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] {
         p.iter()
@@ -441,6 +441,7 @@ fn strips_sparse_accessors_and_limits() {
             limits: ImportLimits::default(),
             sh: None,
             scene: None,
+            animation: None,
         },
     )
     .expect_err("limit")
@@ -456,6 +457,7 @@ fn strips_sparse_accessors_and_limits() {
             limits: ImportLimits::default(),
             sh: None,
             scene: None,
+            animation: None,
         },
     )
     .expect_err("legion")

@@ -259,3 +259,125 @@ fn a_scene_is_chosen_by_number() {
     let e = with(Some(2)).expect_err("no scene 2").to_string();
     assert!(e.contains("scenes[2]") && e.contains("--scene"), "{e}");
 }
+
+/// The triangle's node animated by one channel: `times` and `values` in the buffer after the
+/// triangle's bytes.
+fn animated_triangle(
+    path: &str,
+    interpolation: &str,
+    times: &[f32],
+    values: &[f32],
+    width: usize,
+) -> Value {
+    let mut bin = super::tests::triangle_bin();
+    let t_at = bin.len();
+    times
+        .iter()
+        .for_each(|x| bin.extend_from_slice(&x.to_le_bytes()));
+    let v_at = bin.len();
+    values
+        .iter()
+        .for_each(|x| bin.extend_from_slice(&x.to_le_bytes()));
+    let mut v = triangle();
+    v["buffers"][0] = json(&format!(
+        r#"{{ "byteLength": {}, "uri": "data:application/octet-stream;base64,{}" }}"#,
+        bin.len(),
+        b64(&bin)
+    ));
+    let views = v["bufferViews"].as_array_mut().expect("views");
+    views.push(json(&format!(
+        r#"{{ "buffer": 0, "byteOffset": {t_at}, "byteLength": {} }}"#,
+        times.len() * 4
+    )));
+    views.push(json(&format!(
+        r#"{{ "buffer": 0, "byteOffset": {v_at}, "byteLength": {} }}"#,
+        values.len() * 4
+    )));
+    let accessors = v["accessors"].as_array_mut().expect("accessors");
+    accessors.push(json(&format!(
+        r#"{{ "bufferView": 3, "componentType": 5126, "count": {}, "type": "SCALAR" }}"#,
+        times.len()
+    )));
+    accessors.push(json(&format!(
+        r#"{{ "bufferView": 4, "componentType": 5126, "count": {}, "type": "{}" }}"#,
+        values.len() / width,
+        if width == 4 { "VEC4" } else { "VEC3" }
+    )));
+    v["animations"] = json(&format!(
+        r#"[{{ "channels": [{{ "sampler": 0, "target": {{ "node": 0, "path": "{path}" }} }}],
+              "samplers": [{{ "input": 3, "output": 4, "interpolation": "{interpolation}" }}] }}]"#
+    ));
+    v
+}
+
+#[test]
+fn node_animations_become_motion_items_and_bad_keys_are_named() {
+    let v = animated_triangle(
+        "translation",
+        "LINEAR",
+        &[0.0, 2.0],
+        &[0.0, 0.0, 0.0, 1.0, 2.0, 3.0],
+        3,
+    );
+    let imp = import(&v).expect("import");
+    let node = imp
+        .records
+        .iter()
+        .find(|r| r.name == "N0_Tri")
+        .expect("node");
+    let src = &node.procedural.as_ref().expect("code").source;
+    assert!(src.contains("ALI_CellulaAnimate(0);"), "{src}");
+    let item = &node.data[0];
+    assert_eq!(item.kind, crate::record::DataKind::Animation);
+    let m = super::motion::decode(&item.bytes).expect("motion");
+    // The node is a root: its translation keys are turned Z-up (glTF +Y becomes +Z, +Z becomes -Y).
+    assert_eq!(m.duration, 2.0);
+    let k = &m.channels[0].values;
+    assert!(
+        (k[3] - 1.0).abs() < 1e-6 && (k[4] + 3.0).abs() < 1e-6 && (k[5] - 2.0).abs() < 1e-6,
+        "{k:?}"
+    );
+
+    // Times that do not increase, too few outputs, a zero rotation, a negative time.
+    let e = err(&animated_triangle(
+        "translation",
+        "LINEAR",
+        &[1.0, 1.0],
+        &[0.0; 6],
+        3,
+    ));
+    assert!(
+        e.contains("animations[0].samplers[0].input") && e.contains("do not increase"),
+        "{e}"
+    );
+    let e = err(&animated_triangle(
+        "translation",
+        "CUBICSPLINE",
+        &[0.0, 1.0],
+        &[0.0; 6],
+        3,
+    ));
+    assert!(
+        e.contains("animations[0].samplers[0].output") && e.contains("need 6"),
+        "{e}"
+    );
+    let e = err(&animated_triangle("rotation", "STEP", &[0.0], &[0.0; 4], 4));
+    assert!(e.contains("the rotation is zero"), "{e}");
+    let e = err(&animated_triangle("scale", "STEP", &[-1.0], &[1.0; 3], 3));
+    assert!(e.contains("negative time"), "{e}");
+    // A channel for a node that does not exist.
+    let mut v = animated_triangle("scale", "STEP", &[0.0], &[1.0; 3], 3);
+    v["animations"][0]["channels"][0]["target"]["node"] = Value::from(9);
+    let e = err(&v);
+    assert!(e.contains("animations[0].channels[0].target.node"), "{e}");
+    // Morph weights are noted, not played.
+    let mut v = animated_triangle("scale", "STEP", &[0.0], &[1.0; 3], 3);
+    v["animations"][0]["channels"][0]["target"]["path"] = Value::from("weights");
+    let imp = import(&v).expect("weights");
+    assert!(
+        imp.stats
+            .notes
+            .iter()
+            .any(|n| n.contains("morph target weights are not played"))
+    );
+}

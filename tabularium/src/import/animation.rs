@@ -1,0 +1,210 @@
+//! glTF node animations as cellula motion (seed C2): the channels of one animation that move a node's
+//! translation, rotation or scale become that node's motion item ([`super::motion`]), which its node
+//! tabula hands to the Nucleus with `ALI_CellulaAnimate` in its constructor. Every tick the Nucleus
+//! samples it at simulation time (repeating with the animation's length) with the file's
+//! interpolation — step, linear (spherical for rotations) or cubic spline.
+//!
+//! Keys are read with every accessor bound checked ([`super::accessor`]); times must be finite,
+//! non-negative and strictly increasing (glTF 2.0 §3.11.2), values finite, rotations non-zero (and
+//! normalised, except cubic-spline tangents). A root node's keys are turned from Y-up to Z-up as its
+//! rest transform is. Morph-target weights are not played (noted); a second channel for the same
+//! node and property replaces the first (noted).
+
+use std::collections::BTreeMap;
+
+use gltf::json::Root;
+use gltf::json::animation::{Interpolation as GltfInterpolation, Property};
+use gltf::json::validation::Checked;
+
+use super::accessor::{Attr, Reader};
+use super::error::ImportError;
+use super::motion::{Interpolation, MotionChannel, MotionData, MotionPath};
+use super::scene::y_up_to_z_up;
+
+/// The motions of one animation, by node.
+#[derive(Debug, Default)]
+pub(crate) struct Animated {
+    pub motions: BTreeMap<usize, MotionData>,
+    /// The animation played (`None`: the model has none).
+    pub animation: Option<usize>,
+    pub notes: Vec<String>,
+}
+
+/// Reads animation `chosen` (default: the first) of the model; `roots` are the scene's root nodes
+/// (their keys are turned Z-up).
+pub(crate) fn read(
+    reader: &Reader<'_>,
+    root: &Root,
+    chosen: Option<usize>,
+    roots: &[usize],
+) -> Result<Animated, ImportError> {
+    let ctx = reader.ctx;
+    let mut out = Animated::default();
+    if let Some(a) = chosen.filter(|&a| a >= root.animations.len()) {
+        return Err(ctx.invalid(
+            format!("animations[{a}]"),
+            format!(
+                "does not exist (the model has {} animation(s)); choose another with --animation",
+                root.animations.len()
+            ),
+        ));
+    }
+    let Some(a) = chosen.or((!root.animations.is_empty()).then_some(0)) else {
+        return Ok(out);
+    };
+    out.animation = Some(a);
+    if root.animations.len() > 1 {
+        out.notes.push(format!(
+            "the model has {} animations; animations[{a}] is played (another with --animation N)",
+            root.animations.len()
+        ));
+    }
+    let anim = &root.animations[a];
+    let apath = format!("animations[{a}]");
+    let mut channels: BTreeMap<(usize, MotionPath), MotionChannel> = BTreeMap::new();
+    let mut duration = 0f32;
+    for (c, ch) in anim.channels.iter().enumerate() {
+        let cpath = format!("{apath}.channels[{c}]");
+        let node = ch.target.node.value();
+        if node >= root.nodes.len() {
+            return Err(ctx.invalid(
+                format!("{cpath}.target.node"),
+                format!("node {node} does not exist"),
+            ));
+        }
+        let path = match ch.target.path {
+            Checked::Valid(Property::Translation) => MotionPath::Translation,
+            Checked::Valid(Property::Rotation) => MotionPath::Rotation,
+            Checked::Valid(Property::Scale) => MotionPath::Scale,
+            Checked::Valid(Property::MorphTargetWeights) => {
+                out.notes
+                    .push(format!("{cpath}: morph target weights are not played"));
+                continue;
+            }
+            Checked::Invalid => {
+                return Err(ctx.invalid(format!("{cpath}.target.path"), "invalid"));
+            }
+        };
+        let s = ch.sampler.value();
+        let spath = format!("{apath}.samplers[{s}]");
+        let sampler = anim.samplers.get(s).ok_or_else(|| {
+            ctx.invalid(
+                format!("{cpath}.sampler"),
+                format!("sampler {s} does not exist"),
+            )
+        })?;
+        let interpolation = match sampler.interpolation {
+            Checked::Valid(GltfInterpolation::Step) => Interpolation::Step,
+            Checked::Valid(GltfInterpolation::Linear) => Interpolation::Linear,
+            Checked::Valid(GltfInterpolation::CubicSpline) => Interpolation::CubicSpline,
+            Checked::Invalid => {
+                return Err(ctx.invalid(format!("{spath}.interpolation"), "invalid"));
+            }
+        };
+        let ipath = format!("{spath}.input");
+        let (times, _) = reader.floats(sampler.input.value(), Attr::KeyTimes, &ipath)?;
+        if times.is_empty() {
+            return Err(ctx.accessor(&ipath, "has no keys"));
+        }
+        if let Some(k) = times.iter().position(|&t| t < 0.0) {
+            return Err(ctx.accessor(&ipath, format!("key {k} is at a negative time")));
+        }
+        if let Some(k) = times.windows(2).position(|w| w[1] <= w[0]) {
+            return Err(ctx.accessor(
+                &ipath,
+                format!("key times do not increase at key {}", k + 1),
+            ));
+        }
+        let attr = match path {
+            MotionPath::Rotation => Attr::KeyRotation,
+            _ => Attr::KeyVec3,
+        };
+        let opath = format!("{spath}.output");
+        let (mut values, width) = reader.floats(sampler.output.value(), attr, &opath)?;
+        let per_key = width * interpolation.values_per_key();
+        if values.len() != times.len() * per_key {
+            return Err(ctx.accessor(
+                &opath,
+                format!(
+                    "has {} elements; {} keys of {:?} need {}",
+                    values.len() / width,
+                    times.len(),
+                    interpolation,
+                    times.len() * interpolation.values_per_key()
+                ),
+            ));
+        }
+        if path == MotionPath::Rotation {
+            // Each key's value (the middle of a cubic spline's triple) must be a direction.
+            let at = if interpolation == Interpolation::CubicSpline {
+                4
+            } else {
+                0
+            };
+            for (k, key) in values.chunks_exact_mut(per_key).enumerate() {
+                let q = &mut key[at..at + 4];
+                let len = q.iter().map(|x| x * x).sum::<f32>().sqrt();
+                if !(len > 1e-6 && len.is_finite()) {
+                    return Err(ctx.accessor(&opath, format!("key {k}: the rotation is zero")));
+                }
+                if interpolation != Interpolation::CubicSpline {
+                    q.iter_mut().for_each(|x| *x /= len);
+                }
+            }
+        }
+        if roots.contains(&node) {
+            turn_z_up(path, &mut values);
+        }
+        duration = duration.max(times[times.len() - 1]);
+        let channel = MotionChannel {
+            path,
+            interpolation,
+            times,
+            values,
+        };
+        if channels.insert((node, path), channel).is_some() {
+            out.notes.push(format!(
+                "{cpath}: a second {path:?} channel for nodes[{node}]; it replaces the first"
+            ));
+        }
+    }
+    // A clip of one instant still repeats: give it a length.
+    let duration = if duration > 0.0 { duration } else { 1.0 };
+    for ((node, _), channel) in channels {
+        out.motions
+            .entry(node)
+            .or_insert_with(|| MotionData {
+                duration,
+                channels: Vec::new(),
+            })
+            .channels
+            .push(channel);
+    }
+    for (node, m) in &out.motions {
+        m.check()
+            .map_err(|e| ctx.invalid(format!("{apath} (nodes[{node}])"), e))?;
+    }
+    Ok(out)
+}
+
+/// Turns a root node's keys (values and tangents alike: the turn is linear) from Y-up to Z-up, as
+/// its rest transform is turned: translations rotated, rotations multiplied on the left.
+fn turn_z_up(path: MotionPath, values: &mut [f32]) {
+    let turn = y_up_to_z_up();
+    match path {
+        MotionPath::Translation => {
+            for v in values.chunks_exact_mut(3) {
+                let r = turn * glam::DVec3::new(v[0].into(), v[1].into(), v[2].into());
+                v.copy_from_slice(&[r.x as f32, r.y as f32, r.z as f32]);
+            }
+        }
+        MotionPath::Rotation => {
+            for q in values.chunks_exact_mut(4) {
+                let r = turn
+                    * glam::DQuat::from_xyzw(q[0].into(), q[1].into(), q[2].into(), q[3].into());
+                q.copy_from_slice(&[r.x as f32, r.y as f32, r.z as f32, r.w as f32]);
+            }
+        }
+        MotionPath::Scale => {}
+    }
+}

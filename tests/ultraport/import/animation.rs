@@ -1,0 +1,91 @@
+//! Animated models: a glTF node animation becomes the node's cellula motion, sampled by the Nucleus
+//! each tick at simulation time, so `play` shows the node where the file's keys put it.
+
+use super::*;
+
+/// Plays `legion/View` at `fps` for `frames` frames and returns the last one.
+fn last_frame(db: &Path, legion: &str, out: &Path, frames: u32, fps: f64) -> image::RgbaImage {
+    run_ok(&[
+        "play",
+        "--db",
+        &s(db),
+        "--tabula",
+        &format!("{legion}/View"),
+        "--frames",
+        &frames.to_string(),
+        "--fps",
+        &fps.to_string(),
+        "--out",
+        &s(out),
+        "--width",
+        "320",
+        "--height",
+        "240",
+    ]);
+    let path = out.join(format!("frame-{:04}.png", frames - 1));
+    image::open(&path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8()
+}
+
+/// An 8 m ground and a red 1 m box at glTF x = `rest_x`; with `keys`, the box moves along x
+/// through them (linear) and turns a quarter turn about y at t = 1 s (step).
+fn boxed(rest_x: f32, keys: Option<(&[f32], &[f32])>) -> Vec<u8> {
+    let mut m = Model::default();
+    let ground = m.mesh(
+        &[
+            [-4.0, 0.0, 4.0],
+            [4.0, 0.0, 4.0],
+            [4.0, 0.0, -4.0],
+            [-4.0, 0.0, -4.0],
+        ],
+        &[],
+        &[0, 1, 2, 0, 2, 3],
+        None,
+    );
+    let red = m.material(json!({ "pbrMetallicRoughness": {
+        "baseColorFactor": [0.8, 0.1, 0.1, 1.0], "metallicFactor": 0.0 } }));
+    let cube = m.cuboid([-0.5, 1.0, -0.5], [0.5, 2.0, 0.5], Some(red));
+    let g = m.node(json!({ "name": "Ground", "mesh": ground }));
+    let b = m.node(json!({ "name": "Box", "mesh": cube, "translation": [rest_x, 0.0, 0.0] }));
+    if let Some((times, xs)) = keys {
+        let values: Vec<f32> = xs.iter().flat_map(|&x| [x, 0.0, 0.0]).collect();
+        m.channel(0, b, "translation", "LINEAR", times, &values);
+    }
+    m.glb(&[g, b])
+}
+
+#[test]
+fn a_node_animation_moves_its_cellula_in_play() {
+    let dir = scratch("import-animation");
+    let db = dir.join("store.redb");
+    let write = |name: &str, bytes: Vec<u8>| {
+        let path = dir.join(format!("{name}.glb"));
+        std::fs::write(&path, bytes).expect("write");
+        run_ok(&["import", &s(&path), "--db", &s(&db)])
+    };
+    // The box slides from x = -2 (t = 0) to x = +2 (t = 2 s): at t = 1 s it is at x = 0. The ground
+    // fixes the bounds, so every model here gets the same camera.
+    let out = write("Sliding", boxed(-2.0, Some((&[0.0, 2.0], &[-2.0, 2.0]))));
+    assert!(!out.contains("not imported"), "{out}");
+    write("AtZero", boxed(0.0, None));
+    write("AtStart", boxed(-2.0, None));
+    // Frame 2 at 2 frames/s is t = 1 s.
+    let sliding = last_frame(&db, "Sliding", &dir.join("sliding"), 3, 2.0);
+    let at_zero = last_frame(&db, "AtZero", &dir.join("zero"), 3, 2.0);
+    let at_start = last_frame(&db, "AtStart", &dir.join("start"), 3, 2.0);
+    let (stats, _) = support::image_compare::flip_stats(&at_zero, &sliding);
+    assert!(
+        stats.within(&THRESHOLDS),
+        "the sliding box at t = 1 s is not where the box at rest at x = 0 is: {}",
+        support::image_compare::describe(&stats, &THRESHOLDS)
+    );
+    // It did move: the box at its rest place looks different.
+    let differing = sliding
+        .pixels()
+        .zip(at_start.pixels())
+        .filter(|(a, b)| (0..3).any(|k| a[k].abs_diff(b[k]) > 40))
+        .count();
+    assert!(differing > 300, "only {differing} pixels moved");
+    verify_clean(&db);
+}
