@@ -45,6 +45,9 @@ pub struct ImportArgs {
     /// first).
     #[arg(long)]
     pub scene: Option<usize>,
+    /// Which of the model's animations the view plays (`animations[N]`; default: the first).
+    #[arg(long)]
+    pub animation: Option<usize>,
 }
 
 impl ImportArgs {
@@ -130,17 +133,25 @@ fn compile_all(import: &mut Import) -> Result<()> {
     Ok(())
 }
 
+/// Which of a model's scenes and animations to import (`None`: the default one).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Choice {
+    pub scene: Option<usize>,
+    pub animation: Option<usize>,
+}
+
 /// Reads, checks and compiles `model`: the records, not yet stored.
 pub fn prepare(
     model: &Path,
     legion: Option<&str>,
     sh: Option<ShImport>,
-    scene: Option<usize>,
+    choice: Choice,
 ) -> Result<Import> {
     let options = ImportOptions {
         legion: legion.map(str::to_string),
         sh,
-        scene,
+        scene: choice.scene,
+        animation: choice.animation,
         ..ImportOptions::default()
     };
     let mut import = tabularium::import::import_file(model, &options)?;
@@ -170,7 +181,7 @@ pub fn import_into(
     legion: Option<&str>,
     db: &Path,
 ) -> Result<(Import, StoreOutcome)> {
-    let import = prepare(model, legion, None, None)?;
+    let import = prepare(model, legion, None, Choice::default())?;
     let outcome = store(&import, db)?;
     Ok((import, outcome))
 }
@@ -178,7 +189,15 @@ pub fn import_into(
 pub fn import(args: &ImportArgs) -> Result<()> {
     let db = db_path(args.db.as_ref())?;
     let started = std::time::Instant::now();
-    let import = prepare(&args.model, args.legion.as_deref(), args.sh(), args.scene)?;
+    let import = prepare(
+        &args.model,
+        args.legion.as_deref(),
+        args.sh(),
+        Choice {
+            scene: args.scene,
+            animation: args.animation,
+        },
+    )?;
     // Said before the transaction starts (and flushed), so a caller can tell the phases apart.
     let bytes: usize = import
         .records
