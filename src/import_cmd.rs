@@ -258,5 +258,11 @@ pub fn import(args: &ImportArgs) -> Result<()> {
         db.display(),
         import.legion
     );
+    for view in &s.camera_views {
+        println!(
+            "  the model's camera: ultraport play --db {} --tabula {view}",
+            db.display()
+        );
+    }
     Ok(())
 }

@@ -42,11 +42,14 @@
 //! animation (the first, or [`ImportOptions::animation`]) moves carries the keys as a Data item in
 //! the [`motion`] format and calls `ALI_CellulaAnimate`, so `play` shows it moving.
 //!
-//! Not imported (noted in [`ImportStats::notes`]): cameras, skins and morph targets;
+//! The model's perspective cameras become views of their own, `<legion>/Camera<k>` ([`cameras`]).
+//!
+//! Not imported (noted in [`ImportStats::notes`]): skins and morph targets; orthographic cameras;
 //! points and lines; material features the scene graph lacks (see [`material`]).
 
 pub mod accessor;
 pub mod animation;
+pub mod cameras;
 pub mod carmina;
 pub mod error;
 pub mod images;
@@ -144,6 +147,8 @@ pub struct ImportStats {
     pub lights: usize,
     /// Whether one of them is a directional light, the sun, which casts the model's shadows.
     pub sun: bool,
+    /// The view tabulae of the model's own cameras (`<legion>/Camera<k>`), in scene order.
+    pub camera_views: Vec<String>,
     /// What was skipped or approximated, one line each.
     pub notes: Vec<String>,
 }

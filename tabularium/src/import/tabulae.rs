@@ -9,6 +9,7 @@ use glam::DVec3;
 
 use super::accessor::Reader;
 use super::animation;
+use super::cameras;
 use super::carmina::{identifier, is_identifier, legion_name, text_comment};
 use super::error::{Ctx, ImportError};
 use super::images::{Catalogue, IMAGE_LEGION};
@@ -235,10 +236,7 @@ pub(super) fn build(
     }
     let animated = animation::read(&reader, root, options.animation, &tree.roots)?;
     notes.extend(animated.notes.iter().cloned());
-    for (what, n) in [
-        ("skin(s)", root.skins.len()),
-        ("camera(s)", root.cameras.len()),
-    ] {
+    for (what, n) in [("skin(s)", root.skins.len())] {
         if n > 0 {
             notes.push(format!("{n} {what} not imported"));
         }
@@ -565,11 +563,43 @@ pub(super) fn build(
             (lo, hi),
             scene_lights.sun,
             options.sh,
+            None,
         ),
         [root_serial],
     );
     let view_serial = view.serial;
     records.push(view);
+    let (model_cameras, camera_notes) = cameras::place(root, &tree, bounds);
+    notes.extend(camera_notes);
+    let mut camera_views = Vec::new();
+    for (k, cam) in model_cameras.iter().enumerate() {
+        let name = format!("Camera{k}");
+        let qualified = format!("{legion}/{name}");
+        let mut r = record(
+            &legion,
+            &name,
+            scene::view_source(
+                &header_name,
+                &qualified,
+                &constant("Scene"),
+                (lo, hi),
+                scene_lights.sun,
+                options.sh,
+                Some(cam),
+            ),
+            [root_serial],
+        );
+        r.interface = vec![
+            int(
+                "gltf_camera",
+                cam.camera as u64,
+                "index of the camera in the glTF file",
+            ),
+            int("gltf_node", cam.node as u64, "index of the node holding it"),
+        ];
+        records.push(r);
+        camera_views.push(qualified);
+    }
     let model_count = records.len();
     records.extend(catalogue.images.iter().map(|img| img.record()));
 
@@ -626,6 +656,7 @@ pub(super) fn build(
         instances: tree.instances,
         lights: scene_lights.placed.len(),
         sun: scene_lights.sun,
+        camera_views,
         notes,
     };
     Ok(Import {

@@ -1,5 +1,6 @@
-//! Animated models: a glTF node animation becomes the node's cellula motion, sampled by the Nucleus
-//! each tick at simulation time, so `play` shows the node where the file's keys put it.
+//! What an imported model plays besides its geometry: a glTF node animation becomes the node's
+//! cellula motion, sampled by the Nucleus each tick at simulation time, so `play` shows the node
+//! where the file's keys put it; the model's perspective cameras become views of their own.
 
 use super::*;
 
@@ -88,4 +89,77 @@ fn a_node_animation_moves_its_cellula_in_play() {
         .count();
     assert!(differing > 300, "only {differing} pixels moved");
     verify_clean(&db);
+}
+
+#[test]
+fn the_models_cameras_become_views_one_can_play() {
+    let dir = scratch("import-camera");
+    let db = dir.join("store.redb");
+    let mut m = Model::default();
+    let red = m.material(json!({ "pbrMetallicRoughness": {
+        "baseColorFactor": [0.8, 0.1, 0.1, 1.0], "metallicFactor": 0.0 } }));
+    let cube = m.cuboid([-0.5, -0.5, -0.5], [0.5, 0.5, 0.5], Some(red));
+    let b = m.node(json!({ "name": "Box", "mesh": cube, "translation": [3.0, 0.0, 0.0] }));
+    // Two cameras 6 m from the box: one on +Z looking at it (down its -Z), one on the box's -X side
+    // looking along +X, at the box; a third, orthographic, is noted.
+    let c0 = m.node(json!({ "name": "Front", "camera": 0, "translation": [3.0, 0.0, 6.0] }));
+    let side = glam::Quat::from_rotation_y(-std::f32::consts::FRAC_PI_2).to_array();
+    let c1 = m.node(
+        json!({ "name": "Side", "camera": 1, "translation": [-3.0, 0.0, 0.0],
+        "rotation": side }),
+    );
+    let c2 = m.node(json!({ "name": "Flat", "camera": 2 }));
+    let mut j = m.json(&[b, c0, c1, c2]);
+    let persp = json!({ "type": "perspective",
+        "perspective": { "yfov": 0.5, "znear": 0.1, "zfar": 100.0 } });
+    j["cameras"] = json!([persp, persp, { "type": "orthographic",
+        "orthographic": { "xmag": 1.0, "ymag": 1.0, "znear": 0.1, "zfar": 10.0 } }]);
+    let path = dir.join("Cams.glb");
+    std::fs::write(&path, glb(&j, &m.bin)).expect("write");
+    let out = run_ok(&["import", &s(&path), "--db", &s(&db)]);
+    assert!(
+        out.contains("--tabula Cams/Camera0") && out.contains("--tabula Cams/Camera1"),
+        "{out}"
+    );
+    assert!(out.contains("cameras[2]: an orthographic camera"), "{out}");
+    for view in ["Camera0", "Camera1"] {
+        let img = {
+            let o = dir.join(view);
+            run_ok(&[
+                "play",
+                "--db",
+                &s(&db),
+                "--tabula",
+                &format!("Cams/{view}"),
+                "--frames",
+                "1",
+                "--out",
+                &s(&o),
+                "--width",
+                "160",
+                "--height",
+                "120",
+            ]);
+            image::open(o.join("frame-0000.png"))
+                .expect("frame")
+                .to_rgba8()
+        };
+        // The box fills the middle of the frame: the centre is red, the corners are not.
+        let red = |x: u32, y: u32| {
+            let p = img.get_pixel(x, y);
+            p[0] > 2 * p[1].max(p[2]) && p[0] > 60
+        };
+        assert!(
+            red(80, 60),
+            "{view}: the centre is {:?}",
+            img.get_pixel(80, 60)
+        );
+        assert!(!red(2, 2) && !red(157, 117), "{view}: a corner is red");
+        let reds = img
+            .enumerate_pixels()
+            .filter(|(x, y, _)| red(*x, *y))
+            .count();
+        // A 1 m box 6 m away in a 0.5 rad field of view: about 1/3 of the height, a tenth of the frame.
+        assert!((600..4000).contains(&reds), "{view}: {reds} red pixels");
+    }
 }
