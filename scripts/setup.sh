@@ -3,7 +3,7 @@
 # a C/C++ toolchain (for the FLIP image metric used by the tests), the Vulkan loader and Mesa's software
 # Vulkan driver (lavapipe, so rendering works without a GPU), the X libraries of the viewer's window
 # with Xvfb and xdotool for its test, ffmpeg (playback's videos), nginx (a cache in front of the Primum
-# Tabularium in its test), nats-server (Ermes between processes), and a Rust toolchain through rustup.
+# Tabularium in its test), nats-server (Ermes between processes), nodejs (the glTF Validator on exported files), and a Rust toolchain through rustup.
 # Safe to run again: it checks before it installs.
 set -euo pipefail
 
@@ -23,6 +23,8 @@ command -v ffmpeg >/dev/null 2>&1 || need+=(ffmpeg)
 [ -x /usr/sbin/nginx ] || need+=(nginx-light)
 # nats-server: Ermes over NATS, tested against a real server the tests start on free loopback ports.
 command -v nats-server >/dev/null 2>&1 || [ -x /usr/sbin/nats-server ] || need+=(nats-server)
+# nodejs: runs the Khronos glTF Validator (vendored in tests/assets/tools) on what `export` writes.
+command -v node >/dev/null 2>&1 || need+=(nodejs)
 for p in libxkbcommon-x11-0 libxcursor1 libxrandr2 libxi6 xvfb xdotool; do
   dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
 done

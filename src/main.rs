@@ -1,11 +1,13 @@
 //! `ultraport`: the command line of the Ultraport runtime.
 //!
 //! `ultraport play CHANNEL --frames N --out DIR` plays a numbered channel headless and writes one PNG per
-//! frame; `ultraport import MODEL.gltf` turns a glTF model into tabulae that `play --tabula` plays.
+//! frame; `ultraport import MODEL.gltf` turns a glTF model into tabulae that `play --tabula` plays, and
+//! `ultraport export TABULA OUT.glb` writes what a tabula draws back as glTF.
 //! Errors are printed as a chain of causes, with a non-zero exit status, never as a panic.
 
 mod bench;
 mod carmina;
+mod export_cmd;
 mod import_cmd;
 mod legion_cmd;
 mod play;
@@ -48,6 +50,8 @@ enum Command {
     Tabularium(tabularium_cmd::TabulariumArgs),
     /// Imports a glTF 2.0 model (.gltf or .glb) into the local Tabularium store as tabulae.
     Import(import_cmd::ImportArgs),
+    /// Writes a tabula's subtree, as the scene graph draws it, as a glTF 2.0 binary (.glb).
+    Export(export_cmd::ExportArgs),
 }
 
 fn main() -> ExitCode {
@@ -62,6 +66,7 @@ fn main() -> ExitCode {
         Command::Legion(args) => legion_cmd::legion(&args).map(|()| ExitCode::SUCCESS),
         Command::Tabularium(args) => tabularium_cmd::tabularium(&args).map(|()| ExitCode::SUCCESS),
         Command::Import(args) => import_cmd::import(&args).map(|()| ExitCode::SUCCESS),
+        Command::Export(args) => export_cmd::export(&args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,

@@ -11,6 +11,8 @@
 
 #[path = "import/animation.rs"]
 mod animation;
+#[path = "import/export.rs"]
+mod export;
 #[path = "import/lights.rs"]
 mod lights;
 use crate::support;
