@@ -1,4 +1,5 @@
-//! Fuzzes the glTF importer: any bytes, as a `.glb` or `.gltf`, must give an import or an
+//! Fuzzes the glTF importer (with its extensions, animations and cameras): any bytes, as a `.glb` or
+//! `.gltf`, must give an import or an
 //! `ImportError`, never a panic, a hang or an allocation beyond the limits. External URIs are refused
 //! (`NoResources`); the limits are small so that a tiny input cannot ask for gigabytes.
 #![no_main]
@@ -25,6 +26,10 @@ fuzz_target!(|data: &[u8]| {
             for d in &r.data {
                 if d.kind == tabularium::DataKind::Mesh {
                     assert!(tabularium::import::mesh::decode(&d.bytes).is_ok());
+                }
+                // Animations become motion items the Nucleus can read.
+                if d.kind == tabularium::DataKind::Animation {
+                    assert!(tabularium::import::motion::decode(&d.bytes).is_ok());
                 }
             }
         }

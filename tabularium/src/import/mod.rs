@@ -65,6 +65,8 @@ mod tabulae;
 mod tests;
 #[cfg(test)]
 mod tests_extensions;
+#[cfg(test)]
+mod tests_hostile;
 
 use std::path::Path;
 

@@ -200,6 +200,18 @@ pub(crate) fn parse<'a>(ctx: &Ctx, bytes: &'a [u8]) -> Result<Model<'a>, ImportE
         errors.push((path(), error))
     });
     root.extensions_required = required;
+    // glTF 2.0 §5.1.1: an accessor without a bufferView (and without sparse values) is all zeros,
+    // which gltf-json's validation wrongly reports as missing data; the reader zero-fills it.
+    errors.retain(|(path, error)| {
+        let p = path.to_string();
+        let zero_filled = *error == gltf::json::validation::Error::Missing
+            && p.strip_prefix("accessors[")
+                .and_then(|rest| rest.strip_suffix("].bufferView"))
+                .and_then(|i| i.parse::<usize>().ok())
+                .and_then(|i| root.accessors.get(i))
+                .is_some_and(|a| a.buffer_view.is_none());
+        !zero_filled
+    });
     if let Some((path, error)) = errors.first() {
         let more = match errors.len() {
             1 => String::new(),

@@ -264,7 +264,7 @@ fn missing_files_malformed_json_cycles_and_shears_are_errors() {
     assert!(e.contains("scenes[0].nodes[0]"), "{e}");
 }
 
-fn err_bytes(b: &[u8]) -> String {
+pub(super) fn err_bytes(b: &[u8]) -> String {
     import_slice(
         b,
         Path::new("models/tri.gltf"),

@@ -381,3 +381,21 @@ fn node_animations_become_motion_items_and_bad_keys_are_named() {
             .any(|n| n.contains("morph target weights are not played"))
     );
 }
+
+#[test]
+fn an_accessor_without_a_buffer_view_is_zeros() {
+    // glTF 2.0 §5.1.1 (gltf-json alone refuses this valid file).
+    let mut v = triangle();
+    v["accessors"][2]
+        .as_object_mut()
+        .expect("uv accessor")
+        .remove("bufferView");
+    v["images"] = json(&format!(
+        r#"[{{ "uri": "data:image/png;base64,{}" }}]"#,
+        b64(&png([255, 0, 0, 255]))
+    ));
+    v["textures"] = json(r#"[{ "source": 0 }]"#);
+    v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json(r#"{ "index": 0 }"#);
+    let m = first_mesh(&v);
+    assert_eq!(m.uvs, vec![[0.0, 0.0]; 3]);
+}
