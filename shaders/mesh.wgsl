@@ -81,6 +81,11 @@ struct Material {
     flags: vec4<u32>,
     // x: how layer 1 combines with layer 0 (1 Modulate, 2 Hard Add, 3 Soft Add, 4 Decal).
     combine: vec4<u32>,
+    // Surface maps (their textures in slots 7, 6, 5): x a normal map, y an emissive map, z an
+    // occlusion map (1 when present).
+    maps: vec4<u32>,
+    // x: the normal map's XY scale; y: the occlusion map's strength.
+    map_params: vec4<f32>,
 };
 
 struct Instance {
@@ -133,6 +138,8 @@ struct VertexIn {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) color: vec4<f32>,
+    // MikkTSpace tangent (xyz) and the bitangent's sign (w); zero without a normal map.
+    @location(4) tangent: vec4<f32>,
 };
 
 struct VertexOut {
@@ -146,6 +153,8 @@ struct VertexOut {
     // rgb: the SH-lit irradiance of the lighter's lights (transfer . light vector, clamped at 0);
     // w: 1 when lit by SH.
     @location(5) sh: vec4<f32>,
+    // The tangent in camera-relative world space (xyz) and the bitangent's sign (w).
+    @location(6) tangent: vec4<f32>,
 };
 
 // The SH relighting of vertex `v` of an instance (seed H1): the dot product of its transfer vector
@@ -196,6 +205,7 @@ fn vs_main(
     out.color = in.color;
     out.instance = instance;
     out.sh = sh_irradiance(inst, vertex);
+    out.tangent = vec4<f32>((inst.model * vec4<f32>(in.tangent.xyz, 0.0)).xyz, in.tangent.w);
     return out;
 }
 
@@ -222,7 +232,7 @@ fn light_scale(light: Light, d: f32, l: vec3<f32>) -> f32 {
 // Phong lighting (seed G9): emissive + ambient + sum over lights of (Lambert diffuse + Blinn-Phong
 // specular) times the light's attenuation and spot factor. Two-sided: back faces light with the
 // flipped normal.
-fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shadow: array<f32, MAX_LIGHTS>, sh: vec4<f32>, sh_lights: u32) -> vec3<f32> {
+fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shadow: array<f32, MAX_LIGHTS>, sh: vec4<f32>, sh_lights: u32, emissive: vec3<f32>, occlusion: f32) -> vec3<f32> {
     let v = normalize(-rel_pos);
     var ambient = vec3<f32>(0.0);
     for (var i = 0u; i < min(frame.counts.y, MAX_LIGHTS); i = i + 1u) {
@@ -230,7 +240,7 @@ fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shad
             ambient += frame.ambients[i].rgb;
         }
     }
-    var rgb = material.emissive.rgb + material.ambient.rgb * ambient;
+    var rgb = emissive + material.ambient.rgb * ambient * occlusion;
     let count = min(frame.counts.x, MAX_LIGHTS);
     for (var i = 0u; i < count; i = i + 1u) {
         if ((lights >> i) & 1u) == 0u || ((sh_lights >> i) & 1u) != 0u {
@@ -592,11 +602,41 @@ fn shading_normal(normal_in: vec3<f32>, front: bool) -> vec3<f32> {
     return select(-n, n, front);
 }
 
+// The normal map's normal at a fragment: the map's tangent-space normal (XY scaled by the material's
+// normal scale) in the frame of the interpolated MikkTSpace tangent, bitangent and normal `n`
+// (the tangent re-orthogonalised against `n`). Where there is no tangent (no UV gradient, or no
+// map), `n` itself.
+fn mapped_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, front: bool) -> vec3<f32> {
+    let t_raw = tangent.xyz - n * dot(n, tangent.xyz);
+    if material.maps.x == 0u || dot(t_raw, t_raw) < 1e-12 {
+        return n;
+    }
+    let t = normalize(t_raw);
+    // Seen from behind, the surface's frame is mirrored with its normal.
+    let sign = select(-1.0, 1.0, tangent.w >= 0.0) * select(-1.0, 1.0, front);
+    let b = cross(n, t) * sign;
+    var m = texel * 2.0 - 1.0;
+    m = vec3<f32>(m.xy * material.map_params.x, m.z);
+    return normalize(t * m.x + b * m.y + n * m.z);
+}
+
 // The surface's lit and textured colour at a fragment, before the projector and fog; its alpha is
 // what an alpha mask tests.
 fn surface(in: VertexOut, front: bool) -> vec4<f32> {
     // Sampled first (uniform control flow); only the material's layers are sampled.
     let t = combined_texture(in.uv);
+    // The surface maps (white when absent, then unused), sampled in uniform control flow too.
+    let normal_texel = textureSample(tex7, tex_sampler, in.uv).rgb;
+    let emissive_texel = textureSample(tex6, tex_sampler, in.uv).rgb;
+    let occlusion_texel = textureSample(tex5, tex_sampler, in.uv).r;
+    var emissive = material.emissive.rgb;
+    if material.maps.y != 0u {
+        emissive = emissive * emissive_texel;
+    }
+    var occlusion = 1.0;
+    if material.maps.z != 0u {
+        occlusion = 1.0 + material.map_params.y * (occlusion_texel - 1.0);
+    }
     var ill: vec4<f32>;
     // Single fields of the instance, not the whole struct (its matrices are the vertex shader's):
     // a fragment loads what it uses.
@@ -604,11 +644,16 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
     if flags.x != 0u {
         ill = in.color;
     } else {
-        let n = shading_normal(in.normal, front);
-        let vis = light_visibility(flags, in.rel_pos, n, in.clip.xy, frame.shadow.y != 0u);
+        let geometric = shading_normal(in.normal, front);
+        let n = mapped_normal(geometric, in.tangent, normal_texel, front);
+        // Shadows are tested with the geometric normal (biases are set for it).
+        let vis = light_visibility(flags, in.rel_pos, geometric, in.clip.xy, frame.shadow.y != 0u);
         let lighter = instances[in.instance].sh.z;
         ill = vec4<f32>(
-            illuminate(in.rel_pos, n, flags.z, flags.w, vis, in.sh, sh_replaced(lighter, in.sh)),
+            illuminate(
+                in.rel_pos, n, flags.z, flags.w, vis, in.sh, sh_replaced(lighter, in.sh), emissive,
+                occlusion,
+            ),
             material.diffuse.a,
         );
     }

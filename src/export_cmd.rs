@@ -4,8 +4,8 @@
 //! written: every drawable a mesh of one primitive with its world transform baked into the vertices
 //! (Ultraport's Z-up turned back to glTF's Y-up), its material as metallic-roughness (base colour =
 //! diffuse and opacity, metallic 0, roughness from the shininess by the inverse of the importer's
-//! mapping, emissive with `KHR_materials_emissive_strength` above 1, alpha mode), its first texture
-//! as an embedded PNG with its sampler. Lights, cameras, fog and procedural textures that show a
+//! mapping, emissive with `KHR_materials_emissive_strength` above 1, alpha mode), its first colour
+//! texture and its normal, occlusion and emissive maps as embedded PNGs with their samplers. Lights, cameras, fog and procedural textures that show a
 //! camera's view are not written (each noted).
 //!
 //! The file passes the Khronos glTF Validator (`tests/ultraport/export.rs` runs it), and importing
@@ -124,7 +124,12 @@ impl Writer {
         Ok(t)
     }
 
-    fn material(&mut self, m: &MaterialDesc, texture: Option<usize>) -> usize {
+    fn material(
+        &mut self,
+        m: &MaterialDesc,
+        texture: Option<usize>,
+        maps: &[(usize, ermes::TextureRole)],
+    ) -> usize {
         let mut pbr = json!({
             "baseColorFactor": m.diffuse.map(|x| x.clamp(0.0, 1.0)),
             "metallicFactor": 0.0,
@@ -143,6 +148,20 @@ impl Writer {
             self.emissive_strength = true;
         } else if peak > 0.0 {
             out["emissiveFactor"] = json!(e);
+        }
+        for &(index, role) in maps {
+            match role {
+                ermes::TextureRole::Normal { scale } => {
+                    out["normalTexture"] = json!({ "index": index, "scale": scale });
+                }
+                ermes::TextureRole::Occlusion { strength } => {
+                    out["occlusionTexture"] = json!({ "index": index, "strength": strength });
+                }
+                ermes::TextureRole::Emissive => {
+                    out["emissiveTexture"] = json!({ "index": index });
+                }
+                ermes::TextureRole::Color => {}
+            }
         }
         match m.alpha {
             AlphaMode::Opaque => {}
@@ -253,10 +272,24 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
     // Ultraport's Z-up back to glTF's Y-up.
     let to_y_up = DMat4::from_quat(DQuat::from_rotation_x(-std::f64::consts::FRAC_PI_2));
     for d in scene.extract_drawables() {
-        let Some(SgNodeDesc::Primitives(p)) = scene.node(d.primitives).and_then(|n| n.desc())
+        let Some(SgNodeDesc::Primitives(original)) =
+            scene.node(d.primitives).and_then(|n| n.desc())
         else {
             continue;
         };
+        // A normal-mapped material needs tangents: the ones Specus draws it with (MikkTSpace).
+        let normal_mapped = d
+            .texture_roles
+            .iter()
+            .any(|r| matches!(r, ermes::TextureRole::Normal { .. }));
+        let (tangent_desc, tangents) =
+            if normal_mapped && original.uvs.len() == original.positions.len() {
+                let (desc, t) = specus::render::with_tangents(original);
+                (Some(desc), t)
+            } else {
+                (None, Vec::new())
+            };
+        let p = tangent_desc.as_ref().unwrap_or(original);
         if p.positions.is_empty() || p.indices.is_empty() {
             continue;
         }
@@ -288,7 +321,24 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
                 .collect();
             attributes["NORMAL"] = json!(w.floats(&normals, 3, false));
         }
-        if p.uvs.len() == p.positions.len() && d.texture.is_some() {
+        if tangents.len() == p.positions.len() && tangents.iter().all(|t| t[3] != 0.0) {
+            let linear = DMat3::from_mat4(world);
+            let flip = if linear.determinant() < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
+            let ts: Vec<f32> = tangents
+                .iter()
+                .flat_map(|t| {
+                    let v = (linear * DVec3::from([t[0], t[1], t[2]].map(f64::from)))
+                        .normalize_or(DVec3::X);
+                    [v.x as f32, v.y as f32, v.z as f32, t[3].signum() * flip]
+                })
+                .collect();
+            attributes["TANGENT"] = json!(w.floats(&ts, 4, false));
+        }
+        if p.uvs.len() == p.positions.len() && !d.textures.is_empty() {
             let uvs: Vec<f32> = p.uvs.concat();
             attributes["TEXCOORD_0"] = json!(w.floats(&uvs, 2, false));
         }
@@ -313,7 +363,16 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
             }
             None => None,
         };
-        let material = w.material(&d.material_desc, texture);
+        let mut maps = Vec::new();
+        for (&t, &role) in d.textures.iter().zip(&d.texture_roles) {
+            if role == ermes::TextureRole::Color {
+                continue;
+            }
+            if let Some(SgNodeDesc::Texture(desc)) = scene.node(t).and_then(|n| n.desc()) {
+                maps.push((w.texture(u64::from(t.0), desc)?, role));
+            }
+        }
+        let material = w.material(&d.material_desc, texture, &maps);
         let indices = w.indices(&p.indices);
         w.meshes.push(json!({ "primitives": [ {
             "attributes": attributes, "indices": indices, "material": material } ] }));

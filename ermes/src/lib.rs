@@ -31,10 +31,10 @@ pub use message::{
 };
 pub use scene::{
     AlphaMode, ApplyMode, BlurParams, CameraDesc, FogDesc, FogMode, GradientParams, LightDesc,
-    LighterDesc, MAX_LIGHTERS, MAX_SH_BOUNCES, MAX_SH_ORDER, MAX_SHADOWERS, MAX_TEXTURE_LAYERS,
-    MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc, SH_SAMPLES, SamplerDesc, SgMessage,
-    SgNodeDesc, SgNodeKind, ShSampling, ShTransfer, ShadowBias, ShadowFilter, ShadowWarp,
-    ShadowerDesc, TextureCombine, TextureDesc, TextureFilter, TextureWrap, Transform,
-    ViewTextureDesc,
+    LighterDesc, MAX_COLOR_LAYERS_WITH_MAPS, MAX_LIGHTERS, MAX_SH_BOUNCES, MAX_SH_ORDER,
+    MAX_SHADOWERS, MAX_TEXTURE_LAYERS, MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc,
+    SH_SAMPLES, SamplerDesc, SgMessage, SgNodeDesc, SgNodeKind, ShSampling, ShTransfer, ShadowBias,
+    ShadowFilter, ShadowWarp, ShadowerDesc, TextureCombine, TextureDesc, TextureFilter,
+    TextureRole, TextureWrap, Transform, ViewTextureDesc,
 };
 pub use wire::{LogReader, LogWriter, WireError};

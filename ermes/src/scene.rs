@@ -222,14 +222,35 @@ pub struct PrimitivesDesc {
     pub indices: Vec<u32>,
 }
 
-/// An sRGB image with straight alpha, row-major, `width * height * 4` bytes, and how it is sampled.
-#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
+/// An sRGB image with straight alpha, row-major, `width * height * 4` bytes, how it is sampled, and
+/// what it does to the material it is attached to.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct TextureDesc {
     pub width: u32,
     pub height: u32,
     pub rgba8: Vec<u8>,
     pub sampler: SamplerDesc,
+    pub role: TextureRole,
 }
+
+/// What a material's texture is: a colour layer (seed G5, G6), or one of the surface maps glTF
+/// materials carry. A material uses at most one map of each kind; its colour layers are then at most
+/// [`MAX_COLOR_LAYERS_WITH_MAPS`].
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub enum TextureRole {
+    /// A colour layer, combined by the material's apply mode.
+    #[default]
+    Color,
+    /// A tangent-space normal map (linear RGB, +Y up: glTF's convention), its XY scaled by `scale`.
+    Normal { scale: f32 },
+    /// The emissive colour's map (sRGB): emissive = material emissive × texel.
+    Emissive,
+    /// Ambient occlusion in the red channel (linear): ambient × (1 + strength × (ao − 1)).
+    Occlusion { strength: f32 },
+}
+
+/// The colour layers a material with surface maps may have (the maps take the last texture slots).
+pub const MAX_COLOR_LAYERS_WITH_MAPS: usize = 5;
 
 /// The description of a texture node that shows live what camera node `camera` sees (seed G4, render
 /// to texture): each frame, before the main pass, the scene is rendered through that camera into a

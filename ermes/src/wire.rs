@@ -18,7 +18,8 @@
 //! (`ShadowerDesc::warp`). Version 8 added lighters (`SgNodeKind::Lighter`, `SgNodeDesc::Lighter`). Version 9 added a
 //! lighter's bounces and its sky's horizon and ground colours. Version 10 added a lighter's longest
 //! edge (`LighterDesc::max_edge`). Version 11 added the scale of a lighter's environment map
-//! (`LighterDesc::environment_scale`).
+//! (`LighterDesc::environment_scale`). Version 12 added a texture's role
+//! (`TextureDesc::role`: colour layer, normal, emissive or occlusion map).
 //! An older log is refused with a
 //! version error rather than misread.
 
@@ -27,7 +28,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 11;
+pub const VERSION: u16 = 12;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

@@ -251,6 +251,7 @@ impl AliCall<'_> {
             height: img.height(),
             rgba8: img.into_raw(),
             sampler: Default::default(),
+            role: ermes::TextureRole::Color,
         });
         self.state.textures.insert(serial, desc.clone());
         Ok(desc)
@@ -351,6 +352,7 @@ impl AliCall<'_> {
             AliFn::CellulaPeriod => self.cellula_period(a)?,
             AliFn::SgProjector => self.projector(a)?,
             AliFn::SgTextureSampler => self.texture_sampler(a)?,
+            AliFn::SgTextureRole => self.texture_role(a)?,
             AliFn::SgViewTexture => self.view_texture(a)?,
             AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),
             AliFn::SendMessage => return self.send_message(a),

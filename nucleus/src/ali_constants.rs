@@ -60,6 +60,22 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
         "7",
         "node kind: fog, attached to a group (applies to its subtree)",
     ),
+    ("UM_SG_TEXTURE_COLOR", "0", "texture role: a colour layer"),
+    (
+        "UM_SG_TEXTURE_NORMAL",
+        "1",
+        "texture role: a tangent-space normal map",
+    ),
+    (
+        "UM_SG_TEXTURE_EMISSIVE",
+        "2",
+        "texture role: the emissive colour's map",
+    ),
+    (
+        "UM_SG_TEXTURE_OCCLUSION",
+        "3",
+        "texture role: ambient occlusion (red channel)",
+    ),
     ("UM_SG_WRAP_REPEAT", "0", "texture wrap: repeat"),
     (
         "UM_SG_WRAP_CLAMP",

@@ -5,7 +5,7 @@
 
 use ermes::{
     ApplyMode, CameraDesc, FogDesc, FogMode, ProjectorDesc, SamplerDesc, SgNodeDesc,
-    TextureCombine, TextureFilter, TextureWrap, ViewTextureDesc,
+    TextureCombine, TextureFilter, TextureRole, TextureWrap, ViewTextureDesc,
 };
 use psaltria::Value;
 
@@ -172,6 +172,39 @@ impl AliCall<'_> {
             }
             other => Err(format!(
                 "expected a texture node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
+    /// `ALI_SgTextureRole(node, role, strength)`.
+    pub(crate) fn texture_role(&mut self, a: &[Value]) -> Result<(), String> {
+        let strength = f(a, 2);
+        finite(&[strength], "the map's strength")?;
+        let s = strength as f32;
+        let role = match u(a, 1) {
+            0 => TextureRole::Color,
+            1 => TextureRole::Normal { scale: s },
+            2 => TextureRole::Emissive,
+            3 if (0.0..=1.0).contains(&s) => TextureRole::Occlusion { strength: s },
+            3 => {
+                return Err(format!(
+                    "an occlusion map's strength must be in 0..1, got {s}"
+                ));
+            }
+            r => {
+                return Err(format!(
+                    "role {r} is not one of UM_SG_TEXTURE_COLOR..UM_SG_TEXTURE_OCCLUSION"
+                ));
+            }
+        };
+        match self.desc(u(a, 0))? {
+            SgNodeDesc::Texture(t) => {
+                t.role = role;
+                Ok(())
+            }
+            other => Err(format!(
+                "expected an image texture node, found a {:?} node",
                 other.kind()
             )),
         }

@@ -75,7 +75,12 @@ impl AliCall<'_> {
             AliFn::SgTextureFromTabula => {
                 let tex = self.texture(Serial(u64::from(u(a, 1))))?;
                 match self.desc(u(a, 0))? {
-                    SgNodeDesc::Texture(t) => *t = (*tex).clone(),
+                    SgNodeDesc::Texture(t) => {
+                        // The image and its sampler come from the tabula; the role stays.
+                        let role = t.role;
+                        *t = (*tex).clone();
+                        t.role = role;
+                    }
                     other => {
                         return Err(format!(
                             "expected a texture node, found a {:?} node",

@@ -21,6 +21,7 @@ pub enum AliFn {
     CellulaPeriod,
     SgProjector,
     SgTextureSampler,
+    SgTextureRole,
     SgViewTexture,
     TunnelByte,
     TunnelPathByte,
@@ -202,6 +203,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: Void,
         doc: "Makes a texture node show live what camera node `camera` sees (render to texture, seed G4): each frame the scene is rendered through that camera into a width x height target (1..4096 each) with its own depth, which the materials the texture is attached to sample. Surfaces showing the view are left out of it.",
+    },
+    AliSignature {
+        function: AliFn::SgTextureRole,
+        name: "ALI_SgTextureRole",
+        params: &[(U32, "node"), (U32, "role"), (F32, "strength")],
+        ret: Void,
+        doc: "Says what an image texture node does to the material it is attached to: UM_SG_TEXTURE_COLOR (a colour layer, the default), UM_SG_TEXTURE_NORMAL (a tangent-space normal map, +Y up as glTF has it, its XY scaled by `strength`), UM_SG_TEXTURE_EMISSIVE (multiplies the material's emissive colour) or UM_SG_TEXTURE_OCCLUSION (ambient occlusion in its red channel, applied with `strength` in 0..1). A material takes one map of each kind; with maps it keeps at most 5 colour layers. Tangents for normal maps are generated with MikkTSpace from the primitives' positions, normals and UVs.",
     },
     AliSignature {
         function: AliFn::SgTextureSampler,

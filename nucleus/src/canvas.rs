@@ -239,6 +239,7 @@ impl Canvas {
             height: self.pixmap.height(),
             rgba8,
             sampler: Default::default(),
+            role: ermes::TextureRole::Color,
         }
     }
 }

@@ -270,6 +270,7 @@ fn textured_scene(mode: ApplyMode, texel: [u8; 4]) -> SceneGraph {
             height: 8,
             rgba8,
             sampler: Default::default(),
+            role: ermes::TextureRole::Color,
         }),
         11,
     );
@@ -493,6 +494,7 @@ fn texture_orientation_top_left_texel_is_top_left() {
             height: 2,
             rgba8,
             sampler: Default::default(),
+            role: ermes::TextureRole::Color,
         }),
         11,
     );

@@ -15,8 +15,11 @@ mod animation;
 mod export;
 #[path = "import/lights.rs"]
 mod lights;
+#[path = "import/maps.rs"]
+mod maps;
 use crate::support;
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Instant;

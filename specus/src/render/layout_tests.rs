@@ -99,6 +99,8 @@ fn mesh_shader_structs_match_the_rust_layouts() {
             ("emissive", offset_of!(MaterialUniforms, emissive)),
             ("flags", offset_of!(MaterialUniforms, flags)),
             ("combine", offset_of!(MaterialUniforms, combine)),
+            ("maps", offset_of!(MaterialUniforms, maps)),
+            ("map_params", offset_of!(MaterialUniforms, map_params)),
         ],
     );
     check(

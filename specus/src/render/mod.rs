@@ -41,6 +41,7 @@ pub use mipmap::{linear_to_srgb, srgb_to_linear};
 pub use pipeline::{COLOR_FORMAT, DEPTH_FORMAT};
 pub use resources::{MaterialKey, RenderStats};
 pub use uniforms::MAX_LIGHTS;
+pub use vertex::with_tangents;
 
 use std::time::Instant;
 

@@ -61,7 +61,7 @@ impl Prepared {
                 }
                 None => {
                     res.prepare_primitives(&gpu.device, scene, d);
-                    d.primitives_key
+                    super::resources::vertex_key(d)
                 }
             };
             res.prepare_textures(&gpu.device, &gpu.queue, scene, d)?;

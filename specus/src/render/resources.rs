@@ -11,10 +11,10 @@ use ermes::{MAX_TEXTURE_LAYERS, MaterialDesc, SgNodeDesc, SgNodeKind, TextureDes
 use wgpu::util::DeviceExt;
 
 use super::RenderError;
-use super::mipmap::mip_chain;
+use super::mipmap::mip_chain_encoded;
 use super::pipeline::{MeshPipeline, SAMPLER_BINDING, TEXTURE_BINDINGS};
-use super::uniforms::MaterialUniforms;
-use super::vertex::build_vertices;
+use super::uniforms::{MaterialUniforms, SurfaceMaps};
+use super::vertex::{build_vertices, build_vertices_with_tangents};
 use crate::scene::{ContentKey, Drawable, SceneGraph, keys_digest};
 
 /// Counters of the renderer's GPU work, cumulative since it was created (uploads) or current
@@ -109,6 +109,28 @@ impl MaterialKey {
     }
 }
 
+/// Whether the drawable's material has a normal map (its primitives then need tangents).
+pub(crate) fn normal_mapped(d: &Drawable) -> bool {
+    d.texture_roles
+        .iter()
+        .any(|r| matches!(r, ermes::TextureRole::Normal { .. }))
+}
+
+/// The key of the vertex buffers of primitives `key` built with tangents (a normal-mapped material's).
+pub(crate) fn tangent_key(key: ContentKey) -> ContentKey {
+    [key[0] ^ 0x7461_6e67_656e_7473, key[1].rotate_left(17)]
+}
+
+/// The key under which the drawable's vertex buffers are resident: its primitives' content, or
+/// [`tangent_key`] of it when its material is normal-mapped.
+pub(crate) fn vertex_key(d: &Drawable) -> ContentKey {
+    if normal_mapped(d) {
+        tangent_key(d.primitives_key)
+    } else {
+        d.primitives_key
+    }
+}
+
 #[derive(Debug)]
 pub(crate) struct GpuMaterial {
     pub bind_group: wgpu::BindGroup,
@@ -144,6 +166,7 @@ impl Resources {
             height: 1,
             rgba8: vec![255; 4],
             sampler: Default::default(),
+            role: ermes::TextureRole::Color,
         };
         let white = upload_texture(device, queue, &white_desc, "specus white");
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
@@ -221,14 +244,23 @@ impl Resources {
     /// Uploads the vertex and index buffers of the drawable's primitives if no node of the same
     /// content is resident.
     pub fn prepare_primitives(&mut self, device: &wgpu::Device, scene: &SceneGraph, d: &Drawable) {
-        if self.primitives.contains_key(&d.primitives_key) {
+        let key = vertex_key(d);
+        if self.primitives.contains_key(&key) {
             return;
         }
         let Some(SgNodeDesc::Primitives(desc)) = scene.node(d.primitives).and_then(|n| n.desc())
         else {
             return;
         };
-        self.prepare_primitives_desc(device, d.primitives_key, desc);
+        if normal_mapped(d) {
+            if desc.indices.is_empty() {
+                return;
+            }
+            let (vertices, indices, has_colors) = build_vertices_with_tangents(desc);
+            self.upload_primitives(device, key, &vertices, &indices, has_colors);
+        } else {
+            self.prepare_primitives_desc(device, key, desc);
+        }
     }
 
     /// Uploads `desc` under `key` unless it is resident: primitives that no node holds as such (a
@@ -243,20 +275,31 @@ impl Resources {
             return;
         }
         let (vertices, has_colors) = build_vertices(desc);
-        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        self.upload_primitives(device, key, &vertices, &desc.indices, has_colors);
+    }
+
+    fn upload_primitives(
+        &mut self,
+        device: &wgpu::Device,
+        key: ContentKey,
+        vertices: &[super::vertex::Vertex],
+        indices: &[u32],
+        has_colors: bool,
+    ) {
+        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("specus vertices"),
-            contents: bytemuck::cast_slice(&vertices),
+            contents: bytemuck::cast_slice(vertices),
             usage: wgpu::BufferUsages::VERTEX,
         });
-        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("specus indices"),
-            contents: bytemuck::cast_slice(&desc.indices),
+            contents: bytemuck::cast_slice(indices),
             usage: wgpu::BufferUsages::INDEX,
         });
         let gp = GpuPrimitives {
-            vertices,
-            indices,
-            index_count: desc.indices.len() as u32,
+            vertices: vertex_buffer,
+            indices: index_buffer,
+            index_count: indices.len() as u32,
             has_colors,
         };
         self.primitives.insert(key, gp);
@@ -319,19 +362,49 @@ impl Resources {
         if self.materials.contains_key(&key) {
             return;
         }
-        let layers: Vec<&wgpu::TextureView> = d
-            .texture_keys
-            .iter()
-            .filter_map(|t| self.textures.get(t))
-            .take(MAX_TEXTURE_LAYERS)
-            .collect();
+        // Colour layers in order; the surface maps, when there are any, take the last three slots
+        // (occlusion, emissive, normal) and leave five for colour.
+        let mut layers: Vec<&wgpu::TextureView> = Vec::new();
+        let mut maps: [Option<&wgpu::TextureView>; 3] = [None; 3];
+        let mut surface = SurfaceMaps::default();
+        for (key, role) in d.texture_keys.iter().zip(&d.texture_roles) {
+            let Some(view) = self.textures.get(key) else {
+                continue;
+            };
+            match *role {
+                ermes::TextureRole::Color => layers.push(view),
+                ermes::TextureRole::Occlusion { strength } => {
+                    maps[0] = Some(view);
+                    surface.occlusion = Some(strength);
+                }
+                ermes::TextureRole::Emissive => {
+                    maps[1] = Some(view);
+                    surface.emissive = true;
+                }
+                ermes::TextureRole::Normal { scale } => {
+                    maps[2] = Some(view);
+                    surface.normal = Some(scale);
+                }
+            }
+        }
+        let with_maps = maps.iter().any(Option::is_some);
+        layers.truncate(if with_maps {
+            ermes::MAX_COLOR_LAYERS_WITH_MAPS
+        } else {
+            MAX_TEXTURE_LAYERS
+        });
+        let colour_layers = layers.len();
+        if with_maps {
+            layers.resize(ermes::MAX_COLOR_LAYERS_WITH_MAPS, &self.white);
+            layers.extend(maps.iter().map(|m| m.unwrap_or(&self.white)));
+        }
         let desc: MaterialDesc = d.material_desc;
         if d.sampler != ermes::SamplerDesc::default() && !self.samplers.contains_key(&d.sampler) {
             self.samplers
                 .insert(d.sampler, make_sampler(device, &d.sampler));
         }
         let sampler = self.samplers.get(&d.sampler).unwrap_or(&self.sampler);
-        let uniforms = MaterialUniforms::new(&desc, layers.len() as u32);
+        let uniforms = MaterialUniforms::new(&desc, colour_layers as u32, &surface);
         let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("specus material"),
             contents: bytemuck::bytes_of(&uniforms),
@@ -386,7 +459,11 @@ impl Resources {
                     .find(|c| scene.node(**c).is_some_and(|c| c.kind() == kind))
             };
             match n.kind() {
-                SgNodeKind::Primitives => prims.extend(n.content()),
+                SgNodeKind::Primitives => {
+                    prims.extend(n.content());
+                    // Their tangent-carrying variant, when a normal-mapped material drew them.
+                    prims.extend(n.content().map(tangent_key));
+                }
                 SgNodeKind::Texture => textures.extend(n.content()),
                 SgNodeKind::Material => {
                     let layers: Vec<ContentKey> = n
@@ -455,7 +532,13 @@ fn upload_texture(
     desc: &TextureDesc,
     label: &str,
 ) -> wgpu::TextureView {
-    let chain = mip_chain(&desc.rgba8, desc.width, desc.height);
+    // Normal and occlusion maps hold data, not colour: no sRGB decoding, and mipmaps averaged as
+    // stored.
+    let srgb = matches!(
+        desc.role,
+        ermes::TextureRole::Color | ermes::TextureRole::Emissive
+    );
+    let chain = mip_chain_encoded(&desc.rgba8, desc.width, desc.height, srgb);
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some(label),
         size: wgpu::Extent3d {
@@ -466,7 +549,11 @@ fn upload_texture(
         mip_level_count: chain.len() as u32,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8UnormSrgb,
+        format: if srgb {
+            wgpu::TextureFormat::Rgba8UnormSrgb
+        } else {
+            wgpu::TextureFormat::Rgba8Unorm
+        },
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         view_formats: &[],
     });

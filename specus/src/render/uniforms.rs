@@ -112,6 +112,21 @@ pub(crate) struct MaterialUniforms {
     pub flags: [u32; 4],
     /// x: how texture 1 combines with texture 0 ([`ermes::TextureCombine::index`]).
     pub combine: [u32; 4],
+    /// x: a normal map in slot 7, y: an emissive map in slot 6, z: an occlusion map in slot 5
+    /// (1 each when present).
+    pub maps: [u32; 4],
+    /// x: the normal map's XY scale, y: the occlusion map's strength.
+    pub map_params: [f32; 4],
+}
+
+/// The surface maps a material has ([`ermes::TextureRole`]): their parameters.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct SurfaceMaps {
+    /// The normal map's scale.
+    pub normal: Option<f32>,
+    pub emissive: bool,
+    /// The occlusion map's strength.
+    pub occlusion: Option<f32>,
 }
 
 /// One instance of a batch (an element of the instance storage buffer).
@@ -135,8 +150,9 @@ pub(crate) struct InstanceGpu {
 }
 
 impl MaterialUniforms {
-    /// The uniforms of a material with `layers` textures (0..=8).
-    pub fn new(m: &MaterialDesc, layers: u32) -> Self {
+    /// The uniforms of a material with `layers` colour textures (0..=8; 0..=5 with maps) and the
+    /// surface maps `maps`.
+    pub fn new(m: &MaterialDesc, layers: u32, maps: &SurfaceMaps) -> Self {
         let v3 = |c: [f32; 3], w: f32| [c[0], c[1], c[2], w];
         let mode: ApplyMode = m.apply_mode;
         // flags.z: 1 when alpha-masked, with the cutoff in emissive.w; flags.w: 1 when blended (the
@@ -153,6 +169,18 @@ impl MaterialUniforms {
             emissive: v3(m.emissive, cutoff),
             flags: [mode.index(), layers, mask, blend],
             combine: [m.combine.index(), 0, 0, 0],
+            maps: [
+                u32::from(maps.normal.is_some()),
+                u32::from(maps.emissive),
+                u32::from(maps.occlusion.is_some()),
+                0,
+            ],
+            map_params: [
+                maps.normal.unwrap_or(1.0),
+                maps.occlusion.unwrap_or(0.0),
+                0.0,
+                0.0,
+            ],
         }
     }
 }

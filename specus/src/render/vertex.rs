@@ -4,7 +4,9 @@ use bytemuck::{Pod, Zeroable};
 use ermes::PrimitivesDesc;
 use glam::Vec3;
 
-/// One interleaved vertex: position, normal, uv, colour (48 bytes).
+/// One interleaved vertex: position, normal, uv, colour, tangent (64 bytes). The tangent (xyz, and
+/// the bitangent's sign in w, MikkTSpace's encoding) is zero unless the primitives were built for a
+/// normal-mapped material ([`build_vertices_with_tangents`]).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable, PartialEq)]
 pub(crate) struct Vertex {
@@ -12,10 +14,12 @@ pub(crate) struct Vertex {
     pub normal: [f32; 3],
     pub uv: [f32; 2],
     pub color: [f32; 4],
+    pub tangent: [f32; 4],
 }
 
-pub(crate) const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 4] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2, 3 => Float32x4];
+pub(crate) const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
+    0 => Float32x3, 1 => Float32x3, 2 => Float32x2, 3 => Float32x4, 4 => Float32x4
+];
 
 pub(crate) fn vertex_layout() -> wgpu::VertexBufferLayout<'static> {
     wgpu::VertexBufferLayout {
@@ -61,7 +65,109 @@ pub(crate) fn build_vertices(p: &PrimitivesDesc) -> (Vec<Vertex>, bool) {
             normal: normals[i],
             uv: p.uvs.get(i).copied().unwrap_or([0.0; 2]),
             color: p.colors.get(i).copied().unwrap_or([1.0; 4]),
+            tangent: [0.0; 4],
         })
         .collect();
     (vertices, has_colors)
+}
+
+/// The triangle corners of an indexed mesh, for MikkTSpace, which reads and writes per corner.
+struct Corners<'a> {
+    vertices: &'a [Vertex],
+    indices: &'a [u32],
+    tangents: Vec<[f32; 4]>,
+}
+
+impl bevy_mikktspace::Geometry for Corners<'_> {
+    fn num_faces(&self) -> usize {
+        self.indices.len() / 3
+    }
+    fn num_vertices_of_face(&self, _face: usize) -> usize {
+        3
+    }
+    fn position(&self, face: usize, vert: usize) -> [f32; 3] {
+        self.vertices[self.indices[face * 3 + vert] as usize].position
+    }
+    fn normal(&self, face: usize, vert: usize) -> [f32; 3] {
+        self.vertices[self.indices[face * 3 + vert] as usize].normal
+    }
+    fn tex_coord(&self, face: usize, vert: usize) -> [f32; 2] {
+        self.vertices[self.indices[face * 3 + vert] as usize].uv
+    }
+    fn set_tangent(
+        &mut self,
+        tangent_space: Option<bevy_mikktspace::TangentSpace>,
+        face: usize,
+        vert: usize,
+    ) {
+        if let Some(t) = tangent_space {
+            self.tangents[face * 3 + vert] = t.tangent_encoded();
+        }
+    }
+}
+
+/// The primitives re-indexed with a MikkTSpace tangent per vertex (what Specus draws a
+/// normal-mapped material with, [`build_vertices_with_tangents`]): positions, normals (generated when
+/// absent), uvs, colours, indices, and `[x, y, z, bitangent sign]` tangents. For writers of files
+/// that carry tangents (glTF's `TANGENT`).
+pub fn with_tangents(p: &PrimitivesDesc) -> (PrimitivesDesc, Vec<[f32; 4]>) {
+    let (vertices, indices, has_colors) = build_vertices_with_tangents(p);
+    let desc = PrimitivesDesc {
+        positions: vertices.iter().map(|v| v.position).collect(),
+        normals: vertices.iter().map(|v| v.normal).collect(),
+        uvs: if p.uvs.is_empty() {
+            Vec::new()
+        } else {
+            vertices.iter().map(|v| v.uv).collect()
+        },
+        colors: if has_colors {
+            vertices.iter().map(|v| v.color).collect()
+        } else {
+            Vec::new()
+        },
+        indices,
+    };
+    (desc, vertices.iter().map(|v| v.tangent).collect())
+}
+
+/// [`build_vertices`] with MikkTSpace tangents (Mikkelsen 2008, the tangent space normal maps are
+/// baked in, and glTF's when a file has none): computed per triangle corner, then corners of one
+/// vertex with equal tangents welded again, so a vertex is split only where its tangent frame is
+/// (a UV seam or a mirror). Also returns the new indices. Degenerate corners (no UV gradient) keep
+/// a zero tangent, which the shader treats as "no normal map here".
+pub(crate) fn build_vertices_with_tangents(p: &PrimitivesDesc) -> (Vec<Vertex>, Vec<u32>, bool) {
+    let (vertices, has_colors) = build_vertices(p);
+    let indices: Vec<u32> = p
+        .indices
+        .iter()
+        .copied()
+        .filter(|&i| (i as usize) < vertices.len())
+        .collect();
+    let indices = &indices[..indices.len() / 3 * 3];
+    let mut corners = Corners {
+        vertices: &vertices,
+        indices,
+        tangents: vec![[0.0; 4]; indices.len()],
+    };
+    if p.uvs.len() != p.positions.len() || bevy_mikktspace::generate_tangents(&mut corners).is_err()
+    {
+        return (vertices, indices.to_vec(), has_colors);
+    }
+    let mut welded: Vec<Vertex> = Vec::with_capacity(vertices.len());
+    let mut out = Vec::with_capacity(indices.len());
+    let mut seen: std::collections::HashMap<(u32, [u32; 4]), u32> =
+        std::collections::HashMap::with_capacity(vertices.len());
+    for (corner, &i) in indices.iter().enumerate() {
+        let t = corners.tangents[corner];
+        let key = (i, t.map(f32::to_bits));
+        let index = *seen.entry(key).or_insert_with(|| {
+            welded.push(Vertex {
+                tangent: t,
+                ..vertices[i as usize]
+            });
+            (welded.len() - 1) as u32
+        });
+        out.push(index);
+    }
+    (welded, out, has_colors)
 }

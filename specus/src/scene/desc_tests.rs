@@ -140,6 +140,7 @@ fn invalid_textures_are_rejected() {
                 height: 2,
                 rgba8: vec![0; 15],
                 sampler: Default::default(),
+                role: ermes::TextureRole::Color,
             }),
         ),
     );
@@ -163,6 +164,7 @@ fn invalid_textures_are_rejected() {
                 height: 4,
                 rgba8: vec![],
                 sampler: Default::default(),
+                role: ermes::TextureRole::Color,
             }),
         ),
     );

@@ -40,8 +40,11 @@ pub struct Drawable {
     pub material_desc: MaterialDesc,
     /// The texture attached to the material, if any.
     pub texture: Option<NodeId>,
-    /// All texture layers of the material, in attach order (the first is `texture`).
+    /// All textures of the material, in attach order: its colour layers (the first is `texture`) and
+    /// its surface maps, as `texture_roles` says.
     pub textures: Vec<NodeId>,
+    /// The role of each of `textures` (view textures are colour layers).
+    pub texture_roles: Vec<ermes::TextureRole>,
     pub primitives: NodeId,
     /// Content digests of the primitives, the material (`None`: default) and its textures: drawables
     /// with equal digests share GPU resources and are drawn instanced.
@@ -508,7 +511,18 @@ impl SceneGraph {
                 })
                 .collect()
         });
-        let texture = textures.first().copied();
+        let texture_roles: Vec<ermes::TextureRole> = textures
+            .iter()
+            .map(|t| match self.nodes.get(t).and_then(|n| n.desc.as_ref()) {
+                Some(SgNodeDesc::Texture(d)) => d.role,
+                _ => ermes::TextureRole::Color,
+            })
+            .collect();
+        let texture = textures
+            .iter()
+            .zip(&texture_roles)
+            .find(|(_, r)| **r == ermes::TextureRole::Color)
+            .map(|(t, _)| *t);
         let sampler = match texture.and_then(|t| self.nodes.get(&t)?.desc.as_ref()) {
             Some(SgNodeDesc::Texture(t)) => t.sampler,
             Some(SgNodeDesc::ViewTexture(v)) => v.sampler,
@@ -540,6 +554,7 @@ impl SceneGraph {
             material_desc,
             texture,
             textures,
+            texture_roles,
             primitives,
             primitives_key,
             material_key,

@@ -203,6 +203,7 @@ fn attach_to_non_container_is_rejected() {
             height: 1,
             rgba8: vec![0; 4],
             sampler: Default::default(),
+            role: ermes::TextureRole::Color,
         }),
     );
     node(&mut sg, 2, SgNodeDesc::Primitives(tri()));
@@ -503,6 +504,7 @@ fn texture_is_extracted_through_the_material() {
             height: 1,
             rgba8: vec![9; 4],
             sampler: Default::default(),
+            role: ermes::TextureRole::Color,
         }),
     );
     sg.apply(&attach(13, 11)).expect("attach texture");

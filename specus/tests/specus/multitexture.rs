@@ -147,6 +147,7 @@ fn every_apply_mode_and_two_texture_combination_matches_the_seed_equations() {
                 height: 4,
                 rgba8: layer.repeat(16),
                 sampler: Default::default(),
+                role: ermes::TextureRole::Color,
             };
             node(
                 &mut sg,
@@ -208,6 +209,7 @@ fn a_ninth_texture_layer_is_refused_naming_the_material() {
             height: 1,
             rgba8: vec![255; 4],
             sampler: Default::default(),
+            role: ermes::TextureRole::Color,
         })
     };
     for k in 0..8 {

@@ -96,6 +96,7 @@ fn a_projector_casts_its_texture_on_its_subtree_only() {
         height: 2,
         rgba8: TEXELS.concat(),
         sampler: Default::default(),
+        role: ermes::TextureRole::Color,
     };
     node(&mut sg, 102, SgNodeDesc::Texture(texture), 101);
     let f = render_single_sample(&g, &sg);

@@ -17,6 +17,7 @@ fn checker(sampler: SamplerDesc) -> TextureDesc {
         height: 2,
         rgba8: [b, w, w, b].concat(),
         sampler,
+        role: ermes::TextureRole::Color,
     }
 }
 

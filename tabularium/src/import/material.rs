@@ -9,15 +9,18 @@
 //! - specular and shininess from the factors: `specular = (1 - roughness)² · (0.04 + 0.46 · metallic)`
 //!   (grey), `shininess = 2 / α² - 2` with `α = max(roughness², 0.03)`, clamped to 1..512. Metallic does
 //!   not darken the diffuse colour: without environment lighting a metal would render black;
-//! - emissive = `emissiveFactor · emissiveStrength` (KHR_materials_emissive_strength), times the mean
-//!   colour of `emissiveTexture` when there is one (a material has one texture slot);
+//! - emissive = `emissiveFactor · emissiveStrength` (KHR_materials_emissive_strength), times
+//!   `emissiveTexture` per texel;
+//! - `normalTexture` (with its scale) and `occlusionTexture` (with its strength) become texture nodes
+//!   with those roles (`ALI_SgTextureRole`); Specus shades with the normal map in the frame of
+//!   MikkTSpace tangents and darkens the ambient term by the occlusion;
 //! - `alphaMode` OPAQUE / MASK (with `alphaCutoff`, default 0.5) / BLEND (drawn opaque by Specus for
 //!   now); KHR_materials_unlit: no diffuse or ambient, emissive = base colour, vertex colours on.
 //!
 //! The base colour texture's `KHR_texture_transform` (offset, rotation, scale, texCoord) is applied to
 //! the primitive's UVs at import ([`UvTransform`]): a material has one texture, so that is exact.
 //!
-//! Dropped: metallic-roughness, normal and occlusion textures, other textures' transforms, samplers (Specus
+//! Dropped: the metallic-roughness texture, the maps' own transforms and UV sets, samplers (Specus
 //! samples with repeat and trilinear filtering). `doubleSided` needs nothing: Specus draws both sides.
 
 use gltf::json::Root;
@@ -51,7 +54,41 @@ pub struct MaterialSpec {
     pub texture: Option<(usize, u32)>,
     /// The base colour texture's `KHR_texture_transform`, applied to the UV set at import.
     pub uv_transform: Option<UvTransform>,
+    /// The normal, emissive and occlusion maps (catalogue index each), sampled with the base colour
+    /// texture's UV set.
+    pub maps: Vec<SurfaceMap>,
+    /// The UV set of the first map, used when there is no base colour texture.
+    pub map_tex_coord: u32,
     pub unlit: bool,
+}
+
+/// A texture that is not a colour layer: what it does, and its image in the catalogue.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceMap {
+    pub image: usize,
+    pub kind: MapKind,
+}
+
+/// A surface map's kind and parameter (`ALI_SgTextureRole`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MapKind {
+    /// glTF `normalTexture` with its `scale`.
+    Normal(f32),
+    /// `emissiveTexture`.
+    Emissive,
+    /// `occlusionTexture` with its `strength`.
+    Occlusion(f32),
+}
+
+impl MapKind {
+    /// The ALI role constant and strength argument.
+    fn ali(self) -> (&'static str, f32) {
+        match self {
+            MapKind::Normal(s) => ("UM_SG_TEXTURE_NORMAL", s),
+            MapKind::Emissive => ("UM_SG_TEXTURE_EMISSIVE", 0.0),
+            MapKind::Occlusion(s) => ("UM_SG_TEXTURE_OCCLUSION", s),
+        }
+    }
 }
 
 /// A `KHR_texture_transform`: UVs scaled, then rotated `rotation` radians counter-clockwise (in
@@ -90,18 +127,26 @@ impl MaterialSpec {
             alpha: Alpha::Opaque,
             texture: None,
             uv_transform: None,
+            maps: Vec::new(),
+            map_tex_coord: 0,
             unlit: false,
         }
     }
 
     /// The UV set the mesh must carry for this material.
     pub fn tex_coord(&self) -> u32 {
-        self.texture.map_or(0, |(_, set)| set)
+        self.texture.map_or(self.map_tex_coord, |(_, set)| set)
+    }
+
+    /// Whether it samples any image (a colour texture or a surface map).
+    pub fn textured(&self) -> bool {
+        self.texture.is_some() || !self.maps.is_empty()
     }
 
     /// A Carmina C function `u32 NAME()` that creates, initialises and returns this material's node,
-    /// with its texture node attached. `image_constant` names the texture's tabula.
-    pub fn carmina(&self, fn_name: &str, image_constant: Option<&str>) -> String {
+    /// with its texture nodes attached: the base colour, then the surface maps. `image_constant`
+    /// names a catalogue image's tabula.
+    pub fn carmina(&self, fn_name: &str, image_constant: &dyn Fn(usize) -> String) -> String {
         let c3 = |c: [f32; 3], a: f32| {
             format!(
                 "{}, {}, {}, {}",
@@ -152,9 +197,18 @@ impl MaterialSpec {
             Alpha::Blend => s += "    ALI_SgMaterialAlpha(m, UM_SG_ALPHA_BLEND, 0.0);\n",
         }
         s += "    ALI_SgInitialize(m);\n";
-        if let Some(image) = image_constant {
+        if let Some((image, _)) = self.texture {
             s += &format!(
-                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {image});\n    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n"
+                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {});\n    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n",
+                image_constant(image)
+            );
+        }
+        for map in &self.maps {
+            let (role, strength) = map.kind.ali();
+            s += &format!(
+                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {});\n    ALI_SgTextureRole(t, {role}, {});\n    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n",
+                image_constant(map.image),
+                f32_lit(strength)
             );
         }
         s += "    return m;\n}\n";
@@ -181,6 +235,7 @@ pub(crate) fn material(
     root: &Root,
     index: usize,
     load_texture: &mut ImageLoader<'_>,
+    notes: &mut Vec<String>,
 ) -> Result<MaterialSpec, ImportError> {
     let path = format!("materials[{index}]");
     let m = root
@@ -243,7 +298,7 @@ pub(crate) fn material(
         }
         None => None,
     };
-    let mut emissive = finite3(ctx, &format!("{path}.emissiveFactor"), m.emissive_factor.0)?;
+    let emissive = finite3(ctx, &format!("{path}.emissiveFactor"), m.emissive_factor.0)?;
     let strength = m
         .extensions
         .as_ref()
@@ -255,9 +310,56 @@ pub(crate) fn material(
             "is not finite",
         ));
     }
+    // The surface maps, sampled with the base colour's UV set (the mesh keeps one).
+    let mut maps = Vec::new();
+    let mut map_sets = Vec::new();
+    if let Some(info) = &m.normal_texture {
+        let mpath = format!("{path}.normalTexture");
+        if !info.scale.is_finite() {
+            return Err(ctx.invalid(format!("{mpath}.scale"), "is not finite"));
+        }
+        let (image, _) = load_texture(info.index.value(), &mpath)?;
+        maps.push(SurfaceMap {
+            image,
+            kind: MapKind::Normal(info.scale),
+        });
+        map_sets.push((mpath, info.tex_coord));
+    }
+    if let Some(info) = &m.occlusion_texture {
+        let mpath = format!("{path}.occlusionTexture");
+        let strength = info.strength.0;
+        if !(strength.is_finite() && (0.0..=1.0).contains(&strength)) {
+            return Err(ctx.invalid(
+                format!("{mpath}.strength"),
+                format!("{strength} is not in 0..1"),
+            ));
+        }
+        let (image, _) = load_texture(info.index.value(), &mpath)?;
+        maps.push(SurfaceMap {
+            image,
+            kind: MapKind::Occlusion(strength),
+        });
+        map_sets.push((mpath, info.tex_coord));
+    }
     if let Some(info) = &m.emissive_texture {
-        let (_, mean) = load_texture(info.index.value(), &format!("{path}.emissiveTexture"))?;
-        (0..3).for_each(|k| emissive[k] *= mean[k]);
+        let mpath = format!("{path}.emissiveTexture");
+        let (image, _) = load_texture(info.index.value(), &mpath)?;
+        maps.push(SurfaceMap {
+            image,
+            kind: MapKind::Emissive,
+        });
+        map_sets.push((mpath, info.tex_coord));
+    }
+    let set = texture
+        .map(|(_, s)| s)
+        .or(map_sets.first().map(|(_, s)| *s));
+    for (mpath, s) in &map_sets {
+        if Some(*s) != set {
+            notes.push(format!(
+                "{mpath}: uses TEXCOORD_{s}; drawn with TEXCOORD_{} (a mesh keeps one UV set)",
+                set.unwrap_or(0)
+            ));
+        }
     }
     let emissive = emissive.map(|e| (e * strength).clamp(0.0, 1000.0));
     let alpha = match m.alpha_mode {
@@ -292,6 +394,8 @@ pub(crate) fn material(
         alpha,
         texture,
         uv_transform,
+        maps,
+        map_tex_coord: set.unwrap_or(0),
         unlit,
     })
 }
@@ -304,7 +408,8 @@ mod tests {
     fn the_generated_function_sets_every_colour_and_the_alpha_mode() {
         let mut m = MaterialSpec::default_material();
         m.alpha = Alpha::Mask(0.25);
-        let src = m.carmina("material_d", Some("UM_TAB_images_img_00"));
+        m.texture = Some((0, 0));
+        let src = m.carmina("material_d", &|i| format!("UM_TAB_images_img_0{i}"));
         assert!(src.contains("u32 material_d()"), "{src}");
         assert!(
             src.contains("ALI_SgMaterialAlpha(m, UM_SG_ALPHA_MASK, 0.25);"),
@@ -315,7 +420,7 @@ mod tests {
             "{src}"
         );
         assert!(src.contains("UM_SG_DIFFUSE, 1.0, 1.0, 1.0, 1.0"), "{src}");
-        let plain = MaterialSpec::default_material().carmina("material_d", None);
+        let plain = MaterialSpec::default_material().carmina("material_d", &|_| unreachable!());
         assert!(
             !plain.contains("ALI_SgMaterialAlpha") && !plain.contains("TEXTURE"),
             "{plain}"
