@@ -82,7 +82,8 @@ struct Material {
     // x: how layer 1 combines with layer 0 (1 Modulate, 2 Hard Add, 3 Soft Add, 4 Decal).
     combine: vec4<u32>,
     // Surface maps (their textures in slots 7, 6, 5): x a normal map, y an emissive map, z an
-    // occlusion map (1 when present).
+    // occlusion map (1 when present); w: vertex colours multiply the lit colour (glTF COLOR_0)
+    // instead of replacing lighting.
     maps: vec4<u32>,
     // x: the normal map's XY scale; y: the occlusion map's strength.
     map_params: vec4<f32>,
@@ -641,7 +642,7 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
     // Single fields of the instance, not the whole struct (its matrices are the vertex shader's):
     // a fragment loads what it uses.
     let flags = instances[in.instance].flags;
-    if flags.x != 0u {
+    if flags.x != 0u && material.maps.w == 0u {
         ill = in.color;
     } else {
         let geometric = shading_normal(in.normal, front);
@@ -656,6 +657,10 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
             ),
             material.diffuse.a,
         );
+        if flags.x != 0u {
+            // Lit vertex colours (glTF COLOR_0) multiply the lit colour and its alpha.
+            ill = ill * in.color;
+        }
     }
     ill = saturate(ill);
     var c = ill;
@@ -728,7 +733,7 @@ fn coverage_alpha(in: VertexOut) -> f32 {
     let t = combined_texture(in.uv);
     var ill = vec4<f32>(1.0, 1.0, 1.0, material.diffuse.a);
     if instances[in.instance].flags.x != 0u {
-        ill = in.color;
+        ill = select(in.color, ill * in.color, material.maps.w != 0u);
     }
     ill = saturate(ill);
     var c = ill;

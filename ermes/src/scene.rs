@@ -194,6 +194,9 @@ pub struct MaterialDesc {
     pub combine: TextureCombine,
     /// How alpha is used.
     pub alpha: AlphaMode,
+    /// Vertex colours multiply the lit colour (glTF's `COLOR_0`) instead of replacing lighting
+    /// (seed G8, the default).
+    pub lit_vertex_colors: bool,
 }
 
 impl Default for MaterialDesc {
@@ -207,12 +210,14 @@ impl Default for MaterialDesc {
             apply_mode: ApplyMode::Modulate,
             combine: TextureCombine::Modulate,
             alpha: AlphaMode::Opaque,
+            lit_vertex_colors: false,
         }
     }
 }
 
 /// Indexed triangles. `normals` and `uvs` are empty or as long as `positions`; `colors`, when present,
-/// disables lighting on the geometry (seed G8).
+/// disables lighting on the geometry (seed G8), unless the material says they are lit
+/// ([`MaterialDesc::lit_vertex_colors`]).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct PrimitivesDesc {
     pub positions: Vec<[f32; 3]>,

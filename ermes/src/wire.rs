@@ -19,7 +19,8 @@
 //! lighter's bounces and its sky's horizon and ground colours. Version 10 added a lighter's longest
 //! edge (`LighterDesc::max_edge`). Version 11 added the scale of a lighter's environment map
 //! (`LighterDesc::environment_scale`). Version 12 added a texture's role
-//! (`TextureDesc::role`: colour layer, normal, emissive or occlusion map).
+//! (`TextureDesc::role`: colour layer, normal, emissive or occlusion map) and lit vertex colours
+//! (`MaterialDesc::lit_vertex_colors`).
 //! An older log is refused with a
 //! version error rather than misread.
 

@@ -60,6 +60,16 @@ pub const ALI_CONSTANTS: &[(&str, &str, &str)] = &[
         "7",
         "node kind: fog, attached to a group (applies to its subtree)",
     ),
+    (
+        "UM_SG_VERTEX_COLORS_UNLIT",
+        "0",
+        "vertex colours replace lighting (seed G8)",
+    ),
+    (
+        "UM_SG_VERTEX_COLORS_LIT",
+        "1",
+        "vertex colours multiply the lit colour (glTF COLOR_0)",
+    ),
     ("UM_SG_TEXTURE_COLOR", "0", "texture role: a colour layer"),
     (
         "UM_SG_TEXTURE_NORMAL",

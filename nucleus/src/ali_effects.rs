@@ -177,6 +177,29 @@ impl AliCall<'_> {
         }
     }
 
+    /// `ALI_SgMaterialVertexColors(node, mode)`.
+    pub(crate) fn material_vertex_colors(&mut self, a: &[Value]) -> Result<(), String> {
+        let lit = match u(a, 1) {
+            0 => false,
+            1 => true,
+            m => {
+                return Err(format!(
+                    "mode {m} is not UM_SG_VERTEX_COLORS_UNLIT or UM_SG_VERTEX_COLORS_LIT"
+                ));
+            }
+        };
+        match self.desc(u(a, 0))? {
+            SgNodeDesc::Material(m) => {
+                m.lit_vertex_colors = lit;
+                Ok(())
+            }
+            other => Err(format!(
+                "expected a material node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
     /// `ALI_SgTextureRole(node, role, strength)`.
     pub(crate) fn texture_role(&mut self, a: &[Value]) -> Result<(), String> {
         let strength = f(a, 2);

@@ -22,6 +22,7 @@ pub enum AliFn {
     SgProjector,
     SgTextureSampler,
     SgTextureRole,
+    SgMaterialVertexColors,
     SgViewTexture,
     TunnelByte,
     TunnelPathByte,
@@ -203,6 +204,13 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         ],
         ret: Void,
         doc: "Makes a texture node show live what camera node `camera` sees (render to texture, seed G4): each frame the scene is rendered through that camera into a width x height target (1..4096 each) with its own depth, which the materials the texture is attached to sample. Surfaces showing the view are left out of it.",
+    },
+    AliSignature {
+        function: AliFn::SgMaterialVertexColors,
+        name: "ALI_SgMaterialVertexColors",
+        params: &[(U32, "node"), (U32, "mode")],
+        ret: Void,
+        doc: "Says how the vertex colours of the meshes a material node colours are shown: UM_SG_VERTEX_COLORS_UNLIT (the default, seed G8: the colours replace lighting) or UM_SG_VERTEX_COLORS_LIT (they multiply the lit, textured colour, as glTF's COLOR_0 does).",
     },
     AliSignature {
         function: AliFn::SgTextureRole,

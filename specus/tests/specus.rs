@@ -111,6 +111,7 @@ fn white() -> MaterialDesc {
         apply_mode: ApplyMode::Modulate,
         combine: TextureCombine::Modulate,
         alpha: AlphaMode::Opaque,
+        lit_vertex_colors: false,
     }
 }
 

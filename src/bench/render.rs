@@ -134,6 +134,7 @@ fn material(m: u32) -> MaterialDesc {
         apply_mode: ApplyMode::Modulate,
         combine: TextureCombine::Modulate,
         alpha: AlphaMode::Opaque,
+        lit_vertex_colors: false,
     }
 }
 

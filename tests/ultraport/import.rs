@@ -11,6 +11,8 @@
 
 #[path = "import/animation.rs"]
 mod animation;
+#[path = "import/corpus.rs"]
+mod corpus;
 #[path = "import/export.rs"]
 mod export;
 #[path = "import/lights.rs"]
@@ -122,8 +124,8 @@ fn every_shared_model_imports_and_renders_its_reference() {
         (
             "FlightHelmet",
             "FlightHelmet/FlightHelmet.gltf",
-            19,
-            "5 image(s), 1 shared use(s)",
+            29,
+            "15 image(s), 3 shared use(s)",
         ),
         (
             "PalmTree",
@@ -131,7 +133,7 @@ fn every_shared_model_imports_and_renders_its_reference() {
             37,
             "1 image(s), 1 shared use(s)",
         ),
-        ("terrain", "terrain/terrain.glb", 5, "1 image(s)"),
+        ("terrain", "terrain/terrain.glb", 6, "2 image(s)"),
     ];
     let mut failures = Vec::new();
     for (legion, file, tabulae, images) in models {
@@ -155,7 +157,7 @@ fn every_shared_model_imports_and_renders_its_reference() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     let verify = verify_clean(&db);
-    assert!(verify.contains("verified 71 record(s)"), "{verify}");
+    assert!(verify.contains("verified 82 record(s)"), "{verify}");
 }
 
 #[test]
@@ -164,11 +166,11 @@ fn a_reimport_writes_nothing_and_images_are_stored_once() {
     let db = dir.join("store.redb");
     let helmet = assets().join("FlightHelmet/FlightHelmet.gltf");
     let out = run_ok(&["import", &s(&helmet), "--db", &s(&db)]);
-    assert!(out.contains("19 new version(s), 0 unchanged"), "{out}");
+    assert!(out.contains("29 new version(s), 0 unchanged"), "{out}");
     let before = std::fs::read(&db).expect("store");
     let out = run_ok(&["import", &s(&helmet), "--db", &s(&db)]);
     assert!(
-        out.contains("0 new version(s), 19 unchanged, nothing written"),
+        out.contains("0 new version(s), 29 unchanged, nothing written"),
         "{out}"
     );
     assert!(
@@ -177,7 +179,7 @@ fn a_reimport_writes_nothing_and_images_are_stored_once() {
     );
     let images = |ls: &str| ls.lines().filter(|l| l.contains(" images/img_")).count();
     let ls = run_ok(&["tabularium", "ls", "--db", &s(&db)]);
-    assert_eq!(images(&ls), 5, "{ls}");
+    assert_eq!(images(&ls), 15, "{ls}");
 
     // Another model using one of the helmet's images (and the same image twice): no new image.
     let png = std::fs::read(
@@ -198,7 +200,7 @@ fn a_reimport_writes_nothing_and_images_are_stored_once() {
     let out = run_ok(&["import", &s(&file), "--db", &s(&db)]);
     assert!(out.contains("1 image(s), 1 shared use(s)"), "{out}");
     let ls = run_ok(&["tabularium", "ls", "--db", &s(&db)]);
-    assert_eq!(images(&ls), 5, "the leather image is the helmet's: {ls}");
+    assert_eq!(images(&ls), 15, "the leather image is the helmet's: {ls}");
     let leather = ls
         .lines()
         .filter(|l| l.contains(" images/img_"))

@@ -113,7 +113,8 @@ pub(crate) struct MaterialUniforms {
     /// x: how texture 1 combines with texture 0 ([`ermes::TextureCombine::index`]).
     pub combine: [u32; 4],
     /// x: a normal map in slot 7, y: an emissive map in slot 6, z: an occlusion map in slot 5
-    /// (1 each when present).
+    /// (1 each when present); w: vertex colours multiply the lit colour (1) instead of replacing
+    /// lighting.
     pub maps: [u32; 4],
     /// x: the normal map's XY scale, y: the occlusion map's strength.
     pub map_params: [f32; 4],
@@ -173,7 +174,7 @@ impl MaterialUniforms {
                 u32::from(maps.normal.is_some()),
                 u32::from(maps.emissive),
                 u32::from(maps.occlusion.is_some()),
-                0,
+                u32::from(m.lit_vertex_colors),
             ],
             map_params: [
                 maps.normal.unwrap_or(1.0),

@@ -60,6 +60,7 @@ pub fn matte(diffuse: [f32; 4]) -> MaterialDesc {
         apply_mode: ApplyMode::Modulate,
         combine: TextureCombine::Modulate,
         alpha: AlphaMode::Opaque,
+        lit_vertex_colors: false,
     }
 }
 

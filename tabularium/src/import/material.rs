@@ -196,6 +196,10 @@ impl MaterialSpec {
             }
             Alpha::Blend => s += "    ALI_SgMaterialAlpha(m, UM_SG_ALPHA_BLEND, 0.0);\n",
         }
+        if !self.unlit {
+            // Vertex colours, where a mesh has them, multiply the lit colour (glTF COLOR_0).
+            s += "    ALI_SgMaterialVertexColors(m, UM_SG_VERTEX_COLORS_LIT);\n";
+        }
         s += "    ALI_SgInitialize(m);\n";
         if let Some((image, _)) = self.texture {
             s += &format!(

@@ -111,12 +111,12 @@ fn mesh_source(
     }
     s += "void _new_()\n{\n";
     for (i, (item, e)) in elements.iter().enumerate() {
-        // Unlit materials show vertex colours as they are (seed G8); lit ones would lose their light.
-        let unlit = materials.get(&e.material).is_some_and(|m| m.unlit);
-        let flags = if unlit && !e.data.colors.is_empty() {
-            "UM_SG_DATA_COLORS"
-        } else {
+        // Vertex colours: unlit materials show them as they are (seed G8); lit ones multiply the lit
+        // colour by them (glTF's COLOR_0), which their material says (`ALI_SgMaterialVertexColors`).
+        let flags = if e.data.colors.is_empty() {
             "0"
+        } else {
+            "UM_SG_DATA_COLORS"
         };
         s += &format!(
             "    element({i}, {flags}, {}()); /* {item}: {} triangle(s) */\n",

@@ -4,7 +4,7 @@
 use super::*;
 
 /// The Khronos validator's report of `file`: (errors, warnings, the first messages).
-fn validate(file: &Path) -> (u64, u64, String) {
+pub(super) fn validate(file: &Path) -> (u64, u64, String) {
     let script = root().join("tests/assets/tools/validate-gltf.js");
     let out = Command::new("node")
         .arg(&script)
