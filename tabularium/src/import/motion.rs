@@ -208,12 +208,15 @@ pub fn decode(bytes: &[u8]) -> Result<MotionData, MotionDecodeError> {
     let Some(count) = u16_at(6) else {
         return fail(6, "truncated header");
     };
+    if !(1..=3).contains(&count) {
+        return fail(6, format!("{count} channels (1 to 3)"));
+    }
     let Some(duration) = u32_at(8).map(f32::from_bits) else {
         return fail(8, "truncated header");
     };
     let mut at = 12;
     let mut channels = Vec::new();
-    for _ in 0..count.min(3) {
+    for _ in 0..count {
         let head = at;
         let (Some(&path), Some(&interp)) = (bytes.get(at), bytes.get(at + 1)) else {
             return fail(at, "truncated channel header");

@@ -42,7 +42,11 @@ fn every_vendored_khronos_sample_validates_imports_and_plays() {
         assert!(out.contains(note), "{name}: no `{note}` in:\n{out}");
         let img = render(&db, name, &dir.join(name), 240, 180);
         let drawn = coverage(&img);
-        assert!(drawn > 0.01, "{name}: only {:.2}% of the frame is drawn", drawn * 100.0);
+        assert!(
+            drawn > 0.01,
+            "{name}: only {:.2}% of the frame is drawn",
+            drawn * 100.0
+        );
         frames.insert(name, img);
     }
     // The texture and the vertex colours show.
@@ -53,19 +57,53 @@ fn every_vendored_khronos_sample_validates_imports_and_plays() {
     // The perspective camera is a view of its own.
     let cam = dir.join("cam");
     run_ok(&[
-        "play", "--db", &s(&db), "--tabula", "Cameras/Camera0", "--frames", "1", "--out", &s(&cam),
-        "--width", "240", "--height", "180",
+        "play",
+        "--db",
+        &s(&db),
+        "--tabula",
+        "Cameras/Camera0",
+        "--frames",
+        "1",
+        "--out",
+        &s(&cam),
+        "--width",
+        "240",
+        "--height",
+        "180",
     ]);
-    let seen = image::open(cam.join("frame-0000.png")).expect("frame").to_rgba8();
-    assert!(coverage(&seen) > 0.05, "Camera0 sees {:.2}%", coverage(&seen) * 100.0);
+    let seen = image::open(cam.join("frame-0000.png"))
+        .expect("frame")
+        .to_rgba8();
+    assert!(
+        coverage(&seen) > 0.05,
+        "Camera0 sees {:.2}%",
+        coverage(&seen) * 100.0
+    );
     // The animated triangle turns: its frames a quarter second apart differ.
     let turning = dir.join("turning");
     run_ok(&[
-        "play", "--db", &s(&db), "--tabula", "AnimatedTriangle/View", "--frames", "2", "--fps", "4",
-        "--out", &s(&turning), "--width", "240", "--height", "180",
+        "play",
+        "--db",
+        &s(&db),
+        "--tabula",
+        "AnimatedTriangle/View",
+        "--frames",
+        "2",
+        "--fps",
+        "4",
+        "--out",
+        &s(&turning),
+        "--width",
+        "240",
+        "--height",
+        "180",
     ]);
-    let a = image::open(turning.join("frame-0000.png")).expect("a").to_rgba8();
-    let b = image::open(turning.join("frame-0001.png")).expect("b").to_rgba8();
+    let a = image::open(turning.join("frame-0000.png"))
+        .expect("a")
+        .to_rgba8();
+    let b = image::open(turning.join("frame-0001.png"))
+        .expect("b")
+        .to_rgba8();
     let moved = a
         .pixels()
         .zip(b.pixels())
