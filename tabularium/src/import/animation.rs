@@ -187,6 +187,63 @@ pub(crate) fn read(
     Ok(out)
 }
 
+/// Poses sampled per clip to bound what an animation sweeps (besides every key's time).
+const BOUND_SAMPLES: usize = 64;
+
+/// The union of the scene's bounds over the clip: at every key time and at [`BOUND_SAMPLES`] times
+/// evenly spread, each animated node in its sampled pose (the same sampling the Nucleus plays), so
+/// the default view frames the model wherever the animation takes it. `None` without motions.
+pub(crate) fn swept_bounds(
+    root: &Root,
+    tree: &super::scene::Tree,
+    animated: &Animated,
+    mesh_bounds: &dyn Fn(usize) -> Option<(glam::DVec3, glam::DVec3)>,
+) -> Option<(glam::DVec3, glam::DVec3)> {
+    let motions: Vec<(usize, super::keyframes::Keyframed)> = animated
+        .motions
+        .iter()
+        .filter_map(|(&n, m)| Some((n, super::keyframes::Keyframed::new(m.clone()).ok()?)))
+        .collect();
+    let duration = motions.first()?.1.duration();
+    let mut times: Vec<f64> = (0..BOUND_SAMPLES)
+        .map(|i| duration * i as f64 / BOUND_SAMPLES as f64)
+        .collect();
+    // Every key, and the end of the clip approached from below (at the duration itself the motion
+    // starts again).
+    let end = duration * (1.0 - 1e-9);
+    times.push(end);
+    for m in animated.motions.values() {
+        for c in &m.channels {
+            times.extend(c.times.iter().map(|&t| f64::from(t).min(end)));
+        }
+    }
+    let turn = y_up_to_z_up();
+    let unturn = glam::DMat4::from_quat(turn.inverse());
+    let mut acc: Option<(glam::DVec3, glam::DVec3)> = None;
+    for t in times {
+        let pose = |n: usize| -> Option<glam::DMat4> {
+            let (_, k) = motions.iter().find(|(m, _)| *m == n)?;
+            let (rest, _) = tree.nodes.get(&n)?;
+            let is_root = tree.roots.contains(&n);
+            // Root keys are turned Z-up (as the scene tabula instances roots); so is the rest here.
+            let mut trs = if is_root { rest.rotated(turn) } else { *rest };
+            let p = k.sample(t);
+            trs.translation = p.translation.unwrap_or(trs.translation);
+            trs.rotation = p.rotation.unwrap_or(trs.rotation);
+            trs.scale = p.scale.unwrap_or(trs.scale);
+            Some(if is_root {
+                unturn * trs.matrix()
+            } else {
+                trs.matrix()
+            })
+        };
+        if let Some((lo, hi)) = super::scene::bounds_posed(root, tree, mesh_bounds, &pose) {
+            acc = Some(acc.map_or((lo, hi), |(a, b)| (a.min(lo), b.max(hi))));
+        }
+    }
+    acc
+}
+
 /// Turns a root node's keys (values and tangents alike: the turn is linear) from Y-up to Z-up, as
 /// its rest transform is turned: translations rotated, rotations multiplied on the left.
 fn turn_z_up(path: MotionPath, values: &mut [f32]) {

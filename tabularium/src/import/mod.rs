@@ -53,6 +53,7 @@ pub mod cameras;
 pub mod carmina;
 pub mod error;
 pub mod images;
+pub mod keyframes;
 pub mod lights;
 pub mod material;
 pub mod mesh;

@@ -35,7 +35,7 @@ impl Trs {
 
     /// `self` applied after `inner` when `self` is a pure rotation (as the Y-up to Z-up turn is):
     /// exact in TRS form.
-    fn rotated(&self, r: DQuat) -> Trs {
+    pub(crate) fn rotated(&self, r: DQuat) -> Trs {
         Trs {
             translation: r * self.translation,
             rotation: (r * self.rotation).normalize(),
@@ -259,6 +259,17 @@ pub(crate) fn bounds(
     tree: &Tree,
     mesh_bounds: &dyn Fn(usize) -> Option<(DVec3, DVec3)>,
 ) -> Option<(DVec3, DVec3)> {
+    bounds_posed(root, tree, mesh_bounds, &|_| None)
+}
+
+/// [`bounds`] with some nodes in other poses: `pose(n)`, when given, replaces node `n`'s local
+/// matrix (relative to its parent; for a root, before the Z-up turn).
+pub(crate) fn bounds_posed(
+    root: &Root,
+    tree: &Tree,
+    mesh_bounds: &dyn Fn(usize) -> Option<(DVec3, DVec3)>,
+    pose: &dyn Fn(usize) -> Option<DMat4>,
+) -> Option<(DVec3, DVec3)> {
     let turn = DMat4::from_quat(y_up_to_z_up());
     let mut stack: Vec<(usize, DMat4)> = tree.roots.iter().rev().map(|&r| (r, turn)).collect();
     let mut acc: Option<(DVec3, DVec3)> = None;
@@ -266,7 +277,7 @@ pub(crate) fn bounds(
         let Some((trs, kids)) = tree.nodes.get(&n) else {
             continue;
         };
-        let world = parent * trs.matrix();
+        let world = parent * pose(n).unwrap_or_else(|| trs.matrix());
         if let Some((lo, hi)) = root
             .nodes
             .get(n)

@@ -374,7 +374,9 @@ pub(super) fn build(
             Some((m, b))
         })
         .collect();
-    let bounds = scene::bounds(root, &tree, &|m| mesh_bounds.get(&m).copied());
+    let mesh_bounds_of = |m: usize| mesh_bounds.get(&m).copied();
+    let bounds = animation::swept_bounds(root, &tree, &animated, &mesh_bounds_of)
+        .or_else(|| scene::bounds(root, &tree, &mesh_bounds_of));
     let header_name = format!("{legion}.h");
     let scene_qualified = format!("{legion}/Scene");
     let mut records = Vec::new();

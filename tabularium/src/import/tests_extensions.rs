@@ -337,6 +337,14 @@ fn node_animations_become_motion_items_and_bad_keys_are_named() {
         (k[3] - 1.0).abs() < 1e-6 && (k[4] + 3.0).abs() < 1e-6 && (k[5] - 2.0).abs() < 1e-6,
         "{k:?}"
     );
+    // The bounds (which the view frames) cover the whole sweep: the unit triangle (glTF x-y plane,
+    // Z-up x-z) at the origin at t = 0 and moved by glTF (1, 2, 3), Z-up (1, -3, 2), at t = 2 s.
+    let (lo, hi) = imp.bounds.expect("bounds");
+    let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|i| (a[i] - b[i]).abs() < 1e-6);
+    assert!(
+        close(lo, [0.0, -3.0, 0.0]) && close(hi, [2.0, 0.0, 3.0]),
+        "{lo:?} .. {hi:?}"
+    );
 
     // Times that do not increase, too few outputs, a zero rotation, a negative time.
     let e = err(&animated_triangle(
