@@ -212,6 +212,11 @@ pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
             stdout.flush()?;
             match result {
                 Ok(v) => Ok(ExitCode::from(status_of(&v))),
+                // exit(status) ends the program with that status; it is not an error.
+                Err(psaltria::Trap {
+                    kind: psaltria::TrapKind::Exit { status },
+                    ..
+                }) => Ok(ExitCode::from((status & 0xff) as u8)),
                 Err(trap) => {
                     eprintln!("{trap}");
                     Ok(ExitCode::from(TRAPPED))

@@ -5,6 +5,8 @@
 #define NULL ((void*)0)
 #endif
 #define RAND_MAX 32767
+#define EXIT_SUCCESS 0
+#define EXIT_FAILURE 1
 typedef unsigned long size_t;
 int abs(int x);
 long labs(long x);
@@ -20,6 +22,11 @@ double atof(const char *s);
 long strtol(const char *s, char **end, int base);
 unsigned long strtoul(const char *s, char **end, int base);
 double strtod(const char *s, char **end);
+/* Ends the program: `main`'s caller sees status `status` (the instance stops, as after a trap, but
+ * it is not an error: `carmina run` exits with that status). */
+void exit(int status);
+/* Ends the program abnormally (a trap naming where it was called). */
+void abort(void);
 
 typedef struct { int quot; int rem; } div_t;
 typedef struct { long quot; long rem; } ldiv_t;

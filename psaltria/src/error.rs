@@ -153,6 +153,15 @@ pub enum TrapKind {
     /// A call through an invalid function pointer.
     #[error("call through invalid function pointer")]
     BadFunctionPointer,
+    /// The program called `exit(status)`: it ended, normally or not as its status says.
+    #[error("exit({status}) called")]
+    Exit {
+        /// The status passed.
+        status: i32,
+    },
+    /// The program called `abort()`.
+    #[error("abort() called")]
+    Abort,
     /// Control reached the end of a non-void function and its value was used by the host.
     #[error("{0}")]
     Other(String),

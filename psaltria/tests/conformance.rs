@@ -840,3 +840,5 @@ fn a_failed_assert_traps_naming_the_expression_and_its_place() {
 mod csmith;
 #[path = "api/dialect.rs"]
 mod dialect;
+#[path = "api/exit.rs"]
+mod exit;

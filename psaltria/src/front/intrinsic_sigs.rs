@@ -117,6 +117,8 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     ("expm1", 'd', "d", false),
     ("copysign", 'd', "dd", false),
     ("fma", 'd', "ddd", false),
+    ("exit", 'v', "i", false),
+    ("abort", 'v', "", false),
 ];
 
 /// The first id implemented by name (`vm/libc.rs`).

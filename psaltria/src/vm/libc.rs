@@ -387,6 +387,12 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
             }
             s.len() as u64 & 0xffff_ffff
         }
+        "exit" => {
+            return Err(TrapKind::Exit {
+                status: arg(0) as u32 as i32,
+            });
+        }
+        "abort" => return Err(TrapKind::Abort),
         "__psaltria_assert_fail" => {
             let expr = String::from_utf8_lossy(ctx.cstr(arg(0))?).into_owned();
             let file = String::from_utf8_lossy(ctx.cstr(arg(1))?).into_owned();
