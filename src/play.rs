@@ -8,8 +8,9 @@
 //! `--tabula legion/name [--db PATH]` plays a tabula from the local store instead of a channel: the
 //! tabula and everything it references are loaded (`Store::tabularium_for`) and it is started as the
 //! root cellula, at 640x480 and 2 frames per second of simulation time unless told otherwise. An
-//! imported model plays through its view tabula (`<legion>/View`). Such sessions are not recorded yet
-//! (replay re-creates a session from a channel folder).
+//! imported model plays through its view tabula (`<legion>/View`). `--record` records such a session
+//! too: its start names the store and the tabula (`tabularium:PATH`), and `replay` loads them again
+//! from there.
 
 use std::path::PathBuf;
 
@@ -33,7 +34,7 @@ pub struct PlayArgs {
     #[arg(required_unless_present = "tabula", conflicts_with = "tabula")]
     pub channel: Option<String>,
     /// Play this tabula (`legion/name`) from the store instead of a channel.
-    #[arg(long, conflicts_with = "record")]
+    #[arg(long)]
     pub tabula: Option<String>,
     /// The store file for --tabula or a channel number (default:
     /// $XDG_DATA_HOME/ultraport/tabularium.redb).
@@ -318,7 +319,13 @@ fn play_tabula(
     session.picks = args.picks.clone();
     session.inputs = inputs(args)?;
     let start = SessionMark::Start {
-        channel: format!("tabularium:{}", path.display()),
+        // Absolute, so that `replay` finds the store from any folder.
+        channel: format!(
+            "tabularium:{}",
+            std::fs::canonicalize(&path)
+                .unwrap_or(path.clone())
+                .display()
+        ),
         root: qualified.to_string(),
         width,
         height,
@@ -326,13 +333,20 @@ fn play_tabula(
         budget: session.budget.0,
     };
     let played = range.1 + 1;
+    let mut recorder = args.record.as_deref().map(Recorder::create).transpose()?;
     session::play_started(
         session,
         startup,
         start,
         played,
-        &mut |_| Ok(()),
+        &mut |e| match recorder.as_mut() {
+            Some(r) => r.write(&e),
+            None => Ok(()),
+        },
         &mut |frame, scene, budget| sink.frame(frame, scene, budget),
     )?;
+    if let Some(r) = recorder {
+        r.finish()?;
+    }
     sink.finish(played)
 }

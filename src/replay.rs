@@ -100,20 +100,38 @@ pub fn run(
     let log = SessionLog::decode(records)?;
     let SessionMark::Start {
         channel,
+        root,
         width,
         height,
+        fps,
         budget,
-        ..
     } = &log.start
     else {
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
-    let channel = match crate::stored_channel::parse_recording_name(channel) {
-        Some((db, number)) => crate::stored_channel::load(&db, number, None)?,
-        None => nucleus::Channel::load(std::path::Path::new(channel))?,
+    let budget = nucleus::generation::CostVector(*budget);
+    let (mut session, startup) = if let Some(db) = channel.strip_prefix("tabularium:") {
+        // `play --tabula`: the tabula and everything it references, from the store it was played
+        // from.
+        let (legion, name) = root
+            .split_once('/')
+            .with_context(|| format!("the recorded tabula `{root}` is not legion/name"))?;
+        let serial = tabularium::legion::serial_for(legion, name);
+        let (store, _) = tabularium::Store::open_read_only_repairing(std::path::Path::new(db))
+            .with_context(|| format!("opening the recorded session's store {db}"))?;
+        let tabularium = store
+            .tabularium_for(serial)
+            .with_context(|| format!("loading {root} from {db}"))?;
+        drop(store);
+        Session::start_tabula(tabularium, serial, root, *fps, budget)?
+    } else {
+        let channel = match crate::stored_channel::parse_recording_name(channel) {
+            Some((db, number)) => crate::stored_channel::load(&db, number, None)?,
+            None => nucleus::Channel::load(std::path::Path::new(channel))?,
+        };
+        let (session, _, startup) = Session::start_budgeted(channel, budget)?;
+        (session, startup)
     };
-    let (mut session, _, startup) =
-        Session::start_budgeted(channel, nucleus::generation::CostVector(*budget))?;
     let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();
     // The tabula messages the re-run delivered, to compare with the recorded ones.
     let mut mail: VecDeque<Envelope> = user_messages(&startup).collect();

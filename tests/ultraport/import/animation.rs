@@ -163,3 +163,53 @@ fn the_models_cameras_become_views_one_can_play() {
         assert!((600..4000).contains(&reds), "{view}: {reds} red pixels");
     }
 }
+
+#[test]
+fn an_animated_model_replays_to_the_same_messages_and_frames() {
+    let dir = scratch("import-animation-replay");
+    let db = dir.join("store.redb");
+    let path = dir.join("Sliding.glb");
+    std::fs::write(&path, boxed(-2.0, Some((&[0.0, 2.0], &[-2.0, 2.0])))).expect("write");
+    run_ok(&["import", &s(&path), "--db", &s(&db)]);
+    let log = dir.join("sliding.ermes");
+    let played = dir.join("played");
+    run_ok(&[
+        "play",
+        "--db",
+        &s(&db),
+        "--tabula",
+        "Sliding/View",
+        "--frames",
+        "4",
+        "--fps",
+        "2",
+        "--record",
+        &s(&log),
+        "--out",
+        &s(&played),
+        "--width",
+        "160",
+        "--height",
+        "120",
+    ]);
+    let out = run_ok(&["replay", &s(&log), "--check"]);
+    assert!(out.contains("replay matches: 4 frames"), "{out}");
+    let replayed = dir.join("replayed");
+    run_ok(&["replay", &s(&log), "--out", &s(&replayed)]);
+    for f in 0..4 {
+        let name = format!("frame-{f:04}.png");
+        let a = image::open(played.join(&name)).expect("played").to_rgba8();
+        let b = image::open(replayed.join(&name))
+            .expect("replayed")
+            .to_rgba8();
+        assert!(
+            a == b,
+            "{name}: the replayed frame differs from the played one"
+        );
+    }
+    // The same log against a store whose animation moved elsewhere diverges.
+    std::fs::write(&path, boxed(-2.0, Some((&[0.0, 2.0], &[-2.0, 3.0])))).expect("write");
+    run_ok(&["import", &s(&path), "--db", &s(&db)]);
+    let e = run_err(&["replay", &s(&log), "--check"]);
+    assert!(e.contains("diverge") || e.contains("differ"), "{e}");
+}
