@@ -9,8 +9,8 @@
 //! tabula and everything it references are loaded (`Store::tabularium_for`) and it is started as the
 //! root cellula, at 640x480 and 2 frames per second of simulation time unless told otherwise. An
 //! imported model plays through its view tabula (`<legion>/View`). `--record` records such a session
-//! too: its start names the store and the tabula (`tabularium:PATH`), and `replay` loads them again
-//! from there.
+//! too: its start names the store and the tabula (`stored-tabula:PATH`), and `replay` loads them
+//! again from there.
 
 use std::path::PathBuf;
 
@@ -321,7 +321,8 @@ fn play_tabula(
     let start = SessionMark::Start {
         // Absolute, so that `replay` finds the store from any folder.
         channel: format!(
-            "tabularium:{}",
+            "{}{}",
+            crate::replay::STORED_TABULA,
             std::fs::canonicalize(&path)
                 .unwrap_or(path.clone())
                 .display()

@@ -84,6 +84,10 @@ impl std::fmt::Display for Divergence {
     }
 }
 
+/// How the start of a `play --tabula` session names the store it was played from
+/// (`stored-tabula:/abs/path/store.redb`; the tabula is the start's root).
+pub const STORED_TABULA: &str = "stored-tabula:";
+
 /// The outcome of a checked replay.
 #[derive(Debug)]
 pub struct ReplayReport {
@@ -110,7 +114,8 @@ pub fn run(
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
     let budget = nucleus::generation::CostVector(*budget);
-    let (mut session, startup) = if let Some(db) = channel.strip_prefix("tabularium:") {
+    let stored_channel = crate::stored_channel::parse_recording_name(channel);
+    let (mut session, startup) = if let Some(db) = channel.strip_prefix(STORED_TABULA) {
         // `play --tabula`: the tabula and everything it references, from the store it was played
         // from.
         let (legion, name) = root
@@ -125,7 +130,7 @@ pub fn run(
         drop(store);
         Session::start_tabula(tabularium, serial, root, *fps, budget)?
     } else {
-        let channel = match crate::stored_channel::parse_recording_name(channel) {
+        let channel = match stored_channel {
             Some((db, number)) => crate::stored_channel::load(&db, number, None)?,
             None => nucleus::Channel::load(std::path::Path::new(channel))?,
         };

@@ -505,9 +505,11 @@ impl SceneGraph {
                 .iter()
                 .copied()
                 .filter(|c| {
+                    // Only textures with a description (and so a content key): `textures`,
+                    // `texture_roles` and `texture_keys` then run in step.
                     self.nodes
                         .get(c)
-                        .is_some_and(|n| n.kind == SgNodeKind::Texture)
+                        .is_some_and(|n| n.kind == SgNodeKind::Texture && n.content.is_some())
                 })
                 .collect()
         });
