@@ -626,17 +626,19 @@ fn mapped_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, front: bool
 fn surface(in: VertexOut, front: bool) -> vec4<f32> {
     // Sampled first (uniform control flow); only the material's layers are sampled.
     let t = combined_texture(in.uv);
-    // The surface maps (white when absent, then unused), sampled in uniform control flow too.
-    let normal_texel = textureSample(tex7, tex_sampler, in.uv).rgb;
-    let emissive_texel = textureSample(tex6, tex_sampler, in.uv).rgb;
-    let occlusion_texel = textureSample(tex5, tex_sampler, in.uv).r;
+    // The surface maps, each sampled only when the material has it (a branch on the material's
+    // uniforms keeps control flow uniform).
+    var normal_texel = vec3<f32>(0.5, 0.5, 1.0);
+    if material.maps.x != 0u {
+        normal_texel = textureSample(tex7, tex_sampler, in.uv).rgb;
+    }
     var emissive = material.emissive.rgb;
     if material.maps.y != 0u {
-        emissive = emissive * emissive_texel;
+        emissive = emissive * textureSample(tex6, tex_sampler, in.uv).rgb;
     }
     var occlusion = 1.0;
     if material.maps.z != 0u {
-        occlusion = 1.0 + material.map_params.y * (occlusion_texel - 1.0);
+        occlusion = 1.0 + material.map_params.y * (textureSample(tex5, tex_sampler, in.uv).r - 1.0);
     }
     var ill: vec4<f32>;
     // Single fields of the instance, not the whole struct (its matrices are the vertex shader's):

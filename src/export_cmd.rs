@@ -19,7 +19,6 @@ use ermes::{AlphaMode, MaterialDesc, SamplerDesc, SgNodeDesc, TextureFilter, Tex
 use glam::{DMat3, DMat4, DQuat, DVec3};
 use serde_json::{Value, json};
 use specus::scene::SceneGraph;
-use tabularium::Store;
 use ultraport::session::Session;
 
 #[derive(Debug, clap::Args)]
@@ -392,23 +391,8 @@ pub fn export(args: &ExportArgs) -> Result<()> {
         bail!("--time {} must be finite and >= 0", args.time);
     }
     let path = crate::legion_cmd::db_path(args.db.as_ref())?;
-    if !path.exists() {
-        bail!("no tabularium store at {} (pass --db)", path.display());
-    }
     let qualified = &args.tabula;
-    let (legion, name) = qualified
-        .split_once('/')
-        .with_context(|| format!("{qualified}: give the tabula as legion/name"))?;
-    let serial = tabularium::legion::serial_for(legion, name);
-    let (store, _) = Store::open_read_only_repairing(&path)?;
-    match store.get(serial, tabularium::Version::Latest)? {
-        Some(r) if r.legion == legion && r.name == name => {}
-        _ => bail!("no tabula `{qualified}` in {}", path.display()),
-    }
-    let tabularium = store
-        .tabularium_for(serial)
-        .with_context(|| format!("loading {qualified} from {}", path.display()))?;
-    drop(store);
+    let (tabularium, serial) = crate::stored_channel::load_tabula(&path, qualified)?;
     // Ticks at 10 per second up to --time, as a playback would have run them.
     let fps = 10.0;
     let budget = nucleus::generation::MachineProbe::host().budget();

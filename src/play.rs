@@ -18,7 +18,6 @@ use anyhow::{Context, Result, bail};
 use ermes::SessionMark;
 use nucleus::Channel;
 use nucleus::generation::MachineProbe;
-use tabularium::Store;
 
 use ultraport::session::{self, Output, Recorder, Session};
 
@@ -288,26 +287,8 @@ fn play_tabula(
     fps: Option<f64>,
 ) -> Result<()> {
     let path = crate::legion_cmd::db_path(args.db.as_ref())?;
-    if !path.exists() {
-        bail!(
-            "no tabularium store at {} (import a model or build a legion first, or pass --db)",
-            path.display()
-        );
-    }
-    let (legion, name) = qualified
-        .split_once('/')
-        .with_context(|| format!("--tabula {qualified}: give it as legion/name"))?;
-    let serial = tabularium::legion::serial_for(legion, name);
-    // Load everything before any GPU work, from a read-only open that never writes the file.
-    let (store, _repaired) = Store::open_read_only_repairing(&path)?;
-    match store.get(serial, tabularium::Version::Latest)? {
-        Some(r) if r.legion == legion && r.name == name => {}
-        _ => bail!("no tabula `{qualified}` in {}", path.display()),
-    }
-    let tabularium = store
-        .tabularium_for(serial)
-        .with_context(|| format!("loading {qualified} from {}", path.display()))?;
-    drop(store);
+    // Load everything before any GPU work.
+    let (tabularium, serial) = crate::stored_channel::load_tabula(&path, qualified)?;
     let size = args.size();
     let (width, height) = (size.0.unwrap_or(640), size.1.unwrap_or(480));
     let fps = fps.unwrap_or(TABULA_FPS);

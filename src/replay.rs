@@ -118,16 +118,9 @@ pub fn run(
     let (mut session, startup) = if let Some(db) = channel.strip_prefix(STORED_TABULA) {
         // `play --tabula`: the tabula and everything it references, from the store it was played
         // from.
-        let (legion, name) = root
-            .split_once('/')
-            .with_context(|| format!("the recorded tabula `{root}` is not legion/name"))?;
-        let serial = tabularium::legion::serial_for(legion, name);
-        let (store, _) = tabularium::Store::open_read_only_repairing(std::path::Path::new(db))
-            .with_context(|| format!("opening the recorded session's store {db}"))?;
-        let tabularium = store
-            .tabularium_for(serial)
-            .with_context(|| format!("loading {root} from {db}"))?;
-        drop(store);
+        let (tabularium, serial) =
+            crate::stored_channel::load_tabula(std::path::Path::new(db), root)
+                .context("the recorded session's tabula")?;
         Session::start_tabula(tabularium, serial, root, *fps, budget)?
     } else {
         let channel = match stored_channel {

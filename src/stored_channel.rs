@@ -13,6 +13,32 @@ use nucleus::channel::ChannelConfig;
 use tabularium::record::{DataEntry, DataKind, Reference};
 use tabularium::{Record, Serial, Store, Version};
 
+/// Tabula `qualified` (`legion/name`) of the store at `db` and everything it references, loaded
+/// from a read-only open that never writes the file (what `play --tabula`, `export` and the replay
+/// of such a session start); its serial too. A missing store, a malformed name or a tabula the store
+/// does not hold is an error saying so.
+pub fn load_tabula(db: &Path, qualified: &str) -> Result<(tabularium::Tabularium, Serial)> {
+    if !db.exists() {
+        bail!(
+            "no tabularium store at {} (import a model or build a legion first, or pass --db)",
+            db.display()
+        );
+    }
+    let (legion, name) = qualified
+        .split_once('/')
+        .with_context(|| format!("tabula `{qualified}`: give it as legion/name"))?;
+    let serial = tabularium::legion::serial_for(legion, name);
+    let (store, _repaired) = Store::open_read_only_repairing(db)?;
+    match store.get(serial, Version::Latest)? {
+        Some(r) if r.legion == legion && r.name == name => {}
+        _ => bail!("no tabula `{qualified}` in {}", db.display()),
+    }
+    let tabularium = store
+        .tabularium_for(serial)
+        .with_context(|| format!("loading {qualified} from {}", db.display()))?;
+    Ok((tabularium, serial))
+}
+
 /// The legion and name of channel `number`'s record.
 pub fn channel_tabula(number: u32) -> (String, &'static str) {
     (format!("channel_{number}"), "Channel")

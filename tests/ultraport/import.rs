@@ -76,25 +76,63 @@ fn run_err(args: &[&str]) -> String {
     err
 }
 
+/// An sRGB channel as linear light.
+fn linear(c: u8) -> f64 {
+    let c = f64::from(c) / 255.0;
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// An 8 m square ground at glTF y = 0 (facing up), with `material` (`None`: the default).
+fn ground(m: &mut Model, material: Option<usize>) -> usize {
+    m.mesh(
+        &[
+            [-4.0, 0.0, 4.0],
+            [4.0, 0.0, 4.0],
+            [4.0, 0.0, -4.0],
+            [-4.0, 0.0, -4.0],
+        ],
+        &[],
+        &[0, 1, 2, 0, 2, 3],
+        material,
+    )
+}
+
 /// Plays `legion/View` for one frame of `w`x`h`; the frame.
 fn render(db: &Path, legion: &str, out: &Path, w: u32, h: u32) -> image::RgbaImage {
-    let (ws, hs) = (w.to_string(), h.to_string());
+    play_last(db, &format!("{legion}/View"), out, (w, h), 1, 2.0)
+}
+
+/// Plays tabula `tabula` (`legion/name`) for `frames` frames at `fps` and `size`; the last frame.
+fn play_last(
+    db: &Path,
+    tabula: &str,
+    out: &Path,
+    size: (u32, u32),
+    frames: u32,
+    fps: f64,
+) -> image::RgbaImage {
     run_ok(&[
         "play",
         "--db",
         &s(db),
         "--tabula",
-        &format!("{legion}/View"),
+        tabula,
         "--frames",
-        "1",
+        &frames.to_string(),
+        "--fps",
+        &fps.to_string(),
         "--out",
         &s(out),
         "--width",
-        &ws,
+        &size.0.to_string(),
         "--height",
-        &hs,
+        &size.1.to_string(),
     ]);
-    let path = out.join("frame-0000.png");
+    let path = out.join(format!("frame-{:04}.png", frames - 1));
     image::open(&path)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
         .to_rgba8()

@@ -187,10 +187,12 @@ pub(crate) fn read(
     Ok(out)
 }
 
-/// Poses sampled per clip to bound what an animation sweeps (besides every key's time).
+/// Poses sampled per clip to bound what an animation sweeps (besides the keys' times).
 const BOUND_SAMPLES: usize = 64;
+/// The most key times sampled for the bounds (a longer clip's keys are thinned evenly).
+const MAX_BOUND_TIMES: usize = 1024;
 
-/// The union of the scene's bounds over the clip: at every key time and at [`BOUND_SAMPLES`] times
+/// The union of the scene's bounds over the clip: at the key times and at [`BOUND_SAMPLES`] times
 /// evenly spread, each animated node in its sampled pose (the same sampling the Nucleus plays), so
 /// the default view frames the model wherever the animation takes it. `None` without motions.
 pub(crate) fn swept_bounds(
@@ -199,30 +201,35 @@ pub(crate) fn swept_bounds(
     animated: &Animated,
     mesh_bounds: &dyn Fn(usize) -> Option<(glam::DVec3, glam::DVec3)>,
 ) -> Option<(glam::DVec3, glam::DVec3)> {
-    let motions: Vec<(usize, super::keyframes::Keyframed)> = animated
+    let motions: BTreeMap<usize, super::keyframes::Keyframed> = animated
         .motions
         .iter()
         .filter_map(|(&n, m)| Some((n, super::keyframes::Keyframed::new(m.clone()).ok()?)))
         .collect();
-    let duration = motions.first()?.1.duration();
+    let duration = motions.values().next()?.duration();
+    // Every key, and the end of the clip approached from below (at the duration itself the motion
+    // starts again); keys shared by several channels once, and at most MAX_BOUND_TIMES of them.
+    let end = duration * (1.0 - 1e-9);
+    let mut keys: Vec<f64> = animated
+        .motions
+        .values()
+        .flat_map(|m| &m.channels)
+        .flat_map(|c| c.times.iter().map(|&t| f64::from(t).min(end)))
+        .collect();
+    keys.sort_by(f64::total_cmp);
+    keys.dedup();
+    let stride = keys.len().div_ceil(MAX_BOUND_TIMES).max(1);
     let mut times: Vec<f64> = (0..BOUND_SAMPLES)
         .map(|i| duration * i as f64 / BOUND_SAMPLES as f64)
         .collect();
-    // Every key, and the end of the clip approached from below (at the duration itself the motion
-    // starts again).
-    let end = duration * (1.0 - 1e-9);
     times.push(end);
-    for m in animated.motions.values() {
-        for c in &m.channels {
-            times.extend(c.times.iter().map(|&t| f64::from(t).min(end)));
-        }
-    }
+    times.extend(keys.iter().step_by(stride));
     let turn = y_up_to_z_up();
     let unturn = glam::DMat4::from_quat(turn.inverse());
     let mut acc: Option<(glam::DVec3, glam::DVec3)> = None;
     for t in times {
         let pose = |n: usize| -> Option<glam::DMat4> {
-            let (_, k) = motions.iter().find(|(m, _)| *m == n)?;
+            let k = motions.get(&n)?;
             let (rest, _) = tree.nodes.get(&n)?;
             let is_root = tree.roots.contains(&n);
             // Root keys are turned Z-up (as the scene tabula instances roots); so is the rest here.

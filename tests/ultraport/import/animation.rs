@@ -4,46 +4,16 @@
 
 use super::*;
 
-/// Plays `legion/View` at `fps` for `frames` frames and returns the last one.
+/// The last of `frames` frames of `legion/View` at `fps`, 320x240.
 fn last_frame(db: &Path, legion: &str, out: &Path, frames: u32, fps: f64) -> image::RgbaImage {
-    run_ok(&[
-        "play",
-        "--db",
-        &s(db),
-        "--tabula",
-        &format!("{legion}/View"),
-        "--frames",
-        &frames.to_string(),
-        "--fps",
-        &fps.to_string(),
-        "--out",
-        &s(out),
-        "--width",
-        "320",
-        "--height",
-        "240",
-    ]);
-    let path = out.join(format!("frame-{:04}.png", frames - 1));
-    image::open(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-        .to_rgba8()
+    play_last(db, &format!("{legion}/View"), out, (320, 240), frames, fps)
 }
 
 /// An 8 m ground and a red 1 m box at glTF x = `rest_x`; with `keys`, the box moves along x
 /// through them (linear) and turns a quarter turn about y at t = 1 s (step).
 fn boxed(rest_x: f32, keys: Option<(&[f32], &[f32])>) -> Vec<u8> {
     let mut m = Model::default();
-    let ground = m.mesh(
-        &[
-            [-4.0, 0.0, 4.0],
-            [4.0, 0.0, 4.0],
-            [4.0, 0.0, -4.0],
-            [-4.0, 0.0, -4.0],
-        ],
-        &[],
-        &[0, 1, 2, 0, 2, 3],
-        None,
-    );
+    let ground = ground(&mut m, None);
     let red = m.material(json!({ "pbrMetallicRoughness": {
         "baseColorFactor": [0.8, 0.1, 0.1, 1.0], "metallicFactor": 0.0 } }));
     let cube = m.cuboid([-0.5, 1.0, -0.5], [0.5, 2.0, 0.5], Some(red));
@@ -123,27 +93,14 @@ fn the_models_cameras_become_views_one_can_play() {
     );
     assert!(out.contains("cameras[2]: an orthographic camera"), "{out}");
     for view in ["Camera0", "Camera1"] {
-        let img = {
-            let o = dir.join(view);
-            run_ok(&[
-                "play",
-                "--db",
-                &s(&db),
-                "--tabula",
-                &format!("Cams/{view}"),
-                "--frames",
-                "1",
-                "--out",
-                &s(&o),
-                "--width",
-                "160",
-                "--height",
-                "120",
-            ]);
-            image::open(o.join("frame-0000.png"))
-                .expect("frame")
-                .to_rgba8()
-        };
+        let img = play_last(
+            &db,
+            &format!("Cams/{view}"),
+            &dir.join(view),
+            (160, 120),
+            1,
+            2.0,
+        );
         // The box fills the middle of the frame: the centre is red, the corners are not.
         let red = |x: u32, y: u32| {
             let p = img.get_pixel(x, y);

@@ -55,25 +55,7 @@ fn every_vendored_khronos_sample_validates_imports_and_plays() {
         assert!(n > 1000, "{name}: only {n} colourful pixels");
     }
     // The perspective camera is a view of its own.
-    let cam = dir.join("cam");
-    run_ok(&[
-        "play",
-        "--db",
-        &s(&db),
-        "--tabula",
-        "Cameras/Camera0",
-        "--frames",
-        "1",
-        "--out",
-        &s(&cam),
-        "--width",
-        "240",
-        "--height",
-        "180",
-    ]);
-    let seen = image::open(cam.join("frame-0000.png"))
-        .expect("frame")
-        .to_rgba8();
+    let seen = play_last(&db, "Cameras/Camera0", &dir.join("cam"), (240, 180), 1, 2.0);
     assert!(
         coverage(&seen) > 0.05,
         "Camera0 sees {:.2}%",
@@ -81,28 +63,9 @@ fn every_vendored_khronos_sample_validates_imports_and_plays() {
     );
     // The animated triangle turns: its frames a quarter second apart differ.
     let turning = dir.join("turning");
-    run_ok(&[
-        "play",
-        "--db",
-        &s(&db),
-        "--tabula",
-        "AnimatedTriangle/View",
-        "--frames",
-        "2",
-        "--fps",
-        "4",
-        "--out",
-        &s(&turning),
-        "--width",
-        "240",
-        "--height",
-        "180",
-    ]);
+    let b = play_last(&db, "AnimatedTriangle/View", &turning, (240, 180), 2, 4.0);
     let a = image::open(turning.join("frame-0000.png"))
         .expect("a")
-        .to_rgba8();
-    let b = image::open(turning.join("frame-0001.png"))
-        .expect("b")
         .to_rgba8();
     let moved = a
         .pixels()

@@ -4,16 +4,6 @@
 
 use super::*;
 
-/// An sRGB channel as linear light.
-fn linear(c: u8) -> f64 {
-    let c = f64::from(c) / 255.0;
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
 /// The glTF rotation `[x, y, z, w]` that turns a node's -Z (where its light points) along `to`.
 fn pointing(to: [f32; 3]) -> [f32; 4] {
     glam::Quat::from_rotation_arc(glam::Vec3::NEG_Z, glam::Vec3::from(to).normalize()).to_array()
@@ -25,21 +15,6 @@ const SKY: [f64; 3] = [0.30, 0.30, 0.33];
 /// The sun's direction (glTF, Y-up) and its illuminance (lx, white) in [`sunlit`].
 const SUN: [f32; 3] = [0.6, -1.0, 0.3];
 const SUN_LUX: f64 = 0.8;
-
-/// An 8 m square ground at glTF y = 0 (facing up), with `material` (`None`: the default).
-fn ground(m: &mut Model, material: Option<usize>) -> usize {
-    m.mesh(
-        &[
-            [-4.0, 0.0, 4.0],
-            [4.0, 0.0, 4.0],
-            [4.0, 0.0, -4.0],
-            [-4.0, 0.0, -4.0],
-        ],
-        &[],
-        &[0, 1, 2, 0, 2, 3],
-        material,
-    )
-}
 
 /// An 8 m white ground (glTF y = 0, default material) and a red 1 m box floating 1 m above it at
 /// glTF (x, z) = `box_at`; a sun, a point light under the ground and a spot above everything

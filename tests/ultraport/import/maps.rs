@@ -5,16 +5,6 @@
 
 use super::*;
 
-/// An sRGB byte as linear light.
-fn linear(c: u8) -> f64 {
-    let c = f64::from(c) / 255.0;
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
 /// The View tabula's ambient sky, red channel (`tabularium::import::scene::view_source`).
 const SKY: f64 = 0.30;
 /// The model's sun (lx; white).
