@@ -1,12 +1,13 @@
-/* sieve: Eratosthenes over a byte array, repeated R times. N = 1000000. */
+/* sieve: Eratosthenes over a byte array allocated by the timed code (as the Lua version's
+ * table is), repeated R times. N = 1000000. */
 #ifndef N
 #define N 1000000
 #endif
-#define R 2
+#define R 10
 
-char flags[N + 1];
+#include <stdlib.h>
 
-int sieve(int n)
+int sieve(char *flags, int n)
 {
     int i, k, count = 0;
     for (i = 2; i <= n; i++)
@@ -24,8 +25,10 @@ int sieve(int n)
 int main(void)
 {
     int r, total = 0;
+    char *flags = malloc(N + 1);
     for (r = 0; r < R; r++)
-        total += sieve(N);
+        total += sieve(flags, N);
+    free(flags);
     printf("%d\n", total);
     return 0;
 }

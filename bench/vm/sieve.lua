@@ -1,10 +1,8 @@
--- sieve: Eratosthenes over an array, repeated R times.
+-- sieve: Eratosthenes over an array made by the timed code, repeated R times.
 local N = tonumber(arg and arg[1]) or 1000000
-local R = 2
+local R = 10
 
-local flags = {}
-
-local function sieve(n)
+local function sieve(flags, n)
     local count = 0
     for i = 2, n do
         flags[i] = 1
@@ -21,9 +19,10 @@ local function sieve(n)
 end
 
 local t = os.clock()
+local flags = {}
 local total = 0
 for _ = 1, R do
-    total = total + sieve(N)
+    total = total + sieve(flags, N)
 end
 local dt = os.clock() - t
 print(total)

@@ -162,6 +162,18 @@ pub enum TrapKind {
     /// The program called `abort()`.
     #[error("abort() called")]
     Abort,
+    /// `longjmp` through a `jmp_buf` that names no live jump point: never set by `setjmp`, or
+    /// set by a function that has since returned.
+    #[error(
+        "longjmp to a jmp_buf that no running function set (never set by setjmp, or its function has returned)"
+    )]
+    LongJmpTarget,
+    /// More live `setjmp` points than the VM keeps.
+    #[error("more than {limit} live setjmp points")]
+    JumpPoints {
+        /// The limit.
+        limit: usize,
+    },
     /// Control reached the end of a non-void function and its value was used by the host.
     #[error("{0}")]
     Other(String),

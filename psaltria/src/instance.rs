@@ -82,6 +82,7 @@ impl Instance {
             mem,
             regs: Vec::new(),
             frames: Vec::new(),
+            jumps: Vec::new(),
             stack_base,
             heap: Heap::new(size),
             output: String::new(),

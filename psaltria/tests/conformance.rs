@@ -842,3 +842,5 @@ mod csmith;
 mod dialect;
 #[path = "api/exit.rs"]
 mod exit;
+#[path = "api/setjmp.rs"]
+mod setjmp;

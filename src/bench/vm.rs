@@ -4,8 +4,21 @@
 //! checksum, which is verified). Carmina runs in process: compiled once, then `Instance::call` of
 //! `main` is timed in thread CPU time (the clock Lua's `os.clock()` reads). Lua runs as a
 //! subprocess that times its kernel with `os.clock()` and prints the time, so process start-up is
-//! excluded. All timings are medians (7 runs, quick 3, after a warm-up); metered and unmetered
-//! runs are interleaved so that a change in machine load affects both alike.
+//! excluded. A kernel runs in rounds (7, quick 3, after a warm-up round), each round Carmina
+//! metered, Carmina unmetered and Lua one after the other; times are medians over the rounds, and
+//! the ratios (Carmina / Lua, metered / unmetered) medians of the per-round ratios, so that load
+//! drifting on a shared machine hits both sides of a ratio alike.
+//!
+//! What is timed is the same for both languages: every buffer, table and tree a kernel uses is
+//! allocated and initialised by the timed code (`malloc` in Carmina, table constructors in Lua),
+//! never by the instance's set-up, and each full-size run takes well over 0.2 s, so the clock's
+//! step does not matter. The kernels: `fib` (calls), `loop` (integer arithmetic), `sieve` (byte
+//! array), `nbody` (doubles in structs), `strings` (bytes), and the Benchmarks Game's
+//! `binarytrees` (allocation: `malloc`/`free` against Lua's garbage collector), `fannkuch`
+//! (small arrays, permutations), `spectralnorm` (double loops and calls), `mandelbrot` (double
+//! arithmetic); `hostcalls` is a tabula-like loop of calls into the embedder (two host functions
+//! bound by name per step, as ALI is; in Lua the C functions `math.abs` and `math.max`).
+//! `ULTRAPORT_BENCH_KERNELS=a,b` measures only those kernels.
 //!
 //! Metrics: `<kernel>_carmina_s`, `<kernel>_lua_s`, `<kernel>_ratio` (Carmina / Lua, metering on),
 //! `<kernel>_carmina_unmetered_s`, `<kernel>_metering_overhead` (on / off − 1) and
@@ -13,29 +26,31 @@
 //! `instructions_per_s` (IR instructions per second, metering on, all kernels), and
 //! `compile_mb_per_s` (compiling a generated source of more than 1 MB).
 
+use std::path::Path;
 use std::process::Command;
 use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
-use psaltria::{CompileOptions, Instance, Limits, NoHost, NoIncludes, Program};
+use psaltria::{CompileOptions, Host, HostError, Instance, Limits, NoIncludes, Program, Value};
 
 use super::{Report, median_time};
 
-/// (name, Carmina source, Lua source, full size, quick size).
+/// (name, Carmina source, Lua source, full size, quick size). Full sizes keep every run above
+/// 0.2 s on a fast core (0.4–0.8 s on the 2-core development VM).
 const KERNELS: &[(&str, &str, &str, u32, u32)] = &[
     (
-        "fib30",
+        "fib",
         include_str!("../../bench/vm/fib.c"),
         include_str!("../../bench/vm/fib.lua"),
-        30,
-        24,
+        35,
+        27,
     ),
     (
         "loop",
         include_str!("../../bench/vm/loop.c"),
         include_str!("../../bench/vm/loop.lua"),
-        2000,
-        500,
+        5_000,
+        1_000,
     ),
     (
         "sieve",
@@ -48,19 +63,110 @@ const KERNELS: &[(&str, &str, &str, u32, u32)] = &[
         "nbody",
         include_str!("../../bench/vm/nbody.c"),
         include_str!("../../bench/vm/nbody.lua"),
-        100_000,
-        10_000,
+        250_000,
+        20_000,
     ),
     (
         "strings",
         include_str!("../../bench/vm/strings.c"),
         include_str!("../../bench/vm/strings.lua"),
-        300,
-        30,
+        1_500,
+        100,
+    ),
+    (
+        "binarytrees",
+        include_str!("../../bench/vm/binarytrees.c"),
+        include_str!("../../bench/vm/binarytrees.lua"),
+        14,
+        8,
+    ),
+    (
+        "fannkuch",
+        include_str!("../../bench/vm/fannkuch.c"),
+        include_str!("../../bench/vm/fannkuch.lua"),
+        9,
+        7,
+    ),
+    (
+        "spectralnorm",
+        include_str!("../../bench/vm/spectralnorm.c"),
+        include_str!("../../bench/vm/spectralnorm.lua"),
+        500,
+        100,
+    ),
+    (
+        "mandelbrot",
+        include_str!("../../bench/vm/mandelbrot.c"),
+        include_str!("../../bench/vm/mandelbrot.lua"),
+        800,
+        150,
+    ),
+    (
+        "hostcalls",
+        include_str!("../../bench/vm/hostcalls.c"),
+        include_str!("../../bench/vm/hostcalls.lua"),
+        6_000_000,
+        500_000,
     ),
 ];
 
 const LUA: &str = "lua5.4";
+
+/// A host function of the kernels (the `hostcalls` kernel's stand-ins for ALI).
+type HostFn = fn(&[Value]) -> Result<Value, HostError>;
+
+/// The host functions a kernel may import, by name and signature (`i32` in, `i32` out): what
+/// Lua's `math.abs` and `math.max` do.
+const HOST_FUNCTIONS: &[(&str, usize, HostFn)] = &[
+    ("host_abs", 1, |a| Ok(Value::I32(int(a, 0)?.wrapping_abs()))),
+    ("host_max", 2, |a| {
+        Ok(Value::I32(int(a, 0)?.max(int(a, 1)?)))
+    }),
+];
+
+fn int(args: &[Value], i: usize) -> Result<i32, HostError> {
+    match args.get(i) {
+        Some(Value::I32(v)) => Ok(*v),
+        other => Err(HostError(format!(
+            "argument {i}: expected an int, got {other:?}"
+        ))),
+    }
+}
+
+/// The embedder of the kernels: each import bound by name to [`HOST_FUNCTIONS`] once, before
+/// anything is timed, so a call costs what an embedder's table dispatch costs.
+struct BenchHost(Vec<HostFn>);
+
+impl BenchHost {
+    fn bind(prog: &Program) -> Result<BenchHost> {
+        prog.imports()
+            .iter()
+            .map(|imp| {
+                HOST_FUNCTIONS
+                    .iter()
+                    .find(|(name, arity, _)| *name == imp.name && *arity == imp.params.len())
+                    .map(|&(_, _, f)| f)
+                    .with_context(|| {
+                        format!(
+                            "no host function `{}` with {} arguments",
+                            imp.name,
+                            imp.params.len()
+                        )
+                    })
+            })
+            .collect::<Result<_>>()
+            .map(BenchHost)
+    }
+}
+
+impl Host for BenchHost {
+    fn call(&mut self, import: usize, args: &[Value]) -> Result<Value, HostError> {
+        match self.0.get(import) {
+            Some(f) => f(args),
+            None => Err(HostError(format!("no import {import}"))),
+        }
+    }
+}
 
 fn limits(metered: bool) -> Limits {
     Limits {
@@ -99,71 +205,86 @@ impl Clock {
 
 /// One timed run of `main` in a fresh instance (creation not timed): time, output, instructions.
 fn run_once(prog: &Arc<Program>, metered: bool) -> Result<(f64, String, u64)> {
+    let mut host = BenchHost::bind(prog)?;
     let mut inst =
         Instance::new(Arc::clone(prog), limits(metered)).map_err(|e| anyhow::anyhow!("{e}"))?;
     let clock = Clock::start();
-    inst.call(&mut NoHost, "main", &[])
+    inst.call(&mut host, "main", &[])
         .map_err(|e| anyhow::anyhow!("carmina: {e}"))?;
     let t = clock.elapsed_s();
     Ok((t, inst.take_output(), inst.last_call_instructions()))
 }
 
-/// Median times of `main` metered and unmetered, runs interleaved (on, off, on, off...) after
-/// one warm-up of each, so that drifting machine load hits both alike; the metered output and
-/// instruction count, and the unmetered output.
-#[allow(clippy::type_complexity)]
-fn run_carmina(prog: &Arc<Program>, reps: usize) -> Result<((f64, f64), String, String, u64)> {
-    let (mut on, mut off) = (Vec::new(), Vec::new());
-    let (mut out, mut out_off, mut instrs) = (String::new(), String::new(), 0);
-    for k in 0..=reps.max(1) {
-        let (t_on, o, n) = run_once(prog, true)?;
-        let (t_off, o2, _) = run_once(prog, false)?;
-        if k > 0 {
-            on.push(t_on);
-            off.push(t_off);
-        }
-        (out, out_off, instrs) = (o, o2, n);
-    }
-    let median = |v: &mut Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        v[v.len() / 2]
-    };
-    Ok(((median(&mut on), median(&mut off)), out, out_off, instrs))
+/// One round of a kernel: Carmina metered, Carmina unmetered, Lua, each timed by itself.
+struct Round {
+    on: f64,
+    off: f64,
+    lua: f64,
 }
 
-/// Median kernel time reported by Lua itself, and its checksum line.
-fn run_lua(name: &str, src: &str, n: u32, reps: usize) -> Result<(f64, String)> {
-    let dir = std::env::temp_dir().join(format!("ultraport-bench-vm-{}", std::process::id()));
-    std::fs::create_dir_all(&dir)?;
-    let path = dir.join(format!("{name}.lua"));
-    std::fs::write(&path, src)?;
-    let mut times = Vec::new();
-    let mut checksum = String::new();
-    for _ in 0..reps.max(1) + 1 {
-        let out = Command::new(LUA)
-            .arg(&path)
-            .arg(n.to_string())
-            .output()
-            .with_context(|| format!("running `{LUA}`"))?;
-        if !out.status.success() {
+/// The median of `v` (not empty).
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Runs a kernel in `reps` rounds after a warm-up round, each round Carmina metered, Carmina
+/// unmetered and Lua one after the other, so that drifting machine load (this VM's neighbours)
+/// hits all three alike and the per-round ratios cancel it. Checks that all three print the same
+/// checksum; returns the rounds and the metered run's instruction count and checksum.
+fn run_rounds(
+    name: &str,
+    prog: &Arc<Program>,
+    lua: &Path,
+    n: u32,
+    reps: usize,
+) -> Result<(Vec<Round>, u64, String)> {
+    let mut rounds = Vec::new();
+    let (mut instrs, mut sum) = (0, String::new());
+    for k in 0..=reps.max(1) {
+        let (on, out, count) = run_once(prog, true)?;
+        let (off, out_off, _) = run_once(prog, false)?;
+        let (lua_s, lua_sum) = run_lua_once(name, lua, n)?;
+        let got = out.trim();
+        if got != lua_sum || out_off.trim() != got {
             bail!(
-                "{LUA} {name}.lua failed: {}",
-                String::from_utf8_lossy(&out.stderr)
+                "{name}: Carmina printed `{got}` (unmetered `{}`), Lua printed `{lua_sum}`",
+                out_off.trim()
             );
         }
-        let text = String::from_utf8_lossy(&out.stdout).into_owned();
-        let mut lines = text.lines();
-        checksum = lines.next().unwrap_or_default().trim().to_string();
-        let t: f64 = lines
-            .next()
-            .and_then(|l| l.trim().parse().ok())
-            .with_context(|| format!("{name}.lua printed no time: {text}"))?;
-        times.push(t);
+        if k > 0 {
+            rounds.push(Round {
+                on,
+                off,
+                lua: lua_s,
+            });
+        }
+        (instrs, sum) = (count, got.to_string());
     }
-    let _ = std::fs::remove_dir_all(&dir);
-    times.remove(0); // warm-up
-    times.sort_by(f64::total_cmp);
-    Ok((times[times.len() / 2], checksum))
+    Ok((rounds, instrs, sum))
+}
+
+/// One run of a Lua kernel: the time it reports for itself and its checksum line.
+fn run_lua_once(name: &str, path: &Path, n: u32) -> Result<(f64, String)> {
+    let out = Command::new(LUA)
+        .arg(path)
+        .arg(n.to_string())
+        .output()
+        .with_context(|| format!("running `{LUA}`"))?;
+    if !out.status.success() {
+        bail!(
+            "{LUA} {name}.lua failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    let mut lines = text.lines();
+    let checksum = lines.next().unwrap_or_default().trim().to_string();
+    let t: f64 = lines
+        .next()
+        .and_then(|l| l.trim().parse().ok())
+        .with_context(|| format!("{name}.lua printed no time: {text}"))?;
+    Ok((t, checksum))
 }
 
 /// A generated Carmina source of at least `bytes` bytes: many small functions.
@@ -191,26 +312,37 @@ pub fn run(quick: bool) -> Result<Report> {
         );
     }
     let mut report = Report::new("vm", quick);
+    let lua_dir = super::TempDir::new("vm")?;
     let reps = if quick { 3 } else { 7 };
     let mut overheads = Vec::new();
     let mut total_instrs = 0u64;
     let mut total_time = 0.0;
+    // `ULTRAPORT_BENCH_KERNELS=a,b` measures only those kernels.
+    let only = std::env::var("ULTRAPORT_BENCH_KERNELS").ok();
+    let only: Option<Vec<&str>> = only.as_deref().map(|v| v.split(',').collect());
     for &(name, c_src, lua_src, full, small) in KERNELS {
+        if only.as_ref().is_some_and(|o| !o.contains(&name)) {
+            continue;
+        }
         let n = if quick { small } else { full };
         let prog = Arc::new(compile(name, c_src, n)?);
-        let ((on, off), out, out_off, instrs) = run_carmina(&prog, reps)?;
-        let (lua, lua_sum) = run_lua(name, lua_src, n, reps)?;
-        let sum = out.trim();
-        if sum != lua_sum || out_off.trim() != sum {
-            bail!("{name}: Carmina printed `{sum}`, Lua printed `{lua_sum}`");
-        }
+        let lua_path = lua_dir.0.join(format!("{name}.lua"));
+        std::fs::write(&lua_path, lua_src)?;
+        let (rounds, instrs, sum) = run_rounds(name, &prog, &lua_path, n, reps)?;
+        let sum = sum.as_str();
+        let on = median(rounds.iter().map(|r| r.on).collect());
+        let off = median(rounds.iter().map(|r| r.off).collect());
+        let lua = median(rounds.iter().map(|r| r.lua).collect());
+        // Ratios per round, then their median: load that drifts between rounds cancels.
+        let ratio = median(rounds.iter().map(|r| r.on / r.lua).collect());
+        let overhead = median(rounds.iter().map(|r| r.on / r.off).collect());
         report.metric(&format!("{name}_carmina_s"), on);
         report.metric(&format!("{name}_carmina_unmetered_s"), off);
         report.metric(&format!("{name}_lua_s"), lua);
-        report.metric(&format!("{name}_ratio"), on / lua);
-        report.metric(&format!("{name}_metering_overhead"), on / off - 1.0);
+        report.metric(&format!("{name}_ratio"), ratio);
+        report.metric(&format!("{name}_metering_overhead"), overhead - 1.0);
         report.metric(&format!("{name}_instructions"), instrs as f64);
-        overheads.push(on / off);
+        overheads.push(overhead);
         total_instrs += instrs;
         total_time += on;
         let mut row = std::collections::BTreeMap::new();

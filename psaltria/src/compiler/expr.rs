@@ -2,6 +2,7 @@
 
 use super::lvalue::Lv;
 use super::{FnGen, Target};
+use crate::front::intrinsic_sigs::INTRINSICS;
 use crate::front::typed::{TBin, TExpr, TK, TUn};
 use crate::front::types::{Class, Type};
 use crate::vm::ir::{Cmp, Instr, R};
@@ -496,7 +497,11 @@ impl FnGen<'_> {
             Some(Target::Import(i)) => self.emit(Instr::CallImport(i, base)),
             // Intrinsic 10 is `double sqrt(double)`: one instruction without the call.
             Some(Target::Intrinsic(10)) if args.len() == 1 => self.emit(Instr::SqrtF64(base, base)),
-            Some(Target::Intrinsic(i)) => self.emit(Instr::CallIntr(i, base, args.len() as u16)),
+            Some(Target::Intrinsic(i)) => match INTRINSICS.get(usize::from(i)).map(|t| t.0) {
+                Some("setjmp") => self.emit(Instr::SetJmp(base)),
+                Some("longjmp") => self.emit(Instr::LongJmp(base)),
+                _ => self.emit(Instr::CallIntr(i, base, args.len() as u16)),
+            },
             // Rejected host functions were reported at their declaration.
             None if self.diags.has_errors() => {}
             None => {

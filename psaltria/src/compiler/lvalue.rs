@@ -12,13 +12,14 @@ use crate::vm::ir::{FPREG, Instr, NOREG, R};
 pub(crate) enum Lv {
     Reg(R),
     Mem(R, i32),
-    /// Element `idx` (an `int` register, checked against `len`) of an array of scalars at
-    /// address operand `base` + `off`: a subscript fused with its bounds check.
+    /// Element `idx` (an `int` register) of scalars at address operand `base` + `off`: a
+    /// subscript fused with its access; of an array checked against its length `Some(len)`, or
+    /// through a pointer (`None`: only the access itself is checked).
     Idx {
         base: R,
         off: i32,
         idx: R,
-        len: u32,
+        len: Option<u32>,
     },
     /// Bits `shift..shift + width` of the storage unit at address operand + offset.
     Bits {
@@ -125,14 +126,15 @@ impl FnGen<'_> {
         }
     }
 
-    /// `base[i]` with `i` an `int` checked against the array length and an element as large as
-    /// the access: the fused form, else `None`.
+    /// `base[i]` with `i` an `int` and an element as large as the access: of an array, checked
+    /// against its length; or through a pointer. The fused form, else `None`.
     fn subscript(&mut self, p: &TExpr, ty: &Type) -> Option<Lv> {
         let TK::PtrAdd(base, idx, scale) = &p.kind else {
             return None;
         };
-        let TK::Checked(i, len) = &idx.kind else {
-            return None;
+        let (i, len) = match &idx.kind {
+            TK::Checked(i, len) => (&**i, Some(*len)),
+            _ => (&**idx, None),
         };
         let TK::Cast(a) = &i.kind else {
             return None;
@@ -152,7 +154,7 @@ impl FnGen<'_> {
             base: b,
             off,
             idx: ri,
-            len: *len,
+            len,
         })
     }
 
@@ -165,13 +167,21 @@ impl FnGen<'_> {
                 len,
             } => {
                 let d = dst.unwrap_or_else(|| self.tmp());
-                self.emit(match ty {
-                    Type::Bool | Type::U8 => Instr::LdIdx8U(d, idx, base, len, off),
-                    Type::I8 => Instr::LdIdx8S(d, idx, base, len, off),
-                    Type::I16 => Instr::LdIdx16S(d, idx, base, len, off),
-                    Type::U16 => Instr::LdIdx16U(d, idx, base, len, off),
-                    Type::I32 | Type::U32 | Type::F32 => Instr::LdIdx32(d, idx, base, len, off),
-                    _ => Instr::LdIdx64(d, idx, base, len, off),
+                self.emit(match (ty, len) {
+                    (Type::Bool | Type::U8, Some(n)) => Instr::LdIdx8U(d, idx, base, n, off),
+                    (Type::I8, Some(n)) => Instr::LdIdx8S(d, idx, base, n, off),
+                    (Type::I16, Some(n)) => Instr::LdIdx16S(d, idx, base, n, off),
+                    (Type::U16, Some(n)) => Instr::LdIdx16U(d, idx, base, n, off),
+                    (Type::I32 | Type::U32 | Type::F32, Some(n)) => {
+                        Instr::LdIdx32(d, idx, base, n, off)
+                    }
+                    (_, Some(n)) => Instr::LdIdx64(d, idx, base, n, off),
+                    (Type::Bool | Type::U8, None) => Instr::LdPtr8U(d, idx, base, off),
+                    (Type::I8, None) => Instr::LdPtr8S(d, idx, base, off),
+                    (Type::I16, None) => Instr::LdPtr16S(d, idx, base, off),
+                    (Type::U16, None) => Instr::LdPtr16U(d, idx, base, off),
+                    (Type::I32 | Type::U32 | Type::F32, None) => Instr::LdPtr32(d, idx, base, off),
+                    (_, None) => Instr::LdPtr64(d, idx, base, off),
                 });
                 d
             }
@@ -244,11 +254,15 @@ impl FnGen<'_> {
                 idx,
                 len,
             } => {
-                self.emit(match ty.size(self.tt) {
-                    Some(1) => Instr::StIdx8(v, idx, base, len, off),
-                    Some(2) => Instr::StIdx16(v, idx, base, len, off),
-                    Some(4) => Instr::StIdx32(v, idx, base, len, off),
-                    _ => Instr::StIdx64(v, idx, base, len, off),
+                self.emit(match (ty.size(self.tt), len) {
+                    (Some(1), Some(n)) => Instr::StIdx8(v, idx, base, n, off),
+                    (Some(2), Some(n)) => Instr::StIdx16(v, idx, base, n, off),
+                    (Some(4), Some(n)) => Instr::StIdx32(v, idx, base, n, off),
+                    (_, Some(n)) => Instr::StIdx64(v, idx, base, n, off),
+                    (Some(1), None) => Instr::StPtr8(v, idx, base, off),
+                    (Some(2), None) => Instr::StPtr16(v, idx, base, off),
+                    (Some(4), None) => Instr::StPtr32(v, idx, base, off),
+                    (_, None) => Instr::StPtr64(v, idx, base, off),
                 });
             }
             Lv::Bits {

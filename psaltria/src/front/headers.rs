@@ -16,6 +16,7 @@ pub fn builtin(name: &str) -> Option<&'static str> {
         "assert.h" => include_str!("../../include/assert.h"),
         "float.h" => include_str!("../../include/float.h"),
         "stdint.h" => include_str!("../../include/stdint.h"),
+        "setjmp.h" => include_str!("../../include/setjmp.h"),
         _ => return None,
     })
 }

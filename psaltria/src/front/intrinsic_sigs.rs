@@ -119,6 +119,9 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     ("fma", 'd', "ddd", false),
     ("exit", 'v', "i", false),
     ("abort", 'v', "", false),
+    // Lowered to `Instr::SetJmp` / `Instr::LongJmp` (they need the call stack).
+    ("setjmp", 'i', "p", false),
+    ("longjmp", 'v', "pi", false),
 ];
 
 /// The first id implemented by name (`vm/libc.rs`).

@@ -13,7 +13,7 @@ use super::ir::{BranchFuel, Cmp, FPREG, Instr, R};
 use super::memory::Heap;
 use crate::error::TrapKind;
 use crate::front::check::NULL_GUARD;
-use crate::program::Program;
+use crate::program::{Program, Scalar};
 use crate::{Host, Value};
 
 /// One suspended caller.
@@ -24,12 +24,35 @@ pub(crate) struct CallFrame {
     fp: u32,
 }
 
+/// Where a `longjmp` returns to: the activation that called `setjmp` (its depth in the call
+/// stack, registers, frame and stack pointers) and the instruction after the `setjmp`. The
+/// `jmp_buf` holds only `(generation << 32) | index` into [`Machine::jumps`], so a forged or stale
+/// buffer can name no state the VM did not save.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct JumpPoint {
+    /// `frames.len()` while the activation runs.
+    depth: u32,
+    pc: u32,
+    base: u32,
+    fp: u32,
+    sp: u32,
+    /// The register `setjmp`'s result goes to.
+    dst: R,
+    generation: u32,
+}
+
+/// The most jump points alive at once (each activation may keep several `jmp_buf`s).
+const MAX_JUMP_POINTS: usize = 4096;
+
 /// Mutable machine state owned by an instance.
 #[derive(Debug)]
 pub(crate) struct Machine {
     pub mem: Vec<u8>,
     pub regs: Vec<u64>,
     pub frames: Vec<CallFrame>,
+    /// Live `setjmp` points, by non-decreasing depth: those of an activation are dropped when it
+    /// returns or is unwound by a `longjmp`.
+    pub jumps: Vec<JumpPoint>,
     pub stack_base: u32,
     pub heap: Heap,
     pub output: String,
@@ -155,6 +178,26 @@ fn enter_call(
     Ok((fi.entry, nsp))
 }
 
+/// Drops the jump points of the activations at depth `from` and deeper (returned or unwound).
+#[cold]
+fn drop_jump_points(jumps: &mut Vec<JumpPoint>, from: usize) {
+    while jumps.last().is_some_and(|p| p.depth as usize >= from) {
+        jumps.pop();
+    }
+}
+
+/// The little-endian `u64` at `mem[at..at + 8]` (the range checked by the caller).
+fn read_u64(mem: &[u8], at: usize) -> u64 {
+    let mut b = [0u8; 8];
+    if let Some(s) = mem.get(at..at + 8) {
+        b.copy_from_slice(s);
+    }
+    u64::from_le_bytes(b)
+}
+
+/// Host calls with at most this many arguments pass them without allocating.
+const INLINE_ARGS: usize = 8;
+
 /// Calls host import `i` with the arguments in `w[b..]`.
 #[inline(never)]
 fn call_import(
@@ -167,12 +210,20 @@ fn call_import(
     let Some((ps, ret)) = prog.import_sigs.get(i as usize) else {
         return Err(TrapKind::Other("bad import".into()));
     };
-    let args: Vec<Value> = ps
-        .iter()
-        .enumerate()
-        .map(|(k, p)| p.decode(w.get(b as usize + k).copied().unwrap_or(0)))
-        .collect();
-    match host.call(i as usize, &args) {
+    let arg = |k: usize, p: &Scalar| p.decode(w.get(b as usize + k).copied().unwrap_or(0));
+    // Arguments on the stack for the usual few (no allocation per call), else in a vector.
+    let mut inline = [Value::Void; INLINE_ARGS];
+    let spilled: Vec<Value>;
+    let args: &[Value] = if ps.len() <= INLINE_ARGS {
+        for (k, p) in ps.iter().enumerate() {
+            inline[k] = arg(k, p);
+        }
+        &inline[..ps.len()]
+    } else {
+        spilled = ps.iter().enumerate().map(|(k, p)| arg(k, p)).collect();
+        &spilled
+    };
+    match host.call(i as usize, args) {
         Ok(v) => Ok(ret.encode(&v)),
         Err(e) => Err(TrapKind::Host(e.0)),
     }
@@ -258,6 +309,8 @@ impl Machine {
             self.regs.resize(WIN, 0);
         }
         self.frames.clear();
+        self.jumps.clear();
+        let mut jump_generation: u32 = 0;
         let regs = &mut self.regs;
         let mem = &mut self.mem;
         let mut w: &mut [u64; WIN] = match (&mut regs[..WIN]).try_into() {
@@ -369,9 +422,10 @@ impl Machine {
                 e as usize
             }};
         }
-        macro_rules! load {
-            ($d:expr, $a:expr, $off:expr, $n:literal, $conv:expr) => {{
-                let i = at!(ea!($a, $off), $n);
+        // A checked load (store) of `$n` bytes at effective address `$e`.
+        macro_rules! load_at {
+            ($d:expr, $e:expr, $n:literal, $conv:expr) => {{
+                let i = at!($e, $n);
                 let Some(bytes) = mem.get(i..i + $n) else {
                     fault!(TrapKind::OutOfBounds {
                         address: i as i64,
@@ -383,9 +437,9 @@ impl Machine {
                 r!($d) = $conv(buf);
             }};
         }
-        macro_rules! store {
-            ($v:expr, $a:expr, $off:expr, $n:literal) => {{
-                let i = at!(ea!($a, $off), $n);
+        macro_rules! store_at {
+            ($v:expr, $e:expr, $n:literal) => {{
+                let i = at!($e, $n);
                 let v = r!($v).to_le_bytes();
                 let Some(bytes) = mem.get_mut(i..i + $n) else {
                     fault!(TrapKind::OutOfBounds {
@@ -395,6 +449,16 @@ impl Machine {
                 };
                 bytes.copy_from_slice(&v[..$n]);
             }};
+        }
+        macro_rules! load {
+            ($d:expr, $a:expr, $off:expr, $n:literal, $conv:expr) => {
+                load_at!($d, ea!($a, $off), $n, $conv)
+            };
+        }
+        macro_rules! store {
+            ($v:expr, $a:expr, $off:expr, $n:literal) => {
+                store_at!($v, ea!($a, $off), $n)
+            };
         }
         // Subscript: checks the index, yields the effective address.
         macro_rules! idx_ea {
@@ -410,31 +474,31 @@ impl Machine {
             }};
         }
         macro_rules! load_idx {
-            ($d:expr, $i:expr, $b:expr, $len:expr, $off:expr, $n:literal, $conv:expr) => {{
-                let i = at!(idx_ea!($i, $b, $len, $off, $n), $n);
-                let Some(bytes) = mem.get(i..i + $n) else {
-                    fault!(TrapKind::OutOfBounds {
-                        address: i as i64,
-                        size: $n
-                    })
-                };
-                let mut buf = [0u8; $n];
-                buf.copy_from_slice(bytes);
-                r!($d) = $conv(buf);
-            }};
+            ($d:expr, $i:expr, $b:expr, $len:expr, $off:expr, $n:literal, $conv:expr) => {
+                load_at!($d, idx_ea!($i, $b, $len, $off, $n), $n, $conv)
+            };
         }
         macro_rules! store_idx {
-            ($v:expr, $i:expr, $b:expr, $len:expr, $off:expr, $n:literal) => {{
-                let i = at!(idx_ea!($i, $b, $len, $off, $n), $n);
-                let v = r!($v).to_le_bytes();
-                let Some(bytes) = mem.get_mut(i..i + $n) else {
-                    fault!(TrapKind::OutOfBounds {
-                        address: i as i64,
-                        size: $n
-                    })
-                };
-                bytes.copy_from_slice(&v[..$n]);
+            ($v:expr, $i:expr, $b:expr, $len:expr, $off:expr, $n:literal) => {
+                store_at!($v, idx_ea!($i, $b, $len, $off, $n), $n)
+            };
+        }
+        // Pointer subscript: base + offset + the sign-extended index times the access size.
+        macro_rules! ptr_ea {
+            ($i:expr, $b:expr, $off:expr, $n:literal) => {{
+                let i = r!($i) as u32 as i32 as i64 as u64;
+                ea!($b, $off).wrapping_add(i.wrapping_mul($n))
             }};
+        }
+        macro_rules! load_ptr {
+            ($d:expr, $i:expr, $b:expr, $off:expr, $n:literal, $conv:expr) => {
+                load_at!($d, ptr_ea!($i, $b, $off, $n), $n, $conv)
+            };
+        }
+        macro_rules! store_ptr {
+            ($v:expr, $i:expr, $b:expr, $off:expr, $n:literal) => {
+                store_at!($v, ptr_ea!($i, $b, $off, $n), $n)
+            };
         }
         macro_rules! bin32 {
             ($d:expr, $a:expr, $b:expr, $f:expr) => {{
@@ -728,6 +792,26 @@ impl Machine {
                 Instr::StIdx16(v, i, b, n, o) => store_idx!(v, i, b, n, o, 2),
                 Instr::StIdx32(v, i, b, n, o) => store_idx!(v, i, b, n, o, 4),
                 Instr::StIdx64(v, i, b, n, o) => store_idx!(v, i, b, n, o, 8),
+                Instr::LdPtr8S(d, i, b, o) => {
+                    load_ptr!(d, i, b, o, 1, |x: [u8; 1]| w32(x[0] as i8 as i32 as u32))
+                }
+                Instr::LdPtr8U(d, i, b, o) => {
+                    load_ptr!(d, i, b, o, 1, |x: [u8; 1]| u64::from(x[0]))
+                }
+                Instr::LdPtr16S(d, i, b, o) => load_ptr!(d, i, b, o, 2, |x: [u8; 2]| w32(
+                    i16::from_le_bytes(x) as i32 as u32
+                )),
+                Instr::LdPtr16U(d, i, b, o) => {
+                    load_ptr!(d, i, b, o, 2, |x: [u8; 2]| u64::from(u16::from_le_bytes(x)))
+                }
+                Instr::LdPtr32(d, i, b, o) => {
+                    load_ptr!(d, i, b, o, 4, |x: [u8; 4]| u64::from(u32::from_le_bytes(x)))
+                }
+                Instr::LdPtr64(d, i, b, o) => load_ptr!(d, i, b, o, 8, u64::from_le_bytes),
+                Instr::StPtr8(v, i, b, o) => store_ptr!(v, i, b, o, 1),
+                Instr::StPtr16(v, i, b, o) => store_ptr!(v, i, b, o, 2),
+                Instr::StPtr32(v, i, b, o) => store_ptr!(v, i, b, o, 4),
+                Instr::StPtr64(v, i, b, o) => store_ptr!(v, i, b, o, 8),
                 Instr::LocalAddr(d, o) => r!(d) = u64::from(fp) + u64::from(o),
                 Instr::MemZero(a, n) => {
                     let e = r!(a);
@@ -839,6 +923,76 @@ impl Machine {
                     window!();
                     charge!();
                 }
+                Instr::SetJmp(b) => {
+                    let env = r!(b);
+                    let at = match self.heap.check_range(mem.len(), sp, env, 16) {
+                        Ok(i) => i,
+                        Err(k) => fault!(k),
+                    };
+                    let depth = self.frames.len() as u32;
+                    let mut point = JumpPoint {
+                        depth,
+                        pc: pc as u32,
+                        base: base as u32,
+                        fp,
+                        sp,
+                        dst: b,
+                        generation: 0,
+                    };
+                    // A buffer set again by the same activation keeps its slot.
+                    let token = read_u64(mem, at);
+                    let slot = (token as u32) as usize;
+                    let again = self.jumps.get(slot).is_some_and(|p| {
+                        p.generation == (token >> 32) as u32 && p.depth == depth && p.fp == fp
+                    });
+                    let slot = if again {
+                        point.generation = self.jumps[slot].generation;
+                        self.jumps[slot] = point;
+                        slot
+                    } else {
+                        if self.jumps.len() >= MAX_JUMP_POINTS {
+                            fault!(TrapKind::JumpPoints {
+                                limit: MAX_JUMP_POINTS
+                            });
+                        }
+                        jump_generation = jump_generation.wrapping_add(1);
+                        point.generation = jump_generation;
+                        self.jumps.push(point);
+                        self.jumps.len() - 1
+                    };
+                    let token = (u64::from(point.generation) << 32) | slot as u64;
+                    mem[at..at + 8].copy_from_slice(&token.to_le_bytes());
+                    mem[at + 8..at + 16].copy_from_slice(&u64::from(fp).to_le_bytes());
+                    r!(b) = 0;
+                    charge!();
+                }
+                Instr::LongJmp(b) => {
+                    let env = r!(b);
+                    let value = r!(b + 1) as u32;
+                    let at = match self.heap.check_range(mem.len(), sp, env, 16) {
+                        Ok(i) => i,
+                        Err(k) => fault!(k),
+                    };
+                    let token = read_u64(mem, at);
+                    let Some(&point) = self
+                        .jumps
+                        .get((token as u32) as usize)
+                        .filter(|p| p.generation == (token >> 32) as u32)
+                    else {
+                        fault!(TrapKind::LongJmpTarget)
+                    };
+                    // Unwind to the activation that called setjmp; its deeper callees' jump
+                    // points go with them.
+                    self.frames.truncate(point.depth as usize);
+                    drop_jump_points(&mut self.jumps, point.depth as usize + 1);
+                    base = point.base as usize;
+                    fp = point.fp;
+                    sp = point.sp;
+                    pc = point.pc as usize;
+                    window!();
+                    r!(point.dst) = w32(if value == 0 { 1 } else { value });
+                    charge!();
+                }
                 Instr::CallImport(i, b) => match call_import(prog, host, &w[..], i, b) {
                     Ok(v) => r!(b) = v,
                     Err(k) => fault!(k),
@@ -864,6 +1018,9 @@ impl Machine {
                 }
                 Instr::Ret(a) => {
                     let v = r!(a);
+                    if !self.jumps.is_empty() {
+                        drop_jump_points(&mut self.jumps, self.frames.len());
+                    }
                     match self.frames.pop() {
                         None => return Ok(v),
                         Some(fr) => {
@@ -876,16 +1033,21 @@ impl Machine {
                         }
                     }
                 }
-                Instr::RetVoid => match self.frames.pop() {
-                    None => return Ok(0),
-                    Some(fr) => {
-                        sp = fp;
-                        fp = fr.fp;
-                        base = fr.base as usize;
-                        pc = fr.ret_pc as usize;
-                        window!();
+                Instr::RetVoid => {
+                    if !self.jumps.is_empty() {
+                        drop_jump_points(&mut self.jumps, self.frames.len());
                     }
-                },
+                    match self.frames.pop() {
+                        None => return Ok(0),
+                        Some(fr) => {
+                            sp = fp;
+                            fp = fr.fp;
+                            base = fr.base as usize;
+                            pc = fr.ret_pc as usize;
+                            window!();
+                        }
+                    }
+                }
             }
         }
     }

@@ -233,6 +233,25 @@ pub enum Instr {
     StIdx16(R, R, R, u32, i32),
     StIdx32(R, R, R, u32, i32),
     StIdx64(R, R, R, u32, i32),
+    /// Indexed access through a pointer (`p[i]` with `p` a pointer, `i` an `int`: the
+    /// subscript's sign extension, scaling and addition fused into the access): dst/value, index
+    /// register (sign-extended), base (register or NOREG/FPREG), offset; address = base + offset +
+    /// index × access size, checked as every access is.
+    LdPtr8S(R, R, R, i32),
+    LdPtr8U(R, R, R, i32),
+    LdPtr16S(R, R, R, i32),
+    LdPtr16U(R, R, R, i32),
+    LdPtr32(R, R, R, i32),
+    LdPtr64(R, R, R, i32),
+    StPtr8(R, R, R, i32),
+    StPtr16(R, R, R, i32),
+    StPtr32(R, R, R, i32),
+    StPtr64(R, R, R, i32),
+    /// `setjmp(env)`: the `jmp_buf` address in the register, the result (0, or `longjmp`'s value)
+    /// into it. Ends its block, so that a `longjmp` lands on a block leader.
+    SetJmp(R),
+    /// `longjmp(env, val)`: the `jmp_buf` address in the register, the value in the next.
+    LongJmp(R),
     /// dst = frame pointer + offset
     LocalAddr(R, u32),
     MemZero(R, u32),
@@ -334,6 +353,11 @@ impl Instr {
     }
     /// Ends a basic block (control may not fall through to the next instruction unconditionally).
     pub fn ends_block(&self) -> bool {
-        self.target().is_some() || matches!(self, Instr::Ret(_) | Instr::RetVoid)
+        // After `SetJmp` a `longjmp` can land: the next instruction leads its own block.
+        self.target().is_some()
+            || matches!(
+                self,
+                Instr::Ret(_) | Instr::RetVoid | Instr::SetJmp(_) | Instr::LongJmp(_)
+            )
     }
 }

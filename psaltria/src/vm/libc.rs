@@ -393,6 +393,12 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
             });
         }
         "abort" => return Err(TrapKind::Abort),
+        // The compiler lowers these to their own instructions; reaching here is a VM bug.
+        "setjmp" | "longjmp" => {
+            return Err(TrapKind::Other(format!(
+                "{name} called as a library function"
+            )));
+        }
         "__psaltria_assert_fail" => {
             let expr = String::from_utf8_lossy(ctx.cstr(arg(0))?).into_owned();
             let file = String::from_utf8_lossy(ctx.cstr(arg(1))?).into_owned();
