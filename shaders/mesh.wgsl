@@ -81,12 +81,15 @@ struct Material {
     flags: vec4<u32>,
     // x: how layer 1 combines with layer 0 (1 Modulate, 2 Hard Add, 3 Soft Add, 4 Decal).
     combine: vec4<u32>,
-    // Surface maps (their textures in slots 7, 6, 5): x a normal map, y an emissive map, z an
+    // Surface maps (their textures in slots 7, 6, 5; the metallic-roughness map's in 4, see
+    // metal_rough): x a normal map, y an emissive map, z an
     // occlusion map (1 when present); w: vertex colours multiply the lit colour (glTF COLOR_0)
     // instead of replacing lighting.
     maps: vec4<u32>,
     // x: the normal map's XY scale; y: the occlusion map's strength.
     map_params: vec4<f32>,
+    // x: 1 with a metallic-roughness map (slot 4); y, z: its metallic and roughness factors.
+    metal_rough: vec4<f32>,
 };
 
 struct Instance {
@@ -233,7 +236,9 @@ fn light_scale(light: Light, d: f32, l: vec3<f32>) -> f32 {
 // Phong lighting (seed G9): emissive + ambient + sum over lights of (Lambert diffuse + Blinn-Phong
 // specular) times the light's attenuation and spot factor. Two-sided: back faces light with the
 // flipped normal.
-fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shadow: array<f32, MAX_LIGHTS>, sh: vec4<f32>, sh_lights: u32, emissive: vec3<f32>, occlusion: f32) -> vec3<f32> {
+// `specular`: rgb the specular colour, w the shininess (the material's, or its metallic-roughness
+// map's at this fragment).
+fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shadow: array<f32, MAX_LIGHTS>, sh: vec4<f32>, sh_lights: u32, emissive: vec3<f32>, occlusion: f32, specular: vec4<f32>) -> vec3<f32> {
     let v = normalize(-rel_pos);
     var ambient = vec3<f32>(0.0);
     for (var i = 0u; i < min(frame.counts.y, MAX_LIGHTS); i = i + 1u) {
@@ -258,10 +263,10 @@ fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shad
         let scale = light_scale(light, d, l);
         let ndl = max(dot(n, l), 0.0);
         var lit = material.diffuse.rgb * ndl;
-        if ndl > 0.0 && material.specular.w > 0.0 {
+        if ndl > 0.0 && specular.w > 0.0 {
             let h = normalize(l + v);
-            let spec = pow(max(dot(n, h), 0.0), material.specular.w);
-            lit += material.specular.rgb * spec;
+            let spec = pow(max(dot(n, h), 0.0), specular.w);
+            lit += specular.rgb * spec;
         }
         rgb += lit * light.color.rgb * (scale * shadow[i]);
     }
@@ -621,6 +626,17 @@ fn mapped_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, front: bool
     return normalize(t * m.x + b * m.y + n * m.z);
 }
 
+// The Phong specular colour and shininess of a metallic-roughness texel (roughness in green,
+// metalness in blue, times the material's factors), by the importer's formula for the factors
+// (tabularium/src/import/material.rs).
+fn metallic_roughness_specular(texel: vec4<f32>) -> vec4<f32> {
+    let r = clamp(material.metal_rough.z * texel.g, 0.0, 1.0);
+    let m = clamp(material.metal_rough.y * texel.b, 0.0, 1.0);
+    let a = max(r * r, 0.03);
+    let s = (1.0 - r) * (1.0 - r) * (0.04 + 0.46 * m);
+    return vec4<f32>(vec3<f32>(s), clamp(2.0 / (a * a) - 2.0, 1.0, 512.0));
+}
+
 // The surface's lit and textured colour at a fragment, before the projector and fog; its alpha is
 // what an alpha mask tests.
 fn surface(in: VertexOut, front: bool) -> vec4<f32> {
@@ -640,6 +656,10 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
     if material.maps.z != 0u {
         occlusion = 1.0 + material.map_params.y * (textureSample(tex5, tex_sampler, in.uv).r - 1.0);
     }
+    var specular = material.specular;
+    if material.metal_rough.x != 0.0 {
+        specular = metallic_roughness_specular(textureSample(tex4, tex_sampler, in.uv));
+    }
     var ill: vec4<f32>;
     // Single fields of the instance, not the whole struct (its matrices are the vertex shader's):
     // a fragment loads what it uses.
@@ -655,7 +675,7 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
         ill = vec4<f32>(
             illuminate(
                 in.rel_pos, n, flags.z, flags.w, vis, in.sh, sh_replaced(lighter, in.sh), emissive,
-                occlusion,
+                occlusion, specular,
             ),
             material.diffuse.a,
         );

@@ -159,6 +159,15 @@ impl Writer {
                 ermes::TextureRole::Emissive => {
                     out["emissiveTexture"] = json!({ "index": index });
                 }
+                ermes::TextureRole::MetallicRoughness {
+                    metallic,
+                    roughness,
+                } => {
+                    let pbr = &mut out["pbrMetallicRoughness"];
+                    pbr["metallicRoughnessTexture"] = json!({ "index": index });
+                    pbr["metallicFactor"] = json!(metallic);
+                    pbr["roughnessFactor"] = json!(roughness);
+                }
                 ermes::TextureRole::Color => {}
             }
         }

@@ -252,10 +252,16 @@ pub enum TextureRole {
     Emissive,
     /// Ambient occlusion in the red channel (linear): ambient × (1 + strength × (ao − 1)).
     Occlusion { strength: f32 },
+    /// glTF's metallic-roughness map (linear): roughness in the green channel, metalness in the
+    /// blue, each times its factor here; per fragment they give the Phong specular colour and
+    /// shininess by the same formula the importer applies to the factors alone
+    /// (`specular = (1 − r)² · (0.04 + 0.46 · m)`, `shininess = 2 / α² − 2`, `α = max(r², 0.03)`,
+    /// clamped to 1..512).
+    MetallicRoughness { metallic: f32, roughness: f32 },
 }
 
 /// The colour layers a material with surface maps may have (the maps take the last texture slots).
-pub const MAX_COLOR_LAYERS_WITH_MAPS: usize = 5;
+pub const MAX_COLOR_LAYERS_WITH_MAPS: usize = 4;
 
 /// The description of a texture node that shows live what camera node `camera` sees (seed G4, render
 /// to texture): each frame, before the main pass, the scene is rendered through that camera into a

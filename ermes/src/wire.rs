@@ -20,7 +20,8 @@
 //! edge (`LighterDesc::max_edge`). Version 11 added the scale of a lighter's environment map
 //! (`LighterDesc::environment_scale`). Version 12 added a texture's role
 //! (`TextureDesc::role`: colour layer, normal, emissive or occlusion map) and lit vertex colours
-//! (`MaterialDesc::lit_vertex_colors`).
+//! (`MaterialDesc::lit_vertex_colors`). Version 13 added the metallic-roughness map
+//! (`TextureRole::MetallicRoughness`).
 //! An older log is refused with a
 //! version error rather than misread.
 
@@ -29,7 +30,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 12;
+pub const VERSION: u16 = 13;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

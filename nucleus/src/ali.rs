@@ -353,6 +353,7 @@ impl AliCall<'_> {
             AliFn::SgProjector => self.projector(a)?,
             AliFn::SgTextureSampler => self.texture_sampler(a)?,
             AliFn::SgTextureRole => self.texture_role(a)?,
+            AliFn::SgTextureMetallicRoughness => self.texture_metallic_roughness(a)?,
             AliFn::SgMaterialVertexColors => self.material_vertex_colors(a)?,
             AliFn::SgViewTexture => self.view_texture(a)?,
             AliFn::TunnelByte | AliFn::TunnelPathByte => return self.tunnel_byte(function, a),

@@ -200,6 +200,31 @@ impl AliCall<'_> {
         }
     }
 
+    /// `ALI_SgTextureMetallicRoughness(node, metallic, roughness)`.
+    pub(crate) fn texture_metallic_roughness(&mut self, a: &[Value]) -> Result<(), String> {
+        let (metallic, roughness) = (f(a, 1), f(a, 2));
+        finite(&[metallic, roughness], "the metallic and roughness factors")?;
+        if !(0.0..=1.0).contains(&metallic) || !(0.0..=1.0).contains(&roughness) {
+            return Err(format!(
+                "the metallic and roughness factors must be in 0..1, got {metallic} and {roughness}"
+            ));
+        }
+        let role = TextureRole::MetallicRoughness {
+            metallic: metallic as f32,
+            roughness: roughness as f32,
+        };
+        match self.desc(u(a, 0))? {
+            SgNodeDesc::Texture(t) => {
+                t.role = role;
+                Ok(())
+            }
+            other => Err(format!(
+                "expected an image texture node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
     /// `ALI_SgTextureRole(node, role, strength)`.
     pub(crate) fn texture_role(&mut self, a: &[Value]) -> Result<(), String> {
         let strength = f(a, 2);

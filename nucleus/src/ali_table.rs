@@ -22,6 +22,7 @@ pub enum AliFn {
     SgProjector,
     SgTextureSampler,
     SgTextureRole,
+    SgTextureMetallicRoughness,
     SgMaterialVertexColors,
     SgViewTexture,
     TunnelByte,
@@ -217,7 +218,14 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         name: "ALI_SgTextureRole",
         params: &[(U32, "node"), (U32, "role"), (F32, "strength")],
         ret: Void,
-        doc: "Says what an image texture node does to the material it is attached to: UM_SG_TEXTURE_COLOR (a colour layer, the default), UM_SG_TEXTURE_NORMAL (a tangent-space normal map, +Y up as glTF has it, its XY scaled by `strength`), UM_SG_TEXTURE_EMISSIVE (multiplies the material's emissive colour) or UM_SG_TEXTURE_OCCLUSION (ambient occlusion in its red channel, applied with `strength` in 0..1). A material takes one map of each kind; with maps it keeps at most 5 colour layers. Tangents for normal maps are generated with MikkTSpace from the primitives' positions, normals and UVs.",
+        doc: "Says what an image texture node does to the material it is attached to: UM_SG_TEXTURE_COLOR (a colour layer, the default), UM_SG_TEXTURE_NORMAL (a tangent-space normal map, +Y up as glTF has it, its XY scaled by `strength`), UM_SG_TEXTURE_EMISSIVE (multiplies the material's emissive colour) or UM_SG_TEXTURE_OCCLUSION (ambient occlusion in its red channel, applied with `strength` in 0..1). A material takes one map of each kind; with maps it keeps at most 4 colour layers. Tangents for normal maps are generated with MikkTSpace from the primitives' positions, normals and UVs. For a metallic-roughness map see ALI_SgTextureMetallicRoughness.",
+    },
+    AliSignature {
+        function: AliFn::SgTextureMetallicRoughness,
+        name: "ALI_SgTextureMetallicRoughness",
+        params: &[(U32, "node"), (F32, "metallic"), (F32, "roughness")],
+        ret: Void,
+        doc: "Makes an image texture node the metallic-roughness map of its material (glTF's: roughness in the green channel, metalness in the blue, both linear), times the factors `metallic` and `roughness` (each in 0..1). Per fragment they replace the material's specular colour and shininess: specular = (1 - r)^2 (0.04 + 0.46 m), shininess = 2 / a^2 - 2 with a = max(r^2, 0.03), clamped to 1..512.",
     },
     AliSignature {
         function: AliFn::SgTextureSampler,

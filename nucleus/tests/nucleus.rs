@@ -387,6 +387,69 @@ fn bad_point_and_spot_lights_stop_the_tabula_with_a_clear_error() {
 }
 
 #[test]
+fn texture_roles_are_sent_and_bad_ones_stop_the_tabula_with_a_clear_error() {
+    let root = r#"
+#include "ali.h"
+void _new_() {
+    u32 t = ALI_SgCreateNode(UM_SG_TEXTURE);
+    ALI_SgTextureMetallicRoughness(t, 0.75, 0.5);
+    ALI_SgInitialize(t);
+    ALI_SgAttach(t, UM_SG_CELLULA);
+    t = ALI_SgCreateNode(UM_SG_TEXTURE);
+    ALI_SgTextureRole(t, UM_SG_TEXTURE_OCCLUSION, 0.25);
+    ALI_SgInitialize(t);
+    ALI_SgAttach(t, UM_SG_CELLULA);
+}
+"#;
+    let mut n = start(channel("roles", &[("Root.c", root)])).expect("start");
+    let roles: Vec<_> = sg(&mut n)
+        .into_iter()
+        .filter_map(|m| match m {
+            SgMessage::SetSgNode { desc, .. } => match *desc {
+                SgNodeDesc::Texture(t) => Some(t.role),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect();
+    assert_eq!(
+        roles,
+        vec![
+            ermes::TextureRole::MetallicRoughness {
+                metallic: 0.75,
+                roughness: 0.5
+            },
+            ermes::TextureRole::Occlusion { strength: 0.25 },
+        ]
+    );
+    let cases = [
+        (
+            "ALI_SgTextureMetallicRoughness(ALI_SgCreateNode(UM_SG_TEXTURE), 1.5, 0.5);",
+            "must be in 0..1, got 1.5 and 0.5",
+        ),
+        (
+            "float z = 0.0; ALI_SgTextureMetallicRoughness(ALI_SgCreateNode(UM_SG_TEXTURE), 0.5, z / z);",
+            "must be finite",
+        ),
+        (
+            "ALI_SgTextureMetallicRoughness(ALI_SgCreateNode(UM_SG_MATERIAL), 0.5, 0.5);",
+            "expected an image texture node",
+        ),
+        (
+            "ALI_SgTextureRole(ALI_SgCreateNode(UM_SG_TEXTURE), 9, 0.5);",
+            "role 9",
+        ),
+    ];
+    for (i, (body, expect)) in cases.iter().enumerate() {
+        let src = format!("#include \"ali.h\"\nvoid _new_() {{\n    {body}\n}}\n");
+        let err = start(channel(&format!("badrole{i}"), &[("Root.c", &src)])).expect_err(body);
+        let msg = err.to_string();
+        assert!(msg.contains(expect), "{body}: {msg}");
+        assert!(msg.contains("lib/Root"), "the tabula is not named: {msg}");
+    }
+}
+
+#[test]
 fn lighters_are_sent_and_bad_ones_stop_the_tabula_with_a_clear_error() {
     let root = r#"
 #include "ali.h"

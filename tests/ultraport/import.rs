@@ -163,7 +163,7 @@ fn every_shared_model_imports_and_renders_its_reference() {
             "FlightHelmet",
             "FlightHelmet/FlightHelmet.gltf",
             29,
-            "15 image(s), 3 shared use(s)",
+            "15 image(s), 9 shared use(s)",
         ),
         (
             "PalmTree",
@@ -171,7 +171,7 @@ fn every_shared_model_imports_and_renders_its_reference() {
             37,
             "1 image(s), 1 shared use(s)",
         ),
-        ("terrain", "terrain/terrain.glb", 6, "2 image(s)"),
+        ("terrain", "terrain/terrain.glb", 7, "3 image(s)"),
     ];
     let mut failures = Vec::new();
     for (legion, file, tabulae, images) in models {
@@ -195,7 +195,7 @@ fn every_shared_model_imports_and_renders_its_reference() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     let verify = verify_clean(&db);
-    assert!(verify.contains("verified 82 record(s)"), "{verify}");
+    assert!(verify.contains("verified 83 record(s)"), "{verify}");
 }
 
 #[test]

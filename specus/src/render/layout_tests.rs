@@ -101,6 +101,7 @@ fn mesh_shader_structs_match_the_rust_layouts() {
             ("combine", offset_of!(MaterialUniforms, combine)),
             ("maps", offset_of!(MaterialUniforms, maps)),
             ("map_params", offset_of!(MaterialUniforms, map_params)),
+            ("metal_rough", offset_of!(MaterialUniforms, metal_rough)),
         ],
     );
     check(

@@ -362,10 +362,10 @@ impl Resources {
         if self.materials.contains_key(&key) {
             return;
         }
-        // Colour layers in order; the surface maps, when there are any, take the last three slots
-        // (occlusion, emissive, normal) and leave five for colour.
+        // Colour layers in order; the surface maps, when there are any, take the last four slots
+        // (metallic-roughness, occlusion, emissive, normal) and leave four for colour.
         let mut layers: Vec<&wgpu::TextureView> = Vec::new();
-        let mut maps: [Option<&wgpu::TextureView>; 3] = [None; 3];
+        let mut maps: [Option<&wgpu::TextureView>; 4] = [None; 4];
         let mut surface = SurfaceMaps::default();
         for (key, role) in d.texture_keys.iter().zip(&d.texture_roles) {
             let Some(view) = self.textures.get(key) else {
@@ -373,16 +373,23 @@ impl Resources {
             };
             match *role {
                 ermes::TextureRole::Color => layers.push(view),
-                ermes::TextureRole::Occlusion { strength } => {
+                ermes::TextureRole::MetallicRoughness {
+                    metallic,
+                    roughness,
+                } => {
                     maps[0] = Some(view);
+                    surface.metallic_roughness = Some((metallic, roughness));
+                }
+                ermes::TextureRole::Occlusion { strength } => {
+                    maps[1] = Some(view);
                     surface.occlusion = Some(strength);
                 }
                 ermes::TextureRole::Emissive => {
-                    maps[1] = Some(view);
+                    maps[2] = Some(view);
                     surface.emissive = true;
                 }
                 ermes::TextureRole::Normal { scale } => {
-                    maps[2] = Some(view);
+                    maps[3] = Some(view);
                     surface.normal = Some(scale);
                 }
             }
@@ -532,8 +539,8 @@ fn upload_texture(
     desc: &TextureDesc,
     label: &str,
 ) -> wgpu::TextureView {
-    // Normal and occlusion maps hold data, not colour: no sRGB decoding, and mipmaps averaged as
-    // stored.
+    // Normal, occlusion and metallic-roughness maps hold data, not colour: no sRGB decoding, and
+    // mipmaps averaged as stored.
     let srgb = matches!(
         desc.role,
         ermes::TextureRole::Color | ermes::TextureRole::Emissive

@@ -118,6 +118,8 @@ pub(crate) struct MaterialUniforms {
     pub maps: [u32; 4],
     /// x: the normal map's XY scale, y: the occlusion map's strength.
     pub map_params: [f32; 4],
+    /// x: 1 with a metallic-roughness map in slot 4; y, z: its metallic and roughness factors.
+    pub metal_rough: [f32; 4],
 }
 
 /// The surface maps a material has ([`ermes::TextureRole`]): their parameters.
@@ -128,6 +130,8 @@ pub(crate) struct SurfaceMaps {
     pub emissive: bool,
     /// The occlusion map's strength.
     pub occlusion: Option<f32>,
+    /// The metallic-roughness map's factors (metallic, roughness).
+    pub metallic_roughness: Option<(f32, f32)>,
 }
 
 /// One instance of a batch (an element of the instance storage buffer).
@@ -151,7 +155,7 @@ pub(crate) struct InstanceGpu {
 }
 
 impl MaterialUniforms {
-    /// The uniforms of a material with `layers` colour textures (0..=8; 0..=5 with maps) and the
+    /// The uniforms of a material with `layers` colour textures (0..=8; 0..=4 with maps) and the
     /// surface maps `maps`.
     pub fn new(m: &MaterialDesc, layers: u32, maps: &SurfaceMaps) -> Self {
         let v3 = |c: [f32; 3], w: f32| [c[0], c[1], c[2], w];
@@ -182,6 +186,10 @@ impl MaterialUniforms {
                 0.0,
                 0.0,
             ],
+            metal_rough: match maps.metallic_roughness {
+                Some((m, r)) => [1.0, m, r, 0.0],
+                None => [0.0; 4],
+            },
         }
     }
 }

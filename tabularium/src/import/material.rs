@@ -14,13 +14,16 @@
 //! - `normalTexture` (with its scale) and `occlusionTexture` (with its strength) become texture nodes
 //!   with those roles (`ALI_SgTextureRole`); Specus shades with the normal map in the frame of
 //!   MikkTSpace tangents and darkens the ambient term by the occlusion;
+//! - `metallicRoughnessTexture` becomes a texture node made the material's metallic-roughness map
+//!   with the two factors (`ALI_SgTextureMetallicRoughness`): Specus applies the specular formula
+//!   above per fragment to the factors times the texel (roughness green, metalness blue);
 //! - `alphaMode` OPAQUE / MASK (with `alphaCutoff`, default 0.5) / BLEND (drawn opaque by Specus for
 //!   now); KHR_materials_unlit: no diffuse or ambient, emissive = base colour, vertex colours on.
 //!
 //! The base colour texture's `KHR_texture_transform` (offset, rotation, scale, texCoord) is applied to
 //! the primitive's UVs at import ([`UvTransform`]): a material has one texture, so that is exact.
 //!
-//! Dropped: the metallic-roughness texture, the maps' own transforms and UV sets, samplers (Specus
+//! Dropped: the maps' own transforms and UV sets, samplers (Specus
 //! samples with repeat and trilinear filtering). `doubleSided` needs nothing: Specus draws both sides.
 
 use gltf::json::Root;
@@ -54,7 +57,7 @@ pub struct MaterialSpec {
     pub texture: Option<(usize, u32)>,
     /// The base colour texture's `KHR_texture_transform`, applied to the UV set at import.
     pub uv_transform: Option<UvTransform>,
-    /// The normal, emissive and occlusion maps (catalogue index each), sampled with the base colour
+    /// The normal, emissive, occlusion and metallic-roughness maps (catalogue index each), sampled with the base colour
     /// texture's UV set.
     pub maps: Vec<SurfaceMap>,
     /// The UV set of the first map, used when there is no base colour texture.
@@ -78,15 +81,25 @@ pub enum MapKind {
     Emissive,
     /// `occlusionTexture` with its `strength`.
     Occlusion(f32),
+    /// `pbrMetallicRoughness.metallicRoughnessTexture` with the metallic and roughness factors.
+    MetallicRoughness(f32, f32),
 }
 
 impl MapKind {
-    /// The ALI role constant and strength argument.
-    fn ali(self) -> (&'static str, f32) {
+    /// The ALI call that gives texture node `t` this role.
+    fn ali(self) -> String {
+        let role = |name: &str, strength: f32| {
+            format!("ALI_SgTextureRole(t, {name}, {})", f32_lit(strength))
+        };
         match self {
-            MapKind::Normal(s) => ("UM_SG_TEXTURE_NORMAL", s),
-            MapKind::Emissive => ("UM_SG_TEXTURE_EMISSIVE", 0.0),
-            MapKind::Occlusion(s) => ("UM_SG_TEXTURE_OCCLUSION", s),
+            MapKind::Normal(s) => role("UM_SG_TEXTURE_NORMAL", s),
+            MapKind::Emissive => role("UM_SG_TEXTURE_EMISSIVE", 0.0),
+            MapKind::Occlusion(s) => role("UM_SG_TEXTURE_OCCLUSION", s),
+            MapKind::MetallicRoughness(m, r) => format!(
+                "ALI_SgTextureMetallicRoughness(t, {}, {})",
+                f32_lit(m),
+                f32_lit(r)
+            ),
         }
     }
 }
@@ -208,11 +221,10 @@ impl MaterialSpec {
             );
         }
         for map in &self.maps {
-            let (role, strength) = map.kind.ali();
             s += &format!(
-                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {});\n    ALI_SgTextureRole(t, {role}, {});\n    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n",
+                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {});\n    {};\n    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n",
                 image_constant(map.image),
-                f32_lit(strength)
+                map.kind.ali()
             );
         }
         s += "    return m;\n}\n";
@@ -342,6 +354,15 @@ pub(crate) fn material(
         maps.push(SurfaceMap {
             image,
             kind: MapKind::Occlusion(strength),
+        });
+        map_sets.push((mpath, info.tex_coord));
+    }
+    if let Some(info) = &pbr.metallic_roughness_texture {
+        let mpath = format!("{path}.pbrMetallicRoughness.metallicRoughnessTexture");
+        let (image, _) = load_texture(info.index.value(), &mpath)?;
+        maps.push(SurfaceMap {
+            image,
+            kind: MapKind::MetallicRoughness(metallic, roughness),
         });
         map_sets.push((mpath, info.tex_coord));
     }

@@ -1,7 +1,7 @@
 //! Surface maps of imported materials: a normal map turns the shading normal in the frame of the
 //! MikkTSpace tangents Specus generates, an occlusion map darkens the ambient term, an emissive map
-//! multiplies the emissive colour — each
-//! checked against the Phong value it must give.
+//! multiplies the emissive colour, a metallic-roughness map gives each fragment the specular
+//! colour and shininess its factors alone would — each checked against the Phong value it must give.
 
 use super::*;
 
@@ -37,12 +37,24 @@ fn quad_model(extra: serde_json::Value, maps: &[(&str, Vec<u8>)]) -> Vec<u8> {
     if let Some(e) = extra.get("emissiveFactor") {
         mat["emissiveFactor"] = e.clone();
     }
+    // `"pbr"`: factors of pbrMetallicRoughness to override.
+    if let Some(o) = extra.get("pbr").and_then(|o| o.as_object()) {
+        for (k, v) in o {
+            mat["pbrMetallicRoughness"][k] = v.clone();
+        }
+    }
     for (slot, png) in maps {
         let t = m.texture(png, "image/png");
-        mat[*slot] = json!({ "index": t });
+        // The metallic-roughness map sits in pbrMetallicRoughness, the others in the material.
+        let at = if *slot == "metallicRoughnessTexture" {
+            &mut mat["pbrMetallicRoughness"][*slot]
+        } else {
+            &mut mat[*slot]
+        };
+        *at = json!({ "index": t });
         if let Some(o) = extra.get(*slot) {
             for (k, v) in o.as_object().expect("object") {
-                mat[*slot][k] = v.clone();
+                at[k] = v.clone();
             }
         }
     }
@@ -59,12 +71,25 @@ fn quad_model(extra: serde_json::Value, maps: &[(&str, Vec<u8>)]) -> Vec<u8> {
         Some(grey),
     );
     let sun = m.light(json!({ "type": "directional", "intensity": SUN }));
-    let toward = glam::Vec3::new(-1.0, 0.0, -1.0).normalize();
+    // `"head_on"`: the sun shines along the quad's normal, from a camera on that normal.
+    let toward = if extra.get("head_on").is_some() {
+        glam::Vec3::NEG_Z
+    } else {
+        glam::Vec3::new(-1.0, 0.0, -1.0).normalize()
+    };
     let rotation = glam::Quat::from_rotation_arc(glam::Vec3::NEG_Z, toward).to_array();
     let q = m.node(json!({ "name": "Quad", "mesh": quad }));
     let s = m.node(json!({ "name": "Sun", "rotation": rotation,
         "extensions": { "KHR_lights_punctual": { "light": sun } } }));
-    m.glb(&[q, s])
+    if extra.get("head_on").is_none() {
+        return m.glb(&[q, s]);
+    }
+    // And a camera 4 m in front of the quad looking at its centre (view `Camera0`).
+    let c = m.node(json!({ "name": "Eye", "camera": 0, "translation": [0.0, 0.0, 4.0] }));
+    let mut j = m.json(&[q, s, c]);
+    j["cameras"] = json!([{ "type": "perspective",
+        "perspective": { "yfov": 0.8, "znear": 0.1, "zfar": 100.0 } }]);
+    glb(&j, &m.bin)
 }
 
 /// The median linear red of the drawn (not background) pixels.
@@ -146,6 +171,118 @@ fn normal_occlusion_and_emissive_maps_shade_as_phong_says() {
         assert!(
             (got - w).abs() < 0.012,
             "{name}: linear red {got:.4}, expected {w:.4} ({red:?})"
+        );
+    }
+    verify_clean(&db);
+}
+
+/// A 4x4 metallic-roughness map: roughness `r` in green, metalness `m` in blue (linear bytes).
+fn metal_rough_map(r: u8, m: u8) -> Vec<u8> {
+    let img = image::RgbaImage::from_pixel(4, 4, image::Rgba([0, r, m, 255]));
+    encode(&img, image::ImageFormat::Png)
+}
+
+#[test]
+fn a_metallic_roughness_map_shades_as_its_factors_would() {
+    let dir = scratch("import-metal-rough");
+    let db = dir.join("store.redb");
+    let head_on = |pbr: serde_json::Value| json!({ "head_on": true, "pbr": pbr });
+    // 0.4 and 1.0 are exact in bytes (102 / 255, 255 / 255).
+    let models = [
+        // Factors only: metal at roughness 0.4 (a highlight), and fully rough (none).
+        (
+            "Glossy",
+            quad_model(
+                head_on(json!({ "metallicFactor": 1.0, "roughnessFactor": 0.4 })),
+                &[],
+            ),
+        ),
+        (
+            "Matte",
+            quad_model(
+                head_on(json!({ "metallicFactor": 1.0, "roughnessFactor": 1.0 })),
+                &[],
+            ),
+        ),
+        // Factors 1 and the same values in the map.
+        (
+            "GlossyMap",
+            quad_model(
+                head_on(json!({ "metallicFactor": 1.0, "roughnessFactor": 1.0 })),
+                &[("metallicRoughnessTexture", metal_rough_map(102, 255))],
+            ),
+        ),
+        (
+            "MatteMap",
+            quad_model(
+                head_on(json!({ "metallicFactor": 1.0, "roughnessFactor": 1.0 })),
+                &[("metallicRoughnessTexture", metal_rough_map(255, 255))],
+            ),
+        ),
+        // The factors scale the map: roughness 0.4 x 1.0 from a white map.
+        (
+            "ScaledMap",
+            quad_model(
+                head_on(json!({ "metallicFactor": 1.0, "roughnessFactor": 0.4 })),
+                &[("metallicRoughnessTexture", metal_rough_map(255, 255))],
+            ),
+        ),
+    ];
+    let mut frames = BTreeMap::new();
+    for (name, bytes) in models {
+        let path = dir.join(format!("{name}.glb"));
+        std::fs::write(&path, bytes).expect("write");
+        let out = run_ok(&["import", &s(&path), "--db", &s(&db)]);
+        assert!(
+            !out.contains("metallicRoughnessTexture"),
+            "{name}: the map is not dropped: {out}"
+        );
+        let view = format!("{name}/Camera0");
+        frames.insert(
+            name,
+            play_last(&db, &view, &dir.join(name), (320, 240), 1, 2.0),
+        );
+    }
+    // Per pixel: (mean, max) of |a - b| in 8-bit steps over the red channel.
+    let diff = |a: &str, b: &str| {
+        let (fa, fb) = (&frames[a], &frames[b]);
+        let d: Vec<u32> = fa
+            .pixels()
+            .zip(fb.pixels())
+            .map(|(p, q)| u32::from(p[0].abs_diff(q[0])))
+            .collect();
+        (
+            f64::from(d.iter().sum::<u32>()) / d.len() as f64,
+            d.iter().copied().max().unwrap_or(0),
+        )
+    };
+    for (a, b) in [
+        ("Glossy", "GlossyMap"),
+        ("Matte", "MatteMap"),
+        ("Glossy", "ScaledMap"),
+    ] {
+        let (mean, max) = diff(a, b);
+        assert!(
+            mean < 0.05 && max <= 2,
+            "{b} differs from {a}: mean {mean:.3}, max {max} steps"
+        );
+    }
+    // The highlight is there (and so the comparison above can fail): at the quad's centre the
+    // glossy metal adds its specular colour (1 - 0.4)^2 (0.04 + 0.46) = 0.18 times the sun.
+    let (_, max) = diff("Glossy", "Matte");
+    assert!(
+        max > 20,
+        "no highlight: {max} steps between glossy and matte"
+    );
+    let centre = |name: &str| linear(frames[name].get_pixel(160, 120)[0]);
+    let base = f64::from(BASE);
+    let matte = base * (SKY + SUN);
+    let glossy = matte + 0.18 * SUN;
+    for (name, want) in [("MatteMap", matte), ("GlossyMap", glossy)] {
+        let got = centre(name);
+        assert!(
+            (got - want).abs() < 0.015,
+            "{name}: centre linear red {got:.4}, expected {want:.4}"
         );
     }
     verify_clean(&db);
