@@ -30,7 +30,7 @@ use serde::Serialize;
 
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
-    /// Which benchmark: ermes, vm, tabularium, generation, render, raycast, shadows.
+    /// Which benchmark: ermes, vm, tabularium, generation, render, raycast, shadows, sh.
     pub name: String,
     /// Fewer and smaller repetitions.
     #[arg(long)]
