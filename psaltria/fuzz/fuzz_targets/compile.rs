@@ -31,6 +31,7 @@ fuzz_target!(|data: &[u8]| {
         },
         resolver: &Resolver,
         defines: vec![("FUZZ".into(), "1".into())],
+        std: Default::default(),
     };
     if let Err(e) = compile("fuzz.c", &src, &opts) {
         let _ = e.to_string();

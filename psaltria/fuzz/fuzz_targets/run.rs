@@ -37,6 +37,7 @@ fuzz_target!(|data: &[u8]| {
         limits: limits.clone(),
         resolver: &NoIncludes,
         defines: vec![],
+        std: Default::default(),
     };
     let Ok(program) = compile("fuzz.c", &src, &opts) else {
         return;
