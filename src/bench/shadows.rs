@@ -14,7 +14,12 @@
 //!   truly lit, of the truly lit pixels; `leaks_pct`: shown lit but truly shadowed, of the truly
 //!   shadowed pixels;
 //! - `flicker_pct`: pixels whose shown state changes between consecutive frames of the camera path
-//!   while their true state does not, per frame, over a static scene;
+//!   while their true state does not, per frame, over a static scene. As the camera moves, a
+//!   shown shadow edge that sits even a fraction of a pixel off the true edge (but holds still on
+//!   the surface) is crossed by pixel centres at other frames than the true edge is, so this counts
+//!   that transit too; `blink_pct` counts only the instability itself: pixels shown lit, shadowed,
+//!   lit (or the reverse) over three consecutive frames while their truth stayed the same, of the
+//!   pixels seen in three frames;
 //! - `frame_ms`: median wall time of a frame (submit to idle, 4x MSAA, the camera moving along the
 //!   path so nothing is cached), and `cost_ratio` against the unshadowed frame of the same run.
 //!
@@ -330,6 +335,10 @@ struct Counts {
     leaks: u64,
     flicker: u64,
     flicker_pixels: u64,
+    /// Pixels shown lit, shadowed, lit (or the reverse) over three consecutive frames while their
+    /// truth stayed the same, and the pixels seen in three frames.
+    blink: u64,
+    blink_pixels: u64,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -353,6 +362,7 @@ fn measure_errors(
     let mut r = Renderer::with_settings(gpu, settings).map_err(|e| anyhow!("{e}"))?;
     let mut c = Counts::default();
     let mut previous: Option<Vec<Option<bool>>> = None;
+    let mut before_previous: Option<Vec<Option<bool>>> = None;
     let flicker_dir = std::env::var_os("ULTRAPORT_BENCH_FLICKER");
     for (k, cam) in s.path.iter().enumerate() {
         set_camera(&mut sg, *cam)?;
@@ -386,6 +396,19 @@ fn measure_errors(
             } else {
                 c.truly_shadowed += 1;
                 c.leaks += u64::from(lit);
+            }
+        }
+        if let (Some(older), Some(prev), Some(j)) = (&before_previous, &previous, k.checked_sub(2))
+        {
+            let (t0, t1) = (&truths[j], &truths[j + 1]);
+            for i in 0..shown.len() {
+                if let (Some(a), Some(b), Some(c2), Some(ta), Some(tb), Some(tc)) =
+                    (older[i], prev[i], shown[i], t0[i], t1[i], truth[i])
+                {
+                    c.blink_pixels += 1;
+                    let truth_still = ta.lit == tb.lit && tb.lit == tc.lit;
+                    c.blink += u64::from(truth_still && a != b && b != c2);
+                }
             }
         }
         if let (Some(prev), Some(prev_truth)) = (&previous, k.checked_sub(1).map(|j| &truths[j])) {
@@ -435,6 +458,7 @@ fn measure_errors(
                 );
             }
         }
+        before_previous = previous.take();
         previous = Some(shown);
     }
     Ok(c)
@@ -516,6 +540,7 @@ pub fn run(quick: bool) -> Result<Report> {
                 ("acne_pct", pct(c.acne, c.truly_lit)),
                 ("leaks_pct", pct(c.leaks, c.truly_shadowed)),
                 ("flicker_pct", pct(c.flicker, c.flicker_pixels)),
+                ("blink_pct", pct(c.blink, c.blink_pixels)),
                 ("frame_ms", ms),
                 ("cost_ratio", ms / baseline),
                 ("receiver_pixels", c.receivers as f64 / frames as f64),
@@ -539,7 +564,12 @@ pub fn run(quick: bool) -> Result<Report> {
                 entry.insert(k.to_string(), serde_json::json!(v));
                 if matches!(
                     k,
-                    "misclassified_pct" | "acne_pct" | "flicker_pct" | "cost_ratio" | "frame_ms"
+                    "misclassified_pct"
+                        | "acne_pct"
+                        | "flicker_pct"
+                        | "blink_pct"
+                        | "cost_ratio"
+                        | "frame_ms"
                 ) {
                     report.metric(&format!("{}.{}.{k}", s.name, t.name), v);
                 }
@@ -555,7 +585,7 @@ pub fn run(quick: bool) -> Result<Report> {
 /// The table of every row, one line per scene and technique.
 fn markdown_table(r: &Report) -> String {
     let mut s = String::from(
-        "| scene | technique | map | misclassified % | acne % | leaks % | flicker % | frame ms | cost ratio |\n|---|---|---|---|---|---|---|---|---|\n",
+        "| scene | technique | map | misclassified % | acne % | leaks % | flicker % | blink % | frame ms | cost ratio |\n|---|---|---|---|---|---|---|---|---|---|\n",
     );
     let num = |row: &std::collections::BTreeMap<String, serde_json::Value>, k: &str| {
         row.get(k)
@@ -571,7 +601,7 @@ fn markdown_table(r: &Report) -> String {
         };
         let map = row.get("map").map_or("—".into(), |v| v.to_string());
         s += &format!(
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.4} | {:.2} | {:.2} |\n",
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.4} | {:.4} | {:.2} | {:.2} |\n",
             text("scene"),
             text("technique"),
             map,
@@ -579,6 +609,7 @@ fn markdown_table(r: &Report) -> String {
             num(row, "acne_pct"),
             num(row, "leaks_pct"),
             num(row, "flicker_pct"),
+            num(row, "blink_pct"),
             num(row, "frame_ms"),
             num(row, "cost_ratio"),
         );
