@@ -213,7 +213,12 @@ impl AliCall<'_> {
             metallic: metallic as f32,
             roughness: roughness as f32,
         };
-        match self.desc(u(a, 0))? {
+        self.set_texture_role(u(a, 0), role)
+    }
+
+    /// Gives image texture node `node` the role `role`.
+    fn set_texture_role(&mut self, node: u32, role: TextureRole) -> Result<(), String> {
+        match self.desc(node)? {
             SgNodeDesc::Texture(t) => {
                 t.role = role;
                 Ok(())
@@ -246,16 +251,7 @@ impl AliCall<'_> {
                 ));
             }
         };
-        match self.desc(u(a, 0))? {
-            SgNodeDesc::Texture(t) => {
-                t.role = role;
-                Ok(())
-            }
-            other => Err(format!(
-                "expected an image texture node, found a {:?} node",
-                other.kind()
-            )),
-        }
+        self.set_texture_role(u(a, 0), role)
     }
 
     /// `ALI_SgMaterialCombine(node, combine)`.

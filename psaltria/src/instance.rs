@@ -83,6 +83,7 @@ impl Instance {
             regs: Vec::new(),
             frames: Vec::new(),
             jumps: Vec::new(),
+            jump_generation: 0,
             stack_base,
             heap: Heap::new(size),
             output: String::new(),

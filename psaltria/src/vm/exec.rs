@@ -26,8 +26,8 @@ pub(crate) struct CallFrame {
 
 /// Where a `longjmp` returns to: the activation that called `setjmp` (its depth in the call
 /// stack, registers, frame and stack pointers) and the instruction after the `setjmp`. The
-/// `jmp_buf` holds only `(generation << 32) | index` into [`Machine::jumps`], so a forged or stale
-/// buffer can name no state the VM did not save.
+/// `jmp_buf` holds only `(generation << 32) | index` into [`Machine::jumps`] and the activation's
+/// frame pointer, so a forged or stale buffer can name no state the VM did not save.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct JumpPoint {
     /// `frames.len()` while the activation runs.
@@ -53,6 +53,9 @@ pub(crate) struct Machine {
     /// Live `setjmp` points, by non-decreasing depth: those of an activation are dropped when it
     /// returns or is unwound by a `longjmp`.
     pub jumps: Vec<JumpPoint>,
+    /// The generation of the last jump point made. It runs on across calls, so a `jmp_buf` kept
+    /// in a global from an earlier call names no point of a later one.
+    pub jump_generation: u32,
     pub stack_base: u32,
     pub heap: Heap,
     pub output: String,
@@ -310,7 +313,6 @@ impl Machine {
         }
         self.frames.clear();
         self.jumps.clear();
-        let mut jump_generation: u32 = 0;
         let regs = &mut self.regs;
         let mem = &mut self.mem;
         let mut w: &mut [u64; WIN] = match (&mut regs[..WIN]).try_into() {
@@ -955,8 +957,8 @@ impl Machine {
                                 limit: MAX_JUMP_POINTS
                             });
                         }
-                        jump_generation = jump_generation.wrapping_add(1);
-                        point.generation = jump_generation;
+                        self.jump_generation = self.jump_generation.wrapping_add(1);
+                        point.generation = self.jump_generation;
                         self.jumps.push(point);
                         self.jumps.len() - 1
                     };
@@ -973,12 +975,10 @@ impl Machine {
                         Ok(i) => i,
                         Err(k) => fault!(k),
                     };
-                    let token = read_u64(mem, at);
-                    let Some(&point) = self
-                        .jumps
-                        .get((token as u32) as usize)
-                        .filter(|p| p.generation == (token >> 32) as u32)
-                    else {
+                    let (token, frame) = (read_u64(mem, at), read_u64(mem, at + 8));
+                    let Some(&point) = self.jumps.get((token as u32) as usize).filter(|p| {
+                        p.generation == (token >> 32) as u32 && u64::from(p.fp) == frame
+                    }) else {
                         fault!(TrapKind::LongJmpTarget)
                     };
                     // Unwind to the activation that called setjmp; its deeper callees' jump

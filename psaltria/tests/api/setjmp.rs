@@ -35,6 +35,17 @@ fn longjmp_needs_a_live_setjmp() {
         assert_eq!(t.line, line, "{body}: {t}");
         assert!(t.to_string().contains("longjmp"), "{t}");
     }
+    // A buffer kept in a global from an earlier call names no point of a later one, even one
+    // made in the same slot.
+    let src = format!(
+        "{PRELUDE}static jmp_buf kept;\nint arm() {{ return setjmp(kept); }}\nint f() {{\n  jmp_buf fresh;\n  if (setjmp(fresh) == 0)\n    longjmp(kept, 1);\n  return 0;\n}}"
+    );
+    let p = Arc::new(build("kept.c", &src).unwrap_or_else(|e| panic!("{e}")));
+    let mut i = Instance::new(p, Limits::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(i.call(&mut NoHost, "arm", &[]).ok(), Some(Value::I32(0)));
+    let t = i.call(&mut NoHost, "f", &[]).expect_err("stale jmp_buf");
+    assert_eq!(t.kind, TrapKind::LongJmpTarget, "{t}");
+    assert_eq!(t.line, 9, "{t}");
     // A jmp_buf outside memory is an ordinary access trap at the call.
     let t = trap_of(
         &format!("{PRELUDE}int f() {{\n  longjmp((long *)16, 1);\n  return 0;\n}}"),
