@@ -122,6 +122,20 @@ impl Parser<'_> {
     }
 
     pub(super) fn stmt_inner(&mut self) -> PResult<Stmt> {
+        let kw = self.peek().ident().cloned();
+        // C99 6.8.4p3, 6.8.5p5: a selection or iteration statement is a block of its own, so a
+        // tag or enumeration constant its controlling expression declares ends with it (in C89
+        // it stays visible after). `for` opens its scope itself.
+        if !self.c89 && matches!(kw.as_deref(), Some("if" | "while" | "do" | "switch")) {
+            self.scopes.push(HashMap::new());
+            let r = self.stmt_kind();
+            self.scopes.pop();
+            return r;
+        }
+        self.stmt_kind()
+    }
+
+    fn stmt_kind(&mut self) -> PResult<Stmt> {
         let pos = self.pos();
         let kw = self.peek().ident().cloned();
         let kind = match kw.as_deref() {
