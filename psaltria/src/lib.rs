@@ -106,6 +106,7 @@ pub fn compile(
         limits,
         &options.defines,
     )
+    .strict_c89(options.std == Std::C89)
     .run(file_name, source);
     if diags.full() {
         return Err(diags.into_errors());
@@ -114,6 +115,7 @@ pub fn compile(
         .strict_c89(options.std == Std::C89)
         .unit();
     let tunit = front::check::Checker::new(&mut diags, unit.types.clone(), limits.memory_bytes)
+        .strict_c89(options.std == Std::C89)
         .check(&unit.items);
     if diags.has_errors() {
         return Err(diags.into_errors());

@@ -124,6 +124,45 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     ("longjmp", 'v', "pi", false),
 ];
 
+/// The library functions C99 added (refused by `--std c89`): the float forms of `<math.h>`, its new
+/// functions, and `snprintf`/`vsnprintf`.
+pub const C99_ONLY: &[&str] = &[
+    "sinf",
+    "cosf",
+    "tanf",
+    "sqrtf",
+    "fabsf",
+    "floorf",
+    "ceilf",
+    "powf",
+    "atan2f",
+    "fmodf",
+    "snprintf",
+    "vsnprintf",
+    "ldexpf",
+    "expf",
+    "logf",
+    "round",
+    "roundf",
+    "trunc",
+    "truncf",
+    "rint",
+    "fmin",
+    "fmax",
+    "fminf",
+    "fmaxf",
+    "fdim",
+    "hypot",
+    "hypotf",
+    "cbrt",
+    "log2",
+    "exp2",
+    "log1p",
+    "expm1",
+    "copysign",
+    "fma",
+];
+
 /// The first id implemented by name (`vm/libc.rs`).
 pub const FIRST_NAMED: u16 = 54;
 

@@ -147,6 +147,11 @@ fn is_ident_char(c: u8) -> bool {
 
 /// Lexes a whole file into preprocessing tokens.
 pub fn lex(text: &str, file: u32, diags: &mut Diags) -> Vec<Token> {
+    lex_dialect(text, file, diags, false)
+}
+
+/// [`lex`], in strict C89 (`c89`) reporting each `//` comment as C99.
+pub fn lex_dialect(text: &str, file: u32, diags: &mut Diags, c89: bool) -> Vec<Token> {
     let mut lx = Lexer {
         src: text.as_bytes(),
         i: 0,
@@ -170,6 +175,9 @@ pub fn lex(text: &str, file: u32, diags: &mut Diags) -> Vec<Token> {
             continue;
         }
         if c == b'/' && lx.peek(1) == Some(b'/') {
+            if c89 {
+                diags.error(lx.pos(), "a `//` comment is C99: `--std c89` refuses it");
+            }
             while let Some(c) = lx.cur() {
                 if c == b'\n' {
                     break;

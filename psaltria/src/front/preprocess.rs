@@ -7,7 +7,7 @@
 //! real `file:line:col`. Total output is bounded by `Limits::max_tokens`.
 
 use super::headers;
-use super::lexer::{Tok, Token, lex};
+use super::lexer::{Tok, Token, lex, lex_dialect};
 use super::pp_expr;
 use super::source::{Diags, Pos};
 use crate::{IncludeResolver, Limits};
@@ -44,6 +44,8 @@ pub struct Preprocessor<'a> {
     produced: usize,
     overflow: bool,
     once: HashSet<String>,
+    /// Strict C89 (`--std c89`): `//` comments and variadic macros are refused as C99.
+    c89: bool,
 }
 
 impl std::fmt::Debug for Preprocessor<'_> {
@@ -51,6 +53,14 @@ impl std::fmt::Debug for Preprocessor<'_> {
         f.debug_struct("Preprocessor")
             .field("macros", &self.macros.len())
             .finish()
+    }
+}
+
+impl Preprocessor<'_> {
+    /// Refuses the C99 constructs of the preprocessor and lexer (`--std c89`).
+    pub fn strict_c89(mut self, on: bool) -> Self {
+        self.c89 = on;
+        self
     }
 }
 
@@ -81,6 +91,7 @@ impl<'a> Preprocessor<'a> {
             produced: 0,
             overflow: false,
             once: HashSet::new(),
+            c89: false,
         };
         pp.define_text("__PSALTRIA__", "1");
         pp.define_text("__CARMINA_C__", "1");
@@ -122,7 +133,7 @@ impl<'a> Preprocessor<'a> {
             return;
         }
         let fid = self.diags.sources.add(name, text);
-        let toks = lex(text, fid, self.diags);
+        let toks = lex_dialect(text, fid, self.diags, self.c89);
         let mut conds: Vec<Cond> = Vec::new();
         let mut i = 0;
         while i < toks.len() {
@@ -353,6 +364,10 @@ impl<'a> Preprocessor<'a> {
                     break;
                 }
                 if t.is("...") {
+                    if self.c89 {
+                        self.diags
+                            .error(t.pos, "a variadic macro is C99: `--std c89` refuses it");
+                    }
                     variadic = true;
                     ps.push(Rc::from("__VA_ARGS__"));
                 } else if let Some(id) = t.ident() {

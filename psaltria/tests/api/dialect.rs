@@ -41,3 +41,39 @@ fn strict_c89_names_every_c99_construct_it_refuses() {
     let plain = "int main(void) { int i, t = 0; for (i = 0; i < 4; i++) t += i; return t; }";
     assert!(compile("p.c", plain, &c89).is_ok());
 }
+
+#[test]
+fn strict_c89_refuses_line_comments_variadic_macros_and_c99_library_calls() {
+    let src = "#include <math.h>\n#include <stdio.h>\n\
+               #define LOG(...) printf(__VA_ARGS__)\n\
+               int main(void) // C99 comment\n{\n    char b[8];\n\
+               \x20   double r = round(2.5) + floor(1.5);\n\
+               \x20   snprintf(b, 8, \"%d\", 1);\n    LOG(\"x\");\n    return (int)r;\n}\n";
+    let c99 = CompileOptions {
+        std: psaltria::Std::C99,
+        ..opts()
+    };
+    assert!(compile("c99.c", src, &c99).is_ok(), "C99 accepts it all");
+    let c89 = CompileOptions {
+        std: psaltria::Std::C89,
+        ..opts()
+    };
+    let errs = compile("c99.c", src, &c89)
+        .expect_err("C89 refuses")
+        .to_string();
+    for (at, what) in [
+        ("3:13", "a variadic macro is C99"),
+        ("4:16", "a `//` comment is C99"),
+        ("7:16", "`round` is a C99 library function"),
+        ("8:5", "`snprintf` is a C99 library function"),
+    ] {
+        let line = format!("c99.c:{at}: error: {what}: `--std c89` refuses it");
+        assert!(errs.contains(&line), "missing {line}:\n{errs}");
+    }
+    // C89's own library (floor, printf) is not refused, nor a program's own function of a C99
+    // library name.
+    assert!(!errs.contains("`floor`"), "{errs}");
+    let own =
+        "static double round(double x) { return x; }\nint main(void) { return (int)round(2.0); }";
+    assert!(compile("own.c", own, &c89).is_ok());
+}

@@ -61,6 +61,18 @@ impl Checker<'_> {
             },
             _ => None,
         };
+        if self.c89
+            && let Some(id) = fid
+            && let Some(f) = self.funcs.get(id as usize)
+            && f.intrinsic.is_some()
+            && intrinsic_sigs::C99_ONLY.contains(&&*f.name)
+        {
+            let msg = format!(
+                "`{}` is a C99 library function: `--std c89` refuses it",
+                f.name
+            );
+            self.diags.error(callee.pos, msg);
+        }
         let np = sig.params.len();
         if !sig.unspecified && (args.len() < np || (args.len() > np && !sig.variadic)) {
             return self.err(

@@ -76,6 +76,8 @@ pub struct Checker<'a> {
     memory_bytes: u32,
     f: Option<FnCtx>,
     static_counter: u32,
+    /// Strict C89 (`--std c89`): calls to C99 library functions are refused.
+    c89: bool,
 }
 
 impl std::fmt::Debug for Checker<'_> {
@@ -100,7 +102,14 @@ impl<'a> Checker<'a> {
             memory_bytes,
             f: None,
             static_counter: 0,
+            c89: false,
         }
+    }
+
+    /// Refuses calls to C99 library functions (`--std c89`).
+    pub fn strict_c89(mut self, on: bool) -> Self {
+        self.c89 = on;
+        self
     }
 
     fn err<T>(&mut self, pos: Pos, msg: impl Into<String>) -> CResult<T> {
