@@ -3,6 +3,7 @@
 //! log that writes and reads a recording's grammar, and input scripts. The binary (`src/main.rs`)
 //! parses commands and prints; `play` and `replay` both run through [`session`].
 
+pub mod bus_link;
 pub mod input_script;
 pub mod session;
 pub mod session_log;

@@ -43,6 +43,11 @@ pub struct PlayArgs {
     /// Tabularium (`tabularium serve`); it then plays offline too.
     #[arg(long, value_name = "URL")]
     pub remote: Option<String>,
+    /// Send the scene-graph messages from the Nucleus to Specus through this NATS server
+    /// (`nats://HOST:PORT`; credentials from `ULTRAPORT_NATS_TOKEN` or `ULTRAPORT_NATS_USER` and
+    /// `_PASSWORD`) instead of in process; what is drawn is what came back from the server.
+    #[arg(long, value_name = "URL")]
+    pub bus: Option<String>,
     /// How many frames to write, from --from on (the frames before it are played, not rendered).
     #[arg(long, default_value_t = 3, conflicts_with = "to")]
     pub frames: u64,
@@ -222,6 +227,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             picks: args.picks.clone(),
             inputs: inputs(args)?,
             machine,
+            bus: args.bus.clone(),
         },
         &mut record,
         &mut |frame, scene, budget| sink.frame(frame, scene, budget),
@@ -299,6 +305,9 @@ fn play_tabula(
     session.adaptive = args.adaptive;
     session.picks = args.picks.clone();
     session.inputs = inputs(args)?;
+    if let Some(url) = &args.bus {
+        session.link = Some(ultraport::bus_link::SpecusLink::connect(url)?);
+    }
     let start = SessionMark::Start {
         // Absolute, so that `replay` finds the store from any folder.
         channel: format!(

@@ -160,6 +160,8 @@ pub struct Session {
     pub inputs: Vec<crate::input_script::InputAt>,
     /// The generation budget the Nucleus distributes (recorded in the start mark).
     pub budget: CostVector,
+    /// `--bus`: scene-graph messages reach Specus through this NATS server.
+    pub link: Option<crate::bus_link::SpecusLink>,
 }
 
 /// How a playback runs besides its channel: [`Session::adaptive`] and [`Session::picks`].
@@ -170,6 +172,8 @@ pub struct PlayOptions {
     pub inputs: Vec<crate::input_script::InputAt>,
     /// The machine the budget is probed from (the renderer's GPU included when there is one).
     pub machine: MachineProbe,
+    /// `--bus URL`: Specus receives the scene graph through this NATS server.
+    pub bus: Option<String>,
 }
 
 impl Default for PlayOptions {
@@ -179,6 +183,7 @@ impl Default for PlayOptions {
             picks: Vec::new(),
             inputs: Vec::new(),
             machine: MachineProbe::host(),
+            bus: None,
         }
     }
 }
@@ -246,6 +251,7 @@ impl Session {
             picks: Vec::new(),
             inputs: Vec::new(),
             budget,
+            link: None,
         };
         Ok((session, config, produced))
     }
@@ -276,6 +282,7 @@ impl Session {
             picks: Vec::new(),
             inputs: Vec::new(),
             budget,
+            link: None,
         };
         Ok((session, produced))
     }
@@ -313,8 +320,18 @@ impl Session {
         Ok((reply, self.nucleus.drain_outputs()))
     }
 
-    /// Applies scene-graph messages to the scene graph.
+    /// Applies scene-graph messages to the scene graph (with `--bus`, the ones that came back
+    /// through the NATS server).
     pub fn apply(&mut self, frame: Option<u64>, envelopes: &[Envelope]) -> Result<()> {
+        let relayed;
+        let envelopes = match self.link.as_mut() {
+            Some(link) => {
+                let what = frame.map_or_else(|| "start-up".to_string(), |f| format!("frame {f}"));
+                relayed = link.relay(envelopes, &what)?;
+                &relayed[..]
+            }
+            None => envelopes,
+        };
         for envelope in envelopes {
             if let Message::Sg(msg) = &envelope.body {
                 self.scene.apply(msg).with_context(|| {
@@ -391,6 +408,9 @@ pub fn play_session(
     session.adaptive = options.adaptive;
     session.picks = options.picks;
     session.inputs = options.inputs;
+    if let Some(url) = &options.bus {
+        session.link = Some(crate::bus_link::SpecusLink::connect(url)?);
+    }
     let start = SessionMark::Start {
         channel: channel_dir.display().to_string(),
         root: config.root.clone(),
@@ -518,6 +538,9 @@ pub fn play_started(
             time_base.config().period_s * 1e3,
             session.nucleus.detail().scale()
         );
+    }
+    if let Some(link) = &session.link {
+        eprintln!("{link}");
     }
     let scene_hash = session.scene.scene_hash();
     emit(

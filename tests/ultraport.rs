@@ -6,6 +6,8 @@ mod support;
 
 #[path = "ultraport/architecture.rs"]
 mod architecture;
+#[path = "ultraport/bus.rs"]
+mod bus;
 #[path = "ultraport/carmina.rs"]
 mod carmina;
 #[path = "ultraport/city.rs"]

@@ -10,10 +10,10 @@
 //!
 //! | address | subject |
 //! | --- | --- |
-//! | `Tabula(InstanceId(7))` | `ermes.v11.tabula.7` |
-//! | `Subsystem(Nucleus)` | `ermes.v11.nucleus` |
-//! | `Subsystem(Specus)` | `ermes.v11.specus` |
-//! | `Group(3)` | `ermes.v11.group.3` |
+//! | `Tabula(InstanceId(7))` | `ermes.v13.tabula.7` |
+//! | `Subsystem(Nucleus)` | `ermes.v13.nucleus` |
+//! | `Subsystem(Specus)` | `ermes.v13.specus` |
+//! | `Group(3)` | `ermes.v13.group.3` |
 //!
 //! Request/reply (picking, queries) uses NATS's own: [`NatsBus::request`] publishes with a reply
 //! inbox and waits; the receiver answers with [`NatsBus::respond`] on [`Incoming::reply`].

@@ -1,0 +1,189 @@
+//! `play --bus nats://…`: the Nucleus's scene-graph stream through a real `nats-server` (Debian
+//! package, started here on a free loopback port with token authorisation) draws what in-process
+//! playback draws, records the same session, and a server that is down or refuses the credential
+//! is a clear error before anything is played.
+
+use std::net::TcpStream;
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::support;
+
+use support::{scratch, text, ultraport};
+
+/// A `nats-server` child; killed when dropped.
+struct Server {
+    child: Child,
+    port: u16,
+    /// The server's HTTP monitoring port (`/varz`).
+    monitor: u16,
+}
+
+impl Server {
+    /// The messages the server has received so far (`in_msgs` of its `/varz`).
+    fn messages_in(&self) -> u64 {
+        use std::io::{Read, Write};
+        let mut c = TcpStream::connect(("127.0.0.1", self.monitor)).expect("monitor");
+        c.write_all(b"GET /varz HTTP/1.0\r\nHost: localhost\r\n\r\n")
+            .expect("request");
+        let mut body = String::new();
+        c.read_to_string(&mut body).expect("varz");
+        let at = body.find("\"in_msgs\":").expect("in_msgs in /varz") + 10;
+        body[at..]
+            .trim_start()
+            .split(|c: char| !c.is_ascii_digit())
+            .next()
+            .and_then(|n| n.parse().ok())
+            .expect("a count")
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+const TOKEN: &str = "bus-test-token";
+
+/// A server with token authorisation on a free port of its own.
+fn server(dir: &Path) -> Server {
+    let bin = ["/usr/sbin/nats-server", "/usr/bin/nats-server"]
+        .into_iter()
+        .find(|p| Path::new(p).exists())
+        .expect("nats-server is not installed: run scripts/setup.sh (Debian package nats-server)");
+    for _ in 0..5 {
+        let port = std::net::TcpListener::bind("127.0.0.1:0")
+            .and_then(|l| l.local_addr())
+            .expect("a free port")
+            .port();
+        let monitor = std::net::TcpListener::bind("127.0.0.1:0")
+            .and_then(|l| l.local_addr())
+            .expect("a free port")
+            .port();
+        let conf = dir.join(format!("nats-{port}.conf"));
+        std::fs::write(
+            &conf,
+            format!(
+                "listen: 127.0.0.1:{port}\nhttp: 127.0.0.1:{monitor}\nauthorization {{ token: \"{TOKEN}\" }}\n"
+            ),
+        )
+        .expect("conf");
+        let mut child = Command::new(bin)
+            .arg("-c")
+            .arg(&conf)
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("start nats-server");
+        let t = Instant::now();
+        while TcpStream::connect(("127.0.0.1", port)).is_err() && t.elapsed().as_secs() < 10 {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        std::thread::sleep(Duration::from_millis(100));
+        // Another test's server may have taken the port meanwhile: ours has then exited.
+        if matches!(child.try_wait(), Ok(None)) {
+            return Server {
+                child,
+                port,
+                monitor,
+            };
+        }
+    }
+    panic!("no nats-server could listen");
+}
+
+fn frames(dir: &Path) -> Vec<Vec<u8>> {
+    let mut names: Vec<_> = std::fs::read_dir(dir)
+        .expect("frames")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "png"))
+        .collect();
+    names.sort();
+    names
+        .iter()
+        .map(|p| std::fs::read(p).expect("frame"))
+        .collect()
+}
+
+#[test]
+fn play_over_nats_draws_and_records_what_in_process_playback_does() {
+    let dir = scratch("play-bus");
+    let s = server(&dir);
+    let url = format!("nats://127.0.0.1:{}", s.port);
+    let s_ = |p: &Path| p.to_string_lossy().into_owned();
+    // The orrery: moving cellulae, so every frame sends scene-graph messages.
+    let play = |name: &str, bus: Option<&str>, token: &str| {
+        let out = dir.join(name);
+        let log = dir.join(format!("{name}.ermes"));
+        let mut args = vec![
+            "play".to_string(),
+            "channels/003-orrery".into(),
+            "--frames".into(),
+            "4".into(),
+            "--size".into(),
+            "160x90".into(),
+            "--out".into(),
+            s_(&out),
+            "--record".into(),
+            s_(&log),
+        ];
+        if let Some(b) = bus {
+            args.extend(["--bus".to_string(), b.to_string()]);
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = ultraport(&args, &[("ULTRAPORT_NATS_TOKEN", token)]);
+        (o, out, log)
+    };
+    let (o, local, local_log) = play("local", None, "");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let before = s.messages_in();
+    let (o, remote, remote_log) = play("remote", Some(&url), TOKEN);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // The server carried them: as many messages as play says went through it (and the probe of
+    // the subscription).
+    let err = text(&o.stderr);
+    let relayed: u64 = err
+        .lines()
+        .find_map(|l| l.strip_prefix("bus: "))
+        .and_then(|l| l.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no bus summary: {err}"));
+    assert!(relayed > 20, "{err}");
+    let carried = s.messages_in() - before;
+    assert!(
+        (relayed..=relayed + 2).contains(&carried),
+        "the server carried {carried} messages, play relayed {relayed}"
+    );
+    let (a, b) = (frames(&local), frames(&remote));
+    assert_eq!(a.len(), 4);
+    assert!(
+        a == b,
+        "the frames drawn over NATS differ from in-process playback"
+    );
+    assert_eq!(
+        std::fs::read(&local_log).expect("log"),
+        std::fs::read(&remote_log).expect("log"),
+        "the recorded sessions differ"
+    );
+    // A refused credential, and a server that is not there: errors naming the URL, nothing drawn.
+    let (o, out, _) = play("refused", Some(&url), "wrong-token");
+    assert!(!o.status.success());
+    let err = text(&o.stderr);
+    assert!(err.contains(&format!("--bus {url}")), "{err}");
+    assert!(
+        !out.join("frame-0000.png").exists(),
+        "a frame was drawn: {err}"
+    );
+    drop(s);
+    let (o, _, _) = play("down", Some(&url), TOKEN);
+    assert!(!o.status.success());
+    let err = text(&o.stderr);
+    assert!(
+        err.contains(&format!("--bus {url}")) && err.contains("connect"),
+        "{err}"
+    );
+}
