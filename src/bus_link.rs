@@ -1,5 +1,6 @@
 //! `play --bus nats://HOST:PORT`: the Nucleus's scene-graph stream reaches Specus through a NATS
-//! server instead of in process.
+//! server instead of in process; with `--serve` it goes to the `ultraport watch` processes that
+//! render it elsewhere.
 //!
 //! Each batch of envelopes a tick (or the start-up, a pick, an input) produced for Specus is
 //! published on Specus's subject (`ermes.v<wire version>.specus`, [`ermes::nats`]) in the wire
@@ -23,9 +24,12 @@ const TIMEOUT: Duration = Duration::from_secs(10);
 /// The NATS leg between the Nucleus and Specus.
 pub struct SpecusLink {
     bus: NatsBus,
-    inbox: NatsInbox,
+    /// Specus's subscription in this process; `None` when serving other processes (`--serve`).
+    inbox: Option<NatsInbox>,
     /// Envelopes sent and received (the frame statistics of the leg).
     pub relayed: u64,
+    /// Marks sent (`--serve`).
+    marks: u64,
 }
 
 impl std::fmt::Debug for SpecusLink {
@@ -42,8 +46,13 @@ impl std::fmt::Display for SpecusLink {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "bus: {} scene-graph messages reached Specus through {}",
+            "bus: {} scene-graph messages {} through {}",
             self.relayed,
+            if self.serving() {
+                "published for watchers"
+            } else {
+                "reached Specus"
+            },
             self.bus.url()
         )
     }
@@ -59,9 +68,49 @@ impl SpecusLink {
             .with_context(|| format!("--bus {url}: subscribing Specus"))?;
         Ok(SpecusLink {
             bus,
-            inbox,
+            inbox: Some(inbox),
             relayed: 0,
+            marks: 0,
         })
+    }
+
+    /// Connects to the server at `url` to publish the world's scene graph for the Specus of other
+    /// processes (`ultraport watch`).
+    pub fn serve(url: &str) -> Result<SpecusLink> {
+        let bus = NatsBus::connect(url, &NatsAuth::from_env(), "ermes")
+            .with_context(|| format!("--bus {url}"))?;
+        Ok(SpecusLink {
+            bus,
+            inbox: None,
+            relayed: 0,
+            marks: 0,
+        })
+    }
+
+    /// Whether the scene graph goes to other processes (`--serve`).
+    pub fn serving(&self) -> bool {
+        self.inbox.is_none()
+    }
+
+    /// Publishes `body` to Specus (a session mark or a frame's tick) and waits until the server
+    /// has it.
+    pub fn mark(&mut self, body: Message) -> Result<()> {
+        // From Specus's own address, which no scene-graph message has, numbered on their own.
+        self.marks += 1;
+        let e = Envelope {
+            seq: self.marks,
+            from: SPECUS,
+            to: SPECUS,
+            body,
+        };
+        let url = self.bus.url().to_string();
+        self.bus
+            .publish(&e)
+            .with_context(|| format!("sending to {url}"))?;
+        self.bus
+            .flush()
+            .with_context(|| format!("sending to {url}"))?;
+        Ok(())
     }
 
     /// Sends the scene-graph envelopes of `envelopes` to Specus through the server and returns them
@@ -78,9 +127,14 @@ impl SpecusLink {
                 .with_context(|| format!("{what}: sending Ermes message #{} to {url}", e.seq))?;
         }
         self.bus.flush().with_context(|| format!("{what}: {url}"))?;
+        let Some(inbox) = self.inbox.as_mut() else {
+            // Serving: this process draws its own copy (for picks), others draw what they receive.
+            self.relayed += sent.len() as u64;
+            return Ok(sent.into_iter().cloned().collect());
+        };
         let mut got = Vec::with_capacity(sent.len());
         while got.len() < sent.len() {
-            let Some(incoming) = self.bus.recv(&mut self.inbox, TIMEOUT)? else {
+            let Some(incoming) = self.bus.recv(inbox, TIMEOUT)? else {
                 bail!(
                     "{what}: {} of {} scene-graph messages did not come back from {url} within {} s",
                     sent.len() - got.len(),
@@ -99,11 +153,11 @@ impl SpecusLink {
             }
             got.push(e);
         }
-        if self.inbox.rejected() > 0 {
+        if inbox.rejected() > 0 {
             bail!(
                 "{what}: {} malformed or foreign packets on Specus's subject at {url} ({})",
-                self.inbox.rejected(),
-                self.inbox.last_rejection().unwrap_or("")
+                inbox.rejected(),
+                inbox.last_rejection().unwrap_or("")
             );
         }
         self.relayed += got.len() as u64;

@@ -16,6 +16,7 @@ mod replay;
 mod stored_channel;
 mod tabularium_cmd;
 mod view;
+mod watch;
 
 use std::process::ExitCode;
 
@@ -38,6 +39,8 @@ enum Command {
     Play(play::PlayArgs),
     /// Opens the desktop ultranaut viewer on a channel.
     View(view::ViewArgs),
+    /// Renders a world another process serves (`play CHANNEL --bus URL --serve`) from its NATS server.
+    Watch(watch::WatchArgs),
     /// Re-runs a recorded session: checks it, lists it, or renders it.
     Replay(replay::ReplayArgs),
     /// Runs a benchmark and writes its JSON report.
@@ -59,6 +62,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Play(args) => play::play(&args).map(|()| ExitCode::SUCCESS),
         Command::View(args) => view::view(args).map(|()| ExitCode::SUCCESS),
+        Command::Watch(args) => watch::watch(&args).map(|()| ExitCode::SUCCESS),
         Command::Replay(args) => replay::replay(&args).map(|()| ExitCode::SUCCESS),
         Command::Bench(args) => bench::bench(&args).map(|()| ExitCode::SUCCESS),
         // `carmina run` exits with the program's own status.

@@ -48,6 +48,11 @@ pub struct PlayArgs {
     /// `_PASSWORD`) instead of in process; what is drawn is what came back from the server.
     #[arg(long, value_name = "URL")]
     pub bus: Option<String>,
+    /// With --bus: run only the world, publishing its scene graph for `ultraport watch` processes
+    /// (which render it; start them first); nothing is rendered here. The world runs as fast as it
+    /// can: a watcher more than 8 192 messages behind loses messages, which its end check reports.
+    #[arg(long, requires = "bus", conflicts_with_all = ["out", "video"])]
+    pub serve: bool,
     /// How many frames to write, from --from on (the frames before it are played, not rendered).
     #[arg(long, default_value_t = 3, conflicts_with = "to")]
     pub frames: u64,
@@ -167,9 +172,9 @@ impl Compose {
 }
 
 pub fn play(args: &PlayArgs) -> Result<()> {
-    if args.out.is_none() && args.video.is_none() && args.record.is_none() {
+    if args.out.is_none() && args.video.is_none() && args.record.is_none() && !args.serve {
         anyhow::bail!(
-            "nothing to do: give --out DIR to write frames, --video FILE.mp4, --record FILE to record, or several"
+            "nothing to do: give --out DIR to write frames, --video FILE.mp4, --record FILE to record, --bus URL --serve to serve watchers, or several"
         );
     }
     let range = args.range()?;
@@ -228,6 +233,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             inputs: inputs(args)?,
             machine,
             bus: args.bus.clone(),
+            serve: args.serve,
         },
         &mut record,
         &mut |frame, scene, budget| sink.frame(frame, scene, budget),
@@ -306,7 +312,11 @@ fn play_tabula(
     session.picks = args.picks.clone();
     session.inputs = inputs(args)?;
     if let Some(url) = &args.bus {
-        session.link = Some(ultraport::bus_link::SpecusLink::connect(url)?);
+        session.link = Some(if args.serve {
+            ultraport::bus_link::SpecusLink::serve(url)?
+        } else {
+            ultraport::bus_link::SpecusLink::connect(url)?
+        });
     }
     let start = SessionMark::Start {
         // Absolute, so that `replay` finds the store from any folder.

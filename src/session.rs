@@ -174,6 +174,8 @@ pub struct PlayOptions {
     pub machine: MachineProbe,
     /// `--bus URL`: Specus receives the scene graph through this NATS server.
     pub bus: Option<String>,
+    /// `--serve`: with `bus`, the scene graph goes to `ultraport watch` processes instead.
+    pub serve: bool,
 }
 
 impl Default for PlayOptions {
@@ -184,6 +186,7 @@ impl Default for PlayOptions {
             inputs: Vec::new(),
             machine: MachineProbe::host(),
             bus: None,
+            serve: false,
         }
     }
 }
@@ -409,7 +412,11 @@ pub fn play_session(
     session.picks = options.picks;
     session.inputs = options.inputs;
     if let Some(url) = &options.bus {
-        session.link = Some(crate::bus_link::SpecusLink::connect(url)?);
+        session.link = Some(if options.serve {
+            crate::bus_link::SpecusLink::serve(url)?
+        } else {
+            crate::bus_link::SpecusLink::connect(url)?
+        });
     }
     let start = SessionMark::Start {
         channel: channel_dir.display().to_string(),
@@ -448,6 +455,9 @@ pub fn play_started(
         SessionMark::Start { width, height, .. } => (*width, *height),
         SessionMark::End { .. } => (0, 0),
     };
+    if let Some(link) = session.link.as_mut().filter(|l| l.serving()) {
+        link.mark(Message::Session(Box::new(start.clone())))?;
+    }
     emit(NUCLEUS, NUCLEUS, Message::Session(Box::new(start)))?;
     // The picks and the scripted input of a frame, once its messages are applied.
     let picks = std::mem::take(&mut session.picks);
@@ -499,6 +509,11 @@ pub fn play_started(
         let next = (frame + 1 < frames).then(|| session.tick_for(frame + 1));
         let (budget, spent) = session.nucleus.detail().spent();
         let budget_use = BudgetUse { budget, spent };
+        let tick_now = session.tick_for(frame);
+        if let Some(link) = session.link.as_mut().filter(|l| l.serving()) {
+            // The frame's scene graph is complete: watchers draw it now.
+            link.mark(Message::Tick(tick_now))?;
+        }
         let Session { nucleus, scene, .. } = &mut session;
         let (created, rendered, stats) = time_base.run_period(
             || -> Result<Option<Vec<Envelope>>> {
@@ -539,10 +554,16 @@ pub fn play_started(
             session.nucleus.detail().scale()
         );
     }
-    if let Some(link) = &session.link {
+    let scene_hash = session.scene.scene_hash();
+    if let Some(link) = session.link.as_mut() {
+        if link.serving() {
+            link.mark(Message::Session(Box::new(SessionMark::End {
+                frames,
+                scene_hash,
+            })))?;
+        }
         eprintln!("{link}");
     }
-    let scene_hash = session.scene.scene_hash();
     emit(
         NUCLEUS,
         NUCLEUS,

@@ -187,3 +187,105 @@ fn play_over_nats_draws_and_records_what_in_process_playback_does() {
         "{err}"
     );
 }
+
+#[test]
+fn a_served_world_is_drawn_by_watchers_in_other_processes() {
+    use std::io::{BufRead, BufReader};
+    let dir = scratch("play-serve");
+    let s = server(&dir);
+    let url = format!("nats://127.0.0.1:{}", s.port);
+    let s_ = |p: &Path| p.to_string_lossy().into_owned();
+    let local = dir.join("local");
+    let o = ultraport(
+        &[
+            "play",
+            "channels/003-orrery",
+            "--frames",
+            "5",
+            "--size",
+            "160x90",
+            "--out",
+            &s_(&local),
+        ],
+        &[],
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // Two watchers, each listening before the world starts.
+    let watchers: Vec<(Child, std::path::PathBuf)> = (0..2)
+        .map(|k| {
+            let out = dir.join(format!("watch{k}"));
+            let mut child = Command::new(env!("CARGO_BIN_EXE_ultraport"))
+                .current_dir(support::root())
+                .args([
+                    "watch",
+                    "--bus",
+                    &url,
+                    "--out",
+                    &s_(&out),
+                    "--timeout",
+                    "60",
+                ])
+                .env("ULTRAPORT_NATS_TOKEN", TOKEN)
+                .env(
+                    "XDG_CACHE_HOME",
+                    Path::new(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
+                )
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .spawn()
+                .expect("start watch");
+            let mut line = String::new();
+            BufReader::new(child.stdout.as_mut().expect("stdout"))
+                .read_line(&mut line)
+                .expect("watch's first line");
+            assert!(line.starts_with("watch: listening on"), "{line}");
+            (child, out)
+        })
+        .collect();
+    let o = ultraport(
+        &[
+            "play",
+            "channels/003-orrery",
+            "--frames",
+            "5",
+            "--size",
+            "160x90",
+            "--bus",
+            &url,
+            "--serve",
+        ],
+        &[("ULTRAPORT_NATS_TOKEN", TOKEN)],
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let want = frames(&local);
+    assert_eq!(want.len(), 5);
+    for (child, out) in watchers {
+        let o = child.wait_with_output().expect("watch");
+        let said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+        assert!(o.status.success(), "{said}");
+        assert!(
+            said.contains("watched 5 of 5 frames") && said.contains("matches the world's"),
+            "{said}"
+        );
+        assert!(frames(&out) == want, "a watcher drew other frames: {said}");
+    }
+    // Nobody serving: a watcher says so instead of waiting for ever.
+    let o = ultraport(
+        &[
+            "watch",
+            "--bus",
+            &url,
+            "--out",
+            &s_(&dir.join("idle")),
+            "--timeout",
+            "1",
+        ],
+        &[("ULTRAPORT_NATS_TOKEN", TOKEN)],
+    );
+    assert!(!o.status.success());
+    assert!(
+        text(&o.stderr).contains("nothing came from"),
+        "{}",
+        text(&o.stderr)
+    );
+}
