@@ -135,6 +135,7 @@ impl Parser<'_> {
         let (mut signed, mut unsigned) = (false, false);
         let mut base: Option<Type> = None;
         let mut any = false;
+        self.last_enum_unsigned = false;
         loop {
             let t = self.peek().clone();
             let Some(s) = t.ident().cloned() else { break };
@@ -281,6 +282,9 @@ impl Parser<'_> {
                 return self.error(pos, "unterminated struct definition");
             }
             let (base, _) = self.decl_specs(false)?;
+            // A bit-field of an enumeration with no negative enumerator is unsigned, as gcc
+            // makes it (C leaves a bit-field of enum type to the implementation).
+            let enum_unsigned = self.last_enum_unsigned && base == Type::I32;
             loop {
                 let (name, ty, fpos) = if self.is(":") {
                     (None, base.clone(), self.pos())
@@ -295,6 +299,11 @@ impl Parser<'_> {
                     Some(self.bit_field_width(&name, &ty, w, epos))
                 } else {
                     None
+                };
+                let ty = if width.is_some() && enum_unsigned && ty == Type::I32 {
+                    Type::U32
+                } else {
+                    ty
                 };
                 match &name {
                     Some(n) if fields.iter().any(|f| f.name.as_ref() == Some(n)) => {
@@ -366,26 +375,43 @@ impl Parser<'_> {
         id
     }
 
+    /// An `enum` specifier: its enumerators are declared; [`Parser::last_enum_unsigned`] says
+    /// whether none of them is negative (for a tag without a body, what its definition said).
     pub(super) fn enum_spec(&mut self) -> PResult<()> {
-        if self.peek().ident().is_some() && !self.is("{") {
-            self.i += 1;
-        }
+        let tag = match self.peek().ident() {
+            Some(t) if !self.is("{") => {
+                let t = t.clone();
+                self.i += 1;
+                Some(t)
+            }
+            _ => None,
+        };
         if !self.eat("{") {
+            self.last_enum_unsigned = tag
+                .as_ref()
+                .and_then(|t| self.enum_unsigned.get(t).copied())
+                .unwrap_or(false);
             return Ok(());
         }
         let mut next: i64 = 0;
+        let mut unsigned = true;
         while !self.is("}") {
             let (name, _) = self.ident()?;
             if self.eat("=") {
                 let e = self.cond_expr()?;
                 next = self.const_int(&e)?;
             }
+            unsigned &= next >= 0;
             self.declare(name, Sym::Enum(next));
             next = next.wrapping_add(1);
             if !self.eat(",") {
                 break;
             }
         }
+        if let Some(t) = tag {
+            self.enum_unsigned.insert(t, unsigned);
+        }
+        self.last_enum_unsigned = unsigned;
         self.expect("}")
     }
 

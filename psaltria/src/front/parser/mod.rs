@@ -62,6 +62,11 @@ pub struct Parser<'a> {
     eof: Token,
     /// `--std c89`: each C99 construct is an error naming it.
     c89: bool,
+    /// Per enumeration tag, whether none of its enumerators is negative (gcc then makes the
+    /// enumeration's type `unsigned int`, which decides a bit-field of it: see `struct_spec`).
+    enum_unsigned: HashMap<Rc<str>, bool>,
+    /// Whether the last `enum` specifier `decl_specs` read has no negative enumerator.
+    last_enum_unsigned: bool,
 }
 
 impl std::fmt::Debug for Parser<'_> {
@@ -109,6 +114,8 @@ impl<'a> Parser<'a> {
                 hide: None,
             },
             c89: false,
+            enum_unsigned: HashMap::new(),
+            last_enum_unsigned: false,
         }
     }
 
