@@ -2,6 +2,11 @@
 
 use super::*;
 
+/// The test options in dialect `std`.
+fn dialect(std: psaltria::Std) -> CompileOptions<'static> {
+    CompileOptions { std, ..opts() }
+}
+
 #[test]
 fn strict_c89_names_every_c99_construct_it_refuses() {
     let src = "struct S { int a; };\n\
@@ -11,15 +16,9 @@ fn strict_c89_names_every_c99_construct_it_refuses() {
                \x20   int late = 3;\n    for (int i = 0; i < 2; i++) n += i;\n\
                \x20   n += (struct S){4}.a;\n    _Bool b = 1;\n\
                \x20   return n + late + s.a + b + __func__[0];\n}\n";
-    let c99 = CompileOptions {
-        std: psaltria::Std::C99,
-        ..opts()
-    };
+    let c99 = dialect(psaltria::Std::C99);
     assert!(compile("c99.c", src, &c99).is_ok(), "C99 accepts it all");
-    let c89 = CompileOptions {
-        std: psaltria::Std::C89,
-        ..opts()
-    };
+    let c89 = dialect(psaltria::Std::C89);
     let errs = compile("c99.c", src, &c89)
         .expect_err("C89 refuses")
         .to_string();
@@ -49,15 +48,9 @@ fn strict_c89_refuses_line_comments_variadic_macros_and_c99_library_calls() {
                int main(void) // C99 comment\n{\n    char b[8];\n\
                \x20   double r = round(2.5) + floor(1.5);\n\
                \x20   snprintf(b, 8, \"%d\", 1);\n    LOG(\"x\");\n    return (int)r;\n}\n";
-    let c99 = CompileOptions {
-        std: psaltria::Std::C99,
-        ..opts()
-    };
+    let c99 = dialect(psaltria::Std::C99);
     assert!(compile("c99.c", src, &c99).is_ok(), "C99 accepts it all");
-    let c89 = CompileOptions {
-        std: psaltria::Std::C89,
-        ..opts()
-    };
+    let c89 = dialect(psaltria::Std::C89);
     let errs = compile("c99.c", src, &c89)
         .expect_err("C89 refuses")
         .to_string();
