@@ -36,7 +36,8 @@
 //! - `raycast_bruteforce_mismatches`: on a sample of both ray sets (256 each, `--quick` 64), queries
 //!   whose BVH answer differs from a loop over all triangles (closest distance bit for bit, any-hit
 //!   boolean); must be 0.
-//! - `raycast_bvh_nodes`, `raycast_bvh_depth`, `raycast_bvh_mbytes`: the tree's size.
+//! - `raycast_bvh_nodes`, `raycast_bvh_depth`, `raycast_bvh_mbytes`: the tree's size;
+//!   `raycast_bvh_sah_cost` its quality ([`Bvh::sah_cost`]: lower is better, the same scene each run).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -263,6 +264,7 @@ pub fn measure(quick: bool, report: &mut Report) {
     );
     report.metric("raycast_bvh_nodes", bvh.node_count() as f64);
     report.metric("raycast_bvh_depth", bvh.depth() as f64);
+    report.metric("raycast_bvh_sah_cost", bvh.sah_cost());
     report.metric("raycast_bvh_mbytes", bvh.memory_bytes() as f64 / 1e6);
 
     let mut rng = Rng(0x5eed_0000_0000_0002);

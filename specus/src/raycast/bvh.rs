@@ -8,17 +8,20 @@
 //! binning along the widest centroid axis (each bin keeps the bounds and the centroid bounds of its
 //! references; interleaved sets of bins for large ranges, so that consecutive references do not wait
 //! on the same bin), and a branch-free partition in place (blocks of offsets of the references on
-//! the wrong side, as in Edelkamp and Weiß's BlockQuicksort). The bins give the children's bounds,
-//! their centroid bounds and the partition's threshold, so there is no other pass. Ranges of at
-//! most [`SWEEP_RANGE`] references (most of the calls, few of the references) are instead sorted
-//! along the axis and every boundary costed exactly: cheaper than setting up bins for them, and the
-//! exact SAH split. The split cost
+//! the wrong side, as in Edelkamp and Weiß's BlockQuicksort). The split axis is a const generic
+//! parameter, so every coordinate the passes read sits at a fixed offset. The bins give the
+//! children's bounds, their centroid bounds and the partition's threshold, so there is no other
+//! pass. Ranges of at most [`SWEEP_RANGE`] references (most of the calls, few of the references)
+//! are instead sorted along the axis and every boundary costed exactly: cheaper than setting up
+//! bins for them, and the exact SAH split (16 gives a lower [`Bvh::sah_cost`] than 32 on the
+//! benchmark scene, and fewer instructions). The leaves' packets are gathered in one pass at the
+//! end, in leaf order. The split cost
 //! counts packets of four triangles (`ceil(n / 4)`), the unit a leaf is tested in, so ranges of at
 //! most [`MAX_LEAF`] triangles are always leaves. From a level of `41 - ceil(log2(n) / 2)` on,
 //! splits are at the object median (which divides a range by four per level), which bounds the depth
 //! below 41 levels, three stack entries each, whatever the input.
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
 use super::RaycastError;
 use super::triangle::Packet;
@@ -35,7 +38,7 @@ const BINS: usize = 16;
 const BINS_SMALL: usize = 8;
 const SMALL_RANGE: usize = 64;
 /// Ranges of at most this many references are split by an exact sweep instead of bins.
-const SWEEP_RANGE: usize = 32;
+const SWEEP_RANGE: usize = 16;
 /// Every box is grown by this fraction of the scene's largest extent (and one ulp).
 const BOX_MARGIN: f32 = 1.0 / (1 << 20) as f32;
 
@@ -110,6 +113,11 @@ struct PrimRef {
 }
 
 impl PrimRef {
+    const ZERO: PrimRef = PrimRef {
+        lo: [0.0; 4],
+        hi: [0.0; 4],
+    };
+
     fn index(&self) -> usize {
         self.lo[3].to_bits() as usize
     }
@@ -117,7 +125,7 @@ impl PrimRef {
     /// Twice the box centre (the centroid space of the build).
     #[inline(always)]
     fn centroid(&self) -> [f32; 4] {
-        std::array::from_fn(|k| self.lo[k] + self.hi[k])
+        (Vec4::from_array(self.lo) + Vec4::from_array(self.hi)).to_array()
     }
 }
 
@@ -136,20 +144,13 @@ impl Aabb {
 
     #[inline(always)]
     fn grow(&mut self, lo: [f32; 4], hi: [f32; 4]) {
-        self.lo = std::array::from_fn(|k| {
-            if lo[k] < self.lo[k] {
-                lo[k]
-            } else {
-                self.lo[k]
-            }
-        });
-        self.hi = std::array::from_fn(|k| {
-            if hi[k] > self.hi[k] {
-                hi[k]
-            } else {
-                self.hi[k]
-            }
-        });
+        // `minps`/`maxps`: coordinates are finite, so NaN never enters.
+        self.lo = Vec4::from_array(self.lo)
+            .min(Vec4::from_array(lo))
+            .to_array();
+        self.hi = Vec4::from_array(self.hi)
+            .max(Vec4::from_array(hi))
+            .to_array();
     }
 
     /// Half the surface area.
@@ -225,7 +226,6 @@ impl Binning {
 /// centroid of the right ones: the threshold reproduces the binning exactly.)
 #[derive(Debug, Clone, Copy)]
 struct Split {
-    axis: usize,
     threshold: f32,
     /// References that go left.
     left: usize,
@@ -297,81 +297,69 @@ pub fn is_degenerate(t: &[Vec3; 3]) -> bool {
     n == [0.0; 3]
 }
 
-/// The best SAH split of `refs` into `B` bins along each of `axes` (`SETS` interleaved sets of
-/// bins), if one of them has a centroid extent.
-fn sah<const B: usize, const SETS: usize, const A: usize>(
+/// The best SAH split of `refs` into `B` bins along axis `K` (`SETS` interleaved sets of bins),
+/// if the axis has a centroid extent. The axis is a constant so that every coordinate is read from
+/// a fixed offset (a variable lane of a vector register costs a round trip through memory).
+fn sah<const B: usize, const SETS: usize, const K: usize>(
     refs: &[PrimRef],
     g: &Binning,
-    axes: [usize; A],
 ) -> Option<Split> {
-    let mut bins = [[[Bin::EMPTY; B]; A]; SETS];
-    let mut counts = [[[0u32; B]; A]; SETS];
+    if g.scale[K] == 0.0 {
+        return None;
+    }
+    let mut bins = [[Bin::EMPTY; B]; SETS];
+    let mut counts = [[0u32; B]; SETS];
     let mut chunks = refs.chunks_exact(SETS);
     for chunk in &mut chunks {
         for (set, r) in chunk.iter().enumerate() {
-            let c = r.centroid();
-            for (a, &k) in axes.iter().enumerate() {
-                let i = g.bin(r.lo[k & 3] + r.hi[k & 3], k, B);
-                bins[set][a][i].grow(r, c);
-                counts[set][a][i] += 1;
-            }
+            let i = g.bin(r.lo[K] + r.hi[K], K, B);
+            bins[set][i].grow(r, r.centroid());
+            counts[set][i] += 1;
         }
     }
     for r in chunks.remainder() {
-        let c = r.centroid();
-        for (a, &k) in axes.iter().enumerate() {
-            let i = g.bin(r.lo[k & 3] + r.hi[k & 3], k, B);
-            bins[0][a][i].grow(r, c);
-            counts[0][a][i] += 1;
-        }
+        let i = g.bin(r.lo[K] + r.hi[K], K, B);
+        bins[0][i].grow(r, r.centroid());
+        counts[0][i] += 1;
     }
     for set in 1..SETS {
-        for a in 0..A {
-            for i in 0..B {
-                let b = bins[set][a][i];
-                bins[0][a][i].merge(&b);
-                counts[0][a][i] += counts[set][a][i];
-            }
+        for i in 0..B {
+            let b = bins[set][i];
+            bins[0][i].merge(&b);
+            counts[0][i] += counts[set][i];
         }
     }
     let (bins, counts) = (&bins[0], &counts[0]);
-    let mut best: Option<(usize, usize, f32)> = None;
-    for (a, &axis) in axes.iter().enumerate() {
-        if g.scale[axis] == 0.0 {
+    let mut best: Option<(usize, f32)> = None;
+    let mut left_cost = [0.0f32; B];
+    let mut left_n = [0u32; B];
+    let (mut acc, mut n) = (Aabb::EMPTY, 0);
+    for i in 0..B - 1 {
+        acc.grow(bins[i].b.lo, bins[i].b.hi);
+        n += counts[i];
+        left_n[i] = n;
+        left_cost[i] = acc.half_area() * packets_for(n as usize);
+    }
+    let (mut acc, mut n) = (Aabb::EMPTY, 0);
+    for i in (1..B).rev() {
+        acc.grow(bins[i].b.lo, bins[i].b.hi);
+        n += counts[i];
+        if n == 0 || left_n[i - 1] == 0 {
             continue;
         }
-        let mut left_cost = [0.0f32; B];
-        let mut left_n = [0u32; B];
-        let (mut acc, mut n) = (Aabb::EMPTY, 0);
-        for i in 0..B - 1 {
-            acc.grow(bins[a][i].b.lo, bins[a][i].b.hi);
-            n += counts[a][i];
-            left_n[i] = n;
-            left_cost[i] = acc.half_area() * packets_for(n as usize);
-        }
-        let (mut acc, mut n) = (Aabb::EMPTY, 0);
-        for i in (1..B).rev() {
-            acc.grow(bins[a][i].b.lo, bins[a][i].b.hi);
-            n += counts[a][i];
-            if n == 0 || left_n[i - 1] == 0 {
-                continue;
-            }
-            let cost = left_cost[i - 1] + acc.half_area() * packets_for(n as usize);
-            if best.is_none_or(|b| cost < b.2) {
-                best = Some((a, i - 1, cost));
-            }
+        let cost = left_cost[i - 1] + acc.half_area() * packets_for(n as usize);
+        if best.is_none_or(|b| cost < b.1) {
+            best = Some((i - 1, cost));
         }
     }
-    let (a, bin, _) = best?;
+    let (bin, _) = best?;
     let mut halves = [Bin::EMPTY; 2];
-    for (i, b) in bins[a].iter().enumerate() {
+    for (i, b) in bins.iter().enumerate() {
         halves[usize::from(i > bin)].merge(b);
     }
-    let axis = axes[a];
     Some(Split {
-        axis,
-        threshold: halves[0].c.hi[axis & 3],
-        left: counts[a][..=bin].iter().sum::<u32>() as usize,
+        threshold: halves[0].c.hi[K],
+        left: counts[..=bin].iter().sum::<u32>() as usize,
         bounds: [halves[0].b, halves[1].b],
         centroids: [halves[0].c, halves[1].c],
     })
@@ -385,8 +373,8 @@ struct Builder<'a> {
     margin: f32,
     median_depth: usize,
     nodes: Vec<Node>,
-    packets: Vec<Packet>,
-    ids: Vec<[u32; 4]>,
+    /// Per leaf, its first reference and its triangle count.
+    leaves: Vec<(u32, u8)>,
     depth: usize,
 }
 
@@ -398,94 +386,116 @@ impl Builder<'_> {
             // A split costs a step and at least two packets instead of one.
             return None;
         }
-        let refs = &self.refs[s.start..s.end];
         let c = &s.centroids;
         let widest = (0..3)
             .max_by(|&a, &b| c.extent(a).total_cmp(&c.extent(b)))
             .unwrap_or(0);
-        if !median && n <= SWEEP_RANGE {
-            return Some(self.sweep(s, widest).unwrap_or_else(|| self.median(s)));
-        }
-        let split = if median {
-            None
-        } else if n >= SMALL_RANGE {
-            sah::<BINS, 4, 1>(refs, &Binning::new(c, BINS), [widest])
-        } else {
-            sah::<BINS_SMALL, 1, 1>(refs, &Binning::new(c, BINS_SMALL), [widest])
+        let halves = match widest {
+            0 => self.split_along::<0>(s, median),
+            1 => self.split_along::<1>(s, median),
+            _ => self.split_along::<2>(s, median),
         };
-        Some(match split {
-            Some(sp) => self.partition(s, &sp).unwrap_or_else(|| self.median(s)),
-            None => self.median(s),
-        })
+        Some(halves.unwrap_or_else(|| self.median(s)))
+    }
+
+    /// The split of `s` along its widest centroid axis `K` (exact for small ranges, binned for
+    /// larger ones); `None` where the median must do.
+    fn split_along<const K: usize>(&mut self, s: &Span, median: bool) -> Option<[Span; 2]> {
+        if median {
+            return None;
+        }
+        let n = s.len();
+        if n <= SWEEP_RANGE {
+            return self.sweep::<K>(s);
+        }
+        let refs = &self.refs[s.start..s.end];
+        let c = &s.centroids;
+        let split = if n >= SMALL_RANGE {
+            sah::<BINS, 4, K>(refs, &Binning::new(c, BINS))
+        } else {
+            sah::<BINS_SMALL, 1, K>(refs, &Binning::new(c, BINS_SMALL))
+        }?;
+        self.partition::<K>(s, &split)
     }
 
     /// The exact SAH split of a small range along `axis`: the references sorted by centroid, every
     /// boundary between two of them costed with prefix and suffix bounds. `None` when all centroids
-    /// coincide on the axis (no boundary separates them).
-    fn sweep(&mut self, s: &Span, axis: usize) -> Option<[Span; 2]> {
+    /// coincide on the axis (no boundary separates them). The sort moves 8-byte (key, offset) pairs
+    /// and the references are permuted once, at the end; only the areas of the suffixes are kept, and
+    /// the two halves' bounds are gathered during the permutation.
+    fn sweep<const K: usize>(&mut self, s: &Span) -> Option<[Span; 2]> {
         let refs = &mut self.refs[s.start..s.end];
         let n = refs.len();
-        let k = axis & 3;
-        if s.centroids.extent(k) <= 0.0 {
+        if s.centroids.extent(K) <= 0.0 || n > SWEEP_RANGE {
             return None;
         }
-        let key = |r: &PrimRef| r.lo[k] + r.hi[k];
-        // Insertion sort: ranges here are at most `SWEEP_RANGE` long.
+        let mut order = [(0.0f32, 0u8); SWEEP_RANGE];
+        for (i, r) in refs.iter().enumerate() {
+            order[i] = (r.lo[K] + r.hi[K], i as u8);
+        }
+        // Insertion sort (stable): ranges here are at most `SWEEP_RANGE` long.
         for i in 1..n {
-            let r = refs[i];
+            let e = order[i];
             let mut j = i;
-            while j > 0 && key(&refs[j - 1]) > key(&r) {
-                refs[j] = refs[j - 1];
+            while j > 0 && order[j - 1].0 > e.0 {
+                order[j] = order[j - 1];
                 j -= 1;
             }
-            refs[j] = r;
+            order[j] = e;
         }
-        // Suffix bounds and centroid bounds: `right[i]` covers `refs[i..]`.
-        let mut right = [Bin::EMPTY; SWEEP_RANGE];
-        let mut acc = Bin::EMPTY;
+        // `right_area[i]`: half the surface area of the bounds of the sorted `i..`.
+        let mut right_area = [0.0f32; SWEEP_RANGE];
+        let mut acc = Aabb::EMPTY;
         for i in (1..n).rev() {
-            acc.grow(&refs[i], refs[i].centroid());
-            right[i] = acc;
+            let r = &refs[usize::from(order[i].1)];
+            acc.grow(r.lo, r.hi);
+            right_area[i] = acc.half_area();
         }
-        let mut left = Bin::EMPTY;
-        let mut best: Option<(usize, f32, Bin)> = None;
+        let mut left = Aabb::EMPTY;
+        let mut best: Option<(usize, f32)> = None;
         for i in 1..n {
-            left.grow(&refs[i - 1], refs[i - 1].centroid());
+            let r = &refs[usize::from(order[i - 1].1)];
+            left.grow(r.lo, r.hi);
             // Equal centroids stay on one side, as the binned split keeps them.
-            if key(&refs[i - 1]) == key(&refs[i]) {
+            if order[i - 1].0 == order[i].0 {
                 continue;
             }
-            let cost =
-                left.b.half_area() * packets_for(i) + right[i].b.half_area() * packets_for(n - i);
+            let cost = left.half_area() * packets_for(i) + right_area[i] * packets_for(n - i);
             if best.is_none_or(|b| cost < b.1) {
-                best = Some((i, cost, left));
+                best = Some((i, cost));
             }
         }
-        let (split, _, l) = best?;
+        let (split, _) = best?;
+        let mut sorted = [PrimRef::ZERO; SWEEP_RANGE];
+        let mut halves = [Bin::EMPTY; 2];
+        for (i, &(_, at)) in order[..n].iter().enumerate() {
+            let r = refs[usize::from(at)];
+            halves[usize::from(i >= split)].grow(&r, r.centroid());
+            sorted[i] = r;
+        }
+        refs.copy_from_slice(&sorted[..n]);
         let mid = s.start + split;
-        let r = right[split];
         let half = |start, end, h: &Bin| Span {
             start,
             end,
             bounds: h.b,
             centroids: h.c,
         };
-        Some([half(s.start, mid, &l), half(mid, s.end, &r)])
+        Some([half(s.start, mid, &halves[0]), half(mid, s.end, &halves[1])])
     }
 
     /// Partitions `s` by `sp` in place, branch-free: a block of references on each side of the
     /// boundary `sp.left` is scanned into a list of offsets of those on the wrong side, and the two
     /// lists are swapped pairwise. `None` if the counts do not match (which the threshold rules out;
     /// the references are then still a permutation of the range).
-    fn partition(&mut self, s: &Span, sp: &Split) -> Option<[Span; 2]> {
+    fn partition<const K: usize>(&mut self, s: &Span, sp: &Split) -> Option<[Span; 2]> {
         const BLOCK: usize = 128;
         let refs = &mut self.refs[s.start..s.end];
         let (n, split) = (refs.len(), sp.left);
         if split == 0 || split >= n {
             return None;
         }
-        let k = sp.axis & 3;
-        let left = |p: &PrimRef| p.lo[k] + p.hi[k] <= sp.threshold;
+        let left = |p: &PrimRef| p.lo[K] + p.hi[K] <= sp.threshold;
         // Wrong-side offsets of the current block on the left (right) of the boundary.
         let (mut lo, mut lo_base, mut lo_n, mut lo_next) = ([0u8; BLOCK], 0, 0, 0);
         let (mut hi, mut hi_base, mut hi_n, mut hi_next) = ([0u8; BLOCK], 0, 0, 0);
@@ -574,21 +584,39 @@ impl Builder<'_> {
         ]
     }
 
-    /// Makes the packet of a leaf; returns its reference.
+    /// Records a leaf; returns its reference. Its packet is made by [`Builder::packets`] once the
+    /// tree stands (the range of references no longer moves by then).
     fn leaf(&mut self, s: &Span) -> u32 {
-        let index = self.packets.len() as u32;
-        let mut packet = Packet::EMPTY;
-        let mut ids = [u32::MAX; 4];
-        for (lane, r) in self.refs[s.start..s.end].iter().take(4).enumerate() {
-            let i = r.index();
-            if let Some(t) = self.triangles.get(i) {
-                packet.set(lane, t);
-                ids[lane] = i as u32;
-            }
-        }
-        self.packets.push(packet);
-        self.ids.push(ids);
+        let index = self.leaves.len() as u32;
+        self.leaves
+            .push((s.start as u32, s.len().min(MAX_LEAF) as u8));
         LEAF | index
+    }
+
+    /// The packets and triangle ids of the leaves, in one pass in leaf order: the triangles are
+    /// gathered by index (random reads), and with nothing else in between the reads of
+    /// consecutive leaves overlap.
+    fn packets(&self) -> (Vec<Packet>, Vec<[u32; 4]>) {
+        let mut packets = Vec::with_capacity(self.leaves.len());
+        let mut ids = Vec::with_capacity(self.leaves.len());
+        for &(start, len) in &self.leaves {
+            let start = start as usize;
+            let mut packet = Packet::EMPTY;
+            let mut lane_ids = [u32::MAX; 4];
+            for (lane, r) in self.refs[start..start + usize::from(len)]
+                .iter()
+                .enumerate()
+            {
+                let i = r.index();
+                if let Some(t) = self.triangles.get(i) {
+                    packet.set(lane, t);
+                    lane_ids[lane] = i as u32;
+                }
+            }
+            packets.push(packet);
+            ids.push(lane_ids);
+        }
+        (packets, ids)
     }
 
     /// Builds the node in `task.slot` and queues its node children.
@@ -693,8 +721,7 @@ impl Bvh {
             margin,
             median_depth: MAX_DEPTH.saturating_sub(ceil_log2(n).div_ceil(2)),
             nodes: Vec::with_capacity(n / 6 + 1),
-            packets: Vec::with_capacity(n / 2 + 1),
-            ids: Vec::with_capacity(n / 2 + 1),
+            leaves: Vec::with_capacity(n / 2 + 1),
             depth: 0,
         };
         let all = Span {
@@ -720,10 +747,11 @@ impl Bvh {
             Some(b.leaf(&all))
         };
         let grow = |x: f32, s: f32| x + s * margin;
+        let (packets, ids) = b.packets();
         Ok(Bvh {
             nodes: b.nodes,
-            packets: b.packets,
-            ids: b.ids,
+            packets,
+            ids,
             root,
             bounds: root.map(|_| {
                 let lo = Vec3::from_slice(&bounds.lo[..3]).map(|x| grow(x, -1.0).next_down());
@@ -789,6 +817,36 @@ impl Bvh {
     /// The scene's bounds (grown by the robustness margin), `None` when nothing can be hit.
     pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
         self.bounds
+    }
+
+    /// The tree's expected cost of a random ray by the surface-area heuristic: the sum over the
+    /// boxes of the tree of their area relative to the root's, times one for a node's four-box test
+    /// and one for a leaf's packet test (the root's own box test counts one). A lower cost means a
+    /// better tree for the same triangles; 0 for an empty tree.
+    pub fn sah_cost(&self) -> f64 {
+        let Some((lo, hi)) = self.bounds else {
+            return 0.0;
+        };
+        let area = |lo: [f32; 3], hi: [f32; 3]| {
+            let e: [f64; 3] = std::array::from_fn(|k| f64::from(hi[k]) - f64::from(lo[k]));
+            e[0] * e[1] + e[1] * e[2] + e[2] * e[0]
+        };
+        let root = area(lo.to_array(), hi.to_array());
+        if root <= 0.0 || self.nodes.is_empty() {
+            return 1.0;
+        }
+        let mut sum = root;
+        for node in &self.nodes {
+            for lane in 0..4 {
+                if node.r[0][lane] > node.r[3][lane] {
+                    continue;
+                }
+                let lo = [node.r[0][lane], node.r[1][lane], node.r[2][lane]];
+                let hi = [node.r[3][lane], node.r[4][lane], node.r[5][lane]];
+                sum += area(lo, hi);
+            }
+        }
+        sum / root
     }
 
     /// Bytes of the nodes, packets and ids.

@@ -235,6 +235,30 @@ fn structure_is_consistent() {
     assert!(bvh.leaf_count() >= tris.len() / 4);
 }
 
+#[test]
+fn sah_cost_is_the_area_weighted_count_of_box_tests() {
+    // Two clusters of four triangles in the plane z = 0: one in [0, 1]², one in [10, 11] x [0, 1].
+    // The tree is a root node with two leaves; its cost is the root's test plus each leaf's,
+    // weighted by area relative to the root's: (11 + 1 + 1) / 11.
+    let quad = |x: f32| {
+        let p = |u: f32, v: f32| Vec3::new(x + u, v, 0.0);
+        [
+            [p(0.0, 0.0), p(0.5, 0.0), p(0.5, 1.0)],
+            [p(0.0, 0.0), p(0.5, 1.0), p(0.0, 1.0)],
+            [p(0.5, 0.0), p(1.0, 0.0), p(1.0, 1.0)],
+            [p(0.5, 0.0), p(1.0, 1.0), p(0.5, 1.0)],
+        ]
+    };
+    let tris: Vec<_> = quad(0.0).into_iter().chain(quad(10.0)).collect();
+    let bvh = Bvh::build(&tris).expect("finite");
+    assert_eq!((bvh.node_count(), bvh.leaf_count()), (1, 2));
+    let cost = bvh.sah_cost();
+    assert!((cost - 13.0 / 11.0).abs() < 1e-4, "{cost}");
+    assert_eq!(Bvh::default().sah_cost(), 0.0);
+    let one = Bvh::build(&tris[..3]).expect("finite");
+    assert_eq!(one.sah_cost(), 1.0, "a root leaf is one packet test");
+}
+
 /// A closed, tessellated box `[-1, 1]³` with `n` x `n` quads per face, as an indexed mesh (shared
 /// vertices are one vertex), rotated and moved by `f`.
 fn closed_box(n: usize, f: impl Fn(Vec3) -> Vec3) -> (Vec<[f32; 3]>, Vec<u32>) {
