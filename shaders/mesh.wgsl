@@ -602,8 +602,13 @@ fn light_visibility(flags: vec4<u32>, p: vec3<f32>, n: vec3<f32>, pix: vec2<f32>
     return vis;
 }
 
-// The shading normal: the interpolated one, flipped on back faces (two-sided lighting).
-fn shading_normal(normal_in: vec3<f32>, front: bool) -> vec3<f32> {
+// The shading normal: the interpolated one, flipped on back faces (two-sided lighting). Lines and
+// points sent without normals have zero ones: they are lit as a surface facing the viewer (the eye
+// is the origin of the camera-relative `rel_pos`).
+fn shading_normal(normal_in: vec3<f32>, front: bool, rel_pos: vec3<f32>) -> vec3<f32> {
+    if dot(normal_in, normal_in) < 1e-20 {
+        return normalize(-rel_pos);
+    }
     let n = normalize(normal_in);
     return select(-n, n, front);
 }
@@ -667,7 +672,7 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
     if flags.x != 0u && material.maps.w == 0u {
         ill = in.color;
     } else {
-        let geometric = shading_normal(in.normal, front);
+        let geometric = shading_normal(in.normal, front, in.rel_pos);
         let n = mapped_normal(geometric, in.tangent, normal_texel, front);
         // Shadows are tested with the geometric normal (biases are set for it).
         let vis = light_visibility(flags, in.rel_pos, geometric, in.clip.xy, frame.shadow.y != 0u);
@@ -799,7 +804,7 @@ fn fs_shadow_mask(in: VertexOut, @builtin(front_facing) front: bool) -> MaskOut 
     out.visibility = vec4<f32>(1.0);
     out.depth = length(in.rel_pos);
     let mine = (instances[in.instance].flags.y >> 16u) & 0xfu;
-    let n = shading_normal(in.normal, front);
+    let n = shading_normal(in.normal, front, in.rel_pos);
     for (var i = 0u; i < min(frame.shadow.x, MAX_SHADOWERS); i = i + 1u) {
         if ((mine >> i) & 1u) != 0u && frame.shadowers[i].mode.y == SHADOW_GRADIENT && in_cascade(i, in.rel_pos) {
             out.visibility[i] = shadow_visibility(i, in.rel_pos, n);

@@ -290,8 +290,9 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
             .texture_roles
             .iter()
             .any(|r| matches!(r, ermes::TextureRole::Normal { .. }));
+        let surface = original.topology == ermes::Topology::Triangles;
         let (tangent_desc, tangents) =
-            if normal_mapped && original.uvs.len() == original.positions.len() {
+            if surface && normal_mapped && original.uvs.len() == original.positions.len() {
                 let (desc, t) = specus::render::with_tangents(original);
                 (Some(desc), t)
             } else {
@@ -318,7 +319,10 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
             );
         }
         let mut attributes = json!({ "POSITION": w.floats(&positions, 3, true) });
-        if p.normals.len() == p.positions.len() {
+        // Lines and points may have zero normals (lit facing the viewer), which glTF has no
+        // word for: their NORMAL is written only when every one has a direction.
+        let directed = surface || p.normals.iter().all(|n| n.iter().any(|&x| x != 0.0));
+        if p.normals.len() == p.positions.len() && directed {
             let normals: Vec<f32> = p
                 .normals
                 .iter()
@@ -382,11 +386,17 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
         }
         let material = w.material(&d.material_desc, texture, &maps);
         let indices = w.indices(&p.indices);
-        w.meshes.push(json!({ "primitives": [ {
-            "attributes": attributes, "indices": indices, "material": material } ] }));
+        let mut primitive = json!({
+            "attributes": attributes, "indices": indices, "material": material });
+        // glTF's modes: 0 points, 1 lines, 4 triangles (the default, left out).
+        match p.topology {
+            ermes::Topology::Triangles => report.triangles += p.indices.len() / 3,
+            ermes::Topology::Lines => primitive["mode"] = json!(1),
+            ermes::Topology::Points => primitive["mode"] = json!(0),
+        }
+        w.meshes.push(json!({ "primitives": [primitive] }));
         w.nodes.push(json!({ "mesh": w.meshes.len() - 1 }));
         report.meshes += 1;
-        report.triangles += p.indices.len() / 3;
     }
     if report.meshes == 0 {
         bail!("the scene draws nothing");

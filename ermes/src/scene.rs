@@ -215,9 +215,9 @@ impl Default for MaterialDesc {
     }
 }
 
-/// Indexed triangles. `normals` and `uvs` are empty or as long as `positions`; `colors`, when present,
-/// disables lighting on the geometry (seed G8), unless the material says they are lit
-/// ([`MaterialDesc::lit_vertex_colors`]).
+/// Indexed triangles, line segments or points ([`Topology`]). `normals` and `uvs` are empty or as
+/// long as `positions`; `colors`, when present, disables lighting on the geometry (seed G8), unless
+/// the material says they are lit ([`MaterialDesc::lit_vertex_colors`]).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct PrimitivesDesc {
     pub positions: Vec<[f32; 3]>,
@@ -225,6 +225,42 @@ pub struct PrimitivesDesc {
     pub uvs: Vec<[f32; 2]>,
     pub colors: Vec<[f32; 4]>,
     pub indices: Vec<u32>,
+    pub topology: Topology,
+}
+
+/// What the indices of a [`PrimitivesDesc`] make: triangles (three indices each), line segments
+/// (two each, drawn one pixel wide) or points (one each, one pixel). Lines and points cast no
+/// shadow and are not lit by spherical harmonics; without normals they are lit as a surface facing
+/// the viewer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum Topology {
+    #[default]
+    Triangles,
+    Lines,
+    Points,
+}
+
+impl Topology {
+    /// Indices per primitive.
+    pub fn indices_per_primitive(self) -> usize {
+        match self {
+            Topology::Triangles => 3,
+            Topology::Lines => 2,
+            Topology::Points => 1,
+        }
+    }
+
+    /// The wire and ALI number (0, 1, 2).
+    pub fn index(self) -> u32 {
+        self as u32
+    }
+
+    /// The topology of an ALI number.
+    pub fn from_index(i: u32) -> Option<Topology> {
+        [Topology::Triangles, Topology::Lines, Topology::Points]
+            .get(i as usize)
+            .copied()
+    }
 }
 
 /// An sRGB image with straight alpha, row-major, `width * height * 4` bytes, how it is sampled, and

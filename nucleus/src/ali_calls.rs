@@ -126,7 +126,7 @@ impl AliCall<'_> {
         })?;
         let data = mesh::decode(&entry.bytes)
             .map_err(|e| format!("tabula {}: {}: {e}", tabula.qualified_name(), entry.name))?;
-        let triangles = u32::try_from(data.triangle_count()).unwrap_or(u32::MAX);
+        let count = u32::try_from(data.primitive_count()).unwrap_or(u32::MAX);
         let p = scene_out::primitives(self.desc(u(a, 0))?)?;
         p.positions = data.positions;
         p.normals = data.normals;
@@ -137,7 +137,12 @@ impl AliCall<'_> {
             Vec::new()
         };
         p.indices = data.indices;
-        Ok(Value::U32(triangles))
+        p.topology = match data.topology {
+            mesh::MeshTopology::Triangles => ermes::Topology::Triangles,
+            mesh::MeshTopology::Lines => ermes::Topology::Lines,
+            mesh::MeshTopology::Points => ermes::Topology::Points,
+        };
+        Ok(Value::U32(count))
     }
 
     /// `ALI_SgMaterialAlpha(node, mode, cutoff)`.

@@ -17,6 +17,8 @@ mod corpus;
 mod export;
 #[path = "import/lights.rs"]
 mod lights;
+#[path = "import/lines.rs"]
+mod lines;
 #[path = "import/maps.rs"]
 mod maps;
 use crate::support;

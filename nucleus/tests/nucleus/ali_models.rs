@@ -4,7 +4,7 @@
 
 use ermes::{AlphaMode, SgMessage, SgNodeDesc};
 use nucleus::{Channel, NucleusError};
-use tabularium::import::mesh::MeshData;
+use tabularium::import::mesh::{MeshData, MeshTopology};
 
 /// A channel with legion `lib` holding `files` (name, bytes), loaded (the crate's helper, in a
 /// folder of this module's own).
@@ -29,6 +29,7 @@ fn quad() -> Vec<u8> {
         uvs: vec![[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]],
         colors: vec![[1.0, 0.0, 0.0, 1.0]; 4],
         indices: vec![0, 1, 2, 0, 2, 3],
+        topology: MeshTopology::Triangles,
     }
     .encode()
 }
@@ -67,6 +68,58 @@ void _new_() {
     ALI_SgAttach(cam, UM_SG_ROOT);
 }
 "#;
+
+/// A mesh item of three line segments (a closed triangle) without normals.
+fn segments() -> Vec<u8> {
+    MeshData {
+        positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        indices: vec![0, 1, 1, 2, 2, 0],
+        topology: MeshTopology::Lines,
+        ..MeshData::default()
+    }
+    .encode()
+}
+
+/// Checks that `ALI_SgPrimitivesFromData` counts three primitives (segments), else stops.
+const SEGMENTS: &str = r#"
+#include "ali.h"
+void _new_() {
+    u32 prims, mesh;
+    prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    if (ALI_SgPrimitivesFromData(prims, 0, 0) != 3)
+        ALI_SgCreateNode(99);
+    ALI_SgInitialize(prims);
+    mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+}
+"#;
+
+#[test]
+fn a_line_mesh_item_sends_line_primitives_and_counts_segments() {
+    let root = ROOT.replace("UM_TAB_lib_Quad", "UM_TAB_lib_Wire");
+    let msgs = start(channel(
+        "wire",
+        &[
+            ("Root.c", root.into_bytes()),
+            ("Wire.c", SEGMENTS.into()),
+            ("Wire.umesh", segments()),
+        ],
+    ))
+    .expect("start");
+    let p = msgs
+        .iter()
+        .filter_map(SgMessage::set_desc)
+        .find_map(|d| match d {
+            SgNodeDesc::Primitives(p) => Some(p),
+            _ => None,
+        })
+        .expect("primitives");
+    assert_eq!(p.topology, ermes::Topology::Lines);
+    assert_eq!(p.indices, [0, 1, 1, 2, 2, 0]);
+    assert!(p.normals.is_empty(), "no normals: lit facing the viewer");
+}
 
 #[test]
 fn full_transforms_data_primitives_alpha_and_clip_reach_the_scene_graph() {

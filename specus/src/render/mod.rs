@@ -626,6 +626,7 @@ impl Renderer {
                     let tris = self
                         .resources
                         .primitives(&b.primitives)
+                        .filter(|p| p.topology == ermes::Topology::Triangles)
                         .map_or(0, |p| u64::from(p.index_count / 3));
                     tris * u64::from(b.count)
                 })

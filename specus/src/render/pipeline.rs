@@ -1,8 +1,12 @@
 //! The mesh render pipelines and their bind-group layouts (frame, material, instances): one opaque
 //! pipeline (depth writes on, no blending) and one for blended materials (alpha blending over what is
-//! behind, depth tested but not written, seed G3).
+//! behind, depth tested but not written, seed G3), for triangles; those of lines and points are made
+//! the first time a frame draws such primitives (most scenes have none).
 
 use std::num::NonZeroU64;
+use std::sync::OnceLock;
+
+use ermes::Topology;
 
 use super::uniforms::{FrameUniforms, InstanceGpu, MaterialUniforms};
 use super::vertex::vertex_layout;
@@ -32,6 +36,11 @@ pub(crate) struct MeshPipeline {
     /// Alpha-masked surfaces: the same shader cutting out below the material's cutoff.
     pub masked: wgpu::RenderPipeline,
     pub blend: wgpu::RenderPipeline,
+    /// Lines and points, opaque and blended (`[lines opaque, lines blend, points opaque, points
+    /// blend]`), each made on first use.
+    others: [OnceLock<wgpu::RenderPipeline>; 4],
+    device: wgpu::Device,
+    sample_count: u32,
 }
 
 /// The frame bind group's bindings of the shadowers' depth maps (`shadow_map0..3`).
@@ -174,57 +183,24 @@ impl MeshPipeline {
             ],
             immediate_size: 0,
         });
-        let make = |blend: bool, masked: bool| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(match (blend, masked) {
-                    (true, _) => "specus mesh blend",
-                    (false, true) => "specus mesh masked",
-                    (false, false) => "specus mesh opaque",
-                }),
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module: &shader,
-                    entry_point: Some("vs_main"),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    buffers: &[Some(vertex_layout())],
-                },
-                primitive: wgpu::PrimitiveState {
-                    topology: wgpu::PrimitiveTopology::TriangleList,
-                    front_face: wgpu::FrontFace::Ccw,
-                    // Message-fed geometry has no winding guarantee: draw both sides, light two-sided.
-                    cull_mode: None,
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(!blend),
-                    depth_compare: Some(wgpu::CompareFunction::Greater),
-                    stencil: wgpu::StencilState::default(),
-                    bias: wgpu::DepthBiasState::default(),
-                }),
-                multisample: wgpu::MultisampleState {
-                    count: sample_count,
-                    mask: !0,
-                    alpha_to_coverage_enabled: false,
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &shader,
-                    entry_point: Some(if masked { "fs_masked" } else { "fs_main" }),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOR_FORMAT,
-                        blend: blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
+        let make = |blend, masked| {
+            create(
+                device,
+                &layout,
+                &shader,
+                sample_count,
+                wgpu::PrimitiveTopology::TriangleList,
+                blend,
+                masked,
+            )
         };
         MeshPipeline {
             opaque: make(false, false),
             masked: make(false, true),
             blend: make(true, false),
+            others: Default::default(),
+            device: device.clone(),
+            sample_count,
             shader,
             layout,
             frame_layout,
@@ -232,4 +208,101 @@ impl MeshPipeline {
             instance_layout,
         }
     }
+
+    /// The pipeline of a batch of primitives of `topology`: triangles as the material says
+    /// (blended, masked or opaque), lines and points blended or opaque (an alpha mask cuts nothing
+    /// one pixel wide), made on first use.
+    pub fn for_topology(
+        &self,
+        topology: Topology,
+        blend: bool,
+        masked: bool,
+    ) -> &wgpu::RenderPipeline {
+        let (slot, primitive) = match topology {
+            Topology::Triangles => {
+                return if blend {
+                    &self.blend
+                } else if masked {
+                    &self.masked
+                } else {
+                    &self.opaque
+                };
+            }
+            Topology::Lines => (0, wgpu::PrimitiveTopology::LineList),
+            Topology::Points => (2, wgpu::PrimitiveTopology::PointList),
+        };
+        self.others[slot + usize::from(blend)].get_or_init(|| {
+            create(
+                &self.device,
+                &self.layout,
+                &self.shader,
+                self.sample_count,
+                primitive,
+                blend,
+                false,
+            )
+        })
+    }
+}
+
+/// One mesh pipeline of `shaders/mesh.wgsl`.
+fn create(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    shader: &wgpu::ShaderModule,
+    sample_count: u32,
+    topology: wgpu::PrimitiveTopology,
+    blend: bool,
+    masked: bool,
+) -> wgpu::RenderPipeline {
+    let label = match (topology, blend, masked) {
+        (wgpu::PrimitiveTopology::LineList, true, _) => "specus lines blend",
+        (wgpu::PrimitiveTopology::LineList, false, _) => "specus lines opaque",
+        (wgpu::PrimitiveTopology::PointList, true, _) => "specus points blend",
+        (wgpu::PrimitiveTopology::PointList, false, _) => "specus points opaque",
+        (_, true, _) => "specus mesh blend",
+        (_, false, true) => "specus mesh masked",
+        (_, false, false) => "specus mesh opaque",
+    };
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: shader,
+            entry_point: Some("vs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[Some(vertex_layout())],
+        },
+        primitive: wgpu::PrimitiveState {
+            topology,
+            front_face: wgpu::FrontFace::Ccw,
+            // Message-fed geometry has no winding guarantee: draw both sides, light two-sided.
+            cull_mode: None,
+            ..Default::default()
+        },
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(!blend),
+            depth_compare: Some(wgpu::CompareFunction::Greater),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        }),
+        multisample: wgpu::MultisampleState {
+            count: sample_count,
+            mask: !0,
+            alpha_to_coverage_enabled: false,
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: shader,
+            entry_point: Some(if masked { "fs_masked" } else { "fs_main" }),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: COLOR_FORMAT,
+                blend: blend.then_some(wgpu::BlendState::ALPHA_BLENDING),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
 }

@@ -86,6 +86,7 @@ pub(crate) struct GpuPrimitives {
     pub indices: wgpu::Buffer,
     pub index_count: u32,
     pub has_colors: bool,
+    pub topology: ermes::Topology,
 }
 
 /// What a material bind group is built from: the material's content (`None`: the default material of
@@ -252,12 +253,13 @@ impl Resources {
         else {
             return;
         };
-        if normal_mapped(d) {
+        // Tangents (MikkTSpace) are made for triangles; lines and points keep their normals.
+        if normal_mapped(d) && desc.topology == ermes::Topology::Triangles {
             if desc.indices.is_empty() {
                 return;
             }
             let (vertices, indices, has_colors) = build_vertices_with_tangents(desc);
-            self.upload_primitives(device, key, &vertices, &indices, has_colors);
+            self.upload_primitives(device, key, &vertices, &indices, has_colors, desc.topology);
         } else {
             self.prepare_primitives_desc(device, key, desc);
         }
@@ -275,7 +277,14 @@ impl Resources {
             return;
         }
         let (vertices, has_colors) = build_vertices(desc);
-        self.upload_primitives(device, key, &vertices, &desc.indices, has_colors);
+        self.upload_primitives(
+            device,
+            key,
+            &vertices,
+            &desc.indices,
+            has_colors,
+            desc.topology,
+        );
     }
 
     fn upload_primitives(
@@ -285,6 +294,7 @@ impl Resources {
         vertices: &[super::vertex::Vertex],
         indices: &[u32],
         has_colors: bool,
+        topology: ermes::Topology,
     ) {
         let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("specus vertices"),
@@ -301,6 +311,7 @@ impl Resources {
             indices: index_buffer,
             index_count: indices.len() as u32,
             has_colors,
+            topology,
         };
         self.primitives.insert(key, gp);
         self.stats.primitives_uploads += 1;

@@ -1,7 +1,7 @@
 //! The interleaved vertex format and its construction from a [`PrimitivesDesc`].
 
 use bytemuck::{Pod, Zeroable};
-use ermes::PrimitivesDesc;
+use ermes::{PrimitivesDesc, Topology};
 use glam::Vec3;
 
 /// One interleaved vertex: position, normal, uv, colour, tangent (64 bytes). The tangent (xyz, and
@@ -29,8 +29,12 @@ pub(crate) fn vertex_layout() -> wgpu::VertexBufferLayout<'static> {
     }
 }
 
-/// Area-weighted vertex normals for primitives sent without normals.
+/// Area-weighted vertex normals for triangles sent without normals; zero for lines and points (the
+/// shader then lights them as a surface facing the viewer).
 fn generated_normals(p: &PrimitivesDesc) -> Vec<[f32; 3]> {
+    if p.topology != Topology::Triangles {
+        return vec![[0.0; 3]; p.positions.len()];
+    }
     let mut acc = vec![Vec3::ZERO; p.positions.len()];
     for tri in p.indices.chunks_exact(3) {
         let [a, b, c] = [tri[0], tri[1], tri[2]].map(|i| i as usize);
@@ -113,6 +117,7 @@ impl bevy_mikktspace::Geometry for Corners<'_> {
 pub fn with_tangents(p: &PrimitivesDesc) -> (PrimitivesDesc, Vec<[f32; 4]>) {
     let (vertices, indices, has_colors) = build_vertices_with_tangents(p);
     let desc = PrimitivesDesc {
+        topology: p.topology,
         positions: vertices.iter().map(|v| v.position).collect(),
         normals: vertices.iter().map(|v| v.normal).collect(),
         uvs: if p.uvs.is_empty() {

@@ -111,6 +111,31 @@ fn invalid_primitives_are_rejected() {
             },
             |f| matches!(f, PrimitivesFault::IndexCountNotTriangles { count: 4 }),
         ),
+        (
+            PrimitivesDesc {
+                indices: vec![0, 1, 2],
+                topology: ermes::Topology::Lines,
+                ..tri()
+            },
+            |f| matches!(f, PrimitivesFault::IndexCountNotLines { count: 3 }),
+        ),
+        (
+            PrimitivesDesc {
+                indices: vec![0, 3],
+                topology: ermes::Topology::Points,
+                ..tri()
+            },
+            |f| {
+                matches!(
+                    f,
+                    PrimitivesFault::IndexOutOfRange {
+                        at: 1,
+                        index: 3,
+                        ..
+                    }
+                )
+            },
+        ),
     ];
     for (desc, check) in cases {
         let e = rejected(&mut sg, set(1, SgNodeDesc::Primitives(desc)));

@@ -184,6 +184,9 @@ pub enum PrimitivesFault {
 
     #[error("{count} indices is not a multiple of 3 (triangle list)")]
     IndexCountNotTriangles { count: usize },
+
+    #[error("{count} indices is not a multiple of 2 (line list)")]
+    IndexCountNotLines { count: usize },
 }
 
 /// What is wrong with a [`TextureDesc`](ermes::TextureDesc).

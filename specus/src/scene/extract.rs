@@ -549,6 +549,12 @@ impl SceneGraph {
             return;
         };
         let bounds = prims.bounds.map(|b| b.transformed(&world));
+        // Spherical harmonics light surfaces; lines and points are lit directly.
+        let triangles = matches!(
+            prims.desc.as_ref(),
+            Some(SgNodeDesc::Primitives(p)) if p.topology == ermes::Topology::Triangles
+        );
+        let lighter = lighter.filter(|_| triangles);
         out.drawables.push(Drawable {
             mesh,
             world,

@@ -127,6 +127,11 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
             p.colors.iter().for_each(|v| h.f32s(v));
             h.u64(p.indices.len() as u64);
             p.indices.iter().for_each(|&i| h.u32(i));
+            // Triangles, the default, add nothing (hashes of earlier scenes stay as they were).
+            if p.topology != ermes::Topology::Triangles {
+                h.u32(0x746f_706f);
+                h.u32(p.topology.index());
+            }
         }
         SgNodeDesc::Texture(t) => {
             h.u32(5);

@@ -142,10 +142,14 @@ impl SceneGraph {
                     continue;
                 }
             }
+            // Only surfaces are picked (a line or a point is a pixel wide).
             let Some(SgNodeDesc::Primitives(p)) = self.node(d.primitives).and_then(|n| n.desc())
             else {
                 continue;
             };
+            if p.topology != ermes::Topology::Triangles {
+                continue;
+            }
             let rel = DMat4::from_translation(-cam.eye) * d.world;
             verts.clear();
             verts.extend(

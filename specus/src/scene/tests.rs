@@ -681,3 +681,37 @@ fn the_ultranaut_view_replaces_the_active_camera_in_its_group_frame() {
     assert_eq!(back.eye, DVec3::new(9.0, 9.0, 9.0));
     assert_ne!(back.eye, scripted.eye);
 }
+
+#[test]
+fn a_lighter_lights_the_surfaces_of_its_subtree_not_its_lines_or_points() {
+    let mut sg = SceneGraph::new();
+    group(&mut sg, 1, Transform::IDENTITY, 0);
+    node(
+        &mut sg,
+        2,
+        SgNodeDesc::Lighter(ermes::LighterDesc::default()),
+    );
+    sg.apply(&attach(2, 1)).expect("attach lighter");
+    element(&mut sg, 10, Transform::IDENTITY, 1);
+    for (n, topology) in [(20, ermes::Topology::Lines), (30, ermes::Topology::Points)] {
+        node(
+            &mut sg,
+            n,
+            SgNodeDesc::Mesh {
+                transform: Transform::IDENTITY,
+            },
+        );
+        let prims = PrimitivesDesc {
+            indices: vec![0, 1],
+            topology,
+            ..tri()
+        };
+        node(&mut sg, n + 2, SgNodeDesc::Primitives(prims));
+        sg.apply_all(&[attach(n + 2, n), attach(n, 1)])
+            .expect("attach element");
+    }
+    let ex = sg.extract_frame(Anchoring::Root);
+    let lit: Vec<(NodeId, Option<usize>)> =
+        ex.drawables.iter().map(|d| (d.mesh, d.lighter)).collect();
+    assert_eq!(lit, [(id(10), Some(0)), (id(20), None), (id(30), None)]);
+}

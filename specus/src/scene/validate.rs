@@ -2,7 +2,7 @@
 
 use ermes::{
     CameraDesc, FogDesc, FogMode, LightDesc, MaterialDesc, PrimitivesDesc, SgNodeDesc, TextureDesc,
-    Transform,
+    Topology, Transform,
 };
 
 use super::error::{PrimitivesFault, TextureFault};
@@ -141,7 +141,7 @@ fn validate_material(m: &MaterialDesc) -> Result<(), &'static str> {
     Ok(())
 }
 
-/// Checks attribute lengths, finiteness and the index list of a triangle list.
+/// Checks attribute lengths, finiteness and the index list (whole triangles or segments).
 pub(crate) fn validate_primitives(p: &PrimitivesDesc) -> Result<(), PrimitivesFault> {
     let n = p.positions.len();
     let lens = [
@@ -173,10 +173,15 @@ pub(crate) fn validate_primitives(p: &PrimitivesDesc) -> Result<(), PrimitivesFa
     if let Some(v) = p.colors.iter().position(|v| !finite(v)) {
         return non_finite("colors", v);
     }
-    if !p.indices.len().is_multiple_of(3) {
-        return Err(PrimitivesFault::IndexCountNotTriangles {
-            count: p.indices.len(),
-        });
+    let count = p.indices.len();
+    match p.topology {
+        Topology::Triangles if !count.is_multiple_of(3) => {
+            return Err(PrimitivesFault::IndexCountNotTriangles { count });
+        }
+        Topology::Lines if !count.is_multiple_of(2) => {
+            return Err(PrimitivesFault::IndexCountNotLines { count });
+        }
+        _ => {}
     }
     if let Some(at) = p.indices.iter().position(|&i| i as usize >= n) {
         return Err(PrimitivesFault::IndexOutOfRange {

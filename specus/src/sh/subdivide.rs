@@ -161,6 +161,7 @@ pub fn subdivide(
         });
     }
     let mut out = PrimitivesDesc {
+        topology: p.topology,
         positions: p.positions.clone(),
         normals: if p.normals.len() == n {
             p.normals.clone()

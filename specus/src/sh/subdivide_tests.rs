@@ -26,6 +26,7 @@ fn rect(origin: [f32; 2], w: f32, h: f32) -> PrimitivesDesc {
         colors: vec![[1.0, 0.5, 0.25, 1.0]; 4],
         positions,
         indices: vec![0, 1, 2, 0, 2, 3],
+        topology: ermes::Topology::Triangles,
     }
 }
 

@@ -54,6 +54,7 @@ fn render(sampler: SamplerDesc) -> FrameImage {
     node(&mut sg, 13, SgNodeDesc::Texture(checker(sampler)), 11);
     let h = 4.0;
     let prims = PrimitivesDesc {
+        topology: ermes::Topology::Triangles,
         positions: vec![[-h, -h, 0.0], [h, -h, 0.0], [h, h, 0.0], [-h, h, 0.0]],
         normals: vec![[0.0, 0.0, 1.0]; 4],
         uvs: vec![[0.0, 2.0], [2.0, 2.0], [2.0, 0.0], [0.0, 0.0]],

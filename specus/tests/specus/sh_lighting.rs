@@ -51,6 +51,7 @@ fn roof() -> PrimitivesDesc {
     let h = ROOF_HALF as f32;
     let (x, y, z) = (ROOF[0] as f32, ROOF[1] as f32, ROOF_Z as f32);
     PrimitivesDesc {
+        topology: ermes::Topology::Triangles,
         positions: vec![
             [x - h, y - h, z],
             [x + h, y - h, z],
@@ -365,6 +366,7 @@ fn a_moving_viewer_and_a_hidden_lighter_rebake_nothing() {
 /// A red wall standing on the ground at x = 1, facing -x (4 vertices).
 fn wall() -> PrimitivesDesc {
     PrimitivesDesc {
+        topology: ermes::Topology::Triangles,
         positions: vec![
             [1.0, -1.5, 0.0],
             [1.0, 1.5, 0.0],
@@ -460,6 +462,7 @@ fn a_bounce_off_a_red_wall_tints_the_ground_red() {
 fn plane() -> PrimitivesDesc {
     let h = HALF as f32;
     PrimitivesDesc {
+        topology: ermes::Topology::Triangles,
         positions: vec![[-h, -h, 0.0], [h, -h, 0.0], [h, h, 0.0], [-h, h, 0.0]],
         normals: vec![[0.0, 0.0, 1.0]; 4],
         uvs: vec![[0.0; 2]; 4],

@@ -595,3 +595,97 @@ fn view_overrides_equal_the_scenes_they_stand_for() {
     r.set_overrides(ViewOverrides::default());
     assert!(frame(&mut r, &pcf) == own, "back to the scene's own");
 }
+
+/// A square lattice of line segments (every `step` metres, both directions, `half` wide) and a
+/// point at each crossing, in the plane z = `z`, without normals.
+fn lattice(half: f32, step: f32, z: f32) -> (ermes::PrimitivesDesc, ermes::PrimitivesDesc) {
+    let n = (2.0 * half / step).round() as u32;
+    let mut lines = ermes::PrimitivesDesc {
+        topology: ermes::Topology::Lines,
+        ..Default::default()
+    };
+    for i in 0..=n {
+        let c = -half + step * i as f32;
+        for (a, b) in [([c, -half], [c, half]), ([-half, c], [half, c])] {
+            let k = lines.positions.len() as u32;
+            lines.positions.extend([[a[0], a[1], z], [b[0], b[1], z]]);
+            lines.indices.extend([k, k + 1]);
+        }
+    }
+    let mut points = ermes::PrimitivesDesc {
+        topology: ermes::Topology::Points,
+        ..Default::default()
+    };
+    for i in 0..=n {
+        for j in 0..=n {
+            let (x, y) = (-half + step * i as f32, -half + step * j as f32);
+            points.indices.push(points.positions.len() as u32);
+            points.positions.push([x, y, z]);
+        }
+    }
+    (lines, points)
+}
+
+#[test]
+fn lines_and_points_cast_no_shadow() {
+    let gpu = gpu();
+    // A dense lattice where the occluder would be: drawn into a shadow map, its thin shadows
+    // would darken ground pixels under every filter.
+    let (lines, points) = lattice(OCCLUDER_HALF, 0.05, OCCLUDER_HEIGHT as f32);
+    for (name, s) in filters() {
+        let mut sg = scene(SUN_45, false, Some(s));
+        element(&mut sg, 300, GROUP, [0.0; 3], grey(), lines.clone());
+        element(&mut sg, 400, GROUP, [0.0; 3], grey(), points.clone());
+        let frame = render_single_sample(&gpu, &sg);
+        let (wrong, acne, ..) = compare(&frame, SUN_45, false);
+        assert_eq!(
+            (wrong, acne),
+            (0, 0),
+            "{name}: lines or points cast a shadow"
+        );
+    }
+}
+
+#[test]
+fn lines_without_normals_are_lit_facing_the_viewer() {
+    let gpu = gpu();
+    // The scene's camera and lights, and only the lines: no ground.
+    let mut sg = SceneGraph::new();
+    node(&mut sg, 1, SgNodeDesc::Camera(camera()), 0);
+    let ambient = LightDesc::Ambient { color: [1.0; 3] };
+    node(&mut sg, 2, SgNodeDesc::Light(ambient), 0);
+    node(
+        &mut sg,
+        SUN,
+        SgNodeDesc::Light(Lamp::from(SUN_45).desc()),
+        0,
+    );
+    let group = SgNodeDesc::Group {
+        transform: Transform::IDENTITY,
+    };
+    node(&mut sg, GROUP, group, 0);
+    let (lines, _) = lattice(3.0, 1.0, 0.0);
+    element(&mut sg, 300, GROUP, [0.0; 3], grey(), lines);
+    let frame = render_single_sample(&gpu, &sg);
+    let cam = camera();
+    let l = -DVec3::from(SUN_45.map(f64::from)).normalize();
+    let background = [frame.rgba8[0], frame.rgba8[1], frame.rgba8[2]];
+    let (mut drawn, mut worst) = (0, 0.0f64);
+    for y in 0..H {
+        for x in 0..W {
+            let i = 4 * (y * W + x) as usize;
+            if frame.rgba8[i..i + 3] == background {
+                continue;
+            }
+            let p = support::pixel_on_plane(&cam, x, y, 0.0).expect("the plane is in view");
+            let n = (DVec3::from(cam.eye) - p).normalize();
+            let want = AMBIENT + DIFFUSE * n.dot(l).max(0.0);
+            let got = f64::from(specus::render::srgb_to_linear(frame.rgba8[i + 1]));
+            worst = worst.max((got - want).abs());
+            drawn += 1;
+        }
+    }
+    // 7 + 7 segments of about 110 px across a 160x120 frame, one pixel wide.
+    assert!(drawn > 1000, "only {drawn} line pixels");
+    assert!(worst < 0.01, "worst error {worst:.4} in linear light");
+}

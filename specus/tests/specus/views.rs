@@ -142,6 +142,7 @@ fn a_view_texture_shows_another_cameras_live_view() {
         &mut sg,
         32,
         SgNodeDesc::Primitives(PrimitivesDesc {
+            topology: ermes::Topology::Triangles,
             positions: vec![[-h, 0.0, -h], [h, 0.0, -h], [h, 0.0, h], [-h, 0.0, h]],
             normals: vec![[0.0, -1.0, 0.0]; 4],
             uvs: vec![[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]],

@@ -36,6 +36,7 @@ pub fn node(sg: &mut SceneGraph, id: u32, desc: SgNodeDesc, parent: u32) {
 /// A square of side `2 * half` in the plane z = 0, normal +Z, counter-clockwise seen from above.
 pub fn quad(half: f32) -> PrimitivesDesc {
     PrimitivesDesc {
+        topology: ermes::Topology::Triangles,
         positions: vec![
             [-half, -half, 0.0],
             [half, -half, 0.0],

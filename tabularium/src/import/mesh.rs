@@ -1,5 +1,6 @@
-//! The Tabularium mesh format: one drawable primitive (indexed triangles with their vertex attributes)
-//! in a Data item of kind `mesh`, as the seed's LSG kept "only what UltraPort uses" (seed ch. 7).
+//! The Tabularium mesh format: one drawable primitive (indexed triangles, line segments or points
+//! with their vertex attributes) in a Data item of kind `mesh`, as the seed's LSG kept "only what
+//! UltraPort uses" (seed ch. 7).
 //!
 //! # The format, version 1
 //!
@@ -10,18 +11,22 @@
 //! offset size  field
 //! 0      4     magic         "UMSH" (0x55 0x4d 0x53 0x48)
 //! 4      2     version       u16, = 1 (MESH_FORMAT_VERSION); any other value is rejected
-//! 6      2     flags         u16: bit 0 normals, bit 1 uvs, bit 2 colours; other bits must be 0
+//! 6      2     flags         u16: bit 0 normals, bit 1 uvs, bit 2 colours, bits 3–4 the topology
+//!                            (0 triangles, 1 lines, 2 points; 3 is invalid); other bits must be 0
 //! 8      4     vertex_count  u32
-//! 12     4     index_count   u32, a multiple of 3
+//! 12     4     index_count   u32, a multiple of 3 (triangles) or 2 (lines)
 //! 16     ...   positions     vertex_count × 3 f32          (x, y, z; metres)
 //!              normals       vertex_count × 3 f32          if flag bit 0 (unit length)
 //!              uvs           vertex_count × 2 f32          if flag bit 1 (v = 0 is the image's top row)
 //!              colours       vertex_count × 4 f32          if flag bit 2 (linear RGBA)
-//!              indices       index_count × u32             counter-clockwise triangles, each < vertex_count
+//!              indices       index_count × u32             counter-clockwise triangles (or segments,
+//!                                                          or points), each < vertex_count
 //! ```
 //!
-//! [`decode`] checks, in order: the magic, the version, the flags, that `index_count` is a multiple of
-//! 3, that the length is exactly what the counts and flags imply (computed without overflow), that
+//! Items written before the topology bits existed have them 0: triangles, as they were.
+//!
+//! [`decode`] checks, in order: the magic, the version, the flags, that `index_count` makes whole
+//! primitives, that the length is exactly what the counts and flags imply (computed without overflow), that
 //! every float is finite and every index is below `vertex_count`. It never panics and allocates only
 //! after the length check, so never more than the input's size. Every failure is a
 //! [`MeshDecodeError`] naming the byte offset.
@@ -36,8 +41,52 @@ pub const MESH_HEADER_LEN: usize = 16;
 const FLAG_NORMALS: u16 = 1;
 const FLAG_UVS: u16 = 2;
 const FLAG_COLORS: u16 = 4;
+const TOPOLOGY_SHIFT: u16 = 3;
+const TOPOLOGY_MASK: u16 = 3 << TOPOLOGY_SHIFT;
 
-/// One primitive's triangles. `normals`, `uvs` and `colors` are empty or as long as `positions`.
+/// What a mesh item's indices make.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MeshTopology {
+    #[default]
+    Triangles,
+    Lines,
+    Points,
+}
+
+impl MeshTopology {
+    /// Indices per primitive.
+    pub fn indices_per_primitive(self) -> usize {
+        match self {
+            MeshTopology::Triangles => 3,
+            MeshTopology::Lines => 2,
+            MeshTopology::Points => 1,
+        }
+    }
+
+    fn bits(self) -> u16 {
+        (self as u16) << TOPOLOGY_SHIFT
+    }
+
+    fn from_bits(flags: u16) -> Option<MeshTopology> {
+        match (flags & TOPOLOGY_MASK) >> TOPOLOGY_SHIFT {
+            0 => Some(MeshTopology::Triangles),
+            1 => Some(MeshTopology::Lines),
+            2 => Some(MeshTopology::Points),
+            _ => None,
+        }
+    }
+
+    fn noun(self) -> &'static str {
+        match self {
+            MeshTopology::Triangles => "triangles",
+            MeshTopology::Lines => "line segments",
+            MeshTopology::Points => "points",
+        }
+    }
+}
+
+/// One primitive's triangles, segments or points. `normals`, `uvs` and `colors` are empty or as long
+/// as `positions`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MeshData {
     pub positions: Vec<[f32; 3]>,
@@ -45,6 +94,7 @@ pub struct MeshData {
     pub uvs: Vec<[f32; 2]>,
     pub colors: Vec<[f32; 4]>,
     pub indices: Vec<u32>,
+    pub topology: MeshTopology,
 }
 
 /// Why a mesh item could not be decoded.
@@ -63,9 +113,17 @@ fn fail<T>(offset: usize, problem: impl Into<String>) -> Result<T, MeshDecodeErr
 }
 
 impl MeshData {
-    /// The number of triangles.
+    /// The number of triangles (0 for lines and points).
     pub fn triangle_count(&self) -> usize {
-        self.indices.len() / 3
+        match self.topology {
+            MeshTopology::Triangles => self.indices.len() / 3,
+            _ => 0,
+        }
+    }
+
+    /// The number of primitives: triangles, segments or points.
+    pub fn primitive_count(&self) -> usize {
+        self.indices.len() / self.topology.indices_per_primitive()
     }
 
     /// The axis-aligned bounds of the positions, or `None` when there are none.
@@ -100,10 +158,15 @@ impl MeshData {
                 return Err(format!("{len} {what} for {n} positions"));
             }
         }
-        if !self.indices.len().is_multiple_of(3) {
+        if !self
+            .indices
+            .len()
+            .is_multiple_of(self.topology.indices_per_primitive())
+        {
             return Err(format!(
-                "{} indices are not whole triangles",
-                self.indices.len()
+                "{} indices are not whole {}",
+                self.indices.len(),
+                self.topology.noun()
             ));
         }
         if let Some(i) = self.indices.iter().find(|&&i| i as usize >= n) {
@@ -123,7 +186,7 @@ impl MeshData {
     /// builds data that does.
     pub fn encode(&self) -> Vec<u8> {
         let n = self.positions.len();
-        let mut flags = 0u16;
+        let mut flags = self.topology.bits();
         if !self.normals.is_empty() {
             flags |= FLAG_NORMALS;
         }
@@ -214,14 +277,20 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
         );
     }
     let flags = u16::from_le_bytes([bytes[6], bytes[7]]);
-    if flags & !(FLAG_NORMALS | FLAG_UVS | FLAG_COLORS) != 0 {
+    if flags & !(FLAG_NORMALS | FLAG_UVS | FLAG_COLORS | TOPOLOGY_MASK) != 0 {
         return fail(6, format!("unknown flags {flags:#06x}"));
     }
+    let Some(topology) = MeshTopology::from_bits(flags) else {
+        return fail(6, format!("unknown topology in flags {flags:#06x}"));
+    };
     let mut c = Cursor { bytes, pos: 8 };
     let n = c.u32() as usize;
     let ni = c.u32() as usize;
-    if !ni.is_multiple_of(3) {
-        return fail(12, format!("{ni} indices are not whole triangles"));
+    if !ni.is_multiple_of(topology.indices_per_primitive()) {
+        return fail(
+            12,
+            format!("{ni} indices are not whole {}", topology.noun()),
+        );
     }
     let has = |f: u16| usize::from(flags & f != 0);
     let per_vertex =
@@ -269,6 +338,7 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
         uvs,
         colors,
         indices,
+        topology,
     })
 }
 
@@ -331,6 +401,7 @@ mod tests {
             uvs: vec![[0.0, 1.0], [1.0, 1.0], [0.0, 0.0], [1.0, 0.0]],
             colors: vec![[1.0, 0.5, 0.25, 1.0]; 4],
             indices: vec![0, 1, 2, 2, 1, 3],
+            topology: MeshTopology::Triangles,
         }
     }
 
@@ -362,6 +433,53 @@ mod tests {
         let mut longer = bytes.clone();
         longer.push(0);
         assert!(decode(&longer).is_err());
+    }
+
+    #[test]
+    fn lines_and_points_round_trip_and_count_their_primitives() {
+        let lines = MeshData {
+            indices: vec![0, 1, 1, 2],
+            topology: MeshTopology::Lines,
+            ..sample()
+        };
+        assert_eq!(lines.check(), Ok(()));
+        let bytes = lines.encode();
+        assert_eq!(
+            u16::from_le_bytes([bytes[6], bytes[7]]) >> 3,
+            1,
+            "topology bits"
+        );
+        assert_eq!(decode(&bytes), Ok(lines.clone()));
+        assert_eq!((lines.triangle_count(), lines.primitive_count()), (0, 2));
+        let points = MeshData {
+            indices: vec![2, 0, 3],
+            topology: MeshTopology::Points,
+            ..sample()
+        };
+        assert_eq!(decode(&points.encode()), Ok(points.clone()));
+        assert_eq!(points.primitive_count(), 3);
+        // An odd count is not whole segments, for the writer and the reader.
+        let odd = MeshData {
+            indices: vec![0, 1, 2],
+            ..lines.clone()
+        };
+        assert!(odd.check().expect_err("odd").contains("line segments"));
+        let mut b = lines.encode();
+        b[12..16].copy_from_slice(&3u32.to_le_bytes());
+        let e = decode(&b).expect_err("odd");
+        assert_eq!(e.offset, 12);
+        assert!(e.problem.contains("line segments"), "{e}");
+        // Topology 3 does not exist.
+        let mut b = lines.encode();
+        b[6] |= 3 << 3;
+        let e = decode(&b).expect_err("topology 3");
+        assert_eq!(e.offset, 6);
+        assert!(e.problem.contains("topology"), "{e}");
+        // Items from before the topology bits decode as triangles.
+        assert_eq!(
+            decode(&sample().encode()).map(|m| m.topology),
+            Ok(MeshTopology::Triangles)
+        );
     }
 
     #[test]

@@ -44,8 +44,11 @@
 //!
 //! The model's perspective cameras become views of their own, `<legion>/Camera<k>` ([`cameras`]).
 //!
+//! Points, lines, line strips and loops are imported as point and line-segment lists ([`mesh`]'s
+//! topology), drawn one pixel wide by Specus.
+//!
 //! Not imported (noted in [`ImportStats::notes`]): skins and morph targets; orthographic cameras;
-//! points and lines; material features the scene graph lacks (see [`material`]).
+//! material features the scene graph lacks (see [`material`]).
 
 pub mod accessor;
 pub mod animation;

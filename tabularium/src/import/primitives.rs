@@ -1,7 +1,8 @@
 //! glTF mesh primitives to [`MeshData`]: triangle lists (strips and fans unrolled, non-indexed
-//! primitives indexed), positions, normals (area-weighted when absent), the UV set the material
-//! samples, vertex colours (COLOR_0, RGB widened to RGBA). Points and lines are not drawable by the
-//! scene graph and are skipped with a note; so are morph targets and skins (the rest pose is kept).
+//! primitives indexed), line lists (strips and loops unrolled) and points, positions, normals
+//! (area-weighted for triangles when absent; lines and points without normals are lit facing the
+//! viewer), the UV set the material samples, vertex colours (COLOR_0, RGB widened to RGBA). Morph
+//! targets and skins are noted (the rest pose is kept).
 
 use gltf::json::mesh::{Mode, Semantic};
 use gltf::json::validation::Checked;
@@ -9,7 +10,7 @@ use gltf::json::validation::Checked;
 use super::accessor::{Attr, Reader};
 use super::error::ImportError;
 use super::material::UvTransform;
-use super::mesh::{MeshData, area_weighted_normals};
+use super::mesh::{MeshData, MeshTopology, area_weighted_normals};
 
 /// What became of one primitive.
 #[derive(Debug)]
@@ -25,38 +26,66 @@ fn attribute(prim: &gltf::json::mesh::Primitive, semantic: Semantic) -> Option<u
         .map(|i| i.value())
 }
 
-/// Triangle-list indices from `mode`'s indices (glTF 2.0 §3.7.2.1).
-fn triangles(mode: Mode, idx: Vec<u32>) -> Result<Vec<u32>, String> {
-    Ok(match mode {
-        Mode::Triangles => {
-            if !idx.len().is_multiple_of(3) {
-                return Err(format!(
-                    "{} indices (or vertices) are not whole triangles",
-                    idx.len()
-                ));
-            }
-            idx
-        }
-        Mode::TriangleStrip => {
-            let mut out = Vec::with_capacity(idx.len().saturating_sub(2) * 3);
-            for i in 0..idx.len().saturating_sub(2) {
-                if i.is_multiple_of(2) {
-                    out.extend([idx[i], idx[i + 1], idx[i + 2]]);
-                } else {
-                    out.extend([idx[i + 1], idx[i], idx[i + 2]]);
+/// List indices (triangles, segments or points) from `mode`'s indices (glTF 2.0 §3.7.2.1).
+fn lists(mode: Mode, idx: Vec<u32>) -> Result<(MeshTopology, Vec<u32>), String> {
+    let topology = match mode {
+        Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan => MeshTopology::Triangles,
+        Mode::Lines | Mode::LineStrip | Mode::LineLoop => MeshTopology::Lines,
+        Mode::Points => MeshTopology::Points,
+    };
+    Ok((
+        topology,
+        match mode {
+            Mode::Triangles => {
+                if !idx.len().is_multiple_of(3) {
+                    return Err(format!(
+                        "{} indices (or vertices) are not whole triangles",
+                        idx.len()
+                    ));
                 }
+                idx
             }
-            out
-        }
-        Mode::TriangleFan => {
-            let mut out = Vec::with_capacity(idx.len().saturating_sub(2) * 3);
-            for i in 1..idx.len().saturating_sub(1) {
-                out.extend([idx[0], idx[i], idx[i + 1]]);
+            Mode::TriangleStrip => {
+                let mut out = Vec::with_capacity(idx.len().saturating_sub(2) * 3);
+                for i in 0..idx.len().saturating_sub(2) {
+                    if i.is_multiple_of(2) {
+                        out.extend([idx[i], idx[i + 1], idx[i + 2]]);
+                    } else {
+                        out.extend([idx[i + 1], idx[i], idx[i + 2]]);
+                    }
+                }
+                out
             }
-            out
-        }
-        Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip => Vec::new(),
-    })
+            Mode::TriangleFan => {
+                let mut out = Vec::with_capacity(idx.len().saturating_sub(2) * 3);
+                for i in 1..idx.len().saturating_sub(1) {
+                    out.extend([idx[0], idx[i], idx[i + 1]]);
+                }
+                out
+            }
+            Mode::Lines => {
+                if !idx.len().is_multiple_of(2) {
+                    return Err(format!(
+                        "{} indices (or vertices) are not whole line segments",
+                        idx.len()
+                    ));
+                }
+                idx
+            }
+            Mode::LineStrip | Mode::LineLoop => {
+                let closing = mode == Mode::LineLoop && idx.len() > 2;
+                let mut out = Vec::with_capacity(2 * idx.len());
+                for w in idx.windows(2) {
+                    out.extend([w[0], w[1]]);
+                }
+                if let (true, Some(&last), Some(&first)) = (closing, idx.last(), idx.first()) {
+                    out.extend([last, first]);
+                }
+                out
+            }
+            Mode::Points => idx,
+        },
+    ))
 }
 
 fn chunks<const N: usize>(flat: &[f32], width: usize) -> Vec<[f32; N]> {
@@ -90,14 +119,6 @@ pub(crate) fn convert(
         Checked::Valid(mode) => mode,
         Checked::Invalid => return Err(reader.ctx.invalid(format!("{path}.mode"), "invalid")),
     };
-    if matches!(
-        mode,
-        Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip
-    ) {
-        return Ok(Converted::Skipped(format!(
-            "{path}: mode {mode:?} is not drawn (triangles only); skipped"
-        )));
-    }
     let position = attribute(prim, Semantic::Positions).ok_or_else(|| {
         reader
             .ctx
@@ -129,7 +150,7 @@ pub(crate) fn convert(
         Some(i) => reader.indices(i.value(), &format!("{path}.indices"))?,
         None => (0..n as u32).collect(),
     };
-    let indices = triangles(mode, indices)
+    let (topology, indices) = lists(mode, indices)
         .map_err(|problem| reader.ctx.accessor(format!("{path}.indices"), problem))?;
     if let Some(bad) = indices.iter().find(|&&i| i as usize >= n) {
         return Err(reader.ctx.accessor(
@@ -138,8 +159,14 @@ pub(crate) fn convert(
         ));
     }
     if indices.is_empty() {
-        return Ok(Converted::Skipped(format!("{path}: no triangles; skipped")));
+        let what = match topology {
+            MeshTopology::Triangles => "triangles",
+            MeshTopology::Lines => "line segments",
+            MeshTopology::Points => "points",
+        };
+        return Ok(Converted::Skipped(format!("{path}: no {what}; skipped")));
     }
+    let surface = topology == MeshTopology::Triangles;
     let normals = match attribute(prim, Semantic::Normals) {
         Some(i) => {
             let (flat, _) = reader.floats(i, Attr::Normal, &format!("{path}.attributes.NORMAL"))?;
@@ -151,13 +178,17 @@ pub(crate) fn convert(
                     let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
                     if len > 1e-12 && len.is_finite() {
                         v.map(|x| x / len)
-                    } else {
+                    } else if surface {
                         [0.0, 0.0, 1.0]
+                    } else {
+                        // A line or point without a direction: lit facing the viewer.
+                        [0.0; 3]
                     }
                 })
                 .collect()
         }
-        None => area_weighted_normals(&positions, &indices),
+        None if surface => area_weighted_normals(&positions, &indices),
+        None => Vec::new(),
     };
     let uvs = match attribute(prim, Semantic::TexCoords(tex_coord)) {
         Some(i) => {
@@ -196,6 +227,7 @@ pub(crate) fn convert(
         uvs,
         colors,
         indices,
+        topology,
     };
     data.check()
         .map_err(|problem| reader.ctx.accessor(&path, problem))?;
@@ -206,17 +238,39 @@ pub(crate) fn convert(
 mod tests {
     use super::*;
 
+    fn check(mode: Mode, idx: Vec<u32>, expected: Result<(MeshTopology, Vec<u32>), ()>) {
+        assert_eq!(lists(mode, idx).map_err(|_| ()), expected, "{mode:?}");
+    }
+
     #[test]
-    fn strips_and_fans_become_lists() {
-        assert_eq!(
-            triangles(Mode::TriangleStrip, vec![0, 1, 2, 3, 4]),
-            Ok(vec![0, 1, 2, 2, 1, 3, 2, 3, 4])
+    fn strips_fans_and_loops_become_lists() {
+        use MeshTopology::{Lines, Points, Triangles};
+        check(
+            Mode::TriangleStrip,
+            vec![0, 1, 2, 3, 4],
+            Ok((Triangles, vec![0, 1, 2, 2, 1, 3, 2, 3, 4])),
         );
-        assert_eq!(
-            triangles(Mode::TriangleFan, vec![0, 1, 2, 3]),
-            Ok(vec![0, 1, 2, 0, 2, 3])
+        check(
+            Mode::TriangleFan,
+            vec![0, 1, 2, 3],
+            Ok((Triangles, vec![0, 1, 2, 0, 2, 3])),
         );
-        assert_eq!(triangles(Mode::TriangleStrip, vec![0, 1]), Ok(vec![]));
-        assert!(triangles(Mode::Triangles, vec![0, 1]).is_err());
+        check(Mode::TriangleStrip, vec![0, 1], Ok((Triangles, vec![])));
+        check(Mode::Triangles, vec![0, 1], Err(()));
+        check(Mode::Lines, vec![3, 4, 5, 6], Ok((Lines, vec![3, 4, 5, 6])));
+        check(Mode::Lines, vec![3, 4, 5], Err(()));
+        check(
+            Mode::LineStrip,
+            vec![0, 1, 2],
+            Ok((Lines, vec![0, 1, 1, 2])),
+        );
+        check(
+            Mode::LineLoop,
+            vec![0, 1, 2],
+            Ok((Lines, vec![0, 1, 1, 2, 2, 0])),
+        );
+        check(Mode::LineLoop, vec![0, 1], Ok((Lines, vec![0, 1])));
+        check(Mode::LineStrip, vec![7], Ok((Lines, vec![])));
+        check(Mode::Points, vec![2, 0, 1], Ok((Points, vec![2, 0, 1])));
     }
 }

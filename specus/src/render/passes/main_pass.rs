@@ -56,14 +56,8 @@ pub(crate) fn encode(
     });
     pass.set_bind_group(0, bindings.frame, &[]);
     pass.set_bind_group(2, bindings.instances, &[]);
-    draw_batches(&mut pass, resources, plan, |b, m| {
-        Some(if b.transparent {
-            &pipeline.blend
-        } else if m.masked {
-            &pipeline.masked
-        } else {
-            &pipeline.opaque
-        })
+    draw_batches(&mut pass, resources, plan, |b, m, p| {
+        Some(pipeline.for_topology(p.topology, b.transparent, m.masked))
     });
     if let Some((o, debug)) = overlays {
         o.draw_in_main(&mut pass, resources, plan, debug);

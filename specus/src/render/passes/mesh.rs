@@ -3,7 +3,7 @@
 
 use super::super::batch::{Batch, DrawPlan};
 use super::super::pipeline::{SHADOW_COMPARE_BINDING, SHADOW_MAP_BINDINGS, SHADOW_MASK_BINDING};
-use super::super::resources::{GpuMaterial, Resources};
+use super::super::resources::{GpuMaterial, GpuPrimitives, Resources};
 
 /// The textures and samplers of a frame bind group besides its uniform buffer.
 #[derive(Debug, Clone, Copy)]
@@ -52,13 +52,13 @@ pub(crate) fn frame_bind_group(
 }
 
 /// Issues the plan's batches into `pass` (bind groups 0 and 2 already set): one instanced indexed
-/// draw per batch, binding only what changes. `pipeline` picks each batch's pipeline from the batch
-/// and its material; `None` skips the batch.
+/// draw per batch, binding only what changes. `pipeline` picks each batch's pipeline from the batch,
+/// its material and its primitives (their topology); `None` skips the batch.
 pub(crate) fn draw_batches<'p>(
     pass: &mut wgpu::RenderPass<'_>,
     resources: &Resources,
     plan: &DrawPlan,
-    pipeline: impl Fn(&Batch, &GpuMaterial) -> Option<&'p wgpu::RenderPipeline>,
+    pipeline: impl Fn(&Batch, &GpuMaterial, &GpuPrimitives) -> Option<&'p wgpu::RenderPipeline>,
 ) {
     let mut bound_pipeline: Option<*const wgpu::RenderPipeline> = None;
     let mut bound_material = None;
@@ -70,7 +70,7 @@ pub(crate) fn draw_batches<'p>(
         ) else {
             continue;
         };
-        let Some(p) = pipeline(b, mat) else {
+        let Some(p) = pipeline(b, mat, prims) else {
             continue;
         };
         if bound_pipeline != Some(std::ptr::from_ref(p)) {

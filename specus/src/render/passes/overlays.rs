@@ -354,7 +354,7 @@ impl Overlays {
         if debug.wireframe
             && let Some(wire) = &self.wire
         {
-            draw_batches(pass, resources, plan, |_, _| Some(wire));
+            draw_batches(pass, resources, plan, |_, _, _| Some(wire));
         }
         if self.count > 0 {
             pass.set_pipeline(&self.spheres);

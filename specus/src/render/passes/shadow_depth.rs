@@ -211,8 +211,9 @@ impl ShadowMaps {
             pass.set_viewport(x, y, side, side, 0.0, 1.0);
             pass.set_bind_group(0, group, &[]);
             pass.set_bind_group(2, instances, &[]);
-            draw_batches(&mut pass, resources, plan, |b, m| {
-                if b.transparent {
+            // Lines and points, one pixel wide from the camera, cast no shadow.
+            draw_batches(&mut pass, resources, plan, |b, m, p| {
+                if b.transparent || p.topology != ermes::Topology::Triangles {
                     None
                 } else if m.masked {
                     Some(&self.masked)

@@ -181,8 +181,8 @@ impl ShadowMask {
         });
         pass.set_bind_group(0, frame, &[]);
         pass.set_bind_group(2, instances, &[]);
-        draw_batches(&mut pass, resources, plan, |b, _| {
-            (!b.transparent).then_some(&self.pipeline)
+        draw_batches(&mut pass, resources, plan, |b, _, p| {
+            (!b.transparent && p.topology == ermes::Topology::Triangles).then_some(&self.pipeline)
         });
     }
 }
