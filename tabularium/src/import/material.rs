@@ -23,7 +23,8 @@
 //! The base colour texture's `KHR_texture_transform` (offset, rotation, scale, texCoord) is applied to
 //! the primitive's UVs at import ([`UvTransform`]): a material has one texture, so that is exact.
 //!
-//! Dropped: the maps' own transforms and UV sets, samplers (Specus
+//! The surface maps sample the same UVs (a mesh keeps one set): a map whose own UV set or
+//! `KHR_texture_transform` differs from the base colour texture's is noted. Dropped: samplers (Specus
 //! samples with repeat and trilinear filtering). `doubleSided` needs nothing: Specus draws both sides.
 
 use gltf::json::Root;
@@ -124,6 +125,30 @@ impl UvTransform {
             -sin * u + cos * v + self.offset[1],
         ]
     }
+}
+
+/// A `KHR_texture_transform` given as raw JSON (the normal and occlusion textures' extensions, which
+/// the glTF crate keeps unparsed): `None` when absent or not an object.
+fn raw_uv_transform(value: Option<&gltf::json::Value>) -> Option<UvTransform> {
+    let t = value?.as_object()?;
+    let pair = |key: &str, default: f32| -> [f32; 2] {
+        let v = t.get(key).and_then(|v| v.as_array());
+        let at = |i: usize| {
+            v.and_then(|v| v.get(i))
+                .and_then(|x| x.as_f64())
+                .map_or(default, |x| x as f32)
+        };
+        [at(0), at(1)]
+    };
+    let rotation = t
+        .get("rotation")
+        .and_then(|x| x.as_f64())
+        .map_or(0.0, |x| x as f32);
+    Some(UvTransform {
+        offset: pair("offset", 0.0),
+        rotation,
+        scale: pair("scale", 1.0),
+    })
 }
 
 impl MaterialSpec {
@@ -329,6 +354,18 @@ pub(crate) fn material(
     // The surface maps, sampled with the base colour's UV set (the mesh keeps one).
     let mut maps = Vec::new();
     let mut map_sets = Vec::new();
+    // Each map's own KHR_texture_transform (None: none), in the order of `map_sets`.
+    let mut map_transforms: Vec<Option<UvTransform>> = Vec::new();
+    let info_transform = |info: &gltf::json::texture::Info| {
+        info.extensions
+            .as_ref()
+            .and_then(|e| e.texture_transform.as_ref())
+            .map(|t| UvTransform {
+                offset: t.offset.0,
+                rotation: t.rotation.0,
+                scale: t.scale.0,
+            })
+    };
     if let Some(info) = &m.normal_texture {
         let mpath = format!("{path}.normalTexture");
         if !info.scale.is_finite() {
@@ -340,6 +377,11 @@ pub(crate) fn material(
             kind: MapKind::Normal(info.scale),
         });
         map_sets.push((mpath, info.tex_coord));
+        map_transforms.push(
+            info.extensions
+                .as_ref()
+                .and_then(|e| raw_uv_transform(e.others.get("KHR_texture_transform"))),
+        );
     }
     if let Some(info) = &m.occlusion_texture {
         let mpath = format!("{path}.occlusionTexture");
@@ -356,6 +398,11 @@ pub(crate) fn material(
             kind: MapKind::Occlusion(strength),
         });
         map_sets.push((mpath, info.tex_coord));
+        map_transforms.push(
+            info.extensions
+                .as_ref()
+                .and_then(|e| raw_uv_transform(e.others.get("KHR_texture_transform"))),
+        );
     }
     if let Some(info) = &pbr.metallic_roughness_texture {
         let mpath = format!("{path}.pbrMetallicRoughness.metallicRoughnessTexture");
@@ -365,6 +412,7 @@ pub(crate) fn material(
             kind: MapKind::MetallicRoughness(metallic, roughness),
         });
         map_sets.push((mpath, info.tex_coord));
+        map_transforms.push(info_transform(info));
     }
     if let Some(info) = &m.emissive_texture {
         let mpath = format!("{path}.emissiveTexture");
@@ -374,15 +422,24 @@ pub(crate) fn material(
             kind: MapKind::Emissive,
         });
         map_sets.push((mpath, info.tex_coord));
+        map_transforms.push(info_transform(info));
     }
     let set = texture
         .map(|(_, s)| s)
         .or(map_sets.first().map(|(_, s)| *s));
-    for (mpath, s) in &map_sets {
+    for ((mpath, s), own) in map_sets.iter().zip(&map_transforms) {
         if Some(*s) != set {
             notes.push(format!(
                 "{mpath}: uses TEXCOORD_{s}; drawn with TEXCOORD_{} (a mesh keeps one UV set)",
                 set.unwrap_or(0)
+            ));
+        }
+        // The maps sample the mesh's UVs, which carry the base colour texture's transform.
+        if *own != uv_transform {
+            notes.push(format!(
+                "{mpath}: its KHR_texture_transform ({}) is not the base colour texture's ({}); drawn with the base colour's",
+                own.map_or("none".into(), |t| format!("{t:?}")),
+                uv_transform.map_or("none".into(), |t| format!("{t:?}"))
             ));
         }
     }

@@ -169,6 +169,48 @@ fn texture_transforms_are_applied_to_the_uvs() {
 }
 
 #[test]
+fn a_map_with_a_transform_of_its_own_is_noted() {
+    let transform = r#"{ "offset": [0.5, 0], "scale": [2, 2] }"#;
+    let noted = |v: &Value, needle: &str| {
+        let imp = import(v).expect("import");
+        imp.stats.notes.iter().any(|n| n.contains(needle))
+    };
+    // A normal map (raw JSON extension) and an emissive map (parsed) with their own transforms,
+    // the base colour texture without one.
+    let mut v = transformed_triangle("{}");
+    v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json(r#"{ "index": 0 }"#);
+    v["materials"][0]["normalTexture"] = json(&format!(
+        r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
+    ));
+    assert!(
+        noted(&v, "normalTexture: its KHR_texture_transform"),
+        "normal"
+    );
+    let mut v = transformed_triangle("{}");
+    v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json(r#"{ "index": 0 }"#);
+    v["materials"][0]["emissiveTexture"] = json(&format!(
+        r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
+    ));
+    assert!(
+        noted(&v, "emissiveTexture: its KHR_texture_transform"),
+        "emissive"
+    );
+    // The same transform on both: the map is drawn right, nothing to say.
+    let mut v = transformed_triangle(transform);
+    v["materials"][0]["emissiveTexture"] = json(&format!(
+        r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
+    ));
+    assert!(!noted(&v, "KHR_texture_transform ("), "same transform");
+    // A transformed base colour with an untransformed map: the map would follow it, noted.
+    let mut v = transformed_triangle(transform);
+    v["materials"][0]["occlusionTexture"] = json(r#"{ "index": 0 }"#);
+    assert!(
+        noted(&v, "occlusionTexture: its KHR_texture_transform (none)"),
+        "occlusion"
+    );
+}
+
+#[test]
 fn webp_textures_are_decoded_and_basisu_ones_refused_by_name() {
     let mut webp = Vec::new();
     image::RgbaImage::from_pixel(2, 2, image::Rgba([0, 0, 255, 255]))
