@@ -210,6 +210,7 @@ pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
             let mut stdout = std::io::stdout().lock();
             stdout.write_all(inst.take_output().as_bytes())?;
             stdout.flush()?;
+            std::io::stderr().write_all(inst.take_error_output().as_bytes())?;
             match result {
                 Ok(v) => Ok(ExitCode::from(status_of(&v))),
                 // exit(status) ends the program with that status; it is not an error.

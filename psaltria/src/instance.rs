@@ -87,6 +87,7 @@ impl Instance {
             stack_base,
             heap: Heap::new(size),
             output: String::new(),
+            error_output: String::new(),
             max_output: MAX_OUTPUT,
             rand: 1,
         };
@@ -207,9 +208,14 @@ impl Instance {
         self.last
     }
 
-    /// Takes the text written by `printf`/`puts`/`putchar` so far.
+    /// Takes the text written by `printf`/`puts`/`putchar` so far (and to `stdout`).
     pub fn take_output(&mut self) -> String {
         std::mem::take(&mut self.m.output)
+    }
+
+    /// Takes the text written to `stderr` so far.
+    pub fn take_error_output(&mut self) -> String {
+        std::mem::take(&mut self.m.error_output)
     }
 
     /// Read-only view of the instance's linear memory.

@@ -844,3 +844,5 @@ mod dialect;
 mod exit;
 #[path = "api/setjmp.rs"]
 mod setjmp;
+#[path = "api/streams.rs"]
+mod streams;

@@ -39,7 +39,8 @@ def gcc_run(path):
                         "-DTEST_DEFINE=7", "-Dmain=conf_main_", "-c", path, "-o", obj],
                        check=True)
         subprocess.run(["gcc", "-w", obj, drv, "-lm", "-o", exe], check=True)
-        p = subprocess.run([exe], capture_output=True, check=True)
+        # stdin is empty, as in the sandbox.
+        p = subprocess.run([exe], capture_output=True, check=True, stdin=subprocess.DEVNULL)
         return int(p.stderr.decode()), p.stdout.decode("latin-1")
 
 

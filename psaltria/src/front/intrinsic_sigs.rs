@@ -122,6 +122,27 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     // Lowered to `Instr::SetJmp` / `Instr::LongJmp` (they need the call stack).
     ("setjmp", 'i', "p", false),
     ("longjmp", 'v', "pi", false),
+    // `<stdio.h>`'s streams (`vm/streams.rs`): FILE * is the first parameter or the last.
+    ("fprintf", 'i', "pp", true),
+    ("vfprintf", 'i', "ppp", false),
+    ("fputs", 'i', "pp", false),
+    ("fputc", 'i', "ip", false),
+    ("putc", 'i', "ip", false),
+    ("fwrite", 'L', "pLLp", false),
+    ("fflush", 'i', "p", false),
+    ("fclose", 'i', "p", false),
+    ("ferror", 'i', "p", false),
+    ("clearerr", 'v', "p", false),
+    ("feof", 'i', "p", false),
+    ("fgetc", 'i', "p", false),
+    ("getc", 'i', "p", false),
+    ("getchar", 'i', "", false),
+    ("fgets", 'p', "pip", false),
+    ("fread", 'L', "pLLp", false),
+    ("ungetc", 'i', "ip", false),
+    ("fopen", 'p', "pp", false),
+    ("remove", 'i', "p", false),
+    ("rename", 'i', "pp", false),
 ];
 
 /// The library functions C99 added (refused by `--std c89`): the float forms of `<math.h>`, its new

@@ -59,6 +59,8 @@ pub(crate) struct Machine {
     pub stack_base: u32,
     pub heap: Heap,
     pub output: String,
+    /// What the program wrote to `stderr` (bounded like `output`).
+    pub error_output: String,
     pub max_output: usize,
     pub rand: u32,
 }
@@ -1003,6 +1005,7 @@ impl Machine {
                         mem,
                         heap: &mut self.heap,
                         out: &mut self.output,
+                        err: &mut self.error_output,
                         max_output: self.max_output,
                         sp,
                         rand: &mut self.rand,

@@ -10,6 +10,8 @@ pub(crate) struct IntrCtx<'a> {
     pub mem: &'a mut Vec<u8>,
     pub heap: &'a mut Heap,
     pub out: &'a mut String,
+    /// The `stderr` text.
+    pub err: &'a mut String,
     pub max_output: usize,
     pub sp: u32,
     pub rand: &'a mut u32,
@@ -30,15 +32,24 @@ fn rf(v: f32) -> u64 {
 
 /// Appends text to the output buffer, respecting the output limit.
 pub(crate) fn emit(ctx: &mut IntrCtx<'_>, s: &str) {
-    let room = ctx.max_output.saturating_sub(ctx.out.len());
+    push_bounded(ctx.out, ctx.max_output, s);
+}
+
+/// Appends text to the `stderr` buffer, respecting the output limit.
+pub(crate) fn emit_error(ctx: &mut IntrCtx<'_>, s: &str) {
+    push_bounded(ctx.err, ctx.max_output, s);
+}
+
+fn push_bounded(out: &mut String, max: usize, s: &str) {
+    let room = max.saturating_sub(out.len());
     if s.len() <= room {
-        ctx.out.push_str(s);
+        out.push_str(s);
     } else {
         let mut cut = room;
         while cut > 0 && !s.is_char_boundary(cut) {
             cut -= 1;
         }
-        ctx.out.push_str(&s[..cut]);
+        out.push_str(&s[..cut]);
     }
 }
 

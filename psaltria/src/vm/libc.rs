@@ -407,6 +407,7 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
                 "assertion `{expr}` failed at {file}:{line}"
             )));
         }
+        other if let Some(r) = super::streams::call(other, a, ctx) => r?,
         other => match (ctype(other, arg(0) as u32 as i32), math(other, a)) {
             (Some(v), _) => int(v),
             (None, Some(v)) => v,

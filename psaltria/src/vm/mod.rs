@@ -6,3 +6,4 @@ pub mod ir;
 mod libc;
 pub(crate) mod memory;
 mod printf;
+mod streams;
