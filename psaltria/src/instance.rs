@@ -2,7 +2,7 @@
 
 use crate::error::{Trap, TrapKind};
 use crate::program::Program;
-use crate::vm::exec::{Fault, Machine};
+use crate::vm::exec::{Fault, Machine, Outputs};
 use crate::vm::memory::Heap;
 use crate::{Host, Limits, Value};
 use std::sync::Arc;
@@ -86,8 +86,7 @@ impl Instance {
             jump_generation: 0,
             stack_base,
             heap: Heap::new(size),
-            output: String::new(),
-            error_output: String::new(),
+            output: Outputs::default(),
             max_output: MAX_OUTPUT,
             rand: 1,
         };
@@ -210,12 +209,12 @@ impl Instance {
 
     /// Takes the text written by `printf`/`puts`/`putchar` so far (and to `stdout`).
     pub fn take_output(&mut self) -> String {
-        std::mem::take(&mut self.m.output)
+        std::mem::take(&mut self.m.output.out)
     }
 
     /// Takes the text written to `stderr` so far.
     pub fn take_error_output(&mut self) -> String {
-        std::mem::take(&mut self.m.error_output)
+        std::mem::take(&mut self.m.output.err)
     }
 
     /// Read-only view of the instance's linear memory.

@@ -58,11 +58,16 @@ pub(crate) struct Machine {
     pub jump_generation: u32,
     pub stack_base: u32,
     pub heap: Heap,
-    pub output: String,
-    /// What the program wrote to `stderr` (bounded like `output`).
-    pub error_output: String,
+    pub output: Outputs,
     pub max_output: usize,
     pub rand: u32,
+}
+
+/// The text a program wrote: to `stdout` (and by `printf`, `puts`, `putchar`) and to `stderr`.
+#[derive(Debug, Default)]
+pub struct Outputs {
+    pub out: String,
+    pub err: String,
 }
 
 /// Where execution stopped with a trap.
@@ -1005,7 +1010,6 @@ impl Machine {
                         mem,
                         heap: &mut self.heap,
                         out: &mut self.output,
-                        err: &mut self.error_output,
                         max_output: self.max_output,
                         sp,
                         rand: &mut self.rand,

@@ -9,9 +9,7 @@ use crate::error::TrapKind;
 pub(crate) struct IntrCtx<'a> {
     pub mem: &'a mut Vec<u8>,
     pub heap: &'a mut Heap,
-    pub out: &'a mut String,
-    /// The `stderr` text.
-    pub err: &'a mut String,
+    pub out: &'a mut super::exec::Outputs,
     pub max_output: usize,
     pub sp: u32,
     pub rand: &'a mut u32,
@@ -32,12 +30,12 @@ fn rf(v: f32) -> u64 {
 
 /// Appends text to the output buffer, respecting the output limit.
 pub(crate) fn emit(ctx: &mut IntrCtx<'_>, s: &str) {
-    push_bounded(ctx.out, ctx.max_output, s);
+    push_bounded(&mut ctx.out.out, ctx.max_output, s);
 }
 
 /// Appends text to the `stderr` buffer, respecting the output limit.
 pub(crate) fn emit_error(ctx: &mut IntrCtx<'_>, s: &str) {
-    push_bounded(ctx.err, ctx.max_output, s);
+    push_bounded(&mut ctx.out.err, ctx.max_output, s);
 }
 
 fn push_bounded(out: &mut String, max: usize, s: &str) {
