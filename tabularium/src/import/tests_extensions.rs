@@ -175,32 +175,28 @@ fn a_map_with_a_transform_of_its_own_is_noted() {
         let imp = import(v).expect("import");
         imp.stats.notes.iter().any(|n| n.contains(needle))
     };
+    // The triangle with `slot` (a material texture info) carrying `transform`, the base colour
+    // texture carrying `base` (None: no transform).
+    let with_map = |slot: &str, base: Option<&str>| {
+        let mut v = transformed_triangle(base.unwrap_or("{}"));
+        if base.is_none() {
+            v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] =
+                json(r#"{ "index": 0 }"#);
+        }
+        v["materials"][0][slot] = json(&format!(
+            r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
+        ));
+        v
+    };
     // A normal map (raw JSON extension) and an emissive map (parsed) with their own transforms,
     // the base colour texture without one.
-    let mut v = transformed_triangle("{}");
-    v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json(r#"{ "index": 0 }"#);
-    v["materials"][0]["normalTexture"] = json(&format!(
-        r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
-    ));
-    assert!(
-        noted(&v, "normalTexture: its KHR_texture_transform"),
-        "normal"
-    );
-    let mut v = transformed_triangle("{}");
-    v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json(r#"{ "index": 0 }"#);
-    v["materials"][0]["emissiveTexture"] = json(&format!(
-        r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
-    ));
-    assert!(
-        noted(&v, "emissiveTexture: its KHR_texture_transform"),
-        "emissive"
-    );
+    for slot in ["normalTexture", "emissiveTexture"] {
+        let needle = format!("{slot}: its KHR_texture_transform");
+        assert!(noted(&with_map(slot, None), &needle), "{slot}");
+    }
     // The same transform on both: the map is drawn right, nothing to say.
-    let mut v = transformed_triangle(transform);
-    v["materials"][0]["emissiveTexture"] = json(&format!(
-        r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
-    ));
-    assert!(!noted(&v, "KHR_texture_transform ("), "same transform");
+    let same = with_map("emissiveTexture", Some(transform));
+    assert!(!noted(&same, "KHR_texture_transform ("), "same transform");
     // A transformed base colour with an untransformed map: the map would follow it, noted.
     let mut v = transformed_triangle(transform);
     v["materials"][0]["occlusionTexture"] = json(r#"{ "index": 0 }"#);
