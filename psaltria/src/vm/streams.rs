@@ -9,6 +9,13 @@ use super::intrinsics::{IntrCtx, emit, emit_error};
 use super::printf;
 use crate::error::TrapKind;
 
+/// The functions of this module.
+const NAMES: &[&str] = &[
+    "fprintf", "vfprintf", "fputs", "fputc", "putc", "fwrite", "fflush", "fclose", "ferror",
+    "clearerr", "feof", "fgetc", "getc", "getchar", "fgets", "fread", "ungetc", "fopen", "remove",
+    "rename",
+];
+
 /// C's `EOF` as an `int` register.
 const EOF: u64 = u32::MAX as u64;
 
@@ -43,6 +50,9 @@ fn write(ctx: &mut IntrCtx<'_>, s: Stream, bytes: &[u8]) -> bool {
 
 /// The stream intrinsic `name` with raw argument registers `a`; `None` when `name` is not one.
 pub(crate) fn call(name: &str, a: &[u64], ctx: &mut IntrCtx<'_>) -> Option<Result<u64, TrapKind>> {
+    if !NAMES.contains(&name) {
+        return None;
+    }
     let arg = |k: usize| a.get(k).copied().unwrap_or(0);
     let r = (|| -> Result<u64, TrapKind> {
         Ok(match name {
@@ -130,11 +140,12 @@ pub(crate) fn call(name: &str, a: &[u64], ctx: &mut IntrCtx<'_>) -> Option<Resul
                 ctx.cstr(arg(1))?;
                 EOF
             }
-            _ => return Err(TrapKind::Other(String::new())),
+            other => {
+                return Err(TrapKind::Other(format!(
+                    "`{other}` is not a stream function"
+                )));
+            }
         })
     })();
-    match r {
-        Err(TrapKind::Other(m)) if m.is_empty() => None,
-        r => Some(r),
-    }
+    Some(r)
 }
