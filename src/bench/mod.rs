@@ -15,6 +15,7 @@ pub mod sh;
 pub mod sh_bake;
 pub mod sh_model;
 pub mod sh_start;
+mod shadow_flicker;
 pub mod shadow_plot;
 pub mod shadow_scenes;
 pub mod shadows;

@@ -19,7 +19,11 @@
 //!   the surface) is crossed by pixel centres at other frames than the true edge is, so this counts
 //!   that transit too; `blink_pct` counts only the instability itself: pixels shown lit, shadowed,
 //!   lit (or the reverse) over three consecutive frames while their truth stayed the same, of the
-//!   pixels seen in three frames;
+//!   pixels seen in three frames; `surface_flicker_pct` follows the surface instead of the pixel
+//!   ([`super::shadow_flicker`]): surface points whose shown state differs from the one the nearest
+//!   pixel of the previous frame showed, where the truth is the same around both, of the points
+//!   seen in both frames — the shimmer a viewer sees, with a floor of about a quarter of a pixel
+//!   per frame along a still edge off the true one;
 //! - `frame_ms`: median wall time of a frame (submit to idle, 4x MSAA, the camera moving along the
 //!   path so nothing is cached), and `cost_ratio` against the unshadowed frame of the same run.
 //!
@@ -47,6 +51,7 @@ use specus::raycast::{Bvh, Ray, Vec3};
 use specus::{Gpu, RenderSettings, Renderer, SceneGraph};
 
 use super::Report;
+use super::shadow_flicker::surface_flicker;
 use super::shadow_scenes::{ShadowScene, scenes};
 
 const CAMERA: u32 = 1;
@@ -165,13 +170,15 @@ pub fn techniques() -> Vec<Technique> {
 /// What the truth says of a pixel: the linear value halfway between lit and shadowed, and whether
 /// the surface point truly sees the light.
 #[derive(Debug, Clone, Copy)]
-struct PixelTruth {
-    mid: f32,
-    lit: bool,
+pub(super) struct PixelTruth {
+    pub(super) mid: f32,
+    /// The distance along the pixel's ray to the surface point.
+    pub(super) t: f32,
+    pub(super) lit: bool,
 }
 
 /// The world-space unit ray through the centre of pixel (x, y) (the renderer's view).
-fn pixel_ray(cam: &CameraDesc, (w, h): (u32, u32), x: u32, y: u32) -> DVec3 {
+pub(super) fn pixel_ray(cam: &CameraDesc, (w, h): (u32, u32), x: u32, y: u32) -> DVec3 {
     let eye = DVec3::from(cam.eye);
     let f = (DVec3::from(cam.target) - eye).normalize();
     let s = f.cross(DVec3::from(cam.up.map(f64::from))).normalize();
@@ -248,6 +255,7 @@ fn truth(
                     let mid = AMBIENT + 0.5 * DIFFUSE * ndl;
                     *px = Some(PixelTruth {
                         mid: mid as f32,
+                        t: hit.t,
                         lit,
                     });
                 }
@@ -339,6 +347,10 @@ struct Counts {
     /// truth stayed the same, and the pixels seen in three frames.
     blink: u64,
     blink_pixels: u64,
+    /// Surface points whose shown state changed between consecutive frames ([`surface_flicker`]),
+    /// and the surface points seen in both.
+    surface_flicker: u64,
+    surface_flicker_pixels: u64,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -408,6 +420,18 @@ fn measure_errors(
                     c.blink_pixels += 1;
                     let truth_still = ta.lit == tb.lit && tb.lit == tc.lit;
                     c.blink += u64::from(truth_still && a != b && b != c2);
+                }
+            }
+        }
+        if let (Some(prev), Some(j)) = (&previous, k.checked_sub(1)) {
+            for (i, px) in truth.iter().enumerate() {
+                let (Some(px), Some(lit)) = (px, shown[i]) else {
+                    continue;
+                };
+                let cams = (&s.path[j], cam);
+                if let Some(f) = surface_flicker(cams, size, i, (lit, px), prev, &truths[j]) {
+                    c.surface_flicker_pixels += 1;
+                    c.surface_flicker += u64::from(f);
                 }
             }
         }
@@ -541,6 +565,10 @@ pub fn run(quick: bool) -> Result<Report> {
                 ("leaks_pct", pct(c.leaks, c.truly_shadowed)),
                 ("flicker_pct", pct(c.flicker, c.flicker_pixels)),
                 ("blink_pct", pct(c.blink, c.blink_pixels)),
+                (
+                    "surface_flicker_pct",
+                    pct(c.surface_flicker, c.surface_flicker_pixels),
+                ),
                 ("frame_ms", ms),
                 ("cost_ratio", ms / baseline),
                 ("receiver_pixels", c.receivers as f64 / frames as f64),
@@ -568,6 +596,7 @@ pub fn run(quick: bool) -> Result<Report> {
                         | "acne_pct"
                         | "flicker_pct"
                         | "blink_pct"
+                        | "surface_flicker_pct"
                         | "cost_ratio"
                         | "frame_ms"
                 ) {
@@ -585,7 +614,7 @@ pub fn run(quick: bool) -> Result<Report> {
 /// The table of every row, one line per scene and technique.
 fn markdown_table(r: &Report) -> String {
     let mut s = String::from(
-        "| scene | technique | map | misclassified % | acne % | leaks % | flicker % | blink % | frame ms | cost ratio |\n|---|---|---|---|---|---|---|---|---|---|\n",
+        "| scene | technique | map | misclassified % | acne % | leaks % | flicker % | surface flicker % | blink % | frame ms | cost ratio |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     let num = |row: &std::collections::BTreeMap<String, serde_json::Value>, k: &str| {
         row.get(k)
@@ -601,7 +630,7 @@ fn markdown_table(r: &Report) -> String {
         };
         let map = row.get("map").map_or("—".into(), |v| v.to_string());
         s += &format!(
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.4} | {:.4} | {:.2} | {:.2} |\n",
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.4} | {:.4} | {:.4} | {:.2} | {:.2} |\n",
             text("scene"),
             text("technique"),
             map,
@@ -609,6 +638,7 @@ fn markdown_table(r: &Report) -> String {
             num(row, "acne_pct"),
             num(row, "leaks_pct"),
             num(row, "flicker_pct"),
+            num(row, "surface_flicker_pct"),
             num(row, "blink_pct"),
             num(row, "frame_ms"),
             num(row, "cost_ratio"),
