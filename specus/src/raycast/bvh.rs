@@ -12,10 +12,11 @@
 //! parameter, so every coordinate the passes read sits at a fixed offset. The bins give the
 //! children's bounds, their centroid bounds and the partition's threshold, so there is no other
 //! pass. Ranges of at most [`SWEEP_RANGE`] references (most of the calls, few of the references)
-//! are instead sorted along the axis and every boundary costed exactly: cheaper than setting up
-//! bins for them, and the exact SAH split (16 gives a lower [`Bvh::sah_cost`] than 32 on the
-//! benchmark scene, and fewer instructions). The leaves' packets are gathered in one pass at the
-//! end, in leaf order. The split cost
+//! are instead sorted along the axis by a sorting network and every boundary costed exactly:
+//! cheaper than setting up bins for them, and the exact SAH split (8 gives a lower
+//! [`Bvh::sah_cost`] than 16 or 32 on the benchmark scene, and fewer instructions and mispredicted
+//! branches). The leaves' packets are gathered in one pass at the end, in leaf order, into the
+//! final arrays. The split cost
 //! counts packets of four triangles (`ceil(n / 4)`), the unit a leaf is tested in, so ranges of at
 //! most [`MAX_LEAF`] triangles are always leaves. From a level of `41 - ceil(log2(n) / 2)` on,
 //! splits are at the object median (which divides a range by four per level), which bounds the depth
@@ -24,6 +25,7 @@
 use glam::{Vec3, Vec4};
 
 use super::RaycastError;
+use super::sort_network::sort16;
 use super::triangle::Packet;
 
 /// The most triangles in a leaf (one packet).
@@ -38,7 +40,8 @@ const BINS: usize = 16;
 const BINS_SMALL: usize = 8;
 const SMALL_RANGE: usize = 64;
 /// Ranges of at most this many references are split by an exact sweep instead of bins.
-const SWEEP_RANGE: usize = 16;
+const SWEEP_RANGE: usize = 8;
+const _: () = assert!(SWEEP_RANGE <= 16, "the sweep's sort network takes 16 keys");
 /// Every box is grown by this fraction of the scene's largest extent (and one ulp).
 const BOX_MARGIN: f32 = 1.0 / (1 << 20) as f32;
 
@@ -258,6 +261,13 @@ impl Bin {
     }
 }
 
+/// The bits of `f` as an integer that orders like the floats (`-0.0` just below `+0.0`).
+#[inline(always)]
+fn ordered_bits(f: f32) -> u32 {
+    let b = f.to_bits();
+    if b >> 31 == 1 { !b } else { b | 1 << 31 }
+}
+
 /// Packets a leaf of `n` triangles takes.
 #[inline(always)]
 fn packets_for(n: usize) -> f32 {
@@ -420,8 +430,9 @@ impl Builder<'_> {
 
     /// The exact SAH split of a small range along `axis`: the references sorted by centroid, every
     /// boundary between two of them costed with prefix and suffix bounds. `None` when all centroids
-    /// coincide on the axis (no boundary separates them). The sort moves 8-byte (key, offset) pairs
-    /// and the references are permuted once, at the end; only the areas of the suffixes are kept, and
+    /// coincide on the axis (no boundary separates them). The sort moves 8-byte keys (the
+    /// centroid's ordered bits, then the offset) through a branch-free network, and the references
+    /// are permuted once, at the end; only the areas of the suffixes are kept, and
     /// the two halves' bounds are gathered during the permutation.
     fn sweep<const K: usize>(&mut self, s: &Span) -> Option<[Span; 2]> {
         let refs = &mut self.refs[s.start..s.end];
@@ -429,35 +440,30 @@ impl Builder<'_> {
         if s.centroids.extent(K) <= 0.0 || n > SWEEP_RANGE {
             return None;
         }
-        let mut order = [(0.0f32, 0u8); SWEEP_RANGE];
+        // Sort keys: the centroid's order-preserving integer image above the offset, so that one
+        // integer comparison orders by centroid and keeps equal centroids in range order.
+        let mut order = [0u64; 16];
         for (i, r) in refs.iter().enumerate() {
-            order[i] = (r.lo[K] + r.hi[K], i as u8);
+            order[i] = u64::from(ordered_bits(r.lo[K] + r.hi[K])) << 32 | i as u64;
         }
-        // Insertion sort (stable): ranges here are at most `SWEEP_RANGE` long.
-        for i in 1..n {
-            let e = order[i];
-            let mut j = i;
-            while j > 0 && order[j - 1].0 > e.0 {
-                order[j] = order[j - 1];
-                j -= 1;
-            }
-            order[j] = e;
-        }
+        sort16(&mut order, n);
+        let at = |i: usize| (order[i] & 0xff) as usize;
+        let key = |i: usize| order[i] >> 32;
         // `right_area[i]`: half the surface area of the bounds of the sorted `i..`.
         let mut right_area = [0.0f32; SWEEP_RANGE];
         let mut acc = Aabb::EMPTY;
         for i in (1..n).rev() {
-            let r = &refs[usize::from(order[i].1)];
+            let r = &refs[at(i)];
             acc.grow(r.lo, r.hi);
             right_area[i] = acc.half_area();
         }
         let mut left = Aabb::EMPTY;
         let mut best: Option<(usize, f32)> = None;
         for i in 1..n {
-            let r = &refs[usize::from(order[i - 1].1)];
+            let r = &refs[at(i - 1)];
             left.grow(r.lo, r.hi);
             // Equal centroids stay on one side, as the binned split keeps them.
-            if order[i - 1].0 == order[i].0 {
+            if key(i - 1) == key(i) {
                 continue;
             }
             let cost = left.half_area() * packets_for(i) + right_area[i] * packets_for(n - i);
@@ -468,8 +474,8 @@ impl Builder<'_> {
         let (split, _) = best?;
         let mut sorted = [PrimRef::ZERO; SWEEP_RANGE];
         let mut halves = [Bin::EMPTY; 2];
-        for (i, &(_, at)) in order[..n].iter().enumerate() {
-            let r = refs[usize::from(at)];
+        for i in 0..n {
+            let r = refs[at(i)];
             halves[usize::from(i >= split)].grow(&r, r.centroid());
             sorted[i] = r;
         }
@@ -597,12 +603,13 @@ impl Builder<'_> {
     /// gathered by index (random reads), and with nothing else in between the reads of
     /// consecutive leaves overlap.
     fn packets(&self) -> (Vec<Packet>, Vec<[u32; 4]>) {
-        let mut packets = Vec::with_capacity(self.leaves.len());
-        let mut ids = Vec::with_capacity(self.leaves.len());
-        for &(start, len) in &self.leaves {
+        // Filled in place (a packet built on the stack and pushed is copied by `memcpy`).
+        let mut packets = vec![Packet::EMPTY; self.leaves.len()];
+        let mut ids = vec![[u32::MAX; 4]; self.leaves.len()];
+        for ((&(start, len), packet), lane_ids) in
+            self.leaves.iter().zip(&mut packets).zip(&mut ids)
+        {
             let start = start as usize;
-            let mut packet = Packet::EMPTY;
-            let mut lane_ids = [u32::MAX; 4];
             for (lane, r) in self.refs[start..start + usize::from(len)]
                 .iter()
                 .enumerate()
@@ -613,8 +620,6 @@ impl Builder<'_> {
                     lane_ids[lane] = i as u32;
                 }
             }
-            packets.push(packet);
-            ids.push(lane_ids);
         }
         (packets, ids)
     }

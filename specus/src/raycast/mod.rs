@@ -76,6 +76,7 @@
 //! Measured by `ultraport bench raycast` (see `src/bench/raycast.rs`).
 
 mod bvh;
+mod sort_network;
 mod traverse;
 mod triangle;
 
