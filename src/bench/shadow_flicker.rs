@@ -164,7 +164,10 @@ mod tests {
         let still = count((&c0, &c1), &frame(&c0, 0.0, 0.4), &frame(&c1, 0.0, 0.4));
         let jumping = count((&c0, &c1), &frame(&c0, 0.0, 0.4), &frame(&c1, 0.0, 1.4));
         let truth = count((&c0, &c1), &frame(&c0, 0.0, 0.0), &frame(&c1, 0.0, 0.0));
-        assert!(still.1 > 10_000 && jumping.1 == still.1, "{still:?} {jumping:?}");
+        assert!(
+            still.1 > 10_000 && jumping.1 == still.1,
+            "{still:?} {jumping:?}"
+        );
         assert_eq!(truth.0, 0);
         // The edge crosses all 90 rows.
         assert!(still.0 < 90, "a still edge: {still:?}");
