@@ -9,14 +9,24 @@
 //! foreign message is an error naming the frame and the server, never a silently different
 //! picture. Tabula-to-tabula messages stay inside the Nucleus. Credentials come from
 //! `ULTRAPORT_NATS_TOKEN` or `ULTRAPORT_NATS_USER`/`_PASSWORD` ([`ermes::nats::NatsAuth`]).
+//!
+//! A served world (`--serve`) is live: its frames' ticks go out at a fixed rate of wall-clock time
+//! (`--rate`, 50 per second by default: the seed's display period, whatever simulation time a
+//! frame stands for), and the world keeps everything it published. A
+//! watcher that joins late (`ultraport watch --join`) subscribes to Specus's subject, then asks on
+//! the Nucleus's subject for the session so far (`SessionMark::Join`, with its reply subject);
+//! between two frames the world sends it every envelope published until then, in order, and
+//! `SessionMark::Joined` with their count. The joiner builds the scene from those and goes on with
+//! the live envelopes it has not already had (each sender's sequence numbers tell), so it draws
+//! the following frames exactly as a watcher there from the start does.
 
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use ermes::nats::{NatsAuth, NatsBus, NatsInbox};
-use ermes::{Envelope, Message};
+use ermes::{Envelope, Message, SessionMark};
 
-use crate::session::SPECUS;
+use crate::session::{NUCLEUS, SPECUS};
 
 /// How long Specus waits for a batch to come back before it calls it lost.
 const TIMEOUT: Duration = Duration::from_secs(10);
@@ -30,6 +40,22 @@ pub struct SpecusLink {
     pub relayed: u64,
     /// Marks sent (`--serve`).
     marks: u64,
+    /// Serving: the world's side of late joins.
+    served: Option<Served>,
+}
+
+/// What a served world keeps for watchers that join late, and its clock.
+struct Served {
+    /// Join requests arrive on the Nucleus's subject.
+    joins: NatsInbox,
+    /// Every envelope published to Specus's subject so far, in order.
+    history: Vec<Envelope>,
+    /// Late joins answered.
+    answered: u64,
+    /// Frames per wall-clock second (0: as fast as it can).
+    rate: f64,
+    /// The wall-clock time of the start mark.
+    started: Option<Instant>,
 }
 
 impl std::fmt::Debug for SpecusLink {
@@ -54,7 +80,11 @@ impl std::fmt::Display for SpecusLink {
                 "reached Specus"
             },
             self.bus.url()
-        )
+        )?;
+        match &self.served {
+            Some(s) => write!(f, "; {} late joins answered", s.answered),
+            None => Ok(()),
+        }
     }
 }
 
@@ -71,19 +101,33 @@ impl SpecusLink {
             inbox: Some(inbox),
             relayed: 0,
             marks: 0,
+            served: None,
         })
     }
 
     /// Connects to the server at `url` to publish the world's scene graph for the Specus of other
     /// processes (`ultraport watch`).
-    pub fn serve(url: &str) -> Result<SpecusLink> {
+    pub fn serve(url: &str, rate: f64) -> Result<SpecusLink> {
+        if !(rate.is_finite() && rate >= 0.0) {
+            bail!("--rate {rate}: give frames per second, 0 or more");
+        }
         let bus = NatsBus::connect(url, &NatsAuth::from_env(), "ermes")
             .with_context(|| format!("--bus {url}"))?;
+        let joins = bus
+            .subscribe(NUCLEUS)
+            .with_context(|| format!("--bus {url}: subscribing the Nucleus (late joins)"))?;
         Ok(SpecusLink {
             bus,
             inbox: None,
             relayed: 0,
             marks: 0,
+            served: Some(Served {
+                joins,
+                history: Vec::new(),
+                answered: 0,
+                rate,
+                started: None,
+            }),
         })
     }
 
@@ -94,7 +138,23 @@ impl SpecusLink {
 
     /// Publishes `body` to Specus (a session mark or a frame's tick) and waits until the server
     /// has it.
+    /// When serving, a tick waits for its wall-clock time, and late joins are answered first.
     pub fn mark(&mut self, body: Message) -> Result<()> {
+        if let Some(served) = self.served.as_mut() {
+            match &body {
+                Message::Session(start) if matches!(**start, SessionMark::Start { .. }) => {
+                    served.started = Some(Instant::now());
+                }
+                Message::Tick(tick) => {
+                    if let Some(t0) = served.started.filter(|_| served.rate > 0.0) {
+                        let due = t0 + Duration::from_secs_f64(tick.frame as f64 / served.rate);
+                        std::thread::sleep(due.saturating_duration_since(Instant::now()));
+                    }
+                    self.answer_joins()?;
+                }
+                _ => {}
+            }
+        }
         // From Specus's own address, which no scene-graph message has, numbered on their own.
         self.marks += 1;
         let e = Envelope {
@@ -107,6 +167,9 @@ impl SpecusLink {
         self.bus
             .publish(&e)
             .with_context(|| format!("sending to {url}"))?;
+        if let Some(served) = self.served.as_mut() {
+            served.history.push(e);
+        }
         self.bus
             .flush()
             .with_context(|| format!("sending to {url}"))?;
@@ -130,7 +193,11 @@ impl SpecusLink {
         let Some(inbox) = self.inbox.as_mut() else {
             // Serving: this process draws its own copy (for picks), others draw what they receive.
             self.relayed += sent.len() as u64;
-            return Ok(sent.into_iter().cloned().collect());
+            let sent: Vec<Envelope> = sent.into_iter().cloned().collect();
+            if let Some(served) = self.served.as_mut() {
+                served.history.extend(sent.iter().cloned());
+            }
+            return Ok(sent);
         };
         let mut got = Vec::with_capacity(sent.len());
         while got.len() < sent.len() {
@@ -162,5 +229,45 @@ impl SpecusLink {
         }
         self.relayed += got.len() as u64;
         Ok(got)
+    }
+
+    /// Sends each late joiner that asked since the last frame the session so far (module doc).
+    /// Anything else on the Nucleus's subject is ignored (malformed packets are counted by the
+    /// inbox and never acted on).
+    fn answer_joins(&mut self) -> Result<()> {
+        let Some(served) = self.served.as_mut() else {
+            return Ok(());
+        };
+        let url = self.bus.url().to_string();
+        while let Some(incoming) = self.bus.recv(&mut served.joins, Duration::ZERO)? {
+            let (Some(reply), Message::Session(mark)) = (incoming.reply, &incoming.envelope.body)
+            else {
+                continue;
+            };
+            if !matches!(**mark, SessionMark::Join) {
+                continue;
+            }
+            for e in &served.history {
+                self.bus
+                    .respond(&reply, e)
+                    .with_context(|| format!("answering a late join at {url}"))?;
+            }
+            let joined = Envelope {
+                seq: 0,
+                from: NUCLEUS,
+                to: SPECUS,
+                body: Message::Session(Box::new(SessionMark::Joined {
+                    envelopes: served.history.len() as u64,
+                })),
+            };
+            self.bus
+                .respond(&reply, &joined)
+                .with_context(|| format!("answering a late join at {url}"))?;
+            served.answered += 1;
+        }
+        self.bus
+            .flush()
+            .with_context(|| format!("answering a late join at {url}"))?;
+        Ok(())
     }
 }

@@ -49,10 +49,15 @@ pub struct PlayArgs {
     #[arg(long, value_name = "URL")]
     pub bus: Option<String>,
     /// With --bus: run only the world, publishing its scene graph for `ultraport watch` processes
-    /// (which render it; start them first); nothing is rendered here. The world runs as fast as it
-    /// can: a watcher more than 8 192 messages behind loses messages, which its end check reports.
+    /// (which render it; started before, or joining later with `watch --join`); nothing is
+    /// rendered here. The world is live: its frames go out at --rate per wall-clock second; a
+    /// watcher more than 8 192 messages behind loses messages, which its end check reports.
     #[arg(long, requires = "bus", conflicts_with_all = ["out", "video"])]
     pub serve: bool,
+    /// With --serve: frames per wall-clock second (default 50, the seed's 20 ms display period;
+    /// independent of --fps, the simulation time a frame stands for). 0: as fast as it can.
+    #[arg(long, default_value_t = 50.0, requires = "serve")]
+    pub rate: f64,
     /// How many frames to write, from --from on (the frames before it are played, not rendered).
     #[arg(long, default_value_t = 3, conflicts_with = "to")]
     pub frames: u64,
@@ -233,7 +238,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             inputs: inputs(args)?,
             machine,
             bus: args.bus.clone(),
-            serve: args.serve,
+            serve: args.serve.then_some(args.rate),
         },
         &mut record,
         &mut |frame, scene, budget| sink.frame(frame, scene, budget),
@@ -313,7 +318,7 @@ fn play_tabula(
     session.inputs = inputs(args)?;
     if let Some(url) = &args.bus {
         session.link = Some(if args.serve {
-            ultraport::bus_link::SpecusLink::serve(url)?
+            ultraport::bus_link::SpecusLink::serve(url, args.rate)?
         } else {
             ultraport::bus_link::SpecusLink::connect(url)?
         });

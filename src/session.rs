@@ -174,8 +174,9 @@ pub struct PlayOptions {
     pub machine: MachineProbe,
     /// `--bus URL`: Specus receives the scene graph through this NATS server.
     pub bus: Option<String>,
-    /// `--serve`: with `bus`, the scene graph goes to `ultraport watch` processes instead.
-    pub serve: bool,
+    /// `--serve`: with `bus`, the scene graph goes to `ultraport watch` processes instead, at
+    /// this many frames per wall-clock second (`--rate`).
+    pub serve: Option<f64>,
 }
 
 impl Default for PlayOptions {
@@ -186,7 +187,7 @@ impl Default for PlayOptions {
             inputs: Vec::new(),
             machine: MachineProbe::host(),
             bus: None,
-            serve: false,
+            serve: None,
         }
     }
 }
@@ -412,8 +413,8 @@ pub fn play_session(
     session.picks = options.picks;
     session.inputs = options.inputs;
     if let Some(url) = &options.bus {
-        session.link = Some(if options.serve {
-            crate::bus_link::SpecusLink::serve(url)?
+        session.link = Some(if let Some(rate) = options.serve {
+            crate::bus_link::SpecusLink::serve(url, rate)?
         } else {
             crate::bus_link::SpecusLink::connect(url)?
         });
@@ -453,7 +454,7 @@ pub fn play_started(
     };
     let size = match &start {
         SessionMark::Start { width, height, .. } => (*width, *height),
-        SessionMark::End { .. } => (0, 0),
+        _ => (0, 0),
     };
     if let Some(link) = session.link.as_mut().filter(|l| l.serving()) {
         link.mark(Message::Session(Box::new(start.clone())))?;

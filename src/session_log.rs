@@ -155,6 +155,11 @@ impl SessionLog {
                             record.seq
                         )
                     }
+                    SessionMark::Join | SessionMark::Joined { .. } => bail!(
+                        "record {}: a {} belongs to a served world's late join, not to a recorded session",
+                        record.seq,
+                        record.body.kind_name()
+                    ),
                 },
             };
             events.push((record.seq, event));

@@ -232,6 +232,10 @@ pub fn describe(m: &Message) -> String {
             SessionMark::End { frames, scene_hash } => {
                 format!("SessionEnd after {frames} frames, scene hash {scene_hash:016x}")
             }
+            SessionMark::Join => "SessionJoin".to_string(),
+            SessionMark::Joined { envelopes } => {
+                format!("SessionJoined after {envelopes} envelopes")
+            }
         },
     }
 }

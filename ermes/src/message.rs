@@ -112,6 +112,11 @@ pub enum SessionMark {
     },
     /// The number of frames played and the hash of the final scene graph.
     End { frames: u64, scene_hash: u64 },
+    /// A watcher joining a served world late asks for the session so far (`ultraport watch
+    /// --join`), on the world's Nucleus subject, with the subject to send it to.
+    Join,
+    /// After the session so far, on the joiner's subject: how many envelopes it was.
+    Joined { envelopes: u64 },
 }
 
 /// Everything that crosses a subsystem boundary.
@@ -177,6 +182,8 @@ impl Message {
             Message::Session(mark) => match **mark {
                 SessionMark::Start { .. } => "SessionStart",
                 SessionMark::End { .. } => "SessionEnd",
+                SessionMark::Join => "SessionJoin",
+                SessionMark::Joined { .. } => "SessionJoined",
             },
         }
     }

@@ -241,7 +241,35 @@ impl NatsBus {
 
     /// The inbox of `address`: every envelope published for it from now on.
     pub fn subscribe(&self, address: Address) -> Result<NatsInbox, NatsError> {
-        let subject = self.subject(address);
+        self.subscribe_subject(self.subject(address), address)
+    }
+
+    /// A fresh reply subject of this connection (under `_INBOX.`) and its inbox, which accepts
+    /// envelopes for `address`: where a requester hears a stream of answers
+    /// ([`NatsBus::publish_request`]), not only the first.
+    pub fn reply_inbox(&self, address: Address) -> Result<(String, NatsInbox), NatsError> {
+        let subject = self.client.new_inbox();
+        let inbox = self.subscribe_subject(subject.clone(), address)?;
+        Ok((subject, inbox))
+    }
+
+    /// Publishes `envelope` on its destination's subject, answers to go to `reply`.
+    pub fn publish_request(&self, envelope: &Envelope, reply: &str) -> Result<(), NatsError> {
+        let subject = self.subject(envelope.to);
+        let packet = wire::encode_packet(envelope).map_err(NatsError::Encode)?;
+        self.runtime
+            .block_on(self.client.publish_with_reply(
+                subject.clone(),
+                reply.to_string(),
+                packet.into(),
+            ))
+            .map_err(|e| NatsError::Publish {
+                subject,
+                reason: e.to_string(),
+            })
+    }
+
+    fn subscribe_subject(&self, subject: String, address: Address) -> Result<NatsInbox, NatsError> {
         let subscriber = self
             .runtime
             .block_on(async {

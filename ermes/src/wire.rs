@@ -22,7 +22,8 @@
 //! (`TextureDesc::role`: colour layer, normal, emissive or occlusion map) and lit vertex colours
 //! (`MaterialDesc::lit_vertex_colors`). Version 13 added the metallic-roughness map
 //! (`TextureRole::MetallicRoughness`). Version 14 added the topology of primitives
-//! (`PrimitivesDesc::topology`: triangles, lines, points).
+//! (`PrimitivesDesc::topology`: triangles, lines, points). Version 15 added the late join of a
+//! served world (`SessionMark::Join`, `SessionMark::Joined`).
 //! An older log is refused with a
 //! version error rather than misread.
 
@@ -31,7 +32,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 14;
+pub const VERSION: u16 = 15;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

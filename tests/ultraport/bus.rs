@@ -109,6 +109,35 @@ fn frames(dir: &Path) -> Vec<Vec<u8>> {
         .collect()
 }
 
+/// An `ultraport watch` child writing to `out` (with `--join` when `join`), once it says it is
+/// listening.
+fn watch(url: &str, out: &Path, join: bool) -> Child {
+    use std::io::{BufRead, BufReader};
+    let out = out.to_string_lossy().into_owned();
+    let mut args = vec!["watch", "--bus", url, "--out", &out, "--timeout", "60"];
+    if join {
+        args.push("--join");
+    }
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ultraport"))
+        .current_dir(support::root())
+        .args(&args)
+        .env("ULTRAPORT_NATS_TOKEN", TOKEN)
+        .env(
+            "XDG_CACHE_HOME",
+            Path::new(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
+        )
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start watch");
+    let mut line = String::new();
+    BufReader::new(child.stdout.as_mut().expect("stdout"))
+        .read_line(&mut line)
+        .expect("watch's first line");
+    assert!(line.starts_with("watch: listening on"), "{line}");
+    child
+}
+
 #[test]
 fn play_over_nats_draws_and_records_what_in_process_playback_does() {
     let dir = scratch("play-bus");
@@ -190,7 +219,6 @@ fn play_over_nats_draws_and_records_what_in_process_playback_does() {
 
 #[test]
 fn a_served_world_is_drawn_by_watchers_in_other_processes() {
-    use std::io::{BufRead, BufReader};
     let dir = scratch("play-serve");
     let s = server(&dir);
     let url = format!("nats://127.0.0.1:{}", s.port);
@@ -214,32 +242,7 @@ fn a_served_world_is_drawn_by_watchers_in_other_processes() {
     let watchers: Vec<(Child, std::path::PathBuf)> = (0..2)
         .map(|k| {
             let out = dir.join(format!("watch{k}"));
-            let mut child = Command::new(env!("CARGO_BIN_EXE_ultraport"))
-                .current_dir(support::root())
-                .args([
-                    "watch",
-                    "--bus",
-                    &url,
-                    "--out",
-                    &s_(&out),
-                    "--timeout",
-                    "60",
-                ])
-                .env("ULTRAPORT_NATS_TOKEN", TOKEN)
-                .env(
-                    "XDG_CACHE_HOME",
-                    Path::new(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
-                )
-                .stdout(Stdio::piped())
-                .stderr(Stdio::piped())
-                .spawn()
-                .expect("start watch");
-            let mut line = String::new();
-            BufReader::new(child.stdout.as_mut().expect("stdout"))
-                .read_line(&mut line)
-                .expect("watch's first line");
-            assert!(line.starts_with("watch: listening on"), "{line}");
-            (child, out)
+            (watch(&url, &out, false), out)
         })
         .collect();
     let o = ultraport(
@@ -285,6 +288,112 @@ fn a_served_world_is_drawn_by_watchers_in_other_processes() {
     assert!(!o.status.success());
     assert!(
         text(&o.stderr).contains("nothing came from"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+/// A watcher that joins a served world while it runs (`watch --join`) gets the session so far from
+/// the world, and draws every following frame exactly as in-process playback and a watcher there
+/// from the start do; the world counts the join, and a join with no world running is a clear
+/// error.
+#[test]
+fn a_watcher_joining_a_running_world_draws_the_frames_that_follow() {
+    let dir = scratch("play-join");
+    let s = server(&dir);
+    let url = format!("nats://127.0.0.1:{}", s.port);
+    let s_ = |p: &Path| p.to_string_lossy().into_owned();
+    let run = ["channels/003-orrery", "--frames", "300", "--size", "160x90"];
+    let local = dir.join("local");
+    let mut args = vec!["play"];
+    args.extend(run);
+    let local_s = s_(&local);
+    args.extend(["--out", &local_s]);
+    let o = ultraport(&args, &[]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let early_out = dir.join("early");
+    let early = watch(&url, &early_out, false);
+    // A served world is live: 300 frames at 50 per second take six seconds.
+    let mut args = vec!["play"];
+    args.extend(run);
+    args.extend(["--bus", &url, "--serve"]);
+    let world = Command::new(env!("CARGO_BIN_EXE_ultraport"))
+        .current_dir(support::root())
+        .args(&args)
+        .env("ULTRAPORT_NATS_TOKEN", TOKEN)
+        .env(
+            "XDG_CACHE_HOME",
+            Path::new(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
+        )
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("start the world");
+    // Join once the early watcher has drawn frame 10.
+    let t = Instant::now();
+    while !early_out.join("frame-0010.png").exists() {
+        assert!(t.elapsed().as_secs() < 60, "the early watcher drew nothing");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let late_out = dir.join("late");
+    let late = watch(&url, &late_out, true);
+    let o = world.wait_with_output().expect("the world");
+    let said = text(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(said.contains("1 late joins answered"), "{said}");
+    let want = frames(&local);
+    assert_eq!(want.len(), 300);
+    let o = early.wait_with_output().expect("watch");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        frames(&early_out) == want,
+        "the early watcher drew other frames"
+    );
+    let o = late.wait_with_output().expect("watch --join");
+    let said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert!(o.status.success(), "{said}");
+    assert!(
+        said.contains("watch: joined after") && said.contains("matches the world's"),
+        "{said}"
+    );
+    let mut drawn: Vec<_> = std::fs::read_dir(&late_out)
+        .expect("frames")
+        .map(|e| e.expect("entry").path())
+        .collect();
+    drawn.sort();
+    let first = drawn.first().expect("the late watcher drew frames");
+    assert!(
+        drawn.len() >= 10 && drawn.len() < 290,
+        "{} frames from {}: {said}",
+        drawn.len(),
+        first.display()
+    );
+    for p in &drawn {
+        let name = p.file_name().expect("name");
+        let same = std::fs::read(local.join(name)).expect("the same frame played in process");
+        assert!(
+            std::fs::read(p).expect("frame") == same,
+            "{} differs",
+            p.display()
+        );
+    }
+    // No world running: the join says so.
+    let o = ultraport(
+        &[
+            "watch",
+            "--bus",
+            &url,
+            "--out",
+            &s_(&dir.join("nobody")),
+            "--timeout",
+            "1",
+            "--join",
+        ],
+        &[("ULTRAPORT_NATS_TOKEN", TOKEN)],
+    );
+    assert!(!o.status.success());
+    assert!(
+        text(&o.stderr).contains("answered the join"),
         "{}",
         text(&o.stderr)
     );
