@@ -10,10 +10,10 @@
 //!
 //! | address | subject |
 //! | --- | --- |
-//! | `Tabula(InstanceId(7))` | `ermes.v13.tabula.7` |
-//! | `Subsystem(Nucleus)` | `ermes.v13.nucleus` |
-//! | `Subsystem(Specus)` | `ermes.v13.specus` |
-//! | `Group(3)` | `ermes.v13.group.3` |
+//! | `Tabula(InstanceId(7))` | `ermes.v15.tabula.7` |
+//! | `Subsystem(Nucleus)` | `ermes.v15.nucleus` |
+//! | `Subsystem(Specus)` | `ermes.v15.specus` |
+//! | `Group(3)` | `ermes.v15.group.3` |
 //!
 //! Request/reply (picking, queries) uses NATS's own: [`NatsBus::request`] publishes with a reply
 //! inbox and waits; the receiver answers with [`NatsBus::respond`] on [`Incoming::reply`].
