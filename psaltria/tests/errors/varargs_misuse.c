@@ -1,8 +1,9 @@
-// va_start outside a variadic function, with the wrong parameter, and struct arguments to `...`.
-// expect-error: 10:5: `va_start` used in a function with fixed arguments
-// expect-error: 16:5: the second argument of `va_start` must be the last named parameter (`b`)
-// expect-error: 22:15: struct arguments to `...` are not supported
+// va_start outside a variadic function, with the wrong parameter, and a struct to a library `...`.
+// expect-error: 11:5: `va_start` used in a function with fixed arguments
+// expect-error: 17:5: the second argument of `va_start` must be the last named parameter (`b`)
+// expect-error: 24:18: struct arguments to the `...` of library function `printf` are not supported
 #include <stdarg.h>
+#include <stdio.h>
 struct s { int v; };
 int fixed(int a)
 {
@@ -20,5 +21,6 @@ int user(void)
 {
     struct s x = {1};
     two(1, 2, x);
+    printf("%d", x);
     return fixed(1);
 }

@@ -100,7 +100,10 @@ impl Checker<'_> {
                 self.assign_conv(ta, pt, &format!("argument {} of `{fname}`", k + 1))
             } else {
                 let ta = self.rvalue(ta);
-                if !ta.ty.is_scalar() {
+                if matches!(ta.ty, Type::Struct(_)) && !sig.unspecified {
+                    // Copied into slots of the variable-argument block (below).
+                    Ok(ta)
+                } else if !ta.ty.is_scalar() {
                     self.err(
                         a.pos,
                         if sig.unspecified {
@@ -134,6 +137,17 @@ impl Checker<'_> {
             let extras = targs.split_off(np.min(targs.len()));
             let block = self.va_block(extras, pos)?;
             targs.push(block);
+        } else if let Some(x) = targs
+            .iter()
+            .skip(np)
+            .find(|x| matches!(x.ty, Type::Struct(_)))
+        {
+            return self.err(
+                x.pos,
+                format!(
+                    "struct arguments to the `...` of library function `{fname}` are not supported"
+                ),
+            );
         }
         // Struct arguments: pass the address of a copy in the caller's frame.
         for ta in &mut targs {
@@ -198,9 +212,22 @@ impl Checker<'_> {
     }
 
     /// Stores the promoted variable arguments `extras` in 8-byte slots of a fresh block in
-    /// the caller's frame; yields the block's address (evaluating the stores first).
+    /// the caller's frame (a struct in as many consecutive slots as its size needs, which is what
+    /// `va_arg` steps over); yields the block's address (evaluating the stores first).
     fn va_block(&mut self, extras: Vec<TExpr>, pos: Pos) -> CResult<TExpr> {
-        let n = u32::try_from(extras.len().max(1)).map_err(|_| super::Fail)?;
+        let mut first_slot = Vec::with_capacity(extras.len());
+        let mut slots = 0u32;
+        for x in &extras {
+            first_slot.push(slots);
+            let size = match x.ty {
+                Type::Struct(_) => x.ty.size(&self.tt).ok_or(super::Fail)?,
+                _ => 8,
+            };
+            slots = slots
+                .checked_add(size.div_ceil(8).max(1))
+                .ok_or(super::Fail)?;
+        }
+        let n = slots.max(1);
         let slot_ty = Type::U64;
         let block_ty = Type::Array(Rc::new(slot_ty.clone()), Some(n));
         let Some(f) = self.f.as_mut() else {
@@ -220,20 +247,27 @@ impl Checker<'_> {
         );
         let mut out = base.clone();
         for (k, x) in extras.into_iter().enumerate().rev() {
-            if !x.ty.is_scalar() {
-                return self.err(x.pos, "struct arguments to `...` are not supported");
+            if !x.ty.is_scalar() && !matches!(x.ty, Type::Struct(_)) {
+                return self.err(x.pos, "this argument cannot be passed to `...`");
             }
+            let slot = u64::from(first_slot[k]);
             let at = mk(
-                TK::PtrAdd(b(base.clone()), b(konst(k as u64, Type::I64, pos)), 8),
+                TK::PtrAdd(b(base.clone()), b(konst(slot, Type::I64, pos)), 8),
                 slot_ptr.clone(),
                 pos,
             );
             let typed = mk(TK::Cast(b(at)), Type::ptr(x.ty.clone()), pos);
-            let store = mk(
-                TK::Assign(b(mk(TK::Deref(b(typed)), x.ty.clone(), pos)), b(x.clone())),
-                x.ty,
-                pos,
-            );
+            let store = if let Type::Struct(_) = x.ty {
+                let ty = x.ty.clone();
+                let src = self.struct_source(x)?;
+                mk(TK::Copy(b(typed), b(src)), ty, pos)
+            } else {
+                mk(
+                    TK::Assign(b(mk(TK::Deref(b(typed)), x.ty.clone(), pos)), b(x.clone())),
+                    x.ty,
+                    pos,
+                )
+            };
             out = mk(TK::Comma(b(store), b(out.clone())), slot_ptr.clone(), pos);
         }
         Ok(out)
