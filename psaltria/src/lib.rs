@@ -97,6 +97,48 @@ pub fn compile(
     source: &str,
     options: &CompileOptions<'_>,
 ) -> Result<Program, CompileErrors> {
+    match compile_text(file_name, source, options, true) {
+        Compiled::Program(r) => *r,
+        // Library functions used as values: again, with their wrappers (`front::wrappers`); if
+        // one has none, the unit's own errors say so.
+        Compiled::Wrap(libs) => {
+            if let Some(w) = front::wrappers::source(&libs)
+                && let Compiled::Program(r) =
+                    compile_text(file_name, &format!("{source}{w}"), options, false)
+            {
+                return *r;
+            }
+            match compile_text(file_name, source, options, false) {
+                Compiled::Program(r) => *r,
+                Compiled::Wrap(libs) => Err(CompileErrors {
+                    diagnostics: vec![error::Diagnostic {
+                        file: file_name.to_string(),
+                        line: 1,
+                        col: 1,
+                        message: format!("library functions used as values: {libs:?}"),
+                        excerpt: String::new(),
+                    }],
+                }),
+            }
+        }
+    }
+}
+
+/// What one pass over a unit gave.
+enum Compiled {
+    Program(Box<Result<Program, CompileErrors>>),
+    /// The unit checks, but uses these library functions as values without their wrappers.
+    Wrap(Vec<std::rc::Rc<str>>),
+}
+
+/// One pass over `source`; with `wrap`, stops before code generation when library functions are
+/// used as values.
+fn compile_text(
+    file_name: &str,
+    source: &str,
+    options: &CompileOptions<'_>,
+    wrap: bool,
+) -> Compiled {
     let limits = &options.limits;
     let mut diags = front::source::Diags::default();
     diags.max = limits.max_errors;
@@ -109,7 +151,7 @@ pub fn compile(
     .strict_c89(options.std == Std::C89)
     .run(file_name, source);
     if diags.full() {
-        return Err(diags.into_errors());
+        return Compiled::Program(Box::new(Err(diags.into_errors())));
     }
     let unit = front::parser::Parser::new(toks, &mut diags, limits.max_nesting)
         .strict_c89(options.std == Std::C89)
@@ -118,17 +160,22 @@ pub fn compile(
         .strict_c89(options.std == Std::C89)
         .check(&unit.items);
     if diags.has_errors() {
-        return Err(diags.into_errors());
+        return Compiled::Program(Box::new(Err(diags.into_errors())));
     }
-    match compiler::compile_unit(
-        tunit,
-        &unit.types,
-        &mut diags,
-        limits.max_function_registers,
-    ) {
-        Some(p) => Ok(p),
-        None => Err(diags.into_errors()),
+    if wrap && !tunit.addressed_library.is_empty() {
+        return Compiled::Wrap(tunit.addressed_library);
     }
+    Compiled::Program(Box::new(
+        match compiler::compile_unit(
+            tunit,
+            &unit.types,
+            &mut diags,
+            limits.max_function_registers,
+        ) {
+            Some(p) => Ok(p),
+            None => Err(diags.into_errors()),
+        },
+    ))
 }
 
 #[cfg(test)]

@@ -199,7 +199,9 @@ impl FnGen<'_> {
                             .unwrap_or_default();
                         self.diags.error(
                             e.pos,
-                            format!("cannot take the address of host or library function `{name}`"),
+                            format!(
+                                "cannot take the address of host function `{name}` (a prototype without a definition is an import of the host)"
+                            ),
                         );
                         0
                     }

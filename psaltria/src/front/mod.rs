@@ -11,3 +11,4 @@ pub mod preprocess;
 pub mod source;
 pub mod typed;
 pub mod types;
+pub mod wrappers;

@@ -204,4 +204,6 @@ pub struct TUnit {
     pub data: Vec<u8>,
     /// Global initialisers that did not fold to constants, in order.
     pub global_init: Vec<TExpr>,
+    /// Library functions the unit uses as values that have no wrapper yet.
+    pub addressed_library: Vec<Rc<str>>,
 }

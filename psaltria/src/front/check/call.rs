@@ -29,7 +29,10 @@ impl Checker<'_> {
                 return self.err(callee.pos, format!("call to undeclared function `{name}`"));
             }
         }
-        let f = self.expr(callee)?;
+        self.direct_callee = matches!(callee.kind, ExprKind::Ident(_));
+        let f = self.expr(callee);
+        self.direct_callee = false;
+        let f = f?;
         let (target, sig, fname) = match f.kind {
             TK::FuncRef(id) => {
                 let sig = self.funcs[id as usize].sig.clone();
@@ -129,8 +132,9 @@ impl Checker<'_> {
         if failed {
             return Err(super::Fail);
         }
-        // Variable arguments of a Carmina function (never of a library function, whose
-        // address cannot be taken): one 8-byte slot each in a block of the caller's frame.
+        // Variable arguments of a Carmina function (a library function called through a
+        // pointer is its wrapper, a Carmina function): 8-byte slots in a block of the caller's
+        // frame.
         let script =
             target.is_some() || fid.is_some_and(|id| self.funcs[id as usize].intrinsic.is_none());
         if sig.variadic && script && !sig.unspecified {

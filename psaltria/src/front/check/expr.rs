@@ -312,9 +312,25 @@ impl Checker<'_> {
                 None => match self.globals.get(name).cloned() {
                     Some(GSym::Var(a, t)) => self.global_lvalue(a, t, pos),
                     Some(GSym::Func(id)) => {
+                        let direct = std::mem::take(&mut self.direct_callee);
                         self.funcs[id as usize].used = true;
                         let sig = self.funcs[id as usize].sig.clone();
-                        mk(TK::FuncRef(id), Type::Func(sig), pos)
+                        // A library function used as a value: its wrapper, a Carmina function of
+                        // the same type (`crate::front::wrappers`), once the unit has it.
+                        let wrapper = (!direct && self.funcs[id as usize].intrinsic.is_some())
+                            .then(|| crate::front::wrappers::name(name))
+                            .map(|w| (self.globals.get(w.as_str()).cloned(), w));
+                        match wrapper {
+                            Some((Some(GSym::Func(w)), _)) => {
+                                self.funcs[w as usize].used = true;
+                                mk(TK::FuncRef(w), Type::Func(sig), pos)
+                            }
+                            Some((_, _)) => {
+                                self.addressed.insert(name.clone());
+                                mk(TK::FuncRef(id), Type::Func(sig), pos)
+                            }
+                            None => mk(TK::FuncRef(id), Type::Func(sig), pos),
+                        }
                     }
                     None if &**name == "__func__" && self.f.is_some() => self.func_name(pos)?,
                     None => return self.err(pos, format!("use of undeclared identifier `{name}`")),

@@ -78,6 +78,12 @@ pub struct Checker<'a> {
     static_counter: u32,
     /// Strict C89 (`--std c89`): calls to C99 library functions are refused.
     c89: bool,
+    /// Set while the callee of a call is checked when it is a plain identifier: a library
+    /// function named there is called directly, not used as a value.
+    direct_callee: bool,
+    /// Library functions used as values (their address taken) with no wrapper in the unit yet
+    /// ([`crate::front::wrappers`]).
+    addressed: std::collections::BTreeSet<Rc<str>>,
 }
 
 impl std::fmt::Debug for Checker<'_> {
@@ -103,6 +109,8 @@ impl<'a> Checker<'a> {
             f: None,
             static_counter: 0,
             c89: false,
+            direct_callee: false,
+            addressed: Default::default(),
         }
     }
 
@@ -155,6 +163,7 @@ impl<'a> Checker<'a> {
             funcs: self.funcs,
             data: self.data,
             global_init: self.global_init,
+            addressed_library: self.addressed.into_iter().collect(),
         }
     }
 
