@@ -65,6 +65,10 @@ pub struct Field {
     pub bits: Option<(u8, u8)>,
 }
 
+/// The start of the name given to an anonymous struct or union member (not an identifier, so
+/// no source names it).
+pub const ANONYMOUS_MEMBER: &str = "<anonymous member ";
+
 /// One member as declared: `name` is `None` only for an unnamed bit-field.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FieldDecl {
@@ -270,6 +274,35 @@ impl TypeTable {
     /// size share a unit, low bits first, while they fit; a bit-field that does not fit, a
     /// bit-field of another size, a zero-width bit-field or an ordinary member closes the unit.
     /// A unit holds nothing but bit-fields.
+    /// Member `name` of struct `id`: its own, or one of an anonymous struct or union member's
+    /// (at any depth), with its offset from the start of `id`.
+    pub fn member(&self, id: u32, name: &str) -> Option<Field> {
+        let fields = &self.structs.get(id as usize)?.fields;
+        if let Some(f) = fields.iter().find(|f| &*f.name == name) {
+            return Some(f.clone());
+        }
+        fields.iter().find_map(|f| match f.ty {
+            Type::Struct(inner) if f.name.starts_with(ANONYMOUS_MEMBER) => {
+                let mut m = self.member(inner, name)?;
+                m.offset += f.offset;
+                Some(m)
+            }
+            _ => None,
+        })
+    }
+
+    /// The names member `f` brings into its struct: its own, or an anonymous member's members.
+    fn member_names(&self, f: &Field) -> Vec<Rc<str>> {
+        match f.ty {
+            Type::Struct(inner) if f.name.starts_with(ANONYMOUS_MEMBER) => self
+                .structs
+                .get(inner as usize)
+                .map(|d| d.fields.iter().flat_map(|g| self.member_names(g)).collect())
+                .unwrap_or_default(),
+            _ => vec![f.name.clone()],
+        }
+    }
+
     pub fn complete(&mut self, id: u32, fields: Vec<FieldDecl>) -> Result<(), String> {
         let mut off: u32 = 0;
         let mut align = 1;
@@ -333,6 +366,15 @@ impl TypeTable {
         let size = size
             .checked_next_multiple_of(align)
             .ok_or("struct too large")?;
+        // The members of anonymous members are the struct's own: no name twice.
+        let mut names = std::collections::HashSet::new();
+        for f in &out {
+            for n in self.member_names(f) {
+                if !names.insert(n.clone()) {
+                    return Err(format!("duplicate member `{n}`"));
+                }
+            }
+        }
         if let Some(s) = self.structs.get_mut(id as usize) {
             s.fields = out;
             s.size = size.max(if s.fields.is_empty() { 1 } else { 0 });

@@ -70,3 +70,19 @@ fn strict_c89_refuses_line_comments_variadic_macros_and_c99_library_calls() {
         "static double round(double x) { return x; }\nint main(void) { return (int)round(2.0); }";
     assert!(compile("own.c", own, &c89).is_ok());
 }
+
+#[test]
+fn strict_c89_refuses_anonymous_members_that_c99_mode_accepts() {
+    let src = "struct S { int a; union { int b; float f; }; };\n\
+               int main(void) { struct S s; s.b = 2; return s.a = 1, s.a + s.b; }\n";
+    assert!(compile("anon.c", src, &dialect(psaltria::Std::C99)).is_ok());
+    let errs = compile("anon.c", src, &dialect(psaltria::Std::C89))
+        .expect_err("C89 refuses")
+        .to_string();
+    assert!(
+        errs.contains(
+            "anon.c:1:44: error: an anonymous struct or union member is C11: `--std c89` refuses it"
+        ),
+        "{errs}"
+    );
+}

@@ -522,7 +522,7 @@ impl Checker<'_> {
                     let sn = self.tname(&Type::Struct(sid));
                     return self.err(pos, format!("member access into incomplete type `{sn}`"));
                 }
-                let Some(f) = sd.fields.iter().find(|f| *f.name == **name).cloned() else {
+                let Some(f) = self.tt.member(sid, name) else {
                     let sn = self.tname(&Type::Struct(sid));
                     return self.err(pos, format!("no member named `{name}` in `{sn}`"));
                 };

@@ -5,7 +5,7 @@
 use super::{PResult, Parser, Sym, is_keyword};
 use crate::front::ast::*;
 use crate::front::source::Pos;
-use crate::front::types::{FieldDecl, FuncSig, StructDef, Type};
+use crate::front::types::{ANONYMOUS_MEMBER, FieldDecl, FuncSig, StructDef, Type};
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -285,6 +285,41 @@ impl Parser<'_> {
             // A bit-field of an enumeration with no negative enumerator is unsigned, as gcc
             // makes it (C leaves a bit-field of enum type to the implementation).
             let enum_unsigned = self.last_enum_unsigned && base == Type::I32;
+            // An anonymous struct or union member (C11 6.7.2.1): its members are found as the
+            // enclosing one's (`TypeTable::member`).
+            if let Type::Struct(inner) = base
+                && self.is(";")
+            {
+                let fpos = self.pos();
+                let untagged = self
+                    .types
+                    .structs
+                    .get(inner as usize)
+                    .is_some_and(|d| &*d.name == "<anonymous>");
+                if !untagged {
+                    // Declares nothing (gcc warns; C11 allows only an untagged one here).
+                    self.diags.error(
+                        fpos,
+                        "expected member name (only an untagged struct or union may be an anonymous member)",
+                    );
+                    self.expect(";")?;
+                    continue;
+                }
+                if self.c89 {
+                    return self.error(
+                        fpos,
+                        "an anonymous struct or union member is C11: `--std c89` refuses it",
+                    );
+                }
+                let name: Rc<str> = format!("{ANONYMOUS_MEMBER}{}", fields.len()).into();
+                fields.push(FieldDecl {
+                    name: Some(name),
+                    ty: base,
+                    width: None,
+                });
+                self.expect(";")?;
+                continue;
+            }
             loop {
                 let (name, ty, fpos) = if self.is(":") {
                     (None, base.clone(), self.pos())
