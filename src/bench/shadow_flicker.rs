@@ -11,24 +11,19 @@
 use ermes::CameraDesc;
 use glam::DVec3;
 
-use super::shadows::{PixelTruth, pixel_ray};
+use super::shadows::{PixelTruth, ViewBasis, pixel_ray};
 
 /// Where camera `cam` sees world point `p`: continuous pixel coordinates (pixel centres at
 /// `i + 0.5`) and the distance from the eye; `None` behind the eye.
 pub(super) fn project(cam: &CameraDesc, (w, h): (u32, u32), p: DVec3) -> Option<(f64, f64, f64)> {
-    let eye = DVec3::from(cam.eye);
-    let f = (DVec3::from(cam.target) - eye).normalize();
-    let s = f.cross(DVec3::from(cam.up.map(f64::from))).normalize();
-    let u = s.cross(f);
-    let t = (0.5 * f64::from(cam.fov_y_deg).to_radians()).tan();
-    let aspect = f64::from(w) / f64::from(h);
-    let d = p - eye;
-    let z = d.dot(f);
+    let v = ViewBasis::of(cam, (w, h));
+    let d = p - v.eye;
+    let z = d.dot(v.forward);
     if z <= 0.0 {
         return None;
     }
-    let nx = d.dot(s) / (z * t * aspect);
-    let ny = d.dot(u) / (z * t);
+    let nx = d.dot(v.side) / (z * v.tan_x);
+    let ny = d.dot(v.up) / (z * v.tan_y);
     Some((
         (nx + 1.0) * 0.5 * f64::from(w),
         (1.0 - ny) * 0.5 * f64::from(h),

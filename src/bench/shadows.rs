@@ -179,15 +179,40 @@ pub(super) struct PixelTruth {
 
 /// The world-space unit ray through the centre of pixel (x, y) (the renderer's view).
 pub(super) fn pixel_ray(cam: &CameraDesc, (w, h): (u32, u32), x: u32, y: u32) -> DVec3 {
-    let eye = DVec3::from(cam.eye);
-    let f = (DVec3::from(cam.target) - eye).normalize();
-    let s = f.cross(DVec3::from(cam.up.map(f64::from))).normalize();
-    let u = s.cross(f);
-    let t = (0.5 * f64::from(cam.fov_y_deg).to_radians()).tan();
-    let aspect = f64::from(w) / f64::from(h);
+    let v = ViewBasis::of(cam, (w, h));
     let nx = (f64::from(x) + 0.5) / f64::from(w) * 2.0 - 1.0;
     let ny = 1.0 - (f64::from(y) + 0.5) / f64::from(h) * 2.0;
-    (f + s * (nx * t * aspect) + u * (ny * t)).normalize()
+    (v.forward + v.side * (nx * v.tan_x) + v.up * (ny * v.tan_y)).normalize()
+}
+
+/// The renderer's view of camera `cam` at image size `(w, h)`: the eye, its unit axes and the
+/// tangents of the half field of view across and up.
+pub(super) struct ViewBasis {
+    pub(super) eye: DVec3,
+    pub(super) forward: DVec3,
+    pub(super) side: DVec3,
+    pub(super) up: DVec3,
+    pub(super) tan_x: f64,
+    pub(super) tan_y: f64,
+}
+
+impl ViewBasis {
+    pub(super) fn of(cam: &CameraDesc, (w, h): (u32, u32)) -> ViewBasis {
+        let eye = DVec3::from(cam.eye);
+        let forward = (DVec3::from(cam.target) - eye).normalize();
+        let side = forward
+            .cross(DVec3::from(cam.up.map(f64::from)))
+            .normalize();
+        let tan_y = (0.5 * f64::from(cam.fov_y_deg).to_radians()).tan();
+        ViewBasis {
+            eye,
+            forward,
+            side,
+            up: side.cross(forward),
+            tan_x: tan_y * f64::from(w) / f64::from(h),
+            tan_y,
+        }
+    }
 }
 
 /// The unit vector towards the light and the distance to it (infinite for the sun), or `None`

@@ -109,6 +109,21 @@ fn frames(dir: &Path) -> Vec<Vec<u8>> {
         .collect()
 }
 
+/// `ultraport ARGS` started with the test's token, its output piped.
+fn spawn(args: &[&str]) -> std::io::Result<Child> {
+    Command::new(env!("CARGO_BIN_EXE_ultraport"))
+        .current_dir(support::root())
+        .args(args)
+        .env("ULTRAPORT_NATS_TOKEN", TOKEN)
+        .env(
+            "XDG_CACHE_HOME",
+            Path::new(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
+        )
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+}
+
 /// An `ultraport watch` child writing to `out` (with `--join` when `join`), once it says it is
 /// listening.
 fn watch(url: &str, out: &Path, join: bool) -> Child {
@@ -118,18 +133,7 @@ fn watch(url: &str, out: &Path, join: bool) -> Child {
     if join {
         args.push("--join");
     }
-    let mut child = Command::new(env!("CARGO_BIN_EXE_ultraport"))
-        .current_dir(support::root())
-        .args(&args)
-        .env("ULTRAPORT_NATS_TOKEN", TOKEN)
-        .env(
-            "XDG_CACHE_HOME",
-            Path::new(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
-        )
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start watch");
+    let mut child = spawn(&args).expect("start watch");
     let mut line = String::new();
     BufReader::new(child.stdout.as_mut().expect("stdout"))
         .read_line(&mut line)
@@ -317,18 +321,7 @@ fn a_watcher_joining_a_running_world_draws_the_frames_that_follow() {
     let mut args = vec!["play"];
     args.extend(run);
     args.extend(["--bus", &url, "--serve"]);
-    let world = Command::new(env!("CARGO_BIN_EXE_ultraport"))
-        .current_dir(support::root())
-        .args(&args)
-        .env("ULTRAPORT_NATS_TOKEN", TOKEN)
-        .env(
-            "XDG_CACHE_HOME",
-            Path::new(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
-        )
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("start the world");
+    let world = spawn(&args).expect("start the world");
     // Join once the early watcher has drawn frame 10.
     let t = Instant::now();
     while !early_out.join("frame-0010.png").exists() {

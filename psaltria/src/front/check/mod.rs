@@ -7,6 +7,7 @@ mod call;
 mod expr;
 pub mod fold;
 mod init;
+mod member;
 
 use super::ast::*;
 use super::intrinsic_sigs;
