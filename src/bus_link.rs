@@ -19,12 +19,19 @@
 //! `SessionMark::Joined` with their count. The joiner builds the scene from those and goes on with
 //! the live envelopes it has not already had (each sender's sequence numbers tell), so it draws
 //! the following frames exactly as a watcher there from the start does.
+//!
+//! A joiner that asks for an avatar (`watch --join --avatar`) becomes the world's next visitor:
+//! before answering, the world receives it (`crate::visitors`: the Nucleus runs `_visitor_`,
+//! whose new tabula is the avatar), subscribes the avatar's subject, and names the avatar and its
+//! camera in `Joined`. What comes on an avatar's subject — the visitor's tunnel input, its leaving
+//! — is taken between frames and goes to that avatar alone; anything else there is counted and
+//! never acted on.
 
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use ermes::nats::{NatsAuth, NatsBus, NatsInbox};
-use ermes::{Envelope, Message, SessionMark};
+use ermes::{Address, Avatar, Envelope, Message, SessionMark, TunnelInput};
 
 use crate::session::{NUCLEUS, SPECUS};
 
@@ -56,6 +63,24 @@ struct Served {
     rate: f64,
     /// The wall-clock time of the start mark.
     started: Option<Instant>,
+    /// The visitors here, each with its avatar's subject.
+    visitors: Vec<(Avatar, NatsInbox)>,
+    /// Visitors received so far (the next is numbered one more).
+    arrived: u32,
+    /// Packets on avatars' subjects that were not their visitor's input or leaving.
+    ignored: u64,
+}
+
+/// What came for a served world since the last frame, in the order it is handled.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WorldRequest {
+    /// A watcher joining: answer it with the session so far on `reply`; `avatar`: it comes as a
+    /// visitor with an avatar of its own.
+    Join { reply: String, avatar: bool },
+    /// A visitor's tunnel input, for its avatar alone.
+    Input { avatar: Avatar, input: TunnelInput },
+    /// A visitor left: its avatar goes.
+    Leave { avatar: Avatar },
 }
 
 impl std::fmt::Debug for SpecusLink {
@@ -82,7 +107,20 @@ impl std::fmt::Display for SpecusLink {
             self.bus.url()
         )?;
         match &self.served {
-            Some(s) => write!(f, "; {} late joins answered", s.answered),
+            Some(s) => {
+                write!(f, "; {} late joins answered", s.answered)?;
+                if s.arrived > 0 {
+                    write!(f, ", {} visitors with avatars", s.arrived)?;
+                }
+                if s.ignored > 0 {
+                    write!(
+                        f,
+                        ", {} foreign packets on avatars' subjects ignored",
+                        s.ignored
+                    )?;
+                }
+                Ok(())
+            }
             None => Ok(()),
         }
     }
@@ -127,6 +165,9 @@ impl SpecusLink {
                 answered: 0,
                 rate,
                 started: None,
+                visitors: Vec::new(),
+                arrived: 0,
+                ignored: 0,
             }),
         })
     }
@@ -137,23 +178,13 @@ impl SpecusLink {
     }
 
     /// Publishes `body` to Specus (a session mark or a frame's tick) and waits until the server
-    /// has it.
-    /// When serving, a tick waits for its wall-clock time, and late joins are answered first.
+    /// has it. A served world's clock starts at its start mark ([`SpecusLink::pace`]).
     pub fn mark(&mut self, body: Message) -> Result<()> {
-        if let Some(served) = self.served.as_mut() {
-            match &body {
-                Message::Session(start) if matches!(**start, SessionMark::Start { .. }) => {
-                    served.started = Some(Instant::now());
-                }
-                Message::Tick(tick) => {
-                    if let Some(t0) = served.started.filter(|_| served.rate > 0.0) {
-                        let due = t0 + Duration::from_secs_f64(tick.frame as f64 / served.rate);
-                        std::thread::sleep(due.saturating_duration_since(Instant::now()));
-                    }
-                    self.answer_joins()?;
-                }
-                _ => {}
-            }
+        if let Some(served) = self.served.as_mut()
+            && let Message::Session(start) = &body
+            && matches!(**start, SessionMark::Start { .. })
+        {
+            served.started = Some(Instant::now());
         }
         // From Specus's own address, which no scene-graph message has, numbered on their own.
         self.marks += 1;
@@ -231,40 +262,113 @@ impl SpecusLink {
         Ok(got)
     }
 
-    /// Sends each late joiner that asked since the last frame the session so far (module doc).
-    /// Anything else on the Nucleus's subject is ignored (malformed packets are counted by the
-    /// inbox and never acted on).
-    fn answer_joins(&mut self) -> Result<()> {
+    /// Serving: waits until frame `frame` is due by the wall clock (`--rate`).
+    pub fn pace(&self, frame: u64) {
+        if let Some(served) = &self.served
+            && let Some(t0) = served.started.filter(|_| served.rate > 0.0)
+        {
+            let due = t0 + Duration::from_secs_f64(frame as f64 / served.rate);
+            std::thread::sleep(due.saturating_duration_since(Instant::now()));
+        }
+    }
+
+    /// Serving: what came since the last call — joins on the Nucleus's subject, then each
+    /// visitor's input and leaving on its avatar's subject (module doc). Anything else is ignored
+    /// (malformed packets are counted by the inboxes and never acted on; foreign ones here).
+    pub fn requests(&mut self) -> Result<Vec<WorldRequest>> {
+        let Some(served) = self.served.as_mut() else {
+            return Ok(Vec::new());
+        };
+        let mut out = Vec::new();
+        while let Some(incoming) = self.bus.recv(&mut served.joins, Duration::ZERO)? {
+            if let (Some(reply), Message::Session(mark)) = (incoming.reply, &incoming.envelope.body)
+                && let SessionMark::Join { avatar } = **mark
+            {
+                out.push(WorldRequest::Join { reply, avatar });
+            }
+        }
+        for (avatar, inbox) in &mut served.visitors {
+            while let Some(incoming) = self.bus.recv(inbox, Duration::ZERO)? {
+                let e = incoming.envelope;
+                let own = e.from == Address::Tabula(avatar.tabula);
+                match e.body {
+                    Message::Input(input) if own => out.push(WorldRequest::Input {
+                        avatar: *avatar,
+                        input: *input,
+                    }),
+                    Message::Session(mark)
+                        if own
+                            && *mark
+                                == (SessionMark::Leave {
+                                    visitor: avatar.visitor,
+                                }) =>
+                    {
+                        out.push(WorldRequest::Leave { avatar: *avatar });
+                    }
+                    _ => served.ignored += 1,
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// Serving: the number the next visitor gets (from 1).
+    pub fn next_visitor(&mut self) -> u32 {
+        match self.served.as_mut() {
+            Some(served) => {
+                served.arrived += 1;
+                served.arrived
+            }
+            None => 0,
+        }
+    }
+
+    /// Serving: listens on `avatar`'s subject for its visitor's input from now on.
+    pub fn welcome(&mut self, avatar: Avatar) -> Result<()> {
         let Some(served) = self.served.as_mut() else {
             return Ok(());
         };
         let url = self.bus.url().to_string();
-        while let Some(incoming) = self.bus.recv(&mut served.joins, Duration::ZERO)? {
-            let (Some(reply), Message::Session(mark)) = (incoming.reply, &incoming.envelope.body)
-            else {
-                continue;
-            };
-            if !matches!(**mark, SessionMark::Join) {
-                continue;
-            }
-            for e in &served.history {
-                self.bus
-                    .respond(&reply, e)
-                    .with_context(|| format!("answering a late join at {url}"))?;
-            }
-            let joined = Envelope {
-                seq: 0,
-                from: NUCLEUS,
-                to: SPECUS,
-                body: Message::Session(Box::new(SessionMark::Joined {
-                    envelopes: served.history.len() as u64,
-                })),
-            };
-            self.bus
-                .respond(&reply, &joined)
-                .with_context(|| format!("answering a late join at {url}"))?;
-            served.answered += 1;
+        let inbox = self
+            .bus
+            .subscribe(Address::Tabula(avatar.tabula))
+            .with_context(|| format!("{url}: subscribing visitor {}'s avatar", avatar.visitor))?;
+        served.visitors.push((avatar, inbox));
+        Ok(())
+    }
+
+    /// Serving: stops listening for `avatar`'s visitor.
+    pub fn farewell(&mut self, avatar: Avatar) {
+        if let Some(served) = self.served.as_mut() {
+            served.visitors.retain(|(a, _)| *a != avatar);
         }
+    }
+
+    /// Serving: sends a joiner the session so far on `reply`, then `Joined` with its count and
+    /// the joiner's avatar.
+    pub fn answer_join(&mut self, reply: &str, avatar: Option<Avatar>) -> Result<()> {
+        let Some(served) = self.served.as_mut() else {
+            return Ok(());
+        };
+        let url = self.bus.url().to_string();
+        for e in &served.history {
+            self.bus
+                .respond(reply, e)
+                .with_context(|| format!("answering a late join at {url}"))?;
+        }
+        let joined = Envelope {
+            seq: 0,
+            from: NUCLEUS,
+            to: SPECUS,
+            body: Message::Session(Box::new(SessionMark::Joined {
+                envelopes: served.history.len() as u64,
+                avatar,
+            })),
+        };
+        self.bus
+            .respond(reply, &joined)
+            .with_context(|| format!("answering a late join at {url}"))?;
+        served.answered += 1;
         self.bus
             .flush()
             .with_context(|| format!("answering a late join at {url}"))?;

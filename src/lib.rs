@@ -8,3 +8,4 @@ pub mod input_script;
 pub mod session;
 pub mod session_log;
 pub mod sh_store;
+pub mod visitors;

@@ -221,8 +221,21 @@ pub fn run(
                     );
                 }
             }
-            SessionEvent::Input(input) => {
-                session.nucleus.input(input.clone())?;
+            SessionEvent::Input { to, input } => {
+                match to {
+                    Some(avatar) => session.nucleus.input_to(*avatar, input.clone())?,
+                    None => session.nucleus.input(input.clone())?,
+                }
+                let produced = session.nucleus.drain_outputs();
+                produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
+            }
+            SessionEvent::Visit(visitor) => {
+                session.nucleus.visit(*visitor)?;
+                let produced = session.nucleus.drain_outputs();
+                produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
+            }
+            SessionEvent::Leave(visitor) => {
+                session.nucleus.leave(*visitor)?;
                 let produced = session.nucleus.drain_outputs();
                 produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
             }

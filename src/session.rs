@@ -511,8 +511,10 @@ pub fn play_started(
         let (budget, spent) = session.nucleus.detail().spent();
         let budget_use = BudgetUse { budget, spent };
         let tick_now = session.tick_for(frame);
+        // Serving: at the frame's wall-clock time, its visitors' requests, then the frame's scene
+        // graph is complete and watchers draw it.
+        crate::visitors::serve_visitors(&mut session, frame, &mut emit)?;
         if let Some(link) = session.link.as_mut().filter(|l| l.serving()) {
-            // The frame's scene graph is complete: watchers draw it now.
             link.mark(Message::Tick(tick_now))?;
         }
         let Session { nucleus, scene, .. } = &mut session;

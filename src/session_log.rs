@@ -6,9 +6,11 @@
 //! ```text
 //! log      : Start startup* frame* End
 //! startup  : output
-//! frame    : Tick output* (pick | input | view | stats)*
+//! frame    : Tick output* (pick | input | visit | leave | view | stats)*
 //! pick     : PickRequest PickReply output*
-//! input    : Input output*
+//! input    : Input output*      (to the Nucleus: the world's tunnel; to a tabula: a visitor's)
+//! visit    : Visit output*      (a visitor of a served world received, `_visitor_`)
+//! leave    : Leave output*      (a visitor gone, its avatar deleted)
 //! view     : SetUltranautView   (the viewer's ultranaut: an input, applied to the scene)
 //! output   : Mail | Sg          (the tabula messages delivered, then the scene-graph messages)
 //! ```
@@ -45,8 +47,16 @@ pub enum SessionEvent {
         y: u32,
     },
     PickReply(Message),
-    /// Tunnel input (an input).
-    Input(TunnelInput),
+    /// Tunnel input (an input): the world's own (`to` none, every tabula that handles it but the
+    /// avatars), or a visitor's for its avatar `to`.
+    Input {
+        to: Option<ermes::InstanceId>,
+        input: TunnelInput,
+    },
+    /// A visitor of a served world arrived (an input): `_visitor_` ran.
+    Visit(u32),
+    /// A visitor left (an input): its avatar was deleted.
+    Leave(u32),
     /// The ultranaut's view in the viewer (`SetUltranautView`, an input): `None` gives the view back
     /// to the scene's camera.
     View(Option<ermes::CameraDesc>),
@@ -134,7 +144,13 @@ impl SessionLog {
                 Message::Stats(s) => SessionEvent::Stats(**s),
                 Message::PickRequest { x, y, .. } => SessionEvent::PickRequest { x: *x, y: *y },
                 reply @ Message::PickReply { .. } => SessionEvent::PickReply(reply.clone()),
-                Message::Input(i) => SessionEvent::Input((**i).clone()),
+                Message::Input(i) => SessionEvent::Input {
+                    to: match record.to {
+                        ermes::Address::Tabula(id) => Some(id),
+                        _ => None,
+                    },
+                    input: (**i).clone(),
+                },
                 Message::DescribeTabula { .. } | Message::TabulaDescription(_) => bail!(
                     "record {}: a {} is a query of the viewer's inspector, not part of a session",
                     record.seq,
@@ -155,7 +171,9 @@ impl SessionLog {
                             record.seq
                         )
                     }
-                    SessionMark::Join | SessionMark::Joined { .. } => bail!(
+                    SessionMark::Visit { visitor } => SessionEvent::Visit(visitor),
+                    SessionMark::Leave { visitor } => SessionEvent::Leave(visitor),
+                    SessionMark::Join { .. } | SessionMark::Joined { .. } => bail!(
                         "record {}: a {} belongs to a served world's late join, not to a recorded session",
                         record.seq,
                         record.body.kind_name()

@@ -6,6 +6,13 @@
 //! world sees it from its start; one started while the world runs joins it with `--join`: it asks
 //! the world for the session so far, builds the scene from it, and writes the frames from then on
 //! (`crate::bus_link` has the protocol).
+//!
+//! With `--avatar` the joiner comes as a visitor with an ultranaut of its own: the world makes it an
+//! avatar (`_visitor_` in the world's tabulae), the watcher draws the world through the avatar's
+//! camera ([`SceneGraph::set_viewpoint`]), and the keys and pointer of `--input` (the script of
+//! `play --input`, its frame numbers counted from the first frame this watcher draws) go to the
+//! avatar's subject after that frame is drawn; the others see the avatar move in the scene graph
+//! the world publishes. `--frames N` leaves after N frames, and the world deletes the avatar.
 
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -13,7 +20,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use ermes::nats::{NatsAuth, NatsBus};
-use ermes::{Address, Envelope, Message, SessionMark};
+use ermes::{Address, Avatar, Envelope, Message, SessionMark};
 use specus::scene::SceneGraph;
 use ultraport::session::{NUCLEUS, Output, SPECUS, write_frame};
 
@@ -33,6 +40,17 @@ pub struct WatchArgs {
     /// that follow.
     #[arg(long)]
     pub join: bool,
+    /// With --join: come as a visitor with an avatar of your own, and draw the world through its
+    /// camera.
+    #[arg(long, requires = "join")]
+    pub avatar: bool,
+    /// With --avatar: send the avatar the timed keys and pointer of this script (the format of
+    /// `play --input`; frame 0 is the first frame this watcher draws).
+    #[arg(long, value_name = "FILE", requires = "avatar")]
+    pub input: Option<PathBuf>,
+    /// Leave after drawing this many frames (with --avatar, the world then deletes the avatar).
+    #[arg(long)]
+    pub frames: Option<u64>,
 }
 
 /// What the watcher has built from the messages so far.
@@ -78,7 +96,10 @@ impl Watcher<'_> {
                     }
                     return Ok(Some(frames));
                 }
-                SessionMark::Join | SessionMark::Joined { .. } => {}
+                SessionMark::Join { .. }
+                | SessionMark::Joined { .. }
+                | SessionMark::Visit { .. }
+                | SessionMark::Leave { .. } => {}
             },
             Message::Sg(msg) => {
                 self.messages += 1;
@@ -142,9 +163,31 @@ pub fn watch(args: &WatchArgs) -> Result<()> {
     // The last sequence number of each sender in the session so far (a late join): live envelopes
     // up to it were already taken.
     let mut had: HashMap<Address, u64> = HashMap::new();
+    let script = match &args.input {
+        Some(path) => ultraport::input_script::load(path)?,
+        None => Vec::new(),
+    };
+    let mut avatar = None;
     if args.join {
-        had = join(&bus, &mut w, timeout)?;
+        let joined = join(&bus, &mut w, timeout, args.avatar)?;
+        had = joined.0;
+        avatar = joined.1;
+        if let Some(a) = avatar {
+            w.scene.set_viewpoint(a.camera);
+            println!(
+                "watch: visitor {} with avatar tabula {}{}",
+                a.visitor,
+                a.tabula.0,
+                a.camera.map_or(
+                    " (no camera of its own: the world's view)".into(),
+                    |c| format!(", seeing through camera {c}")
+                )
+            );
+        } else if args.avatar {
+            println!("watch: the world made no avatar (it has no _visitor_); watching only");
+        }
     }
+    let mut visitor = avatar.map(|a| VisitorLink { avatar: a, sent: 0 });
     loop {
         let Some(incoming) = bus.recv(&mut inbox, timeout)? else {
             bail!(
@@ -164,7 +207,33 @@ pub fn watch(args: &WatchArgs) -> Result<()> {
         if had.get(&e.from).is_some_and(|&last| e.seq <= last) {
             continue;
         }
-        if let Some(frames) = w.take(e, false)? {
+        let written = w.written;
+        let ended = w.take(e, false)?;
+        if w.written > written {
+            // Frame `drawn` of this watcher is written: its script's events go out now.
+            let drawn = w.written - 1;
+            if let Some(v) = visitor.as_mut() {
+                for event in script.iter().filter(|i| i.frame == drawn) {
+                    v.send(&bus, Message::Input(Box::new(event.input.clone())))?;
+                }
+            }
+            if args.frames.is_some_and(|n| w.written >= n) {
+                if let Some(v) = visitor.as_mut() {
+                    let leave = SessionMark::Leave {
+                        visitor: v.avatar.visitor,
+                    };
+                    v.send(&bus, Message::Session(Box::new(leave)))?;
+                }
+                println!(
+                    "watched {} frames, {} scene-graph messages in {:.1} s; left",
+                    w.written,
+                    w.messages,
+                    started.elapsed().as_secs_f64()
+                );
+                return Ok(());
+            }
+        }
+        if let Some(frames) = ended {
             println!(
                 "watched {} of {frames} frames, {} scene-graph messages in {:.1} s; the scene graph matches the world's",
                 w.written,
@@ -176,9 +245,41 @@ pub fn watch(args: &WatchArgs) -> Result<()> {
     }
 }
 
-/// Asks the running world for the session so far and takes it; returns each sender's last
-/// sequence number in it.
-fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration) -> Result<HashMap<Address, u64>> {
+/// How long a joiner waits for the world's answer to start before it asks again.
+const ASK_AGAIN: Duration = Duration::from_secs(1);
+
+/// A visitor's leg to its avatar: what it sends goes on the avatar's subject, from the avatar's
+/// address, numbered.
+struct VisitorLink {
+    avatar: Avatar,
+    sent: u64,
+}
+
+impl VisitorLink {
+    fn send(&mut self, bus: &NatsBus, body: Message) -> Result<()> {
+        self.sent += 1;
+        let to = Address::Tabula(self.avatar.tabula);
+        let e = Envelope {
+            seq: self.sent,
+            from: to,
+            to,
+            body,
+        };
+        let url = bus.url().to_string();
+        bus.publish(&e)
+            .with_context(|| format!("{url}: sending to avatar {}", self.avatar.tabula.0))?;
+        bus.flush()
+            .with_context(|| format!("{url}: sending to avatar {}", self.avatar.tabula.0))?;
+        Ok(())
+    }
+}
+
+/// What a join brought: each sender's last sequence number in the session so far, and the
+/// avatar the world made (with `avatar`).
+type Joined = (HashMap<Address, u64>, Option<Avatar>);
+
+/// Asks the running world for the session so far (and an avatar, with `avatar`) and takes it.
+fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration, avatar: bool) -> Result<Joined> {
     let url = w.url;
     let (reply, mut answers) = bus
         .reply_inbox(SPECUS)
@@ -187,14 +288,29 @@ fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration) -> Result<HashMap
         seq: 0,
         from: SPECUS,
         to: NUCLEUS,
-        body: Message::Session(Box::new(SessionMark::Join)),
+        body: Message::Session(Box::new(SessionMark::Join { avatar })),
     };
-    bus.publish_request(&ask, &reply)
-        .with_context(|| format!("--bus {url}: asking to join"))?;
     let mut had = HashMap::new();
     let mut taken = 0u64;
+    // Asked again each second until the answer starts, in case the world is not running yet;
+    // the same request (its reply subject) is taken once by the world.
+    let started = Instant::now();
+    let mut asked: Option<Instant> = None;
     loop {
-        let Some(incoming) = bus.recv(&mut answers, timeout)? else {
+        if taken == 0 && asked.is_none_or(|t| t.elapsed() >= ASK_AGAIN) {
+            bus.publish_request(&ask, &reply)
+                .with_context(|| format!("--bus {url}: asking to join"))?;
+            asked = Some(Instant::now());
+        }
+        let wait = if taken == 0 {
+            ASK_AGAIN.min(timeout.saturating_sub(started.elapsed()))
+        } else {
+            timeout
+        };
+        let Some(incoming) = bus.recv(&mut answers, wait)? else {
+            if taken == 0 && started.elapsed() < timeout {
+                continue;
+            }
             bail!(
                 "no world running at {url} answered the join within {:.0} s ({taken} envelopes came)",
                 timeout.as_secs_f64()
@@ -202,7 +318,10 @@ fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration) -> Result<HashMap
         };
         let e = incoming.envelope;
         if let Message::Session(mark) = &e.body
-            && let SessionMark::Joined { envelopes } = **mark
+            && let SessionMark::Joined {
+                envelopes,
+                avatar: made,
+            } = **mark
         {
             if envelopes != taken || answers.rejected() > 0 {
                 bail!(
@@ -211,7 +330,7 @@ fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration) -> Result<HashMap
                 );
             }
             println!("watch: joined after {taken} envelopes");
-            return Ok(had);
+            return Ok((had, made));
         }
         taken += 1;
         had.insert(e.from, e.seq);

@@ -232,10 +232,23 @@ pub fn describe(m: &Message) -> String {
             SessionMark::End { frames, scene_hash } => {
                 format!("SessionEnd after {frames} frames, scene hash {scene_hash:016x}")
             }
-            SessionMark::Join => "SessionJoin".to_string(),
-            SessionMark::Joined { envelopes } => {
-                format!("SessionJoined after {envelopes} envelopes")
+            SessionMark::Join { avatar } => {
+                format!(
+                    "SessionJoin{}",
+                    if *avatar { " with an avatar" } else { "" }
+                )
             }
+            SessionMark::Joined { envelopes, avatar } => match avatar {
+                Some(a) => format!(
+                    "SessionJoined after {envelopes} envelopes as visitor {} (avatar tabula {}, camera {})",
+                    a.visitor,
+                    a.tabula.0,
+                    a.camera.map_or("none".to_string(), |c| c.to_string())
+                ),
+                None => format!("SessionJoined after {envelopes} envelopes"),
+            },
+            SessionMark::Visit { visitor } => format!("SessionVisit of visitor {visitor}"),
+            SessionMark::Leave { visitor } => format!("SessionLeave of visitor {visitor}"),
         },
     }
 }

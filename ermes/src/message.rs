@@ -113,10 +113,33 @@ pub enum SessionMark {
     /// The number of frames played and the hash of the final scene graph.
     End { frames: u64, scene_hash: u64 },
     /// A watcher joining a served world late asks for the session so far (`ultraport watch
-    /// --join`), on the world's Nucleus subject, with the subject to send it to.
-    Join,
-    /// After the session so far, on the joiner's subject: how many envelopes it was.
-    Joined { envelopes: u64 },
+    /// --join`), on the world's Nucleus subject, with the subject to send it to; `avatar`: it
+    /// comes as an ultranaut of its own (`watch --avatar`), whom the world gives an avatar.
+    Join { avatar: bool },
+    /// After the session so far, on the joiner's subject: how many envelopes it was, and the
+    /// avatar the world made for it, if it asked for one.
+    Joined {
+        envelopes: u64,
+        avatar: Option<Avatar>,
+    },
+    /// Visitor `visitor` (numbered from 1 in the order they came) arrived in a served world: the
+    /// Nucleus ran `_visitor_(u32 visitor)` in the tabulae that define it. Recorded where it
+    /// happened, so that replay makes the same avatar at the same place.
+    Visit { visitor: u32 },
+    /// Visitor `visitor` left (`ultraport watch --frames N` ended), sent on its avatar's subject:
+    /// the avatar is deleted. Recorded where it happened.
+    Leave { visitor: u32 },
+}
+
+/// The avatar a served world made for a visitor (seed N-1: an ultranaut is a tabula of its own).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Avatar {
+    /// The visitor's number in the world (from 1).
+    pub visitor: u32,
+    /// The avatar's tabula instance: its subject is the only one the visitor's input goes to.
+    pub tabula: InstanceId,
+    /// The avatar's camera, which the visitor sees the world through (`None`: the world's).
+    pub camera: Option<NodeId>,
 }
 
 /// Everything that crosses a subsystem boundary.
@@ -182,8 +205,10 @@ impl Message {
             Message::Session(mark) => match **mark {
                 SessionMark::Start { .. } => "SessionStart",
                 SessionMark::End { .. } => "SessionEnd",
-                SessionMark::Join => "SessionJoin",
+                SessionMark::Join { .. } => "SessionJoin",
                 SessionMark::Joined { .. } => "SessionJoined",
+                SessionMark::Visit { .. } => "SessionVisit",
+                SessionMark::Leave { .. } => "SessionLeave",
             },
         }
     }

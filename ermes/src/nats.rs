@@ -121,6 +121,9 @@ pub struct Incoming {
     pub reply: Option<String>,
 }
 
+/// How many requests' reply subjects an inbox remembers to drop a second delivery of one.
+const SEEN_REQUESTS: usize = 4096;
+
 /// The messages for one address.
 #[derive(Debug)]
 pub struct NatsInbox {
@@ -130,6 +133,11 @@ pub struct NatsInbox {
     last_rejection: Option<String>,
     /// The sequence number of the last envelope delivered from each sender.
     last_seq: HashMap<Address, u64>,
+    /// The reply subjects of the latest requests taken (at most [`SEEN_REQUESTS`]): a request is
+    /// told apart by where its answer goes, not by its sender's numbering (processes that ask
+    /// from the same address number their requests alike).
+    seen_requests: std::collections::VecDeque<String>,
+    seen_request_set: std::collections::HashSet<String>,
     duplicates: u64,
     out_of_order: u64,
 }
@@ -297,6 +305,8 @@ impl NatsBus {
             rejected: 0,
             last_rejection: None,
             last_seq: HashMap::new(),
+            seen_requests: std::collections::VecDeque::new(),
+            seen_request_set: std::collections::HashSet::new(),
             duplicates: 0,
             out_of_order: 0,
         })
@@ -381,13 +391,22 @@ impl NatsBus {
 impl NatsInbox {
     /// The envelope of a message for this inbox, or `None` (counted) when it is not one.
     fn accept(&mut self, message: async_nats::Message) -> Option<Incoming> {
+        // The server's word that a request found no subscriber (sent to its reply subject): the
+        // request was not taken, which the requester sees as no answer, not a foreign packet.
+        if message.status == Some(async_nats::StatusCode::NO_RESPONDERS) {
+            return None;
+        }
         match wire::decode_packet(&message.payload) {
-            Ok(envelope) if envelope.to == self.address => {
-                self.admit(&envelope).then(|| Incoming {
+            Ok(envelope) if envelope.to == self.address => match message.reply {
+                Some(reply) => self.admit_request(reply.as_str()).then(|| Incoming {
                     envelope,
-                    reply: message.reply.map(|r| r.to_string()),
-                })
-            }
+                    reply: Some(reply.to_string()),
+                }),
+                None => self.admit(&envelope).then_some(Incoming {
+                    envelope,
+                    reply: None,
+                }),
+            },
             Ok(envelope) => {
                 self.reject(format!(
                     "an envelope for {} on the subject of {}",
@@ -422,7 +441,24 @@ impl NatsInbox {
         }
     }
 
-    /// Envelopes dropped as duplicates (a sender's sequence number seen twice in a row).
+    /// A request: a duplicate (dropped, counted) when one with the same reply subject came lately.
+    fn admit_request(&mut self, reply: &str) -> bool {
+        if self.seen_request_set.contains(reply) {
+            self.duplicates += 1;
+            return false;
+        }
+        if self.seen_requests.len() == SEEN_REQUESTS
+            && let Some(old) = self.seen_requests.pop_front()
+        {
+            self.seen_request_set.remove(&old);
+        }
+        self.seen_requests.push_back(reply.to_string());
+        self.seen_request_set.insert(reply.to_string());
+        true
+    }
+
+    /// Envelopes dropped as duplicates (a sender's sequence number seen twice in a row, or a
+    /// request's reply subject seen again).
     pub fn duplicates(&self) -> u64 {
         self.duplicates
     }

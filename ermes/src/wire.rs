@@ -23,7 +23,8 @@
 //! (`MaterialDesc::lit_vertex_colors`). Version 13 added the metallic-roughness map
 //! (`TextureRole::MetallicRoughness`). Version 14 added the topology of primitives
 //! (`PrimitivesDesc::topology`: triangles, lines, points). Version 15 added the late join of a
-//! served world (`SessionMark::Join`, `SessionMark::Joined`).
+//! served world (`SessionMark::Join`, `SessionMark::Joined`). Version 16 added visitors with
+//! avatars of their own (`SessionMark::Visit` and `Leave`, `Join::avatar`, `Joined::avatar`).
 //! An older log is refused with a
 //! version error rather than misread.
 
@@ -32,7 +33,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 15;
+pub const VERSION: u16 = 16;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

@@ -54,6 +54,8 @@ pub enum NucleusError {
         name: String,
         message: String,
     },
+    #[error("tabula instance {0:?} is not the avatar of a visitor (input for avatars only)")]
+    NotAnAvatar(ermes::InstanceId),
     #[error("input: {0}")]
     UnsupportedInput(&'static str),
     #[error("Ermes: {0}")]

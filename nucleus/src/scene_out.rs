@@ -146,6 +146,13 @@ impl SceneOut {
             .push(SgMessage::AttachSgNodeToSgNode { child, parent });
     }
 
+    /// Whether node `id` is a camera.
+    pub fn is_camera(&self, id: NodeId) -> bool {
+        self.nodes
+            .get(&id)
+            .is_some_and(|n| matches!(n.desc, SgNodeDesc::Camera(_)))
+    }
+
     /// The nodes `owner` made, in id order.
     pub fn owned_by(&self, owner: Owner) -> Vec<NodeId> {
         self.nodes

@@ -13,6 +13,8 @@ mod detail;
 mod generation;
 #[path = "nucleus/precision.rs"]
 mod precision;
+#[path = "nucleus/visitors.rs"]
+mod visitors;
 
 use std::path::PathBuf;
 

@@ -1,11 +1,16 @@
 /*
  * Site: a 3 m grey plate on the planet's surface, a 1 cm red brick on it, and the ultranaut 1 m from
  * the brick in a cellula of its own (Ultranaut.c), whose camera Specus composes everything from.
+ * Visitors of a served world (`ultraport watch --join --avatar`) get avatars of their own on the
+ * site (Visitor.c).
  */
+#include <math.h>
 #include "ali.h"
 #include "orrery.h"
 
 #define BRICK 0.01
+/* A visitor's eye above the site (Visitor.c). */
+#define VISITOR_EYE 0.12
 
 /* Box faces as corner indices (outward, counter-clockwise; corner bit 0: x, 1: y, 2: z) and normals. */
 int nFace[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
@@ -58,4 +63,22 @@ void _new_()
 
     /* The ultranaut: its own cellula on the site, holding the camera. */
     ALI_InstanceTranslatedCellula(UM_TAB_orrery_Ultranaut, true, 0.0, 0.0, 0.0);
+}
+
+/*
+ * A visitor arrived: its avatar (Visitor.c) stands 1 m from the brick, a quarter turn from the
+ * Ultranaut (at -36.87 degrees), the first two visitors on opposite sides (each sees the other
+ * beyond the brick), the next ones 30 degrees on; its number and place are its parameters.
+ */
+void _visitor_(u32 visitor)
+{
+    f64 a, x, y;
+
+    a = -0.643501108793 + 1.570796326795 + 3.14159265359 * ((visitor - 1) % 2) + 0.523598775598 * ((visitor - 1) / 2);
+    x = cos(a);
+    y = sin(a);
+    ALI_SetTabulaParamInt(UM_VB_MESS_TEST_0, visitor);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_X_DIMENSION, x);
+    ALI_SetTabulaParamFloat(UM_VB_MESS_Y_DIMENSION, y);
+    ALI_InstanceTranslatedCellula(UM_TAB_orrery_Visitor, true, x, y, VISITOR_EYE);
 }

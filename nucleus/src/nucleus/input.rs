@@ -11,32 +11,7 @@ impl Nucleus {
     /// byte at a time with `ALI_TunnelByte` (and `ALI_TunnelPathByte`), bounds-checked, so no guest
     /// memory is written by the host. Tabulae without the handler never run.
     pub fn input(&mut self, input: TunnelInput) -> Result<(), NucleusError> {
-        let len = |n: usize| {
-            u32::try_from(n)
-                .map_err(|_| NucleusError::UnsupportedInput("tunnel input larger than 4 GiB"))
-        };
-        let (function, args) = match &input {
-            TunnelInput::Key { code, pressed } => (
-                "_key_",
-                vec![Value::U32(*code), Value::U32(u32::from(*pressed))],
-            ),
-            TunnelInput::Pointer { x, y, buttons } => (
-                "_pointer_",
-                vec![
-                    Value::F64(f64::from(*x)),
-                    Value::F64(f64::from(*y)),
-                    Value::U32(*buttons),
-                ],
-            ),
-            TunnelInput::Network { channel, bytes } => (
-                "_network_",
-                vec![Value::U32(*channel), Value::U32(len(bytes.len())?)],
-            ),
-            TunnelInput::File { path, bytes } => (
-                "_file_",
-                vec![Value::U32(len(bytes.len())?), Value::U32(len(path.len())?)],
-            ),
-        };
+        let (function, args) = input_call(&input)?;
         self.state.tunnel = Some(input.clone());
         let delivered = self.deliver_input(&input, function, &args);
         self.state.tunnel = None;
@@ -51,21 +26,36 @@ impl Nucleus {
         args: &[Value],
     ) -> Result<(), NucleusError> {
         for index in 0..self.instances.len() {
-            if !self.instances[index].has_input {
-                continue;
+            // Avatars take input from their visitor only (`Nucleus::input_to`).
+            if self.instances[index].has_input && !self.in_avatar(index) {
+                self.deliver_input_at(index, input, function, args)?;
             }
-            let id = self.instances[index].id;
-            self.bus.post(
-                NUCLEUS,
-                Address::Tabula(id),
-                Message::Input(Box::new(input.clone())),
-            )?;
-            while let Some(env) = self.bus.recv(Address::Tabula(id)) {
-                if matches!(env.body, Message::Input(_))
-                    && self.instances[index].vm.program().has_function(function)
-                {
-                    self.run(index, function, args)?;
-                }
+        }
+        Ok(())
+    }
+
+    /// Delivers `input` to instance `index` through its Ermes queue.
+    pub(super) fn deliver_input_at(
+        &mut self,
+        index: usize,
+        input: &TunnelInput,
+        function: &str,
+        args: &[Value],
+    ) -> Result<(), NucleusError> {
+        if !self.instances[index].has_input {
+            return Ok(());
+        }
+        let id = self.instances[index].id;
+        self.bus.post(
+            NUCLEUS,
+            Address::Tabula(id),
+            Message::Input(Box::new(input.clone())),
+        )?;
+        while let Some(env) = self.bus.recv(Address::Tabula(id)) {
+            if matches!(env.body, Message::Input(_))
+                && self.instances[index].vm.program().has_function(function)
+            {
+                self.run(index, function, args)?;
             }
         }
         Ok(())
@@ -120,4 +110,37 @@ impl Nucleus {
         self.settle()?;
         Ok(reply)
     }
+}
+
+/// The handler tunnel input runs and its arguments: keys `_key_(u32 code, u32 pressed)`, the
+/// pointer `_pointer_(f64 x, f64 y, u32 buttons)`, network data `_network_(u32 channel, u32
+/// length)`, a file `_file_(u32 length, u32 path_length)`.
+pub(super) fn input_call(input: &TunnelInput) -> Result<(&'static str, Vec<Value>), NucleusError> {
+    let len = |n: usize| {
+        u32::try_from(n)
+            .map_err(|_| NucleusError::UnsupportedInput("tunnel input larger than 4 GiB"))
+    };
+    let (function, args) = match input {
+        TunnelInput::Key { code, pressed } => (
+            "_key_",
+            vec![Value::U32(*code), Value::U32(u32::from(*pressed))],
+        ),
+        TunnelInput::Pointer { x, y, buttons } => (
+            "_pointer_",
+            vec![
+                Value::F64(f64::from(*x)),
+                Value::F64(f64::from(*y)),
+                Value::U32(*buttons),
+            ],
+        ),
+        TunnelInput::Network { channel, bytes } => (
+            "_network_",
+            vec![Value::U32(*channel), Value::U32(len(bytes.len())?)],
+        ),
+        TunnelInput::File { path, bytes } => (
+            "_file_",
+            vec![Value::U32(len(bytes.len())?), Value::U32(len(path.len())?)],
+        ),
+    };
+    Ok((function, args))
 }

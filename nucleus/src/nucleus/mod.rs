@@ -31,6 +31,9 @@ mod input;
 mod mail;
 mod motion;
 mod textures;
+mod visit;
+
+pub use visit::VisitorAvatar;
 
 /// Budgets of the Nucleus.
 #[derive(Debug, Clone)]
@@ -80,6 +83,9 @@ struct TabulaInstance {
     has_detail: bool,
     /// Defines `_key_` or `_pointer_`: a tunnel endpoint subscribed to input.
     has_input: bool,
+    /// The avatar of this visitor of a served world (`Nucleus::visit`): its input comes only
+    /// from that visitor, never from the world's own tunnel.
+    visitor: Option<u32>,
 }
 
 #[derive(Debug)]
@@ -236,6 +242,7 @@ impl Nucleus {
             has_input: ["_key_", "_pointer_", "_network_", "_file_"]
                 .iter()
                 .any(|f| program.has_function(f)),
+            visitor: None,
         });
         let index = self.instances.len() - 1;
         if program.has_function("_tick_")

@@ -58,18 +58,21 @@ impl ExtractCache {
         if anchoring == Anchoring::Root {
             return NodeId::ROOT;
         }
+        let viewpoint = scene.viewpoint_camera();
         self.extracted
             .view_nodes
             .iter()
-            .filter_map(|&id| scene.node(id))
-            .find(|n| matches!(n.desc(), Some(SgNodeDesc::Camera(_))))
-            .map_or(NodeId::ROOT, |n| n.parent().unwrap_or(NodeId::ROOT))
+            .filter_map(|&id| Some((id, scene.node(id)?)))
+            .filter(|(_, n)| matches!(n.desc(), Some(SgNodeDesc::Camera(_))))
+            .find(|&(id, _)| SceneGraph::takes_view(viewpoint, id, false))
+            .map_or(NodeId::ROOT, |(_, n)| n.parent().unwrap_or(NodeId::ROOT))
     }
 
     fn refresh_views(&mut self, scene: &SceneGraph) {
         let ex = &mut self.extracted;
         ex.camera = None;
         ex.lights.clear();
+        let viewpoint = scene.viewpoint_camera();
         for &id in &ex.view_nodes {
             let (Some(node), Some(world)) =
                 (scene.node(id), scene.anchored_transform(ex.anchor, id))
@@ -77,7 +80,9 @@ impl ExtractCache {
                 continue;
             };
             match node.desc() {
-                Some(SgNodeDesc::Camera(c)) if ex.camera.is_none() => {
+                Some(SgNodeDesc::Camera(c))
+                    if SceneGraph::takes_view(viewpoint, id, ex.camera.is_some()) =>
+                {
                     ex.camera = Some(world_camera(id, scene.active_view(c), &world));
                 }
                 Some(SgNodeDesc::Projector(p)) if ex.projector.is_some_and(|q| q.node == id) => {

@@ -269,9 +269,40 @@ impl SceneGraph {
             .unwrap_or(NodeId::ROOT)
     }
 
-    /// The active camera: the first visible camera node met by the DFS from the root, with its own
-    /// description (what its owner set, whether or not the ultranaut holds the view).
+    /// The viewpoint ([`SceneGraph::set_viewpoint`]) if it is a visible camera attached under the
+    /// root through visible groups.
+    pub(crate) fn viewpoint_camera(&self) -> Option<NodeId> {
+        let v = self.viewpoint?;
+        let path = self.lineage(v)?;
+        let shown = path.first() == Some(&NodeId::ROOT)
+            && path
+                .iter()
+                .all(|id| self.nodes.get(id).is_some_and(|n| n.visible));
+        let camera = matches!(
+            self.nodes.get(&v).and_then(|n| n.desc.as_ref()),
+            Some(SgNodeDesc::Camera(_))
+        );
+        (shown && camera).then_some(v)
+    }
+
+    /// Whether camera `id` is the one a frame looks through, `taken` saying whether an earlier one
+    /// of the DFS already is: the viewpoint if there is one, else the first.
+    pub(crate) fn takes_view(viewpoint: Option<NodeId>, id: NodeId, taken: bool) -> bool {
+        match viewpoint {
+            Some(v) => v == id,
+            None => !taken,
+        }
+    }
+
+    /// The active camera: the viewpoint if set and shown, else the first visible camera node met
+    /// by the DFS from the root, with its own description (what its owner set, whether or not the
+    /// ultranaut holds the view).
     pub fn active_camera(&self) -> Option<(NodeId, &CameraDesc)> {
+        if let Some(v) = self.viewpoint_camera()
+            && let Some(SgNodeDesc::Camera(c)) = self.nodes.get(&v).and_then(|n| n.desc.as_ref())
+        {
+            return Some((v, c));
+        }
         let mut stack = vec![NodeId::ROOT];
         while let Some(id) = stack.pop() {
             let Some(node) = self.nodes.get(&id).filter(|n| n.visible) else {
@@ -300,6 +331,7 @@ impl SceneGraph {
     /// the frame of the anchor chosen by `anchoring` (see the module doc).
     pub fn extract_frame(&self, anchoring: Anchoring) -> Extracted {
         let anchor = self.anchor(anchoring);
+        let viewpoint = self.viewpoint_camera();
         // The anchor's ancestors (and itself), each with its matrix into the anchor's frame.
         let mut rebased: Vec<(NodeId, DMat4)> = Vec::new();
         if let Some(path) = self.lineage(anchor) {
@@ -343,7 +375,7 @@ impl SceneGraph {
                 }
                 Some(SgNodeDesc::Camera(c)) => {
                     out.view_nodes.push(id);
-                    if out.camera.is_none() {
+                    if Self::takes_view(viewpoint, id, out.camera.is_some()) {
                         out.camera = Some(world_camera(id, self.active_view(c), &world));
                     }
                 }

@@ -31,6 +31,9 @@ pub struct SceneGraph {
     identity: u64,
     /// The ultranaut's view, when it has taken the active camera (`SetUltranautView`).
     ultranaut: Option<CameraDesc>,
+    /// The camera this graph's renderer looks through instead of the first one
+    /// ([`set_viewpoint`](Self::set_viewpoint)); not part of the scene.
+    pub(crate) viewpoint: Option<NodeId>,
 }
 
 impl Clone for SceneGraph {
@@ -42,6 +45,7 @@ impl Clone for SceneGraph {
             revision: self.revision,
             identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
             ultranaut: self.ultranaut,
+            viewpoint: self.viewpoint,
         }
     }
 }
@@ -68,6 +72,18 @@ impl SceneGraph {
             revision: 0,
             identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
             ultranaut: None,
+            viewpoint: None,
+        }
+    }
+
+    /// Looks through camera node `camera` instead of the first visible camera of the DFS (a
+    /// visitor's avatar's camera, `ultraport watch --avatar`), while it exists, is a visible camera
+    /// and is attached under the root; `None`: the first camera again. A local choice of this
+    /// graph's viewer, like the image size: no message sets it and the scene hash leaves it out.
+    pub fn set_viewpoint(&mut self, camera: Option<NodeId>) {
+        if self.viewpoint != camera {
+            self.viewpoint = camera;
+            self.revision += 1;
         }
     }
 

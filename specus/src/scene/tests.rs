@@ -493,6 +493,66 @@ fn extraction_is_dfs_ordered_with_first_camera_and_all_lights() {
 }
 
 #[test]
+fn a_viewpoint_chooses_the_camera_while_it_is_shown() {
+    let mut sg = SceneGraph::new();
+    group(&mut sg, 1, Transform::IDENTITY, 0);
+    group(&mut sg, 2, Transform::IDENTITY, 0);
+    let cam = |eye: f64| {
+        SgNodeDesc::Camera(CameraDesc {
+            eye: [0.0, -eye, 1.0],
+            ..Default::default()
+        })
+    };
+    node(&mut sg, 30, cam(5.0));
+    node(&mut sg, 31, cam(9.0));
+    node(&mut sg, 32, cam(7.0));
+    sg.apply_all(&[attach(30, 1), attach(31, 2)]).expect("cams");
+    let hash = sg.scene_hash();
+    let seen = |sg: &SceneGraph| {
+        let mut cache = super::ExtractCache::default();
+        cache.refresh(sg, super::Anchoring::Camera);
+        let cached = cache.extracted().camera.expect("cached camera").node;
+        let ex = sg.extract_frame(super::Anchoring::Camera);
+        let node = ex.camera.expect("camera").node;
+        assert_eq!(cached, node, "the cache and the extraction agree");
+        assert_eq!(
+            ex.anchor,
+            sg.node(node).and_then(|n| n.parent()).expect("parent")
+        );
+        assert_eq!(sg.active_camera().map(|(c, _)| c), Some(node));
+        node
+    };
+    assert_eq!(seen(&sg), id(30), "the first camera of the DFS");
+    sg.set_viewpoint(Some(id(31)));
+    assert_eq!(seen(&sg), id(31), "the viewpoint");
+    assert_eq!(
+        sg.scene_hash(),
+        hash,
+        "the viewpoint is not part of the scene"
+    );
+    // A cache kept across the change follows it.
+    let mut cache = super::ExtractCache::default();
+    sg.set_viewpoint(None);
+    cache.refresh(&sg, super::Anchoring::Camera);
+    sg.set_viewpoint(Some(id(31)));
+    cache.refresh(&sg, super::Anchoring::Camera);
+    assert_eq!(cache.extracted().camera.map(|c| c.node), Some(id(31)));
+    // Hidden, detached or not a camera: the first camera again.
+    sg.apply(&SgMessage::SetSgNodeVisible {
+        id: id(2),
+        visible: false,
+    })
+    .expect("hide");
+    assert_eq!(seen(&sg), id(30), "a viewpoint in a hidden group");
+    sg.set_viewpoint(Some(id(32)));
+    assert_eq!(seen(&sg), id(30), "a detached viewpoint");
+    sg.set_viewpoint(Some(id(1)));
+    assert_eq!(seen(&sg), id(30), "a group is no viewpoint");
+    sg.set_viewpoint(Some(id(999)));
+    assert_eq!(seen(&sg), id(30), "an unknown viewpoint");
+}
+
+#[test]
 fn texture_is_extracted_through_the_material() {
     let mut sg = SceneGraph::new();
     element(&mut sg, 10, Transform::IDENTITY, 0);
