@@ -69,6 +69,10 @@ struct Served {
     arrived: u32,
     /// Packets on avatars' subjects that were not their visitor's input or leaving.
     ignored: u64,
+    /// Late joins that came while the world waited for its parts, answered at the first frame.
+    deferred: Vec<ermes::nats::Incoming>,
+    /// The Nucleus's parts in other processes (`--delegate`).
+    parts: Option<crate::bus_parts::WorldParts>,
 }
 
 /// What came for a served world since the last frame, in the order it is handled.
@@ -168,6 +172,8 @@ impl SpecusLink {
                 visitors: Vec::new(),
                 arrived: 0,
                 ignored: 0,
+                deferred: Vec::new(),
+                parts: None,
             }),
         })
     }
@@ -280,7 +286,11 @@ impl SpecusLink {
             return Ok(Vec::new());
         };
         let mut out = Vec::new();
+        let mut came = std::mem::take(&mut served.deferred);
         while let Some(incoming) = self.bus.recv(&mut served.joins, Duration::ZERO)? {
+            came.push(incoming);
+        }
+        for incoming in came {
             if let (Some(reply), Message::Session(mark)) = (incoming.reply, &incoming.envelope.body)
                 && let SessionMark::Join { avatar } = **mark
             {
@@ -310,6 +320,55 @@ impl SpecusLink {
             }
         }
         Ok(out)
+    }
+
+    /// Serving: waits for `count` Nucleus parts and answers each with `start` (`crate::bus_parts`).
+    pub fn gather_parts(
+        &mut self,
+        count: u16,
+        start: &SessionMark,
+        timeout: Duration,
+    ) -> Result<()> {
+        let Some(served) = self.served.as_mut() else {
+            bail!("a Nucleus spread over processes needs --serve");
+        };
+        let parts = crate::bus_parts::WorldParts::gather(
+            &self.bus,
+            &mut served.joins,
+            &mut served.deferred,
+            count,
+            start,
+            timeout,
+        )?;
+        served.parts = Some(parts);
+        Ok(())
+    }
+
+    /// Serving with parts: one step of theirs (`crate::bus_parts`); what they published is kept for
+    /// late joiners. `None` without parts.
+    pub fn parts_step(
+        &mut self,
+        hosts: Vec<ermes::HostCellula>,
+        tick: Option<(ermes::Tick, Option<[f64; 3]>)>,
+    ) -> Result<Option<crate::bus_parts::PartsStep>> {
+        let Some(served) = self.served.as_mut() else {
+            return Ok(None);
+        };
+        let Some(parts) = served.parts.as_mut() else {
+            return Ok(None);
+        };
+        let step = parts.step(&self.bus, hosts, tick)?;
+        self.relayed += step.envelopes.len() as u64;
+        served.history.extend(step.envelopes.iter().cloned());
+        Ok(Some(step))
+    }
+
+    /// Serving with parts: tells them the world has ended.
+    pub fn end_parts(&mut self) -> Result<()> {
+        match self.served.as_mut().and_then(|s| s.parts.as_mut()) {
+            Some(parts) => parts.end(&self.bus),
+            None => Ok(()),
+        }
     }
 
     /// Serving: the number the next visitor gets (from 1).

@@ -4,7 +4,9 @@
 //! parses commands and prints; `play` and `replay` both run through [`session`].
 
 pub mod bus_link;
+pub mod bus_parts;
 pub mod input_script;
+pub mod parts;
 pub mod session;
 pub mod session_log;
 pub mod sh_store;

@@ -10,6 +10,7 @@ mod carmina;
 mod export_cmd;
 mod import_cmd;
 mod legion_cmd;
+mod nucleus_part;
 mod play;
 mod play_output;
 mod replay;
@@ -36,11 +37,14 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Plays a channel headless, rendering each frame off-screen to DIR/frame-NNNN.png.
-    Play(play::PlayArgs),
+    Play(Box<play::PlayArgs>),
     /// Opens the desktop ultranaut viewer on a channel.
     View(view::ViewArgs),
     /// Renders a world another process serves (`play CHANNEL --bus URL --serve`) from its NATS server.
     Watch(watch::WatchArgs),
+    /// Runs a part of a world's Nucleus in this process (`play --serve --delegate`): hosts the
+    /// cellula subtrees the world hands it.
+    Nucleus(nucleus_part::NucleusPartArgs),
     /// Re-runs a recorded session: checks it, lists it, or renders it.
     Replay(replay::ReplayArgs),
     /// Runs a benchmark and writes its JSON report.
@@ -63,6 +67,7 @@ fn main() -> ExitCode {
         Command::Play(args) => play::play(&args).map(|()| ExitCode::SUCCESS),
         Command::View(args) => view::view(args).map(|()| ExitCode::SUCCESS),
         Command::Watch(args) => watch::watch(&args).map(|()| ExitCode::SUCCESS),
+        Command::Nucleus(args) => nucleus_part::run(&args).map(|()| ExitCode::SUCCESS),
         Command::Replay(args) => replay::replay(&args).map(|()| ExitCode::SUCCESS),
         Command::Bench(args) => bench::bench(&args).map(|()| ExitCode::SUCCESS),
         // `carmina run` exits with the program's own status.

@@ -58,6 +58,18 @@ pub struct PlayArgs {
     /// independent of --fps, the simulation time a frame stands for). 0: as fast as it can.
     #[arg(long, default_value_t = 50.0, requires = "serve")]
     pub rate: f64,
+    /// With --serve: spread the Nucleus over processes — the instances of this tabula
+    /// (`legion/name`, repeatable) and their cellula subtrees run in `ultraport nucleus --part K`
+    /// processes instead of this one (round robin over --parts).
+    #[arg(long = "delegate", value_name = "LEGION/NAME", requires = "serve")]
+    pub delegate: Vec<String>,
+    /// With --delegate: how many Nucleus parts to wait for before the world starts.
+    #[arg(long, default_value_t = 1, requires = "delegate")]
+    pub parts: u16,
+    /// With --delegate: seconds to wait for the parts to come, and for each part at each frame
+    /// before it is called lost (its cellulae then marked unavailable).
+    #[arg(long, default_value_t = 10.0, requires = "delegate")]
+    pub part_timeout: f64,
     /// How many frames to write, from --from on (the frames before it are played, not rendered).
     #[arg(long, default_value_t = 3, conflicts_with = "to")]
     pub frames: u64,
@@ -239,6 +251,9 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             machine,
             bus: args.bus.clone(),
             serve: args.serve.then_some(args.rate),
+            delegate: args.delegate.clone(),
+            parts: args.parts,
+            part_timeout: part_timeout(args.part_timeout)?,
         },
         &mut record,
         &mut |frame, scene, budget| sink.frame(frame, scene, budget),
@@ -247,6 +262,14 @@ pub fn play(args: &PlayArgs) -> Result<()> {
         r.finish()?;
     }
     sink.finish(played)
+}
+
+/// `--part-timeout`: positive seconds.
+fn part_timeout(s: f64) -> Result<std::time::Duration> {
+    if !(s.is_finite() && s > 0.0 && s <= 3600.0) {
+        bail!("--part-timeout {s}: give seconds within (0, 3600]");
+    }
+    Ok(std::time::Duration::from_secs_f64(s))
 }
 
 /// The events of `--input`, if given (a bad script fails before anything is played).

@@ -127,7 +127,12 @@ pub fn run(
             Some((db, number)) => crate::stored_channel::load(&db, number, None)?,
             None => nucleus::Channel::load(std::path::Path::new(channel))?,
         };
-        let (session, _, startup) = Session::start_budgeted(channel, budget)?;
+        // A world spread over processes delegated these tabulae (recorded right after the start).
+        let delegated = match log.events.first() {
+            Some((_, SessionEvent::Parts(names))) => names.clone(),
+            _ => Vec::new(),
+        };
+        let (session, _, startup) = Session::start_delegating(channel, budget, &delegated)?;
         (session, startup)
     };
     let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();
@@ -231,6 +236,21 @@ pub fn run(
             }
             SessionEvent::Visit(visitor) => {
                 session.nucleus.visit(*visitor)?;
+                let produced = session.nucleus.drain_outputs();
+                produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
+            }
+            SessionEvent::Parts(_) => {}
+            SessionEvent::Remote(msg) => {
+                session.scene.apply(msg).with_context(|| {
+                    format!(
+                        "frame {}: a Nucleus part's {}",
+                        frame.map_or("start-up".into(), |f| f.to_string()),
+                        msg.kind_name()
+                    )
+                })?;
+            }
+            SessionEvent::PartLost(instances) => {
+                session.nucleus.mark_unavailable(instances)?;
                 let produced = session.nucleus.drain_outputs();
                 produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
             }

@@ -162,6 +162,8 @@ pub struct Session {
     pub budget: CostVector,
     /// `--bus`: scene-graph messages reach Specus through this NATS server.
     pub link: Option<crate::bus_link::SpecusLink>,
+    /// The tabulae whose instances go to the Nucleus's parts (`--delegate`).
+    pub delegated: Vec<String>,
 }
 
 /// How a playback runs besides its channel: [`Session::adaptive`] and [`Session::picks`].
@@ -177,6 +179,11 @@ pub struct PlayOptions {
     /// `--serve`: with `bus`, the scene graph goes to `ultraport watch` processes instead, at
     /// this many frames per wall-clock second (`--rate`).
     pub serve: Option<f64>,
+    /// `--delegate`: the tabulae whose instances `parts` Nucleus processes host.
+    pub delegate: Vec<String>,
+    pub parts: u16,
+    /// How long the world waits for its parts to come, and for one at each step.
+    pub part_timeout: std::time::Duration,
 }
 
 impl Default for PlayOptions {
@@ -188,6 +195,9 @@ impl Default for PlayOptions {
             machine: MachineProbe::host(),
             bus: None,
             serve: None,
+            delegate: Vec::new(),
+            parts: 0,
+            part_timeout: std::time::Duration::from_secs(10),
         }
     }
 }
@@ -234,6 +244,16 @@ impl Session {
         channel: Channel,
         budget: CostVector,
     ) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
+        Self::start_delegating(channel, budget, &[])
+    }
+
+    /// As [`Session::start_budgeted`], the instances of the tabulae `delegated` (`legion/name`)
+    /// handed to the Nucleus's parts in other processes (`play --delegate`).
+    pub fn start_delegating(
+        channel: Channel,
+        budget: CostVector,
+        delegated: &[String],
+    ) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
         let Channel {
             config, tabularium, ..
         } = channel;
@@ -242,7 +262,13 @@ impl Session {
             generation_budget: Some(budget),
             ..NucleusLimits::default()
         };
+        let serials = delegated
+            .iter()
+            .map(|name| Ok(tabularium.by_name(name)?.serial))
+            .collect::<Result<Vec<_>>>()
+            .context("--delegate")?;
         let mut nucleus = Nucleus::new(tabularium, limits);
+        nucleus.delegate(serials);
         nucleus
             .start(root)
             .with_context(|| format!("starting channel {} ({})", config.number, config.title))?;
@@ -256,6 +282,7 @@ impl Session {
             inputs: Vec::new(),
             budget,
             link: None,
+            delegated: delegated.to_vec(),
         };
         Ok((session, config, produced))
     }
@@ -287,6 +314,7 @@ impl Session {
             inputs: Vec::new(),
             budget,
             link: None,
+            delegated: Vec::new(),
         };
         Ok((session, produced))
     }
@@ -408,25 +436,39 @@ pub fn play_session(
     record: &mut dyn FnMut(Envelope) -> Result<()>,
     on_frame: &mut OnFrame<'_>,
 ) -> Result<u64> {
-    let (mut session, config, startup) = Session::start(channel, &options.machine)?;
-    session.adaptive = options.adaptive;
-    session.picks = options.picks;
-    session.inputs = options.inputs;
-    if let Some(url) = &options.bus {
-        session.link = Some(if let Some(rate) = options.serve {
-            crate::bus_link::SpecusLink::serve(url, rate)?
-        } else {
-            crate::bus_link::SpecusLink::connect(url)?
-        });
-    }
+    let budget = channel.config.budget.apply(options.machine.budget());
+    let config = channel.config.clone();
     let start = SessionMark::Start {
         channel: channel_dir.display().to_string(),
         root: config.root.clone(),
         width: size.0.unwrap_or(config.width),
         height: size.1.unwrap_or(config.height),
         fps: config.fps,
-        budget: session.budget.0,
+        budget: budget.0,
     };
+    // The link first: a world spread over processes waits for its parts before it starts.
+    let link = match (&options.bus, options.serve) {
+        (Some(url), Some(rate)) => Some(crate::bus_link::SpecusLink::serve(url, rate)?),
+        (Some(url), None) => Some(crate::bus_link::SpecusLink::connect(url)?),
+        (None, _) => None,
+    };
+    let mut link = link;
+    if !options.delegate.is_empty() {
+        match link.as_mut().filter(|l| l.serving()) {
+            Some(l) if options.parts > 0 => {
+                l.gather_parts(options.parts, &start, options.part_timeout)?
+            }
+            Some(_) => anyhow::bail!("--delegate needs --parts N (1 or more)"),
+            None => anyhow::bail!(
+                "--delegate spreads the Nucleus over processes: give --bus URL --serve"
+            ),
+        }
+    }
+    let (mut session, _, startup) = Session::start_delegating(channel, budget, &options.delegate)?;
+    session.adaptive = options.adaptive;
+    session.picks = options.picks;
+    session.inputs = options.inputs;
+    session.link = link;
     play_started(session, startup, start, frames, record, on_frame)
 }
 
@@ -460,6 +502,13 @@ pub fn play_started(
         link.mark(Message::Session(Box::new(start.clone())))?;
     }
     emit(NUCLEUS, NUCLEUS, Message::Session(Box::new(start)))?;
+    if !session.delegated.is_empty() {
+        let parts = Message::Session(Box::new(SessionMark::Parts {
+            delegated: session.delegated.clone(),
+            parts: 0,
+        }));
+        emit(NUCLEUS, NUCLEUS, parts)?;
+    }
     // The picks and the scripted input of a frame, once its messages are applied.
     let picks = std::mem::take(&mut session.picks);
     let inputs = std::mem::take(&mut session.inputs);
@@ -496,6 +545,7 @@ pub fn play_started(
     };
     record_outputs(&mut emit, &startup)?;
     session.apply(None, &startup)?;
+    crate::parts::step(&mut session, None, None, &mut emit)?;
     let mut time_base = TimeBase::new(TimeBaseConfig::default());
     if frames > 0 {
         let tick = session.tick_for(0);
@@ -504,6 +554,7 @@ pub fn play_started(
         record_outputs(&mut emit, &produced)?;
         session.apply(Some(0), &produced)?;
         pick_at(&mut session, 0, &mut emit)?;
+        crate::parts::step(&mut session, Some(0), Some(tick), &mut emit)?;
     }
     for frame in 0..frames {
         // Create frame + 1 while rendering frame.
@@ -514,6 +565,7 @@ pub fn play_started(
         // Serving: at the frame's wall-clock time, its visitors' requests, then the frame's scene
         // graph is complete and watchers draw it.
         crate::visitors::serve_visitors(&mut session, frame, &mut emit)?;
+        crate::parts::step(&mut session, Some(frame), None, &mut emit)?;
         if let Some(link) = session.link.as_mut().filter(|l| l.serving()) {
             link.mark(Message::Tick(tick_now))?;
         }
@@ -538,6 +590,7 @@ pub fn play_started(
             record_outputs(&mut emit, &produced)?;
             session.apply(Some(tick.frame), &produced)?;
             pick_at(&mut session, tick.frame, &mut emit)?;
+            crate::parts::step(&mut session, Some(tick.frame), Some(tick), &mut emit)?;
         }
         if session.adaptive {
             let stats = FrameStats {
@@ -560,6 +613,7 @@ pub fn play_started(
     let scene_hash = session.scene.scene_hash();
     if let Some(link) = session.link.as_mut() {
         if link.serving() {
+            link.end_parts()?;
             link.mark(Message::Session(Box::new(SessionMark::End {
                 frames,
                 scene_hash,

@@ -4,15 +4,17 @@
 //! The grammar, in record order (see [`crate::session`]):
 //!
 //! ```text
-//! log      : Start startup* frame* End
+//! log      : Start Parts? startup* frame* End   (Parts: the world's delegation, `--delegate`)
 //! startup  : output
-//! frame    : Tick output* (pick | input | visit | leave | view | stats)*
+//! frame    : Tick output* (pick | input | visit | leave | lost | view | stats)*
 //! pick     : PickRequest PickReply output*
 //! input    : Input output*      (to the Nucleus: the world's tunnel; to a tabula: a visitor's)
 //! visit    : Visit output*      (a visitor of a served world received, `_visitor_`)
 //! leave    : Leave output*      (a visitor gone, its avatar deleted)
 //! view     : SetUltranautView   (the viewer's ultranaut: an input, applied to the scene)
-//! output   : Mail | Sg          (the tabula messages delivered, then the scene-graph messages)
+//! output   : Mail | Sg | Remote (the tabula messages delivered, then the scene-graph messages;
+//!                                Remote: a scene-graph message of a Nucleus part, an input here)
+//! lost     : PartLost output*   (a part stopped answering: its cellulae marked unavailable)
 //! ```
 //!
 //! A frame is rendered once all of its records are applied (its tick's messages, then its picks,
@@ -57,6 +59,13 @@ pub enum SessionEvent {
     Visit(u32),
     /// A visitor left (an input): its avatar was deleted.
     Leave(u32),
+    /// A scene-graph message from a part of a Nucleus spread over processes (an input of the
+    /// world: applied, not re-derived).
+    Remote(SgMessage),
+    /// A part was lost and these cellulae of it marked unavailable (an input).
+    PartLost(Vec<ermes::InstanceId>),
+    /// The tabulae the world delegated to its parts (right after the start).
+    Parts(Vec<String>),
     /// The ultranaut's view in the viewer (`SetUltranautView`, an input): `None` gives the view back
     /// to the scene's camera.
     View(Option<ermes::CameraDesc>),
@@ -138,6 +147,14 @@ impl SessionLog {
                 Message::Sg(SgMessage::SetUltranautView { view }) => {
                     SessionEvent::View(view.as_deref().copied())
                 }
+                Message::Sg(m)
+                    if matches!(
+                        record.from,
+                        ermes::Address::Subsystem(ermes::Subsystem::NucleusPart(_))
+                    ) =>
+                {
+                    SessionEvent::Remote(m.clone())
+                }
                 Message::Sg(m) => SessionEvent::Sg(m.clone()),
                 Message::User { .. } => SessionEvent::Mail(record.clone()),
                 Message::Tick(t) => SessionEvent::Tick(*t),
@@ -151,6 +168,11 @@ impl SessionLog {
                     },
                     input: (**i).clone(),
                 },
+                Message::Part(_) => bail!(
+                    "record {}: a {} passes between the processes of a Nucleus, not part of a session",
+                    record.seq,
+                    record.body.kind_name()
+                ),
                 Message::DescribeTabula { .. } | Message::TabulaDescription(_) => bail!(
                     "record {}: a {} is a query of the viewer's inspector, not part of a session",
                     record.seq,
@@ -173,6 +195,12 @@ impl SessionLog {
                     }
                     SessionMark::Visit { visitor } => SessionEvent::Visit(visitor),
                     SessionMark::Leave { visitor } => SessionEvent::Leave(visitor),
+                    SessionMark::Parts { ref delegated, .. } => {
+                        SessionEvent::Parts(delegated.clone())
+                    }
+                    SessionMark::PartLost { ref instances, .. } => {
+                        SessionEvent::PartLost(instances.clone())
+                    }
                     SessionMark::Join { .. } | SessionMark::Joined { .. } => bail!(
                         "record {}: a {} belongs to a served world's late join, not to a recorded session",
                         record.seq,

@@ -99,7 +99,9 @@ impl Watcher<'_> {
                 SessionMark::Join { .. }
                 | SessionMark::Joined { .. }
                 | SessionMark::Visit { .. }
-                | SessionMark::Leave { .. } => {}
+                | SessionMark::Leave { .. }
+                | SessionMark::Parts { .. }
+                | SessionMark::PartLost { .. } => {}
             },
             Message::Sg(msg) => {
                 self.messages += 1;

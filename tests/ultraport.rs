@@ -12,6 +12,8 @@ mod bus;
 mod carmina;
 #[path = "ultraport/city.rs"]
 mod city;
+#[path = "ultraport/distributed.rs"]
+mod distributed;
 #[path = "ultraport/import.rs"]
 mod import;
 #[path = "ultraport/play_output.rs"]

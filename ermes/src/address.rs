@@ -13,6 +13,9 @@ pub enum Subsystem {
     Nucleus,
     /// The Specus: the scene graph and the renderer.
     Specus,
+    /// Part `K` (from 1) of a Nucleus spread over processes (`ultraport nucleus --part K`): it
+    /// hosts cellula subtrees the world delegated to it.
+    NucleusPart(u16),
 }
 
 /// Where a message goes.
@@ -30,6 +33,7 @@ impl std::fmt::Display for Address {
             Address::Tabula(id) => write!(f, "tabula#{}", id.0),
             Address::Subsystem(Subsystem::Nucleus) => f.write_str("nucleus"),
             Address::Subsystem(Subsystem::Specus) => f.write_str("specus"),
+            Address::Subsystem(Subsystem::NucleusPart(k)) => write!(f, "nucleus.part#{k}"),
             Address::Group(g) => write!(f, "group#{g}"),
         }
     }

@@ -26,8 +26,8 @@ pub mod wire;
 pub use address::{Address, InstanceId, Subsystem};
 pub use bus::{Bus, BusError};
 pub use message::{
-    Avatar, Envelope, FrameStats, Message, ParamReading, ParamScalar, SessionMark,
-    TabulaDescription, Tick, TunnelInput,
+    Avatar, Envelope, FrameStats, HostCellula, Message, ParamReading, ParamScalar, PartMessage,
+    SessionMark, TabulaDescription, Tick, TunnelInput,
 };
 pub use scene::{
     AlphaMode, ApplyMode, BlurParams, CameraDesc, FogDesc, FogMode, GradientParams, LightDesc,

@@ -1,7 +1,7 @@
 //! Readable one-line descriptions of messages, for log listings (`ultraport replay --dump`) and errors.
 //! Bulk data (vertices, texels, payloads) is summarised by size and a checksum, never printed whole.
 
-use crate::message::{Message, SessionMark, TunnelInput};
+use crate::message::{Message, PartMessage, SessionMark, TunnelInput};
 use crate::scene::{AlphaMode, FogMode, LightDesc, SgMessage, SgNodeDesc, TextureCombine};
 
 fn v3<T: std::fmt::Display>(v: &[T; 3]) -> String {
@@ -216,6 +216,21 @@ pub fn describe(m: &Message) -> String {
             "Stats frame {} create {:.6} s render {:.6} s, {} draws, {} triangles",
             s.frame, s.create_s, s.render_s, s.draw_calls, s.triangles
         ),
+        Message::Part(p) => match &**p {
+            PartMessage::Hello { part } => format!("PartHello from part {part}"),
+            PartMessage::Welcome(_) => "PartWelcome".to_string(),
+            PartMessage::Host(h) => format!(
+                "PartHost instance {} of serial {:#x} under {}",
+                h.instance.0, h.serial, h.anchor
+            ),
+            PartMessage::Tick { tick, eye } => format!(
+                "PartTick frame {} time {} s, ultranaut at {eye:?}",
+                tick.frame, tick.time_s
+            ),
+            PartMessage::Sync { step } => format!("PartSync step {step}"),
+            PartMessage::Done { part, step } => format!("PartDone part {part} step {step}"),
+            PartMessage::End => "PartEnd".to_string(),
+        },
         Message::Session(mark) => match &**mark {
             SessionMark::Start {
                 channel,
@@ -249,6 +264,16 @@ pub fn describe(m: &Message) -> String {
             },
             SessionMark::Visit { visitor } => format!("SessionVisit of visitor {visitor}"),
             SessionMark::Leave { visitor } => format!("SessionLeave of visitor {visitor}"),
+            SessionMark::Parts { delegated, parts } => {
+                format!(
+                    "SessionParts: {} delegated to {parts} parts",
+                    delegated.join(", ")
+                )
+            }
+            SessionMark::PartLost { part, instances } => format!(
+                "SessionPartLost: part {part} lost, {} cellulae unavailable",
+                instances.len()
+            ),
         },
     }
 }

@@ -129,6 +129,15 @@ pub enum SessionMark {
     /// Visitor `visitor` left (`ultraport watch --frames N` ended), sent on its avatar's subject:
     /// the avatar is deleted. Recorded where it happened.
     Leave { visitor: u32 },
+    /// After the start: the tabulae whose instances this world's Nucleus delegates to its parts
+    /// (`play --delegate legion/Name`), and how many parts it waited for.
+    Parts { delegated: Vec<String>, parts: u16 },
+    /// Part `part` stopped answering: the cellulae of `instances` it hosted are marked
+    /// unavailable (hidden). Recorded where it happened.
+    PartLost {
+        part: u16,
+        instances: Vec<InstanceId>,
+    },
 }
 
 /// The avatar a served world made for a visitor (seed N-1: an ultranaut is a tabula of its own).
@@ -140,6 +149,51 @@ pub struct Avatar {
     pub tabula: InstanceId,
     /// The avatar's camera, which the visitor sees the world through (`None`: the world's).
     pub camera: Option<NodeId>,
+}
+
+/// Between the processes of a Nucleus spread over several: the world (`ultraport play --serve
+/// --delegate legion/Name`) and its parts (`ultraport nucleus --part K`), each hosting the cellula
+/// subtrees of the delegated tabulae it was given.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum PartMessage {
+    /// A part offers itself to the world (a request on the Nucleus's subject, answered with
+    /// `Welcome`).
+    Hello { part: u16 },
+    /// The world's answer: its start mark (the channel or stored tabula to load, the budget).
+    Welcome(Box<SessionMark>),
+    /// Host this cellula: the world's instancing of a delegated tabula.
+    Host(Box<HostCellula>),
+    /// Run the tick of a frame, the world's ultranaut at `eye` (root frame) for its generation.
+    Tick { tick: Tick, eye: Option<[f64; 3]> },
+    /// Answer `Done` once everything before is done.
+    Sync { step: u64 },
+    /// Part `part` has published everything it was asked before `Sync { step }` (on Specus's
+    /// subject, after those messages).
+    Done { part: u16, step: u64 },
+    /// The world has ended: the part stops.
+    End,
+}
+
+/// A delegated instancing: what the world's Nucleus would have spawned itself.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HostCellula {
+    /// The instance's id, allocated by the world (its children's come from the part's range).
+    pub instance: InstanceId,
+    /// The tabula's serial in the world's Tabularium.
+    pub serial: u64,
+    /// Its parameters, checked against its Interface by the world.
+    pub params: Vec<(u32, ParamScalar)>,
+    /// The instancing transform relative to the parent cellula: translation, rotation
+    /// (quaternion x, y, z, w), scale.
+    pub translation: [f64; 3],
+    pub rotation: [f64; 4],
+    pub scale: [f64; 3],
+    pub fixed: bool,
+    /// The world's group the cellula hangs from (its stand-in for the parent cellula).
+    pub anchor: NodeId,
+    /// The parent cellula's frame relative to the root (origin, row-major linear part).
+    pub parent_origin: [f64; 3],
+    pub parent_linear: Option<[[f64; 3]; 3]>,
 }
 
 /// Everything that crosses a subsystem boundary.
@@ -179,6 +233,8 @@ pub enum Message {
     Stats(Box<FrameStats>),
     /// Session bookends in recordings.
     Session(Box<SessionMark>),
+    /// Between the processes of a distributed Nucleus.
+    Part(Box<PartMessage>),
 }
 
 impl Message {
@@ -209,6 +265,17 @@ impl Message {
                 SessionMark::Joined { .. } => "SessionJoined",
                 SessionMark::Visit { .. } => "SessionVisit",
                 SessionMark::Leave { .. } => "SessionLeave",
+                SessionMark::Parts { .. } => "SessionParts",
+                SessionMark::PartLost { .. } => "SessionPartLost",
+            },
+            Message::Part(p) => match **p {
+                PartMessage::Hello { .. } => "PartHello",
+                PartMessage::Welcome(_) => "PartWelcome",
+                PartMessage::Host(_) => "PartHost",
+                PartMessage::Tick { .. } => "PartTick",
+                PartMessage::Sync { .. } => "PartSync",
+                PartMessage::Done { .. } => "PartDone",
+                PartMessage::End => "PartEnd",
             },
         }
     }

@@ -220,6 +220,9 @@ impl NatsBus {
         match to {
             Address::Tabula(id) => format!("{p}.v{VERSION}.tabula.{}", id.0),
             Address::Subsystem(Subsystem::Nucleus) => format!("{p}.v{VERSION}.nucleus"),
+            Address::Subsystem(Subsystem::NucleusPart(k)) => {
+                format!("{p}.v{VERSION}.nucleus.part.{k}")
+            }
             Address::Subsystem(Subsystem::Specus) => format!("{p}.v{VERSION}.specus"),
             Address::Group(g) => format!("{p}.v{VERSION}.group.{g}"),
         }

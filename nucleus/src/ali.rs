@@ -99,6 +99,9 @@ pub struct Spawn {
     pub transform: CellulaTransform,
     pub fixed: bool,
     pub instance: u32,
+    /// Hosted for another Nucleus process (`Nucleus::host`): the group it hangs from and that
+    /// parent cellula's frame, instead of the parent instance's.
+    pub anchor: Option<(NodeId, crate::cellula_frame::CellulaFrame)>,
 }
 
 /// Nucleus state that ALI calls change.
@@ -323,6 +326,7 @@ impl AliCall<'_> {
                     transform: CellulaTransform::translated(translation),
                     fixed: u(a, 1) != 0,
                     instance,
+                    anchor: None,
                 });
                 return Ok(Value::U32(instance));
             }

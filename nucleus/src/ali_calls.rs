@@ -103,6 +103,7 @@ impl AliCall<'_> {
             transform,
             fixed: u(a, 1) != 0,
             instance,
+            anchor: None,
         });
         Ok(Value::U32(instance))
     }

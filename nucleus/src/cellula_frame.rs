@@ -107,6 +107,34 @@ impl CellulaFrame {
         }
     }
 
+    /// The point of root coordinates `p` in this frame (the inverse of [`point`](Self::point));
+    /// a degenerate frame (zero scale) gives the offset from its origin.
+    pub fn local_point(&self, p: [f64; 3]) -> [f64; 3] {
+        let d = [
+            p[0] - self.origin[0],
+            p[1] - self.origin[1],
+            p[2] - self.origin[2],
+        ];
+        let Some(m) = &self.linear else {
+            return d;
+        };
+        let cof = |r0: usize, r1: usize, c0: usize, c1: usize| {
+            m[r0][c0] * m[r1][c1] - m[r0][c1] * m[r1][c0]
+        };
+        let det = m[0][0] * cof(1, 2, 1, 2) - m[0][1] * cof(1, 2, 0, 2) + m[0][2] * cof(1, 2, 0, 1);
+        if det == 0.0 || !det.is_finite() {
+            return d;
+        }
+        // The inverse is the adjugate over the determinant.
+        let inv = [
+            [cof(1, 2, 1, 2), -cof(0, 2, 1, 2), cof(0, 1, 1, 2)],
+            [-cof(1, 2, 0, 2), cof(0, 2, 0, 2), -cof(0, 1, 0, 2)],
+            [cof(1, 2, 0, 1), -cof(0, 2, 0, 1), cof(0, 1, 0, 1)],
+        ];
+        let v = apply(&inv, d);
+        [v[0] / det, v[1] / det, v[2] / det]
+    }
+
     /// A point of this frame in root coordinates.
     pub fn point(&self, v: [f64; 3]) -> [f64; 3] {
         let d = self.vector(v);
@@ -121,6 +149,29 @@ impl CellulaFrame {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn local_point_inverts_point() {
+        let t = CellulaTransform {
+            translation: [3.0, -2.0, 7.5],
+            rotation: [0.2, -0.4, 0.1, (1.0f64 - 0.04 - 0.16 - 0.01).sqrt()],
+            scale: [2.0, 0.5, 3.0],
+        };
+        let f = CellulaFrame::ROOT
+            .child(&t)
+            .child(&CellulaTransform::translated([1.0, 1.0, 1.0]));
+        for p in [[0.0, 0.0, 0.0], [1.5, -4.0, 9.0], [1e6, 2e-3, -7.0]] {
+            let back = f.point(f.local_point(p));
+            for k in 0..3 {
+                assert!(
+                    (back[k] - p[k]).abs() <= 1e-9 * (1.0 + p[k].abs()),
+                    "{p:?} -> {back:?}"
+                );
+            }
+        }
+        let plain = CellulaFrame::ROOT.child(&CellulaTransform::translated([1.0, 2.0, 3.0]));
+        assert_eq!(plain.local_point([1.0, 2.0, 3.0]), [0.0; 3]);
+    }
 
     #[test]
     fn translations_stay_exact_sums_and_rotations_compose() {

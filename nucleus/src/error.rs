@@ -56,6 +56,8 @@ pub enum NucleusError {
     },
     #[error("tabula instance {0:?} is not the avatar of a visitor (input for avatars only)")]
     NotAnAvatar(ermes::InstanceId),
+    #[error("distributed Nucleus: {0}")]
+    Part(String),
     #[error("input: {0}")]
     UnsupportedInput(&'static str),
     #[error("Ermes: {0}")]

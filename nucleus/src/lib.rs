@@ -37,4 +37,4 @@ pub mod timebase;
 
 pub use channel::Channel;
 pub use error::NucleusError;
-pub use nucleus::{Nucleus, NucleusLimits, VisitorAvatar, sg_messages};
+pub use nucleus::{Delegation, Nucleus, NucleusLimits, VisitorAvatar, sg_messages};

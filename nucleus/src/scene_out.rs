@@ -64,6 +64,12 @@ impl SceneOut {
         }
     }
 
+    /// Numbers the nodes made from now on from `id` (a part of a distributed Nucleus: its own
+    /// range, `crate::nucleus` parts).
+    pub fn start_ids_at(&mut self, id: u32) {
+        self.next_id = self.next_id.max(id);
+    }
+
     /// Creates a node and sends `CreateSgNode`.
     pub fn create(&mut self, owner: Owner, kind: SgNodeKind) -> NodeId {
         let id = NodeId(self.next_id);

@@ -13,9 +13,9 @@ use crate::support;
 use support::{scratch, text, ultraport};
 
 /// A `nats-server` child; killed when dropped.
-struct Server {
+pub(super) struct Server {
     child: Child,
-    port: u16,
+    pub(super) port: u16,
     /// The server's HTTP monitoring port (`/varz`).
     monitor: u16,
 }
@@ -46,10 +46,10 @@ impl Drop for Server {
     }
 }
 
-const TOKEN: &str = "bus-test-token";
+pub(super) const TOKEN: &str = "bus-test-token";
 
 /// A server with token authorisation on a free port of its own.
-fn server(dir: &Path) -> Server {
+pub(super) fn server(dir: &Path) -> Server {
     let bin = ["/usr/sbin/nats-server", "/usr/bin/nats-server"]
         .into_iter()
         .find(|p| Path::new(p).exists())
@@ -110,7 +110,7 @@ fn frames(dir: &Path) -> Vec<Vec<u8>> {
 }
 
 /// `ultraport ARGS` started with the test's token, its output piped.
-fn spawn(args: &[&str]) -> std::io::Result<Child> {
+pub(super) fn spawn(args: &[&str]) -> std::io::Result<Child> {
     Command::new(env!("CARGO_BIN_EXE_ultraport"))
         .current_dir(support::root())
         .args(args)
@@ -132,7 +132,7 @@ fn watch(url: &str, out: &Path, join: bool) -> Child {
 
 /// An `ultraport watch` child writing to `out`, with `extra` arguments, once it says it is
 /// listening.
-fn watch_with(url: &str, out: &Path, extra: &[&str]) -> Child {
+pub(super) fn watch_with(url: &str, out: &Path, extra: &[&str]) -> Child {
     use std::io::{BufRead, BufReader};
     let out = out.to_string_lossy().into_owned();
     let mut args = vec!["watch", "--bus", url, "--out", &out, "--timeout", "60"];
@@ -393,157 +393,5 @@ fn a_watcher_joining_a_running_world_draws_the_frames_that_follow() {
         text(&o.stderr).contains("answered the join"),
         "{}",
         text(&o.stderr)
-    );
-}
-
-/// The frames a watcher wrote, by frame number.
-fn frames_by_number(dir: &Path) -> std::collections::BTreeMap<u64, Vec<u8>> {
-    std::fs::read_dir(dir)
-        .expect("frames")
-        .map(|e| e.expect("entry").path())
-        .filter_map(|p| {
-            let n = p
-                .file_stem()?
-                .to_str()?
-                .strip_prefix("frame-")?
-                .parse()
-                .ok()?;
-            Some((n, std::fs::read(&p).expect("frame")))
-        })
-        .collect()
-}
-
-/// The world frames at which the records of `dump` (`replay --dump`) that contain `what` happened.
-fn frames_of(dump: &str, what: &str) -> Vec<u64> {
-    dump.lines()
-        .filter(|l| l.contains(what))
-        .filter_map(|l| l.split_whitespace().nth(1)?.parse().ok())
-        .collect()
-}
-
-#[test]
-fn two_ultranauts_with_avatars_see_each_other_arrive_move_and_leave() {
-    let dir = scratch("play-visitors");
-    let s = server(&dir);
-    let url = format!("nats://127.0.0.1:{}", s.port);
-    let s_ = |p: &Path| p.to_string_lossy().into_owned();
-    let log = dir.join("world.ermes");
-    let log_s = s_(&log);
-    // 1000 frames per simulated second: the orrery stands still, so whatever changes in a
-    // visitor's picture is the other visitor.
-    let world = spawn(&[
-        "play",
-        "channels/003-orrery",
-        "--frames",
-        "300",
-        "--fps",
-        "1000",
-        "--size",
-        "160x120",
-        "--bus",
-        &url,
-        "--serve",
-        "--rate",
-        "25",
-        "--record",
-        &log_s,
-    ])
-    .expect("start the world");
-    // Bea comes first and stays; once she draws, Al comes, steps twice to his right and leaves
-    // after 80 frames.
-    let bea_out = dir.join("bea");
-    let bea = watch_with(&url, &bea_out, &["--join", "--avatar"]);
-    let t = Instant::now();
-    while frames_by_number(&bea_out).is_empty() {
-        assert!(t.elapsed().as_secs() < 60, "Bea drew nothing");
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    let script = dir.join("al.input");
-    std::fs::write(
-        &script,
-        "3 key 68 down\n3 key 68 up\n4 key 68 down\n4 key 68 up\n",
-    )
-    .expect("script");
-    let al_out = dir.join("al");
-    let script_s = s_(&script);
-    let al = watch_with(
-        &url,
-        &al_out,
-        &["--join", "--avatar", "--input", &script_s, "--frames", "80"],
-    );
-    let o = world.wait_with_output().expect("the world");
-    let said = text(&o.stderr);
-    assert!(o.status.success(), "{said}");
-    assert!(
-        said.contains("2 late joins answered, 2 visitors with avatars"),
-        "{said}"
-    );
-    let o = al.wait_with_output().expect("Al");
-    let al_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
-    assert!(o.status.success(), "{al_said}");
-    assert!(
-        al_said.contains("visitor 2 with avatar") && al_said.contains("left"),
-        "{al_said}"
-    );
-    let o = bea.wait_with_output().expect("Bea");
-    let bea_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
-    assert!(o.status.success(), "{bea_said}");
-    assert!(
-        bea_said.contains("visitor 1 with avatar") && bea_said.contains("matches the world's"),
-        "{bea_said}"
-    );
-    // The world's recording replays to the same scene, visitors and all.
-    let o = ultraport(&["replay", &log_s, "--check"], &[]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    let o = ultraport(&["replay", &log_s, "--dump"], &[]);
-    let dump = text(&o.stdout);
-    let came = frames_of(&dump, "SessionVisit of visitor 2");
-    let moved = frames_of(&dump, "Input key 68 pressed true");
-    let left = frames_of(&dump, "SessionLeave of visitor 2");
-    let ([came], [first_step, last_step], [left]) = (&came[..], &moved[..], &left[..]) else {
-        panic!("one visit, two steps and one leaving of Al in the log:\n{dump}");
-    };
-    assert!(
-        came < first_step && last_step < left,
-        "{came} {first_step} {last_step} {left}"
-    );
-    // What Bea saw: the site alone; Al arriving; Al two steps on; the site alone again.
-    let bea_frames = frames_by_number(&bea_out);
-    let (&bea_first, _) = bea_frames.first_key_value().expect("Bea's frames");
-    assert!(bea_first < *came, "Bea came first");
-    let seen = |from: u64, to: u64| -> &Vec<u8> {
-        let all: Vec<&Vec<u8>> = (from..to)
-            .map(|f| {
-                bea_frames
-                    .get(&f)
-                    .unwrap_or_else(|| panic!("Bea's frame {f}"))
-            })
-            .collect();
-        assert!(
-            all.windows(2).all(|w| w[0] == w[1]),
-            "Bea's frames {from}..{to} should all be alike"
-        );
-        all[0]
-    };
-    let alone = seen(bea_first, *came);
-    // A step moves the avatar's cellula at the next tick.
-    let arrived = seen(*came, first_step + 1);
-    let stepped = seen(last_step + 1, *left);
-    let gone = seen(*left, 300);
-    assert!(arrived != alone, "Bea did not see Al arrive");
-    assert!(stepped != arrived, "Bea did not see Al move");
-    assert!(gone == alone, "Al's avatar stayed after he left");
-    // Al saw through his own camera, and his view moved with him.
-    let al_frames = frames_by_number(&al_out);
-    assert_eq!(al_frames.len(), 80);
-    let al_at = |f: u64| {
-        al_frames
-            .get(&f)
-            .unwrap_or_else(|| panic!("Al's frame {f}"))
-    };
-    assert!(al_at(*came) != arrived, "Al saw through Bea's camera");
-    assert!(
-        al_at(*came) != al_at(last_step + 1),
-        "Al's view did not move"
     );
 }

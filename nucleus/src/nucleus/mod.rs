@@ -30,9 +30,11 @@ mod describe;
 mod input;
 mod mail;
 mod motion;
+mod parts;
 mod textures;
 mod visit;
 
+pub use parts::Delegation;
 pub use visit::VisitorAvatar;
 
 /// Budgets of the Nucleus.
@@ -111,6 +113,8 @@ pub struct Nucleus {
     orbiting: bool,
     /// The tabula messages delivered since the last [`Nucleus::drain_messages`], as delivered.
     delivered: Vec<Envelope>,
+    /// Spread over processes: what this one delegates, or which part it is.
+    parts: parts::Parts,
 }
 
 const NUCLEUS: Address = Address::Subsystem(Subsystem::Nucleus);
@@ -130,6 +134,7 @@ impl Nucleus {
             last_time: None,
             orbiting: false,
             delivered: Vec::new(),
+            parts: parts::Parts::default(),
             tabularium,
             limits,
             ali_header: ali::ali_header(),
@@ -169,6 +174,7 @@ impl Nucleus {
             transform: CellulaTransform::translated([0.0; 3]),
             fixed: true,
             instance,
+            anchor: None,
         })?;
         self.settle()?;
         self.generate(0.0)
@@ -195,9 +201,10 @@ impl Nucleus {
                     trap,
                 }
             })?;
-        let (parent_group, parent_frame) = match self.instances.get(spawn.parent) {
-            Some(p) => (p.cellula_group, p.cellula_frame),
-            None => (NodeId::ROOT, CellulaFrame::ROOT),
+        let (parent_group, parent_frame) = match (spawn.anchor, self.instances.get(spawn.parent)) {
+            (Some(anchor), _) => anchor,
+            (None, Some(p)) => (p.cellula_group, p.cellula_frame),
+            (None, None) => (NodeId::ROOT, CellulaFrame::ROOT),
         };
         // The cellula is a group node, placed relative to its parent cellula.
         let group = self.state.scene.create(Owner::Nucleus, SgNodeKind::Group);
@@ -214,9 +221,16 @@ impl Nucleus {
         self.state.scene.attach_any(group, parent_group);
         let cellula_frame = parent_frame.child(&spawn.transform);
         let parent = (spawn.parent < self.instances.len()).then_some(spawn.parent);
-        let offset = parent_frame.vector(spawn.transform.translation);
+        let (detail_parent, offset) = match self.instances.first() {
+            // A part's second and later hosted cellulae: under its first in the detail tree.
+            Some(first) if spawn.anchor.is_some() => {
+                let (a, b) = (cellula_frame.origin, first.cellula_frame.origin);
+                (Some(0), [a[0] - b[0], a[1] - b[1], a[2] - b[2]])
+            }
+            _ => (parent, parent_frame.vector(spawn.transform.translation)),
+        };
         self.detail
-            .add(parent, (cellula_frame, offset), &name)
+            .add(detail_parent, (cellula_frame, offset), &name)
             .map_err(|e| NucleusError::Generation {
                 serial: spawn.serial,
                 name: name.clone(),
@@ -274,7 +288,11 @@ impl Nucleus {
                     break;
                 }
                 for s in batch {
-                    self.spawn(s)?;
+                    if self.parts.delegated.contains(&s.serial) {
+                        self.stand_in(s);
+                    } else {
+                        self.spawn(s)?;
+                    }
                 }
             }
             self.delete_instances();

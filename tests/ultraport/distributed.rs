@@ -1,0 +1,338 @@
+//! A world shared and spread over processes, through a real `nats-server` (started here as in
+//! `bus`): ultranauts with avatars of their own who see each other, and a Nucleus whose cellula
+//! subtrees run in other processes — drawing what one process draws, and going on when one of
+//! them is killed.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use crate::support::{scratch, text, ultraport};
+
+use super::bus::{server, spawn, watch_with};
+
+/// The frames a watcher wrote, by frame number.
+fn frames_by_number(dir: &Path) -> std::collections::BTreeMap<u64, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .expect("frames")
+        .map(|e| e.expect("entry").path())
+        .filter_map(|p| {
+            let n = p
+                .file_stem()?
+                .to_str()?
+                .strip_prefix("frame-")?
+                .parse()
+                .ok()?;
+            Some((n, std::fs::read(&p).expect("frame")))
+        })
+        .collect()
+}
+
+/// The world frames at which the records of `dump` (`replay --dump`) that contain `what` happened.
+fn frames_of(dump: &str, what: &str) -> Vec<u64> {
+    dump.lines()
+        .filter(|l| l.contains(what))
+        .filter_map(|l| l.split_whitespace().nth(1)?.parse().ok())
+        .collect()
+}
+
+#[test]
+fn two_ultranauts_with_avatars_see_each_other_arrive_move_and_leave() {
+    let dir = scratch("play-visitors");
+    let s = server(&dir);
+    let url = format!("nats://127.0.0.1:{}", s.port);
+    let s_ = |p: &Path| p.to_string_lossy().into_owned();
+    let log = dir.join("world.ermes");
+    let log_s = s_(&log);
+    // 1000 frames per simulated second: the orrery stands still, so whatever changes in a
+    // visitor's picture is the other visitor.
+    let world = spawn(&[
+        "play",
+        "channels/003-orrery",
+        "--frames",
+        "300",
+        "--fps",
+        "1000",
+        "--size",
+        "160x120",
+        "--bus",
+        &url,
+        "--serve",
+        "--rate",
+        "25",
+        "--record",
+        &log_s,
+    ])
+    .expect("start the world");
+    // Bea comes first and stays; once she draws, Al comes, steps twice to his right and leaves
+    // after 80 frames.
+    let bea_out = dir.join("bea");
+    let bea = watch_with(&url, &bea_out, &["--join", "--avatar"]);
+    let t = Instant::now();
+    while frames_by_number(&bea_out).is_empty() {
+        assert!(t.elapsed().as_secs() < 60, "Bea drew nothing");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let script = dir.join("al.input");
+    std::fs::write(
+        &script,
+        "3 key 68 down\n3 key 68 up\n4 key 68 down\n4 key 68 up\n",
+    )
+    .expect("script");
+    let al_out = dir.join("al");
+    let script_s = s_(&script);
+    let al = watch_with(
+        &url,
+        &al_out,
+        &["--join", "--avatar", "--input", &script_s, "--frames", "80"],
+    );
+    let o = world.wait_with_output().expect("the world");
+    let said = text(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(
+        said.contains("2 late joins answered, 2 visitors with avatars"),
+        "{said}"
+    );
+    let o = al.wait_with_output().expect("Al");
+    let al_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert!(o.status.success(), "{al_said}");
+    assert!(
+        al_said.contains("visitor 2 with avatar") && al_said.contains("left"),
+        "{al_said}"
+    );
+    let o = bea.wait_with_output().expect("Bea");
+    let bea_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert!(o.status.success(), "{bea_said}");
+    assert!(
+        bea_said.contains("visitor 1 with avatar") && bea_said.contains("matches the world's"),
+        "{bea_said}"
+    );
+    // The world's recording replays to the same scene, visitors and all.
+    let o = ultraport(&["replay", &log_s, "--check"], &[]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = ultraport(&["replay", &log_s, "--dump"], &[]);
+    let dump = text(&o.stdout);
+    let came = frames_of(&dump, "SessionVisit of visitor 2");
+    let moved = frames_of(&dump, "Input key 68 pressed true");
+    let left = frames_of(&dump, "SessionLeave of visitor 2");
+    let ([came], [first_step, last_step], [left]) = (&came[..], &moved[..], &left[..]) else {
+        panic!("one visit, two steps and one leaving of Al in the log:\n{dump}");
+    };
+    assert!(
+        came < first_step && last_step < left,
+        "{came} {first_step} {last_step} {left}"
+    );
+    // What Bea saw: the site alone; Al arriving; Al two steps on; the site alone again.
+    let bea_frames = frames_by_number(&bea_out);
+    let (&bea_first, _) = bea_frames.first_key_value().expect("Bea's frames");
+    assert!(bea_first < *came, "Bea came first");
+    let seen = |from: u64, to: u64| -> &Vec<u8> {
+        let all: Vec<&Vec<u8>> = (from..to)
+            .map(|f| {
+                bea_frames
+                    .get(&f)
+                    .unwrap_or_else(|| panic!("Bea's frame {f}"))
+            })
+            .collect();
+        assert!(
+            all.windows(2).all(|w| w[0] == w[1]),
+            "Bea's frames {from}..{to} should all be alike"
+        );
+        all[0]
+    };
+    let alone = seen(bea_first, *came);
+    // A step moves the avatar's cellula at the next tick.
+    let arrived = seen(*came, first_step + 1);
+    let stepped = seen(last_step + 1, *left);
+    let gone = seen(*left, 300);
+    assert!(arrived != alone, "Bea did not see Al arrive");
+    assert!(stepped != arrived, "Bea did not see Al move");
+    assert!(gone == alone, "Al's avatar stayed after he left");
+    // Al saw through his own camera, and his view moved with him.
+    let al_frames = frames_by_number(&al_out);
+    assert_eq!(al_frames.len(), 80);
+    let al_at = |f: u64| {
+        al_frames
+            .get(&f)
+            .unwrap_or_else(|| panic!("Al's frame {f}"))
+    };
+    assert!(al_at(*came) != arrived, "Al saw through Bea's camera");
+    assert!(
+        al_at(*came) != al_at(last_step + 1),
+        "Al's view did not move"
+    );
+}
+
+/// Plays channel 001 in process to `dir/local` (the reference), 40 frames at 160x120.
+fn boxes_in_process(dir: &Path, frames: &str) -> std::collections::BTreeMap<u64, Vec<u8>> {
+    let local = dir.join("local");
+    let local_s = local.to_string_lossy().into_owned();
+    let o = ultraport(
+        &[
+            "play",
+            "channels/001-boxes",
+            "--frames",
+            frames,
+            "--size",
+            "160x120",
+            "--out",
+            &local_s,
+        ],
+        &[],
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    frames_by_number(&local)
+}
+
+/// `ultraport nucleus --part K` at `url`.
+fn part(url: &str, k: u16) -> std::process::Child {
+    let k = k.to_string();
+    spawn(&["nucleus", "--bus", url, "--part", &k, "--timeout", "60"]).expect("start a part")
+}
+
+#[test]
+fn a_nucleus_spread_over_three_processes_draws_what_one_process_draws() {
+    let dir = scratch("parts-boxes");
+    let s = server(&dir);
+    let url = format!("nats://127.0.0.1:{}", s.port);
+    let want = boxes_in_process(&dir, "10");
+    let out = dir.join("watched");
+    let watcher = watch_with(&url, &out, &[]);
+    let log = dir.join("world.ermes");
+    let log_s = log.to_string_lossy().into_owned();
+    // The 21 boxes of channel 1 run in two part processes, the rest (the tour's camera) here.
+    let world = spawn(&[
+        "play",
+        "channels/001-boxes",
+        "--frames",
+        "10",
+        "--size",
+        "160x120",
+        "--bus",
+        &url,
+        "--serve",
+        "--rate",
+        "0",
+        "--delegate",
+        "zsmpl_library/Box",
+        "--parts",
+        "2",
+        "--record",
+        &log_s,
+    ])
+    .expect("start the world");
+    let parts = [part(&url, 1), part(&url, 2)];
+    let o = world.wait_with_output().expect("the world");
+    let said = text(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(
+        said.contains("parts [") && said.contains("joined"),
+        "{said}"
+    );
+    let mut hosted = 0;
+    for p in parts {
+        let o = p.wait_with_output().expect("a part");
+        let part_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+        assert!(o.status.success(), "{part_said}");
+        let n: u32 = part_said
+            .split("hosted ")
+            .nth(1)
+            .and_then(|r| r.split_whitespace().next())
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("{part_said}"));
+        assert!(
+            n >= 10,
+            "each part hosts about half of the 21 boxes: {part_said}"
+        );
+        hosted += n;
+    }
+    assert_eq!(hosted, 21, "every box hosted once");
+    let o = watcher.wait_with_output().expect("watch");
+    let watch_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert!(o.status.success(), "{watch_said}");
+    assert!(watch_said.contains("matches the world's"), "{watch_said}");
+    assert!(
+        frames_by_number(&out) == want,
+        "the watcher of the spread world drew other frames than in-process playback"
+    );
+    // The world's recording, with what its parts sent, replays without them.
+    let o = ultraport(&["replay", &log_s, "--check"], &[]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}
+
+#[test]
+fn a_killed_nucleus_part_leaves_its_cellulae_unavailable_and_the_world_goes_on() {
+    let dir = scratch("parts-killed");
+    let s = server(&dir);
+    let url = format!("nats://127.0.0.1:{}", s.port);
+    let want = boxes_in_process(&dir, "40");
+    let out = dir.join("watched");
+    let watcher = watch_with(&url, &out, &[]);
+    let log = dir.join("world.ermes");
+    let log_s = log.to_string_lossy().into_owned();
+    let world = spawn(&[
+        "play",
+        "channels/001-boxes",
+        "--frames",
+        "40",
+        "--size",
+        "160x120",
+        "--bus",
+        &url,
+        "--serve",
+        "--rate",
+        "10",
+        "--delegate",
+        "zsmpl_library/Box",
+        "--parts",
+        "2",
+        "--part-timeout",
+        "1",
+        "--record",
+        &log_s,
+    ])
+    .expect("start the world");
+    let keeper = part(&url, 1);
+    let mut doomed = part(&url, 2);
+    // Part 2 dies once frame 5 is drawn.
+    let t = Instant::now();
+    while !out.join("frame-0005.png").exists() {
+        assert!(t.elapsed().as_secs() < 60, "nothing was drawn");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    doomed.kill().expect("kill part 2");
+    let _ = doomed.wait();
+    let o = world.wait_with_output().expect("the world");
+    let said = text(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(said.contains("Nucleus part 2 stopped answering"), "{said}");
+    let o = keeper.wait_with_output().expect("part 1");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = watcher.wait_with_output().expect("watch");
+    let watch_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
+    assert!(o.status.success(), "{watch_said}");
+    assert!(
+        watch_said.contains("watched 40 of 40 frames"),
+        "{watch_said}"
+    );
+    // Up to the loss the frames are the in-process ones; after it, part 2's boxes are gone.
+    let o = ultraport(&["replay", &log_s, "--dump"], &[]);
+    let dump = text(&o.stdout);
+    let lost = frames_of(&dump, "SessionPartLost: part 2 lost");
+    let [lost] = lost[..] else {
+        panic!("one loss of part 2 in the log:\n{dump}");
+    };
+    assert!((5..39).contains(&lost), "lost at frame {lost}");
+    let got = frames_by_number(&out);
+    assert_eq!(got.len(), 40);
+    for f in 0..lost {
+        assert!(got[&f] == want[&f], "frame {f}, before the loss, differs");
+    }
+    for f in lost + 1..40 {
+        assert!(
+            got[&f] != want[&f],
+            "frame {f}, after the loss, still shows part 2's boxes"
+        );
+    }
+    let o = ultraport(&["replay", &log_s, "--check"], &[]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}
