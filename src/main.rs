@@ -14,6 +14,7 @@ mod nucleus_part;
 mod play;
 mod play_output;
 mod replay;
+mod replay_part;
 mod stored_channel;
 mod tabularium_cmd;
 mod view;

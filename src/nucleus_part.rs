@@ -4,7 +4,8 @@
 //! folder, or the same store), and then hosts the cellula subtrees the world hands it: it runs
 //! their tabulae, ticks when the world ticks, and publishes their scene-graph messages on
 //! Specus's subject for the watchers, telling the world when each step is done
-//! (`ultraport::bus_parts` has the protocol). It ends when the world does.
+//! (`ultraport::bus_parts` has the protocol). It ends when the world does. `--record` keeps its
+//! own log (`ultraport::session_log`'s part log), which `replay --check` repeats without the world.
 
 use std::time::{Duration, Instant};
 
@@ -27,6 +28,10 @@ pub struct NucleusPartArgs {
     /// How long to wait for the world to answer, and for each of its messages after (seconds).
     #[arg(long, default_value_t = 60.0)]
     pub timeout: f64,
+    /// Record this part's inputs (what the world sent it) and outputs to this Ermes log;
+    /// `ultraport replay --check` re-runs it without the world.
+    #[arg(long)]
+    pub record: Option<std::path::PathBuf>,
 }
 
 /// How long a part waits for the world's welcome before it asks again.
@@ -48,17 +53,14 @@ pub fn run(args: &NucleusPartArgs) -> Result<()> {
     else {
         bail!("the world at {url} answered with no start mark");
     };
-    let loaded = match crate::stored_channel::parse_recording_name(channel) {
-        Some((db, number)) => crate::stored_channel::load(&db, number, None)?,
-        None => nucleus::Channel::load(std::path::Path::new(channel))
-            .with_context(|| format!("loading the world's channel {channel}"))?,
-    };
+    let loaded = crate::replay_part::load_world(channel)?;
     let limits = NucleusLimits {
         generation_budget: Some(nucleus::generation::CostVector(*budget)),
         ..NucleusLimits::default()
     };
     let mut n = Nucleus::new(loaded.tabularium, limits);
     n.become_part(args.part)?;
+    let mut log = PartLog::create(args.record.as_deref(), &start, args.part)?;
     println!("nucleus part {}: serving {channel} at {url}", args.part);
     let mut sent = 0u64;
     let mut publish = |body: Message| -> Result<()> {
@@ -86,11 +88,13 @@ pub fn run(args: &NucleusPartArgs) -> Result<()> {
         };
         match *p {
             PartMessage::Host(h) => {
+                log.input(Message::Part(Box::new(PartMessage::Host(h.clone()))))?;
                 n.host(&h)
                     .with_context(|| format!("hosting instance {} for the world", h.instance.0))?;
                 hosted += 1;
             }
             PartMessage::Tick { tick, eye } => {
+                log.input(Message::Part(Box::new(PartMessage::Tick { tick, eye })))?;
                 n.set_world_eye(eye);
                 n.tick(tick)
                     .with_context(|| format!("frame {}", tick.frame))?;
@@ -106,6 +110,7 @@ pub fn run(args: &NucleusPartArgs) -> Result<()> {
                 continue;
             }
             PartMessage::End => {
+                log.finish(frames)?;
                 println!(
                     "nucleus part {}: hosted {hosted} cellula subtrees ({} instances) for {frames} frames; the world ended",
                     args.part,
@@ -117,10 +122,70 @@ pub fn run(args: &NucleusPartArgs) -> Result<()> {
                 continue;
             }
         }
-        for e in n.drain_outputs() {
+        let produced = n.drain_outputs();
+        log.outputs(&produced)?;
+        for e in produced {
             if matches!(e.body, Message::Sg(_)) {
                 publish(e.body)?;
             }
+        }
+    }
+}
+
+/// A part's own recording (`--record`), and the hash of its output stream.
+struct PartLog {
+    log: Option<ultraport::session::Recorder>,
+    hash: ultraport::session_log::StreamHash,
+    seq: u64,
+}
+
+impl PartLog {
+    fn create(path: Option<&std::path::Path>, start: &SessionMark, part: u16) -> Result<PartLog> {
+        let mut log = PartLog {
+            log: path.map(ultraport::session::Recorder::create).transpose()?,
+            hash: Default::default(),
+            seq: 0,
+        };
+        log.input(Message::Session(Box::new(start.clone())))?;
+        log.input(Message::Session(Box::new(SessionMark::Hosting { part })))?;
+        Ok(log)
+    }
+
+    fn write(&mut self, from: ermes::Address, to: ermes::Address, body: Message) -> Result<()> {
+        let e = Envelope {
+            seq: self.seq,
+            from,
+            to,
+            body,
+        };
+        self.seq += 1;
+        match self.log.as_mut() {
+            Some(l) => l.write(&e),
+            None => Ok(()),
+        }
+    }
+
+    fn input(&mut self, body: Message) -> Result<()> {
+        self.write(NUCLEUS, NUCLEUS, body)
+    }
+
+    fn outputs(&mut self, produced: &[Envelope]) -> Result<()> {
+        for m in nucleus::sg_messages(produced) {
+            self.hash.add(m)?;
+        }
+        let mut emit = |from, to, body| self.write(from, to, body);
+        ultraport::session::record_outputs(&mut emit, produced)
+    }
+
+    fn finish(mut self, frames: u64) -> Result<()> {
+        let end = SessionMark::End {
+            frames,
+            scene_hash: self.hash.value(),
+        };
+        self.input(Message::Session(Box::new(end)))?;
+        match self.log {
+            Some(l) => l.finish(),
+            None => Ok(()),
         }
     }
 }

@@ -40,8 +40,14 @@ pub fn dump(records: &[Envelope]) -> String {
     let mut out = String::new();
     let mut frame: Option<u64> = None;
     for e in records {
-        if let Message::Tick(t) = &e.body {
-            frame = Some(t.frame);
+        match &e.body {
+            Message::Tick(t) => frame = Some(t.frame),
+            Message::Part(p) => {
+                if let ermes::PartMessage::Tick { tick, .. } = **p {
+                    frame = Some(tick.frame);
+                }
+            }
+            _ => {}
         }
         let f = frame.map(|f| f.to_string()).unwrap_or_else(|| "-".into());
         out.push_str(&format!(
@@ -102,6 +108,9 @@ pub fn run(
     mut out: Option<(&mut Output, &std::path::Path)>,
 ) -> Result<ReplayReport> {
     let log = SessionLog::decode(records)?;
+    if let Some((_, SessionEvent::Hosting(part))) = log.events.first() {
+        return crate::replay_part::run(&log, *part);
+    }
     let SessionMark::Start {
         channel,
         root,
@@ -114,7 +123,6 @@ pub fn run(
         bail!("record 0 is not a SessionStart: this log is not a recorded session");
     };
     let budget = nucleus::generation::CostVector(*budget);
-    let stored_channel = crate::stored_channel::parse_recording_name(channel);
     let (mut session, startup) = if let Some(db) = channel.strip_prefix(STORED_TABULA) {
         // `play --tabula`: the tabula and everything it references, from the store it was played
         // from.
@@ -123,10 +131,7 @@ pub fn run(
                 .context("the recorded session's tabula")?;
         Session::start_tabula(tabularium, serial, root, *fps, budget)?
     } else {
-        let channel = match stored_channel {
-            Some((db, number)) => crate::stored_channel::load(&db, number, None)?,
-            None => nucleus::Channel::load(std::path::Path::new(channel))?,
-        };
+        let channel = crate::replay_part::load_world(channel)?;
         // A world spread over processes delegated these tabulae (recorded right after the start).
         let delegated = match log.events.first() {
             Some((_, SessionEvent::Parts(names))) => names.clone(),
@@ -240,6 +245,9 @@ pub fn run(
                 produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
             }
             SessionEvent::Parts(_) => {}
+            SessionEvent::Hosting(_) | SessionEvent::Host(_) | SessionEvent::PartTick { .. } => {
+                bail!("{event:?}: only a Nucleus part's own log holds this")
+            }
             SessionEvent::Remote(msg) => {
                 session.scene.apply(msg).with_context(|| {
                     format!(

@@ -5,6 +5,9 @@
 //!
 //! ```text
 //! log      : Start Parts? startup* frame* End   (Parts: the world's delegation, `--delegate`)
+//! part log : Start Hosting (Host output* | PartTick output*)* End
+//!                               (`ultraport nucleus --record`: what the world sent a part, and what
+//!                                it produced; its End hash is the hash of that output stream)
 //! startup  : output
 //! frame    : Tick output* (pick | input | visit | leave | lost | view | stats)*
 //! pick     : PickRequest PickReply output*
@@ -66,6 +69,15 @@ pub enum SessionEvent {
     PartLost(Vec<ermes::InstanceId>),
     /// The tabulae the world delegated to its parts (right after the start).
     Parts(Vec<String>),
+    /// A Nucleus part's own log: which part (right after the start).
+    Hosting(u16),
+    /// A part's input: a cellula the world gave it to host.
+    Host(Box<ermes::HostCellula>),
+    /// A part's input: the world's tick, with the ultranaut's eye.
+    PartTick {
+        tick: Tick,
+        eye: Option<[f64; 3]>,
+    },
     /// The ultranaut's view in the viewer (`SetUltranautView`, an input): `None` gives the view back
     /// to the scene's camera.
     View(Option<ermes::CameraDesc>),
@@ -168,6 +180,18 @@ impl SessionLog {
                     },
                     input: (**i).clone(),
                 },
+                Message::Part(p) if matches!(**p, ermes::PartMessage::Host(_)) => {
+                    let ermes::PartMessage::Host(h) = (**p).clone() else {
+                        unreachable!("matched above")
+                    };
+                    SessionEvent::Host(h)
+                }
+                Message::Part(p) if matches!(**p, ermes::PartMessage::Tick { .. }) => {
+                    let ermes::PartMessage::Tick { tick, eye } = **p else {
+                        unreachable!("matched above")
+                    };
+                    SessionEvent::PartTick { tick, eye }
+                }
                 Message::Part(_) => bail!(
                     "record {}: a {} passes between the processes of a Nucleus, not part of a session",
                     record.seq,
@@ -198,6 +222,7 @@ impl SessionLog {
                     SessionMark::Parts { ref delegated, .. } => {
                         SessionEvent::Parts(delegated.clone())
                     }
+                    SessionMark::Hosting { part } => SessionEvent::Hosting(part),
                     SessionMark::PartLost { ref instances, .. } => {
                         SessionEvent::PartLost(instances.clone())
                     }
@@ -211,5 +236,27 @@ impl SessionLog {
             events.push((record.seq, event));
         }
         bail!("the log ends without a SessionEnd record: the recording was cut short")
+    }
+}
+
+/// The hash a Nucleus part's log ends with: of every scene-graph message it produced, in order
+/// (a part has no whole scene of its own to hash).
+#[derive(Debug, Default)]
+pub struct StreamHash(crc32fast::Hasher);
+
+impl StreamHash {
+    pub fn add(&mut self, m: &SgMessage) -> Result<()> {
+        let e = Envelope {
+            seq: 0,
+            from: crate::session::NUCLEUS,
+            to: crate::session::SPECUS,
+            body: Message::Sg(m.clone()),
+        };
+        self.0.update(&ermes::wire::encode(&e)?);
+        Ok(())
+    }
+
+    pub fn value(&self) -> u64 {
+        u64::from(self.0.clone().finalize())
     }
 }

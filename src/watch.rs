@@ -101,7 +101,8 @@ impl Watcher<'_> {
                 | SessionMark::Visit { .. }
                 | SessionMark::Leave { .. }
                 | SessionMark::Parts { .. }
-                | SessionMark::PartLost { .. } => {}
+                | SessionMark::PartLost { .. }
+                | SessionMark::Hosting { .. } => {}
             },
             Message::Sg(msg) => {
                 self.messages += 1;

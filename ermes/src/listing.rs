@@ -270,6 +270,9 @@ pub fn describe(m: &Message) -> String {
                     delegated.join(", ")
                 )
             }
+            SessionMark::Hosting { part } => {
+                format!("SessionHosting: the log of Nucleus part {part}")
+            }
             SessionMark::PartLost { part, instances } => format!(
                 "SessionPartLost: part {part} lost, {} cellulae unavailable",
                 instances.len()

@@ -132,6 +132,9 @@ pub enum SessionMark {
     /// After the start: the tabulae whose instances this world's Nucleus delegates to its parts
     /// (`play --delegate legion/Name`), and how many parts it waited for.
     Parts { delegated: Vec<String>, parts: u16 },
+    /// After the start of a Nucleus part's own recording (`ultraport nucleus --record`): the log
+    /// is part `part`'s, its inputs what the world sent it.
+    Hosting { part: u16 },
     /// Part `part` stopped answering: the cellulae of `instances` it hosted are marked
     /// unavailable (hidden). Recorded where it happened.
     PartLost {
@@ -267,6 +270,7 @@ impl Message {
                 SessionMark::Leave { .. } => "SessionLeave",
                 SessionMark::Parts { .. } => "SessionParts",
                 SessionMark::PartLost { .. } => "SessionPartLost",
+                SessionMark::Hosting { .. } => "SessionHosting",
             },
             Message::Part(p) => match **p {
                 PartMessage::Hello { .. } => "PartHello",

@@ -183,10 +183,14 @@ fn boxes_in_process(dir: &Path, frames: &str) -> std::collections::BTreeMap<u64,
     frames_by_number(&local)
 }
 
-/// `ultraport nucleus --part K` at `url`.
-fn part(url: &str, k: u16) -> std::process::Child {
+/// `ultraport nucleus --part K` at `url`, recording to `log` if given.
+fn part(url: &str, k: u16, log: Option<&str>) -> std::process::Child {
     let k = k.to_string();
-    spawn(&["nucleus", "--bus", url, "--part", &k, "--timeout", "60"]).expect("start a part")
+    let mut args = vec!["nucleus", "--bus", url, "--part", &k, "--timeout", "60"];
+    if let Some(log) = log {
+        args.extend(["--record", log]);
+    }
+    spawn(&args).expect("start a part")
 }
 
 #[test]
@@ -220,7 +224,15 @@ fn a_nucleus_spread_over_three_processes_draws_what_one_process_draws() {
         &log_s,
     ])
     .expect("start the world");
-    let parts = [part(&url, 1), part(&url, 2)];
+    let part_logs = [dir.join("part1.ermes"), dir.join("part2.ermes")];
+    let part_logs_s: Vec<String> = part_logs
+        .iter()
+        .map(|p| p.to_string_lossy().into_owned())
+        .collect();
+    let parts = [
+        part(&url, 1, Some(&part_logs_s[0])),
+        part(&url, 2, Some(&part_logs_s[1])),
+    ];
     let o = world.wait_with_output().expect("the world");
     let said = text(&o.stderr);
     assert!(o.status.success(), "{said}");
@@ -254,9 +266,13 @@ fn a_nucleus_spread_over_three_processes_draws_what_one_process_draws() {
         frames_by_number(&out) == want,
         "the watcher of the spread world drew other frames than in-process playback"
     );
-    // The world's recording, with what its parts sent, replays without them.
-    let o = ultraport(&["replay", &log_s, "--check"], &[]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
+    // The world's recording, with what its parts sent, replays without them; each part's own
+    // recording, of what the world sent it, replays without the world.
+    for log in [&log_s, &part_logs_s[0], &part_logs_s[1]] {
+        let o = ultraport(&["replay", log, "--check"], &[]);
+        assert!(o.status.success(), "{log}: {}", text(&o.stderr));
+        assert!(text(&o.stdout).contains("replay matches: 10 frames"), "{}", text(&o.stdout));
+    }
 }
 
 #[test]
@@ -291,8 +307,8 @@ fn a_killed_nucleus_part_leaves_its_cellulae_unavailable_and_the_world_goes_on()
         &log_s,
     ])
     .expect("start the world");
-    let keeper = part(&url, 1);
-    let mut doomed = part(&url, 2);
+    let keeper = part(&url, 1, None);
+    let mut doomed = part(&url, 2, None);
     // Part 2 dies once frame 5 is drawn.
     let t = Instant::now();
     while !out.join("frame-0005.png").exists() {
