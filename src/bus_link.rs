@@ -349,6 +349,7 @@ impl SpecusLink {
     pub fn parts_step(
         &mut self,
         hosts: Vec<ermes::HostCellula>,
+        mail: Vec<crate::bus_parts::Mail>,
         tick: Option<(ermes::Tick, Option<[f64; 3]>)>,
     ) -> Result<Option<crate::bus_parts::PartsStep>> {
         let Some(served) = self.served.as_mut() else {
@@ -357,7 +358,7 @@ impl SpecusLink {
         let Some(parts) = served.parts.as_mut() else {
             return Ok(None);
         };
-        let step = parts.step(&self.bus, hosts, tick)?;
+        let step = parts.step(&self.bus, hosts, mail, tick)?;
         self.relayed += step.envelopes.len() as u64;
         served.history.extend(step.envelopes.iter().cloned());
         Ok(Some(step))

@@ -44,7 +44,12 @@ pub struct WorldParts {
     timeout: Duration,
     /// Envelopes sent to parts, numbered.
     sent: u64,
+    /// Tabula messages from one part to another, sent on at the next step.
+    forward: Vec<Mail>,
 }
+
+/// A tabula message: (sender, receiver, kind, value) instance ids as `ALI_SendMessage` gives them.
+pub type Mail = (u32, u32, u32, f64);
 
 /// What one step brought from the parts.
 #[derive(Debug, Default)]
@@ -53,6 +58,8 @@ pub struct PartsStep {
     pub envelopes: Vec<Envelope>,
     /// Parts lost at this step, with what they hosted.
     pub lost: Vec<(u16, Vec<InstanceId>)>,
+    /// Tabula messages from the parts for the world's instances.
+    pub mail: Vec<Mail>,
 }
 
 impl WorldParts {
@@ -114,6 +121,7 @@ impl WorldParts {
             step: 0,
             timeout,
             sent: 0,
+            forward: Vec::new(),
         })
     }
 
@@ -134,16 +142,31 @@ impl WorldParts {
             .with_context(|| format!("{}: sending to part {part}", bus.url()))
     }
 
-    /// One step (module doc): `hosts` given out, `tick` (with the ultranaut's eye) sent to every
-    /// part, then what they produced taken until each is done or lost.
+    /// The part that has instance `id`: one made in part `k`'s id range, or a delegated one.
+    fn owner(&self, id: u32) -> Option<u16> {
+        let k = id / nucleus::nucleus::PART_ID_BASE;
+        if k > 0 {
+            return u16::try_from(k).ok();
+        }
+        self.hosted
+            .iter()
+            .find(|(_, ids)| ids.contains(&InstanceId(id)))
+            .map(|(&k, _)| k)
+    }
+
+    /// One step (module doc): `hosts` given out, the world's tabula messages `mail` for the
+    /// parts' instances and `tick` (with the ultranaut's eye) sent, then what the parts produced
+    /// taken until each is done or lost.
     pub fn step(
         &mut self,
         bus: &NatsBus,
         hosts: Vec<HostCellula>,
+        mail: Vec<Mail>,
         tick: Option<(Tick, Option<[f64; 3]>)>,
     ) -> Result<PartsStep> {
         let mut out = PartsStep::default();
         if self.live.is_empty() {
+            // (The world's messages for the parts' instances go nowhere.)
             // Every part is lost: what would go to one is unavailable at once.
             if !hosts.is_empty() {
                 out.lost
@@ -156,6 +179,23 @@ impl WorldParts {
             self.next += 1;
             self.hosted.entry(part).or_default().push(h.instance);
             self.send(bus, part, PartMessage::Host(Box::new(h)))?;
+        }
+        let mut mail = mail;
+        mail.append(&mut self.forward);
+        for (from, to, kind, value) in mail {
+            // One for a lost part, or for no part at all, is dropped.
+            if let Some(part) = self.owner(to).filter(|k| self.live.contains(k)) {
+                self.send(
+                    bus,
+                    part,
+                    PartMessage::Mail {
+                        from,
+                        to,
+                        kind,
+                        value,
+                    },
+                )?;
+            }
         }
         self.step += 1;
         let step = self.step;
@@ -180,14 +220,21 @@ impl WorldParts {
             };
             match &e.body {
                 Message::Sg(_) => out.envelopes.push(e),
-                Message::Part(p) => {
-                    if let PartMessage::Done { part, step: s } = **p
-                        && part == k
-                        && s == step
-                    {
+                Message::Part(p) => match **p {
+                    PartMessage::Done { part, step: s } if part == k && s == step => {
                         waiting.remove(&k);
                     }
-                }
+                    PartMessage::Mail {
+                        from,
+                        to,
+                        kind,
+                        value,
+                    } => match self.owner(to) {
+                        Some(_) => self.forward.push((from, to, kind, value)),
+                        None => out.mail.push((from, to, kind, value)),
+                    },
+                    _ => {}
+                },
                 _ => {}
             }
         }

@@ -109,6 +109,16 @@ pub fn run(args: &NucleusPartArgs) -> Result<()> {
                     .with_context(|| format!("part {}: publishing to {url}", args.part))?;
                 continue;
             }
+            PartMessage::Mail {
+                from,
+                to,
+                kind,
+                value,
+            } => {
+                log.input(Message::Part(p.clone()))?;
+                n.post_mail((from, to, kind, value))
+                    .with_context(|| format!("a tabula message for tabula#{to}"))?;
+            }
             PartMessage::End => {
                 log.finish(frames)?;
                 println!(
@@ -128,6 +138,15 @@ pub fn run(args: &NucleusPartArgs) -> Result<()> {
             if matches!(e.body, Message::Sg(_)) {
                 publish(e.body)?;
             }
+        }
+        // Tabula messages for other processes go through the world.
+        for (from, to, kind, value) in n.take_mail_out() {
+            publish(Message::Part(Box::new(PartMessage::Mail {
+                from,
+                to,
+                kind,
+                value,
+            })))?;
         }
     }
 }

@@ -22,14 +22,15 @@ pub fn step(
     emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>,
 ) -> Result<()> {
     let hosts = session.nucleus.take_delegations();
-    if hosts.is_empty() && tick.is_none() && frame.is_some() {
+    let mail = session.nucleus.take_mail_out();
+    if hosts.is_empty() && mail.is_empty() && tick.is_none() && frame.is_some() {
         return Ok(());
     }
     let eye = session.nucleus.ultranaut_eye();
     let Some(link) = session.link.as_mut() else {
         return Ok(());
     };
-    let Some(step) = link.parts_step(hosts, tick.map(|t| (t, eye)))? else {
+    let Some(step) = link.parts_step(hosts, mail, tick.map(|t| (t, eye)))? else {
         return Ok(());
     };
     let when = frame.map_or_else(|| "start-up".to_string(), |f| format!("frame {f}"));
@@ -41,6 +42,24 @@ pub fn step(
                 .apply(m)
                 .with_context(|| format!("{when}: {}'s Ermes message #{}", e.from, e.seq))?;
         }
+    }
+    for (from, to, kind, value) in step.mail {
+        let body = ermes::PartMessage::Mail {
+            from,
+            to,
+            kind,
+            value,
+        };
+        emit(NUCLEUS, NUCLEUS, Message::Part(Box::new(body)))?;
+        session
+            .nucleus
+            .post_mail((from, to, kind, value))
+            .with_context(|| {
+                format!("{when}: a tabula message from tabula#{from} to tabula#{to}")
+            })?;
+        let produced = session.nucleus.drain_outputs();
+        record_outputs(emit, &produced)?;
+        session.apply(frame, &produced)?;
     }
     for (part, instances) in step.lost {
         eprintln!(

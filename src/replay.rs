@@ -257,6 +257,11 @@ pub fn run(
                     )
                 })?;
             }
+            SessionEvent::RemoteMail(from, to, kind, value) => {
+                session.nucleus.post_mail((*from, *to, *kind, *value))?;
+                let produced = session.nucleus.drain_outputs();
+                produced_by(&mut session, produced, &mut pending, &mut mail, frame)?;
+            }
             SessionEvent::PartLost(instances) => {
                 session.nucleus.mark_unavailable(instances)?;
                 let produced = session.nucleus.drain_outputs();

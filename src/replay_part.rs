@@ -100,6 +100,11 @@ pub fn run(log: &RecordedSession, part: u16) -> Result<ReplayReport> {
                     .with_context(|| format!("frame {}", tick.frame))?;
                 produced_by(&mut n, &mut pending, &mut mail)?;
             }
+            SessionEvent::RemoteMail(from, to, kind, value) => {
+                n.post_mail((*from, *to, *kind, *value))
+                    .with_context(|| format!("record {seq}: a tabula message"))?;
+                produced_by(&mut n, &mut pending, &mut mail)?;
+            }
             SessionEvent::Sg(expected) => {
                 let got = pending.pop_front();
                 if got.as_ref() != Some(expected) {

@@ -5,11 +5,11 @@
 //!
 //! ```text
 //! log      : Start Parts? startup* frame* End   (Parts: the world's delegation, `--delegate`)
-//! part log : Start Hosting (Host output* | PartTick output*)* End
+//! part log : Start Hosting (Host output* | PartTick output* | mail)* End
 //!                               (`ultraport nucleus --record`: what the world sent a part, and what
 //!                                it produced; its End hash is the hash of that output stream)
 //! startup  : output
-//! frame    : Tick output* (pick | input | visit | leave | lost | view | stats)*
+//! frame    : Tick output* (pick | input | visit | leave | lost | mail | view | stats)*
 //! pick     : PickRequest PickReply output*
 //! input    : Input output*      (to the Nucleus: the world's tunnel; to a tabula: a visitor's)
 //! visit    : Visit output*      (a visitor of a served world received, `_visitor_`)
@@ -18,6 +18,7 @@
 //! output   : Mail | Sg | Remote (the tabula messages delivered, then the scene-graph messages;
 //!                                Remote: a scene-graph message of a Nucleus part, an input here)
 //! lost     : PartLost output*   (a part stopped answering: its cellulae marked unavailable)
+//! mail     : PartMail output*   (a tabula message from another process of a spread Nucleus)
 //! ```
 //!
 //! A frame is rendered once all of its records are applied (its tick's messages, then its picks,
@@ -78,6 +79,9 @@ pub enum SessionEvent {
         tick: Tick,
         eye: Option<[f64; 3]>,
     },
+    /// A tabula message from another process of a spread Nucleus (an input): (sender, receiver,
+    /// kind, value).
+    RemoteMail(u32, u32, u32, f64),
     /// The ultranaut's view in the viewer (`SetUltranautView`, an input): `None` gives the view back
     /// to the scene's camera.
     View(Option<ermes::CameraDesc>),
@@ -191,6 +195,18 @@ impl SessionLog {
                         unreachable!("matched above")
                     };
                     SessionEvent::PartTick { tick, eye }
+                }
+                Message::Part(p) if matches!(**p, ermes::PartMessage::Mail { .. }) => {
+                    let ermes::PartMessage::Mail {
+                        from,
+                        to,
+                        kind,
+                        value,
+                    } = **p
+                    else {
+                        unreachable!("matched above")
+                    };
+                    SessionEvent::RemoteMail(from, to, kind, value)
                 }
                 Message::Part(_) => bail!(
                     "record {}: a {} passes between the processes of a Nucleus, not part of a session",

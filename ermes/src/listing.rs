@@ -229,6 +229,12 @@ pub fn describe(m: &Message) -> String {
             ),
             PartMessage::Sync { step } => format!("PartSync step {step}"),
             PartMessage::Done { part, step } => format!("PartDone part {part} step {step}"),
+            PartMessage::Mail {
+                from,
+                to,
+                kind,
+                value,
+            } => format!("PartMail from tabula#{from} to tabula#{to}: kind {kind} value {value}"),
             PartMessage::End => "PartEnd".to_string(),
         },
         Message::Session(mark) => match &**mark {

@@ -173,6 +173,14 @@ pub enum PartMessage {
     /// Part `part` has published everything it was asked before `Sync { step }` (on Specus's
     /// subject, after those messages).
     Done { part: u16, step: u64 },
+    /// A tabula message between processes: from instance `from` to instance `to` (as
+    /// `ALI_SendMessage` sent it); the world routes those between parts.
+    Mail {
+        from: u32,
+        to: u32,
+        kind: u32,
+        value: f64,
+    },
     /// The world has ended: the part stops.
     End,
 }
@@ -279,6 +287,7 @@ impl Message {
                 PartMessage::Tick { .. } => "PartTick",
                 PartMessage::Sync { .. } => "PartSync",
                 PartMessage::Done { .. } => "PartDone",
+                PartMessage::Mail { .. } => "PartMail",
                 PartMessage::End => "PartEnd",
             },
         }

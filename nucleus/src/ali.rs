@@ -123,6 +123,9 @@ pub struct HostState {
     pub pending_params: Params,
     pub spawns: Vec<Spawn>,
     pub next_instance: u32,
+    /// The Nucleus is spread over processes: an instance id this one did not make may live in
+    /// another (a message to it is routed there, `crate::nucleus` parts).
+    pub distributed: bool,
     pub textures: BTreeMap<Serial, Arc<TextureDesc>>,
     /// What instances declared for generation (`ALI_CellulaContent`, `ALI_CellulaLevel`), by
     /// instance index.
@@ -158,6 +161,7 @@ impl HostState {
             pending_params: Params::new(),
             spawns: Vec::new(),
             next_instance: 0,
+            distributed: false,
             textures: BTreeMap::new(),
             content: BTreeMap::new(),
             content_changed: false,

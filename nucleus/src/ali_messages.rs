@@ -13,7 +13,9 @@
 //! ping-pong between two tabulae cannot hold up the time base.
 //!
 //! **Errors.** A send to an instance that does not exist is a trap of the sender, naming the
-//! instance; it never reaches another tabula.
+//! instance; it never reaches another tabula. In a Nucleus spread over processes a message to an
+//! instance of another process goes there (a frame later); one to an instance no process has is
+//! dropped there.
 
 use psaltria::Value;
 
@@ -39,7 +41,7 @@ impl AliCall<'_> {
                 "tabula instance {to} was deleted (ALI_DeleteCellula); message kind {kind} not sent"
             ));
         }
-        if to >= self.state.next_instance {
+        if to >= self.state.next_instance && !self.state.distributed {
             return Err(format!(
                 "no tabula instance {to} to send message kind {kind} to (instances are 0..{})",
                 self.state.next_instance

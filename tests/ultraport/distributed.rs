@@ -271,7 +271,11 @@ fn a_nucleus_spread_over_three_processes_draws_what_one_process_draws() {
     for log in [&log_s, &part_logs_s[0], &part_logs_s[1]] {
         let o = ultraport(&["replay", log, "--check"], &[]);
         assert!(o.status.success(), "{log}: {}", text(&o.stderr));
-        assert!(text(&o.stdout).contains("replay matches: 10 frames"), "{}", text(&o.stdout));
+        assert!(
+            text(&o.stdout).contains("replay matches: 10 frames"),
+            "{}",
+            text(&o.stdout)
+        );
     }
 }
 
@@ -349,6 +353,173 @@ fn a_killed_nucleus_part_leaves_its_cellulae_unavailable_and_the_world_goes_on()
             "frame {f}, after the loss, still shows part 2's boxes"
         );
     }
+    let o = ultraport(&["replay", &log_s, "--check"], &[]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}
+
+/// A channel of three tabulae that talk (ALI_SendMessage): the root instances two lamps, both
+/// delegated; at its second tick it sends lamp A a message; A turns green, answers the root (which
+/// raises its marker) and tells lamp B (in the other part), which turns blue.
+fn talking_channel(dir: &Path) -> std::path::PathBuf {
+    let folder = dir.join("talk");
+    let lib = folder.join("talk");
+    std::fs::create_dir_all(&lib).expect("mkdir");
+    std::fs::write(
+        folder.join("channel.toml"),
+        "number = 90\ntitle = \"talk\"\nroot = \"talk/Root\"\nwidth = 160\nheight = 120\nfps = 2.0\n",
+    )
+    .expect("channel.toml");
+    let tile = r#"
+u32 tile(f32 x, f32 z, f32 s, f32 r, f32 g, f32 b, u32 material)
+{
+    u32 mesh, prims;
+    prims = ALI_SgCreateNode(UM_SG_PRIMITIVES);
+    ALI_SgAddVertex(prims, x - s, 0, z - s, 0, -1, 0, 0, 0);
+    ALI_SgAddVertex(prims, x + s, 0, z - s, 0, -1, 0, 1, 0);
+    ALI_SgAddVertex(prims, x + s, 0, z + s, 0, -1, 0, 1, 1);
+    ALI_SgAddVertex(prims, x - s, 0, z + s, 0, -1, 0, 0, 1);
+    ALI_SgAddTriangle(prims, 0, 1, 2);
+    ALI_SgAddTriangle(prims, 0, 2, 3);
+    ALI_SgInitialize(prims);
+    ALI_SgMaterialColor(material, UM_SG_AMBIENT, r, g, b, 1.0);
+    ALI_SgMaterialColor(material, UM_SG_DIFFUSE, r, g, b, 1.0);
+    ALI_SgInitialize(material);
+    mesh = ALI_SgCreateNode(UM_SG_MESH);
+    ALI_SgInitialize(mesh);
+    ALI_SgAttach(prims, mesh);
+    ALI_SgAttach(material, mesh);
+    ALI_SgAttach(mesh, UM_SG_CELLULA);
+    return mesh;
+}
+"#;
+    let root = format!(
+        r#"#include "ali.h"
+#include "talk.h"
+{tile}
+u32 marker;
+void _new_()
+{{
+    u32 cam, sky, b;
+    cam = ALI_SgCreateNode(UM_SG_CAMERA);
+    ALI_SgCamera(cam, 0, -6, 0, 0, 0, 0, 40.0);
+    ALI_SgInitialize(cam);
+    ALI_SgAttach(cam, UM_SG_ROOT);
+    sky = ALI_SgCreateNode(UM_SG_LIGHT);
+    ALI_SgLightAmbient(sky, 1, 1, 1);
+    ALI_SgInitialize(sky);
+    ALI_SgAttach(sky, UM_SG_ROOT);
+    marker = ALI_SgCreateNode(UM_SG_MESH);
+    tile(0, -1.2, 0.3, 0.9, 0.9, 0.9, ALI_SgCreateNode(UM_SG_MATERIAL));
+    b = ALI_InstanceTranslatedCellula(UM_TAB_talk_Lamp, true, 1.2, 0, 0);
+    ALI_SetTabulaParamInt(UM_VB_MESS_TEST_0, b);
+    ALI_InstanceTranslatedCellula(UM_TAB_talk_Lamp, true, -1.2, 0, 0);
+}}
+void _tick_(f64 t)
+{{
+    /* At the second tick, to lamp A (the second instanced: this root is 0, B is 1). */
+    if (t == 0.5) {{ ALI_SendMessage(2, 1, 0.0); }}
+}}
+void _message_(u32 from, u32 kind, f64 value)
+{{
+    if (kind == 2) {{ tile(0, 1.2, 0.3, 0.9, 0.2, 0.1, ALI_SgCreateNode(UM_SG_MATERIAL)); }}
+}}
+"#
+    );
+    let lamp = format!(
+        r#"#include "ali.h"
+{tile}
+u32 material;
+void _new_()
+{{
+    material = ALI_SgCreateNode(UM_SG_MATERIAL);
+    tile(0, 0, 0.5, 0.3, 0.3, 0.3, material);
+}}
+void _message_(u32 from, u32 kind, f64 value)
+{{
+    u32 other;
+    if (kind == 1) {{
+        ALI_SgMaterialColor(material, UM_SG_AMBIENT, 0.1, 0.8, 0.2, 1.0);
+        ALI_SgInitialize(material);
+        ALI_SendMessage(from, 2, 0.0);
+        other = (u32)ALI_GetTabulaParamInt(UM_VB_MESS_TEST_0);
+        ALI_SendMessage(other, 3, 0.0);
+    }}
+    if (kind == 3) {{
+        ALI_SgMaterialColor(material, UM_SG_AMBIENT, 0.1, 0.2, 0.9, 1.0);
+        ALI_SgInitialize(material);
+    }}
+}}
+"#
+    );
+    std::fs::write(lib.join("Root.c"), root).expect("Root.c");
+    std::fs::write(lib.join("Lamp.c"), lamp).expect("Lamp.c");
+    folder
+}
+
+#[test]
+fn tabulae_in_different_processes_talk_through_the_world() {
+    let dir = scratch("parts-talk");
+    let channel = talking_channel(&dir);
+    let channel_s = channel.to_string_lossy().into_owned();
+    let s = server(&dir);
+    let url = format!("nats://127.0.0.1:{}", s.port);
+    let local = dir.join("local");
+    let local_s = local.to_string_lossy().into_owned();
+    let o = ultraport(
+        &["play", &channel_s, "--frames", "8", "--out", &local_s],
+        &[],
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let want = frames_by_number(&local);
+    assert!(
+        want[&0] != want[&7],
+        "the messages change the picture in process"
+    );
+    let out = dir.join("watched");
+    let watcher = watch_with(&url, &out, &[]);
+    let log = dir.join("world.ermes");
+    let log_s = log.to_string_lossy().into_owned();
+    let world = spawn(&[
+        "play",
+        &channel_s,
+        "--frames",
+        "8",
+        "--bus",
+        &url,
+        "--serve",
+        "--rate",
+        "0",
+        "--delegate",
+        "talk/Lamp",
+        "--parts",
+        "2",
+        "--record",
+        &log_s,
+    ])
+    .expect("start the world");
+    let parts = [part(&url, 1, None), part(&url, 2, None)];
+    let o = world.wait_with_output().expect("the world");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    for p in parts {
+        let o = p.wait_with_output().expect("a part");
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
+    let o = watcher.wait_with_output().expect("watch");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let got = frames_by_number(&out);
+    // Between processes a message takes a step more, so the middle frames may lag; once
+    // delivered, the world looks as it does in one process.
+    assert!(got[&0] == want[&0], "the first frame differs");
+    assert!(
+        got[&7] == want[&7],
+        "the messages did not reach their tabulae across processes"
+    );
+    let o = ultraport(&["replay", &log_s, "--dump"], &[]);
+    let dump = text(&o.stdout);
+    assert!(
+        dump.contains("PartMail from tabula#2 to tabula#0: kind 2"),
+        "{dump}"
+    );
     let o = ultraport(&["replay", &log_s, "--check"], &[]);
     assert!(o.status.success(), "{}", text(&o.stderr));
 }

@@ -8,6 +8,10 @@ impl Nucleus {
     pub(super) fn deliver_mail(&mut self) -> Result<(), NucleusError> {
         for (from, to, kind, value) in std::mem::take(&mut self.state.mail) {
             let Some(index) = self.instances.iter().position(|i| i.id.0 == to) else {
+                // In another process of a spread Nucleus: it goes there.
+                if self.state.distributed {
+                    self.parts.mail_out.push((from, to, kind, value));
+                }
                 continue;
             };
             if self.state.deleted.contains(&to) {

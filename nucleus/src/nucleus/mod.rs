@@ -34,7 +34,7 @@ mod parts;
 mod textures;
 mod visit;
 
-pub use parts::Delegation;
+pub use parts::{Delegation, MAX_PARTS, PART_ID_BASE};
 pub use visit::VisitorAvatar;
 
 /// Budgets of the Nucleus.

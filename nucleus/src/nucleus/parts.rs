@@ -12,10 +12,10 @@
 //! **A part** (`ultraport nucleus --part K`) hosts what it is handed ([`Nucleus::host`]): the
 //! instance (with the world's id) and every instance below it, whose cellula groups and nodes
 //! hang from the stand-in; it ticks when the world ticks. Its instance ids and node ids start at
-//! `K · 2^24` ([`PART_ID_BASE`]), so no two processes make the same. Tabula messages to an instance
-//! in another process are not routed: such a send is refused, as one to an instance that does
-//! not exist. A part knows nothing of the ultranaut unless it hosts it: generation there runs only
-//! when it does.
+//! `K · 2^24` ([`PART_ID_BASE`]), so no two processes make the same. A tabula message to an
+//! instance in another process is handed to the session ([`Nucleus::take_mail_out`]), which routes
+//! it through the world, and delivered there ([`Nucleus::post_mail`]). A part's generation measures
+//! detail from the world's ultranaut ([`Nucleus::set_world_eye`]), unless it hosts the camera.
 
 use std::collections::BTreeSet;
 
@@ -40,6 +40,8 @@ pub(super) struct Parts {
     pub outbox: Vec<HostCellula>,
     /// This Nucleus's part number (0: the world).
     pub part: u16,
+    /// Tabula messages for instances of other processes, not yet taken by the session.
+    pub mail_out: Vec<crate::ali_messages::Mail>,
     /// A part: the world's eye as last set ([`Nucleus::set_world_eye`]); an ultranaut that differs
     /// was placed by the part's own tabulae (it hosts the camera), and stays.
     pub world_eye: Option<(usize, [f64; 3])>,
@@ -60,6 +62,7 @@ impl Nucleus {
     /// [`Nucleus::start`] for the start-up's instancing to be delegated too).
     pub fn delegate(&mut self, serials: impl IntoIterator<Item = Serial>) {
         self.parts.delegated.extend(serials);
+        self.state.distributed = !self.parts.delegated.is_empty();
     }
 
     /// Makes this Nucleus part `part` (1 to [`MAX_PARTS`]) of a world: its instance and node ids
@@ -77,6 +80,7 @@ impl Nucleus {
         }
         let base = u32::from(part) * PART_ID_BASE;
         self.parts.part = part;
+        self.state.distributed = true;
         self.state.next_instance = base;
         self.state.scene.start_ids_at(base);
         self.paint_textures()
@@ -130,6 +134,21 @@ impl Nucleus {
             parent_origin: parent_frame.origin,
             parent_linear: parent_frame.linear,
         });
+    }
+
+    /// Tabula messages sent to instances of other processes since the last call: (sender,
+    /// receiver, kind, value), for the session to route.
+    pub fn take_mail_out(&mut self) -> Vec<crate::ali_messages::Mail> {
+        std::mem::take(&mut self.parts.mail_out)
+    }
+
+    /// A tabula message from another process: delivered now (to `_message_`), and whatever it
+    /// causes settled. One for an instance this process does not have is dropped.
+    pub fn post_mail(&mut self, mail: crate::ali_messages::Mail) -> Result<(), NucleusError> {
+        if self.instances.iter().any(|i| i.id.0 == mail.1) {
+            self.state.mail.push(mail);
+        }
+        self.settle()
     }
 
     /// The world: the delegations made since the last call, for the session to send to parts.
