@@ -55,8 +55,11 @@ pub struct SpecusLink {
 struct Served {
     /// Join requests arrive on the Nucleus's subject.
     joins: NatsInbox,
-    /// Every envelope published to Specus's subject so far, in order.
-    history: Vec<Envelope>,
+    /// The start mark, for joiners.
+    start: Option<Envelope>,
+    /// The last sequence number published on Specus's subject by each sender (the world's marks,
+    /// its Nucleus, its parts): what a joiner's snapshot covers.
+    last_seq: std::collections::BTreeMap<Address, u64>,
     /// Late joins answered.
     answered: u64,
     /// Frames per wall-clock second (0: as fast as it can).
@@ -73,6 +76,14 @@ struct Served {
     deferred: Vec<ermes::nats::Incoming>,
     /// The Nucleus's parts in other processes (`--delegate`).
     parts: Option<crate::bus_parts::WorldParts>,
+}
+
+impl Served {
+    /// Notes an envelope published on Specus's subject.
+    fn took(&mut self, e: &Envelope) {
+        let last = self.last_seq.entry(e.from).or_insert(0);
+        *last = (*last).max(e.seq);
+    }
 }
 
 /// What came for a served world since the last frame, in the order it is handled.
@@ -165,7 +176,8 @@ impl SpecusLink {
             marks: 0,
             served: Some(Served {
                 joins,
-                history: Vec::new(),
+                start: None,
+                last_seq: Default::default(),
                 answered: 0,
                 rate,
                 started: None,
@@ -205,7 +217,10 @@ impl SpecusLink {
             .publish(&e)
             .with_context(|| format!("sending to {url}"))?;
         if let Some(served) = self.served.as_mut() {
-            served.history.push(e);
+            served.took(&e);
+            if matches!(&e.body, Message::Session(m) if matches!(**m, SessionMark::Start { .. })) {
+                served.start = Some(e);
+            }
         }
         self.bus
             .flush()
@@ -232,7 +247,7 @@ impl SpecusLink {
             self.relayed += sent.len() as u64;
             let sent: Vec<Envelope> = sent.into_iter().cloned().collect();
             if let Some(served) = self.served.as_mut() {
-                served.history.extend(sent.iter().cloned());
+                sent.iter().for_each(|e| served.took(e));
             }
             return Ok(sent);
         };
@@ -360,7 +375,7 @@ impl SpecusLink {
         };
         let step = parts.step(&self.bus, hosts, mail, tick)?;
         self.relayed += step.envelopes.len() as u64;
-        served.history.extend(step.envelopes.iter().cloned());
+        step.envelopes.iter().for_each(|e| served.took(e));
         Ok(Some(step))
     }
 
@@ -404,34 +419,51 @@ impl SpecusLink {
         }
     }
 
-    /// Serving: sends a joiner the session so far on `reply`, then `Joined` with its count and
-    /// the joiner's avatar.
-    pub fn answer_join(&mut self, reply: &str, avatar: Option<Avatar>) -> Result<()> {
+    /// Serving: sends a joiner the session so far on `reply` — the start mark and the world's
+    /// scene as the messages that rebuild it ([`SceneGraph::snapshot`]) — then `Joined` with their
+    /// count, the last sequence number of each sender they cover, and the joiner's avatar.
+    pub fn answer_join(
+        &mut self,
+        reply: &str,
+        avatar: Option<Avatar>,
+        scene: &specus::SceneGraph,
+    ) -> Result<()> {
         let Some(served) = self.served.as_mut() else {
             return Ok(());
         };
         let url = self.bus.url().to_string();
-        for e in &served.history {
-            self.bus
-                .respond(reply, e)
-                .with_context(|| format!("answering a late join at {url}"))?;
+        let what = || format!("answering a late join at {url}");
+        let mut sent = 0u64;
+        if let Some(start) = &served.start {
+            self.bus.respond(reply, start).with_context(what)?;
+            sent += 1;
+        }
+        // Numbered on their own (the reply inbox drops a sender's number seen again).
+        let mut seq = 0u64;
+        for m in scene.snapshot() {
+            seq += 1;
+            let e = Envelope {
+                seq,
+                from: NUCLEUS,
+                to: SPECUS,
+                body: Message::Sg(m),
+            };
+            self.bus.respond(reply, &e).with_context(what)?;
+            sent += 1;
         }
         let joined = Envelope {
-            seq: 0,
+            seq: seq + 1,
             from: NUCLEUS,
             to: SPECUS,
             body: Message::Session(Box::new(SessionMark::Joined {
-                envelopes: served.history.len() as u64,
+                envelopes: sent,
+                upto: served.last_seq.iter().map(|(&a, &s)| (a, s)).collect(),
                 avatar,
             })),
         };
-        self.bus
-            .respond(reply, &joined)
-            .with_context(|| format!("answering a late join at {url}"))?;
+        self.bus.respond(reply, &joined).with_context(what)?;
         served.answered += 1;
-        self.bus
-            .flush()
-            .with_context(|| format!("answering a late join at {url}"))?;
+        self.bus.flush().with_context(what)?;
         Ok(())
     }
 }

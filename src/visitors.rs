@@ -58,7 +58,7 @@ pub fn serve_visitors(
                     None
                 };
                 if let Some(link) = session.link.as_mut() {
-                    link.answer_join(&reply, avatar)?;
+                    link.answer_join(&reply, avatar, &session.scene)?;
                 }
             }
         }

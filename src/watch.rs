@@ -323,6 +323,7 @@ fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration, avatar: bool) -> 
         if let Message::Session(mark) = &e.body
             && let SessionMark::Joined {
                 envelopes,
+                ref upto,
                 avatar: made,
             } = **mark
         {
@@ -333,10 +334,10 @@ fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration, avatar: bool) -> 
                 );
             }
             println!("watch: joined after {taken} envelopes");
+            had.extend(upto.iter().copied());
             return Ok((had, made));
         }
         taken += 1;
-        had.insert(e.from, e.seq);
         if w.take(e, true)?.is_some() {
             bail!("joining at {url}: the world had already ended");
         }

@@ -259,7 +259,9 @@ pub fn describe(m: &Message) -> String {
                     if *avatar { " with an avatar" } else { "" }
                 )
             }
-            SessionMark::Joined { envelopes, avatar } => match avatar {
+            SessionMark::Joined {
+                envelopes, avatar, ..
+            } => match avatar {
                 Some(a) => format!(
                     "SessionJoined after {envelopes} envelopes as visitor {} (avatar tabula {}, camera {})",
                     a.visitor,

@@ -116,10 +116,13 @@ pub enum SessionMark {
     /// --join`), on the world's Nucleus subject, with the subject to send it to; `avatar`: it
     /// comes as an ultranaut of its own (`watch --avatar`), whom the world gives an avatar.
     Join { avatar: bool },
-    /// After the session so far, on the joiner's subject: how many envelopes it was, and the
-    /// avatar the world made for it, if it asked for one.
+    /// After the session so far, on the joiner's subject: how many envelopes it was (the start
+    /// mark and a snapshot of the scene), the last sequence number of each sender the snapshot
+    /// covers (live envelopes up to those were already taken), and the avatar the world made for
+    /// the joiner, if it asked for one.
     Joined {
         envelopes: u64,
+        upto: Vec<(Address, u64)>,
         avatar: Option<Avatar>,
     },
     /// Visitor `visitor` (numbered from 1 in the order they came) arrived in a served world: the

@@ -11,6 +11,7 @@ mod graph;
 mod hash;
 mod node;
 mod pick;
+mod snapshot;
 mod validate;
 
 #[cfg(test)]

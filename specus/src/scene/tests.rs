@@ -775,3 +775,77 @@ fn a_lighter_lights_the_surfaces_of_its_subtree_not_its_lines_or_points() {
         ex.drawables.iter().map(|d| (d.mesh, d.lighter)).collect();
     assert_eq!(lit, [(id(10), Some(0)), (id(20), None), (id(30), None)]);
 }
+
+#[test]
+fn a_snapshot_rebuilds_the_same_scene() {
+    let mut sg = SceneGraph::new();
+    let t = |x: f64| Transform {
+        translation: [x, 0.0, 0.0],
+        ..Transform::IDENTITY
+    };
+    group(&mut sg, 1, t(1.0), 0);
+    group(&mut sg, 2, t(2.0), 1);
+    element(&mut sg, 10, t(0.5), 2);
+    element(&mut sg, 20, t(-0.5), 1);
+    element(&mut sg, 30, t(3.0), 0);
+    // Children out of id order, a hidden group, a detached node, one never initialized.
+    sg.apply_all(&[
+        SgMessage::DetachSgNode { id: id(1) },
+        attach(1, 0),
+        SgMessage::SetSgNodeVisible {
+            id: id(2),
+            visible: false,
+        },
+        SgMessage::DetachSgNode { id: id(30) },
+        create(40, SgNodeKind::Group),
+        set(40, SgNodeDesc::Group { transform: t(4.0) }),
+    ])
+    .expect("changes");
+    node(
+        &mut sg,
+        50,
+        SgNodeDesc::Camera(CameraDesc {
+            eye: [0.0, -5.0, 1.0],
+            ..Default::default()
+        }),
+    );
+    sg.apply_all(&[
+        attach(50, 1),
+        SgMessage::SetUltranautView {
+            view: Some(Box::new(CameraDesc {
+                eye: [1.0, -4.0, 2.0],
+                ..Default::default()
+            })),
+        },
+    ])
+    .expect("camera");
+    let mut rebuilt = SceneGraph::new();
+    rebuilt
+        .apply_all(&sg.snapshot())
+        .expect("the snapshot applies");
+    assert_eq!(rebuilt.scene_hash(), sg.scene_hash());
+    // Everything but the change stamps.
+    let shape = |g: &SceneGraph| -> Vec<_> {
+        g.nodes
+            .iter()
+            .map(|(id, n)| {
+                let n = n.clone();
+                (
+                    *id,
+                    n.kind,
+                    n.desc,
+                    n.initialized,
+                    n.visible,
+                    n.parent,
+                    n.children,
+                )
+            })
+            .collect()
+    };
+    assert_eq!(shape(&rebuilt), shape(&sg));
+    assert_eq!(rebuilt.ultranaut_view(), sg.ultranaut_view());
+    assert_eq!(
+        rebuilt.node(ROOT).map(|n| n.children().to_vec()),
+        Some(vec![id(1)])
+    );
+}
