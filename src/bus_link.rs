@@ -22,10 +22,10 @@
 //!
 //! A joiner that asks for an avatar (`watch --join --avatar`) becomes the world's next visitor:
 //! before answering, the world receives it (`crate::visitors`: the Nucleus runs `_visitor_`,
-//! whose new tabula is the avatar), subscribes the avatar's subject, and names the avatar and its
-//! camera in `Joined`. What comes on an avatar's subject — the visitor's tunnel input, its leaving
-//! — is taken between frames and goes to that avatar alone; anything else there is counted and
-//! never acted on.
+//! whose new tabula is the avatar) and names the avatar and its
+//! camera in `Joined`. A visitor asks and sends its input on subjects of its own name
+//! (`crate::bus_visitors`); its tunnel input and its leaving are taken between frames and go to
+//! its avatar alone.
 
 use std::time::{Duration, Instant};
 
@@ -66,12 +66,10 @@ struct Served {
     rate: f64,
     /// The wall-clock time of the start mark.
     started: Option<Instant>,
-    /// The visitors here, each with its avatar's subject.
-    visitors: Vec<(Avatar, NatsInbox)>,
+    /// The visitors' subjects and who is here (`crate::bus_visitors`).
+    door: crate::bus_visitors::VisitorDoor,
     /// Visitors received so far (the next is numbered one more).
     arrived: u32,
-    /// Packets on avatars' subjects that were not their visitor's input or leaving.
-    ignored: u64,
     /// Late joins that came while the world waited for its parts, answered at the first frame.
     deferred: Vec<ermes::nats::Incoming>,
     /// The Nucleus's parts in other processes (`--delegate`).
@@ -89,9 +87,12 @@ impl Served {
 /// What came for a served world since the last frame, in the order it is handled.
 #[derive(Debug, Clone, PartialEq)]
 pub enum WorldRequest {
-    /// A watcher joining: answer it with the session so far on `reply`; `avatar`: it comes as a
-    /// visitor with an avatar of its own.
-    Join { reply: String, avatar: bool },
+    /// A watcher joining: answer it with the session so far on `reply`; `visitor`: it comes as a
+    /// visitor of this name with an avatar of its own (asked on its own subjects).
+    Join {
+        reply: String,
+        visitor: Option<String>,
+    },
     /// A visitor's tunnel input, for its avatar alone.
     Input { avatar: Avatar, input: TunnelInput },
     /// A visitor left: its avatar goes.
@@ -127,11 +128,11 @@ impl std::fmt::Display for SpecusLink {
                 if s.arrived > 0 {
                     write!(f, ", {} visitors with avatars", s.arrived)?;
                 }
-                if s.ignored > 0 {
+                if s.door.ignored > 0 {
                     write!(
                         f,
                         ", {} foreign packets on avatars' subjects ignored",
-                        s.ignored
+                        s.door.ignored
                     )?;
                 }
                 Ok(())
@@ -169,6 +170,7 @@ impl SpecusLink {
         let joins = bus
             .subscribe(NUCLEUS)
             .with_context(|| format!("--bus {url}: subscribing the Nucleus (late joins)"))?;
+        let door = crate::bus_visitors::VisitorDoor::open(&bus)?;
         Ok(SpecusLink {
             bus,
             inbox: None,
@@ -181,9 +183,8 @@ impl SpecusLink {
                 answered: 0,
                 rate,
                 started: None,
-                visitors: Vec::new(),
+                door,
                 arrived: 0,
-                ignored: 0,
                 deferred: Vec::new(),
                 parts: None,
             }),
@@ -306,34 +307,22 @@ impl SpecusLink {
             came.push(incoming);
         }
         for incoming in came {
+            // Here only plain joins: an avatar is asked for on the visitor's own subjects.
             if let (Some(reply), Message::Session(mark)) = (incoming.reply, &incoming.envelope.body)
                 && let SessionMark::Join { avatar } = **mark
             {
-                out.push(WorldRequest::Join { reply, avatar });
-            }
-        }
-        for (avatar, inbox) in &mut served.visitors {
-            while let Some(incoming) = self.bus.recv(inbox, Duration::ZERO)? {
-                let e = incoming.envelope;
-                let own = e.from == Address::Tabula(avatar.tabula);
-                match e.body {
-                    Message::Input(input) if own => out.push(WorldRequest::Input {
-                        avatar: *avatar,
-                        input: *input,
-                    }),
-                    Message::Session(mark)
-                        if own
-                            && *mark
-                                == (SessionMark::Leave {
-                                    visitor: avatar.visitor,
-                                }) =>
-                    {
-                        out.push(WorldRequest::Leave { avatar: *avatar });
-                    }
-                    _ => served.ignored += 1,
+                if avatar {
+                    eprintln!(
+                        "a join asked for an avatar on the Nucleus's subject: an avatar is asked for on the visitor's own subject; joined without one"
+                    );
                 }
+                out.push(WorldRequest::Join {
+                    reply,
+                    visitor: None,
+                });
             }
         }
+        served.door.take(&self.bus, &mut out)?;
         Ok(out)
     }
 
@@ -398,24 +387,22 @@ impl SpecusLink {
         }
     }
 
-    /// Serving: listens on `avatar`'s subject for its visitor's input from now on.
-    pub fn welcome(&mut self, avatar: Avatar) -> Result<()> {
-        let Some(served) = self.served.as_mut() else {
-            return Ok(());
-        };
-        let url = self.bus.url().to_string();
-        let inbox = self
-            .bus
-            .subscribe(Address::Tabula(avatar.tabula))
-            .with_context(|| format!("{url}: subscribing visitor {}'s avatar", avatar.visitor))?;
-        served.visitors.push((avatar, inbox));
-        Ok(())
+    /// Serving: whether a visitor of this name is here.
+    pub fn visitor_here(&self, name: &str) -> bool {
+        self.served.as_ref().is_some_and(|s| s.door.is_here(name))
     }
 
-    /// Serving: stops listening for `avatar`'s visitor.
+    /// Serving: visitor `name`'s input goes to `avatar` from now on.
+    pub fn welcome(&mut self, avatar: Avatar, name: String) {
+        if let Some(served) = self.served.as_mut() {
+            served.door.welcome(avatar, name);
+        }
+    }
+
+    /// Serving: `avatar`'s visitor has left.
     pub fn farewell(&mut self, avatar: Avatar) {
         if let Some(served) = self.served.as_mut() {
-            served.visitors.retain(|(a, _)| *a != avatar);
+            served.door.farewell(avatar);
         }
     }
 

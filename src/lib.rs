@@ -5,6 +5,7 @@
 
 pub mod bus_link;
 pub mod bus_parts;
+pub mod bus_visitors;
 pub mod input_script;
 pub mod parts;
 pub mod session;

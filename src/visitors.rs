@@ -51,11 +51,16 @@ pub fn serve_visitors(
                     link.farewell(avatar);
                 }
             }
-            WorldRequest::Join { reply, avatar } => {
-                let avatar = if avatar {
-                    visit(session, frame, emit)?
-                } else {
-                    None
+            WorldRequest::Join { reply, visitor } => {
+                let here =
+                    |s: &Session, n: &str| s.link.as_ref().is_some_and(|l| l.visitor_here(n));
+                let avatar = match visitor {
+                    Some(name) if here(session, &name) => {
+                        eprintln!("visitor {name} is already here: joined without another avatar");
+                        None
+                    }
+                    Some(name) => visit(session, frame, name, emit)?,
+                    None => None,
                 };
                 if let Some(link) = session.link.as_mut() {
                     link.answer_join(&reply, avatar, &session.scene)?;
@@ -66,10 +71,11 @@ pub fn serve_visitors(
     Ok(())
 }
 
-/// Receives the next visitor: its number, `_visitor_`, and its avatar's subject listened on.
+/// Receives the next visitor, `name`: its number, `_visitor_`, and its input taken from now on.
 fn visit(
     session: &mut Session,
     frame: u64,
+    name: String,
     emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>,
 ) -> Result<Option<Avatar>> {
     let Some(link) = session.link.as_mut() else {
@@ -91,8 +97,9 @@ fn visit(
         tabula: made.tabula,
         camera: made.camera,
     };
+    eprintln!("visitor {visitor} ({name}) arrived at frame {frame}");
     if let Some(link) = session.link.as_mut() {
-        link.welcome(avatar)?;
+        link.welcome(avatar, name);
     }
     Ok(Some(avatar))
 }

@@ -10,8 +10,8 @@
 //! With `--avatar` the joiner comes as a visitor with an ultranaut of its own: the world makes it an
 //! avatar (`_visitor_` in the world's tabulae), the watcher draws the world through the avatar's
 //! camera ([`SceneGraph::set_viewpoint`]), and the keys and pointer of `--input` (the script of
-//! `play --input`, its frame numbers counted from the first frame this watcher draws) go to the
-//! avatar's subject after that frame is drawn; the others see the avatar move in the scene graph
+//! `play --input`, its frame numbers counted from the first frame this watcher draws) go on the
+//! visitor's own input subject (`--name`, `ultraport::bus_visitors`) after that frame is drawn; the others see the avatar move in the scene graph
 //! the world publishes. `--frames N` leaves after N frames, and the world deletes the avatar.
 
 use std::collections::HashMap;
@@ -48,6 +48,11 @@ pub struct WatchArgs {
     /// `play --input`; frame 0 is the first frame this watcher draws).
     #[arg(long, value_name = "FILE", requires = "avatar")]
     pub input: Option<PathBuf>,
+    /// With --avatar: the visitor's name (default: $ULTRAPORT_NATS_USER): its join and its input
+    /// go on subjects of this name (`ermes.v<version>.visitor.NAME.*`), which a server's
+    /// permissions can reserve to the user of that name.
+    #[arg(long, requires = "avatar")]
+    pub name: Option<String>,
     /// Leave after drawing this many frames (with --avatar, the world then deletes the avatar).
     #[arg(long)]
     pub frames: Option<u64>,
@@ -171,8 +176,26 @@ pub fn watch(args: &WatchArgs) -> Result<()> {
         None => Vec::new(),
     };
     let mut avatar = None;
+    let name = match (&args.name, args.avatar) {
+        (Some(n), _) => Some(n.clone()),
+        (None, true) => Some(std::env::var("ULTRAPORT_NATS_USER").map_err(|_| {
+            anyhow::anyhow!("--avatar: give the visitor's --name (or ULTRAPORT_NATS_USER)")
+        })?),
+        (None, false) => None,
+    };
+    // A visitor's own subjects: where it asks for its avatar and sends its input.
+    let subjects = match &name {
+        Some(n) => Some((
+            bus.visitor_subject(n, "join")
+                .with_context(|| format!("--name {n}"))?,
+            bus.visitor_subject(n, "input")
+                .with_context(|| format!("--name {n}"))?,
+        )),
+        None => None,
+    };
     if args.join {
-        let joined = join(&bus, &mut w, timeout, args.avatar)?;
+        let ask_on = subjects.as_ref().map(|(j, _)| j.as_str());
+        let joined = join(&bus, &mut w, timeout, ask_on)?;
         had = joined.0;
         avatar = joined.1;
         if let Some(a) = avatar {
@@ -190,7 +213,11 @@ pub fn watch(args: &WatchArgs) -> Result<()> {
             println!("watch: the world made no avatar (it has no _visitor_); watching only");
         }
     }
-    let mut visitor = avatar.map(|a| VisitorLink { avatar: a, sent: 0 });
+    let mut visitor = avatar.zip(subjects).map(|(a, (_, input))| VisitorLink {
+        avatar: a,
+        subject: input,
+        sent: 0,
+    });
     loop {
         let Some(incoming) = bus.recv(&mut inbox, timeout)? else {
             bail!(
@@ -251,25 +278,25 @@ pub fn watch(args: &WatchArgs) -> Result<()> {
 /// How long a joiner waits for the world's answer to start before it asks again.
 const ASK_AGAIN: Duration = Duration::from_secs(1);
 
-/// A visitor's leg to its avatar: what it sends goes on the avatar's subject, from the avatar's
-/// address, numbered.
+/// A visitor's leg to its avatar: what it sends goes on the visitor's input subject, from the
+/// avatar's address, numbered.
 struct VisitorLink {
     avatar: Avatar,
+    subject: String,
     sent: u64,
 }
 
 impl VisitorLink {
     fn send(&mut self, bus: &NatsBus, body: Message) -> Result<()> {
         self.sent += 1;
-        let to = Address::Tabula(self.avatar.tabula);
         let e = Envelope {
             seq: self.sent,
-            from: to,
-            to,
+            from: Address::Tabula(self.avatar.tabula),
+            to: NUCLEUS,
             body,
         };
         let url = bus.url().to_string();
-        bus.publish(&e)
+        bus.publish_on(&self.subject, &e, None)
             .with_context(|| format!("{url}: sending to avatar {}", self.avatar.tabula.0))?;
         bus.flush()
             .with_context(|| format!("{url}: sending to avatar {}", self.avatar.tabula.0))?;
@@ -281,8 +308,15 @@ impl VisitorLink {
 /// avatar the world made (with `avatar`).
 type Joined = (HashMap<Address, u64>, Option<Avatar>);
 
-/// Asks the running world for the session so far (and an avatar, with `avatar`) and takes it.
-fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration, avatar: bool) -> Result<Joined> {
+/// Asks the running world for the session so far and takes it; `visitor`: asked on this
+/// visitor's join subject, for an avatar.
+fn join(
+    bus: &NatsBus,
+    w: &mut Watcher<'_>,
+    timeout: Duration,
+    visitor: Option<&str>,
+) -> Result<Joined> {
+    let avatar = visitor.is_some();
     let url = w.url;
     let (reply, mut answers) = bus
         .reply_inbox(SPECUS)
@@ -301,8 +335,11 @@ fn join(bus: &NatsBus, w: &mut Watcher<'_>, timeout: Duration, avatar: bool) -> 
     let mut asked: Option<Instant> = None;
     loop {
         if taken == 0 && asked.is_none_or(|t| t.elapsed() >= ASK_AGAIN) {
-            bus.publish_request(&ask, &reply)
-                .with_context(|| format!("--bus {url}: asking to join"))?;
+            match visitor {
+                Some(subject) => bus.publish_on(subject, &ask, Some(&reply)),
+                None => bus.publish_request(&ask, &reply),
+            }
+            .with_context(|| format!("--bus {url}: asking to join"))?;
             asked = Some(Instant::now());
         }
         let wait = if taken == 0 {

@@ -119,6 +119,9 @@ pub struct Incoming {
     pub envelope: Envelope,
     /// Where to answer, for a request ([`NatsBus::respond`]).
     pub reply: Option<String>,
+    /// The subject it came on (for an inbox of a wildcard pattern, which subject matched:
+    /// [`NatsBus::visitor_subject`]).
+    pub subject: String,
 }
 
 /// How many requests' reply subjects an inbox remembers to drop a second delivery of one.
@@ -280,6 +283,66 @@ impl NatsBus {
             })
     }
 
+    /// The subject of visitor `name`'s `what` (`join`, `input`): `<prefix>.v<version>.visitor.
+    /// <name>.<what>`, or `*` for every visitor's. A server's permissions can let each user publish
+    /// only on its own name's (`ermes.v16.visitor.al.>`), so a world knows who sent what from the
+    /// subject alone. Names are 1 to 64 of `A-Z a-z 0-9 _ -`.
+    pub fn visitor_subject(&self, name: &str, what: &str) -> Result<String, NatsError> {
+        let ok = |n: &str| {
+            (1..=64).contains(&n.len())
+                && n.bytes()
+                    .all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-')
+        };
+        if name != "*" && !ok(name) {
+            return Err(NatsError::Subscribe {
+                subject: format!("visitor.{name}"),
+                reason: "a visitor's name is 1 to 64 letters, digits, '_' or '-'".into(),
+            });
+        }
+        Ok(format!("{}.v{VERSION}.visitor.{name}.{what}", self.prefix))
+    }
+
+    /// The visitor name in a subject of [`NatsBus::visitor_subject`].
+    pub fn visitor_of(&self, subject: &str) -> Option<String> {
+        let rest = subject.strip_prefix(&format!("{}.v{VERSION}.visitor.", self.prefix))?;
+        rest.split_once('.').map(|(name, _)| name.to_string())
+    }
+
+    /// An inbox of every envelope for `address` published on subjects matching `pattern` (NATS
+    /// wildcards) from now on.
+    pub fn subscribe_pattern(
+        &self,
+        pattern: &str,
+        address: Address,
+    ) -> Result<NatsInbox, NatsError> {
+        self.subscribe_subject(pattern.to_string(), address)
+    }
+
+    /// Publishes `envelope` on `subject` (not its destination's), answers, if `reply`, to it.
+    pub fn publish_on(
+        &self,
+        subject: &str,
+        envelope: &Envelope,
+        reply: Option<&str>,
+    ) -> Result<(), NatsError> {
+        let packet = wire::encode_packet(envelope).map_err(NatsError::Encode)?;
+        let subject = subject.to_string();
+        let sent = match reply {
+            Some(r) => self.runtime.block_on(self.client.publish_with_reply(
+                subject.clone(),
+                r.to_string(),
+                packet.into(),
+            )),
+            None => self
+                .runtime
+                .block_on(self.client.publish(subject.clone(), packet.into())),
+        };
+        sent.map_err(|e| NatsError::Publish {
+            subject,
+            reason: e.to_string(),
+        })
+    }
+
     fn subscribe_subject(&self, subject: String, address: Address) -> Result<NatsInbox, NatsError> {
         let subscriber = self
             .runtime
@@ -394,6 +457,7 @@ impl NatsBus {
 impl NatsInbox {
     /// The envelope of a message for this inbox, or `None` (counted) when it is not one.
     fn accept(&mut self, message: async_nats::Message) -> Option<Incoming> {
+        let subject = message.subject.to_string();
         // The server's word that a request found no subscriber (sent to its reply subject): the
         // request was not taken, which the requester sees as no answer, not a foreign packet.
         if message.status == Some(async_nats::StatusCode::NO_RESPONDERS) {
@@ -404,10 +468,12 @@ impl NatsInbox {
                 Some(reply) => self.admit_request(reply.as_str()).then(|| Incoming {
                     envelope,
                     reply: Some(reply.to_string()),
+                    subject,
                 }),
                 None => self.admit(&envelope).then_some(Incoming {
                     envelope,
                     reply: None,
+                    subject,
                 }),
             },
             Ok(envelope) => {

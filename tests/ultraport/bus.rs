@@ -50,6 +50,11 @@ pub(super) const TOKEN: &str = "bus-test-token";
 
 /// A server with token authorisation on a free port of its own.
 pub(super) fn server(dir: &Path) -> Server {
+    server_with(dir, &format!("authorization {{ token: \"{TOKEN}\" }}"))
+}
+
+/// A server on a free port of its own with `authorization` (a nats-server configuration block).
+pub(super) fn server_with(dir: &Path, authorization: &str) -> Server {
     let bin = ["/usr/sbin/nats-server", "/usr/bin/nats-server"]
         .into_iter()
         .find(|p| Path::new(p).exists())
@@ -66,9 +71,7 @@ pub(super) fn server(dir: &Path) -> Server {
         let conf = dir.join(format!("nats-{port}.conf"));
         std::fs::write(
             &conf,
-            format!(
-                "listen: 127.0.0.1:{port}\nhttp: 127.0.0.1:{monitor}\nauthorization {{ token: \"{TOKEN}\" }}\n"
-            ),
+            format!("listen: 127.0.0.1:{port}\nhttp: 127.0.0.1:{monitor}\n{authorization}\n"),
         )
         .expect("conf");
         let mut child = Command::new(bin)
@@ -111,10 +114,15 @@ fn frames(dir: &Path) -> Vec<Vec<u8>> {
 
 /// `ultraport ARGS` started with the test's token, its output piped.
 pub(super) fn spawn(args: &[&str]) -> std::io::Result<Child> {
+    spawn_with(args, &[("ULTRAPORT_NATS_TOKEN", TOKEN)])
+}
+
+/// `ultraport ARGS` started with the environment `env` (credentials), its output piped.
+pub(super) fn spawn_with(args: &[&str], env: &[(&str, &str)]) -> std::io::Result<Child> {
     Command::new(env!("CARGO_BIN_EXE_ultraport"))
         .current_dir(support::root())
         .args(args)
-        .env("ULTRAPORT_NATS_TOKEN", TOKEN)
+        .envs(env.iter().copied())
         .env(
             "XDG_CACHE_HOME",
             Path::new(env!("CARGO_TARGET_TMPDIR")).join("xdg-cache"),
@@ -133,11 +141,16 @@ fn watch(url: &str, out: &Path, join: bool) -> Child {
 /// An `ultraport watch` child writing to `out`, with `extra` arguments, once it says it is
 /// listening.
 pub(super) fn watch_with(url: &str, out: &Path, extra: &[&str]) -> Child {
+    watch_as(url, out, extra, &[("ULTRAPORT_NATS_TOKEN", TOKEN)])
+}
+
+/// As [`watch_with`], with the environment `env` (credentials).
+pub(super) fn watch_as(url: &str, out: &Path, extra: &[&str], env: &[(&str, &str)]) -> Child {
     use std::io::{BufRead, BufReader};
     let out = out.to_string_lossy().into_owned();
     let mut args = vec!["watch", "--bus", url, "--out", &out, "--timeout", "60"];
     args.extend(extra);
-    let mut child = spawn(&args).expect("start watch");
+    let mut child = spawn_with(&args, env).expect("start watch");
     let mut line = String::new();
     BufReader::new(child.stdout.as_mut().expect("stdout"))
         .read_line(&mut line)

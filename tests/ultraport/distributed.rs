@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use crate::support::{scratch, text, ultraport};
 
-use super::bus::{server, spawn, watch_with};
+use super::bus::{server, server_with, spawn, spawn_with, watch_as, watch_with};
 
 /// The frames a watcher wrote, by frame number.
 fn frames_by_number(dir: &Path) -> std::collections::BTreeMap<u64, Vec<u8>> {
@@ -66,7 +66,7 @@ fn two_ultranauts_with_avatars_see_each_other_arrive_move_and_leave() {
     // Bea comes first and stays; once she draws, Al comes, steps twice to his right and leaves
     // after 80 frames.
     let bea_out = dir.join("bea");
-    let bea = watch_with(&url, &bea_out, &["--join", "--avatar"]);
+    let bea = watch_with(&url, &bea_out, &["--join", "--avatar", "--name", "bea"]);
     let t = Instant::now();
     while frames_by_number(&bea_out).is_empty() {
         assert!(t.elapsed().as_secs() < 60, "Bea drew nothing");
@@ -83,7 +83,9 @@ fn two_ultranauts_with_avatars_see_each_other_arrive_move_and_leave() {
     let al = watch_with(
         &url,
         &al_out,
-        &["--join", "--avatar", "--input", &script_s, "--frames", "80"],
+        &[
+            "--join", "--avatar", "--name", "al", "--input", &script_s, "--frames", "80",
+        ],
     );
     let o = world.wait_with_output().expect("the world");
     let said = text(&o.stderr);
@@ -522,4 +524,135 @@ fn tabulae_in_different_processes_talk_through_the_world() {
     );
     let o = ultraport(&["replay", &log_s, "--check"], &[]);
     assert!(o.status.success(), "{}", text(&o.stderr));
+}
+
+#[test]
+fn a_visitor_cannot_ask_or_move_as_another_when_the_server_keeps_names_apart() {
+    use ermes::nats::{NatsAuth, NatsBus};
+    use ermes::{Address, Envelope, InstanceId, Message, TunnelInput};
+    let dir = scratch("visitors-permissions");
+    let v = ermes::wire::VERSION;
+    // Each visitor may publish only on its own name's subjects (and answer inboxes).
+    let users = format!(
+        r#"authorization {{
+  users = [
+    {{ user: "world", password: "world-pw" }}
+    {{ user: "bea", password: "bea-pw", permissions: {{ publish: ["ermes.v{v}.visitor.bea.>", "_INBOX.>"], subscribe: ">" }} }}
+    {{ user: "al", password: "al-pw", permissions: {{ publish: ["ermes.v{v}.visitor.al.>", "_INBOX.>"], subscribe: ">" }} }}
+  ]
+}}"#
+    );
+    let s = server_with(&dir, &users);
+    let url = format!("nats://127.0.0.1:{}", s.port);
+    let as_user = |u: &'static str, p: &'static str| {
+        vec![("ULTRAPORT_NATS_USER", u), ("ULTRAPORT_NATS_PASSWORD", p)]
+    };
+    let log = dir.join("world.ermes");
+    let log_s = log.to_string_lossy().into_owned();
+    let world = spawn_with(
+        &[
+            "play",
+            "channels/003-orrery",
+            "--frames",
+            "150",
+            "--fps",
+            "1000",
+            "--size",
+            "160x120",
+            "--bus",
+            &url,
+            "--serve",
+            "--rate",
+            "25",
+            "--record",
+            &log_s,
+        ],
+        &as_user("world", "world-pw"),
+    )
+    .expect("start the world");
+    let bea_out = dir.join("bea");
+    let bea = watch_as(
+        &url,
+        &bea_out,
+        &["--join", "--avatar"],
+        &as_user("bea", "bea-pw"),
+    );
+    let t = Instant::now();
+    while frames_by_number(&bea_out).is_empty() {
+        assert!(t.elapsed().as_secs() < 60, "Bea drew nothing");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // Al asks for an avatar under Bea's name: the server drops his request, nobody answers.
+    let o = spawn_with(
+        &[
+            "watch",
+            "--bus",
+            &url,
+            "--out",
+            &dir.join("al").to_string_lossy(),
+            "--join",
+            "--avatar",
+            "--name",
+            "bea",
+            "--timeout",
+            "3",
+        ],
+        &as_user("al", "al-pw"),
+    )
+    .expect("al")
+    .wait_with_output()
+    .expect("al");
+    assert!(!o.status.success());
+    assert!(
+        text(&o.stderr).contains("answered the join"),
+        "{}",
+        text(&o.stderr)
+    );
+    // Al sends a key for Bea's avatar on her input subject: dropped by the server. Bea's own
+    // does the same: it arrives (so the first would have, were it allowed).
+    let key = |user: &str, password: &str, code: u32| {
+        let bus = NatsBus::connect(
+            &url,
+            &NatsAuth::UserPassword {
+                user: user.into(),
+                password: password.into(),
+            },
+            "ermes",
+        )
+        .expect("connect");
+        let subject = bus.visitor_subject("bea", "input").expect("subject");
+        let e = Envelope {
+            seq: 1,
+            from: Address::Tabula(InstanceId(5)),
+            to: Address::Subsystem(ermes::Subsystem::Nucleus),
+            body: Message::Input(Box::new(TunnelInput::Key {
+                code,
+                pressed: true,
+            })),
+        };
+        let _ = bus.publish_on(&subject, &e, None);
+        let _ = bus.flush();
+        std::thread::sleep(Duration::from_millis(300));
+    };
+    key("al", "al-pw", 83);
+    key("bea", "bea-pw", 87);
+    let o = world.wait_with_output().expect("the world");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = bea.wait_with_output().expect("Bea");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = ultraport(&["replay", &log_s, "--dump"], &[]);
+    let dump = text(&o.stdout);
+    assert!(dump.contains("SessionVisit of visitor 1"), "{dump}");
+    assert!(
+        !dump.contains("SessionVisit of visitor 2"),
+        "Al got an avatar as Bea:\n{dump}"
+    );
+    assert!(
+        dump.contains("tabula#5 -> tabula#5 Input key 87 pressed true"),
+        "Bea's own key did not reach her avatar:\n{dump}"
+    );
+    assert!(
+        !dump.contains("Input key 83"),
+        "Al's key for Bea's avatar reached it:\n{dump}"
+    );
 }
