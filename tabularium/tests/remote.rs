@@ -207,7 +207,12 @@ fn wrong_bytes_are_refused_and_nothing_is_stored() {
     let world = World::build();
     let bad = misbehaving(&world, Mode::FlipByteOf(10));
     let (_dir, local) = temp_store();
-    let client = Client::with_options(&bad.server.url(), &local, quick()).expect("client");
+    // Record by record (the batch path is the next test's).
+    let options = tabularium::remote::Options {
+        batch: 0,
+        ..quick()
+    };
+    let client = Client::with_options(&bad.server.url(), &local, options).expect("client");
     let err = client
         .ensure(Serial(1), Version::Latest)
         .expect_err("tampered");
@@ -221,6 +226,38 @@ fn wrong_bytes_are_refused_and_nothing_is_stored() {
         text.contains("tabula #10")
             && text.contains("sha256 mismatch")
             && text.contains("/v1/records/10/"),
+        "{text}"
+    );
+    assert_eq!(local.record_count().expect("count"), 0, "nothing stored");
+}
+
+#[test]
+fn a_damaged_batch_entry_is_refused_and_nothing_is_stored() {
+    let world = World::build();
+    let bad = misbehaving(&world, Mode::FlipByteOf(10));
+    let (_dir, local) = temp_store();
+    let options = tabularium::remote::Options {
+        batch: 64,
+        ..quick()
+    };
+    let client = Client::with_options(&bad.server.url(), &local, options).expect("client");
+    let err = client
+        .ensure(Serial(1), Version::Latest)
+        .expect_err("tampered");
+    let text = err.to_string();
+    assert!(
+        matches!(
+            &err,
+            RemoteError::HashMismatch {
+                serial: Serial(10),
+                check: "crc32",
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+    assert!(
+        text.contains("tabula #10") && text.contains("crc32 mismatch"),
         "{text}"
     );
     assert_eq!(local.record_count().expect("count"), 0, "nothing stored");

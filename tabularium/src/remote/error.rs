@@ -48,13 +48,15 @@ pub enum RemoteError {
         header: &'static str,
     },
     #[error(
-        "tabula {serial} ({version}) from {url}: sha256 mismatch: the server says {expected}, \
+        "tabula {serial} ({version}) from {url}: {check} mismatch: the server says {expected}, \
          the {len} bytes received hash to {actual}"
     )]
     HashMismatch {
         serial: Serial,
         version: Version,
         url: String,
+        /// `sha256` (a single record's `x-tabula-sha256`) or `crc32` (a batch entry's).
+        check: &'static str,
         expected: String,
         actual: String,
         len: usize,

@@ -1,6 +1,7 @@
 //! Records over HTTP: one record by its `GET`, with bounded retries and backoff, or many by one
-//! batch `POST` ([`super::batch`]); then the checks of each — the SHA-256 the server sent against
-//! the bytes, the decoding, and that the record is the one asked for.
+//! batch `POST` ([`super::batch`]); then the checks of each — the SHA-256 (a single record's) or the
+//! CRC-32 (a batch entry's) the server sent against the bytes, the decoding, and that the record
+//! is the one asked for.
 
 use std::time::Duration;
 
@@ -71,7 +72,7 @@ pub(super) async fn fetch(
     loop {
         match attempt_once(&http, &url, want, policy.max_bytes).await {
             Ok((bytes, sha, header_version)) => {
-                let record = verify(&url, want, &bytes, &sha, header_version)?;
+                let record = verify(&url, want, &bytes, Check::Sha256(&sha), header_version)?;
                 return Ok(Fetched {
                     want,
                     record,
@@ -175,7 +176,7 @@ pub(super) async fn fetch_batch(
                 entry.serial, entry.pin, want.serial, want.pin
             )));
         }
-        let Some((version, sha, bytes)) = entry.found else {
+        let Some((version, crc, bytes)) = entry.found else {
             return Err(RemoteError::NotFound {
                 serial: want.serial,
                 version: want.version(),
@@ -190,7 +191,7 @@ pub(super) async fn fetch_batch(
                 limit: policy.max_bytes,
             });
         }
-        let record = verify(&url, want, bytes, &hex(&sha), version)?;
+        let record = verify(&url, want, bytes, Check::Crc32(crc), version)?;
         out.push(Fetched {
             want,
             record,
@@ -279,22 +280,42 @@ async fn attempt_once(
     Ok((bytes, sha, header_version))
 }
 
+/// What a received record's bytes are checked against: a single record's SHA-256 (hex, from
+/// `x-tabula-sha256`), or a batch entry's CRC-32 ([`batch`]).
+#[derive(Debug, Clone, Copy)]
+enum Check<'a> {
+    Sha256(&'a str),
+    Crc32(u32),
+}
+
 /// The checks of a received record; see the module doc.
 fn verify(
     url: &str,
     want: Want,
     bytes: &[u8],
-    sha: &str,
+    check: Check<'_>,
     header_version: u64,
 ) -> Result<Record, RemoteError> {
     let (serial, version) = (want.serial, want.version());
-    let actual = hex(&Sha256::digest(bytes));
-    if !actual.eq_ignore_ascii_case(sha) {
+    let (name, expected, actual) = match check {
+        Check::Sha256(sha) => (
+            "sha256",
+            sha.to_ascii_lowercase(),
+            hex(&Sha256::digest(bytes)),
+        ),
+        Check::Crc32(crc) => (
+            "crc32",
+            format!("{crc:08x}"),
+            format!("{:08x}", crc32fast::hash(bytes)),
+        ),
+    };
+    if actual != expected {
         return Err(RemoteError::HashMismatch {
             serial,
             version,
             url: url.to_string(),
-            expected: sha.to_ascii_lowercase(),
+            check: name,
+            expected,
             actual,
             len: bytes.len(),
         });

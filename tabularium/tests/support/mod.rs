@@ -170,9 +170,52 @@ pub fn misbehaving(world: &World, mode: Mode) -> Bad {
     });
     let app = Router::new()
         .route("/v1/records/{serial}/{want}", get(bad_record))
+        .route("/v1/batch", axum::routing::post(bad_batch))
         .with_state(state.clone());
     let server = server::spawn_router(app, "127.0.0.1:0").expect("serve");
     Bad { server, state }
+}
+
+/// `POST /v1/batch` (format 2, `tabularium::remote` batch): the records asked for, with
+/// `FlipByteOf` one byte of that serial's flipped after its CRC-32 was taken; in every other mode
+/// a `404`, so that clients fetch record by record.
+async fn bad_batch(State(st): State<Arc<BadState>>, body: axum::body::Bytes) -> Response {
+    st.requests.fetch_add(1, Ordering::SeqCst);
+    let Mode::FlipByteOf(flip) = st.mode else {
+        return StatusCode::NOT_FOUND.into_response();
+    };
+    let asked: serde_json::Value = serde_json::from_slice(&body).expect("a batch request");
+    let items = asked["records"].as_array().expect("records").clone();
+    let snap = st.store.snapshot().expect("snapshot");
+    let mut out = b"TABB".to_vec();
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(items.len() as u32).to_le_bytes());
+    for item in items {
+        let serial = item["serial"].as_u64().expect("serial");
+        let pin = item["version"].as_u64();
+        out.extend_from_slice(&serial.to_le_bytes());
+        out.extend_from_slice(&pin.unwrap_or(0).to_le_bytes());
+        let v = pin.or_else(|| snap.latest_version(Serial(serial)).expect("latest"));
+        let bytes = v.and_then(|v| {
+            snap.get_bytes(Serial(serial), Version::Exact(v))
+                .expect("get")
+                .map(|b| (v, b))
+        });
+        let Some((v, mut bytes)) = bytes else {
+            out.push(0);
+            continue;
+        };
+        out.push(1);
+        out.extend_from_slice(&v.to_le_bytes());
+        out.extend_from_slice(&crc32fast::hash(&bytes).to_le_bytes());
+        if serial == flip {
+            let last = bytes.len() - 1;
+            bytes[last] ^= 0x55;
+        }
+        out.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
+        out.extend_from_slice(&bytes);
+    }
+    ([("content-type", "application/x-tabula-batch")], out).into_response()
 }
 
 async fn bad_record(
