@@ -98,6 +98,12 @@ pub enum TrapKind {
     /// Memory stack or heap exhausted.
     #[error("instance memory exhausted")]
     MemoryExhausted,
+    /// A variable length array declared with a size below zero.
+    #[error("variable length array of {bytes} bytes: its size is below zero")]
+    VlaSize {
+        /// The size asked for, in bytes.
+        bytes: i64,
+    },
     /// A scalar access whose address is not a multiple of its size.
     #[error("misaligned {size}-byte access at address {address:#x}")]
     Misaligned {

@@ -3,6 +3,7 @@
 use super::lvalue::Lv;
 use super::{FnGen, Target};
 use crate::front::intrinsic_sigs::INTRINSICS;
+use crate::front::source::Pos;
 use crate::front::typed::{TBin, TExpr, TK, TUn};
 use crate::front::types::{Class, Type};
 use crate::vm::ir::{Cmp, Instr, R};
@@ -156,6 +157,24 @@ impl FnGen<'_> {
         };
         self.emit(ins);
         d
+    }
+
+    /// A variable length array's allocation or freeing (`front::check::vla`): the call of the
+    /// intrinsic `name` on `arg`'s value.
+    fn vla_call(&mut self, name: &str, arg: &TExpr, pos: Pos, dst: Option<R>) -> R {
+        let r = self.tmp();
+        self.expr(arg, Some(r));
+        self.set_pos(pos);
+        if let Some((id, _)) = crate::front::intrinsic_sigs::lookup(name) {
+            self.emit(Instr::CallIntr(id, r, 1));
+        }
+        match dst {
+            Some(d) if d != r => {
+                self.emit(Instr::Mov(d, r));
+                d
+            }
+            _ => r,
+        }
     }
 
     /// Lowers `e`; the value ends up in the returned register (`dst` if given).
@@ -443,6 +462,8 @@ impl FnGen<'_> {
                 }
                 self.conv(r, &a.ty, &e.ty, dst)
             }
+            TK::VlaAlloc(a) => self.vla_call("__psaltria_vla_alloc", a, e.pos, dst),
+            TK::VlaFree(a) => self.vla_call("__psaltria_vla_free", a, e.pos, dst),
             TK::Checked(i, len) => {
                 // A sign-extended 32-bit index: extend and check in one instruction.
                 if let TK::Cast(a) = &i.kind

@@ -124,6 +124,7 @@ pub fn compile_unit(
             nlabels: 0,
             ncases: 0,
             pos: Pos::default(),
+            vla: Vec::new(),
         };
         prog.init_func = Some(all.len() as u32);
         all.push(("<init>".to_string(), &init_body, Vec::new(), Type::Void));
@@ -196,6 +197,8 @@ pub(crate) struct FnGen<'a> {
     pub labels: Vec<Option<u32>>,
     pub local_reg: Vec<R>,
     pub local_off: Vec<Option<u32>>,
+    /// The locals holding the function's variable length arrays (`TFunc::vla`).
+    pub vla: Vec<u32>,
     pub local_sizes: Vec<u32>,
     pub nlocals: u32,
     pub next: u32,
@@ -246,6 +249,7 @@ impl<'a> FnGen<'a> {
             labels: Vec::new(),
             local_reg: Vec::new(),
             local_off: Vec::new(),
+            vla: Vec::new(),
             local_sizes: Vec::new(),
             nlocals: body.locals.len() as u32,
             next: body.locals.len() as u32,
@@ -288,6 +292,23 @@ impl<'a> FnGen<'a> {
             line: p.line,
             col: p.col,
         };
+    }
+
+    /// Frees the function's variable length arrays before a return (`TFunc::vla`).
+    pub(crate) fn free_vlas(&mut self) {
+        let Some((free, _)) = crate::front::intrinsic_sigs::lookup("__psaltria_vla_free") else {
+            return;
+        };
+        for k in 0..self.vla.len() {
+            let local = crate::front::typed::TExpr {
+                kind: crate::front::typed::TK::Local(self.vla[k]),
+                ty: Type::ptr(Type::I8),
+                pos: Pos::default(),
+            };
+            let r = self.tmp();
+            self.expr(&local, Some(r));
+            self.emit(Instr::CallIntr(free, r, 1));
+        }
     }
 
     pub fn emit(&mut self, i: Instr) {
@@ -336,8 +357,10 @@ impl<'a> FnGen<'a> {
                 self.emit(st);
             }
         }
+        self.vla = f.vla.clone();
         self.stmt(&f.body);
         // Implicit return at the end.
+        self.free_vlas();
         if self.ret == Type::Void {
             self.emit(Instr::RetVoid);
         } else {

@@ -186,9 +186,14 @@ impl FnGen<'_> {
                 match e {
                     Some(e) => {
                         let r = self.expr(e, None);
+                        // (The value first: it may read a variable length array.)
+                        self.free_vlas();
                         self.emit(Instr::Ret(r));
                     }
-                    None => self.emit(Instr::RetVoid),
+                    None => {
+                        self.free_vlas();
+                        self.emit(Instr::RetVoid);
+                    }
                 }
                 self.reset_temps();
             }

@@ -121,6 +121,8 @@ pub struct Decl {
     pub storage: Storage,
     /// Position of the name.
     pub pos: Pos,
+    /// A variable length array's size expression (C99; `ty` is then the incomplete array).
+    pub vla: Option<Expr>,
 }
 
 /// A statement with its position.

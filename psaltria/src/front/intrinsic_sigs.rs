@@ -143,6 +143,9 @@ pub const INTRINSICS: &[(&str, char, &str, bool)] = &[
     ("fopen", 'p', "pp", false),
     ("remove", 'i', "p", false),
     ("rename", 'i', "pp", false),
+    // Variable length arrays (`front::check::vla`): made and freed by the compiler's code only.
+    ("__psaltria_vla_alloc", 'p', "L", false),
+    ("__psaltria_vla_free", 'v', "p", false),
 ];
 
 /// The library functions C99 added (refused by `--std c89`): the float forms of `<math.h>`, its new

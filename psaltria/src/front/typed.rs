@@ -105,6 +105,11 @@ pub enum TK {
     Cast(Box<TExpr>),
     /// Array index checked against `len`; yields the index as `long`.
     Checked(Box<TExpr>, u32),
+    /// Allocates this many bytes (a `u64` holding an `i64`) for a variable length array; yields
+    /// its address. Traps on a negative size or when it does not fit.
+    VlaAlloc(Box<TExpr>),
+    /// Frees a variable length array (void; nothing for a null pointer).
+    VlaFree(Box<TExpr>),
     /// Bit-field lvalue: bits `shift..shift + width` of the storage unit `unit` (a `Deref`
     /// lvalue of the field's declared type); sign-extended when that type is signed.
     BitField {
@@ -174,6 +179,8 @@ pub struct TFunc {
     pub ncases: u32,
     /// Position of the definition.
     pub pos: Pos,
+    /// The locals holding the function's variable length arrays, freed at every return.
+    pub vla: Vec<u32>,
 }
 
 /// A function known to the program.

@@ -285,6 +285,20 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
         return Err(TrapKind::Other(format!("unknown intrinsic {id}")));
     };
     Ok(match name {
+        "__psaltria_vla_alloc" => {
+            let n = arg(0) as i64;
+            if n < 0 {
+                return Err(TrapKind::VlaSize { bytes: n });
+            }
+            match ctx.heap.malloc(ctx.mem, ctx.sp, n.max(1) as u64) {
+                0 => return Err(TrapKind::MemoryExhausted),
+                p => p,
+            }
+        }
+        "__psaltria_vla_free" => {
+            ctx.heap.free_now(ctx.mem, arg(0))?;
+            0
+        }
         "ldexp" => {
             let e = arg(1) as u32 as i32;
             rd(libm::ldexp(d(arg(0)), e))

@@ -328,6 +328,25 @@ impl Heap {
         Ok(())
     }
 
+    /// Frees a variable length array's block (`front::check::vla`) at once, without quarantine: a
+    /// block at the heap's low end gives its memory back to the free space between stack and heap,
+    /// any other becomes reusable. So a loop over arrays of growing size runs in the memory of
+    /// the largest. Null does nothing.
+    pub fn free_now(&mut self, mem: &[u8], p: u64) -> Result<(), TrapKind> {
+        if p == 0 {
+            return Ok(());
+        }
+        let (h, total, _) = self.block(mem, p)?;
+        self.set_shadow(h, h + 8, FREED_HEADER);
+        self.set_shadow(h + 8, h + total, FREED);
+        if h == self.low {
+            self.low = h + total;
+        } else {
+            self.free.push((h, total));
+        }
+        Ok(())
+    }
+
     /// `realloc`: keeps the block when it is big enough, else moves the contents to a new
     /// block. `realloc(0, n)` is `malloc(n)`; `realloc(p, 0)` frees `p` and returns null. On
     /// failure the old block is left untouched.

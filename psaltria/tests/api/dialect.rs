@@ -15,7 +15,8 @@ fn strict_c89_names_every_c99_construct_it_refuses() {
                int main(void)\n{\n    struct S s = { .a = 1 };\n    int n = 0;\n    n += f(2);\n\
                \x20   int late = 3;\n    for (int i = 0; i < 2; i++) n += i;\n\
                \x20   n += (struct S){4}.a;\n    _Bool b = 1;\n\
-               \x20   return n + late + s.a + b + __func__[0];\n}\n";
+               \x20   return n + late + s.a + b + __func__[0];\n}\n\
+               int h(int k) { int v[k]; v[0] = k; return v[0]; }\n";
     let c99 = dialect(psaltria::Std::C99);
     assert!(compile("c99.c", src, &c99).is_ok(), "C99 accepts it all");
     let c89 = dialect(psaltria::Std::C89);
@@ -32,6 +33,7 @@ fn strict_c89_names_every_c99_construct_it_refuses() {
         ("11:10", "a compound literal"),
         ("12:5", "`_Bool`"),
         ("13:33", "`__func__`"),
+        ("15:22", "a variable length array"),
     ] {
         let line = format!("c99.c:{at}: error: {what} is C99: `--std c89` refuses it");
         assert!(errs.contains(&line), "missing {line}:\n{errs}");

@@ -141,3 +141,36 @@ fn trap_misaligned_access() {
     );
     assert_eq!(i.call(&mut NoHost, "main", &[]).ok(), Some(Value::I32(1)));
 }
+
+#[test]
+fn variable_length_arrays_trap_on_a_negative_size_and_when_they_do_not_fit() {
+    let t = trap_of(
+        "int ok() { return 1; }\nint f() {\n  int n = -3;\n  int a[n];\n  return a[0];\n}",
+        "f",
+        Limits::default(),
+    );
+    assert!(matches!(t.kind, TrapKind::VlaSize { bytes: -12 }), "{t}");
+    assert_eq!(t.line, 4, "{t}");
+    // 2 MB on a 1 MB memory.
+    let t = trap_of(
+        "int ok() { return 1; }\nint f() {\n  int n = 1 << 19;\n  int a[n];\n  a[0] = 1;\n  return a[0];\n}",
+        "f",
+        Limits::default(),
+    );
+    assert!(matches!(t.kind, TrapKind::MemoryExhausted), "{t}");
+    assert_eq!(t.line, 4, "{t}");
+    // Past its end: outside every live heap block (here, past the end of memory).
+    let t = trap_of(
+        "int ok() { return 1; }\nint f() {\n  int n = 4;\n  int a[n];\n  int *p = a;\n  return p[6];\n}",
+        "f",
+        Limits::default(),
+    );
+    assert!(
+        matches!(
+            t.kind,
+            TrapKind::HeapOverflow { .. } | TrapKind::OutOfBounds { .. }
+        ),
+        "{t}"
+    );
+    assert_eq!(t.line, 6, "{t}");
+}

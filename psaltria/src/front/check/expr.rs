@@ -309,6 +309,16 @@ impl Checker<'_> {
                     mk(TK::Deref(b(mk(TK::Local(id), pty, pos))), ty, pos)
                 }
                 Some(LSym::Global(a, t)) => self.global_lvalue(a, t, pos),
+                // A variable length array: its address (an array's name decays to it).
+                Some(LSym::Vla { ptr, .. }) => {
+                    let ty = self
+                        .f
+                        .as_ref()
+                        .and_then(|f| f.locals.get(ptr as usize))
+                        .map(|l| l.ty.clone())
+                        .ok_or(super::Fail)?;
+                    mk(TK::Cast(b(mk(TK::Local(ptr), ty.clone(), pos))), ty, pos)
+                }
                 None => match self.globals.get(name).cloned() {
                     Some(GSym::Var(a, t)) => self.global_lvalue(a, t, pos),
                     Some(GSym::Func(id)) => {
@@ -502,6 +512,12 @@ impl Checker<'_> {
                 self.convert(a, t)
             }
             ExprKind::SizeofExpr(a) => {
+                // The size a variable length array was given.
+                if let ExprKind::Ident(name) = &a.kind
+                    && let Some(LSym::Vla { bytes, .. }) = self.lookup_local(name)
+                {
+                    return Ok(mk(TK::Local(bytes), Type::U64, pos));
+                }
                 let a = self.expr(a)?;
                 if let TK::BitField { .. } = a.kind {
                     return self.err(pos, "invalid application of sizeof to a bit-field");
@@ -606,6 +622,13 @@ impl Checker<'_> {
                 }
             }
             UnOp::AddrOf => {
+                // A variable length array's address is its first element's (typed so: Psaltria
+                // has no pointer-to-VLA type).
+                if let ExprKind::Ident(name) = &a.kind
+                    && let Some(LSym::Vla { .. }) = self.lookup_local(name)
+                {
+                    return self.expr(a);
+                }
                 let x = self.expr(a)?;
                 if call_result(a) {
                     return self.err(pos, "cannot take the address of an rvalue");

@@ -8,6 +8,7 @@ mod expr;
 pub mod fold;
 mod init;
 mod member;
+mod vla;
 
 use super::ast::*;
 use super::intrinsic_sigs;
@@ -38,6 +39,12 @@ enum LSym {
     /// caller's copy, and the name denotes `*local`.
     ByRef(u32),
     Global(u32, Type),
+    /// A variable length array (`vla`): the local holding its address, and the one holding its
+    /// size in bytes.
+    Vla {
+        ptr: u32,
+        bytes: u32,
+    },
 }
 
 /// An open switch: (promoted condition type, cases, default case id).
@@ -61,6 +68,8 @@ struct FnCtx {
     /// The function's name, and the address of its `__func__` array once used (C99 6.4.2.2).
     name: Rc<str>,
     func_name: Option<u32>,
+    /// The locals holding variable length arrays (zeroed on entry, freed at every return).
+    vla: Vec<u32>,
 }
 
 /// Checker state for one translation unit.
@@ -411,6 +420,7 @@ impl<'a> Checker<'a> {
             last_param: None,
             name: fd.name.clone(),
             func_name: None,
+            vla: Vec::new(),
         };
         let mut bad = false;
         if let Type::Struct(_) = sig.ret {
@@ -494,6 +504,33 @@ impl<'a> Checker<'a> {
         let Some(ctx) = self.f.take() else {
             return Err(Fail);
         };
+        if !ctx.vla.is_empty() {
+            // No variable length array is allocated yet in a call.
+            let mut start: Vec<TStmt> = ctx
+                .vla
+                .iter()
+                .map(|&id| {
+                    let ty = ctx.locals[id as usize].ty.clone();
+                    let l = TExpr {
+                        kind: TK::Local(id),
+                        ty: ty.clone(),
+                        pos: fd.pos,
+                    };
+                    let zero = TExpr {
+                        kind: TK::Const(0),
+                        ty: ty.clone(),
+                        pos: fd.pos,
+                    };
+                    TStmt::Expr(TExpr {
+                        kind: TK::Assign(Box::new(l), Box::new(zero)),
+                        ty,
+                        pos: fd.pos,
+                    })
+                })
+                .collect();
+            start.push(body);
+            body = TStmt::Block(start);
+        }
         let mut undefined: Vec<_> = ctx
             .labels
             .iter()
@@ -512,6 +549,7 @@ impl<'a> Checker<'a> {
             nlabels: ctx.labels.len() as u32,
             ncases: ctx.ncases,
             pos: fd.pos,
+            vla: ctx.vla,
         };
         self.funcs[id as usize].body = Some(tf);
         Ok(())
@@ -762,6 +800,9 @@ impl<'a> Checker<'a> {
     }
 
     fn local_decl(&mut self, d: &Decl) -> CResult<Option<TStmt>> {
+        if let Some(size) = &d.vla {
+            return self.vla_decl(d, size);
+        }
         match d.storage {
             Storage::Typedef => return Ok(None),
             Storage::Extern => {

@@ -56,6 +56,7 @@ impl Parser<'_> {
                 init,
                 storage,
                 pos,
+                vla: None,
             });
             if !self.eat(",") {
                 break;
@@ -451,11 +452,30 @@ impl Parser<'_> {
     }
 
     /// Parses a declarator; returns name, type, position and (for functions) parameter names.
+    /// A variable length array is an error here (see [`Parser::declarator_vla`]).
     pub(super) fn declarator(&mut self, base: Type) -> PResult<Declarator> {
+        let pos = self.pos();
+        let (d, vla) = self.declarator_vla(base)?;
+        if let Some(e) = vla {
+            let _ = pos;
+            return self.error(
+                e.pos,
+                "a variable length array may only be declared as a local variable or a parameter",
+            );
+        }
+        Ok(d)
+    }
+
+    /// As [`Parser::declarator`], also allowing a variable length array: a local variable's or a
+    /// parameter's first dimension that is not a constant. Returns it as an incomplete array
+    /// with the size expression.
+    pub(super) fn declarator_vla(&mut self, base: Type) -> PResult<(Declarator, Option<Expr>)> {
         self.enter()?;
+        self.vla_size = None;
         let r = self.declarator_inner(base);
         self.leave();
-        r
+        let vla = self.vla_size.take();
+        Ok((r?, vla))
     }
 
     pub(super) fn declarator_inner(&mut self, base: Type) -> PResult<Declarator> {
@@ -513,14 +533,17 @@ impl Parser<'_> {
                 if self.eat("]") {
                     suffixes.push(Suffix::Array(None));
                 } else {
-                    let e = self.cond_expr()?;
+                    let e = self.assign_expr()?;
                     let epos = e.pos;
-                    let n = self.const_int(&e)?;
                     self.expect("]")?;
-                    if !(0..=i64::from(u32::MAX)).contains(&n) {
-                        return self.error(epos, "array size out of range");
+                    match self.eval_const(&e) {
+                        Ok(n) if !(0..=i64::from(u32::MAX)).contains(&n) => {
+                            return self.error(epos, "array size out of range");
+                        }
+                        Ok(n) => suffixes.push(Suffix::Array(Some(n as u32))),
+                        // C99: a variable length array (checked where it is declared).
+                        Err(_) => suffixes.push(Suffix::Vla(e)),
                     }
-                    suffixes.push(Suffix::Array(Some(n as u32)));
                 }
             } else if self.is("(") {
                 self.i += 1;
@@ -533,8 +556,24 @@ impl Parser<'_> {
                 break;
             }
         }
-        for s in suffixes.into_iter().rev() {
+        let outermost = suffixes.len().saturating_sub(1);
+        for (k, s) in suffixes.into_iter().rev().enumerate() {
+            let s = match s {
+                Suffix::Vla(e) if k == outermost && name.is_some() => {
+                    self.c99(e.pos, "a variable length array")?;
+                    self.vla_size = Some(e);
+                    Suffix::Array(None)
+                }
+                Suffix::Vla(e) => {
+                    return self.error(
+                        e.pos,
+                        "only the first dimension of a variable length array may vary (the array size is not a constant)",
+                    );
+                }
+                s => s,
+            };
             ty = match s {
+                Suffix::Vla(e) => return self.error(e.pos, "the array size is not a constant"),
                 Suffix::Array(n) => {
                     if matches!(ty, Type::Func(_)) {
                         return self.error(pos, "array of functions is not allowed");
@@ -587,7 +626,9 @@ impl Parser<'_> {
                 break;
             }
             let (base, _) = self.decl_specs(false)?;
-            let (name, ty, pos, _) = self.declarator(base)?;
+            // A parameter's variable length array is a pointer like any array parameter (its size
+            // expression is not evaluated).
+            let ((name, ty, pos, _), _) = self.declarator_vla(base)?;
             let ty = match ty {
                 Type::Array(e, _) => Type::Ptr(e),
                 Type::Func(f) => Type::ptr(Type::Func(f)),
@@ -669,6 +710,8 @@ pub(super) type Declarator = (Option<Rc<str>>, Type, Pos, ParamNames);
 
 pub(super) enum Suffix {
     Array(Option<u32>),
+    /// A first dimension that is not a constant: a variable length array.
+    Vla(Expr),
     Func(FuncSig),
 }
 

@@ -18,7 +18,7 @@ mod stmt;
 
 pub use literals::{char_value, parse_int_literal};
 
-use super::ast::Item;
+use super::ast::{Expr, Item};
 use super::lexer::{Tok, Token};
 use super::source::{Diags, Pos};
 use super::types::{Type, TypeTable};
@@ -67,6 +67,9 @@ pub struct Parser<'a> {
     enum_unsigned: HashMap<Rc<str>, bool>,
     /// Whether the last `enum` specifier `decl_specs` read has no negative enumerator.
     last_enum_unsigned: bool,
+    /// The size expression of the variable length array the last declarator declared (C99
+    /// 6.7.5.2: its first dimension), taken by the callers that allow one.
+    vla_size: Option<Expr>,
 }
 
 impl std::fmt::Debug for Parser<'_> {
@@ -116,6 +119,7 @@ impl<'a> Parser<'a> {
             c89: false,
             enum_unsigned: HashMap::new(),
             last_enum_unsigned: false,
+            vla_size: None,
         }
     }
 

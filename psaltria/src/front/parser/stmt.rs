@@ -68,7 +68,7 @@ impl Parser<'_> {
             let mut decls = Vec::new();
             if !self.is(";") {
                 loop {
-                    let (name, ty, dpos, _) = self.declarator(base.clone())?;
+                    let ((name, ty, dpos, _), vla) = self.declarator_vla(base.clone())?;
                     let Some(name) = name else {
                         return self.error(dpos, "expected a declarator name");
                     };
@@ -91,6 +91,7 @@ impl Parser<'_> {
                         init,
                         storage,
                         pos: dpos,
+                        vla,
                     });
                     if !self.eat(",") {
                         break;
