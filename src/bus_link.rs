@@ -368,6 +368,34 @@ impl SpecusLink {
         Ok(Some(step))
     }
 
+    /// Serving with parts: gives a lost part's `instances` to the others (`crate::bus_parts`);
+    /// what they publish is kept for late joiners. `None` when no part is left.
+    pub fn reassign(
+        &mut self,
+        instances: &[ermes::InstanceId],
+    ) -> Result<Option<crate::bus_parts::PartsStep>> {
+        let Some(served) = self.served.as_mut() else {
+            return Ok(None);
+        };
+        let Some(parts) = served.parts.as_mut() else {
+            return Ok(None);
+        };
+        let Some(step) = parts.reassign(&self.bus, instances)? else {
+            return Ok(None);
+        };
+        self.relayed += step.envelopes.len() as u64;
+        step.envelopes.iter().for_each(|e| served.took(e));
+        Ok(Some(step))
+    }
+
+    /// Serving with parts: how many still answer.
+    pub fn live_parts(&self) -> usize {
+        self.served
+            .as_ref()
+            .and_then(|s| s.parts.as_ref())
+            .map_or(0, |p| p.live().len())
+    }
+
     /// Serving with parts: tells them the world has ended.
     pub fn end_parts(&mut self) -> Result<()> {
         match self.served.as_mut().and_then(|s| s.parts.as_mut()) {

@@ -8,8 +8,9 @@
 //! eye, then `Sync { step }`; each part publishes what that produced on Specus's subject (the
 //! watchers draw it as they draw the world's), then `Done { step }` there. The world takes those
 //! messages into its own scene (for its end hash and for late joiners) until every part is done.
-//! A part that is not done within the timeout is lost: the world stops waiting for it and its
-//! cellulae are marked unavailable (`crate::parts`).
+//! A part that is not done within the timeout is lost: the world stops waiting for it, and its
+//! cellulae go to the parts left, which host them anew ([`WorldParts::reassign`]), or are marked
+//! unavailable when none is left (`crate::parts`).
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::time::{Duration, Instant};
@@ -36,6 +37,8 @@ pub struct WorldParts {
     live: Vec<u16>,
     /// What each part was given.
     hosted: BTreeMap<u16, Vec<InstanceId>>,
+    /// Every delegated instancing, to give it to another part when its own is lost.
+    given: BTreeMap<InstanceId, HostCellula>,
     /// The next part to give an instancing to (round robin over the live ones).
     next: usize,
     /// Steps synchronised so far.
@@ -117,6 +120,7 @@ impl WorldParts {
             inbox,
             live,
             hosted: BTreeMap::new(),
+            given: BTreeMap::new(),
             next: 0,
             step: 0,
             timeout,
@@ -178,6 +182,7 @@ impl WorldParts {
             let part = self.live[self.next % self.live.len()];
             self.next += 1;
             self.hosted.entry(part).or_default().push(h.instance);
+            self.given.insert(h.instance, h.clone());
             self.send(bus, part, PartMessage::Host(Box::new(h)))?;
         }
         let mut mail = mail;
@@ -244,6 +249,24 @@ impl WorldParts {
                 .push((k, self.hosted.remove(&k).unwrap_or_default()));
         }
         Ok(out)
+    }
+
+    /// Gives the delegated `instances` of a lost part to the live ones (round robin), which host
+    /// them anew from their instancing (their tabulae start again from their constructors), and
+    /// takes what that produces as a step does. `None` when no part is left.
+    pub fn reassign(
+        &mut self,
+        bus: &NatsBus,
+        instances: &[InstanceId],
+    ) -> Result<Option<PartsStep>> {
+        if self.live.is_empty() {
+            return Ok(None);
+        }
+        let hosts = instances
+            .iter()
+            .filter_map(|i| self.given.get(i).cloned())
+            .collect();
+        self.step(bus, hosts, Vec::new(), None).map(Some)
     }
 
     /// Tells every live part the world has ended.

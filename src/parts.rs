@@ -5,8 +5,9 @@
 //! delegated tabula), the delegated instancings go to the parts with the tick and the ultranaut's
 //! eye, and what the parts publish is taken into the world's own scene and recorded as remote
 //! input, so that `replay` of the world's log repeats it without the parts. A part lost at a step
-//! has its cellulae marked unavailable (their stand-ins hidden), recorded where it happened, and
-//! the world goes on without it.
+//! has its nodes removed and its cellulae given to the parts left, which host them anew (their
+//! tabulae start again from their constructors); with no part left they are marked unavailable
+//! (their stand-ins hidden). Either is recorded where it happened, and the world goes on.
 
 use anyhow::{Context, Result};
 use ermes::{Address, Message, SessionMark, Tick};
@@ -33,6 +34,17 @@ pub fn step(
     let Some(step) = link.parts_step(hosts, mail, tick.map(|t| (t, eye)))? else {
         return Ok(());
     };
+    take(session, frame, step, emit)
+}
+
+/// Takes what one step brought (module doc); a part lost then has its cellulae given to the
+/// parts left, or marked unavailable when none is left.
+fn take(
+    session: &mut Session,
+    frame: Option<u64>,
+    step: crate::bus_parts::PartsStep,
+    emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>,
+) -> Result<()> {
     let when = frame.map_or_else(|| "start-up".to_string(), |f| format!("frame {f}"));
     for e in &step.envelopes {
         if let Message::Sg(m) = &e.body {
@@ -62,6 +74,30 @@ pub fn step(
         session.apply(frame, &produced)?;
     }
     for (part, instances) in step.lost {
+        let left = session.link.as_ref().map_or(0, |l| l.live_parts());
+        if left > 0 && !instances.is_empty() {
+            eprintln!(
+                "{when}: Nucleus part {part} stopped answering; its {} cellula subtrees go to the {left} parts left (starting again from their constructors)",
+                instances.len()
+            );
+            emit(
+                NUCLEUS,
+                NUCLEUS,
+                Message::Session(Box::new(SessionMark::PartLost {
+                    part,
+                    instances: Vec::new(),
+                })),
+            )?;
+            remove_nodes_of(session, part, &instances, emit)?;
+            let again = match session.link.as_mut() {
+                Some(link) => link.reassign(&instances)?,
+                None => None,
+            };
+            if let Some(again) = again {
+                take(session, frame, again, emit)?;
+            }
+            continue;
+        }
         eprintln!(
             "{when}: Nucleus part {part} stopped answering; its {} cellula subtrees are marked unavailable",
             instances.len()
@@ -78,6 +114,42 @@ pub fn step(
         let produced = session.nucleus.drain_outputs();
         record_outputs(emit, &produced)?;
         session.apply(frame, &produced)?;
+    }
+    Ok(())
+}
+
+/// Deletes what lost part `part` made under the stand-ins of `instances` (the nodes hanging
+/// from them), for the watchers and in the world's scene; recorded as the part's own messages
+/// (inputs), so that replay deletes them too.
+fn remove_nodes_of(
+    session: &mut Session,
+    part: u16,
+    instances: &[ermes::InstanceId],
+    emit: &mut dyn FnMut(Address, Address, Message) -> Result<()>,
+) -> Result<()> {
+    let stand_ins: Vec<ermes::NodeId> = session
+        .nucleus
+        .delegations()
+        .iter()
+        .filter(|d| instances.contains(&d.instance))
+        .map(|d| d.stand_in)
+        .collect();
+    let doomed: Vec<ermes::NodeId> = stand_ins
+        .iter()
+        .filter_map(|s| session.scene.node(*s))
+        .flat_map(|n| n.children().to_vec())
+        .collect();
+    let from = crate::bus_parts::part_address(part);
+    for id in doomed {
+        let msg = ermes::SgMessage::DeleteSgNode { id };
+        emit(from, SPECUS, Message::Sg(msg.clone()))?;
+        session
+            .scene
+            .apply(&msg)
+            .with_context(|| format!("removing lost part {part}'s {id}"))?;
+        if let Some(link) = session.link.as_mut() {
+            link.mark(Message::Sg(msg))?;
+        }
     }
     Ok(())
 }

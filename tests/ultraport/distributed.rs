@@ -281,9 +281,10 @@ fn a_nucleus_spread_over_three_processes_draws_what_one_process_draws() {
     }
 }
 
-#[test]
-fn a_killed_nucleus_part_leaves_its_cellulae_unavailable_and_the_world_goes_on() {
-    let dir = scratch("parts-killed");
+/// Channel 001 over `parts` part processes, 40 frames at 10 a second, the last part killed once
+/// frame 5 is drawn: the world's log dump, what it said, and the frames (with the in-process ones).
+fn kill_a_part(name: &str, parts: u16) -> (String, String, Frames, Frames) {
+    let dir = scratch(name);
     let s = server(&dir);
     let url = format!("nats://127.0.0.1:{}", s.port);
     let want = boxes_in_process(&dir, "40");
@@ -291,6 +292,7 @@ fn a_killed_nucleus_part_leaves_its_cellulae_unavailable_and_the_world_goes_on()
     let watcher = watch_with(&url, &out, &[]);
     let log = dir.join("world.ermes");
     let log_s = log.to_string_lossy().into_owned();
+    let parts_s = parts.to_string();
     let world = spawn(&[
         "play",
         "channels/001-boxes",
@@ -306,29 +308,29 @@ fn a_killed_nucleus_part_leaves_its_cellulae_unavailable_and_the_world_goes_on()
         "--delegate",
         "zsmpl_library/Box",
         "--parts",
-        "2",
+        &parts_s,
         "--part-timeout",
         "1",
         "--record",
         &log_s,
     ])
     .expect("start the world");
-    let keeper = part(&url, 1, None);
-    let mut doomed = part(&url, 2, None);
-    // Part 2 dies once frame 5 is drawn.
+    let mut running: Vec<_> = (1..=parts).map(|k| part(&url, k, None)).collect();
+    let mut doomed = running.pop().expect("a part");
     let t = Instant::now();
     while !out.join("frame-0005.png").exists() {
         assert!(t.elapsed().as_secs() < 60, "nothing was drawn");
         std::thread::sleep(Duration::from_millis(20));
     }
-    doomed.kill().expect("kill part 2");
+    doomed.kill().expect("kill the part");
     let _ = doomed.wait();
     let o = world.wait_with_output().expect("the world");
     let said = text(&o.stderr);
     assert!(o.status.success(), "{said}");
-    assert!(said.contains("Nucleus part 2 stopped answering"), "{said}");
-    let o = keeper.wait_with_output().expect("part 1");
-    assert!(o.status.success(), "{}", text(&o.stderr));
+    for p in running {
+        let o = p.wait_with_output().expect("a part");
+        assert!(o.status.success(), "{}", text(&o.stderr));
+    }
     let o = watcher.wait_with_output().expect("watch");
     let watch_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
     assert!(o.status.success(), "{watch_said}");
@@ -336,27 +338,64 @@ fn a_killed_nucleus_part_leaves_its_cellulae_unavailable_and_the_world_goes_on()
         watch_said.contains("watched 40 of 40 frames"),
         "{watch_said}"
     );
-    // Up to the loss the frames are the in-process ones; after it, part 2's boxes are gone.
+    let o = ultraport(&["replay", &log_s, "--check"], &[]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
     let o = ultraport(&["replay", &log_s, "--dump"], &[]);
-    let dump = text(&o.stdout);
+    let got = frames_by_number(&out);
+    assert_eq!(got.len(), 40);
+    (text(&o.stdout), said, got, want)
+}
+
+type Frames = std::collections::BTreeMap<u64, Vec<u8>>;
+
+#[test]
+fn a_killed_nucleus_part_s_cellulae_move_to_the_part_left_and_the_world_goes_on() {
+    let (dump, said, got, want) = kill_a_part("parts-killed", 2);
+    assert!(
+        said.contains(
+            "Nucleus part 2 stopped answering; its 11 cellula subtrees go to the 1 parts left"
+        ),
+        "{said}"
+    );
     let lost = frames_of(&dump, "SessionPartLost: part 2 lost");
     let [lost] = lost[..] else {
         panic!("one loss of part 2 in the log:\n{dump}");
     };
     assert!((5..39).contains(&lost), "lost at frame {lost}");
-    let got = frames_by_number(&out);
-    assert_eq!(got.len(), 40);
+    // Part 1 hosts part 2's boxes anew within the frame of the loss: every frame is the
+    // in-process one.
+    for f in 0..40 {
+        assert!(
+            got[&f] == want[&f],
+            "frame {f} differs (the loss at frame {lost})"
+        );
+    }
+}
+
+#[test]
+fn the_cellulae_of_the_last_part_killed_are_marked_unavailable_and_the_world_goes_on() {
+    let (dump, said, got, want) = kill_a_part("parts-killed-last", 1);
+    assert!(
+        said.contains(
+            "Nucleus part 1 stopped answering; its 21 cellula subtrees are marked unavailable"
+        ),
+        "{said}"
+    );
+    let lost = frames_of(&dump, "SessionPartLost: part 1 lost");
+    let [lost] = lost[..] else {
+        panic!("one loss of part 1 in the log:\n{dump}");
+    };
+    assert!((5..39).contains(&lost), "lost at frame {lost}");
+    // Up to the loss the frames are the in-process ones; after it, the boxes are gone.
     for f in 0..lost {
         assert!(got[&f] == want[&f], "frame {f}, before the loss, differs");
     }
     for f in lost + 1..40 {
         assert!(
             got[&f] != want[&f],
-            "frame {f}, after the loss, still shows part 2's boxes"
+            "frame {f}, after the loss, still shows the boxes"
         );
     }
-    let o = ultraport(&["replay", &log_s, "--check"], &[]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
 }
 
 /// A channel of three tabulae that talk (ALI_SendMessage): the root instances two lamps, both
