@@ -1,7 +1,8 @@
 //! `ultraport nucleus --bus URL --part K`: a part of a Nucleus spread over processes. It offers
 //! itself to the world served at URL (`ultraport play CHANNEL --bus URL --serve --delegate
 //! legion/Name --parts N`), loads the world's channel as the world's start mark names it (the same
-//! folder, or the same store), and then hosts the cellula subtrees the world hands it: it runs
+//! folder, or the same store) with the generation budget of its own machine (its probe, with the
+//! channel's caps: each process generates its subtrees within its own resources), and then hosts the cellula subtrees the world hands it: it runs
 //! their tabulae, ticks when the world ticks, and publishes their scene-graph messages on
 //! Specus's subject for the watchers, telling the world when each step is done
 //! (`ultraport::bus_parts` has the protocol). It ends when the world does. `--record` keeps its
@@ -46,16 +47,24 @@ pub fn run(args: &NucleusPartArgs) -> Result<()> {
         .subscribe(me)
         .with_context(|| format!("--bus {url}: subscribing part {}", args.part))?;
     let timeout = Duration::from_secs_f64(args.timeout.max(0.1));
-    let start = welcome(&bus, args.part, timeout)?;
+    let mut start = welcome(&bus, args.part, timeout)?;
     let SessionMark::Start {
         channel, budget, ..
-    } = &start
+    } = &mut start
     else {
         bail!("the world at {url} answered with no start mark");
     };
-    let loaded = crate::replay_part::load_world(channel)?;
+    let channel = channel.clone();
+    let loaded = crate::replay_part::load_world(&channel)?;
+    // This process's own machine: its generation budget is its probe's, with the channel's caps
+    // (as the world's is its own), recorded in its log's start for replay.
+    let own = loaded
+        .config
+        .budget
+        .apply(nucleus::generation::MachineProbe::host().budget());
+    *budget = own.0;
     let limits = NucleusLimits {
-        generation_budget: Some(nucleus::generation::CostVector(*budget)),
+        generation_budget: Some(own),
         ..NucleusLimits::default()
     };
     let mut n = Nucleus::new(loaded.tabularium, limits);
