@@ -81,6 +81,7 @@ impl WorldParts {
             .subscribe(SPECUS)
             .with_context(|| format!("--bus {url}: subscribing Specus for the parts"))?;
         let mut live = Vec::new();
+        let mut offered: Vec<(u16, String)> = Vec::new();
         let begun = Instant::now();
         eprintln!(
             "waiting at {url} for {count} Nucleus parts (`ultraport nucleus --bus {url} --part K`)"
@@ -101,7 +102,15 @@ impl WorldParts {
             let (PartMessage::Hello { part }, Some(reply)) = (&**p, &incoming.reply) else {
                 continue;
             };
-            if !live.contains(part) {
+            // A second process offering a number already taken is not answered (it gives up
+            // naming the world it found no place in).
+            if let Some((_, first)) = offered.iter().find(|(k, _)| k == part) {
+                if first != reply {
+                    eprintln!("a second Nucleus part {part} offered itself; it is not taken");
+                    continue;
+                }
+            } else {
+                offered.push((*part, reply.clone()));
                 live.push(*part);
             }
             let welcome = Envelope {

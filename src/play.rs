@@ -197,6 +197,11 @@ pub fn play(args: &PlayArgs) -> Result<()> {
     let range = args.range()?;
     let fps = args.fps()?;
     if let Some(tabula) = &args.tabula {
+        if !args.delegate.is_empty() {
+            bail!(
+                "--delegate spreads a channel's Nucleus over processes; give a channel, not --tabula"
+            );
+        }
         return play_tabula(args, tabula, range, fps);
     }
     let Some(channel_arg) = &args.channel else {

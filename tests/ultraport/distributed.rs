@@ -231,10 +231,19 @@ fn a_nucleus_spread_over_three_processes_draws_what_one_process_draws() {
         .iter()
         .map(|p| p.to_string_lossy().into_owned())
         .collect();
-    let parts = [
-        part(&url, 1, Some(&part_logs_s[0])),
-        part(&url, 2, Some(&part_logs_s[1])),
-    ];
+    let mut first = part(&url, 1, Some(&part_logs_s[0]));
+    {
+        use std::io::{BufRead, BufReader};
+        let mut line = String::new();
+        BufReader::new(first.stdout.as_mut().expect("stdout"))
+            .read_line(&mut line)
+            .expect("part 1's first line");
+        assert!(line.starts_with("nucleus part 1: serving"), "{line}");
+    }
+    // Once the world has taken part 1, a second process offering itself as part 1 is not.
+    let twin = spawn(&["nucleus", "--bus", &url, "--part", "1", "--timeout", "3"])
+        .expect("a second part 1");
+    let parts = [first, part(&url, 2, Some(&part_logs_s[1]))];
     let o = world.wait_with_output().expect("the world");
     let said = text(&o.stderr);
     assert!(o.status.success(), "{said}");
@@ -260,6 +269,13 @@ fn a_nucleus_spread_over_three_processes_draws_what_one_process_draws() {
         hosted += n;
     }
     assert_eq!(hosted, 21, "every box hosted once");
+    let o = twin.wait_with_output().expect("the second part 1");
+    assert!(!o.status.success());
+    assert!(
+        text(&o.stderr).contains("took part 1"),
+        "{}",
+        text(&o.stderr)
+    );
     let o = watcher.wait_with_output().expect("watch");
     let watch_said = format!("{}{}", text(&o.stdout), text(&o.stderr));
     assert!(o.status.success(), "{watch_said}");
