@@ -24,7 +24,9 @@
 //! (`TextureRole::MetallicRoughness`). Version 14 added the topology of primitives
 //! (`PrimitivesDesc::topology`: triangles, lines, points). Version 15 added the late join of a
 //! served world (`SessionMark::Join`, `SessionMark::Joined`). Version 16 added visitors with
-//! avatars of their own (`SessionMark::Visit` and `Leave`, `Join::avatar`, `Joined::avatar`).
+//! avatars of their own (`SessionMark::Visit` and `Leave`, `Join::avatar`, `Joined::avatar` and
+//! `upto`: a late joiner's snapshot), and the Nucleus spread over processes
+//! (`Subsystem::NucleusPart`, `Message::Part`, `SessionMark::Parts`, `PartLost` and `Hosting`).
 //! An older log is refused with a
 //! version error rather than misread.
 
