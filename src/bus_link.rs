@@ -12,13 +12,14 @@
 //!
 //! A served world (`--serve`) is live: its frames' ticks go out at a fixed rate of wall-clock time
 //! (`--rate`, 50 per second by default: the seed's display period, whatever simulation time a
-//! frame stands for), and the world keeps everything it published. A
-//! watcher that joins late (`ultraport watch --join`) subscribes to Specus's subject, then asks on
-//! the Nucleus's subject for the session so far (`SessionMark::Join`, with its reply subject);
-//! between two frames the world sends it every envelope published until then, in order, and
-//! `SessionMark::Joined` with their count. The joiner builds the scene from those and goes on with
-//! the live envelopes it has not already had (each sender's sequence numbers tell), so it draws
-//! the following frames exactly as a watcher there from the start does.
+//! frame stands for). A watcher that joins late (`ultraport watch --join`) subscribes to
+//! Specus's subject, then asks on the Nucleus's subject for the session so far
+//! (`SessionMark::Join`, with its reply subject); between two frames the world sends it its start
+//! mark and a snapshot of its scene (`SceneGraph::snapshot`: the messages that rebuild it), then
+//! `SessionMark::Joined` with their count and the last sequence number of each sender the
+//! snapshot covers. The joiner builds the scene from those and goes on with the live envelopes
+//! after those numbers, so it draws the following frames exactly as a watcher there from the
+//! start does; the world keeps no history.
 //!
 //! A joiner that asks for an avatar (`watch --join --avatar`) becomes the world's next visitor:
 //! before answering, the world receives it (`crate::visitors`: the Nucleus runs `_visitor_`,
@@ -295,7 +296,7 @@ impl SpecusLink {
     }
 
     /// Serving: what came since the last call — joins on the Nucleus's subject, then each
-    /// visitor's input and leaving on its avatar's subject (module doc). Anything else is ignored
+    /// visitor's input and leaving on its own subjects (`crate::bus_visitors`). Anything else is ignored
     /// (malformed packets are counted by the inboxes and never acted on; foreign ones here).
     pub fn requests(&mut self) -> Result<Vec<WorldRequest>> {
         let Some(served) = self.served.as_mut() else {
