@@ -217,7 +217,9 @@ impl Default for MaterialDesc {
 
 /// Indexed triangles, line segments or points ([`Topology`]). `normals` and `uvs` are empty or as
 /// long as `positions`; `colors`, when present, disables lighting on the geometry (seed G8), unless
-/// the material says they are lit ([`MaterialDesc::lit_vertex_colors`]).
+/// the material says they are lit ([`MaterialDesc::lit_vertex_colors`]). `tangents`, empty or as
+/// long as `positions`, are a model's own (glTF's `TANGENT`: xyz and the bitangent's sign in w,
+/// ±1): a normal-mapped material uses them instead of the MikkTSpace ones Specus generates.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct PrimitivesDesc {
     pub positions: Vec<[f32; 3]>,
@@ -226,6 +228,7 @@ pub struct PrimitivesDesc {
     pub colors: Vec<[f32; 4]>,
     pub indices: Vec<u32>,
     pub topology: Topology,
+    pub tangents: Vec<[f32; 4]>,
 }
 
 /// What the indices of a [`PrimitivesDesc`] make: triangles (three indices each), line segments

@@ -137,6 +137,8 @@ impl AliCall<'_> {
         } else {
             Vec::new()
         };
+        // The model's own tangents, when it has them (what a normal map is turned by).
+        p.tangents = data.tangents;
         p.indices = data.indices;
         p.topology = match data.topology {
             mesh::MeshTopology::Triangles => ermes::Topology::Triangles,

@@ -771,7 +771,7 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         name: "ALI_SgPrimitivesFromData",
         params: &[(U32, "node"), (U32, "item"), (U32, "flags")],
         ret: U32,
-        doc: "Fills a primitives node from Data item number `item` (from 0, in name order) of the calling tabula, a mesh in the Tabularium mesh format; flag UM_SG_DATA_COLORS also sends its vertex colours (which turn lighting off). Returns its primitive count (triangles, line segments or points, as the item's topology says).",
+        doc: "Fills a primitives node from Data item number `item` (from 0, in name order) of the calling tabula, a mesh in the Tabularium mesh format; flag UM_SG_DATA_COLORS also sends its vertex colours (which turn lighting off); its own tangents, when it has them, are always sent. Returns its primitive count (triangles, line segments or points, as the item's topology says).",
     },
     AliSignature {
         function: AliFn::SgMaterialAlpha,

@@ -88,6 +88,23 @@ impl Model {
         self.meshes.len() - 1
     }
 
+    /// Adds float attribute `name` (`type_` `VEC3`, `VEC4`...) of `values` (flattened) to mesh
+    /// `mesh`'s first primitive.
+    pub fn attribute(
+        &mut self,
+        mesh: usize,
+        name: &str,
+        type_: &str,
+        values: &[f32],
+        count: usize,
+    ) {
+        let v = self.view(&f32s(values));
+        let a = self.accessor(json!({
+            "bufferView": v, "componentType": 5126, "count": count, "type": type_
+        }));
+        self.meshes[mesh]["primitives"][0]["attributes"][name] = json!(a);
+    }
+
     /// A unit quad in the XY plane at `x`, facing +Z, with UVs (v = 0 at the top).
     pub fn quad(&mut self, x: f32, material: Option<usize>) -> usize {
         self.mesh(

@@ -30,6 +30,7 @@ fn quad() -> Vec<u8> {
         colors: vec![[1.0, 0.0, 0.0, 1.0]; 4],
         indices: vec![0, 1, 2, 0, 2, 3],
         topology: MeshTopology::Triangles,
+        tangents: Vec::new(),
     }
     .encode()
 }

@@ -131,6 +131,7 @@ pub fn with_tangents(p: &PrimitivesDesc) -> (PrimitivesDesc, Vec<[f32; 4]>) {
             Vec::new()
         },
         indices,
+        tangents: Vec::new(),
     };
     (desc, vertices.iter().map(|v| v.tangent).collect())
 }
@@ -141,7 +142,7 @@ pub fn with_tangents(p: &PrimitivesDesc) -> (PrimitivesDesc, Vec<[f32; 4]>) {
 /// (a UV seam or a mirror). Also returns the new indices. Degenerate corners (no UV gradient) keep
 /// a zero tangent, which the shader treats as "no normal map here".
 pub(crate) fn build_vertices_with_tangents(p: &PrimitivesDesc) -> (Vec<Vertex>, Vec<u32>, bool) {
-    let (vertices, has_colors) = build_vertices(p);
+    let (mut vertices, has_colors) = build_vertices(p);
     let indices: Vec<u32> = p
         .indices
         .iter()
@@ -149,6 +150,13 @@ pub(crate) fn build_vertices_with_tangents(p: &PrimitivesDesc) -> (Vec<Vertex>, 
         .filter(|&i| (i as usize) < vertices.len())
         .collect();
     let indices = &indices[..indices.len() / 3 * 3];
+    // The model's own tangents, when it has them (glTF: used as given).
+    if p.tangents.len() == p.positions.len() && !p.tangents.is_empty() {
+        for (v, t) in vertices.iter_mut().zip(&p.tangents) {
+            v.tangent = *t;
+        }
+        return (vertices, indices.to_vec(), has_colors);
+    }
     let mut corners = Corners {
         vertices: &vertices,
         indices,

@@ -113,6 +113,33 @@ fn invalid_primitives_are_rejected() {
         ),
         (
             PrimitivesDesc {
+                tangents: vec![[1.0, 0.0, 0.0, 1.0]; 2],
+                ..tri()
+            },
+            |f| {
+                matches!(
+                    f,
+                    PrimitivesFault::LengthMismatch {
+                        attribute: "tangents",
+                        len: 2,
+                        expected: 3
+                    }
+                )
+            },
+        ),
+        (
+            PrimitivesDesc {
+                tangents: vec![
+                    [1.0, 0.0, 0.0, 1.0],
+                    [0.0, 1.0, 0.0, 0.0],
+                    [1.0, 0.0, 0.0, -1.0],
+                ],
+                ..tri()
+            },
+            |f| matches!(f, PrimitivesFault::TangentSign { vertex: 1, w } if *w == 0.0),
+        ),
+        (
+            PrimitivesDesc {
                 indices: vec![0, 1, 2],
                 topology: ermes::Topology::Lines,
                 ..tri()

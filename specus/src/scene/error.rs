@@ -182,6 +182,9 @@ pub enum PrimitivesFault {
         vertex: usize,
     },
 
+    #[error("tangents[{vertex}] has w = {w}: the bitangent's sign is 1 or -1")]
+    TangentSign { vertex: usize, w: f32 },
+
     #[error("{count} indices is not a multiple of 3 (triangle list)")]
     IndexCountNotTriangles { count: usize },
 

@@ -132,6 +132,12 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
                 h.u32(0x746f_706f);
                 h.u32(p.topology.index());
             }
+            // A model's own tangents (none add nothing, as above).
+            if !p.tangents.is_empty() {
+                h.u32(0x7461_6e67);
+                h.u64(p.tangents.len() as u64);
+                p.tangents.iter().for_each(|v| h.f32s(v));
+            }
         }
         SgNodeDesc::Texture(t) => {
             h.u32(5);

@@ -148,6 +148,7 @@ pub(crate) fn validate_primitives(p: &PrimitivesDesc) -> Result<(), PrimitivesFa
         ("normals", p.normals.len()),
         ("uvs", p.uvs.len()),
         ("colors", p.colors.len()),
+        ("tangents", p.tangents.len()),
     ];
     for (attribute, len) in lens {
         if len != 0 && len != n {
@@ -172,6 +173,18 @@ pub(crate) fn validate_primitives(p: &PrimitivesDesc) -> Result<(), PrimitivesFa
     }
     if let Some(v) = p.colors.iter().position(|v| !finite(v)) {
         return non_finite("colors", v);
+    }
+    if let Some(v) = p.tangents.iter().position(|v| !finite(v)) {
+        return non_finite("tangents", v);
+    }
+    // A tangent's w is the bitangent's sign: +1 or -1 (glTF), anything else is no tangent frame.
+    if let Some((vertex, t)) = p
+        .tangents
+        .iter()
+        .enumerate()
+        .find(|(_, t)| t[3] != 1.0 && t[3] != -1.0)
+    {
+        return Err(PrimitivesFault::TangentSign { vertex, w: t[3] });
     }
     let count = p.indices.len();
     match p.topology {

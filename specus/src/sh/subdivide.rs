@@ -179,6 +179,8 @@ pub fn subdivide(
             Vec::new()
         },
         indices: Vec::new(),
+        // New vertices have no tangent of the model's: MikkTSpace's are generated for them all.
+        tangents: Vec::new(),
     };
     if max_edge.is_nan() || max_edge <= 0.0 || max_edge.is_infinite() {
         out.indices = p.indices.clone();

@@ -60,6 +60,7 @@ fn render(sampler: SamplerDesc) -> FrameImage {
         uvs: vec![[0.0, 2.0], [2.0, 2.0], [2.0, 0.0], [0.0, 0.0]],
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
+        tangents: Vec::new(),
     };
     node(&mut sg, 12, SgNodeDesc::Primitives(prims), 10);
     let settings = RenderSettings {

@@ -62,6 +62,7 @@ fn roof() -> PrimitivesDesc {
         uvs: vec![[0.0; 2]; 4],
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
+        tangents: Vec::new(),
     }
 }
 
@@ -377,6 +378,7 @@ fn wall() -> PrimitivesDesc {
         uvs: vec![[0.0; 2]; 4],
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
+        tangents: Vec::new(),
     }
 }
 
@@ -468,6 +470,7 @@ fn plane() -> PrimitivesDesc {
         uvs: vec![[0.0; 2]; 4],
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
+        tangents: Vec::new(),
     }
 }
 

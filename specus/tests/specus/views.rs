@@ -148,6 +148,7 @@ fn a_view_texture_shows_another_cameras_live_view() {
             uvs: vec![[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]],
             colors: Vec::new(),
             indices: vec![0, 2, 1, 0, 3, 2],
+            tangents: Vec::new(),
         }),
         30,
     );

@@ -47,6 +47,7 @@ pub fn quad(half: f32) -> PrimitivesDesc {
         uvs: vec![[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]],
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
+        tangents: Vec::new(),
     }
 }
 

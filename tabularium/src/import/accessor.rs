@@ -25,6 +25,8 @@ pub(crate) enum Attr {
     TexCoord,
     /// COLOR_n: VEC3 or VEC4 of FLOAT, or normalized UNSIGNED_BYTE / UNSIGNED_SHORT.
     Color,
+    /// TANGENT: VEC4 of FLOAT; quantized, also of normalized BYTE or SHORT.
+    Tangent,
     /// An animation sampler's input: SCALAR of FLOAT (seconds).
     KeyTimes,
     /// Translation or scale keys: VEC3 of FLOAT; quantized, also of (normalized) BYTE,
@@ -48,6 +50,7 @@ impl Attr {
             Attr::Normal => ty == Type::Vec3 && (float || quantized && snorm),
             Attr::TexCoord => ty == Type::Vec2 && (float || unorm || quantized && small),
             Attr::Color => matches!(ty, Type::Vec3 | Type::Vec4) && (float || unorm),
+            Attr::Tangent => ty == Type::Vec4 && (float || quantized && snorm),
             Attr::KeyTimes => ty == Type::Scalar && float,
             Attr::KeyVec3 => ty == Type::Vec3 && (float || quantized && small),
             Attr::KeyRotation => ty == Type::Vec4 && (float || normalized && small),
@@ -66,6 +69,10 @@ impl Attr {
             }
             (Attr::TexCoord, true) => "VEC2 of FLOAT, BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT",
             (Attr::Color, _) => "VEC3/VEC4 of FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT",
+            (Attr::Tangent, false) => {
+                "VEC4 of FLOAT (other component types need KHR_mesh_quantization)"
+            }
+            (Attr::Tangent, true) => "VEC4 of FLOAT or normalized BYTE/SHORT",
             (Attr::KeyTimes, _) => "SCALAR of FLOAT",
             (Attr::KeyVec3, false) => "VEC3 of FLOAT (others need KHR_mesh_quantization)",
             (Attr::KeyVec3, true) => "VEC3 of FLOAT, BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT",

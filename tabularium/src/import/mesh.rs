@@ -12,13 +12,15 @@
 //! 0      4     magic         "UMSH" (0x55 0x4d 0x53 0x48)
 //! 4      2     version       u16, = 1 (MESH_FORMAT_VERSION); any other value is rejected
 //! 6      2     flags         u16: bit 0 normals, bit 1 uvs, bit 2 colours, bits 3–4 the topology
-//!                            (0 triangles, 1 lines, 2 points; 3 is invalid); other bits must be 0
+//!                            (0 triangles, 1 lines, 2 points; 3 is invalid), bit 5 tangents;
+//!                            other bits must be 0
 //! 8      4     vertex_count  u32
 //! 12     4     index_count   u32, a multiple of 3 (triangles) or 2 (lines)
 //! 16     ...   positions     vertex_count × 3 f32          (x, y, z; metres)
 //!              normals       vertex_count × 3 f32          if flag bit 0 (unit length)
 //!              uvs           vertex_count × 2 f32          if flag bit 1 (v = 0 is the image's top row)
 //!              colours       vertex_count × 4 f32          if flag bit 2 (linear RGBA)
+//!              tangents      vertex_count × 4 f32          if flag bit 5 (xyz, w = ±1: glTF's)
 //!              indices       index_count × u32             counter-clockwise triangles (or segments,
 //!                                                          or points), each < vertex_count
 //! ```
@@ -43,6 +45,7 @@ const FLAG_UVS: u16 = 2;
 const FLAG_COLORS: u16 = 4;
 const TOPOLOGY_SHIFT: u16 = 3;
 const TOPOLOGY_MASK: u16 = 3 << TOPOLOGY_SHIFT;
+const FLAG_TANGENTS: u16 = 32;
 
 /// What a mesh item's indices make.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -85,8 +88,8 @@ impl MeshTopology {
     }
 }
 
-/// One primitive's triangles, segments or points. `normals`, `uvs` and `colors` are empty or as long
-/// as `positions`.
+/// One primitive's triangles, segments or points. `normals`, `uvs`, `colors` and `tangents` (the
+/// model's own: xyz and the bitangent's sign, ±1) are empty or as long as `positions`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MeshData {
     pub positions: Vec<[f32; 3]>,
@@ -95,6 +98,7 @@ pub struct MeshData {
     pub colors: Vec<[f32; 4]>,
     pub indices: Vec<u32>,
     pub topology: MeshTopology,
+    pub tangents: Vec<[f32; 4]>,
 }
 
 /// Why a mesh item could not be decoded.
@@ -153,6 +157,7 @@ impl MeshData {
             ("normals", self.normals.len()),
             ("uvs", self.uvs.len()),
             ("colours", self.colors.len()),
+            ("tangents", self.tangents.len()),
         ] {
             if len != 0 && len != n {
                 return Err(format!("{len} {what} for {n} positions"));
@@ -175,9 +180,16 @@ impl MeshData {
         let finite = self.positions.iter().flatten().all(|x| x.is_finite())
             && self.normals.iter().flatten().all(|x| x.is_finite())
             && self.uvs.iter().flatten().all(|x| x.is_finite())
-            && self.colors.iter().flatten().all(|x| x.is_finite());
+            && self.colors.iter().flatten().all(|x| x.is_finite())
+            && self.tangents.iter().flatten().all(|x| x.is_finite());
         if !finite {
             return Err("a vertex attribute is not finite".into());
+        }
+        if let Some(t) = self.tangents.iter().find(|t| t[3] != 1.0 && t[3] != -1.0) {
+            return Err(format!(
+                "a tangent's w is {} (the bitangent's sign: 1 or -1)",
+                t[3]
+            ));
         }
         Ok(())
     }
@@ -196,9 +208,13 @@ impl MeshData {
         if !self.colors.is_empty() {
             flags |= FLAG_COLORS;
         }
+        if !self.tangents.is_empty() {
+            flags |= FLAG_TANGENTS;
+        }
         let floats = n * (3 + 3 * usize::from(!self.normals.is_empty()))
             + n * (2 * usize::from(!self.uvs.is_empty())
-                + 4 * usize::from(!self.colors.is_empty()));
+                + 4 * usize::from(!self.colors.is_empty())
+                + 4 * usize::from(!self.tangents.is_empty()));
         let mut out = Vec::with_capacity(MESH_HEADER_LEN + 4 * (floats + self.indices.len()));
         out.extend_from_slice(&MESH_MAGIC);
         out.extend_from_slice(&MESH_FORMAT_VERSION.to_le_bytes());
@@ -213,6 +229,7 @@ impl MeshData {
         self.normals.iter().for_each(|p| put(p));
         self.uvs.iter().for_each(|p| put(p));
         self.colors.iter().for_each(|p| put(p));
+        self.tangents.iter().for_each(|p| put(p));
         for i in &self.indices {
             out.extend_from_slice(&i.to_le_bytes());
         }
@@ -277,7 +294,7 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
         );
     }
     let flags = u16::from_le_bytes([bytes[6], bytes[7]]);
-    if flags & !(FLAG_NORMALS | FLAG_UVS | FLAG_COLORS | TOPOLOGY_MASK) != 0 {
+    if flags & !(FLAG_NORMALS | FLAG_UVS | FLAG_COLORS | FLAG_TANGENTS | TOPOLOGY_MASK) != 0 {
         return fail(6, format!("unknown flags {flags:#06x}"));
     }
     let Some(topology) = MeshTopology::from_bits(flags) else {
@@ -293,8 +310,11 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
         );
     }
     let has = |f: u16| usize::from(flags & f != 0);
-    let per_vertex =
-        4 * (3 + 3 * has(FLAG_NORMALS) + 2 * has(FLAG_UVS) + 4 * has(FLAG_COLORS)) as u64;
+    let per_vertex = 4
+        * (3 + 3 * has(FLAG_NORMALS)
+            + 2 * has(FLAG_UVS)
+            + 4 * has(FLAG_COLORS)
+            + 4 * has(FLAG_TANGENTS)) as u64;
     let expected = (MESH_HEADER_LEN as u64)
         .checked_add((n as u64).saturating_mul(per_vertex))
         .and_then(|x| x.checked_add((ni as u64).checked_mul(4)?));
@@ -323,6 +343,11 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
     } else {
         Vec::new()
     };
+    let tangents = if flags & FLAG_TANGENTS != 0 {
+        c.f32s::<4>(n)?
+    } else {
+        Vec::new()
+    };
     let mut indices = Vec::with_capacity(ni);
     for _ in 0..ni {
         let at = c.pos;
@@ -339,6 +364,7 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
         colors,
         indices,
         topology,
+        tangents,
     })
 }
 
@@ -402,6 +428,7 @@ mod tests {
             colors: vec![[1.0, 0.5, 0.25, 1.0]; 4],
             indices: vec![0, 1, 2, 2, 1, 3],
             topology: MeshTopology::Triangles,
+            tangents: Vec::new(),
         }
     }
 
@@ -419,9 +446,22 @@ mod tests {
             colors: Vec::new(),
             ..m
         };
-        assert_eq!(decode(&bare.encode()), Ok(bare));
+        assert_eq!(decode(&bare.encode()), Ok(bare.clone()));
         let empty = MeshData::default();
         assert_eq!(decode(&empty.encode()), Ok(empty));
+        // A model's own tangents travel too; a w that is not a sign is refused.
+        let n = bare.positions.len();
+        let tangents = MeshData {
+            tangents: vec![[1.0, 0.0, 0.0, -1.0]; n],
+            ..bare.clone()
+        };
+        assert_eq!(tangents.check(), Ok(()));
+        assert_eq!(decode(&tangents.encode()), Ok(tangents.clone()));
+        let bad = MeshData {
+            tangents: vec![[1.0, 0.0, 0.0, 0.5]; n],
+            ..bare
+        };
+        assert!(bad.check().expect_err("w 0.5").contains("sign"));
     }
 
     #[test]

@@ -221,6 +221,36 @@ pub(crate) fn convert(
         }
         None => Vec::new(),
     };
+    // The model's own tangents (glTF: used as given, with its normals), unless a texture
+    // transform was applied to the UVs at import (its tangents belong to the untransformed ones).
+    let tangents = match attribute(prim, Semantic::Tangents) {
+        Some(_) if !surface || normals.is_empty() || uvs.is_empty() => Vec::new(),
+        Some(_) if uv_transform.is_some() => {
+            notes.push(format!(
+                "{path}: its TANGENT belongs to UVs that KHR_texture_transform changed; tangents generated instead"
+            ));
+            Vec::new()
+        }
+        Some(i) => {
+            let (flat, _) =
+                reader.floats(i, Attr::Tangent, &format!("{path}.attributes.TANGENT"))?;
+            let tangents: Vec<[f32; 4]> = chunks(&flat, 4);
+            same_count("TANGENT", tangents.len())?;
+            tangents
+                .into_iter()
+                .map(|t| {
+                    let len = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+                    let sign = if t[3] < 0.0 { -1.0 } else { 1.0 };
+                    if len > 1e-12 && len.is_finite() {
+                        [t[0] / len, t[1] / len, t[2] / len, sign]
+                    } else {
+                        [1.0, 0.0, 0.0, sign]
+                    }
+                })
+                .collect()
+        }
+        None => Vec::new(),
+    };
     let data = MeshData {
         positions,
         normals,
@@ -228,6 +258,7 @@ pub(crate) fn convert(
         colors,
         indices,
         topology,
+        tangents,
     };
     data.check()
         .map_err(|problem| reader.ctx.accessor(&path, problem))?;

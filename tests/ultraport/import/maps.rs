@@ -1,5 +1,5 @@
 //! Surface maps of imported materials: a normal map turns the shading normal in the frame of the
-//! MikkTSpace tangents Specus generates, an occlusion map darkens the ambient term, an emissive map
+//! model's own tangents, or of the MikkTSpace tangents Specus generates when it has none, an occlusion map darkens the ambient term, an emissive map
 //! multiplies the emissive colour, a metallic-roughness map gives each fragment the specular
 //! colour and shininess its factors alone would — each checked against the Phong value it must give.
 
@@ -59,6 +59,7 @@ fn quad_model(extra: serde_json::Value, maps: &[(&str, Vec<u8>)]) -> Vec<u8> {
         }
     }
     let grey = m.material(mat);
+    let quad_at = m.meshes.len();
     let quad = m.mesh(
         &[
             [-1.0, -1.0, 0.0],
@@ -70,6 +71,12 @@ fn quad_model(extra: serde_json::Value, maps: &[(&str, Vec<u8>)]) -> Vec<u8> {
         &[0, 1, 2, 0, 2, 3],
         Some(grey),
     );
+    // `"tangent"`: the model's own tangent for every vertex (with +Z normals).
+    if let Some(t) = extra.get("tangent").and_then(|t| t.as_array()) {
+        let t: Vec<f32> = t.iter().map(|x| x.as_f64().unwrap_or(0.0) as f32).collect();
+        m.attribute(quad_at, "NORMAL", "VEC3", &[0.0, 0.0, 1.0].repeat(4), 4);
+        m.attribute(quad_at, "TANGENT", "VEC4", &t.repeat(4), 4);
+    }
     let sun = m.light(json!({ "type": "directional", "intensity": SUN }));
     // `"head_on"`: the sun shines along the quad's normal, from a camera on that normal.
     let toward = if extra.get("head_on").is_some() {
@@ -121,6 +128,15 @@ fn normal_occlusion_and_emissive_maps_shade_as_phong_says() {
             "AwayFromSun",
             quad_model(json!({}), &[("normalTexture", towards(-1.0))]),
         ),
+        // The same map as TowardsSun, but the model's own tangents point along -X: its normals
+        // tilt away from the sun.
+        (
+            "OwnTangents",
+            quad_model(
+                json!({ "tangent": [-1.0, 0.0, 0.0, 1.0] }),
+                &[("normalTexture", towards(1.0))],
+            ),
+        ),
         (
             "Glowing",
             quad_model(
@@ -153,6 +169,7 @@ fn normal_occlusion_and_emissive_maps_shade_as_phong_says() {
         ("Plain", lit(45f64.to_radians().cos())),
         ("TowardsSun", lit(15f64.to_radians().cos())),
         ("AwayFromSun", lit(75f64.to_radians().cos())),
+        ("OwnTangents", lit(75f64.to_radians().cos())),
         // The emissive factor times the emissive map's (sRGB) texel.
         (
             "Glowing",
