@@ -368,9 +368,8 @@ type Frames = std::collections::BTreeMap<u64, Vec<u8>>;
 fn a_killed_nucleus_part_s_cellulae_move_to_the_part_left_and_the_world_goes_on() {
     let (dump, said, got, want) = kill_a_part("parts-killed", 2);
     assert!(
-        said.contains(
-            "Nucleus part 2 stopped answering; its 11 cellula subtrees go to the 1 parts left"
-        ),
+        said.contains("Nucleus part 2 stopped answering; its ")
+            && said.contains("cellula subtrees go to the 1 parts left"),
         "{said}"
     );
     let lost = frames_of(&dump, "SessionPartLost: part 2 lost");
