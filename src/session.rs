@@ -162,8 +162,10 @@ pub struct Session {
     pub budget: CostVector,
     /// `--bus`: scene-graph messages reach Specus through this NATS server.
     pub link: Option<crate::bus_link::SpecusLink>,
-    /// The tabulae whose instances go to the Nucleus's parts (`--delegate`).
+    /// The tabulae whose instances go to the Nucleus's parts (`--delegate`), and how many parts
+    /// the world waited for.
     pub delegated: Vec<String>,
+    pub parts: u16,
 }
 
 /// How a playback runs besides its channel: [`Session::adaptive`] and [`Session::picks`].
@@ -283,6 +285,7 @@ impl Session {
             budget,
             link: None,
             delegated: delegated.to_vec(),
+            parts: 0,
         };
         Ok((session, config, produced))
     }
@@ -315,6 +318,7 @@ impl Session {
             budget,
             link: None,
             delegated: Vec::new(),
+            parts: 0,
         };
         Ok((session, produced))
     }
@@ -469,6 +473,11 @@ pub fn play_session(
     session.picks = options.picks;
     session.inputs = options.inputs;
     session.link = link;
+    session.parts = if options.delegate.is_empty() {
+        0
+    } else {
+        options.parts
+    };
     play_started(session, startup, start, frames, record, on_frame)
 }
 
@@ -505,7 +514,7 @@ pub fn play_started(
     if !session.delegated.is_empty() {
         let parts = Message::Session(Box::new(SessionMark::Parts {
             delegated: session.delegated.clone(),
-            parts: 0,
+            parts: session.parts,
         }));
         emit(NUCLEUS, NUCLEUS, parts)?;
     }

@@ -120,8 +120,8 @@ pub struct Incoming {
     /// Where to answer, for a request ([`NatsBus::respond`]).
     pub reply: Option<String>,
     /// The subject it came on (for an inbox of a wildcard pattern, which subject matched:
-    /// [`NatsBus::visitor_subject`]).
-    pub subject: String,
+    /// [`NatsBus::visitor_subject`]); the client's own, moved, so taking it costs nothing.
+    pub subject: async_nats::Subject,
 }
 
 /// How many requests' reply subjects an inbox remembers to drop a second delivery of one.
@@ -457,7 +457,7 @@ impl NatsBus {
 impl NatsInbox {
     /// The envelope of a message for this inbox, or `None` (counted) when it is not one.
     fn accept(&mut self, message: async_nats::Message) -> Option<Incoming> {
-        let subject = message.subject.to_string();
+        let subject = message.subject;
         // The server's word that a request found no subscriber (sent to its reply subject): the
         // request was not taken, which the requester sees as no answer, not a foreign packet.
         if message.status == Some(async_nats::StatusCode::NO_RESPONDERS) {
