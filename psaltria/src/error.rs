@@ -180,6 +180,13 @@ pub enum TrapKind {
         /// The limit.
         limit: usize,
     },
+    /// Compiled code went deeper into the native stack than the compiling tier allows (a
+    /// recursion of large functions; the interpreter would have gone on).
+    #[error("native stack exhausted (compiled tier): too deep a recursion of large functions")]
+    NativeStack,
+    /// The program could not be compiled to native code (`Tier::Compiled`).
+    #[error("{0}")]
+    Jit(crate::jit::JitError),
     /// Control reached the end of a non-void function and its value was used by the host.
     #[error("{0}")]
     Other(String),

@@ -4,7 +4,7 @@ use crate::error::{Trap, TrapKind};
 use crate::program::Program;
 use crate::vm::exec::{Fault, Machine, Outputs};
 use crate::vm::memory::Heap;
-use crate::{Host, Limits, Value};
+use crate::{Host, Limits, Tier, Value};
 use std::sync::Arc;
 
 /// A host that provides no functions (for programs without imports).
@@ -90,6 +90,13 @@ impl Instance {
             max_output: MAX_OUTPUT,
             rand: 1,
         };
+        if limits.tier == Tier::Compiled {
+            // Compiled now (once per program), so that a refusal names itself here.
+            program
+                .jit
+                .get(&program, limits.instructions_per_call != u64::MAX)
+                .map_err(|e| Trap::outside(TrapKind::Jit(e), "<jit>"))?;
+        }
         let mut inst = Instance {
             program,
             limits,
@@ -164,9 +171,18 @@ impl Instance {
         let mut fuel = limit;
         let prog = Arc::clone(&self.program);
         borrow_registers(&mut self.m.regs);
-        let r = self
-            .m
-            .run(&prog, host, fid, &mut fuel, self.limits.max_call_depth);
+        let depth = self.limits.max_call_depth;
+        let r = match self.limits.tier {
+            Tier::Interpreter => self.m.run(&prog, host, fid, &mut fuel, depth),
+            Tier::Compiled => match prog.jit.get(&prog, limit != u64::MAX) {
+                Ok(code) => code.run(&mut self.m, &prog, host, fid, &mut fuel, depth),
+                Err(e) => Err(Fault {
+                    kind: TrapKind::Jit(e),
+                    pc: 0,
+                    func: fid,
+                }),
+            },
+        };
         let used = limit - fuel;
         self.last = used;
         self.total = self.total.saturating_add(used);

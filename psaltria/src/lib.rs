@@ -13,6 +13,7 @@ pub mod compiler;
 mod error;
 pub mod front;
 mod instance;
+mod jit;
 mod limits;
 mod program;
 mod value;
@@ -20,7 +21,8 @@ pub mod vm;
 
 pub use error::{CompileErrors, Diagnostic, HostError, Trap, TrapKind};
 pub use instance::{Instance, NoHost};
-pub use limits::Limits;
+pub use jit::JitError;
+pub use limits::{Limits, Tier};
 pub use program::{Import, Program};
 pub use value::{ValType, Value};
 

@@ -3,6 +3,17 @@
 //! A script must never make the host panic, hang or run out of memory; every
 //! resource a script can consume is bounded by one of these numbers.
 
+/// Which tier runs a program's code.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Tier {
+    /// The interpreter (`vm::exec`): no compilation, the first call runs at once.
+    #[default]
+    Interpreter,
+    /// Native code compiled with Cranelift on the first call (kept with the program), with
+    /// the interpreter's checks, traps and instruction counts.
+    Compiled,
+}
+
 /// All budgets, compile-time and run-time, in one place.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Limits {
@@ -26,6 +37,8 @@ pub struct Limits {
     pub max_function_registers: u32,
     /// Maximum number of diagnostics collected before giving up.
     pub max_errors: usize,
+    /// The tier that runs the code.
+    pub tier: Tier,
 }
 
 impl Default for Limits {
@@ -40,6 +53,7 @@ impl Default for Limits {
             max_nesting: 200,
             max_function_registers: 8192,
             max_errors: 100,
+            tier: Tier::Interpreter,
         }
     }
 }

@@ -134,6 +134,8 @@ pub struct Program {
     pub(crate) fuel: Vec<u32>,
     pub(crate) data: Vec<u8>,
     pub(crate) init_func: Option<u32>,
+    /// Native code of the compiling tier, made on first use.
+    pub(crate) jit: crate::jit::JitCache,
 }
 
 impl Program {

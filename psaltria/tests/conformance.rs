@@ -846,3 +846,5 @@ mod exit;
 mod setjmp;
 #[path = "api/streams.rs"]
 mod streams;
+#[path = "api/tiers.rs"]
+mod tiers;

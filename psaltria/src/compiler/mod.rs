@@ -103,6 +103,7 @@ pub fn compile_unit(
         fuel: Vec::new(),
         data: unit.data,
         init_func: None,
+        jit: Default::default(),
     };
     let mut consts: HashMap<u64, u32> = HashMap::new();
     let mut all: Vec<(String, &TFunc, Vec<Type>, Type)> = Vec::new();

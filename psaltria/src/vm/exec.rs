@@ -31,14 +31,14 @@ pub(crate) struct CallFrame {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct JumpPoint {
     /// `frames.len()` while the activation runs.
-    depth: u32,
-    pc: u32,
-    base: u32,
-    fp: u32,
-    sp: u32,
+    pub(crate) depth: u32,
+    pub(crate) pc: u32,
+    pub(crate) base: u32,
+    pub(crate) fp: u32,
+    pub(crate) sp: u32,
     /// The register `setjmp`'s result goes to.
-    dst: R,
-    generation: u32,
+    pub(crate) dst: R,
+    pub(crate) generation: u32,
 }
 
 /// The most jump points alive at once (each activation may keep several `jmp_buf`s).
@@ -137,7 +137,7 @@ fn w32(v: u32) -> u64 {
 }
 
 /// The function whose code contains `pc` (functions are laid out in order of their entries).
-fn func_at(prog: &Program, pc: u32) -> u32 {
+pub(crate) fn func_at(prog: &Program, pc: u32) -> u32 {
     prog.funcs
         .partition_point(|f| f.entry <= pc)
         .saturating_sub(1) as u32
@@ -190,7 +190,7 @@ fn enter_call(
 
 /// Drops the jump points of the activations at depth `from` and deeper (returned or unwound).
 #[cold]
-fn drop_jump_points(jumps: &mut Vec<JumpPoint>, from: usize) {
+pub(crate) fn drop_jump_points(jumps: &mut Vec<JumpPoint>, from: usize) {
     while jumps.last().is_some_and(|p| p.depth as usize >= from) {
         jumps.pop();
     }
@@ -205,12 +205,69 @@ fn read_u64(mem: &[u8], at: usize) -> u64 {
     u64::from_le_bytes(b)
 }
 
+/// Saves `point` as the target of the `jmp_buf` at `env` (`setjmp`): a buffer set again by
+/// the same activation keeps its slot, else a new slot of a new generation is taken. The
+/// buffer receives the token and the activation's frame pointer.
+#[inline(never)]
+pub(crate) fn set_jump(
+    jumps: &mut Vec<JumpPoint>,
+    generation: &mut u32,
+    mem: &mut [u8],
+    heap: &Heap,
+    env: u64,
+    mut point: JumpPoint,
+) -> Result<(), TrapKind> {
+    let at = heap.check_range(mem.len(), point.sp, env, 16)?;
+    let token = read_u64(mem, at);
+    let slot = (token as u32) as usize;
+    let again = jumps.get(slot).is_some_and(|p| {
+        p.generation == (token >> 32) as u32 && p.depth == point.depth && p.fp == point.fp
+    });
+    let slot = if again {
+        point.generation = jumps[slot].generation;
+        jumps[slot] = point;
+        slot
+    } else {
+        if jumps.len() >= MAX_JUMP_POINTS {
+            return Err(TrapKind::JumpPoints {
+                limit: MAX_JUMP_POINTS,
+            });
+        }
+        *generation = generation.wrapping_add(1);
+        point.generation = *generation;
+        jumps.push(point);
+        jumps.len() - 1
+    };
+    let token = (u64::from(point.generation) << 32) | slot as u64;
+    mem[at..at + 8].copy_from_slice(&token.to_le_bytes());
+    mem[at + 8..at + 16].copy_from_slice(&u64::from(point.fp).to_le_bytes());
+    Ok(())
+}
+
+/// The live jump point the `jmp_buf` at `env` names (`longjmp`), or why there is none.
+#[inline(never)]
+pub(crate) fn find_jump(
+    jumps: &[JumpPoint],
+    mem: &[u8],
+    heap: &Heap,
+    sp: u32,
+    env: u64,
+) -> Result<JumpPoint, TrapKind> {
+    let at = heap.check_range(mem.len(), sp, env, 16)?;
+    let (token, frame) = (read_u64(mem, at), read_u64(mem, at + 8));
+    jumps
+        .get((token as u32) as usize)
+        .filter(|p| p.generation == (token >> 32) as u32 && u64::from(p.fp) == frame)
+        .copied()
+        .ok_or(TrapKind::LongJmpTarget)
+}
+
 /// Host calls with at most this many arguments pass them without allocating.
 const INLINE_ARGS: usize = 8;
 
 /// Calls host import `i` with the arguments in `w[b..]`.
 #[inline(never)]
-fn call_import(
+pub(crate) fn call_import(
     prog: &Program,
     host: &mut dyn Host,
     w: &[u64],
@@ -933,14 +990,8 @@ impl Machine {
                     charge!();
                 }
                 Instr::SetJmp(b) => {
-                    let env = r!(b);
-                    let at = match self.heap.check_range(mem.len(), sp, env, 16) {
-                        Ok(i) => i,
-                        Err(k) => fault!(k),
-                    };
-                    let depth = self.frames.len() as u32;
-                    let mut point = JumpPoint {
-                        depth,
+                    let point = JumpPoint {
+                        depth: self.frames.len() as u32,
                         pc: pc as u32,
                         base: base as u32,
                         fp,
@@ -948,45 +999,25 @@ impl Machine {
                         dst: b,
                         generation: 0,
                     };
-                    // A buffer set again by the same activation keeps its slot.
-                    let token = read_u64(mem, at);
-                    let slot = (token as u32) as usize;
-                    let again = self.jumps.get(slot).is_some_and(|p| {
-                        p.generation == (token >> 32) as u32 && p.depth == depth && p.fp == fp
-                    });
-                    let slot = if again {
-                        point.generation = self.jumps[slot].generation;
-                        self.jumps[slot] = point;
-                        slot
-                    } else {
-                        if self.jumps.len() >= MAX_JUMP_POINTS {
-                            fault!(TrapKind::JumpPoints {
-                                limit: MAX_JUMP_POINTS
-                            });
-                        }
-                        self.jump_generation = self.jump_generation.wrapping_add(1);
-                        point.generation = self.jump_generation;
-                        self.jumps.push(point);
-                        self.jumps.len() - 1
-                    };
-                    let token = (u64::from(point.generation) << 32) | slot as u64;
-                    mem[at..at + 8].copy_from_slice(&token.to_le_bytes());
-                    mem[at + 8..at + 16].copy_from_slice(&u64::from(fp).to_le_bytes());
+                    let env = r!(b);
+                    if let Err(k) = set_jump(
+                        &mut self.jumps,
+                        &mut self.jump_generation,
+                        mem,
+                        &self.heap,
+                        env,
+                        point,
+                    ) {
+                        fault!(k);
+                    }
                     r!(b) = 0;
                     charge!();
                 }
                 Instr::LongJmp(b) => {
-                    let env = r!(b);
-                    let value = r!(b + 1) as u32;
-                    let at = match self.heap.check_range(mem.len(), sp, env, 16) {
-                        Ok(i) => i,
+                    let (env, value) = (r!(b), r!(b + 1) as u32);
+                    let point = match find_jump(&self.jumps, mem, &self.heap, sp, env) {
+                        Ok(p) => p,
                         Err(k) => fault!(k),
-                    };
-                    let (token, frame) = (read_u64(mem, at), read_u64(mem, at + 8));
-                    let Some(&point) = self.jumps.get((token as u32) as usize).filter(|p| {
-                        p.generation == (token >> 32) as u32 && u64::from(p.fp) == frame
-                    }) else {
-                        fault!(TrapKind::LongJmpTarget)
                     };
                     // Unwind to the activation that called setjmp; its deeper callees' jump
                     // points go with them.

@@ -3,7 +3,7 @@
 use super::*;
 
 /// Resolves `"csmith.h"` and the other csmith runtime headers from `tests/csmith`.
-struct CsmithResolver;
+pub(super) struct CsmithResolver;
 
 impl IncludeResolver for CsmithResolver {
     fn resolve(&self, name: &str, system: bool, _including: &str) -> Option<(String, String)> {
