@@ -37,6 +37,10 @@ pub enum CarminaCommand {
         /// The dialect: c99 (default) or c89, which refuses each C99 feature by name.
         #[arg(long, value_enum, default_value_t = Dialect::C99)]
         std: Dialect,
+        /// The tier that runs the code: the interpreter, or native code compiled with
+        /// Cranelift (same checks, traps and instruction count).
+        #[arg(long, value_enum, default_value_t = TierArg::Interpreter)]
+        tier: TierArg,
         /// The program's arguments (after `--`): `main(int argc, char **argv)` gets FILE as
         /// `argv[0]` and these after it.
         #[arg(last = true)]
@@ -69,6 +73,22 @@ impl Dialect {
         match self {
             Dialect::C89 => psaltria::Std::C89,
             Dialect::C99 => psaltria::Std::C99,
+        }
+    }
+}
+
+/// `--tier`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TierArg {
+    Interpreter,
+    Compiled,
+}
+
+impl TierArg {
+    fn tier(self) -> psaltria::Tier {
+        match self {
+            TierArg::Interpreter => psaltria::Tier::Interpreter,
+            TierArg::Compiled => psaltria::Tier::Compiled,
         }
     }
 }
@@ -147,10 +167,12 @@ pub fn carmina(args: &CarminaArgs) -> Result<ExitCode> {
             file,
             budget,
             std,
+            tier,
             args,
         } => {
             let limits = Limits {
                 instructions_per_call: *budget,
+                tier: tier.tier(),
                 ..Limits::default()
             };
             let program = match compile(file, &limits, *std)? {

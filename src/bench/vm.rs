@@ -31,7 +31,9 @@ use std::process::Command;
 use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
-use psaltria::{CompileOptions, Host, HostError, Instance, Limits, NoIncludes, Program, Value};
+use psaltria::{
+    CompileOptions, Host, HostError, Instance, Limits, NoIncludes, Program, Tier, Value,
+};
 
 use super::{Report, median_time};
 
@@ -111,6 +113,8 @@ const KERNELS: &[(&str, &str, &str, u32, u32)] = &[
 ];
 
 const LUA: &str = "lua5.4";
+/// LuaJIT 2.1 (Lua 5.1 syntax): it runs the kernels whose Lua needs no 5.3 operators.
+const LUAJIT: &str = "luajit";
 
 /// A host function of the kernels (the `hostcalls` kernel's stand-ins for ALI).
 type HostFn = fn(&[Value]) -> Result<Value, HostError>;
@@ -168,18 +172,19 @@ impl Host for BenchHost {
     }
 }
 
-fn limits(metered: bool) -> Limits {
+fn limits(metered: bool, tier: Tier) -> Limits {
     Limits {
         // `u64::MAX` selects the unmetered dispatch loop.
         instructions_per_call: if metered { 1 << 40 } else { u64::MAX },
         memory_bytes: 16 << 20,
+        tier,
         ..Limits::default()
     }
 }
 
 fn compile(name: &str, src: &str, n: u32) -> Result<Program> {
     let opts = CompileOptions {
-        limits: limits(true),
+        limits: limits(true, Tier::Interpreter),
         resolver: &NoIncludes,
         defines: vec![("N".to_string(), n.to_string())],
         std: Default::default(),
@@ -203,11 +208,12 @@ impl Clock {
     }
 }
 
-/// One timed run of `main` in a fresh instance (creation not timed): time, output, instructions.
-fn run_once(prog: &Arc<Program>, metered: bool) -> Result<(f64, String, u64)> {
+/// One timed run of `main` in a fresh instance (creation, and compilation for the compiled tier,
+/// not timed): time, output, instructions.
+fn run_once(prog: &Arc<Program>, metered: bool, tier: Tier) -> Result<(f64, String, u64)> {
     let mut host = BenchHost::bind(prog)?;
-    let mut inst =
-        Instance::new(Arc::clone(prog), limits(metered)).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut inst = Instance::new(Arc::clone(prog), limits(metered, tier))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     let clock = Clock::start();
     inst.call(&mut host, "main", &[])
         .map_err(|e| anyhow::anyhow!("carmina: {e}"))?;
@@ -215,11 +221,14 @@ fn run_once(prog: &Arc<Program>, metered: bool) -> Result<(f64, String, u64)> {
     Ok((t, inst.take_output(), inst.last_call_instructions()))
 }
 
-/// One round of a kernel: Carmina metered, Carmina unmetered, Lua, each timed by itself.
+/// One round of a kernel: Carmina metered, Carmina unmetered, Carmina compiled (metered), Lua
+/// and LuaJIT (where it runs the kernel), each timed by itself.
 struct Round {
     on: f64,
     off: f64,
+    compiled: f64,
     lua: f64,
+    luajit: Option<f64>,
 }
 
 /// The median of `v` (not empty).
@@ -238,25 +247,42 @@ fn run_rounds(
     lua: &Path,
     n: u32,
     reps: usize,
+    luajit: bool,
 ) -> Result<(Vec<Round>, u64, String)> {
     let mut rounds = Vec::new();
     let (mut instrs, mut sum) = (0, String::new());
     for k in 0..=reps.max(1) {
-        let (on, out, count) = run_once(prog, true)?;
-        let (off, out_off, _) = run_once(prog, false)?;
-        let (lua_s, lua_sum) = run_lua_once(name, lua, n)?;
+        let (on, out, count) = run_once(prog, true, Tier::Interpreter)?;
+        let (off, out_off, _) = run_once(prog, false, Tier::Interpreter)?;
+        let (compiled, out_jit, count_jit) = run_once(prog, true, Tier::Compiled)?;
+        let (lua_s, lua_sum) = run_lua_once(LUA, name, lua, n)?;
+        let luajit = match luajit {
+            true => run_lua_once(LUAJIT, name, lua, n).ok(),
+            false => None,
+        };
         let got = out.trim();
-        if got != lua_sum || out_off.trim() != got {
+        if got != lua_sum || out_off.trim() != got || out_jit.trim() != got {
             bail!(
-                "{name}: Carmina printed `{got}` (unmetered `{}`), Lua printed `{lua_sum}`",
-                out_off.trim()
+                "{name}: Carmina printed `{got}` (unmetered `{}`, compiled `{}`), Lua printed `{lua_sum}`",
+                out_off.trim(),
+                out_jit.trim()
             );
+        }
+        if count_jit != count {
+            bail!("{name}: the compiled tier counted {count_jit} instructions, the interpreter {count}");
+        }
+        if let Some((_, s)) = &luajit
+            && s != got
+        {
+            bail!("{name}: LuaJIT printed `{s}`, Carmina `{got}`");
         }
         if k > 0 {
             rounds.push(Round {
                 on,
                 off,
+                compiled,
                 lua: lua_s,
+                luajit: luajit.map(|(t, _)| t),
             });
         }
         (instrs, sum) = (count, got.to_string());
@@ -264,16 +290,17 @@ fn run_rounds(
     Ok((rounds, instrs, sum))
 }
 
-/// One run of a Lua kernel: the time it reports for itself and its checksum line.
-fn run_lua_once(name: &str, path: &Path, n: u32) -> Result<(f64, String)> {
-    let out = Command::new(LUA)
+/// One run of a Lua kernel by `lua` (Lua 5.4 or LuaJIT): the time it reports for itself and
+/// its checksum line.
+fn run_lua_once(lua: &str, name: &str, path: &Path, n: u32) -> Result<(f64, String)> {
+    let out = Command::new(lua)
         .arg(path)
         .arg(n.to_string())
         .output()
-        .with_context(|| format!("running `{LUA}`"))?;
+        .with_context(|| format!("running `{lua}`"))?;
     if !out.status.success() {
         bail!(
-            "{LUA} {name}.lua failed: {}",
+            "{lua} {name}.lua failed: {}",
             String::from_utf8_lossy(&out.stderr)
         );
     }
@@ -315,6 +342,8 @@ pub fn run(quick: bool) -> Result<Report> {
     let lua_dir = super::TempDir::new("vm")?;
     let reps = if quick { 3 } else { 7 };
     let mut overheads = Vec::new();
+    let mut compiled_ratios = Vec::new();
+    let has_luajit = Command::new(LUAJIT).arg("-v").output().is_ok();
     let mut total_instrs = 0u64;
     let mut total_time = 0.0;
     // `ULTRAPORT_BENCH_KERNELS=a,b` measures only those kernels.
@@ -326,9 +355,16 @@ pub fn run(quick: bool) -> Result<Report> {
         }
         let n = if quick { small } else { full };
         let prog = Arc::new(compile(name, c_src, n)?);
+        // Compiling to native code, once per program (the first compiled instance does it).
+        let t0 = std::time::Instant::now();
+        Instance::new(Arc::clone(&prog), limits(true, Tier::Compiled))
+            .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+        let jit_compile = t0.elapsed().as_secs_f64();
         let lua_path = lua_dir.0.join(format!("{name}.lua"));
         std::fs::write(&lua_path, lua_src)?;
-        let (rounds, instrs, sum) = run_rounds(name, &prog, &lua_path, n, reps)?;
+        // LuaJIT where it parses the kernel (a short run tells).
+        let luajit = has_luajit && run_lua_once(LUAJIT, name, &lua_path, small.min(20)).is_ok();
+        let (rounds, instrs, sum) = run_rounds(name, &prog, &lua_path, n, reps, luajit)?;
         let sum = sum.as_str();
         let on = median(rounds.iter().map(|r| r.on).collect());
         let off = median(rounds.iter().map(|r| r.off).collect());
@@ -342,6 +378,18 @@ pub fn run(quick: bool) -> Result<Report> {
         report.metric(&format!("{name}_ratio"), ratio);
         report.metric(&format!("{name}_metering_overhead"), overhead - 1.0);
         report.metric(&format!("{name}_instructions"), instrs as f64);
+        let compiled = median(rounds.iter().map(|r| r.compiled).collect());
+        let compiled_ratio = median(rounds.iter().map(|r| r.compiled / r.lua).collect());
+        report.metric(&format!("{name}_compiled_s"), compiled);
+        report.metric(&format!("{name}_compiled_ratio"), compiled_ratio);
+        report.metric(&format!("{name}_compiled_speedup"), median(rounds.iter().map(|r| r.on / r.compiled).collect()));
+        report.metric(&format!("{name}_jit_compile_s"), jit_compile);
+        compiled_ratios.push(compiled_ratio);
+        let luajit_s: Vec<(f64, f64)> = rounds.iter().filter_map(|r| r.luajit.map(|j| (j, r.lua))).collect();
+        if luajit_s.len() == rounds.len() {
+            report.metric(&format!("{name}_luajit_s"), median(luajit_s.iter().map(|p| p.0).collect()));
+            report.metric(&format!("{name}_luajit_ratio"), median(luajit_s.iter().map(|p| p.0 / p.1).collect()));
+        }
         overheads.push(overhead);
         total_instrs += instrs;
         total_time += on;
@@ -352,11 +400,16 @@ pub fn run(quick: bool) -> Result<Report> {
         row.insert("carmina_s".to_string(), on.into());
         row.insert("carmina_unmetered_s".to_string(), off.into());
         row.insert("lua_s".to_string(), lua.into());
+        row.insert("compiled_s".to_string(), compiled.into());
         row.insert("instructions".to_string(), instrs.into());
         report.table.push(row);
     }
     let geo = overheads.iter().map(|x| x.ln()).sum::<f64>() / overheads.len() as f64;
     report.metric("metering_overhead", geo.exp() - 1.0);
+    report.metric(
+        "compiled_ratio_max",
+        compiled_ratios.iter().copied().fold(0.0, f64::max),
+    );
     report.metric("instructions_per_s", total_instrs as f64 / total_time);
 
     let src = big_source(if quick { 1 << 20 } else { 2 << 20 });

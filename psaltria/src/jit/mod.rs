@@ -272,9 +272,17 @@ impl JitCode {
                 end,
                 module.isa().frontend_config(),
             )?;
+            if std::env::var("PSALTRIA_JIT_DUMP").is_ok_and(|v| v == fi.name) {
+                cctx.set_disasm(true);
+            }
             module
                 .define_function(ids[fid], &mut cctx)
                 .map_err(|e| JitError::Codegen(format!("`{}`: {e:?}", fi.name)))?;
+            if let Some(cc) = cctx.compiled_code()
+                && let Some(d) = &cc.vcode
+            {
+                eprintln!("{d}");
+            }
             module.clear_context(&mut cctx);
         }
         module.finalize_definitions().map_err(codegen)?;
@@ -338,6 +346,9 @@ impl JitCode {
                 fuel: *fuel,
                 stack_limit: here.saturating_sub(NATIVE_STACK_BUDGET),
                 funcs: self.slots.as_ptr(),
+                shadow: std::ptr::null(),
+                shadow_len: 0,
+                heap_top: 0,
                 trap_pc: 0,
                 max_depth,
                 machine: mp,
@@ -346,6 +357,7 @@ impl JitCode {
                 trap: None,
                 landing: None,
             };
+            runtime::refresh_heap(&mut ctx, &*mp);
             let f: CompiledFn = std::mem::transmute::<usize, CompiledFn>(slot.code);
             let status = f(&mut ctx, regs, u64::from(stack_base), u64::from(sp), 0);
             let result = *regs;

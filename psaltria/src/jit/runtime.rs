@@ -57,6 +57,11 @@ pub(crate) struct JitCtx {
     pub stack_limit: u64,
     /// The function table, by function index.
     pub funcs: *const FnSlot,
+    /// The heap's shadow map (`Heap::shadow_view`): its bytes, their count, the end of memory.
+    /// Refreshed after every intrinsic (an allocation may move it).
+    pub shadow: *const u8,
+    pub shadow_len: u64,
+    pub heap_top: u64,
     /// The pc of the instruction that trapped.
     pub trap_pc: u32,
     /// `Limits::max_call_depth`.
@@ -87,6 +92,11 @@ pub(crate) mod code {
 unsafe fn ctx_mut<'a>(ctx: *mut JitCtx) -> &'a mut JitCtx {
     // SAFETY: see above.
     unsafe { &mut *ctx }
+}
+
+/// Re-reads the heap's shadow map after it may have moved.
+pub(crate) fn refresh_heap(c: &mut JitCtx, m: &Machine) {
+    (c.shadow, c.shadow_len, c.heap_top) = m.heap.shadow_view();
 }
 
 fn fail(c: &mut JitCtx, kind: TrapKind, pc: u32) -> u32 {
@@ -214,7 +224,9 @@ pub(crate) extern "C" fn jit_intrinsic(
         sp,
         rand: &mut m.rand,
     };
-    match intrinsics::call(id as u16, &a[..n as usize], &mut ictx) {
+    let r = intrinsics::call(id as u16, &a[..n as usize], &mut ictx);
+    refresh_heap(c, m);
+    match r {
         Ok(v) => {
             a[0] = v;
             STATUS_OK

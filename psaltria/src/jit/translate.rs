@@ -118,6 +118,11 @@ pub(crate) struct FnTranslator<'a> {
     pub fn_sig: SigRef,
     regs: Vec<Variable>,
     fuel: Variable,
+    /// The heap as the inline access check reads it (`Heap::low`, the end of memory, the
+    /// shadow map), re-read after every call that may allocate.
+    granule_top: Variable,
+    granules: Variable,
+    shadow: Variable,
     ctx: Value,
     win: Value,
     fp: Value,
@@ -157,6 +162,9 @@ impl<'a> FnTranslator<'a> {
         b.switch_to_block(entry);
         let p = b.block_params(entry).to_vec();
         let fuel = b.declare_var(I64);
+        let granule_top = b.declare_var(I64);
+        let granules = b.declare_var(I64);
+        let shadow = b.declare_var(I64);
         let trap_exit = b.create_block();
         let propagate = b.create_block();
         let unwind = b.create_block();
@@ -179,6 +187,9 @@ impl<'a> FnTranslator<'a> {
             fn_sig,
             regs: Vec::new(),
             fuel,
+            granule_top,
+            granules,
+            shadow,
             ctx: p[0],
             win: p[1],
             fp: p[2],
@@ -284,6 +295,40 @@ impl<'a> FnTranslator<'a> {
         }
     }
 
+    /// Reads the heap's bounds and shadow map (after an allocation may have moved them): the
+    /// index of the granule below the end of memory, the number of heap granules (from the
+    /// 8-aligned heap start), the shadow's address.
+    fn load_heap(&mut self) {
+        let flags = trusted();
+        let low_at = self.b.ins().load(
+            I64,
+            flags,
+            self.ctx,
+            off(std::mem::offset_of!(JitCtx, heap_low)),
+        );
+        let low = self.b.ins().uload32(flags, low_at, 0);
+        let top = self.b.ins().load(
+            I64,
+            flags,
+            self.ctx,
+            off(std::mem::offset_of!(JitCtx, heap_top)),
+        );
+        let shadow = self.b.ins().load(
+            I64,
+            flags,
+            self.ctx,
+            off(std::mem::offset_of!(JitCtx, shadow)),
+        );
+        let t8 = self.b.ins().ushr_imm_u(top, 3);
+        let k = self.b.ins().iadd_imm_s(t8, -1);
+        let low_up = self.b.ins().iadd_imm_u(low, 7);
+        let low_g = self.b.ins().ushr_imm_u(low_up, 3);
+        let g = self.b.ins().isub(t8, low_g);
+        self.b.def_var(self.granule_top, k);
+        self.b.def_var(self.granules, g);
+        self.b.def_var(self.shadow, shadow);
+    }
+
     /// Continues in a new block when `ok` holds; otherwise records trap `code` at `pc` (with
     /// operands `a`, `b`) and leaves the function.
     fn trap_unless(&mut self, ok: Value, code: u32, pc: u32, a: Value, b: Value) {
@@ -332,20 +377,63 @@ impl<'a> FnTranslator<'a> {
         self.b.ins().iadd_imm_s(base, i64::from(o))
     }
     /// Checks an aligned `n`-byte access at `e` (the interpreter's rules) and yields the
-    /// native address. Inline: above the null guard, aligned, below the stack pointer.
-    fn at(&mut self, e: Value, n: u32, pc: u32) -> Value {
+    /// native address. Inline: below the stack pointer (globals and live frames: above the null
+    /// guard, aligned), or a live heap granule (the shadow map, as `Heap::check_high`); anything
+    /// else goes to the helper, which finds the fault the interpreter reports. `heap_first`
+    /// tries the heap before the stack (an access through a pointer register).
+    fn at(&mut self, e: Value, n: u32, pc: u32, heap_first: bool) -> Value {
+        let aligned = if n > 1 {
+            let al = self.b.ins().band_imm_u(e, i64::from(n - 1));
+            Some(self.b.ins().icmp_imm_u(IntCC::Equal, al, 0))
+        } else {
+            None
+        };
+        let cont = self.b.create_block();
+        let stack = self.b.create_block();
+        let heap = self.b.create_block();
+        let granule = self.b.create_block();
+        let slow = self.b.create_block();
+        self.b.set_cold_block(slow);
+        let (first, after_stack, after_heap) = if heap_first {
+            (heap, slow, stack)
+        } else {
+            (stack, heap, slow)
+        };
+        self.b.ins().jump(first, &[]);
+
+        self.b.switch_to_block(stack);
         let t = self.b.ins().iadd_imm_s(e, -i64::from(NULL_GUARD));
         let lim = self.b.ins().iadd_imm_s(self.sp, -i64::from(NULL_GUARD));
         let mut ok = self.b.ins().icmp(IntCC::UnsignedLessThan, t, lim);
-        if n > 1 {
-            let al = self.b.ins().band_imm_u(e, i64::from(n - 1));
-            let aligned = self.b.ins().icmp_imm_u(IntCC::Equal, al, 0);
-            ok = self.b.ins().band(ok, aligned);
+        if let Some(a) = aligned {
+            ok = self.b.ins().band(ok, a);
         }
-        let cont = self.b.create_block();
-        let slow = self.b.create_block();
-        self.b.set_cold_block(slow);
-        self.b.ins().brif(ok, cont, &[], slow, &[]);
+        self.b.ins().brif(ok, cont, &[], after_stack, &[]);
+
+        // Granule `idx` counts down from the end of memory; the shadow covers the heap's.
+        self.b.switch_to_block(heap);
+        let k = self.b.use_var(self.granule_top);
+        let g = self.b.use_var(self.granules);
+        let eg = self.b.ins().ushr_imm_u(e, 3);
+        let idx = self.b.ins().isub(k, eg);
+        let mut ok = self.b.ins().icmp(IntCC::UnsignedLessThan, idx, g);
+        if let Some(a) = aligned {
+            ok = self.b.ins().band(ok, a);
+        }
+        self.b.ins().brif(ok, granule, &[], after_heap, &[]);
+        self.b.switch_to_block(granule);
+        let shadow = self.b.use_var(self.shadow);
+        let at = self.b.ins().iadd(shadow, idx);
+        let s = self.b.ins().uload8(I64, trusted(), at, 0);
+        let live = self.b.ins().band_imm_u(s, 0x0f);
+        let start = self.b.ins().band_imm_u(e, 7);
+        let end = self.b.ins().iadd_imm_u(start, i64::from(n));
+        let ok = self
+            .b
+            .ins()
+            .icmp(IntCC::UnsignedLessThanOrEqual, end, live);
+        self.b.ins().brif(ok, cont, &[], after_heap, &[]);
+
         self.b.switch_to_block(slow);
         let nn = self.b.ins().iconst(I32, i64::from(n));
         let sp32 = self.b.ins().ireduce(I32, self.sp);
@@ -359,8 +447,28 @@ impl<'a> FnTranslator<'a> {
         self.b.switch_to_block(cont);
         self.b.ins().iadd(self.mem, e)
     }
-    fn load(&mut self, d: R, e: Value, n: u32, signed: bool, pc: u32) {
-        let p = self.at(e, n, pc);
+
+    /// Whether an access at base `a` + `o` of `n` bytes needs no check: a global (absolute,
+    /// inside the data image) or a local of this frame, aligned. Both lie below the stack
+    /// pointer and above the null guard whatever the call.
+    fn statically_valid(&self, a: R, o: i32, n: u32) -> bool {
+        let Ok(o) = u32::try_from(o) else {
+            return false;
+        };
+        let fits = |limit: u32| o.is_multiple_of(n) && o.checked_add(n).is_some_and(|end| end <= limit);
+        match a {
+            NOREG => o >= NULL_GUARD && fits(self.prog.data.len() as u32),
+            FPREG => fits(self.prog.funcs.get(self.fid as usize).map_or(0, |f| f.frame_size)),
+            _ => false,
+        }
+    }
+
+    fn load(&mut self, d: R, e: Value, n: u32, signed: bool, pc: u32, check: Check) {
+        let p = match check {
+            Check::None => self.b.ins().iadd(self.mem, e),
+            Check::StackFirst => self.at(e, n, pc, false),
+            Check::HeapFirst => self.at(e, n, pc, true),
+        };
         let f = trusted();
         let x = match (n, signed) {
             (1, true) => {
@@ -378,8 +486,12 @@ impl<'a> FnTranslator<'a> {
         };
         self.set(d, x);
     }
-    fn store(&mut self, v: R, e: Value, n: u32, pc: u32) {
-        let p = self.at(e, n, pc);
+    fn store(&mut self, v: R, e: Value, n: u32, pc: u32, check: Check) {
+        let p = match check {
+            Check::None => self.b.ins().iadd(self.mem, e),
+            Check::StackFirst => self.at(e, n, pc, false),
+            Check::HeapFirst => self.at(e, n, pc, true),
+        };
         let x = self.get(v);
         let f = trusted();
         match n {
@@ -630,6 +742,7 @@ impl<'a> FnTranslator<'a> {
         if self.metered {
             self.load_fuel();
         }
+        self.load_heap();
         self.jump_to(start)?;
         let mut open = false;
         for (k, ins) in code.iter().enumerate() {
@@ -713,6 +826,7 @@ impl<'a> FnTranslator<'a> {
             .brif(ours, dispatch, &[], self.propagate, &[st.into()]);
         self.b.switch_to_block(dispatch);
         self.load_fuel();
+        self.load_heap();
         let pcv = self.b.ins().ireduce(I32, r);
         let value = self.b.ins().ushr_imm_u(r, 32);
         for (next, dst) in self.landings.clone() {
@@ -835,6 +949,7 @@ impl<'a> FnTranslator<'a> {
         let st = self.b.inst_results(inst)[0];
         self.after_call(st);
         self.load_fuel();
+        self.load_heap();
         if !void {
             self.load_reg(base);
         }
@@ -1281,6 +1396,7 @@ impl<'a> FnTranslator<'a> {
                     .call(self.helpers.intrinsic, &[self.ctx, idv, w, nn, sp32, p]);
                 let st = self.b.inst_results(call)[0];
                 self.check_status(st);
+                self.load_heap();
                 self.load_reg(b);
             }
             I::SetJmp(b) => {
@@ -1342,31 +1458,73 @@ impl<'a> FnTranslator<'a> {
         let y = self.k32(k);
         self.br_cmp32(c, a, Some(y), 0, t, pc)
     }
+    /// The check an access through base `a` needs.
+    fn check_for(&self, a: R, o: i32, n: u32) -> Check {
+        if self.statically_valid(a, o, n) {
+            Check::None
+        } else if a < FPREG {
+            Check::HeapFirst
+        } else {
+            Check::StackFirst
+        }
+    }
     fn load_ea(&mut self, d: R, a: R, o: i32, n: u32, signed: bool, pc: u32) {
+        let c = self.check_for(a, o, n);
         let e = self.ea(a, o);
-        self.load(d, e, n, signed, pc);
+        self.load(d, e, n, signed, pc, c);
     }
     fn store_ea(&mut self, v: R, a: R, o: i32, n: u32, pc: u32) {
+        let c = self.check_for(a, o, n);
         let e = self.ea(a, o);
-        self.store(v, e, n, pc);
+        self.store(v, e, n, pc, c);
     }
     #[allow(clippy::too_many_arguments)]
     fn load_idx(&mut self, d: R, i: R, b: R, len: u32, o: i32, n: u32, signed: bool, pc: u32) {
+        let c = self.indexed_check(b, len, o, n);
         let e = self.idx_ea(i, b, len, o, n, pc);
-        self.load(d, e, n, signed, pc);
+        self.load(d, e, n, signed, pc, c);
     }
     #[allow(clippy::too_many_arguments)]
     fn store_idx(&mut self, v: R, i: R, b: R, len: u32, o: i32, n: u32, pc: u32) {
+        let c = self.indexed_check(b, len, o, n);
         let e = self.idx_ea(i, b, len, o, n, pc);
-        self.store(v, e, n, pc);
+        self.store(v, e, n, pc, c);
+    }
+    /// A checked subscript of a global or local array needs no access check when the whole
+    /// array lies inside the data image or the frame.
+    fn indexed_check(&self, b: R, len: u32, o: i32, n: u32) -> Check {
+        let whole = len
+            .checked_mul(n)
+            .and_then(|bytes| i32::try_from(bytes).ok())
+            .and_then(|bytes| o.checked_add(bytes - n as i32));
+        match whole {
+            Some(last) if len > 0 && self.statically_valid(b, o, n) && self.statically_valid(b, last, n) => {
+                Check::None
+            }
+            _ if b < FPREG => Check::HeapFirst,
+            _ => Check::StackFirst,
+        }
     }
     #[allow(clippy::too_many_arguments)]
     fn load_ptr(&mut self, d: R, i: R, b: R, o: i32, n: u32, signed: bool, pc: u32) {
         let e = self.ptr_ea(i, b, o, n);
-        self.load(d, e, n, signed, pc);
+        let c = if b < FPREG { Check::HeapFirst } else { Check::StackFirst };
+        self.load(d, e, n, signed, pc, c);
     }
     fn store_ptr(&mut self, v: R, i: R, b: R, o: i32, n: u32, pc: u32) {
         let e = self.ptr_ea(i, b, o, n);
-        self.store(v, e, n, pc);
+        let c = if b < FPREG { Check::HeapFirst } else { Check::StackFirst };
+        self.store(v, e, n, pc, c);
     }
+}
+
+/// The check an access needs.
+#[derive(Clone, Copy)]
+enum Check {
+    /// None: it is valid whatever the call (a global, a local of the frame).
+    None,
+    /// Below the stack pointer first, then the heap.
+    StackFirst,
+    /// The heap first (through a pointer register), then below the stack pointer.
+    HeapFirst,
 }

@@ -73,6 +73,16 @@ impl Heap {
         }
     }
 
+    /// The shadow map as compiled code reads it: its first byte, its length and the end of
+    /// memory it counts down from (valid until the next allocation).
+    pub fn shadow_view(&self) -> (*const u8, u64, u64) {
+        (
+            self.shadow.as_ptr(),
+            self.shadow.len() as u64,
+            u64::from(self.top),
+        )
+    }
+
     fn shadow_index(&self, addr: u64) -> usize {
         ((u64::from(self.top) - 1 - addr) >> 3) as usize
     }
