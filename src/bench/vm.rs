@@ -269,7 +269,9 @@ fn run_rounds(
             );
         }
         if count_jit != count {
-            bail!("{name}: the compiled tier counted {count_jit} instructions, the interpreter {count}");
+            bail!(
+                "{name}: the compiled tier counted {count_jit} instructions, the interpreter {count}"
+            );
         }
         if let Some((_, s)) = &luajit
             && s != got
@@ -382,13 +384,25 @@ pub fn run(quick: bool) -> Result<Report> {
         let compiled_ratio = median(rounds.iter().map(|r| r.compiled / r.lua).collect());
         report.metric(&format!("{name}_compiled_s"), compiled);
         report.metric(&format!("{name}_compiled_ratio"), compiled_ratio);
-        report.metric(&format!("{name}_compiled_speedup"), median(rounds.iter().map(|r| r.on / r.compiled).collect()));
+        report.metric(
+            &format!("{name}_compiled_speedup"),
+            median(rounds.iter().map(|r| r.on / r.compiled).collect()),
+        );
         report.metric(&format!("{name}_jit_compile_s"), jit_compile);
         compiled_ratios.push(compiled_ratio);
-        let luajit_s: Vec<(f64, f64)> = rounds.iter().filter_map(|r| r.luajit.map(|j| (j, r.lua))).collect();
+        let luajit_s: Vec<(f64, f64)> = rounds
+            .iter()
+            .filter_map(|r| r.luajit.map(|j| (j, r.lua)))
+            .collect();
         if luajit_s.len() == rounds.len() {
-            report.metric(&format!("{name}_luajit_s"), median(luajit_s.iter().map(|p| p.0).collect()));
-            report.metric(&format!("{name}_luajit_ratio"), median(luajit_s.iter().map(|p| p.0 / p.1).collect()));
+            report.metric(
+                &format!("{name}_luajit_s"),
+                median(luajit_s.iter().map(|p| p.0).collect()),
+            );
+            report.metric(
+                &format!("{name}_luajit_ratio"),
+                median(luajit_s.iter().map(|p| p.0 / p.1).collect()),
+            );
         }
         overheads.push(overhead);
         total_instrs += instrs;

@@ -57,11 +57,13 @@ pub(crate) struct JitCtx {
     pub stack_limit: u64,
     /// The function table, by function index.
     pub funcs: *const FnSlot,
-    /// The heap's shadow map (`Heap::shadow_view`): its bytes, their count, the end of memory.
-    /// Refreshed after every intrinsic (an allocation may move it).
+    /// The heap as the inline access check reads it, refreshed after every intrinsic (an
+    /// allocation may move it): the shadow map's bytes (`Heap::shadow_view`), the index of
+    /// the last granule below the end of memory (granule `i` covers `[top - 8(i + 1), top - 8i)`)
+    /// and the number of heap granules, from the first 8-aligned address at or above `Heap::low`.
     pub shadow: *const u8,
-    pub shadow_len: u64,
-    pub heap_top: u64,
+    pub granule_top: u64,
+    pub granules: u64,
     /// The pc of the instruction that trapped.
     pub trap_pc: u32,
     /// `Limits::max_call_depth`.
@@ -96,7 +98,12 @@ unsafe fn ctx_mut<'a>(ctx: *mut JitCtx) -> &'a mut JitCtx {
 
 /// Re-reads the heap's shadow map after it may have moved.
 pub(crate) fn refresh_heap(c: &mut JitCtx, m: &Machine) {
-    (c.shadow, c.shadow_len, c.heap_top) = m.heap.shadow_view();
+    let (shadow, len, top) = m.heap.shadow_view();
+    let low = u64::from(m.heap.low).div_ceil(8);
+    c.shadow = shadow;
+    c.granule_top = (top / 8).saturating_sub(1);
+    // The shadow covers the heap; `min` keeps the index inside it whatever happens.
+    c.granules = (top / 8).saturating_sub(low).min(len);
 }
 
 fn fail(c: &mut JitCtx, kind: TrapKind, pc: u32) -> u32 {

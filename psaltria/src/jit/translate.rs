@@ -295,38 +295,17 @@ impl<'a> FnTranslator<'a> {
         }
     }
 
-    /// Reads the heap's bounds and shadow map (after an allocation may have moved them): the
-    /// index of the granule below the end of memory, the number of heap granules (from the
-    /// 8-aligned heap start), the shadow's address.
+    /// Reads the heap's granule bounds and shadow map (`JitCtx::granule_top` and after), after
+    /// an allocation may have moved them.
     fn load_heap(&mut self) {
-        let flags = trusted();
-        let low_at = self.b.ins().load(
-            I64,
-            flags,
-            self.ctx,
-            off(std::mem::offset_of!(JitCtx, heap_low)),
-        );
-        let low = self.b.ins().uload32(flags, low_at, 0);
-        let top = self.b.ins().load(
-            I64,
-            flags,
-            self.ctx,
-            off(std::mem::offset_of!(JitCtx, heap_top)),
-        );
-        let shadow = self.b.ins().load(
-            I64,
-            flags,
-            self.ctx,
-            off(std::mem::offset_of!(JitCtx, shadow)),
-        );
-        let t8 = self.b.ins().ushr_imm_u(top, 3);
-        let k = self.b.ins().iadd_imm_s(t8, -1);
-        let low_up = self.b.ins().iadd_imm_u(low, 7);
-        let low_g = self.b.ins().ushr_imm_u(low_up, 3);
-        let g = self.b.ins().isub(t8, low_g);
-        self.b.def_var(self.granule_top, k);
-        self.b.def_var(self.granules, g);
-        self.b.def_var(self.shadow, shadow);
+        for (var, at) in [
+            (self.granule_top, std::mem::offset_of!(JitCtx, granule_top)),
+            (self.granules, std::mem::offset_of!(JitCtx, granules)),
+            (self.shadow, std::mem::offset_of!(JitCtx, shadow)),
+        ] {
+            let v = self.b.ins().load(I64, trusted(), self.ctx, off(at));
+            self.b.def_var(var, v);
+        }
     }
 
     /// Continues in a new block when `ok` holds; otherwise records trap `code` at `pc` (with
@@ -379,9 +358,10 @@ impl<'a> FnTranslator<'a> {
     /// Checks an aligned `n`-byte access at `e` (the interpreter's rules) and yields the
     /// native address. Inline: below the stack pointer (globals and live frames: above the null
     /// guard, aligned), or a live heap granule (the shadow map, as `Heap::check_high`); anything
-    /// else goes to the helper, which finds the fault the interpreter reports. `heap_first`
-    /// tries the heap before the stack (an access through a pointer register).
-    fn at(&mut self, e: Value, n: u32, pc: u32, heap_first: bool) -> Value {
+    /// else goes to the helper, which finds the fault the interpreter reports. (Trying the
+    /// heap first for pointer registers made nbody, whose pointers are to globals, 1.5x dearer
+    /// in instructions and sieve only 1.15x cheaper.)
+    fn at(&mut self, e: Value, n: u32, pc: u32) -> Value {
         let aligned = if n > 1 {
             let al = self.b.ins().band_imm_u(e, i64::from(n - 1));
             Some(self.b.ins().icmp_imm_u(IntCC::Equal, al, 0))
@@ -394,12 +374,8 @@ impl<'a> FnTranslator<'a> {
         let granule = self.b.create_block();
         let slow = self.b.create_block();
         self.b.set_cold_block(slow);
-        let (first, after_stack, after_heap) = if heap_first {
-            (heap, slow, stack)
-        } else {
-            (stack, heap, slow)
-        };
-        self.b.ins().jump(first, &[]);
+        let (after_stack, after_heap) = (heap, slow);
+        self.b.ins().jump(stack, &[]);
 
         self.b.switch_to_block(stack);
         let t = self.b.ins().iadd_imm_s(e, -i64::from(NULL_GUARD));
@@ -428,10 +404,7 @@ impl<'a> FnTranslator<'a> {
         let live = self.b.ins().band_imm_u(s, 0x0f);
         let start = self.b.ins().band_imm_u(e, 7);
         let end = self.b.ins().iadd_imm_u(start, i64::from(n));
-        let ok = self
-            .b
-            .ins()
-            .icmp(IntCC::UnsignedLessThanOrEqual, end, live);
+        let ok = self.b.ins().icmp(IntCC::UnsignedLessThanOrEqual, end, live);
         self.b.ins().brif(ok, cont, &[], after_heap, &[]);
 
         self.b.switch_to_block(slow);
@@ -455,10 +428,16 @@ impl<'a> FnTranslator<'a> {
         let Ok(o) = u32::try_from(o) else {
             return false;
         };
-        let fits = |limit: u32| o.is_multiple_of(n) && o.checked_add(n).is_some_and(|end| end <= limit);
+        let fits =
+            |limit: u32| o.is_multiple_of(n) && o.checked_add(n).is_some_and(|end| end <= limit);
         match a {
             NOREG => o >= NULL_GUARD && fits(self.prog.data.len() as u32),
-            FPREG => fits(self.prog.funcs.get(self.fid as usize).map_or(0, |f| f.frame_size)),
+            FPREG => fits(
+                self.prog
+                    .funcs
+                    .get(self.fid as usize)
+                    .map_or(0, |f| f.frame_size),
+            ),
             _ => false,
         }
     }
@@ -466,8 +445,7 @@ impl<'a> FnTranslator<'a> {
     fn load(&mut self, d: R, e: Value, n: u32, signed: bool, pc: u32, check: Check) {
         let p = match check {
             Check::None => self.b.ins().iadd(self.mem, e),
-            Check::StackFirst => self.at(e, n, pc, false),
-            Check::HeapFirst => self.at(e, n, pc, true),
+            Check::StackFirst => self.at(e, n, pc),
         };
         let f = trusted();
         let x = match (n, signed) {
@@ -489,8 +467,7 @@ impl<'a> FnTranslator<'a> {
     fn store(&mut self, v: R, e: Value, n: u32, pc: u32, check: Check) {
         let p = match check {
             Check::None => self.b.ins().iadd(self.mem, e),
-            Check::StackFirst => self.at(e, n, pc, false),
-            Check::HeapFirst => self.at(e, n, pc, true),
+            Check::StackFirst => self.at(e, n, pc),
         };
         let x = self.get(v);
         let f = trusted();
@@ -1462,8 +1439,6 @@ impl<'a> FnTranslator<'a> {
     fn check_for(&self, a: R, o: i32, n: u32) -> Check {
         if self.statically_valid(a, o, n) {
             Check::None
-        } else if a < FPREG {
-            Check::HeapFirst
         } else {
             Check::StackFirst
         }
@@ -1498,22 +1473,25 @@ impl<'a> FnTranslator<'a> {
             .and_then(|bytes| i32::try_from(bytes).ok())
             .and_then(|bytes| o.checked_add(bytes - n as i32));
         match whole {
-            Some(last) if len > 0 && self.statically_valid(b, o, n) && self.statically_valid(b, last, n) => {
+            Some(last)
+                if len > 0
+                    && self.statically_valid(b, o, n)
+                    && self.statically_valid(b, last, n) =>
+            {
                 Check::None
             }
-            _ if b < FPREG => Check::HeapFirst,
             _ => Check::StackFirst,
         }
     }
     #[allow(clippy::too_many_arguments)]
     fn load_ptr(&mut self, d: R, i: R, b: R, o: i32, n: u32, signed: bool, pc: u32) {
         let e = self.ptr_ea(i, b, o, n);
-        let c = if b < FPREG { Check::HeapFirst } else { Check::StackFirst };
+        let c = Check::StackFirst;
         self.load(d, e, n, signed, pc, c);
     }
     fn store_ptr(&mut self, v: R, i: R, b: R, o: i32, n: u32, pc: u32) {
         let e = self.ptr_ea(i, b, o, n);
-        let c = if b < FPREG { Check::HeapFirst } else { Check::StackFirst };
+        let c = Check::StackFirst;
         self.store(v, e, n, pc, c);
     }
 }
@@ -1525,6 +1503,4 @@ enum Check {
     None,
     /// Below the stack pointer first, then the heap.
     StackFirst,
-    /// The heap first (through a pointer register), then below the stack pointer.
-    HeapFirst,
 }
