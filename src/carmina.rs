@@ -85,7 +85,7 @@ pub enum TierArg {
 }
 
 impl TierArg {
-    fn tier(self) -> psaltria::Tier {
+    pub fn tier(self) -> psaltria::Tier {
         match self {
             TierArg::Interpreter => psaltria::Tier::Interpreter,
             TierArg::Compiled => psaltria::Tier::Compiled,

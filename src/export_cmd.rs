@@ -415,7 +415,14 @@ pub fn export(args: &ExportArgs) -> Result<()> {
     // Ticks at 10 per second up to --time, as a playback would have run them.
     let fps = 10.0;
     let budget = nucleus::generation::MachineProbe::host().budget();
-    let (mut session, startup) = Session::start_tabula(tabularium, serial, qualified, fps, budget)?;
+    let (mut session, startup) = Session::start_tabula(
+        tabularium,
+        serial,
+        qualified,
+        fps,
+        budget,
+        psaltria::Tier::Interpreter,
+    )?;
     session.apply(None, &startup)?;
     let last = (args.time * fps).round() as u64;
     for frame in 0..=last {

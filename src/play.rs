@@ -70,6 +70,11 @@ pub struct PlayArgs {
     /// before it is called lost (its cellulae then marked unavailable).
     #[arg(long, default_value_t = 10.0, requires = "delegate")]
     pub part_timeout: f64,
+    /// The tier that runs the tabulae's Carmina C: the interpreter, or native code compiled
+    /// with Cranelift (the same messages, traps and instruction counts; a recording replays the
+    /// same on either).
+    #[arg(long, value_enum, default_value_t = crate::carmina::TierArg::Interpreter)]
+    pub tier: crate::carmina::TierArg,
     /// How many frames to write, from --from on (the frames before it are played, not rendered).
     #[arg(long, default_value_t = 3, conflicts_with = "to")]
     pub frames: u64,
@@ -259,6 +264,7 @@ pub fn play(args: &PlayArgs) -> Result<()> {
             delegate: args.delegate.clone(),
             parts: args.parts,
             part_timeout: part_timeout(args.part_timeout)?,
+            tier: args.tier.tier(),
         },
         &mut record,
         &mut |frame, scene, budget| sink.frame(frame, scene, budget),
@@ -339,8 +345,14 @@ fn play_tabula(
     let fps = fps.unwrap_or(TABULA_FPS);
     let mut sink = frame_sink(args, (width, height), fps, range)?;
     let machine = machine(sink.output.as_ref());
-    let (mut session, startup) =
-        Session::start_tabula(tabularium, serial, qualified, fps, machine.budget())?;
+    let (mut session, startup) = Session::start_tabula(
+        tabularium,
+        serial,
+        qualified,
+        fps,
+        machine.budget(),
+        args.tier.tier(),
+    )?;
     session.adaptive = args.adaptive;
     session.picks = args.picks.clone();
     session.inputs = inputs(args)?;

@@ -129,7 +129,14 @@ pub fn run(
         let (tabularium, serial) =
             crate::stored_channel::load_tabula(std::path::Path::new(db), root)
                 .context("the recorded session's tabula")?;
-        Session::start_tabula(tabularium, serial, root, *fps, budget)?
+        Session::start_tabula(
+            tabularium,
+            serial,
+            root,
+            *fps,
+            budget,
+            psaltria::Tier::Interpreter,
+        )?
     } else {
         let channel = crate::replay_part::load_world(channel)?;
         // A world spread over processes delegated these tabulae (recorded right after the start).
@@ -137,7 +144,8 @@ pub fn run(
             Some((_, SessionEvent::Parts(names))) => names.clone(),
             _ => Vec::new(),
         };
-        let (session, _, startup) = Session::start_delegating(channel, budget, &delegated)?;
+        let (session, _, startup) =
+            Session::start_delegating(channel, budget, &delegated, psaltria::Tier::Interpreter)?;
         (session, startup)
     };
     let mut pending: VecDeque<SgMessage> = nucleus::sg_messages(&startup).cloned().collect();

@@ -186,6 +186,8 @@ pub struct PlayOptions {
     pub parts: u16,
     /// How long the world waits for its parts to come, and for one at each step.
     pub part_timeout: std::time::Duration,
+    /// `--tier`: what runs the tabulae's code.
+    pub tier: psaltria::Tier,
 }
 
 impl Default for PlayOptions {
@@ -200,6 +202,7 @@ impl Default for PlayOptions {
             delegate: Vec::new(),
             parts: 0,
             part_timeout: std::time::Duration::from_secs(10),
+            tier: psaltria::Tier::Interpreter,
         }
     }
 }
@@ -246,7 +249,7 @@ impl Session {
         channel: Channel,
         budget: CostVector,
     ) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
-        Self::start_delegating(channel, budget, &[])
+        Self::start_delegating(channel, budget, &[], psaltria::Tier::Interpreter)
     }
 
     /// As [`Session::start_budgeted`], the instances of the tabulae `delegated` (`legion/name`)
@@ -255,6 +258,7 @@ impl Session {
         channel: Channel,
         budget: CostVector,
         delegated: &[String],
+        tier: psaltria::Tier,
     ) -> Result<(Session, ChannelConfig, Vec<Envelope>)> {
         let Channel {
             config, tabularium, ..
@@ -262,6 +266,10 @@ impl Session {
         let root = tabularium.by_name(&config.root)?.serial;
         let limits = NucleusLimits {
             generation_budget: Some(budget),
+            vm: psaltria::Limits {
+                tier,
+                ..psaltria::Limits::default()
+            },
             ..NucleusLimits::default()
         };
         let serials = delegated
@@ -298,9 +306,14 @@ impl Session {
         what: &str,
         fps: f64,
         budget: CostVector,
+        tier: psaltria::Tier,
     ) -> Result<(Session, Vec<Envelope>)> {
         let limits = NucleusLimits {
             generation_budget: Some(budget),
+            vm: psaltria::Limits {
+                tier,
+                ..psaltria::Limits::default()
+            },
             ..NucleusLimits::default()
         };
         let mut nucleus = Nucleus::new(tabularium, limits);
@@ -468,7 +481,8 @@ pub fn play_session(
             ),
         }
     }
-    let (mut session, _, startup) = Session::start_delegating(channel, budget, &options.delegate)?;
+    let (mut session, _, startup) =
+        Session::start_delegating(channel, budget, &options.delegate, options.tier)?;
     session.adaptive = options.adaptive;
     session.picks = options.picks;
     session.inputs = options.inputs;

@@ -51,6 +51,7 @@ pub fn flight_helmet(dir: &Path) -> Result<Option<ImportedModel>> {
         "FlightHelmet/View",
         2.0,
         budget,
+        psaltria::Tier::Interpreter,
     )?;
     session.apply(None, &startup)?;
     let mut out = ImportedModel {

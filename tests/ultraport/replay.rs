@@ -516,3 +516,46 @@ fn replay_distributes_the_recorded_budget() {
     write(&log, &records);
     expect_divergence(&log);
 }
+
+#[test]
+fn a_session_played_compiled_records_what_the_interpreter_records() {
+    // The tabulae's Carmina C on the compiled tier: the same messages, byte for byte, and the
+    // interpreter's replay of it matches.
+    let dir = scratch("replay-tier");
+    for channel in [
+        "channels/001-boxes",
+        "channels/003-orrery",
+        "channels/005-city",
+    ] {
+        let logs: Vec<_> = ["interpreter", "compiled"]
+            .iter()
+            .map(|tier| {
+                let log = dir.join(format!("{}-{tier}.ermes", channel.replace('/', "_")));
+                let run = ultraport(
+                    &[
+                        "play",
+                        channel,
+                        "--frames",
+                        "6",
+                        "--tier",
+                        tier,
+                        "--record",
+                        &log.to_string_lossy(),
+                    ],
+                    &[],
+                );
+                assert!(
+                    run.status.success(),
+                    "{channel} {tier}: {}",
+                    text(&run.stderr)
+                );
+                log
+            })
+            .collect();
+        let (a, b) = (read(&logs[0]), read(&logs[1]));
+        assert!(a.len() > 10, "{channel}: {} messages", a.len());
+        assert_eq!(a, b, "{channel}: the compiled tier's session differs");
+        let run = ultraport(&["replay", &logs[1].to_string_lossy(), "--check"], &[]);
+        assert!(run.status.success(), "{channel}: {}", text(&run.stderr));
+    }
+}

@@ -1,0 +1,76 @@
+//! Fuzz target: arbitrary bytes → compile → run every parameterless function (at most 4) and
+//! `main` on both tiers, the interpreter and the compiled one, each in a fresh instance under
+//! the same small limits. The two must agree exactly: each call's value or trap (kind and
+//! position), its output and its metered instruction count. (A program that reads an
+//! uninitialised local may differ: the one thing the compiled tier does not reproduce.)
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use psaltria::{
+    CompileOptions, Host, HostError, Instance, Limits, NoIncludes, Tier, Trap, Value, compile,
+};
+use std::sync::Arc;
+
+struct FuzzHost;
+
+impl Host for FuzzHost {
+    fn call(&mut self, import: usize, _args: &[Value]) -> Result<Value, HostError> {
+        if import == 3 {
+            Err(HostError("fuzz host error".into()))
+        } else {
+            Ok(Value::I32(import as i32))
+        }
+    }
+}
+
+/// Each call's (result, output, instructions), in order.
+type Runs = Vec<(Result<Value, Trap>, String, u64)>;
+
+fn run(program: &Arc<psaltria::Program>, limits: &Limits, tier: Tier, names: &[String]) -> Option<Runs> {
+    let limits = Limits {
+        tier,
+        ..limits.clone()
+    };
+    let mut inst = Instance::new(Arc::clone(program), limits).ok()?;
+    let mut host = FuzzHost;
+    let mut runs = Vec::new();
+    for name in names {
+        let r = inst.call(&mut host, name, &[]);
+        runs.push((r, inst.take_output(), inst.last_call_instructions()));
+    }
+    Some(runs)
+}
+
+fuzz_target!(|data: &[u8]| {
+    let src = String::from_utf8_lossy(data);
+    let limits = Limits {
+        instructions_per_call: 200_000,
+        max_call_depth: 64,
+        memory_bytes: 64 * 1024,
+        max_source_bytes: 64 * 1024,
+        max_tokens: 200_000,
+        ..Limits::default()
+    };
+    let opts = CompileOptions {
+        limits: limits.clone(),
+        resolver: &NoIncludes,
+        defines: vec![],
+        std: Default::default(),
+    };
+    let Ok(program) = compile("fuzz.c", &src, &opts) else {
+        return;
+    };
+    let mut names: Vec<String> = program
+        .functions()
+        .filter(|n| program.signature(n).is_some_and(|(p, _)| p.is_empty()))
+        .map(str::to_string)
+        .take(4)
+        .collect();
+    if names.iter().any(|n| n == "main") {
+        names.push("main".to_string());
+    }
+    let program = Arc::new(program);
+    let a = run(&program, &limits, Tier::Interpreter, &names);
+    let b = run(&program, &limits, Tier::Compiled, &names);
+    assert_eq!(a, b, "the tiers differ on:\n{src}");
+});
