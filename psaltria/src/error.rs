@@ -186,7 +186,7 @@ pub enum TrapKind {
     NativeStack,
     /// The program could not be compiled to native code (`Tier::Compiled`).
     #[error("{0}")]
-    Jit(crate::jit::JitError),
+    Jit(Box<crate::jit::JitError>),
     /// Control reached the end of a non-void function and its value was used by the host.
     #[error("{0}")]
     Other(String),

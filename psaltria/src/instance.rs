@@ -95,7 +95,7 @@ impl Instance {
             program
                 .jit
                 .get(&program, limits.instructions_per_call != u64::MAX)
-                .map_err(|e| Trap::outside(TrapKind::Jit(e), "<jit>"))?;
+                .map_err(|e| Trap::outside(TrapKind::Jit(Box::new(e)), "<jit>"))?;
         }
         let mut inst = Instance {
             program,
@@ -177,7 +177,7 @@ impl Instance {
             Tier::Compiled => match prog.jit.get(&prog, limit != u64::MAX) {
                 Ok(code) => code.run(&mut self.m, &prog, host, fid, &mut fuel, depth),
                 Err(e) => Err(Fault {
-                    kind: TrapKind::Jit(e),
+                    kind: TrapKind::Jit(Box::new(e)),
                     pc: 0,
                     func: fid,
                 }),
