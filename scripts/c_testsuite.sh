@@ -3,7 +3,7 @@
 # `ultraport carmina run`: a test passes when the program exits with 0 and prints exactly its
 # `.expected` file. Usage: scripts/c_testsuite.sh PATH/TO/c-testsuite [TAG] — TAG (e.g. c89)
 # keeps only the tests whose `.tags` list it. Needs a release build. Prints each failure with the
-# first line of its diagnostic, then the pass count.
+# first line of its diagnostic, then the pass count. TIER=compiled runs them on the compiled tier.
 set -uo pipefail
 suite="${1:?usage: scripts/c_testsuite.sh PATH/TO/c-testsuite [TAG]}"
 tag="${2:-}"
@@ -16,7 +16,7 @@ pass=0; total=0
 for c in "$suite"/tests/single-exec/*.c; do
   if [ -n "$tag" ] && ! grep -qw "$tag" "$c.tags" 2>/dev/null; then continue; fi
   total=$((total+1))
-  timeout 60 "$bin" carmina run --budget 100000000000 "$c" >"$out" 2>"$err"; rc=$?
+  timeout 60 "$bin" carmina run --tier "${TIER:-interpreter}" --budget 100000000000 "$c" >"$out" 2>"$err"; rc=$?
   if [ $rc -eq 0 ] && cmp -s "$out" "$c.expected"; then
     pass=$((pass+1))
   else
@@ -25,4 +25,4 @@ for c in "$suite"/tests/single-exec/*.c; do
     echo "FAIL $(basename "$c") [$(tr '\n' ' ' < "$c.tags" 2>/dev/null)] rc=$rc: $why"
   fi
 done
-echo "c-testsuite single-exec${tag:+ ($tag)}: $pass of $total pass"
+echo "c-testsuite single-exec${tag:+ ($tag)} (${TIER:-interpreter}): $pass of $total pass"

@@ -136,6 +136,9 @@ pub(crate) struct FnTranslator<'a> {
     /// `(leader after the setjmp, its register)` of each `SetJmp`.
     landings: Vec<(u32, R)>,
     has_setjmp: bool,
+    /// Whether the function makes a scalar access that may reach the heap (else the heap's
+    /// bounds are never read).
+    uses_heap: bool,
 }
 
 impl std::fmt::Debug for FnTranslator<'_> {
@@ -202,6 +205,7 @@ impl<'a> FnTranslator<'a> {
             unwind,
             landings: Vec::new(),
             has_setjmp: false,
+            uses_heap: true,
         }
     }
 
@@ -298,6 +302,9 @@ impl<'a> FnTranslator<'a> {
     /// Reads the heap's granule bounds and shadow map (`JitCtx::granule_top` and after), after
     /// an allocation may have moved them.
     fn load_heap(&mut self) {
+        if !self.uses_heap {
+            return;
+        }
         for (var, at) in [
             (self.granule_top, std::mem::offset_of!(JitCtx, granule_top)),
             (self.granules, std::mem::offset_of!(JitCtx, granules)),
@@ -698,6 +705,7 @@ impl<'a> FnTranslator<'a> {
                 self.has_setjmp = true;
             }
         }
+        self.uses_heap = code.iter().any(is_access);
         for (k, &l) in lead.iter().enumerate().take(code.len()) {
             let pc = start + k as u32;
             let fuel = prog.fuel.get(pc as usize).copied().unwrap_or(0);
@@ -1494,6 +1502,44 @@ impl<'a> FnTranslator<'a> {
         let c = Check::StackFirst;
         self.store(v, e, n, pc, c);
     }
+}
+
+/// Whether `ins` is a scalar load or store (checked as `at` checks).
+fn is_access(ins: &Instr) -> bool {
+    use Instr as I;
+    matches!(
+        ins,
+        I::Load8S(..)
+            | I::Load8U(..)
+            | I::Load16S(..)
+            | I::Load16U(..)
+            | I::Load32(..)
+            | I::Load64(..)
+            | I::Store8(..)
+            | I::Store16(..)
+            | I::Store32(..)
+            | I::Store64(..)
+            | I::LdIdx8S(..)
+            | I::LdIdx8U(..)
+            | I::LdIdx16S(..)
+            | I::LdIdx16U(..)
+            | I::LdIdx32(..)
+            | I::LdIdx64(..)
+            | I::StIdx8(..)
+            | I::StIdx16(..)
+            | I::StIdx32(..)
+            | I::StIdx64(..)
+            | I::LdPtr8S(..)
+            | I::LdPtr8U(..)
+            | I::LdPtr16S(..)
+            | I::LdPtr16U(..)
+            | I::LdPtr32(..)
+            | I::LdPtr64(..)
+            | I::StPtr8(..)
+            | I::StPtr16(..)
+            | I::StPtr32(..)
+            | I::StPtr64(..)
+    )
 }
 
 /// The check an access needs.
