@@ -136,6 +136,8 @@ pub(crate) struct FnTranslator<'a> {
     /// `(leader after the setjmp, its register)` of each `SetJmp`.
     landings: Vec<(u32, R)>,
     has_setjmp: bool,
+    /// The registers kept as `f64` variables (those used mostly by double arithmetic).
+    f64_regs: Vec<bool>,
     /// Whether the function makes a scalar access that may reach the heap (else the heap's
     /// bounds are never read).
     uses_heap: bool,
@@ -206,23 +208,57 @@ impl<'a> FnTranslator<'a> {
             landings: Vec::new(),
             has_setjmp: false,
             uses_heap: true,
+            f64_regs: Vec::new(),
         }
     }
 
+    fn is_f64(&self, r: R) -> bool {
+        self.f64_regs.get(r as usize).copied().unwrap_or(false)
+    }
     fn var(&mut self, r: R) -> Variable {
         while self.regs.len() <= r as usize {
-            let v = self.b.declare_var(I64);
+            let ty = if self.is_f64(self.regs.len() as R) {
+                F64
+            } else {
+                I64
+            };
+            let v = self.b.declare_var(ty);
             self.regs.push(v);
         }
         self.regs[r as usize]
     }
-    fn get(&mut self, r: R) -> Value {
+    /// The register's variable as it is (`i64`, or `f64` for a double register).
+    fn raw(&mut self, r: R) -> Value {
         let v = self.var(r);
         self.b.use_var(v)
     }
+    fn get(&mut self, r: R) -> Value {
+        let x = self.raw(r);
+        if self.is_f64(r) {
+            self.b.ins().bitcast(I64, MemFlagsData::new(), x)
+        } else {
+            x
+        }
+    }
     fn set(&mut self, r: R, x: Value) {
+        let x = if self.is_f64(r) {
+            self.b.ins().bitcast(F64, MemFlagsData::new(), x)
+        } else {
+            x
+        };
         let v = self.var(r);
         self.b.def_var(v, x);
+    }
+    /// Copies register `a` into `d`, converting only between a double and an integer variable.
+    fn mov(&mut self, d: R, a: R) {
+        if self.is_f64(d) == self.is_f64(a) {
+            let x = self.raw(a);
+            let v = self.var(d);
+            self.b.def_var(v, x);
+        } else {
+            let x = self.get(a);
+            self.set(d, x);
+        }
     }
     fn get32(&mut self, r: R) -> Value {
         let x = self.get(r);
@@ -241,10 +277,18 @@ impl<'a> FnTranslator<'a> {
         self.set32(r, x);
     }
     fn getf64(&mut self, r: R) -> Value {
+        if self.is_f64(r) {
+            return self.raw(r);
+        }
         let x = self.get(r);
         self.b.ins().bitcast(F64, MemFlagsData::new(), x)
     }
     fn setf64(&mut self, r: R, x: Value) {
+        if self.is_f64(r) {
+            let v = self.var(r);
+            self.b.def_var(v, x);
+            return;
+        }
         let x = self.b.ins().bitcast(I64, MemFlagsData::new(), x);
         self.set(r, x);
     }
@@ -264,17 +308,19 @@ impl<'a> FnTranslator<'a> {
         self.b.ins().iadd_imm_s(self.win, i64::from(r) * 8)
     }
     fn store_reg(&mut self, r: R) {
-        let x = self.get(r);
+        let x = self.raw(r);
         self.b
             .ins()
             .store(trusted(), x, self.win, off(usize::from(r) * 8));
     }
     fn load_reg(&mut self, r: R) {
+        let ty = if self.is_f64(r) { F64 } else { I64 };
         let x = self
             .b
             .ins()
-            .load(I64, trusted(), self.win, off(usize::from(r) * 8));
-        self.set(r, x);
+            .load(ty, trusted(), self.win, off(usize::from(r) * 8));
+        let v = self.var(r);
+        self.b.def_var(v, x);
     }
     fn store_fuel(&mut self) {
         if self.metered {
@@ -467,6 +513,11 @@ impl<'a> FnTranslator<'a> {
             }
             (2, false) => self.b.ins().uload16(I64, f, p, 0),
             (4, _) => self.b.ins().uload32(f, p, 0),
+            _ if self.is_f64(d) => {
+                let x = self.b.ins().load(F64, f, p, 0);
+                self.setf64(d, x);
+                return;
+            }
             _ => self.b.ins().load(I64, f, p, 0),
         };
         self.set(d, x);
@@ -476,8 +527,13 @@ impl<'a> FnTranslator<'a> {
             Check::None => self.b.ins().iadd(self.mem, e),
             Check::StackFirst => self.at(e, n, pc),
         };
-        let x = self.get(v);
         let f = trusted();
+        if n == 8 {
+            let x = self.raw(v);
+            self.b.ins().store(f, x, p, 0);
+            return;
+        }
+        let x = self.get(v);
         match n {
             1 => self.b.ins().istore8(f, x, p, 0),
             2 => self.b.ins().istore16(f, x, p, 0),
@@ -706,6 +762,7 @@ impl<'a> FnTranslator<'a> {
             }
         }
         self.uses_heap = code.iter().any(is_access);
+        self.f64_regs = f64_registers(code);
         for (k, &l) in lead.iter().enumerate().take(code.len()) {
             let pc = start + k as u32;
             let fuel = prog.fuel.get(pc as usize).copied().unwrap_or(0);
@@ -951,18 +1008,20 @@ impl<'a> FnTranslator<'a> {
                     return Err(self.error(pc, "a Fuel instruction unlike its block's fuel"));
                 }
             }
-            I::Mov(d, a) => {
-                let x = self.get(a);
-                self.set(d, x);
-            }
+            I::Mov(d, a) => self.mov(d, a),
             I::ConstI32(d, k) => {
                 let x = self.k64(i64::from(k as u32));
                 self.set(d, x);
             }
             I::ConstI64(d, k) => {
                 let v = self.prog.consts.get(k as usize).copied().unwrap_or(0);
-                let x = self.k64(v as i64);
-                self.set(d, x);
+                if self.is_f64(d) {
+                    let x = self.b.ins().f64const(f64::from_bits(v));
+                    self.setf64(d, x);
+                } else {
+                    let x = self.k64(v as i64);
+                    self.set(d, x);
+                }
             }
             I::AddI32(d, a, b) => self.bin32r(d, a, b, Op::Add),
             I::SubI32(d, a, b) => self.bin32r(d, a, b, Op::Sub),
@@ -1501,6 +1560,125 @@ impl<'a> FnTranslator<'a> {
         let e = self.ptr_ea(i, b, o, n);
         let c = Check::StackFirst;
         self.store(v, e, n, pc, c);
+    }
+}
+
+/// Which registers are doubles: those that double arithmetic uses more often than integer
+/// arithmetic does. A register kept as an `f64` variable saves a move between register files at
+/// every double operation; a wrong guess costs moves, never correctness (`get`/`set` convert).
+fn f64_registers(code: &[Instr]) -> Vec<bool> {
+    use Instr as I;
+    let mut votes: Vec<i32> = Vec::new();
+    let mut vote = |r: R, v: i32| {
+        let r = r as usize;
+        if r < usize::from(FPREG) {
+            if votes.len() <= r {
+                votes.resize(r + 1, 0);
+            }
+            votes[r] += v;
+        }
+    };
+    for ins in code {
+        match *ins {
+            I::AddF64(d, a, b) | I::SubF64(d, a, b) | I::MulF64(d, a, b) | I::DivF64(d, a, b) => {
+                vote(d, 1);
+                vote(a, 1);
+                vote(b, 1);
+            }
+            I::NegF64(d, a) | I::SqrtF64(d, a) => {
+                vote(d, 1);
+                vote(a, 1);
+            }
+            I::CmpF64(_, d, a, b) => {
+                vote(d, -1);
+                vote(a, 1);
+                vote(b, 1);
+            }
+            I::I32ToF64(d, a) | I::U32ToF64(d, a) | I::I64ToF64(d, a) | I::U64ToF64(d, a) => {
+                vote(d, 1);
+                vote(a, -1);
+            }
+            I::F64ToI32(d, a) | I::F64ToU32(d, a) | I::F64ToI64(d, a) | I::F64ToU64(d, a) => {
+                vote(d, -1);
+                vote(a, 1);
+            }
+            I::BoolF64(d, a) => {
+                vote(d, -1);
+                vote(a, 1);
+            }
+            I::F32ToF64(d, _) => vote(d, 1),
+            I::F64ToF32(_, a) => vote(a, 1),
+            I::Mov(..) | I::ConstI64(..) | I::Load64(..) | I::Store64(..) | I::Fuel(_) => {}
+            I::Call(..) | I::CallInd(..) | I::CallImport(..) | I::CallIntr(..) => {}
+            I::LdIdx64(d, i, b, _, _) | I::LdPtr64(d, i, b, _) => {
+                let _ = d;
+                vote(i, -1);
+                vote(b, -1);
+            }
+            I::StIdx64(v, i, b, _, _) | I::StPtr64(v, i, b, _) => {
+                let _ = v;
+                vote(i, -1);
+                vote(b, -1);
+            }
+            _ => {
+                // Any other instruction is integer (or f32) work on its register operands.
+                for r in int_operands(ins) {
+                    vote(r, -1);
+                }
+            }
+        }
+    }
+    votes.into_iter().map(|v| v > 0).collect()
+}
+
+/// The register operands of an instruction that is neither double arithmetic nor a move.
+fn int_operands(ins: &Instr) -> Vec<R> {
+    use Instr as I;
+    match *ins {
+        I::ConstI32(d, _) | I::LocalAddr(d, _) => vec![d],
+        I::AddI32Imm(d, a, _)
+        | I::RSubI32Imm(d, a, _)
+        | I::MulI32Imm(d, a, _)
+        | I::AndI32Imm(d, a, _)
+        | I::OrI32Imm(d, a, _)
+        | I::XorI32Imm(d, a, _)
+        | I::ShlI32Imm(d, a, _)
+        | I::ShrSI32Imm(d, a, _)
+        | I::ShrUI32Imm(d, a, _)
+        | I::AddI64Imm(d, a, _)
+        | I::MulI64Imm(d, a, _)
+        | I::ShlI64Imm(d, a, _)
+        | I::Load32(d, a, _)
+        | I::Load8U(d, a, _)
+        | I::Load8S(d, a, _) => vec![d, a],
+        I::AddI32(d, a, b)
+        | I::SubI32(d, a, b)
+        | I::MulI32(d, a, b)
+        | I::AddI64(d, a, b)
+        | I::SubI64(d, a, b)
+        | I::MulI64(d, a, b)
+        | I::AndI32(d, a, b)
+        | I::CmpI32(_, d, a, b)
+        | I::CmpI64(_, d, a, b)
+        | I::AddF32(d, a, b)
+        | I::MulF32(d, a, b) => vec![d, a, b],
+        I::BrLtSI32(a, b, _, _)
+        | I::BrLeSI32(a, b, _, _)
+        | I::BrGtSI32(a, b, _, _)
+        | I::BrGeSI32(a, b, _, _)
+        | I::BrEqI32(a, b, _, _)
+        | I::BrNeI32(a, b, _, _) => vec![a, b],
+        I::BrLtSI32Imm(a, ..)
+        | I::BrLeSI32Imm(a, ..)
+        | I::BrGtSI32Imm(a, ..)
+        | I::BrGeSI32Imm(a, ..)
+        | I::BrEqI32Imm(a, ..)
+        | I::BrNeI32Imm(a, ..)
+        | I::BrIf(a, _)
+        | I::BrIfNot(a, _)
+        | I::I32ToI64(_, a)
+        | I::Wrap32(_, a) => vec![a],
+        _ => Vec::new(),
     }
 }
 
