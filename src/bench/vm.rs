@@ -24,7 +24,14 @@
 //! `<kernel>_carmina_unmetered_s`, `<kernel>_metering_overhead` (on / off − 1) and
 //! `metering_overhead` (geometric mean over the kernels), `<kernel>_instructions` and
 //! `instructions_per_s` (IR instructions per second, metering on, all kernels), and
-//! `compile_mb_per_s` (compiling a generated source of more than 1 MB).
+//! `compile_mb_per_s` (compiling a generated source of more than 1 MB). The compiling tier
+//! (`Tier::Compiled`, metering on) runs in each round too, after the interpreter: its checksum and
+//! its instruction count must be the interpreter's; `<kernel>_compiled_s`,
+//! `<kernel>_compiled_ratio` (compiled / Lua), `<kernel>_compiled_speedup` (interpreter /
+//! compiled, per round), `<kernel>_jit_compile_s` (compiling the program to native code, once,
+//! not in the timed runs) and `compiled_ratio_max`. Where `luajit` (LuaJIT 2.1) is installed and
+//! parses a kernel's Lua (fib, sieve, nbody, fannkuch: the others use Lua 5.3 operators), it runs
+//! in each round as well: `<kernel>_luajit_s`, `<kernel>_luajit_ratio` (LuaJIT / Lua 5.4).
 
 use std::path::Path;
 use std::process::Command;
