@@ -236,8 +236,11 @@ fn a_damaged_batch_entry_is_refused_and_nothing_is_stored() {
     let world = World::build();
     let bad = misbehaving(&world, Mode::FlipByteOf(10));
     let (_dir, local) = temp_store();
+    // One request at a time: the walk is then the same on every run, and #10 comes in a batch
+    // (with requests in flight, it could be left alone and fetched by its own GET).
     let options = tabularium::remote::Options {
         batch: 64,
+        concurrency: 1,
         ..quick()
     };
     let client = Client::with_options(&bad.server.url(), &local, options).expect("client");
