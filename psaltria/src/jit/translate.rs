@@ -411,10 +411,11 @@ impl<'a> FnTranslator<'a> {
     /// Checks an aligned `n`-byte access at `e` (the interpreter's rules) and yields the
     /// native address. Inline: below the stack pointer (globals and live frames: above the null
     /// guard, aligned), or a live heap granule (the shadow map, as `Heap::check_high`); anything
-    /// else goes to the helper, which finds the fault the interpreter reports. (Trying the
-    /// heap first for pointer registers made nbody, whose pointers are to globals, 1.5x dearer
-    /// in instructions and sieve only 1.15x cheaper.)
-    fn at(&mut self, e: Value, n: u32, pc: u32) -> Value {
+    /// else goes to the helper, which finds the fault the interpreter reports. `heap_first`
+    /// tries the heap before the stack. (Trying the heap first for every access through a
+    /// pointer register made nbody, whose `b->x` are globals, 1.5x dearer in instructions; for
+    /// pointer subscripts only, it makes sieve 13 % cheaper and nbody no dearer.)
+    fn at(&mut self, e: Value, n: u32, pc: u32, heap_first: bool) -> Value {
         let aligned = if n > 1 {
             let al = self.b.ins().band_imm_u(e, i64::from(n - 1));
             Some(self.b.ins().icmp_imm_u(IntCC::Equal, al, 0))
@@ -427,8 +428,12 @@ impl<'a> FnTranslator<'a> {
         let granule = self.b.create_block();
         let slow = self.b.create_block();
         self.b.set_cold_block(slow);
-        let (after_stack, after_heap) = (heap, slow);
-        self.b.ins().jump(stack, &[]);
+        let (first, after_stack, after_heap) = if heap_first {
+            (heap, slow, stack)
+        } else {
+            (stack, heap, slow)
+        };
+        self.b.ins().jump(first, &[]);
 
         self.b.switch_to_block(stack);
         let t = self.b.ins().iadd_imm_s(e, -i64::from(NULL_GUARD));
@@ -498,7 +503,8 @@ impl<'a> FnTranslator<'a> {
     fn load(&mut self, d: R, e: Value, n: u32, signed: bool, pc: u32, check: Check) {
         let p = match check {
             Check::None => self.b.ins().iadd(self.mem, e),
-            Check::StackFirst => self.at(e, n, pc),
+            Check::StackFirst => self.at(e, n, pc, false),
+            Check::HeapFirst => self.at(e, n, pc, true),
         };
         let f = trusted();
         let x = match (n, signed) {
@@ -525,7 +531,8 @@ impl<'a> FnTranslator<'a> {
     fn store(&mut self, v: R, e: Value, n: u32, pc: u32, check: Check) {
         let p = match check {
             Check::None => self.b.ins().iadd(self.mem, e),
-            Check::StackFirst => self.at(e, n, pc),
+            Check::StackFirst => self.at(e, n, pc, false),
+            Check::HeapFirst => self.at(e, n, pc, true),
         };
         let f = trusted();
         if n == 8 {
@@ -1553,12 +1560,20 @@ impl<'a> FnTranslator<'a> {
     #[allow(clippy::too_many_arguments)]
     fn load_ptr(&mut self, d: R, i: R, b: R, o: i32, n: u32, signed: bool, pc: u32) {
         let e = self.ptr_ea(i, b, o, n);
-        let c = Check::StackFirst;
+        let c = if b < FPREG {
+            Check::HeapFirst
+        } else {
+            Check::StackFirst
+        };
         self.load(d, e, n, signed, pc, c);
     }
     fn store_ptr(&mut self, v: R, i: R, b: R, o: i32, n: u32, pc: u32) {
         let e = self.ptr_ea(i, b, o, n);
-        let c = Check::StackFirst;
+        let c = if b < FPREG {
+            Check::HeapFirst
+        } else {
+            Check::StackFirst
+        };
         self.store(v, e, n, pc, c);
     }
 }
@@ -1727,4 +1742,7 @@ enum Check {
     None,
     /// Below the stack pointer first, then the heap.
     StackFirst,
+    /// The heap first, then below the stack pointer: a subscript through a pointer (`p[i]`),
+    /// which mostly walks a `malloc`ed buffer.
+    HeapFirst,
 }
