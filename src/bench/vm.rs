@@ -28,7 +28,8 @@
 //! (`Tier::Compiled`, metering on) runs in each round too, after the interpreter: its checksum and
 //! its instruction count must be the interpreter's; `<kernel>_compiled_s`,
 //! `<kernel>_compiled_ratio` (compiled / Lua), `<kernel>_compiled_speedup` (interpreter /
-//! compiled, per round), `<kernel>_jit_compile_s` (compiling the program to native code, once,
+//! compiled, per round), `<kernel>_compiled_metering_overhead` (compiled metered / compiled
+//! unmetered − 1; geometric mean `compiled_metering_overhead`), `<kernel>_jit_compile_s` (compiling the program to native code, once,
 //! not in the timed runs) and `compiled_ratio_max`. Where `luajit` (LuaJIT 2.1) is installed and
 //! parses a kernel's Lua (fib, sieve, nbody, fannkuch: the others use Lua 5.3 operators), it runs
 //! in each round as well: `<kernel>_luajit_s`, `<kernel>_luajit_ratio` (LuaJIT / Lua 5.4).
@@ -234,6 +235,7 @@ struct Round {
     on: f64,
     off: f64,
     compiled: f64,
+    compiled_off: f64,
     lua: f64,
     luajit: Option<f64>,
 }
@@ -262,13 +264,18 @@ fn run_rounds(
         let (on, out, count) = run_once(prog, true, Tier::Interpreter)?;
         let (off, out_off, _) = run_once(prog, false, Tier::Interpreter)?;
         let (compiled, out_jit, count_jit) = run_once(prog, true, Tier::Compiled)?;
+        let (compiled_off, out_jit_off, _) = run_once(prog, false, Tier::Compiled)?;
         let (lua_s, lua_sum) = run_lua_once(LUA, name, lua, n)?;
         let luajit = match luajit {
             true => run_lua_once(LUAJIT, name, lua, n).ok(),
             false => None,
         };
         let got = out.trim();
-        if got != lua_sum || out_off.trim() != got || out_jit.trim() != got {
+        if got != lua_sum
+            || out_off.trim() != got
+            || out_jit.trim() != got
+            || out_jit_off.trim() != got
+        {
             bail!(
                 "{name}: Carmina printed `{got}` (unmetered `{}`, compiled `{}`), Lua printed `{lua_sum}`",
                 out_off.trim(),
@@ -290,6 +297,7 @@ fn run_rounds(
                 on,
                 off,
                 compiled,
+                compiled_off,
                 lua: lua_s,
                 luajit: luajit.map(|(t, _)| t),
             });
@@ -352,6 +360,7 @@ pub fn run(quick: bool) -> Result<Report> {
     let reps = if quick { 3 } else { 7 };
     let mut overheads = Vec::new();
     let mut compiled_ratios = Vec::new();
+    let mut compiled_overheads: Vec<f64> = Vec::new();
     let has_luajit = Command::new(LUAJIT).arg("-v").output().is_ok();
     let mut total_instrs = 0u64;
     let mut total_time = 0.0;
@@ -396,6 +405,13 @@ pub fn run(quick: bool) -> Result<Report> {
             median(rounds.iter().map(|r| r.on / r.compiled).collect()),
         );
         report.metric(&format!("{name}_jit_compile_s"), jit_compile);
+        let compiled_overhead =
+            median(rounds.iter().map(|r| r.compiled / r.compiled_off).collect());
+        report.metric(
+            &format!("{name}_compiled_metering_overhead"),
+            compiled_overhead - 1.0,
+        );
+        compiled_overheads.push(compiled_overhead);
         compiled_ratios.push(compiled_ratio);
         let luajit_s: Vec<(f64, f64)> = rounds
             .iter()
@@ -427,6 +443,9 @@ pub fn run(quick: bool) -> Result<Report> {
     }
     let geo = overheads.iter().map(|x| x.ln()).sum::<f64>() / overheads.len() as f64;
     report.metric("metering_overhead", geo.exp() - 1.0);
+    let geo_c =
+        compiled_overheads.iter().map(|x| x.ln()).sum::<f64>() / compiled_overheads.len() as f64;
+    report.metric("compiled_metering_overhead", geo_c.exp() - 1.0);
     report.metric(
         "compiled_ratio_max",
         compiled_ratios.iter().copied().fold(0.0, f64::max),
