@@ -53,7 +53,9 @@ pub enum JitError {
 }
 
 /// Native stack compiled code may use below the point where a call enters it: deeper, a
-/// script call traps ([`TrapKind::NativeStack`]) instead of overflowing the host's stack.
+/// script call traps ([`TrapKind::NativeStack`]) instead of overflowing the host's stack. So a
+/// thread that runs compiled code needs this much stack free, plus a little for the helpers
+/// (Rust's threads have 2 MiB, the main thread 8 MiB).
 const NATIVE_STACK_BUDGET: u64 = 512 << 10;
 
 /// A compiled function: `(ctx, window, fp, sp, depth) -> status`.

@@ -238,3 +238,32 @@ fn setjmp_and_longjmp_land_the_same_compiled() {
     }
     assert!(diffs.is_empty(), "{}", diffs.join("\n\n"));
 }
+
+#[test]
+fn a_deep_recursion_of_a_large_function_traps_instead_of_overflowing_the_native_stack() {
+    // 1 500 locals live across the recursive call: each compiled frame spills them all, so 250
+    // calls need several MiB of native stack. The interpreter keeps them in its register file
+    // and finishes; compiled code traps at a call, with its position, instead of crashing.
+    let n = 1500;
+    // Each loaded from its own place before the call (so kept, not recomputed after it).
+    let mut src = format!("int t[{n}];\nint f(int d) {{\n");
+    for k in 0..n {
+        src.push_str(&format!("  int a{k} = t[{k}] ^ d;\n"));
+    }
+    src.push_str("  int s = d > 0 ? f(d - 1) : 0;\n");
+    for k in 0..n {
+        src.push_str(&format!("  s += a{k};\n"));
+    }
+    src.push_str("  return s;\n}\nint g() { return f(250); }\n");
+    let limits = Limits {
+        max_call_depth: 300,
+        ..Limits::default()
+    };
+    let p = Arc::new(build("deep.c", &src).unwrap_or_else(|e| panic!("{e}")));
+    let a = run_on(Tier::Interpreter, &p, &limits, "g", &[]).expect("runs");
+    assert!(a.result.is_ok(), "{:?}", a.result);
+    let b = run_on(Tier::Compiled, &p, &limits, "g", &[]).expect("runs");
+    let t = b.result.expect_err("the compiled tier traps");
+    assert_eq!(t.kind, TrapKind::NativeStack, "{t}");
+    assert_eq!((t.function.as_str(), t.line), ("f", n + 3), "{t}");
+}
