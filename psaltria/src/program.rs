@@ -69,7 +69,26 @@ impl Scalar {
         }
     }
     /// Register bits of a value converted to this type.
+    #[inline]
     pub fn encode(self, v: &Value) -> u64 {
+        // A value of this very type, as a host usually returns: its bits (read in place: a copy
+        // of the whole value the host has just written in parts stalls store forwarding).
+        match *v {
+            Value::I32(x) if self == Scalar::I32 => return u64::from(x as u32),
+            Value::U32(x) if self == Scalar::U32 => return u64::from(x),
+            Value::I64(x) if self == Scalar::I64 => return x as u64,
+            Value::U64(x) if matches!(self, Scalar::U64 | Scalar::Ptr) => return x,
+            Value::F64(x) if self == Scalar::F64 => return x.to_bits(),
+            Value::F32(x) if self == Scalar::F32 => return u64::from(x.to_bits()),
+            _ if self == Scalar::Void => return 0,
+            _ => {}
+        }
+        self.encode_converted(v)
+    }
+
+    /// [`Scalar::encode`] of a value of another type: converted as C converts.
+    #[inline(never)]
+    fn encode_converted(self, v: &Value) -> u64 {
         let c = v.convert(self.val_type());
         match (self, c) {
             (Scalar::Bool, _) => u64::from(v.as_f64() != 0.0 || v.as_i64() != 0),

@@ -236,6 +236,7 @@ impl JitCode {
             .collect::<Result<_, _>>()?;
 
         let mut cctx = module.make_context();
+        let mut sizes = Vec::with_capacity(prog.funcs.len());
         let mut fbctx = FunctionBuilderContext::new();
         for (fid, fi) in prog.funcs.iter().enumerate() {
             let start = fi.entry;
@@ -285,10 +286,11 @@ impl JitCode {
             {
                 eprintln!("{d}");
             }
+            sizes.push(cctx.compiled_code().map_or(0, |cc| cc.code_buffer().len()));
             module.clear_context(&mut cctx);
         }
         module.finalize_definitions().map_err(codegen)?;
-        let slots = prog
+        let slots: Vec<FnSlot> = prog
             .funcs
             .iter()
             .zip(&ids)
@@ -297,6 +299,9 @@ impl JitCode {
                 frame_size: u64::from(fi.frame_size),
             })
             .collect();
+        if std::env::var_os("PSALTRIA_PERF_MAP").is_some() {
+            write_perf_map(prog, &slots, &sizes);
+        }
         Ok(JitCode {
             module: Some(module),
             slots,
@@ -386,5 +391,23 @@ impl JitCode {
                 fi.entry,
             )),
         }
+    }
+}
+
+/// `PSALTRIA_PERF_MAP=1`: appends each compiled function's address, size and name to
+/// `/tmp/perf-<pid>.map`, the file `perf report` reads to name JIT code (a profiling aid; write
+/// errors are ignored, the program runs the same).
+fn write_perf_map(prog: &Program, slots: &[FnSlot], sizes: &[usize]) {
+    use std::io::Write;
+    let path = format!("/tmp/perf-{}.map", std::process::id());
+    let Ok(mut f) = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+    else {
+        return;
+    };
+    for ((fi, slot), size) in prog.funcs.iter().zip(slots).zip(sizes) {
+        let _ = writeln!(f, "{:x} {:x} carmina:{}", slot.code, size, fi.name);
     }
 }

@@ -257,7 +257,7 @@ pub(crate) extern "C" fn jit_import(ctx: *mut JitCtx, i: u32, args: *mut u64, pc
     let a = unsafe { std::slice::from_raw_parts_mut(args, n) };
     // SAFETY: `host` is the `&mut dyn Host` of `JitCode::run`, borrowed for the call.
     let host: &mut &mut dyn Host = unsafe { &mut *c.host.cast::<&mut dyn Host>() };
-    match exec::call_import(prog, &mut **host, a, i, 0) {
+    match exec::call_import_inline(prog, &mut **host, a, i, 0) {
         Ok(v) => {
             a[0] = v;
             STATUS_OK

@@ -13,7 +13,7 @@ use super::ir::{BranchFuel, Cmp, FPREG, Instr, R};
 use super::memory::Heap;
 use crate::error::TrapKind;
 use crate::front::check::NULL_GUARD;
-use crate::program::{Program, Scalar};
+use crate::program::Program;
 use crate::{Host, Value};
 
 /// One suspended caller.
@@ -266,12 +266,23 @@ pub(crate) fn find_jump(
         .ok_or(TrapKind::LongJmpTarget)
 }
 
-/// Host calls with at most this many arguments pass them without allocating.
-const INLINE_ARGS: usize = 8;
-
-/// Calls host import `i` with the arguments in `w[b..]`.
+/// Calls host import `i` with the arguments in `w[b..]`. The usual few arguments are decoded into
+/// an array of their own count on the stack (no allocation, nothing else initialised); more go
+/// in a vector.
 #[inline(never)]
 pub(crate) fn call_import(
+    prog: &Program,
+    host: &mut dyn Host,
+    w: &[u64],
+    i: u32,
+    b: R,
+) -> Result<u64, TrapKind> {
+    call_import_inline(prog, host, w, i, b)
+}
+
+/// [`call_import`], inlined into the compiled tier's helper (one call level less per host call).
+#[inline(always)]
+pub(crate) fn call_import_inline(
     prog: &Program,
     host: &mut dyn Host,
     w: &[u64],
@@ -281,21 +292,29 @@ pub(crate) fn call_import(
     let Some((ps, ret)) = prog.import_sigs.get(i as usize) else {
         return Err(TrapKind::Other("bad import".into()));
     };
-    let arg = |k: usize, p: &Scalar| p.decode(w.get(b as usize + k).copied().unwrap_or(0));
-    // Arguments on the stack for the usual few (no allocation per call), else in a vector.
-    let mut inline = [Value::Void; INLINE_ARGS];
-    let spilled: Vec<Value>;
-    let args: &[Value] = if ps.len() <= INLINE_ARGS {
-        for (k, p) in ps.iter().enumerate() {
-            inline[k] = arg(k, p);
+    let at = |k: usize| w.get(b as usize + k).copied().unwrap_or(0);
+    let n = i as usize;
+    let r = match ps.as_slice() {
+        [] => host.call(n, &[]),
+        [p] => host.call(n, &[p.decode(at(0))]),
+        [p, q] => host.call(n, &[p.decode(at(0)), q.decode(at(1))]),
+        [p, q, r] => host.call(n, &[p.decode(at(0)), q.decode(at(1)), r.decode(at(2))]),
+        [p, q, r, s] => host.call(
+            n,
+            &[
+                p.decode(at(0)),
+                q.decode(at(1)),
+                r.decode(at(2)),
+                s.decode(at(3)),
+            ],
+        ),
+        _ => {
+            let args: Vec<Value> = ps.iter().enumerate().map(|(k, p)| p.decode(at(k))).collect();
+            host.call(n, &args)
         }
-        &inline[..ps.len()]
-    } else {
-        spilled = ps.iter().enumerate().map(|(k, p)| arg(k, p)).collect();
-        &spilled
     };
-    match host.call(i as usize, args) {
-        Ok(v) => Ok(ret.encode(&v)),
+    match r {
+        Ok(ref v) => Ok(ret.encode(v)),
         Err(e) => Err(TrapKind::Host(e.0)),
     }
 }
