@@ -223,6 +223,24 @@ pub(crate) extern "C" fn jit_intrinsic(
     // SAFETY: `args` points into the register file, at least `max(n, 1)` slots long (the
     // window of the calling function holds its operands).
     let a = unsafe { std::slice::from_raw_parts_mut(args, (n as usize).max(1)) };
+    // The allocator's two calls, the commonest in allocation-heavy code, go to the heap directly.
+    match id as u16 {
+        intrinsics::MALLOC => {
+            a[0] = m.heap.malloc(&mut m.mem, sp, a[0]);
+            refresh_heap(c, m);
+            return STATUS_OK;
+        }
+        intrinsics::FREE => {
+            return match m.heap.free(&m.mem, a[0]) {
+                Ok(()) => {
+                    a[0] = 0;
+                    STATUS_OK
+                }
+                Err(k) => fail(c, k, pc),
+            };
+        }
+        _ => {}
+    }
     let mut ictx = IntrCtx {
         mem: &mut m.mem,
         heap: &mut m.heap,

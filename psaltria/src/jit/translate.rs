@@ -902,7 +902,10 @@ impl<'a> FnTranslator<'a> {
 
     /// The checks of a call's frame: call depth, the native stack, the memory stack. Yields
     /// the callee's stack pointer and depth.
-    fn enter(&mut self, frame_size: Value, pc: u32) -> (Value, Value) {
+    /// The checks of a call's entry (call depth, native stack, memory stack for the callee's
+    /// frame); `no_frame`: the callee is known to take no stack memory, so its frame cannot
+    /// overflow (the stack pointer stays below the heap while code runs).
+    fn enter(&mut self, frame_size: Value, no_frame: bool, pc: u32) -> (Value, Value) {
         let d1 = self.b.ins().iadd_imm_s(self.depth, 1);
         let max = self.b.ins().load(
             I32,
@@ -925,6 +928,9 @@ impl<'a> FnTranslator<'a> {
             .icmp(IntCC::UnsignedGreaterThanOrEqual, native, limit);
         self.trap_if_not(ok, code::NATIVE_STACK, pc);
         let nsp = self.b.ins().iadd(self.sp, frame_size);
+        if no_frame {
+            return (nsp, d1);
+        }
         let low_at = self.b.ins().load(
             I64,
             trusted().with_readonly(),
@@ -939,6 +945,7 @@ impl<'a> FnTranslator<'a> {
 
     fn call(&mut self, callee: Option<u32>, fptr: R, base: R, pc: u32) -> Result<(), JitError> {
         let prog = self.prog;
+        let mut no_frame = false;
         let (frame, nargs, void, slot) = match callee {
             Some(f) => {
                 let fi = prog
@@ -946,6 +953,7 @@ impl<'a> FnTranslator<'a> {
                     .get(f as usize)
                     .ok_or_else(|| self.error(pc, "a call of no function"))?;
                 let fs = self.k64(i64::from(fi.frame_size));
+                no_frame = fi.frame_size == 0;
                 (fs, fi.params.len(), fi.ret == Scalar::Void, None)
             }
             None => {
@@ -977,7 +985,7 @@ impl<'a> FnTranslator<'a> {
         for k in 0..nargs {
             self.store_reg(base + k as R);
         }
-        let (nsp, d1) = self.enter(frame, pc);
+        let (nsp, d1) = self.enter(frame, no_frame, pc);
         self.store_fuel();
         let w = self.slot(base);
         let args = [self.ctx, w, self.sp, nsp, d1];

@@ -309,7 +309,11 @@ pub(crate) fn call_import_inline(
             ],
         ),
         _ => {
-            let args: Vec<Value> = ps.iter().enumerate().map(|(k, p)| p.decode(at(k))).collect();
+            let args: Vec<Value> = ps
+                .iter()
+                .enumerate()
+                .map(|(k, p)| p.decode(at(k)))
+                .collect();
             host.call(n, &args)
         }
     };

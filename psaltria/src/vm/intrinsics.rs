@@ -87,6 +87,11 @@ impl IntrCtx<'_> {
 }
 
 /// Calls intrinsic `id` with raw argument registers; returns the raw result.
+/// The intrinsic number of `malloc` (`front::intrinsic_sigs`' order).
+pub(crate) const MALLOC: u16 = 45;
+/// The intrinsic number of `free`.
+pub(crate) const FREE: u16 = 47;
+
 pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, TrapKind> {
     let arg = |k: usize| a.get(k).copied().unwrap_or(0);
     Ok(match id {
@@ -208,7 +213,7 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
                 std::cmp::Ordering::Greater => 1,
             }
         }
-        45 => ctx.heap.malloc(ctx.mem, ctx.sp, arg(0)),
+        MALLOC => ctx.heap.malloc(ctx.mem, ctx.sp, arg(0)),
         46 => {
             let Some(n) = arg(0).checked_mul(arg(1)) else {
                 return Ok(0);
@@ -220,7 +225,7 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
             }
             p
         }
-        47 => {
+        FREE => {
             ctx.heap.free(ctx.mem, arg(0))?;
             0
         }
@@ -262,4 +267,15 @@ pub(crate) fn call(id: u16, a: &[u64], ctx: &mut IntrCtx<'_>) -> Result<u64, Tra
         }
         _ => return super::libc::call(id, a, ctx),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    /// The named intrinsic numbers are the library table's.
+    #[test]
+    fn named_numbers_are_the_tables() {
+        let id = |name| crate::front::intrinsic_sigs::lookup(name).map(|(id, _)| id);
+        assert_eq!(id("malloc"), Some(super::MALLOC));
+        assert_eq!(id("free"), Some(super::FREE));
+    }
 }

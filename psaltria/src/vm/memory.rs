@@ -97,29 +97,40 @@ impl Heap {
             .unwrap_or(0)
     }
 
-    fn set_shadow(&mut self, from: u32, to: u32, value: u8) {
-        let mut a = from;
-        while a < to {
-            let i = self.shadow_index(u64::from(a));
-            if let Some(s) = self.shadow.get_mut(i) {
-                *s = value;
-            }
-            a += 8;
+    /// The shadow of block `[h, h + total)`, its header last (indices count down from `top`).
+    fn block_shadow(&mut self, h: u32, total: u32) -> Option<&mut [u8]> {
+        let hi = self.shadow_index(u64::from(h));
+        let lo = (hi + 1).checked_sub((total / 8) as usize)?;
+        self.shadow.get_mut(lo..=hi)
+    }
+
+    /// Marks block `[h, h + total)` live with `size` user bytes: its header, `size / 8` whole
+    /// granules, a partly addressable one, and padding (one pass, no call per granule).
+    fn mark_live(&mut self, h: u32, total: u32, size: u32) {
+        let full = (size / 8) as usize;
+        let part = PADDING | (size % 8) as u8;
+        let Some(s) = self.block_shadow(h, total) else {
+            return;
+        };
+        for (k, g) in s.iter_mut().rev().enumerate() {
+            *g = match k {
+                0 => LIVE_HEADER,
+                k if k <= full => 8,
+                k if k == full + 1 && part != PADDING => part,
+                _ => PADDING,
+            };
         }
     }
 
-    /// Marks block `[h, h + total)` live with `size` user bytes.
-    fn mark_live(&mut self, h: u32, total: u32, size: u32) {
-        self.set_shadow(h, h + 8, LIVE_HEADER);
-        let user = h + 8;
-        let full = size / 8 * 8;
-        self.set_shadow(user, user + full, 8);
-        let mut a = user + full;
-        if !size.is_multiple_of(8) {
-            self.set_shadow(a, a + 8, PADDING | (size % 8) as u8);
-            a += 8;
+    /// Poisons block `[h, h + total)`: a freed header, then freed granules.
+    fn mark_freed(&mut self, h: u32, total: u32) {
+        let Some(s) = self.block_shadow(h, total) else {
+            return;
+        };
+        if let Some((header, user)) = s.split_last_mut() {
+            *header = FREED_HEADER;
+            user.fill(FREED);
         }
-        self.set_shadow(a, h + total, PADDING);
     }
 
     /// The kind of fault for an access at `addr` (at or above `sp`) that is not addressable.
@@ -324,8 +335,7 @@ impl Heap {
             return Ok(());
         }
         let (h, total, _) = self.block(mem, p)?;
-        self.set_shadow(h, h + 8, FREED_HEADER);
-        self.set_shadow(h + 8, h + total, FREED);
+        self.mark_freed(h, total);
         self.quarantine.push_back((h, total));
         self.quarantined += u64::from(total);
         while self.quarantined > self.quarantine_max {
@@ -347,8 +357,7 @@ impl Heap {
             return Ok(());
         }
         let (h, total, _) = self.block(mem, p)?;
-        self.set_shadow(h, h + 8, FREED_HEADER);
-        self.set_shadow(h + 8, h + total, FREED);
+        self.mark_freed(h, total);
         if h == self.low {
             self.low = h + total;
         } else {
