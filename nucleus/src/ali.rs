@@ -70,7 +70,9 @@ pub fn ali_header() -> String {
 }
 
 /// Binds a program's imports to ALI functions; `Err(name, signature_mismatch)` for the first bad one.
-pub fn bind_imports(imports: &[psaltria::Import]) -> Result<Vec<AliFn>, (String, bool)> {
+pub fn bind_imports(
+    imports: &[psaltria::Import],
+) -> Result<Vec<&'static AliSignature>, (String, bool)> {
     imports
         .iter()
         .map(|imp| {
@@ -82,7 +84,7 @@ pub fn bind_imports(imports: &[psaltria::Import]) -> Result<Vec<AliFn>, (String,
                 && sig.params.len() == imp.params.len()
                 && sig.params.iter().zip(&imp.params).all(|((a, _), b)| a == b);
             if same {
-                Ok(sig.function)
+                Ok(sig)
             } else {
                 Err((imp.name.clone(), true))
             }
@@ -192,7 +194,8 @@ pub struct AliCall<'a> {
     /// The caller's cellula frame relative to the root cellula, in metres.
     pub cellula_frame: CellulaFrame,
     pub own_params: &'a Params,
-    pub bindings: &'a [AliFn],
+    /// Each import's ALI function, by import index (`bind_imports`).
+    pub bindings: &'a [&'static AliSignature],
     pub state: &'a mut HostState,
     pub tabularium: &'a Tabularium,
     /// Running a texture tabula's `_texture_`: only the canvas functions are allowed.
@@ -405,16 +408,13 @@ impl AliCall<'_> {
 
 impl psaltria::Host for AliCall<'_> {
     fn call(&mut self, import: usize, args: &[Value]) -> Result<Value, psaltria::HostError> {
-        let function = *self
+        // The import's signature, bound once when the tabula was compiled: its name for errors,
+        // its parameters to check the arguments against before any body reads them.
+        let signature = *self
             .bindings
             .get(import)
             .ok_or_else(|| psaltria::HostError(format!("import {import} is not bound")))?;
-        // One lookup of the signature: its name for errors, its parameters to check the arguments
-        // against before any body reads them.
-        let signature = ALI_FUNCTIONS
-            .iter()
-            .find(|s| s.function == function)
-            .ok_or_else(|| psaltria::HostError(format!("{function:?} has no ALI signature")))?;
+        let function = signature.function;
         let name = signature.name;
         crate::ali_args::AliArgs::check(signature, args)
             .map_err(|e| psaltria::HostError(e.to_string()))?;

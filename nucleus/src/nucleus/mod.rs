@@ -16,7 +16,7 @@ use ermes::{
 use psaltria::{CompileOptions, IncludeResolver, Program, Value};
 use tabularium::{Serial, Tabularium};
 
-use crate::ali::{self, AliCall, AliFn, HostState, Params};
+use crate::ali::{self, AliCall, AliSignature, HostState, Params};
 use crate::cellula::Motion;
 use crate::cellula_frame::{CellulaFrame, CellulaTransform};
 use crate::detail::Detail;
@@ -70,7 +70,7 @@ struct TabulaInstance {
     serial: Serial,
     name: String,
     vm: psaltria::Instance,
-    bindings: Arc<Vec<AliFn>>,
+    bindings: Arc<Vec<&'static AliSignature>>,
     params: Params,
     cellula_group: NodeId,
     cellula_frame: CellulaFrame,
@@ -93,7 +93,7 @@ struct TabulaInstance {
 #[derive(Debug)]
 struct Compiled {
     program: Arc<Program>,
-    bindings: Arc<Vec<AliFn>>,
+    bindings: Arc<Vec<&'static AliSignature>>,
 }
 
 /// The Nucleus of one Ultraport.
