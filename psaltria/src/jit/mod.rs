@@ -60,6 +60,16 @@ const NATIVE_STACK_BUDGET: u64 = 512 << 10;
 
 /// A compiled function: `(ctx, window, fp, sp, depth) -> status`.
 type CompiledFn = extern "C" fn(*mut JitCtx, *mut u64, u64, u64, u32) -> u32;
+/// A compiled function of a metered program: `(ctx, window, fp, sp, depth, fuel) -> (status,
+/// fuel)`, the pair returned in two registers (the C convention of a two-word struct).
+type MeteredFn = extern "C" fn(*mut JitCtx, *mut u64, u64, u64, u32, u64) -> StatusFuel;
+
+/// The two results of a [`MeteredFn`].
+#[repr(C)]
+struct StatusFuel {
+    status: u32,
+    fuel: u64,
+}
 
 /// A program's native code.
 pub(crate) struct JitCode {
@@ -226,7 +236,7 @@ impl JitCode {
             );
         }
         let mut fsig = module.make_signature();
-        function_signature(&mut fsig);
+        function_signature(&mut fsig, metered);
         let ids: Vec<FuncId> = (0..prog.funcs.len())
             .map(|i| {
                 module
@@ -344,7 +354,8 @@ impl JitCode {
         #[allow(unsafe_code)]
         // SAFETY: the pointers are derived from `mp`, which outlives the call; no reference to
         // the machine is used until compiled code returns. `slot.code` is a function this
-        // module compiled with the `CompiledFn` signature (the platform's C convention).
+        // module compiled with the `CompiledFn` or, metered, `MeteredFn` signature (the platform's C
+        // convention).
         let (status, mut ctx, result) = unsafe {
             let regs = (*mp).regs.as_mut_ptr();
             let mut ctx = JitCtx {
@@ -365,8 +376,18 @@ impl JitCode {
                 landing: None,
             };
             runtime::refresh_heap(&mut ctx, &*mp);
-            let f: CompiledFn = std::mem::transmute::<usize, CompiledFn>(slot.code);
-            let status = f(&mut ctx, regs, u64::from(stack_base), u64::from(sp), 0);
+            let (fp, sp) = (u64::from(stack_base), u64::from(sp));
+            let status = if self.metered {
+                let f = std::mem::transmute::<usize, MeteredFn>(slot.code);
+                let r = f(&mut ctx, regs, fp, sp, 0, ctx.fuel);
+                if r.status == STATUS_OK {
+                    ctx.fuel = r.fuel;
+                }
+                r.status
+            } else {
+                let f = std::mem::transmute::<usize, CompiledFn>(slot.code);
+                f(&mut ctx, regs, fp, sp, 0)
+            };
             let result = *regs;
             (status, ctx, result)
         };

@@ -50,11 +50,18 @@ pub(crate) struct HelperRefs {
 }
 
 /// The signature of every compiled function: `(ctx, window, fp, sp, depth) -> status`.
-pub(crate) fn function_signature(sig: &mut Signature) {
+/// A compiled function's signature: `(ctx, window, fp, sp, depth) -> status`; metered, the fuel
+/// goes in and comes back in registers: `(ctx, window, fp, sp, depth, fuel) -> (status, fuel)`
+/// (the fuel returned counts when the status is OK; otherwise `JitCtx::fuel` holds it).
+pub(crate) fn function_signature(sig: &mut Signature, metered: bool) {
     for t in [I64, I64, I64, I64, I32] {
         sig.params.push(AbiParam::new(t));
     }
     sig.returns.push(AbiParam::new(I32));
+    if metered {
+        sig.params.push(AbiParam::new(I64));
+        sig.returns.push(AbiParam::new(I64));
+    }
 }
 
 fn trusted() -> MemFlagsData {
@@ -128,6 +135,8 @@ pub(crate) struct FnTranslator<'a> {
     fp: Value,
     sp: Value,
     depth: Value,
+    /// The fuel parameter of a metered function.
+    fuel_in: Value,
     mem: Value,
     leaders: HashMap<u32, Block>,
     trap_exit: Block,
@@ -200,6 +209,7 @@ impl<'a> FnTranslator<'a> {
             fp: p[2],
             sp: p[3],
             depth: p[4],
+            fuel_in: p.get(5).copied().unwrap_or(p[4]),
             mem,
             leaders: HashMap::new(),
             trap_exit,
@@ -789,7 +799,7 @@ impl<'a> FnTranslator<'a> {
             self.load_reg(k as R);
         }
         if self.metered {
-            self.load_fuel();
+            self.b.def_var(self.fuel, self.fuel_in);
         }
         self.load_heap();
         self.jump_to(start)?;
@@ -842,16 +852,16 @@ impl<'a> FnTranslator<'a> {
         self.b.switch_to_block(self.trap_exit);
         self.store_fuel();
         let st = self.b.ins().iconst(I32, i64::from(STATUS_TRAP));
-        self.b.ins().return_(&[st]);
+        self.leave(st);
 
         self.b.switch_to_block(self.propagate);
         let st = self.b.block_params(self.propagate)[0];
-        self.b.ins().return_(&[st]);
+        self.leave(st);
 
         self.b.switch_to_block(self.unwind);
         let st = self.b.block_params(self.unwind)[0];
         if !self.has_setjmp {
-            self.b.ins().return_(&[st]);
+            self.leave(st);
             return Ok(());
         }
         let is_lj = self
@@ -986,9 +996,11 @@ impl<'a> FnTranslator<'a> {
             self.store_reg(base + k as R);
         }
         let (nsp, d1) = self.enter(frame, no_frame, pc);
-        self.store_fuel();
         let w = self.slot(base);
-        let args = [self.ctx, w, self.sp, nsp, d1];
+        let mut args = vec![self.ctx, w, self.sp, nsp, d1];
+        if self.metered {
+            args.push(self.b.use_var(self.fuel));
+        }
         let inst = match callee {
             Some(f) => {
                 let r = *self
@@ -1003,9 +1015,11 @@ impl<'a> FnTranslator<'a> {
                 self.b.ins().call_indirect(self.fn_sig, code_ptr, &args)
             }
         };
-        let st = self.b.inst_results(inst)[0];
-        self.after_call(st);
-        self.load_fuel();
+        let results = self.b.inst_results(inst).to_vec();
+        self.after_call(results[0]);
+        if let Some(&f) = results.get(1) {
+            self.b.def_var(self.fuel, f);
+        }
         self.load_heap();
         if !void {
             self.load_reg(base);
@@ -1508,9 +1522,18 @@ impl<'a> FnTranslator<'a> {
                 .call(self.helpers.drop_points, &[self.ctx, self.depth]);
         }
         self.b.ins().store(trusted(), x, self.win, 0);
-        self.store_fuel();
         let st = self.b.ins().iconst(I32, i64::from(STATUS_OK));
-        self.b.ins().return_(&[st]);
+        self.leave(st);
+    }
+
+    /// Returns status `st` (metered: with the fuel left, which counts when `st` is OK).
+    fn leave(&mut self, st: Value) {
+        if self.metered {
+            let f = self.b.use_var(self.fuel);
+            self.b.ins().return_(&[st, f]);
+        } else {
+            self.b.ins().return_(&[st]);
+        }
     }
 
     fn br_imm(&mut self, c: IntCC, a: R, k: i32, t: u32, pc: u32) -> Result<(), JitError> {
