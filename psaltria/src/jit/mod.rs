@@ -286,6 +286,8 @@ impl JitCode {
                 module.isa().frontend_config(),
             )?;
             if std::env::var("PSALTRIA_JIT_DUMP").is_ok_and(|v| v == fi.name) {
+                // `PSALTRIA_JIT_DUMP=<function>`: its Cranelift IR as translated.
+                eprintln!("{}", cctx.func.display());
                 cctx.set_disasm(true);
             }
             module
@@ -294,6 +296,8 @@ impl JitCode {
             if let Some(cc) = cctx.compiled_code()
                 && let Some(d) = &cc.vcode
             {
+                // The IR as Cranelift optimised it, and the machine code.
+                eprintln!("{}", cctx.func.display());
                 eprintln!("{d}");
             }
             sizes.push(cctx.compiled_code().map_or(0, |cc| cc.code_buffer().len()));
