@@ -75,19 +75,33 @@ fn take(
     }
     for (part, instances) in step.lost {
         let left = session.link.as_ref().map_or(0, |l| l.live_parts());
-        if left > 0 && !instances.is_empty() {
+        // With parts left, the subtrees are hosted anew (the mark names none unavailable);
+        // without, the mark names them, and replay hides their stand-ins as playback did.
+        let rehost = left > 0 && !instances.is_empty();
+        let n = instances.len();
+        if rehost {
             eprintln!(
-                "{when}: Nucleus part {part} stopped answering; its {} cellula subtrees go to the {left} parts left (starting again from their constructors)",
-                instances.len()
+                "{when}: Nucleus part {part} stopped answering; its {n} cellula subtrees go to the {left} parts left (starting again from their constructors)"
             );
-            emit(
-                NUCLEUS,
-                NUCLEUS,
-                Message::Session(Box::new(SessionMark::PartLost {
-                    part,
-                    instances: Vec::new(),
-                })),
-            )?;
+        } else {
+            eprintln!(
+                "{when}: Nucleus part {part} stopped answering; its {n} cellula subtrees are marked unavailable"
+            );
+        }
+        let unavailable = if rehost {
+            Vec::new()
+        } else {
+            instances.clone()
+        };
+        emit(
+            NUCLEUS,
+            NUCLEUS,
+            Message::Session(Box::new(SessionMark::PartLost {
+                part,
+                instances: unavailable,
+            })),
+        )?;
+        if rehost {
             remove_nodes_of(session, part, &instances, emit)?;
             let again = match session.link.as_mut() {
                 Some(link) => link.reassign(&instances)?,
@@ -96,24 +110,12 @@ fn take(
             if let Some(again) = again {
                 take(session, frame, again, emit)?;
             }
-            continue;
+        } else {
+            session.nucleus.mark_unavailable(&instances)?;
+            let produced = session.nucleus.drain_outputs();
+            record_outputs(emit, &produced)?;
+            session.apply(frame, &produced)?;
         }
-        eprintln!(
-            "{when}: Nucleus part {part} stopped answering; its {} cellula subtrees are marked unavailable",
-            instances.len()
-        );
-        emit(
-            NUCLEUS,
-            NUCLEUS,
-            Message::Session(Box::new(SessionMark::PartLost {
-                part,
-                instances: instances.clone(),
-            })),
-        )?;
-        session.nucleus.mark_unavailable(&instances)?;
-        let produced = session.nucleus.drain_outputs();
-        record_outputs(emit, &produced)?;
-        session.apply(frame, &produced)?;
     }
     Ok(())
 }
