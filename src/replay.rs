@@ -73,6 +73,24 @@ pub struct Divergence {
     pub got: Option<String>,
 }
 
+impl Divergence {
+    /// The divergence of scene-graph message `index` of `frame`: the recorded one and the
+    /// re-run's (`None`: there was none).
+    pub fn of_sg(
+        frame: Option<u64>,
+        index: usize,
+        expected: Option<&SgMessage>,
+        got: Option<&SgMessage>,
+    ) -> Divergence {
+        Divergence {
+            frame,
+            index,
+            expected: expected.map(ermes::listing::describe_sg),
+            got: got.map(ermes::listing::describe_sg),
+        }
+    }
+}
+
 impl std::fmt::Display for Divergence {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let when = self
@@ -157,13 +175,6 @@ pub fn run(
     let mut frame: Option<u64> = None;
     let mut index = 0usize;
     let mut messages = 0usize;
-    let diverge =
-        |frame, index, expected: Option<&SgMessage>, got: Option<&SgMessage>| Divergence {
-            frame,
-            index,
-            expected: expected.map(ermes::listing::describe_sg),
-            got: got.map(ermes::listing::describe_sg),
-        };
     let produced_by = |session: &mut Session,
                        produced: Vec<Envelope>,
                        pending: &mut VecDeque<SgMessage>,
@@ -179,7 +190,10 @@ pub fn run(
             SessionEvent::Sg(expected) => {
                 let got = pending.pop_front();
                 if got.as_ref() != Some(expected) {
-                    bail!("{}", diverge(frame, index, Some(expected), got.as_ref()));
+                    bail!(
+                        "{}",
+                        Divergence::of_sg(frame, index, Some(expected), got.as_ref())
+                    );
                 }
                 index += 1;
                 messages += 1;
@@ -195,7 +209,7 @@ pub fn run(
             }
             SessionEvent::Tick(tick) => {
                 if let Some(extra) = pending.front() {
-                    bail!("{}", diverge(frame, index, None, Some(extra)));
+                    bail!("{}", Divergence::of_sg(frame, index, None, Some(extra)));
                 }
                 if let Some(extra) = mail.front() {
                     bail!("{}", mail_divergence(frame, None, Some(extra)));
@@ -283,7 +297,7 @@ pub fn run(
         }
     }
     if let Some(extra) = pending.front() {
-        bail!("{}", diverge(frame, index, None, Some(extra)));
+        bail!("{}", Divergence::of_sg(frame, index, None, Some(extra)));
     }
     if let Some(extra) = mail.front() {
         bail!("{}", mail_divergence(frame, None, Some(extra)));
@@ -365,7 +379,7 @@ fn user_messages(produced: &[Envelope]) -> impl Iterator<Item = Envelope> + '_ {
 }
 
 /// A divergence of the tabula messages: the recorded one and the re-run's.
-fn mail_divergence(
+pub(crate) fn mail_divergence(
     frame: Option<u64>,
     expected: Option<&Envelope>,
     got: Option<&Envelope>,

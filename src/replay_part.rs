@@ -10,7 +10,7 @@ use ermes::{Envelope, Message, SessionMark, SgMessage};
 use nucleus::{Channel, Nucleus, NucleusLimits};
 use ultraport::session_log::{RecordedSession, SessionEvent, StreamHash};
 
-use crate::replay::{Divergence, ReplayReport};
+use crate::replay::{Divergence, ReplayReport, mail_divergence};
 
 /// The channel a world's start mark names: a folder, or a channel of the store
 /// (`crate::stored_channel`).
@@ -64,21 +64,10 @@ pub fn run(log: &RecordedSession, part: u16) -> Result<ReplayReport> {
                    mail: &VecDeque<Envelope>|
      -> Result<()> {
         if let Some(extra) = pending.front() {
-            bail!(
-                "{}",
-                Divergence {
-                    frame,
-                    index,
-                    expected: None,
-                    got: Some(ermes::listing::describe_sg(extra)),
-                }
-            );
+            bail!("{}", Divergence::of_sg(frame, index, None, Some(extra)));
         }
         if let Some(extra) = mail.front() {
-            bail!(
-                "replay of the part diverges: it delivered {} that was not recorded",
-                ermes::listing::describe(&extra.body)
-            );
+            bail!("{}", mail_divergence(frame, None, Some(extra)));
         }
         Ok(())
     };
@@ -110,12 +99,7 @@ pub fn run(log: &RecordedSession, part: u16) -> Result<ReplayReport> {
                 if got.as_ref() != Some(expected) {
                     bail!(
                         "{}",
-                        Divergence {
-                            frame,
-                            index,
-                            expected: Some(ermes::listing::describe_sg(expected)),
-                            got: got.as_ref().map(ermes::listing::describe_sg),
-                        }
+                        Divergence::of_sg(frame, index, Some(expected), got.as_ref())
                     );
                 }
                 index += 1;
@@ -128,8 +112,8 @@ pub fn run(log: &RecordedSession, part: u16) -> Result<ReplayReport> {
                 });
                 if !same {
                     bail!(
-                        "replay of the part diverges at record {seq}: the tabula message recorded is {}",
-                        ermes::listing::describe(&record.body)
+                        "record {seq}: {}",
+                        mail_divergence(frame, Some(record), got.as_ref())
                     );
                 }
             }
