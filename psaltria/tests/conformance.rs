@@ -641,25 +641,6 @@ fn exported_function_signatures() {
 }
 
 #[test]
-#[ignore = "release-mode benchmark: cargo test --release -p psaltria -- --ignored fib"]
-fn fib_30_benchmark() {
-    let mut i = instance("int fib(int n) { if (n < 2) return n; return fib(n - 1) + fib(n - 2); }");
-    let mut best = f64::MAX;
-    for _ in 0..5 {
-        let t = std::time::Instant::now();
-        let r = i.call(&mut NoHost, "fib", &[Value::I32(30)]);
-        let dt = t.elapsed().as_secs_f64();
-        assert_eq!(r.ok(), Some(Value::I32(832_040)));
-        best = best.min(dt);
-    }
-    println!(
-        "fib(30): best {:.4} s, {} instructions per call",
-        best,
-        i.last_call_instructions()
-    );
-}
-
-#[test]
 fn trap_double_and_invalid_free() {
     let t = trap_of(
         "#include <stdlib.h>\nint ok() { return 1; }\nint f() {\n  char *p = malloc(8);\n  free(p);\n  free(p);\n  return 0;\n}",
