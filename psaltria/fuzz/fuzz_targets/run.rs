@@ -5,49 +5,21 @@
 //! instance stays usable after a trap.
 #![no_main]
 
+#[path = "common.rs"]
+mod common;
+
+use common::{FuzzHost, compile_input, entry_names, limits};
 use libfuzzer_sys::fuzz_target;
-use psaltria::{CompileOptions, Host, HostError, Instance, Limits, NoIncludes, Value, compile};
+use psaltria::Instance;
 use std::sync::Arc;
-
-/// Answers every import with a fixed value (converted by psaltria to the
-/// declared return type).
-struct FuzzHost;
-
-impl Host for FuzzHost {
-    fn call(&mut self, import: usize, _args: &[Value]) -> Result<Value, HostError> {
-        if import == 3 {
-            Err(HostError("fuzz host error".into()))
-        } else {
-            Ok(Value::I32(import as i32))
-        }
-    }
-}
 
 fuzz_target!(|data: &[u8]| {
     let src = String::from_utf8_lossy(data);
-    let limits = Limits {
-        instructions_per_call: 200_000,
-        max_call_depth: 64,
-        memory_bytes: 64 * 1024,
-        max_source_bytes: 64 * 1024,
-        max_tokens: 200_000,
-        ..Limits::default()
-    };
-    let opts = CompileOptions {
-        limits: limits.clone(),
-        resolver: &NoIncludes,
-        defines: vec![],
-        std: Default::default(),
-    };
-    let Ok(program) = compile("fuzz.c", &src, &opts) else {
+    let limits = limits();
+    let Some(program) = compile_input(&src, &limits) else {
         return;
     };
-    let names: Vec<String> = program
-        .functions()
-        .filter(|n| program.signature(n).is_some_and(|(p, _)| p.is_empty()))
-        .map(str::to_string)
-        .take(4)
-        .collect();
+    let names = entry_names(&program);
     let Ok(mut inst) = Instance::new(Arc::new(program), limits) else {
         return;
     };

@@ -5,28 +5,23 @@
 //! uninitialised local may differ: the one thing the compiled tier does not reproduce.)
 #![no_main]
 
+#[path = "common.rs"]
+mod common;
+
+use common::{FuzzHost, compile_input, entry_names, limits};
 use libfuzzer_sys::fuzz_target;
-use psaltria::{
-    CompileOptions, Host, HostError, Instance, Limits, NoIncludes, Tier, Trap, Value, compile,
-};
+use psaltria::{Instance, Limits, Tier, Trap, Value};
 use std::sync::Arc;
-
-struct FuzzHost;
-
-impl Host for FuzzHost {
-    fn call(&mut self, import: usize, _args: &[Value]) -> Result<Value, HostError> {
-        if import == 3 {
-            Err(HostError("fuzz host error".into()))
-        } else {
-            Ok(Value::I32(import as i32))
-        }
-    }
-}
 
 /// Each call's (result, output, instructions), in order.
 type Runs = Vec<(Result<Value, Trap>, String, u64)>;
 
-fn run(program: &Arc<psaltria::Program>, limits: &Limits, tier: Tier, names: &[String]) -> Option<Runs> {
+fn run(
+    program: &Arc<psaltria::Program>,
+    limits: &Limits,
+    tier: Tier,
+    names: &[String],
+) -> Option<Runs> {
     let limits = Limits {
         tier,
         ..limits.clone()
@@ -43,29 +38,11 @@ fn run(program: &Arc<psaltria::Program>, limits: &Limits, tier: Tier, names: &[S
 
 fuzz_target!(|data: &[u8]| {
     let src = String::from_utf8_lossy(data);
-    let limits = Limits {
-        instructions_per_call: 200_000,
-        max_call_depth: 64,
-        memory_bytes: 64 * 1024,
-        max_source_bytes: 64 * 1024,
-        max_tokens: 200_000,
-        ..Limits::default()
-    };
-    let opts = CompileOptions {
-        limits: limits.clone(),
-        resolver: &NoIncludes,
-        defines: vec![],
-        std: Default::default(),
-    };
-    let Ok(program) = compile("fuzz.c", &src, &opts) else {
+    let limits = limits();
+    let Some(program) = compile_input(&src, &limits) else {
         return;
     };
-    let mut names: Vec<String> = program
-        .functions()
-        .filter(|n| program.signature(n).is_some_and(|(p, _)| p.is_empty()))
-        .map(str::to_string)
-        .take(4)
-        .collect();
+    let mut names = entry_names(&program);
     if names.iter().any(|n| n == "main") {
         names.push("main".to_string());
     }
