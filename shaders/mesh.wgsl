@@ -90,6 +90,9 @@ struct Material {
     map_params: vec4<f32>,
     // x: 1 with a metallic-roughness map (slot 4); y, z: its metallic and roughness factors.
     metal_rough: vec4<f32>,
+    // The UVs texture slot k samples (glTF texCoord and KHR_texture_transform): rows 2k and 2k+1
+    // of a 2x3 affine transform in xyz, the UV set (0 or 1) in w of row 2k.
+    uv: array<vec4<f32>, 16>,
 };
 
 struct Instance {
@@ -144,6 +147,8 @@ struct VertexIn {
     @location(3) color: vec4<f32>,
     // MikkTSpace tangent (xyz) and the bitangent's sign (w); zero without a normal map.
     @location(4) tangent: vec4<f32>,
+    // The second UV set (glTF TEXCOORD_1; zero when the primitives have none).
+    @location(5) uv1: vec2<f32>,
 };
 
 struct VertexOut {
@@ -151,7 +156,8 @@ struct VertexOut {
     // Camera-relative position: the eye is at the origin.
     @location(0) rel_pos: vec3<f32>,
     @location(1) normal: vec3<f32>,
-    @location(2) uv: vec2<f32>,
+    // xy: UV set 0, zw: UV set 1.
+    @location(2) uv: vec4<f32>,
     @location(3) color: vec4<f32>,
     @location(4) @interpolate(flat) instance: u32,
     // rgb: the SH-lit irradiance of the lighter's lights (transfer . light vector, clamped at 0);
@@ -205,7 +211,7 @@ fn vs_main(
     out.clip = frame.view_proj * rel;
     out.rel_pos = rel.xyz;
     out.normal = (inst.normal * vec4<f32>(in.normal, 0.0)).xyz;
-    out.uv = in.uv;
+    out.uv = vec4<f32>(in.uv, in.uv1);
     out.color = in.color;
     out.instance = instance;
     out.sh = sh_irradiance(inst, vertex);
@@ -303,37 +309,45 @@ fn apply_texture(mode: u32, t: vec4<f32>, ill: vec4<f32>) -> vec4<f32> {
 // Only the material's layers are sampled: the count is the material's uniform, so the branches
 // stay in uniform control flow (and an untextured surface samples nothing, which matters on a
 // software rasteriser, where each sample costs its derivatives and filtering).
-fn combined_texture(uv: vec2<f32>) -> vec4<f32> {
+fn combined_texture(uvs: vec4<f32>) -> vec4<f32> {
     let layers = material.flags.y;
     if layers == 0u {
         return vec4<f32>(1.0);
     }
-    var t = textureSample(tex0, tex_sampler, uv);
+    var t = textureSample(tex0, tex_sampler, slot_uv(uvs, 0u));
     if layers == 1u {
         return t;
     }
-    let s1 = textureSample(tex1, tex_sampler, uv);
+    let s1 = textureSample(tex1, tex_sampler, slot_uv(uvs, 1u));
     if layers == 2u {
         return apply_texture(material.combine.x, s1, t);
     }
     // Three to eight layers modulate, whatever the combination says (seed listing A.1).
-    t = t * s1 * textureSample(tex2, tex_sampler, uv);
+    t = t * s1 * textureSample(tex2, tex_sampler, slot_uv(uvs, 2u));
     if layers > 3u {
-        t = t * textureSample(tex3, tex_sampler, uv);
+        t = t * textureSample(tex3, tex_sampler, slot_uv(uvs, 3u));
     }
     if layers > 4u {
-        t = t * textureSample(tex4, tex_sampler, uv);
+        t = t * textureSample(tex4, tex_sampler, slot_uv(uvs, 4u));
     }
     if layers > 5u {
-        t = t * textureSample(tex5, tex_sampler, uv);
+        t = t * textureSample(tex5, tex_sampler, slot_uv(uvs, 5u));
     }
     if layers > 6u {
-        t = t * textureSample(tex6, tex_sampler, uv);
+        t = t * textureSample(tex6, tex_sampler, slot_uv(uvs, 6u));
     }
     if layers > 7u {
-        t = t * textureSample(tex7, tex_sampler, uv);
+        t = t * textureSample(tex7, tex_sampler, slot_uv(uvs, 7u));
     }
     return t;
+}
+
+// The UVs texture slot k samples: its UV set of `uvs` (xy set 0, zw set 1) through its transform.
+fn slot_uv(uvs: vec4<f32>, k: u32) -> vec2<f32> {
+    let r0 = material.uv[2u * k];
+    let r1 = material.uv[2u * k + 1u];
+    let p = vec3<f32>(select(uvs.xy, uvs.zw, r0.w > 0.5), 1.0);
+    return vec2<f32>(dot(r0.xyz, p), dot(r1.xyz, p));
 }
 
 // The fog factor f at eye distance z (1: clear, 0: only fog), clamped to [0, 1]: linear
@@ -622,10 +636,22 @@ fn mapped_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, front: bool
     if material.maps.x == 0u || dot(t_raw, t_raw) < 1e-12 {
         return n;
     }
-    let t = normalize(t_raw);
+    let t0 = normalize(t_raw);
     // Seen from behind, the surface's frame is mirrored with its normal.
     let sign = select(-1.0, 1.0, tangent.w >= 0.0) * select(-1.0, 1.0, front);
-    let b = cross(n, t) * sign;
+    let b0 = cross(n, t0) * sign;
+    // The tangent frame of the UVs the map samples (slot 7's transform A uv + c): the directions in
+    // which u' and v' grow are the columns of [t0 b0] A^-1. A singular transform keeps the frame.
+    let a = material.uv[14u].xy;
+    let d = material.uv[15u].xy;
+    let det = a.x * d.y - a.y * d.x;
+    var t = t0;
+    var b = b0;
+    if abs(det) > 1e-12 {
+        let orientation = select(-1.0, 1.0, det > 0.0);
+        t = normalize((d.y * t0 - d.x * b0) * orientation);
+        b = normalize((a.x * b0 - a.y * t0) * orientation);
+    }
     var m = texel * 2.0 - 1.0;
     m = vec3<f32>(m.xy * material.map_params.x, m.z);
     return normalize(t * m.x + b * m.y + n * m.z);
@@ -651,19 +677,20 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
     // uniforms keeps control flow uniform).
     var normal_texel = vec3<f32>(0.5, 0.5, 1.0);
     if material.maps.x != 0u {
-        normal_texel = textureSample(tex7, tex_sampler, in.uv).rgb;
+        normal_texel = textureSample(tex7, tex_sampler, slot_uv(in.uv, 7u)).rgb;
     }
     var emissive = material.emissive.rgb;
     if material.maps.y != 0u {
-        emissive = emissive * textureSample(tex6, tex_sampler, in.uv).rgb;
+        emissive = emissive * textureSample(tex6, tex_sampler, slot_uv(in.uv, 6u)).rgb;
     }
     var occlusion = 1.0;
     if material.maps.z != 0u {
-        occlusion = 1.0 + material.map_params.y * (textureSample(tex5, tex_sampler, in.uv).r - 1.0);
+        let ao = textureSample(tex5, tex_sampler, slot_uv(in.uv, 5u)).r;
+        occlusion = 1.0 + material.map_params.y * (ao - 1.0);
     }
     var specular = material.specular;
     if material.metal_rough.x != 0.0 {
-        specular = metallic_roughness_specular(textureSample(tex4, tex_sampler, in.uv));
+        specular = metallic_roughness_specular(textureSample(tex4, tex_sampler, slot_uv(in.uv, 4u)));
     }
     var ill: vec4<f32>;
     // Single fields of the instance, not the whole struct (its matrices are the vertex shader's):

@@ -52,6 +52,8 @@ struct Writer {
     /// Texture node to its texture index.
     texture_index: BTreeMap<u64, usize>,
     emissive_strength: bool,
+    /// Some texture reference carries a `KHR_texture_transform`.
+    texture_transform: bool,
 }
 
 impl Writer {
@@ -123,19 +125,34 @@ impl Writer {
         Ok(t)
     }
 
+    /// A material's reference to texture `index`, with its UV set and transform when they are not
+    /// the defaults (glTF's `texCoord` and `KHR_texture_transform`).
+    fn texture_info(&mut self, index: usize, uv: ermes::UvMapping) -> Value {
+        let mut info = json!({ "index": index });
+        if uv.set != 0 {
+            info["texCoord"] = json!(uv.set);
+        }
+        if uv.offset != [0.0; 2] || uv.rotation != 0.0 || uv.scale != [1.0; 2] {
+            info["extensions"] = json!({ "KHR_texture_transform": {
+                "offset": uv.offset, "rotation": uv.rotation, "scale": uv.scale } });
+            self.texture_transform = true;
+        }
+        info
+    }
+
     fn material(
         &mut self,
         m: &MaterialDesc,
-        texture: Option<usize>,
-        maps: &[(usize, ermes::TextureRole)],
+        texture: Option<(usize, ermes::UvMapping)>,
+        maps: &[(usize, ermes::TextureRole, ermes::UvMapping)],
     ) -> usize {
         let mut pbr = json!({
             "baseColorFactor": m.diffuse.map(|x| x.clamp(0.0, 1.0)),
             "metallicFactor": 0.0,
             "roughnessFactor": roughness(m.shininess),
         });
-        if let Some(t) = texture {
-            pbr["baseColorTexture"] = json!({ "index": t });
+        if let Some((t, uv)) = texture {
+            pbr["baseColorTexture"] = self.texture_info(t, uv);
         }
         let mut out = json!({ "pbrMetallicRoughness": pbr, "doubleSided": true });
         let e = m.emissive.map(|x| x.max(0.0));
@@ -148,23 +165,26 @@ impl Writer {
         } else if peak > 0.0 {
             out["emissiveFactor"] = json!(e);
         }
-        for &(index, role) in maps {
+        for &(index, role, uv) in maps {
+            let mut info = self.texture_info(index, uv);
             match role {
                 ermes::TextureRole::Normal { scale } => {
-                    out["normalTexture"] = json!({ "index": index, "scale": scale });
+                    info["scale"] = json!(scale);
+                    out["normalTexture"] = info;
                 }
                 ermes::TextureRole::Occlusion { strength } => {
-                    out["occlusionTexture"] = json!({ "index": index, "strength": strength });
+                    info["strength"] = json!(strength);
+                    out["occlusionTexture"] = info;
                 }
                 ermes::TextureRole::Emissive => {
-                    out["emissiveTexture"] = json!({ "index": index });
+                    out["emissiveTexture"] = info;
                 }
                 ermes::TextureRole::MetallicRoughness {
                     metallic,
                     roughness,
                 } => {
                     let pbr = &mut out["pbrMetallicRoughness"];
-                    pbr["metallicRoughnessTexture"] = json!({ "index": index });
+                    pbr["metallicRoughnessTexture"] = info;
                     pbr["metallicFactor"] = json!(metallic);
                     pbr["roughnessFactor"] = json!(roughness);
                 }
@@ -210,11 +230,23 @@ impl Writer {
                 j[key] = json!(list);
             }
         }
-        if self.emissive_strength {
-            j["extensionsUsed"] = json!(["KHR_materials_emissive_strength"]);
+        let used: Vec<&str> = [
+            (self.emissive_strength, "KHR_materials_emissive_strength"),
+            (self.texture_transform, "KHR_texture_transform"),
+        ]
+        .into_iter()
+        .filter_map(|(on, name)| on.then_some(name))
+        .collect();
+        if !used.is_empty() {
+            j["extensionsUsed"] = json!(used);
         }
         j
     }
+}
+
+/// UV set `set` of `p` (0: `uvs`, 1: `uvs1`).
+fn uv_set(p: &ermes::PrimitivesDesc, set: u32) -> &[[f32; 2]] {
+    if set == 1 { &p.uvs1 } else { &p.uvs }
 }
 
 /// The roughness whose importer mapping (`shininess = 2 / α² − 2`, `α = roughness²`) gives
@@ -285,19 +317,22 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
         else {
             continue;
         };
-        // A normal-mapped material needs tangents: the ones Specus draws it with (MikkTSpace).
-        let normal_mapped = d
+        // A normal-mapped material needs tangents: the ones Specus draws it with (MikkTSpace, for
+        // the UV set the normal map samples).
+        let normal_set = d
             .texture_roles
             .iter()
-            .any(|r| matches!(r, ermes::TextureRole::Normal { .. }));
+            .zip(&d.texture_uvs)
+            .find(|(r, _)| matches!(r, ermes::TextureRole::Normal { .. }))
+            .map(|(_, uv)| uv.set);
         let surface = original.topology == ermes::Topology::Triangles;
-        let (tangent_desc, tangents) =
-            if surface && normal_mapped && original.uvs.len() == original.positions.len() {
-                let (desc, t) = specus::render::with_tangents(original);
+        let (tangent_desc, tangents) = match normal_set {
+            Some(set) if surface && uv_set(original, set).len() == original.positions.len() => {
+                let (desc, t) = specus::render::with_tangents(original, set);
                 (Some(desc), t)
-            } else {
-                (None, Vec::new())
-            };
+            }
+            _ => (None, Vec::new()),
+        };
         let p = tangent_desc.as_ref().unwrap_or(original);
         if p.positions.is_empty() || p.indices.is_empty() {
             continue;
@@ -350,9 +385,14 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
                 .collect();
             attributes["TANGENT"] = json!(w.floats(&ts, 4, false));
         }
-        if p.uvs.len() == p.positions.len() && !d.textures.is_empty() {
-            let uvs: Vec<f32> = p.uvs.concat();
-            attributes["TEXCOORD_0"] = json!(w.floats(&uvs, 2, false));
+        // The UV sets the textures sample (glTF's TEXCOORD_0 and TEXCOORD_1).
+        for set in 0..ermes::UV_SETS {
+            let uvs = uv_set(p, set);
+            let sampled =
+                set == 0 && !d.textures.is_empty() || d.texture_uvs.iter().any(|u| u.set == set);
+            if uvs.len() == p.positions.len() && sampled {
+                attributes[format!("TEXCOORD_{set}")] = json!(w.floats(&uvs.concat(), 2, false));
+            }
         }
         if p.colors.len() == p.positions.len() {
             let colors: Vec<f32> = p
@@ -364,7 +404,7 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
         }
         let texture = match d.texture.and_then(|t| Some((t, scene.node(t)?.desc()?))) {
             Some((t, SgNodeDesc::Texture(desc))) if desc.width > 0 && desc.height > 0 => {
-                Some(w.texture(u64::from(t.0), desc)?)
+                Some((w.texture(u64::from(t.0), desc)?, desc.uv))
             }
             Some((t, _)) => {
                 report.notes.push(format!(
@@ -381,7 +421,7 @@ pub fn write_scene(scene: &SceneGraph) -> Result<(Value, Vec<u8>, Exported)> {
                 continue;
             }
             if let Some(SgNodeDesc::Texture(desc)) = scene.node(t).and_then(|n| n.desc()) {
-                maps.push((w.texture(u64::from(t.0), desc)?, role));
+                maps.push((w.texture(u64::from(t.0), desc)?, role, desc.uv));
             }
         }
         let material = w.material(&d.material_desc, texture, &maps);

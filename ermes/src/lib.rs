@@ -35,6 +35,6 @@ pub use scene::{
     MAX_SHADOWERS, MAX_TEXTURE_LAYERS, MaterialDesc, NodeId, PrimitivesDesc, ProjectorDesc,
     SH_SAMPLES, SamplerDesc, SgMessage, SgNodeDesc, SgNodeKind, ShSampling, ShTransfer, ShadowBias,
     ShadowFilter, ShadowWarp, ShadowerDesc, TextureCombine, TextureDesc, TextureFilter,
-    TextureRole, TextureWrap, Topology, Transform, ViewTextureDesc,
+    TextureRole, TextureWrap, Topology, Transform, UV_SETS, UvMapping, ViewTextureDesc,
 };
 pub use wire::{LogReader, LogWriter, WireError};

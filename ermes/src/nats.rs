@@ -10,10 +10,10 @@
 //!
 //! | address | subject |
 //! | --- | --- |
-//! | `Tabula(InstanceId(7))` | `ermes.v17.tabula.7` |
-//! | `Subsystem(Nucleus)` | `ermes.v17.nucleus` |
-//! | `Subsystem(Specus)` | `ermes.v17.specus` |
-//! | `Group(3)` | `ermes.v17.group.3` |
+//! | `Tabula(InstanceId(7))` | `ermes.v18.tabula.7` |
+//! | `Subsystem(Nucleus)` | `ermes.v18.nucleus` |
+//! | `Subsystem(Specus)` | `ermes.v18.specus` |
+//! | `Group(3)` | `ermes.v18.group.3` |
 //!
 //! Request/reply (picking, queries) uses NATS's own: [`NatsBus::request`] publishes with a reply
 //! inbox and waits; the receiver answers with [`NatsBus::respond`] on [`Incoming::reply`].
@@ -285,7 +285,7 @@ impl NatsBus {
 
     /// The subject of visitor `name`'s `what` (`join`, `input`): `<prefix>.v<version>.visitor.
     /// <name>.<what>`, or `*` for every visitor's. A server's permissions can let each user publish
-    /// only on its own name's (`ermes.v17.visitor.al.>`), so a world knows who sent what from the
+    /// only on its own name's (`ermes.v18.visitor.al.>`), so a world knows who sent what from the
     /// subject alone. Names are 1 to 64 of `A-Z a-z 0-9 _ -`.
     pub fn visitor_subject(&self, name: &str, what: &str) -> Result<String, NatsError> {
         let ok = |n: &str| {

@@ -215,8 +215,9 @@ impl Default for MaterialDesc {
     }
 }
 
-/// Indexed triangles, line segments or points ([`Topology`]). `normals` and `uvs` are empty or as
-/// long as `positions`; `colors`, when present, disables lighting on the geometry (seed G8), unless
+/// Indexed triangles, line segments or points ([`Topology`]). `normals`, `uvs` and `uvs1` (a second
+/// UV set, glTF's `TEXCOORD_1`, which a texture picks with [`UvMapping::set`]) are empty or as long
+/// as `positions`; `colors`, when present, disables lighting on the geometry (seed G8), unless
 /// the material says they are lit ([`MaterialDesc::lit_vertex_colors`]). `tangents`, empty or as
 /// long as `positions`, are a model's own (glTF's `TANGENT`: xyz and the bitangent's sign in w,
 /// ±1): a normal-mapped material uses them instead of the MikkTSpace ones Specus generates.
@@ -229,6 +230,7 @@ pub struct PrimitivesDesc {
     pub indices: Vec<u32>,
     pub topology: Topology,
     pub tangents: Vec<[f32; 4]>,
+    pub uvs1: Vec<[f32; 2]>,
 }
 
 /// What the indices of a [`PrimitivesDesc`] make: triangles (three indices each), line segments
@@ -275,6 +277,59 @@ pub struct TextureDesc {
     pub rgba8: Vec<u8>,
     pub sampler: SamplerDesc,
     pub role: TextureRole,
+    /// Which UV set it samples and how those UVs are transformed first.
+    pub uv: UvMapping,
+}
+
+/// Which UV set of the primitives a texture samples (0: `uvs`, 1: `uvs1`; glTF's `texCoord`) and the
+/// transform applied to them first, as glTF's `KHR_texture_transform` has it: scaled, then rotated
+/// `rotation` radians (counter-clockwise in UV space, whose v points down the image), then offset.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct UvMapping {
+    pub set: u32,
+    pub offset: [f32; 2],
+    pub rotation: f32,
+    pub scale: [f32; 2],
+}
+
+/// The UV sets primitives may carry ([`PrimitivesDesc::uvs`], [`PrimitivesDesc::uvs1`]).
+pub const UV_SETS: u32 = 2;
+
+impl Default for UvMapping {
+    fn default() -> Self {
+        UvMapping {
+            set: 0,
+            offset: [0.0; 2],
+            rotation: 0.0,
+            scale: [1.0; 2],
+        }
+    }
+}
+
+impl UvMapping {
+    /// The transform as the two rows of a 2x3 affine matrix: `uv' = [r0 · (u, v, 1), r1 · (u, v, 1)]`.
+    pub fn matrix(&self) -> [[f32; 3]; 2] {
+        let (sin, cos) = self.rotation.sin_cos();
+        let [sx, sy] = self.scale;
+        [
+            [cos * sx, sin * sy, self.offset[0]],
+            [-sin * sx, cos * sy, self.offset[1]],
+        ]
+    }
+
+    /// The transformed `uv`.
+    pub fn apply(&self, uv: [f32; 2]) -> [f32; 2] {
+        let [r0, r1] = self.matrix();
+        [
+            r0[0] * uv[0] + r0[1] * uv[1] + r0[2],
+            r1[0] * uv[0] + r1[1] * uv[1] + r1[2],
+        ]
+    }
+
+    /// Whether it is the default (set 0, untransformed).
+    pub fn is_identity(&self) -> bool {
+        *self == UvMapping::default()
+    }
 }
 
 /// What a material's texture is: a colour layer (seed G5, G6), or one of the surface maps glTF
@@ -815,5 +870,41 @@ impl SgMessage {
             SgMessage::DeleteSgNode { .. } => "DeleteSgNode",
             SgMessage::SetUltranautView { .. } => "SetUltranautView",
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::UvMapping;
+
+    #[test]
+    fn uv_mappings_transform_as_khr_texture_transform_says() {
+        let close =
+            |a: [f32; 2], b: [f32; 2]| (a[0] - b[0]).abs() < 1e-6 && (a[1] - b[1]).abs() < 1e-6;
+        // The extension's own example: offset [0, 1], rotation π/2, scale 0.5 maps the unit square
+        // onto the image's lower-left quadrant, turned: (0,1) -> scaled (0,0.5) -> turned (0.5,0)
+        // -> offset (0.5,1); (1,1) -> (0.5,0.5); (0,0) -> (0,1).
+        let m = UvMapping {
+            set: 0,
+            offset: [0.0, 1.0],
+            rotation: std::f32::consts::FRAC_PI_2,
+            scale: [0.5, 0.5],
+        };
+        for (uv, want) in [
+            ([0.0, 1.0], [0.5, 1.0]),
+            ([1.0, 1.0], [0.5, 0.5]),
+            ([0.0, 0.0], [0.0, 1.0]),
+        ] {
+            assert!(close(m.apply(uv), want), "{uv:?} -> {:?}", m.apply(uv));
+        }
+        // Offset and scale alone; the default is the identity.
+        let m = UvMapping {
+            offset: [0.25, 0.5],
+            scale: [2.0, 3.0],
+            ..UvMapping::default()
+        };
+        assert!(close(m.apply([1.0, 1.0]), [2.25, 3.5]));
+        assert!(UvMapping::default().is_identity() && !m.is_identity());
+        assert_eq!(UvMapping::default().apply([0.3, 0.7]), [0.3, 0.7]);
     }
 }

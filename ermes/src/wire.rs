@@ -27,7 +27,8 @@
 //! avatars of their own (`SessionMark::Visit` and `Leave`, `Join::avatar`, `Joined::avatar` and
 //! `upto`: a late joiner's snapshot), and the Nucleus spread over processes
 //! (`Subsystem::NucleusPart`, `Message::Part`, `SessionMark::Parts`, `PartLost` and `Hosting`).
-//! Version 17 added a model's own tangents (`PrimitivesDesc::tangents`).
+//! Version 17 added a model's own tangents (`PrimitivesDesc::tangents`). Version 18 added a second
+//! UV set (`PrimitivesDesc::uvs1`) and each texture's UV set and transform (`TextureDesc::uv`).
 //! An older log is refused with a
 //! version error rather than misread.
 
@@ -36,7 +37,7 @@ use std::io::{Read, Write};
 use crate::message::Envelope;
 
 pub const MAGIC: [u8; 4] = *b"ERMS";
-pub const VERSION: u16 = 17;
+pub const VERSION: u16 = 18;
 pub const HEADER_LEN: usize = 8;
 /// Records larger than this are refused (a corrupt length must not make the reader allocate gigabytes).
 pub const MAX_RECORD_LEN: u32 = 256 << 20;

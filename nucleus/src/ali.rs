@@ -262,6 +262,7 @@ impl AliCall<'_> {
             rgba8: img.into_raw(),
             sampler: Default::default(),
             role: ermes::TextureRole::Color,
+            uv: Default::default(),
         });
         self.state.textures.insert(serial, desc.clone());
         Ok(desc)
@@ -364,6 +365,7 @@ impl AliCall<'_> {
             AliFn::SgProjector => self.projector(a)?,
             AliFn::SgTextureSampler => self.texture_sampler(a)?,
             AliFn::SgTextureRole => self.texture_role(a)?,
+            AliFn::SgTextureUv => self.texture_uv(a)?,
             AliFn::SgTextureMetallicRoughness => self.texture_metallic_roughness(a)?,
             AliFn::SgMaterialVertexColors => self.material_vertex_colors(a)?,
             AliFn::SgViewTexture => self.view_texture(a)?,

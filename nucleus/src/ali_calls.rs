@@ -132,6 +132,7 @@ impl AliCall<'_> {
         p.positions = data.positions;
         p.normals = data.normals;
         p.uvs = data.uvs;
+        p.uvs1 = data.uvs1;
         p.colors = if flags & DATA_COLORS != 0 {
             data.colors
         } else {

@@ -230,6 +230,33 @@ impl AliCall<'_> {
         }
     }
 
+    /// `ALI_SgTextureUv(node, set, offset_u, offset_v, rotation, scale_u, scale_v)`.
+    pub(crate) fn texture_uv(&mut self, a: &[Value]) -> Result<(), String> {
+        let set = u(a, 1);
+        if set >= ermes::UV_SETS {
+            return Err(format!("UV set {set} is not 0 or 1"));
+        }
+        let numbers = [f(a, 2), f(a, 3), f(a, 4), f(a, 5), f(a, 6)].map(|x| x as f32);
+        finite(&numbers.map(f64::from), "the UV offset, rotation and scale")?;
+        let [ou, ov, rotation, su, sv] = numbers;
+        let uv = ermes::UvMapping {
+            set,
+            offset: [ou, ov],
+            rotation,
+            scale: [su, sv],
+        };
+        match self.desc(u(a, 0))? {
+            SgNodeDesc::Texture(t) => {
+                t.uv = uv;
+                Ok(())
+            }
+            other => Err(format!(
+                "expected an image texture node, found a {:?} node",
+                other.kind()
+            )),
+        }
+    }
+
     /// `ALI_SgTextureRole(node, role, strength)`.
     pub(crate) fn texture_role(&mut self, a: &[Value]) -> Result<(), String> {
         let strength = f(a, 2);

@@ -22,6 +22,7 @@ pub enum AliFn {
     SgProjector,
     SgTextureSampler,
     SgTextureRole,
+    SgTextureUv,
     SgTextureMetallicRoughness,
     SgMaterialVertexColors,
     SgViewTexture,
@@ -226,6 +227,21 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         params: &[(U32, "node"), (F32, "metallic"), (F32, "roughness")],
         ret: Void,
         doc: "Makes an image texture node the metallic-roughness map of its material (glTF's: roughness in the green channel, metalness in the blue, both linear), times the factors `metallic` and `roughness` (each in 0..1). Per fragment they replace the material's specular colour and shininess: specular = (1 - r)^2 (0.04 + 0.46 m), shininess = 2 / a^2 - 2 with a = max(r^2, 0.03), clamped to 1..512.",
+    },
+    AliSignature {
+        function: AliFn::SgTextureUv,
+        name: "ALI_SgTextureUv",
+        params: &[
+            (U32, "node"),
+            (U32, "set"),
+            (F32, "offset_u"),
+            (F32, "offset_v"),
+            (F32, "rotation"),
+            (F32, "scale_u"),
+            (F32, "scale_v"),
+        ],
+        ret: Void,
+        doc: "Says which UVs an image texture node samples: UV set `set` of the primitives (0 their first, 1 their second: glTF's TEXCOORD_1 as a mesh Data item carries it), scaled by (scale_u, scale_v), then rotated `rotation` radians counter-clockwise in UV space, then offset by (offset_u, offset_v), as glTF's KHR_texture_transform has it. Specus applies it per fragment; a normal map's tangent frame turns with it. Default: set 0, untransformed.",
     },
     AliSignature {
         function: AliFn::SgTextureSampler,
@@ -771,7 +787,7 @@ pub const ALI_FUNCTIONS: &[AliSignature] = &[
         name: "ALI_SgPrimitivesFromData",
         params: &[(U32, "node"), (U32, "item"), (U32, "flags")],
         ret: U32,
-        doc: "Fills a primitives node from Data item number `item` (from 0, in name order) of the calling tabula, a mesh in the Tabularium mesh format; flag UM_SG_DATA_COLORS also sends its vertex colours (which turn lighting off); its own tangents, when it has them, are always sent. Returns its primitive count (triangles, line segments or points, as the item's topology says).",
+        doc: "Fills a primitives node from Data item number `item` (from 0, in name order) of the calling tabula, a mesh in the Tabularium mesh format; flag UM_SG_DATA_COLORS also sends its vertex colours (which turn lighting off); its own tangents and second UV set, when it has them, are always sent. Returns its primitive count (triangles, line segments or points, as the item's topology says).",
     },
     AliSignature {
         function: AliFn::SgMaterialAlpha,

@@ -240,6 +240,7 @@ impl Canvas {
             rgba8,
             sampler: Default::default(),
             role: ermes::TextureRole::Color,
+            uv: Default::default(),
         }
     }
 }

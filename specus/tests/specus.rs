@@ -272,6 +272,7 @@ fn textured_scene(mode: ApplyMode, texel: [u8; 4]) -> SceneGraph {
             rgba8,
             sampler: Default::default(),
             role: ermes::TextureRole::Color,
+            uv: Default::default(),
         }),
         11,
     );
@@ -496,6 +497,7 @@ fn texture_orientation_top_left_texel_is_top_left() {
             rgba8,
             sampler: Default::default(),
             role: ermes::TextureRole::Color,
+            uv: Default::default(),
         }),
         11,
     );

@@ -31,6 +31,7 @@ fn quad() -> Vec<u8> {
         indices: vec![0, 1, 2, 0, 2, 3],
         topology: MeshTopology::Triangles,
         tangents: Vec::new(),
+        uvs1: Vec::new(),
     }
     .encode()
 }

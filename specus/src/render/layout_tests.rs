@@ -102,6 +102,7 @@ fn mesh_shader_structs_match_the_rust_layouts() {
             ("maps", offset_of!(MaterialUniforms, maps)),
             ("map_params", offset_of!(MaterialUniforms, map_params)),
             ("metal_rough", offset_of!(MaterialUniforms, metal_rough)),
+            ("uv", offset_of!(MaterialUniforms, uv)),
         ],
     );
     check(
@@ -161,4 +162,61 @@ fn every_shader_validates() {
         .validate(&module)
         .unwrap_or_else(|e| panic!("{name}: {e:?}"));
     }
+}
+
+/// The vertex inputs of WGSL struct `VertexIn`: `(location, component count)` of each member, all
+/// of them `f32` vectors.
+fn vertex_inputs(source: &str) -> Vec<(u32, u32)> {
+    let module = naga::front::wgsl::parse_str(source).unwrap_or_else(|e| {
+        panic!("{}", e.emit_to_string(source));
+    });
+    let (_, ty) = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some("VertexIn"))
+        .expect("struct VertexIn");
+    let naga::TypeInner::Struct { members, .. } = &ty.inner else {
+        panic!("VertexIn is not a struct");
+    };
+    members
+        .iter()
+        .map(|m| {
+            let Some(naga::Binding::Location { location, .. }) = m.binding else {
+                panic!("VertexIn.{:?} has no location", m.name);
+            };
+            let components = match module.types[m.ty].inner {
+                naga::TypeInner::Vector {
+                    size,
+                    scalar: naga::Scalar::F32,
+                } => size as u32,
+                ref other => panic!("VertexIn.{:?} is {other:?}", m.name),
+            };
+            (location, components)
+        })
+        .collect()
+}
+
+#[test]
+fn the_vertex_buffer_layout_feeds_the_shaders_vertex_inputs() {
+    use super::vertex::{VERTEX_ATTRIBUTES, Vertex};
+    let rust: Vec<(u32, u32)> = VERTEX_ATTRIBUTES
+        .iter()
+        .map(|a| {
+            let components = match a.format {
+                wgpu::VertexFormat::Float32x2 => 2,
+                wgpu::VertexFormat::Float32x3 => 3,
+                wgpu::VertexFormat::Float32x4 => 4,
+                other => panic!("unexpected vertex format {other:?}"),
+            };
+            (a.shader_location, components)
+        })
+        .collect();
+    assert_eq!(vertex_inputs(MESH), rust, "VertexIn vs VERTEX_ATTRIBUTES");
+    // The attributes tile the Rust vertex: each starts where the previous ends.
+    let mut end = 0;
+    for (a, (_, components)) in VERTEX_ATTRIBUTES.iter().zip(&rust) {
+        assert_eq!(a.offset, end, "attribute {} offset", a.shader_location);
+        end += u64::from(*components) * 4;
+    }
+    assert_eq!(end as usize, size_of::<Vertex>());
 }

@@ -110,25 +110,31 @@ impl MaterialKey {
     }
 }
 
-/// Whether the drawable's material has a normal map (its primitives then need tangents).
-pub(crate) fn normal_mapped(d: &Drawable) -> bool {
+/// The UV set the drawable's normal map samples, when its material has one (its primitives then
+/// need tangents for that set).
+pub(crate) fn normal_map_set(d: &Drawable) -> Option<u32> {
     d.texture_roles
         .iter()
-        .any(|r| matches!(r, ermes::TextureRole::Normal { .. }))
+        .zip(&d.texture_uvs)
+        .find(|(r, _)| matches!(r, ermes::TextureRole::Normal { .. }))
+        .map(|(_, uv)| uv.set)
 }
 
-/// The key of the vertex buffers of primitives `key` built with tangents (a normal-mapped material's).
-pub(crate) fn tangent_key(key: ContentKey) -> ContentKey {
-    [key[0] ^ 0x7461_6e67_656e_7473, key[1].rotate_left(17)]
+/// The key of the vertex buffers of primitives `key` built with tangents for UV set `set` (a
+/// normal-mapped material's).
+pub(crate) fn tangent_key(key: ContentKey, set: u32) -> ContentKey {
+    [
+        key[0] ^ 0x7461_6e67_656e_7473 ^ u64::from(set),
+        key[1].rotate_left(17),
+    ]
 }
 
 /// The key under which the drawable's vertex buffers are resident: its primitives' content, or
 /// [`tangent_key`] of it when its material is normal-mapped.
 pub(crate) fn vertex_key(d: &Drawable) -> ContentKey {
-    if normal_mapped(d) {
-        tangent_key(d.primitives_key)
-    } else {
-        d.primitives_key
+    match normal_map_set(d) {
+        Some(set) => tangent_key(d.primitives_key, set),
+        None => d.primitives_key,
     }
 }
 
@@ -168,6 +174,7 @@ impl Resources {
             rgba8: vec![255; 4],
             sampler: Default::default(),
             role: ermes::TextureRole::Color,
+            uv: Default::default(),
         };
         let white = upload_texture(device, queue, &white_desc, "specus white");
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
@@ -254,11 +261,11 @@ impl Resources {
             return;
         };
         // Tangents (MikkTSpace) are made for triangles; lines and points keep their normals.
-        if normal_mapped(d) && desc.topology == ermes::Topology::Triangles {
+        if let (Some(set), ermes::Topology::Triangles) = (normal_map_set(d), desc.topology) {
             if desc.indices.is_empty() {
                 return;
             }
-            let (vertices, indices, has_colors) = build_vertices_with_tangents(desc);
+            let (vertices, indices, has_colors) = build_vertices_with_tangents(desc, set);
             self.upload_primitives(device, key, &vertices, &indices, has_colors, desc.topology);
         } else {
             self.prepare_primitives_desc(device, key, desc);
@@ -375,32 +382,37 @@ impl Resources {
         }
         // Colour layers in order; the surface maps, when there are any, take the last four slots
         // (metallic-roughness, occlusion, emissive, normal) and leave four for colour.
-        let mut layers: Vec<&wgpu::TextureView> = Vec::new();
-        let mut maps: [Option<&wgpu::TextureView>; 4] = [None; 4];
+        let mut layers: Vec<(&wgpu::TextureView, ermes::UvMapping)> = Vec::new();
+        let mut maps: [Option<(&wgpu::TextureView, ermes::UvMapping)>; 4] = [None; 4];
         let mut surface = SurfaceMaps::default();
-        for (key, role) in d.texture_keys.iter().zip(&d.texture_roles) {
+        let textures = d
+            .texture_keys
+            .iter()
+            .zip(&d.texture_roles)
+            .zip(&d.texture_uvs);
+        for ((key, role), &uv) in textures {
             let Some(view) = self.textures.get(key) else {
                 continue;
             };
             match *role {
-                ermes::TextureRole::Color => layers.push(view),
+                ermes::TextureRole::Color => layers.push((view, uv)),
                 ermes::TextureRole::MetallicRoughness {
                     metallic,
                     roughness,
                 } => {
-                    maps[0] = Some(view);
+                    maps[0] = Some((view, uv));
                     surface.metallic_roughness = Some((metallic, roughness));
                 }
                 ermes::TextureRole::Occlusion { strength } => {
-                    maps[1] = Some(view);
+                    maps[1] = Some((view, uv));
                     surface.occlusion = Some(strength);
                 }
                 ermes::TextureRole::Emissive => {
-                    maps[2] = Some(view);
+                    maps[2] = Some((view, uv));
                     surface.emissive = true;
                 }
                 ermes::TextureRole::Normal { scale } => {
-                    maps[3] = Some(view);
+                    maps[3] = Some((view, uv));
                     surface.normal = Some(scale);
                 }
             }
@@ -413,8 +425,18 @@ impl Resources {
         });
         let colour_layers = layers.len();
         if with_maps {
-            layers.resize(ermes::MAX_COLOR_LAYERS_WITH_MAPS, &self.white);
-            layers.extend(maps.iter().map(|m| m.unwrap_or(&self.white)));
+            layers.resize(
+                ermes::MAX_COLOR_LAYERS_WITH_MAPS,
+                (&self.white, ermes::UvMapping::default()),
+            );
+            layers.extend(
+                maps.iter()
+                    .map(|m| m.unwrap_or((&self.white, ermes::UvMapping::default()))),
+            );
+        }
+        let mut slot_uvs = [ermes::UvMapping::default(); MAX_TEXTURE_LAYERS];
+        for (slot, (_, uv)) in slot_uvs.iter_mut().zip(&layers) {
+            *slot = *uv;
         }
         let desc: MaterialDesc = d.material_desc;
         if d.sampler != ermes::SamplerDesc::default() && !self.samplers.contains_key(&d.sampler) {
@@ -422,7 +444,7 @@ impl Resources {
                 .insert(d.sampler, make_sampler(device, &d.sampler));
         }
         let sampler = self.samplers.get(&d.sampler).unwrap_or(&self.sampler);
-        let uniforms = MaterialUniforms::new(&desc, colour_layers as u32, &surface);
+        let uniforms = MaterialUniforms::new(&desc, colour_layers as u32, &surface, &slot_uvs);
         let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("specus material"),
             contents: bytemuck::bytes_of(&uniforms),
@@ -440,7 +462,7 @@ impl Resources {
             },
         ];
         for (k, &binding) in TEXTURE_BINDINGS.iter().enumerate() {
-            let view = layers.get(k).copied().unwrap_or(&self.white);
+            let view = layers.get(k).map_or(&self.white, |(v, _)| v);
             entries.push(wgpu::BindGroupEntry {
                 binding,
                 resource: wgpu::BindingResource::TextureView(view),
@@ -479,8 +501,10 @@ impl Resources {
             match n.kind() {
                 SgNodeKind::Primitives => {
                     prims.extend(n.content());
-                    // Their tangent-carrying variant, when a normal-mapped material drew them.
-                    prims.extend(n.content().map(tangent_key));
+                    // Their tangent-carrying variants, when a normal-mapped material drew them.
+                    for set in 0..ermes::UV_SETS {
+                        prims.extend(n.content().map(|k| tangent_key(k, set)));
+                    }
                 }
                 SgNodeKind::Texture => textures.extend(n.content()),
                 SgNodeKind::Material => {

@@ -120,6 +120,9 @@ pub(crate) struct MaterialUniforms {
     pub map_params: [f32; 4],
     /// x: 1 with a metallic-roughness map in slot 4; y, z: its metallic and roughness factors.
     pub metal_rough: [f32; 4],
+    /// The UVs texture slot k samples: rows `2k` and `2k + 1` of its 2x3 transform in xyz
+    /// ([`ermes::UvMapping::matrix`]), the UV set in `w` of row `2k`.
+    pub uv: [[f32; 4]; 2 * ermes::MAX_TEXTURE_LAYERS],
 }
 
 /// The surface maps a material has ([`ermes::TextureRole`]): their parameters.
@@ -155,9 +158,20 @@ pub(crate) struct InstanceGpu {
 }
 
 impl MaterialUniforms {
-    /// The uniforms of a material with `layers` colour textures (0..=8; 0..=4 with maps) and the
-    /// surface maps `maps`.
-    pub fn new(m: &MaterialDesc, layers: u32, maps: &SurfaceMaps) -> Self {
+    /// The uniforms of a material with `layers` colour textures (0..=8; 0..=4 with maps), the
+    /// surface maps `maps` and the UV mapping of each texture slot.
+    pub fn new(
+        m: &MaterialDesc,
+        layers: u32,
+        maps: &SurfaceMaps,
+        slot_uvs: &[ermes::UvMapping; ermes::MAX_TEXTURE_LAYERS],
+    ) -> Self {
+        let mut uv = [[0.0; 4]; 2 * ermes::MAX_TEXTURE_LAYERS];
+        for (k, mapping) in slot_uvs.iter().enumerate() {
+            let [r0, r1] = mapping.matrix();
+            uv[2 * k] = [r0[0], r0[1], r0[2], mapping.set as f32];
+            uv[2 * k + 1] = [r1[0], r1[1], r1[2], 0.0];
+        }
         let v3 = |c: [f32; 3], w: f32| [c[0], c[1], c[2], w];
         let mode: ApplyMode = m.apply_mode;
         // flags.z: 1 when alpha-masked, with the cutoff in emissive.w; flags.w: 1 when blended (the
@@ -190,6 +204,7 @@ impl MaterialUniforms {
                 Some((m, r)) => [1.0, m, r, 0.0],
                 None => [0.0; 4],
             },
+            uv,
         }
     }
 }

@@ -4,9 +4,9 @@ use bytemuck::{Pod, Zeroable};
 use ermes::{PrimitivesDesc, Topology};
 use glam::Vec3;
 
-/// One interleaved vertex: position, normal, uv, colour, tangent (64 bytes). The tangent (xyz, and
-/// the bitangent's sign in w, MikkTSpace's encoding) is zero unless the primitives were built for a
-/// normal-mapped material ([`build_vertices_with_tangents`]).
+/// One interleaved vertex: position, normal, uv, colour, tangent, second uv (72 bytes). The tangent
+/// (xyz, and the bitangent's sign in w, MikkTSpace's encoding) is zero unless the primitives were
+/// built for a normal-mapped material ([`build_vertices_with_tangents`]).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable, PartialEq)]
 pub(crate) struct Vertex {
@@ -15,10 +15,11 @@ pub(crate) struct Vertex {
     pub uv: [f32; 2],
     pub color: [f32; 4],
     pub tangent: [f32; 4],
+    pub uv1: [f32; 2],
 }
 
-pub(crate) const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
-    0 => Float32x3, 1 => Float32x3, 2 => Float32x2, 3 => Float32x4, 4 => Float32x4
+pub(crate) const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
+    0 => Float32x3, 1 => Float32x3, 2 => Float32x2, 3 => Float32x4, 4 => Float32x4, 5 => Float32x2
 ];
 
 pub(crate) fn vertex_layout() -> wgpu::VertexBufferLayout<'static> {
@@ -49,7 +50,8 @@ fn generated_normals(p: &PrimitivesDesc) -> Vec<[f32; 3]> {
         .collect()
 }
 
-/// Interleaves the attributes, filling absent normals (generated), uvs (0) and colours (white).
+/// Interleaves the attributes, filling absent normals (generated), uvs of either set (0) and colours
+/// (white).
 /// Returns the vertices and whether the primitives carry vertex colours (lighting off, seed G8).
 pub(crate) fn build_vertices(p: &PrimitivesDesc) -> (Vec<Vertex>, bool) {
     let generated;
@@ -70,16 +72,19 @@ pub(crate) fn build_vertices(p: &PrimitivesDesc) -> (Vec<Vertex>, bool) {
             uv: p.uvs.get(i).copied().unwrap_or([0.0; 2]),
             color: p.colors.get(i).copied().unwrap_or([1.0; 4]),
             tangent: [0.0; 4],
+            uv1: p.uvs1.get(i).copied().unwrap_or([0.0; 2]),
         })
         .collect();
     (vertices, has_colors)
 }
 
-/// The triangle corners of an indexed mesh, for MikkTSpace, which reads and writes per corner.
+/// The triangle corners of an indexed mesh, for MikkTSpace, which reads and writes per corner, with
+/// the UV set whose tangent frame it finds (`set` 1: `uv1`).
 struct Corners<'a> {
     vertices: &'a [Vertex],
     indices: &'a [u32],
     tangents: Vec<[f32; 4]>,
+    set: u32,
 }
 
 impl bevy_mikktspace::Geometry for Corners<'_> {
@@ -96,7 +101,8 @@ impl bevy_mikktspace::Geometry for Corners<'_> {
         self.vertices[self.indices[face * 3 + vert] as usize].normal
     }
     fn tex_coord(&self, face: usize, vert: usize) -> [f32; 2] {
-        self.vertices[self.indices[face * 3 + vert] as usize].uv
+        let v = &self.vertices[self.indices[face * 3 + vert] as usize];
+        if self.set == 1 { v.uv1 } else { v.uv }
     }
     fn set_tangent(
         &mut self,
@@ -110,12 +116,12 @@ impl bevy_mikktspace::Geometry for Corners<'_> {
     }
 }
 
-/// The primitives re-indexed with a MikkTSpace tangent per vertex (what Specus draws a
-/// normal-mapped material with, [`build_vertices_with_tangents`]): positions, normals (generated when
-/// absent), uvs, colours, indices, and `[x, y, z, bitangent sign]` tangents. For writers of files
-/// that carry tangents (glTF's `TANGENT`).
-pub fn with_tangents(p: &PrimitivesDesc) -> (PrimitivesDesc, Vec<[f32; 4]>) {
-    let (vertices, indices, has_colors) = build_vertices_with_tangents(p);
+/// The primitives re-indexed with a MikkTSpace tangent per vertex for UV set `set` (what Specus draws
+/// a material whose normal map samples that set with, [`build_vertices_with_tangents`]): positions,
+/// normals (generated when absent), uvs, colours, indices, and `[x, y, z, bitangent sign]` tangents.
+/// For writers of files that carry tangents (glTF's `TANGENT`).
+pub fn with_tangents(p: &PrimitivesDesc, set: u32) -> (PrimitivesDesc, Vec<[f32; 4]>) {
+    let (vertices, indices, has_colors) = build_vertices_with_tangents(p, set);
     let desc = PrimitivesDesc {
         topology: p.topology,
         positions: vertices.iter().map(|v| v.position).collect(),
@@ -124,6 +130,11 @@ pub fn with_tangents(p: &PrimitivesDesc) -> (PrimitivesDesc, Vec<[f32; 4]>) {
             Vec::new()
         } else {
             vertices.iter().map(|v| v.uv).collect()
+        },
+        uvs1: if p.uvs1.is_empty() {
+            Vec::new()
+        } else {
+            vertices.iter().map(|v| v.uv1).collect()
         },
         colors: if has_colors {
             vertices.iter().map(|v| v.color).collect()
@@ -140,8 +151,12 @@ pub fn with_tangents(p: &PrimitivesDesc) -> (PrimitivesDesc, Vec<[f32; 4]>) {
 /// baked in, and glTF's when a file has none): computed per triangle corner, then corners of one
 /// vertex with equal tangents welded again, so a vertex is split only where its tangent frame is
 /// (a UV seam or a mirror). Also returns the new indices. Degenerate corners (no UV gradient) keep
-/// a zero tangent, which the shader treats as "no normal map here".
-pub(crate) fn build_vertices_with_tangents(p: &PrimitivesDesc) -> (Vec<Vertex>, Vec<u32>, bool) {
+/// a zero tangent, which the shader treats as "no normal map here". `set` is the UV set the normal
+/// map samples; a model's own tangents are used whatever it is (glTF's belong to the normal map's).
+pub(crate) fn build_vertices_with_tangents(
+    p: &PrimitivesDesc,
+    set: u32,
+) -> (Vec<Vertex>, Vec<u32>, bool) {
     let (mut vertices, has_colors) = build_vertices(p);
     let indices: Vec<u32> = p
         .indices
@@ -161,9 +176,10 @@ pub(crate) fn build_vertices_with_tangents(p: &PrimitivesDesc) -> (Vec<Vertex>, 
         vertices: &vertices,
         indices,
         tangents: vec![[0.0; 4]; indices.len()],
+        set,
     };
-    if p.uvs.len() != p.positions.len() || bevy_mikktspace::generate_tangents(&mut corners).is_err()
-    {
+    let uvs = if set == 1 { &p.uvs1 } else { &p.uvs };
+    if uvs.len() != p.positions.len() || bevy_mikktspace::generate_tangents(&mut corners).is_err() {
         return (vertices, indices.to_vec(), has_colors);
     }
     let mut welded: Vec<Vertex> = Vec::with_capacity(vertices.len());

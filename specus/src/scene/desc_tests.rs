@@ -193,6 +193,7 @@ fn invalid_textures_are_rejected() {
                 rgba8: vec![0; 15],
                 sampler: Default::default(),
                 role: ermes::TextureRole::Color,
+                uv: Default::default(),
             }),
         ),
     );
@@ -217,6 +218,7 @@ fn invalid_textures_are_rejected() {
                 rgba8: vec![],
                 sampler: Default::default(),
                 role: ermes::TextureRole::Color,
+                uv: Default::default(),
             }),
         ),
     );

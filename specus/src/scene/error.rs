@@ -205,4 +205,10 @@ pub enum TextureFault {
         height: u32,
         expected: u64,
     },
+
+    #[error("it samples UV set {set}; primitives carry sets 0 and 1")]
+    UvSet { set: u32 },
+
+    #[error("its UV transform has a value that is not finite")]
+    UvTransformNotFinite,
 }

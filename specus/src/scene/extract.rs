@@ -45,6 +45,8 @@ pub struct Drawable {
     pub textures: Vec<NodeId>,
     /// The role of each of `textures` (view textures are colour layers).
     pub texture_roles: Vec<ermes::TextureRole>,
+    /// The UV set and transform each of `textures` samples with (view textures: the default).
+    pub texture_uvs: Vec<ermes::UvMapping>,
     pub primitives: NodeId,
     /// Content digests of the primitives, the material (`None`: default) and its textures: drawables
     /// with equal digests share GPU resources and are drawn instanced.
@@ -545,13 +547,14 @@ impl SceneGraph {
                 })
                 .collect()
         });
-        let texture_roles: Vec<ermes::TextureRole> = textures
-            .iter()
-            .map(|t| match self.nodes.get(t).and_then(|n| n.desc.as_ref()) {
-                Some(SgNodeDesc::Texture(d)) => d.role,
-                _ => ermes::TextureRole::Color,
-            })
-            .collect();
+        let (texture_roles, texture_uvs): (Vec<ermes::TextureRole>, Vec<ermes::UvMapping>) =
+            textures
+                .iter()
+                .map(|t| match self.nodes.get(t).and_then(|n| n.desc.as_ref()) {
+                    Some(SgNodeDesc::Texture(d)) => (d.role, d.uv),
+                    _ => (ermes::TextureRole::Color, ermes::UvMapping::default()),
+                })
+                .unzip();
         let texture = textures
             .iter()
             .zip(&texture_roles)
@@ -595,6 +598,7 @@ impl SceneGraph {
             texture,
             textures,
             texture_roles,
+            texture_uvs,
             primitives,
             primitives_key,
             material_key,

@@ -138,6 +138,12 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
                 h.u64(p.tangents.len() as u64);
                 p.tangents.iter().for_each(|v| h.f32s(v));
             }
+            // The second UV set (none adds nothing).
+            if !p.uvs1.is_empty() {
+                h.u32(0x7576_7331);
+                h.u64(p.uvs1.len() as u64);
+                p.uvs1.iter().for_each(|v| h.f32s(v));
+            }
         }
         SgNodeDesc::Texture(t) => {
             h.u32(5);
@@ -150,6 +156,34 @@ fn hash_desc(h: &mut Fnv1a, desc: &SgNodeDesc) {
                 h.u32(t.sampler.wrap as u32);
                 h.u32(t.sampler.filter as u32);
                 h.u32(u32::from(t.sampler.mipmaps));
+            }
+            // A colour layer and the default UVs add nothing, as above. The role decides how the
+            // image is uploaded (data maps without sRGB decoding) and what the material does with it.
+            match t.role {
+                ermes::TextureRole::Color => {}
+                ermes::TextureRole::Normal { scale } => {
+                    h.u32(0x726f_6c01);
+                    h.f32s(&[scale]);
+                }
+                ermes::TextureRole::Emissive => h.u32(0x726f_6c02),
+                ermes::TextureRole::Occlusion { strength } => {
+                    h.u32(0x726f_6c03);
+                    h.f32s(&[strength]);
+                }
+                ermes::TextureRole::MetallicRoughness {
+                    metallic,
+                    roughness,
+                } => {
+                    h.u32(0x726f_6c04);
+                    h.f32s(&[metallic, roughness]);
+                }
+            }
+            if !t.uv.is_identity() {
+                h.u32(0x7576_6d61);
+                h.u32(t.uv.set);
+                h.f32s(&t.uv.offset);
+                h.f32s(&[t.uv.rotation]);
+                h.f32s(&t.uv.scale);
             }
         }
         SgNodeDesc::Light(LightDesc::Ambient { color }) => {

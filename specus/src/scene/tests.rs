@@ -204,6 +204,7 @@ fn attach_to_non_container_is_rejected() {
             rgba8: vec![0; 4],
             sampler: Default::default(),
             role: ermes::TextureRole::Color,
+            uv: Default::default(),
         }),
     );
     node(&mut sg, 2, SgNodeDesc::Primitives(tri()));
@@ -565,6 +566,7 @@ fn texture_is_extracted_through_the_material() {
             rgba8: vec![9; 4],
             sampler: Default::default(),
             role: ermes::TextureRole::Color,
+            uv: Default::default(),
         }),
     );
     sg.apply(&attach(13, 11)).expect("attach texture");

@@ -147,6 +147,7 @@ pub(crate) fn validate_primitives(p: &PrimitivesDesc) -> Result<(), PrimitivesFa
     let lens = [
         ("normals", p.normals.len()),
         ("uvs", p.uvs.len()),
+        ("uvs1", p.uvs1.len()),
         ("colors", p.colors.len()),
         ("tangents", p.tangents.len()),
     ];
@@ -170,6 +171,9 @@ pub(crate) fn validate_primitives(p: &PrimitivesDesc) -> Result<(), PrimitivesFa
     }
     if let Some(v) = p.uvs.iter().position(|v| !finite(v)) {
         return non_finite("uvs", v);
+    }
+    if let Some(v) = p.uvs1.iter().position(|v| !finite(v)) {
+        return non_finite("uvs1", v);
     }
     if let Some(v) = p.colors.iter().position(|v| !finite(v)) {
         return non_finite("colors", v);
@@ -206,8 +210,15 @@ pub(crate) fn validate_primitives(p: &PrimitivesDesc) -> Result<(), PrimitivesFa
     Ok(())
 }
 
-/// Checks the size and the byte length of an RGBA8 image.
+/// Checks the size and the byte length of an RGBA8 image, and the UVs it samples.
 pub(crate) fn validate_texture(t: &TextureDesc) -> Result<(), TextureFault> {
+    if t.uv.set >= ermes::UV_SETS {
+        return Err(TextureFault::UvSet { set: t.uv.set });
+    }
+    let uv = &t.uv;
+    if !(finite(&uv.offset) && finite(&uv.scale) && uv.rotation.is_finite()) {
+        return Err(TextureFault::UvTransformNotFinite);
+    }
     if t.width == 0 || t.height == 0 {
         return Err(TextureFault::ZeroSize {
             width: t.width,

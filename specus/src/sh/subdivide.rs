@@ -129,6 +129,10 @@ impl Refining {
             let (x, y) = (o.uvs[i], o.uvs[j]);
             o.uvs.push([0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1])]);
         }
+        if !o.uvs1.is_empty() {
+            let (x, y) = (o.uvs1[i], o.uvs1[j]);
+            o.uvs1.push([0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1])]);
+        }
         if !o.colors.is_empty() {
             let (x, y) = (o.colors[i], o.colors[j]);
             o.colors.push(std::array::from_fn(|k| 0.5 * (x[k] + y[k])));
@@ -170,6 +174,11 @@ pub fn subdivide(
         },
         uvs: if p.uvs.len() == n {
             p.uvs.clone()
+        } else {
+            Vec::new()
+        },
+        uvs1: if p.uvs1.len() == n {
+            p.uvs1.clone()
         } else {
             Vec::new()
         },

@@ -28,6 +28,7 @@ fn rect(origin: [f32; 2], w: f32, h: f32) -> PrimitivesDesc {
         indices: vec![0, 1, 2, 0, 2, 3],
         topology: ermes::Topology::Triangles,
         tangents: Vec::new(),
+        uvs1: Vec::new(),
     }
 }
 

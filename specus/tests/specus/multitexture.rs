@@ -148,6 +148,7 @@ fn every_apply_mode_and_two_texture_combination_matches_the_seed_equations() {
                 rgba8: layer.repeat(16),
                 sampler: Default::default(),
                 role: ermes::TextureRole::Color,
+                uv: Default::default(),
             };
             node(
                 &mut sg,
@@ -210,6 +211,7 @@ fn a_ninth_texture_layer_is_refused_naming_the_material() {
             rgba8: vec![255; 4],
             sampler: Default::default(),
             role: ermes::TextureRole::Color,
+            uv: Default::default(),
         })
     };
     for k in 0..8 {

@@ -97,6 +97,7 @@ fn a_projector_casts_its_texture_on_its_subtree_only() {
         rgba8: TEXELS.concat(),
         sampler: Default::default(),
         role: ermes::TextureRole::Color,
+        uv: Default::default(),
     };
     node(&mut sg, 102, SgNodeDesc::Texture(texture), 101);
     let f = render_single_sample(&g, &sg);

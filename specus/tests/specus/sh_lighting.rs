@@ -63,6 +63,7 @@ fn roof() -> PrimitivesDesc {
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
         tangents: Vec::new(),
+        uvs1: Vec::new(),
     }
 }
 
@@ -379,6 +380,7 @@ fn wall() -> PrimitivesDesc {
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
         tangents: Vec::new(),
+        uvs1: Vec::new(),
     }
 }
 
@@ -471,6 +473,7 @@ fn plane() -> PrimitivesDesc {
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
         tangents: Vec::new(),
+        uvs1: Vec::new(),
     }
 }
 

@@ -149,6 +149,7 @@ fn a_view_texture_shows_another_cameras_live_view() {
             colors: Vec::new(),
             indices: vec![0, 2, 1, 0, 3, 2],
             tangents: Vec::new(),
+            uvs1: Vec::new(),
         }),
         30,
     );

@@ -48,6 +48,7 @@ pub fn quad(half: f32) -> PrimitivesDesc {
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
         tangents: Vec::new(),
+        uvs1: Vec::new(),
     }
 }
 

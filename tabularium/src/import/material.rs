@@ -4,8 +4,7 @@
 //! The mapping, as far as the scene graph supports it:
 //! - diffuse = `baseColorFactor` (RGB and opacity); ambient = its RGB (so the ambient light tints it);
 //! - `baseColorTexture` → a texture node (apply mode Modulate: `C = Tex * Ill`, which is glTF's
-//!   `baseColorFactor * texture * lighting`), its image from the catalogue; its `texCoord` picks the
-//!   UV set stored with the mesh;
+//!   `baseColorFactor * texture * lighting`), its image from the catalogue;
 //! - specular and shininess from the factors: `specular = (1 - roughness)² · (0.04 + 0.46 · metallic)`
 //!   (grey), `shininess = 2 / α² - 2` with `α = max(roughness², 0.03)`, clamped to 1..512. Metallic does
 //!   not darken the diffuse colour: without environment lighting a metal would render black;
@@ -20,11 +19,11 @@
 //! - `alphaMode` OPAQUE / MASK (with `alphaCutoff`, default 0.5) / BLEND (drawn opaque by Specus for
 //!   now); KHR_materials_unlit: no diffuse or ambient, emissive = base colour, vertex colours on.
 //!
-//! The base colour texture's `KHR_texture_transform` (offset, rotation, scale, texCoord) is applied to
-//! the primitive's UVs at import ([`UvTransform`]): a material has one texture, so that is exact.
-//!
-//! The surface maps sample the same UVs (a mesh keeps one set): a map whose own UV set or
-//! `KHR_texture_transform` differs from the base colour texture's is noted. Dropped: samplers (Specus
+//! Every texture keeps its own `texCoord` and `KHR_texture_transform` (offset, rotation, scale, and
+//! the extension's `texCoord` override): its texture node samples that UV set through that transform
+//! (`ALI_SgTextureUv`, applied per fragment by Specus, [`TexCoordRef`]). A mesh carries two UV sets:
+//! the material's distinct glTF sets in ascending order become sets 0 and 1 of its primitives
+//! ([`MaterialSpec::uv_sets`]); a third is noted and drawn with the first. Dropped: samplers (Specus
 //! samples with repeat and trilinear filtering). `doubleSided` needs nothing: Specus draws both sides.
 
 use gltf::json::Root;
@@ -54,23 +53,29 @@ pub struct MaterialSpec {
     pub shininess: f32,
     pub emissive: [f32; 3],
     pub alpha: Alpha,
-    /// The base colour image (catalogue index) and the UV set it uses.
-    pub texture: Option<(usize, u32)>,
-    /// The base colour texture's `KHR_texture_transform`, applied to the UV set at import.
-    pub uv_transform: Option<UvTransform>,
-    /// The normal, emissive, occlusion and metallic-roughness maps (catalogue index each), sampled with the base colour
-    /// texture's UV set.
+    /// The base colour image (catalogue index) and the UVs it samples.
+    pub texture: Option<(usize, TexCoordRef)>,
+    /// The normal, emissive, occlusion and metallic-roughness maps (catalogue index each).
     pub maps: Vec<SurfaceMap>,
-    /// The UV set of the first map, used when there is no base colour texture.
-    pub map_tex_coord: u32,
     pub unlit: bool,
 }
 
-/// A texture that is not a colour layer: what it does, and its image in the catalogue.
+/// The UV sets a mesh carries (Specus's `ermes::UV_SETS`).
+pub const UV_SETS: usize = 2;
+
+/// The UVs a texture reference samples: the glTF `TEXCOORD_<set>` and its `KHR_texture_transform`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TexCoordRef {
+    pub set: u32,
+    pub transform: Option<UvTransform>,
+}
+
+/// A texture that is not a colour layer: what it does, its image in the catalogue and its UVs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfaceMap {
     pub image: usize,
     pub kind: MapKind,
+    pub uv: TexCoordRef,
 }
 
 /// A surface map's kind and parameter (`ALI_SgTextureRole`).
@@ -116,6 +121,13 @@ pub struct UvTransform {
 }
 
 impl UvTransform {
+    /// No transform: offset 0, rotation 0, scale 1.
+    pub const IDENTITY: UvTransform = UvTransform {
+        offset: [0.0; 2],
+        rotation: 0.0,
+        scale: [1.0; 2],
+    };
+
     /// The transformed UV of `uv`.
     pub fn apply(&self, uv: [f32; 2]) -> [f32; 2] {
         let (sin, cos) = self.rotation.sin_cos();
@@ -127,27 +139,72 @@ impl UvTransform {
     }
 }
 
-/// A `KHR_texture_transform` given as raw JSON (the normal and occlusion textures' extensions, which
-/// the glTF crate keeps unparsed): `None` when absent or not an object.
-fn raw_uv_transform(value: Option<&gltf::json::Value>) -> Option<UvTransform> {
-    let t = value?.as_object()?;
-    let pair = |key: &str, default: f32| -> [f32; 2] {
-        let v = t.get(key).and_then(|v| v.as_array());
-        let at = |i: usize| {
-            v.and_then(|v| v.get(i))
-                .and_then(|x| x.as_f64())
-                .map_or(default, |x| x as f32)
-        };
-        [at(0), at(1)]
+/// A `KHR_texture_transform` as JSON (the glTF crate parses it for some texture references and keeps
+/// it raw for the normal and occlusion textures): its transform and its `texCoord` override, checked
+/// finite. `None` when absent.
+fn uv_transform_json(
+    ctx: &Ctx,
+    path: &str,
+    value: Option<&gltf::json::Value>,
+) -> Result<Option<(UvTransform, Option<u32>)>, ImportError> {
+    let Some(value) = value else {
+        return Ok(None);
+    };
+    let path = format!("{path}.extensions.KHR_texture_transform");
+    let t = value
+        .as_object()
+        .ok_or_else(|| ctx.invalid(&path, "is not an object"))?;
+    let number = |key: &str, v: &gltf::json::Value| {
+        v.as_f64()
+            .map(|x| x as f32)
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| ctx.invalid(format!("{path}.{key}"), "is not a finite number"))
+    };
+    let pair = |key: &str, default: f32| -> Result<[f32; 2], ImportError> {
+        match t.get(key) {
+            None => Ok([default; 2]),
+            Some(v) => match v.as_array().map(Vec::as_slice) {
+                Some([a, b]) => Ok([number(key, a)?, number(key, b)?]),
+                _ => Err(ctx.invalid(format!("{path}.{key}"), "is not two numbers")),
+            },
+        }
     };
     let rotation = t
         .get("rotation")
-        .and_then(|x| x.as_f64())
-        .map_or(0.0, |x| x as f32);
-    Some(UvTransform {
-        offset: pair("offset", 0.0),
+        .map_or(Ok(0.0), |v| number("rotation", v))?;
+    let set = match t.get("texCoord") {
+        None => None,
+        Some(v) => Some(
+            v.as_u64()
+                .and_then(|x| u32::try_from(x).ok())
+                .ok_or_else(|| ctx.invalid(format!("{path}.texCoord"), "is not a set index"))?,
+        ),
+    };
+    let transform = UvTransform {
+        offset: pair("offset", 0.0)?,
         rotation,
-        scale: pair("scale", 1.0),
+        scale: pair("scale", 1.0)?,
+    };
+    Ok(Some((transform, set)))
+}
+
+/// The UVs texture reference `path` samples: its `texCoord`, and its `KHR_texture_transform`
+/// (given as JSON), whose own `texCoord` overrides it.
+fn tex_coord_ref(
+    ctx: &Ctx,
+    path: &str,
+    tex_coord: u32,
+    transform: Option<&gltf::json::Value>,
+) -> Result<TexCoordRef, ImportError> {
+    Ok(match uv_transform_json(ctx, path, transform)? {
+        Some((t, set)) => TexCoordRef {
+            set: set.unwrap_or(tex_coord),
+            transform: Some(t),
+        },
+        None => TexCoordRef {
+            set: tex_coord,
+            transform: None,
+        },
     })
 }
 
@@ -164,16 +221,63 @@ impl MaterialSpec {
             emissive: [0.0; 3],
             alpha: Alpha::Opaque,
             texture: None,
-            uv_transform: None,
             maps: Vec::new(),
-            map_tex_coord: 0,
             unlit: false,
         }
     }
 
-    /// The UV set the mesh must carry for this material.
-    pub fn tex_coord(&self) -> u32 {
-        self.texture.map_or(self.map_tex_coord, |(_, set)| set)
+    /// The UVs of each texture reference: the base colour's, then the maps'.
+    fn tex_coord_refs(&self) -> impl Iterator<Item = TexCoordRef> + '_ {
+        self.texture
+            .iter()
+            .map(|(_, uv)| *uv)
+            .chain(self.maps.iter().map(|m| m.uv))
+    }
+
+    /// The glTF UV sets the mesh carries for this material, in ascending order: at most two (the
+    /// primitives' sets 0 and 1, [`ermes::UvMapping::set`]).
+    /// Without textures, TEXCOORD_0 (a model's UVs are kept for what may texture it).
+    pub fn uv_sets(&self) -> Vec<u32> {
+        let mut sets = self.sampled_sets();
+        if sets.is_empty() {
+            sets.push(0);
+        }
+        sets.truncate(UV_SETS);
+        sets
+    }
+
+    /// Every glTF UV set its textures sample, in ascending order.
+    fn sampled_sets(&self) -> Vec<u32> {
+        let mut sets: Vec<u32> = self.tex_coord_refs().map(|r| r.set).collect();
+        sets.sort_unstable();
+        sets.dedup();
+        sets
+    }
+
+    /// The primitives' UV set (0 or 1) that holds glTF set `set`; a set beyond the two kept is
+    /// drawn with the first.
+    fn slot_of(&self, set: u32) -> u32 {
+        self.uv_sets()
+            .iter()
+            .position(|&s| s == set)
+            .map_or(0, |i| i as u32)
+    }
+
+    /// The `ALI_SgTextureUv` call for texture node `t` sampling `uv`, when it is not the default.
+    fn uv_call(&self, uv: &TexCoordRef) -> String {
+        let slot = self.slot_of(uv.set);
+        let t = uv.transform.unwrap_or(UvTransform::IDENTITY);
+        if slot == 0 && t == UvTransform::IDENTITY {
+            return String::new();
+        }
+        format!(
+            "    ALI_SgTextureUv(t, {slot}, {}, {}, {}, {}, {});\n",
+            f32_lit(t.offset[0]),
+            f32_lit(t.offset[1]),
+            f32_lit(t.rotation),
+            f32_lit(t.scale[0]),
+            f32_lit(t.scale[1])
+        )
     }
 
     /// Whether it samples any image (a colour texture or a surface map).
@@ -239,17 +343,19 @@ impl MaterialSpec {
             s += "    ALI_SgMaterialVertexColors(m, UM_SG_VERTEX_COLORS_LIT);\n";
         }
         s += "    ALI_SgInitialize(m);\n";
-        if let Some((image, _)) = self.texture {
+        if let Some((image, uv)) = &self.texture {
             s += &format!(
-                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {});\n    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n",
-                image_constant(image)
+                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {});\n{}    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n",
+                image_constant(*image),
+                self.uv_call(uv)
             );
         }
         for map in &self.maps {
             s += &format!(
-                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {});\n    {};\n    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n",
+                "    t = ALI_SgCreateNode(UM_SG_TEXTURE);\n    ALI_SgTextureFromTabula(t, {});\n    {};\n{}    ALI_SgInitialize(t);\n    ALI_SgAttach(t, m);\n",
                 image_constant(map.image),
-                map.kind.ali()
+                map.kind.ali(),
+                self.uv_call(&map.uv)
             );
         }
         s += "    return m;\n}\n";
@@ -305,37 +411,44 @@ pub(crate) fn material(
     let alpha_r = (roughness * roughness).max(0.03);
     let shininess = (2.0 / (alpha_r * alpha_r) - 2.0).clamp(1.0, 512.0);
 
-    let mut uv_transform = None;
+    // Each texture reference with its own UVs (the glTF crate parses the transform of some kinds
+    // of reference and keeps it raw for others).
+    let parsed = |mpath: &str,
+                  tex_coord: u32,
+                  t: Option<&gltf::json::extensions::texture::TextureTransform>|
+     -> Result<TexCoordRef, ImportError> {
+        let Some(t) = t else {
+            return Ok(TexCoordRef {
+                set: tex_coord,
+                transform: None,
+            });
+        };
+        let transform = UvTransform {
+            offset: t.offset.0,
+            rotation: t.rotation.0,
+            scale: t.scale.0,
+        };
+        let numbers = [t.offset.0, t.scale.0, [t.rotation.0; 2]];
+        if !numbers.iter().flatten().all(|x| x.is_finite()) {
+            return Err(ctx.invalid(
+                format!("{mpath}.extensions.KHR_texture_transform"),
+                "has a value that is not finite",
+            ));
+        }
+        Ok(TexCoordRef {
+            set: t.tex_coord.unwrap_or(tex_coord),
+            transform: Some(transform),
+        })
+    };
     let texture = match &pbr.base_color_texture {
         Some(info) => {
             let tpath = format!("{path}.pbrMetallicRoughness.baseColorTexture");
-            let mut set = info.tex_coord;
-            if let Some(t) = info
+            let transform = info
                 .extensions
                 .as_ref()
-                .and_then(|e| e.texture_transform.as_ref())
-            {
-                let t = UvTransform {
-                    offset: t.offset.0,
-                    rotation: t.rotation.0,
-                    scale: t.scale.0,
-                };
-                let numbers = [t.offset[0], t.offset[1], t.rotation, t.scale[0], t.scale[1]];
-                if !numbers.iter().all(|x| x.is_finite()) {
-                    return Err(ctx.invalid(
-                        format!("{tpath}.extensions.KHR_texture_transform"),
-                        "has a value that is not finite",
-                    ));
-                }
-                uv_transform = Some(t);
-                set = info
-                    .extensions
-                    .as_ref()
-                    .and_then(|e| e.texture_transform.as_ref())
-                    .and_then(|t| t.tex_coord)
-                    .unwrap_or(set);
-            }
-            Some((load_texture(info.index.value(), &tpath)?.0, set))
+                .and_then(|e| e.texture_transform.as_ref());
+            let uv = parsed(&tpath, info.tex_coord, transform)?;
+            Some((load_texture(info.index.value(), &tpath)?.0, uv))
         }
         None => None,
     };
@@ -351,37 +464,23 @@ pub(crate) fn material(
             "is not finite",
         ));
     }
-    // The surface maps, sampled with the base colour's UV set (the mesh keeps one).
     let mut maps = Vec::new();
-    let mut map_sets = Vec::new();
-    // Each map's own KHR_texture_transform (None: none), in the order of `map_sets`.
-    let mut map_transforms: Vec<Option<UvTransform>> = Vec::new();
-    let info_transform = |info: &gltf::json::texture::Info| {
-        info.extensions
-            .as_ref()
-            .and_then(|e| e.texture_transform.as_ref())
-            .map(|t| UvTransform {
-                offset: t.offset.0,
-                rotation: t.rotation.0,
-                scale: t.scale.0,
-            })
-    };
     if let Some(info) = &m.normal_texture {
         let mpath = format!("{path}.normalTexture");
         if !info.scale.is_finite() {
             return Err(ctx.invalid(format!("{mpath}.scale"), "is not finite"));
         }
+        let raw = info
+            .extensions
+            .as_ref()
+            .and_then(|e| e.others.get("KHR_texture_transform"));
+        let uv = tex_coord_ref(ctx, &mpath, info.tex_coord, raw)?;
         let (image, _) = load_texture(info.index.value(), &mpath)?;
         maps.push(SurfaceMap {
             image,
             kind: MapKind::Normal(info.scale),
+            uv,
         });
-        map_sets.push((mpath, info.tex_coord));
-        map_transforms.push(
-            info.extensions
-                .as_ref()
-                .and_then(|e| raw_uv_transform(e.others.get("KHR_texture_transform"))),
-        );
     }
     if let Some(info) = &m.occlusion_texture {
         let mpath = format!("{path}.occlusionTexture");
@@ -392,56 +491,44 @@ pub(crate) fn material(
                 format!("{strength} is not in 0..1"),
             ));
         }
+        let raw = info
+            .extensions
+            .as_ref()
+            .and_then(|e| e.others.get("KHR_texture_transform"));
+        let uv = tex_coord_ref(ctx, &mpath, info.tex_coord, raw)?;
         let (image, _) = load_texture(info.index.value(), &mpath)?;
         maps.push(SurfaceMap {
             image,
             kind: MapKind::Occlusion(strength),
+            uv,
         });
-        map_sets.push((mpath, info.tex_coord));
-        map_transforms.push(
-            info.extensions
-                .as_ref()
-                .and_then(|e| raw_uv_transform(e.others.get("KHR_texture_transform"))),
-        );
     }
+    let info_uv = |info: &gltf::json::texture::Info, mpath: &str| {
+        let transform = info
+            .extensions
+            .as_ref()
+            .and_then(|e| e.texture_transform.as_ref());
+        parsed(mpath, info.tex_coord, transform)
+    };
     if let Some(info) = &pbr.metallic_roughness_texture {
         let mpath = format!("{path}.pbrMetallicRoughness.metallicRoughnessTexture");
+        let uv = info_uv(info, &mpath)?;
         let (image, _) = load_texture(info.index.value(), &mpath)?;
         maps.push(SurfaceMap {
             image,
             kind: MapKind::MetallicRoughness(metallic, roughness),
+            uv,
         });
-        map_sets.push((mpath, info.tex_coord));
-        map_transforms.push(info_transform(info));
     }
     if let Some(info) = &m.emissive_texture {
         let mpath = format!("{path}.emissiveTexture");
+        let uv = info_uv(info, &mpath)?;
         let (image, _) = load_texture(info.index.value(), &mpath)?;
         maps.push(SurfaceMap {
             image,
             kind: MapKind::Emissive,
+            uv,
         });
-        map_sets.push((mpath, info.tex_coord));
-        map_transforms.push(info_transform(info));
-    }
-    let set = texture
-        .map(|(_, s)| s)
-        .or(map_sets.first().map(|(_, s)| *s));
-    for ((mpath, s), own) in map_sets.iter().zip(&map_transforms) {
-        if Some(*s) != set {
-            notes.push(format!(
-                "{mpath}: uses TEXCOORD_{s}; drawn with TEXCOORD_{} (a mesh keeps one UV set)",
-                set.unwrap_or(0)
-            ));
-        }
-        // The maps sample the mesh's UVs, which carry the base colour texture's transform.
-        if *own != uv_transform {
-            notes.push(format!(
-                "{mpath}: its KHR_texture_transform ({}) is not the base colour texture's ({}); drawn with the base colour's",
-                own.map_or("none".into(), |t| format!("{t:?}")),
-                uv_transform.map_or("none".into(), |t| format!("{t:?}"))
-            ));
-        }
     }
     let emissive = emissive.map(|e| (e * strength).clamp(0.0, 1000.0));
     let alpha = match m.alpha_mode {
@@ -461,7 +548,7 @@ pub(crate) fn material(
     };
     let unlit = m.extensions.as_ref().is_some_and(|e| e.unlit.is_some());
     let rgb = [base[0], base[1], base[2]];
-    Ok(MaterialSpec {
+    let spec = MaterialSpec {
         index: Some(index),
         name: m.name.clone().unwrap_or_default(),
         ambient: if unlit { [0.0; 3] } else { rgb },
@@ -475,11 +562,26 @@ pub(crate) fn material(
         emissive: if unlit { rgb } else { emissive },
         alpha,
         texture,
-        uv_transform,
         maps,
-        map_tex_coord: set.unwrap_or(0),
         unlit,
-    })
+    };
+    // A mesh keeps two UV sets: the references to a third are drawn with the first.
+    let sets = spec.sampled_sets();
+    if sets.len() > UV_SETS {
+        let names = |sets: &[u32]| {
+            sets.iter()
+                .map(|s| format!("TEXCOORD_{s}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        notes.push(format!(
+            "{path}: samples {}; a mesh keeps two UV sets, so {} drawn with TEXCOORD_{}",
+            names(&sets),
+            names(&sets[UV_SETS..]),
+            sets[0]
+        ));
+    }
+    Ok(spec)
 }
 
 #[cfg(test)]
@@ -490,7 +592,7 @@ mod tests {
     fn the_generated_function_sets_every_colour_and_the_alpha_mode() {
         let mut m = MaterialSpec::default_material();
         m.alpha = Alpha::Mask(0.25);
-        m.texture = Some((0, 0));
+        m.texture = Some((0, TexCoordRef::default()));
         let src = m.carmina("material_d", &|i| format!("UM_TAB_images_img_0{i}"));
         assert!(src.contains("u32 material_d()"), "{src}");
         assert!(
@@ -507,5 +609,71 @@ mod tests {
             !plain.contains("ALI_SgMaterialAlpha") && !plain.contains("TEXTURE"),
             "{plain}"
         );
+        assert!(
+            !src.contains("ALI_SgTextureUv"),
+            "default UVs: no call\n{src}"
+        );
+    }
+
+    #[test]
+    fn each_texture_samples_its_own_set_and_transform() {
+        let mut m = MaterialSpec::default_material();
+        let turned = UvTransform {
+            offset: [0.5, 0.0],
+            rotation: 1.5,
+            scale: [2.0, 3.0],
+        };
+        // glTF sets 2 and 5 become the mesh's sets 0 and 1.
+        m.texture = Some((
+            0,
+            TexCoordRef {
+                set: 2,
+                transform: None,
+            },
+        ));
+        m.maps.push(SurfaceMap {
+            image: 1,
+            kind: MapKind::Normal(1.0),
+            uv: TexCoordRef {
+                set: 5,
+                transform: Some(turned),
+            },
+        });
+        m.maps.push(SurfaceMap {
+            image: 2,
+            kind: MapKind::Emissive,
+            uv: TexCoordRef {
+                set: 2,
+                transform: Some(UvTransform::IDENTITY),
+            },
+        });
+        assert_eq!(m.uv_sets(), vec![2, 5]);
+        let src = m.carmina("material_u", &|i| format!("IMG{i}"));
+        let calls: Vec<&str> = src
+            .lines()
+            .filter(|l| l.contains("ALI_SgTextureUv"))
+            .map(str::trim)
+            .collect();
+        assert_eq!(
+            calls,
+            ["ALI_SgTextureUv(t, 1, 0.5, 0.0, 1.5, 2.0, 3.0);"],
+            "{src}"
+        );
+        // The call is the normal map's, before its node is initialised.
+        let map = src.find("IMG1").expect("the normal map");
+        let call = src.find("ALI_SgTextureUv").expect("the call");
+        let init = map + src[map..].find("ALI_SgInitialize(t)").expect("initialised");
+        assert!(map < call && call < init, "{src}");
+        // A third set is drawn with the first.
+        m.maps[0].uv.set = 7;
+        m.texture = Some((
+            0,
+            TexCoordRef {
+                set: 0,
+                transform: None,
+            },
+        ));
+        assert_eq!(m.uv_sets(), vec![0, 2]);
+        assert_eq!(m.slot_of(7), 0);
     }
 }

@@ -12,8 +12,8 @@
 //! 0      4     magic         "UMSH" (0x55 0x4d 0x53 0x48)
 //! 4      2     version       u16, = 1 (MESH_FORMAT_VERSION); any other value is rejected
 //! 6      2     flags         u16: bit 0 normals, bit 1 uvs, bit 2 colours, bits 3–4 the topology
-//!                            (0 triangles, 1 lines, 2 points; 3 is invalid), bit 5 tangents;
-//!                            other bits must be 0
+//!                            (0 triangles, 1 lines, 2 points; 3 is invalid), bit 5 tangents,
+//!                            bit 6 a second UV set; other bits must be 0
 //! 8      4     vertex_count  u32
 //! 12     4     index_count   u32, a multiple of 3 (triangles) or 2 (lines)
 //! 16     ...   positions     vertex_count × 3 f32          (x, y, z; metres)
@@ -21,6 +21,7 @@
 //!              uvs           vertex_count × 2 f32          if flag bit 1 (v = 0 is the image's top row)
 //!              colours       vertex_count × 4 f32          if flag bit 2 (linear RGBA)
 //!              tangents      vertex_count × 4 f32          if flag bit 5 (xyz, w = ±1: glTF's)
+//!              uvs1          vertex_count × 2 f32          if flag bit 6 (glTF's TEXCOORD_1)
 //!              indices       index_count × u32             counter-clockwise triangles (or segments,
 //!                                                          or points), each < vertex_count
 //! ```
@@ -46,6 +47,7 @@ const FLAG_COLORS: u16 = 4;
 const TOPOLOGY_SHIFT: u16 = 3;
 const TOPOLOGY_MASK: u16 = 3 << TOPOLOGY_SHIFT;
 const FLAG_TANGENTS: u16 = 32;
+const FLAG_UVS1: u16 = 64;
 
 /// What a mesh item's indices make.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -88,8 +90,9 @@ impl MeshTopology {
     }
 }
 
-/// One primitive's triangles, segments or points. `normals`, `uvs`, `colors` and `tangents` (the
-/// model's own: xyz and the bitangent's sign, ±1) are empty or as long as `positions`.
+/// One primitive's triangles, segments or points. `normals`, `uvs`, `colors`, `tangents` (the
+/// model's own: xyz and the bitangent's sign, ±1) and `uvs1` (a second UV set) are empty or as
+/// long as `positions`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MeshData {
     pub positions: Vec<[f32; 3]>,
@@ -99,6 +102,7 @@ pub struct MeshData {
     pub indices: Vec<u32>,
     pub topology: MeshTopology,
     pub tangents: Vec<[f32; 4]>,
+    pub uvs1: Vec<[f32; 2]>,
 }
 
 /// Why a mesh item could not be decoded.
@@ -158,6 +162,7 @@ impl MeshData {
             ("uvs", self.uvs.len()),
             ("colours", self.colors.len()),
             ("tangents", self.tangents.len()),
+            ("second uvs", self.uvs1.len()),
         ] {
             if len != 0 && len != n {
                 return Err(format!("{len} {what} for {n} positions"));
@@ -181,7 +186,8 @@ impl MeshData {
             && self.normals.iter().flatten().all(|x| x.is_finite())
             && self.uvs.iter().flatten().all(|x| x.is_finite())
             && self.colors.iter().flatten().all(|x| x.is_finite())
-            && self.tangents.iter().flatten().all(|x| x.is_finite());
+            && self.tangents.iter().flatten().all(|x| x.is_finite())
+            && self.uvs1.iter().flatten().all(|x| x.is_finite());
         if !finite {
             return Err("a vertex attribute is not finite".into());
         }
@@ -211,10 +217,14 @@ impl MeshData {
         if !self.tangents.is_empty() {
             flags |= FLAG_TANGENTS;
         }
+        if !self.uvs1.is_empty() {
+            flags |= FLAG_UVS1;
+        }
         let floats = n * (3 + 3 * usize::from(!self.normals.is_empty()))
             + n * (2 * usize::from(!self.uvs.is_empty())
                 + 4 * usize::from(!self.colors.is_empty())
-                + 4 * usize::from(!self.tangents.is_empty()));
+                + 4 * usize::from(!self.tangents.is_empty())
+                + 2 * usize::from(!self.uvs1.is_empty()));
         let mut out = Vec::with_capacity(MESH_HEADER_LEN + 4 * (floats + self.indices.len()));
         out.extend_from_slice(&MESH_MAGIC);
         out.extend_from_slice(&MESH_FORMAT_VERSION.to_le_bytes());
@@ -230,6 +240,7 @@ impl MeshData {
         self.uvs.iter().for_each(|p| put(p));
         self.colors.iter().for_each(|p| put(p));
         self.tangents.iter().for_each(|p| put(p));
+        self.uvs1.iter().for_each(|p| put(p));
         for i in &self.indices {
             out.extend_from_slice(&i.to_le_bytes());
         }
@@ -294,7 +305,9 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
         );
     }
     let flags = u16::from_le_bytes([bytes[6], bytes[7]]);
-    if flags & !(FLAG_NORMALS | FLAG_UVS | FLAG_COLORS | FLAG_TANGENTS | TOPOLOGY_MASK) != 0 {
+    if flags & !(FLAG_NORMALS | FLAG_UVS | FLAG_COLORS | FLAG_TANGENTS | FLAG_UVS1 | TOPOLOGY_MASK)
+        != 0
+    {
         return fail(6, format!("unknown flags {flags:#06x}"));
     }
     let Some(topology) = MeshTopology::from_bits(flags) else {
@@ -314,7 +327,8 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
         * (3 + 3 * has(FLAG_NORMALS)
             + 2 * has(FLAG_UVS)
             + 4 * has(FLAG_COLORS)
-            + 4 * has(FLAG_TANGENTS)) as u64;
+            + 4 * has(FLAG_TANGENTS)
+            + 2 * has(FLAG_UVS1)) as u64;
     let expected = (MESH_HEADER_LEN as u64)
         .checked_add((n as u64).saturating_mul(per_vertex))
         .and_then(|x| x.checked_add((ni as u64).checked_mul(4)?));
@@ -348,6 +362,11 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
     } else {
         Vec::new()
     };
+    let uvs1 = if flags & FLAG_UVS1 != 0 {
+        c.f32s::<2>(n)?
+    } else {
+        Vec::new()
+    };
     let mut indices = Vec::with_capacity(ni);
     for _ in 0..ni {
         let at = c.pos;
@@ -365,6 +384,7 @@ pub fn decode(bytes: &[u8]) -> Result<MeshData, MeshDecodeError> {
         indices,
         topology,
         tangents,
+        uvs1,
     })
 }
 
@@ -429,6 +449,7 @@ mod tests {
             indices: vec![0, 1, 2, 2, 1, 3],
             topology: MeshTopology::Triangles,
             tangents: Vec::new(),
+            uvs1: Vec::new(),
         }
     }
 
@@ -444,7 +465,7 @@ mod tests {
             normals: Vec::new(),
             uvs: Vec::new(),
             colors: Vec::new(),
-            ..m
+            ..m.clone()
         };
         assert_eq!(decode(&bare.encode()), Ok(bare.clone()));
         let empty = MeshData::default();
@@ -462,6 +483,27 @@ mod tests {
             ..bare
         };
         assert!(bad.check().expect_err("w 0.5").contains("sign"));
+        // A second UV set travels after the tangents (flag bit 6); one of the wrong length or with
+        // a NaN is refused before encoding, and a NaN in the encoded bytes names its offset.
+        let uvs1 = MeshData {
+            uvs1: vec![[0.25, 0.5], [0.75, 0.5], [0.25, 1.0], [0.75, 1.0]],
+            ..m.clone()
+        };
+        assert_eq!(uvs1.check(), Ok(()));
+        let encoded = uvs1.encode();
+        assert_eq!(encoded.len(), bytes.len() + 4 * 2 * 4);
+        assert_eq!(u16::from_le_bytes([encoded[6], encoded[7]]) & 64, 64);
+        assert_eq!(decode(&encoded), Ok(uvs1.clone()));
+        let short = MeshData {
+            uvs1: vec![[0.0; 2]; 3],
+            ..m.clone()
+        };
+        assert!(short.check().expect_err("3 of 4").contains("second uvs"));
+        let mut nan = encoded.clone();
+        let at = encoded.len() - 6 * 4 - 2 * 4;
+        nan[at..at + 4].copy_from_slice(&f32::NAN.to_le_bytes());
+        let e = decode(&nan).expect_err("NaN");
+        assert_eq!(e.offset, at, "{e}");
     }
 
     #[test]

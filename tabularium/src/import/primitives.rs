@@ -9,7 +9,6 @@ use gltf::json::validation::Checked;
 
 use super::accessor::{Attr, Reader};
 use super::error::ImportError;
-use super::material::UvTransform;
 use super::mesh::{MeshData, MeshTopology, area_weighted_normals};
 
 /// What became of one primitive.
@@ -98,14 +97,13 @@ fn chunks<const N: usize>(flat: &[f32], width: usize) -> Vec<[f32; N]> {
         .collect()
 }
 
-/// Converts primitive `p` of mesh `m`; `tex_coord` is the UV set its material samples, transformed by
-/// `uv_transform` (`KHR_texture_transform`).
+/// Converts primitive `p` of mesh `m`; `uv_sets` are the glTF UV sets its material samples
+/// ([`super::material::MaterialSpec::uv_sets`]: at most two, kept as the mesh's sets 0 and 1).
 pub(crate) fn convert(
     reader: &Reader<'_>,
     m: usize,
     p: usize,
-    tex_coord: u32,
-    uv_transform: Option<&UvTransform>,
+    uv_sets: &[u32],
     notes: &mut Vec<String>,
 ) -> Result<Converted, ImportError> {
     let path = format!("meshes[{m}].primitives[{p}]");
@@ -190,27 +188,25 @@ pub(crate) fn convert(
         None if surface => area_weighted_normals(&positions, &indices),
         None => Vec::new(),
     };
-    let uvs = match attribute(prim, Semantic::TexCoords(tex_coord)) {
-        Some(i) => {
-            let name = format!("TEXCOORD_{tex_coord}");
-            let (flat, _) =
-                reader.floats(i, Attr::TexCoord, &format!("{path}.attributes.{name}"))?;
-            let mut uvs: Vec<[f32; 2]> = chunks(&flat, 2);
-            same_count(&name, uvs.len())?;
-            if let Some(t) = uv_transform {
-                uvs.iter_mut().for_each(|uv| *uv = t.apply(*uv));
+    // The UV sets its material samples: glTF set `uv_sets[k]` becomes the mesh's set k.
+    let mut sets = [Vec::new(), Vec::new()];
+    for (slot, &set) in sets.iter_mut().zip(uv_sets) {
+        let name = format!("TEXCOORD_{set}");
+        match attribute(prim, Semantic::TexCoords(set)) {
+            Some(i) => {
+                let (flat, _) =
+                    reader.floats(i, Attr::TexCoord, &format!("{path}.attributes.{name}"))?;
+                let uvs: Vec<[f32; 2]> = chunks(&flat, 2);
+                same_count(&name, uvs.len())?;
+                *slot = uvs;
             }
-            uvs
+            None if set > 0 => notes.push(format!(
+                "{path}: its material samples {name}, which it lacks; drawn untextured"
+            )),
+            None => {}
         }
-        None => {
-            if uv_transform.is_some() || tex_coord > 0 {
-                notes.push(format!(
-                    "{path}: its material samples TEXCOORD_{tex_coord}, which it lacks; drawn untextured"
-                ));
-            }
-            Vec::new()
-        }
-    };
+    }
+    let [uvs, uvs1] = sets;
     let colors = match attribute(prim, Semantic::Colors(0)) {
         Some(i) => {
             let (flat, width) =
@@ -221,14 +217,10 @@ pub(crate) fn convert(
         }
         None => Vec::new(),
     };
-    // The model's own tangents (glTF: used as given, with its normals), unless a texture
-    // transform was applied to the UVs at import (its tangents belong to the untransformed ones).
+    // The model's own tangents (glTF: used as given, with its normals; they belong to the UVs the
+    // normal map samples, which Specus turns by the map's texture transform).
     let tangents = match attribute(prim, Semantic::Tangents) {
-        Some(_) if !surface || normals.is_empty() || uvs.is_empty() => Vec::new(),
-        Some(_) if uv_transform.is_some() => {
-            notes.push(format!(
-                "{path}: its TANGENT belongs to UVs that KHR_texture_transform changed; tangents generated instead"
-            ));
+        Some(_) if !surface || normals.is_empty() || (uvs.is_empty() && uvs1.is_empty()) => {
             Vec::new()
         }
         Some(i) => {
@@ -259,6 +251,7 @@ pub(crate) fn convert(
         indices,
         topology,
         tangents,
+        uvs1,
     };
     data.check()
         .map_err(|problem| reader.ctx.accessor(&path, problem))?;

@@ -308,21 +308,15 @@ pub(super) fn build(
                         None => MaterialSpec::default_material(),
                     });
                 }
-                let tex_coord = materials.get(&key).map_or(0, MaterialSpec::tex_coord);
-                let uv_transform = materials.get(&key).and_then(|m| m.uv_transform);
+                let uv_sets = materials
+                    .get(&key)
+                    .map_or(Vec::new(), MaterialSpec::uv_sets);
                 if prim.targets.as_ref().is_some_and(|t| !t.is_empty()) {
                     notes.push(format!(
                         "meshes[{m}].primitives[{p}]: morph targets not imported"
                     ));
                 }
-                match primitives::convert(
-                    &reader,
-                    m,
-                    p,
-                    tex_coord,
-                    uv_transform.as_ref(),
-                    &mut notes,
-                )? {
+                match primitives::convert(&reader, m, p, &uv_sets, &mut notes)? {
                     Converted::Mesh(data) => {
                         total_vertices = total_vertices.saturating_add(data.positions.len() as u64);
                         if total_vertices > limits.max_total_vertices {

@@ -137,25 +137,53 @@ fn transformed_triangle(transform: &str) -> Value {
     v
 }
 
+/// The generated source of the model's mesh tabula (its materials' code).
+fn mesh_source(v: &Value) -> String {
+    let imp = import(v).expect("import");
+    let record = imp
+        .records
+        .iter()
+        .find(|r| {
+            r.data
+                .iter()
+                .any(|d| d.kind == crate::record::DataKind::Mesh)
+        })
+        .expect("a mesh tabula");
+    record.procedural.as_ref().expect("code").source.clone()
+}
+
+/// The `ALI_SgTextureUv` calls of `src`, trimmed.
+fn uv_calls(src: &str) -> Vec<String> {
+    src.lines()
+        .filter(|l| l.contains("ALI_SgTextureUv"))
+        .map(|l| l.trim().to_string())
+        .collect()
+}
+
 #[test]
-fn texture_transforms_are_applied_to_the_uvs() {
-    // The extension's own example: the lower-left quadrant of the image, turned 90°. The
-    // triangle's UVs are (0,1), (1,1), (0,0).
-    let m = first_mesh(&transformed_triangle(
+fn texture_transforms_reach_the_texture_node_and_the_uvs_stay_as_stored() {
+    // The extension's own example (the lower-left quadrant of the image, turned 90°) is the
+    // texture node's: the mesh keeps the file's UVs, Specus transforms them per fragment.
+    let v = transformed_triangle(
         r#"{ "offset": [0, 1], "rotation": 1.57079632679, "scale": [0.5, 0.5] }"#,
-    ));
-    let close = |a: [f32; 2], b: [f32; 2]| (a[0] - b[0]).abs() < 1e-6 && (a[1] - b[1]).abs() < 1e-6;
-    // (0,1) -> scaled (0,0.5) -> turned (0.5,0) -> offset (0.5,1); (1,1) -> (0.5,0.5);
-    // (0,0) -> (0,1): all in u 0..0.5, v 0.5..1.
-    let want = [[0.5, 1.0], [0.5, 0.5], [0.0, 1.0]];
-    for (got, want) in m.uvs.iter().zip(want) {
-        assert!(close(*got, want), "{:?} != {want:?} ({:?})", got, m.uvs);
-    }
+    );
+    assert_eq!(first_mesh(&v).uvs, [[0.0, 1.0], [1.0, 1.0], [0.0, 0.0]]);
+    assert_eq!(
+        uv_calls(&mesh_source(&v)),
+        ["ALI_SgTextureUv(t, 0, 0.0, 1.0, 1.5707964, 0.5, 0.5);"]
+    );
     // Offset and scale alone.
-    let m = first_mesh(&transformed_triangle(
-        r#"{ "offset": [0.25, 0.5], "scale": [2, 3] }"#,
-    ));
-    assert!(close(m.uvs[1], [2.25, 3.5]), "{:?}", m.uvs);
+    let v = transformed_triangle(r#"{ "offset": [0.25, 0.5], "scale": [2, 3] }"#);
+    assert_eq!(
+        uv_calls(&mesh_source(&v)),
+        ["ALI_SgTextureUv(t, 0, 0.25, 0.5, 0.0, 2.0, 3.0);"]
+    );
+    // A value that is not finite is refused with its place.
+    let e = err(&transformed_triangle(r#"{ "rotation": 1e40 }"#));
+    assert!(
+        e.contains("baseColorTexture.extensions.KHR_texture_transform"),
+        "{e}"
+    );
     // The transform's texCoord picks another UV set, which this primitive lacks: noted.
     let imp = import(&transformed_triangle(r#"{ "texCoord": 1 }"#)).expect("import");
     assert!(
@@ -169,40 +197,66 @@ fn texture_transforms_are_applied_to_the_uvs() {
 }
 
 #[test]
-fn a_map_with_a_transform_of_its_own_is_noted() {
+fn each_map_samples_its_own_uv_set_through_its_own_transform() {
     let transform = r#"{ "offset": [0.5, 0], "scale": [2, 2] }"#;
-    let noted = |v: &Value, needle: &str| {
-        let imp = import(v).expect("import");
-        imp.stats.notes.iter().any(|n| n.contains(needle))
-    };
-    // The triangle with `slot` (a material texture info) carrying `transform`, the base colour
-    // texture carrying `base` (None: no transform).
-    let with_map = |slot: &str, base: Option<&str>| {
-        let mut v = transformed_triangle(base.unwrap_or("{}"));
-        if base.is_none() {
-            v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] =
-                json(r#"{ "index": 0 }"#);
-        }
+    // The base colour on TEXCOORD_0 untransformed; `slot` on TEXCOORD_1 with `transform`.
+    let with_map = |slot: &str| {
+        let mut v = transformed_triangle("{}");
+        v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json(r#"{ "index": 0 }"#);
+        v["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = json("2");
         v["materials"][0][slot] = json(&format!(
-            r#"{{ "index": 0, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
+            r#"{{ "index": 0, "texCoord": 1, "extensions": {{ "KHR_texture_transform": {transform} }} }}"#
         ));
         v
     };
-    // A normal map (raw JSON extension) and an emissive map (parsed) with their own transforms,
-    // the base colour texture without one.
+    // A normal map (its extension kept as raw JSON by the glTF crate) and an emissive map (parsed).
     for slot in ["normalTexture", "emissiveTexture"] {
-        let needle = format!("{slot}: its KHR_texture_transform");
-        assert!(noted(&with_map(slot, None), &needle), "{slot}");
+        let v = with_map(slot);
+        let imp = import(&v).expect("import");
+        assert!(
+            !imp.stats.notes.iter().any(|n| n.contains("TEXCOORD")),
+            "{slot}: {:?}",
+            imp.stats.notes
+        );
+        let m = first_mesh(&v);
+        assert_eq!(
+            (m.uvs.len(), m.uvs1.len()),
+            (3, 3),
+            "{slot}: both sets kept"
+        );
+        assert_eq!(
+            uv_calls(&mesh_source(&v)),
+            ["ALI_SgTextureUv(t, 1, 0.5, 0.0, 0.0, 2.0, 2.0);"],
+            "{slot}"
+        );
     }
-    // The same transform on both: the map is drawn right, nothing to say.
-    let same = with_map("emissiveTexture", Some(transform));
-    assert!(!noted(&same, "KHR_texture_transform ("), "same transform");
-    // A transformed base colour with an untransformed map: the map would follow it, noted.
-    let mut v = transformed_triangle(transform);
-    v["materials"][0]["occlusionTexture"] = json(r#"{ "index": 0 }"#);
+    // The extension's texCoord overrides the reference's.
+    let mut v = with_map("occlusionTexture");
+    v["materials"][0]["occlusionTexture"]["texCoord"] = json("0");
+    v["materials"][0]["occlusionTexture"]["extensions"]["KHR_texture_transform"]["texCoord"] =
+        json("1");
+    assert_eq!(
+        uv_calls(&mesh_source(&v)),
+        ["ALI_SgTextureUv(t, 1, 0.5, 0.0, 0.0, 2.0, 2.0);"]
+    );
+    // A raw extension that is not an object is refused with its place.
+    let mut v = with_map("normalTexture");
+    v["materials"][0]["normalTexture"]["extensions"]["KHR_texture_transform"] = json("[1, 2]");
+    let e = err(&v);
     assert!(
-        noted(&v, "occlusionTexture: its KHR_texture_transform (none)"),
-        "occlusion"
+        e.contains("normalTexture.extensions.KHR_texture_transform") && e.contains("not an object"),
+        "{e}"
+    );
+    // Three sets: the third is drawn with the first, noted.
+    let mut v = with_map("normalTexture");
+    v["materials"][0]["emissiveTexture"] = json(r#"{ "index": 0, "texCoord": 2 }"#);
+    let imp = import(&v).expect("import");
+    assert!(
+        imp.stats.notes.iter().any(|n| n.contains(
+            "samples TEXCOORD_0, TEXCOORD_1, TEXCOORD_2; a mesh keeps two UV sets, so TEXCOORD_2 drawn with TEXCOORD_0"
+        )),
+        "{:?}",
+        imp.stats.notes
     );
 }
 
