@@ -53,8 +53,15 @@ fn an_export_passes_the_validator_and_imports_to_the_same_picture() {
     let db = dir.join("store.redb");
     let mut m = Model::default();
     let tex = m.texture(&checker(), "image/png");
+    let glow = m.texture(&checker(), "image/png");
+    // The base colour tiled and turned by its texture transform; an emissive map on a second UV
+    // set: both must come back as they were.
     let textured = m.material(json!({ "pbrMetallicRoughness": {
-        "baseColorTexture": { "index": tex }, "metallicFactor": 0.0, "roughnessFactor": 0.6 } }));
+        "baseColorTexture": { "index": tex, "extensions": { "KHR_texture_transform": {
+            "scale": [2.0, 3.0], "rotation": 0.4, "offset": [0.1, 0.0] } } },
+        "metallicFactor": 0.0, "roughnessFactor": 0.6 },
+        "emissiveFactor": [0.3, 0.3, 0.3],
+        "emissiveTexture": { "index": glow, "texCoord": 1 } }));
     let red = m.material(json!({ "pbrMetallicRoughness": {
         "baseColorFactor": [0.8, 0.2, 0.1, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.5 },
         "emissiveFactor": [0.1, 0.0, 0.0] }));
@@ -69,6 +76,8 @@ fn an_export_passes_the_validator_and_imports_to_the_same_picture() {
         &[0, 1, 2, 0, 2, 3],
         Some(textured),
     );
+    let diagonal = [0.0, 0.0, 0.5, 0.0, 1.0, 0.5, 0.5, 1.0];
+    m.attribute(wall, "TEXCOORD_1", "VEC2", &diagonal, 4);
     let cube = m.cuboid([-0.5, 0.0, -0.5], [0.5, 1.0, 0.5], Some(red));
     let w = m.node(json!({ "name": "Wall", "mesh": wall }));
     // A rotated, scaled child, so the export must bake a composed transform.
@@ -79,15 +88,31 @@ fn an_export_passes_the_validator_and_imports_to_the_same_picture() {
     let parent =
         m.node(json!({ "name": "Group", "children": [c], "translation": [-0.5, 0.0, 0.0] }));
     let src = dir.join("Source.glb");
-    std::fs::write(&src, m.glb(&[w, parent])).expect("write");
+    let mut j = m.json(&[w, parent]);
+    j["extensionsUsed"] = json!(["KHR_texture_transform"]);
+    std::fs::write(&src, glb(&j, &m.bin)).expect("write");
     run_ok(&["import", &s(&src), "--db", &s(&db)]);
 
     let out = dir.join("Back.glb");
     let said = run_ok(&["export", "Source/View", &s(&out), "--db", &s(&db)]);
     assert!(
-        said.contains("2 mesh(es)") && said.contains("1 texture(s)"),
+        said.contains("2 mesh(es)") && said.contains("2 texture(s)"),
         "{said}"
     );
+    // The GLB's JSON chunk (length at byte 12, the JSON from byte 20).
+    let bytes = std::fs::read(&out).expect("read");
+    let len = u32::from_le_bytes(bytes[12..16].try_into().expect("4 bytes")) as usize;
+    let doc: serde_json::Value = serde_json::from_slice(&bytes[20..20 + len]).expect("json");
+    let materials = doc["materials"].as_array().expect("materials");
+    let wall_material = materials
+        .iter()
+        .find(|m| m.get("emissiveTexture").is_some())
+        .expect("the wall's material");
+    assert_eq!(wall_material["emissiveTexture"]["texCoord"], json!(1));
+    let transform = &wall_material["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"];
+    assert_eq!(transform["scale"], json!([2.0, 3.0]), "{transform}");
+    assert!((transform["rotation"].as_f64().expect("rotation") - 0.4).abs() < 1e-6);
+    assert_eq!(doc["extensionsUsed"], json!(["KHR_texture_transform"]));
     let (errors, warnings, messages) = validate(&out);
     assert_eq!(
         (errors, warnings),

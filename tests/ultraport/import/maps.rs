@@ -71,6 +71,11 @@ fn quad_model(extra: serde_json::Value, maps: &[(&str, Vec<u8>)]) -> Vec<u8> {
         &[0, 1, 2, 0, 2, 3],
         Some(grey),
     );
+    // `"uv1"`: a second UV set, U mirrored (its tangent is -X).
+    if extra.get("uv1").is_some() {
+        let mirrored = [1.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0];
+        m.attribute(quad_at, "TEXCOORD_1", "VEC2", &mirrored, 4);
+    }
     // `"tangent"`: the model's own tangent for every vertex (with +Z normals).
     if let Some(t) = extra.get("tangent").and_then(|t| t.as_array()) {
         let t: Vec<f32> = t.iter().map(|x| x.as_f64().unwrap_or(0.0) as f32).collect();
@@ -88,12 +93,25 @@ fn quad_model(extra: serde_json::Value, maps: &[(&str, Vec<u8>)]) -> Vec<u8> {
     let q = m.node(json!({ "name": "Quad", "mesh": quad }));
     let s = m.node(json!({ "name": "Sun", "rotation": rotation,
         "extensions": { "KHR_lights_punctual": { "light": sun } } }));
+    let transformed = maps.iter().any(|(slot, _)| {
+        extra
+            .get(*slot)
+            .is_some_and(|o| o.get("extensions").is_some())
+    });
+    let uses_transform = |mut j: serde_json::Value| {
+        if transformed {
+            let mut used = j["extensionsUsed"].as_array().cloned().unwrap_or_default();
+            used.push(json!("KHR_texture_transform"));
+            j["extensionsUsed"] = json!(used);
+        }
+        j
+    };
     if extra.get("head_on").is_none() {
-        return m.glb(&[q, s]);
+        return glb(&uses_transform(m.json(&[q, s])), &m.bin);
     }
     // And a camera 4 m in front of the quad looking at its centre (view `Camera0`).
     let c = m.node(json!({ "name": "Eye", "camera": 0, "translation": [0.0, 0.0, 4.0] }));
-    let mut j = m.json(&[q, s, c]);
+    let mut j = uses_transform(m.json(&[q, s, c]));
     j["cameras"] = json!([{ "type": "perspective",
         "perspective": { "yfov": 0.8, "znear": 0.1, "zfar": 100.0 } }]);
     glb(&j, &m.bin)
@@ -137,6 +155,34 @@ fn normal_occlusion_and_emissive_maps_shade_as_phong_says() {
                 &[("normalTexture", towards(1.0))],
             ),
         ),
+        // The AwayFromSun map turned half a turn by its texture transform: the tangent frame turns
+        // with it (T' = -T), so it tilts towards the sun.
+        (
+            "TurnedHalf",
+            quad_model(
+                json!({ "normalTexture": { "extensions": { "KHR_texture_transform": {
+                    "rotation": std::f64::consts::PI } } } }),
+                &[("normalTexture", towards(-1.0))],
+            ),
+        ),
+        // A quarter turn: T' = ±B, the normal tilts across the sun's plane.
+        (
+            "TurnedQuarter",
+            quad_model(
+                json!({ "normalTexture": { "extensions": { "KHR_texture_transform": {
+                    "rotation": std::f64::consts::FRAC_PI_2, "offset": [0.3, 0.1] } } } }),
+                &[("normalTexture", towards(-1.0))],
+            ),
+        ),
+        // The TowardsSun map on a second UV set whose U runs along -X: the MikkTSpace tangents of
+        // that set point along -X, and the normals tilt away from the sun.
+        (
+            "SecondSet",
+            quad_model(
+                json!({ "uv1": true, "normalTexture": { "texCoord": 1 } }),
+                &[("normalTexture", towards(1.0))],
+            ),
+        ),
         (
             "Glowing",
             quad_model(
@@ -170,6 +216,12 @@ fn normal_occlusion_and_emissive_maps_shade_as_phong_says() {
         ("TowardsSun", lit(15f64.to_radians().cos())),
         ("AwayFromSun", lit(75f64.to_radians().cos())),
         ("OwnTangents", lit(75f64.to_radians().cos())),
+        ("TurnedHalf", lit(15f64.to_radians().cos())),
+        (
+            "TurnedQuarter",
+            lit(30f64.to_radians().cos() * 45f64.to_radians().cos()),
+        ),
+        ("SecondSet", lit(75f64.to_radians().cos())),
         // The emissive factor times the emissive map's (sRGB) texel.
         (
             "Glowing",
