@@ -399,29 +399,41 @@ void _new_() {
     ALI_SgAttach(t, UM_SG_CELLULA);
     t = ALI_SgCreateNode(UM_SG_TEXTURE);
     ALI_SgTextureRole(t, UM_SG_TEXTURE_OCCLUSION, 0.25);
+    ALI_SgTextureUv(t, 1, 0.5, 0.25, 1.5, 2.0, 4.0);
     ALI_SgInitialize(t);
     ALI_SgAttach(t, UM_SG_CELLULA);
 }
 "#;
     let mut n = start(channel("roles", &[("Root.c", root)])).expect("start");
-    let roles: Vec<_> = sg(&mut n)
+    let textures: Vec<_> = sg(&mut n)
         .into_iter()
         .filter_map(|m| match m {
             SgMessage::SetSgNode { desc, .. } => match *desc {
-                SgNodeDesc::Texture(t) => Some(t.role),
+                SgNodeDesc::Texture(t) => Some((t.role, t.uv)),
                 _ => None,
             },
             _ => None,
         })
         .collect();
     assert_eq!(
-        roles,
+        textures,
         vec![
-            ermes::TextureRole::MetallicRoughness {
-                metallic: 0.75,
-                roughness: 0.5
-            },
-            ermes::TextureRole::Occlusion { strength: 0.25 },
+            (
+                ermes::TextureRole::MetallicRoughness {
+                    metallic: 0.75,
+                    roughness: 0.5
+                },
+                ermes::UvMapping::default()
+            ),
+            (
+                ermes::TextureRole::Occlusion { strength: 0.25 },
+                ermes::UvMapping {
+                    set: 1,
+                    offset: [0.5, 0.25],
+                    rotation: 1.5,
+                    scale: [2.0, 4.0]
+                }
+            ),
         ]
     );
     let cases = [
@@ -440,6 +452,18 @@ void _new_() {
         (
             "ALI_SgTextureRole(ALI_SgCreateNode(UM_SG_TEXTURE), 9, 0.5);",
             "role 9",
+        ),
+        (
+            "ALI_SgTextureUv(ALI_SgCreateNode(UM_SG_TEXTURE), 2, 0, 0, 0, 1, 1);",
+            "UV set 2 is not 0 or 1",
+        ),
+        (
+            "ALI_SgTextureUv(ALI_SgCreateNode(UM_SG_TEXTURE), 0, 0, 0, 0, 1e300, 1);",
+            "must be finite",
+        ),
+        (
+            "ALI_SgTextureUv(ALI_SgCreateNode(UM_SG_MATERIAL), 0, 0, 0, 0, 1, 1);",
+            "expected an image texture node",
         ),
     ];
     for (i, (body, expect)) in cases.iter().enumerate() {

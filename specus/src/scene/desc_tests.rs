@@ -232,6 +232,88 @@ fn invalid_textures_are_rejected() {
 }
 
 #[test]
+fn bad_uv_mappings_are_rejected_and_every_texture_setting_changes_the_content_key() {
+    let mut sg = SceneGraph::new();
+    sg.apply(&create(1, SgNodeKind::Texture)).expect("create");
+    let good = TextureDesc {
+        width: 1,
+        height: 1,
+        rgba8: vec![200; 4],
+        sampler: Default::default(),
+        role: ermes::TextureRole::Color,
+        uv: Default::default(),
+    };
+    let with_uv = |uv: ermes::UvMapping| SgNodeDesc::Texture(TextureDesc { uv, ..good.clone() });
+    let e = rejected(
+        &mut sg,
+        set(
+            1,
+            with_uv(ermes::UvMapping {
+                set: 2,
+                ..Default::default()
+            }),
+        ),
+    );
+    assert!(
+        matches!(
+            e,
+            SceneError::InvalidTexture {
+                fault: TextureFault::UvSet { set: 2 },
+                ..
+            }
+        ),
+        "{e}"
+    );
+    let e = rejected(
+        &mut sg,
+        set(
+            1,
+            with_uv(ermes::UvMapping {
+                rotation: f32::NAN,
+                ..Default::default()
+            }),
+        ),
+    );
+    assert!(
+        matches!(
+            e,
+            SceneError::InvalidTexture {
+                fault: TextureFault::UvTransformNotFinite,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    // The same image as another role or through other UVs is other content: it is uploaded
+    // differently (data maps without sRGB decoding) and its material draws differently.
+    let variants = [
+        SgNodeDesc::Texture(good.clone()),
+        SgNodeDesc::Texture(TextureDesc {
+            role: ermes::TextureRole::Emissive,
+            ..good.clone()
+        }),
+        SgNodeDesc::Texture(TextureDesc {
+            role: ermes::TextureRole::Normal { scale: 1.0 },
+            ..good.clone()
+        }),
+        SgNodeDesc::Texture(TextureDesc {
+            role: ermes::TextureRole::Normal { scale: 0.5 },
+            ..good.clone()
+        }),
+        with_uv(ermes::UvMapping {
+            set: 1,
+            ..Default::default()
+        }),
+        with_uv(ermes::UvMapping {
+            rotation: 0.5,
+            ..Default::default()
+        }),
+    ];
+    let keys: std::collections::HashSet<ContentKey> = variants.iter().map(content_key).collect();
+    assert_eq!(keys.len(), variants.len());
+}
+
+#[test]
 fn invalid_camera_and_transform_are_rejected() {
     let mut sg = SceneGraph::new();
     sg.apply_all(&[create(1, SgNodeKind::Camera), create(2, SgNodeKind::Group)])
