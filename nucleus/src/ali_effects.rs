@@ -218,11 +218,14 @@ impl AliCall<'_> {
 
     /// Gives image texture node `node` the role `role`.
     fn set_texture_role(&mut self, node: u32, role: TextureRole) -> Result<(), String> {
+        self.image_texture(node)?.role = role;
+        Ok(())
+    }
+
+    /// The description of image texture node `node` (a view texture or another kind is an error).
+    fn image_texture(&mut self, node: u32) -> Result<&mut ermes::TextureDesc, String> {
         match self.desc(node)? {
-            SgNodeDesc::Texture(t) => {
-                t.role = role;
-                Ok(())
-            }
+            SgNodeDesc::Texture(t) => Ok(t),
             other => Err(format!(
                 "expected an image texture node, found a {:?} node",
                 other.kind()
@@ -245,16 +248,8 @@ impl AliCall<'_> {
             rotation,
             scale: [su, sv],
         };
-        match self.desc(u(a, 0))? {
-            SgNodeDesc::Texture(t) => {
-                t.uv = uv;
-                Ok(())
-            }
-            other => Err(format!(
-                "expected an image texture node, found a {:?} node",
-                other.kind()
-            )),
-        }
+        self.image_texture(u(a, 0))?.uv = uv;
+        Ok(())
     }
 
     /// `ALI_SgTextureRole(node, role, strength)`.

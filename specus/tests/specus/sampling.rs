@@ -24,45 +24,52 @@ fn checker(sampler: SamplerDesc) -> TextureDesc {
 
 /// A quad filling the view with UVs 0..2 on both axes, textured (Replace: C = T) with `sampler`.
 fn render(sampler: SamplerDesc) -> FrameImage {
+    let uvs = vec![[0.0, 2.0], [2.0, 2.0], [2.0, 0.0], [0.0, 0.0]];
+    render_quad(4.0, uvs, Vec::new(), &[checker(sampler)])
+}
+
+/// A square of side `2 * half` at z = 0 seen head-on by a 90° camera 2 m away (so `half` 2 fills the
+/// 64x64 view), with UV sets `uvs` and `uvs1`, drawn with the texture layers `layers` (Replace; two
+/// layers combine by Modulate).
+fn render_quad(
+    half: f32,
+    uvs: Vec<[f32; 2]>,
+    uvs1: Vec<[f32; 2]>,
+    layers: &[TextureDesc],
+) -> FrameImage {
     let g = gpu();
     let mut sg = SceneGraph::new();
-    node(
-        &mut sg,
-        1,
-        SgNodeDesc::Camera(CameraDesc {
-            eye: [0.0, 0.0, 2.0],
-            target: [0.0; 3],
-            up: [0.0, 1.0, 0.0],
-            fov_y_deg: 90.0,
-            near: 0.1,
-            far: 10.0,
-        }),
-        0,
-    );
-    node(
-        &mut sg,
-        10,
-        SgNodeDesc::Mesh {
-            transform: Transform::IDENTITY,
-        },
-        0,
-    );
+    let camera = CameraDesc {
+        eye: [0.0, 0.0, 2.0],
+        target: [0.0; 3],
+        up: [0.0, 1.0, 0.0],
+        fov_y_deg: 90.0,
+        near: 0.1,
+        far: 10.0,
+    };
+    node(&mut sg, 1, SgNodeDesc::Camera(camera), 0);
+    let mesh = SgNodeDesc::Mesh {
+        transform: Transform::IDENTITY,
+    };
+    node(&mut sg, 10, mesh, 0);
     let material = MaterialDesc {
         apply_mode: ApplyMode::Replace,
         ..white()
     };
     node(&mut sg, 11, SgNodeDesc::Material(material), 10);
-    node(&mut sg, 13, SgNodeDesc::Texture(checker(sampler)), 11);
-    let h = 4.0;
+    for (k, t) in layers.iter().enumerate() {
+        node(&mut sg, 20 + k as u32, SgNodeDesc::Texture(t.clone()), 11);
+    }
+    let h = half;
     let prims = PrimitivesDesc {
         topology: ermes::Topology::Triangles,
         positions: vec![[-h, -h, 0.0], [h, -h, 0.0], [h, h, 0.0], [-h, h, 0.0]],
         normals: vec![[0.0, 0.0, 1.0]; 4],
-        uvs: vec![[0.0, 2.0], [2.0, 2.0], [2.0, 0.0], [0.0, 0.0]],
+        uvs,
         colors: Vec::new(),
         indices: vec![0, 1, 2, 0, 2, 3],
         tangents: Vec::new(),
-        uvs1: Vec::new(),
+        uvs1,
     };
     node(&mut sg, 12, SgNodeDesc::Primitives(prims), 10);
     let settings = RenderSettings {
@@ -146,50 +153,12 @@ fn texel_grid() -> TextureDesc {
     }
 }
 
-/// A quad exactly filling a 64x64 view, its UV set 0 the view's (u right, v down, 0..1) and its
-/// set 1 mirrored (1 − u, v), drawn with `layers` (Replace; two layers combine by Modulate).
+/// A quad exactly filling the view, its UV set 0 the view's (u right, v down, 0..1) and its set 1
+/// mirrored (1 − u, v), drawn with `layers`.
 fn render_layers(layers: &[TextureDesc]) -> FrameImage {
-    let g = gpu();
-    let mut sg = SceneGraph::new();
-    let camera = CameraDesc {
-        eye: [0.0, 0.0, 2.0],
-        target: [0.0; 3],
-        up: [0.0, 1.0, 0.0],
-        fov_y_deg: 90.0,
-        near: 0.1,
-        far: 10.0,
-    };
-    node(&mut sg, 1, SgNodeDesc::Camera(camera), 0);
-    let mesh = SgNodeDesc::Mesh {
-        transform: Transform::IDENTITY,
-    };
-    node(&mut sg, 10, mesh, 0);
-    let material = MaterialDesc {
-        apply_mode: ApplyMode::Replace,
-        ..white()
-    };
-    node(&mut sg, 11, SgNodeDesc::Material(material), 10);
-    for (k, t) in layers.iter().enumerate() {
-        node(&mut sg, 20 + k as u32, SgNodeDesc::Texture(t.clone()), 11);
-    }
-    let h = 2.0;
-    let prims = PrimitivesDesc {
-        topology: ermes::Topology::Triangles,
-        positions: vec![[-h, -h, 0.0], [h, -h, 0.0], [h, h, 0.0], [-h, h, 0.0]],
-        normals: vec![[0.0, 0.0, 1.0]; 4],
-        uvs: vec![[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]],
-        colors: Vec::new(),
-        indices: vec![0, 1, 2, 0, 2, 3],
-        tangents: Vec::new(),
-        uvs1: vec![[1.0, 1.0], [0.0, 1.0], [0.0, 0.0], [1.0, 0.0]],
-    };
-    node(&mut sg, 12, SgNodeDesc::Primitives(prims), 10);
-    let settings = RenderSettings {
-        msaa: 1,
-        ..RenderSettings::new(64, 64)
-    };
-    let mut r = Renderer::with_settings(&g, settings).expect("renderer");
-    r.render(&g, &sg).expect("render")
+    let uvs = vec![[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]];
+    let uvs1 = vec![[1.0, 1.0], [0.0, 1.0], [0.0, 0.0], [1.0, 0.0]];
+    render_quad(2.0, uvs, uvs1, layers)
 }
 
 /// The pixels of `f` whose colour is not the texel `mapping` puts there (from the pixel centre's
