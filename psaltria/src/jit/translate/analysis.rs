@@ -1,5 +1,5 @@
 //! What the translator learns from a function's IR before translating it: which registers hold
-//! doubles.
+//! doubles, and which instructions run once per iteration of a loop that holds another.
 
 use super::*;
 
@@ -119,5 +119,59 @@ pub(super) fn int_operands(ins: &Instr) -> Vec<R> {
         | I::I32ToI64(_, a)
         | I::Wrap32(_, a) => vec![a],
         _ => Vec::new(),
+    }
+}
+
+/// For each instruction of `code` (its first at `start`): whether it lies outside every innermost
+/// loop — in no loop, or in a loop that has another loop inside it but not in that one — so that
+/// what it computes may be used by a loop it does not run in. A loop is the range from a backward
+/// branch's target to the branch (C's loops compile to such ranges).
+pub(super) fn outside_innermost_loops(code: &[Instr], start: u32) -> Vec<bool> {
+    let mut loops: Vec<(usize, usize)> = code
+        .iter()
+        .enumerate()
+        .filter_map(|(k, ins)| {
+            let t = ins.target()?.checked_sub(start)? as usize;
+            (t <= k).then_some((t, k))
+        })
+        .collect();
+    loops.sort_unstable();
+    loops.dedup();
+    // The innermost loops: those with no other loop inside them.
+    let inner: Vec<(usize, usize)> = loops
+        .iter()
+        .copied()
+        .filter(|&(a, b)| {
+            !loops
+                .iter()
+                .any(|&(c, d)| (c, d) != (a, b) && a <= c && d <= b)
+        })
+        .collect();
+    (0..code.len())
+        .map(|k| !inner.iter().any(|&(a, b)| a <= k && k <= b))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_instructions_of_innermost_loops_are_inside_them() {
+        use Instr as I;
+        // 0: before; 1..=5 the outer loop, 2..=3 the inner one (branch back at 3), 5 branches back
+        // to 1; 6 after.
+        let nop = I::NegI64(0, 0);
+        let code = [nop, nop, nop, I::Jmp(12), nop, I::Jmp(11), nop];
+        assert_eq!(
+            outside_innermost_loops(&code, 10),
+            [true, true, false, false, true, true, true]
+        );
+        // A single loop is innermost: everything in it is inside.
+        let code = [nop, nop, I::Jmp(11), nop];
+        assert_eq!(
+            outside_innermost_loops(&code, 10),
+            [true, false, false, true]
+        );
     }
 }

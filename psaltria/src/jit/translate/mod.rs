@@ -18,7 +18,8 @@ use std::collections::HashMap;
 
 use cranelift_codegen::ir::condcodes::{FloatCC, IntCC};
 use cranelift_codegen::ir::{
-    AbiParam, Block, FuncRef, InstBuilder, MemFlagsData, SigRef, Signature, Value, types,
+    AbiParam, Block, FuncRef, InstBuilder, MemFlagsData, SigRef, Signature, StackSlot,
+    StackSlotData, StackSlotKind, Value, types,
 };
 use cranelift_frontend::{FunctionBuilder, Variable};
 
@@ -32,7 +33,7 @@ mod access;
 mod analysis;
 
 use access::is_access;
-use analysis::f64_registers;
+use analysis::{f64_registers, outside_innermost_loops};
 
 const I8: types::Type = types::I8;
 const I32: types::Type = types::I32;
@@ -156,6 +157,13 @@ pub(crate) struct FnTranslator<'a> {
     /// Whether the function makes a scalar access that may reach the heap (else the heap's
     /// bounds are never read).
     uses_heap: bool,
+    /// The stack slot [`Self::anchor`] stores to, made at its first use.
+    anchor_slot: Option<StackSlot>,
+    /// Per instruction (from the function's first): whether it lies outside every innermost
+    /// loop ([`analysis::outside_innermost_loops`]), where a division is worth anchoring.
+    anchored: Vec<bool>,
+    /// The function's first instruction.
+    start: u32,
 }
 
 impl std::fmt::Debug for FnTranslator<'_> {
@@ -225,7 +233,35 @@ impl<'a> FnTranslator<'a> {
             has_setjmp: false,
             uses_heap: true,
             f64_regs: Vec::new(),
+            anchor_slot: None,
+            anchored: Vec::new(),
+            start: 0,
         }
+    }
+
+    /// Keeps the pure, dear value `v` (a division or a square root) where the program computes it.
+    /// Cranelift elaborates pure values at their first use, so a quotient computed before a loop
+    /// and used in it would be computed in every iteration; its loop-invariant code motion would
+    /// take it out again, but never runs on our functions (its elaborator forgets the loop after
+    /// visiting a check's trap block; psaltria/README, "Compiled tier"). A store is not pure: it
+    /// stays where it is, and with it the value it stores, which the loop then reuses. One store
+    /// per division costs far less than the division, but not nothing: only divisions outside
+    /// every innermost loop (whose result an inner loop may use) are anchored, those in an
+    /// innermost loop run every iteration anyway (a store there cost spectral-norm 7 %).
+    fn anchor(&mut self, v: Value, pc: u32) {
+        let outside = pc
+            .checked_sub(self.start)
+            .and_then(|k| self.anchored.get(k as usize))
+            .copied()
+            .unwrap_or(false);
+        if !outside {
+            return;
+        }
+        let slot = *self.anchor_slot.get_or_insert_with(|| {
+            self.b
+                .create_sized_stack_slot(StackSlotData::new(StackSlotKind::ExplicitSlot, 8, 3))
+        });
+        self.b.ins().stack_store(types::I64, v, slot, 0);
     }
 
     fn is_f64(&self, r: R) -> bool {
@@ -609,6 +645,8 @@ impl<'a> FnTranslator<'a> {
         }
         self.uses_heap = code.iter().any(is_access);
         self.f64_regs = f64_registers(code);
+        self.anchored = outside_innermost_loops(code, start);
+        self.start = start;
         for (k, &l) in lead.iter().enumerate().take(code.len()) {
             let pc = start + k as u32;
             let fuel = prog.fuel.get(pc as usize).copied().unwrap_or(0);
@@ -990,6 +1028,9 @@ impl<'a> FnTranslator<'a> {
                     I::MulF32(..) => i.fmul(x, y),
                     _ => i.fdiv(x, y),
                 };
+                if matches!(ins, I::DivF32(..)) {
+                    self.anchor(r, pc);
+                }
                 self.setf32(d, r);
             }
             I::AddF64(d, a, b) | I::SubF64(d, a, b) | I::MulF64(d, a, b) | I::DivF64(d, a, b) => {
@@ -1001,6 +1042,9 @@ impl<'a> FnTranslator<'a> {
                     I::MulF64(..) => i.fmul(x, y),
                     _ => i.fdiv(x, y),
                 };
+                if matches!(ins, I::DivF64(..)) {
+                    self.anchor(r, pc);
+                }
                 self.setf64(d, r);
             }
             I::NegF32(d, a) => {
@@ -1016,6 +1060,7 @@ impl<'a> FnTranslator<'a> {
             I::SqrtF64(d, a) => {
                 let x = self.getf64(a);
                 let r = self.b.ins().sqrt(x);
+                self.anchor(r, pc);
                 self.setf64(d, r);
             }
             I::CmpF32(c, d, a, b) => {
