@@ -21,6 +21,7 @@ pub mod message;
 pub mod nats;
 pub mod scene;
 pub mod texenv;
+pub mod texture;
 pub mod wire;
 
 pub use address::{Address, InstanceId, Subsystem};
