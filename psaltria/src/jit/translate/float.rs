@@ -78,34 +78,34 @@ impl FnTranslator<'_> {
             }
             I::I32ToF32(d, a) | I::U32ToF32(d, a) => {
                 let x = self.get32(a);
-                let r = self.from_int(x, matches!(ins, I::I32ToF32(..)), F32);
+                let r = self.int_to_float(x, matches!(ins, I::I32ToF32(..)), F32);
                 self.setf32(d, r);
             }
             I::I64ToF32(d, a) | I::U64ToF32(d, a) => {
                 let x = self.get(a);
-                let r = self.from_int(x, matches!(ins, I::I64ToF32(..)), F32);
+                let r = self.int_to_float(x, matches!(ins, I::I64ToF32(..)), F32);
                 self.setf32(d, r);
             }
             I::I32ToF64(d, a) | I::U32ToF64(d, a) => {
                 let x = self.get32(a);
-                let r = self.from_int(x, matches!(ins, I::I32ToF64(..)), F64);
+                let r = self.int_to_float(x, matches!(ins, I::I32ToF64(..)), F64);
                 self.setf64(d, r);
             }
             I::I64ToF64(d, a) | I::U64ToF64(d, a) => {
                 let x = self.get(a);
-                let r = self.from_int(x, matches!(ins, I::I64ToF64(..)), F64);
+                let r = self.int_to_float(x, matches!(ins, I::I64ToF64(..)), F64);
                 self.setf64(d, r);
             }
             I::F32ToI32(d, a) | I::F32ToU32(d, a) | I::F64ToI32(d, a) | I::F64ToU32(d, a) => {
                 let f32_in = matches!(ins, I::F32ToI32(..) | I::F32ToU32(..));
                 let signed = matches!(ins, I::F32ToI32(..) | I::F64ToI32(..));
-                let r = self.to_int(a, f32_in, signed, I32);
+                let r = self.float_to_int(a, f32_in, signed, I32);
                 self.set32(d, r);
             }
             I::F32ToI64(d, a) | I::F32ToU64(d, a) | I::F64ToI64(d, a) | I::F64ToU64(d, a) => {
                 let f32_in = matches!(ins, I::F32ToI64(..) | I::F32ToU64(..));
                 let signed = matches!(ins, I::F32ToI64(..) | I::F64ToI64(..));
-                let r = self.to_int(a, f32_in, signed, I64);
+                let r = self.float_to_int(a, f32_in, signed, I64);
                 self.set(d, r);
             }
             I::F32ToF64(d, a) => {
@@ -123,7 +123,7 @@ impl FnTranslator<'_> {
     }
 
     /// Integer `x` (signed or not) as a float of type `ty`.
-    fn from_int(&mut self, x: Value, signed: bool, ty: types::Type) -> Value {
+    fn int_to_float(&mut self, x: Value, signed: bool, ty: types::Type) -> Value {
         let i = self.b.ins();
         if signed {
             i.fcvt_from_sint(ty, x)
@@ -133,7 +133,7 @@ impl FnTranslator<'_> {
     }
 
     /// Float register `a` (an `f32` or an `f64`) as an integer of type `ty`, saturating.
-    fn to_int(&mut self, a: R, f32_in: bool, signed: bool, ty: types::Type) -> Value {
+    fn float_to_int(&mut self, a: R, f32_in: bool, signed: bool, ty: types::Type) -> Value {
         let x = if f32_in {
             self.getf32(a)
         } else {
