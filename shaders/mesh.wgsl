@@ -553,11 +553,24 @@ fn shadow_visibility(i: u32, p_in: vec3<f32>, n: vec3<f32>) -> f32 {
             return select(0.0, 1.0, z - shadow_texel(i, tc, lo, size) < 0.0);
         }
         case SHADOW_PCF: {
+            // The mean of (2r+1)² bilinear comparisons one texel apart, with (r+1)² of them: per
+            // axis those weigh the 2r+2 texels from j0 - r (j0 the texel below the point) by
+            // 1 - f, 1, ..., 1, f, and one bilinear comparison placed in each pair of texels with
+            // the pair's weight reads that pair exactly (specus/src/render/shadow/pcf.rs).
             let r = i32(s.mode.z);
+            let pos = m.uv / m.step - vec2<f32>(0.5);
+            let j0 = floor(pos);
+            let f = pos - j0;
             var sum = 0.0;
-            for (var dy = -r; dy <= r; dy = dy + 1) {
-                for (var dx = -r; dx <= r; dx = dx + 1) {
-                    sum += shadow_compare_at(i, m.uv + vec2<f32>(f32(dx), f32(dy)) * m.step, z);
+            for (var ty = 0; ty <= r; ty = ty + 1) {
+                let by = select(1.0, f.y, ty == r);
+                let wy = select(1.0, 1.0 - f.y, ty == 0) + by;
+                let y = j0.y + f32(2 * ty - r) + 0.5 + by / wy;
+                for (var tx = 0; tx <= r; tx = tx + 1) {
+                    let bx = select(1.0, f.x, tx == r);
+                    let wx = select(1.0, 1.0 - f.x, tx == 0) + bx;
+                    let x = j0.x + f32(2 * tx - r) + 0.5 + bx / wx;
+                    sum += wx * wy * shadow_compare_at(i, vec2<f32>(x, y) * m.step, z);
                 }
             }
             let k = f32(2 * r + 1);
@@ -598,7 +611,10 @@ fn light_visibility(flags: vec4<u32>, p: vec3<f32>, n: vec3<f32>, pix: vec2<f32>
     if mine == 0u {
         return vis;
     }
-    let mask = textureLoad(shadow_mask, vec2<i32>(pix), 0);
+    var mask = vec4<f32>(1.0);
+    if use_mask {
+        mask = textureLoad(shadow_mask, vec2<i32>(pix), 0);
+    }
     for (var i = 0u; i < min(frame.shadow.x, MAX_SHADOWERS); i = i + 1u) {
         if ((mine >> i) & 1u) == 0u || !in_cascade(i, p) {
             continue;

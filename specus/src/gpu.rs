@@ -119,8 +119,12 @@ impl Gpu {
         }
         let desc = wgpu::DeviceDescriptor {
             label: Some("specus"),
-            // Line rasterisation of polygons, for the wireframe overlay, where the adapter has it.
-            required_features: adapter.features() & wgpu::Features::POLYGON_MODE_LINE,
+            // Line rasterisation of polygons, for the wireframe overlay, and timestamps between
+            // passes, for the benchmarks' GPU times, where the adapter has them.
+            required_features: adapter.features()
+                & (wgpu::Features::POLYGON_MODE_LINE
+                    | wgpu::Features::TIMESTAMP_QUERY
+                    | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS),
             required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,

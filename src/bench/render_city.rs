@@ -13,7 +13,9 @@
 //! - `tick_ms`, `apply_ms`: the Nucleus' tick with its generation, and the messages' application.
 //! - `extract_ms`, `cull_ms`, `shadow_plan_ms`, `plan_ms`, `encode_ms`: the renderer's CPU build by
 //!   stage (`specus::render::RenderStats`); `build_ms` their total with the rest, `submit_ms`,
-//!   `gpu_ms` (from the return of `submit` to idle).
+//!   `gpu_ms` (from the return of `submit` to idle); `gpu_passes_ms` the GPU's own time for the
+//!   frame's passes (timestamps between them, NaN where the adapter has none), of it
+//!   `gpu_shadow_maps_ms` the shadow maps'.
 //! - `buildings`, `frames`, `draw_calls`, `triangles`, `shadow_triangles`: of the last frame.
 
 use std::time::Instant;
@@ -53,7 +55,8 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
     report.metric("moving_city.start_s", t.elapsed().as_secs_f64());
     let mut renderer = Renderer::with_settings(gpu, RenderSettings::new(size.0, size.1))
         .map_err(|e| anyhow!("{e}"))?;
-    let mut samples: Vec<[f64; 11]> = Vec::new();
+    renderer.enable_gpu_timer(gpu);
+    let mut samples: Vec<[f64; 13]> = Vec::new();
     let mut stats = renderer.stats();
     for frame in 0..WARM + frames {
         let t0 = Instant::now();
@@ -69,6 +72,9 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
             .wait_idle(gpu)
             .map_err(|e| anyhow!("waiting for the GPU: {e}"))?;
         let t4 = Instant::now();
+        let passes = renderer
+            .gpu_times(gpu)
+            .map_err(|e| anyhow!("reading the GPU timestamps: {e}"))?;
         if frame < WARM {
             continue;
         }
@@ -86,6 +92,8 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
             ns(stats.build_ns),
             ns(stats.submit_ns),
             ms(t3, t4),
+            passes.map_or(f64::NAN, |p| p.total_ms()),
+            passes.map_or(f64::NAN, |p| p.shadow_maps_ms),
         ]);
     }
     let column = |k: usize| samples.iter().map(|s| s[k]).collect::<Vec<f64>>();
@@ -106,6 +114,8 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
         "build_ms",
         "submit_ms",
         "gpu_ms",
+        "gpu_passes_ms",
+        "gpu_shadow_maps_ms",
     ];
     for (k, name) in names.iter().enumerate() {
         report.metric(

@@ -25,7 +25,11 @@
 //!   seen in both frames — the shimmer a viewer sees, with a floor of about a quarter of a pixel
 //!   per frame along a still edge off the true one;
 //! - `frame_ms`: median wall time of a frame (submit to idle, 4x MSAA, the camera moving along the
-//!   path so nothing is cached), and `cost_ratio` against the unshadowed frame of the same run.
+//!   path so nothing is cached; all techniques of a scene timed round-robin after 3 warm-up
+//!   frames), `frame_cpu_ms` the renderer's CPU build and submission within it, and `cost_ratio`
+//!   against the unshadowed frame of the same run; `gpu_ms` the GPU's own time for the frame's
+//!   passes (timestamps written between them, where the adapter can), `gpu_shadow_ms` that of the
+//!   shadow maps and mask, `gpu_cost_ratio` against the unshadowed frame's.
 //!
 //! The peers' defaults are rows set up with our techniques: Bevy (4 cascades of 2048², PCF 3x3,
 //! depth bias 0.02 m, normal bias 1.8 texels; Bevy's 9-tap filter is a Gaussian PCF), Filament (one
@@ -513,26 +517,75 @@ fn measure_errors(
     Ok(c)
 }
 
-/// The median frame time (submit to idle, the renderer's default 4x MSAA) along the path.
-fn measure_time(
+/// The median frame time (submit to idle, the renderer's default 4x MSAA) of every technique along
+/// the path. The techniques are timed round-robin, one frame of each per round after `WARM_FRAMES`
+/// untimed frames of each, so that a drift of the machine (clocks ramping up, another process) falls
+/// on every row alike instead of on whichever was measured first.
+fn measure_times(
     gpu: &Gpu,
     s: &ShadowScene,
-    t: &Technique,
+    techniques: &[Technique],
     size: (u32, u32),
     reps: usize,
-) -> Result<f64> {
-    let mut sg = scene_graph(s, t.shadower)?;
-    let mut r = Renderer::new(gpu, size.0, size.1).map_err(|e| anyhow!("{e}"))?;
-    r.render(gpu, &sg).map_err(|e| anyhow!("{e}"))?;
-    let mut times = Vec::with_capacity(reps);
-    for k in 0..reps {
-        set_camera(&mut sg, s.path[k % s.path.len()])?;
-        let start = Instant::now();
-        r.submit(gpu, &sg).map_err(|e| anyhow!("{e}"))?;
-        r.wait_idle(gpu).map_err(|e| anyhow!("{e}"))?;
-        times.push(start.elapsed().as_secs_f64() * 1e3);
+) -> Result<Vec<FrameTime>> {
+    const WARM_FRAMES: usize = 3;
+    let mut rows = Vec::with_capacity(techniques.len());
+    for t in techniques {
+        let sg = scene_graph(s, t.shadower)?;
+        let mut r = Renderer::new(gpu, size.0, size.1).map_err(|e| anyhow!("{e}"))?;
+        r.enable_gpu_timer(gpu);
+        rows.push((sg, r));
     }
-    Ok(median(times))
+    let mut times = vec![Samples::default(); techniques.len()];
+    for k in 0..WARM_FRAMES + reps {
+        for ((sg, r), samples) in rows.iter_mut().zip(&mut times) {
+            set_camera(sg, s.path[k % s.path.len()])?;
+            let start = Instant::now();
+            let stats = r.submit(gpu, sg).map_err(|e| anyhow!("{e}"))?;
+            r.wait_idle(gpu).map_err(|e| anyhow!("{e}"))?;
+            let wall = start.elapsed().as_secs_f64() * 1e3;
+            let gpu_times = r.gpu_times(gpu).map_err(|e| anyhow!("{e}"))?;
+            if k >= WARM_FRAMES {
+                samples.wall.push(wall);
+                samples.cpu.push((stats.build_ns + stats.submit_ns) as f64 / 1e6);
+                if let Some(g) = gpu_times {
+                    samples.gpu.push(g.total_ms());
+                    samples.maps.push(g.shadow_maps_ms + g.shadow_mask_ms);
+                }
+            }
+        }
+    }
+    let or_nan = |v: Vec<f64>| if v.is_empty() { f64::NAN } else { median(v) };
+    Ok(times
+        .into_iter()
+        .map(|s| FrameTime {
+            wall_ms: median(s.wall),
+            cpu_ms: median(s.cpu),
+            gpu_ms: or_nan(s.gpu),
+            maps_ms: or_nan(s.maps),
+        })
+        .collect())
+}
+
+#[derive(Debug, Clone, Default)]
+struct Samples {
+    wall: Vec<f64>,
+    cpu: Vec<f64>,
+    gpu: Vec<f64>,
+    maps: Vec<f64>,
+}
+
+/// A technique's frame time on one scene (medians over the path).
+#[derive(Debug, Clone, Copy)]
+struct FrameTime {
+    /// Submit to GPU idle.
+    wall_ms: f64,
+    /// The renderer's CPU frame build and submission, part of `wall_ms`.
+    cpu_ms: f64,
+    /// The GPU's own time from the frame's first pass to its last (timestamps; NaN where the
+    /// adapter has none), and of it the shadow maps' and mask's passes.
+    gpu_ms: f64,
+    maps_ms: f64,
 }
 
 fn pct(a: u64, b: u64) -> f64 {
@@ -577,13 +630,20 @@ pub fn run(quick: bool) -> Result<Report> {
             frames,
             t0.elapsed().as_secs_f64()
         );
-        let mut baseline = f64::NAN;
-        for t in &techniques {
+        let times = measure_times(&gpu, &s, &techniques, size, reps)?;
+        let baseline = techniques
+            .iter()
+            .zip(&times)
+            .find(|(t, _)| t.shadower.is_none())
+            .map_or(f64::NAN, |(_, ft)| ft.wall_ms);
+        let gpu_baseline = techniques
+            .iter()
+            .zip(&times)
+            .find(|(t, _)| t.shadower.is_none())
+            .map_or(f64::NAN, |(_, ft)| ft.gpu_ms);
+        for (t, ft) in techniques.iter().zip(&times) {
+            let ms = ft.wall_ms;
             let c = measure_errors(&gpu, &s, t, &truths, size)?;
-            let ms = measure_time(&gpu, &s, t, size, reps)?;
-            if t.shadower.is_none() {
-                baseline = ms;
-            }
             let row = [
                 ("misclassified_pct", pct(c.acne + c.leaks, c.receivers)),
                 ("acne_pct", pct(c.acne, c.truly_lit)),
@@ -595,7 +655,11 @@ pub fn run(quick: bool) -> Result<Report> {
                     pct(c.surface_flicker, c.surface_flicker_pixels),
                 ),
                 ("frame_ms", ms),
+                ("frame_cpu_ms", ft.cpu_ms),
+                ("gpu_ms", ft.gpu_ms),
+                ("gpu_shadow_ms", ft.maps_ms),
                 ("cost_ratio", ms / baseline),
+                ("gpu_cost_ratio", ft.gpu_ms / gpu_baseline),
                 ("receiver_pixels", c.receivers as f64 / frames as f64),
                 ("shadowed_pct", pct(c.truly_shadowed, c.receivers)),
             ];
@@ -624,6 +688,10 @@ pub fn run(quick: bool) -> Result<Report> {
                         | "surface_flicker_pct"
                         | "cost_ratio"
                         | "frame_ms"
+                        | "frame_cpu_ms"
+                        | "gpu_ms"
+                        | "gpu_shadow_ms"
+                        | "gpu_cost_ratio"
                 ) {
                     report.metric(&format!("{}.{}.{k}", s.name, t.name), v);
                 }
@@ -639,7 +707,7 @@ pub fn run(quick: bool) -> Result<Report> {
 /// The table of every row, one line per scene and technique.
 fn markdown_table(r: &Report) -> String {
     let mut s = String::from(
-        "| scene | technique | map | misclassified % | acne % | leaks % | flicker % | surface flicker % | blink % | frame ms | cost ratio |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| scene | technique | map | misclassified % | acne % | leaks % | flicker % | surface flicker % | blink % | frame ms | of it CPU ms | cost ratio | GPU ms | of it shadow passes | GPU cost ratio |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     let num = |row: &std::collections::BTreeMap<String, serde_json::Value>, k: &str| {
         row.get(k)
@@ -655,7 +723,7 @@ fn markdown_table(r: &Report) -> String {
         };
         let map = row.get("map").map_or("—".into(), |v| v.to_string());
         s += &format!(
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.4} | {:.4} | {:.4} | {:.2} | {:.2} |\n",
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.4} | {:.4} | {:.4} | {:.2} | {:.2} | {:.2} | {:.3} | {:.3} | {:.2} |\n",
             text("scene"),
             text("technique"),
             map,
@@ -666,7 +734,11 @@ fn markdown_table(r: &Report) -> String {
             num(row, "surface_flicker_pct"),
             num(row, "blink_pct"),
             num(row, "frame_ms"),
+            num(row, "frame_cpu_ms"),
             num(row, "cost_ratio"),
+            num(row, "gpu_ms"),
+            num(row, "gpu_shadow_ms"),
+            num(row, "gpu_cost_ratio"),
         );
     }
     s

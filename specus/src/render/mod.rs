@@ -12,6 +12,7 @@ mod batch;
 mod draws;
 mod error;
 mod frame_image;
+mod gpu_timer;
 #[cfg(test)]
 mod layout_tests;
 mod mipmap;
@@ -34,6 +35,7 @@ pub use batch::{
 };
 pub use error::{RenderError, ShadowerFault};
 pub use frame_image::FrameImage;
+pub use gpu_timer::{GpuStage, GpuTimes};
 pub use overrides::{DebugInset, DebugViews, ShadowOverride, ShadowTechnique, ViewOverrides};
 pub use settings::RenderSettings;
 
@@ -113,6 +115,8 @@ pub struct Renderer {
     sh_lighting: ShLighting,
     /// This frame's SH uniforms (`FrameUniforms::sh`, `sh_light`), for the view textures too.
     frame_sh: ([u32; 4], Vec<[f32; 4]>),
+    /// Timestamps between the frame's passes, when asked for ([`Renderer::enable_gpu_timer`]).
+    gpu_timer: Option<gpu_timer::GpuTimer>,
 }
 
 impl Renderer {
@@ -190,6 +194,7 @@ impl Renderer {
             overlays,
             sh_lighting,
             frame_sh: ([0; 4], vec![[0.0; 4]; ermes::MAX_LIGHTERS * MAX_SH_COEFFS]),
+            gpu_timer: None,
         })
     }
 
@@ -325,6 +330,24 @@ impl Renderer {
     pub fn submit(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<RenderStats, RenderError> {
         self.scoped(gpu, |r| r.encode_and_submit(gpu, scene))?;
         Ok(self.resources.stats)
+    }
+
+    /// Makes every later frame write GPU timestamps between its passes, for
+    /// [`gpu_times`](Self::gpu_times); false (and no timing) where the adapter cannot.
+    pub fn enable_gpu_timer(&mut self, gpu: &Gpu) -> bool {
+        if self.gpu_timer.is_none() {
+            self.gpu_timer = gpu_timer::GpuTimer::new(&gpu.device, &gpu.queue);
+        }
+        self.gpu_timer.is_some()
+    }
+
+    /// The GPU time of the last frame's passes (waiting for it); `None` without
+    /// [`enable_gpu_timer`](Self::enable_gpu_timer).
+    pub fn gpu_times(&self, gpu: &Gpu) -> Result<Option<GpuTimes>, RenderError> {
+        self.gpu_timer
+            .as_ref()
+            .map(|t| t.read(&gpu.device))
+            .transpose()
     }
 
     /// Blocks until the GPU has finished all submitted work (e.g. the frames of [`submit`]).
@@ -529,29 +552,37 @@ impl Renderer {
         }
         self.frame_instances = instances;
         let planned_at = Instant::now();
-        // Pass 1: the shadow maps, submitted first so that the view textures can sample them.
+        let frame_encoder = |label| {
+            gpu.device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) })
+        };
+        let mut encoder = frame_encoder("specus frame");
+        if let Some(t) = &mut self.gpu_timer {
+            t.start(&mut encoder);
+        }
+        // Pass 1: the shadow maps. With live view textures, which sample them and draw in their
+        // own submissions, they are submitted first; otherwise they lead the frame's one
+        // submission (a second submission cost the GPU machine ~0.1 ms a frame).
         if !shadow_plans.is_empty() {
-            let mut encoder = gpu
-                .device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                    label: Some("specus shadow maps"),
-                });
             self.shadow_maps.encode(
                 &mut encoder,
                 &self.resources,
                 &self.instances.bind_group,
                 (&layers, &shadow_plans),
             );
-            gpu.queue.submit([encoder.finish()]);
         }
-        // Pass 2: the live view textures (their own submissions, uniforms and instances).
-        self.draw_views(gpu, scene, &layers)?;
+        if let Some(t) = &mut self.gpu_timer {
+            t.mark(&mut encoder, GpuStage::ShadowMaps);
+        }
+        if !self.cache.extracted().view_textures.is_empty() {
+            if !shadow_plans.is_empty() {
+                gpu.queue.submit([encoder.finish()]);
+                encoder = frame_encoder("specus frame");
+            }
+            // Pass 2: the live view textures (their own submissions, uniforms and instances).
+            self.draw_views(gpu, scene, &layers)?;
+        }
         self.count_frame(&plan, &shadow_plans, visible);
-        let mut encoder = gpu
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("specus frame"),
-            });
         let Some(groups) = &self.frame_groups else {
             return Err(RenderError::Gpu("frame bind groups missing".into()));
         };
@@ -566,6 +597,9 @@ impl Renderer {
             );
             self.blur
                 .encode(&gpu.device, &mut encoder, t, self.shadow_mask.generation);
+        }
+        if let Some(t) = &mut self.gpu_timer {
+            t.mark(&mut encoder, GpuStage::ShadowMask);
         }
         // Pass 5: the frame.
         let bindings = PassBindings {
@@ -582,6 +616,9 @@ impl Renderer {
             self.settings.clear_color,
             Some((&self.overlays, &debug)),
         );
+        if let Some(t) = &mut self.gpu_timer {
+            t.mark(&mut encoder, GpuStage::Main);
+        }
         // Pass 6: the debug inset.
         let inset = match debug.inset {
             DebugInset::None => None,
@@ -601,6 +638,10 @@ impl Renderer {
                 .encode_inset(&gpu.device, &mut encoder, &self.targets, source);
         }
         self.targets.encode_copy(&mut encoder);
+        if let Some(t) = &mut self.gpu_timer {
+            t.mark(&mut encoder, GpuStage::Finish);
+            t.resolve(&mut encoder);
+        }
         let commands = encoder.finish();
         let submit = Instant::now();
         gpu.queue.submit([commands]);

@@ -10,6 +10,7 @@ mod cube;
 pub(crate) mod fit;
 mod gpu;
 mod lispsm;
+mod pcf;
 mod plan;
 
 pub(crate) use gpu::{ShadowerGpu, gaussian_weights};
