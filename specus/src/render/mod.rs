@@ -457,6 +457,9 @@ impl Renderer {
                     return Err(e);
                 }
             }
+        } else {
+            self.prepared
+                .update_moved(self.cache.extracted(), self.cache.moved());
         }
         let extracted_at = Instant::now();
         let ex = self.cache.extracted();

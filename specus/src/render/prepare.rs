@@ -14,7 +14,9 @@ use super::batch::{DrawKey, DrawPlan, opaque_state_order, plan_in_order, transpa
 use super::pipeline::MeshPipeline;
 use super::resources::{MaterialKey, Resources};
 use super::sh_lighting::ShLighting;
-use super::uniforms::{InstanceGpu, InstanceState, instance_gpu, light_slots, slot_masks};
+use super::uniforms::{
+    InstanceGpu, InstanceState, instance_gpu, instance_matrices, light_slots, slot_masks,
+};
 use crate::gpu::Gpu;
 use crate::scene::{BoundingSphere, CullError, Extracted, Frustum, SceneGraph, visible_set};
 use ermes::NodeId;
@@ -25,12 +27,16 @@ pub(crate) struct Prepared {
     keys: Vec<DrawKey>,
     /// The drawable index of each key.
     drawable: Vec<usize>,
+    /// The key of each drawable (`None`: no geometry).
+    key_of: Vec<Option<usize>>,
     opaque_order: Vec<usize>,
     /// Instance data with a zero translation, filled per frame.
     instances: Vec<InstanceGpu>,
     translations: Vec<DVec3>,
     /// Every drawable's mesh node and world bounds, packed for the per-frame culling pass.
     spheres: Vec<(NodeId, Option<BoundingSphere>)>,
+    /// Whether each drawable is shown (a hidden one is culled whatever its bounds).
+    shown: Vec<bool>,
 }
 
 impl Prepared {
@@ -50,6 +56,7 @@ impl Prepared {
         res.sweep(scene, sh.subdivided_keys());
         let mut p = Prepared {
             spheres: drawables.iter().map(|d| (d.mesh, d.bounds)).collect(),
+            shown: drawables.iter().map(|d| d.shown).collect(),
             ..Prepared::default()
         };
         for (i, d) in drawables.iter().enumerate() {
@@ -91,15 +98,47 @@ impl Prepared {
         }
         res.count_resident();
         p.opaque_order = opaque_state_order(&p.keys);
+        p.key_of = vec![None; drawables.len()];
+        for (k, &i) in p.drawable.iter().enumerate() {
+            p.key_of[i] = Some(k);
+        }
         Ok(p)
+    }
+
+    /// Follows the drawables `moved` (indices into `ex.drawables`, whose world matrices, bounds
+    /// and shown flags the extraction cache recomposed): their instance matrices, translations,
+    /// culling spheres and whether culling may keep them. Nothing else of theirs changes with a
+    /// move.
+    pub fn update_moved(&mut self, ex: &Extracted, moved: &[usize]) {
+        for &i in moved {
+            let (Some(d), Some(sphere)) = (ex.drawables.get(i), self.spheres.get_mut(i)) else {
+                continue;
+            };
+            sphere.1 = d.bounds;
+            self.shown[i] = d.shown;
+            let Some(k) = self.key_of.get(i).copied().flatten() else {
+                continue;
+            };
+            let t = d.world.w_axis.truncate();
+            let (model, normal) = instance_matrices(&d.world, t);
+            self.instances[k].model = model;
+            self.instances[k].normal = normal;
+            self.translations[k] = t;
+        }
     }
 
     /// Culls the drawables against `frustum`: whether each is visible, and how many are.
     pub fn cull(&self, frustum: &Frustum) -> Result<(Vec<bool>, usize), CullError> {
         let visible = visible_set(frustum, self.spheres.iter().copied())?;
         let mut mask = vec![false; self.spheres.len()];
-        visible.iter().for_each(|&i| mask[i] = true);
-        Ok((mask, visible.len()))
+        let mut count = 0;
+        for &i in &visible {
+            if self.shown[i] {
+                mask[i] = true;
+                count += 1;
+            }
+        }
+        Ok((mask, count))
     }
 
     /// The bounding spheres of the drawables marked in `visible` (those culling kept).
@@ -113,9 +152,9 @@ impl Prepared {
             .filter_map(|(&(_, s), &v)| s.filter(|_| v))
     }
 
-    /// The number of drawables (visible or not).
+    /// The number of shown drawables (in view or not).
     pub fn drawables(&self) -> usize {
-        self.spheres.len()
+        self.shown.iter().filter(|&&s| s).count()
     }
 
     /// The plan of the drawables marked in `visible` (`visible[i]`: drawable `i` passed culling),

@@ -318,7 +318,7 @@ impl ShLighting {
             let drawables: Vec<(&Drawable, DMat4)> = ex
                 .drawables
                 .iter()
-                .filter(|d| d.lighter == Some(k))
+                .filter(|d| d.shown && d.lighter == Some(k))
                 .filter_map(|d| Some((d, scene.anchored_transform(lighter.scope, d.mesh)?)))
                 .collect();
             let key = job_key(&lighter.desc, &drawables);

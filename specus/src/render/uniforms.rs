@@ -344,6 +344,22 @@ pub(crate) struct InstanceState<'a> {
 }
 
 /// One instance: the model matrix made relative to the eye in f64, then cast to f32, and its fog.
+/// An instance's model matrix relative to `eye` and its normal matrix (the inverse transpose of the
+/// linear part; the identity for a degenerate one), as the GPU takes them.
+pub(crate) fn instance_matrices(world: &DMat4, eye: DVec3) -> ([[f32; 4]; 4], [[f32; 4]; 4]) {
+    let rel = DMat4::from_translation(-eye) * *world;
+    let linear = DMat3::from_mat4(*world);
+    let normal = if linear.determinant().abs() > 1e-300 {
+        DMat4::from_mat3(linear.inverse().transpose())
+    } else {
+        DMat4::IDENTITY
+    };
+    (
+        rel.as_mat4().to_cols_array_2d(),
+        normal.as_mat4().to_cols_array_2d(),
+    )
+}
+
 pub(crate) fn instance_gpu(world: &DMat4, eye: DVec3, state: InstanceState<'_>) -> InstanceGpu {
     let InstanceState {
         vertex_colors,
@@ -353,17 +369,11 @@ pub(crate) fn instance_gpu(world: &DMat4, eye: DVec3, state: InstanceState<'_>) 
         shadowers,
         sh,
     } = state;
-    let rel = DMat4::from_translation(-eye) * *world;
-    let linear = DMat3::from_mat4(*world);
-    let normal = if linear.determinant().abs() > 1e-300 {
-        DMat4::from_mat3(linear.inverse().transpose())
-    } else {
-        DMat4::IDENTITY
-    };
+    let (model, normal) = instance_matrices(world, eye);
     let (fog_mode, fog, fog_color) = fog_gpu(fog);
     InstanceGpu {
-        model: rel.as_mat4().to_cols_array_2d(),
-        normal: normal.as_mat4().to_cols_array_2d(),
+        model,
+        normal,
         flags: [
             u32::from(vertex_colors),
             fog_mode | (u32::from(projected) << 8) | (u32::from(shadowers & 0xf) << 16),

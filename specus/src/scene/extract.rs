@@ -55,6 +55,11 @@ pub struct Drawable {
     pub texture_keys: Vec<ContentKey>,
     /// The primitives' bounding sphere in world space (`None`: no vertices).
     pub bounds: Option<BoundingSphere>,
+    /// False under a hidden group or mesh: kept (with the state it will have when shown) so that
+    /// showing and hiding it again re-extracts nothing, but drawn, cast and picked by nobody.
+    /// Only subtrees of groups, meshes, materials, primitives and textures are kept so
+    /// ([`SceneGraph::is_plain_subtree`]); others are left out while hidden.
+    pub shown: bool,
     /// The fog of the nearest enclosing group that has one.
     pub fog: Option<FogDesc>,
     /// The projector whose subtree it is in.
@@ -185,7 +190,7 @@ pub fn transform_matrix(t: &Transform) -> DMat4 {
     )
 }
 
-fn local_matrix(desc: Option<&SgNodeDesc>) -> DMat4 {
+pub(crate) fn local_matrix(desc: Option<&SgNodeDesc>) -> DMat4 {
     match desc {
         Some(SgNodeDesc::Group { transform } | SgNodeDesc::Mesh { transform }) => {
             transform_matrix(transform)
@@ -257,6 +262,27 @@ impl SceneGraph {
         let up = self.chain(&a, common);
         let down = self.chain(&b, common);
         Some(inverse_affine(&up) * down)
+    }
+
+    /// Node `id`'s matrix in the frame of `anchor` composed exactly as
+    /// [`extract_frame`](Self::extract_frame) composes it (the same products in the same order, so
+    /// the same bits): the lowest common ancestor's matrix into the anchor's frame, then the local
+    /// transforms down to `id`. `None` if either is unknown or they are in different trees.
+    pub(crate) fn extracted_transform(&self, anchor: NodeId, id: NodeId) -> Option<DMat4> {
+        let (a, b) = (self.lineage(anchor)?, self.lineage(id)?);
+        if a.first() != b.first() {
+            return None;
+        }
+        let common = a.iter().zip(&b).take_while(|(x, y)| x == y).count() - 1;
+        let mut up = DMat4::IDENTITY;
+        for &n in a.iter().skip(common + 1).rev() {
+            up = local_matrix(self.nodes.get(&n).and_then(|n| n.desc.as_ref())) * up;
+        }
+        let mut m = inverse_affine(&up);
+        for &n in b.iter().skip(common + 1) {
+            m *= local_matrix(self.nodes.get(&n).and_then(|n| n.desc.as_ref()));
+        }
+        Some(m)
     }
 
     /// The frame the next extraction composes in: the parent of the first visible camera met by
@@ -349,17 +375,19 @@ impl SceneGraph {
             anchor,
             ..Extracted::default()
         };
-        let mut stack: Vec<(NodeId, DMat4, SubtreeState)> =
-            vec![(NodeId::ROOT, DMat4::IDENTITY, (None, None, 0, None))];
-        while let Some((id, parent_world, (parent_fog, parent_projector, shadowers, lighter))) =
+        let mut stack: Vec<(NodeId, DMat4, SubtreeState, bool)> =
+            vec![(NodeId::ROOT, DMat4::IDENTITY, (None, None, 0, None), true)];
+        while let Some((id, parent_world, (parent_fog, parent_projector, shadowers, lighter), shown)) =
             stack.pop()
         {
             let Some(node) = self.nodes.get(&id) else {
                 continue;
             };
-            if !node.visible {
+            // A hidden plain subtree is kept, not shown (its first hidden node checks it).
+            if !node.visible && shown && !self.is_plain_subtree(id) {
                 continue;
             }
+            let shown = shown && node.visible;
             let world = match rebased.iter().find(|(a, _)| *a == id) {
                 Some((_, m)) => *m,
                 None => parent_world * local_matrix(node.desc.as_ref()),
@@ -367,7 +395,7 @@ impl SceneGraph {
             match node.desc.as_ref() {
                 Some(SgNodeDesc::Mesh { .. }) => {
                     let state = (parent_fog, parent_projector, shadowers, lighter);
-                    self.extract_mesh(id, world, state, &mut out)
+                    self.extract_mesh(id, world, state, shown, &mut out)
                 }
                 Some(SgNodeDesc::Projector(p)) => {
                     out.view_nodes.push(id);
@@ -414,7 +442,7 @@ impl SceneGraph {
                     node.children
                         .iter()
                         .rev()
-                        .map(|&c| (c, world, (fog, projector, shadowers, lighter))),
+                        .map(|&c| (c, world, (fog, projector, shadowers, lighter), shown)),
                 );
             }
         }
@@ -520,6 +548,7 @@ impl SceneGraph {
         mesh: NodeId,
         world: DMat4,
         (fog, projector, shadowers, lighter): SubtreeState,
+        shown: bool,
         out: &mut Extracted,
     ) {
         let Some(primitives) = self.child_of_kind(mesh, SgNodeKind::Primitives) else {
@@ -604,6 +633,7 @@ impl SceneGraph {
             material_key,
             texture_keys,
             bounds,
+            shown,
             fog,
             light_mask: u64::MAX,
             projector,
@@ -613,9 +643,49 @@ impl SceneGraph {
         });
     }
 
-    /// The drawables of [`extract_frame`](Self::extract_frame), in DFS order.
+    /// The shown drawables of [`extract_frame`](Self::extract_frame), in DFS order.
     pub fn extract_drawables(&self) -> Vec<Drawable> {
-        self.extract_frame(Anchoring::Camera).drawables
+        let mut d = self.extract_frame(Anchoring::Camera).drawables;
+        d.retain(|d| d.shown);
+        d
+    }
+
+    /// Whether `id` and all its ancestors are visible (it may still be detached from the root).
+    pub(crate) fn is_shown(&self, mut id: NodeId) -> bool {
+        loop {
+            let Some(node) = self.nodes.get(&id) else {
+                return false;
+            };
+            if !node.visible {
+                return false;
+            }
+            match node.parent {
+                Some(p) => id = p,
+                None => return true,
+            }
+        }
+    }
+
+    /// Whether the subtree of `id` holds only groups, meshes, materials, primitives and textures:
+    /// hidden, it is extracted but not shown, and showing or hiding it changes nothing else of
+    /// the frame (no light, camera, fog, projector, shadower, lighter or view texture).
+    pub(crate) fn is_plain_subtree(&self, id: NodeId) -> bool {
+        let mut stack = vec![id];
+        while let Some(id) = stack.pop() {
+            let Some(node) = self.nodes.get(&id) else {
+                continue;
+            };
+            match node.kind {
+                SgNodeKind::Group | SgNodeKind::Mesh | SgNodeKind::Material => {}
+                SgNodeKind::Primitives => continue,
+                SgNodeKind::Texture if node.desc.as_ref().is_some_and(|d| {
+                    matches!(d, SgNodeDesc::Texture(_))
+                }) => continue,
+                _ => return false,
+            }
+            stack.extend(node.children.iter().copied());
+        }
+        true
     }
 }
 

@@ -3,7 +3,7 @@
 //! Every message is validated in full before anything is mutated, so a rejected message leaves the
 //! scene exactly as it was.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, VecDeque};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use ermes::{CameraDesc, NodeId, SgMessage, SgNodeDesc, SgNodeKind, Transform};
@@ -34,6 +34,35 @@ pub struct SceneGraph {
     /// The camera this graph's renderer looks through instead of the first one
     /// ([`set_viewpoint`](Self::set_viewpoint)); not part of the scene.
     pub(crate) viewpoint: Option<NodeId>,
+    /// The groups and meshes whose transform or visibility alone changed since the last revision,
+    /// oldest first (at most [`MOVE_LOG`]; see [`moves_since`](Self::moves_since)).
+    moves: VecDeque<Move>,
+    /// The sequence number of `moves[0]`.
+    moves_first: u64,
+}
+
+/// How many moves the graph remembers: an extraction cache further behind re-extracts.
+pub const MOVE_LOG: usize = 1 << 16;
+
+/// A group or mesh that moved or was shown or hidden, with nothing else changed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Move {
+    pub node: NodeId,
+    /// Shown or hidden (else its transform changed).
+    pub toggled: bool,
+}
+
+/// What a message changes for extraction.
+enum Change {
+    /// Nothing extraction sees (a repeated visibility or initialization, an equal description).
+    Nothing,
+    /// A camera or light description, or the ultranaut's view: re-read every frame.
+    View,
+    /// The transform or visibility of a group or mesh: the drawables under it move, or are shown
+    /// or hidden.
+    Moved(Move),
+    /// Anything else.
+    Structure,
 }
 
 impl Clone for SceneGraph {
@@ -46,6 +75,8 @@ impl Clone for SceneGraph {
             identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
             ultranaut: self.ultranaut,
             viewpoint: self.viewpoint,
+            moves: self.moves.clone(),
+            moves_first: self.moves_first,
         }
     }
 }
@@ -73,6 +104,8 @@ impl SceneGraph {
             identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
             ultranaut: None,
             viewpoint: None,
+            moves: VecDeque::new(),
+            moves_first: 0,
         }
     }
 
@@ -116,12 +149,74 @@ impl SceneGraph {
         self.generation
     }
 
-    /// The extraction revision: it grows on every accepted message except a new description of a
-    /// camera or light node (those [`ExtractCache`](super::ExtractCache) re-reads every frame), so a
-    /// moving camera does not make the renderer re-extract ten thousand meshes. Visibility changes
-    /// count.
+    /// The extraction revision: it grows on every accepted message that changes what extraction
+    /// finds, except a new description of a camera or light node (those
+    /// [`ExtractCache`](super::ExtractCache) re-reads every frame) and a new transform of a group
+    /// or mesh that was already described and initialized, or a group or mesh shown or hidden (a
+    /// move, logged for [`moves_since`](Self::moves_since)), so that a moving camera, a few moving
+    /// cars or generation hiding a few windows do not make the renderer re-extract ten thousand
+    /// meshes. A message that changes nothing (the same visibility, a second initialization, an
+    /// equal description) does not count.
     pub fn revision(&self) -> u64 {
         self.revision
+    }
+
+    /// The sequence number the next move will get: [`moves_since`](Self::moves_since) of it is
+    /// empty.
+    pub fn move_seq(&self) -> u64 {
+        self.moves_first + self.moves.len() as u64
+    }
+
+    /// The groups and meshes moved (their transform alone set anew) or shown or hidden since move
+    /// `seq` at this revision, in order, repeats included; `None` when the log no longer reaches
+    /// back that far.
+    pub fn moves_since(&self, seq: u64) -> Option<impl Iterator<Item = Move> + '_> {
+        let skip = seq.checked_sub(self.moves_first)?;
+        Some(self.moves.iter().copied().skip(skip as usize))
+    }
+
+    /// What `msg` would change for extraction, judged before it is applied.
+    fn change_of(&self, msg: &SgMessage) -> Change {
+        let node = |id: &NodeId| self.nodes.get(id);
+        match msg {
+            SgMessage::SetUltranautView { .. } => Change::View,
+            SgMessage::InitializeSgNode { id } if node(id).is_some_and(|n| n.initialized) => {
+                Change::Nothing
+            }
+            SgMessage::SetSgNodeVisible { id, visible } => match node(id) {
+                Some(n) if n.visible == *visible => Change::Nothing,
+                Some(n) if matches!(n.kind, SgNodeKind::Group | SgNodeKind::Mesh) => {
+                    Change::Moved(Move {
+                        node: *id,
+                        toggled: true,
+                    })
+                }
+                _ => Change::Structure,
+            },
+            SgMessage::SetSgNode { id, desc } => match (desc.as_ref(), node(id)) {
+                (SgNodeDesc::Camera(_) | SgNodeDesc::Light(_), _) => Change::View,
+                (_, Some(n)) if n.initialized && n.desc.as_ref() == Some(desc.as_ref()) => {
+                    Change::Nothing
+                }
+                (
+                    SgNodeDesc::Group { transform: new } | SgNodeDesc::Mesh { transform: new },
+                    Some(n),
+                ) if n.initialized && n.kind == desc.kind() => match &n.desc {
+                    Some(SgNodeDesc::Group { transform } | SgNodeDesc::Mesh { transform })
+                        if transform == new =>
+                    {
+                        Change::Nothing
+                    }
+                    Some(_) => Change::Moved(Move {
+                        node: *id,
+                        toggled: false,
+                    }),
+                    None => Change::Structure,
+                },
+                _ => Change::Structure,
+            },
+            _ => Change::Structure,
+        }
     }
 
     /// This graph's identity, unique among the graphs (and clones) of the process, so that a cache of
@@ -132,13 +227,23 @@ impl SceneGraph {
 
     /// Applies one message, or rejects it and leaves the scene unchanged.
     pub fn apply(&mut self, msg: &SgMessage) -> Result<(), SceneError> {
+        let change = self.change_of(msg);
         self.apply_inner(msg)?;
-        let view_only = matches!(msg, SgMessage::SetUltranautView { .. })
-            || msg
-                .set_desc()
-                .is_some_and(|d| matches!(d, SgNodeDesc::Camera(_) | SgNodeDesc::Light(_)));
-        if !view_only {
-            self.revision += 1;
+        match change {
+            Change::Nothing | Change::View => {}
+            Change::Moved(m) => {
+                if self.moves.len() == MOVE_LOG {
+                    self.moves.pop_front();
+                    self.moves_first += 1;
+                }
+                self.moves.push_back(m);
+            }
+            Change::Structure => {
+                self.revision += 1;
+                // A new revision re-extracts everything: the moves before it are moot.
+                self.moves_first = self.move_seq();
+                self.moves.clear();
+            }
         }
         Ok(())
     }
@@ -279,7 +384,7 @@ impl SceneGraph {
     }
 
     /// True when `ancestor` is `id` or one of its ancestors.
-    fn is_ancestor_or_self(&self, ancestor: NodeId, mut id: NodeId) -> bool {
+    pub(crate) fn is_ancestor_or_self(&self, ancestor: NodeId, mut id: NodeId) -> bool {
         loop {
             if id == ancestor {
                 return true;

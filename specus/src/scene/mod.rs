@@ -30,7 +30,7 @@ pub use extract::{
     Anchoring, Drawable, Extracted, ExtractedCamera, ExtractedLight, ExtractedLighter,
     ExtractedProjector, ExtractedShadower, transform_matrix,
 };
-pub use graph::SceneGraph;
+pub use graph::{MOVE_LOG, Move, SceneGraph};
 pub use hash::{ContentKey, Fnv1a, content_key, keys_digest};
 pub use node::Node;
 pub use pick::{Pick, PickError, pixel_ray};

@@ -133,6 +133,9 @@ impl SceneGraph {
             miss2 <= radius * radius * (1.0 + 1e-9) + 1e-18 && along + radius >= 0.0
         };
         for d in &frame.drawables {
+            if !d.shown {
+                continue;
+            }
             // The extraction's bounds first: most meshes are missed by every ray, and are not
             // transformed at all.
             if let Some(b) = d.bounds {

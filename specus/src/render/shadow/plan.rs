@@ -76,7 +76,7 @@ pub(crate) fn plan_shadows(
         let mut receivers = Vec::new();
         let mut casters: Vec<(usize, BoundingSphere)> = Vec::new();
         for (i, d) in ex.drawables.iter().enumerate() {
-            let Some(b) = d.bounds.filter(|_| d.shadowers & bit != 0) else {
+            let Some(b) = d.bounds.filter(|_| d.shown && d.shadowers & bit != 0) else {
                 continue;
             };
             if visible.get(i).copied().unwrap_or(false) {
