@@ -219,6 +219,12 @@ fn vs_main(
     return out;
 }
 
+// The shadow depth pass of opaque casters: only the position, nothing for a fragment stage.
+@vertex
+fn vs_depth(@location(0) position: vec3<f32>, @builtin(instance_index) instance: u32) -> @builtin(position) vec4<f32> {
+    return frame.view_proj * (instances[instance].model * vec4<f32>(position, 1.0));
+}
+
 // The light's scale at a point (fixed-function): attenuation 1 / (kc + kl d + kq d^2) for point and
 // spot lights, times the spot factor max(-L.D, 0)^exponent inside the cone (-L.D >= cos cutoff) and 0
 // outside; 1 for directional lights. `l` is the unit vector from the point towards the light.

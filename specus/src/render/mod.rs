@@ -683,7 +683,7 @@ impl Renderer {
         let total = self.prepared.drawables();
         let stats = &mut self.resources.stats;
         stats.visible_objects = visible;
-        stats.culled_objects = total - visible;
+        stats.culled_objects = total.saturating_sub(visible);
         stats.draws = plan.batches.len();
         stats.triangles = main;
         stats.shadow_maps = shadows.len();

@@ -47,6 +47,8 @@ fn depth_texture(device: &wgpu::Device, size: (u32, u32)) -> wgpu::TextureView {
     super::shadow_mask::target(device, "specus shadow map", size, SHADOW_FORMAT)
 }
 
+/// The depth pipeline: opaque casters (`fragment` `None`) run the position-only `vs_depth`, masked
+/// ones the mesh vertex shader for their coverage's UVs.
 fn depth_pipeline(
     device: &wgpu::Device,
     p: &MeshPipeline,
@@ -57,7 +59,11 @@ fn depth_pipeline(
         layout: Some(&p.layout),
         vertex: wgpu::VertexState {
             module: &p.shader,
-            entry_point: Some("vs_main"),
+            entry_point: Some(if fragment.is_some() {
+                "vs_main"
+            } else {
+                "vs_depth"
+            }),
             compilation_options: Default::default(),
             buffers: &[Some(vertex_layout())],
         },
