@@ -547,7 +547,9 @@ fn measure_times(
             let gpu_times = r.gpu_times(gpu).map_err(|e| anyhow!("{e}"))?;
             if k >= WARM_FRAMES {
                 samples.wall.push(wall);
-                samples.cpu.push((stats.build_ns + stats.submit_ns) as f64 / 1e6);
+                samples
+                    .cpu
+                    .push((stats.build_ns + stats.submit_ns) as f64 / 1e6);
                 if let Some(g) = gpu_times {
                     samples.gpu.push(g.total_ms());
                     samples.maps.push(g.shadow_maps_ms + g.shadow_mask_ms);

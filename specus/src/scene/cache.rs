@@ -128,9 +128,12 @@ impl ExtractCache {
                         self.moved.push(i);
                     }
                     // Without primitives a mesh is no drawable; shown, one left out is wanted.
-                    None if shown && node.children().iter().any(|&c| {
-                        scene.node(c).is_some_and(|n| n.kind() == SgNodeKind::Primitives)
-                    }) =>
+                    None if shown
+                        && node.children().iter().any(|&c| {
+                            scene
+                                .node(c)
+                                .is_some_and(|n| n.kind() == SgNodeKind::Primitives)
+                        }) =>
                     {
                         return false;
                     }
@@ -138,9 +141,9 @@ impl ExtractCache {
                 },
                 SgNodeKind::Group => {
                     for &c in node.children() {
-                        let local = scene.node(c).map_or(DMat4::IDENTITY, |n| {
-                            local_matrix(n.desc())
-                        });
+                        let local = scene
+                            .node(c)
+                            .map_or(DMat4::IDENTITY, |n| local_matrix(n.desc()));
                         stack.push((c, world * local, shown));
                     }
                 }
@@ -165,7 +168,6 @@ impl ExtractCache {
     pub fn invalidate(&mut self) {
         self.revision = None;
     }
-
 
     /// The parent of the first camera among the extracted view nodes (the anchor, unless the
     /// structure changed, which changes the revision).
@@ -333,7 +335,9 @@ mod tests {
         let revision = sg.revision();
         let mut s = 7u64;
         let mut next = move || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             s >> 33
         };
         for frame in 0..40 {
@@ -347,60 +351,139 @@ mod tests {
                     _ => g + 11 + 10 * (next() % 3) as u32,
                 };
                 let desc = if sg.node(NodeId(target)).map(|n| n.kind()) == Some(SgNodeKind::Mesh) {
-                    SgNodeDesc::Mesh { transform: at(x, 1.0) }
+                    SgNodeDesc::Mesh {
+                        transform: at(x, 1.0),
+                    }
                 } else {
-                    SgNodeDesc::Group { transform: at(x, 2.0) }
+                    SgNodeDesc::Group {
+                        transform: at(x, 2.0),
+                    }
                 };
                 move_to(&mut sg, target, desc);
             }
-            assert!(!cache.refresh(&sg, Anchoring::Camera), "frame {frame}: moved, not re-extracted");
+            assert!(
+                !cache.refresh(&sg, Anchoring::Camera),
+                "frame {frame}: moved, not re-extracted"
+            );
             assert!(!cache.moved().is_empty());
             let fresh = sg.extract_frame(Anchoring::Camera);
-            assert_eq!(cache.extracted().drawables, fresh.drawables, "frame {frame}");
+            assert_eq!(
+                cache.extracted().drawables,
+                fresh.drawables,
+                "frame {frame}"
+            );
         }
         assert_eq!(sg.revision(), revision, "moves leave the revision");
         // The same transform again, a repeated visibility or initialization: nothing at all.
         let same = sg.node(NodeId(100)).and_then(|n| n.desc()).cloned();
         move_to(&mut sg, 100, same.expect("desc"));
-        sg.apply(&SgMessage::SetSgNodeVisible { id: NodeId(100), visible: true }).expect("show");
-        sg.apply(&SgMessage::InitializeSgNode { id: NodeId(100) }).expect("init");
+        sg.apply(&SgMessage::SetSgNodeVisible {
+            id: NodeId(100),
+            visible: true,
+        })
+        .expect("show");
+        sg.apply(&SgMessage::InitializeSgNode { id: NodeId(100) })
+            .expect("init");
         assert_eq!(sg.revision(), revision);
         assert!(!cache.refresh(&sg, Anchoring::Camera));
         assert!(cache.moved().is_empty());
         // Moving the camera's group (the anchor) moves everything else in its frame: re-extracted.
-        move_to(&mut sg, 1, SgNodeDesc::Group { transform: at(2e9, 5.0) });
+        move_to(
+            &mut sg,
+            1,
+            SgNodeDesc::Group {
+                transform: at(2e9, 5.0),
+            },
+        );
         assert!(cache.refresh(&sg, Anchoring::Camera));
-        assert_eq!(cache.extracted().drawables, sg.extract_frame(Anchoring::Camera).drawables);
+        assert_eq!(
+            cache.extracted().drawables,
+            sg.extract_frame(Anchoring::Camera).drawables
+        );
         // Hiding and showing a plain subtree (groups and meshes only) and moving it while hidden
         // follow too: its drawables are kept, not shown.
         let fresh = |sg: &SceneGraph| sg.extract_frame(Anchoring::Camera).drawables;
-        sg.apply(&SgMessage::SetSgNodeVisible { id: NodeId(200), visible: false }).expect("hide");
-        assert!(!cache.refresh(&sg, Anchoring::Camera), "hiding a plain subtree");
+        sg.apply(&SgMessage::SetSgNodeVisible {
+            id: NodeId(200),
+            visible: false,
+        })
+        .expect("hide");
+        assert!(
+            !cache.refresh(&sg, Anchoring::Camera),
+            "hiding a plain subtree"
+        );
         assert_eq!(cache.moved().len(), 3);
         assert_eq!(cache.extracted().drawables, fresh(&sg));
-        assert_eq!(cache.extracted().drawables.iter().filter(|d| !d.shown).count(), 3);
-        move_to(&mut sg, 210, SgNodeDesc::Group { transform: at(-9.0, 9.0) });
+        assert_eq!(
+            cache
+                .extracted()
+                .drawables
+                .iter()
+                .filter(|d| !d.shown)
+                .count(),
+            3
+        );
+        move_to(
+            &mut sg,
+            210,
+            SgNodeDesc::Group {
+                transform: at(-9.0, 9.0),
+            },
+        );
         assert!(!cache.refresh(&sg, Anchoring::Camera));
         assert_eq!(cache.extracted().drawables, fresh(&sg));
-        sg.apply(&SgMessage::SetSgNodeVisible { id: NodeId(200), visible: true }).expect("show");
+        sg.apply(&SgMessage::SetSgNodeVisible {
+            id: NodeId(200),
+            visible: true,
+        })
+        .expect("show");
         assert!(!cache.refresh(&sg, Anchoring::Camera), "showing it again");
         assert_eq!(cache.extracted().drawables, fresh(&sg));
         assert!(cache.extracted().drawables.iter().all(|d| d.shown));
         // A subtree hidden with a light in it is left out, and showing it re-extracts.
-        add(&mut sg, 250, SgNodeDesc::Light(LightDesc::Ambient { color: [0.1; 3] }), 200);
-        sg.apply(&SgMessage::SetSgNodeVisible { id: NodeId(200), visible: false }).expect("hide");
+        add(
+            &mut sg,
+            250,
+            SgNodeDesc::Light(LightDesc::Ambient { color: [0.1; 3] }),
+            200,
+        );
+        sg.apply(&SgMessage::SetSgNodeVisible {
+            id: NodeId(200),
+            visible: false,
+        })
+        .expect("hide");
         assert!(cache.refresh(&sg, Anchoring::Camera), "a light was added");
         assert_eq!(cache.extracted().drawables, fresh(&sg));
-        assert_eq!(cache.extracted().drawables.len(), 9, "not kept: it holds a light");
-        sg.apply(&SgMessage::SetSgNodeVisible { id: NodeId(200), visible: true }).expect("show");
-        assert!(cache.refresh(&sg, Anchoring::Camera), "not plain: re-extracted");
+        assert_eq!(
+            cache.extracted().drawables.len(),
+            9,
+            "not kept: it holds a light"
+        );
+        sg.apply(&SgMessage::SetSgNodeVisible {
+            id: NodeId(200),
+            visible: true,
+        })
+        .expect("show");
+        assert!(
+            cache.refresh(&sg, Anchoring::Camera),
+            "not plain: re-extracted"
+        );
         assert_eq!(cache.extracted().drawables, fresh(&sg));
         assert_eq!(cache.extracted().lights.len(), 1);
         // A cache further behind than the move log re-extracts.
         for k in 0..crate::scene::graph::MOVE_LOG + 1 {
-            move_to(&mut sg, 300, SgNodeDesc::Group { transform: at(k as f64, 0.0) });
+            move_to(
+                &mut sg,
+                300,
+                SgNodeDesc::Group {
+                    transform: at(k as f64, 0.0),
+                },
+            );
         }
         assert!(cache.refresh(&sg, Anchoring::Camera), "fell behind the log");
-        assert_eq!(cache.extracted().drawables, sg.extract_frame(Anchoring::Camera).drawables);
+        assert_eq!(
+            cache.extracted().drawables,
+            sg.extract_frame(Anchoring::Camera).drawables
+        );
     }
 }

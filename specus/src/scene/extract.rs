@@ -377,8 +377,12 @@ impl SceneGraph {
         };
         let mut stack: Vec<(NodeId, DMat4, SubtreeState, bool)> =
             vec![(NodeId::ROOT, DMat4::IDENTITY, (None, None, 0, None), true)];
-        while let Some((id, parent_world, (parent_fog, parent_projector, shadowers, lighter), shown)) =
-            stack.pop()
+        while let Some((
+            id,
+            parent_world,
+            (parent_fog, parent_projector, shadowers, lighter),
+            shown,
+        )) = stack.pop()
         {
             let Some(node) = self.nodes.get(&id) else {
                 continue;
@@ -678,9 +682,14 @@ impl SceneGraph {
             match node.kind {
                 SgNodeKind::Group | SgNodeKind::Mesh | SgNodeKind::Material => {}
                 SgNodeKind::Primitives => continue,
-                SgNodeKind::Texture if node.desc.as_ref().is_some_and(|d| {
-                    matches!(d, SgNodeDesc::Texture(_))
-                }) => continue,
+                SgNodeKind::Texture
+                    if node
+                        .desc
+                        .as_ref()
+                        .is_some_and(|d| matches!(d, SgNodeDesc::Texture(_))) =>
+                {
+                    continue;
+                }
                 _ => return false,
             }
             stack.extend(node.children.iter().copied());

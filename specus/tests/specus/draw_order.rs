@@ -206,19 +206,55 @@ fn moved_groups_and_meshes_draw_as_a_fresh_renderer_draws_them() {
         color: [0.8; 3],
     };
     node(&mut sg, 2, SgNodeDesc::Light(sun), 0);
-    node(&mut sg, 3, SgNodeDesc::Shadower(ShadowerDesc::new(NodeId(2))), 0);
+    node(
+        &mut sg,
+        3,
+        SgNodeDesc::Shadower(ShadowerDesc::new(NodeId(2))),
+        0,
+    );
     // Turned about Z by `at[0]` radians, so that a move turns the panels too.
     let group = |at: [f64; 3]| SgNodeDesc::Group {
         transform: Transform {
-            rotation: [0.0, 0.0, (at[0] as f32 / 2.0).sin(), (at[0] as f32 / 2.0).cos()],
+            rotation: [
+                0.0,
+                0.0,
+                (at[0] as f32 / 2.0).sin(),
+                (at[0] as f32 / 2.0).cos(),
+            ],
             ..Transform::from_translation(at)
         },
     };
     node(&mut sg, 10, group([0.0; 3]), 0);
-    panel(&mut sg, 20, [-0.6, 0.5, 0.0], 0.3, matte([0.9, 0.2, 0.1, 1.0]));
-    panel(&mut sg, 30, [0.6, 0.5, 0.2], 0.3, glow([0.1, 0.3, 0.9], 0.5, true));
-    element(&mut sg, 40, 10, [0.0, 1.0, -0.4], matte([0.2, 0.8, 0.2, 1.0]), quad(0.25));
-    element(&mut sg, 50, 10, [0.3, 1.5, 0.3], matte([0.8, 0.8, 0.2, 1.0]), quad(0.2));
+    panel(
+        &mut sg,
+        20,
+        [-0.6, 0.5, 0.0],
+        0.3,
+        matte([0.9, 0.2, 0.1, 1.0]),
+    );
+    panel(
+        &mut sg,
+        30,
+        [0.6, 0.5, 0.2],
+        0.3,
+        glow([0.1, 0.3, 0.9], 0.5, true),
+    );
+    element(
+        &mut sg,
+        40,
+        10,
+        [0.0, 1.0, -0.4],
+        matte([0.2, 0.8, 0.2, 1.0]),
+        quad(0.25),
+    );
+    element(
+        &mut sg,
+        50,
+        10,
+        [0.3, 1.5, 0.3],
+        matte([0.8, 0.8, 0.2, 1.0]),
+        quad(0.2),
+    );
     let mut follower = Renderer::new(&g, W, H).expect("renderer");
     let first = follower.render(&g, &sg).expect("frame 0");
     let revision = sg.revision();
@@ -234,10 +270,17 @@ fn moved_groups_and_meshes_draw_as_a_fresh_renderer_draws_them() {
         visible,
     };
     let steps = [
-        vec![set(10, group([0.2, 0.0, 0.1])), set(20, mesh([-0.5, 0.4, 0.1]))],
+        vec![
+            set(10, group([0.2, 0.0, 0.1])),
+            set(20, mesh([-0.5, 0.4, 0.1])),
+        ],
         vec![set(30, mesh([50.0, 0.5, 0.0])), show(20, false)],
         vec![show(10, false), set(10, group([-0.3, 0.2, -0.1]))],
-        vec![show(10, true), show(20, true), set(30, mesh([0.4, 0.3, -0.2]))],
+        vec![
+            show(10, true),
+            show(20, true),
+            set(30, mesh([0.4, 0.3, -0.2])),
+        ],
     ];
     let mut last = first.clone();
     for (k, msgs) in steps.iter().enumerate() {

@@ -37,7 +37,7 @@ mod tests {
                 s ^= s << 13;
                 s ^= s >> 7;
                 s ^= s << 17;
-                f64::from(u8::from(s % 3 != 0))
+                f64::from(u8::from(!s.is_multiple_of(3)))
             })
             .collect()
     }
@@ -63,7 +63,9 @@ mod tests {
         let m = map(n, 0x5eed);
         let mut s = 0x1234_5678_u64;
         let mut next = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
         for r in 0..4u32 {
