@@ -133,9 +133,8 @@ impl Detail {
                 what: "an orbiting cellula's parent must be neither rotated nor scaled".into(),
             });
         }
-        tree.set_motion(id, motion)?;
-        tree.update_radii(0.0)?;
-        Ok(())
+        tree.move_cellula(id, motion, 0.0)
+
     }
 
     /// Adds a time period to instance `i`'s cellula: from `start` its content is `tag`. Starts must

@@ -161,6 +161,9 @@ pub struct CellulaTree {
     nodes: Vec<Cellula>,
     /// Bumped by every change of shape or geometry (see [`CellulaTree::revision`]).
     revision: u64,
+    /// Whether some enclosing radius may be out of date (a child added, an own radius set, a
+    /// motion set, since the last [`CellulaTree::update_radii`]).
+    radii_stale: bool,
 }
 
 fn check_spec(id: CellulaId, spec: &CellulaSpec) -> Result<(), CellulaError> {
@@ -189,6 +192,7 @@ impl CellulaTree {
         let mut tree = CellulaTree {
             nodes: Vec::new(),
             revision: 0,
+            radii_stale: false,
         };
         tree.push(None, 0, root);
         Ok(tree)
@@ -227,6 +231,7 @@ impl CellulaTree {
         let id = self.push(Some(parent), depth, spec);
         self.nodes[parent.index()].children.push(id);
         self.revision += 1;
+        self.radii_stale = true;
         Ok(id)
     }
 
@@ -278,6 +283,7 @@ impl CellulaTree {
         })?;
         self.nodes[id.index()].motion = motion;
         self.revision += 1;
+        self.radii_stale = true;
         Ok(())
     }
 
@@ -294,6 +300,7 @@ impl CellulaTree {
         }
         self.nodes[id.index()].own_radius = own_radius;
         self.revision += 1;
+        self.radii_stale = true;
         Ok(())
     }
 
@@ -352,6 +359,30 @@ impl CellulaTree {
         for i in (0..self.nodes.len()).rev() {
             self.update_radius(CellulaId(i as u32), t)?;
         }
+        self.radii_stale = false;
+        Ok(())
+    }
+
+    /// Sets the motion of `id` and brings the enclosing radii up to date: only its ancestors' when
+    /// every other radius was (up the chain, stopping where one does not change), else all of
+    /// them. The radii come out the same, bit for bit, as `set_motion` then `update_radii` (a
+    /// radius depends only on its own content and its children's), for a moved car's one chain
+    /// instead of the whole city.
+    pub fn move_cellula(&mut self, id: CellulaId, motion: Motion, t: f64) -> Result<(), CellulaError> {
+        let stale = self.radii_stale;
+        self.set_motion(id, motion)?;
+        if stale {
+            return self.update_radii(t);
+        }
+        let mut cur = self.nodes[id.index()].parent;
+        while let Some(p) = cur {
+            let before = self.nodes[p.index()].radius;
+            if self.update_radius(p, t)?.to_bits() == before.to_bits() {
+                break;
+            }
+            cur = self.nodes[p.index()].parent;
+        }
+        self.radii_stale = false;
         Ok(())
     }
 
@@ -396,5 +427,66 @@ impl CellulaTree {
         }
         out.sort_by_key(|p| p.cellula);
         Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Moving cellulae one at a time updates the same radii, bit for bit, as recomputing them all.
+    #[test]
+    fn a_move_updates_the_radii_as_a_full_update_does() {
+        let mut tree = CellulaTree::new(CellulaSpec::fixed("root", DVec3::ZERO, 1.0)).expect("root");
+        let mut s = 0x9e37_79b9_u64;
+        let mut next = move || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for i in 1..400u32 {
+            let parent = CellulaId((next() * f64::from(i)) as u32);
+            let at = DVec3::new(next() * 100.0, next() * 100.0, 0.0);
+            let spec = CellulaSpec::fixed(&format!("c{i}"), at, next() * 5.0);
+            tree.add_child(parent, spec).expect("child");
+        }
+        tree.update_radii(0.0).expect("radii");
+        let mut full = tree.clone();
+        let mut shrank = false;
+        for k in 0..500 {
+            let id = CellulaId(1 + (next() * 398.0) as u32);
+            // Mostly nearby, now and then far out and back (radii grow and shrink).
+            let r = if k % 50 == 0 { 5000.0 } else { 100.0 };
+            let motion = Motion::Fixed {
+                position: DVec3::new(next() * r, next() * r, next() * 10.0),
+            };
+            let before = tree.node(CellulaId::ROOT).radius;
+            tree.move_cellula(id, motion, 0.0).expect("move");
+            shrank |= tree.node(CellulaId::ROOT).radius < before;
+            full.set_motion(id, motion).expect("motion");
+            full.update_radii(0.0).expect("radii");
+            for i in 0..tree.len() {
+                let c = CellulaId(i as u32);
+                assert_eq!(
+                    tree.node(c).radius.to_bits(),
+                    full.node(c).radius.to_bits(),
+                    "move {k} of cellula {}: cellula {i}",
+                    id.0
+                );
+            }
+        }
+        assert!(shrank, "some move shrank the root's radius");
+        // A child added since the last update: the next move updates everything.
+        tree.add_child(CellulaId(3), CellulaSpec::fixed("late", DVec3::new(9e3, 0.0, 0.0), 1.0))
+            .expect("child");
+        full.add_child(CellulaId(3), CellulaSpec::fixed("late", DVec3::new(9e3, 0.0, 0.0), 1.0))
+            .expect("child");
+        let motion = Motion::Fixed { position: DVec3::ONE };
+        tree.move_cellula(CellulaId(200), motion, 0.0).expect("move");
+        full.set_motion(CellulaId(200), motion).expect("motion");
+        full.update_radii(0.0).expect("radii");
+        for i in 0..tree.len() {
+            let c = CellulaId(i as u32);
+            assert_eq!(tree.node(c).radius.to_bits(), full.node(c).radius.to_bits(), "cellula {i}");
+        }
     }
 }
