@@ -134,7 +134,6 @@ impl Detail {
             });
         }
         tree.move_cellula(id, motion, 0.0)
-
     }
 
     /// Adds a time period to instance `i`'s cellula: from `start` its content is `tag`. Starts must

@@ -368,7 +368,12 @@ impl CellulaTree {
     /// them. The radii come out the same, bit for bit, as `set_motion` then `update_radii` (a
     /// radius depends only on its own content and its children's), for a moved car's one chain
     /// instead of the whole city.
-    pub fn move_cellula(&mut self, id: CellulaId, motion: Motion, t: f64) -> Result<(), CellulaError> {
+    pub fn move_cellula(
+        &mut self,
+        id: CellulaId,
+        motion: Motion,
+        t: f64,
+    ) -> Result<(), CellulaError> {
         let stale = self.radii_stale;
         self.set_motion(id, motion)?;
         if stale {
@@ -437,10 +442,13 @@ mod tests {
     /// Moving cellulae one at a time updates the same radii, bit for bit, as recomputing them all.
     #[test]
     fn a_move_updates_the_radii_as_a_full_update_does() {
-        let mut tree = CellulaTree::new(CellulaSpec::fixed("root", DVec3::ZERO, 1.0)).expect("root");
+        let mut tree =
+            CellulaTree::new(CellulaSpec::fixed("root", DVec3::ZERO, 1.0)).expect("root");
         let mut s = 0x9e37_79b9_u64;
         let mut next = move || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
         for i in 1..400u32 {
@@ -476,17 +484,30 @@ mod tests {
         }
         assert!(shrank, "some move shrank the root's radius");
         // A child added since the last update: the next move updates everything.
-        tree.add_child(CellulaId(3), CellulaSpec::fixed("late", DVec3::new(9e3, 0.0, 0.0), 1.0))
-            .expect("child");
-        full.add_child(CellulaId(3), CellulaSpec::fixed("late", DVec3::new(9e3, 0.0, 0.0), 1.0))
-            .expect("child");
-        let motion = Motion::Fixed { position: DVec3::ONE };
-        tree.move_cellula(CellulaId(200), motion, 0.0).expect("move");
+        tree.add_child(
+            CellulaId(3),
+            CellulaSpec::fixed("late", DVec3::new(9e3, 0.0, 0.0), 1.0),
+        )
+        .expect("child");
+        full.add_child(
+            CellulaId(3),
+            CellulaSpec::fixed("late", DVec3::new(9e3, 0.0, 0.0), 1.0),
+        )
+        .expect("child");
+        let motion = Motion::Fixed {
+            position: DVec3::ONE,
+        };
+        tree.move_cellula(CellulaId(200), motion, 0.0)
+            .expect("move");
         full.set_motion(CellulaId(200), motion).expect("motion");
         full.update_radii(0.0).expect("radii");
         for i in 0..tree.len() {
             let c = CellulaId(i as u32);
-            assert_eq!(tree.node(c).radius.to_bits(), full.node(c).radius.to_bits(), "cellula {i}");
+            assert_eq!(
+                tree.node(c).radius.to_bits(),
+                full.node(c).radius.to_bits(),
+                "cellula {i}"
+            );
         }
     }
 }
