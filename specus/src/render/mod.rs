@@ -565,7 +565,7 @@ impl Renderer {
         }
         // Pass 1: the shadow maps. With live view textures, which sample them and draw in their
         // own submissions, they are submitted first; otherwise they lead the frame's one
-        // submission (a second submission cost the GPU machine ~0.1 ms a frame).
+        // submission.
         if !shadow_plans.is_empty() {
             self.shadow_maps.encode(
                 &mut encoder,
