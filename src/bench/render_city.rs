@@ -17,6 +17,9 @@
 //!   frame's passes (timestamps between them, NaN where the adapter has none), of it
 //!   `gpu_shadow_maps_ms` the shadow maps'.
 //! - `buildings`, `frames`, `draw_calls`, `triangles`, `shadow_triangles`: of the last frame.
+//! - `reextracted_frames`: the measured frames that extracted the scene anew (its structure
+//!   changed: generation created or deleted nodes); `moved_drawables_per_frame`: the drawables the
+//!   others moved, showed or hid in place, on average.
 
 use std::time::Instant;
 
@@ -58,6 +61,7 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
     renderer.enable_gpu_timer(gpu);
     let mut samples: Vec<[f64; 13]> = Vec::new();
     let mut stats = renderer.stats();
+    let (mut reextracted, mut moved) = (0usize, 0usize);
     for frame in 0..WARM + frames {
         let t0 = Instant::now();
         let produced = session.tick(session.tick_for(frame))?;
@@ -78,6 +82,8 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
         if frame < WARM {
             continue;
         }
+        reextracted += usize::from(stats.reextracted);
+        moved += stats.moved_drawables;
         let ms = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e3;
         let ns = |n: u64| n as f64 / 1e6;
         samples.push([
@@ -125,6 +131,11 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
     }
     report.metric("moving_city.buildings", f64::from(4 * blocks * blocks));
     report.metric("moving_city.frames", frames as f64);
+    report.metric("moving_city.reextracted_frames", reextracted as f64);
+    report.metric(
+        "moving_city.moved_drawables_per_frame",
+        moved as f64 / frames as f64,
+    );
     report.metric("moving_city.draw_calls", stats.draws as f64);
     report.metric("moving_city.triangles", stats.triangles as f64);
     report.metric(

@@ -437,7 +437,10 @@ impl Renderer {
 
     fn encode_and_submit(&mut self, gpu: &Gpu, scene: &SceneGraph) -> Result<(), RenderError> {
         let start = Instant::now();
-        if self.cache.refresh(scene, self.settings.anchoring) {
+        let reextracted = self.cache.refresh(scene, self.settings.anchoring);
+        self.resources.stats.reextracted = reextracted;
+        self.resources.stats.moved_drawables = self.cache.moved().len();
+        if reextracted {
             self.overrides.apply(self.cache.extracted_mut());
             self.sh_lighting
                 .prepare_extraction(&gpu.device, scene, self.cache.extracted());

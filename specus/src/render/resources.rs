@@ -67,6 +67,10 @@ pub struct RenderStats {
     /// Wall time of the last frame's `queue.submit`, in ns (on a GL backend it includes the driver's
     /// processing of the commands).
     pub submit_ns: u64,
+    /// Whether the last frame extracted the scene anew (its structure or meshes changed), and the
+    /// drawables it moved, showed or hid without re-extracting otherwise.
+    pub reextracted: bool,
+    pub moved_drawables: usize,
 }
 
 impl RenderStats {
