@@ -164,7 +164,17 @@ pub struct CellulaTree {
     /// Whether some enclosing radius may be out of date (a child added, an own radius set, a
     /// motion set, since the last [`CellulaTree::update_radii`]).
     radii_stale: bool,
+    /// The cellulae whose motion or radius [`CellulaTree::move_cellula`] changed, each with the
+    /// revision after the change; they hold every change since revision `log_from` (see
+    /// [`CellulaTree::changes_since`]).
+    log: std::collections::VecDeque<(u64, CellulaId)>,
+    log_from: u64,
+    /// Inside [`CellulaTree::move_cellula`]: its changes are logged, not forgotten.
+    logging: bool,
 }
+
+/// How many changes [`CellulaTree::changes_since`] remembers.
+const CHANGE_LOG: usize = 1 << 16;
 
 fn check_spec(id: CellulaId, spec: &CellulaSpec) -> Result<(), CellulaError> {
     let bad = |what: &str| CellulaError::Invalid {
@@ -193,6 +203,9 @@ impl CellulaTree {
             nodes: Vec::new(),
             revision: 0,
             radii_stale: false,
+            log: std::collections::VecDeque::new(),
+            log_from: 0,
+            logging: false,
         };
         tree.push(None, 0, root);
         Ok(tree)
@@ -232,6 +245,7 @@ impl CellulaTree {
         self.nodes[parent.index()].children.push(id);
         self.revision += 1;
         self.radii_stale = true;
+        self.forget_changes();
         Ok(id)
     }
 
@@ -284,6 +298,7 @@ impl CellulaTree {
         self.nodes[id.index()].motion = motion;
         self.revision += 1;
         self.radii_stale = true;
+        self.forget_changes();
         Ok(())
     }
 
@@ -301,6 +316,7 @@ impl CellulaTree {
         self.nodes[id.index()].own_radius = own_radius;
         self.revision += 1;
         self.radii_stale = true;
+        self.forget_changes();
         Ok(())
     }
 
@@ -349,8 +365,41 @@ impl CellulaTree {
         if r.to_bits() != self.nodes[id.index()].radius.to_bits() {
             self.nodes[id.index()].radius = r;
             self.revision += 1;
+            self.forget_changes();
         }
         Ok(r)
+    }
+
+    /// The log no longer holds every change: changes since now only (unless the change is being
+    /// logged).
+    fn forget_changes(&mut self) {
+        if !self.logging {
+            self.log.clear();
+            self.log_from = self.revision;
+        }
+    }
+
+    /// Logs that `id`'s motion or radius changed (the revision already bumped).
+    fn log_change(&mut self, id: CellulaId) {
+        if self.log.len() == CHANGE_LOG
+            && let Some((r, _)) = self.log.pop_front()
+        {
+            self.log_from = r;
+        }
+        self.log.push_back((self.revision, id));
+    }
+
+    /// The cellulae whose motion or radius alone changed since revision `revision` (repeats
+    /// included, no other change in between), or `None` when something else changed since (a
+    /// child added, an own radius or motion set other than by [`Self::move_cellula`]) or the log
+    /// no longer reaches back that far.
+    pub fn changes_since(&self, revision: u64) -> Option<impl Iterator<Item = CellulaId> + '_> {
+        (revision >= self.log_from && revision <= self.revision).then(|| {
+            self.log
+                .iter()
+                .filter(move |(r, _)| *r > revision)
+                .map(|&(_, id)| id)
+        })
     }
 
     /// Recomputes every enclosing radius, leaves first.
@@ -374,17 +423,27 @@ impl CellulaTree {
         motion: Motion,
         t: f64,
     ) -> Result<(), CellulaError> {
-        let stale = self.radii_stale;
-        self.set_motion(id, motion)?;
-        if stale {
+        if self.radii_stale {
+            self.set_motion(id, motion)?;
             return self.update_radii(t);
         }
+        // A move and the radii it changes, logged instead of forgetting the log.
+        self.logging = true;
+        let moved = self.move_logged(id, motion, t);
+        self.logging = false;
+        moved
+    }
+
+    fn move_logged(&mut self, id: CellulaId, motion: Motion, t: f64) -> Result<(), CellulaError> {
+        self.set_motion(id, motion)?;
+        self.log_change(id);
         let mut cur = self.nodes[id.index()].parent;
         while let Some(p) = cur {
             let before = self.nodes[p.index()].radius;
             if self.update_radius(p, t)?.to_bits() == before.to_bits() {
                 break;
             }
+            self.log_change(p);
             cur = self.nodes[p.index()].parent;
         }
         self.radii_stale = false;
@@ -483,6 +542,33 @@ mod tests {
             }
         }
         assert!(shrank, "some move shrank the root's radius");
+        // The log holds the moves and the radii they changed; anything else forgets it.
+        let before = tree.revision();
+        let motion = Motion::Fixed {
+            position: DVec3::splat(2.0),
+        };
+        tree.move_cellula(CellulaId(150), motion, 0.0)
+            .expect("move");
+        let logged: Vec<CellulaId> = tree.changes_since(before).expect("logged").collect();
+        assert_eq!(logged.first(), Some(&CellulaId(150)));
+        assert!(
+            logged[1..].iter().all(|&c| c.0 < 150),
+            "then ancestors: {logged:?}"
+        );
+        assert!(
+            tree.changes_since(tree.revision())
+                .expect("now")
+                .next()
+                .is_none()
+        );
+        tree.set_own_radius(CellulaId(150), 3.0).expect("radius");
+        assert!(
+            tree.changes_since(before).is_none(),
+            "an own radius set is not logged"
+        );
+        full.set_motion(CellulaId(150), motion).expect("motion");
+        full.update_radii(0.0).expect("radii");
+        full.set_own_radius(CellulaId(150), 3.0).expect("radius");
         // A child added since the last update: the next move updates everything.
         tree.add_child(
             CellulaId(3),

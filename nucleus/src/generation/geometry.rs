@@ -42,7 +42,19 @@ pub(super) struct Geometry {
 
 impl Geometry {
     pub fn of(tree: &CellulaTree) -> Geometry {
-        let n = tree.len();
+        Self::of_cellulae(tree, tree.len(), tree.iter().map(|(_, c)| c))
+    }
+
+    /// The geometry of cellula `id` alone (arrays of one).
+    pub fn of_one(tree: &CellulaTree, id: CellulaId) -> Geometry {
+        Self::of_cellulae(tree, 1, std::iter::once(tree.node(id)))
+    }
+
+    fn of_cellulae<'a>(
+        tree: &CellulaTree,
+        n: usize,
+        cellulae: impl Iterator<Item = &'a crate::cellula::Cellula>,
+    ) -> Geometry {
         let mut g = Geometry {
             revision: tree.revision(),
             centre: Vec::with_capacity(n),
@@ -52,7 +64,7 @@ impl Geometry {
             moving: Vec::with_capacity(n),
             spinning: Vec::with_capacity(n),
         };
-        for (_, c) in tree.iter() {
+        for c in cellulae {
             let kind = if c.is_animated() {
                 FrameKind::Animated
             } else if c.orientation(0.0) == DQuat::IDENTITY {

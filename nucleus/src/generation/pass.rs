@@ -304,6 +304,64 @@ impl Generator {
         self.anim_below = below;
     }
 
+    /// Takes the cellulae that only moved or changed radius since the geometry's revision
+    /// ([`CellulaTree::changes_since`]) into the geometry and what is derived from it, and marks
+    /// them and their ancestors for re-evaluation, so that the next walk re-scores what a move
+    /// changed and no more; false (nothing done) where the tree changed otherwise, or a cellula's
+    /// kind of frame or motion changed with it.
+    fn patch_geometry(&mut self, tree: &CellulaTree) -> bool {
+        let Some(changes) = tree.changes_since(self.geo.revision) else {
+            return false;
+        };
+        let mut ids: Vec<CellulaId> = changes.collect();
+        ids.sort_unstable_by_key(|c| c.0);
+        ids.dedup();
+        let fresh: Vec<(usize, Geometry)> = ids
+            .iter()
+            .map(|&c| (c.index(), Geometry::of_one(tree, c)))
+            .collect();
+        if fresh.iter().any(|(i, g)| {
+            *i >= self.n
+                || g.kind[0] != self.geo.kind[*i]
+                || g.moving[0] != self.geo.moving[*i]
+                || g.spinning[0] != self.geo.spinning[*i]
+        }) {
+            return false;
+        }
+        for (i, g) in fresh {
+            self.geo.centre[i] = g.centre[0];
+            self.geo.radius[i] = g.radius[0];
+            self.geo.rot_inv[i] = g.rot_inv[0];
+            let w = self.importance[i] * self.geo.radius[i];
+            self.weight[i] = w;
+            let dist = |ms: f64| if ms > 0.0 { w / ms } else { f64::INFINITY };
+            let at = self.level_start[i] as usize + i;
+            self.thresh[at] = dist(self.min_score[i]);
+            let (a, b) = (
+                self.level_start[i] as usize,
+                self.level_start[i + 1] as usize,
+            );
+            for (k, j) in (a..b).enumerate() {
+                self.thresh[at + 1 + k] = dist(self.level_ms[j]);
+            }
+            let h = &mut self.hot[i];
+            h.centre = self.geo.centre[i];
+            h.radius = self.geo.radius[i];
+            h.weight = w;
+            // It and its ancestors are evaluated again (their scores and their children's changed).
+            let mut k = i;
+            loop {
+                self.valid[k] = false;
+                if k == 0 {
+                    break;
+                }
+                k = self.parent[k] as usize;
+            }
+        }
+        self.geo.revision = tree.revision();
+        true
+    }
+
     /// How many levels cellula `i` has.
     pub(super) fn level_count(&self, i: usize) -> usize {
         (self.level_start[i + 1] - self.level_start[i]) as usize
@@ -424,7 +482,7 @@ impl Generator {
         if !t.is_finite() {
             return Err(GenerationError::NonFiniteTime(t));
         }
-        if tree.revision() != self.geo.revision {
+        if tree.revision() != self.geo.revision && !self.patch_geometry(tree) {
             self.geo = Geometry::of(tree);
             self.derive_from_geometry();
             force = true;

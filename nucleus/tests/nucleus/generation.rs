@@ -475,6 +475,64 @@ fn incremental_update_equals_full_pass() {
     }
 }
 
+/// Cellulae moved one by one (`CellulaTree::move_cellula`, as cars drive) are patched into the
+/// generator's geometry and re-scored with their ancestors, not the whole world: pass 1 still
+/// equals a full pass at every tick, with far fewer evaluations.
+#[test]
+fn moved_cellulae_are_followed_as_a_full_pass_sees_them() {
+    let mut rng = Rng(0xca75);
+    for round in 0..12 {
+        let n = 200 + rng.below(1500) as usize;
+        let (mut tree, content) = random_world(&mut rng, n);
+        let budget = random_budget(&mut rng).add(&CostVector::new(5000, 50_000, 5000, 10));
+        let hyst = Hysteresis {
+            margin: 0,
+            updates: 1,
+        };
+        let leaf = CellulaId(rng.below(n as u64) as u32);
+        let me = UltranautPath::to_leaf(&tree, leaf, DVec3::ZERO).expect("path");
+        let mut inc = Generator::new(&tree, &content, budget, hyst).expect("gen");
+        inc.update(&tree, 0.0, &me).expect("update");
+        // The cars: fixed cellulae off the ultranaut's path.
+        let cars: Vec<CellulaId> = (1..n as u32)
+            .map(CellulaId)
+            .filter(|&c| {
+                matches!(tree.node(c).motion(), Motion::Fixed { .. }) && !me.cellulae().contains(&c)
+            })
+            .take(12)
+            .collect();
+        let (mut evaluated, mut forced) = (0, 0);
+        for tick in 0..60 {
+            for &c in &cars {
+                let Motion::Fixed { position } = *tree.node(c).motion() else {
+                    continue;
+                };
+                let step = rng.vec(tree.node(c).radius().max(1.0)) * 0.3;
+                tree.move_cellula(
+                    c,
+                    Motion::Fixed {
+                        position: position + step,
+                    },
+                    0.0,
+                )
+                .expect("move");
+            }
+            let stats = inc.update(&tree, 0.0, &me).expect("update");
+            evaluated += stats.evaluated;
+            let mut full = Generator::new(&tree, &content, budget, hyst).expect("gen");
+            forced += full.full(&tree, 0.0, &me).expect("full").evaluated;
+            let (a, b) = (inc.states(), full.states());
+            for (i, (a, b)) in a.iter().zip(&b).enumerate() {
+                assert_eq!(a, b, "round {round} tick {tick} cellula {i}");
+            }
+        }
+        assert!(
+            evaluated * 2 < forced,
+            "round {round}: {evaluated} evaluations in 60 ticks, {forced} in 60 full passes"
+        );
+    }
+}
+
 #[test]
 fn a_changed_tree_is_seen_by_the_next_update() {
     let mut rng = Rng(0xbeef);
