@@ -498,6 +498,17 @@ impl CellulaTree {
 mod tests {
     use super::*;
 
+    fn same_radii(a: &CellulaTree, b: &CellulaTree, what: &str) {
+        for i in 0..a.len() {
+            let c = CellulaId(i as u32);
+            assert_eq!(
+                a.node(c).radius.to_bits(),
+                b.node(c).radius.to_bits(),
+                "{what}: cellula {i}"
+            );
+        }
+    }
+
     /// Moving cellulae one at a time updates the same radii, bit for bit, as recomputing them all.
     #[test]
     fn a_move_updates_the_radii_as_a_full_update_does() {
@@ -531,15 +542,7 @@ mod tests {
             shrank |= tree.node(CellulaId::ROOT).radius < before;
             full.set_motion(id, motion).expect("motion");
             full.update_radii(0.0).expect("radii");
-            for i in 0..tree.len() {
-                let c = CellulaId(i as u32);
-                assert_eq!(
-                    tree.node(c).radius.to_bits(),
-                    full.node(c).radius.to_bits(),
-                    "move {k} of cellula {}: cellula {i}",
-                    id.0
-                );
-            }
+            same_radii(&tree, &full, &format!("move {k} of cellula {}", id.0));
         }
         assert!(shrank, "some move shrank the root's radius");
         // The log holds the moves and the radii they changed; anything else forgets it.
@@ -587,13 +590,6 @@ mod tests {
             .expect("move");
         full.set_motion(CellulaId(200), motion).expect("motion");
         full.update_radii(0.0).expect("radii");
-        for i in 0..tree.len() {
-            let c = CellulaId(i as u32);
-            assert_eq!(
-                tree.node(c).radius.to_bits(),
-                full.node(c).radius.to_bits(),
-                "cellula {i}"
-            );
-        }
+        same_radii(&tree, &full, "after a child was added");
     }
 }

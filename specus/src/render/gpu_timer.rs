@@ -113,16 +113,7 @@ impl GpuTimer {
 
     /// Waits for the frame and returns its stages' times.
     pub(crate) fn read(&self, device: &wgpu::Device) -> Result<GpuTimes, RenderError> {
-        let (tx, rx) = std::sync::mpsc::channel();
-        self.read.map_async(wgpu::MapMode::Read, .., move |r| {
-            let _ = tx.send(r);
-        });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        super::targets::map_for_reading(device, &self.read)?;
         let ticks: Vec<u64> = {
             let view = self
                 .read

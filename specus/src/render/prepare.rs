@@ -35,8 +35,9 @@ pub(crate) struct Prepared {
     translations: Vec<DVec3>,
     /// Every drawable's mesh node and world bounds, packed for the per-frame culling pass.
     spheres: Vec<(NodeId, Option<BoundingSphere>)>,
-    /// Whether each drawable is shown (a hidden one is culled whatever its bounds).
+    /// Whether each drawable is shown (a hidden one is culled whatever its bounds), and how many are.
     shown: Vec<bool>,
+    shown_count: usize,
 }
 
 impl Prepared {
@@ -57,6 +58,7 @@ impl Prepared {
         let mut p = Prepared {
             spheres: drawables.iter().map(|d| (d.mesh, d.bounds)).collect(),
             shown: drawables.iter().map(|d| d.shown).collect(),
+            shown_count: drawables.iter().filter(|d| d.shown).count(),
             ..Prepared::default()
         };
         for (i, d) in drawables.iter().enumerate() {
@@ -115,7 +117,14 @@ impl Prepared {
                 continue;
             };
             sphere.1 = d.bounds;
-            self.shown[i] = d.shown;
+            if self.shown[i] != d.shown {
+                self.shown[i] = d.shown;
+                self.shown_count = if d.shown {
+                    self.shown_count + 1
+                } else {
+                    self.shown_count - 1
+                };
+            }
             let Some(k) = self.key_of.get(i).copied().flatten() else {
                 continue;
             };
@@ -154,7 +163,7 @@ impl Prepared {
 
     /// The number of shown drawables (in view or not).
     pub fn drawables(&self) -> usize {
-        self.shown.iter().filter(|&&s| s).count()
+        self.shown_count
     }
 
     /// The plan of the drawables marked in `visible` (`visible[i]`: drawable `i` passed culling),

@@ -132,16 +132,7 @@ impl Targets {
 
     /// Maps the read-back buffer (after the copy was submitted) and strips the row padding.
     pub fn read(&self, device: &wgpu::Device) -> Result<Vec<u8>, RenderError> {
-        let (tx, rx) = std::sync::mpsc::channel();
-        self.readback.map_async(wgpu::MapMode::Read, .., move |r| {
-            let _ = tx.send(r);
-        });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        map_for_reading(device, &self.readback)?;
         let row = (self.width * 4) as usize;
         let mut out = Vec::with_capacity(row * self.height as usize);
         {
@@ -157,4 +148,21 @@ impl Targets {
         self.readback.unmap();
         Ok(out)
     }
+}
+
+/// Maps `buffer` for reading once the GPU is done with it (waiting for the device).
+pub(crate) fn map_for_reading(
+    device: &wgpu::Device,
+    buffer: &wgpu::Buffer,
+) -> Result<(), RenderError> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+        let _ = tx.send(r);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    rx.recv()
+        .map_err(|e| RenderError::Readback(e.to_string()))?
+        .map_err(|e| RenderError::Readback(e.to_string()))
 }

@@ -48,7 +48,7 @@ impl ExtractCache {
                 return false;
             }
         }
-        self.moved.clear();
+        self.moved.clear(); // a failed follow may have moved some
         self.extracted = scene.extract_frame(anchoring);
         self.revision = Some(now);
         self.anchoring = anchoring;

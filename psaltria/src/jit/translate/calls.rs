@@ -1,7 +1,7 @@
 //! Calls and exits of the translated code: entering a callee's frame (the memory stack and the
 //! native recursion checked), direct and indirect calls with the fuel passed in registers, returns,
 //! and the exit blocks every function shares (a trap, a status passed on from a callee, the landing
-//! of an unwinding `longjmp`).
+//! of an unwinding `longjmp`), and `setjmp`/`longjmp` themselves.
 
 use super::*;
 
@@ -213,5 +213,41 @@ impl FnTranslator<'_> {
         } else {
             self.b.ins().return_(&[st]);
         }
+    }
+
+    /// `setjmp(env)`: the helper records the frame and where to land; 0 now, the value
+    /// `longjmp` passes when it lands at `pc + 1`.
+    pub(super) fn setjmp(&mut self, b: R, pc: u32) -> Result<(), JitError> {
+        let env = self.get(b);
+        let fp32 = self.b.ins().ireduce(I32, self.fp);
+        let sp32 = self.b.ins().ireduce(I32, self.sp);
+        let next = self.b.ins().iconst(I32, i64::from(pc + 1));
+        let dst = self.b.ins().iconst(I32, i64::from(b));
+        let p = self.b.ins().iconst(I32, i64::from(pc));
+        let call = self.b.ins().call(
+            self.helpers.setjmp,
+            &[self.ctx, env, self.depth, fp32, sp32, next, dst, p],
+        );
+        let st = self.b.inst_results(call)[0];
+        self.check_status(st);
+        let z = self.k64(0);
+        self.set(b, z);
+        self.landings.push((pc + 1, b));
+        self.jump_to(pc + 1)
+    }
+
+    /// `longjmp(env, value)`: the helper checks the buffer; the status unwinds to its landing.
+    pub(super) fn longjmp(&mut self, b: R, pc: u32) {
+        let env = self.get(b);
+        let value = self.get32(b + 1);
+        let sp32 = self.b.ins().ireduce(I32, self.sp);
+        let p = self.b.ins().iconst(I32, i64::from(pc));
+        self.store_fuel();
+        let call = self
+            .b
+            .ins()
+            .call(self.helpers.longjmp, &[self.ctx, env, value, sp32, p]);
+        let st = self.b.inst_results(call)[0];
+        self.b.ins().jump(self.unwind, &[st.into()]);
     }
 }

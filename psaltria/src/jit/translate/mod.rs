@@ -31,8 +31,10 @@ use crate::vm::ir::{Cmp, FPREG, Instr, NOREG, R};
 
 mod access;
 mod analysis;
+mod branch;
 mod calls;
 mod float;
+mod int;
 
 use access::is_access;
 use analysis::{f64_registers, outside_innermost_loops};
@@ -423,158 +425,6 @@ impl<'a> FnTranslator<'a> {
         let cont = self.b.create_block();
         self.b.ins().brif(st, self.trap_exit, &[], cont, &[]);
         self.b.switch_to_block(cont);
-    }
-
-    fn bin32(&mut self, d: R, x: Value, y: Value, op: Op) {
-        let i = self.b.ins();
-        let r = match op {
-            Op::Add => i.iadd(x, y),
-            Op::Sub => i.isub(x, y),
-            Op::Mul => i.imul(x, y),
-            Op::And => i.band(x, y),
-            Op::Or => i.bor(x, y),
-            Op::Xor => i.bxor(x, y),
-            Op::Shl => i.ishl(x, y),
-            Op::ShrS => i.sshr(x, y),
-            Op::ShrU => i.ushr(x, y),
-        };
-        self.set32(d, r);
-    }
-    fn bin32r(&mut self, d: R, a: R, b: R, op: Op) {
-        let (x, y) = (self.get32(a), self.get32(b));
-        self.bin32(d, x, y, op);
-    }
-    fn bin32k(&mut self, d: R, a: R, k: i32, op: Op) {
-        let x = self.get32(a);
-        let y = self.k32(k);
-        self.bin32(d, x, y, op);
-    }
-    fn bin64(&mut self, d: R, x: Value, y: Value, op: Op) {
-        let i = self.b.ins();
-        let r = match op {
-            Op::Add => i.iadd(x, y),
-            Op::Sub => i.isub(x, y),
-            Op::Mul => i.imul(x, y),
-            Op::And => i.band(x, y),
-            Op::Or => i.bor(x, y),
-            Op::Xor => i.bxor(x, y),
-            Op::Shl => i.ishl(x, y),
-            Op::ShrS => i.sshr(x, y),
-            Op::ShrU => i.ushr(x, y),
-        };
-        self.set(d, r);
-    }
-    fn bin64r(&mut self, d: R, a: R, b: R, op: Op) {
-        let (x, y) = (self.get(a), self.get(b));
-        self.bin64(d, x, y, op);
-    }
-    fn bin64k(&mut self, d: R, a: R, k: i32, op: Op) {
-        let x = self.get(a);
-        let y = self.k64(i64::from(k));
-        self.bin64(d, x, y, op);
-    }
-
-    /// Integer division or remainder with the interpreter's traps: by zero, and the one
-    /// quotient that overflows (signed).
-    #[allow(clippy::too_many_arguments)]
-    fn divide(
-        &mut self,
-        d: R,
-        x: Value,
-        y: Value,
-        ty: types::Type,
-        signed: bool,
-        rem: bool,
-        pc: u32,
-    ) {
-        let nz = self.b.ins().icmp_imm_u(IntCC::NotEqual, y, 0);
-        self.trap_if_not(nz, code::DIV_ZERO, pc);
-        if signed {
-            let min = if ty == I32 {
-                i64::from(i32::MIN)
-            } else {
-                i64::MIN
-            };
-            let is_min = self.b.ins().icmp_imm_s(IntCC::Equal, x, min);
-            let is_m1 = self.b.ins().icmp_imm_s(IntCC::Equal, y, -1);
-            let both = self.b.ins().band(is_min, is_m1);
-            let ok = self.b.ins().bxor_imm_u(both, 1);
-            self.trap_if_not(ok, code::OVERFLOW, pc);
-        }
-        let i = self.b.ins();
-        let r = match (signed, rem) {
-            (true, false) => i.sdiv(x, y),
-            (true, true) => i.srem(x, y),
-            (false, false) => i.udiv(x, y),
-            (false, true) => i.urem(x, y),
-        };
-        if ty == I32 {
-            self.set32(d, r);
-        } else {
-            self.set(d, r);
-        }
-    }
-    /// Division or remainder of an `int` by a constant: `checked_div`/`checked_rem` as the
-    /// interpreter does (`None`, a division by zero, for k = 0 and for `INT_MIN / -1`).
-    fn divide_k(&mut self, d: R, a: R, k: i32, signed: bool, rem: bool, pc: u32) {
-        let x = self.get32(a);
-        if k == 0 {
-            let z = self.k64(0);
-            self.call_trap(code::DIV_ZERO, pc, z, z);
-            let dead = self.b.create_block();
-            self.b.switch_to_block(dead);
-            return;
-        }
-        if signed && k == -1 {
-            let ok = self
-                .b
-                .ins()
-                .icmp_imm_s(IntCC::NotEqual, x, i64::from(i32::MIN));
-            self.trap_if_not(ok, code::DIV_ZERO, pc);
-        }
-        let y = self.k32(k);
-        let i = self.b.ins();
-        let r = match (signed, rem) {
-            (true, false) => i.sdiv(x, y),
-            (true, true) => i.srem(x, y),
-            (false, false) => i.udiv(x, y),
-            (false, true) => i.urem(x, y),
-        };
-        self.set32(d, r);
-    }
-
-    fn jump_to(&mut self, t: u32) -> Result<(), JitError> {
-        let blk = self.leader(t)?;
-        self.b.ins().jump(blk, &[]);
-        Ok(())
-    }
-    fn leader(&self, pc: u32) -> Result<Block, JitError> {
-        self.leaders
-            .get(&pc)
-            .copied()
-            .ok_or_else(|| self.error(pc, "a branch to an instruction that leads no block"))
-    }
-    fn branch(&mut self, cond: Value, t: u32, pc: u32) -> Result<(), JitError> {
-        let (tb, fb) = (self.leader(t)?, self.leader(pc + 1)?);
-        self.b.ins().brif(cond, tb, &[], fb, &[]);
-        Ok(())
-    }
-    fn br_cmp32(
-        &mut self,
-        c: IntCC,
-        a: R,
-        y: Option<Value>,
-        b: R,
-        t: u32,
-        pc: u32,
-    ) -> Result<(), JitError> {
-        let x = self.get32(a);
-        let y = match y {
-            Some(y) => y,
-            None => self.get32(b),
-        };
-        let cond = self.b.ins().icmp(c, x, y);
-        self.branch(cond, t, pc)
     }
 
     fn error(&self, pc: u32, what: &str) -> JitError {
@@ -1029,37 +879,8 @@ impl<'a> FnTranslator<'a> {
                 self.load_heap();
                 self.load_reg(b);
             }
-            I::SetJmp(b) => {
-                let env = self.get(b);
-                let fp32 = self.b.ins().ireduce(I32, self.fp);
-                let sp32 = self.b.ins().ireduce(I32, self.sp);
-                let next = self.b.ins().iconst(I32, i64::from(pc + 1));
-                let dst = self.b.ins().iconst(I32, i64::from(b));
-                let p = self.b.ins().iconst(I32, i64::from(pc));
-                let call = self.b.ins().call(
-                    self.helpers.setjmp,
-                    &[self.ctx, env, self.depth, fp32, sp32, next, dst, p],
-                );
-                let st = self.b.inst_results(call)[0];
-                self.check_status(st);
-                let z = self.k64(0);
-                self.set(b, z);
-                self.landings.push((pc + 1, b));
-                self.jump_to(pc + 1)?;
-            }
-            I::LongJmp(b) => {
-                let env = self.get(b);
-                let value = self.get32(b + 1);
-                let sp32 = self.b.ins().ireduce(I32, self.sp);
-                let p = self.b.ins().iconst(I32, i64::from(pc));
-                self.store_fuel();
-                let call = self
-                    .b
-                    .ins()
-                    .call(self.helpers.longjmp, &[self.ctx, env, value, sp32, p]);
-                let st = self.b.inst_results(call)[0];
-                self.b.ins().jump(self.unwind, &[st.into()]);
-            }
+            I::SetJmp(b) => self.setjmp(b, pc)?,
+            I::LongJmp(b) => self.longjmp(b, pc),
             I::Ret(a) => {
                 let x = self.get(a);
                 self.ret(x);
@@ -1070,10 +891,5 @@ impl<'a> FnTranslator<'a> {
             }
         }
         Ok(())
-    }
-
-    fn br_imm(&mut self, c: IntCC, a: R, k: i32, t: u32, pc: u32) -> Result<(), JitError> {
-        let y = self.k32(k);
-        self.br_cmp32(c, a, Some(y), 0, t, pc)
     }
 }
