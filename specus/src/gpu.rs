@@ -52,6 +52,25 @@ fn missing_capabilities(
         .collect()
 }
 
+/// The device the renderer asks of `adapter` (the headless [`Gpu`] and the viewer's window alike):
+/// where the adapter has them, line rasterisation of polygons (the wireframe overlay), first
+/// instances in indirect draws (the passes' multi-draws), and timestamps between passes (the
+/// benchmarks' GPU times); the adapter's texture size limits.
+pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
+    wgpu::DeviceDescriptor {
+        label: Some("specus"),
+        required_features: adapter.features()
+            & (wgpu::Features::POLYGON_MODE_LINE
+                | wgpu::Features::INDIRECT_FIRST_INSTANCE
+                | wgpu::Features::TIMESTAMP_QUERY
+                | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS),
+        required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
+        experimental_features: wgpu::ExperimentalFeatures::disabled(),
+        memory_hints: wgpu::MemoryHints::Performance,
+        trace: wgpu::Trace::Off,
+    }
+}
+
 /// What adapter a [`Gpu`] runs on.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct AdapterSummary {
@@ -117,27 +136,13 @@ impl Gpu {
                 missing: missing.join(", "),
             });
         }
-        let desc = wgpu::DeviceDescriptor {
-            label: Some("specus"),
-            // Line rasterisation of polygons, for the wireframe overlay, and timestamps between
-            // passes, for the benchmarks' GPU times, where the adapter has them.
-            required_features: adapter.features()
-                & (wgpu::Features::POLYGON_MODE_LINE
-                    | wgpu::Features::TIMESTAMP_QUERY
-                    | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS),
-            required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
-            experimental_features: wgpu::ExperimentalFeatures::disabled(),
-            memory_hints: wgpu::MemoryHints::Performance,
-            trace: wgpu::Trace::Off,
-        };
-        let (device, queue) =
-            adapter
-                .request_device(&desc)
-                .await
-                .map_err(|e| GpuError::RequestDevice {
-                    adapter: adapter.get_info().name,
-                    reason: e.to_string(),
-                })?;
+        let (device, queue) = adapter
+            .request_device(&device_descriptor(&adapter))
+            .await
+            .map_err(|e| GpuError::RequestDevice {
+                adapter: adapter.get_info().name,
+                reason: e.to_string(),
+            })?;
         Ok(Gpu {
             instance,
             adapter,

@@ -16,7 +16,10 @@
 //!   `gpu_ms` (from the return of `submit` to idle); `gpu_passes_ms` the GPU's own time for the
 //!   frame's passes (timestamps between them, NaN where the adapter has none), of it
 //!   `gpu_shadow_maps_ms` the shadow maps'.
-//! - `buildings`, `frames`, `draw_calls`, `triangles`, `shadow_triangles`: of the last frame.
+//! - `buildings`, `frames`, `draw_calls` (instanced batches), `draw_commands` (what the main pass
+//!   issued for them: one indirect multi-draw per run of one pipeline, material and geometry slab
+//!   where the device has them), `shadow_draws`, `shadow_draw_commands`, `triangles`,
+//!   `shadow_triangles`: of the last frame.
 //! - `reextracted_frames`: the measured frames that extracted the scene anew (its structure
 //!   changed: generation created or deleted nodes); `moved_drawables_per_frame`: the drawables the
 //!   others moved, showed or hid in place, on average.
@@ -137,6 +140,12 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
         moved as f64 / frames as f64,
     );
     report.metric("moving_city.draw_calls", stats.draws as f64);
+    report.metric("moving_city.draw_commands", stats.draw_commands as f64);
+    report.metric("moving_city.shadow_draws", stats.shadow_draws as f64);
+    report.metric(
+        "moving_city.shadow_draw_commands",
+        stats.shadow_draw_commands as f64,
+    );
     report.metric("moving_city.triangles", stats.triangles as f64);
     report.metric(
         "moving_city.shadow_triangles",

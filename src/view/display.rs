@@ -74,7 +74,7 @@ impl Display {
             anyhow!("no GPU adapter can draw into the window ({e}); use `ultraport play`")
         })?;
         let (device, queue) =
-            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
+            pollster::block_on(adapter.request_device(&specus::gpu::device_descriptor(&adapter)))
                 .context("opening the window's GPU device")?;
         let inner = window.inner_size();
         let config = surface

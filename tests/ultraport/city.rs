@@ -240,3 +240,46 @@ fn a_district_under_a_small_budget_stays_within_it_every_frame() {
     assert!(worst <= 100.0, "over budget: {err}");
     assert!(mean >= 90.0, "the budget did not bind: {err}");
 }
+
+/// Indirect multi-draws (runs of batches sharing a pipeline, a material and a geometry slab as one
+/// `multi_draw_indexed_indirect`) draw the city, with its hundreds of meshes and materials,
+/// alpha-masked leaves and shadow maps, exactly as batch-by-batch draws do, frame after frame as
+/// the cars drive; and they take far fewer commands.
+#[test]
+fn indirect_multi_draws_draw_the_city_as_direct_draws_do() {
+    use specus::{Gpu, RenderSettings, Renderer};
+    let channel = nucleus::Channel::load(&root().join("channels/005-city")).expect("channel");
+    let probe = nucleus::generation::MachineProbe::host();
+    let (mut session, _, startup) =
+        ultraport::session::Session::start(channel, &probe).expect("start");
+    session.apply(None, &startup).expect("startup");
+    let gpu = Gpu::headless().expect("a GPU adapter (install mesa-vulkan-drivers)");
+    let settings = RenderSettings::new(320, 180);
+    let mut indirect = Renderer::with_settings(&gpu, settings).expect("renderer");
+    let direct_settings = RenderSettings {
+        indirect_draws: false,
+        ..settings
+    };
+    let mut direct = Renderer::with_settings(&gpu, direct_settings).expect("renderer");
+    for frame in 0..3 {
+        let produced = session.tick(session.tick_for(frame)).expect("tick");
+        session.apply(Some(frame), &produced).expect("apply");
+        let a = indirect
+            .render(&gpu, &session.scene)
+            .expect("indirect frame");
+        let b = direct.render(&gpu, &session.scene).expect("direct frame");
+        let (sa, sb) = (indirect.stats(), direct.stats());
+        assert_eq!((sa.draws, sa.shadow_draws), (sb.draws, sb.shadow_draws));
+        assert_eq!(
+            (sb.draw_commands, sb.shadow_draw_commands),
+            (sb.draws, sb.shadow_draws),
+            "direct: a command per batch"
+        );
+        assert!(sa.draws > 100 && sa.shadow_draws > 100, "{sa:?}");
+        assert!(
+            sa.draw_commands < sa.draws && 10 * sa.shadow_draw_commands < sa.shadow_draws,
+            "indirect: runs of batches ({sa:?})"
+        );
+        assert!(a == b, "frame {frame}: indirect and direct draws differ");
+    }
+}

@@ -40,6 +40,9 @@ pub struct Batch {
 pub struct DrawPlan {
     pub order: Vec<usize>,
     pub batches: Vec<Batch>,
+    /// Where the batches' indirect arguments start in the frame's argument buffer, in bytes
+    /// (`super::indirect`); `None`: drawn batch by batch.
+    pub indirect: Option<u64>,
 }
 
 /// Indices of `items` (mesh node, distance) sorted far to near; equal distances keep a deterministic
@@ -119,7 +122,11 @@ pub fn plan_in_order(keys: &[DrawKey], order: Vec<usize>) -> DrawPlan {
             }),
         }
     }
-    DrawPlan { order, batches }
+    DrawPlan {
+        order,
+        batches,
+        indirect: None,
+    }
 }
 
 #[cfg(test)]

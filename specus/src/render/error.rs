@@ -25,6 +25,16 @@ pub enum RenderError {
         shadower: NodeId,
         reason: ShadowerFault,
     },
+    #[error(
+        "the primitives of {node} ({vertices} vertices, {indices} indices) exceed this GPU's \
+         buffer limit of {max_bytes} bytes"
+    )]
+    MeshTooLarge {
+        node: NodeId,
+        vertices: usize,
+        indices: usize,
+        max_bytes: u64,
+    },
     #[error(transparent)]
     Cull(#[from] crate::scene::CullError),
     #[error("GPU error: {0}")]

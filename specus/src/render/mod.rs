@@ -12,7 +12,9 @@ mod batch;
 mod draws;
 mod error;
 mod frame_image;
+mod geometry;
 mod gpu_timer;
+mod indirect;
 #[cfg(test)]
 mod layout_tests;
 mod mipmap;
@@ -152,7 +154,7 @@ impl Renderer {
         let mut sh_lighting = ShLighting::new(device);
         sh_lighting.progressive = settings.sh_progressive;
         let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64, &sh_lighting);
-        let resources = Resources::new(device, &gpu.queue, sample_count);
+        let resources = Resources::new(gpu, sample_count);
         let shadow_mask = ShadowMask::new(device, &pipeline);
         let shadow_maps = ShadowMaps::new(
             device,
@@ -531,10 +533,10 @@ impl Renderer {
         let plans_from = Instant::now();
         let mut instances = std::mem::take(&mut self.frame_instances);
         instances.clear();
-        let plan = self
+        let mut plan = self
             .prepared
             .frame_into(&mask, cam.eye, false, &mut instances);
-        let shadow_plans: Vec<(usize, DrawPlan)> = layers
+        let mut shadow_plans: Vec<(usize, DrawPlan)> = layers
             .iter()
             .enumerate()
             .map(|(j, l)| {
@@ -557,6 +559,18 @@ impl Renderer {
                 .write_buffer(&self.instances.buffer, 0, bytemuck::cast_slice(&instances));
         }
         self.frame_instances = instances;
+        // The plans' indirect arguments (the view textures' plans, drawn in their own
+        // submissions, draw batch by batch).
+        let mut plans: Vec<&mut DrawPlan> = std::iter::once(&mut plan)
+            .chain(shadow_plans.iter_mut().map(|(_, p)| p))
+            .collect();
+        self.resources.indirect.prepare(
+            &gpu.device,
+            &gpu.queue,
+            &self.resources.geometry,
+            self.settings.indirect_draws,
+            &mut plans,
+        );
         let planned_at = Instant::now();
         let frame_encoder = |label| {
             gpu.device
@@ -569,8 +583,9 @@ impl Renderer {
         // Pass 1: the shadow maps. With live view textures, which sample them and draw in their
         // own submissions, they are submitted first; otherwise they lead the frame's one
         // submission.
+        let mut shadow_commands = 0;
         if !shadow_plans.is_empty() {
-            self.shadow_maps.encode(
+            shadow_commands = self.shadow_maps.encode(
                 &mut encoder,
                 &self.resources,
                 &self.instances.bind_group,
@@ -612,7 +627,7 @@ impl Renderer {
             frame: &groups.main,
             instances: &self.instances.bind_group,
         };
-        main_pass::encode(
+        let commands = main_pass::encode(
             &mut encoder,
             &self.resources,
             &self.pipeline,
@@ -622,6 +637,8 @@ impl Renderer {
             self.settings.clear_color,
             Some((&self.overlays, &debug)),
         );
+        self.resources.stats.draw_commands = commands;
+        self.resources.stats.shadow_draw_commands = shadow_commands;
         if let Some(t) = &mut self.gpu_timer {
             t.mark(&mut encoder, GpuStage::Main);
         }
@@ -674,7 +691,7 @@ impl Renderer {
                         .resources
                         .primitives(&b.primitives)
                         .filter(|p| p.topology == ermes::Topology::Triangles)
-                        .map_or(0, |p| u64::from(p.index_count / 3));
+                        .map_or(0, |p| u64::from(p.index_count() / 3));
                     tris * u64::from(b.count)
                 })
                 .sum()

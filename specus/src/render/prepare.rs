@@ -13,7 +13,7 @@ use super::RenderError;
 use super::batch::{DrawKey, DrawPlan, opaque_state_order, plan_in_order, transparent_order};
 use super::pipeline::MeshPipeline;
 use super::resources::{MaterialKey, Resources};
-use super::sh_lighting::ShLighting;
+use super::sh_lighting::{MAX_SH_COEFFS, ShLighting};
 use super::uniforms::{
     InstanceGpu, InstanceState, instance_gpu, instance_matrices, light_slots, slot_masks,
 };
@@ -65,11 +65,11 @@ impl Prepared {
             // A lighter's subdivided mesh is drawn instead of the node's primitives.
             let primitives = match sh.subdivided(d.mesh) {
                 Some((key, desc)) => {
-                    res.prepare_primitives_desc(&gpu.device, key, desc);
+                    res.prepare_primitives_desc(gpu, d.mesh, key, desc)?;
                     key
                 }
                 None => {
-                    res.prepare_primitives(&gpu.device, scene, d);
+                    res.prepare_primitives(gpu, scene, d)?;
                     super::resources::vertex_key(d)
                 }
             };
@@ -99,6 +99,21 @@ impl Prepared {
             p.translations.push(t);
         }
         res.count_resident();
+        // The vertex shader finds a vertex's SH coefficients from `vertex_index`, which counts
+        // from the start of the geometry arena's buffer: the first coefficient moves back by the
+        // mesh's base vertex (wrapping, as the shader's u32 sum wraps back). Every upload of the
+        // extraction is done, so the base vertices stand until the next one.
+        for (inst, key) in p.instances.iter_mut().zip(&p.keys) {
+            let (count, vectors) = (inst.sh[1].min(MAX_SH_COEFFS as u32), inst.sh[3]);
+            if count == 0 {
+                continue;
+            }
+            let per_vertex = if vectors == 3 { 3 * count } else { count };
+            let base = res
+                .primitives(&key.primitives)
+                .map_or(0, |m| m.vertices.offset);
+            inst.sh[0] = inst.sh[0].wrapping_sub(base.wrapping_mul(per_vertex));
+        }
         p.opaque_order = opaque_state_order(&p.keys);
         p.key_of = vec![None; drawables.len()];
         for (k, &i) in p.drawable.iter().enumerate() {

@@ -7,14 +7,18 @@
 
 use std::collections::{HashMap, HashSet};
 
-use ermes::{MAX_TEXTURE_LAYERS, MaterialDesc, SgNodeDesc, SgNodeKind, TextureDesc};
+use ermes::{MAX_TEXTURE_LAYERS, MaterialDesc, NodeId, SgNodeDesc, SgNodeKind, TextureDesc};
 use wgpu::util::DeviceExt;
 
 use super::RenderError;
+use super::geometry::Geometry;
+pub(crate) use super::geometry::GpuPrimitives;
+use super::indirect::IndirectDraws;
 use super::mipmap::mip_chain_encoded;
 use super::pipeline::{MeshPipeline, SAMPLER_BINDING, TEXTURE_BINDINGS};
 use super::uniforms::{MaterialUniforms, SurfaceMaps};
 use super::vertex::{build_vertices, build_vertices_with_tangents};
+use crate::gpu::Gpu;
 use crate::scene::{ContentKey, Drawable, SceneGraph, keys_digest};
 
 /// Counters of the renderer's GPU work, cumulative since it was created (uploads) or current
@@ -27,8 +31,17 @@ pub struct RenderStats {
     pub resident_primitives: usize,
     pub resident_textures: usize,
     pub resident_materials: usize,
+    /// The geometry arena's shared buffers: slabs open, their bytes, and growths so far (each
+    /// moved a slab's meshes into buffers twice as large).
+    pub geometry_slabs: usize,
+    pub geometry_bytes: u64,
+    pub geometry_growths: usize,
     /// Draw calls in the last frame (one per instanced batch).
     pub draws: usize,
+    /// The GPU commands the main pass issued for them: one per run of batches of one pipeline,
+    /// material and slab with indirect multi-draws, else one per batch; likewise the shadow maps'.
+    pub draw_commands: usize,
+    pub shadow_draw_commands: usize,
     /// Objects (mesh elements) that passed frustum culling in the last frame.
     pub visible_objects: usize,
     /// Objects culled (outside the frustum) in the last frame.
@@ -82,15 +95,6 @@ impl RenderStats {
             self.sh_refined as f32 / self.sh_vertices as f32
         }
     }
-}
-
-#[derive(Debug)]
-pub(crate) struct GpuPrimitives {
-    pub vertices: wgpu::Buffer,
-    pub indices: wgpu::Buffer,
-    pub index_count: u32,
-    pub has_colors: bool,
-    pub topology: ermes::Topology,
 }
 
 /// What a material bind group is built from: the material's content (`None`: the default material of
@@ -152,7 +156,10 @@ pub(crate) struct GpuMaterial {
 /// All node-derived GPU resources of a renderer.
 #[derive(Debug)]
 pub(crate) struct Resources {
-    primitives: HashMap<ContentKey, GpuPrimitives>,
+    /// The meshes' vertices and indices, in shared buffers.
+    pub geometry: Geometry,
+    /// The frame's indirect draw arguments.
+    pub indirect: IndirectDraws,
     textures: HashMap<ContentKey, wgpu::TextureView>,
     materials: HashMap<MaterialKey, GpuMaterial>,
     white: wgpu::TextureView,
@@ -171,7 +178,8 @@ pub(crate) struct Resources {
 }
 
 impl Resources {
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, samples: u32) -> Resources {
+    pub fn new(gpu: &Gpu, samples: u32) -> Resources {
+        let (device, queue) = (&gpu.device, &gpu.queue);
         let white_desc = TextureDesc {
             width: 1,
             height: 1,
@@ -205,7 +213,8 @@ impl Resources {
             samples,
             projector_sampler,
             samplers: HashMap::new(),
-            primitives: HashMap::new(),
+            geometry: Geometry::new(device),
+            indirect: IndirectDraws::new(gpu),
             textures: HashMap::new(),
             materials: HashMap::new(),
             white,
@@ -246,86 +255,71 @@ impl Resources {
     }
 
     pub fn primitives(&self, key: &ContentKey) -> Option<&GpuPrimitives> {
-        self.primitives.get(key)
+        self.geometry.get(key)
     }
 
     pub fn material(&self, key: &MaterialKey) -> Option<&GpuMaterial> {
         self.materials.get(key)
     }
 
-    /// Uploads the vertex and index buffers of the drawable's primitives if no node of the same
-    /// content is resident.
-    pub fn prepare_primitives(&mut self, device: &wgpu::Device, scene: &SceneGraph, d: &Drawable) {
+    /// Makes the drawable's primitives resident if no node of the same content is.
+    pub fn prepare_primitives(
+        &mut self,
+        gpu: &Gpu,
+        scene: &SceneGraph,
+        d: &Drawable,
+    ) -> Result<(), RenderError> {
         let key = vertex_key(d);
-        if self.primitives.contains_key(&key) {
-            return;
+        if self.geometry.contains(&key) {
+            return Ok(());
         }
         let Some(SgNodeDesc::Primitives(desc)) = scene.node(d.primitives).and_then(|n| n.desc())
         else {
-            return;
+            return Ok(());
         };
         // Tangents (MikkTSpace) are made for triangles; lines and points keep their normals.
         if let (Some(set), ermes::Topology::Triangles) = (normal_map_set(d), desc.topology) {
             if desc.indices.is_empty() {
-                return;
+                return Ok(());
             }
             let (vertices, indices, has_colors) = build_vertices_with_tangents(desc, set);
-            self.upload_primitives(device, key, &vertices, &indices, has_colors, desc.topology);
+            let flags = (has_colors, desc.topology);
+            self.upload_primitives(gpu, d.primitives, key, &vertices, &indices, flags)
         } else {
-            self.prepare_primitives_desc(device, key, desc);
+            self.prepare_primitives_desc(gpu, d.primitives, key, desc)
         }
     }
 
-    /// Uploads `desc` under `key` unless it is resident: primitives that no node holds as such (a
-    /// lighter's subdivided meshes, [`super::sh_lighting`]).
+    /// Makes `desc` resident under `key` unless it is: primitives that no node holds as such (a
+    /// lighter's subdivided meshes, [`super::sh_lighting`]). `node` names them in errors.
     pub fn prepare_primitives_desc(
         &mut self,
-        device: &wgpu::Device,
+        gpu: &Gpu,
+        node: NodeId,
         key: ContentKey,
         desc: &ermes::PrimitivesDesc,
-    ) {
-        if self.primitives.contains_key(&key) || desc.indices.is_empty() {
-            return;
+    ) -> Result<(), RenderError> {
+        if self.geometry.contains(&key) || desc.indices.is_empty() {
+            return Ok(());
         }
         let (vertices, has_colors) = build_vertices(desc);
-        self.upload_primitives(
-            device,
-            key,
-            &vertices,
-            &desc.indices,
-            has_colors,
-            desc.topology,
-        );
+        let flags = (has_colors, desc.topology);
+        self.upload_primitives(gpu, node, key, &vertices, &desc.indices, flags)
     }
 
     fn upload_primitives(
         &mut self,
-        device: &wgpu::Device,
+        gpu: &Gpu,
+        node: NodeId,
         key: ContentKey,
         vertices: &[super::vertex::Vertex],
         indices: &[u32],
-        has_colors: bool,
-        topology: ermes::Topology,
-    ) {
-        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("specus vertices"),
-            contents: bytemuck::cast_slice(vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let index_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("specus indices"),
-            contents: bytemuck::cast_slice(indices),
-            usage: wgpu::BufferUsages::INDEX,
-        });
-        let gp = GpuPrimitives {
-            vertices: vertex_buffer,
-            indices: index_buffer,
-            index_count: indices.len() as u32,
-            has_colors,
-            topology,
-        };
-        self.primitives.insert(key, gp);
+        flags: (bool, ermes::Topology),
+    ) -> Result<(), RenderError> {
+        self.geometry
+            .insert(&gpu.device, &gpu.queue, node, key, vertices, indices, flags)?;
         self.stats.primitives_uploads += 1;
+        Ok(())
     }
 
     /// Uploads (each with a full mip chain) the textures of the drawable's material not resident.
@@ -527,7 +521,7 @@ impl Resources {
                 _ => {}
             }
         }
-        self.primitives.retain(|k, _| prims.contains(k));
+        self.geometry.retain(|k| prims.contains(k));
         self.textures.retain(|k, _| textures.contains(k));
         self.materials.retain(|k, _| materials.contains(k));
         self.count_resident();
@@ -535,7 +529,10 @@ impl Resources {
 
     /// Refreshes the resident counters of [`RenderStats`].
     pub fn count_resident(&mut self) {
-        self.stats.resident_primitives = self.primitives.len();
+        self.stats.resident_primitives = self.geometry.len();
+        self.stats.geometry_slabs = self.geometry.slab_count();
+        self.stats.geometry_bytes = self.geometry.memory_bytes();
+        self.stats.geometry_growths = self.geometry.growths;
         self.stats.resident_textures = self.textures.len();
         self.stats.resident_materials = self.materials.len();
     }

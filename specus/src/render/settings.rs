@@ -16,6 +16,10 @@ pub struct RenderSettings {
     /// a frame whose lighters are still being precomputed waits for them, so that frames do not
     /// depend on the machine's speed.
     pub sh_progressive: bool,
+    /// Draw runs of batches of one pipeline, material and geometry slab as one indirect
+    /// multi-draw where the device can (the default); off, every batch is its own draw call. The
+    /// pixels are the same either way.
+    pub indirect_draws: bool,
 }
 
 impl RenderSettings {
@@ -30,6 +34,7 @@ impl RenderSettings {
             msaa: 4,
             anchoring: crate::scene::Anchoring::Camera,
             sh_progressive: false,
+            indirect_draws: true,
         }
     }
 }

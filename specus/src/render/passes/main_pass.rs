@@ -9,7 +9,7 @@ use super::super::mipmap::srgb_to_linear;
 use super::super::pipeline::MeshPipeline;
 use super::super::resources::Resources;
 use super::super::targets::Targets;
-use super::mesh::draw_batches;
+use super::mesh::{Choice, draw_batches};
 use super::overlays::Overlays;
 use crate::render::DebugViews;
 
@@ -21,7 +21,7 @@ pub(crate) struct PassBindings<'a> {
 }
 
 /// Clears `targets` to `clear` (sRGB RGBA8) and draws `plan` into them, then the in-pass debug
-/// overlays if given.
+/// overlays if given. Returns the draw commands the plan took.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn encode(
     encoder: &mut wgpu::CommandEncoder,
@@ -32,7 +32,7 @@ pub(crate) fn encode(
     targets: &Targets,
     clear: [u8; 4],
     overlays: Option<(&Overlays, &DebugViews)>,
-) {
+) -> usize {
     let clear = wgpu::Color {
         r: f64::from(srgb_to_linear(clear[0])),
         g: f64::from(srgb_to_linear(clear[1])),
@@ -56,10 +56,11 @@ pub(crate) fn encode(
     });
     pass.set_bind_group(0, bindings.frame, &[]);
     pass.set_bind_group(2, bindings.instances, &[]);
-    draw_batches(&mut pass, resources, plan, |b, m, p| {
-        Some(pipeline.for_topology(p.topology, b.transparent, m.masked))
+    let commands = draw_batches(&mut pass, resources, plan, |b, m, p| {
+        Choice::with_material(pipeline.for_topology(p.topology, b.transparent, m.masked))
     });
     if let Some((o, debug)) = overlays {
         o.draw_in_main(&mut pass, resources, plan, debug);
     }
+    commands
 }

@@ -20,7 +20,7 @@ use super::super::pipeline::{COLOR_FORMAT, DEPTH_FORMAT, MeshPipeline};
 use super::super::resources::Resources;
 use super::super::targets::Targets;
 use super::super::vertex::vertex_layout;
-use super::mesh::draw_batches;
+use super::mesh::{Choice, draw_batches};
 
 /// Segments of each unit circle.
 const SEGMENTS: usize = 32;
@@ -354,7 +354,10 @@ impl Overlays {
         if debug.wireframe
             && let Some(wire) = &self.wire
         {
-            draw_batches(pass, resources, plan, |_, _, _| Some(wire));
+            // The wireframe's fragments are one colour: the material is not read.
+            draw_batches(pass, resources, plan, |_, _, _| {
+                Choice::without_material(wire)
+            });
         }
         if self.count > 0 {
             pass.set_pipeline(&self.spheres);

@@ -11,7 +11,7 @@ use super::super::resources::Resources;
 use super::super::shadow::ShadowLayer;
 use super::super::uniforms::FrameUniforms;
 use super::super::vertex::vertex_layout;
-use super::mesh::{FrameTextures, draw_batches, frame_bind_group};
+use super::mesh::{Choice, FrameTextures, draw_batches, frame_bind_group};
 use bytemuck::Zeroable;
 
 /// The depth format of shadow maps.
@@ -181,7 +181,8 @@ impl ShadowMaps {
         resources: &Resources,
         instances: &wgpu::BindGroup,
         (layers, plans): (&[ShadowLayer], &[(usize, DrawPlan)]),
-    ) {
+    ) -> usize {
+        let mut commands = 0;
         let mut cleared = [false; ermes::MAX_SHADOWERS];
         for (j, plan) in plans {
             let (Some(layer), Some(group)) = (layers.get(*j), self.layer_bind_groups.get(*j))
@@ -218,15 +219,17 @@ impl ShadowMaps {
             pass.set_bind_group(0, group, &[]);
             pass.set_bind_group(2, instances, &[]);
             // Lines and points, one pixel wide from the camera, cast no shadow.
-            draw_batches(&mut pass, resources, plan, |b, m, p| {
+            commands += draw_batches(&mut pass, resources, plan, |b, m, p| {
                 if b.transparent || p.topology != ermes::Topology::Triangles {
                     None
                 } else if m.masked {
-                    Some(&self.masked)
+                    Choice::with_material(&self.masked)
                 } else {
-                    Some(&self.opaque)
+                    // Depth from positions alone: any material will do.
+                    Choice::without_material(&self.opaque)
                 }
             });
         }
+        commands
     }
 }

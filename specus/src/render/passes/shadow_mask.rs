@@ -8,7 +8,7 @@ use super::super::batch::DrawPlan;
 use super::super::pipeline::{DEPTH_FORMAT, MeshPipeline};
 use super::super::resources::Resources;
 use super::super::vertex::vertex_layout;
-use super::mesh::draw_batches;
+use super::mesh::{Choice, draw_batches};
 
 /// The mask's format: four shadowers' visibilities.
 pub(crate) const MASK_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -182,7 +182,9 @@ impl ShadowMask {
         pass.set_bind_group(0, frame, &[]);
         pass.set_bind_group(2, instances, &[]);
         draw_batches(&mut pass, resources, plan, |b, _, p| {
-            (!b.transparent && p.topology == ermes::Topology::Triangles).then_some(&self.pipeline)
+            (!b.transparent && p.topology == ermes::Topology::Triangles)
+                .then_some(&self.pipeline)
+                .and_then(Choice::with_material)
         });
     }
 }
