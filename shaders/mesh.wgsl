@@ -100,7 +100,7 @@ struct Instance {
     model: mat4x4<f32>,
     // Inverse transpose of the model's linear part, in a mat4 for layout simplicity.
     normal: mat4x4<f32>,
-    // x: the primitives have vertex colours; y: fog mode (0 none, 1 linear, 2 exp, 3 exp2) in bits
+    // x: the primitives have vertex colours in bit 0, the material table slot above; y: fog mode (0 none, 1 linear, 2 exp, 3 exp2) in bits
     // 0..8, bit 8 projected onto, bits 16..20 the shadowers whose subtree it is in;
     // z: which lights light it (bit i: lights[i]); w: which ambient lights (bit i: ambients[i]) —
     // a light lights the subtree of the group it is attached to.
@@ -125,7 +125,6 @@ struct Instance {
 @group(0) @binding(6) var shadow_map3: texture_depth_2d;
 @group(0) @binding(7) var shadow_compare: sampler_comparison;
 @group(0) @binding(8) var shadow_mask: texture_2d<f32>;
-@group(1) @binding(0) var<uniform> material: Material;
 @group(1) @binding(2) var tex_sampler: sampler;
 // Texture layers 0..8 (seed G6); absent layers are bound to a white texture and not used.
 @group(1) @binding(1) var tex0: texture_2d<f32>;
@@ -139,6 +138,25 @@ struct Instance {
 @group(2) @binding(0) var<storage, read> instances: array<Instance>;
 // The lighters' per-vertex transfer vectors (seed H6).
 @group(2) @binding(1) var<storage, read> sh_coefficients: array<f32>;
+// The material table (specus/src/render/material_table.rs): each instance's material at the slot in
+// bits 1.. of its flags.x; a fragment entry point sets `material_slot` from its instance first.
+@group(2) @binding(2) var<storage, read> materials: array<Material>;
+var<private> material_slot: u32;
+// The derivatives of the fragment's UVs (xy set 0, zw set 1), taken at the top of a fragment entry
+// point, in uniform control flow and before anything reads the material table: texture slots sample
+// with them (`slot_sample`), so that no derivative is taken under a branch on a material's values,
+// which vary with the instance (the table's reads need not reach the helper invocations that
+// implicit derivatives would take their neighbours from).
+var<private> uv_dx: vec4<f32>;
+var<private> uv_dy: vec4<f32>;
+
+// Sets what a fragment entry point reads of its instance before anything else: its material slot
+// and its UVs' derivatives.
+fn begin_fragment(in: VertexOut) {
+    uv_dx = dpdx(in.uv);
+    uv_dy = dpdy(in.uv);
+    material_slot = instances[in.instance].flags.x >> 1u;
+}
 
 struct VertexIn {
     @location(0) position: vec3<f32>,
@@ -258,7 +276,7 @@ fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shad
             ambient += frame.ambients[i].rgb;
         }
     }
-    var rgb = emissive + material.ambient.rgb * ambient * occlusion;
+    var rgb = emissive + materials[material_slot].ambient.rgb * ambient * occlusion;
     let count = min(frame.counts.x, MAX_LIGHTS);
     for (var i = 0u; i < count; i = i + 1u) {
         if ((lights >> i) & 1u) == 0u || ((sh_lights >> i) & 1u) != 0u {
@@ -274,7 +292,7 @@ fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shad
         }
         let scale = light_scale(light, d, l);
         let ndl = max(dot(n, l), 0.0);
-        var lit = material.diffuse.rgb * ndl;
+        var lit = materials[material_slot].diffuse.rgb * ndl;
         if ndl > 0.0 && specular.w > 0.0 {
             let h = normalize(l + v);
             let spec = pow(max(dot(n, h), 0.0), specular.w);
@@ -283,7 +301,7 @@ fn illuminate(rel_pos: vec3<f32>, n: vec3<f32>, lights: u32, ambients: u32, shad
         rgb += lit * light.color.rgb * (scale * shadow[i]);
     }
     // The lights a lighter replaces: diffuse times the SH irradiance (which holds their shadows).
-    rgb += material.diffuse.rgb * sh.rgb;
+    rgb += materials[material_slot].diffuse.rgb * sh.rgb;
     return rgb;
 }
 
@@ -316,44 +334,55 @@ fn apply_texture(mode: u32, t: vec4<f32>, ill: vec4<f32>) -> vec4<f32> {
 // stay in uniform control flow (and an untextured surface samples nothing, which matters on a
 // software rasteriser, where each sample costs its derivatives and filtering).
 fn combined_texture(uvs: vec4<f32>) -> vec4<f32> {
-    let layers = material.flags.y;
+    let layers = materials[material_slot].flags.y;
     if layers == 0u {
         return vec4<f32>(1.0);
     }
-    var t = textureSample(tex0, tex_sampler, slot_uv(uvs, 0u));
+    var t = slot_sample(tex0, uvs, 0u);
     if layers == 1u {
         return t;
     }
-    let s1 = textureSample(tex1, tex_sampler, slot_uv(uvs, 1u));
+    let s1 = slot_sample(tex1, uvs, 1u);
     if layers == 2u {
-        return apply_texture(material.combine.x, s1, t);
+        return apply_texture(materials[material_slot].combine.x, s1, t);
     }
     // Three to eight layers modulate, whatever the combination says (seed listing A.1).
-    t = t * s1 * textureSample(tex2, tex_sampler, slot_uv(uvs, 2u));
+    t = t * s1 * slot_sample(tex2, uvs, 2u);
     if layers > 3u {
-        t = t * textureSample(tex3, tex_sampler, slot_uv(uvs, 3u));
+        t = t * slot_sample(tex3, uvs, 3u);
     }
     if layers > 4u {
-        t = t * textureSample(tex4, tex_sampler, slot_uv(uvs, 4u));
+        t = t * slot_sample(tex4, uvs, 4u);
     }
     if layers > 5u {
-        t = t * textureSample(tex5, tex_sampler, slot_uv(uvs, 5u));
+        t = t * slot_sample(tex5, uvs, 5u);
     }
     if layers > 6u {
-        t = t * textureSample(tex6, tex_sampler, slot_uv(uvs, 6u));
+        t = t * slot_sample(tex6, uvs, 6u);
     }
     if layers > 7u {
-        t = t * textureSample(tex7, tex_sampler, slot_uv(uvs, 7u));
+        t = t * slot_sample(tex7, uvs, 7u);
     }
     return t;
 }
 
-// The UVs texture slot k samples: its UV set of `uvs` (xy set 0, zw set 1) through its transform.
-fn slot_uv(uvs: vec4<f32>, k: u32) -> vec2<f32> {
-    let r0 = material.uv[2u * k];
-    let r1 = material.uv[2u * k + 1u];
-    let p = vec3<f32>(select(uvs.xy, uvs.zw, r0.w > 0.5), 1.0);
-    return vec2<f32>(dot(r0.xyz, p), dot(r1.xyz, p));
+// Texture slot k's texel at `uvs` (xy set 0, zw set 1): its UV set through its affine transform,
+// sampled with the transformed derivatives of `begin_fragment` (the transform's linear part applied
+// to them: the derivatives of the transformed UVs).
+fn slot_sample(t: texture_2d<f32>, uvs: vec4<f32>, k: u32) -> vec4<f32> {
+    let r0 = materials[material_slot].uv[2u * k];
+    let r1 = materials[material_slot].uv[2u * k + 1u];
+    let set1 = r0.w > 0.5;
+    let p = vec3<f32>(select(uvs.xy, uvs.zw, set1), 1.0);
+    let dx = select(uv_dx.xy, uv_dx.zw, set1);
+    let dy = select(uv_dy.xy, uv_dy.zw, set1);
+    return textureSampleGrad(
+        t,
+        tex_sampler,
+        vec2<f32>(dot(r0.xyz, p), dot(r1.xyz, p)),
+        vec2<f32>(dot(r0.xy, dx), dot(r1.xy, dx)),
+        vec2<f32>(dot(r0.xy, dy), dot(r1.xy, dy)),
+    );
 }
 
 // The fog factor f at eye distance z (1: clear, 0: only fog), clamped to [0, 1]: linear
@@ -655,7 +684,7 @@ fn shading_normal(normal_in: vec3<f32>, front: bool, rel_pos: vec3<f32>) -> vec3
 // map), `n` itself.
 fn mapped_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, front: bool) -> vec3<f32> {
     let t_raw = tangent.xyz - n * dot(n, tangent.xyz);
-    if material.maps.x == 0u || dot(t_raw, t_raw) < 1e-12 {
+    if materials[material_slot].maps.x == 0u || dot(t_raw, t_raw) < 1e-12 {
         return n;
     }
     let t0 = normalize(t_raw);
@@ -664,8 +693,8 @@ fn mapped_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, front: bool
     let b0 = cross(n, t0) * sign;
     // The tangent frame of the UVs the map samples (slot 7's transform A uv + c): the directions in
     // which u' and v' grow are the columns of [t0 b0] A^-1. A singular transform keeps the frame.
-    let a = material.uv[14u].xy;
-    let d = material.uv[15u].xy;
+    let a = materials[material_slot].uv[14u].xy;
+    let d = materials[material_slot].uv[15u].xy;
     let det = a.x * d.y - a.y * d.x;
     var t = t0;
     var b = b0;
@@ -675,16 +704,16 @@ fn mapped_normal(n: vec3<f32>, tangent: vec4<f32>, texel: vec3<f32>, front: bool
         b = normalize((a.x * b0 - a.y * t0) * orientation);
     }
     var m = texel * 2.0 - 1.0;
-    m = vec3<f32>(m.xy * material.map_params.x, m.z);
+    m = vec3<f32>(m.xy * materials[material_slot].map_params.x, m.z);
     return normalize(t * m.x + b * m.y + n * m.z);
 }
 
 // The Phong specular colour and shininess of a metallic-roughness texel (roughness in green,
 // metalness in blue, times the material's factors), by the importer's formula for the factors
-// (tabularium/src/import/material.rs).
+// (tabularium/src/import/materials[material_slot].rs).
 fn metallic_roughness_specular(texel: vec4<f32>) -> vec4<f32> {
-    let r = clamp(material.metal_rough.z * texel.g, 0.0, 1.0);
-    let m = clamp(material.metal_rough.y * texel.b, 0.0, 1.0);
+    let r = clamp(materials[material_slot].metal_rough.z * texel.g, 0.0, 1.0);
+    let m = clamp(materials[material_slot].metal_rough.y * texel.b, 0.0, 1.0);
     let a = max(r * r, 0.03);
     let s = (1.0 - r) * (1.0 - r) * (0.04 + 0.46 * m);
     return vec4<f32>(vec3<f32>(s), clamp(2.0 / (a * a) - 2.0, 1.0, 512.0));
@@ -698,27 +727,27 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
     // The surface maps, each sampled only when the material has it (a branch on the material's
     // uniforms keeps control flow uniform).
     var normal_texel = vec3<f32>(0.5, 0.5, 1.0);
-    if material.maps.x != 0u {
-        normal_texel = textureSample(tex7, tex_sampler, slot_uv(in.uv, 7u)).rgb;
+    if materials[material_slot].maps.x != 0u {
+        normal_texel = slot_sample(tex7, in.uv, 7u).rgb;
     }
-    var emissive = material.emissive.rgb;
-    if material.maps.y != 0u {
-        emissive = emissive * textureSample(tex6, tex_sampler, slot_uv(in.uv, 6u)).rgb;
+    var emissive = materials[material_slot].emissive.rgb;
+    if materials[material_slot].maps.y != 0u {
+        emissive = emissive * slot_sample(tex6, in.uv, 6u).rgb;
     }
     var occlusion = 1.0;
-    if material.maps.z != 0u {
-        let ao = textureSample(tex5, tex_sampler, slot_uv(in.uv, 5u)).r;
-        occlusion = 1.0 + material.map_params.y * (ao - 1.0);
+    if materials[material_slot].maps.z != 0u {
+        let ao = slot_sample(tex5, in.uv, 5u).r;
+        occlusion = 1.0 + materials[material_slot].map_params.y * (ao - 1.0);
     }
-    var specular = material.specular;
-    if material.metal_rough.x != 0.0 {
-        specular = metallic_roughness_specular(textureSample(tex4, tex_sampler, slot_uv(in.uv, 4u)));
+    var specular = materials[material_slot].specular;
+    if materials[material_slot].metal_rough.x != 0.0 {
+        specular = metallic_roughness_specular(slot_sample(tex4, in.uv, 4u));
     }
     var ill: vec4<f32>;
     // Single fields of the instance, not the whole struct (its matrices are the vertex shader's):
     // a fragment loads what it uses.
     let flags = instances[in.instance].flags;
-    if flags.x != 0u && material.maps.w == 0u {
+    if (flags.x & 1u) != 0u && materials[material_slot].maps.w == 0u {
         ill = in.color;
     } else {
         let geometric = shading_normal(in.normal, front, in.rel_pos);
@@ -731,20 +760,20 @@ fn surface(in: VertexOut, front: bool) -> vec4<f32> {
                 in.rel_pos, n, flags.z, flags.w, vis, in.sh, sh_replaced(lighter, in.sh), emissive,
                 occlusion, specular,
             ),
-            material.diffuse.a,
+            materials[material_slot].diffuse.a,
         );
-        if flags.x != 0u {
+        if (flags.x & 1u) != 0u {
             // Lit vertex colours (glTF COLOR_0) multiply the lit colour and its alpha.
             ill = ill * in.color;
         }
     }
     ill = saturate(ill);
     var c = ill;
-    if material.flags.y >= 3u {
+    if materials[material_slot].flags.y >= 3u {
         // Three to eight layers: everything modulates, the light too (seed listing A.1).
         c = t * ill;
-    } else if material.flags.y != 0u {
-        c = apply_texture(material.flags.x, t, ill);
+    } else if materials[material_slot].flags.y != 0u {
+        c = apply_texture(materials[material_slot].flags.x, t, ill);
     }
     return c;
 }
@@ -779,7 +808,7 @@ fn finish(in: VertexOut, c_in: vec4<f32>) -> vec4<f32> {
     // the apply modes, as with blending disabled in the fixed-function pipeline); blended ones write
     // their alpha for the blend pipeline (src * a + dst * (1 - a)).
     var alpha = 1.0;
-    if material.flags.w != 0u {
+    if materials[material_slot].flags.w != 0u {
         alpha = c.a;
     }
     return vec4<f32>(rgb, alpha);
@@ -790,14 +819,16 @@ fn finish(in: VertexOut, c_in: vec4<f32>) -> vec4<f32> {
 // does for shaders that cannot discard).
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    begin_fragment(in);
     return finish(in, surface(in, front));
 }
 
 // Alpha-masked surfaces (`AlphaMode::Mask`): fragments below the cutoff are cut out.
 @fragment
 fn fs_masked(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    begin_fragment(in);
     let c = surface(in, front);
-    if material.flags.z != 0u && c.a < material.emissive.w {
+    if materials[material_slot].flags.z != 0u && c.a < materials[material_slot].emissive.w {
         discard;
     }
     return finish(in, c);
@@ -807,16 +838,16 @@ fn fs_masked(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) 
 // modes), for the passes that only need coverage.
 fn coverage_alpha(in: VertexOut) -> f32 {
     let t = combined_texture(in.uv);
-    var ill = vec4<f32>(1.0, 1.0, 1.0, material.diffuse.a);
-    if instances[in.instance].flags.x != 0u {
-        ill = select(in.color, ill * in.color, material.maps.w != 0u);
+    var ill = vec4<f32>(1.0, 1.0, 1.0, materials[material_slot].diffuse.a);
+    if (instances[in.instance].flags.x & 1u) != 0u {
+        ill = select(in.color, ill * in.color, materials[material_slot].maps.w != 0u);
     }
     ill = saturate(ill);
     var c = ill;
-    if material.flags.y >= 3u {
+    if materials[material_slot].flags.y >= 3u {
         c = t * ill;
-    } else if material.flags.y != 0u {
-        c = apply_texture(material.flags.x, t, ill);
+    } else if materials[material_slot].flags.y != 0u {
+        c = apply_texture(materials[material_slot].flags.x, t, ill);
     }
     return c.a;
 }
@@ -831,7 +862,8 @@ fn fs_wire() -> @location(0) vec4<f32> {
 // The shadow depth pass of alpha-masked casters: only coverage, cut out as in the main pass.
 @fragment
 fn fs_depth_masked(in: VertexOut) {
-    if coverage_alpha(in) < material.emissive.w {
+    begin_fragment(in);
+    if coverage_alpha(in) < materials[material_slot].emissive.w {
         discard;
     }
 }
@@ -846,7 +878,8 @@ struct MaskOut {
 // The shadow mask pass (seed D7, pass 2): the viewer's pixels, each gradient shadower's visibility.
 @fragment
 fn fs_shadow_mask(in: VertexOut, @builtin(front_facing) front: bool) -> MaskOut {
-    if material.flags.z != 0u && coverage_alpha(in) < material.emissive.w {
+    begin_fragment(in);
+    if materials[material_slot].flags.z != 0u && coverage_alpha(in) < materials[material_slot].emissive.w {
         discard;
     }
     var out: MaskOut;

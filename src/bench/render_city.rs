@@ -9,10 +9,14 @@
 //! Metrics (`moving_city.` prefix), over the frames after the first `WARM` (which upload the
 //! meshes), each a median unless named otherwise:
 //! - `frame_ms` (and `frame_p99_ms`, `frame_worst_ms`): tick + apply + the renderer's frame to GPU
-//!   idle, wall time; `fps` = 1000 / median.
+//!   idle, wall time; `fps` = 1000 / median. Each frame waits for the GPU, so the stages add up.
+//! - `pipelined_frame_ms` (and `_p99_ms`, `_worst_ms`), `pipelined_fps`: the next `frames` frames
+//!   played as a real-time loop plays them, one frame in flight (the CPU ticks, applies and builds
+//!   frame N + 1 while the GPU draws frame N): the period between consecutive frames' ends.
 //! - `tick_ms`, `apply_ms`: the Nucleus' tick with its generation, and the messages' application.
-//! - `extract_ms`, `cull_ms`, `shadow_plan_ms`, `plan_ms`, `encode_ms`: the renderer's CPU build by
-//!   stage (`specus::render::RenderStats`); `build_ms` their total with the rest, `submit_ms`,
+//! - `extract_ms`, `cull_ms`, `shadow_plan_ms`, `plan_ms` (of it `upload_ms`, the instances' and
+//!   indirect arguments' writes), `encode_ms`: the renderer's CPU build by stage
+//!   (`specus::render::RenderStats`); `build_ms` their total with the rest, `submit_ms`,
 //!   `gpu_ms` (from the return of `submit` to idle); `gpu_passes_ms` the GPU's own time for the
 //!   frame's passes (timestamps between them, NaN where the adapter has none), of it
 //!   `gpu_shadow_maps_ms` the shadow maps'.
@@ -62,7 +66,7 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
     let mut renderer = Renderer::with_settings(gpu, RenderSettings::new(size.0, size.1))
         .map_err(|e| anyhow!("{e}"))?;
     renderer.enable_gpu_timer(gpu);
-    let mut samples: Vec<[f64; 13]> = Vec::new();
+    let mut samples: Vec<[f64; 14]> = Vec::new();
     let mut stats = renderer.stats();
     let (mut reextracted, mut moved) = (0usize, 0usize);
     for frame in 0..WARM + frames {
@@ -97,6 +101,7 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
             ns(stats.cull_ns),
             ns(stats.shadow_plan_ns),
             ns(stats.plan_ns),
+            ns(stats.upload_ns),
             ns(stats.encode_ns),
             ns(stats.build_ns),
             ns(stats.submit_ns),
@@ -105,6 +110,40 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
             passes.map_or(f64::NAN, |p| p.shadow_maps_ms),
         ]);
     }
+    // Then as a real-time loop runs, one frame in flight: the CPU ticks, applies and builds frame
+    // N + 1 while the GPU draws frame N (`Renderer::wait_previous`); the period is the time
+    // between consecutive frames' ends there.
+    let mut periods = Vec::new();
+    let mut last: Option<Instant> = None;
+    for frame in WARM + frames..WARM + 2 * frames {
+        let produced = session.tick(session.tick_for(frame))?;
+        session.apply(Some(frame), &produced)?;
+        renderer
+            .submit(gpu, &session.scene)
+            .map_err(|e| anyhow!("frame {frame}: {e}"))?;
+        renderer
+            .wait_previous(gpu)
+            .map_err(|e| anyhow!("waiting for the GPU: {e}"))?;
+        let now = Instant::now();
+        if let Some(before) = last {
+            periods.push((now - before).as_secs_f64() * 1e3);
+        }
+        last = Some(now);
+    }
+    renderer
+        .wait_idle(gpu)
+        .map_err(|e| anyhow!("waiting for the GPU: {e}"))?;
+    let period = percentile(periods.clone(), 0.5);
+    report.metric("moving_city.pipelined_frame_ms", period);
+    report.metric(
+        "moving_city.pipelined_frame_p99_ms",
+        percentile(periods.clone(), 0.99),
+    );
+    report.metric(
+        "moving_city.pipelined_frame_worst_ms",
+        percentile(periods, 1.0),
+    );
+    report.metric("moving_city.pipelined_fps", 1e3 / period);
     let column = |k: usize| samples.iter().map(|s| s[k]).collect::<Vec<f64>>();
     let frame = column(0);
     let median = percentile(frame.clone(), 0.5);
@@ -119,6 +158,7 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
         "cull_ms",
         "shadow_plan_ms",
         "plan_ms",
+        "upload_ms",
         "encode_ms",
         "build_ms",
         "submit_ms",

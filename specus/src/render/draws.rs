@@ -1,7 +1,8 @@
 //! The per-instance storage buffer: one [`InstanceGpu`] per drawn object, in batch order, read by the
 //! vertex shader at `instance_index` (batches draw `first..first + count`), bound beside the SH
-//! coefficients.
+//! coefficients and the material table.
 
+use super::material_table::MaterialTable;
 use super::sh_lighting::ShLighting;
 use super::uniforms::InstanceGpu;
 
@@ -11,8 +12,10 @@ pub(crate) struct InstanceBuffer {
     pub buffer: wgpu::Buffer,
     pub bind_group: wgpu::BindGroup,
     pub capacity: usize,
-    /// The [`ShLighting::generation`] of the SH buffer in `bind_group`.
+    /// The [`ShLighting::generation`] of the SH buffer in `bind_group`, and the
+    /// [`MaterialTable::generation`] of its material table.
     pub sh_generation: u64,
+    pub materials_generation: u64,
 }
 
 impl InstanceBuffer {
@@ -20,7 +23,7 @@ impl InstanceBuffer {
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
         capacity: usize,
-        sh: &ShLighting,
+        (sh, materials): (&ShLighting, &MaterialTable),
     ) -> InstanceBuffer {
         let capacity = capacity.max(1);
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
@@ -41,6 +44,10 @@ impl InstanceBuffer {
                     binding: 1,
                     resource: sh.buffer.as_entire_binding(),
                 },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: materials.buffer().as_entire_binding(),
+                },
             ],
         });
         InstanceBuffer {
@@ -48,21 +55,25 @@ impl InstanceBuffer {
             bind_group,
             capacity,
             sh_generation: sh.generation,
+            materials_generation: materials.generation,
         }
     }
 
     /// Re-creates the buffer if it holds fewer than `needed` instances, or its bind group an old SH
-    /// buffer.
+    /// buffer or material table.
     pub fn ensure(
         &mut self,
         device: &wgpu::Device,
         layout: &wgpu::BindGroupLayout,
         needed: usize,
-        sh: &ShLighting,
+        (sh, materials): (&ShLighting, &MaterialTable),
     ) {
-        if needed > self.capacity || self.sh_generation != sh.generation {
+        if needed > self.capacity
+            || self.sh_generation != sh.generation
+            || self.materials_generation != materials.generation
+        {
             let cap = needed.max(self.capacity).next_power_of_two();
-            *self = InstanceBuffer::new(device, layout, cap, sh);
+            *self = InstanceBuffer::new(device, layout, cap, (sh, materials));
         }
     }
 }

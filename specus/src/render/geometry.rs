@@ -9,9 +9,9 @@
 //! reaches the device's buffer limit; then another slab opens. Slabs start small
 //! ([`FIRST_VERTICES`], [`FIRST_INDICES`]), so that a small scene holds little memory.
 
-use std::collections::HashMap;
-
 use offset_allocator::{Allocation, Allocator};
+
+use rustc_hash::FxHashMap;
 
 use super::RenderError;
 use super::vertex::Vertex;
@@ -178,7 +178,7 @@ struct Slab {
 #[derive(Debug)]
 pub(crate) struct Geometry {
     slabs: Vec<Slab>,
-    meshes: HashMap<ContentKey, GpuPrimitives>,
+    meshes: FxHashMap<ContentKey, GpuPrimitives>,
     /// The most elements a vertex or index space may hold (the device's buffer limit).
     max_vertices: u32,
     max_indices: u32,
@@ -195,7 +195,7 @@ impl Geometry {
         let limit = device.limits().max_buffer_size;
         Geometry {
             slabs: Vec::new(),
-            meshes: HashMap::new(),
+            meshes: FxHashMap::default(),
             max_vertices: elements(limit, size_of::<Vertex>() as u64),
             max_indices: elements(limit, 4),
             growths: 0,

@@ -95,12 +95,7 @@ impl IndirectDraws {
             }));
         }
         if let Some(buffer) = &self.buffer {
-            let bytes: Vec<u8> = self
-                .args
-                .iter()
-                .flat_map(|a| a.as_bytes().iter().copied())
-                .collect();
-            queue.write_buffer(buffer, 0, &bytes);
+            queue.write_buffer(buffer, 0, bytemuck::cast_slice(&self.args));
         }
     }
 }

@@ -17,6 +17,7 @@ mod gpu_timer;
 mod indirect;
 #[cfg(test)]
 mod layout_tests;
+mod material_table;
 mod mipmap;
 mod overrides;
 mod passes;
@@ -119,6 +120,8 @@ pub struct Renderer {
     frame_sh: ([u32; 4], Vec<[f32; 4]>),
     /// Timestamps between the frame's passes, when asked for ([`Renderer::enable_gpu_timer`]).
     gpu_timer: Option<gpu_timer::GpuTimer>,
+    /// The submissions of the two last frames, the older first.
+    submissions: [Option<wgpu::SubmissionIndex>; 2],
 }
 
 impl Renderer {
@@ -153,8 +156,9 @@ impl Renderer {
         });
         let mut sh_lighting = ShLighting::new(device);
         sh_lighting.progressive = settings.sh_progressive;
-        let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64, &sh_lighting);
         let resources = Resources::new(gpu, sample_count);
+        let shared = (&sh_lighting, &resources.material_table);
+        let instances = InstanceBuffer::new(device, &pipeline.instance_layout, 64, shared);
         let shadow_mask = ShadowMask::new(device, &pipeline);
         let shadow_maps = ShadowMaps::new(
             device,
@@ -163,7 +167,7 @@ impl Renderer {
             &shadow_mask.dummy,
         );
         let blur = MaskBlur::new(device);
-        let views = ViewPass::new(device, &pipeline.instance_layout, &sh_lighting);
+        let views = ViewPass::new(device, &pipeline.instance_layout, shared);
         let overlays = Overlays::new(device, &pipeline, sample_count);
         let validation = pollster::block_on(scope.pop());
         if let Some(e) = validation.or(pollster::block_on(internal.pop())) {
@@ -197,6 +201,7 @@ impl Renderer {
             sh_lighting,
             frame_sh: ([0; 4], vec![[0.0; 4]; ermes::MAX_LIGHTERS * MAX_SH_COEFFS]),
             gpu_timer: None,
+            submissions: [None, None],
         })
     }
 
@@ -350,6 +355,22 @@ impl Renderer {
             .as_ref()
             .map(|t| t.read(&gpu.device))
             .transpose()
+    }
+
+    /// Blocks until the GPU has finished the frame submitted before the last one: with one frame
+    /// in flight, the CPU builds the next frame while the GPU draws the last (what a real-time
+    /// loop does; [`wait_idle`](Self::wait_idle) after each frame serialises the two).
+    pub fn wait_previous(&self, gpu: &Gpu) -> Result<(), RenderError> {
+        let Some(index) = self.submissions[0].clone() else {
+            return Ok(());
+        };
+        gpu.device
+            .poll(wgpu::PollType::Wait {
+                submission_index: Some(index),
+                timeout: None,
+            })
+            .map(|_| ())
+            .map_err(|e| RenderError::Gpu(e.to_string()))
     }
 
     /// Blocks until the GPU has finished all submitted work (e.g. the frames of [`submit`]).
@@ -546,13 +567,14 @@ impl Renderer {
                 (j, p)
             })
             .collect();
+        let upload_from = Instant::now();
         gpu.queue
             .write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(&fu));
         self.instances.ensure(
             &gpu.device,
             &self.pipeline.instance_layout,
             instances.len(),
-            &self.sh_lighting,
+            (&self.sh_lighting, &self.resources.material_table),
         );
         if !instances.is_empty() {
             gpu.queue
@@ -667,13 +689,15 @@ impl Renderer {
         }
         let commands = encoder.finish();
         let submit = Instant::now();
-        gpu.queue.submit([commands]);
+        let index = gpu.queue.submit([commands]);
+        self.submissions = [self.submissions[1].take(), Some(index)];
         let stats = &mut self.resources.stats;
         let ns = |d: std::time::Duration| d.as_nanos() as u64;
         stats.extract_ns = ns(extracted_at - start);
         stats.cull_ns = ns(culled_at - extracted_at);
         stats.shadow_plan_ns = ns(shadow_plan);
         stats.plan_ns = ns(planned_at - plans_from);
+        stats.upload_ns = ns(planned_at - upload_from);
         stats.encode_ns = ns(submit - planned_at);
         stats.build_ns = (submit - start).as_nanos() as u64;
         stats.submit_ns = submit.elapsed().as_nanos() as u64;

@@ -125,15 +125,12 @@ impl MeshPipeline {
                 },
             ],
         });
-        let mut material_entries = vec![
-            uniform_entry(0, size_of::<MaterialUniforms>()),
-            wgpu::BindGroupLayoutEntry {
-                binding: SAMPLER_BINDING,
-                visibility: wgpu::ShaderStages::FRAGMENT,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                count: None,
-            },
-        ];
+        let mut material_entries = vec![wgpu::BindGroupLayoutEntry {
+            binding: SAMPLER_BINDING,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+            count: None,
+        }];
         material_entries.extend(TEXTURE_BINDINGS.map(|binding| wgpu::BindGroupLayoutEntry {
             binding,
             visibility: wgpu::ShaderStages::FRAGMENT,
@@ -169,6 +166,17 @@ impl MeshPipeline {
                         ty: wgpu::BufferBindingType::Storage { read_only: true },
                         has_dynamic_offset: false,
                         min_binding_size: NonZeroU64::new(4),
+                    },
+                    count: None,
+                },
+                // The material table (render/material_table.rs).
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Storage { read_only: true },
+                        has_dynamic_offset: false,
+                        min_binding_size: NonZeroU64::new(size_of::<MaterialUniforms>() as u64),
                     },
                     count: None,
                 },

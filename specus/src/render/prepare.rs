@@ -74,7 +74,7 @@ impl Prepared {
                 }
             };
             res.prepare_textures(&gpu.device, &gpu.queue, scene, d)?;
-            res.prepare_material(&gpu.device, pipeline, d);
+            res.prepare_material(gpu, pipeline, d);
             let Some(prims) = res.primitives(&primitives) else {
                 continue;
             };
@@ -87,8 +87,10 @@ impl Prepared {
                 distance: 0.0,
             });
             p.drawable.push(i);
+            let material = res.material(&MaterialKey::of(d)).map_or(0, |m| m.slot);
             let state = InstanceState {
                 vertex_colors: prims.has_colors,
+                material,
                 fog: d.fog.as_ref(),
                 slots: slot_masks(d.light_mask, &slots),
                 projected: d.projector.is_some() && d.projector == projector,

@@ -8,12 +8,13 @@
 use std::collections::{HashMap, HashSet};
 
 use ermes::{MAX_TEXTURE_LAYERS, MaterialDesc, NodeId, SgNodeDesc, SgNodeKind, TextureDesc};
-use wgpu::util::DeviceExt;
+use rustc_hash::FxHashMap;
 
 use super::RenderError;
 use super::geometry::Geometry;
 pub(crate) use super::geometry::GpuPrimitives;
 use super::indirect::IndirectDraws;
+use super::material_table::MaterialTable;
 use super::mipmap::mip_chain_encoded;
 use super::pipeline::{MeshPipeline, SAMPLER_BINDING, TEXTURE_BINDINGS};
 use super::uniforms::{MaterialUniforms, SurfaceMaps};
@@ -76,6 +77,8 @@ pub struct RenderStats {
     pub cull_ns: u64,
     pub shadow_plan_ns: u64,
     pub plan_ns: u64,
+    /// Of `plan_ns`: writing the per-instance data and the indirect arguments to the GPU.
+    pub upload_ns: u64,
     pub encode_ns: u64,
     /// Wall time of the last frame's `queue.submit`, in ns (on a GL backend it includes the driver's
     /// processing of the commands).
@@ -148,9 +151,21 @@ pub(crate) fn vertex_key(d: &Drawable) -> ContentKey {
 
 #[derive(Debug)]
 pub(crate) struct GpuMaterial {
+    /// Its textures and sampler (bind group 1), shared by the materials with the same ones, and
+    /// the number naming that set.
     pub bind_group: wgpu::BindGroup,
+    pub texture_set: u64,
+    /// Its uniforms' slot in the material table.
+    pub slot: u32,
     /// Alpha-masked: coverage-only passes (shadow depth, shadow mask) must cut it out too.
     pub masked: bool,
+}
+
+/// What a textures' bind group holds: the texture of each slot (`None`: white) and the sampler.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+struct TextureSetKey {
+    layers: [Option<ContentKey>; MAX_TEXTURE_LAYERS],
+    sampler: ermes::SamplerDesc,
 }
 
 /// All node-derived GPU resources of a renderer.
@@ -158,10 +173,15 @@ pub(crate) struct GpuMaterial {
 pub(crate) struct Resources {
     /// The meshes' vertices and indices, in shared buffers.
     pub geometry: Geometry,
+    /// The materials' uniforms, by slot.
+    pub material_table: MaterialTable,
+    /// The textures' bind groups by what they hold, each with its number.
+    texture_sets: HashMap<TextureSetKey, (u64, wgpu::BindGroup)>,
+    next_texture_set: u64,
     /// The frame's indirect draw arguments.
     pub indirect: IndirectDraws,
     textures: HashMap<ContentKey, wgpu::TextureView>,
-    materials: HashMap<MaterialKey, GpuMaterial>,
+    materials: FxHashMap<MaterialKey, GpuMaterial>,
     white: wgpu::TextureView,
     sampler: wgpu::Sampler,
     /// Clamped to the edge: a projector's image does not repeat at its frustum's border.
@@ -214,9 +234,12 @@ impl Resources {
             projector_sampler,
             samplers: HashMap::new(),
             geometry: Geometry::new(device),
+            material_table: MaterialTable::new(device),
+            texture_sets: HashMap::new(),
+            next_texture_set: 0,
             indirect: IndirectDraws::new(gpu),
             textures: HashMap::new(),
-            materials: HashMap::new(),
+            materials: FxHashMap::default(),
             white,
             sampler,
             swept_at: None,
@@ -373,44 +396,48 @@ impl Resources {
 
     /// Builds the material's uniform buffer and bind group if no material of the same content and
     /// texture is resident.
-    pub fn prepare_material(&mut self, device: &wgpu::Device, p: &MeshPipeline, d: &Drawable) {
+    pub fn prepare_material(&mut self, gpu: &Gpu, p: &MeshPipeline, d: &Drawable) {
         let key = MaterialKey::of(d);
         if self.materials.contains_key(&key) {
             return;
         }
+        let device = &gpu.device;
         // Colour layers in order; the surface maps, when there are any, take the last four slots
-        // (metallic-roughness, occlusion, emissive, normal) and leave four for colour.
-        let mut layers: Vec<(&wgpu::TextureView, ermes::UvMapping)> = Vec::new();
-        let mut maps: [Option<(&wgpu::TextureView, ermes::UvMapping)>; 4] = [None; 4];
+        // (metallic-roughness, occlusion, emissive, normal) and leave four for colour. Each with
+        // its content key (`None`: the white texture).
+        type Layer<'t> = (&'t wgpu::TextureView, ermes::UvMapping, Option<ContentKey>);
+        let white: Layer<'_> = (&self.white, ermes::UvMapping::default(), None);
+        let mut layers: Vec<Layer<'_>> = Vec::new();
+        let mut maps: [Option<Layer<'_>>; 4] = [None; 4];
         let mut surface = SurfaceMaps::default();
         let textures = d
             .texture_keys
             .iter()
             .zip(&d.texture_roles)
             .zip(&d.texture_uvs);
-        for ((key, role), &uv) in textures {
-            let Some(view) = self.textures.get(key) else {
+        for ((tkey, role), &uv) in textures {
+            let Some(view) = self.textures.get(tkey) else {
                 continue;
             };
             match *role {
-                ermes::TextureRole::Color => layers.push((view, uv)),
+                ermes::TextureRole::Color => layers.push((view, uv, Some(*tkey))),
                 ermes::TextureRole::MetallicRoughness {
                     metallic,
                     roughness,
                 } => {
-                    maps[0] = Some((view, uv));
+                    maps[0] = Some((view, uv, Some(*tkey)));
                     surface.metallic_roughness = Some((metallic, roughness));
                 }
                 ermes::TextureRole::Occlusion { strength } => {
-                    maps[1] = Some((view, uv));
+                    maps[1] = Some((view, uv, Some(*tkey)));
                     surface.occlusion = Some(strength);
                 }
                 ermes::TextureRole::Emissive => {
-                    maps[2] = Some((view, uv));
+                    maps[2] = Some((view, uv, Some(*tkey)));
                     surface.emissive = true;
                 }
                 ermes::TextureRole::Normal { scale } => {
-                    maps[3] = Some((view, uv));
+                    maps[3] = Some((view, uv, Some(*tkey)));
                     surface.normal = Some(scale);
                 }
             }
@@ -423,17 +450,11 @@ impl Resources {
         });
         let colour_layers = layers.len();
         if with_maps {
-            layers.resize(
-                ermes::MAX_COLOR_LAYERS_WITH_MAPS,
-                (&self.white, ermes::UvMapping::default()),
-            );
-            layers.extend(
-                maps.iter()
-                    .map(|m| m.unwrap_or((&self.white, ermes::UvMapping::default()))),
-            );
+            layers.resize(ermes::MAX_COLOR_LAYERS_WITH_MAPS, white);
+            layers.extend(maps.iter().map(|m| m.unwrap_or(white)));
         }
         let mut slot_uvs = [ermes::UvMapping::default(); MAX_TEXTURE_LAYERS];
-        for (slot, (_, uv)) in slot_uvs.iter_mut().zip(&layers) {
+        for (slot, (_, uv, _)) in slot_uvs.iter_mut().zip(&layers) {
             *slot = *uv;
         }
         let desc: MaterialDesc = d.material_desc;
@@ -443,37 +464,47 @@ impl Resources {
         }
         let sampler = self.samplers.get(&d.sampler).unwrap_or(&self.sampler);
         let uniforms = MaterialUniforms::new(&desc, colour_layers as u32, &surface, &slot_uvs);
-        let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("specus material"),
-            contents: bytemuck::bytes_of(&uniforms),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
+        let slot = self.material_table.insert(device, &gpu.queue, uniforms);
+        // The textures' bind group, shared by the materials with the same textures and sampler.
         // Layer k is at binding TEXTURE_BINDINGS[k]; absent layers are the white texture (unused).
-        let mut entries = vec![
-            wgpu::BindGroupEntry {
-                binding: 0,
-                resource: buffer.as_entire_binding(),
-            },
-            wgpu::BindGroupEntry {
+        let set_key = TextureSetKey {
+            layers: std::array::from_fn(|k| layers.get(k).and_then(|l| l.2)),
+            sampler: d.sampler,
+        };
+        let next_id = self.next_texture_set;
+        let set = self.texture_sets.entry(set_key).or_insert_with(|| {
+            let mut entries = vec![wgpu::BindGroupEntry {
                 binding: SAMPLER_BINDING,
                 resource: wgpu::BindingResource::Sampler(sampler),
-            },
-        ];
-        for (k, &binding) in TEXTURE_BINDINGS.iter().enumerate() {
-            let view = layers.get(k).map_or(&self.white, |(v, _)| v);
-            entries.push(wgpu::BindGroupEntry {
-                binding,
-                resource: wgpu::BindingResource::TextureView(view),
+            }];
+            for (k, &binding) in TEXTURE_BINDINGS.iter().enumerate() {
+                let view = layers.get(k).map_or(&self.white, |l| l.0);
+                entries.push(wgpu::BindGroupEntry {
+                    binding,
+                    resource: wgpu::BindingResource::TextureView(view),
+                });
+            }
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("specus textures"),
+                layout: &p.material_layout,
+                entries: &entries,
             });
-        }
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("specus material"),
-            layout: &p.material_layout,
-            entries: &entries,
+            (next_id, bind_group)
         });
+        let (texture_set, bind_group) = (set.0, set.1.clone());
+        if texture_set == next_id {
+            self.next_texture_set += 1;
+        }
         let masked = matches!(desc.alpha, ermes::AlphaMode::Mask { .. });
-        self.materials
-            .insert(key, GpuMaterial { bind_group, masked });
+        self.materials.insert(
+            key,
+            GpuMaterial {
+                bind_group,
+                texture_set,
+                slot,
+                masked,
+            },
+        );
         self.stats.material_uploads += 1;
     }
 
@@ -523,7 +554,16 @@ impl Resources {
         }
         self.geometry.retain(|k| prims.contains(k));
         self.textures.retain(|k, _| textures.contains(k));
-        self.materials.retain(|k, _| materials.contains(k));
+        let table = &mut self.material_table;
+        self.materials.retain(|k, m| {
+            let keep = materials.contains(k);
+            if !keep {
+                table.free(m.slot);
+            }
+            keep
+        });
+        let sets: HashSet<u64> = self.materials.values().map(|m| m.texture_set).collect();
+        self.texture_sets.retain(|_, (id, _)| sets.contains(id));
         self.count_resident();
     }
 

@@ -143,7 +143,8 @@ pub(crate) struct SurfaceMaps {
 pub(crate) struct InstanceGpu {
     pub model: [[f32; 4]; 4],
     pub normal: [[f32; 4]; 4],
-    /// x: vertex colours (lighting off); y: fog mode (0 none, 1 linear, 2 exp, 3 exp2) in bits 0..8,
+    /// x: vertex colours (lighting off) in bit 0, the material's slot in the material table above;
+    /// y: fog mode (0 none, 1 linear, 2 exp, 3 exp2) in bits 0..8,
     /// bit 8 set when the frame's projector projects onto it, bits 16..20 the shadowers whose
     /// subtree it is in; z: the light
     /// slots that light it (bit mask); w: the ambient slots.
@@ -335,6 +336,8 @@ fn fog_gpu(fog: Option<&FogDesc>) -> (u32, [f32; 4], [f32; 4]) {
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct InstanceState<'a> {
     pub vertex_colors: bool,
+    /// Its material's slot in the material table.
+    pub material: u32,
     pub fog: Option<&'a FogDesc>,
     /// (light slots, ambient slots) that light it.
     pub slots: (u32, u32),
@@ -363,6 +366,7 @@ pub(crate) fn instance_matrices(world: &DMat4, eye: DVec3) -> ([[f32; 4]; 4], [[
 pub(crate) fn instance_gpu(world: &DMat4, eye: DVec3, state: InstanceState<'_>) -> InstanceGpu {
     let InstanceState {
         vertex_colors,
+        material,
         fog,
         slots: (light_slots, ambient_slots),
         projected,
@@ -375,7 +379,7 @@ pub(crate) fn instance_gpu(world: &DMat4, eye: DVec3, state: InstanceState<'_>) 
         model,
         normal,
         flags: [
-            u32::from(vertex_colors),
+            u32::from(vertex_colors) | (material << 1),
             fog_mode | (u32::from(projected) << 8) | (u32::from(shadowers & 0xf) << 16),
             light_slots,
             ambient_slots,

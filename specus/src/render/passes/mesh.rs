@@ -120,8 +120,9 @@ pub(crate) fn draw_batches<'p>(
         };
         let p = choice.pipeline;
         let new_pipeline = bound_pipeline != Some(std::ptr::from_ref(p));
+        // Materials of one texture set share a bind group (their uniforms are in the table).
         let new_material = bound_material.is_none()
-            || (choice.reads_material && bound_material != Some(b.material));
+            || (choice.reads_material && bound_material != Some(mat.texture_set));
         let new_slab = bound_slab != Some(prims.slab);
         if new_pipeline || new_material || new_slab {
             commands += flush(pass, &mut run);
@@ -132,7 +133,7 @@ pub(crate) fn draw_batches<'p>(
         }
         if new_material {
             pass.set_bind_group(1, &mat.bind_group, &[]);
-            bound_material = Some(b.material);
+            bound_material = Some(mat.texture_set);
         }
         if new_slab {
             let Some((vertices, indices)) = resources.geometry.buffers(prims.slab) else {

@@ -6,6 +6,7 @@
 //! unblurred, per pixel, since the mask belongs to the main view.
 
 use super::super::draws::InstanceBuffer;
+use super::super::material_table::MaterialTable;
 use super::super::sh_lighting::ShLighting;
 use super::super::uniforms::{FrameUniforms, InstanceGpu, frame_uniforms};
 use super::super::{RenderError, Renderer, shadow::ShadowerGpu};
@@ -28,7 +29,7 @@ impl ViewPass {
     pub fn new(
         device: &wgpu::Device,
         instance_layout: &wgpu::BindGroupLayout,
-        sh: &ShLighting,
+        shared: (&ShLighting, &MaterialTable),
     ) -> ViewPass {
         ViewPass {
             uniforms: device.create_buffer(&wgpu::BufferDescriptor {
@@ -38,7 +39,7 @@ impl ViewPass {
                 mapped_at_creation: false,
             }),
             bind_group: None,
-            instances: InstanceBuffer::new(device, instance_layout, 64, sh),
+            instances: InstanceBuffer::new(device, instance_layout, 64, shared),
             scratch: Vec::new(),
         }
     }
@@ -111,7 +112,7 @@ impl Renderer {
                 &gpu.device,
                 &self.pipeline.instance_layout,
                 n,
-                &self.sh_lighting,
+                (&self.sh_lighting, &self.resources.material_table),
             );
             if n > 0 {
                 gpu.queue.write_buffer(
