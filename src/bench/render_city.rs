@@ -11,15 +11,17 @@
 //! - `frame_ms` (and `frame_p99_ms`, `frame_worst_ms`): tick + apply + the renderer's frame to GPU
 //!   idle, wall time; `fps` = 1000 / median. Each frame waits for the GPU, so the stages add up.
 //! - `pipelined_frame_ms` (and `_p99_ms`, `_worst_ms`), `pipelined_fps`: the next `frames` frames
-//!   played as a real-time loop plays them, one frame in flight (the CPU ticks, applies and builds
-//!   frame N + 1 while the GPU draws frame N): the period between consecutive frames' ends.
+//!   played as playback's time base runs them (seed R1): the Nucleus ticks frame N + 1 on a worker
+//!   thread while the renderer builds frame N, and the GPU draws frame N while the CPU goes on
+//!   (one frame in flight): the period between consecutive frames' ends.
 //! - `tick_ms`, `apply_ms`: the Nucleus' tick with its generation, and the messages' application.
 //! - `extract_ms`, `cull_ms`, `shadow_plan_ms`, `plan_ms` (of it `upload_ms`, the instances' and
 //!   indirect arguments' writes), `encode_ms`: the renderer's CPU build by stage
 //!   (`specus::render::RenderStats`); `build_ms` their total with the rest, `submit_ms`,
 //!   `gpu_ms` (from the return of `submit` to idle); `gpu_passes_ms` the GPU's own time for the
 //!   frame's passes (timestamps between them, NaN where the adapter has none), of it
-//!   `gpu_shadow_maps_ms` the shadow maps'.
+//!   `gpu_shadow_maps_ms` the shadow maps', `gpu_shadow_mask_ms` the shadow mask's and its blur's,
+//!   `gpu_main_ms` the main pass's, `gpu_finish_ms` the inset's and the frame copy's.
 //! - `buildings`, `frames`, `draw_calls` (instanced batches), `draw_commands` (what the main pass
 //!   issued for them: one indirect multi-draw per run of one pipeline, material and geometry slab
 //!   where the device has them), `shadow_draws`, `shadow_draw_commands`, `triangles`,
@@ -33,6 +35,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, anyhow};
 use nucleus::Channel;
 use nucleus::generation::MachineProbe;
+use nucleus::timebase::{TimeBase, TimeBaseConfig};
 use specus::{Gpu, RenderSettings, Renderer};
 use ultraport::session::Session;
 
@@ -66,7 +69,7 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
     let mut renderer = Renderer::with_settings(gpu, RenderSettings::new(size.0, size.1))
         .map_err(|e| anyhow!("{e}"))?;
     renderer.enable_gpu_timer(gpu);
-    let mut samples: Vec<[f64; 14]> = Vec::new();
+    let mut samples: Vec<[f64; 17]> = Vec::new();
     let mut stats = renderer.stats();
     let (mut reextracted, mut moved) = (0usize, 0usize);
     for frame in 0..WARM + frames {
@@ -108,19 +111,32 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
             ms(t3, t4),
             passes.map_or(f64::NAN, |p| p.total_ms()),
             passes.map_or(f64::NAN, |p| p.shadow_maps_ms),
+            passes.map_or(f64::NAN, |p| p.shadow_mask_ms),
+            passes.map_or(f64::NAN, |p| p.main_ms),
+            passes.map_or(f64::NAN, |p| p.finish_ms),
         ]);
     }
-    // Then as a real-time loop runs, one frame in flight: the CPU ticks, applies and builds frame
-    // N + 1 while the GPU draws frame N (`Renderer::wait_previous`); the period is the time
-    // between consecutive frames' ends there.
+    // Then as playback's time base runs them (seed R1): the Nucleus ticks frame N + 1 on a
+    // worker thread while the renderer builds frame N (`TimeBase::run_period`), and the GPU
+    // draws frame N while the CPU goes on to N + 1 (one frame in flight,
+    // `Renderer::wait_previous`); the period is the time between consecutive frames' ends.
+    let mut time_base = TimeBase::new(TimeBaseConfig::default());
     let mut periods = Vec::new();
     let mut last: Option<Instant> = None;
     for frame in WARM + frames..WARM + 2 * frames {
-        let produced = session.tick(session.tick_for(frame))?;
-        session.apply(Some(frame), &produced)?;
-        renderer
-            .submit(gpu, &session.scene)
-            .map_err(|e| anyhow!("frame {frame}: {e}"))?;
+        let tick = session.tick_for(frame);
+        let Session { nucleus, scene, .. } = &mut session;
+        let (produced, submitted, _) = time_base.run_period(
+            || -> Result<Vec<_>> {
+                nucleus
+                    .tick(tick)
+                    .with_context(|| format!("frame {frame}"))?;
+                Ok(nucleus.drain_outputs())
+            },
+            || renderer.submit(gpu, scene),
+        );
+        submitted.map_err(|e| anyhow!("frame {}: {e}", frame - 1))?;
+        session.apply(Some(frame), &produced?)?;
         renderer
             .wait_previous(gpu)
             .map_err(|e| anyhow!("waiting for the GPU: {e}"))?;
@@ -165,6 +181,9 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
         "gpu_ms",
         "gpu_passes_ms",
         "gpu_shadow_maps_ms",
+        "gpu_shadow_mask_ms",
+        "gpu_main_ms",
+        "gpu_finish_ms",
     ];
     for (k, name) in names.iter().enumerate() {
         report.metric(
