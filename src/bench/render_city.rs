@@ -13,7 +13,9 @@
 //! - `pipelined_frame_ms` (and `_p99_ms`, `_worst_ms`), `pipelined_fps`: the next `frames` frames
 //!   played as playback's time base runs them (seed R1): the Nucleus ticks frame N + 1 on a worker
 //!   thread while the renderer builds frame N, and the GPU draws frame N while the CPU goes on
-//!   (one frame in flight): the period between consecutive frames' ends.
+//!   (one frame in flight): the period between consecutive frames' ends; `pipelined_tick_ms`,
+//!   `_build_ms` (the renderer's `submit`), `_both_ms` (until both are done), `_apply_ms`,
+//!   `_wait_ms` (for the GPU to finish the frame before): the period's parts, medians.
 //! - `tick_ms`, `apply_ms`: the Nucleus' tick with its generation, and the messages' application.
 //! - `extract_ms`, `cull_ms`, `shadow_plan_ms`, `plan_ms` (of it `upload_ms`, the instances' and
 //!   indirect arguments' writes), `encode_ms`: the renderer's CPU build by stage
@@ -122,11 +124,14 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
     // `Renderer::wait_previous`); the period is the time between consecutive frames' ends.
     let mut time_base = TimeBase::new(TimeBaseConfig::default());
     let mut periods = Vec::new();
+    // Per period: the tick, the build beside it, the time to the end of both, the apply, the wait.
+    let mut parts: Vec<[f64; 5]> = Vec::new();
     let mut last: Option<Instant> = None;
     for frame in WARM + frames..WARM + 2 * frames {
+        let t0 = Instant::now();
         let tick = session.tick_for(frame);
         let Session { nucleus, scene, .. } = &mut session;
-        let (produced, submitted, _) = time_base.run_period(
+        let (produced, submitted, times) = time_base.run_period(
             || -> Result<Vec<_>> {
                 nucleus
                     .tick(tick)
@@ -136,15 +141,33 @@ pub fn run(report: &mut Report, gpu: &Gpu, quick: bool) -> Result<()> {
             || renderer.submit(gpu, scene),
         );
         submitted.map_err(|e| anyhow!("frame {}: {e}", frame - 1))?;
+        let t1 = Instant::now();
         session.apply(Some(frame), &produced?)?;
+        let t2 = Instant::now();
         renderer
             .wait_previous(gpu)
             .map_err(|e| anyhow!("waiting for the GPU: {e}"))?;
         let now = Instant::now();
         if let Some(before) = last {
             periods.push((now - before).as_secs_f64() * 1e3);
+            let ms = |a: Instant, b: Instant| (b - a).as_secs_f64() * 1e3;
+            parts.push([
+                times.create_s * 1e3,
+                times.render_s * 1e3,
+                ms(t0, t1),
+                ms(t1, t2),
+                ms(t2, now),
+            ]);
         }
         last = Some(now);
+    }
+    let names = ["tick", "build", "both", "apply", "wait"];
+    for (k, name) in names.iter().enumerate() {
+        let v = parts.iter().map(|p| p[k]).collect();
+        report.metric(
+            &format!("moving_city.pipelined_{name}_ms"),
+            percentile(v, 0.5),
+        );
     }
     renderer
         .wait_idle(gpu)
