@@ -327,7 +327,7 @@ fn frame_sink(
     } else {
         None
     };
-    Ok(FrameSink::new(output, args.out.clone(), video, range))
+    FrameSink::new(output, args.out.clone(), video, range)
 }
 
 /// `play --tabula legion/name`: a tabula and its references from the store.

@@ -183,7 +183,8 @@ impl Progress {
     }
 }
 
-/// Per written frame: its time (render and write) and the generation's budget use.
+/// Per written frame: its time (rendering it, and waiting for the writer thread when that is
+/// behind) and the generation's budget use.
 #[derive(Debug, Default)]
 pub struct Summary {
     frames: Vec<(u64, f64, BudgetUse)>,
@@ -247,12 +248,98 @@ impl Summary {
     }
 }
 
+/// Frames waiting for the writer thread at most: the renderer runs ahead of the PNG and video
+/// encoding by this many frames, then waits for it.
+const WRITE_AHEAD: usize = 2;
+
+/// The thread that encodes the rendered frames to PNG files and the video, in order, while the
+/// next frames are played and rendered; it answers each frame with the PNG's path.
+struct FrameWriter {
+    frames: Option<std::sync::mpsc::SyncSender<(u64, FrameImage)>>,
+    written: std::sync::mpsc::Receiver<Result<Option<PathBuf>>>,
+    thread: std::thread::JoinHandle<Option<VideoWriter>>,
+}
+
+impl FrameWriter {
+    fn start(dir: Option<PathBuf>, mut video: Option<VideoWriter>) -> Result<FrameWriter> {
+        let (frames, queue) = std::sync::mpsc::sync_channel::<(u64, FrameImage)>(WRITE_AHEAD);
+        let (report, written) = std::sync::mpsc::channel();
+        let thread = std::thread::Builder::new()
+            .name("frame writer".into())
+            .spawn(move || {
+                for (frame, image) in queue {
+                    let png = dir
+                        .as_ref()
+                        .map(|d| ultraport::session::write_frame(d, frame, &image))
+                        .transpose();
+                    let done = png.and_then(|path| {
+                        if let Some(v) = video.as_mut() {
+                            v.write(&image)
+                                .with_context(|| format!("encoding frame {frame}"))?;
+                        }
+                        Ok(path)
+                    });
+                    let failed = done.is_err();
+                    if report.send(done).is_err() || failed {
+                        break;
+                    }
+                }
+                video
+            })
+            .context("starting the frame writer thread")?;
+        Ok(FrameWriter {
+            frames: Some(frames),
+            written,
+            thread,
+        })
+    }
+
+    /// Hands `image` to the thread (waiting while it is [`WRITE_AHEAD`] frames behind); returns
+    /// the paths of the frames written since the last call, or the first error.
+    fn send(&mut self, frame: u64, image: FrameImage) -> Result<Vec<PathBuf>> {
+        let sent = self.frames.as_ref().map(|f| f.send((frame, image)));
+        let written = self.drain(false)?;
+        match sent {
+            Some(Ok(())) => Ok(written),
+            // The thread stopped without an error (it reports one before stopping otherwise).
+            _ => bail!("the frame writer stopped before frame {frame}"),
+        }
+    }
+
+    /// The paths written so far (waiting for every frame when `all`), or the first error.
+    fn drain(&mut self, all: bool) -> Result<Vec<PathBuf>> {
+        let mut paths = Vec::new();
+        loop {
+            let next = if all {
+                self.written.recv().ok()
+            } else {
+                self.written.try_recv().ok()
+            };
+            match next {
+                Some(done) => paths.extend(done?),
+                None => return Ok(paths),
+            }
+        }
+    }
+
+    /// Waits for every frame to be written; returns their paths and the video writer back.
+    fn finish(mut self) -> Result<(Vec<PathBuf>, Option<VideoWriter>)> {
+        self.frames = None;
+        let paths = self.drain(true)?;
+        let video = self
+            .thread
+            .join()
+            .map_err(|_| anyhow::anyhow!("the frame writer thread panicked"))?;
+        Ok((paths, video))
+    }
+}
+
 /// Where each played frame goes: rendered (when there is an output) from frame `first` on, written
-/// as PNG to `dir` and appended to the video, with the progress and the summary kept.
+/// as PNG to `dir` and appended to the video by a writer thread (so that encoding overlaps the
+/// next frames), with the progress and the summary kept.
 pub struct FrameSink {
     pub output: Option<ultraport::session::Output>,
-    pub dir: Option<PathBuf>,
-    pub video: Option<VideoWriter>,
+    writer: Option<FrameWriter>,
     /// The first frame written; earlier ones are played (their ticks run) but not rendered.
     pub first: u64,
     progress: Progress,
@@ -265,23 +352,29 @@ impl FrameSink {
         dir: Option<PathBuf>,
         video: Option<VideoWriter>,
         (first, last): (u64, u64),
-    ) -> FrameSink {
+    ) -> Result<FrameSink> {
         let progress = Progress::new(if output.is_some() {
             last - first + 1
         } else {
             0
         });
-        FrameSink {
+        let writer = if dir.is_some() || video.is_some() {
+            Some(FrameWriter::start(dir, video)?)
+        } else {
+            None
+        };
+        Ok(FrameSink {
             output,
-            dir,
-            video,
+            writer,
             first,
             progress,
             summary: Summary::default(),
-        }
+        })
     }
 
-    /// Frame `frame` of the scene, whose generation had `budget`.
+    /// Frame `frame` of the scene, whose generation had `budget`: rendered, and handed to the
+    /// writer. Its time in the summary is the loop's: rendering, and waiting for the writer when
+    /// it is behind.
     pub fn frame(
         &mut self,
         frame: u64,
@@ -299,13 +392,10 @@ impl FrameSink {
             .render(scene)
             .with_context(|| format!("rendering frame {frame}"))?;
         out.report_sh_store_errors();
-        if let Some(dir) = &self.dir {
-            let path = ultraport::session::write_frame(dir, frame, &image)?;
-            self.progress.println(&path.display().to_string());
-        }
-        if let Some(v) = self.video.as_mut() {
-            v.write(&image)
-                .with_context(|| format!("encoding frame {frame}"))?;
+        if let Some(w) = self.writer.as_mut() {
+            for path in w.send(frame, image)? {
+                self.progress.println(&path.display().to_string());
+            }
         }
         self.summary
             .record(frame, t.elapsed().as_secs_f64(), budget);
@@ -315,10 +405,18 @@ impl FrameSink {
 
     /// Finishes the video, and prints the summary (and the SH line) to stderr.
     pub fn finish(self, played: u64) -> Result<()> {
+        let mut video = None;
+        if let Some(w) = self.writer {
+            let (paths, v) = w.finish()?;
+            for path in paths {
+                self.progress.println(&path.display().to_string());
+            }
+            video = v;
+        }
         self.progress.finish();
         let mut summary = self.summary;
         summary.played(played);
-        if let Some(v) = self.video {
+        if let Some(v) = video {
             let path = v.path.clone();
             let n = v.finish()?;
             eprintln!("video: {} ({n} frames)", path.display());
