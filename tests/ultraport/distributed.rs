@@ -335,7 +335,8 @@ fn kill_a_part(name: &str, parts: u16) -> (String, String, Frames, Frames) {
     let mut doomed = running.pop().expect("a part");
     let t = Instant::now();
     while !out.join("frame-0005.png").exists() {
-        assert!(t.elapsed().as_secs() < 60, "nothing was drawn");
+        // A liveness bound, generous: beside the whole suite on two cores the parts start slowly.
+        assert!(t.elapsed().as_secs() < 180, "nothing was drawn");
         std::thread::sleep(Duration::from_millis(20));
     }
     doomed.kill().expect("kill the part");
