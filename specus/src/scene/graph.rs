@@ -3,7 +3,9 @@
 //! Every message is validated in full before anything is mutated, so a rejected message leaves the
 //! scene exactly as it was.
 
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::VecDeque;
+
+use rustc_hash::FxHashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use ermes::{CameraDesc, NodeId, SgMessage, SgNodeDesc, SgNodeKind, Transform};
@@ -21,7 +23,9 @@ static NEXT_IDENTITY: AtomicU64 = AtomicU64::new(1);
 #[derive(Debug)]
 pub struct SceneGraph {
     /// Ordered by id so that iteration (hashing, sweeps) is deterministic.
-    pub(crate) nodes: BTreeMap<NodeId, Node>,
+    /// By id (a hash map: the extraction looks every node up by id; what must follow the ids'
+    /// order, the snapshot and [`SceneGraph::node_ids`], sorts them).
+    pub(crate) nodes: FxHashMap<NodeId, Node>,
     /// Scene-wide change counter; each change stamps the changed node with the next value.
     generation: u64,
     /// Counts accepted messages that can change what extraction finds besides camera and light
@@ -95,7 +99,7 @@ impl SceneGraph {
             transform: Transform::IDENTITY,
         });
         root.initialized = true;
-        let mut nodes = BTreeMap::new();
+        let mut nodes = FxHashMap::default();
         nodes.insert(NodeId::ROOT, root);
         SceneGraph {
             nodes,
@@ -141,7 +145,9 @@ impl SceneGraph {
 
     /// All live node ids, ascending.
     pub fn node_ids(&self) -> impl Iterator<Item = NodeId> + '_ {
-        self.nodes.keys().copied()
+        let mut ids: Vec<NodeId> = self.nodes.keys().copied().collect();
+        ids.sort_unstable();
+        ids.into_iter()
     }
 
     /// The scene-wide change counter: it grows on every accepted message that changes the scene.

@@ -321,7 +321,11 @@ impl SceneGraph {
     pub fn scene_hash(&self) -> u64 {
         let mut h = Fnv1a::default();
         h.u64(self.nodes.len() as u64);
-        for (id, node) in &self.nodes {
+        // In id order (the nodes are kept in a hash map).
+        for id in self.node_ids() {
+            let Some(node) = self.nodes.get(&id) else {
+                continue;
+            };
             h.u32(id.0);
             h.u32(node.kind as u32);
             h.u32(u32::from(node.initialized));

@@ -12,7 +12,12 @@ impl SceneGraph {
     /// children in their order), then the ultranaut's view.
     pub fn snapshot(&self) -> Vec<SgMessage> {
         let mut out = Vec::with_capacity(self.nodes.len() * 4);
-        for (&id, node) in self.nodes.iter().filter(|(id, _)| **id != NodeId::ROOT) {
+        // In id order (the nodes are kept in a hash map).
+        let all: Vec<(NodeId, &super::node::Node)> = self
+            .node_ids()
+            .filter_map(|id| self.nodes.get(&id).map(|n| (id, n)))
+            .collect();
+        for &(id, node) in all.iter().filter(|(id, _)| *id != NodeId::ROOT) {
             out.push(SgMessage::CreateSgNode {
                 id,
                 kind: node.kind,
@@ -27,12 +32,12 @@ impl SceneGraph {
                 out.push(SgMessage::InitializeSgNode { id });
             }
         }
-        for (&parent, node) in &self.nodes {
+        for &(parent, node) in &all {
             for &child in &node.children {
                 out.push(SgMessage::AttachSgNodeToSgNode { child, parent });
             }
         }
-        for (&id, node) in &self.nodes {
+        for &(id, node) in &all {
             if !node.visible {
                 out.push(SgMessage::SetSgNodeVisible { id, visible: false });
             }
