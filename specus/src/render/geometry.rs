@@ -166,6 +166,14 @@ impl Space {
     }
 }
 
+fn vertex_span(m: &mut GpuPrimitives) -> &mut Span {
+    &mut m.vertices
+}
+
+fn index_span(m: &mut GpuPrimitives) -> &mut Span {
+    &mut m.indices
+}
+
 /// A vertex space and an index space.
 #[derive(Debug)]
 struct Slab {
@@ -373,23 +381,20 @@ impl Geometry {
             label: Some("specus geometry growth"),
         });
         let slab_index = k as u32;
-        if let Some((capacity, allocs)) = grow_v {
-            let spans = self
-                .meshes
-                .values_mut()
-                .filter(|m| m.slab == slab_index)
-                .map(|m| &mut m.vertices);
-            slab.vertices
-                .regrow(device, &mut encoder, capacity, allocs, spans);
-        }
-        if let Some((capacity, allocs)) = grow_i {
-            let spans = self
-                .meshes
-                .values_mut()
-                .filter(|m| m.slab == slab_index)
-                .map(|m| &mut m.indices);
-            slab.indices
-                .regrow(device, &mut encoder, capacity, allocs, spans);
+        type Pick = fn(&mut GpuPrimitives) -> &mut Span;
+        let spaces: [(_, _, Pick); 2] = [
+            (grow_v, &mut slab.vertices, vertex_span),
+            (grow_i, &mut slab.indices, index_span),
+        ];
+        for (grow, space, pick) in spaces {
+            if let Some((capacity, allocs)) = grow {
+                let spans = self
+                    .meshes
+                    .values_mut()
+                    .filter(|m| m.slab == slab_index)
+                    .map(pick);
+                space.regrow(device, &mut encoder, capacity, allocs, spans);
+            }
         }
         if grow_v.is_some() || grow_i.is_some() {
             queue.submit([encoder.finish()]);
