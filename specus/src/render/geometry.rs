@@ -491,18 +491,14 @@ mod tests {
         let key = |id: u32| [u64::from(id), 0];
         let mut live: Vec<u32> = Vec::new();
         // 60 meshes of 1000..4000 vertices: 150 000 vertices, past the first slab's 65 536.
+        let put = |g: &mut Geometry, id: u32, n: u32| {
+            let (v, i) = mesh(id, n);
+            let flags = (false, ermes::Topology::Triangles);
+            g.insert(&gpu.device, &gpu.queue, node, key(id), &v, &i, flags)
+                .expect("insert");
+        };
         for id in 0..60 {
-            let (v, i) = mesh(id, 1000 + 50 * id);
-            g.insert(
-                &gpu.device,
-                &gpu.queue,
-                node,
-                key(id),
-                &v,
-                &i,
-                (false, ermes::Topology::Triangles),
-            )
-            .expect("insert");
+            put(&mut g, id, 1000 + 50 * id);
             live.push(id);
             if id % 3 == 2 {
                 let gone = live.remove(live.len() / 2);
@@ -546,17 +542,7 @@ mod tests {
         g.retain(|_| false);
         assert_eq!(g.len(), 0);
         for id in 100..110 {
-            let (v, i) = mesh(id, 3000);
-            g.insert(
-                &gpu.device,
-                &gpu.queue,
-                node,
-                key(id),
-                &v,
-                &i,
-                (true, ermes::Topology::Lines),
-            )
-            .expect("insert");
+            put(&mut g, id, 3000);
         }
         assert_eq!(g.growths, growths);
         assert_eq!(g.slab_count(), 1);

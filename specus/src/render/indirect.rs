@@ -1,7 +1,8 @@
 //! Indirect multi-draws: the frame's draw plans written once as indexed-indirect arguments (one
 //! entry per batch: its mesh's index range and base vertex in the geometry arena, its instances),
-//! so that a pass issues a run of consecutive batches sharing a pipeline, a material and a slab as
-//! one `multi_draw_indexed_indirect`, instead of a draw call each.
+//! so that a pass issues a run of consecutive batches sharing a pipeline, a texture set (the
+//! material's bind group, [`super::material_table`]) and a slab as one
+//! `multi_draw_indexed_indirect`, instead of a draw call each.
 //!
 //! Needs `wgpu::Features::INDIRECT_FIRST_INSTANCE` (each entry names its first instance) and
 //! indirect execution; where the device lacks either, or [`RenderSettings::indirect_draws`] is
@@ -85,7 +86,7 @@ impl IndirectDraws {
         if self.args.is_empty() {
             return;
         }
-        if self.args.len() > self.capacity || self.buffer.is_none() {
+        if self.args.len() > self.capacity {
             self.capacity = self.args.len().next_power_of_two();
             self.buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("specus indirect draws"),

@@ -471,8 +471,10 @@ impl Resources {
             layers: std::array::from_fn(|k| layers.get(k).and_then(|l| l.2)),
             sampler: d.sampler,
         };
-        let next_id = self.next_texture_set;
+        let next_id = &mut self.next_texture_set;
         let set = self.texture_sets.entry(set_key).or_insert_with(|| {
+            let id = *next_id;
+            *next_id += 1;
             let mut entries = vec![wgpu::BindGroupEntry {
                 binding: SAMPLER_BINDING,
                 resource: wgpu::BindingResource::Sampler(sampler),
@@ -489,12 +491,9 @@ impl Resources {
                 layout: &p.material_layout,
                 entries: &entries,
             });
-            (next_id, bind_group)
+            (id, bind_group)
         });
         let (texture_set, bind_group) = (set.0, set.1.clone());
-        if texture_set == next_id {
-            self.next_texture_set += 1;
-        }
         let masked = matches!(desc.alpha, ermes::AlphaMode::Mask { .. });
         self.materials.insert(
             key,
@@ -520,7 +519,7 @@ impl Resources {
         let mut prims: HashSet<ContentKey> = derived.into_iter().collect();
         let mut textures = HashSet::new();
         let mut materials = HashSet::new();
-        for id in scene.node_ids() {
+        for id in scene.node_ids_any_order() {
             let Some(n) = scene.node(id) else { continue };
             let child = |kind: SgNodeKind| {
                 n.children()

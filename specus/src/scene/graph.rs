@@ -143,6 +143,11 @@ impl SceneGraph {
         self.nodes.is_empty()
     }
 
+    /// All live node ids, in no particular order (no sort, for who visits them all alike).
+    pub(crate) fn node_ids_any_order(&self) -> impl Iterator<Item = NodeId> + '_ {
+        self.nodes.keys().copied()
+    }
+
     /// All live node ids, ascending.
     pub fn node_ids(&self) -> impl Iterator<Item = NodeId> + '_ {
         let mut ids: Vec<NodeId> = self.nodes.keys().copied().collect();

@@ -78,8 +78,8 @@ impl<'p> Choice<'p> {
 }
 
 /// Issues the plan's batches into `pass` (bind groups 0 and 2 already set), binding only what
-/// changes: runs of consecutive batches of one pipeline, material (where the pipeline reads it)
-/// and geometry slab as one indirect multi-draw when the plan has indirect arguments
+/// changes: runs of consecutive batches of one pipeline, texture set (where the pipeline reads the
+/// material) and geometry slab as one indirect multi-draw when the plan has indirect arguments
 /// ([`super::super::indirect`]), else one instanced indexed draw per batch. `pipeline` picks each
 /// batch's pipeline from the batch, its material and its primitives (their topology); `None`
 /// skips the batch. Returns the draw commands issued (multi-draws and draws).
